@@ -1,0 +1,36 @@
+# clothwild: the two Quick start commands are `make demo` and `make test`.
+PYTHON ?= python3.11
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.clothwild-installed
+
+.PHONY: install demo test lint bench clean
+
+$(PY):
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "need $(PYTHON) (Python 3.11)"; exit 1; }
+	$(PYTHON) -m venv $(VENV)
+
+# torch is pinned to 2.13.0 (the CPU wheel); installing it first keeps pip from
+# resolving a CUDA build for anny's unpinned torch requirement.
+$(STAMP): pyproject.toml | $(PY)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet "torch==2.13.0"
+	$(PY) -m pip install --quiet -e ".[dev]"
+	@touch $(STAMP)
+
+install: $(STAMP)
+
+demo: $(STAMP)
+	$(PY) -m clothwild -v reconstruct-params examples/demo_params.json -o out/demo
+
+test: $(STAMP)
+	$(PY) -m pytest -q
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check clothwild tests
+
+bench: $(STAMP)
+	$(PY) -m clothwild -v bench decode
+
+clean:
+	rm -rf out .pytest_cache .ruff_cache

@@ -1,0 +1,5 @@
+"""``python -m clothwild`` runs the command line."""
+
+from clothwild.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,123 @@
+"""The Python API behind ``clothwild reconstruct-params`` (the CLI only parses and calls this)."""
+
+from __future__ import annotations
+
+import logging
+import os
+from functools import lru_cache
+from pathlib import Path
+from typing import Literal
+
+import torch
+
+from clothwild.body.model import BodyModel, BodyShape
+from clothwild.cloth.assets import ClothAssets, SheetAssets, SMPLicitAssets
+from clothwild.io.params import GarmentParams, ReconParams, load_params, zero_garment
+from clothwild.names import Garment, check_garment
+from clothwild.recon.pipeline import Reconstruction, ReconConfig, reconstruct
+
+logger = logging.getLogger(__name__)
+
+ClothModelName = Literal["auto", "smplicit", "sheets"]
+PathLike = str | os.PathLike[str]
+
+
+@lru_cache(maxsize=1)
+def _anny() -> BodyModel:
+    from clothwild.body.anny import AnnyBody
+
+    return AnnyBody()
+
+
+def load_body_model(backend: str, gender: str = "neutral", smpl_dir: PathLike | None = None
+                    ) -> BodyModel:
+    """The body model of a backend (``anny`` or ``smpl``; SMPL needs the user's files)."""
+    if backend == "anny":
+        return _anny()
+    if backend == "smpl":
+        from clothwild.body.smpl import SMPLBody
+
+        return SMPLBody.from_folder(smpl_dir, gender=gender)
+    raise ValueError(f"unknown body backend {backend!r}; expected 'anny' or 'smpl'")
+
+
+def load_cloth_assets(name: ClothModelName, body: BodyModel,
+                      smplicit_dir: PathLike | None = None) -> ClothAssets:
+    """The cloth model: ``smplicit`` (official files), ``sheets``, or ``auto`` (SMPLicit for
+    the SMPL body, sheets for Anny)."""
+    if name == "auto":
+        name = "smplicit" if body.name == "smpl" else "sheets"
+    if name == "smplicit":
+        if body.name != "smpl":
+            raise ValueError("the SMPLicit decoders only work with the SMPL body backend")
+        return SMPLicitAssets(smplicit_dir)
+    if name == "sheets":
+        return SheetAssets(body)
+    raise ValueError(f"unknown cloth model {name!r}; expected auto, smplicit or sheets")
+
+
+def reconstruct_from_params(
+    params: ReconParams | PathLike,
+    out: PathLike | None = None,
+    *,
+    garments: list[str] | None = None,
+    gender: str | None = None,
+    smpl_dir: PathLike | None = None,
+    smplicit_dir: PathLike | None = None,
+    cloth_model: ClothModelName = "auto",
+    config: ReconConfig = ReconConfig(),
+) -> Reconstruction:
+    """Rebuild a clothed body from a parameter file and optionally write it.
+
+    Args:
+        params: a :class:`ReconParams` or the path of a ``clothwild.params/1`` or
+            Pose2Pose JSON file.
+        out: folder to write ``body.obj``, one OBJ per garment and ``scene.glb`` into.
+        garments: garment names to add with zero codes (the mean garments) when the file
+            has none (a Pose2Pose JSON has none).
+        gender: overrides the file's gender.
+        smpl_dir: folder of the SMPL ``.pkl`` files (SMPL backend).
+        smplicit_dir: folder of the SMPLicit checkpoints and cluster files.
+        cloth_model: ``auto``, ``smplicit`` or ``sheets``.
+        config: mesh pipeline settings.
+
+    Returns:
+        The :class:`Reconstruction` (also written to ``out`` when given).
+    """
+    p = params if isinstance(params, ReconParams) else load_params(params)
+    body_p = p.body
+    if gender is not None:
+        from dataclasses import replace
+
+        body_p = replace(body_p, gender=gender)
+    wanted: dict[Garment, GarmentParams] = {
+        g: gp for g, gp in p.garments.items() if gp.exists
+    }
+    if not p.garments and garments:
+        wanted = {check_garment(g): zero_garment(g) for g in garments}
+    model = load_body_model(body_p.backend, body_p.gender, smpl_dir)
+    shape = BodyShape(body_p.gender, body_p.betas)
+    model.rest(shape)  # validates the shape before any work
+    if body_p.pose is None:
+        rotations = model.identity_rotations()
+    else:
+        if len(body_p.pose) != model.pose_size:
+            raise ValueError(
+                f"body.pose has {len(body_p.pose)} values; the {model.name} backend "
+                f"expects {model.pose_size}"
+            )
+        rotations = model.rotations_from_pose(torch.tensor([body_p.pose], dtype=torch.float32))
+    assets = load_cloth_assets(cloth_model, model, smplicit_dir)
+    codes = {
+        g: (torch.tensor(gp.z_cut, dtype=torch.float32),
+            torch.tensor(gp.z_style, dtype=torch.float32))
+        for g, gp in wanted.items()
+    }
+    for g in codes:  # fail on missing cloth files before any heavy work
+        assets.decoder(g)
+        assets.anchor_index(g)
+    trans = torch.tensor([body_p.translation], dtype=torch.float32)
+    recon = reconstruct(model, shape, rotations, codes, assets, trans, config)
+    if out is not None:
+        recon.save(str(Path(out)))
+    return recon

@@ -1,0 +1,101 @@
+"""The ``clothwild`` command line: parses arguments, then calls the library.
+
+Exit status: 0 on success, 2 on bad input (missing or malformed files, unknown names),
+1 on any other failure. Nothing is written when an input is bad.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from collections.abc import Sequence
+
+logger = logging.getLogger("clothwild")
+
+
+def _build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="clothwild", description=__doc__.splitlines()[0])
+    p.add_argument("-v", "--verbose", action="store_true", help="log progress")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    r = sub.add_parser("reconstruct-params",
+                       help="rebuild a clothed body from a params.json or Pose2Pose JSON")
+    r.add_argument("params", help="clothwild.params/1 JSON or the release's Pose2Pose JSON")
+    r.add_argument("-o", "--out", required=True, help="output folder")
+    r.add_argument("--garments", default=None,
+                   help="comma-separated garments with mean codes when the file has none "
+                        "(e.g. uppercloth,pants,shoes)")
+    r.add_argument("--gender", choices=["male", "female", "neutral"], default=None)
+    r.add_argument("--smpl-dir", default=None, help="folder of SMPL_{NEUTRAL,MALE,FEMALE}.pkl")
+    r.add_argument("--smplicit-dir", default=None,
+                   help="folder of the SMPLicit checkpoints and cluster files")
+    r.add_argument("--cloth-model", choices=["auto", "smplicit", "sheets"], default="auto")
+    r.add_argument("--dense", action="store_true",
+                   help="use the release's dense grid algorithm (slow reference)")
+    r.add_argument("--resolution", type=int, default=None, help="grid resolution override")
+
+    b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
+    b.add_argument("name", choices=["decode"])
+    b.add_argument("--resolution", type=int, default=128)
+    b.add_argument("--skip-reference", action="store_true",
+                   help="time only ours (the dense reference takes minutes)")
+    b.add_argument("--fit-steps", type=int, default=None, help="sheet decoder fitting steps")
+    b.add_argument("--repeats", type=int, default=3)
+    return p
+
+
+def _run_reconstruct(args: argparse.Namespace) -> int:
+    from clothwild.api import reconstruct_from_params
+    from clothwild.recon.pipeline import ReconConfig
+
+    garments = None
+    if args.garments:
+        garments = [g.strip() for g in args.garments.split(",") if g.strip()]
+    if args.resolution is not None and args.resolution < 8:
+        raise ValueError(f"--resolution must be at least 8, got {args.resolution}")
+    config = ReconConfig(field="dense" if args.dense else "narrow_band",
+                         resolution=args.resolution)
+    recon = reconstruct_from_params(
+        args.params, args.out, garments=garments, gender=args.gender,
+        smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
+        cloth_model=args.cloth_model, config=config,
+    )
+    names = ", ".join(recon.garments) or "no garments"
+    print(f"wrote {args.out}: body + {names} "
+          f"({recon.timings['total']:.2f} s: "
+          + ", ".join(f"{k} {v:.3f}" for k, v in recon.timings.items() if k != "total") + ")")
+    return 0
+
+
+def _run_bench(args: argparse.Namespace) -> int:
+    if args.name == "decode":
+        from clothwild.bench.decode import DecodeBenchConfig, run_decode_bench
+
+        cfg = DecodeBenchConfig(resolution=args.resolution, reference=not args.skip_reference,
+                                repeats=args.repeats, fit_steps=args.fit_steps)
+        result = run_decode_bench(cfg, report=print)
+        print(json.dumps(result, sort_keys=True))
+        return 0
+    raise ValueError(f"unknown benchmark {args.name!r}")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``clothwild`` command."""
+    parser = _build_parser()
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
+                        format="%(levelname)s %(name)s: %(message)s")
+    from clothwild.errors import ClothwildError
+
+    try:
+        if args.command == "reconstruct-params":
+            return _run_reconstruct(args)
+        return _run_bench(args)
+    except (FileNotFoundError, ClothwildError, ValueError) as err:
+        print(f"clothwild: error: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("clothwild: interrupted", file=sys.stderr)
+        return 130

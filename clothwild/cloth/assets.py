@@ -1,0 +1,117 @@
+"""Cloth models: where a garment's decoder and anchor vertices come from.
+
+* :class:`SMPLicitAssets`: the official SMPLicit checkpoints and cluster files
+  (user-supplied, SMPL body only).
+* :class:`SheetAssets`: decoders of the official architecture fitted to analytic garment
+  sheets (:mod:`clothwild.cloth.sheets`) on whichever body model is in use; the embedded
+  default until clothwild's own trained cloth model ships.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from typing import Protocol
+
+import numpy as np
+
+from clothwild.body.model import BodyModel
+from clothwild.cloth.decoder import ClothDecoder
+from clothwild.names import Garment, check_garment
+
+logger = logging.getLogger(__name__)
+
+
+class ClothAssets(Protocol):
+    """What the reconstruction needs from a cloth model."""
+
+    name: str
+    #: apply the release's forced gap between the legs of pants (SMPLicit heuristic)
+    crotch_gap: bool
+
+    def decoder(self, garment: Garment) -> ClothDecoder:
+        """The garment's decoder."""
+        ...
+
+    def anchor_index(self, garment: Garment) -> np.ndarray:
+        """``(K,)`` anchor vertex indices on the body model."""
+        ...
+
+
+class SMPLicitAssets:
+    """The official SMPLicit files from a user folder (``$CLOTHWILD_SMPLICIT_DIR``).
+
+    Args:
+        folder: explicit folder, else the environment variable, else
+            ``$CLOTHWILD_HOME/smplicit``.
+    """
+
+    name = "smplicit"
+    crotch_gap = True
+
+    def __init__(self, folder: str | os.PathLike[str] | None = None) -> None:
+        from clothwild.paths import asset_dir
+
+        self.folder = asset_dir("smplicit", folder)
+        self._decoders: dict[str, ClothDecoder] = {}
+        self._anchors: dict[str, np.ndarray] = {}
+
+    def decoder(self, garment: Garment) -> ClothDecoder:
+        from clothwild.cloth.smplicit import load_smplicit_decoder
+
+        g = check_garment(garment)
+        if g not in self._decoders:
+            self._decoders[g] = load_smplicit_decoder(self.folder, g).eval()
+        return self._decoders[g]
+
+    def anchor_index(self, garment: Garment) -> np.ndarray:
+        from clothwild.cloth.smplicit import load_smplicit_anchors
+
+        g = check_garment(garment)
+        if g not in self._anchors:
+            self._anchors[g] = load_smplicit_anchors(self.folder, g)
+        return self._anchors[g]
+
+
+class SheetAssets:
+    """Sheet-fitted decoders on a body model (fitted once, then cached on disk).
+
+    Args:
+        body: the body model the sheets are built on.
+        fit: optimisation settings of the fit.
+    """
+
+    name = "sheets"
+    crotch_gap = False
+
+    def __init__(self, body: BodyModel, fit: object | None = None) -> None:
+        from clothwild.cloth.sheets import FitConfig
+
+        self.body = body
+        self.fit = fit if fit is not None else FitConfig()
+        self._decoders: dict[str, ClothDecoder] = {}
+        self._anchors: dict[str, np.ndarray] = {}
+
+    def anchor_index(self, garment: Garment) -> np.ndarray:
+        from clothwild.cloth.anchors import anny_anchor_indices
+
+        g = check_garment(garment)
+        if g not in self._anchors:
+            if self.body.name == "smpl":
+                raise ValueError(
+                    "sheet decoders need anchor vertices; with the SMPL body use the "
+                    "SMPLicit cluster files (cloth model 'smplicit')"
+                )
+            self._anchors[g] = anny_anchor_indices(self.body, g)
+        return self._anchors[g]
+
+    def decoder(self, garment: Garment) -> ClothDecoder:
+        from clothwild.cloth.sheets import cached_sheet_decoder
+
+        g = check_garment(garment)
+        if g not in self._decoders:
+            dec, cached = cached_sheet_decoder(self.body, g, self.anchor_index(g), self.fit)
+            if not cached:
+                logger.info("fitted the %s sheet decoder (cached for next time)", g)
+            self._decoders[g] = dec
+        return self._decoders[g]

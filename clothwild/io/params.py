@@ -1,0 +1,237 @@
+"""Reading and writing reconstruction parameter files.
+
+Two formats are accepted:
+
+* ``clothwild.params/1`` (ours)::
+
+      {"format": "clothwild.params/1",
+       "body": {"backend": "anny" | "smpl", "gender": "male" | "female" | "neutral",
+                "betas": [...], "pose": [...] | null, "translation": [x, y, z],
+                "camera": {"focal": [fx, fy], "princpt": [cx, cy]} | null},
+       "garments": {"uppercloth": {"exists": true, "z_cut": [6 floats],
+                                   "z_style": [12 floats]}, ...}}
+
+  ``pose`` is the backend's pose vector (SMPL: 72 axis-angle values; Anny: 3 per bone,
+  axis-angle local rotations relative to its rest pose); ``null`` means the garments'
+  canonical T-pose. Missing garments do not exist.
+* The release's Pose2Pose result JSON (``{"smpl_param": {"pose", "shape", "trans"},
+  "cam_param": {"focal", "princpt"}}``, REFERENCE.md §6): the body for the SMPL backend;
+  the garments then come from the caller.
+
+Every error names the file and the field, and says what was expected.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from clothwild.cloth.config import garment_config
+from clothwild.errors import ParamsError
+from clothwild.names import GARMENTS, GENDERS, Garment
+
+PARAMS_FORMAT = "clothwild.params/1"
+
+
+@dataclass(frozen=True)
+class Camera:
+    """Pinhole camera (pixels)."""
+
+    focal: tuple[float, float]
+    princpt: tuple[float, float]
+
+
+@dataclass(frozen=True)
+class BodyParams:
+    """Body part of a parameter file."""
+
+    backend: str = "anny"
+    gender: str = "neutral"
+    betas: tuple[float, ...] = ()
+    pose: tuple[float, ...] | None = None
+    translation: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    camera: Camera | None = None
+
+
+@dataclass(frozen=True)
+class GarmentParams:
+    """One garment: existence and latent codes."""
+
+    exists: bool
+    z_cut: tuple[float, ...]
+    z_style: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class ReconParams:
+    """Everything needed to rebuild a reconstruction."""
+
+    body: BodyParams = field(default_factory=BodyParams)
+    garments: dict[Garment, GarmentParams] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        """JSON-serialisable form (the ``clothwild.params/1`` format)."""
+        b = self.body
+        return {
+            "format": PARAMS_FORMAT,
+            "body": {
+                "backend": b.backend,
+                "gender": b.gender,
+                "betas": list(b.betas),
+                "pose": None if b.pose is None else list(b.pose),
+                "translation": list(b.translation),
+                "camera": None if b.camera is None else {
+                    "focal": list(b.camera.focal), "princpt": list(b.camera.princpt)},
+            },
+            "garments": {
+                g: {"exists": p.exists, "z_cut": list(p.z_cut), "z_style": list(p.z_style)}
+                for g, p in self.garments.items()
+            },
+        }
+
+
+def zero_garment(name: str) -> GarmentParams:
+    """A present garment with zero codes (the mean garment)."""
+    cfg = garment_config(name)
+    return GarmentParams(True, (0.0,) * cfg.n_z_cut, (0.0,) * cfg.n_z_style)
+
+
+class _Reader:
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, where: str, expected: str, got: Any) -> ParamsError:
+        shown = repr(got)
+        if len(shown) > 80:
+            shown = shown[:77] + "..."
+        return ParamsError(f"{self.source}: field {where!r}: expected {expected}, got {shown}")
+
+    def obj(self, value: Any, where: str) -> dict[str, Any]:
+        if not isinstance(value, dict):
+            raise self.fail(where, "an object", value)
+        return value
+
+    def number(self, value: Any, where: str) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self.fail(where, "a number", value)
+        if not math.isfinite(value):
+            raise self.fail(where, "a finite number", value)
+        return float(value)
+
+    def numbers(self, value: Any, where: str, length: int | None = None) -> tuple[float, ...]:
+        if not isinstance(value, list):
+            raise self.fail(where, "a list of numbers", value)
+        if length is not None and len(value) != length:
+            raise self.fail(where, f"a list of {length} numbers", f"{len(value)} values")
+        return tuple(self.number(v, f"{where}[{i}]") for i, v in enumerate(value))
+
+    def unknown(self, obj: dict[str, Any], allowed: set[str], where: str) -> None:
+        extra = sorted(set(obj) - allowed)
+        if extra:
+            raise ParamsError(
+                f"{self.source}: unknown field(s) {extra} in {where or 'top level'}; "
+                f"expected only {sorted(allowed)}"
+            )
+
+
+def parse_params(data: Any, source: str = "<params>") -> ReconParams:
+    """Validate a decoded JSON document (either format) into :class:`ReconParams`.
+
+    Raises:
+        ParamsError: naming ``source``, the field and the expected form.
+    """
+    r = _Reader(source)
+    doc = r.obj(data, "")
+    if "smpl_param" in doc:
+        return ReconParams(body=parse_pose2pose(doc, source))
+    fmt = doc.get("format", PARAMS_FORMAT)
+    if fmt != PARAMS_FORMAT:
+        raise r.fail("format", repr(PARAMS_FORMAT), fmt)
+    r.unknown(doc, {"format", "body", "garments"}, "")
+    body_doc = r.obj(doc.get("body", {}), "body")
+    r.unknown(body_doc, {"backend", "gender", "betas", "pose", "translation", "camera"}, "body")
+    backend = body_doc.get("backend", "anny")
+    if backend not in ("anny", "smpl"):
+        raise r.fail("body.backend", "'anny' or 'smpl'", backend)
+    gender = body_doc.get("gender", "neutral")
+    if gender not in GENDERS:
+        raise r.fail("body.gender", " or ".join(repr(g) for g in GENDERS), gender)
+    betas = r.numbers(body_doc.get("betas", []), "body.betas")
+    pose = body_doc.get("pose")
+    pose_t = None if pose is None else r.numbers(pose, "body.pose")
+    if backend == "smpl" and pose_t is not None and len(pose_t) != 72:
+        raise r.fail("body.pose", "72 SMPL axis-angle values", f"{len(pose_t)} values")
+    trans = r.numbers(body_doc.get("translation", [0.0, 0.0, 0.0]), "body.translation", 3)
+    cam = body_doc.get("camera")
+    camera = None if cam is None else _camera(r, cam, "body.camera")
+    garments: dict[Garment, GarmentParams] = {}
+    gdoc = r.obj(doc.get("garments", {}), "garments")
+    for name, gp in gdoc.items():
+        if name not in GARMENTS:
+            raise r.fail(f"garments.{name}", "a garment name in " + ", ".join(GARMENTS), name)
+        garments[name] = _garment(r, name, gp)
+    return ReconParams(BodyParams(backend, gender, betas, pose_t, trans, camera), garments)
+
+
+def _camera(r: _Reader, cam: Any, where: str) -> Camera:
+    c = r.obj(cam, where)
+    r.unknown(c, {"focal", "princpt"}, where)
+    if "focal" not in c or "princpt" not in c:
+        raise r.fail(where, "an object with 'focal' and 'princpt'", sorted(c))
+    f = r.numbers(c["focal"], f"{where}.focal", 2)
+    p = r.numbers(c["princpt"], f"{where}.princpt", 2)
+    return Camera((f[0], f[1]), (p[0], p[1]))
+
+
+def _garment(r: _Reader, name: str, gp: Any) -> GarmentParams:
+    where = f"garments.{name}"
+    g = r.obj(gp, where)
+    r.unknown(g, {"exists", "z_cut", "z_style"}, where)
+    cfg = garment_config(name)
+    exists = g.get("exists", True)
+    if not isinstance(exists, bool):
+        raise r.fail(f"{where}.exists", "true or false", exists)
+    z_cut = r.numbers(g.get("z_cut", [0.0] * cfg.n_z_cut), f"{where}.z_cut", cfg.n_z_cut)
+    z_style = r.numbers(
+        g.get("z_style", [0.0] * cfg.n_z_style), f"{where}.z_style", cfg.n_z_style
+    )
+    return GarmentParams(exists, z_cut, z_style)
+
+
+def parse_pose2pose(doc: dict[str, Any], source: str, gender: str = "neutral") -> BodyParams:
+    """The body of a Pose2Pose result JSON, for the SMPL backend.
+
+    The release's ``trans`` is in the crop camera's frame; we keep it as the body's
+    translation and the ``cam_param`` as its camera.
+    """
+    r = _Reader(source)
+    sp = r.obj(doc.get("smpl_param"), "smpl_param")
+    for key in ("pose", "shape", "trans"):
+        if key not in sp:
+            raise r.fail(f"smpl_param.{key}", "present", "missing")
+    pose = r.numbers(sp["pose"], "smpl_param.pose", 72)
+    shape = r.numbers(sp["shape"], "smpl_param.shape", 10)
+    trans = r.numbers(sp["trans"], "smpl_param.trans", 3)
+    camera = _camera(r, doc["cam_param"], "cam_param") if "cam_param" in doc else None
+    return BodyParams("smpl", gender, shape, pose, (trans[0], trans[1], trans[2]), camera)
+
+
+def load_params(path: str | os.PathLike[str]) -> ReconParams:
+    """Read and validate a parameter file (either format).
+
+    Raises:
+        FileNotFoundError: the file does not exist.
+        ParamsError: not JSON, or not a valid parameter document.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(f"parameter file not found: {p}")
+    try:
+        data = json.loads(p.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise ParamsError(f"{p}: not a valid JSON file ({err})") from None
+    return parse_params(data, str(p))

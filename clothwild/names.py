@@ -1,0 +1,35 @@
+"""Names used everywhere: garment types, genders, body parts.
+
+The garment names and their order are the release's (REFERENCE.md §1):
+``uppercloth, coat, pants, skirts, shoes``.
+"""
+
+from __future__ import annotations
+
+from typing import Literal, get_args
+
+Garment = Literal["uppercloth", "coat", "pants", "skirts", "shoes"]
+GARMENTS: tuple[Garment, ...] = get_args(Garment)
+
+Gender = Literal["male", "female", "neutral"]
+GENDERS: tuple[Gender, ...] = get_args(Gender)
+
+#: Coarse body parts (DensePose-style patches merged per limb segment).
+BodyPart = Literal[
+    "torso", "upper_arm", "lower_arm", "hand", "upper_leg", "lower_leg", "foot", "head"
+]
+BODY_PARTS: tuple[BodyPart, ...] = get_args(BodyPart)
+
+
+def check_garment(name: str) -> Garment:
+    """Return ``name`` as a :data:`Garment`, or raise ``ValueError`` listing the valid names."""
+    if name not in GARMENTS:
+        raise ValueError(f"unknown garment {name!r}; expected one of {', '.join(GARMENTS)}")
+    return name  # type: ignore[return-value]
+
+
+def check_gender(name: str) -> Gender:
+    """Return ``name`` as a :data:`Gender`, or raise ``ValueError``."""
+    if name not in GENDERS:
+        raise ValueError(f"unknown gender {name!r}; expected one of {', '.join(GENDERS)}")
+    return name  # type: ignore[return-value]

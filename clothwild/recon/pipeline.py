@@ -1,0 +1,222 @@
+"""From parameters to posed meshes (ClothWild Sec. 3.4, "Integration of clothes and body").
+
+For every present garment: the shaped body in the garment's canonical pose, the decoder
+folded for that body and the garment's codes, the distance field on the garment's grid
+(narrow band by default, the release's dense algorithm on request), marching cubes,
+Laplacian smoothing, the mirrored right shoe, pose deformation by nearest canonical body
+vertex, and smoothing again. The body is posed by linear blend skinning.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections import defaultdict
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+import torch
+
+from clothwild.body.model import BodyModel, BodyOutput, BodyShape, CanonicalBody
+from clothwild.cloth.assets import ClothAssets
+from clothwild.cloth.config import anchor_points, garment_box, garment_config
+from clothwild.cloth.decoder import fold_decoder
+from clothwild.names import GARMENTS, Garment
+from clothwild.recon.grid import GridSpec, dense_field, narrow_band_field
+from clothwild.recon.mesh import extract_mesh, laplacian_smooth, mirror_x
+from clothwild.recon.pose import nearest_body_vertices, pose_garment
+
+logger = logging.getLogger(__name__)
+
+Mesh = tuple[np.ndarray, np.ndarray]
+
+
+@dataclass(frozen=True)
+class ReconConfig:
+    """Settings of the mesh pipeline.
+
+    Attributes:
+        field: ``narrow_band`` (exact, fast) or ``dense`` (the release's algorithm).
+        lipschitz: Lipschitz bound the narrow band prunes with (DESIGN.md: the learned
+            fields needed <= 0.46; keep headroom).
+        resolution: grid resolution for every garment, or ``None`` for each garment's own
+            (128, shoes 64).
+        smooth: Laplacian smoothing after meshing and after posing (release: on).
+    """
+
+    field: Literal["narrow_band", "dense"] = "narrow_band"
+    lipschitz: float = 1.0
+    resolution: int | None = None
+    smooth: bool = True
+
+
+@dataclass
+class GarmentResult:
+    """One reconstructed garment."""
+
+    canonical: Mesh
+    posed: Mesh
+    evaluated: int
+    grid_points: int
+
+
+@dataclass
+class Reconstruction:
+    """A posed clothed body.
+
+    Attributes:
+        body: posed body mesh ``(verts (V, 3), faces (F, 3))``.
+        garments: garment type -> :class:`GarmentResult`.
+        timings: seconds per stage (``body``, ``decode``, ``marching_cubes``,
+            ``smoothing``, ``posing``).
+    """
+
+    body: Mesh
+    garments: dict[Garment, GarmentResult]
+    timings: dict[str, float] = field(default_factory=dict)
+
+    def files(self) -> dict[str, bytes]:
+        """``body.obj``, one OBJ per garment and the merged ``scene.glb``, as bytes."""
+        from clothwild.io.export import glb_bytes, obj_bytes
+
+        out = {"body.obj": obj_bytes(*self.body)}
+        meshes = {"body": self.body}
+        for g, r in self.garments.items():
+            out[f"{g}.obj"] = obj_bytes(*r.posed)
+            meshes[g] = r.posed
+        out["scene.glb"] = glb_bytes(meshes)
+        return out
+
+    def save(self, folder: str) -> list[str]:
+        """Write :meth:`files` into ``folder`` (each file atomically)."""
+        from clothwild.io.export import write_outputs
+
+        return [str(p) for p in write_outputs(folder, self.files())]
+
+
+class _Timer:
+    def __init__(self) -> None:
+        self.t: dict[str, float] = defaultdict(float)
+
+    def __call__(self, stage: str):  # noqa: ANN204
+        timer = self
+
+        class _Ctx:
+            def __enter__(self) -> None:
+                self.start = time.perf_counter()
+
+            def __exit__(self, *exc: object) -> None:
+                timer.t[stage] += time.perf_counter() - self.start
+
+        return _Ctx()
+
+
+def apply_crotch_gap(volume: np.ndarray, iso: float) -> None:
+    """The release's pants heuristic: force "outside" in a slab between the legs.
+
+    SMPLicit's pants decoder tends to join the legs; the release overwrites two slabs of
+    the ``-100 d`` volume (x index ``[63, 66) / 128`` up to ``47/64`` of the height, and
+    ``[62, 67) / 128`` up to ``45/64``) with ``threshold - 0.001``, i.e. just outside.
+    In place, on a distance volume indexed ``[x, y, z]``.
+    """
+    R = volume.shape[0]
+    outside = iso + 1e-5
+    volume[R * 63 // 128 : R * 66 // 128, : R * 47 // 64, :] = outside
+    volume[R * 62 // 128 : R * 67 // 128, : R * 45 // 64, :] = outside
+
+
+def decode_garment(
+    assets: ClothAssets,
+    garment: Garment,
+    body: CanonicalBody,
+    z_cut: torch.Tensor,
+    z_style: torch.Tensor,
+    config: ReconConfig = ReconConfig(),
+    timer: _Timer | None = None,
+) -> tuple[Mesh, int, int]:
+    """Decode one garment to a canonical mesh.
+
+    Returns:
+        ``((verts, faces), evaluated points, grid points)``; an empty mesh if the field
+        never goes below the iso level.
+    """
+    timer = timer or _Timer()
+    cfg = garment_config(garment)
+    res = config.resolution or cfg.resolution
+    with timer("decode"):
+        anchors = anchor_points(body, assets.anchor_index(garment))
+        folded = fold_decoder(assets.decoder(garment), z_cut.float(), z_style.float(), anchors)
+        b_min, b_max = garment_box(garment, body)
+        grid = GridSpec(tuple(b_min), tuple(b_max), res)
+        if config.field == "dense":
+            volume = dense_field(folded, grid)
+            evaluated = res**3
+        else:
+            nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=config.lipschitz)
+            volume, evaluated = nb.volume, nb.evaluated
+        if garment == "pants" and assets.crotch_gap:
+            apply_crotch_gap(volume, cfg.iso)
+    with timer("marching_cubes"):
+        verts, faces = extract_mesh(volume, grid, cfg.iso)
+    if config.smooth and len(faces):
+        with timer("smoothing"):
+            verts = laplacian_smooth(verts, faces, lamb=0.5)
+    if garment == "shoes" and len(faces):
+        rv, rf = mirror_x(verts, faces)
+        verts = np.concatenate([verts, rv])
+        faces = np.concatenate([faces, rf + len(verts) - len(rv)])
+    return (verts, faces), evaluated, res**3
+
+
+def reconstruct(
+    body_model: BodyModel,
+    shape: BodyShape,
+    rotations: torch.Tensor,
+    garments: dict[Garment, tuple[torch.Tensor, torch.Tensor]],
+    assets: ClothAssets,
+    translation: torch.Tensor | None = None,
+    config: ReconConfig = ReconConfig(),
+) -> Reconstruction:
+    """Reconstruct a posed clothed body.
+
+    Args:
+        body_model: SMPL or Anny backend.
+        shape: body identity.
+        rotations: ``(1, J, 3, 3)`` local joint rotations of the target pose.
+        garments: garment -> ``(z_cut, z_style)`` for every present garment.
+        assets: the cloth model.
+        translation: optional ``(1, 3)``.
+        config: mesh pipeline settings.
+
+    Returns:
+        :class:`Reconstruction`.
+    """
+    timer = _Timer()
+    with timer("body"):
+        rest = body_model.rest(shape)
+        target: BodyOutput = body_model.forward(rest, rotations, translation)
+        canon: dict[str, CanonicalBody] = {}
+    results: dict[Garment, GarmentResult] = {}
+    for g in GARMENTS:
+        if g not in garments:
+            continue
+        kind = garment_config(g).canonical_pose
+        with timer("body"):
+            if kind not in canon:
+                canon[kind] = body_model.canonical(shape, kind)
+        z_cut, z_style = garments[g]
+        (cv, cf), evaluated, total = decode_garment(
+            assets, g, canon[kind], z_cut, z_style, config, timer
+        )
+        with timer("posing"):
+            corr = nearest_body_vertices(cv, canon[kind])
+            pv = pose_garment(cv, canon[kind], target, corr)
+        if config.smooth and len(cf):
+            with timer("smoothing"):
+                pv = laplacian_smooth(pv, cf, lamb=0.5)
+        results[g] = GarmentResult((cv, cf), (pv, cf), evaluated, total)
+    body_mesh = (target.verts[0].detach().double().numpy(), body_model.faces)
+    timings = dict(timer.t)
+    timings["total"] = sum(timings.values())
+    return Reconstruction(body_mesh, results, timings)
