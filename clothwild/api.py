@@ -14,7 +14,7 @@ from clothwild.body.model import BodyModel, BodyShape
 from clothwild.cloth.assets import ClothAssets, SheetAssets, SMPLicitAssets
 from clothwild.io.params import GarmentParams, ReconParams, load_params, zero_garment
 from clothwild.names import Garment, check_garment
-from clothwild.recon.pipeline import Reconstruction, ReconConfig, reconstruct
+from clothwild.recon.pipeline import ReconConfig, Reconstruction, reconstruct
 
 logger = logging.getLogger(__name__)
 

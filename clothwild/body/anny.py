@@ -147,7 +147,7 @@ class AnnyBody(BodyModel):
             cav = torch.load(cav_path, map_location="cpu", weights_only=True)
             mask[np.asarray(cav["vertex_indices"], dtype=np.int64)] = False
         else:  # pragma: no cover - depends on the anny wheel
-            logger.warning("Anny cavity list not found at %s; cavities stay in the surface", cav_path)
+            logger.warning("Anny cavity list missing (%s); cavities stay in the surface", cav_path)
         return mask
 
     def _cached(self, key: tuple[Any, ...], build: Any) -> Any:
@@ -168,11 +168,11 @@ class AnnyBody(BodyModel):
                 f"{ANNY_SHAPE_NAMES}, got {len(shape.betas)}"
             )
         values = list(shape.betas) + list(ANNY_SHAPE_DEFAULTS[len(shape.betas):])
-        for n, v in zip(ANNY_SHAPE_NAMES, values):
+        for n, v in zip(ANNY_SHAPE_NAMES, values, strict=True):
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"Anny phenotype {n} must lie in [0, 1], got {v}")
         out = {"gender": ANNY_GENDER_VALUE[shape.gender]}
-        out.update(zip(ANNY_SHAPE_NAMES, values))
+        out.update(zip(ANNY_SHAPE_NAMES, values, strict=True))
         return out
 
     # ------------------------------------------------------------------ protocol

@@ -236,7 +236,8 @@ def cached_sheet_decoder(
     from clothwild.paths import clothwild_home
 
     folder = (cache_dir or clothwild_home() / "sheets")
-    path = folder / f"{model.name}-{garment}-{_cache_key(model, garment, anchor_index, config, shape)}.pt"
+    key = _cache_key(model, garment, anchor_index, config, shape)
+    path = folder / f"{model.name}-{garment}-{key}.pt"
     cfg = garment_config(garment)
     if path.exists():
         try:

@@ -1,0 +1,180 @@
+"""``clothwild bench decode``: the mesh pipeline, ours against the release's algorithm.
+
+Four garments (upper cloth, coat, pants, shoes) plus the body, every garment at the
+same grid resolution (128 by default), with decoders of the official SMPLicit
+architecture. Until clothwild's trained cloth model exists these are decoders fitted
+briefly to analytic garment sheets around the Anny body (:mod:`clothwild.cloth.sheets`;
+fitted once and cached); the output says so. In the same run it times
+
+* the reference: the release's dense algorithm (full grid, full ``3K``-wide offsets,
+  10k-point chunks, trimesh smoothing, brute-force nearest-vertex posing), once;
+* ours: :func:`clothwild.recon.pipeline.reconstruct` (folded decoder, narrow band,
+  KD-tree posing), best of ``repeats`` runs, the body model's shape cache cleared each
+  time so the body is rebuilt too;
+
+checks that the narrow band gives the dense mesh (same faces, vertices within 1e-5 of
+the grid spacing) and prints a per-stage table and a final JSON line.
+"""
+
+from __future__ import annotations
+
+import platform
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from clothwild.body.model import BodyModel, BodyShape
+from clothwild.cloth.assets import SheetAssets
+from clothwild.cloth.config import garment_box, garment_config
+from clothwild.names import Garment
+
+BENCH_GARMENTS: tuple[Garment, ...] = ("uppercloth", "coat", "pants", "shoes")
+
+
+@dataclass(frozen=True)
+class DecodeBenchConfig:
+    """Settings of the decode benchmark."""
+
+    resolution: int = 128
+    reference: bool = True
+    repeats: int = 3
+    fit_steps: int | None = None
+    threads: int = 2
+
+
+def bench_pose(model: BodyModel) -> torch.Tensor:
+    """A fixed everyday pose (arms lowered, a step forward, elbows and a knee bent)."""
+    aa = torch.zeros(model.num_joints, 3)
+    names = model.joint_names
+
+    def rot(name: str, axis: tuple[float, float, float], deg: float) -> None:
+        if name in names:
+            aa[names.index(name)] = torch.tensor(axis) * np.deg2rad(deg)
+
+    if model.name == "smpl":
+        rot("left_shoulder", (0, 0, 1), -55)
+        rot("right_shoulder", (0, 0, 1), 55)
+        rot("left_elbow", (0, 1, 0), 30)
+        rot("right_elbow", (0, 1, 0), -30)
+        rot("left_hip", (1, 0, 0), -20)
+        rot("right_knee", (1, 0, 0), 25)
+    else:  # Anny bones: local frames, angles chosen for a similar look
+        rot("upperarm01.L", (0, 0, 1), 20)
+        rot("upperarm01.R", (0, 0, 1), -20)
+        rot("lowerarm01.L", (1, 0, 0), 20)
+        rot("upperleg01.L", (1, 0, 0), 20)
+        rot("lowerleg01.R", (1, 0, 0), -25)
+    from clothwild.body.lbs import axis_angle_to_matrix
+
+    return axis_angle_to_matrix(aa)[None]
+
+
+def _mesh_match(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray],
+                spacing: np.ndarray) -> tuple[bool, float]:
+    """Same faces, and the largest vertex difference in units of the grid spacing."""
+    if a[1].shape != b[1].shape or not np.array_equal(a[1], b[1]):
+        return False, float("inf")
+    if len(a[0]) == 0:
+        return True, 0.0
+    return True, float((np.abs(a[0] - b[0]) / spacing).max())
+
+
+def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
+                     report: Callable[[str], None] = print) -> dict[str, object]:
+    """Run the benchmark; returns the JSON-serialisable result."""
+    from clothwild.api import load_body_model
+    from clothwild.cloth.sheets import FitConfig
+    from clothwild.recon.grid import GridSpec, narrow_band_field
+    from clothwild.recon.mesh import extract_mesh
+    from clothwild.recon.pipeline import ReconConfig, reconstruct
+    from clothwild.recon.reference import reference_garment
+
+    torch.set_num_threads(config.threads)
+    model = load_body_model("anny")
+    shape = BodyShape("female")
+    fit = FitConfig() if config.fit_steps is None else FitConfig(steps=config.fit_steps)
+    assets = SheetAssets(model, fit)
+    t0 = time.perf_counter()
+    for g in BENCH_GARMENTS:
+        assets.decoder(g)
+    fit_s = time.perf_counter() - t0
+    report(f"decoders: official SMPLicit architecture, fitted to analytic garment sheets "
+           f"on Anny ({fit.steps} Adam steps; {fit_s:.1f} s to fit or load from cache)")
+    rotations = bench_pose(model)
+    codes = {g: (torch.zeros(garment_config(g).n_z_cut), torch.zeros(garment_config(g).n_z_style))
+             for g in BENCH_GARMENTS}
+    rc = ReconConfig(resolution=config.resolution)
+
+    # ours, best of N, body shape cache cleared so the body is rebuilt each time
+    runs = []
+    for _ in range(max(1, config.repeats)):
+        if hasattr(model, "_cache"):
+            model._cache.clear()
+        s = time.perf_counter()
+        recon = reconstruct(model, shape, rotations, codes, assets, config=rc)
+        runs.append((time.perf_counter() - s, recon))
+    ours_s, recon = min(runs, key=lambda r: r[0])
+    stages = {k: round(v, 4) for k, v in recon.timings.items() if k != "total"}
+    evaluated = {g: r.evaluated for g, r in recon.garments.items()}
+    grid_pts = {g: r.grid_points for g, r in recon.garments.items()}
+    report(f"ours: {ours_s:.3f} s (best of {len(runs)}: "
+           + ", ".join(f"{t:.3f}" for t, _ in runs) + ")")
+    for k, v in stages.items():
+        report(f"  {k:15s} {v * 1000:8.1f} ms")
+    for g in BENCH_GARMENTS:
+        report(f"  {g:11s} evaluated {evaluated[g]:8d} of {grid_pts[g]} grid points "
+               f"({100 * evaluated[g] / grid_pts[g]:.2f}%), "
+               f"{len(recon.garments[g].posed[0])} vertices")
+
+    result: dict[str, object] = {
+        "bench": "decode", "resolution": config.resolution, "garments": list(BENCH_GARMENTS),
+        "decoders": "sheet-fitted (official architecture)", "ours_s": round(ours_s, 4),
+        "stages": stages, "evaluated_fraction": {
+            g: round(evaluated[g] / grid_pts[g], 5) for g in BENCH_GARMENTS},
+        "threads": config.threads, "machine": platform.processor() or platform.machine(),
+    }
+    if not config.reference:
+        return result
+
+    report("reference (the release's dense algorithm) ...")
+    ref_t: dict[str, float] = {}
+    s = time.perf_counter()
+    rest = model.rest(shape)
+    target = model.forward(rest, rotations)
+    canon = {k: model.canonical(shape, k) for k in ("tpose", "astar")}
+    ref_t["body"] = time.perf_counter() - s
+    matches = {}
+    for g in BENCH_GARMENTS:
+        cfg = garment_config(g)
+        body = canon[cfg.canonical_pose]
+        out = reference_garment(assets.decoder(g), g, assets.anchor_index(g), body, target,
+                                *codes[g], resolution=config.resolution, timings=ref_t)
+        # the narrow band against the dense volume of the same network, same grid
+        from clothwild.cloth.config import anchor_points
+        from clothwild.cloth.decoder import fold_decoder
+
+        anchors = anchor_points(body, assets.anchor_index(g))
+        folded = fold_decoder(assets.decoder(g), *codes[g], anchors)
+        b_min, b_max = garment_box(g, body)
+        grid = GridSpec(tuple(b_min), tuple(b_max), config.resolution)
+        nb = narrow_band_field(folded, grid, cfg.iso)
+        ok, dev = _mesh_match(extract_mesh(nb.volume, grid, cfg.iso), out["canonical"],
+                              np.asarray(grid.spacing))
+        matches[g] = {"same_faces": ok, "max_vertex_dev_spacing": dev}
+        report(f"  {g:11s} narrow band == dense: faces {'equal' if ok else 'DIFFER'}, "
+               f"max vertex deviation {dev:.2e} x spacing")
+    reference_s = sum(ref_t.values())
+    report(f"reference: {reference_s:.1f} s")
+    for k, v in ref_t.items():
+        report(f"  {k:15s} {v:8.2f} s")
+    result.update({
+        "reference_s": round(reference_s, 2),
+        "reference_stages": {k: round(v, 3) for k, v in ref_t.items()},
+        "ratio": round(reference_s / ours_s, 1),
+        "narrow_band_equals_dense": matches,
+    })
+    report(f"ratio: {reference_s / ours_s:.0f}x")
+    return result

@@ -1,0 +1,629 @@
+"""The SMPLicit cloth decoder (REFERENCE.md §3) and its folded, fast evaluation path.
+
+The network maps a query point ``p``, encoded as offsets ``p - v_k`` to ``K`` fixed body
+vertices, plus a garment's latent codes ``z_cut`` and ``z_style`` to an unsigned distance
+to the cloth surface (paper Sec. 3, "cloth generative model"; SMPLicit, CVPR 2021).
+Every layer is weight-normalised (``weight_g``, ``weight_v``, ``bias``; norm over dim 0),
+with ReLU between layers and no output activation::
+
+    style = relu(fc1_cloth(relu(fc0_cloth(z_style))))            # (B, 128)
+    point = relu(fc1_query(relu(fc0_query(offsets))))            # (B, N, 256)
+    x = [style, point, z_cut]                                    # (B, N, 128+256+n_cut)
+    d = fc4(relu(fc3(relu(fc2(relu(fc1(relu(fc0(x)))))))))       # (B, N)
+
+For reconstruction one garment is decoded on many points around one body, so everything
+but the point is constant. :func:`fold_decoder` exploits it exactly (DESIGN.md,
+"Performance"): ``fc0_query`` acts on ``p - v_k`` and collapses to a 3->128 affine map,
+and the style branch and the ``z_cut`` columns of ``fc0`` fold into ``fc0``'s bias.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import torch
+import torch.nn.functional as F
+from torch import Tensor, nn
+
+from clothwild.errors import AssetError
+
+__all__ = [
+    "ClothDecoder",
+    "DecoderWidths",
+    "FoldedDecoder",
+    "WeightNormConv1d",
+    "WeightNormLinear",
+    "encode_offsets",
+    "flush_denormals",
+    "fold_decoder",
+    "infer_decoder_sizes",
+]
+
+logger = logging.getLogger(__name__)
+
+#: Layer attribute names in forward order (also the checkpoint's key prefixes).
+LAYER_NAMES: tuple[str, ...] = (
+    "fc0_cloth",
+    "fc1_cloth",
+    "fc0_query",
+    "fc1_query",
+    "fc0",
+    "fc1",
+    "fc2",
+    "fc3",
+    "fc4",
+)
+
+#: Rows per matmul in :class:`FoldedDecoder`, chosen by measurement on the 2-core CPU
+#: (4 MiB L2 per core); 16384 rows and more run ~20% slower (the 312-wide activations no
+#: longer fit in L2).
+_DEFAULT_CHUNK = 4096
+
+
+@dataclass(frozen=True)
+class DecoderWidths:
+    """Hidden widths of :class:`ClothDecoder` (defaults: the official SMPLicit network).
+
+    Attributes:
+        cloth: Width of the style branch (``fc0_cloth`` and ``fc1_cloth`` outputs).
+        query: Output widths of ``fc0_query`` and ``fc1_query``.
+        trunk: Output widths of ``fc0`` .. ``fc3`` (``fc4`` outputs 1).
+    """
+
+    cloth: int = 128
+    query: tuple[int, int] = (128, 256)
+    trunk: tuple[int, int, int, int] = (312, 312, 256, 128)
+
+    def __post_init__(self) -> None:
+        """Check that there are 2 query and 4 trunk widths, all positive.
+
+        Raises:
+            ValueError: On a wrong count or a non-positive width.
+        """
+        if len(self.query) != 2 or len(self.trunk) != 4:
+            raise ValueError(
+                f"DecoderWidths needs 2 query widths and 4 trunk widths, got "
+                f"query={self.query}, trunk={self.trunk}"
+            )
+        widths = (self.cloth, *self.query, *self.trunk)
+        if any(int(w) != w or w <= 0 for w in widths):
+            raise ValueError(f"DecoderWidths must be positive integers, got {widths}")
+
+
+class _WeightNormAffine(nn.Module):
+    """Weight-normalised affine map ``y = x W^T + b`` with ``W = g * v / ||v||``.
+
+    The norm runs over every dim of ``v`` except dim 0 (one norm per output unit), like
+    ``torch.nn.utils.weight_norm(..., dim=0)``. Subclasses fix the stored shapes.
+    """
+
+    #: Trailing singleton dims of ``weight_v`` (0 for Linear, 1 for Conv1d with kernel 1).
+    _kernel_dims: int = 0
+
+    def __init__(self, in_features: int, out_features: int) -> None:
+        """Create the parameters with the default PyTorch initialisation.
+
+        Args:
+            in_features: Input width.
+            out_features: Output width.
+        """
+        super().__init__()
+        self.in_features = int(in_features)
+        self.out_features = int(out_features)
+        kernel = (1,) * self._kernel_dims
+        v = torch.empty(self.out_features, self.in_features)
+        bias = torch.empty(self.out_features)
+        if self.in_features > 0:
+            nn.init.kaiming_uniform_(v, a=5**0.5)
+            bound = 1.0 / self.in_features**0.5
+            nn.init.uniform_(bias, -bound, bound)
+        else:
+            nn.init.zeros_(bias)
+        g = torch.linalg.vector_norm(v, dim=1, keepdim=True)
+        self.weight_g = nn.Parameter(g.reshape(self.out_features, 1, *kernel))
+        self.weight_v = nn.Parameter(v.reshape(self.out_features, self.in_features, *kernel))
+        self.bias = nn.Parameter(bias)
+
+    def effective_weight(self, dtype: torch.dtype | None = None) -> Tensor:
+        """Return the weight-normalised weight as a plain matrix.
+
+        Args:
+            dtype: Compute in this dtype (e.g. ``torch.float64`` for folding); default
+                the parameters' dtype.
+
+        Returns:
+            ``(out, in)`` tensor ``g * v / ||v||``.
+        """
+        v = self.weight_v.reshape(self.out_features, self.in_features)
+        g = self.weight_g.reshape(self.out_features, 1)
+        if dtype is not None:
+            v, g = v.to(dtype), g.to(dtype)
+        return v * (g / torch.linalg.vector_norm(v, dim=1, keepdim=True))
+
+    def forward(self, x: Tensor) -> Tensor:
+        """Apply the layer on the last dim.
+
+        Args:
+            x: ``(..., in)`` input.
+
+        Returns:
+            ``(..., out)`` output.
+        """
+        return F.linear(x, self.effective_weight(), self.bias)
+
+    def extra_repr(self) -> str:
+        """Return ``in, out`` for ``repr``."""
+        return f"{self.in_features}, {self.out_features}"
+
+
+class WeightNormLinear(_WeightNormAffine):
+    """Weight-normalised ``nn.Linear``: ``weight_g`` ``(out, 1)``, ``weight_v`` ``(out, in)``."""
+
+    _kernel_dims = 0
+
+
+class WeightNormConv1d(_WeightNormAffine):
+    """Weight-normalised ``nn.Conv1d`` with kernel size 1, applied channel-last.
+
+    Parameters match the checkpoint: ``weight_g`` ``(out, 1, 1)``, ``weight_v``
+    ``(out, in, 1)``. A kernel-1 convolution over ``(B, in, N)`` is the same map as a
+    linear layer over ``(B, N, in)``, which is how :meth:`forward` applies it.
+    """
+
+    _kernel_dims = 1
+
+
+class ClothDecoder(nn.Module):
+    """The SMPLicit network (REFERENCE.md §3): offsets + latents -> unsigned distance.
+
+    Attributes ``fc0_cloth, fc1_cloth`` (style branch, Linear), ``fc0_query, fc1_query``
+    (point branch, Conv1d k=1) and ``fc0`` .. ``fc4`` (trunk, Conv1d k=1); the
+    ``state_dict`` has the checkpoint's 27 keys, e.g. ``fc0_query.weight_g``.
+    """
+
+    def __init__(
+        self,
+        n_z_cut: int,
+        n_z_style: int,
+        num_anchors: int,
+        widths: DecoderWidths = DecoderWidths(),
+    ) -> None:
+        """Build the network.
+
+        Args:
+            n_z_cut: Size of ``z_cut`` (6; 0 for shoes).
+            n_z_style: Size of ``z_style`` (12; 4 for shoes).
+            num_anchors: Number ``K`` of body vertices the query is encoded against
+                (500; 100 for shoes); the query input is ``3K`` wide.
+            widths: Hidden widths (default: official).
+
+        Raises:
+            ValueError: If a size is negative or ``n_z_style``/``num_anchors`` is zero.
+        """
+        super().__init__()
+        if n_z_cut < 0 or n_z_style <= 0 or num_anchors <= 0:
+            raise ValueError(
+                f"need n_z_cut >= 0, n_z_style > 0, num_anchors > 0; got {n_z_cut}, "
+                f"{n_z_style}, {num_anchors}"
+            )
+        self.n_z_cut = int(n_z_cut)
+        self.n_z_style = int(n_z_style)
+        self.num_anchors = int(num_anchors)
+        self.widths = widths
+        q0, q1 = widths.query
+        t0, t1, t2, t3 = widths.trunk
+        self.fc0_cloth = WeightNormLinear(self.n_z_style, widths.cloth)
+        self.fc1_cloth = WeightNormLinear(widths.cloth, widths.cloth)
+        self.fc0_query = WeightNormConv1d(3 * self.num_anchors, q0)
+        self.fc1_query = WeightNormConv1d(q0, q1)
+        self.fc0 = WeightNormConv1d(widths.cloth + q1 + self.n_z_cut, t0)
+        self.fc1 = WeightNormConv1d(t0, t1)
+        self.fc2 = WeightNormConv1d(t1, t2)
+        self.fc3 = WeightNormConv1d(t2, t3)
+        self.fc4 = WeightNormConv1d(t3, 1)
+
+    @classmethod
+    def from_state_dict(
+        cls, state_dict: Mapping[str, Tensor], *, source: str = "state_dict"
+    ) -> ClothDecoder:
+        """Build a decoder sized after a state dict and load it (checked, denormals flushed).
+
+        Args:
+            state_dict: The 27 tensors (see :func:`infer_decoder_sizes`).
+            source: Name (e.g. file path) quoted in error messages.
+
+        Returns:
+            The loaded decoder.
+
+        Raises:
+            AssetError: If the keys or shapes are not those of a :class:`ClothDecoder`.
+        """
+        n_cut, n_style, k, widths = infer_decoder_sizes(state_dict, source=source)
+        decoder = cls(n_cut, n_style, k, widths)
+        decoder.load_state_dict_checked(state_dict, source=source)
+        return decoder
+
+    def forward(self, z_cut: Tensor, z_style: Tensor, offsets: Tensor) -> Tensor:
+        """Evaluate unsigned distances.
+
+        Args:
+            z_cut: ``(B, n_z_cut)`` cut latent (``(B, 0)`` for shoes).
+            z_style: ``(B, n_z_style)`` style latent.
+            offsets: ``(B, N, 3K)`` query offsets ``p - v_k``, vertex-major
+                ``[v0x, v0y, v0z, v1x, ...]`` (see :func:`encode_offsets`).
+
+        Returns:
+            ``(B, N)`` unsigned distances (metres for the official checkpoints).
+
+        Raises:
+            ValueError: If the input shapes do not match the network.
+        """
+        b, n, q = offsets.shape
+        if q != 3 * self.num_anchors:
+            raise ValueError(f"offsets are {q} wide, expected 3K = {3 * self.num_anchors}")
+        if tuple(z_style.shape) != (b, self.n_z_style):
+            raise ValueError(
+                f"z_style has shape {tuple(z_style.shape)}, expected {(b, self.n_z_style)}"
+            )
+        if tuple(z_cut.shape) != (b, self.n_z_cut):
+            raise ValueError(f"z_cut has shape {tuple(z_cut.shape)}, expected {(b, self.n_z_cut)}")
+        style = F.relu(self.fc1_cloth(F.relu(self.fc0_cloth(z_style))))
+        point = F.relu(self.fc1_query(F.relu(self.fc0_query(offsets))))
+        x = torch.cat(
+            [
+                style[:, None, :].expand(b, n, style.shape[-1]),
+                point,
+                z_cut[:, None, :].to(point.dtype).expand(b, n, self.n_z_cut),
+            ],
+            dim=-1,
+        )
+        for layer in (self.fc0, self.fc1, self.fc2, self.fc3):
+            x = F.relu(layer(x))
+        return self.fc4(x)[..., 0]
+
+    def load_state_dict_checked(
+        self, state_dict: Mapping[str, Tensor], *, source: str = "state_dict"
+    ) -> int:
+        """Check keys and shapes, flush denormals, then load strictly.
+
+        Keys saved through ``DataParallel`` (``module.`` prefix) or with the
+        parametrisation-based weight norm (``parametrizations.weight.original0/1``) are
+        renamed to the plain names first.
+
+        Args:
+            state_dict: Mapping from the 27 parameter names to tensors.
+            source: Name (e.g. file path) quoted in error messages.
+
+        Returns:
+            The number of denormal floats flushed to zero.
+
+        Raises:
+            AssetError: On missing or unexpected keys (all listed), a non-tensor or
+                non-floating value, a shape mismatch (key, expected and found shape), or
+                non-finite values.
+        """
+        found = _normalise_keys(state_dict, source)
+        expected = self.state_dict()
+        missing = sorted(set(expected) - set(found))
+        unexpected = sorted(set(found) - set(expected))
+        if missing or unexpected:
+            raise AssetError(
+                f"{source}: not a {self._describe()} state dict; missing keys: "
+                f"{missing or 'none'}; unexpected keys: {unexpected or 'none'}"
+            )
+        for key, ref in expected.items():
+            value = found[key]
+            if not isinstance(value, Tensor) or not value.is_floating_point():
+                raise AssetError(
+                    f"{source}: key {key!r} holds {type(value).__name__}"
+                    f"{'' if not isinstance(value, Tensor) else ' of ' + str(value.dtype)}, "
+                    "expected a floating-point tensor"
+                )
+            if tuple(value.shape) != tuple(ref.shape):
+                raise AssetError(
+                    f"{source}: key {key!r} has shape {tuple(value.shape)}, expected "
+                    f"{tuple(ref.shape)} for a {self._describe()}"
+                )
+            if not bool(torch.isfinite(value).all()):
+                raise AssetError(f"{source}: key {key!r} holds NaN or infinite values")
+        clean, flushed = flush_denormals(
+            {k: found[k].detach().to(device=v.device, dtype=v.dtype) for k, v in expected.items()}
+        )
+        self.load_state_dict(clean, strict=True)
+        if flushed:
+            logger.info("%s: flushed %d denormal floats to zero", source, flushed)
+        return flushed
+
+    def _describe(self) -> str:
+        """Return a short description of the architecture for messages."""
+        return (
+            f"ClothDecoder(n_z_cut={self.n_z_cut}, n_z_style={self.n_z_style}, "
+            f"K={self.num_anchors}, widths={self.widths})"
+        )
+
+
+def _normalise_keys(state_dict: Mapping[str, Tensor], source: str) -> dict[str, Tensor]:
+    """Rename ``module.`` prefixes and parametrised weight-norm keys to the plain names.
+
+    Args:
+        state_dict: Loaded mapping.
+        source: Name quoted in error messages.
+
+    Returns:
+        A new dict with plain keys.
+
+    Raises:
+        AssetError: If ``state_dict`` is not a mapping with string keys.
+    """
+    if not isinstance(state_dict, Mapping):
+        raise AssetError(
+            f"{source}: holds a {type(state_dict).__name__}, expected a state dict (mapping)"
+        )
+    if not all(isinstance(k, str) for k in state_dict):
+        raise AssetError(f"{source}: state dict keys must be strings")
+    keys = list(state_dict)
+    strip = bool(keys) and all(k.startswith("module.") for k in keys)
+    out: dict[str, Tensor] = {}
+    for key, value in state_dict.items():
+        name = key[len("module.") :] if strip else key
+        name = name.replace(".parametrizations.weight.original0", ".weight_g")
+        name = name.replace(".parametrizations.weight.original1", ".weight_v")
+        out[name] = value
+    return out
+
+
+def flush_denormals(tensors: Mapping[str, Tensor]) -> tuple[dict[str, Tensor], int]:
+    """Replace subnormal floats by zero (they make fp32 matmuls ~5x slower on CPUs).
+
+    Args:
+        tensors: Name -> tensor (any shape); non-floating tensors pass through.
+
+    Returns:
+        ``(new_dict, count)``: copies with subnormals set to ``0`` (sign kept) and the number
+        of values flushed.
+    """
+    out: dict[str, Tensor] = {}
+    count = 0
+    for name, t in tensors.items():
+        if isinstance(t, Tensor) and t.is_floating_point():
+            tiny = torch.finfo(t.dtype).tiny
+            mask = (t != 0) & (t.abs() < tiny)
+            n = int(mask.sum())
+            if n:
+                t = torch.where(mask, torch.zeros_like(t), t)
+                count += n
+        out[name] = t
+    return out, count
+
+
+def _flush_tensor(t: Tensor) -> Tensor:
+    """Return ``t`` with subnormals set to zero (``(...)`` any shape)."""
+    return flush_denormals({"t": t})[0]["t"]
+
+
+def infer_decoder_sizes(
+    state_dict: Mapping[str, Tensor], *, source: str = "state_dict"
+) -> tuple[int, int, int, DecoderWidths]:
+    """Read ``(n_z_cut, n_z_style, K, widths)`` off a decoder state dict's shapes.
+
+    Args:
+        state_dict: Mapping with at least the ``weight_v`` keys of the 9 layers.
+        source: Name quoted in error messages.
+
+    Returns:
+        ``(n_z_cut, n_z_style, num_anchors, widths)``.
+
+    Raises:
+        AssetError: If a ``weight_v`` key is missing or the shapes are inconsistent.
+    """
+    sd = _normalise_keys(state_dict, source)
+    shapes: dict[str, tuple[int, ...]] = {}
+    for name in LAYER_NAMES:
+        key = f"{name}.weight_v"
+        value = sd.get(key)
+        if not isinstance(value, Tensor):
+            raise AssetError(f"{source}: missing tensor {key!r}; not a ClothDecoder state dict")
+        ndim = 2 if name.endswith("_cloth") else 3
+        if value.ndim != ndim or (ndim == 3 and value.shape[2] != 1):
+            raise AssetError(
+                f"{source}: key {key!r} has shape {tuple(value.shape)}, expected a "
+                f"{'(out, in)' if ndim == 2 else '(out, in, 1)'} weight"
+            )
+        shapes[name] = tuple(value.shape[:2])
+    cloth, n_style = shapes["fc0_cloth"]
+    q0, q3k = shapes["fc0_query"]
+    q1 = shapes["fc1_query"][0]
+    trunk = tuple(shapes[f"fc{i}"][0] for i in range(4))
+    n_cut = shapes["fc0"][1] - cloth - q1
+    if q3k % 3 or n_cut < 0:
+        raise AssetError(
+            f"{source}: inconsistent layer shapes {shapes}; expected fc0_query input 3K and "
+            "fc0 input cloth + query + n_z_cut"
+        )
+    try:
+        widths = DecoderWidths(cloth=cloth, query=(q0, q1), trunk=trunk)  # type: ignore[arg-type]
+    except ValueError as exc:
+        raise AssetError(f"{source}: {exc}") from exc
+    return n_cut, n_style, q3k // 3, widths
+
+
+def encode_offsets(points: Tensor, anchors: Tensor) -> Tensor:
+    """Encode query points as offsets to the anchor vertices (the decoder's query input).
+
+    Args:
+        points: ``(B, N, 3)`` query points.
+        anchors: ``(B, K, 3)`` anchor body vertices.
+
+    Returns:
+        ``(B, N, 3K)`` offsets ``p - v_k``, vertex-major ``[v0x, v0y, v0z, v1x, ...]``.
+
+    Raises:
+        ValueError: If the shapes do not match.
+    """
+    if points.ndim != 3 or points.shape[-1] != 3:
+        raise ValueError(f"points must be (B, N, 3), got {tuple(points.shape)}")
+    if anchors.ndim != 3 or anchors.shape[-1] != 3 or anchors.shape[0] != points.shape[0]:
+        raise ValueError(
+            f"anchors must be (B, K, 3) with B={points.shape[0]}, got {tuple(anchors.shape)}"
+        )
+    b, n, _ = points.shape
+    k = anchors.shape[1]
+    return (points[:, :, None, :] - anchors[:, None, :, :]).reshape(b, n, 3 * k)
+
+
+class FoldedDecoder(nn.Module):
+    """One garment's decoder folded for one body: canonical points -> distances.
+
+    Exactly the network of :class:`ClothDecoder` for fixed ``z_cut``, ``z_style`` and
+    anchors (up to float32 rounding), built by :func:`fold_decoder`:
+
+    * ``fc0_query`` on ``p - v_k`` becomes the 3->128 affine map
+      ``(sum_k W_k) p + (b - sum_k W_k v_k)``;
+    * the style branch and the ``z_cut`` columns of ``fc0`` are folded into its bias, so
+      ``fc0`` only sees the 256-wide point feature;
+    * weight norms are precomputed; weights are stored transposed and contiguous
+      (``(in, out)``) for ``torch.addmm``.
+
+    Buffers ``w{i}`` ``(in, out)`` and ``b{i}`` ``(out,)`` for the 7 layers, ``i = 0..6``:
+    collapsed ``fc0_query``, ``fc1_query``, reduced ``fc0``, ``fc1``, ``fc2``, ``fc3``,
+    ``fc4``.
+    """
+
+    def __init__(self, weights: list[Tensor], biases: list[Tensor], chunk_size: int) -> None:
+        """Store the folded layers.
+
+        Args:
+            weights: 7 matrices, each ``(out, in)``, float32.
+            biases: 7 vectors ``(out,)``, float32.
+            chunk_size: Rows evaluated at once (bounds memory).
+
+        Raises:
+            ValueError: If the layer list is not 7 chained affine maps from 3 to 1.
+        """
+        super().__init__()
+        if len(weights) != 7 or len(biases) != 7:
+            raise ValueError("FoldedDecoder needs 7 layers")
+        if weights[0].shape[1] != 3 or weights[-1].shape[0] != 1:
+            raise ValueError("FoldedDecoder maps 3 -> 1")
+        for i, (w, b) in enumerate(zip(weights, biases, strict=True)):
+            if b.shape != (w.shape[0],) or (i and w.shape[1] != weights[i - 1].shape[0]):
+                raise ValueError(f"FoldedDecoder layer {i} shapes do not chain")
+            self.register_buffer(f"w{i}", _flush_tensor(w.t().contiguous()))
+            self.register_buffer(f"b{i}", _flush_tensor(b.contiguous()))
+        self.chunk_size = int(chunk_size)
+        if self.chunk_size <= 0:
+            raise ValueError(f"chunk_size must be positive, got {chunk_size}")
+
+    def _layers(self) -> list[tuple[Tensor, Tensor]]:
+        """Return the 7 ``(W^T (in, out), b (out,))`` pairs in order."""
+        return [(getattr(self, f"w{i}"), getattr(self, f"b{i}")) for i in range(7)]
+
+    def forward(self, points: Tensor) -> Tensor:
+        """Evaluate distances at canonical points.
+
+        Args:
+            points: ``(N, 3)`` points (any float dtype; computed in the buffers' dtype).
+
+        Returns:
+            ``(N,)`` unsigned distances, float32 (the buffers' dtype), created under
+            ``torch.inference_mode()`` (no autograd; use :class:`ClothDecoder` to train).
+
+        Raises:
+            ValueError: If ``points`` is not ``(N, 3)``.
+        """
+        if points.ndim != 2 or points.shape[1] != 3:
+            raise ValueError(f"points must be (N, 3), got {tuple(points.shape)}")
+        layers = self._layers()
+        w_last, b_last = layers[-1]
+        hidden = layers[:-1]
+        n = points.shape[0]
+        rows = max(1, min(n, self.chunk_size))
+        width = max(w.shape[1] for w, _ in hidden)
+        with torch.inference_mode():
+            out = torch.empty(n, dtype=w_last.dtype, device=w_last.device)
+            pts = points.to(device=w_last.device, dtype=w_last.dtype)
+            # Two ping-pong activation buffers, allocated once per call: allocating per chunk
+            # page-faults ~25% of the time away on the CPU (freed blocks go back to the OS).
+            flat = torch.empty(2, rows * width, dtype=w_last.dtype, device=w_last.device)
+            w_out = w_last[:, 0]
+            for start in range(0, n, self.chunk_size):
+                x = pts[start : start + self.chunk_size]
+                m = x.shape[0]
+                for i, (w, b) in enumerate(hidden):
+                    y = flat[i % 2, : m * w.shape[1]].view(m, w.shape[1])
+                    torch.mm(x, w, out=y)
+                    x = y.add_(b).relu_()
+                torch.addmv(b_last, x, w_out, out=out[start : start + m])
+        return out
+
+
+@torch.no_grad()
+def fold_decoder(
+    decoder: ClothDecoder,
+    z_cut: Tensor,
+    z_style: Tensor,
+    anchors: Tensor,
+    *,
+    chunk_size: int = _DEFAULT_CHUNK,
+) -> FoldedDecoder:
+    """Fold a decoder, one garment's latents and the anchor vertices into a 3->1 MLP.
+
+    Sums over the anchors and over the folded inputs are accumulated in float64 and the
+    result cast to float32.
+
+    Args:
+        decoder: The network.
+        z_cut: ``(n_z_cut,)`` cut latent (``(0,)`` for shoes); a tensor or array.
+        z_style: ``(n_z_style,)`` style latent.
+        anchors: ``(K, 3)`` anchor vertex positions on the canonical body, in the order
+            of the decoder's query input.
+        chunk_size: Rows per matmul in :meth:`FoldedDecoder.forward`.
+
+    Returns:
+        A :class:`FoldedDecoder` with ``folded(points (N, 3)) == decoder(z_cut[None],
+        z_style[None], encode_offsets(points[None], anchors[None]))[0]`` up to rounding.
+
+    Raises:
+        ValueError: If a shape does not match the decoder.
+    """
+    k = decoder.num_anchors
+    z_cut, z_style, anchors = (torch.as_tensor(t) for t in (z_cut, z_style, anchors))
+    if tuple(z_cut.shape) != (decoder.n_z_cut,):
+        raise ValueError(f"z_cut has shape {tuple(z_cut.shape)}, expected ({decoder.n_z_cut},)")
+    if tuple(z_style.shape) != (decoder.n_z_style,):
+        raise ValueError(
+            f"z_style has shape {tuple(z_style.shape)}, expected ({decoder.n_z_style},)"
+        )
+    if tuple(anchors.shape) != (k, 3):
+        raise ValueError(f"anchors have shape {tuple(anchors.shape)}, expected ({k}, 3)")
+    f64 = torch.float64
+    device = decoder.fc0.bias.device
+
+    def eff(layer: _WeightNormAffine) -> tuple[Tensor, Tensor]:
+        return layer.effective_weight(f64), layer.bias.detach().to(f64)
+
+    # (a) fc0_query on p - v_k: W x + b = (sum_k W_k) p + (b - sum_k W_k v_k).
+    wq0, bq0 = eff(decoder.fc0_query)
+    wq0 = wq0.reshape(wq0.shape[0], k, 3)
+    v = anchors.detach().to(device=device, dtype=f64)
+    w_p = wq0.sum(dim=1)  # (q0, 3)
+    b_p = bq0 - torch.einsum("okc,kc->o", wq0, v)
+    # (b) style branch and z_cut columns fold into fc0's bias.
+    w0c, b0c = eff(decoder.fc0_cloth)
+    w1c, b1c = eff(decoder.fc1_cloth)
+    style = torch.relu(w1c @ torch.relu(w0c @ z_style.detach().to(device, f64) + b0c) + b1c)
+    w0, b0 = eff(decoder.fc0)
+    c = decoder.widths.cloth
+    q1 = decoder.widths.query[1]
+    b0 = b0 + w0[:, :c] @ style + w0[:, c + q1 :] @ z_cut.detach().to(device, f64)
+    w0 = w0[:, c : c + q1]
+    weights = [w_p, eff(decoder.fc1_query)[0], w0]
+    biases = [b_p, eff(decoder.fc1_query)[1], b0]
+    for layer in (decoder.fc1, decoder.fc2, decoder.fc3, decoder.fc4):
+        w, b = eff(layer)
+        weights.append(w)
+        biases.append(b)
+    dtype = decoder.fc0.bias.dtype
+    return FoldedDecoder([w.to(dtype) for w in weights], [b.to(dtype) for b in biases], chunk_size)

@@ -1,0 +1,99 @@
+"""The release's reconstruction algorithm, kept as the slow reference.
+
+What ClothWild's released code does per garment (REFERENCE.md §3): evaluate the decoder
+on the full dense grid in chunks of 10,000 points, building the full ``3K``-wide offset
+tensor for every chunk; marching cubes; trimesh's Laplacian smoothing; brute-force
+nearest-vertex search over all body vertices in chunks of 1000 for the posing; smoothing
+again. Used by ``clothwild bench decode`` and by tests to check the fast path.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from clothwild.body.model import BodyOutput, CanonicalBody
+from clothwild.cloth.config import anchor_points, garment_box, garment_config
+from clothwild.cloth.decoder import ClothDecoder, encode_offsets
+from clothwild.recon.grid import GridSpec
+from clothwild.recon.mesh import extract_mesh, mirror_x
+from clothwild.recon.pose import nearest_body_vertices_naive, pose_garment
+
+
+def dense_reference_field(
+    decoder: ClothDecoder,
+    z_cut: torch.Tensor,
+    z_style: torch.Tensor,
+    anchors: torch.Tensor,
+    grid: GridSpec,
+    chunk: int = 10_000,
+) -> np.ndarray:
+    """Decoder on every grid point, the release's way (``(R, R, R)`` float32 distances)."""
+    pts = torch.from_numpy(grid.points())
+    out = torch.empty(len(pts))
+    with torch.inference_mode():
+        for s in range(0, len(pts), chunk):
+            q = pts[s:s + chunk][None]
+            off = encode_offsets(q, anchors[None])
+            out[s:s + chunk] = decoder(z_cut[None], z_style[None], off)[0]
+    R = grid.resolution
+    return out.numpy().reshape(R, R, R)
+
+
+def trimesh_smooth(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """``trimesh.smoothing.filter_laplacian(mesh, lamb=0.5)`` as the release calls it."""
+    import trimesh
+
+    m = trimesh.Trimesh(verts.copy(), faces, process=False)
+    return np.asarray(trimesh.smoothing.filter_laplacian(m, lamb=0.5).vertices)
+
+
+def reference_garment(
+    decoder: ClothDecoder,
+    garment: str,
+    anchor_index: np.ndarray,
+    canonical: CanonicalBody,
+    target: BodyOutput,
+    z_cut: torch.Tensor,
+    z_style: torch.Tensor,
+    resolution: int | None = None,
+    timings: dict[str, float] | None = None,
+) -> dict[str, object]:
+    """One garment through the release's algorithm.
+
+    Returns:
+        dict with ``volume``, ``grid``, ``canonical`` ``(verts, faces)`` before smoothing,
+        ``posed`` ``(verts, faces)``.
+    """
+    import time
+
+    t = timings if timings is not None else {}
+    cfg = garment_config(garment)
+    res = resolution or cfg.resolution
+    b_min, b_max = garment_box(garment, canonical)
+    grid = GridSpec(tuple(b_min), tuple(b_max), res)
+    s = time.perf_counter()
+    vol = dense_reference_field(decoder, z_cut, z_style, anchor_points(canonical, anchor_index),
+                                grid)
+    t["decode"] = t.get("decode", 0.0) + time.perf_counter() - s
+    s = time.perf_counter()
+    verts, faces = extract_mesh(vol, grid, cfg.iso)
+    t["marching_cubes"] = t.get("marching_cubes", 0.0) + time.perf_counter() - s
+    raw = (verts.copy(), faces.copy())
+    s = time.perf_counter()
+    if len(faces):
+        verts = trimesh_smooth(verts, faces)
+    t["smoothing"] = t.get("smoothing", 0.0) + time.perf_counter() - s
+    if garment == "shoes" and len(faces):
+        rv, rf = mirror_x(verts, faces)
+        faces = np.concatenate([faces, rf + len(verts)])
+        verts = np.concatenate([verts, rv])
+    s = time.perf_counter()
+    corr = nearest_body_vertices_naive(verts, canonical)
+    posed = pose_garment(verts, canonical, target, corr)
+    t["posing"] = t.get("posing", 0.0) + time.perf_counter() - s
+    s = time.perf_counter()
+    if len(faces):
+        posed = trimesh_smooth(posed, faces)
+    t["smoothing"] += time.perf_counter() - s
+    return {"volume": vol, "grid": grid, "canonical": raw, "posed": (posed, faces)}
