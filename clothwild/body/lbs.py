@@ -84,16 +84,27 @@ def matrix_to_axis_angle(R: Tensor) -> Tensor:
     """
     if R.shape[-2:] != (3, 3):
         raise ValueError(f"R must end in (3, 3), got shape {tuple(R.shape)}")
-    # quaternion route is stable at every angle
+    # quaternion route (Shepperd): take the largest of |w|, |x|, |y|, |z| from the diagonal
+    # and the other three from the off-diagonal sums/differences, so that small angles
+    # keep full precision and the axis signs stay consistent at angle pi
     m = R
-    w = torch.sqrt(torch.clamp(1 + m[..., 0, 0] + m[..., 1, 1] + m[..., 2, 2], min=0)) / 2
-    x = torch.sqrt(torch.clamp(1 + m[..., 0, 0] - m[..., 1, 1] - m[..., 2, 2], min=0)) / 2
-    y = torch.sqrt(torch.clamp(1 - m[..., 0, 0] + m[..., 1, 1] - m[..., 2, 2], min=0)) / 2
-    z = torch.sqrt(torch.clamp(1 - m[..., 0, 0] - m[..., 1, 1] + m[..., 2, 2], min=0)) / 2
-    x = torch.copysign(x, m[..., 2, 1] - m[..., 1, 2])
-    y = torch.copysign(y, m[..., 0, 2] - m[..., 2, 0])
-    z = torch.copysign(z, m[..., 1, 0] - m[..., 0, 1])
-    v = torch.stack([x, y, z], dim=-1)
+    m00, m11, m22 = m[..., 0, 0], m[..., 1, 1], m[..., 2, 2]
+    q_abs = torch.sqrt(torch.clamp(torch.stack([
+        1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22,
+    ], dim=-1), min=0))  # 2 |w|, 2 |x|, 2 |y|, 2 |z|
+    d21, s21 = m[..., 2, 1] - m[..., 1, 2], m[..., 2, 1] + m[..., 1, 2]
+    d02, s02 = m[..., 0, 2] - m[..., 2, 0], m[..., 0, 2] + m[..., 2, 0]
+    d10, s10 = m[..., 1, 0] - m[..., 0, 1], m[..., 1, 0] + m[..., 0, 1]
+    cand = torch.stack([
+        torch.stack([q_abs[..., 0] ** 2, d21, d02, d10], dim=-1),
+        torch.stack([d21, q_abs[..., 1] ** 2, s10, s02], dim=-1),
+        torch.stack([d02, s10, q_abs[..., 2] ** 2, s21], dim=-1),
+        torch.stack([d10, s02, s21, q_abs[..., 3] ** 2], dim=-1),
+    ], dim=-2) / (2 * q_abs.clamp_min(0.1))[..., None]  # (..., 4, 4): row i uses q_i
+    best = q_abs.argmax(-1)
+    q = torch.gather(cand, -2, best[..., None, None].expand(best.shape + (1, 4)))[..., 0, :]
+    q = torch.where(q[..., :1] < 0, -q, q)  # w >= 0: angle in [0, pi]
+    w, v = q[..., 0], q[..., 1:]
     sin_half = torch.linalg.vector_norm(v, dim=-1, keepdim=True)
     angle = 2 * torch.atan2(sin_half, w[..., None])
     return torch.where(sin_half > 1e-12, v / sin_half.clamp_min(1e-12) * angle, 2 * v)

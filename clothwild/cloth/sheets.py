@@ -5,11 +5,18 @@ Until clothwild's own trained cloth model ships (the cloth-model issue), the dem
 hugging the body. A *sheet* here is the set of points at a fixed offset from the
 skin of a garment's body region (torso and upper arms for upper cloth, down to mid
 thigh and the forearms for a coat, legs for pants, the left foot for shoes), thickened
-into a slab of half-thickness ``t`` so that marching cubes at the release's sub-mm iso
-levels yields a closed thin shell, and truncated at ``d_max``::
+into a slab of half-thickness ``t`` and truncated at ``d_max``::
 
-    f(p) = clamp(| ||p - skin(p)|| - offset | - t, 0, d_max)   if skin(p) in region
-    f(p) = d_max                                                otherwise
+    f(p) = clamp(max(|d(p) - offset|, d_R(p) - d(p)) - t, -t, d_max)
+
+with ``d(p)`` the distance to the nearest skin vertex and ``d_R(p)`` the distance to the
+nearest skin vertex of the garment's region: the second term is 0 over the region and
+grows past the garment's edges (hem, sleeves, neckline), which makes the field
+continuous there (Lipschitz <= 2) instead of jumping to ``d_max``.
+
+Inside the slab the target goes *below* zero (down to ``-t`` on the sheet itself) so that
+the fitted network is clearly under the release's sub-millimetre iso levels there and
+marching cubes yields a clean closed thin shell; outside it is the distance to the slab.
 
 where ``skin(p)`` is the nearest surface vertex. :func:`fit_sheet_decoder` fits a
 :class:`~clothwild.cloth.decoder.ClothDecoder` (z = 0) to it with Adam, on near-sheet
@@ -107,17 +114,17 @@ class SheetField:
         self.d_max = garment_config(garment).d_max
         verts = body.verts.detach().double().cpu().numpy()
         idx = body.surface_index
+        region = sheet_region(model, body, garment)
         self._tree = cKDTree(verts[idx])
-        self._in_region = sheet_region(model, body, garment)[idx]
-        self.region_points = verts[idx][self._in_region]
+        self.region_points = verts[region]
+        self._region_tree = cKDTree(self.region_points)
 
     def __call__(self, points: np.ndarray) -> np.ndarray:
         """Field values ``(N,)`` at ``(N, 3)`` points."""
-        d, i = self._tree.query(points, k=1, workers=-1)
-        f = np.abs(d - self.spec.offset) - self.spec.half_thickness
-        f = np.clip(f, 0.0, self.d_max)
-        f[~self._in_region[i]] = self.d_max
-        return f
+        d, _ = self._tree.query(points, k=1, workers=-1)
+        d_r, _ = self._region_tree.query(points, k=1, workers=-1)
+        f = np.maximum(np.abs(d - self.spec.offset), d_r - d) - self.spec.half_thickness
+        return np.clip(f, -self.spec.half_thickness, self.d_max)
 
 
 def sample_training_points(
