@@ -12,24 +12,32 @@ percent of the grid (DESIGN.md, "Performance: where the time goes"):
 1. **Coarse lattice.** ``f`` on every point of a stride-``S`` lattice (``S = 16`` by default)
    that covers the grid, its last index included (the lattice may overhang the grid by less
    than ``S`` indices; those few points lie just past ``b_max`` and only serve as bounds).
-2. **Refinement.** Every active cell of stride ``2s`` is split into eight cells of stride ``s``.
-   Its 19 new points are bounded in three batches -- the 12 edge midpoints, then the 6 face
-   centres, then the centre -- each from every point of the cell already known, with the
-   Lipschitz lower bound
+2. **Refinement**, ``s = S/2 .. 1``. Every active cell of stride ``2s`` is split into eight
+   cells of stride ``s``. Its 19 new points are bounded in three batches -- the 12 edge
+   midpoints, then the 6 face centres, then the centre -- each from every point of the cell
+   already known (2, 8 and 26 providers), with the Lipschitz lower bound
 
    ``f(q) >= max_p (f(p) - L |q - p|)``      (Euclidean metres, anisotropic spacing),
 
    where ``f(p)`` is exact where ``p`` was evaluated and a certified lower bound otherwise.
-   A point whose bound is below the threshold is evaluated (one ``fn`` call per batch, all
-   cells of the level together). A child cell is dropped (all its points certified outside)
-   when ``max(corners) - L * diag >= thr`` or ``min(corners) - L * diag / 2 >= thr``.
+   The points whose bound stays below the threshold are evaluated, one ``fn`` call per batch
+   for all cells of the level (three batches rather than one: a face centre next to an
+   evaluated edge midpoint gets the tighter bound; this saves 5-17% of the evaluations).
+   A child cell is dropped -- all its points certified outside -- when every octant of it lies
+   within the certified ball ``|q - p| <= (f(p) - thr) / L`` of one of its corners.
 3. **Closure.** Every grid point in the 3x3x3 neighbourhood of an inside point is evaluated,
    repeated around newly found inside points until none appear. All eight corners of every
    cell that marching cubes triangulates then hold exact values, and every other point holds
    a value marching cubes classifies as outside, so both volumes give identical meshes as
-   long as ``L`` bounds the field's variation between grid points. The closure also catches
-   inside points next to known ones where ``L`` was too small; ``bound_violations`` counts the
-   evaluated points that came out below their own bound, a sign to raise ``L``.
+   long as ``L`` bounds the field's variation (the certificates are rigorous for an
+   ``L``-Lipschitz field). The closure also catches inside points next to known ones where
+   ``L`` was too small; ``bound_violations`` counts the evaluated points that came out below
+   their own bound (and closure points found inside), a sign to raise ``L``.
+
+Bookkeeping is vectorised over cells (blocks of 3x3x3 float32 bounds, one column per cell);
+bounds are rounded towards lower values and the certification threshold carries a margin
+for float32 rounding. On analytic garment-like fields at 128^3 about 3-6% of the grid is
+evaluated, within 10-20% of the closure band itself (the points that must be exact).
 
 "Inside" is decided exactly as scikit-image's marching cubes decides it:
 ``float64(float32(-100 * f)) > -100 * iso`` (:func:`mc_inside`).
@@ -41,7 +49,7 @@ import logging
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import torch
@@ -187,8 +195,8 @@ def outside_value(iso: float) -> float:
     :func:`mc_inside` is monotone in the value, so every float32 ``>=`` this is outside.
     """
     iso = float(iso)
-    if not math.isfinite(iso):
-        raise ValueError(f"iso: expected a finite float, got {iso!r}")
+    if not (math.isfinite(iso) and abs(iso) < 1e30):
+        raise ValueError(f"iso: expected a finite float within +-1e30, got {iso!r}")
     v = np.float32(iso)
     up, down = np.float32(np.inf), np.float32(-np.inf)
     if mc_inside(v, iso):
@@ -261,9 +269,10 @@ class LevelStats:
     Attributes:
         stride: lattice stride of the points this level bounds (``S`` for the coarse lattice,
             0 for the closure).
-        active_cells: cells of stride ``2 * stride`` refined (lattice points, closure: rounds).
+        active_cells: cells of stride ``2 * stride`` refined at this level (the coarse
+            lattice: its points; the closure: its rounds).
         evaluated: distinct points ``fn`` was called on at this level.
-        fn_calls: batches handed to ``fn`` (each chunked at 65,536 points).
+        fn_calls: batches handed to ``fn`` at this level (at most 3; each chunked).
     """
 
     stride: int
@@ -292,6 +301,7 @@ class NarrowBandResult:
             than rounding (0 if ``lipschitz`` really bounds the field).
         seconds_total: wall time of the call.
         seconds_fn: time spent inside ``fn``.
+        fn_calls: batches handed to ``fn`` in all (each chunked at ``chunk`` points).
     """
 
     volume: np.ndarray
@@ -304,7 +314,7 @@ class NarrowBandResult:
     bound_violations: int
     seconds_total: float
     seconds_fn: float
-    fn_calls: int = field(default=0)
+    fn_calls: int = 0
 
     @property
     def seconds_bookkeeping(self) -> float:
@@ -312,116 +322,304 @@ class NarrowBandResult:
         return self.seconds_total - self.seconds_fn
 
 
-def _block_tables(h: np.ndarray) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """Provider tables for the three batches of a 3x3x3 cell block (unit stride).
+@dataclass(frozen=True)
+class _Batch:
+    """One batch of a 3x3x3 cell block: targets and their provider groups (unit stride).
 
-    Local point ``(a, b, c)``, ``a, b, c`` in 0..2, sits at slot ``9a + 3b + c``; corners have
-    no coordinate equal to 1. A target with odd (== 1) axis set ``O`` is bounded from every
-    block point that agrees with it off ``O`` and differs on a non-empty ``D`` subset of ``O``
-    (those are known: they have fewer odd coordinates), at distance ``sqrt(sum_D h_a^2)``.
+    ``groups[g] = (providers (k, T), distances (T,))``: target ``t`` is bounded by
+    ``max_p block[p] - L * s * distances[t]`` over the ``k`` providers of each group.
+    """
+
+    targets: np.ndarray
+    groups: tuple[tuple[np.ndarray, np.ndarray], ...]
+
+
+def _block_batches(h: np.ndarray) -> tuple[_Batch, ...]:
+    """Provider tables of the three batches (edges, faces, centre) of a cell block.
+
+    Local point ``(a, b, c)``, ``a, b, c`` in 0..2, sits at slot ``9a + 3b + c``; corners have no
+    coordinate equal to 1. A target with odd (== 1) axis set ``O`` is bounded from every block
+    point that agrees with it off ``O`` and sits on a side (0 or 2) on a non-empty subset ``D``
+    of ``O`` and at 1 on ``O \\ D``. Those points have fewer odd coordinates, so an earlier batch
+    (or the corners) already holds them, and they lie at distance ``sqrt(sum_D h_a^2)``.
+    """
+    batches = []
+    for m in (1, 2, 3):
+        locs = [
+            (a, b, c) for a in range(3) for b in range(3) for c in range(3)
+            if (a == 1) + (b == 1) + (c == 1) == m
+        ]
+        groups = []
+        for mask in range(1, 1 << m):
+            provs, dists = [], []
+            for t in locs:
+                odd = [ax for ax in range(3) if t[ax] == 1]
+                dset = [odd[i] for i in range(m) if mask >> i & 1]
+                dists.append(math.sqrt(sum(float(h[ax]) ** 2 for ax in dset)))
+                plist = []
+                for sides in range(1 << len(dset)):
+                    p = list(t)
+                    for i, ax in enumerate(dset):
+                        p[ax] = 2 if sides >> i & 1 else 0
+                    plist.append(9 * p[0] + 3 * p[1] + p[2])
+                provs.append(plist)
+            groups.append((np.array(provs, np.intp).T.copy(), np.array(dists, np.float64)))
+        targets = np.array([9 * a + 3 * b + c for a, b, c in locs], np.intp)
+        batches.append(_Batch(targets, tuple(groups)))
+    return tuple(batches)
+
+
+# slot -> local (a, b, c), as (3, 27)
+_LOCAL = np.array(
+    [(a, b, c) for a in range(3) for b in range(3) for c in range(3)], np.int64
+).T.copy()
+# the block's corners, corner index 4a' + 2b' + c' for (2a', 2b', 2c')
+_CORNER_SLOTS = np.array([9 * a + 3 * b + c for a in (0, 2) for b in (0, 2) for c in (0, 2)])
+# child 4a + 2b + c of a block: local offset of its origin, as (3, 8)
+_CHILD_LOCAL = np.array(
+    [(a, b, c) for a in (0, 1) for b in (0, 1) for c in (0, 1)], np.int64
+).T.copy()
+
+
+def _f32_up(x: float) -> np.float32:
+    """The smallest float32 ``>= x``."""
+    v = np.float32(x)
+    return np.nextafter(v, np.float32(np.inf)) if float(v) < x else v
+
+
+def _far_table(size: int, h: np.ndarray, lip: float) -> np.ndarray:
+    """``(8,)`` float32 (rounded up): ``L *`` farthest distance from a corner of a cell of
+    ``size`` indices to an octant, by xor pattern ``4a + 2b + c`` of corner and octant."""
+    far = np.empty(8, dtype=np.float32)
+    for p in range(8):
+        bits = ((p >> 2) & 1, (p >> 1) & 1, p & 1)
+        d = size * math.sqrt(sum(float(h[a]) ** 2 * (1.0 if bits[a] else 0.25) for a in range(3)))
+        far[p] = _f32_up(lip * d)
+    return far
+
+
+def _octant_keep(corners: np.ndarray, far: np.ndarray, thr: np.float32) -> np.ndarray:
+    """Which cells may hold a point below ``thr``, given lower bounds at their corners.
+
+    Octant test: the cell splits into eight octants; octant ``o`` is certified when some corner
+    ``k`` has ``value_k - L * far(k, o) >= thr``, ``far`` being the farthest distance from
+    corner ``k`` to octant ``o`` (half the cell or the whole cell per axis, as ``k`` and ``o``
+    share that side or not). A cell is dropped when all eight octants are certified.
+
+    Args:
+        corners: ``(8, n)`` float32 lower bounds (exact where evaluated), corner
+            ``4a + 2b + c``.
+        far: :func:`_far_table` of the cell size.
+        thr: float32 threshold.
 
     Returns:
-        For batches 1 (edges), 2 (faces), 3 (centre): ``(targets (T,), providers (T, K),
-        distances (T, K))``; short provider lists are padded by repeating the first entry.
+        ``(n,)`` bool, True for cells to refine.
     """
-    tables = []
-    for m in (1, 2, 3):
-        targets, provs, dists = [], [], []
-        for a in range(3):
-            for b in range(3):
-                for c in range(3):
-                    t = (a, b, c)
-                    odd = [ax for ax in range(3) if t[ax] == 1]
-                    if len(odd) != m:
-                        continue
-                    plist, dlist = [], []
-                    for mask in range(1, 1 << m):
-                        dset = [odd[i] for i in range(m) if mask >> i & 1]
-                        dist = math.sqrt(sum(float(h[ax]) ** 2 for ax in dset))
-                        for sides in range(1 << len(dset)):
-                            p = list(t)
-                            for i, ax in enumerate(dset):
-                                p[ax] = 2 if sides >> i & 1 else 0
-                            plist.append(9 * p[0] + 3 * p[1] + p[2])
-                            dlist.append(dist)
-                    targets.append(9 * a + 3 * b + c)
-                    provs.append(plist)
-                    dists.append(dlist)
-        k = max(len(p) for p in provs)
-        provs = [p + [p[0]] * (k - len(p)) for p in provs]
-        dists = [d + [d[0]] * (k - len(d)) for d in dists]
-        tables.append(
-            (np.array(targets, np.intp), np.array(provs, np.intp), np.array(dists, np.float64))
-        )
-    return tables
+    lo = corners.min(axis=0)
+    hi = corners.max(axis=0)
+    keep = lo - far[0] < thr  # else every octant is certified by its own corner
+    # an octant needs some corner >= thr + far[0]; without one the cell stays
+    idx = np.flatnonzero(keep & (hi - far[0] >= thr))
+    if len(idx):
+        v = np.take(corners, idx, axis=1)
+        certified = np.ones(len(idx), dtype=bool)
+        ks = np.arange(8)
+        for o in range(8):
+            bound = (v - far[ks ^ o][:, None]).max(axis=0)
+            certified &= bound >= thr
+        keep[idx[certified]] = False
+    return keep
 
 
-_LOCAL = np.array([(a, b, c) for a in range(3) for b in range(3) for c in range(3)], np.int64)
-_CORNER_SLOTS = np.array([9 * a + 3 * b + c for a in (0, 2) for b in (0, 2) for c in (0, 2)])
-# child (a, b, c) in {0,1}^3 of a block: its corners' slots in the parent block
-_CHILD_BASE = np.array([9 * a + 3 * b + c for a in (0, 1) for b in (0, 1) for c in (0, 1)])
-_CHILD_CORNER_OFF = np.array([9 * a + 3 * b + c for a in (0, 1) for b in (0, 1) for c in (0, 1)])
+def _children(
+    block: np.ndarray, org: np.ndarray, s: int, h: np.ndarray, lip: float, thr: np.float32,
+    r: int,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Split every ``(27, nc)`` block into its eight cells of stride ``s``; keep the active ones.
+
+    Args:
+        block: ``(27, nc)`` float32 lower bounds (exact where evaluated) of the blocks' points.
+        org: ``(3, nc)`` lattice index of each block's origin.
+
+    Returns:
+        ``corners (8, m)`` float32 and ``origins (3, m)`` of the cells still to refine (those
+        :func:`_octant_keep` cannot certify and that reach inside the grid).
+    """
+    nc = block.shape[1]
+    blk = block.reshape(3, 3, 3, nc)
+    cc = np.empty((2, 2, 2, 2, 2, 2, nc), dtype=np.float32)  # [corner abc, child abc, cell]
+    for da in (0, 1):
+        for db in (0, 1):
+            for dc in (0, 1):
+                cc[da, db, dc] = blk[da:da + 2, db:db + 2, dc:dc + 2]
+    corners = cc.reshape(8, 8 * nc)
+    child_org = (org[:, None, :] + s * _CHILD_LOCAL[:, :, None]).reshape(3, 8 * nc)
+    keep = _octant_keep(corners, _far_table(s, h, lip), thr) & (child_org < r - 1).all(axis=0)
+    return np.compress(keep, corners, axis=1), np.compress(keep, child_org, axis=1)
+
+
+def _fast_batches(
+    blk: np.ndarray, h: np.ndarray, lip: float, s: int
+) -> list[tuple[np.ndarray, Callable[[], np.ndarray]]]:
+    """The three batches of :func:`_block_batches` on a ``(3, 3, 3, nc)`` float32 block view.
+
+    Same providers and distances, written as slices (no gathers); ``L * distance`` is rounded
+    up to float32 so every bound stays a lower bound up to the subtraction's own rounding.
+
+    Returns:
+        ``[(target slots (T,), compute)]``; ``compute()`` writes the batch's bounds into
+        ``blk`` and returns them as ``(T, nc)``, rows in target order. Call them in order,
+        after the previous batch's exact values are in ``blk``.
+    """
+    nc = blk.shape[-1]
+    hx, hy, hz = (float(v) for v in h)
+
+    def c(*ds: float) -> np.float32:
+        return _f32_up(lip * s * math.sqrt(sum(d * d for d in ds)))
+
+    cx, cy, cz = c(hx), c(hy), c(hz)
+    cxy, cxz, cyz, cxyz = c(hx, hy), c(hx, hz), c(hy, hz), c(hx, hy, hz)
+    mx = np.maximum
+    b = blk
+
+    def edges() -> np.ndarray:
+        ex = mx(b[0, ::2, ::2], b[2, ::2, ::2]) - cx
+        ey = mx(b[::2, 0, ::2], b[::2, 2, ::2]) - cy
+        ez = mx(b[::2, ::2, 0], b[::2, ::2, 2]) - cz
+        b[1, ::2, ::2] = ex
+        b[::2, 1, ::2] = ey
+        b[::2, ::2, 1] = ez
+        return np.concatenate([ex.reshape(4, nc), ey.reshape(4, nc), ez.reshape(4, nc)])
+
+    def faces() -> np.ndarray:
+        fz = mx(mx(mx(b[0, 0, ::2], b[0, 2, ::2]), mx(b[2, 0, ::2], b[2, 2, ::2])) - cxy,
+                mx(mx(b[1, 0, ::2], b[1, 2, ::2]) - cy, mx(b[0, 1, ::2], b[2, 1, ::2]) - cx))
+        fy = mx(mx(mx(b[0, ::2, 0], b[0, ::2, 2]), mx(b[2, ::2, 0], b[2, ::2, 2])) - cxz,
+                mx(mx(b[1, ::2, 0], b[1, ::2, 2]) - cz, mx(b[0, ::2, 1], b[2, ::2, 1]) - cx))
+        fx = mx(mx(mx(b[::2, 0, 0], b[::2, 0, 2]), mx(b[::2, 2, 0], b[::2, 2, 2])) - cyz,
+                mx(mx(b[::2, 1, 0], b[::2, 1, 2]) - cz, mx(b[::2, 0, 1], b[::2, 2, 1]) - cy))
+        b[1, 1, ::2] = fz
+        b[1, ::2, 1] = fy
+        b[::2, 1, 1] = fx
+        return np.concatenate([fz, fy, fx])
+
+    def centre() -> np.ndarray:
+        out = mx(b[1, 1, 0], b[1, 1, 2]) - cz
+        mx(out, mx(b[1, 0, 1], b[1, 2, 1]) - cy, out=out)
+        mx(out, mx(b[0, 1, 1], b[2, 1, 1]) - cx, out=out)
+        mx(out, mx(mx(b[1, 0, 0], b[1, 0, 2]), mx(b[1, 2, 0], b[1, 2, 2])) - cyz, out=out)
+        mx(out, mx(mx(b[0, 1, 0], b[0, 1, 2]), mx(b[2, 1, 0], b[2, 1, 2])) - cxz, out=out)
+        mx(out, mx(mx(b[0, 0, 1], b[0, 2, 1]), mx(b[2, 0, 1], b[2, 2, 1])) - cxy, out=out)
+        corner = mx(mx(mx(b[0, 0, 0], b[0, 0, 2]), mx(b[0, 2, 0], b[0, 2, 2])),
+                    mx(mx(b[2, 0, 0], b[2, 0, 2]), mx(b[2, 2, 0], b[2, 2, 2])))
+        mx(out, corner - cxyz, out=out)
+        b[1, 1, 1] = out
+        return out[None]
+
+    return [(_EDGE_SLOTS, edges), (_FACE_SLOTS, faces), (_CENTRE_SLOTS, centre)]
+
+
+_EDGE_SLOTS = np.array([9, 11, 15, 17, 3, 5, 21, 23, 1, 7, 19, 25], np.intp)
+_FACE_SLOTS = np.array([12, 14, 10, 16, 4, 22], np.intp)
+_CENTRE_SLOTS = np.array([13], np.intp)
 
 
 class _Evaluator:
-    """Deduplicates, evaluates and records points for :func:`narrow_band_field`."""
+    """Deduplicates, evaluates and records lattice points for :func:`narrow_band_field`.
 
-    def __init__(self, fn: FieldFn, grid: GridSpec, n_lattice: int, iso: float, chunk: int):
+    Lattice points are keyed ``(i * n + j) * n + k`` with ``n = extent + 1``. One scratch array
+    over the lattice serves first as tags (to find distinct keys) and then, viewed as floats, as
+    the store the copies read their values back from.
+    """
+
+    def __init__(self, fn: FieldFn, grid: GridSpec, n_lattice: int, fill: float, chunk: int):
         self.fn = fn
-        self.grid = grid
         self.chunk = chunk
-        self.iso = iso
         r = grid.resolution
         self.r = r
-        self.lat_strides = np.array([n_lattice * n_lattice, n_lattice, 1], np.int64)
-        self.grid_strides = np.array([r * r, r, 1], np.int64)
-        self.tag = np.empty(n_lattice**3, dtype=np.int32)
-        self.b_min = np.asarray(grid.b_min)
-        self.h = grid.spacing
-        self.volume = np.full(r**3, outside_value(iso), dtype=np.float32)
+        self.n_lat = n_lattice
+        big = n_lattice**3 >= 2**31
+        self.key_dtype = np.int64 if big else np.int32
+        self.tag = np.empty(n_lattice**3, dtype=self.key_dtype)
+        self.store = self.tag.view(np.float64 if big else np.float32)
+        # float32 world coordinate of every lattice index per axis, as GridSpec.points() has it
+        idx = np.arange(n_lattice, dtype=np.float64)
+        self.coords = [
+            (grid.b_min[a] + idx * grid.spacing[a]).astype(np.float32) for a in range(3)
+        ]
+        self.fill = np.float32(fill)
+        self.volume = np.full(r**3, self.fill, dtype=np.float32)
         self.evaluated = np.zeros(r**3, dtype=bool)
         self.inside = np.zeros(r**3, dtype=bool)
+        self.vmax = 0.0
         self.count = 0
         self.calls = 0
         self.seconds_fn = 0.0
 
-    def unique(self, ijk: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Distinct rows of ``(n, 3)`` lattice indices: ``(unique (u, 3), copy -> unique (n,))``."""
-        n = len(ijk)
-        key = ijk @ self.lat_strides
-        ar = np.arange(n, dtype=np.int32)
-        self.tag[key] = ar
-        t = self.tag[key]
-        first = t == ar
-        rank = np.cumsum(first, dtype=np.int64) - 1
-        return ijk[first], rank[t]
+    def key(self, ijk: np.ndarray) -> np.ndarray:
+        """``(3, n)`` lattice indices -> ``(n,)`` keys."""
+        n = self.n_lat
+        return ((ijk[0] * n + ijk[1]) * n + ijk[2]).astype(self.key_dtype)
 
-    def evaluate(self, ijk: np.ndarray) -> np.ndarray:
-        """``fn`` on distinct lattice points ``(n, 3)``; records grid points; ``(n,)`` float32."""
-        if len(ijk) == 0:
+    def first(self, key: np.ndarray) -> np.ndarray:
+        """``(n,)`` bool: one True per distinct key."""
+        ar = np.arange(len(key), dtype=self.key_dtype)
+        self.tag[key] = ar
+        return self.tag[key] == ar
+
+    def evaluate(self, key: np.ndarray, grid_only: bool = False) -> np.ndarray:
+        """``fn`` on distinct lattice points; records those on the grid.
+
+        Args:
+            key: ``(n,)`` distinct lattice keys.
+            grid_only: skip (return NaN for) points past the grid.
+
+        Returns:
+            ``(n,)`` float32 values.
+        """
+        n_lat, r = self.n_lat, self.r
+        ijk = np.stack((key // (n_lat * n_lat), key // n_lat % n_lat, key % n_lat))
+        ing = (ijk < r).all(axis=0)
+        all_in = bool(ing.all())
+        if grid_only and not all_in:
+            out = np.full(len(key), np.nan, dtype=np.float32)
+            out[ing] = self.evaluate(key[ing])
+            return out
+        if len(key) == 0:
             return np.empty(0, dtype=np.float32)
-        pts = (self.b_min + ijk * self.h).astype(np.float32)
+        cx, cy, cz = self.coords
+        pts = np.stack((cx[ijk[0]], cy[ijk[1]], cz[ijk[2]]), axis=1)
         t0 = time.perf_counter()
         vals = _call_field(self.fn, pts, self.chunk)
         self.seconds_fn += time.perf_counter() - t0
-        self.count += len(ijk)
+        self.count += len(key)
         self.calls += 1
-        ing = (ijk < self.r).all(axis=1)
-        g = ijk[ing] @ self.grid_strides
-        gv = vals[ing]
+        vmax = float(np.abs(vals).max())
+        if not math.isfinite(vmax):
+            bad = int(np.count_nonzero(~np.isfinite(vals)))
+            raise ValueError(f"field output: expected finite values, got {bad} NaN/inf")
+        self.vmax = max(self.vmax, vmax)
+        if not all_in:
+            ijk, gv = np.compress(ing, ijk, axis=1), vals[ing]
+        else:
+            gv = vals
+        g = (ijk[0] * r + ijk[1]) * r + ijk[2]
         self.volume[g] = gv
         self.evaluated[g] = True
-        ins = mc_inside(gv, self.iso)
-        if ins.any():
-            self.inside[g[ins]] = True
+        # mc_inside(v) == (v < fill) for float32 v: the classification is monotone in v
+        self.inside[g[gv < self.fill]] = True
         return vals
 
 
 def _dilate26(mask: np.ndarray) -> np.ndarray:
-    """3x3x3 binary dilation of an ``(R, R, R)`` bool array (separable, no wrap-around)."""
-    out = mask.copy()
+    """3x3x3 binary dilation of an ``(X, Y, Z)`` bool array (separable, no wrap-around).
+
+    The slow reference of :func:`_closure_targets`' bit-packed dilation.
+    """
+    out = mask
     for ax in range(3):
-        src = out.copy()
+        src = out
+        out = src.copy()
         lo = [slice(None)] * 3
         hi = [slice(None)] * 3
         lo[ax] = slice(None, -1)
@@ -429,6 +627,49 @@ def _dilate26(mask: np.ndarray) -> np.ndarray:
         out[tuple(hi)] |= src[tuple(lo)]
         out[tuple(lo)] |= src[tuple(hi)]
     return out
+
+
+def _pack(mask: np.ndarray) -> np.ndarray:
+    """``(R, R, R)`` bool -> ``(R, R, W)`` uint8, bits big-endian along the last axis."""
+    r = mask.shape[2]
+    if r % 8 == 0:
+        return np.packbits(mask.reshape(-1)).reshape(mask.shape[0], mask.shape[1], r // 8)
+    return np.packbits(mask, axis=2)
+
+
+def _closure_targets(frontier: np.ndarray, evaluated: np.ndarray) -> np.ndarray:
+    """Flat indices of not-yet-evaluated points in the 3x3x3 neighbourhood of ``frontier``.
+
+    Both ``(R, R, R)`` bool. The dilation runs on bit-packed rows (8 points a byte).
+    """
+    shape = frontier.shape
+    x = _pack(frontier)
+    # along the packed axis: neighbours within a byte and across byte boundaries
+    y = x | (x << 1) | (x >> 1)
+    y[..., :-1] |= x[..., 1:] >> 7
+    y[..., 1:] |= x[..., :-1] << 7
+    for ax in (0, 1):
+        lo = [slice(None)] * 3
+        hi = [slice(None)] * 3
+        lo[ax] = slice(None, -1)
+        hi[ax] = slice(1, None)
+        z = y.copy()
+        z[tuple(hi)] |= y[tuple(lo)]
+        z[tuple(lo)] |= y[tuple(hi)]
+        y = z
+    y &= ~_pack(evaluated)
+    tail = shape[2] % 8
+    if tail:  # padding bits past the last point
+        y[..., -1] &= np.uint8((0xFF << (8 - tail)) & 0xFF)
+    nzb = np.flatnonzero(y)
+    if len(nzb) == 0:
+        return np.empty(0, dtype=np.int64)
+    bits = np.unpackbits(y.reshape(-1)[nzb][:, None], axis=1)
+    b_idx, bit = np.nonzero(bits)
+    byte = nzb[b_idx]
+    w = y.shape[2]
+    row, col = byte // w, byte % w
+    return row * shape[2] + col * 8 + bit
 
 
 def narrow_band_field(
@@ -448,11 +689,12 @@ def narrow_band_field(
         iso: distance threshold (metres); inside is ``f < iso`` (:func:`mc_inside`).
         lipschitz: ``L`` in ``f(q) >= f(p) - L |q - p|``. Exact analytic distance fields have
             ``L = 1``; the learned garment fields need about 0.5 on their grids (DESIGN.md).
-            Smaller prunes more; too small misses thin features the closure cannot reach.
+            Smaller prunes more; too small can miss thin features the closure cannot reach.
         coarse_stride: stride ``S`` of the first lattice, a power of two (reduced to fit small
             grids).
-        margin: extra distance a bound must clear above the threshold (guards float32
-            rounding of ``fn``), metres.
+        margin: extra distance a bound must clear above the threshold (guards the float32
+            rounding of ``fn``), metres. Bounds are kept in float32; a further
+            ``1e-6 * max|f|`` covers their rounding.
         chunk: most points per ``fn`` call.
 
     Returns:
@@ -468,7 +710,8 @@ def narrow_band_field(
     lip = float(lipschitz)
     if not (math.isfinite(lip) and lip > 0):
         raise ValueError(f"lipschitz: expected a finite float > 0, got {lipschitz!r}")
-    if not (math.isfinite(float(margin)) and margin >= 0):
+    margin = float(margin)
+    if not (math.isfinite(margin) and margin >= 0):
         raise ValueError(f"margin: expected a finite float >= 0, got {margin!r}")
     cs = coarse_stride
     if isinstance(cs, bool) or not isinstance(cs, int | np.integer) or cs < 1 or cs & (cs - 1):
@@ -480,122 +723,108 @@ def narrow_band_field(
     stride = 1
     while stride * 2 <= min(int(cs), r - 1):
         stride *= 2
-    extent = stride * -(-(r - 1) // stride)  # lattice spans indices 0..extent >= r - 1
+    extent = stride * -(-(r - 1) // stride)  # the lattice spans indices 0..extent >= r - 1
     n_lat = extent + 1
-    thr = outside_value(iso) + float(margin)  # certified outside iff lower bound >= thr
-    ev = _Evaluator(fn, grid, n_lat, iso, chunk)
-    tables = _block_tables(h)
+    fill = outside_value(iso)
+    ev = _Evaluator(fn, grid, n_lat, fill, chunk)
     levels: list[LevelStats] = []
     violations = 0
+
+    def threshold() -> np.float32:
+        # certified outside iff float32 lower bound >= this (covers rounding of the bounds)
+        return _f32_up(fill + margin + 1e-6 * ev.vmax)
 
     # ---- coarse lattice: every point
     ax = np.arange(0, extent + 1, stride, dtype=np.int64)
     n_ax = len(ax)
-    lat = np.stack(np.meshgrid(ax, ax, ax, indexing="ij"), axis=-1).reshape(-1, 3)
-    lat_vals = ev.evaluate(lat).astype(np.float64).reshape(n_ax, n_ax, n_ax)
-    levels.append(LevelStats(stride, len(lat), len(lat), 1))
-
-    # cells of the coarse lattice: origins and corner values (n, 8)
+    lat = np.stack(np.meshgrid(ax, ax, ax, indexing="ij"), axis=0).reshape(3, -1)
+    lat_vals = ev.evaluate(ev.key(lat)).reshape(n_ax, n_ax, n_ax)
+    levels.append(LevelStats(stride, lat.shape[1], lat.shape[1], 1))
     c = np.arange(n_ax - 1)
-    ci = np.stack(np.meshgrid(c, c, c, indexing="ij"), axis=-1).reshape(-1, 3)
+    org = np.stack(np.meshgrid(c, c, c, indexing="ij"), axis=0).reshape(3, -1)
     corners = np.stack(
-        [lat_vals[ci[:, 0] + a, ci[:, 1] + b, ci[:, 2] + cc]
-         for a in (0, 1) for b in (0, 1) for cc in (0, 1)],
-        axis=1,
+        [lat_vals[org[0] + a, org[1] + b, org[2] + cc]
+         for a in (0, 1) for b in (0, 1) for cc in (0, 1)]
     )
-    origins = ci * stride
+    org = org * stride
     if stride > 1:
-        diag = stride * float(np.linalg.norm(h))
-        keep = (corners.max(axis=1) - lip * diag < thr) & (corners.min(axis=1) - lip * diag / 2
-                                                          < thr)
-        keep &= (origins < r - 1).all(axis=1)
-        origins, corners = origins[keep], corners[keep]
+        keep = _octant_keep(corners, _far_table(stride, h, lip), threshold())
+        keep &= (org < r - 1).all(axis=0)
+        org, corners = np.compress(keep, org, axis=1), np.compress(keep, corners, axis=1)
 
+    # ---- refinement, stride s = S/2 .. 1
+    n2 = n_lat * n_lat
+    slot_key = ((_LOCAL[0] * n_lat + _LOCAL[1]) * n_lat + _LOCAL[2]).astype(ev.key_dtype)
     s = stride // 2
     while s >= 1:
-        nc = len(origins)
-        calls_before, count_before = ev.calls, ev.count
-        block = np.empty((nc, 27), dtype=np.float64)
-        block[:, _CORNER_SLOTS] = corners
-        for targets, provs, dists in tables:
-            if nc == 0:
-                break
-            k = provs.shape[1]
-            pv = np.take(block, provs.ravel(), axis=1).reshape(nc, len(targets), k)
-            pv -= (lip * s) * dists
-            bound = pv.max(axis=2)
-            block[:, targets] = bound
-            rows, cols = np.nonzero(bound < thr)
-            if len(rows) == 0:
-                continue
-            ijk = origins[rows] + s * _LOCAL[targets[cols]]
-            uniq, back = ev.unique(ijk)
-            if s == 1:
-                # final level: points past the grid are never needed
-                need = (uniq < r).all(axis=1)
-                vals = np.full(len(uniq), np.nan)
-                vals[need] = ev.evaluate(uniq[need])
-            else:
-                vals = ev.evaluate(uniq).astype(np.float64)
-            v = vals[back]
-            got = ~np.isnan(v)
-            b = bound[rows, cols]
-            violations += int(np.count_nonzero(v[got] < b[got] - 1e-7 * (1.0 + np.abs(b[got]))))
-            block[rows[got], targets[cols[got]]] = v[got]
-        levels.append(LevelStats(s, nc, ev.count - count_before, ev.calls - calls_before))
+        nc = org.shape[1]
+        calls0, count0 = ev.calls, ev.count
+        if nc:
+            block = np.empty((27, nc), dtype=np.float32)
+            block[_CORNER_SLOTS] = corners
+            okey = (org[0] * n2 + org[1] * n_lat + org[2]).astype(ev.key_dtype)
+            batches = _fast_batches(block.reshape(3, 3, 3, nc), h, lip, s)
+            for targets, compute in batches:
+                bound = compute()
+                thr = threshold()
+                flat = np.flatnonzero(bound < thr)
+                if len(flat) == 0:
+                    continue
+                tcol, cells = np.divmod(flat, nc)
+                key = okey[cells] + (s * slot_key[targets])[tcol]
+                if len(targets) == 1:  # the centre: one per block, no duplicates
+                    v = ev.evaluate(key, grid_only=s == 1)
+                else:
+                    ukey = key[ev.first(key)]
+                    ev.store[ukey] = ev.evaluate(ukey, grid_only=s == 1)
+                    v = ev.store[key]
+                b = bound.reshape(-1)[flat]
+                pos = flat + ((targets - np.arange(len(targets))) * nc)[tcol]
+                if s == 1:
+                    got = ~np.isnan(v)
+                    if not got.all():
+                        pos, b, v = pos[got], b[got], v[got]
+                violations += int(np.count_nonzero(v < b - (2e-6 * ev.vmax + 1e-9)))
+                block.reshape(-1)[pos] = v
+        levels.append(LevelStats(s, nc, ev.count - count0, ev.calls - calls0))
         if s > 1 and nc:
-            # children: cells of stride s, corners from the block
-            blk = block.reshape(nc, 3, 3, 3)
-            mx = np.maximum(blk[:, :-1], blk[:, 1:])
-            mx = np.maximum(mx[:, :, :-1], mx[:, :, 1:])
-            mx = np.maximum(mx[:, :, :, :-1], mx[:, :, :, 1:]).reshape(nc, 8)
-            mn = np.minimum(blk[:, :-1], blk[:, 1:])
-            mn = np.minimum(mn[:, :, :-1], mn[:, :, 1:])
-            mn = np.minimum(mn[:, :, :, :-1], mn[:, :, :, 1:]).reshape(nc, 8)
-            diag = s * float(np.linalg.norm(h))
-            active = (mx - lip * diag < thr) & (mn - lip * diag / 2 < thr)
-            rows, ch = np.nonzero(active)
-            child_org = origins[rows] + s * _LOCAL[_CHILD_BASE[ch]]
-            inside_grid = (child_org < r - 1).all(axis=1)
-            rows, ch, child_org = rows[inside_grid], ch[inside_grid], child_org[inside_grid]
-            slots = _CHILD_BASE[ch][:, None] + _CHILD_CORNER_OFF[None, :]
-            corners = block[rows[:, None], slots]
-            origins = child_org
+            corners, org = _children(block, org, s, h, lip, threshold(), r)
         s //= 2
 
     # ---- closure: 3x3x3 neighbourhood of every inside point, until no new inside points
     rounds = 0
-    closure_count, closure_calls = ev.count, ev.calls
+    count0, calls0 = ev.count, ev.calls
     frontier = ev.inside.reshape(grid.shape)
     evaluated = ev.evaluated.reshape(grid.shape)
-    while frontier.any():
-        need = _dilate26(frontier) & ~evaluated
-        idx = np.flatnonzero(need)
+    while True:
+        idx = _closure_targets(frontier, evaluated)
         if len(idx) == 0:
             break
         rounds += 1
-        ijk = np.stack(np.unravel_index(idx, grid.shape), axis=1).astype(np.int64)
-        vals = ev.evaluate(ijk)
-        new_in = mc_inside(vals, iso)
-        if new_in.any():
-            logger.warning(
-                "narrow band: %d closure points came out inside; the Lipschitz bound %.3g is "
-                "too small for this field", int(new_in.sum()), lip,
-            )
-            violations += int(new_in.sum())
+        ijk = np.stack(np.unravel_index(idx, grid.shape)).astype(np.int64)
+        vals = ev.evaluate(ev.key(ijk))
+        new_in = vals < np.float32(fill)
+        if not new_in.any():
+            break
+        logger.debug("narrow band: closure round %d found %d more inside points", rounds,
+                     int(new_in.sum()))
+        violations += int(new_in.sum())
         frontier = np.zeros(grid.shape, dtype=bool)
         frontier.reshape(-1)[idx[new_in]] = True
-    levels.append(LevelStats(0, rounds, ev.count - closure_count, ev.calls - closure_calls))
+    levels.append(LevelStats(0, rounds, ev.count - count0, ev.calls - calls0))
     if violations:
-        logger.warning("narrow band: %d points fell below their Lipschitz bound (L=%.3g)",
-                       violations, lip)
+        logger.warning(
+            "narrow band: %d points fell below their Lipschitz bound (lipschitz=%.3g is too "
+            "small for this field; the closure ran %d rounds); raise it for an exact result",
+            violations, lip, rounds,
+        )
     total = time.perf_counter() - t_start
     return NarrowBandResult(
         volume=ev.volume.reshape(grid.shape),
         evaluated_mask=evaluated,
         evaluated=ev.count,
         fraction=ev.count / grid.num_points,
-        outside_value=outside_value(iso),
+        outside_value=fill,
         levels=tuple(levels),
         closure_rounds=rounds,
         bound_violations=violations,

@@ -1,0 +1,331 @@
+"""Grid, dense field and the exact narrow band (clothwild.recon.grid)."""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+import pytest
+import torch
+from skimage.measure import marching_cubes
+
+from clothwild.recon import grid as G
+from clothwild.recon.grid import (
+    GridSpec,
+    dense_field,
+    mc_inside,
+    mc_level,
+    narrow_band_field,
+    outside_value,
+)
+
+D_MAX = 0.1
+
+# --------------------------------------------------------------------------------------------
+# analytic unsigned distance fields, (N, 3) float32 -> (N,) float32, truncated at D_MAX
+
+
+def shell(center=(0.02, -0.01, 0.03), radius=0.3, gain=1.0):
+    """``| |p - c| - r |``: unsigned distance to a sphere."""
+    c = torch.tensor(center)
+
+    def f(p: torch.Tensor) -> torch.Tensor:
+        return torch.clamp(gain * torch.abs(torch.linalg.norm(p - c, dim=1) - radius), max=D_MAX)
+
+    return f
+
+
+def hemisphere(center=(0.0, 0.05, 0.0), radius=0.35):
+    """Unsigned distance to the open upper hemisphere ``|p - c| = r, z >= c_z``."""
+    c = torch.tensor(center)
+
+    def f(p: torch.Tensor) -> torch.Tensor:
+        q = p - c
+        up = torch.abs(torch.linalg.norm(q, dim=1) - radius)
+        rim = torch.sqrt((torch.linalg.norm(q[:, :2], dim=1) - radius) ** 2 + q[:, 2] ** 2)
+        return torch.clamp(torch.where(q[:, 2] >= 0, up, rim), max=D_MAX)
+
+    return f
+
+
+def slab_sphere(t, center=(0.01, 0.02, -0.02), radius=0.33):
+    """``clamp(|d| - t, 0, d_max)``, ``d`` the signed distance to a sphere: a thin slab."""
+    c = torch.tensor(center)
+
+    def f(p: torch.Tensor) -> torch.Tensor:
+        d = torch.linalg.norm(p - c, dim=1) - radius
+        return torch.clamp(torch.abs(d) - t, min=0.0, max=D_MAX)
+
+    return f
+
+
+def slab_cylinder(t, radius=0.15, half_height=0.35):
+    """A slab around an open cylinder sheet (axis y), like a sleeve or a trouser leg."""
+
+    def f(p: torch.Tensor) -> torch.Tensor:
+        rho = torch.sqrt(p[:, 0] ** 2 + p[:, 2] ** 2)
+        dy = torch.clamp(torch.abs(p[:, 1]) - half_height, min=0.0)
+        d = torch.sqrt((rho - radius) ** 2 + dy**2)
+        return torch.clamp(d - t, min=0.0, max=D_MAX)
+
+    return f
+
+
+CUBE = ((-0.5, -0.5, -0.5), (0.5, 0.5, 0.5))
+ANISO = ((-0.45, -0.6, -0.3), (0.5, 0.55, 0.28))
+
+
+def _mc(volume: np.ndarray, iso: float):
+    try:
+        v, f, _, _ = marching_cubes(-100 * volume.astype(np.float32), mc_level(iso),
+                                    method="lewiner")
+    except (RuntimeError, ValueError):
+        return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64)
+    return v, f
+
+
+def _assert_same_mesh(dense: np.ndarray, nb: G.NarrowBandResult, iso: float) -> int:
+    v1, f1 = _mc(dense, iso)
+    v2, f2 = _mc(nb.volume, iso)
+    assert np.array_equal(f1, f2), "faces differ"
+    assert v1.shape == v2.shape
+    if len(v1):
+        # in index units, i.e. relative to the grid spacing
+        assert np.abs(v1 - v2).max() <= 1e-5
+    return len(f1)
+
+
+def _assert_valid_volume(dense: np.ndarray, nb: G.NarrowBandResult, iso: float) -> None:
+    m = nb.evaluated_mask
+    assert np.array_equal(nb.volume[m], dense[m]), "evaluated points must be exact"
+    assert not mc_inside(nb.volume[~m], iso).any(), "unevaluated points must be outside"
+    assert not mc_inside(dense[~m], iso).any(), "a skipped point was really inside"
+    assert np.all(dense[~m] >= nb.volume[~m] - 1e-6), "fill must bound f from below"
+    assert nb.evaluated >= int(m.sum())
+    assert nb.fraction == pytest.approx(nb.evaluated / dense.size)
+
+
+# --------------------------------------------------------------------------------------------
+# GridSpec
+
+
+def test_grid_points_follow_the_release_convention():
+    g = GridSpec((-0.4, -0.7, 0.1), (0.6, 0.5, 0.3), 5)
+    h = (np.array(g.b_max) - np.array(g.b_min)) / 5
+    np.testing.assert_array_equal(g.spacing, h)
+    # the release: np.mgrid indices, scaled by length / res and shifted by b_min (float64)
+    idx = np.mgrid[:5, :5, :5].reshape(3, -1)
+    ref = (idx * h[:, None] + np.array(g.b_min)[:, None]).T.astype(np.float32)
+    pts = g.points()
+    assert pts.dtype == np.float32 and pts.shape == (125, 3)
+    np.testing.assert_array_equal(pts, ref)
+    # b_max excluded, C order over (i, j, k)
+    assert pts[:, 0].max() < g.b_max[0]
+    np.testing.assert_array_equal(pts[1 * 25 + 2 * 5 + 3], ref[1 * 25 + 2 * 5 + 3])
+    w = g.index_to_world(np.array([[1.5, 0.0, 4.0]]))
+    np.testing.assert_allclose(w, [np.array(g.b_min) + np.array([1.5, 0.0, 4.0]) * h])
+    np.testing.assert_allclose(g.axis_coords(1), g.b_min[1] + np.arange(5) * h[1])
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        dict(b_min=(0, 0, 0), b_max=(1, 0, 1), resolution=4),
+        dict(b_min=(0, 0), b_max=(1, 1, 1), resolution=4),
+        dict(b_min=(0, 0, 0), b_max=(1, 1, 1), resolution=1),
+        dict(b_min=(0, 0, 0), b_max=(1, 1, 1), resolution=4.0),
+        dict(b_min=(0, 0, np.nan), b_max=(1, 1, 1), resolution=4),
+    ],
+)
+def test_grid_rejects_bad_input(kwargs):
+    with pytest.raises(ValueError):
+        GridSpec(**kwargs)
+
+
+def test_index_to_world_checks_shape():
+    with pytest.raises(ValueError, match=r"\(\.\.\., 3\)"):
+        GridSpec((0, 0, 0), (1, 1, 1), 4).index_to_world(np.zeros((2, 2)))
+
+
+# --------------------------------------------------------------------------------------------
+# classification
+
+
+def test_inside_matches_marching_cubes_and_outside_value():
+    for iso in (0.0003, 0.0008, 0.0036, 0.003, 0.00055):
+        t = outside_value(iso)
+        assert not mc_inside(np.float32(t), iso)
+        assert mc_inside(np.nextafter(np.float32(t), np.float32(0)), iso)
+        vals = np.float32(iso) + np.arange(-50, 50, dtype=np.float32) * np.float32(1e-10)
+        np.testing.assert_array_equal(mc_inside(vals, iso), vals < np.float32(t))
+        # scikit-image finds a surface around one voxel iff that voxel is inside
+        for v in (np.nextafter(np.float32(t), np.float32(0)), np.float32(t)):
+            vol = np.full((3, 3, 3), 0.05, dtype=np.float32)
+            vol[1, 1, 1] = v
+            found = len(_mc(vol, iso)[1]) > 0
+            assert found == bool(mc_inside(v, iso))
+
+
+# --------------------------------------------------------------------------------------------
+# dense field
+
+
+def test_dense_field_is_fn_on_every_point():
+    g = GridSpec(*ANISO, 12)
+    fn = shell()
+    vol = dense_field(fn, g, chunk=333)
+    assert vol.shape == (12, 12, 12) and vol.dtype == np.float32
+    ref = fn(torch.from_numpy(g.points())).numpy().reshape(12, 12, 12)
+    np.testing.assert_array_equal(vol, ref)
+    np.testing.assert_array_equal(dense_field(fn, g), vol)
+
+
+def test_field_output_shape_is_checked():
+    g = GridSpec(*CUBE, 8)
+    with pytest.raises(ValueError, match="expected shape"):
+        dense_field(lambda p: p[:, :2].sum(1, keepdim=True), g)
+    with pytest.raises(ValueError, match="expected shape"):
+        narrow_band_field(lambda p: p[:-1, 0], g, 0.003)
+
+
+# --------------------------------------------------------------------------------------------
+# narrow band == dense
+
+
+FIELDS = {
+    "shell": lambda h: (shell(), 0.003),
+    "hemisphere_sheet": lambda h: (hemisphere(), 0.003),
+    "slab_sphere": lambda h: (slab_sphere(h), 0.0003),
+    "slab_cylinder": lambda h: (slab_cylinder(h), 0.0003),
+    "shell_cut_by_box": lambda h: (shell(center=(0.38, 0.42, 0.25), radius=0.3), 0.003),
+}
+
+
+@pytest.mark.parametrize("box", [CUBE, ANISO], ids=["cube", "aniso"])
+@pytest.mark.parametrize("name", sorted(FIELDS))
+def test_narrow_band_equals_dense(name, box):
+    g = GridSpec(*box, 64)
+    fn, iso = FIELDS[name](float(g.spacing.mean()))
+    dense = dense_field(fn, g)
+    nb = narrow_band_field(fn, g, iso)
+    _assert_valid_volume(dense, nb, iso)
+    n_faces = _assert_same_mesh(dense, nb, iso)
+    assert n_faces > 1000
+    assert nb.bound_violations == 0
+    assert nb.fraction < 0.2
+    assert nb.levels[0].stride == 16 and nb.levels[-1].stride == 0
+    assert sum(lv.evaluated for lv in nb.levels) == nb.evaluated
+
+
+@pytest.mark.parametrize("res", [2, 3, 17, 37, 50])
+def test_narrow_band_any_resolution(res):
+    g = GridSpec(*ANISO, res)
+    fn, iso = shell(), 0.01
+    dense = dense_field(fn, g)
+    nb = narrow_band_field(fn, g, iso)
+    _assert_valid_volume(dense, nb, iso)
+    _assert_same_mesh(dense, nb, iso)
+
+
+def test_narrow_band_smaller_lipschitz_prunes_more():
+    g = GridSpec(*ANISO, 48)
+    fn, iso = shell(gain=0.5), 0.0015
+    dense = dense_field(fn, g)
+    loose = narrow_band_field(fn, g, iso, lipschitz=1.0)
+    tight = narrow_band_field(fn, g, iso, lipschitz=0.5, coarse_stride=8)
+    for nb in (loose, tight):
+        _assert_valid_volume(dense, nb, iso)
+        _assert_same_mesh(dense, nb, iso)
+        assert nb.bound_violations == 0
+    assert tight.evaluated < loose.evaluated
+
+
+def test_narrow_band_reports_a_too_small_lipschitz_bound(caplog):
+    g = GridSpec(*CUBE, 40)
+    fn, iso = shell(gain=3.0), 0.01
+    with caplog.at_level(logging.WARNING, logger="clothwild.recon.grid"):
+        nb = narrow_band_field(fn, g, iso, lipschitz=0.25)
+    assert nb.bound_violations > 0
+    assert nb.closure_rounds >= 2  # the closure grew around the inside points it found
+    assert "Lipschitz" in caplog.text
+
+
+def test_narrow_band_empty_field():
+    g = GridSpec(*CUBE, 64)
+    nb = narrow_band_field(lambda p: torch.full((len(p),), D_MAX), g, 0.003)
+    assert not mc_inside(nb.volume, 0.003).any()
+    assert nb.fraction < 0.01
+    assert nb.closure_rounds == 0
+
+
+def test_narrow_band_rejects_bad_arguments():
+    g = GridSpec(*CUBE, 16)
+    fn = shell()
+    for kwargs in (dict(lipschitz=0.0), dict(lipschitz=np.inf), dict(coarse_stride=12),
+                   dict(coarse_stride=0), dict(margin=-1.0), dict(chunk=0)):
+        with pytest.raises(ValueError):
+            narrow_band_field(fn, g, 0.003, **kwargs)
+    with pytest.raises(ValueError):
+        narrow_band_field(fn, g, float("nan"))
+    with pytest.raises(ValueError, match="finite"):
+        narrow_band_field(lambda p: torch.full((len(p),), float("nan")), g, 0.003)
+
+
+# --------------------------------------------------------------------------------------------
+# internals against their slow twins
+
+
+def test_fast_batches_match_the_generic_provider_tables():
+    rng = np.random.default_rng(0)
+    h = np.array([0.007, 0.009, 0.0045])
+    lip, s, nc = 0.8, 2, 50
+    block = rng.uniform(0.0, 0.1, (27, nc)).astype(np.float32)
+    ref = block.astype(np.float64)
+    fast = block.copy()
+    steps = G._fast_batches(fast.reshape(3, 3, 3, nc), h, lip, s)
+    for (targets, compute), batch in zip(steps, G._block_batches(h), strict=True):
+        assert sorted(targets.tolist()) == sorted(batch.targets.tolist())
+        got = compute()
+        want = np.max(
+            [ref[p].max(axis=0) - lip * s * d[:, None] for p, d in batch.groups], axis=0
+        )
+        ref[batch.targets] = want
+        order = [batch.targets.tolist().index(t) for t in targets]
+        # lower bounds up to float32 rounding of the subtractions (covered by the margin)
+        assert np.all(got <= want[order] + 3e-8)
+        np.testing.assert_allclose(got, want[order], atol=1e-6)
+        np.testing.assert_array_equal(fast[targets], got)
+
+
+@pytest.mark.parametrize("shape", [(16, 16, 16), (13, 9, 21)])
+def test_closure_targets_match_naive_dilation(shape):
+    rng = np.random.default_rng(1)
+    frontier = rng.random(shape) < 0.02
+    evaluated = rng.random(shape) < 0.5
+    got = np.sort(G._closure_targets(frontier, evaluated))
+    want = np.flatnonzero(G._dilate26(frontier) & ~evaluated)
+    np.testing.assert_array_equal(got, want)
+    # the naive dilation itself: brute force over the 27 offsets
+    brute = np.zeros(shape, dtype=bool)
+    for idx in np.argwhere(frontier):
+        lo = np.maximum(idx - 1, 0)
+        hi = np.minimum(idx + 2, shape)
+        brute[lo[0]:hi[0], lo[1]:hi[1], lo[2]:hi[2]] = True
+    np.testing.assert_array_equal(G._dilate26(frontier), brute)
+
+
+def test_octant_test_only_drops_certified_cells():
+    rng = np.random.default_rng(2)
+    h = np.array([0.01, 0.012, 0.006])
+    size, lip = 4, 1.0
+    corners = rng.uniform(0.0, 0.1, (8, 400)).astype(np.float32)
+    thr = np.float32(0.003)
+    keep = G._octant_keep(corners, G._far_table(size, h, lip), thr)
+    # brute force: the Lipschitz bound from the corners on a fine sample of each dropped cell
+    t = np.linspace(0.0, 1.0, 9)
+    q = np.stack(np.meshgrid(t, t, t, indexing="ij"), -1).reshape(-1, 3) * size * h
+    cpos = np.array([(a, b, c) for a in (0, 1) for b in (0, 1) for c in (0, 1)]) * size * h
+    dist = np.linalg.norm(q[:, None] - cpos[None], axis=-1)  # (Q, 8)
+    bound = (corners.T[:, None, :].astype(np.float64) - lip * dist[None]).max(-1)  # (n, Q)
+    assert np.all(bound[~keep] >= thr - 1e-7)
+    assert (~keep).any() and keep.any()
