@@ -50,7 +50,7 @@ def load_cloth_assets(name: ClothModelName, body: BodyModel,
     if name == "smplicit":
         if body.name != "smpl":
             raise ValueError("the SMPLicit decoders only work with the SMPL body backend")
-        return SMPLicitAssets(smplicit_dir)
+        return SMPLicitAssets(smplicit_dir, num_vertices=body.num_verts)
     if name == "sheets":
         return SheetAssets(body)
     raise ValueError(f"unknown cloth model {name!r}; expected auto, smplicit or sheets")

@@ -376,3 +376,98 @@ def write_pickle_with_code(
              "f": arrays["f"]}
     with open(path, "wb") as fh:
         pickle.dump(model, fh, protocol=2)
+
+
+# --------------------------------------------------------------------------- SMPLicit
+def slab_decoder_state_dict(
+    n_z_cut: int, n_z_style: int, num_anchors: int, axis: int, level: float, half: float,
+    seed: int = 0,
+) -> dict[str, "torch.Tensor"]:
+    """Official-layout SMPLicit weights whose field is a slab ``|p[axis] - level| - half``.
+
+    Hand-built (no training): the collapsed first layer computes ``relu(p_a - level)`` and
+    ``relu(level - p_a)`` in two units (each anchor's weight is ``1/K`` of the axis
+    direction, the bias cancels the anchors' mean), every later layer passes those two
+    units through, and ``fc4`` adds them and subtracts ``half``. Other units have zero
+    effective weight (``weight_g = 0``).
+    """
+    import torch
+
+    from clothwild.cloth.decoder import ClothDecoder
+
+    torch.manual_seed(seed)
+    dec = ClothDecoder(n_z_cut, n_z_style, num_anchors)
+    sd = {k: v.detach().clone() for k, v in dec.state_dict().items()}
+    for k in sd:
+        if k.endswith("weight_g") or k.endswith("bias"):
+            sd[k].zero_()
+
+    def route(layer: str, pairs: list[tuple[int, int, float]]) -> None:
+        v = sd[f"{layer}.weight_v"]
+        flat = v.reshape(v.shape[0], -1)
+        for out_i, in_i, w in pairs:
+            flat[out_i].zero_()
+        for out_i, in_i, w in pairs:
+            flat[out_i, in_i] = w
+        for out_i, _, _ in pairs:
+            sd[f"{layer}.weight_g"].reshape(-1)[out_i] = flat[out_i].norm()
+
+    K = num_anchors
+    # fc0_query input is [v0x, v0y, v0z, v1x, ...] = p - v_k; unit 0: +axis, unit 1: -axis
+    v = sd["fc0_query.weight_v"].reshape(128, K * 3)
+    v[0].zero_()
+    v[1].zero_()
+    v[0, axis::3] = 1.0 / K
+    v[1, axis::3] = -1.0 / K
+    for i in (0, 1):
+        sd["fc0_query.weight_g"].reshape(-1)[i] = v[i].norm()
+    sd["fc0_query.bias"][0] = -level
+    sd["fc0_query.bias"][1] = level
+    route("fc1_query", [(0, 0, 1.0), (1, 1, 1.0)])
+    style_w = sd["fc0.weight_v"].shape[1] - 256 - n_z_cut  # = 128
+    route("fc0", [(0, style_w + 0, 1.0), (1, style_w + 1, 1.0)])
+    for layer in ("fc1", "fc2", "fc3"):
+        route(layer, [(0, 0, 1.0), (1, 1, 1.0)])
+    route("fc4", [(0, 0, 1.0)])
+    sd["fc4.weight_v"].reshape(1, -1)[0, 1] = 1.0
+    sd["fc4.weight_g"].reshape(-1)[0] = sd["fc4.weight_v"].reshape(1, -1)[0].norm()
+    sd["fc4.bias"][0] = -half
+    return sd
+
+
+def write_fake_smplicit_folder(
+    folder: "Path | str", num_vertices: int = 600, level: float = 0.0, half: float = 0.02,
+    axis: int = 2,
+) -> dict[str, "np.ndarray"]:
+    """Write the SMPLicit checkpoints and cluster files in the official layout.
+
+    Every garment's decoder is a hand-built slab ``|p[axis] - c - level| - half`` where
+    ``c`` is the mean of its anchors' ``axis`` coordinate (the collapsed first layer
+    subtracts it by construction). Cluster files are object arrays whose entry ``[k]``
+    holds ``k`` vertex indices (the first ``k`` of a fixed permutation).
+
+    Returns:
+        checkpoint file name -> the anchor indices used (K,).
+    """
+    import torch
+
+    from clothwild.cloth.smplicit import SMPLICIT_FILES, SMPLICIT_SIZES
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    rng = np.random.default_rng(0)
+    perm = rng.permutation(num_vertices)
+    used: dict[str, np.ndarray] = {}
+    for g, (ckpt, clusters) in SMPLICIT_FILES.items():
+        sz = SMPLICIT_SIZES[g]
+        if ckpt not in used:
+            sd = slab_decoder_state_dict(sz.n_z_cut, sz.n_z_style, sz.num_anchors, axis,
+                                         level, half)
+            torch.save(sd, folder / ckpt, _use_new_zipfile_serialization=False)
+            used[ckpt] = perm[: sz.num_anchors]
+        if not (folder / clusters).exists():
+            arr = np.empty(sz.num_anchors + 1, dtype=object)
+            for k in range(sz.num_anchors + 1):
+                arr[k] = perm[:k].astype(np.int64)
+            np.save(folder / clusters, arr, allow_pickle=True)
+    return used

@@ -160,7 +160,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         folded = fold_decoder(assets.decoder(g), *codes[g], anchors)
         b_min, b_max = garment_box(g, body)
         grid = GridSpec(tuple(b_min), tuple(b_max), config.resolution)
-        nb = narrow_band_field(folded, grid, cfg.iso)
+        nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=assets.lipschitz(g))
         ok, dev = _mesh_match(extract_mesh(nb.volume, grid, cfg.iso), out["canonical"],
                               np.asarray(grid.spacing))
         matches[g] = {"same_faces": ok, "max_vertex_dev_spacing": dev}

@@ -37,6 +37,10 @@ class ClothAssets(Protocol):
         """``(K,)`` anchor vertex indices on the body model."""
         ...
 
+    def lipschitz(self, garment: Garment) -> float:
+        """The Lipschitz bound the narrow band may prune this garment's field with."""
+        ...
+
 
 class SMPLicitAssets:
     """The official SMPLicit files from a user folder (``$CLOTHWILD_SMPLICIT_DIR``).
@@ -44,15 +48,21 @@ class SMPLicitAssets:
     Args:
         folder: explicit folder, else the environment variable, else
             ``$CLOTHWILD_HOME/smplicit``.
+        num_vertices: vertex count of the SMPL body the cluster indices refer to.
     """
 
     name = "smplicit"
     crotch_gap = True
+    #: DESIGN.md measured a needed bound <= 0.46 on the official decoders' grids; 0.6
+    #: keeps headroom (the narrow band's closure pass repairs rare excesses).
+    LIPSCHITZ = 0.6
 
-    def __init__(self, folder: str | os.PathLike[str] | None = None) -> None:
+    def __init__(self, folder: str | os.PathLike[str] | None = None,
+                 num_vertices: int = 6890) -> None:
         from clothwild.paths import asset_dir
 
         self.folder = asset_dir("smplicit", folder)
+        self.num_vertices = num_vertices
         self._decoders: dict[str, ClothDecoder] = {}
         self._anchors: dict[str, np.ndarray] = {}
 
@@ -64,12 +74,15 @@ class SMPLicitAssets:
             self._decoders[g] = load_smplicit_decoder(self.folder, g).eval()
         return self._decoders[g]
 
+    def lipschitz(self, garment: Garment) -> float:
+        return self.LIPSCHITZ
+
     def anchor_index(self, garment: Garment) -> np.ndarray:
         from clothwild.cloth.smplicit import load_smplicit_anchors
 
         g = check_garment(garment)
         if g not in self._anchors:
-            self._anchors[g] = load_smplicit_anchors(self.folder, g)
+            self._anchors[g] = load_smplicit_anchors(self.folder, g, self.num_vertices)
         return self._anchors[g]
 
 
@@ -91,6 +104,12 @@ class SheetAssets:
         self.fit = fit if fit is not None else FitConfig()
         self._decoders: dict[str, ClothDecoder] = {}
         self._anchors: dict[str, np.ndarray] = {}
+        self._lipschitz: dict[str, float] = {}
+
+    def lipschitz(self, garment: Garment) -> float:
+        g = check_garment(garment)
+        self.decoder(g)
+        return self._lipschitz[g]
 
     def anchor_index(self, garment: Garment) -> np.ndarray:
         from clothwild.cloth.anchors import anny_anchor_indices
@@ -110,8 +129,11 @@ class SheetAssets:
 
         g = check_garment(garment)
         if g not in self._decoders:
-            dec, cached = cached_sheet_decoder(self.body, g, self.anchor_index(g), self.fit)
+            dec, lip, cached = cached_sheet_decoder(
+                self.body, g, self.anchor_index(g), self.fit
+            )
             if not cached:
                 logger.info("fitted the %s sheet decoder (cached for next time)", g)
             self._decoders[g] = dec
+            self._lipschitz[g] = lip
         return self._decoders[g]

@@ -5,24 +5,24 @@ Until clothwild's own trained cloth model ships (the cloth-model issue), the dem
 hugging the body. A *sheet* here is the set of points at a fixed offset from the
 skin of a garment's body region (torso and upper arms for upper cloth, down to mid
 thigh and the forearms for a coat, legs for pants, the left foot for shoes), thickened
-into a slab of half-thickness ``t`` and truncated at ``d_max``::
+into a slab of half-thickness ``t``, placed so that the release's iso level of the
+garment falls on the slab's faces, and truncated at ``d_max``::
 
-    f(p) = clamp(max(|d(p) - offset|, d_R(p) - d(p)) - t, -t, d_max)
+    f(p) = clamp(s * (max(|d(p) - offset|, d_R(p) - d(p)) - t) + iso, -s t, d_max)
 
-with ``d(p)`` the distance to the nearest skin vertex and ``d_R(p)`` the distance to the
-nearest skin vertex of the garment's region: the second term is 0 over the region and
-grows past the garment's edges (hem, sleeves, neckline), which makes the field
-continuous there (Lipschitz <= 2) instead of jumping to ``d_max``.
+with ``d(p)`` the distance to the nearest skin vertex, ``d_R(p)`` the distance to the
+nearest skin vertex of the garment's region and slope ``s = 1``: the second term is 0
+over the region and grows past the garment's edges (hem, sleeves, neckline), which
+keeps the field continuous there instead of jumping to ``d_max``. Inside the slab the
+target goes below zero so that the fitted network is clearly under the iso level there
+and marching cubes yields a clean closed thin shell.
 
-Inside the slab the target goes *below* zero (down to ``-t`` on the sheet itself) so that
-the fitted network is clearly under the release's sub-millimetre iso levels there and
-marching cubes yields a clean closed thin shell; outside it is the distance to the slab.
-
-where ``skin(p)`` is the nearest surface vertex. :func:`fit_sheet_decoder` fits a
-:class:`~clothwild.cloth.decoder.ClothDecoder` (z = 0) to it with Adam, on near-sheet
-and uniform samples in the garment box, through the exact folded first layer (so a step
-costs what the folded network costs). Fitted decoders are cached under
-``$CLOTHWILD_HOME/sheets`` keyed by a hash of everything that determines them.
+:func:`fit_sheet_decoder` fits a :class:`~clothwild.cloth.decoder.ClothDecoder` (z = 0)
+to it with Adam, on near-sheet and uniform samples in the garment box, through the exact
+folded first layer (so a step costs what the folded network costs);
+:func:`measure_lipschitz` then measures the fitted field's Lipschitz bound, which travels
+with the decoder. Fitted decoders are cached under ``$CLOTHWILD_HOME/sheets`` keyed by a
+hash of everything that determines them.
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ from clothwild.names import BODY_PARTS, Garment, check_garment
 
 logger = logging.getLogger(__name__)
 
-SHEETS_VERSION = 1
+SHEETS_VERSION = 3
 
 
 @dataclass(frozen=True)
@@ -59,14 +59,15 @@ class SheetSpec:
 
     offset: float
     half_thickness: float
+    slope: float = 1.0
 
 
 SHEETS: dict[Garment, SheetSpec] = {
-    "uppercloth": SheetSpec(0.015, 0.008),
-    "coat": SheetSpec(0.035, 0.008),
-    "pants": SheetSpec(0.015, 0.008),
-    "skirts": SheetSpec(0.03, 0.008),
-    "shoes": SheetSpec(0.006, 0.003),
+    "uppercloth": SheetSpec(0.015, 0.006),
+    "coat": SheetSpec(0.035, 0.006),
+    "pants": SheetSpec(0.015, 0.006),
+    "skirts": SheetSpec(0.03, 0.006),
+    "shoes": SheetSpec(0.006, 0.0025),
 }
 
 
@@ -112,6 +113,7 @@ class SheetField:
         self.garment = check_garment(garment)
         self.spec = SHEETS[self.garment]
         self.d_max = garment_config(garment).d_max
+        self.iso = garment_config(garment).iso
         verts = body.verts.detach().double().cpu().numpy()
         idx = body.surface_index
         region = sheet_region(model, body, garment)
@@ -123,8 +125,9 @@ class SheetField:
         """Field values ``(N,)`` at ``(N, 3)`` points."""
         d, _ = self._tree.query(points, k=1, workers=-1)
         d_r, _ = self._region_tree.query(points, k=1, workers=-1)
-        f = np.maximum(np.abs(d - self.spec.offset), d_r - d) - self.spec.half_thickness
-        return np.clip(f, -self.spec.half_thickness, self.d_max)
+        sp = self.spec
+        f = sp.slope * (np.maximum(np.abs(d - sp.offset), d_r - d) - sp.half_thickness)
+        return np.clip(f + self.iso, -sp.slope * sp.half_thickness, self.d_max)
 
 
 def sample_training_points(
@@ -221,6 +224,38 @@ def fit_sheet_decoder(
     return dec.eval()
 
 
+def measure_lipschitz(
+    model: BodyModel,
+    garment: str,
+    decoder: ClothDecoder,
+    anchor_index: np.ndarray,
+    shape: BodyShape = BodyShape("neutral"),
+    n: int = 65_536,
+    headroom: float = 1.25,
+    quantile: float = 0.999,
+    seed: int = 1,
+) -> float:
+    """An empirical Lipschitz bound of a fitted decoder's field (z = 0), with headroom.
+
+    The ``quantile`` of the gradient norm over ``n`` points (half near the sheet, half
+    uniform in the garment box), times ``headroom``. The narrow band prunes with it; its
+    closure pass repairs the rare point where the bound is exceeded, and ``clothwild bench
+    decode`` checks the result against the dense grid.
+    """
+    cfg = garment_config(garment)
+    body = model.canonical(shape, cfg.canonical_pose)
+    field = SheetField(model, body, garment)
+    b_min, b_max = garment_box(garment, body)
+    pts = torch.from_numpy(
+        sample_training_points(field, b_min, b_max, n, np.random.default_rng(seed))
+    ).requires_grad_(True)
+    anchors = body.verts[torch.as_tensor(anchor_index)].float()
+    out = folded_forward(decoder, pts, anchors, torch.zeros(cfg.n_z_cut),
+                         torch.zeros(cfg.n_z_style))
+    (grad,) = torch.autograd.grad(out.sum(), pts)
+    return float(torch.quantile(grad.norm(dim=1), quantile)) * headroom
+
+
 def _cache_key(model: BodyModel, garment: str, anchor_index: np.ndarray, config: FitConfig,
                shape: BodyShape) -> str:
     h = hashlib.sha256()
@@ -237,8 +272,12 @@ def cached_sheet_decoder(
     config: FitConfig = FitConfig(),
     shape: BodyShape = BodyShape("neutral"),
     cache_dir: Path | None = None,
-) -> tuple[ClothDecoder, bool]:
-    """:func:`fit_sheet_decoder`, cached on disk. Returns ``(decoder, was_cached)``."""
+) -> tuple[ClothDecoder, float, bool]:
+    """:func:`fit_sheet_decoder` and :func:`measure_lipschitz`, cached on disk.
+
+    Returns:
+        ``(decoder, lipschitz bound, was_cached)``.
+    """
     from clothwild.io.atomic import atomic_write_bytes
     from clothwild.paths import clothwild_home
 
@@ -248,16 +287,18 @@ def cached_sheet_decoder(
     cfg = garment_config(garment)
     if path.exists():
         try:
-            sd = torch.load(path, map_location="cpu", weights_only=True)
+            doc = torch.load(path, map_location="cpu", weights_only=True)
             dec = ClothDecoder(cfg.n_z_cut, cfg.n_z_style, cfg.num_anchors)
-            dec.load_state_dict_checked(sd)
-            return dec.eval(), True
+            dec.load_state_dict_checked(doc["state_dict"], source=str(path))
+            return dec.eval(), float(doc["lipschitz"]), True
         except Exception as err:  # a damaged cache entry is refitted, not fatal
             logger.warning("ignoring damaged cache file %s: %s", path, err)
     dec = fit_sheet_decoder(model, garment, anchor_index, config, shape)
+    lip = measure_lipschitz(model, garment, dec, anchor_index, shape)
+    logger.info("%s sheet decoder: Lipschitz bound %.3f (with headroom)", garment, lip)
     import io
 
     buf = io.BytesIO()
-    torch.save(dec.state_dict(), buf)
+    torch.save({"state_dict": dec.state_dict(), "lipschitz": lip}, buf)
     atomic_write_bytes(path, buf.getvalue())
-    return dec, False
+    return dec, lip, False

@@ -58,8 +58,12 @@ def reference_garment(
     z_style: torch.Tensor,
     resolution: int | None = None,
     timings: dict[str, float] | None = None,
+    crotch_gap: bool = False,
 ) -> dict[str, object]:
     """One garment through the release's algorithm.
+
+    Args:
+        crotch_gap: apply the release's pants heuristic (SMPLicit decoders).
 
     Returns:
         dict with ``volume``, ``grid``, ``canonical`` ``(verts, faces)`` before smoothing,
@@ -75,6 +79,10 @@ def reference_garment(
     s = time.perf_counter()
     vol = dense_reference_field(decoder, z_cut, z_style, anchor_points(canonical, anchor_index),
                                 grid)
+    if garment == "pants" and crotch_gap:
+        from clothwild.recon.pipeline import apply_crotch_gap
+
+        apply_crotch_gap(vol, cfg.iso)
     t["decode"] = t.get("decode", 0.0) + time.perf_counter() - s
     s = time.perf_counter()
     verts, faces = extract_mesh(vol, grid, cfg.iso)

@@ -1,0 +1,94 @@
+"""The command line: success, and bad input -> a clear error, exit status 2, nothing written."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from fakes import write_fake_smpl_pkl, write_fake_smplicit_folder
+
+from clothwild.cli import main
+
+P2P = {"smpl_param": {"pose": [0.0] * 72, "shape": [0.0] * 10, "trans": [0.0, 0.0, 2.0]},
+       "cam_param": {"focal": [5000.0, 5000.0], "princpt": [96.0, 128.0]}}
+
+
+@pytest.fixture(scope="module")
+def dirs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("cli")
+    write_fake_smpl_pkl(root / "smpl" / "SMPL_NEUTRAL.pkl", num_verts=600, seed=1)
+    write_fake_smplicit_folder(root / "smplicit", num_vertices=600)
+    (root / "p2p.json").write_text(json.dumps(P2P))
+    return root
+
+
+def _args(dirs, out, *extra, smplicit=None):
+    return ["reconstruct-params", str(dirs / "p2p.json"), "-o", str(out),
+            "--smpl-dir", str(dirs / "smpl"),
+            "--smplicit-dir", str(smplicit or dirs / "smplicit"),
+            "--resolution", "16", *extra]
+
+
+def test_success_writes_outputs(dirs, tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(_args(dirs, out, "--garments", "uppercloth,shoes")) == 0
+    assert sorted(p.name for p in out.iterdir()) == [
+        "body.obj", "scene.glb", "shoes.obj", "uppercloth.obj"]
+    assert "wrote" in capsys.readouterr().out
+
+
+def _fails(argv, out, capsys, *needles):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    for n in needles:
+        assert n in err, err
+    assert not out.exists()
+
+
+def test_malformed_params(dirs, tmp_path, capsys):
+    bad = tmp_path / "bad.json"
+    bad.write_text("{not json")
+    out = tmp_path / "out"
+    argv = _args(dirs, out)
+    argv[1] = str(bad)
+    _fails(argv, out, capsys, "bad.json", "not a valid JSON")
+
+
+def test_wrong_field_named(dirs, tmp_path, capsys):
+    doc = json.loads(json.dumps(P2P))
+    doc["smpl_param"]["pose"] = [0.0] * 71
+    p = tmp_path / "short.json"
+    p.write_text(json.dumps(doc))
+    out = tmp_path / "out"
+    argv = _args(dirs, out)
+    argv[1] = str(p)
+    _fails(argv, out, capsys, "smpl_param.pose", "72")
+
+
+def test_unknown_garment(dirs, tmp_path, capsys):
+    out = tmp_path / "out"
+    _fails(_args(dirs, out, "--garments", "uppercloth,hat"), out, capsys, "hat", "uppercloth")
+
+
+def test_missing_checkpoint(dirs, tmp_path, capsys):
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    out = tmp_path / "out"
+    _fails(_args(dirs, out, "--garments", "pants", smplicit=empty), out, capsys,
+           str(empty / "pants.pth"))
+
+
+def test_corrupt_checkpoint(dirs, tmp_path, capsys):
+    bad = tmp_path / "bad"
+    write_fake_smplicit_folder(bad, num_vertices=600)
+    (bad / "upperclothes.pth").write_bytes(b"\x00garbage" * 100)
+    out = tmp_path / "out"
+    _fails(_args(dirs, out, "--garments", "uppercloth", smplicit=bad), out, capsys,
+           "upperclothes.pth")
+
+
+def test_missing_params_file(dirs, tmp_path, capsys):
+    out = tmp_path / "out"
+    argv = _args(dirs, out)
+    argv[1] = str(tmp_path / "nope.json")
+    _fails(argv, out, capsys, "nope.json")

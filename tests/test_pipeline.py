@@ -1,0 +1,103 @@
+"""End to end from parameters, on a fake SMPL body and fake SMPLicit files of the official
+layout (hand-built slab decoders), against the release's dense algorithm."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+import trimesh
+from fakes import write_fake_smpl_pkl, write_fake_smplicit_folder
+
+import clothwild
+from clothwild.body.smpl import SMPLBody
+from clothwild.cloth.assets import SMPLicitAssets
+from clothwild.recon.pipeline import ReconConfig, decode_garment
+from clothwild.recon.reference import reference_garment
+
+
+@pytest.fixture(scope="module")
+def assets_dirs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("assets")
+    write_fake_smpl_pkl(root / "smpl" / "SMPL_NEUTRAL.pkl", num_verts=600, seed=3)
+    write_fake_smplicit_folder(root / "smplicit", num_vertices=600)
+    return root / "smpl", root / "smplicit"
+
+
+def _pose2pose(path, rng):
+    pose = (rng.normal(size=72) * 0.2).tolist()
+    doc = {"smpl_param": {"pose": pose, "shape": [0.0] * 10, "trans": [0.0, 0.1, 2.0]},
+           "cam_param": {"focal": [5000.0, 5000.0], "princpt": [96.0, 128.0]}}
+    path.write_text(json.dumps(doc))
+    return path
+
+
+def test_reconstruct_from_params_writes_every_mesh(assets_dirs, tmp_path):
+    smpl_dir, smplicit_dir = assets_dirs
+    params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(0))
+    out = tmp_path / "out"
+    recon = clothwild.reconstruct_from_params(
+        params, out, garments=["uppercloth", "pants", "shoes"], smpl_dir=smpl_dir,
+        smplicit_dir=smplicit_dir, config=ReconConfig(resolution=24, lipschitz=1.0),
+    )
+    assert set(recon.garments) == {"uppercloth", "pants", "shoes"}
+    for g, r in recon.garments.items():
+        assert len(r.posed[1]) > 0, g
+        assert np.isfinite(r.posed[0]).all()
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["body.obj", "pants.obj", "scene.glb", "shoes.obj", "uppercloth.obj"]
+    scene = trimesh.load(out / "scene.glb")
+    assert set(scene.geometry) == {"body", "uppercloth", "pants", "shoes"}
+    body = trimesh.load(out / "body.obj", process=False)
+    assert np.allclose(body.vertices, recon.body[0], atol=1e-5)
+    # the shoes are a left shoe and its mirror
+    sv = recon.garments["shoes"].canonical[0]
+    assert np.allclose(np.sort(sv[:, 0]), np.sort(-sv[:, 0]), atol=1e-9)
+    assert set(recon.timings) >= {"body", "decode", "marching_cubes", "posing", "total"}
+
+
+@pytest.mark.parametrize("garment", ["uppercloth", "pants", "shoes"])
+def test_narrow_band_pipeline_equals_release_algorithm(assets_dirs, garment):
+    smpl_dir, smplicit_dir = assets_dirs
+    body = SMPLBody.from_folder(smpl_dir)
+    assets = SMPLicitAssets(smplicit_dir, num_vertices=body.num_verts)
+    from clothwild.body.model import BodyShape
+    from clothwild.cloth.config import garment_config
+
+    cfg = garment_config(garment)
+    s = BodyShape("neutral")
+    canon = body.canonical(s, cfg.canonical_pose)
+    target = body.forward(body.rest(s), body.identity_rotations())
+    z_cut, z_style = torch.zeros(cfg.n_z_cut), torch.randn(cfg.n_z_style)
+    (v, f), evaluated, total = decode_garment(
+        assets, garment, canon, z_cut, z_style, ReconConfig(resolution=24, smooth=False, lipschitz=1.0)
+    )
+    ref = reference_garment(assets.decoder(garment), garment, assets.anchor_index(garment),
+                            canon, target, z_cut, z_style, resolution=24,
+                            crotch_gap=True)
+    rv, rf = ref["canonical"]
+    if garment == "shoes":  # decode_garment appends the mirrored right shoe
+        v, f = v[: len(rv)], f[: len(rf)]
+    assert len(rf) > 0
+    assert np.array_equal(f, rf)
+    spacing = np.asarray(ref["grid"].spacing)
+    assert (np.abs(v - rv) / spacing).max() < 1e-5
+    assert evaluated < total
+    if garment == "pants":  # the release's forced gap between the legs is there
+        vol = ref["volume"]
+        R = vol.shape[0]
+        assert (vol[R * 63 // 128 : R * 66 // 128, : R * 47 // 64] > cfg.iso).all()
+
+
+def test_dense_and_narrow_band_configs_agree(assets_dirs, tmp_path):
+    smpl_dir, smplicit_dir = assets_dirs
+    params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(1))
+    kw = dict(garments=["uppercloth"], smpl_dir=smpl_dir, smplicit_dir=smplicit_dir)
+    a = clothwild.reconstruct_from_params(params, config=ReconConfig(resolution=20, lipschitz=1.0), **kw)
+    b = clothwild.reconstruct_from_params(
+        params, config=ReconConfig(resolution=20, field="dense"), **kw)
+    (av, af), (bv, bf) = a.garments["uppercloth"].posed, b.garments["uppercloth"].posed
+    assert np.array_equal(af, bf)
+    assert np.allclose(av, bv, atol=1e-6)
