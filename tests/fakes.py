@@ -382,7 +382,7 @@ def write_pickle_with_code(
 def slab_decoder_state_dict(
     n_z_cut: int, n_z_style: int, num_anchors: int, axis: int, level: float, half: float,
     seed: int = 0,
-) -> dict[str, "torch.Tensor"]:
+) -> dict[str, Any]:
     """Official-layout SMPLicit weights whose field is a slab ``|p[axis] - level| - half``.
 
     Hand-built (no training): the collapsed first layer computes ``relu(p_a - level)`` and
@@ -405,7 +405,7 @@ def slab_decoder_state_dict(
     def route(layer: str, pairs: list[tuple[int, int, float]]) -> None:
         v = sd[f"{layer}.weight_v"]
         flat = v.reshape(v.shape[0], -1)
-        for out_i, in_i, w in pairs:
+        for out_i, _, _ in pairs:
             flat[out_i].zero_()
         for out_i, in_i, w in pairs:
             flat[out_i, in_i] = w
@@ -436,9 +436,9 @@ def slab_decoder_state_dict(
 
 
 def write_fake_smplicit_folder(
-    folder: "Path | str", num_vertices: int = 600, level: float = 0.0, half: float = 0.02,
+    folder: Path | str, num_vertices: int = 600, level: float = 0.0, half: float = 0.02,
     axis: int = 2,
-) -> dict[str, "np.ndarray"]:
+) -> dict[str, np.ndarray]:
     """Write the SMPLicit checkpoints and cluster files in the official layout.
 
     Every garment's decoder is a hand-built slab ``|p[axis] - c - level| - half`` where

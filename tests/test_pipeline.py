@@ -72,7 +72,8 @@ def test_narrow_band_pipeline_equals_release_algorithm(assets_dirs, garment):
     target = body.forward(body.rest(s), body.identity_rotations())
     z_cut, z_style = torch.zeros(cfg.n_z_cut), torch.randn(cfg.n_z_style)
     (v, f), evaluated, total = decode_garment(
-        assets, garment, canon, z_cut, z_style, ReconConfig(resolution=24, smooth=False, lipschitz=1.0)
+        assets, garment, canon, z_cut, z_style,
+        ReconConfig(resolution=24, smooth=False, lipschitz=1.0),
     )
     ref = reference_garment(assets.decoder(garment), garment, assets.anchor_index(garment),
                             canon, target, z_cut, z_style, resolution=24,
@@ -95,7 +96,8 @@ def test_dense_and_narrow_band_configs_agree(assets_dirs, tmp_path):
     smpl_dir, smplicit_dir = assets_dirs
     params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(1))
     kw = dict(garments=["uppercloth"], smpl_dir=smpl_dir, smplicit_dir=smplicit_dir)
-    a = clothwild.reconstruct_from_params(params, config=ReconConfig(resolution=20, lipschitz=1.0), **kw)
+    a = clothwild.reconstruct_from_params(
+        params, config=ReconConfig(resolution=20, lipschitz=1.0), **kw)
     b = clothwild.reconstruct_from_params(
         params, config=ReconConfig(resolution=20, field="dense"), **kw)
     (av, af), (bv, bf) = a.garments["uppercloth"].posed, b.garments["uppercloth"].posed
