@@ -45,7 +45,7 @@ from clothwild.names import BODY_PARTS, Garment, check_garment
 
 logger = logging.getLogger(__name__)
 
-SHEETS_VERSION = 3
+SHEETS_VERSION = 4
 
 
 @dataclass(frozen=True)
@@ -119,6 +119,7 @@ class SheetField:
         region = sheet_region(model, body, garment)
         self._tree = cKDTree(verts[idx])
         self.region_points = verts[region]
+        self.region_normals = _vertex_normals(verts, model.faces)[region]
         self._region_tree = cKDTree(self.region_points)
 
     def __call__(self, points: np.ndarray) -> np.ndarray:
@@ -130,14 +131,26 @@ class SheetField:
         return np.clip(f + self.iso, -sp.slope * sp.half_thickness, self.d_max)
 
 
+def _vertex_normals(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Area-weighted unit vertex normals ``(V, 3)``."""
+    tri = verts[faces]
+    fn = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    vn = np.zeros_like(verts)
+    for k in range(3):
+        np.add.at(vn, faces[:, k], fn)
+    return vn / np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
+
+
 def sample_training_points(
     field: SheetField, b_min: np.ndarray, b_max: np.ndarray, n: int, rng: np.random.Generator
 ) -> np.ndarray:
-    """Half near the sheet (skin points pushed out by the offset, plus noise), half uniform."""
+    """Half near the sheet (skin points pushed out along the normal by the offset, plus
+    noise at three scales), half uniform in the box."""
     n_near = n // 2
-    src = field.region_points[rng.integers(0, len(field.region_points), n_near)]
-    noise = rng.normal(size=(n_near, 3)) * rng.choice([0.005, 0.015, 0.04], size=(n_near, 1))
-    near = src + noise
+    pick = rng.integers(0, len(field.region_points), n_near)
+    src = field.region_points[pick] + field.spec.offset * field.region_normals[pick]
+    scale = rng.choice([0.5, 1.5, 4.0], size=(n_near, 1)) * field.spec.half_thickness
+    near = src + rng.normal(size=(n_near, 3)) * scale
     uni = b_min + rng.random((n - n_near, 3)) * (b_max - b_min)
     return np.concatenate([near, uni]).astype(np.float32)
 
