@@ -27,7 +27,7 @@ COLORS = {"body": (0.88, 0.73, 0.63), "uppercloth": (0.24, 0.43, 0.75),
 def render(folder: Path, out: Path) -> None:
     meshes = {n: trimesh.load(folder / f"{n}.obj", process=False)
               for n in COLORS if (folder / f"{n}.obj").exists()}
-    fig = plt.figure(figsize=(10, 6))
+    fig = plt.figure(figsize=(8, 6))
     for k, view in enumerate(("front", "side")):
         ax = fig.add_subplot(1, 2, k + 1, projection="3d")
         tris, cols, depth = [], [], []
@@ -45,11 +45,12 @@ def render(folder: Path, out: Path) -> None:
         col = np.concatenate(cols)
         order = np.argsort(np.concatenate(depth))  # painter's algorithm, far to near
         ax.add_collection3d(Poly3DCollection(tri[order], facecolors=col[order],
-                                             edgecolors="none"))
-        ax.set_xlim(-0.9, 0.9)
-        ax.set_ylim(-0.9, 0.9)
+                                             edgecolors="none", antialiased=False))
+        ax.set_xlim(-0.6, 0.6)
+        ax.set_ylim(-0.6, 0.6)
         ax.set_zlim(-0.9, 0.9)
-        ax.view_init(elev=0, azim=-90)
+        ax.set_box_aspect((1.2, 1.2, 1.8))
+        ax.view_init(elev=0, azim=90 if view == "front" else -90)
         ax.set_axis_off()
         ax.set_title(view)
     plt.tight_layout()
