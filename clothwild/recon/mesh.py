@@ -3,11 +3,13 @@
 * :func:`extract_mesh` is the release's meshing step (REFERENCE.md §3): scikit-image's Lewiner
   marching cubes on ``-100 * volume`` at level ``-100 * iso``, faces reversed, coincident
   vertices merged as the release's ``trimesh.Trimesh(verts, faces)`` does, vertices mapped
-  ``verts / R * (b_max - b_min) + b_min``.
+  ``verts / R * (b_max - b_min) + b_min``. Only the cells next to inside points are visited
+  (bit-identical to the full-volume call, a fraction of the time: most of a grid is outside).
 * :func:`laplacian_smooth` reproduces ``trimesh.smoothing.filter_laplacian(mesh, lamb=0.5)``
   (10 explicit iterations of umbrella smoothing, volume kept by rescaling about the initial
   centre of mass) without building a ``Trimesh``, 15-20x faster; :func:`laplacian_smooth_naive`
-  is trimesh itself, the slow reference.
+  is trimesh itself, the slow reference. The step matrix (:class:`SmoothingOperator`) is built
+  once per connectivity: the second smoothing of a garment, after posing, reuses it.
 * :func:`mirror_x` makes the right shoe from the left one; :func:`concat_meshes` joins meshes.
 
 No trimesh object is built outside the reference (STYLE.md rule 7); trimesh is imported there
@@ -18,10 +20,13 @@ from __future__ import annotations
 
 import logging
 import math
+import warnings
+import weakref
 from collections.abc import Sequence
 
 import numpy as np
 import scipy.sparse as sp
+import torch
 from skimage.measure import marching_cubes
 
 from clothwild.recon.grid import GridSpec, mc_level, outside_value
@@ -55,7 +60,7 @@ def _check_mesh(verts: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.nd
 
 
 def extract_mesh(
-    volume: np.ndarray, grid: GridSpec, iso: float, merge: bool = True
+    volume: np.ndarray, grid: GridSpec, iso: float, merge: bool = True, crop: bool = True
 ) -> tuple[np.ndarray, np.ndarray]:
     """The release's marching cubes on a distance volume.
 
@@ -66,6 +71,11 @@ def extract_mesh(
     index units) are merged (:func:`merge_close_vertices`); then vertices are mapped to the
     world as ``verts / R * (b_max - b_min) + b_min`` in float64. Inside is ``volume < iso``.
 
+    With ``crop`` (the default) marching cubes only visits the cells that can hold a triangle
+    (:func:`_lewiner_near_inside`); the result is bit-identical to the full-volume call
+    (``crop=False``), same vertices, faces and order, in a fraction of the time (most of a
+    garment's grid is far outside).
+
     Args:
         volume: ``(R, R, R)`` distances indexed ``[i, j, k]`` (:func:`~clothwild.recon.grid.
             dense_field` or :func:`~clothwild.recon.grid.narrow_band_field`'s ``.volume``).
@@ -73,6 +83,8 @@ def extract_mesh(
         iso: distance threshold (metres).
         merge: merge coincident vertices as the release's ``Trimesh`` does (rarely changes
             anything: a vertex lands on a grid point within float32 precision).
+        crop: skip the cells with no inside corner (exact); ``False`` runs scikit-image on
+            the whole volume, the plain path it is tested against.
 
     Returns:
         ``verts (V, 3)`` float64 world coordinates and ``faces (F, 3)`` int64; both empty
@@ -87,14 +99,17 @@ def extract_mesh(
     if not math.isfinite(iso):
         raise ValueError(f"iso: expected a finite float, got {iso!r}")
     v32 = np.ascontiguousarray(vol, dtype=np.float32)
-    fill = np.float32(outside_value(iso))
-    n_in = int(np.count_nonzero(v32 < fill))  # == mc_inside(v32, iso).sum()
+    inside = v32 < np.float32(outside_value(iso))  # == mc_inside(v32, iso)
+    n_in = int(np.count_nonzero(inside))
     if n_in == 0 or n_in == v32.size:
         return _empty_mesh()
     try:
-        verts, faces, _, _ = marching_cubes(
-            np.float32(-100.0) * v32, level=mc_level(iso), method="lewiner"
-        )
+        if crop:
+            verts, faces = _lewiner_near_inside(v32, inside, mc_level(iso))
+        else:
+            verts, faces, _, _ = marching_cubes(
+                np.float32(-100.0) * v32, level=mc_level(iso), method="lewiner"
+            )
     except (RuntimeError, ValueError) as exc:  # no crossing at this level
         logger.debug("marching cubes found no surface: %s", exc)
         return _empty_mesh()
@@ -104,7 +119,73 @@ def extract_mesh(
         verts, faces = merge_close_vertices(verts, faces)
     lo = np.asarray(grid.b_min, dtype=np.float64)
     size = np.asarray(grid.b_max, dtype=np.float64) - lo
-    verts = verts / grid.resolution * size + lo
+    verts = verts / grid.resolution  # in place from here: (v / R) * size + lo, as before
+    verts *= size
+    verts += lo
+    return verts, faces
+
+
+def _inside_bounds(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per axis, the first and last index holding an inside point (``inside`` not empty)."""
+    a0 = np.flatnonzero(inside.reshape(inside.shape[0], -1).any(axis=1))
+    plane = inside.any(axis=0)
+    a1 = np.flatnonzero(plane.any(axis=1))
+    a2 = np.flatnonzero(plane.any(axis=0))
+    return np.array([a0[0], a1[0], a2[0]]), np.array([a0[-1], a1[-1], a2[-1]])
+
+
+def _dilate(mask: np.ndarray) -> np.ndarray:
+    """``mask`` grown by one index along every axis (a 3x3x3 box), within its bounds."""
+    out = mask
+    for axis in range(out.ndim):
+        o = np.moveaxis(out, axis, 0)
+        if len(o) < 2:
+            continue
+        pair = o[:-1] | o[1:]  # pair[i] = o[i] | o[i + 1]
+        grown = np.empty_like(o)
+        grown[0], grown[-1] = pair[0], pair[-1]
+        np.bitwise_or(pair[:-1], pair[1:], out=grown[1:-1])  # o[i - 1] | o[i] | o[i + 1]
+        out = np.moveaxis(grown, 0, axis)
+    return out
+
+
+def _lewiner_near_inside(
+    v32: np.ndarray, inside: np.ndarray, level: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """scikit-image's Lewiner marching cubes on ``-100 * v32``, visiting only useful cells.
+
+    A cell makes triangles only if its eight corners are mixed, so one of them is inside and
+    the cell lies in the bounding box of the inside points grown by one index. Two exact
+    shortcuts follow, and the output is the full-volume call's, bit for bit:
+
+    * the volume is cut *above* that box (``[:hi]`` on every axis): the cells are still
+      visited in the same order from the same origin, so every vertex gets the same float32
+      coordinates, the same index and every face the same place;
+    * the other cells are skipped with scikit-image's ``mask`` (a boolean per point;
+      scikit-image visits a cell when the mask holds at one of its corners), rather than cut
+      away below the box, which would shift the coordinates and change their float32
+      rounding. The mask is the inside set grown by one index along every axis (3x3x3), so
+      whichever corner scikit-image tests, every mixed cell is visited; a cell it skips has
+      no inside corner and would give no triangle.
+
+    Args:
+        v32: ``(R, R, R)`` float32 distances, C-contiguous.
+        inside: ``v32``'s inside points (``mc_inside``); neither empty nor full.
+        level: the marching-cubes level (``mc_level(iso)``).
+
+    Returns:
+        ``verts (V, 3)`` float32 (grid index units) and ``faces (F, 3)`` int32, as
+        ``marching_cubes(-100 * v32, level, method="lewiner")[:2]``.
+    """
+    first, last = _inside_bounds(inside)
+    shape = np.asarray(v32.shape)
+    lo = np.maximum(first - 1, 0)
+    hi = np.minimum(last + 2, shape)
+    sub = np.multiply(v32[: hi[0], : hi[1], : hi[2]], np.float32(-100.0))
+    box = tuple(slice(a, b) for a, b in zip(lo.tolist(), hi.tolist(), strict=True))
+    mask = np.zeros(sub.shape, dtype=bool)
+    mask[box] = _dilate(inside[box])
+    verts, faces, _, _ = marching_cubes(sub, level=level, method="lewiner", mask=mask)
     return verts, faces
 
 
@@ -131,7 +212,9 @@ def merge_close_vertices(
     v, f = _check_mesh(verts, faces)
     referenced = np.zeros(len(v), dtype=bool)
     referenced[f.reshape(-1)] = True
-    near = np.abs(v - np.round(v)).max(axis=1) <= 1e-6
+    off = v - np.round(v)  # distance to the nearest grid point, per axis
+    np.abs(off, out=off)
+    near = np.maximum(np.maximum(off[:, 0], off[:, 1]), off[:, 2]) <= 1e-6  # max over axis 1
     cand = np.flatnonzero(near & referenced)
     keep = referenced.copy()
     target = np.arange(len(v))
@@ -164,24 +247,52 @@ def _mass_origin(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return (pts.min(axis=0) + pts.max(axis=0)) / 2.0
 
 
+_FACE_BLOCK = 4096  # faces per block in the volume sums: the scratch arrays stay in cache
+
+
+def _face_blocks(verts: np.ndarray, faces_t: np.ndarray, origin: np.ndarray):  # noqa: ANN202
+    """Yield ``p (3 coords, 3 corners, B)``: corner coordinates less ``origin``, block by block.
+
+    The arrays are reused from block to block (copy what must outlive one).
+    """
+    vt = np.ascontiguousarray(verts.T) - origin[:, None]  # == gathering, then subtracting
+    n_faces = faces_t.shape[1]
+    buf = np.empty((3, 3, min(_FACE_BLOCK, n_faces)))
+    for start in range(0, n_faces, _FACE_BLOCK):
+        fb = faces_t[:, start:start + _FACE_BLOCK]
+        p = buf[..., : fb.shape[1]]
+        np.take(vt, fb, axis=1, out=p)
+        yield p
+
+
 def _signed_volume(verts: np.ndarray, faces_t: np.ndarray) -> float:
     """trimesh's ``mass_properties(...)["volume"]``: ``sum n_x (x0 + x1 + x2) / 6``.
 
     The flux of ``(x, 0, 0)`` through the faces about :func:`_mass_origin`, ``n`` the
-    (unnormalised) face normal; the enclosed volume for a closed mesh.
+    (unnormalised) face normal; the enclosed volume for a closed mesh. Summed over blocks
+    of faces (:func:`_face_blocks`), which changes the rounding of the sum only (1e-16).
 
     Args:
         verts: ``(V, 3)`` float64.
         faces_t: ``(3, F)`` int, the faces transposed.
     """
-    ox = _mass_origin(verts, faces_t.T)[0]
-    x, y, z = np.ascontiguousarray(verts.T)
-    f0, f1, f2 = faces_t
-    y0, y1, y2 = y[f0], y[f1], y[f2]
-    z0, z1, z2 = z[f0], z[f1], z[f2]
-    nx = (y1 - y0) * (z2 - z1) - (z1 - z0) * (y2 - y1)
-    sx = x[f0] + x[f1] + x[f2] - 3.0 * ox
-    return float(nx @ sx) / 6.0
+    o = _mass_origin(verts, faces_t.T)
+    total = 0.0
+    nx = tmp = sx = None
+    for (x0, x1, x2), (y0, y1, y2), (z0, z1, z2) in _face_blocks(verts, faces_t, o):
+        if nx is None or len(nx) != len(x0):
+            nx, tmp, sx = np.empty(len(x0)), np.empty(len(x0)), np.empty(len(x0))
+        np.subtract(y1, y0, out=nx)  # nx = (y1 - y0) (z2 - z1) - (z1 - z0) (y2 - y1)
+        np.subtract(z2, z1, out=tmp)
+        nx *= tmp
+        np.subtract(z1, z0, out=tmp)
+        np.subtract(y2, y1, out=sx)
+        tmp *= sx
+        nx -= tmp
+        np.add(x0, x1, out=sx)
+        sx += x2
+        total += float(nx @ sx)
+    return total / 6.0
 
 
 def _volume_centroid(verts: np.ndarray, faces_t: np.ndarray) -> tuple[float, np.ndarray]:
@@ -190,7 +301,8 @@ def _volume_centroid(verts: np.ndarray, faces_t: np.ndarray) -> tuple[float, np.
     About the origin ``o`` of :func:`_mass_origin`, with face normal ``n = (x1 - x0) x
     (x2 - x1)``: volume ``sum n_x (x0 + x1 + x2)_x / 6`` and centre of mass
     ``o + sum n * q / 24 / volume`` per coordinate, ``q = x0^2 + x1^2 + x0 x1 + x2 (x0 + x1 +
-    x2)`` (the flux of ``x^2 / 2`` along each axis).
+    x2)`` (the flux of ``x^2 / 2`` along each axis). Summed over blocks of faces
+    (:func:`_face_blocks`), which changes the rounding of the sums only (1e-16).
 
     Args:
         verts: ``(V, 3)`` float64.
@@ -200,19 +312,35 @@ def _volume_centroid(verts: np.ndarray, faces_t: np.ndarray) -> tuple[float, np.
         ``(volume, (3,) centre)``; the centre is NaN or inf when the volume is 0.
     """
     o = _mass_origin(verts, faces_t.T)
-    vt = np.ascontiguousarray(verts.T)
-    p = [[vt[c][f] - o[c] for f in faces_t] for c in range(3)]  # p[c][corner]
-    e1 = [p[c][1] - p[c][0] for c in range(3)]
-    e2 = [p[c][2] - p[c][1] for c in range(3)]
-    n = [e1[(c + 1) % 3] * e2[(c + 2) % 3] - e1[(c + 2) % 3] * e2[(c + 1) % 3] for c in range(3)]
-    vol = 0.0
-    moment = np.empty(3)
-    for c in range(3):
-        a, b, d = p[c]
-        s = a + b + d
-        if c == 0:
-            vol = float(n[0] @ s) / 6.0
-        moment[c] = n[c] @ (a * a + b * b + a * b + d * s)
+    vol6 = 0.0
+    moment = np.zeros(3)
+    e1 = e2 = n = tmp = s = q = None
+    for p in _face_blocks(verts, faces_t, o):  # p[c, corner]
+        if e1 is None or e1.shape != p[:, 0].shape:
+            e1, e2, n = np.empty_like(p[:, 0]), np.empty_like(p[:, 0]), np.empty_like(p[:, 0])
+            tmp, s, q = np.empty_like(p[0, 0]), np.empty_like(p[0, 0]), np.empty_like(p[0, 0])
+        np.subtract(p[:, 1], p[:, 0], out=e1)
+        np.subtract(p[:, 2], p[:, 1], out=e2)
+        for c in range(3):
+            a, b = (c + 1) % 3, (c + 2) % 3
+            np.multiply(e1[a], e2[b], out=n[c])
+            np.multiply(e1[b], e2[a], out=tmp)
+            n[c] -= tmp
+        for c in range(3):
+            a, b, d = p[c]
+            np.add(a, b, out=s)
+            s += d
+            if c == 0:
+                vol6 += float(n[0] @ s)
+            np.multiply(a, a, out=q)
+            np.multiply(b, b, out=tmp)
+            q += tmp
+            np.multiply(a, b, out=tmp)
+            q += tmp
+            np.multiply(d, s, out=tmp)
+            q += tmp
+            moment[c] += n[c] @ q
+    vol = vol6 / 6.0
     with np.errstate(divide="ignore", invalid="ignore"):
         centre = moment / 24.0 / vol + o
     return vol, centre
@@ -221,6 +349,30 @@ def _volume_centroid(verts: np.ndarray, faces_t: np.ndarray) -> tuple[float, np.
 def _volume_scale(vol_ini: float, vol_new: float) -> np.float64:
     """trimesh's ``(vol_ini / vol_new) ** (1 / 3)`` in numpy float64 (NaN if negative)."""
     return (np.float64(vol_ini) / np.float64(vol_new)) ** (1.0 / 3.0)
+
+
+def _edge_lists(n_verts: int, faces: np.ndarray, diagonal: bool) -> tuple[np.ndarray, ...]:
+    """trimesh's directed edges ``(f0, f1), (f1, f2), (f2, f0)``, optionally plus ``(i, i)``.
+
+    Returns:
+        ``(rows, cols, count)``: int32 (int64 past 2^31 vertices) entry lists, the diagonal
+        entries last, and the number of directed edges leaving each vertex (repeats counted).
+    """
+    idx = np.int32 if n_verts < 2**31 else np.int64
+    f = np.asarray(faces)
+    m = 3 * len(f)
+    total = m + n_verts if diagonal else m
+    rows = np.empty(total, dtype=idx)
+    cols = np.empty(total, dtype=idx)
+    rows[:m].reshape(3, -1)[...] = f.T
+    c3 = cols[:m].reshape(3, -1)
+    for k in range(3):
+        c3[k] = f[:, (k + 1) % 3]
+    if diagonal:
+        rows[m:] = np.arange(n_verts, dtype=idx)
+        cols[m:] = rows[m:]
+    count = np.bincount(rows[:m], minlength=n_verts)
+    return rows, cols, count
 
 
 def umbrella_operator(
@@ -238,39 +390,163 @@ def umbrella_operator(
         n_verts: ``V``; vertices past the largest face index are treated as isolated
             (trimesh itself would fail on them).
         faces: ``(F, 3)`` int.
-        lamb: if given, return the smoothing step ``(1 - lamb) I + lamb L`` instead of ``L``.
+        lamb: if given, return the smoothing step ``(1 - lamb) I + lamb L`` instead of ``L``
+            (column indices sorted, explicit zeros on the diagonal of edge-free rows).
 
     Returns:
         ``(L or step (V, V) csr float64, rows of L sum to one)``.
     """
-    idx = np.int32 if n_verts < 2**31 else np.int64
-    ft = np.asarray(faces).T.astype(idx)  # (3, F)
-    rows = ft.reshape(-1)
-    cols = ft[[1, 2, 0]].reshape(-1)
-    count = np.bincount(rows, minlength=n_verts)
-    diag = np.arange(n_verts, dtype=idx)
-    if lamb is not None:  # a marker on every diagonal entry (weight 0.5, edges weigh 1)
-        rows = np.concatenate([rows, diag])
-        cols = np.concatenate([cols, diag])
-        data = np.ones(len(rows))
-        data[-n_verts:] = 0.5
-    else:
-        data = np.ones(len(rows))
-    op = sp.coo_matrix((data, (rows, cols)), shape=(n_verts, n_verts)).tocsr()
+    if lamb is not None and n_verts < 2**31:
+        fast = _step_without_repeats(n_verts, np.asarray(faces), float(lamb))
+        if fast is not None:
+            return fast
+    return _umbrella_general(n_verts, faces, lamb)
+
+
+def _umbrella_general(
+    n_verts: int, faces: np.ndarray, lamb: float | None
+) -> tuple[sp.csr_matrix, bool]:
+    """:func:`umbrella_operator` for any faces (repeated directed edges and loops included)."""
+    diagonal = lamb is not None
+    rows, cols, count = _edge_lists(n_verts, faces, diagonal)
+    m = len(rows) - n_verts if diagonal else len(rows)
+    data = np.ones(len(rows))
+    data[m:] = 0.5  # a marker on every diagonal entry (edges weigh 1): summed, 0.5 + #edges
+    op = sp.csr_matrix((data, (rows, cols)), shape=(n_verts, n_verts))  # summed, sorted
     op.sum_duplicates()
     op.sort_indices()
     per_row = np.diff(op.indptr)
-    entry_row = np.repeat(diag, per_row)
     with np.errstate(divide="ignore"):
         inv = np.where(count > 0, 1.0 / count.astype(np.float64), 0.0)  # edge-free rows stay 0
-    if lamb is None:
-        op.data = inv[entry_row]
+    if not diagonal:
+        op.data = np.repeat(inv, per_row)
         return op, bool(np.all(per_row == count) and np.all(count > 0))
-    is_diag = op.indices == entry_row
-    is_edge = op.data >= 1.0  # some edge behind the entry (diagonal markers alone are 0.5)
-    edges_per_row = per_row - 1 + np.bincount(entry_row[is_diag & is_edge], minlength=n_verts)
-    op.data = (float(lamb) * inv)[entry_row] * is_edge + (1.0 - float(lamb)) * is_diag
+    lamb = float(lamb)
+    summed = op.data
+    is_edge = summed >= 1.0  # some edge behind the entry (the diagonal marker alone is 0.5)
+    is_diag = summed - np.floor(summed) == 0.5  # sums of 1s and one 0.5 are exact
+    loops = rows[:m] == cols[:m]  # directed edges (i, i): a degenerate face
+    # distinct edges per row: entries less a diagonal entry that holds no edge
+    edges_per_row = per_row - 1
+    if loops.any():
+        edges_per_row += np.bincount(rows[:m][loops], minlength=n_verts) > 0
+    op.data = np.repeat(lamb * inv, per_row) * is_edge + (1.0 - lamb) * is_diag
     return op, bool(np.all(edges_per_row == count) and np.all(count > 0))
+
+
+def _step_without_repeats(
+    n_verts: int, faces: np.ndarray, lamb: float
+) -> tuple[sp.csr_matrix, bool] | None:
+    """:func:`umbrella_operator`'s step matrix by one sort, or ``None`` if an edge repeats.
+
+    Each directed edge ``(i, j)`` and each diagonal entry ``(i, i)`` becomes the key
+    ``i * V + j`` (uint32 while ``V^2 < 2^32``); sorted, they are the CSR entries in row-major
+    order with sorted columns. When no key repeats (no directed edge twice, no loop ``(i,
+    i)``: every marching-cubes mesh) each row holds its distinct out-edges plus the diagonal,
+    and the values are ``lamb / count`` off the diagonal and ``1 - lamb`` on it: the same
+    matrix, array for array, as the general path, in half the time. Otherwise ``None``.
+    """
+    if faces.size and (faces.min() < 0 or faces.max() >= n_verts):
+        return None  # the general path reports it
+    key_t = np.uint32 if n_verts * n_verts < 2**32 else np.uint64
+    m = 3 * len(faces)
+    keys = np.empty(m + n_verts, dtype=key_t)
+    edge_keys = keys[:m].reshape(3, -1)
+    ft = faces.T.astype(key_t)
+    np.multiply(ft, key_t(n_verts), out=edge_keys)  # row * V ...
+    for k in range(3):
+        edge_keys[k] += ft[(k + 1) % 3]  # ... + col, for (f0, f1), (f1, f2), (f2, f0)
+    keys[m:] = np.arange(n_verts, dtype=key_t) * key_t(n_verts + 1)
+    keys.sort()
+    if np.any(keys[1:] == keys[:-1]):
+        return None
+    rows = keys // key_t(n_verts)
+    cols = keys - rows * key_t(n_verts)
+    indptr = np.empty(n_verts + 1, dtype=np.int32)
+    indptr[0] = 0
+    indptr[1:n_verts] = np.flatnonzero(rows[1:] != rows[:-1]) + 1  # every row has its (i, i)
+    indptr[n_verts] = len(keys)
+    per_row = np.diff(indptr)
+    count = per_row - 1  # out-edges of each vertex (none repeats)
+    with np.errstate(divide="ignore"):
+        inv = np.where(count > 0, 1.0 / count.astype(np.float64), 0.0)
+    data = np.repeat(lamb * inv, per_row)
+    data[cols == rows] = 1.0 - lamb
+    indices = cols.view(np.int32) if key_t is np.uint32 else cols.astype(np.int32)
+    op = sp.csr_matrix((data, indices, indptr), shape=(n_verts, n_verts))
+    op.has_sorted_indices = True
+    return op, bool(np.all(count > 0))
+
+
+class SmoothingOperator:
+    """One mesh connectivity's smoothing step, built once and applied to any vertex positions.
+
+    The pipeline smooths every garment twice with the same faces (after marching cubes and
+    after posing); :func:`laplacian_smooth` keeps the last few operators it built (keyed by
+    the faces array, checked against its content) and reuses them, or takes one explicitly.
+
+    Attributes:
+        n_verts: ``V``.
+        lamb: the diffusion speed the step was built for.
+        step: ``(V, V)`` csr ``(1 - lamb) I + lamb L`` (:func:`umbrella_operator`).
+        stochastic: ``L``'s rows sum to one (the fast path of :func:`laplacian_smooth`).
+        faces_t: ``(3, F)`` intp, the faces transposed (C-contiguous).
+    """
+
+    def __init__(self, n_verts: int, faces: np.ndarray, lamb: float = 0.5) -> None:
+        f = np.asarray(faces)
+        self.n_verts = int(n_verts)
+        self.lamb = float(lamb)
+        self.step, self.stochastic = umbrella_operator(self.n_verts, f, self.lamb)
+        self.faces_t = np.ascontiguousarray(f.T, dtype=np.intp)
+        self._torch: torch.Tensor | None = None
+
+    def matches(self, n_verts: int, faces: np.ndarray, lamb: float) -> bool:
+        """Whether this operator is the one of ``(n_verts, faces, lamb)`` (compares content)."""
+        f = np.asarray(faces)
+        return (self.n_verts == n_verts and self.lamb == lamb and f.shape[::-1] ==
+                self.faces_t.shape and bool(np.array_equal(self.faces_t, f.T)))
+
+    def apply(self, verts: np.ndarray, times: int = 1) -> np.ndarray:
+        """``step^times @ verts`` for ``(V, 3)`` float64 ``verts`` (a new array).
+
+        A torch CSR product (multithreaded where torch is); it equals scipy's ``step @ v``
+        to rounding (a few 1e-16: the order of the sums differs).
+        """
+        if self._torch is None:
+            s = self.step
+            with warnings.catch_warnings():
+                warnings.filterwarnings("ignore", message=".*[Ss]parse CSR tensor support")
+                self._torch = torch.sparse_csr_tensor(
+                    torch.from_numpy(s.indptr), torch.from_numpy(s.indices),
+                    torch.from_numpy(s.data), s.shape, check_invariants=False,
+                )
+        copy = True if times == 0 else None  # never hand back the caller's array
+        x = torch.from_numpy(np.array(verts, dtype=np.float64, order="C", copy=copy))
+        for _ in range(times):
+            x = self._torch @ x
+        return x.numpy()
+
+
+_OPERATORS: list[tuple[weakref.ref, SmoothingOperator]] = []
+_OPERATORS_KEPT = 2
+
+
+def smoothing_operator(n_verts: int, faces: np.ndarray, lamb: float = 0.5) -> SmoothingOperator:
+    """The :class:`SmoothingOperator` of a mesh, reused if one of the last few calls built it.
+
+    A hit needs the very same faces array (held weakly) with unchanged content (compared).
+    """
+    lamb = float(lamb)
+    if isinstance(faces, np.ndarray):
+        for ref, op in _OPERATORS:
+            if ref() is faces and op.matches(n_verts, faces, lamb):
+                return op
+    op = SmoothingOperator(n_verts, faces, lamb)
+    if isinstance(faces, np.ndarray):
+        _OPERATORS[:] = [e for e in _OPERATORS if e[0]() is not None][-(_OPERATORS_KEPT - 1):]
+        _OPERATORS.append((weakref.ref(faces), op))
+    return op
 
 
 def laplacian_smooth(
@@ -280,6 +556,7 @@ def laplacian_smooth(
     iterations: int = 10,
     volume_constraint: bool = True,
     nan_fallback: bool = False,
+    operator: SmoothingOperator | None = None,
 ) -> np.ndarray:
     """``trimesh.smoothing.filter_laplacian`` (explicit, umbrella weights), fast.
 
@@ -296,6 +573,10 @@ def laplacian_smooth(
     for the last. Otherwise every iteration is rescaled, as trimesh does. Isolated vertices
     (an empty row of ``L``) move towards the origin by ``1 - lamb`` per step, as in trimesh.
 
+    The step matrix is built once per connectivity (:func:`smoothing_operator`: smoothing the
+    same faces array again, e.g. after posing, reuses it) and applied with torch's CSR product,
+    which sums in another order than scipy's: results agree with it to a few 1e-16.
+
     Args:
         verts: ``(V, 3)`` vertices.
         faces: ``(F, 3)`` int triangles.
@@ -304,6 +585,8 @@ def laplacian_smooth(
         volume_constraint: rescale to the initial volume (trimesh's default True).
         nan_fallback: return the input unchanged when the result holds NaN (what the release
             does after meshing: ``if not np.isnan(smooth.vertices).any()``).
+        operator: the :class:`SmoothingOperator` of ``(len(verts), faces, lamb)``, if the
+            caller has it (not checked against ``faces`` beyond its size).
 
     Returns:
         ``(V, 3)`` float64 smoothed vertices (NaN where trimesh gives NaN: a volume ratio that
@@ -319,22 +602,26 @@ def laplacian_smooth(
         raise ValueError(f"iterations: expected an int >= 0, got {iterations!r}")
     if len(f) == 0 or iterations == 0:
         return v0.copy()
-    # one step v <- v + lamb (L v - v) as a single matrix (1 - lamb) I + lamb L
-    step, stochastic = umbrella_operator(len(v0), f, lamb)
-    faces_t = np.ascontiguousarray(f.T, dtype=np.intp)
+    if operator is None:
+        operator = smoothing_operator(len(v0), faces if isinstance(faces, np.ndarray) else f,
+                                      lamb)
+    elif (operator.n_verts, operator.lamb, operator.faces_t.shape) != (len(v0), lamb, f.T.shape):
+        raise ValueError("operator: built for another mesh or lamb")
+    faces_t = operator.faces_t
     v = v0
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         if volume_constraint:
             vol_ini, center = _volume_centroid(v0, faces_t)
-        if not volume_constraint or stochastic:
-            for _ in range(int(iterations)):
-                v = step @ v
+        if not volume_constraint or operator.stochastic:
+            v = operator.apply(v0, int(iterations))
             if volume_constraint:
                 scale = _volume_scale(vol_ini, _signed_volume(v, faces_t))
-                v = (v - center) * scale + center
+                v -= center
+                v *= scale
+                v += center
         else:
             for _ in range(int(iterations)):
-                v = step @ v
+                v = operator.apply(v)
                 scale = _volume_scale(vol_ini, _signed_volume(v, faces_t))
                 v = (v - center) * scale + center
     if nan_fallback and np.isnan(v).any():

@@ -38,15 +38,15 @@ class ReconConfig:
 
     Attributes:
         field: ``narrow_band`` (exact, fast) or ``dense`` (the release's algorithm).
-        lipschitz: Lipschitz bound the narrow band prunes with (DESIGN.md: the learned
-            fields needed <= 0.46; keep headroom).
+        lipschitz: Lipschitz bound the narrow band prunes with; ``None`` takes the cloth
+            model's per-garment bound (SMPLicit: 0.6; sheet decoders: measured at fit time).
         resolution: grid resolution for every garment, or ``None`` for each garment's own
             (128, shoes 64).
         smooth: Laplacian smoothing after meshing and after posing (release: on).
     """
 
     field: Literal["narrow_band", "dense"] = "narrow_band"
-    lipschitz: float = 1.0
+    lipschitz: float | None = None
     resolution: int | None = None
     smooth: bool = True
 
@@ -153,7 +153,8 @@ def decode_garment(
             volume = dense_field(folded, grid)
             evaluated = res**3
         else:
-            nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=config.lipschitz)
+            lip = config.lipschitz if config.lipschitz is not None else assets.lipschitz(garment)
+            nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=lip)
             volume, evaluated = nb.volume, nb.evaluated
         if garment == "pants" and assets.crotch_gap:
             apply_crotch_gap(volume, cfg.iso)
@@ -161,7 +162,7 @@ def decode_garment(
         verts, faces = extract_mesh(volume, grid, cfg.iso)
     if config.smooth and len(faces):
         with timer("smoothing"):
-            verts = laplacian_smooth(verts, faces, lamb=0.5)
+            verts = laplacian_smooth(verts, faces, lamb=0.5, nan_fallback=True)
     if garment == "shoes" and len(faces):
         rv, rf = mirror_x(verts, faces)
         verts = np.concatenate([verts, rv])
@@ -214,7 +215,7 @@ def reconstruct(
             pv = pose_garment(cv, canon[kind], target, corr)
         if config.smooth and len(cf):
             with timer("smoothing"):
-                pv = laplacian_smooth(pv, cf, lamb=0.5)
+                pv = laplacian_smooth(pv, cf, lamb=0.5, nan_fallback=True)
         results[g] = GarmentResult((cv, cf), (pv, cf), evaluated, total)
     body_mesh = (target.verts[0].detach().double().numpy(), body_model.faces)
     timings = dict(timer.t)

@@ -33,7 +33,10 @@ def _tree(body: CanonicalBody) -> cKDTree:
     hit = _TREES.get(key)
     if hit is not None and hit[0] is body:
         return hit[1]
-    tree = cKDTree(body.verts.detach().cpu().numpy()[body.surface_index].astype(np.float64))
+    # sliding-midpoint tree, 32 points a leaf: builds in half the time of the default
+    # (median, 16) and queries as fast; the nearest vertex is the same in any tree
+    tree = cKDTree(body.verts.detach().cpu().numpy()[body.surface_index].astype(np.float64),
+                   leafsize=32, balanced_tree=False)
     if len(_TREES) > 16:
         _TREES.clear()
     _TREES[key] = (body, tree)
@@ -89,20 +92,61 @@ def repose_points(
     """
     if points.shape[0] == 0:
         return points.clone()
-    uniq, inv = torch.unique(corr, return_inverse=True)
-    Tc = canonical_transforms[uniq].double()
-    Tt = target_transforms[uniq].double()
+    out = _repose(
+        points.detach().cpu().double().numpy(), corr.detach().cpu().numpy(),
+        canonical_transforms, canonical_offsets, target_transforms, target_offsets,
+    )
+    return torch.from_numpy(out).to(points.dtype)
+
+
+def _repose(
+    points: np.ndarray,
+    corr: np.ndarray,
+    canonical_transforms: Tensor,
+    canonical_offsets: Tensor | None,
+    target_transforms: Tensor,
+    target_offsets: Tensor | None,
+) -> np.ndarray:
+    """:func:`repose_points` on ``(N, 3)`` float64 numpy points (non-empty); float64 out.
+
+    Per distinct body vertex (float64): the affine map ``x -> R x + b`` with ``M = T_t
+    T_c^-1``, ``R = M[:3, :3]``, ``b = T_t[:3, :3] (o_t - o_c) + M[:3, 3]``; per point
+    ``((R0 x + R1 y) + R2 z) + b`` per coordinate, the order of torch's batched ``R @ p + b``
+    (the previous implementation; it agrees with it to the last bit on the benchmark's
+    garments), with one gather per point instead of a ``(N, 3, 3)`` one and no sort.
+    """
+    n_body = canonical_transforms.shape[0]
+    used = np.zeros(n_body, dtype=bool)
+    used[corr] = True
+    uniq = np.flatnonzero(used)  # == torch.unique(corr), sorted
+    slot = np.empty(n_body, dtype=np.intp)
+    slot[uniq] = np.arange(len(uniq))
+    inv = slot[corr]
+    u = torch.from_numpy(uniq).to(canonical_transforms.device)
+    Tc = canonical_transforms[u].double()
+    Tt = target_transforms[u].double()
     M = Tt @ torch.linalg.inv(Tc)
     d = torch.zeros(len(uniq), 3, dtype=torch.float64)
     if target_offsets is not None:
-        d = d + target_offsets[uniq].double()
+        d = d + target_offsets[u].double()
     if canonical_offsets is not None:
-        d = d - canonical_offsets[uniq].double()
+        d = d - canonical_offsets[u].double()
     b = (Tt[:, :3, :3] @ d[..., None])[..., 0] + M[:, :3, 3]
-    R = M[:, :3, :3]
-    p = points.double()
-    out = (R[inv] @ p[..., None])[..., 0] + b[inv]
-    return out.to(points.dtype)
+    affine = torch.cat([M[:, :3, :3], b[:, :, None]], dim=2).cpu().numpy()  # (K, 3, 4)
+    # one gather of the 12 coefficients per point, row by row: (12, N) contiguous
+    coef = np.take(np.ascontiguousarray(affine.reshape(-1, 12).T), inv, axis=1)
+    xyz = np.ascontiguousarray(points.T)
+    out = np.empty_like(xyz)
+    tmp = np.empty(len(points))
+    for c in range(3):
+        o = out[c]
+        np.multiply(coef[4 * c], xyz[0], out=o)
+        np.multiply(coef[4 * c + 1], xyz[1], out=tmp)
+        o += tmp
+        np.multiply(coef[4 * c + 2], xyz[2], out=tmp)
+        o += tmp
+        o += coef[4 * c + 3]
+    return np.ascontiguousarray(out.T)
 
 
 def pose_garment(
@@ -122,14 +166,16 @@ def pose_garment(
     Returns:
         ``(N, 3)`` float64 posed vertices.
     """
+    v = np.asarray(verts, dtype=np.float64)
     if corr is None:
-        corr = nearest_body_vertices(verts, canonical)
-    out = repose_points(
-        torch.as_tensor(verts, dtype=torch.float64),
-        torch.as_tensor(corr),
+        corr = nearest_body_vertices(v, canonical)
+    if len(v) == 0:
+        return v.copy()
+    return _repose(
+        v,
+        np.asarray(corr),
         canonical.vertex_transforms,
         canonical.pose_offsets,
         target.vertex_transforms[0],
         None if target.pose_offsets is None else target.pose_offsets[0],
     )
-    return out.numpy()
