@@ -419,3 +419,15 @@ def test_load_smplicit_anchors_refuses_code(tmp_path: Path) -> None:
     with pytest.raises(UnsafePickleError, match="system"):
         load_smplicit_anchors(tmp_path, "uppercloth")
     assert not marker.exists()
+
+
+def test_folded_values_do_not_depend_on_batching():
+    """A point's value is bit-identical whatever batch it is evaluated in (the narrow band
+    relies on it to reproduce the dense grid exactly)."""
+    torch.manual_seed(3)
+    dec = ClothDecoder(6, 12, 500)
+    folded = fold_decoder(dec, torch.randn(6), torch.randn(12), torch.randn(500, 3) * 0.3)
+    pts = torch.randn(6000, 3) * 0.3
+    full = folded(pts)
+    for start, size in [(0, 1), (5, 7), (11, 67), (100, 101), (0, 4097), (1234, 4321)]:
+        assert torch.equal(folded(pts[start : start + size]), full[start : start + size])

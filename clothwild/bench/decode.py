@@ -152,20 +152,29 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         body = canon[cfg.canonical_pose]
         out = reference_garment(assets.decoder(g), g, assets.anchor_index(g), body, target,
                                 *codes[g], resolution=config.resolution, timings=ref_t)
-        # the narrow band against the dense volume of the same network, same grid
+        # (1) the narrow band against the dense grid of the same (folded) network: the
+        # narrow band must not change the answer; (2) the folded network's mesh against
+        # the release's (plain network, 3K-wide offsets): float32 rounding only
         from clothwild.cloth.config import anchor_points
         from clothwild.cloth.decoder import fold_decoder
+        from clothwild.recon.grid import dense_field
 
         anchors = anchor_points(body, assets.anchor_index(g))
         folded = fold_decoder(assets.decoder(g), *codes[g], anchors)
         b_min, b_max = garment_box(g, body)
         grid = GridSpec(tuple(b_min), tuple(b_max), config.resolution)
+        spacing = np.asarray(grid.spacing)
         nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=assets.lipschitz(g))
-        ok, dev = _mesh_match(extract_mesh(nb.volume, grid, cfg.iso), out["canonical"],
-                              np.asarray(grid.spacing))
-        matches[g] = {"same_faces": ok, "max_vertex_dev_spacing": dev}
+        nb_mesh = extract_mesh(nb.volume, grid, cfg.iso)
+        dense_mesh = extract_mesh(dense_field(folded, grid), grid, cfg.iso)
+        ok, dev = _mesh_match(nb_mesh, dense_mesh, spacing)
+        ok_ref, dev_ref = _mesh_match(dense_mesh, out["canonical"], spacing)
+        matches[g] = {"same_faces": ok, "max_vertex_dev_spacing": dev,
+                      "folded_vs_release_same_faces": ok_ref,
+                      "folded_vs_release_max_dev_spacing": dev_ref}
         report(f"  {g:11s} narrow band == dense: faces {'equal' if ok else 'DIFFER'}, "
-               f"max vertex deviation {dev:.2e} x spacing")
+               f"max vertex deviation {dev:.2e} x spacing; folded vs release network: "
+               f"faces {'equal' if ok_ref else 'DIFFER'}, {dev_ref:.2e} x spacing")
     reference_s = sum(ref_t.values())
     report(f"reference: {reference_s:.1f} s")
     for k, v in ref_t.items():

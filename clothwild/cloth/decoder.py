@@ -473,6 +473,10 @@ def encode_offsets(points: Tensor, anchors: Tensor) -> Tensor:
     return (points[:, :, None, :] - anchors[:, None, :, :]).reshape(b, n, 3 * k)
 
 
+#: Calls are padded to a multiple of this many rows (see :meth:`FoldedDecoder.forward`).
+_ROW_BLOCK = 64
+
+
 class FoldedDecoder(nn.Module):
     """One garment's decoder folded for one body: canonical points -> distances.
 
@@ -539,11 +543,19 @@ class FoldedDecoder(nn.Module):
         w_last, b_last = layers[-1]
         hidden = layers[:-1]
         n = points.shape[0]
+        pts = points.to(device=w_last.device, dtype=w_last.dtype)
+        if n % _ROW_BLOCK:
+            # BLAS handles a matrix's last rows with other kernels when their count is not a
+            # multiple of its block, and their rounding differs in the last bit: pad every
+            # call to whole blocks so that a point's value never depends on how the points
+            # were batched (the narrow band then reproduces the dense grid bit for bit).
+            pad = pts.new_zeros(n + _ROW_BLOCK - n % _ROW_BLOCK, 3)
+            pad[:n] = pts
+            return self.forward(pad)[:n].clone()
         rows = max(1, min(n, self.chunk_size))
         width = max(w.shape[1] for w, _ in hidden)
         with torch.inference_mode():
             out = torch.empty(n, dtype=w_last.dtype, device=w_last.device)
-            pts = points.to(device=w_last.device, dtype=w_last.dtype)
             # Two ping-pong activation buffers, allocated once per call: allocating per chunk
             # page-faults ~25% of the time away on the CPU (freed blocks go back to the OS).
             flat = torch.empty(2, rows * width, dtype=w_last.dtype, device=w_last.device)
