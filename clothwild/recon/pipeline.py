@@ -12,6 +12,8 @@ from __future__ import annotations
 import logging
 import time
 from collections import defaultdict
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -96,20 +98,18 @@ class Reconstruction:
 
 
 class _Timer:
+    """Accumulates wall-clock seconds per stage: ``with timer("decode"): ...``."""
+
     def __init__(self) -> None:
         self.t: dict[str, float] = defaultdict(float)
 
-    def __call__(self, stage: str):  # noqa: ANN204
-        timer = self
-
-        class _Ctx:
-            def __enter__(self) -> None:
-                self.start = time.perf_counter()
-
-            def __exit__(self, *exc: object) -> None:
-                timer.t[stage] += time.perf_counter() - self.start
-
-        return _Ctx()
+    @contextmanager
+    def __call__(self, stage: str) -> Iterator[None]:
+        start = time.perf_counter()
+        try:
+            yield
+        finally:
+            self.t[stage] += time.perf_counter() - start
 
 
 def apply_crotch_gap(volume: np.ndarray, iso: float) -> None:
