@@ -73,8 +73,8 @@ def reconstruct_from_params(
         params: a :class:`ReconParams` or the path of a ``clothwild.params/1`` or
             Pose2Pose JSON file.
         out: folder to write ``body.obj``, one OBJ per garment and ``scene.glb`` into.
-        garments: garment names to add with zero codes (the mean garments) when the file
-            has none (a Pose2Pose JSON has none).
+        garments: garment names to add with zero codes (the mean garments) where the file
+            does not describe them (a Pose2Pose JSON describes none).
         gender: overrides the file's gender.
         smpl_dir: folder of the SMPL ``.pkl`` files (SMPL backend).
         smplicit_dir: folder of the SMPLicit checkpoints and cluster files.
@@ -93,8 +93,9 @@ def reconstruct_from_params(
     wanted: dict[Garment, GarmentParams] = {
         g: gp for g, gp in p.garments.items() if gp.exists
     }
-    if not p.garments and garments:
-        wanted = {check_garment(g): zero_garment(g) for g in garments}
+    for g in garments or []:  # mean garments for names the file does not describe
+        if check_garment(g) not in p.garments:
+            wanted[g] = zero_garment(g)
     model = load_body_model(body_p.backend, body_p.gender, smpl_dir)
     shape = BodyShape(body_p.gender, body_p.betas)
     model.rest(shape)  # validates the shape before any work
