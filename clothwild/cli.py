@@ -25,8 +25,8 @@ def _build_parser() -> argparse.ArgumentParser:
     r.add_argument("params", help="clothwild.params/1 JSON or the release's Pose2Pose JSON")
     r.add_argument("-o", "--out", required=True, help="output folder")
     r.add_argument("--garments", default=None,
-                   help="comma-separated garments with mean codes when the file has none "
-                        "(e.g. uppercloth,pants,shoes)")
+                   help="comma-separated garments to add with mean codes where the file "
+                        "does not describe them (e.g. uppercloth,pants,shoes)")
     r.add_argument("--gender", choices=["male", "female", "neutral"], default=None)
     r.add_argument("--smpl-dir", default=None, help="folder of SMPL_{NEUTRAL,MALE,FEMALE}.pkl")
     r.add_argument("--smplicit-dir", default=None,
