@@ -17,3 +17,7 @@ class UnsafePickleError(AssetError):
 
 class ParamsError(ClothwildError, ValueError):
     """A parameter file (``params.json``, Pose2Pose JSON) is malformed."""
+
+
+class ImageError(ClothwildError, ValueError):
+    """An image (file, bytes or array) is unreadable, corrupt, too large or of the wrong shape."""
