@@ -1,0 +1,63 @@
+"""Determinism and interrupted runs: byte-identical outputs, no partial files."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from fakes import write_fake_smpl_pkl, write_fake_smplicit_folder
+
+from clothwild.cli import main
+
+P2P = {"smpl_param": {"pose": [0.1] * 72, "shape": [0.0] * 10, "trans": [0.0, 0.0, 2.0]},
+       "cam_param": {"focal": [5000.0, 5000.0], "princpt": [96.0, 128.0]}}
+
+
+@pytest.fixture(scope="module")
+def dirs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("robust")
+    write_fake_smpl_pkl(root / "smpl" / "SMPL_NEUTRAL.pkl", num_verts=600, seed=2)
+    write_fake_smplicit_folder(root / "smplicit", num_vertices=600)
+    (root / "p2p.json").write_text(json.dumps(P2P))
+    return root
+
+
+def _argv(dirs: Path, out: Path, resolution: int) -> list[str]:
+    return ["reconstruct-params", str(dirs / "p2p.json"), "-o", str(out),
+            "--smpl-dir", str(dirs / "smpl"), "--smplicit-dir", str(dirs / "smplicit"),
+            "--garments", "uppercloth,pants,shoes", "--resolution", str(resolution)]
+
+
+def test_same_input_gives_byte_identical_files(dirs, tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    assert main(_argv(dirs, a, 20)) == 0
+    assert main(_argv(dirs, b, 20)) == 0
+    names = sorted(p.name for p in a.iterdir())
+    assert names == sorted(p.name for p in b.iterdir())
+    for n in names:
+        assert (a / n).read_bytes() == (b / n).read_bytes(), n
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_interrupted_run_leaves_no_partial_file(dirs, tmp_path, sig):
+    out = tmp_path / "out"
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    # the dense reference grid at 160^3 takes far longer than the 3 s before the signal
+    argv = [*_argv(dirs, out, 160), "--dense"]
+    proc = subprocess.Popen([sys.executable, "-m", "clothwild", *argv],
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    time.sleep(3.0)
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err.decode()
+    assert b"interrupted" in err
+    leftovers = [p.name for p in out.glob(".*.tmp")] if out.exists() else []
+    assert leftovers == []
+    for f in out.glob("*.obj") if out.exists() else []:
+        assert f.read_bytes().startswith(b"# clothwild\n")
