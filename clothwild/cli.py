@@ -35,6 +35,8 @@ def _build_parser() -> argparse.ArgumentParser:
     r.add_argument("--dense", action="store_true",
                    help="use the release's dense grid algorithm (slow reference)")
     r.add_argument("--resolution", type=int, default=None, help="grid resolution override")
+    r.add_argument("--fast", action="store_true",
+                   help="bfloat16 decoder (about 2x faster; meshes move by a few mm)")
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
     b.add_argument("name", choices=["decode"])
@@ -56,7 +58,7 @@ def _run_reconstruct(args: argparse.Namespace) -> int:
     if args.resolution is not None and args.resolution < 8:
         raise ValueError(f"--resolution must be at least 8, got {args.resolution}")
     config = ReconConfig(field="dense" if args.dense else "narrow_band",
-                         resolution=args.resolution)
+                         resolution=args.resolution, precision="bf16" if args.fast else "fp32")
     recon = reconstruct_from_params(
         args.params, args.out, garments=garments, gender=args.gender,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,

@@ -103,3 +103,18 @@ def test_dense_and_narrow_band_configs_agree(assets_dirs, tmp_path):
     (av, af), (bv, bf) = a.garments["uppercloth"].posed, b.garments["uppercloth"].posed
     assert np.array_equal(af, bf)
     assert np.allclose(av, bv, atol=1e-6)
+
+
+def test_bf16_fast_mode_stays_close(assets_dirs, tmp_path):
+    from scipy.spatial import cKDTree
+
+    smpl_dir, smplicit_dir = assets_dirs
+    params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(2))
+    kw = dict(garments=["pants"], smpl_dir=smpl_dir, smplicit_dir=smplicit_dir)
+    a = clothwild.reconstruct_from_params(
+        params, config=ReconConfig(resolution=24, lipschitz=1.0), **kw)
+    b = clothwild.reconstruct_from_params(
+        params, config=ReconConfig(resolution=24, lipschitz=1.0, precision="bf16"), **kw)
+    va, vb = a.garments["pants"].posed[0], b.garments["pants"].posed[0]
+    assert len(vb) > 0
+    assert cKDTree(va).query(vb)[0].max() < 0.005  # within 5 mm of the exact mesh

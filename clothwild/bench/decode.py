@@ -129,12 +129,34 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
                f"({100 * evaluated[g] / grid_pts[g]:.2f}%), "
                f"{len(recon.garments[g].posed[0])} vertices")
 
+    # the opt-in bf16 fast mode, reported separately, with its distance to the fp32 meshes
+    from scipy.spatial import cKDTree
+
+    fast_cfg = ReconConfig(resolution=config.resolution, precision="bf16")
+    fast_runs = []
+    for _ in range(max(1, config.repeats)):
+        if hasattr(model, "_cache"):
+            model._cache.clear()
+        s = time.perf_counter()
+        fast = reconstruct(model, shape, rotations, codes, assets, config=fast_cfg)
+        fast_runs.append(time.perf_counter() - s)
+    fast_s = min(fast_runs)
+    dev_mm = {}
+    for g in BENCH_GARMENTS:
+        a, b = recon.garments[g].posed[0], fast.garments[g].posed[0]
+        if len(a) and len(b):
+            d = np.concatenate([cKDTree(b).query(a)[0], cKDTree(a).query(b)[0]]) * 1000
+            dev_mm[g] = {"mean": round(float(d.mean()), 3), "max": round(float(d.max()), 2)}
+    report(f"ours, bf16 fast mode: {fast_s:.3f} s; distance to the fp32 meshes (mm): "
+           + ", ".join(f"{g} mean {v['mean']} max {v['max']}" for g, v in dev_mm.items()))
+
     result: dict[str, object] = {
         "bench": "decode", "resolution": config.resolution, "garments": list(BENCH_GARMENTS),
         "decoders": "sheet-fitted (official architecture)", "ours_s": round(ours_s, 4),
         "stages": stages, "evaluated_fraction": {
             g: round(evaluated[g] / grid_pts[g], 5) for g in BENCH_GARMENTS},
         "threads": config.threads, "machine": platform.processor() or platform.machine(),
+        "ours_bf16_s": round(fast_s, 4), "bf16_vs_fp32_mm": dev_mm,
     }
     if not config.reference:
         return result

@@ -540,10 +540,12 @@ class FoldedDecoder(nn.Module):
         if points.ndim != 2 or points.shape[1] != 3:
             raise ValueError(f"points must be (N, 3), got {tuple(points.shape)}")
         layers = self._layers()
-        w_last, b_last = layers[-1]
-        hidden = layers[:-1]
+        (w_first, b_first), w_last, b_last = layers[0], *layers[-1]
+        hidden = layers[1:-1]
         n = points.shape[0]
-        pts = points.to(device=w_last.device, dtype=w_last.dtype)
+        # the first (3 -> 128) layer always runs in float32: coordinates would lose
+        # millimetres in bfloat16
+        pts = points.to(device=w_last.device, dtype=torch.float32)
         if n % _ROW_BLOCK:
             # BLAS handles a matrix's last rows with other kernels when their count is not a
             # multiple of its block, and their rounding differs in the last bit: pad every
@@ -554,21 +556,29 @@ class FoldedDecoder(nn.Module):
             return self.forward(pad)[:n].clone()
         rows = max(1, min(n, self.chunk_size))
         width = max(w.shape[1] for w, _ in hidden)
+        dtype = w_last.dtype
         with torch.inference_mode():
-            out = torch.empty(n, dtype=w_last.dtype, device=w_last.device)
+            out = torch.empty(n, dtype=dtype, device=w_last.device)
             # Two ping-pong activation buffers, allocated once per call: allocating per chunk
             # page-faults ~25% of the time away on the CPU (freed blocks go back to the OS).
-            flat = torch.empty(2, rows * width, dtype=w_last.dtype, device=w_last.device)
+            flat = torch.empty(2, rows * width, dtype=dtype, device=w_last.device)
+            first = torch.empty(rows, w_first.shape[1], dtype=torch.float32,
+                                device=w_last.device)
             w_out = w_last[:, 0]
             for start in range(0, n, self.chunk_size):
                 x = pts[start : start + self.chunk_size]
                 m = x.shape[0]
+                y0 = first[:m]
+                torch.mm(x, w_first, out=y0)
+                x = y0.add_(b_first).relu_()
+                if dtype != torch.float32:
+                    x = x.to(dtype)
                 for i, (w, b) in enumerate(hidden):
                     y = flat[i % 2, : m * w.shape[1]].view(m, w.shape[1])
                     torch.mm(x, w, out=y)
                     x = y.add_(b).relu_()
                 torch.addmv(b_last, x, w_out, out=out[start : start + m])
-        return out
+        return out if dtype == torch.float32 else out.float()
 
 
 @torch.no_grad()
@@ -579,6 +589,7 @@ def fold_decoder(
     anchors: Tensor,
     *,
     chunk_size: int = _DEFAULT_CHUNK,
+    precision: str = "fp32",
 ) -> FoldedDecoder:
     """Fold a decoder, one garment's latents and the anchor vertices into a 3->1 MLP.
 
@@ -592,6 +603,10 @@ def fold_decoder(
         anchors: ``(K, 3)`` anchor vertex positions on the canonical body, in the order
             of the decoder's query input.
         chunk_size: Rows per matmul in :meth:`FoldedDecoder.forward`.
+        precision: ``fp32`` (exact, the default) or ``bf16``: an opt-in fast mode that runs
+            every layer after the first in bfloat16 (about 2.4x faster on CPUs with bf16
+            matmul units; values move by up to a few tenths of a millimetre, so meshes are
+            no longer the release's). Outputs are float32 either way.
 
     Returns:
         A :class:`FoldedDecoder` with ``folded(points (N, 3)) == decoder(z_cut[None],
@@ -637,5 +652,13 @@ def fold_decoder(
         w, b = eff(layer)
         weights.append(w)
         biases.append(b)
+    if precision not in ("fp32", "bf16"):
+        raise ValueError(f"precision must be 'fp32' or 'bf16', got {precision!r}")
     dtype = decoder.fc0.bias.dtype
-    return FoldedDecoder([w.to(dtype) for w in weights], [b.to(dtype) for b in biases], chunk_size)
+    folded = FoldedDecoder([w.to(dtype) for w in weights], [b.to(dtype) for b in biases],
+                           chunk_size)
+    if precision == "bf16":  # opt-in fast mode: every layer but the first in bfloat16
+        for i in range(1, 7):
+            setattr(folded, f"w{i}", getattr(folded, f"w{i}").to(torch.bfloat16))
+            setattr(folded, f"b{i}", getattr(folded, f"b{i}").to(torch.bfloat16))
+    return folded

@@ -45,12 +45,16 @@ class ReconConfig:
         resolution: grid resolution for every garment, or ``None`` for each garment's own
             (128, shoes 64).
         smooth: Laplacian smoothing after meshing and after posing (release: on).
+        precision: ``fp32`` (exact, default) or ``bf16``, an opt-in fast mode for the
+            decoder's hidden layers (~2.4x faster decoding; vertices move by up to a few
+            millimetres, so the meshes are no longer the release's).
     """
 
     field: Literal["narrow_band", "dense"] = "narrow_band"
     lipschitz: float | None = None
     resolution: int | None = None
     smooth: bool = True
+    precision: Literal["fp32", "bf16"] = "fp32"
 
 
 @dataclass
@@ -146,7 +150,8 @@ def decode_garment(
     res = config.resolution or cfg.resolution
     with timer("decode"):
         anchors = anchor_points(body, assets.anchor_index(garment))
-        folded = fold_decoder(assets.decoder(garment), z_cut.float(), z_style.float(), anchors)
+        folded = fold_decoder(assets.decoder(garment), z_cut.float(), z_style.float(), anchors,
+                              precision=config.precision)
         b_min, b_max = garment_box(garment, body)
         grid = GridSpec(tuple(b_min), tuple(b_max), res)
         if config.field == "dense":
