@@ -48,11 +48,12 @@ def test_same_input_gives_byte_identical_files(dirs, tmp_path):
 def test_interrupted_run_leaves_no_partial_file(dirs, tmp_path, sig):
     out = tmp_path / "out"
     env = dict(os.environ, PYTHONUNBUFFERED="1")
-    # the dense reference grid at 160^3 takes far longer than the 3 s before the signal
+    # the dense reference grid at 160^3 takes far longer (>30 s) than the 5 s before the
+    # signal, which leave time for the interpreter and torch to start on a slow machine
     argv = [*_argv(dirs, out, 160), "--dense"]
     proc = subprocess.Popen([sys.executable, "-m", "clothwild", *argv],
                             env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    time.sleep(3.0)
+    time.sleep(5.0)
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err.decode()
