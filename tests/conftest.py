@@ -1,9 +1,10 @@
-"""Shared fixtures: one Anny model and one fake SMPL model per test session."""
+"""Shared fixtures: one Anny model, one fake SMPL model and one folder of fake release
+files (SMPL + SMPLicit, official layouts) per test session."""
 
 from __future__ import annotations
 
 import pytest
-from fakes import write_fake_smpl_pkl
+from fakes import write_fake_smpl_pkl, write_fake_smplicit_folder
 
 from clothwild.body.anny import AnnyBody
 from clothwild.body.smpl import SMPLBody
@@ -21,3 +22,13 @@ def smpl_body(tmp_path_factory: pytest.TempPathFactory) -> SMPLBody:
     path = tmp_path_factory.mktemp("smpl_fixture") / "SMPL_NEUTRAL.pkl"
     write_fake_smpl_pkl(path, gender="neutral", num_verts=300, seed=0)
     return SMPLBody.from_file(path, "neutral")
+
+
+@pytest.fixture(scope="session")
+def release_dirs(tmp_path_factory: pytest.TempPathFactory):
+    """``root`` with ``root/smpl/SMPL_NEUTRAL.pkl`` (600 vertices) and ``root/smplicit/``
+    (hand-built slab decoders and cluster files in the official layout)."""
+    root = tmp_path_factory.mktemp("release")
+    write_fake_smpl_pkl(root / "smpl" / "SMPL_NEUTRAL.pkl", num_verts=600, seed=1)
+    write_fake_smplicit_folder(root / "smplicit", num_vertices=600)
+    return root

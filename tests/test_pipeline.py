@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 import torch
 import trimesh
-from fakes import write_fake_smpl_pkl, write_fake_smplicit_folder
 
 import clothwild
 from clothwild.body.smpl import SMPLBody
@@ -19,11 +18,8 @@ from clothwild.recon.reference import reference_garment
 
 
 @pytest.fixture(scope="module")
-def assets_dirs(tmp_path_factory):
-    root = tmp_path_factory.mktemp("assets")
-    write_fake_smpl_pkl(root / "smpl" / "SMPL_NEUTRAL.pkl", num_verts=600, seed=3)
-    write_fake_smplicit_folder(root / "smplicit", num_vertices=600)
-    return root / "smpl", root / "smplicit"
+def assets_dirs(release_dirs):
+    return release_dirs / "smpl", release_dirs / "smplicit"
 
 
 def _pose2pose(path, rng):

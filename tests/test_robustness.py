@@ -11,7 +11,6 @@ import time
 from pathlib import Path
 
 import pytest
-from fakes import write_fake_smpl_pkl, write_fake_smplicit_folder
 
 from clothwild.cli import main
 
@@ -20,10 +19,10 @@ P2P = {"smpl_param": {"pose": [0.1] * 72, "shape": [0.0] * 10, "trans": [0.0, 0.
 
 
 @pytest.fixture(scope="module")
-def dirs(tmp_path_factory):
-    root = tmp_path_factory.mktemp("robust")
-    write_fake_smpl_pkl(root / "smpl" / "SMPL_NEUTRAL.pkl", num_verts=600, seed=2)
-    write_fake_smplicit_folder(root / "smplicit", num_vertices=600)
+def dirs(release_dirs, tmp_path_factory):
+    root = tmp_path_factory.mktemp("p2p")
+    for name in ("smpl", "smplicit"):
+        (root / name).symlink_to(release_dirs / name)
     (root / "p2p.json").write_text(json.dumps(P2P))
     return root
 

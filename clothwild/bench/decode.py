@@ -89,7 +89,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     from clothwild.cloth.sheets import FitConfig
     from clothwild.recon.grid import GridSpec, narrow_band_field
     from clothwild.recon.mesh import extract_mesh
-    from clothwild.recon.pipeline import ReconConfig, reconstruct
+    from clothwild.recon.pipeline import ReconConfig, Reconstruction, reconstruct
     from clothwild.recon.reference import reference_garment
 
     torch.set_num_threads(config.threads)
@@ -106,17 +106,22 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     rotations = bench_pose(model)
     codes = {g: (torch.zeros(garment_config(g).n_z_cut), torch.zeros(garment_config(g).n_z_style))
              for g in BENCH_GARMENTS}
-    rc = ReconConfig(resolution=config.resolution)
 
-    # ours, best of N, body shape cache cleared so the body is rebuilt each time
-    runs = []
-    for _ in range(max(1, config.repeats)):
-        if hasattr(model, "_cache"):
-            model._cache.clear()
-        s = time.perf_counter()
-        recon = reconstruct(model, shape, rotations, codes, assets, config=rc)
-        runs.append((time.perf_counter() - s, recon))
-    ours_s, recon = min(runs, key=lambda r: r[0])
+    Run = tuple[float, Reconstruction]
+
+    def best_of(rc: ReconConfig) -> tuple[float, Reconstruction, list[Run]]:
+        """Best of N runs, the body's shape cache cleared so the body is rebuilt each time."""
+        runs = []
+        for _ in range(max(1, config.repeats)):
+            if hasattr(model, "_cache"):
+                model._cache.clear()
+            s = time.perf_counter()
+            out = reconstruct(model, shape, rotations, codes, assets, config=rc)
+            runs.append((time.perf_counter() - s, out))
+        best, out = min(runs, key=lambda r: r[0])
+        return best, out, runs
+
+    ours_s, recon, runs = best_of(ReconConfig(resolution=config.resolution))
     stages = {k: round(v, 4) for k, v in recon.timings.items() if k != "total"}
     evaluated = {g: r.evaluated for g, r in recon.garments.items()}
     grid_pts = {g: r.grid_points for g, r in recon.garments.items()}
@@ -132,15 +137,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     # the opt-in bf16 fast mode, reported separately, with its distance to the fp32 meshes
     from scipy.spatial import cKDTree
 
-    fast_cfg = ReconConfig(resolution=config.resolution, precision="bf16")
-    fast_runs = []
-    for _ in range(max(1, config.repeats)):
-        if hasattr(model, "_cache"):
-            model._cache.clear()
-        s = time.perf_counter()
-        fast = reconstruct(model, shape, rotations, codes, assets, config=fast_cfg)
-        fast_runs.append(time.perf_counter() - s)
-    fast_s = min(fast_runs)
+    fast_s, fast, _ = best_of(ReconConfig(resolution=config.resolution, precision="bf16"))
     dev_mm = {}
     for g in BENCH_GARMENTS:
         a, b = recon.garments[g].posed[0], fast.garments[g].posed[0]
