@@ -3,8 +3,10 @@ files (SMPL + SMPLicit, official layouts) per test session."""
 
 from __future__ import annotations
 
+import json
+
 import pytest
-from fakes import write_fake_smpl_pkl, write_fake_smplicit_folder
+from fakes import POSE2POSE_DOC, write_fake_smpl_pkl, write_fake_smplicit_folder
 
 from clothwild.body.anny import AnnyBody
 from clothwild.body.smpl import SMPLBody
@@ -26,9 +28,11 @@ def smpl_body(tmp_path_factory: pytest.TempPathFactory) -> SMPLBody:
 
 @pytest.fixture(scope="session")
 def release_dirs(tmp_path_factory: pytest.TempPathFactory):
-    """``root`` with ``root/smpl/SMPL_NEUTRAL.pkl`` (600 vertices) and ``root/smplicit/``
-    (hand-built slab decoders and cluster files in the official layout)."""
+    """``root`` with ``root/smpl/SMPL_NEUTRAL.pkl`` (600 vertices), ``root/smplicit/``
+    (hand-built slab decoders and cluster files in the official layout) and
+    ``root/p2p.json`` (:data:`fakes.POSE2POSE_DOC`)."""
     root = tmp_path_factory.mktemp("release")
     write_fake_smpl_pkl(root / "smpl" / "SMPL_NEUTRAL.pkl", num_verts=600, seed=1)
     write_fake_smplicit_folder(root / "smplicit", num_vertices=600)
+    (root / "p2p.json").write_text(json.dumps(POSE2POSE_DOC))
     return root

@@ -471,3 +471,10 @@ def write_fake_smplicit_folder(
                 arr[k] = perm[:k].astype(np.int64)
             np.save(folder / clusters, arr, allow_pickle=True)
     return used
+
+
+#: A Pose2Pose result document (the release's demo format) with a mild pose.
+POSE2POSE_DOC: dict[str, Any] = {
+    "smpl_param": {"pose": [0.1] * 72, "shape": [0.0] * 10, "trans": [0.0, 0.0, 2.0]},
+    "cam_param": {"focal": [5000.0, 5000.0], "princpt": [96.0, 128.0]},
+}

@@ -5,21 +5,14 @@ from __future__ import annotations
 import json
 
 import pytest
-from fakes import write_fake_smplicit_folder
+from fakes import POSE2POSE_DOC, write_fake_smplicit_folder
 
 from clothwild.cli import main
 
-P2P = {"smpl_param": {"pose": [0.0] * 72, "shape": [0.0] * 10, "trans": [0.0, 0.0, 2.0]},
-       "cam_param": {"focal": [5000.0, 5000.0], "princpt": [96.0, 128.0]}}
-
 
 @pytest.fixture(scope="module")
-def dirs(release_dirs, tmp_path_factory):
-    root = tmp_path_factory.mktemp("p2p")
-    for name in ("smpl", "smplicit"):
-        (root / name).symlink_to(release_dirs / name)
-    (root / "p2p.json").write_text(json.dumps(P2P))
-    return root
+def dirs(release_dirs):
+    return release_dirs
 
 
 def _args(dirs, out, *extra, smplicit=None):
@@ -55,7 +48,7 @@ def test_malformed_params(dirs, tmp_path, capsys):
 
 
 def test_wrong_field_named(dirs, tmp_path, capsys):
-    doc = json.loads(json.dumps(P2P))
+    doc = json.loads(json.dumps(POSE2POSE_DOC))
     doc["smpl_param"]["pose"] = [0.0] * 71
     p = tmp_path / "short.json"
     p.write_text(json.dumps(doc))

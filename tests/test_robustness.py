@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 import signal
 import subprocess
@@ -14,17 +13,10 @@ import pytest
 
 from clothwild.cli import main
 
-P2P = {"smpl_param": {"pose": [0.1] * 72, "shape": [0.0] * 10, "trans": [0.0, 0.0, 2.0]},
-       "cam_param": {"focal": [5000.0, 5000.0], "princpt": [96.0, 128.0]}}
-
 
 @pytest.fixture(scope="module")
-def dirs(release_dirs, tmp_path_factory):
-    root = tmp_path_factory.mktemp("p2p")
-    for name in ("smpl", "smplicit"):
-        (root / name).symlink_to(release_dirs / name)
-    (root / "p2p.json").write_text(json.dumps(P2P))
-    return root
+def dirs(release_dirs):
+    return release_dirs
 
 
 def _argv(dirs: Path, out: Path, resolution: int) -> list[str]:
