@@ -676,6 +676,12 @@ def mirror_x(verts: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarr
     return out, np.ascontiguousarray(f[:, ::-1])
 
 
+def with_mirror_x(verts: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The mesh followed by its :func:`mirror_x` image (left shoe + right shoe, as the
+    release's ``get_right_shoe``)."""
+    return concat_meshes([(verts, faces), mirror_x(verts, faces)])
+
+
 def concat_meshes(
     meshes: Sequence[tuple[np.ndarray, np.ndarray]],
 ) -> tuple[np.ndarray, np.ndarray]:

@@ -26,7 +26,7 @@ from clothwild.cloth.config import anchor_points, garment_box, garment_config
 from clothwild.cloth.decoder import fold_decoder
 from clothwild.names import GARMENTS, Garment
 from clothwild.recon.grid import GridSpec, dense_field, narrow_band_field
-from clothwild.recon.mesh import extract_mesh, laplacian_smooth, mirror_x
+from clothwild.recon.mesh import extract_mesh, laplacian_smooth, with_mirror_x
 from clothwild.recon.pose import nearest_body_vertices, pose_garment
 
 logger = logging.getLogger(__name__)
@@ -169,9 +169,7 @@ def decode_garment(
         with timer("smoothing"):
             verts = laplacian_smooth(verts, faces, lamb=0.5, nan_fallback=True)
     if garment == "shoes" and len(faces):
-        rv, rf = mirror_x(verts, faces)
-        verts = np.concatenate([verts, rv])
-        faces = np.concatenate([faces, rf + len(verts) - len(rv)])
+        verts, faces = with_mirror_x(verts, faces)
     return (verts, faces), evaluated, res**3
 
 

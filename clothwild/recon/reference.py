@@ -16,7 +16,7 @@ from clothwild.body.model import BodyOutput, CanonicalBody
 from clothwild.cloth.config import anchor_points, garment_box, garment_config
 from clothwild.cloth.decoder import ClothDecoder, encode_offsets
 from clothwild.recon.grid import GridSpec
-from clothwild.recon.mesh import extract_mesh, mirror_x
+from clothwild.recon.mesh import extract_mesh, with_mirror_x
 from clothwild.recon.pose import nearest_body_vertices_naive, pose_garment
 
 
@@ -93,9 +93,7 @@ def reference_garment(
         verts = trimesh_smooth(verts, faces)
     t["smoothing"] = t.get("smoothing", 0.0) + time.perf_counter() - s
     if garment == "shoes" and len(faces):
-        rv, rf = mirror_x(verts, faces)
-        faces = np.concatenate([faces, rf + len(verts)])
-        verts = np.concatenate([verts, rv])
+        verts, faces = with_mirror_x(verts, faces)
     s = time.perf_counter()
     corr = nearest_body_vertices_naive(verts, canonical)
     posed = pose_garment(verts, canonical, target, corr)
