@@ -12,13 +12,14 @@ import torch
 
 from clothwild.body.model import BodyModel, BodyShape
 from clothwild.cloth.assets import ClothAssets, SheetAssets, SMPLicitAssets
+from clothwild.cloth.config import garment_config
 from clothwild.io.params import GarmentParams, ReconParams, load_params, zero_garment
 from clothwild.names import Garment, check_garment
 from clothwild.recon.pipeline import ReconConfig, Reconstruction, reconstruct
 
 logger = logging.getLogger(__name__)
 
-ClothModelName = Literal["auto", "smplicit", "sheets"]
+ClothModelName = Literal["auto", "clothwild", "smplicit", "sheets"]
 PathLike = str | os.PathLike[str]
 
 
@@ -43,10 +44,24 @@ def load_body_model(backend: str, gender: str = "neutral", smpl_dir: PathLike | 
 
 def load_cloth_assets(name: ClothModelName, body: BodyModel,
                       smplicit_dir: PathLike | None = None) -> ClothAssets:
-    """The cloth model: ``smplicit`` (official files), ``sheets``, or ``auto`` (SMPLicit for
-    the SMPL body, sheets for Anny)."""
+    """The cloth model: ``clothwild`` (our trained decoders, Anny body), ``smplicit``
+    (official files, SMPL body), ``sheets`` (decoders fitted to analytic sheets), or
+    ``auto`` (SMPLicit for the SMPL body; for Anny our own model if it is installed,
+    else sheets)."""
     if name == "auto":
-        name = "smplicit" if body.name == "smpl" else "sheets"
+        if body.name == "smpl":
+            name = "smplicit"
+        else:
+            from clothwild.cloth.trained import TrainedClothAssets
+
+            name = "clothwild" if TrainedClothAssets().available() else "sheets"
+    if name == "clothwild":
+        if body.name == "smpl":
+            raise ValueError("clothwild's own cloth model is trained on the Anny body; "
+                             "with SMPL use the SMPLicit files")
+        from clothwild.cloth.trained import TrainedClothAssets
+
+        return TrainedClothAssets()
     if name == "smplicit":
         if body.name != "smpl":
             raise ValueError("the SMPLicit decoders only work with the SMPL body backend")
@@ -78,7 +93,7 @@ def reconstruct_from_params(
         gender: overrides the file's gender.
         smpl_dir: folder of the SMPL ``.pkl`` files (SMPL backend).
         smplicit_dir: folder of the SMPLicit checkpoints and cluster files.
-        cloth_model: ``auto``, ``smplicit`` or ``sheets``.
+        cloth_model: ``auto``, ``clothwild``, ``smplicit`` or ``sheets``.
         config: mesh pipeline settings.
 
     Returns:
@@ -109,11 +124,21 @@ def reconstruct_from_params(
             )
         rotations = model.rotations_from_pose(torch.tensor([body_p.pose], dtype=torch.float32))
     assets = load_cloth_assets(cloth_model, model, smplicit_dir)
-    codes = {
-        g: (torch.tensor(gp.z_cut, dtype=torch.float32),
-            torch.tensor(gp.z_style, dtype=torch.float32))
-        for g, gp in wanted.items()
-    }
+    codes = {}
+    for g, gp in wanted.items():
+        if gp.controls is not None:
+            if not hasattr(assets, "controls"):
+                raise ValueError(
+                    f"garments.{g}.controls needs clothwild's own cloth model "
+                    f"(cloth model {assets.name!r} has no semantic controls; give z_cut "
+                    "and z_style instead)"
+                )
+            code = assets.controls(g).code(gp.controls)
+            n_cut = garment_config(g).n_z_cut
+            codes[g] = (code[:n_cut], code[n_cut:])
+        else:
+            codes[g] = (torch.tensor(gp.z_cut, dtype=torch.float32),
+                        torch.tensor(gp.z_style, dtype=torch.float32))
     for g in codes:  # fail on missing cloth files before any heavy work
         assets.decoder(g)
         assets.anchor_index(g)

@@ -31,7 +31,9 @@ def _build_parser() -> argparse.ArgumentParser:
     r.add_argument("--smpl-dir", default=None, help="folder of SMPL_{NEUTRAL,MALE,FEMALE}.pkl")
     r.add_argument("--smplicit-dir", default=None,
                    help="folder of the SMPLicit checkpoints and cluster files")
-    r.add_argument("--cloth-model", choices=["auto", "smplicit", "sheets"], default="auto")
+    r.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit", "sheets"],
+                   default="auto",
+                   help="auto: SMPLicit with the SMPL body, clothwild's own model with Anny")
     r.add_argument("--dense", action="store_true",
                    help="use the release's dense grid algorithm (slow reference)")
     r.add_argument("--resolution", type=int, default=None, help="grid resolution override")
@@ -39,13 +41,79 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="bfloat16 decoder (about 2x faster; meshes move by a few mm)")
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
-    b.add_argument("name", choices=["decode"])
+    b.add_argument("name", choices=["decode", "cloth-model"])
     b.add_argument("--resolution", type=int, default=128)
     b.add_argument("--skip-reference", action="store_true",
                    help="time only ours (the dense reference takes minutes)")
     b.add_argument("--fit-steps", type=int, default=None, help="sheet decoder fitting steps")
     b.add_argument("--repeats", type=int, default=3)
+    b.add_argument("--model", default=None,
+                   help="cloth-model: a model folder (default: the shipped one)")
+    b.add_argument("--heldout", type=int, default=6, help="cloth-model: garments per type")
+
+    t = sub.add_parser("train", help="train a model")
+    t.add_argument("what", choices=["cloth-model"])
+    t.add_argument("-o", "--out", required=True,
+                   help="model folder (resumes what is there; finished garments are kept)")
+    t.add_argument("--garments", default=",".join(_GARMENTS), help="comma-separated")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--steps", type=int, default=None, help="override the training steps")
+    t.add_argument("--n-garments", type=int, default=None,
+                   help="override the number of training garments per type")
+    t.add_argument("--widths", choices=["narrow", "official"], default="narrow")
+
+    v = sub.add_parser("render", help="render pictures")
+    v.add_argument("what", choices=["garments"])
+    v.add_argument("-o", "--out", required=True, help="PNG file")
+    v.add_argument("--model", default=None, help="cloth model folder (default: shipped)")
+    v.add_argument("--resolution", type=int, default=96, help="decoding grid resolution")
+    v.add_argument("--samples", type=int, default=3, help="random latent samples per type")
+    v.add_argument("--seed", type=int, default=0)
     return p
+
+
+_GARMENTS = ("uppercloth", "coat", "pants", "skirts", "shoes")
+
+
+def _garment_list(text: str) -> tuple[str, ...]:
+    from clothwild.names import check_garment
+
+    return tuple(check_garment(g.strip()) for g in text.split(",") if g.strip())
+
+
+def _run_train(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+    from pathlib import Path
+
+    from clothwild.api import load_body_model
+    from clothwild.cloth.decoder import DecoderWidths
+    from clothwild.cloth.train import NARROW_WIDTHS, TrainConfig, train_cloth_model
+
+    garments = _garment_list(args.garments)
+    widths = NARROW_WIDTHS if args.widths == "narrow" else DecoderWidths()
+    configs = {}
+    for g in garments:
+        c = TrainConfig(garment=g, widths=widths, seed=args.seed)
+        if args.steps is not None:
+            c = replace(c, steps=args.steps)
+        if args.n_garments is not None:
+            c = replace(c, n_garments=args.n_garments)
+        configs[g] = c
+    summary = train_cloth_model(load_body_model("anny"), Path(args.out), garments, configs)
+    for g, m in summary.items():
+        print(f"{g}: train L1 {m['train_l1_mm']:.2f} mm, Lipschitz {m['lipschitz']:.2f}, "
+              f"{m['train_seconds']:.0f} s")
+    print(f"model in {args.out}")
+    return 0
+
+
+def _run_render(args: argparse.Namespace) -> int:
+    from clothwild.cloth.preview import render_garment_grid
+
+    render_garment_grid(args.out, folder=args.model, resolution=args.resolution,
+                        samples=args.samples, seed=args.seed)
+    print(f"wrote {args.out}")
+    return 0
 
 
 def _run_reconstruct(args: argparse.Namespace) -> int:
@@ -80,6 +148,11 @@ def _run_bench(args: argparse.Namespace) -> int:
         result = run_decode_bench(cfg, report=print)
         print(json.dumps(result, sort_keys=True))
         return 0
+    if args.name == "cloth-model":
+        from clothwild.bench.cloth_model import run_cloth_model_bench
+
+        run_cloth_model_bench(args.model, n_heldout=args.heldout)
+        return 0
     raise ValueError(f"unknown benchmark {args.name!r}")
 
 
@@ -104,6 +177,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if args.command == "reconstruct-params":
             return _run_reconstruct(args)
+        if args.command == "train":
+            return _run_train(args)
+        if args.command == "render":
+            return _run_render(args)
         return _run_bench(args)
     except (FileNotFoundError, ClothwildError, ValueError) as err:
         print(f"clothwild: error: {err}", file=sys.stderr)

@@ -9,7 +9,12 @@ Two formats are accepted:
                 "betas": [...], "pose": [...] | null, "translation": [x, y, z],
                 "camera": {"focal": [fx, fy], "princpt": [cx, cy]} | null},
        "garments": {"uppercloth": {"exists": true, "z_cut": [6 floats],
-                                   "z_style": [12 floats]}, ...}}
+                                   "z_style": [12 floats]},
+                    "pants": {"controls": {"length": 0.9, "flare": 0.2}}, ...}}
+
+  A garment gives either its latent codes or, with clothwild's own cloth model, named
+  ``controls`` (:data:`clothwild.cloth.garments.GARMENT_PARAMETERS`, values in [0, 1])
+  that the model's semantic controls turn into codes.
 
   ``pose`` is the backend's pose vector (SMPL: 72 axis-angle values; Anny: 3 per bone,
   axis-angle local rotations relative to its rest pose); ``null`` means the garments'
@@ -59,11 +64,12 @@ class BodyParams:
 
 @dataclass(frozen=True)
 class GarmentParams:
-    """One garment: existence and latent codes."""
+    """One garment: existence and latent codes, or named controls instead of codes."""
 
     exists: bool
     z_cut: tuple[float, ...]
     z_style: tuple[float, ...]
+    controls: dict[str, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -88,7 +94,8 @@ class ReconParams:
                     "focal": list(b.camera.focal), "princpt": list(b.camera.princpt)},
             },
             "garments": {
-                g: {"exists": p.exists, "z_cut": list(p.z_cut), "z_style": list(p.z_style)}
+                g: {"exists": p.exists, "controls": dict(p.controls)} if p.controls is not None
+                else {"exists": p.exists, "z_cut": list(p.z_cut), "z_style": list(p.z_style)}
                 for g, p in self.garments.items()
             },
         }
@@ -190,11 +197,26 @@ def _camera(r: _Reader, cam: Any, where: str) -> Camera:
 def _garment(r: _Reader, name: str, gp: Any) -> GarmentParams:
     where = f"garments.{name}"
     g = r.obj(gp, where)
-    r.unknown(g, {"exists", "z_cut", "z_style"}, where)
+    r.unknown(g, {"exists", "z_cut", "z_style", "controls"}, where)
     cfg = garment_config(name)
     exists = g.get("exists", True)
     if not isinstance(exists, bool):
         raise r.fail(f"{where}.exists", "true or false", exists)
+    if "controls" in g:
+        from clothwild.cloth.garments import GARMENT_PARAMETERS
+
+        if "z_cut" in g or "z_style" in g:
+            raise r.fail(where, "either 'controls' or latent codes, not both", sorted(g))
+        c = r.obj(g["controls"], f"{where}.controls")
+        names = GARMENT_PARAMETERS[name]
+        r.unknown(c, set(names), f"{where}.controls")
+        values = {}
+        for k, v in c.items():
+            x = r.number(v, f"{where}.controls.{k}")
+            if not 0.0 <= x <= 1.0:
+                raise r.fail(f"{where}.controls.{k}", "a number in [0, 1]", v)
+            values[k] = x
+        return GarmentParams(exists, (0.0,) * cfg.n_z_cut, (0.0,) * cfg.n_z_style, values)
     z_cut = r.numbers(g.get("z_cut", [0.0] * cfg.n_z_cut), f"{where}.z_cut", cfg.n_z_cut)
     z_style = r.numbers(
         g.get("z_style", [0.0] * cfg.n_z_style), f"{where}.z_style", cfg.n_z_style

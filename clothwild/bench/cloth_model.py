@@ -1,0 +1,127 @@
+"""``clothwild bench cloth-model``: how well clothwild's own cloth model represents garments.
+
+On held-out garments (parameters and bodies drawn with seeds the training never used)
+it fits a latent code to each garment's distance samples by optimisation (decoder
+frozen, the SMPLicit test-time fit), decodes it with the reconstruction pipeline at the
+garment's grid resolution, and reports the Chamfer distance between the decoded and the
+true garment: the mean of both directed point-to-surface distances over area-uniform
+surface samples, in millimetres (the decoded surface is the learnt shell, ``t`` from the
+true surface on each side, so a perfect model scores about ``t``: 6 mm, shoes 2.5 mm).
+
+It then checks the semantic controls: codes for requested lengths (sleeve length for
+upper cloth and coat, length for pants and skirts, height for shoes), decoded on a
+held-out body, and the length they realise (:func:`clothwild.cloth.garments.garment_extent`),
+as a fraction of the body segment (shoulder-wrist, hip-ankle; shoes: metres / 0.14 m).
+The last line is one JSON object.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from clothwild.body.model import BodyShape
+from clothwild.names import Garment
+
+#: The parameter a garment's length control is checked on, and the body-segment
+#: fraction one unit of it spans (:mod:`clothwild.cloth.garments`).
+CONTROL_PARAM: dict[Garment, tuple[str, float]] = {
+    "uppercloth": ("sleeve_length", 1.0),
+    "coat": ("sleeve_length", 1.0),
+    "pants": ("length", 0.75),
+    "skirts": ("length", 0.75),
+    "shoes": ("height", 1.0),
+}
+
+
+def chamfer_mm(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray],
+               n: int = 20_000, seed: int = 0) -> float:
+    """Symmetric Chamfer distance (mm) between two meshes ``(verts, faces)``: the mean of
+    both directed distances from ``n`` area-uniform samples of one to the other surface."""
+    from clothwild.ops.mesh_distance import MeshDistance, sample_surface
+
+    rng = np.random.default_rng(seed)
+    pa, _ = sample_surface(a[0], a[1], n, rng)
+    pb, _ = sample_surface(b[0], b[1], n, rng)
+    d_ab = MeshDistance(b[0], b[1])(pa).mean()
+    d_ba = MeshDistance(a[0], a[1])(pb).mean()
+    return float(500.0 * (d_ab + d_ba))
+
+
+def _left_half(mesh: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Faces of a shoe pair on the left (``x > 0``) side: the generated shoe."""
+    v, f = mesh
+    return v, f[v[f].mean(1)[:, 0] > 0]
+
+
+def run_cloth_model_bench(
+    folder: str | None = None, n_heldout: int = 6, fit_steps: int = 200,
+    fit_points: int = 8192, seed: int = 10_000, garments: tuple[str, ...] | None = None,
+) -> dict:
+    """Run the benchmark and return its summary (also printed)."""
+    from clothwild.api import load_body_model
+    from clothwild.cloth.config import garment_config
+    from clothwild.cloth.garments import garment_extent, make_garment
+    from clothwild.cloth.train import build_garment_set, fit_code
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.recon.pipeline import ReconConfig, decode_garment
+
+    model = load_body_model("anny")
+    assets = TrainedClothAssets(folder)
+    todo = tuple(garments) if garments else assets.available()
+    if not todo:
+        raise SystemExit(f"no trained decoders in {assets.folder}")
+    median_cd: dict[str, float] = {}
+    control_error: dict[str, float] = {}
+    monotonic: dict[str, bool] = {}
+    details: dict[str, dict] = {}
+    t_start = time.perf_counter()
+    for gi, g in enumerate(todo):
+        cfg = garment_config(g)
+        dec = assets.decoder(g)
+        anchors = assets.anchor_index(g)
+        held = build_garment_set(model, g, n_heldout, fit_points + 4096, seed + gi, anchors)
+        cds = []
+        for i in range(len(held)):
+            z = fit_code(dec, held.points[i, :fit_points], held.targets[i, :fit_points],
+                         held.anchors[i], steps=fit_steps)
+            body = model.canonical(held.shapes[i], cfg.canonical_pose)
+            mesh, _, _ = decode_garment(assets, g, body, z[:dec.n_z_cut], z[dec.n_z_cut:],
+                                        ReconConfig())
+            if g == "shoes":
+                mesh = _left_half(mesh)
+            truth = make_garment(model, body, g, held.params[i])
+            cds.append(chamfer_mm(mesh, (truth.verts, truth.faces)) if len(mesh[1])
+                       else float("inf"))
+        median_cd[g] = float(np.median(cds))
+        # Semantic controls on a held-out body (not a training draw).
+        shape = BodyShape("female" if gi % 2 else "male", (0.85, 0.45, 0.6, 0.55, 0.45))
+        body = model.canonical(shape, cfg.canonical_pose)
+        name, seg = CONTROL_PARAM[g]
+        asked = np.linspace(0.1, 0.9, 5)
+        got = []
+        controls = assets.controls(g)
+        for v in asked:
+            code = controls.code({name: float(v)})
+            zc, zs = controls.split(code)
+            mesh, _, _ = decode_garment(assets, g, body, zc, zs, ReconConfig())
+            got.append(garment_extent(g, mesh[0], body) if len(mesh[1]) else float("nan"))
+        got_a = np.asarray(got)
+        control_error[g] = float(np.nanmax(np.abs(got_a - asked)) * seg)
+        monotonic[g] = bool(np.all(np.diff(got_a) > 0))
+        details[g] = {"cd_mm": [round(c, 2) for c in cds], "control": name,
+                      "asked": asked.round(2).tolist(), "got": got_a.round(3).tolist()}
+        print(f"{g:11s} median CD {median_cd[g]:6.2f} mm  (held-out: "
+              f"{', '.join(f'{c:.1f}' for c in cds)})")
+        print(f"{'':11s} {name}: asked {asked.round(2).tolist()} got "
+              f"{got_a.round(2).tolist()}  max error {control_error[g]:.3f} of the segment"
+              f"{'' if monotonic[g] else '  NOT monotonic'}", flush=True)
+    result = {"median_cd_mm": median_cd, "control_error": control_error,
+              "control_monotonic": monotonic, "heldout_per_type": n_heldout,
+              "fit_steps": fit_steps, "model": str(Path(assets.folder)),
+              "seconds": round(time.perf_counter() - t_start, 1)}
+    print(json.dumps(result))
+    return {**result, "details": details}

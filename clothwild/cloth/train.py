@@ -1,0 +1,562 @@
+"""Auto-decoder training of clothwild's own cloth decoders (the SMPLicit role, paper Sec. 3).
+
+SMPLicit learns one decoder per garment type from registered 3D garments, with a latent
+code per training garment optimised jointly with the network (an *auto-decoder*, as in
+DeepSDF). We do the same on the procedural garments of :mod:`clothwild.cloth.garments`,
+around Anny bodies of random phenotype and gender, so that:
+
+* the decoder sees a point through its offsets to K body vertices of the garment's
+  region (K=500, shoes 100; :mod:`clothwild.cloth.anchors`), taken on *that sample's*
+  body, so the field follows body shape as SMPLicit's does;
+* the code has SMPLicit's layout (``z_cut`` 6 + ``z_style`` 12; shoes ``z_style`` 4)
+  and a Gaussian prior: a ``lambda_z * |z|^2`` term during training, then an exact
+  re-parameterisation (:func:`whiten_codes`) folds the codes' mean and spread into the
+  first layers so that the training codes have zero mean and unit variance per
+  dimension. ``z = 0`` is then the mean garment, and the ClothWild regulariser (codes
+  pulled to 0) has its intended meaning.
+
+Target field (a documented deviation from a raw unsigned distance). The release meshes
+SMPLicit's fields at iso levels of 0.2-3.6 mm on grids of 8-12 mm: a raw unsigned
+distance is almost never that small at a grid point and would mesh with holes. We learn
+
+    f(p) = clamp(udf(p) - t + iso, iso - t, d_max)
+
+(``t`` the shell half-thickness of :data:`SHELL_HALF_THICKNESS`), which is the garment's
+exact unsigned distance shifted so that the release's iso level falls at ``t`` from the
+surface: the reconstruction pipeline's iso levels and ``d_max`` stay the release's, and
+marching cubes sees a closed shell ``2t`` thick around the garment, as with SMPLicit.
+
+Training runs on the CPU through the exact collapse of the first layer
+(``fc0_query`` on ``p - v_k`` is affine in ``p``), batched over garments.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import logging
+import math
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import Tensor
+
+from clothwild.body.model import BodyModel, BodyShape
+from clothwild.cloth.config import garment_box, garment_config
+from clothwild.cloth.decoder import ClothDecoder, DecoderWidths
+from clothwild.cloth.garments import (
+    GARMENT_PARAMETERS,
+    GarmentMesh,
+    make_garment,
+    sample_params,
+)
+from clothwild.names import Garment, check_garment
+
+logger = logging.getLogger(__name__)
+
+#: Half-thickness ``t`` of the shell the decoders learn (metres), see the module docstring.
+SHELL_HALF_THICKNESS: dict[Garment, float] = {
+    "uppercloth": 0.006, "coat": 0.006, "pants": 0.006, "skirts": 0.006, "shoes": 0.0025,
+}
+
+#: Narrow widths, chosen by measurement (``clothwild bench cloth-model --compare-widths``
+#: and the model card): about 5x cheaper per point than the official network.
+NARROW_WIDTHS = DecoderWidths(cloth=64, query=(64, 128), trunk=(128, 128, 128, 64))
+
+
+def shell_target(udf: np.ndarray, garment: str) -> np.ndarray:
+    """The decoders' target field from an exact unsigned distance (module docstring)."""
+    cfg = garment_config(garment)
+    t = SHELL_HALF_THICKNESS[check_garment(garment)]
+    return np.clip(udf - t + cfg.iso, cfg.iso - t, cfg.d_max)
+
+
+def sample_body_shape(rng: np.random.Generator) -> BodyShape:
+    """A random adult Anny phenotype: male or female, age 0.6-1, muscle, weight, height
+    and proportions drawn in the middle 60-70% of their ranges."""
+    gender = "male" if rng.random() < 0.5 else "female"
+    lo = np.array([0.6, 0.2, 0.15, 0.15, 0.3])
+    hi = np.array([1.0, 0.8, 0.85, 0.75, 0.7])
+    betas = lo + rng.random(5) * (hi - lo)
+    return BodyShape(gender, tuple(float(round(b, 4)) for b in betas))
+
+
+# ----------------------------------------------------------------------------- data
+
+
+@dataclass
+class GarmentSet:
+    """Distance samples of many garments of one type, ready for training.
+
+    Attributes:
+        garment: garment type.
+        points: ``(G, S, 3)`` float32 sample points (canonical frame).
+        targets: ``(G, S)`` float32 :func:`shell_target` values.
+        anchors: ``(G, K, 3)`` float32 anchor positions on each garment's body.
+        params: ``(G, P)`` float64 garment parameters.
+        shapes: the ``G`` bodies.
+    """
+
+    garment: Garment
+    points: Tensor
+    targets: Tensor
+    anchors: Tensor
+    params: np.ndarray
+    shapes: list[BodyShape]
+
+    def __len__(self) -> int:
+        return self.points.shape[0]
+
+    def save(self, path: Path) -> None:
+        from clothwild.io.atomic import atomic_write_bytes
+
+        buf = io.BytesIO()
+        torch.save({"garment": self.garment, "points": self.points, "targets": self.targets,
+                    "anchors": self.anchors, "params": torch.from_numpy(self.params),
+                    "shapes": [[s.gender, list(s.betas)] for s in self.shapes]}, buf)
+        atomic_write_bytes(path, buf.getvalue())
+
+    @classmethod
+    def load(cls, path: Path) -> GarmentSet:
+        doc = torch.load(path, map_location="cpu", weights_only=True)
+        return cls(doc["garment"], doc["points"], doc["targets"], doc["anchors"],
+                   doc["params"].numpy(), [BodyShape(g, tuple(b)) for g, b in doc["shapes"]])
+
+
+def garment_samples(
+    garment_mesh: GarmentMesh, b_min: np.ndarray, b_max: np.ndarray, n: int,
+    rng: np.random.Generator,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Sample points and targets of one garment: 3/4 near the surface (surface points
+    plus Gaussian noise of 2, 6 and 25 mm; 1, 2 and 5 mm for shoes), 1/4 uniform in its box.
+
+    Returns:
+        ``(points (n, 3) float32, targets (n,) float32)``.
+    """
+    from clothwild.ops.mesh_distance import sample_surface
+
+    g = garment_mesh.garment
+    n_near = (3 * n) // 4
+    surf, _ = sample_surface(garment_mesh.verts, garment_mesh.faces, n_near, rng)
+    scales = np.array([0.001, 0.002, 0.005] if g == "shoes" else [0.002, 0.006, 0.025])
+    near = surf + rng.normal(size=(n_near, 3)) * rng.choice(scales, size=(n_near, 1))
+    uni = b_min + rng.random((n - n_near, 3)) * (b_max - b_min)
+    pts = np.concatenate([near, uni])
+    target = shell_target(garment_mesh.distance(pts), g)
+    return pts.astype(np.float32), target.astype(np.float32)
+
+
+def build_garment_set(
+    model: BodyModel, garment: str, n_garments: int, samples_per_garment: int, seed: int,
+    anchor_index: np.ndarray, progress: Callable[[int], None] | None = None,
+) -> GarmentSet:
+    """Generate ``n_garments`` random garments (random body, random parameters) with
+    their distance samples. Deterministic for a ``seed``; different seeds give disjoint
+    draws of bodies and parameters (the held-out sets use their own seeds)."""
+    g = check_garment(garment)
+    cfg = garment_config(g)
+    rng = np.random.default_rng(seed)
+    idx = torch.as_tensor(anchor_index, dtype=torch.long)
+    pts, tgt, anc, params, shapes = [], [], [], [], []
+    for i in range(n_garments):
+        shape = sample_body_shape(rng)
+        body = model.canonical(shape, cfg.canonical_pose)
+        p = sample_params(g, rng)
+        gm = make_garment(model, body, g, p)
+        b_min, b_max = garment_box(g, body)
+        x, y = garment_samples(gm, b_min, b_max, samples_per_garment, rng)
+        pts.append(torch.from_numpy(x))
+        tgt.append(torch.from_numpy(y))
+        anc.append(body.verts[idx].float())
+        params.append(p)
+        shapes.append(shape)
+        if progress is not None:
+            progress(i + 1)
+    return GarmentSet(g, torch.stack(pts), torch.stack(tgt), torch.stack(anc),
+                      np.stack(params), shapes)
+
+
+# ----------------------------------------------------------------------------- network
+
+
+def batched_forward(
+    decoder: ClothDecoder, points: Tensor, anchors: Tensor, z_cut: Tensor, z_style: Tensor
+) -> Tensor:
+    """Differentiable decoder forward for ``G`` garments at once, first layer collapsed.
+
+    Equal to ``decoder(z_cut, z_style, encode_offsets(points, anchors))`` up to rounding
+    (tested), at the cost of the folded network: ``fc0_query`` on ``p - v_k`` becomes
+    ``(sum_k W_k) p + (b - sum_k W_k v_k)`` per garment, and the style and ``z_cut``
+    parts of ``fc0`` become a per-garment bias.
+
+    Args:
+        points: ``(G, N, 3)``; anchors ``(G, K, 3)``; z_cut ``(G, n_cut)``;
+            z_style ``(G, n_style)``.
+
+    Returns:
+        ``(G, N)`` field values.
+    """
+    K = decoder.num_anchors
+    W = decoder.fc0_query.effective_weight().reshape(-1, K, 3)
+    A = W.sum(1)  # (q0, 3)
+    c = decoder.fc0_query.bias - torch.einsum("okc,gkc->go", W, anchors)  # (G, q0)
+    x = torch.relu(points @ A.T + c[:, None])
+    x = torch.relu(decoder.fc1_query(x.reshape(-1, x.shape[-1])))
+    style = torch.relu(decoder.fc1_cloth(torch.relu(decoder.fc0_cloth(z_style))))  # (G, C)
+    w0 = decoder.fc0.effective_weight()
+    cw, q1 = decoder.widths.cloth, decoder.widths.query[1]
+    bias0 = decoder.fc0.bias + style @ w0[:, :cw].T + z_cut @ w0[:, cw + q1:].T  # (G, t0)
+    G, N = points.shape[:2]
+    x = torch.relu((x @ w0[:, cw:cw + q1].T).reshape(G, N, -1) + bias0[:, None])
+    x = x.reshape(G * N, -1)
+    for layer in (decoder.fc1, decoder.fc2, decoder.fc3):
+        x = torch.relu(layer(x))
+    return decoder.fc4(x)[:, 0].reshape(G, N)
+
+
+# ----------------------------------------------------------------------------- training
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Settings of :func:`train_decoder` (defaults: what the shipped model used).
+
+    Attributes:
+        garment: garment type.
+        widths: decoder widths (:data:`NARROW_WIDTHS` or the official ``DecoderWidths()``).
+        n_garments: training garments (each on its own random body).
+        samples_per_garment: distance samples stored per garment.
+        steps: optimisation steps.
+        garments_per_step: garments in a batch.
+        points_per_garment: points per garment in a batch.
+        lr: Adam learning rate of the decoder (latents: ``lr_latent``), cosine decay.
+        lambda_z: weight of the Gaussian prior ``mean |z|^2``.
+        lambda_param: weight of ``mean |z - E(params)|^2``, with ``E`` a small MLP from
+            the garment's parameters to its code learnt jointly: it organises the latent
+            space by the garment parameters, which the semantic controls need
+            (:mod:`clothwild.cloth.controls`). 0 gives a plain auto-decoder.
+        seed: seed of everything (data, init, batches).
+    """
+
+    garment: Garment = "uppercloth"
+    widths: DecoderWidths = NARROW_WIDTHS
+    n_garments: int = 256
+    samples_per_garment: int = 12_288
+    steps: int = 4000
+    garments_per_step: int = 8
+    points_per_garment: int = 2048
+    lr: float = 1e-3
+    lr_latent: float = 3e-3
+    lambda_z: float = 1e-3
+    lambda_param: float = 1e-2
+    seed: int = 0
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["widths"] = {"cloth": self.widths.cloth, "query": list(self.widths.query),
+                       "trunk": list(self.widths.trunk)}
+        return d
+
+
+def widths_from_dict(d: dict) -> DecoderWidths:
+    return DecoderWidths(int(d["cloth"]), tuple(d["query"]), tuple(d["trunk"]))
+
+
+@dataclass
+class TrainState:
+    """What a training run produces (and what its checkpoint holds)."""
+
+    decoder: ClothDecoder
+    codes: Tensor
+    encoder: torch.nn.Module
+    step: int = 0
+    history: list[dict] = field(default_factory=list)
+
+
+def _new_state(config: TrainConfig, n: int) -> TrainState:
+    cfg = garment_config(config.garment)
+    torch.manual_seed(config.seed)
+    dec = ClothDecoder(cfg.n_z_cut, cfg.n_z_style, cfg.num_anchors, config.widths)
+    dim = cfg.n_z_cut + cfg.n_z_style
+    codes = torch.randn(n, dim) * 0.01
+    from clothwild.cloth.controls import param_encoder
+
+    n_params = len(GARMENT_PARAMETERS[config.garment])
+    return TrainState(dec, codes, param_encoder(n_params, dim))
+
+
+def train_decoder(
+    data: GarmentSet,
+    config: TrainConfig,
+    checkpoint: Path | None = None,
+    checkpoint_every: int = 250,
+    on_step: Callable[[int, float], None] | None = None,
+) -> TrainState:
+    """Jointly optimise a decoder and one code per training garment (auto-decoder).
+
+    Loss: L1 between the decoder and the target field on random points of random
+    garments, plus ``lambda_z * mean |z|^2``. Resumable: with ``checkpoint``, the run
+    continues from the file if it exists and writes it (atomically) every
+    ``checkpoint_every`` steps and at the end.
+
+    Returns:
+        The final :class:`TrainState` (decoder in eval mode).
+    """
+    cfg = garment_config(data.garment)
+    n_cut = cfg.n_z_cut
+    state = _new_state(config, len(data))
+    opt_state = None
+    if checkpoint is not None and checkpoint.exists():
+        doc = torch.load(checkpoint, map_location="cpu", weights_only=True)
+        if doc["config"] != json.loads(json.dumps(config.to_dict())):
+            raise ValueError(f"{checkpoint} was written by a different training config")
+        state.decoder.load_state_dict_checked(doc["decoder"], source=str(checkpoint))
+        state.codes = doc["codes"]
+        state.encoder.load_state_dict(doc["encoder"])
+        state.step, state.history = int(doc["step"]), list(doc["history"])
+        opt_state = doc["optimizer"]
+        logger.info("resuming %s from step %d", checkpoint, state.step)
+    codes = torch.nn.Parameter(state.codes.clone())
+    opt = torch.optim.Adam([
+        {"params": list(state.decoder.parameters()), "lr": config.lr},
+        {"params": [codes], "lr": config.lr_latent},
+        {"params": list(state.encoder.parameters()), "lr": config.lr},
+    ])
+    base = [config.lr, config.lr_latent, config.lr]
+    params_t = torch.from_numpy(data.params).float()
+    if opt_state is not None:
+        opt.load_state_dict(opt_state)
+    G, S = data.points.shape[:2]
+    B = min(config.garments_per_step, G)
+    dec = state.decoder.train()
+
+    def save() -> None:
+        if checkpoint is None:
+            return
+        from clothwild.io.atomic import atomic_write_bytes
+
+        buf = io.BytesIO()
+        torch.save({"config": config.to_dict(), "decoder": dec.state_dict(),
+                    "codes": codes.detach().clone(), "encoder": state.encoder.state_dict(),
+                    "step": state.step,
+                    "history": state.history, "optimizer": opt.state_dict()}, buf)
+        atomic_write_bytes(checkpoint, buf.getvalue())
+
+    t0 = time.perf_counter()
+    while state.step < config.steps:
+        step = state.step
+        # Batches depend only on (seed, step): a resumed run sees the same ones.
+        gen = torch.Generator().manual_seed(config.seed * 1_000_003 + step)
+        gi = torch.randperm(G, generator=gen)[:B]
+        pi = torch.randint(0, S, (B, config.points_per_garment), generator=gen)
+        pts = torch.gather(data.points[gi], 1, pi[..., None].expand(-1, -1, 3))
+        tgt = torch.gather(data.targets[gi], 1, pi)
+        z = codes[gi]
+        pred = batched_forward(dec, pts, data.anchors[gi], z[:, :n_cut], z[:, n_cut:])
+        l1 = (pred - tgt).abs().mean()
+        loss = l1 + config.lambda_z * (z ** 2).sum(1).mean()
+        if config.lambda_param > 0:
+            enc = state.encoder(params_t[gi])
+            loss = loss + config.lambda_param * ((z - enc) ** 2).sum(1).mean()
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        scale = 0.5 * (1 + math.cos(math.pi * step / config.steps))
+        for group, lr in zip(opt.param_groups, base, strict=True):
+            group["lr"] = lr * (0.02 + 0.98 * scale)
+        opt.step()
+        state.step = step + 1
+        if step % 50 == 0 or state.step == config.steps:
+            state.history.append({"step": state.step, "l1_mm": 1000 * l1.item(),
+                                  "z_rms": float(codes.detach().pow(2).mean().sqrt()),
+                                  "elapsed_s": round(time.perf_counter() - t0, 2)})
+            logger.info("%s step %d/%d L1 %.3f mm", data.garment, state.step, config.steps,
+                        1000 * l1.item())
+        if on_step is not None:
+            on_step(state.step, 1000 * l1.item())
+        if state.step % checkpoint_every == 0:
+            save()
+    save()
+    state.codes = codes.detach().clone()
+    state.decoder = dec.eval()
+    return state
+
+
+# ----------------------------------------------------------------------------- latents
+
+
+@torch.no_grad()
+def whiten_codes(decoder: ClothDecoder, codes: Tensor) -> tuple[ClothDecoder, Tensor, Tensor,
+                                                                 Tensor]:
+    """Re-parameterise a decoder so that ``codes`` have zero mean and unit variance.
+
+    With ``z = mu + sigma * u``, ``fc0_cloth(z_style) = (W diag sigma) u + (W mu + b)``
+    and the ``z_cut`` columns of ``fc0`` likewise: the new decoder on ``u`` equals the old
+    one on ``z`` exactly (up to rounding, tested). Weight norm is kept (``g = |v|`` per
+    row).
+
+    Returns:
+        ``(decoder', u, mu, sigma)`` with ``u = (codes - mu) / sigma``.
+    """
+    cfg_cut = decoder.n_z_cut
+    mu = codes.mean(0)
+    sigma = codes.std(0).clamp_min(1e-6)
+    new = ClothDecoder(decoder.n_z_cut, decoder.n_z_style, decoder.num_anchors, decoder.widths)
+    new.load_state_dict(decoder.state_dict())
+
+    def set_layer(layer, weight: Tensor, bias: Tensor) -> None:
+        shape = layer.weight_v.shape
+        v = weight.reshape(shape)
+        layer.weight_v.copy_(v)
+        norm = v.flatten(1).norm(dim=1)
+        layer.weight_g.copy_(norm.reshape(layer.weight_g.shape))
+        layer.bias.copy_(bias)
+
+    mu_c, mu_s = mu[:cfg_cut], mu[cfg_cut:]
+    sg_c, sg_s = sigma[:cfg_cut], sigma[cfg_cut:]
+    w = decoder.fc0_cloth.effective_weight()
+    set_layer(new.fc0_cloth, w * sg_s[None], decoder.fc0_cloth.bias + w @ mu_s)
+    if cfg_cut:
+        w0 = decoder.fc0.effective_weight().clone()
+        cw, q1 = decoder.widths.cloth, decoder.widths.query[1]
+        b0 = decoder.fc0.bias + w0[:, cw + q1:] @ mu_c
+        w0[:, cw + q1:] = w0[:, cw + q1:] * sg_c[None]
+        set_layer(new.fc0, w0, b0)
+    return new.eval(), (codes - mu) / sigma, mu, sigma
+
+
+def fit_code(
+    decoder: ClothDecoder, points: Tensor, targets: Tensor, anchors: Tensor, steps: int = 300,
+    lr: float = 0.03, lambda_z: float = 1e-3, n_starts: int = 1, seed: int = 0,
+) -> Tensor:
+    """Fit a latent code to one garment's distance samples with the decoder frozen.
+
+    The SMPLicit-style test-time optimisation (L1 + Gaussian prior), from ``z = 0`` (and
+    ``n_starts - 1`` random starts; the best final loss wins).
+
+    Args:
+        points: ``(N, 3)``; targets ``(N,)``; anchors ``(K, 3)``.
+
+    Returns:
+        ``(n_cut + n_style,)`` code.
+    """
+    n_cut = decoder.n_z_cut
+    dim = n_cut + decoder.n_z_style
+    gen = torch.Generator().manual_seed(seed)
+    starts = torch.cat([torch.zeros(1, dim), torch.randn(n_starts - 1, dim, generator=gen)])
+    for p in decoder.parameters():
+        p.requires_grad_(False)
+    z = torch.nn.Parameter(starts.clone())
+    opt = torch.optim.Adam([z], lr=lr)
+    P = points[None].expand(len(starts), -1, -1)
+    A = anchors[None].expand(len(starts), -1, -1)
+    for i in range(steps):
+        for group in opt.param_groups:
+            group["lr"] = lr * (0.1 + 0.9 * 0.5 * (1 + math.cos(math.pi * i / steps)))
+        pred = batched_forward(decoder, P, A, z[:, :n_cut], z[:, n_cut:])
+        per = (pred - targets[None]).abs().mean(1) + lambda_z * (z ** 2).sum(1)
+        opt.zero_grad(set_to_none=True)
+        per.sum().backward()
+        opt.step()
+    for p in decoder.parameters():
+        p.requires_grad_(True)
+    return z.detach()[int(per.detach().argmin())]
+
+
+# ----------------------------------------------------------------------------- pipeline
+
+
+def measure_trained_lipschitz(
+    decoder: ClothDecoder, data: GarmentSet, codes: Tensor, n_garments: int = 8,
+    n_points: int = 8192, headroom: float = 1.25, quantile: float = 0.999,
+) -> float:
+    """Empirical Lipschitz bound of a trained decoder: the ``quantile`` of the field's
+    gradient norm at training samples of ``n_garments`` garments with their codes, times
+    ``headroom`` (the narrow band prunes with it and repairs rare excesses)."""
+    n_cut = decoder.n_z_cut
+    G = min(n_garments, len(data))
+    pts = data.points[:G, :n_points].clone().requires_grad_(True)
+    out = batched_forward(decoder, pts, data.anchors[:G], codes[:G, :n_cut], codes[:G, n_cut:])
+    (grad,) = torch.autograd.grad(out.sum(), pts)
+    return float(torch.quantile(grad.norm(dim=-1).flatten(), quantile)) * headroom
+
+
+def train_cloth_model(
+    model: BodyModel,
+    out_dir: Path,
+    garments: tuple[str, ...],
+    configs: dict[str, TrainConfig] | None = None,
+    progress: bool = True,
+) -> dict[str, dict]:
+    """Train (or resume) the cloth model and write it as a model folder.
+
+    For each garment: generate its training set (cached as ``data-{g}.pt``), train the
+    decoder and codes (checkpoint ``ckpt-{g}.pt``, resumable), whiten the codes, fit the
+    inverse controls, measure the Lipschitz bound, and write ``{g}.pt`` and
+    ``checksums.json`` (:mod:`clothwild.cloth.trained`). A garment whose ``{g}.pt`` is
+    already there is skipped. A log of every run goes to ``train.log`` (JSON lines).
+
+    Returns:
+        garment -> summary (final L1, steps, seconds).
+    """
+    from tqdm import tqdm
+
+    from clothwild.cloth.anchors import anny_anchor_indices
+    from clothwild.cloth.controls import SemanticControls, fit_inverse
+    from clothwild.cloth.trained import garment_file_bytes, write_checksums
+    from clothwild.io.atomic import atomic_write_bytes
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    log = out_dir / "train.log"
+    summary: dict[str, dict] = {}
+    for g in garments:
+        g = check_garment(g)
+        config = (configs or {}).get(g) or TrainConfig(garment=g)
+        final = out_dir / f"{g}.pt"
+        if final.exists():
+            logger.info("%s: %s exists, skipping", g, final)
+            continue
+        t0 = time.perf_counter()
+        anchors = anny_anchor_indices(model, g)
+        data_path = out_dir / f"data-{g}.pt"
+        if data_path.exists():
+            data = GarmentSet.load(data_path)
+        else:
+            bar = tqdm(total=config.n_garments, desc=f"{g} data", disable=not progress)
+            data = build_garment_set(model, g, config.n_garments, config.samples_per_garment,
+                                     config.seed, anchors,
+                                     progress=lambda i, bar=bar: bar.update(1))
+            bar.close()
+            data.save(data_path)
+        bar = tqdm(total=config.steps, desc=f"{g} train", disable=not progress)
+        last = [0]
+
+        def on_step(step: int, l1_mm: float, bar=bar, last=last) -> None:
+            bar.update(step - last[0])
+            last[0] = step
+            if step % 50 == 0:
+                bar.set_postfix(l1_mm=f"{l1_mm:.2f}")
+
+        state = train_decoder(data, config, checkpoint=out_dir / f"ckpt-{g}.pt",
+                              on_step=on_step)
+        bar.close()
+        dec, u, mu, sigma = whiten_codes(state.decoder, state.codes)
+        lip = measure_trained_lipschitz(dec, data, u)
+        inverse = fit_inverse(u, torch.from_numpy(data.params).float(), seed=config.seed)
+        controls = SemanticControls(g, state.encoder, inverse, mu, sigma, dec.n_z_cut)
+        seconds = time.perf_counter() - t0
+        tail = state.history[-5:]
+        metrics = {"train_l1_mm": float(np.mean([h["l1_mm"] for h in tail])),
+                   "lipschitz": lip, "train_seconds": round(seconds, 1),
+                   "parameters": sum(p.numel() for p in dec.parameters())}
+        atomic_write_bytes(final, garment_file_bytes(
+            g, dec, anchors, lip, SHELL_HALF_THICKNESS[g], controls, config.to_dict(), metrics))
+        write_checksums(out_dir)
+        with open(log, "a") as fh:
+            fh.write(json.dumps({"garment": g, **metrics, "history": state.history}) + "\n")
+        summary[g] = metrics
+    return summary

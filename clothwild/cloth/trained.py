@@ -1,0 +1,180 @@
+"""clothwild's own cloth model: the trained decoders shipped with the package.
+
+One file per garment type under ``clothwild/assets/cloth_anny/`` (``{garment}.pt``,
+written by :func:`clothwild.cloth.train.train_cloth_model`, ``clothwild train
+cloth-model``), plus ``checksums.json`` (SHA-256 of every file) and ``MODEL_CARD.md``.
+Each file is a plain dict of tensors, numbers and strings, loaded with
+``torch.load(weights_only=True)`` after its checksum is verified: a tampered or
+truncated file is refused with an :class:`~clothwild.errors.AssetError` naming it.
+
+Keys of a garment file (format ``clothwild.cloth/1``): ``format``, ``garment``,
+``widths``, ``state_dict`` (the decoder, official key names, codes whitened),
+``anchor_index`` (K Anny vertex indices), ``lipschitz`` (narrow-band bound),
+``shell_half_thickness``, ``controls`` (:class:`~clothwild.cloth.controls.SemanticControls`
+state), ``train_config`` (JSON), ``metrics`` (JSON).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from clothwild.cloth.controls import SemanticControls
+from clothwild.cloth.decoder import ClothDecoder, DecoderWidths
+from clothwild.errors import AssetError
+from clothwild.names import GARMENTS, Garment, check_garment
+
+__all__ = ["CLOTH_MODEL_DIR", "FORMAT", "TrainedClothAssets", "garment_file_bytes",
+           "read_checksums", "write_checksums"]
+
+FORMAT = "clothwild.cloth/1"
+#: Where the shipped model lives (inside the package).
+CLOTH_MODEL_DIR = Path(__file__).resolve().parent.parent / "assets" / "cloth_anny"
+CHECKSUMS = "checksums.json"
+
+
+def sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def read_checksums(folder: Path) -> dict[str, str]:
+    """``{file name: sha256}`` of a model folder (``AssetError`` if missing/malformed)."""
+    path = Path(folder) / CHECKSUMS
+    try:
+        doc = json.loads(path.read_text())
+    except FileNotFoundError as err:
+        raise AssetError(f"{path}: missing; a cloth model folder needs its checksums") from err
+    except (OSError, ValueError) as err:
+        raise AssetError(f"{path}: not a JSON checksum file ({err})") from err
+    if not isinstance(doc, dict) or not all(
+        isinstance(k, str) and isinstance(v, str) and len(v) == 64 for k, v in doc.items()
+    ):
+        raise AssetError(f"{path}: expected an object of file name -> sha256 hex")
+    return doc
+
+
+def write_checksums(folder: Path) -> dict[str, str]:
+    """(Re)write ``checksums.json`` over every ``*.pt`` file of a folder, atomically."""
+    from clothwild.io.atomic import atomic_write_bytes
+
+    folder = Path(folder)
+    sums = {p.name: sha256_file(p) for p in sorted(folder.glob("*.pt"))}
+    atomic_write_bytes(folder / CHECKSUMS, (json.dumps(sums, indent=2) + "\n").encode())
+    return sums
+
+
+def garment_file_bytes(
+    garment: str, decoder: ClothDecoder, anchor_index: np.ndarray, lipschitz: float,
+    shell_half_thickness: float, controls: SemanticControls, train_config: dict,
+    metrics: dict,
+) -> bytes:
+    """Serialise one garment of the cloth model (module docstring for the keys)."""
+    w = decoder.widths
+    doc = {
+        "format": FORMAT,
+        "garment": check_garment(garment),
+        "widths": {"cloth": w.cloth, "query": list(w.query), "trunk": list(w.trunk)},
+        "state_dict": {k: v.detach().clone() for k, v in decoder.state_dict().items()},
+        "anchor_index": torch.as_tensor(np.asarray(anchor_index, dtype=np.int64)),
+        "lipschitz": float(lipschitz),
+        "shell_half_thickness": float(shell_half_thickness),
+        "controls": controls.state(),
+        "train_config": json.dumps(train_config),
+        "metrics": json.dumps(metrics),
+    }
+    buf = io.BytesIO()
+    torch.save(doc, buf)
+    return buf.getvalue()
+
+
+class TrainedClothAssets:
+    """The shipped (or a user-trained) clothwild cloth model on the Anny body.
+
+    Args:
+        folder: a model folder (default: the one shipped in the package).
+        verify: check every file against ``checksums.json`` before loading it.
+    """
+
+    name = "clothwild"
+    crotch_gap = False
+
+    def __init__(self, folder: str | os.PathLike[str] | None = None, verify: bool = True
+                 ) -> None:
+        self.folder = Path(folder) if folder is not None else CLOTH_MODEL_DIR
+        self.verify = verify
+        self._docs: dict[str, dict] = {}
+        self._decoders: dict[str, ClothDecoder] = {}
+        self._controls: dict[str, SemanticControls] = {}
+
+    def available(self) -> tuple[Garment, ...]:
+        """Garment types present in the folder."""
+        return tuple(g for g in GARMENTS if (self.folder / f"{g}.pt").exists())
+
+    def _doc(self, garment: str) -> dict:
+        g = check_garment(garment)
+        if g in self._docs:
+            return self._docs[g]
+        path = self.folder / f"{g}.pt"
+        if not path.exists():
+            raise AssetError(f"{path}: no {g} decoder in the cloth model folder {self.folder}")
+        if self.verify:
+            sums = read_checksums(self.folder)
+            if path.name not in sums:
+                raise AssetError(f"{path}: not listed in {self.folder / CHECKSUMS}")
+            if sha256_file(path) != sums[path.name]:
+                raise AssetError(
+                    f"{path}: checksum mismatch (the file was modified or damaged); "
+                    f"expected sha256 {sums[path.name]}"
+                )
+        try:
+            doc = torch.load(path, map_location="cpu", weights_only=True)
+        except Exception as err:
+            raise AssetError(f"{path}: not a clothwild cloth model file ({err})") from err
+        if not isinstance(doc, dict) or doc.get("format") != FORMAT or doc.get("garment") != g:
+            raise AssetError(f"{path}: expected format {FORMAT!r} for garment {g!r}")
+        self._docs[g] = doc
+        return doc
+
+    def decoder(self, garment: Garment) -> ClothDecoder:
+        from clothwild.cloth.config import garment_config
+
+        g = check_garment(garment)
+        if g not in self._decoders:
+            doc = self._doc(g)
+            w = doc["widths"]
+            cfg = garment_config(g)
+            dec = ClothDecoder(cfg.n_z_cut, cfg.n_z_style, cfg.num_anchors,
+                               DecoderWidths(int(w["cloth"]), tuple(w["query"]),
+                                             tuple(w["trunk"])))
+            dec.load_state_dict_checked(doc["state_dict"], source=str(self.folder / f"{g}.pt"))
+            self._decoders[g] = dec.eval()
+        return self._decoders[g]
+
+    def anchor_index(self, garment: Garment) -> np.ndarray:
+        return self._doc(garment)["anchor_index"].numpy()
+
+    def lipschitz(self, garment: Garment) -> float:
+        return float(self._doc(garment)["lipschitz"])
+
+    def controls(self, garment: Garment) -> SemanticControls:
+        """The garment's :class:`SemanticControls`."""
+        g = check_garment(garment)
+        if g not in self._controls:
+            self._controls[g] = SemanticControls.from_state(g, self._doc(g)["controls"])
+        return self._controls[g]
+
+    def metrics(self, garment: Garment) -> dict:
+        return json.loads(self._doc(garment)["metrics"])
+
+    def train_config(self, garment: Garment) -> dict:
+        return json.loads(self._doc(garment)["train_config"])

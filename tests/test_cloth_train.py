@@ -1,0 +1,183 @@
+"""Auto-decoder training, code whitening, latent fitting, controls and model files."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import torch
+
+from clothwild.cloth.anchors import anny_anchor_indices
+from clothwild.cloth.controls import SemanticControls, fit_inverse, param_encoder
+from clothwild.cloth.decoder import ClothDecoder, DecoderWidths, encode_offsets
+from clothwild.cloth.train import (
+    TrainConfig,
+    batched_forward,
+    build_garment_set,
+    fit_code,
+    shell_target,
+    train_cloth_model,
+    train_decoder,
+    whiten_codes,
+)
+from clothwild.cloth.trained import TrainedClothAssets, write_checksums
+from clothwild.errors import AssetError
+
+TINY = DecoderWidths(cloth=8, query=(8, 16), trunk=(16, 16, 16, 8))
+
+
+@pytest.fixture(scope="module")
+def tiny_set(anny_body):
+    anchors = anny_anchor_indices(anny_body, "pants")
+    return build_garment_set(anny_body, "pants", 4, 1024, seed=3, anchor_index=anchors)
+
+
+def test_garment_set_is_deterministic_and_seeds_differ(anny_body, tiny_set):
+    anchors = anny_anchor_indices(anny_body, "pants")
+    again = build_garment_set(anny_body, "pants", 4, 1024, seed=3, anchor_index=anchors)
+    assert torch.equal(again.points, tiny_set.points)
+    assert torch.equal(again.targets, tiny_set.targets)
+    other = build_garment_set(anny_body, "pants", 2, 256, seed=4, anchor_index=anchors)
+    assert not np.allclose(other.params, tiny_set.params[:2])
+    assert tiny_set.anchors.shape == (4, 500, 3)
+    # targets: the shifted, clamped unsigned distance
+    assert float(tiny_set.targets.min()) >= 0.0002 - 0.006 - 1e-7
+    assert float(tiny_set.targets.max()) <= 0.1 + 1e-7
+    assert float((tiny_set.targets < 0.0002).float().mean()) > 0.2  # many samples in the shell
+
+
+def test_shell_target():
+    udf = np.array([0.0, 0.006, 0.2])
+    np.testing.assert_allclose(shell_target(udf, "uppercloth"), [0.0003 - 0.006, 0.0003, 0.1])
+
+
+def test_batched_forward_equals_the_network():
+    torch.manual_seed(0)
+    dec = ClothDecoder(6, 12, 20, TINY)
+    pts = torch.randn(3, 7, 3) * 0.3
+    anchors = torch.randn(3, 20, 3) * 0.3
+    z = torch.randn(3, 18)
+    ref = dec(z[:, :6], z[:, 6:], encode_offsets(pts, anchors))
+    out = batched_forward(dec, pts, anchors, z[:, :6], z[:, 6:])
+    torch.testing.assert_close(out, ref, atol=1e-5, rtol=0)
+
+
+def test_whitening_is_exact():
+    torch.manual_seed(1)
+    dec = ClothDecoder(6, 12, 20, TINY)
+    codes = torch.randn(30, 18) * 0.2 + 0.5
+    new, u, mu, sigma = whiten_codes(dec, codes)
+    torch.testing.assert_close(u.mean(0), torch.zeros(18), atol=1e-5, rtol=0)
+    torch.testing.assert_close(u.std(0), torch.ones(18), atol=1e-5, rtol=0)
+    pts, anchors = torch.randn(30, 5, 3), torch.randn(30, 20, 3)
+    a = batched_forward(dec, pts, anchors, codes[:, :6], codes[:, 6:])
+    b = batched_forward(new, pts, anchors, u[:, :6], u[:, 6:])
+    torch.testing.assert_close(a, b, atol=1e-5, rtol=0)
+
+
+def test_training_lowers_the_loss(tiny_set, tmp_path):
+    cfg = TrainConfig(garment="pants", widths=TINY, n_garments=4, samples_per_garment=1024,
+                      steps=40, garments_per_step=2, points_per_garment=256)
+    full = train_decoder(tiny_set, cfg, checkpoint=tmp_path / "p.pt", checkpoint_every=20)
+    first, last = full.history[0]["l1_mm"], full.history[-1]["l1_mm"]
+    assert last < 0.7 * first
+    assert torch.load(tmp_path / "p.pt", weights_only=True)["step"] == 40
+    with pytest.raises(ValueError, match="different training config"):
+        train_decoder(tiny_set, replace(cfg, lr=0.5), checkpoint=tmp_path / "p.pt")
+
+
+def _stop_at(step: int, n: int) -> None:
+    if step == n:
+        raise KeyboardInterrupt
+
+
+def test_interrupted_training_resumes_to_the_same_weights(tiny_set, tmp_path):
+    cfg = TrainConfig(garment="pants", widths=TINY, n_garments=4, samples_per_garment=1024,
+                      steps=30, garments_per_step=2, points_per_garment=128)
+    straight = train_decoder(tiny_set, cfg)
+    ckpt = tmp_path / "c.pt"
+    with pytest.raises(KeyboardInterrupt):
+        train_decoder(tiny_set, cfg, checkpoint=ckpt, checkpoint_every=10,
+                      on_step=lambda s, _loss: _stop_at(s, 15))
+    assert torch.load(ckpt, weights_only=True)["step"] == 10
+    resumed = train_decoder(tiny_set, cfg, checkpoint=ckpt, checkpoint_every=10)
+    assert torch.equal(resumed.codes, straight.codes)
+    for a, b in zip(straight.decoder.state_dict().values(),
+                    resumed.decoder.state_dict().values(), strict=True):
+        assert torch.equal(a, b)
+
+
+def test_fit_code_recovers_a_training_garment(tiny_set):
+    cfg = TrainConfig(garment="pants", widths=TINY, n_garments=4, samples_per_garment=1024,
+                      steps=150, garments_per_step=4, points_per_garment=256, lambda_param=0)
+    st = train_decoder(tiny_set, cfg)
+    z = fit_code(st.decoder, tiny_set.points[1], tiny_set.targets[1], tiny_set.anchors[1],
+                 steps=150, lr=0.01)
+
+    def err(code):
+        with torch.no_grad():
+            p = batched_forward(st.decoder, tiny_set.points[1:2], tiny_set.anchors[1:2],
+                                code[None, :6], code[None, 6:])
+        return float((p - tiny_set.targets[1:2]).abs().mean())
+
+    assert err(z) <= err(st.codes[1]) * 1.05 + 1e-4
+    assert err(z) < err(torch.zeros(18))
+
+
+def test_semantic_controls_round_trip_and_errors():
+    torch.manual_seed(0)
+    params = torch.rand(64, 3)
+    enc = param_encoder(3, 18)
+    with torch.no_grad():
+        codes = enc(params)
+    mu, sigma = codes.mean(0), codes.std(0)
+    inv = fit_inverse((codes - mu) / sigma, params, steps=800)
+    ctl = SemanticControls("pants", enc, inv, mu, sigma, 6)
+    code = ctl.code(length=0.8, flare=0.2)
+    assert code.shape == (18,)
+    back = ctl.params(code)
+    assert set(back) == {"length", "looseness", "flare"}
+    assert back["length"] == pytest.approx(0.8, abs=0.1)
+    z_cut, z_style = ctl.split(code)
+    assert z_cut.shape == (6,) and z_style.shape == (12,)
+    again = SemanticControls.from_state("pants", ctl.state())
+    torch.testing.assert_close(again.code(length=0.8, flare=0.2), code)
+    with pytest.raises(ValueError, match="unknown pants parameter"):
+        ctl.code(sleeve_length=0.2)
+
+
+def test_train_cloth_model_writes_a_verified_model_folder(anny_body, tmp_path):
+    cfg = TrainConfig(garment="shoes", widths=TINY, n_garments=3, samples_per_garment=512,
+                      steps=6, garments_per_step=2, points_per_garment=128)
+    out = tmp_path / "model"
+    summary = train_cloth_model(anny_body, out, ("shoes",), {"shoes": cfg}, progress=False)
+    assert set(summary) == {"shoes"}
+    assert (out / "shoes.pt").exists() and (out / "checksums.json").exists()
+    log = [json.loads(line) for line in (out / "train.log").read_text().splitlines()]
+    assert log[-1]["garment"] == "shoes" and log[-1]["history"]
+    assets = TrainedClothAssets(out)
+    assert assets.available() == ("shoes",)
+    dec = assets.decoder("shoes")
+    assert dec.widths == TINY and dec.n_z_style == 4 and dec.num_anchors == 100
+    assert assets.anchor_index("shoes").shape == (100,)
+    assert assets.lipschitz("shoes") > 0
+    assert assets.controls("shoes").code(height=0.5).shape == (4,)
+    # A second call skips the finished garment.
+    assert train_cloth_model(anny_body, out, ("shoes",), {"shoes": cfg}, progress=False) == {}
+    # Tampering is refused.
+    data = bytearray((out / "shoes.pt").read_bytes())
+    data[-10] ^= 0xFF
+    (out / "shoes.pt").write_bytes(bytes(data))
+    with pytest.raises(AssetError, match="checksum mismatch"):
+        TrainedClothAssets(out).decoder("shoes")
+    (out / "shoes.pt").write_bytes(bytes(data[: len(data) // 2]))  # truncated
+    write_checksums(out)  # re-signed, but the content is not a model file
+    with pytest.raises(AssetError, match="shoes.pt"):
+        TrainedClothAssets(out).decoder("shoes")
+    (out / "checksums.json").write_text("{}")
+    with pytest.raises(AssetError, match="not listed"):
+        TrainedClothAssets(out).decoder("shoes")
+    with pytest.raises(AssetError, match="no coat decoder"):
+        TrainedClothAssets(out).decoder("coat")
