@@ -1,0 +1,1 @@
+"""Geometric operations on numpy arrays (exact point-to-mesh distance and friends)."""
