@@ -47,6 +47,9 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="time only ours (the dense reference takes minutes)")
     b.add_argument("--fit-steps", type=int, default=None, help="sheet decoder fitting steps")
     b.add_argument("--repeats", type=int, default=3)
+    b.add_argument("--cloth-model", choices=["sheets", "clothwild"], default="sheets",
+                   help="decode: sheet-fitted official-architecture decoders (default) or "
+                        "clothwild's trained ones")
     b.add_argument("--model", default=None,
                    help="cloth-model: a model folder (default: the shipped one)")
     b.add_argument("--heldout", type=int, default=6, help="cloth-model: garments per type")
@@ -144,7 +147,8 @@ def _run_bench(args: argparse.Namespace) -> int:
         from clothwild.bench.decode import DecodeBenchConfig, run_decode_bench
 
         cfg = DecodeBenchConfig(resolution=args.resolution, reference=not args.skip_reference,
-                                repeats=args.repeats, fit_steps=args.fit_steps)
+                                repeats=args.repeats, fit_steps=args.fit_steps,
+                                cloth_model=args.cloth_model)
         result = run_decode_bench(cfg, report=print)
         print(json.dumps(result, sort_keys=True))
         return 0

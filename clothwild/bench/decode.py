@@ -43,6 +43,9 @@ class DecodeBenchConfig:
     repeats: int = 3
     fit_steps: int | None = None
     threads: int = 2
+    #: ``sheets`` (the official architecture, fitted to analytic sheets) or ``clothwild``
+    #: (the shipped trained decoders, mean garments; their widths are in the model card)
+    cloth_model: str = "sheets"
 
 
 def bench_pose(model: BodyModel) -> torch.Tensor:
@@ -96,13 +99,27 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     model = load_body_model("anny")
     shape = BodyShape("female")
     fit = FitConfig() if config.fit_steps is None else FitConfig(steps=config.fit_steps)
-    assets = SheetAssets(model, fit)
+    if config.cloth_model == "sheets":
+        assets = SheetAssets(model, fit)
+    elif config.cloth_model == "clothwild":
+        from clothwild.cloth.trained import TrainedClothAssets
+
+        assets = TrainedClothAssets()
+    else:
+        raise ValueError(f"cloth model must be 'sheets' or 'clothwild', got "
+                         f"{config.cloth_model!r}")
     t0 = time.perf_counter()
     for g in BENCH_GARMENTS:
         assets.decoder(g)
     fit_s = time.perf_counter() - t0
-    report(f"decoders: official SMPLicit architecture, fitted to analytic garment sheets "
-           f"on Anny ({fit.steps} Adam steps; {fit_s:.1f} s to fit or load from cache)")
+    if config.cloth_model == "sheets":
+        decoders = "sheet-fitted (official architecture)"
+        report(f"decoders: official SMPLicit architecture, fitted to analytic garment sheets "
+               f"on Anny ({fit.steps} Adam steps; {fit_s:.1f} s to fit or load from cache)")
+    else:
+        w = assets.decoder("uppercloth").widths
+        decoders = f"clothwild trained (widths query {w.query}, trunk {w.trunk})"
+        report(f"decoders: {decoders}, mean garments")
     rotations = bench_pose(model)
     codes = {g: (torch.zeros(garment_config(g).n_z_cut), torch.zeros(garment_config(g).n_z_style))
              for g in BENCH_GARMENTS}
@@ -149,7 +166,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
 
     result: dict[str, object] = {
         "bench": "decode", "resolution": config.resolution, "garments": list(BENCH_GARMENTS),
-        "decoders": "sheet-fitted (official architecture)", "ours_s": round(ours_s, 4),
+        "decoders": decoders, "ours_s": round(ours_s, 4),
         "stages": stages, "evaluated_fraction": {
             g: round(evaluated[g] / grid_pts[g], 5) for g in BENCH_GARMENTS},
         "threads": config.threads, "machine": platform.processor() or platform.machine(),

@@ -64,11 +64,13 @@ def read_checksums(folder: Path) -> dict[str, str]:
 
 
 def write_checksums(folder: Path) -> dict[str, str]:
-    """(Re)write ``checksums.json`` over every ``*.pt`` file of a folder, atomically."""
+    """(Re)write ``checksums.json`` over the garment files (``{garment}.pt``) of a folder,
+    atomically (training data and checkpoints in the same folder are not part of it)."""
     from clothwild.io.atomic import atomic_write_bytes
 
     folder = Path(folder)
-    sums = {p.name: sha256_file(p) for p in sorted(folder.glob("*.pt"))}
+    sums = {f"{g}.pt": sha256_file(folder / f"{g}.pt") for g in GARMENTS
+            if (folder / f"{g}.pt").exists()}
     atomic_write_bytes(folder / CHECKSUMS, (json.dumps(sums, indent=2) + "\n").encode())
     return sums
 

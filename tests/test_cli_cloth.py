@@ -1,0 +1,60 @@
+"""The cloth-model commands (train, render) and garment controls in parameter files."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from clothwild.cli import main
+from clothwild.errors import ParamsError
+from clothwild.io.params import parse_params
+
+
+@pytest.fixture(scope="module")
+def tiny_model(tmp_path_factory, anny_body):
+    out = tmp_path_factory.mktemp("cli_model") / "model"
+    rc = main(["train", "cloth-model", "-o", str(out), "--garments", "shoes", "--steps", "3",
+               "--n-garments", "2"])
+    assert rc == 0
+    return out
+
+
+def test_train_writes_a_model_and_resumes(tiny_model, capsys):
+    assert (tiny_model / "shoes.pt").exists()
+    sums = json.loads((tiny_model / "checksums.json").read_text())
+    assert set(sums) == {"shoes.pt"}
+    assert main(["train", "cloth-model", "-o", str(tiny_model), "--garments", "shoes",
+                 "--steps", "3", "--n-garments", "2"]) == 0  # finished garments are kept
+    assert json.loads((tiny_model / "checksums.json").read_text()) == sums
+
+
+def test_train_rejects_unknown_garments(tmp_path, capsys):
+    assert main(["train", "cloth-model", "-o", str(tmp_path / "m"), "--garments", "hat"]) == 2
+    assert "unknown garment 'hat'" in capsys.readouterr().err
+    assert not (tmp_path / "m").exists()
+
+
+def test_render_garments_writes_a_png(tiny_model, tmp_path):
+    out = tmp_path / "grid.png"
+    assert main(["render", "garments", "-o", str(out), "--model", str(tiny_model),
+                 "--resolution", "24", "--samples", "1"]) == 0
+    img = np.asarray(Image.open(out))
+    assert img.ndim == 3 and img.shape[1] > img.shape[0]
+    assert (img < 250).any()  # something was drawn
+
+
+def test_params_accept_named_controls():
+    doc = {"garments": {"pants": {"controls": {"length": 0.9, "flare": 0.2}}}}
+    p = parse_params(doc, "p.json")
+    assert p.garments["pants"].controls == {"length": 0.9, "flare": 0.2}
+    assert p.to_json()["garments"]["pants"] == {"exists": True,
+                                                "controls": {"length": 0.9, "flare": 0.2}}
+    with pytest.raises(ParamsError, match="p.json.*garments.pants.controls.*unknown|unknown"):
+        parse_params({"garments": {"pants": {"controls": {"sleeve": 0.2}}}}, "p.json")
+    with pytest.raises(ParamsError, match="garments.pants.controls.length.*in \\[0, 1\\]"):
+        parse_params({"garments": {"pants": {"controls": {"length": 2}}}}, "p.json")
+    with pytest.raises(ParamsError, match="not both"):
+        parse_params({"garments": {"pants": {"controls": {}, "z_cut": [0] * 6}}}, "p.json")
