@@ -53,6 +53,10 @@ def _build_parser() -> argparse.ArgumentParser:
     b.add_argument("--model", default=None,
                    help="cloth-model: a model folder (default: the shipped one)")
     b.add_argument("--heldout", type=int, default=6, help="cloth-model: garments per type")
+    b.add_argument("--compare-widths", action="store_true",
+                   help="cloth-model: instead, measure narrow vs official decoder widths")
+    b.add_argument("--write-card", action="store_true",
+                   help="cloth-model: write the figures into the model folder's MODEL_CARD.md")
 
     t = sub.add_parser("train", help="train a model")
     t.add_argument("what", choices=["cloth-model"])
@@ -153,9 +157,16 @@ def _run_bench(args: argparse.Namespace) -> int:
         print(json.dumps(result, sort_keys=True))
         return 0
     if args.name == "cloth-model":
-        from clothwild.bench.cloth_model import run_cloth_model_bench
+        from clothwild.bench.cloth_model import run_cloth_model_bench, run_width_comparison
 
-        run_cloth_model_bench(args.model, n_heldout=args.heldout)
+        if args.compare_widths:
+            run_width_comparison()
+        else:
+            result = run_cloth_model_bench(args.model, n_heldout=args.heldout)
+            if args.write_card:
+                from clothwild.cloth.model_card import write_model_card
+
+                print(f"wrote {write_model_card(args.model, result)}")
         return 0
     raise ValueError(f"unknown benchmark {args.name!r}")
 

@@ -125,3 +125,55 @@ def run_cloth_model_bench(
               "seconds": round(time.perf_counter() - t_start, 1)}
     print(json.dumps(result))
     return {**result, "details": details}
+
+
+def run_width_comparison(garment: str = "uppercloth", n_garments: int = 64, steps: int = 600,
+                         seed: int = 0) -> dict:
+    """The measurement behind the shipped decoders' widths: train the narrow and the
+    official network on the same garments for the same steps and compare seconds per
+    step and the held-out error (L1 of the field after fitting a code, over all samples
+    and near the surface, mm). Prints a line per variant and a final JSON line."""
+    import torch
+
+    from clothwild.api import load_body_model
+    from clothwild.cloth.anchors import anny_anchor_indices
+    from clothwild.cloth.decoder import DecoderWidths
+    from clothwild.cloth.train import (
+        NARROW_WIDTHS,
+        TrainConfig,
+        batched_forward,
+        build_garment_set,
+        fit_code,
+        train_decoder,
+    )
+
+    model = load_body_model("anny")
+    anchors = anny_anchor_indices(model, garment)
+    data = build_garment_set(model, garment, n_garments, 8192, seed, anchors)
+    held = build_garment_set(model, garment, 6, 8192, seed + 999, anchors)
+    out: dict[str, dict] = {}
+    for name, widths in (("narrow", NARROW_WIDTHS), ("official", DecoderWidths())):
+        cfg = TrainConfig(garment=garment, widths=widths, n_garments=n_garments,
+                          samples_per_garment=8192, steps=steps, seed=seed)
+        t0 = time.perf_counter()
+        st = train_decoder(data, cfg)
+        secs = time.perf_counter() - t0
+        dec, n_cut = st.decoder, st.decoder.n_z_cut
+        errs, near = [], []
+        for i in range(len(held)):
+            z = fit_code(dec, held.points[i, :4096], held.targets[i, :4096], held.anchors[i],
+                         steps=150)
+            with torch.no_grad():
+                pred = batched_forward(dec, held.points[i:i + 1, 4096:], held.anchors[i:i + 1],
+                                       z[None, :n_cut], z[None, n_cut:])[0]
+            tgt = held.targets[i, 4096:]
+            e = (pred - tgt).abs()
+            errs.append(1000 * float(e.mean()))
+            near.append(1000 * float(e[tgt < 0.01].mean()))
+        out[name] = {"seconds_per_step": round(secs / steps, 4),
+                     "parameters": sum(p.numel() for p in dec.parameters()),
+                     "heldout_l1_mm": round(float(np.mean(errs)), 3),
+                     "heldout_near_l1_mm": round(float(np.mean(near)), 3)}
+        print(f"{name:8s} {out[name]}", flush=True)
+    print(json.dumps({"garment": garment, "steps": steps, "n_garments": n_garments, **out}))
+    return out

@@ -128,11 +128,21 @@ class GarmentSet:
 
 
 def garment_samples(
-    garment_mesh: GarmentMesh, b_min: np.ndarray, b_max: np.ndarray, n: int,
-    rng: np.random.Generator,
+    garment_mesh: GarmentMesh, body_points: np.ndarray, b_min: np.ndarray, b_max: np.ndarray,
+    n: int, rng: np.random.Generator,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Sample points and targets of one garment: 3/4 near the surface (surface points
-    plus Gaussian noise of 2, 6 and 25 mm; 1, 2 and 5 mm for shoes), 1/4 uniform in its box.
+    """Sample points and targets of one garment.
+
+    Half near the garment (surface points plus Gaussian noise of 2, 6 and 25 mm; shoes 1,
+    2 and 5 mm), a quarter near the body's skin in the garment box (noise 1 and 3 cm;
+    shoes 3 and 10 mm: this is where a decoder must learn *not* to put cloth, e.g. no
+    sleeve on a sleeveless top) and a quarter uniform in the box.
+
+    Args:
+        garment_mesh: the garment.
+        body_points: ``(M, 3)`` the canonical body's surface vertices.
+        b_min, b_max: the garment's box.
+        n: number of samples.
 
     Returns:
         ``(points (n, 3) float32, targets (n,) float32)``.
@@ -140,12 +150,18 @@ def garment_samples(
     from clothwild.ops.mesh_distance import sample_surface
 
     g = garment_mesh.garment
-    n_near = (3 * n) // 4
+    n_near, n_body = n // 2, n // 4
     surf, _ = sample_surface(garment_mesh.verts, garment_mesh.faces, n_near, rng)
     scales = np.array([0.001, 0.002, 0.005] if g == "shoes" else [0.002, 0.006, 0.025])
     near = surf + rng.normal(size=(n_near, 3)) * rng.choice(scales, size=(n_near, 1))
-    uni = b_min + rng.random((n - n_near, 3)) * (b_max - b_min)
-    pts = np.concatenate([near, uni])
+    in_box = body_points[np.all((body_points >= b_min) & (body_points <= b_max), axis=1)]
+    if len(in_box) == 0:
+        in_box = body_points
+    b_scales = np.array([0.003, 0.01] if g == "shoes" else [0.01, 0.03])
+    skin = in_box[rng.integers(0, len(in_box), n_body)]
+    skin = skin + rng.normal(size=(n_body, 3)) * rng.choice(b_scales, size=(n_body, 1))
+    uni = b_min + rng.random((n - n_near - n_body, 3)) * (b_max - b_min)
+    pts = np.concatenate([near, skin, uni])[rng.permutation(n)]  # any prefix is a fair subset
     target = shell_target(garment_mesh.distance(pts), g)
     return pts.astype(np.float32), target.astype(np.float32)
 
@@ -168,7 +184,8 @@ def build_garment_set(
         p = sample_params(g, rng)
         gm = make_garment(model, body, g, p)
         b_min, b_max = garment_box(g, body)
-        x, y = garment_samples(gm, b_min, b_max, samples_per_garment, rng)
+        skin = body.verts.detach().double().numpy()[body.surface_index]
+        x, y = garment_samples(gm, skin, b_min, b_max, samples_per_garment, rng)
         pts.append(torch.from_numpy(x))
         tgt.append(torch.from_numpy(y))
         anc.append(body.verts[idx].float())
@@ -246,7 +263,7 @@ class TrainConfig:
     widths: DecoderWidths = NARROW_WIDTHS
     n_garments: int = 256
     samples_per_garment: int = 12_288
-    steps: int = 4000
+    steps: int = 5000
     garments_per_step: int = 8
     points_per_garment: int = 2048
     lr: float = 1e-3

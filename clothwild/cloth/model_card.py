@@ -1,0 +1,123 @@
+"""The model card of a cloth model folder (``MODEL_CARD.md``), written from its files.
+
+``clothwild bench cloth-model --write-card`` fills in the held-out figures; the training
+figures come from each garment file's ``metrics`` and ``train_config``.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from clothwild.cloth.garments import GARMENT_PARAMETERS
+from clothwild.cloth.trained import TrainedClothAssets
+
+
+def model_card(folder: str | Path | None = None, bench: dict | None = None,
+               widths_measurement: dict | None = None) -> str:
+    """The card's Markdown text."""
+    assets = TrainedClothAssets(folder)
+    saved = Path(assets.folder) / "widths_measurement.json"
+    if widths_measurement is None and saved.exists():
+        widths_measurement = json.loads(saved.read_text())
+    rows, params_rows = [], []
+    cfg0 = None
+    for g in assets.available():
+        m = assets.metrics(g)
+        c = assets.train_config(g)
+        cfg0 = cfg0 or c
+        cd = "" if not bench else f"{bench['median_cd_mm'].get(g, float('nan')):.2f}"
+        ce = "" if not bench else f"{bench['control_error'].get(g, float('nan')):.3f}"
+        rows.append(f"| {g} | {m['parameters']:,} | {c['steps']} | {m['train_seconds']:.0f} | "
+                    f"{m['train_l1_mm']:.2f} | {m['lipschitz']:.2f} | {cd} | {ce} |")
+        params_rows.append(f"| {g} | " + "; ".join(
+            f"`{k}`: {v}" for k, v in GARMENT_PARAMETERS[g].items()) + " |")
+    w = (cfg0 or {}).get("widths", {})
+    lines = [
+        "# clothwild cloth model (Anny), model card",
+        "",
+        "Decoders of the SMPLicit architecture and latent layout (`z_cut` 6 + `z_style` 12;",
+        "shoes `z_style` 4), trained by clothwild on procedural garments around the free Anny",
+        "body. Licence: Apache-2.0, like the code; no SMPL/SMPLicit data was used.",
+        "",
+        "## Data",
+        "",
+        f"* Per garment type {cfg0['n_garments'] if cfg0 else '?'} garments, each on its own "
+        "random adult Anny body (male or female; age, muscle, weight, height, proportions "
+        "drawn in the middle of their ranges) with random parameters "
+        "(`clothwild/cloth/garments.py`):",
+        "",
+        "| type | parameters (all in [0, 1]) |",
+        "|---|---|",
+        *params_rows,
+        "",
+        f"* {cfg0['samples_per_garment'] if cfg0 else '?'} distance samples per garment: half "
+        "near the garment surface, a quarter near the skin inside the garment box, a quarter "
+        "uniform in the box (the release's reconstruction box).",
+        "* Target: the exact unsigned distance to the garment mesh, shifted so that the "
+        "release's iso level lies 6 mm from the surface (shoes 2.5 mm) and clamped at "
+        "`d_max` 0.1 m (shoes 0.01 m): `clamp(udf - t + iso, iso - t, d_max)` "
+        "(`clothwild/cloth/train.py`).",
+        "",
+        "## Training",
+        "",
+        f"* Widths: style {w.get('cloth')}, query {w.get('query')}, trunk {w.get('trunk')} "
+        "(the official network is 128 / (128, 256) / (312, 312, 256, 128)).",
+        f"* Auto-decoder: Adam, {cfg0['steps'] if cfg0 else '?'} steps of "
+        f"{cfg0['garments_per_step'] if cfg0 else '?'} garments x "
+        f"{cfg0['points_per_garment'] if cfg0 else '?'} points, lr {cfg0['lr'] if cfg0 else '?'}"
+        f" (codes {cfg0['lr_latent'] if cfg0 else '?'}), cosine decay, L1 loss, Gaussian "
+        f"prior weight {cfg0['lambda_z'] if cfg0 else '?'}, parameter-consistency weight "
+        f"{cfg0['lambda_param'] if cfg0 else '?'}, seed {cfg0['seed'] if cfg0 else '?'}.",
+        "* Codes whitened after training (zero mean, unit variance per dimension; folded "
+        "exactly into the first layers): `z = 0` is the mean garment and N(0, I) the prior.",
+        "* Reproduce: `clothwild train cloth-model -o DIR` (resumable), then copy "
+        "`DIR/{garment}.pt` here and rewrite `checksums.json` "
+        "(`clothwild.cloth.trained.write_checksums`). The 2-core CPU of the project's "
+        "machine took the times below.",
+        "",
+        "## Figures",
+        "",
+        "| type | parameters | steps | train s | train L1 mm | Lipschitz | held-out median "
+        "CD mm | control error |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
+        *rows,
+        "",
+        "Held-out: `clothwild bench cloth-model` (garments and bodies from seeds the training "
+        "never drew; a code fitted to each garment's samples, decoded at the garment's grid "
+        "resolution; Chamfer distance = mean of both directed surface distances; the learnt "
+        "shell lies 6 mm from the true surface, so about 4-6 mm is the representation's own "
+        "floor). Control error: largest |requested - obtained| length of five requests, as a "
+        "fraction of the body segment (sleeves: shoulder-wrist; pants and skirts: hip-ankle; "
+        "shoes: height / 0.14 m).",
+    ]
+    if widths_measurement:
+        lines += ["", "## Width choice (measured)", "",
+                  "`clothwild bench cloth-model --compare-widths` (same garments, same steps; "
+                  "held-out L1 of the field after a code fit, mm). The narrow network is "
+                  "within a few percent of the official one and several times cheaper per "
+                  "point, which matters most inside ClothNet's loss:", "", "```",
+                  json.dumps(widths_measurement, indent=1), "```"]
+    lines += [
+        "",
+        "## Limitations",
+        "",
+        "* Garments are procedural (body offsets and hanging tubes), without wrinkles, "
+        "pockets or collars; the model knows only what the library can make.",
+        "* Trained on the Anny body only; with SMPL use the SMPLicit files.",
+        "* The learnt field is a 12 mm thick shell (shoes 5 mm), meshed as a double surface "
+        "like SMPLicit's.",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def write_model_card(folder: str | Path | None = None, bench: dict | None = None,
+                     widths_measurement: dict | None = None) -> Path:
+    """Write ``MODEL_CARD.md`` into the model folder (atomically) and return its path."""
+    from clothwild.io.atomic import atomic_write_bytes
+
+    assets = TrainedClothAssets(folder)
+    path = Path(assets.folder) / "MODEL_CARD.md"
+    atomic_write_bytes(path, model_card(folder, bench, widths_measurement).encode())
+    return path

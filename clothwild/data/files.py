@@ -1,0 +1,140 @@
+"""File access shared by the data set loaders: every error names the file and what was
+expected (:class:`~clothwild.data.sample.DataError`,
+:class:`~clothwild.data.sample.DataFileNotFoundError`).
+
+Images go through the project's guarded loader (:func:`clothwild.io.image.load_image`);
+``.npz`` files are read with ``allow_pickle=False`` (an object array is refused, never
+unpickled); JSON through :mod:`json` with the position of a syntax error in the message.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import zipfile
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from clothwild.data.sample import DataError, DataFileNotFoundError
+from clothwild.io.image import load_image
+
+__all__ = ["load_npz", "read_json", "read_rgb", "require_dir", "require_file"]
+
+
+def require_file(path: str | os.PathLike[str], what: str) -> Path:
+    """Return ``path`` as a :class:`Path` if it is a file, else raise.
+
+    Args:
+        path: The file.
+        what: What it should hold, for the message (``"COCO annotation JSON"``).
+
+    Raises:
+        DataFileNotFoundError: If it is not an existing file.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise DataFileNotFoundError(f"{p}: no such file; expected the {what}")
+    return p
+
+
+def require_dir(path: str | os.PathLike[str], what: str) -> Path:
+    """Return ``path`` as a :class:`Path` if it is a folder, else raise.
+
+    Raises:
+        DataFileNotFoundError: If it is not an existing folder.
+    """
+    p = Path(path)
+    if not p.is_dir():
+        raise DataFileNotFoundError(f"{p}: no such folder; expected the {what}")
+    return p
+
+
+def read_json(path: str | os.PathLike[str], what: str) -> Any:
+    """Parse a JSON file.
+
+    Args:
+        path: The file.
+        what: What it should hold, for messages.
+
+    Returns:
+        The decoded document.
+
+    Raises:
+        DataFileNotFoundError: If the file is missing.
+        DataError: If it is not valid UTF-8 JSON.
+    """
+    p = require_file(path, what)
+    try:
+        with open(p, encoding="utf-8") as fh:
+            return json.load(fh)
+    except json.JSONDecodeError as exc:
+        raise DataError(
+            f"{p}: malformed JSON at line {exc.lineno} column {exc.colno} ({exc.msg}); "
+            f"expected the {what}"
+        ) from exc
+    except (UnicodeDecodeError, OSError) as exc:
+        raise DataError(f"{p}: cannot read ({exc}); expected the {what}") from exc
+
+
+def read_rgb(path: str | os.PathLike[str], what: str = "image") -> np.ndarray:
+    """Load an image file as ``(H, W, 3)`` uint8 through the guarded loader.
+
+    Raises:
+        DataFileNotFoundError: If the file is missing.
+        clothwild.errors.ImageError: If it is not a readable image (names the path).
+    """
+    return load_image(require_file(path, what))
+
+
+def load_npz(
+    path: str | os.PathLike[str],
+    required: Iterable[str],
+    optional: Iterable[str] = (),
+    what: str = "npz file",
+) -> dict[str, np.ndarray]:
+    """Read named arrays from an ``.npz`` without unpickling anything.
+
+    Keys not asked for are never read (a release file's pickled ``dp_fg`` is left alone).
+
+    Args:
+        path: The ``.npz`` file.
+        required: Keys that must be present.
+        optional: Keys read when present.
+        what: What it should hold, for messages.
+
+    Returns:
+        ``key -> array`` for the required keys and the optional ones present.
+
+    Raises:
+        DataFileNotFoundError: If the file is missing.
+        DataError: If it is not an npz archive, lacks a required key, or a key holds an
+            object (pickled) array.
+    """
+    p = require_file(path, what)
+    try:
+        archive = np.load(p, allow_pickle=False)
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
+        raise DataError(f"{p}: not a readable .npz archive ({exc}); expected the {what}") from exc
+    if not isinstance(archive, np.lib.npyio.NpzFile):
+        raise DataError(f"{p}: a single .npy array, not an .npz archive; expected the {what}")
+    with archive:
+        names = set(archive.files)
+        missing = [k for k in required if k not in names]
+        if missing:
+            raise DataError(
+                f"{p}: missing key(s) {', '.join(missing)} (has {', '.join(sorted(names))}); "
+                f"expected the {what}"
+            )
+        out: dict[str, np.ndarray] = {}
+        for key in [*required, *(k for k in optional if k in names)]:
+            try:
+                out[key] = np.asarray(archive[key])
+            except (ValueError, OSError, zipfile.BadZipFile) as exc:
+                raise DataError(
+                    f"{p}: key {key!r} is unreadable or a pickled object array ({exc}); "
+                    "expected a numeric array"
+                ) from exc
+    return out

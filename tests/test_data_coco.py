@@ -1,0 +1,167 @@
+"""The COCO + LIP + DensePose loader and the synthetic data set (clothwild.data.coco)."""
+
+from __future__ import annotations
+
+import functools
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from data_fixtures import COCO_SPLIT, write_coco_fixture, write_synthetic_fixture
+
+from clothwild.data import (
+    AugmentConfig,
+    CocoDataset,
+    CocoLayout,
+    DataError,
+    DataFileNotFoundError,
+    collate,
+    load_dataset,
+)
+
+
+@pytest.fixture(scope="module")
+def coco_root(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
+    root = tmp_path_factory.mktemp("coco")
+    return root, write_coco_fixture(root)
+
+
+def _by_ann(dataset: CocoDataset) -> dict[int, int]:
+    return {r.meta["ann_id"]: i for i, r in enumerate(dataset.records)}
+
+
+def test_index_skips_crowd_tiny_and_incomplete(coco_root: tuple[Path, dict]) -> None:
+    root, expected = coco_root
+    ds = load_dataset("coco", root, "train", augment=False)
+    assert isinstance(ds, CocoDataset) and ds.split == COCO_SPLIT
+    assert [r.meta["ann_id"] for r in ds.records] == expected["ann_ids"]
+    assert ds.skipped == expected["skipped"]
+
+
+def test_densepose_points_get_cloth_labels_and_crop_coordinates(
+    coco_root: tuple[Path, dict],
+) -> None:
+    root, expected = coco_root
+    ds = CocoDataset(root, COCO_SPLIT)
+    s = ds[_by_ann(ds)[101]]
+    assert s.image.shape == (256, 192, 3) and s.image.dtype == np.float32
+    assert 0.0 <= s.image.min() and s.image.max() <= 1.0
+    # hair -> 0, coat without upper -> uppercloth 1, pants (LIP 9) -> 3, shoe -> 5,
+    # background -> -1; the sixth point lies outside the crop and is dropped.
+    assert s.cloth_label.tolist() == expected["labels_101"]
+    assert s.dp_vertex.tolist() == expected["vertices_101"]
+    assert s.dp_part.tolist() == expected["parts_101"]
+    assert s.dp_xy.shape == (5, 2) and s.dp_vertex.dtype == np.int64
+    # Points go through the crop affine: crop_to_image brings them back to the image.
+    back = s.dp_xy.astype(np.float64) @ s.crop_to_image[:, :2].T + s.crop_to_image[:, 2]
+    np.testing.assert_allclose(back[:3], [[50, 25], [50, 55], [50, 90]], atol=1e-3)
+    assert s.gender == 0
+    assert (
+        s.meta["dataset"] == "coco" and s.meta["image_id"] == 1 and s.meta["body_model"] == "smpl"
+    )
+
+
+def test_indexed_box_parsing_and_coat_kept_with_upper(coco_root: tuple[Path, dict]) -> None:
+    root, expected = coco_root
+    ds = CocoDataset(root, COCO_SPLIT)
+    s = ds[_by_ann(ds)[102]]
+    # upper 1, coat stays coat (an upper cloth is present), skirt 4, dress -> non-cloth 0.
+    assert s.cloth_label.tolist() == expected["labels_102"]
+    assert s.keypoints is None and s.gender == 1
+
+
+def test_keypoints_in_crop_and_gender_keys(coco_root: tuple[Path, dict]) -> None:
+    root, expected = coco_root
+    ds = CocoDataset(root, COCO_SPLIT)
+    s = ds[_by_ann(ds)[101]]
+    assert s.keypoints is not None and s.keypoints.shape == (17, 3)
+    # Joint 0 sits at the processed box centre -> the crop centre.
+    np.testing.assert_allclose(s.keypoints[0], [96.0, 128.0, 2.0], atol=1e-4)
+    assert s.keypoints[1, 2] == 0.0  # outside the crop
+    assert s.keypoints[2].tolist() == [0.0, 0.0, 0.0]  # unlabelled
+    genders = {r.meta["ann_id"]: r.gender for r in ds.records}
+    assert genders == expected["genders"]
+
+
+def test_augmentation_is_deterministic_per_seed_epoch_index(coco_root: tuple[Path, dict]) -> None:
+    root, _ = coco_root
+    train = CocoDataset(root, COCO_SPLIT, augment=AugmentConfig(train=True), seed=3)
+    a, b = train[0], train[0]
+    np.testing.assert_array_equal(a.image, b.image)
+    np.testing.assert_array_equal(a.dp_xy, b.dp_xy)
+    train.set_epoch(1)
+    c = train[0]
+    assert a.meta["augment"] != c.meta["augment"]
+    explicit = train.get(0, np.random.default_rng(0))
+    again = train.get(0, np.random.default_rng(0))
+    np.testing.assert_array_equal(explicit.image, again.image)
+    # Eval mode: no randomness at all, whatever the seed.
+    e1 = CocoDataset(root, COCO_SPLIT, seed=1)[0]
+    e2 = CocoDataset(root, COCO_SPLIT, seed=2).get(0, np.random.default_rng(9))
+    np.testing.assert_array_equal(e1.image, e2.image)
+    np.testing.assert_array_equal(e1.dp_xy, e2.dp_xy)
+
+
+def test_batches_through_a_dataloader(coco_root: tuple[Path, dict]) -> None:
+    root, _ = coco_root
+    ds = CocoDataset(root, COCO_SPLIT)
+    loader = torch.utils.data.DataLoader(
+        ds,
+        batch_size=3,
+        collate_fn=functools.partial(collate, generator=torch.Generator().manual_seed(0)),
+    )
+    batch = next(iter(loader))
+    assert batch["image"].shape == (3, 3, 256, 192)
+    assert batch["dp_mask"].sum(dim=1).tolist() == [5, 4, 3]
+
+
+def test_synthetic_layout_full_image_parsing_and_anny_vertices(tmp_path: Path) -> None:
+    expected = write_synthetic_fixture(tmp_path)
+    ds = load_dataset("synthetic", tmp_path, "train", augment=False)
+    s = ds[0]
+    assert s.meta["dataset"] == "synthetic" and s.meta["body_model"] == "anny"
+    assert s.cloth_label.tolist() == expected["labels"]
+    assert s.dp_vertex.tolist() == expected["vertices"]  # beyond SMPL's 6890: not checked
+    assert s.gender == 1 and s.keypoints is None
+
+
+def test_missing_files_and_malformed_json(tmp_path: Path) -> None:
+    with pytest.raises(DataFileNotFoundError, match="person_keypoints_train2017.json"):
+        load_dataset("coco", tmp_path, "train")
+    with pytest.raises(DataFileNotFoundError, match="nowhere"):
+        load_dataset("coco", tmp_path / "nowhere", "train")
+    ann = tmp_path / "annotations" / "person_keypoints_train2017.json"
+    ann.parent.mkdir(parents=True)
+    ann.write_text('{"images": [}')
+    with pytest.raises(
+        DataError, match=r"person_keypoints_train2017\.json: malformed JSON at line 1"
+    ):
+        load_dataset("coco", tmp_path, "train")
+    ann.write_text(
+        json.dumps({"images": [{"id": 1, "file_name": "a.jpg", "width": 10}], "annotations": []})
+    )
+    with pytest.raises(DataError, match="image 1 has no 'height'"):
+        load_dataset("coco", tmp_path, "train")
+    ann.write_text(json.dumps({"images": [], "annotations": []}))
+    (tmp_path / "gender").mkdir()
+    (tmp_path / "gender" / "train2017.json").write_text("{}")
+    with pytest.raises(DataError, match="no usable person annotation"):
+        load_dataset("coco", tmp_path, "train")
+    with pytest.raises(ValueError, match="unknown data set 'lsp'"):
+        load_dataset("lsp", tmp_path, "train")
+
+
+def test_missing_image_and_bad_gender(coco_root: tuple[Path, dict], tmp_path: Path) -> None:
+    root, _ = coco_root
+    layout = CocoLayout(images="nope/{file_name}")
+    ds = CocoDataset(root, COCO_SPLIT, layout=layout)
+    with pytest.raises(DataFileNotFoundError, match=r"nope.*000000000001\.jpg"):
+        ds[0]
+    bad = tmp_path / "g.json"
+    bad.write_text(json.dumps({"101": "robot"}))
+    with pytest.raises(DataError, match=r"g\.json \['101'\]"):
+        CocoDataset(root, COCO_SPLIT, layout=CocoLayout(gender=str(bad)))
+    no_gender = CocoDataset(root, COCO_SPLIT, layout=CocoLayout(gender=None))
+    assert {r.gender for r in no_gender.records} == {-1}
