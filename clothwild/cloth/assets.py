@@ -41,6 +41,11 @@ class ClothAssets(Protocol):
         """The Lipschitz bound the narrow band may prune this garment's field with."""
         ...
 
+    def grid_resolution(self, garment: Garment) -> int | None:
+        """The model's own grid resolution for a garment, or ``None`` for the release's
+        (:class:`~clothwild.cloth.config.GarmentConfig` ``resolution``)."""
+        ...
+
 
 class SMPLicitAssets:
     """The official SMPLicit files from a user folder (``$CLOTHWILD_SMPLICIT_DIR``).
@@ -77,6 +82,9 @@ class SMPLicitAssets:
     def lipschitz(self, garment: Garment) -> float:
         return self.LIPSCHITZ
 
+    def grid_resolution(self, garment: Garment) -> int | None:
+        return None
+
     def anchor_index(self, garment: Garment) -> np.ndarray:
         from clothwild.cloth.smplicit import load_smplicit_anchors
 
@@ -110,6 +118,9 @@ class SheetAssets:
         g = check_garment(garment)
         self.decoder(g)
         return self._lipschitz[g]
+
+    def grid_resolution(self, garment: Garment) -> int | None:
+        return None
 
     def anchor_index(self, garment: Garment) -> np.ndarray:
         from clothwild.cloth.anchors import anny_anchor_indices

@@ -109,6 +109,11 @@ class TrainedClothAssets:
 
     name = "clothwild"
     crotch_gap = False
+    #: Grid resolutions that differ from the release's. Our shoe shell is 5 mm thick; on
+    #: the release's 64^3 shoe grid (4.7-9.6 mm spacing in its 0.3 x 0.6 x 0.5 m box) even
+    #: the exact field meshes with holes (Chamfer floor 5.7-7.7 mm measured, against
+    #: 2.4 mm at 96^3 and 128^3), so shoes are decoded at 128^3.
+    GRID_RESOLUTION: dict[str, int] = {"shoes": 128}
 
     def __init__(self, folder: str | os.PathLike[str] | None = None, verify: bool = True
                  ) -> None:
@@ -167,6 +172,9 @@ class TrainedClothAssets:
 
     def lipschitz(self, garment: Garment) -> float:
         return float(self._doc(garment)["lipschitz"])
+
+    def grid_resolution(self, garment: Garment) -> int | None:
+        return self.GRID_RESOLUTION.get(check_garment(garment))
 
     def controls(self, garment: Garment) -> SemanticControls:
         """The garment's :class:`SemanticControls`."""

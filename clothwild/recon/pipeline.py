@@ -43,7 +43,8 @@ class ReconConfig:
         lipschitz: Lipschitz bound the narrow band prunes with; ``None`` takes the cloth
             model's per-garment bound (SMPLicit: 0.6; sheet decoders: measured at fit time).
         resolution: grid resolution for every garment, or ``None`` for each garment's own
-            (128, shoes 64).
+            (the release's 128, shoes 64, unless the cloth model sets its own; clothwild's
+            model decodes shoes at 128).
         smooth: Laplacian smoothing after meshing and after posing (release: on).
         precision: ``fp32`` (exact, default) or ``bf16``, an opt-in fast mode for the
             decoder's hidden layers (~2.4x faster decoding; vertices move by up to a few
@@ -147,7 +148,8 @@ def decode_garment(
     """
     timer = timer or _Timer()
     cfg = garment_config(garment)
-    res = config.resolution or cfg.resolution
+    own = getattr(assets, "grid_resolution", None)
+    res = config.resolution or (own(garment) if own is not None else None) or cfg.resolution
     with timer("decode"):
         anchors = anchor_points(body, assets.anchor_index(garment))
         folded = fold_decoder(assets.decoder(garment), z_cut.float(), z_style.float(), anchors,
