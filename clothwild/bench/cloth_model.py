@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from clothwild.body.model import BodyShape
-from clothwild.names import Garment
+from clothwild.names import GARMENTS, Garment
 
 #: The parameter a garment's length control is checked on, and the body-segment
 #: fraction one unit of it spans (:mod:`clothwild.cloth.garments`).
@@ -79,11 +79,13 @@ def run_cloth_model_bench(
     monotonic: dict[str, bool] = {}
     details: dict[str, dict] = {}
     t_start = time.perf_counter()
-    for gi, g in enumerate(todo):
+    for g in todo:
         cfg = garment_config(g)
         dec = assets.decoder(g)
         anchors = assets.anchor_index(g)
-        held = build_garment_set(model, g, n_heldout, fit_points + 4096, seed + gi, anchors)
+        # one seed per garment type, whichever types run
+        held = build_garment_set(model, g, n_heldout, fit_points + 4096,
+                                 seed + GARMENTS.index(g), anchors)
         cds = []
         for i in range(len(held)):
             z = fit_code(dec, held.points[i, :fit_points], held.targets[i, :fit_points],
@@ -98,6 +100,7 @@ def run_cloth_model_bench(
                        else float("inf"))
         median_cd[g] = float(np.median(cds))
         # Semantic controls on a held-out body (not a training draw).
+        gi = GARMENTS.index(g)
         shape = BodyShape("female" if gi % 2 else "male", (0.85, 0.45, 0.6, 0.55, 0.45))
         body = model.canonical(shape, cfg.canonical_pose)
         name, seg = CONTROL_PARAM[g]

@@ -1,0 +1,167 @@
+"""Benchmarks of ClothNet training: backbone forward and the DensePose-based loss.
+
+Run as ``python -m clothwild.train.bench [--threads N] [--batch B]`` (a ``clothwild
+bench`` subcommand can wrap :func:`main`). Prints one JSON document:
+
+* ``backbones``: forward time (eval, no grad, best of ``repeats``) of ResNet-50 and
+  EfficientNet-Lite0 on a ``(B, 3, 256, 192)`` batch;
+* ``loss``: :func:`~clothwild.train.losses.densepose_loss` (fast path) against
+  :func:`~clothwild.train.losses.dense_reference_loss` (the release's computation, and
+  the same with the collapsed first layer), forward + backward to the codes, on Anny
+  bodies with 196 random DensePose points per sample labelled by body part, all five
+  garments. Decoders: clothwild's trained cloth model if its files are there, else
+  random decoders of its widths (the output says which).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from collections.abc import Callable
+
+import numpy as np
+import torch
+
+from clothwild.names import BODY_PARTS, GARMENTS
+
+__all__ = ["bench_backbones", "bench_loss", "main"]
+
+
+def _best_of(fn: Callable[[], object], repeats: int) -> float:
+    """Best wall time of ``repeats`` calls, seconds (one untimed warm-up call first)."""
+    fn()
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def bench_backbones(batch: int = 8, repeats: int = 3) -> dict[str, float]:
+    """Forward seconds of both backbones on ``(batch, 3, 256, 192)`` (current threads)."""
+    from clothwild.net.backbones import EfficientNetLite0, ResNet50
+
+    x = torch.rand(batch, 3, 256, 192)
+    out = {}
+    for name, net in (("resnet50", ResNet50()), ("efficientnet_lite0", EfficientNetLite0())):
+        net.eval()
+        with torch.no_grad():
+            out[name] = _best_of(lambda net=net: net(x), repeats)
+    return out
+
+
+def _labels_by_part(part: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Plausible cloth labels per vertex from coarse body parts (short sleeves, pants)."""
+    name = np.asarray(BODY_PARTS)[part]
+    lab = np.zeros(len(part), dtype=np.int64)
+    lab[np.isin(name, ["torso", "upper_arm"])] = 1
+    lab[np.isin(name, ["upper_leg", "lower_leg"])] = 3
+    lab[name == "foot"] = 5
+    lab[rng.random(len(part)) < 0.1] = -1
+    return lab
+
+
+def bench_loss(
+    batch: int = 4, repeats: int = 2, seed: int = 0, widths: str = "narrow"
+) -> dict[str, object]:
+    """Fast vs dense DensePose loss (forward + backward) on Anny bodies.
+
+    ``widths``: ``narrow`` (clothwild's model) or ``official`` (SMPLicit's network), for
+    the random decoders used when the trained model is absent.
+    """
+    from clothwild.body.anny import AnnyBody
+    from clothwild.cloth.anchors import anny_anchor_indices
+    from clothwild.cloth.config import garment_config
+    from clothwild.cloth.decoder import ClothDecoder, DecoderWidths
+    from clothwild.cloth.train import NARROW_WIDTHS, sample_body_shape
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.train.labels import vertex_cloth_labels
+    from clothwild.train.losses import (
+        canonical_batch,
+        dense_reference_loss,
+        densepose_loss,
+        garment_query_points,
+        nearest_labelled_vertex,
+    )
+
+    rng = np.random.default_rng(seed)
+    model = AnnyBody()
+    assets = TrainedClothAssets()
+    trained = set(assets.available()) == set(GARMENTS) and widths == "narrow"
+    size = NARROW_WIDTHS if widths == "narrow" else DecoderWidths()
+    torch.manual_seed(seed)
+    decoders = {}
+    for g in GARMENTS:
+        cfg = garment_config(g)
+        dec = assets.decoder(g) if trained else ClothDecoder(
+            cfg.n_z_cut, cfg.n_z_style, cfg.num_anchors, size)
+        decoders[g] = dec.eval().requires_grad_(False)
+    shapes = [sample_body_shape(rng) for _ in range(batch)]
+    bodies = {g: canonical_batch(model, shapes, g, assets.anchor_index(g) if trained
+                                 else anny_anchor_indices(model, g)) for g in GARMENTS}
+    surface = np.nonzero(model.surface_mask)[0]
+    vertex = rng.choice(surface, (batch, 196))
+    per_vertex = _labels_by_part(model.part_labels, rng)
+    cloth = torch.as_tensor(per_vertex[vertex])
+    labels = vertex_cloth_labels(torch.as_tensor(vertex), cloth,
+                                 torch.ones(batch, 196, dtype=torch.bool), model.num_verts)
+    z_cut = {g: torch.zeros(batch, garment_config(g).n_z_cut, requires_grad=True)
+             for g in GARMENTS}
+    z_style = {g: (0.3 * torch.randn(batch, garment_config(g).n_z_style)).requires_grad_(True)
+               for g in GARMENTS}
+    leaves = [*z_cut.values(), *z_style.values()]
+
+    def run(fn: Callable[..., dict], **kw) -> dict:
+        out = fn(z_cut, z_style, decoders, bodies, labels, **kw)
+        torch.autograd.grad(sum(v.sum() for v in out.values()), leaves, allow_unused=True)
+        return out
+
+    fast = run(densepose_loss)
+    dense = run(dense_reference_loss)
+    diff = max(float((fast[g] - dense[g]).detach().abs().max()) for g in GARMENTS)
+    near, total = 0, 0
+    for g in GARMENTS:
+        q = garment_query_points(g, bodies[g], _release_cfg(g))
+        d, _ = nearest_labelled_vertex(q.points, bodies[g].verts, labels, _release_cfg(g).min_dist)
+        near += int((d < _release_cfg(g).tau).sum())
+        total += d.numel()
+    return {
+        "decoders": "trained clothwild model" if trained else f"random, {widths} widths",
+        "batch": batch,
+        "fast_s": _best_of(lambda: run(densepose_loss), repeats),
+        "dense_release_s": _best_of(lambda: run(dense_reference_loss), 1),
+        "dense_collapsed_s": _best_of(lambda: run(dense_reference_loss, collapsed=True), 1),
+        "max_abs_diff": diff,
+        "near_fraction": near / total,
+    }
+
+
+def _release_cfg(garment: str):
+    from clothwild.train.losses import RELEASE_GARMENT_LOSS
+
+    return RELEASE_GARMENT_LOSS[garment]  # type: ignore[index]
+
+
+def main(argv: list[str] | None = None) -> dict[str, object]:
+    """Run the benchmarks and print a JSON document (see the module docstring)."""
+    parser = argparse.ArgumentParser(prog="python -m clothwild.train.bench")
+    parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--batch", type=int, default=8, help="backbone batch")
+    parser.add_argument("--loss-batch", type=int, default=4)
+    parser.add_argument("--skip", choices=["backbones", "loss"], default=None)
+    parser.add_argument("--widths", choices=["narrow", "official"], default="narrow")
+    args = parser.parse_args(argv)
+    torch.set_num_threads(args.threads)
+    report: dict[str, object] = {"threads": args.threads}
+    if args.skip != "backbones":
+        report["backbones"] = {"batch": args.batch, **bench_backbones(args.batch)}
+    if args.skip != "loss":
+        report["loss"] = bench_loss(args.loss_batch, widths=args.widths)
+    print(json.dumps(report, indent=2))
+    return report
+
+
+if __name__ == "__main__":
+    main()
