@@ -150,3 +150,18 @@ def test_parameter_validation():
         param_vector("hat")
     p = sample_params("coat", np.random.default_rng(0))
     assert p.shape == (4,) and ((p >= 0) & (p <= 1)).all()
+
+
+@pytest.mark.parametrize("garment", GARMENTS)
+def test_library_box_holds_every_extreme_garment(anny_body, garment):
+    from clothwild.cloth.config import garment_box
+    from clothwild.cloth.garments import garment_library_box
+
+    body = _body(anny_body, garment)
+    lo, hi = garment_library_box(garment, body)
+    r_lo, r_hi = garment_box(garment, body)
+    assert (lo <= r_lo).all() and (hi >= r_hi).all()  # grows the release's box, never shrinks
+    for level in (0.0, 1.0):
+        gm = make_garment(anny_body, body, garment,
+                          np.full(len(GARMENT_PARAMETERS[garment]), level))
+        assert (gm.verts >= lo).all() and (gm.verts <= hi).all(), level

@@ -23,7 +23,11 @@ logger = logging.getLogger(__name__)
 
 
 class ClothAssets(Protocol):
-    """What the reconstruction needs from a cloth model."""
+    """What the reconstruction needs from a cloth model.
+
+    A model may also define ``grid_box(garment, body) -> (b_min, b_max)`` to replace the
+    release's reconstruction box (:func:`clothwild.cloth.config.garment_box`).
+    """
 
     name: str
     #: apply the release's forced gap between the legs of pants (SMPLicit heuristic)

@@ -41,6 +41,7 @@ __all__ = [
     "clip_mesh",
     "default_params",
     "garment_extent",
+    "garment_library_box",
     "make_garment",
     "param_vector",
     "sample_params",
@@ -513,6 +514,33 @@ def make_garment(
     if len(faces) == 0:
         raise ValueError(f"{g} with parameters {p} covers nothing on this body")
     return GarmentMesh(g, p, verts, faces, np.asarray(src, dtype=np.int64))
+
+
+def garment_library_box(garment: str, body: CanonicalBody) -> tuple[np.ndarray, np.ndarray]:
+    """The release's box (:func:`clothwild.cloth.config.garment_box`) grown to hold every
+    garment this library can make (a deliberate deviation for clothwild's own model).
+
+    The release's coat box ends at mid thigh and its skirt box is 1.06 m wide and 2 body
+    depths deep; our coats reach the knee and our volumed skirts flare to a 0.6 m radius.
+    Coats: the box's floor goes down to 10 cm below the knee and it reaches at least
+    0.34 m in front of and behind the pelvis (the flared hem of a loose long coat); skirts:
+    at least 0.72 m either side of the pelvis in x and z. Other types keep the release's.
+    """
+    from clothwild.cloth.config import garment_box
+
+    g = check_garment(garment)
+    lo, hi = garment_box(g, body)
+    lm = Landmarks.of(body)
+    c = lm["pelvis"]
+    if g == "coat":
+        lo[1] = min(lo[1], float(lm["left_knee"][1]) - 0.10)
+        lo[2] = min(lo[2], float(c[2]) - 0.34)
+        hi[2] = max(hi[2], float(c[2]) + 0.34)
+    elif g == "skirts":
+        for axis in (0, 2):
+            lo[axis] = min(lo[axis], float(c[axis]) - 0.72)
+            hi[axis] = max(hi[axis], float(c[axis]) + 0.72)
+    return lo, hi
 
 
 def garment_extent(garment: str, verts: np.ndarray, body: CanonicalBody) -> float:

@@ -46,11 +46,12 @@ import torch
 from torch import Tensor
 
 from clothwild.body.model import BodyModel, BodyShape
-from clothwild.cloth.config import garment_box, garment_config
+from clothwild.cloth.config import garment_config
 from clothwild.cloth.decoder import ClothDecoder, DecoderWidths
 from clothwild.cloth.garments import (
     GARMENT_PARAMETERS,
     GarmentMesh,
+    garment_library_box,
     make_garment,
     sample_params,
 )
@@ -183,7 +184,7 @@ def build_garment_set(
         body = model.canonical(shape, cfg.canonical_pose)
         p = sample_params(g, rng)
         gm = make_garment(model, body, g, p)
-        b_min, b_max = garment_box(g, body)
+        b_min, b_max = garment_library_box(g, body)
         skin = body.verts.detach().double().numpy()[body.surface_index]
         x, y = garment_samples(gm, skin, b_min, b_max, samples_per_garment, rng)
         pts.append(torch.from_numpy(x))

@@ -176,6 +176,13 @@ class TrainedClothAssets:
     def grid_resolution(self, garment: Garment) -> int | None:
         return self.GRID_RESOLUTION.get(check_garment(garment))
 
+    def grid_box(self, garment: Garment, body) -> tuple[np.ndarray, np.ndarray]:
+        """The reconstruction box: the release's, grown to hold knee-length coats and
+        volumed skirts (:func:`clothwild.cloth.garments.garment_library_box`)."""
+        from clothwild.cloth.garments import garment_library_box
+
+        return garment_library_box(garment, body)
+
     def controls(self, garment: Garment) -> SemanticControls:
         """The garment's :class:`SemanticControls`."""
         g = check_garment(garment)

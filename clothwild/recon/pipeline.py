@@ -154,7 +154,10 @@ def decode_garment(
         anchors = anchor_points(body, assets.anchor_index(garment))
         folded = fold_decoder(assets.decoder(garment), z_cut.float(), z_style.float(), anchors,
                               precision=config.precision)
-        b_min, b_max = garment_box(garment, body)
+        # a cloth model may grow the release's box (clothwild's: knee-length coats,
+        # volumed skirts); SMPLicit and the sheet decoders use the release's
+        own_box = getattr(assets, "grid_box", None)
+        b_min, b_max = (own_box if own_box is not None else garment_box)(garment, body)
         grid = GridSpec(tuple(b_min), tuple(b_max), res)
         if config.field == "dense":
             volume = dense_field(folded, grid)

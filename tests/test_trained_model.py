@@ -1,0 +1,104 @@
+"""The shipped cloth model (clothwild/assets/cloth_anny): integrity and plausibility."""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import pytest
+import torch
+
+from clothwild.body.model import BodyShape
+from clothwild.cloth.config import garment_config
+from clothwild.cloth.garments import garment_extent
+from clothwild.cloth.trained import (
+    CLOTH_MODEL_DIR,
+    TrainedClothAssets,
+    read_checksums,
+    sha256_file,
+)
+from clothwild.errors import AssetError
+from clothwild.names import BODY_PARTS, GARMENTS
+from clothwild.recon.pipeline import ReconConfig, decode_garment
+from clothwild.recon.pose import nearest_body_vertices
+
+#: Body parts the mean garment must lie over, and one that it must cover.
+REGION = {
+    "uppercloth": ({"torso", "upper_arm", "lower_arm", "hand", "upper_leg"}, "spine2"),
+    "coat": ({"torso", "upper_arm", "lower_arm", "hand", "upper_leg", "lower_leg"}, "spine2"),
+    "pants": ({"torso", "upper_leg", "lower_leg", "foot"}, "left_knee"),
+    "skirts": ({"torso", "upper_leg", "lower_leg", "foot"}, "left_hip"),
+    "shoes": ({"foot", "lower_leg"}, "left_foot"),
+}
+
+
+@pytest.fixture(scope="module")
+def shipped() -> TrainedClothAssets:
+    return TrainedClothAssets()
+
+
+def test_every_garment_ships_with_a_matching_checksum(shipped):
+    assert shipped.available() == GARMENTS
+    sums = read_checksums(CLOTH_MODEL_DIR)
+    for g in GARMENTS:
+        path = CLOTH_MODEL_DIR / f"{g}.pt"
+        assert sha256_file(path) == sums[path.name]
+        assert path.stat().st_size < 25 * 2**20
+        assert shipped.lipschitz(g) > 0
+        assert shipped.anchor_index(g).shape == (garment_config(g).num_anchors,)
+    assert (CLOTH_MODEL_DIR / "MODEL_CARD.md").exists()
+
+
+def test_a_tampered_copy_is_refused(tmp_path):
+    folder = tmp_path / "model"
+    shutil.copytree(CLOTH_MODEL_DIR, folder)
+    data = bytearray((folder / "pants.pt").read_bytes())
+    data[len(data) // 2] ^= 0x01
+    (folder / "pants.pt").write_bytes(bytes(data))
+    with pytest.raises(AssetError, match="pants.pt: checksum mismatch"):
+        TrainedClothAssets(folder).decoder("pants")
+    assert TrainedClothAssets(folder).decoder("shoes") is not None  # the others still load
+
+
+@pytest.mark.parametrize("garment", GARMENTS)
+def test_mean_code_decodes_a_plausible_garment(anny_body, shipped, garment):
+    cfg = garment_config(garment)
+    body = anny_body.canonical(BodyShape("female"), cfg.canonical_pose)
+    dec = shipped.decoder(garment)
+    (verts, faces), _, _ = decode_garment(
+        shipped, garment, body, torch.zeros(dec.n_z_cut), torch.zeros(dec.n_z_style),
+        ReconConfig(resolution=64))
+    assert len(faces) > 200
+    parts = anny_body.part_labels[nearest_body_vertices(verts, body)]
+    allowed, joint = REGION[garment]
+    inside = np.isin(parts, [BODY_PARTS.index(p) for p in allowed]).mean()
+    assert inside > 0.97
+    j = body.named_joints[joint].double().numpy()
+    # the garment passes close around the joint the region is centred on
+    assert np.linalg.norm(verts - j, axis=1).min() < 0.12
+
+
+def test_controls_move_the_sleeve(anny_body, shipped):
+    body = anny_body.canonical(BodyShape("male"), "tpose")
+    ctl = shipped.controls("uppercloth")
+    got = []
+    for v in (0.1, 0.9):
+        zc, zs = ctl.split(ctl.code(sleeve_length=v))
+        (verts, _), _, _ = decode_garment(shipped, "uppercloth", body, zc, zs,
+                                          ReconConfig(resolution=64))
+        got.append(garment_extent("uppercloth", verts, body))
+    assert got[1] > got[0] + 0.4
+
+
+def test_params_file_with_controls_reconstructs(tmp_path):
+    from pathlib import Path
+
+    import clothwild
+
+    example = Path(__file__).resolve().parent.parent / "examples" / "controls_params.json"
+    recon = clothwild.reconstruct_from_params(example, tmp_path / "out",
+                                              config=ReconConfig(resolution=48))
+    assert set(recon.garments) == {"uppercloth", "skirts", "shoes"}
+    for name in ("body.obj", "uppercloth.obj", "skirts.obj", "shoes.obj", "scene.glb"):
+        assert (tmp_path / "out" / name).stat().st_size > 0
+    assert all(len(r.posed[1]) for r in recon.garments.values())
