@@ -8,6 +8,11 @@ true garment: the mean of both directed point-to-surface distances over area-uni
 surface samples, in millimetres (the decoded surface is the learnt shell, ``t`` from the
 true surface on each side, so a perfect model scores about ``t``: 6 mm, shoes 2.5 mm).
 
+Each fit starts from the best of the semantic controls' codes on a coarse grid of
+garment parameters (and from ``z = 0``), then is refined once on samples of the true
+field around the surface the code decodes to (:func:`fit_garment_code`): fixed samples
+rarely fall on a surface a code wrongly adds, such as a hem too low.
+
 It then checks the semantic controls: codes for requested lengths (sleeve length for
 upper cloth and coat, length for pants and skirts, height for shoes), decoded on a
 held-out body, and the length they realise (:func:`clothwild.cloth.garments.garment_extent`),
@@ -22,6 +27,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import torch
 
 from clothwild.body.model import BodyShape
 from clothwild.names import GARMENTS, Garment
@@ -57,6 +63,51 @@ def _left_half(mesh: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndar
     return v, f[v[f].mean(1)[:, 0] > 0]
 
 
+def prior_candidates(controls, levels: tuple[float, ...] = (0.15, 0.5, 0.85)) -> torch.Tensor:
+    """``(L^P, D)`` codes of the semantic controls on a grid of garment parameters: the
+    starting points a code fit chooses from (:func:`clothwild.cloth.train.fit_code`)."""
+    import itertools
+
+    grid = itertools.product(levels, repeat=len(controls.names))
+    return torch.stack([controls.code(dict(zip(controls.names, p, strict=True)))
+                        for p in grid])
+
+
+def fit_garment_code(assets, garment: str, body, truth, points: torch.Tensor,
+                     targets: torch.Tensor, anchors: torch.Tensor, steps: int,
+                     candidates: torch.Tensor, rounds: int = 1, n_hard: int = 4096,
+                     seed: int = 0) -> torch.Tensor:
+    """Fit a code to a garment's distance samples, then refine it on hard samples.
+
+    The first fit (:func:`clothwild.cloth.train.fit_code`) sees fixed samples, which
+    rarely fall on a surface the code wrongly adds (a hem too low, a ghost sleeve):
+    such a surface costs almost nothing in the loss. Each refinement round decodes the
+    current code on a coarse grid, adds ``n_hard`` samples of the garment's true field
+    around the decoded surface, and refits from the current code for ``steps // 2``.
+    """
+    from clothwild.cloth.train import fit_code, shell_target
+    from clothwild.ops.mesh_distance import sample_surface
+    from clothwild.recon.pipeline import ReconConfig, decode_garment
+
+    dec = assets.decoder(garment)
+    n_cut = dec.n_z_cut
+    z = fit_code(dec, points, targets, anchors, steps=steps, candidates=candidates)
+    rng = np.random.default_rng(seed)
+    for _ in range(rounds):
+        (v, f), _, _ = decode_garment(assets, garment, body, z[:n_cut], z[n_cut:],
+                                      ReconConfig(resolution=64, smooth=False))
+        if len(f) == 0:
+            break
+        hard, _ = sample_surface(v, f, n_hard, rng)
+        hard = hard + rng.normal(size=hard.shape) * 0.004
+        t = shell_target(truth.distance(hard), garment)
+        points = torch.cat([points, torch.from_numpy(hard).float()])
+        targets = torch.cat([targets, torch.from_numpy(t).float()])
+        z = fit_code(dec, points, targets, anchors, steps=max(1, steps // 2),
+                     candidates=z[None])
+    return z
+
+
 def run_cloth_model_bench(
     folder: str | None = None, n_heldout: int = 6, fit_steps: int = 200,
     fit_points: int = 8192, seed: int = 10_000, garments: tuple[str, ...] | None = None,
@@ -65,7 +116,7 @@ def run_cloth_model_bench(
     from clothwild.api import load_body_model
     from clothwild.cloth.config import garment_config
     from clothwild.cloth.garments import garment_extent, make_garment
-    from clothwild.cloth.train import build_garment_set, fit_code
+    from clothwild.cloth.train import build_garment_set
     from clothwild.cloth.trained import TrainedClothAssets
     from clothwild.recon.pipeline import ReconConfig, decode_garment
 
@@ -86,16 +137,18 @@ def run_cloth_model_bench(
         # one seed per garment type, whichever types run
         held = build_garment_set(model, g, n_heldout, fit_points + 4096,
                                  seed + GARMENTS.index(g), anchors)
+        controls = assets.controls(g)
         cds = []
         for i in range(len(held)):
-            z = fit_code(dec, held.points[i, :fit_points], held.targets[i, :fit_points],
-                         held.anchors[i], steps=fit_steps)
             body = model.canonical(held.shapes[i], cfg.canonical_pose)
+            truth = make_garment(model, body, g, held.params[i])
+            z = fit_garment_code(assets, g, body, truth, held.points[i, :fit_points],
+                                 held.targets[i, :fit_points], held.anchors[i], fit_steps,
+                                 prior_candidates(controls))
             mesh, _, _ = decode_garment(assets, g, body, z[:dec.n_z_cut], z[dec.n_z_cut:],
                                         ReconConfig())
             if g == "shoes":
                 mesh = _left_half(mesh)
-            truth = make_garment(model, body, g, held.params[i])
             cds.append(chamfer_mm(mesh, (truth.verts, truth.faces)) if len(mesh[1])
                        else float("inf"))
         median_cd[g] = float(np.median(cds))
@@ -106,7 +159,6 @@ def run_cloth_model_bench(
         name, seg = CONTROL_PARAM[g]
         asked = np.linspace(0.1, 0.9, 5)
         got = []
-        controls = assets.controls(g)
         for v in asked:
             code = controls.code({name: float(v)})
             zc, zs = controls.split(code)

@@ -449,11 +449,15 @@ def whiten_codes(decoder: ClothDecoder, codes: Tensor) -> tuple[ClothDecoder, Te
 def fit_code(
     decoder: ClothDecoder, points: Tensor, targets: Tensor, anchors: Tensor, steps: int = 300,
     lr: float = 0.03, lambda_z: float = 1e-3, n_starts: int = 1, seed: int = 0,
+    candidates: Tensor | None = None,
 ) -> Tensor:
     """Fit a latent code to one garment's distance samples with the decoder frozen.
 
-    The SMPLicit-style test-time optimisation (L1 + Gaussian prior), from ``z = 0`` (and
-    ``n_starts - 1`` random starts; the best final loss wins).
+    The SMPLicit-style test-time optimisation (L1 + Gaussian prior). Starts: ``z = 0``,
+    ``n_starts - 1`` random codes, and, if given, the best of ``candidates`` (``(C, D)``
+    codes, e.g. the semantic controls' codes on a grid of garment parameters: the fit is
+    local, and a short skirt is not reached from the mean's knee length). The best final
+    loss wins.
 
     Args:
         points: ``(N, 3)``; targets ``(N,)``; anchors ``(K, 3)``.
@@ -465,22 +469,33 @@ def fit_code(
     dim = n_cut + decoder.n_z_style
     gen = torch.Generator().manual_seed(seed)
     starts = torch.cat([torch.zeros(1, dim), torch.randn(n_starts - 1, dim, generator=gen)])
+    if candidates is not None and len(candidates):
+        sub = min(len(points), 2048)
+        with torch.no_grad():
+            C = candidates.float()
+            pred = batched_forward(decoder, points[None, :sub].expand(len(C), -1, -1),
+                                   anchors[None].expand(len(C), -1, -1), C[:, :n_cut],
+                                   C[:, n_cut:])
+            err = (pred - targets[None, :sub]).abs().mean(1) + lambda_z * (C ** 2).sum(1)
+        starts = torch.cat([starts, C[int(err.argmin())][None]])
     for p in decoder.parameters():
         p.requires_grad_(False)
     z = torch.nn.Parameter(starts.clone())
     opt = torch.optim.Adam([z], lr=lr)
     P = points[None].expand(len(starts), -1, -1)
     A = anchors[None].expand(len(starts), -1, -1)
-    for i in range(steps):
-        for group in opt.param_groups:
-            group["lr"] = lr * (0.1 + 0.9 * 0.5 * (1 + math.cos(math.pi * i / steps)))
-        pred = batched_forward(decoder, P, A, z[:, :n_cut], z[:, n_cut:])
-        per = (pred - targets[None]).abs().mean(1) + lambda_z * (z ** 2).sum(1)
-        opt.zero_grad(set_to_none=True)
-        per.sum().backward()
-        opt.step()
-    for p in decoder.parameters():
-        p.requires_grad_(True)
+    try:
+        for i in range(steps):
+            for group in opt.param_groups:
+                group["lr"] = lr * (0.1 + 0.9 * 0.5 * (1 + math.cos(math.pi * i / steps)))
+            pred = batched_forward(decoder, P, A, z[:, :n_cut], z[:, n_cut:])
+            per = (pred - targets[None]).abs().mean(1) + lambda_z * (z ** 2).sum(1)
+            opt.zero_grad(set_to_none=True)
+            per.sum().backward()
+            opt.step()
+    finally:
+        for p in decoder.parameters():
+            p.requires_grad_(True)
     return z.detach()[int(per.detach().argmin())]
 
 
