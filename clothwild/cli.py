@@ -41,7 +41,7 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="bfloat16 decoder (about 2x faster; meshes move by a few mm)")
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
-    b.add_argument("name", choices=["decode", "cloth-model"])
+    b.add_argument("name", choices=["decode", "cloth-model", "synth"])
     b.add_argument("--resolution", type=int, default=128)
     b.add_argument("--skip-reference", action="store_true",
                    help="time only ours (the dense reference takes minutes)")
@@ -57,6 +57,10 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="cloth-model: instead, measure narrow vs official decoder widths")
     b.add_argument("--write-card", action="store_true",
                    help="cloth-model: write the figures into the model folder's MODEL_CARD.md")
+    b.add_argument("--n", type=int, default=200, help="synth: samples of the engine run")
+    b.add_argument("--workers", type=int, default=2, help="synth: worker processes")
+    b.add_argument("--group-size", type=int, default=None,
+                   help="synth: samples sharing a person (default: the data default)")
 
     t = sub.add_parser("train", help="train a model")
     t.add_argument("what", choices=["cloth-model"])
@@ -68,6 +72,23 @@ def _build_parser() -> argparse.ArgumentParser:
     t.add_argument("--n-garments", type=int, default=None,
                    help="override the number of training garments per type")
     t.add_argument("--widths", choices=["narrow", "official"], default="narrow")
+    t.add_argument("--lambda-z", type=float, default=None,
+                   help="override the Gaussian prior weight on the codes")
+
+    s = sub.add_parser("synth", help="generate synthetic training data (the synthetic "
+                       "loader's COCO-style files plus 3D ground truth); resumes")
+    s.add_argument("--n", type=int, required=True, help="number of samples (indices 0..n-1)")
+    s.add_argument("-o", "--out", required=True, help="data set folder")
+    s.add_argument("--seed", type=int, default=0, help="data set seed (>= 0)")
+    s.add_argument("--split", choices=["train", "val", "test"], default="train")
+    s.add_argument("--workers", type=int, default=1,
+                   help="worker processes (1: this process)")
+    s.add_argument("--preview", default=None,
+                   help="also write a PNG sheet of the first samples with their overlays")
+    s.add_argument("--height", type=int, default=256)
+    s.add_argument("--width", type=int, default=192)
+    s.add_argument("--group-size", type=int, default=None,
+                   help="samples sharing one person (default 4)")
 
     v = sub.add_parser("render", help="render pictures")
     v.add_argument("what", choices=["garments"])
@@ -105,6 +126,8 @@ def _run_train(args: argparse.Namespace) -> int:
             c = replace(c, steps=args.steps)
         if args.n_garments is not None:
             c = replace(c, n_garments=args.n_garments)
+        if args.lambda_z is not None:
+            c = replace(c, lambda_z=args.lambda_z)
         configs[g] = c
     summary = train_cloth_model(load_body_model("anny"), Path(args.out), garments, configs)
     for g, m in summary.items():
@@ -146,6 +169,39 @@ def _run_reconstruct(args: argparse.Namespace) -> int:
     return 0
 
 
+def _synth_config(height: int, width: int, group_size: int | None):
+    from dataclasses import replace
+
+    from clothwild.synth import RenderConfig, SceneConfig, SynthConfig
+
+    scene = SceneConfig() if group_size is None else replace(SceneConfig(),
+                                                             group_size=group_size)
+    return SynthConfig(scene=scene, render=RenderConfig(height=height, width=width))
+
+
+def _run_synth(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from clothwild.synth import generate
+
+    if args.n < 1:
+        raise ValueError(f"--n must be a positive number of samples, got {args.n}")
+    if args.workers < 1:
+        raise ValueError(f"--workers must be at least 1, got {args.workers}")
+    config = _synth_config(args.height, args.width, args.group_size)
+    with tqdm(total=args.n, unit="sample", desc=f"synth {args.split}") as bar:
+        summary = generate(args.out, args.n, seed=args.seed, split=args.split,
+                           workers=args.workers, config=config, progress=bar.update)
+    print(f"wrote {summary.generated} samples ({summary.skipped} already there) to "
+          f"{args.out} in {summary.seconds:.1f} s; annotations {summary.annotations}")
+    if args.preview:
+        from clothwild.synth.preview import render_preview
+
+        render_preview(args.preview, args.seed, args.split, config, count=min(args.n, 8))
+        print(f"wrote {args.preview}")
+    return 0
+
+
 def _run_bench(args: argparse.Namespace) -> int:
     if args.name == "decode":
         from clothwild.bench.decode import DecodeBenchConfig, run_decode_bench
@@ -167,6 +223,14 @@ def _run_bench(args: argparse.Namespace) -> int:
                 from clothwild.cloth.model_card import write_model_card
 
                 print(f"wrote {write_model_card(args.model, result)}")
+        return 0
+    if args.name == "synth":
+        from clothwild.synth.bench import SynthBenchConfig, run_synth_bench
+
+        cfg = SynthBenchConfig(n=args.n, workers=args.workers,
+                               synth=_synth_config(256, 192, args.group_size))
+        result = run_synth_bench(cfg, report=print)
+        print(json.dumps(result, sort_keys=True))
         return 0
     raise ValueError(f"unknown benchmark {args.name!r}")
 
@@ -196,6 +260,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _run_train(args)
         if args.command == "render":
             return _run_render(args)
+        if args.command == "synth":
+            return _run_synth(args)
         return _run_bench(args)
     except (FileNotFoundError, ClothwildError, ValueError) as err:
         print(f"clothwild: error: {err}", file=sys.stderr)
