@@ -53,7 +53,9 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         "",
         f"* {cfg0['samples_per_garment'] if cfg0 else '?'} distance samples per garment: half "
         "near the garment surface, a quarter near the skin inside the garment box, a quarter "
-        "uniform in the box (the release's reconstruction box).",
+        "uniform in the box: the release's reconstruction box, grown for skirts to 0.65 m "
+        "either side of the pelvis (`garment_library_box`; decoding uses 0.72 m). The "
+        "shipped coat was trained in the release's box, which ends at mid thigh.",
         "* Target: the exact unsigned distance to the garment mesh, shifted so that the "
         "release's iso level lies 6 mm from the surface (shoes 2.5 mm) and clamped at "
         "`d_max` 0.1 m (shoes 0.01 m): `clamp(udf - t + iso, iso - t, d_max)` "
