@@ -54,8 +54,8 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         f"* {cfg0['samples_per_garment'] if cfg0 else '?'} distance samples per garment: half "
         "near the garment surface, a quarter near the skin inside the garment box, a quarter "
         "uniform in the box: the release's reconstruction box, grown for skirts to 0.65 m "
-        "either side of the pelvis (`garment_library_box`; decoding uses 0.72 m). The "
-        "shipped coat was trained in the release's box, which ends at mid thigh.",
+        "either side of the pelvis (`garment_library_box`; decoding uses 0.72 m), and for "
+        "coats down to below the knee.",
         "* Target: the exact unsigned distance to the garment mesh, shifted so that the "
         "release's iso level lies 6 mm from the surface (shoes 2.5 mm) and clamped at "
         "`d_max` 0.1 m (shoes 0.01 m): `clamp(udf - t + iso, iso - t, d_max)` "
@@ -107,6 +107,9 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         "* Garments are procedural (body offsets and hanging tubes), without wrinkles, "
         "pockets or collars; the model knows only what the library can make.",
         "* Trained on the Anny body only; with SMPL use the SMPLicit files.",
+        "* Coat: a sleeve-length request of 0.1 decodes to an empty mesh (the control is "
+        "not monotonic at the short end), the open front is not reproduced by fitted "
+        "codes, and the held-out median Chamfer distance is just above the 10 mm target.",
         "* The learnt field is a 12 mm thick shell (shoes 5 mm), meshed as a double surface "
         "like SMPLicit's.",
         "",

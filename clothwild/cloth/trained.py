@@ -177,14 +177,14 @@ class TrainedClothAssets:
         return self.GRID_RESOLUTION.get(check_garment(garment))
 
     #: Garments decoded in the grown box of :func:`~clothwild.cloth.garments.
-    #: garment_library_box` (their decoders were trained with samples filling it); the
-    #: shipped coat decoder was trained in the release's box, which ends at mid thigh, and
-    #: puts ghost surfaces around the legs below it, so it keeps the release's box.
-    GROWN_BOX: tuple[str, ...] = ("skirts",)
+    #: garment_library_box` (their decoders were trained with samples filling it; a coat
+    #: trained in the release's box, which ends at mid thigh, put ghost surfaces around
+    #: the legs below it).
+    GROWN_BOX: tuple[str, ...] = ("coat", "skirts")
 
     def grid_box(self, garment: Garment, body) -> tuple[np.ndarray, np.ndarray]:
-        """The reconstruction box: the release's, grown for volumed skirts
-        (:func:`clothwild.cloth.garments.garment_library_box`)."""
+        """The reconstruction box: the release's, grown for knee-length coats and volumed
+        skirts (:func:`clothwild.cloth.garments.garment_library_box`)."""
         from clothwild.cloth.config import garment_box
         from clothwild.cloth.garments import garment_library_box
 
