@@ -344,6 +344,25 @@ class ClothDecoder(nn.Module):
         )
 
 
+def has_module_prefix(state_dict: object, source: str) -> bool:
+    """Check that a loaded object is a state dict and say whether to strip ``module.``.
+
+    Every key starts with ``module.`` when the file came from a ``DataParallel`` model
+    (the releases' checkpoints); then the prefix is stripped, otherwise names are kept.
+
+    Raises:
+        AssetError: If ``state_dict`` is not a mapping with string keys (names ``source``).
+    """
+    if not isinstance(state_dict, Mapping):
+        raise AssetError(
+            f"{source}: holds a {type(state_dict).__name__}, expected a state dict (mapping)"
+        )
+    if not all(isinstance(k, str) for k in state_dict):
+        raise AssetError(f"{source}: state dict keys must be strings")
+    keys = list(state_dict)
+    return bool(keys) and all(k.startswith("module.") for k in keys)
+
+
 def _normalise_keys(state_dict: Mapping[str, Tensor], source: str) -> dict[str, Tensor]:
     """Rename ``module.`` prefixes and parametrised weight-norm keys to the plain names.
 
@@ -357,14 +376,7 @@ def _normalise_keys(state_dict: Mapping[str, Tensor], source: str) -> dict[str, 
     Raises:
         AssetError: If ``state_dict`` is not a mapping with string keys.
     """
-    if not isinstance(state_dict, Mapping):
-        raise AssetError(
-            f"{source}: holds a {type(state_dict).__name__}, expected a state dict (mapping)"
-        )
-    if not all(isinstance(k, str) for k in state_dict):
-        raise AssetError(f"{source}: state dict keys must be strings")
-    keys = list(state_dict)
-    strip = bool(keys) and all(k.startswith("module.") for k in keys)
+    strip = has_module_prefix(state_dict, source)
     out: dict[str, Tensor] = {}
     for key, value in state_dict.items():
         name = key[len("module.") :] if strip else key

@@ -49,7 +49,7 @@ import numpy as np
 from clothwild.data.crop import AugmentConfig, process_box
 from clothwild.data.densepose import DensePoseConvention
 from clothwild.data.files import read_json, require_dir
-from clothwild.data.parsing import ParsingFrame
+from clothwild.data.parsing import ParsingFrame, check_parsing_frame
 from clothwild.data.person import (
     PersonDataset,
     PersonRecord,
@@ -95,8 +95,7 @@ class CocoLayout:
     densepose_convention: DensePoseConvention = field(default_factory=DensePoseConvention)
 
     def __post_init__(self) -> None:
-        if self.parsing_frame not in ("box", "image"):
-            raise ValueError(f"parsing_frame={self.parsing_frame!r}; expected 'box' or 'image'")
+        check_parsing_frame(self.parsing_frame)
 
 
 #: The synthetic data set's layout: COCO's, with full-image parsing.

@@ -45,7 +45,7 @@ from clothwild.data.coco import SMPL_NUM_VERTICES, format_template
 from clothwild.data.crop import AugmentConfig
 from clothwild.data.densepose import DensePoseConvention
 from clothwild.data.files import read_json, require_dir
-from clothwild.data.parsing import ParsingFrame
+from clothwild.data.parsing import ParsingFrame, check_parsing_frame
 from clothwild.data.person import (
     PersonDataset,
     PersonRecord,
@@ -218,8 +218,7 @@ class DeepFashion2Layout:
     densepose_convention: DensePoseConvention = field(default_factory=DensePoseConvention)
 
     def __post_init__(self) -> None:
-        if self.parsing_frame not in ("box", "image"):
-            raise ValueError(f"parsing_frame={self.parsing_frame!r}; expected 'box' or 'image'")
+        check_parsing_frame(self.parsing_frame)
 
 
 def _sorted_stems(folder: Path) -> list[str]:

@@ -34,9 +34,15 @@ from clothwild.data.sample import DataError
 from clothwild.errors import ImageError
 from clothwild.io.image import load_image
 
-__all__ = ["ParsingFrame", "lip_palette", "lookup_parsing", "read_parsing"]
+__all__ = ["ParsingFrame", "check_parsing_frame", "lip_palette", "lookup_parsing", "read_parsing"]
 
 ParsingFrame = Literal["image", "box"]
+
+
+def check_parsing_frame(frame: str) -> None:
+    """``ValueError`` unless ``frame`` is a :data:`ParsingFrame`."""
+    if frame not in ("box", "image"):
+        raise ValueError(f"parsing_frame={frame!r}; expected 'box' or 'image'")
 
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 _MAX_BYTES = 100_000_000

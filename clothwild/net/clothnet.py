@@ -305,14 +305,9 @@ def _strip_module_prefix(state_dict: Mapping[str, Tensor], source: str) -> _KeyM
     Raises:
         AssetError: If ``state_dict`` is not a mapping with string keys.
     """
-    if not isinstance(state_dict, Mapping):
-        raise AssetError(
-            f"{source}: holds a {type(state_dict).__name__}, expected a state dict (mapping)"
-        )
-    if not all(isinstance(k, str) for k in state_dict):
-        raise AssetError(f"{source}: state dict keys must be strings")
-    keys = list(state_dict)
-    strip = bool(keys) and all(k.startswith("module.") for k in keys)
+    from clothwild.cloth.decoder import has_module_prefix
+
+    strip = has_module_prefix(state_dict, source)
     out = _KeyMap()
     for key, value in state_dict.items():
         out.put(key[len("module."):] if strip else key, key, value)
