@@ -188,8 +188,6 @@ def run_width_comparison(garment: str = "uppercloth", n_garments: int = 64, step
     official network on the same garments for the same steps and compare seconds per
     step and the held-out error (L1 of the field after fitting a code, over all samples
     and near the surface, mm). Prints a line per variant and a final JSON line."""
-    import torch
-
     from clothwild.api import load_body_model
     from clothwild.cloth.anchors import anny_anchor_indices
     from clothwild.cloth.decoder import DecoderWidths

@@ -161,8 +161,8 @@ def folded_forward(
     """Differentiable decoder forward with the first layer collapsed (training path).
 
     Equal to ``decoder(z_cut[None], z_style[None], encode_offsets(points[None],
-    anchors[None]))[0]`` (same algebra as :func:`~clothwild.cloth.decoder.fold_decoder`,
-    kept differentiable with respect to the weights).
+    anchors[None]))[0]``: the one-garment case of
+    :func:`clothwild.cloth.train.batched_forward`.
 
     Args:
         points: ``(N, 3)``; anchors ``(K, 3)``; z_cut ``(n_cut,)``; z_style ``(n_style,)``.
@@ -170,17 +170,10 @@ def folded_forward(
     Returns:
         ``(N,)``.
     """
-    K = decoder.num_anchors
-    W = decoder.fc0_query.effective_weight().reshape(-1, K, 3)
-    A = W.sum(1)
-    c = decoder.fc0_query.bias - torch.einsum("okc,kc->o", W, anchors)
-    x = torch.relu(points @ A.T + c)
-    x = torch.relu(decoder.fc1_query(x))
-    style = torch.relu(decoder.fc1_cloth(torch.relu(decoder.fc0_cloth(z_style[None]))))
-    x = torch.cat([style.expand(len(x), -1), x, z_cut[None].expand(len(x), -1)], 1)
-    for layer in (decoder.fc0, decoder.fc1, decoder.fc2, decoder.fc3):
-        x = torch.relu(layer(x))
-    return decoder.fc4(x)[:, 0]
+    from clothwild.cloth.train import batched_forward
+
+    return batched_forward(decoder, points[None], anchors[None], z_cut[None],
+                           z_style[None])[0]
 
 
 @dataclass(frozen=True)
