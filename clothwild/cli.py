@@ -11,6 +11,7 @@ import json
 import logging
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 logger = logging.getLogger("clothwild")
 
@@ -62,13 +63,34 @@ def _build_parser() -> argparse.ArgumentParser:
     b.add_argument("--group-size", type=int, default=None,
                    help="synth: samples sharing a person (default: the data default)")
 
-    t = sub.add_parser("train", help="train a model")
-    t.add_argument("what", choices=["cloth-model"])
+    t = sub.add_parser("train", help="train a model (cloth-model: the garment decoders; "
+                       "clothnet: the image regressor, also under torchrun)")
+    t.add_argument("what", choices=["cloth-model", "clothnet"])
     t.add_argument("-o", "--out", required=True,
-                   help="model folder (resumes what is there; finished garments are kept)")
+                   help="model / run folder (resumes what is there)")
     t.add_argument("--garments", default=",".join(_GARMENTS), help="comma-separated")
-    t.add_argument("--seed", type=int, default=0)
-    t.add_argument("--steps", type=int, default=None, help="override the training steps")
+    t.add_argument("--seed", type=int, default=None, help="seed (default 0)")
+    t.add_argument("--steps", type=int, default=None,
+                   help="override the training steps (clothnet: stop after this many)")
+    t.add_argument("--config", default=None, help="clothnet: a .toml or .json settings file")
+    t.add_argument("--data", action="append", default=None, metavar="NAME:DIR[:SPLIT]",
+                   help="clothnet: a training set (synthetic, coco, deepfashion2); "
+                        "repeatable; replaces the config's")
+    t.add_argument("--backbone", choices=["efficientnet_lite0", "resnet50"], default=None)
+    t.add_argument("--epochs", type=int, default=None)
+    t.add_argument("--batch-size", type=int, default=None, help="global batch")
+    t.add_argument("--lr", type=float, default=None)
+    t.add_argument("--precision", choices=["fp32", "bf16", "amp"], default=None)
+    t.add_argument("--device", choices=["auto", "cpu", "cuda"], default=None)
+    t.add_argument("--workers", type=int, default=None, help="clothnet: data-loader workers")
+    t.add_argument("--threads", type=int, default=None, help="clothnet: CPU threads")
+    t.add_argument("--init", default=None, help="clothnet: weights to start from")
+    t.add_argument("--body-model", choices=["anny", "smpl"], default=None)
+    t.add_argument("--cloth-model-name", dest="cloth_model",
+                   choices=["auto", "clothwild", "smplicit"], default=None,
+                   help="clothnet: the frozen cloth model of the loss")
+    t.add_argument("--smpl-dir", default=None)
+    t.add_argument("--smplicit-dir", default=None)
     t.add_argument("--n-garments", type=int, default=None,
                    help="override the number of training garments per type")
     t.add_argument("--widths", choices=["narrow", "official"], default="narrow")
@@ -90,6 +112,21 @@ def _build_parser() -> argparse.ArgumentParser:
     s.add_argument("--group-size", type=int, default=None,
                    help="samples sharing one person (default 4)")
 
+    e = sub.add_parser("eval", help="evaluate a model (prints figures, ends with one JSON "
+                       "line)")
+    e.add_argument("what", choices=["clothnet"])
+    e.add_argument("--data", required=True, metavar="[NAME:]DIR[:SPLIT]",
+                   help="data set (default name synthetic, split test)")
+    e.add_argument("--weights", default=None,
+                   help="a clothnet.pt or release snapshot (default: the shipped weights)")
+    e.add_argument("--limit", type=int, default=None, help="evaluate the first N people")
+    e.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
+    e.add_argument("--batch-size", type=int, default=8)
+    e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
+    e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
+    e.add_argument("--smpl-dir", default=None)
+    e.add_argument("--smplicit-dir", default=None)
+
     v = sub.add_parser("render", help="render pictures")
     v.add_argument("what", choices=["garments"])
     v.add_argument("-o", "--out", required=True, help="PNG file")
@@ -109,9 +146,83 @@ def _garment_list(text: str) -> tuple[str, ...]:
     return tuple(check_garment(g.strip()) for g in text.split(",") if g.strip())
 
 
+def _data_source(text: str):
+    from clothwild.train.loop import DataSource
+
+    parts = text.split(":")
+    if len(parts) not in (2, 3) or not all(parts):
+        raise ValueError(f"--data {text!r}: expected NAME:DIR or NAME:DIR:SPLIT")
+    return DataSource(*parts)
+
+
+def _run_train_clothnet(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from clothwild.train.loop import ClothNetTrainConfig, load_train_config, train_clothnet
+
+    config = load_train_config(args.config) if args.config else ClothNetTrainConfig()
+    flags = {"backbone": args.backbone, "epochs": args.epochs, "batch_size": args.batch_size,
+             "lr": args.lr, "precision": args.precision, "device": args.device,
+             "num_workers": args.workers, "threads": args.threads, "init": args.init,
+             "body_model": args.body_model, "cloth_model": args.cloth_model,
+             "smpl_dir": args.smpl_dir, "smplicit_dir": args.smplicit_dir,
+             "seed": args.seed, "max_steps": args.steps}
+    if args.data:
+        flags["data"] = tuple(_data_source(d) for d in args.data)
+    config = replace(config, **{k: v for k, v in flags.items() if v is not None})
+    result = train_clothnet(config, args.out, progress=True)
+    terms = ", ".join(f"{k} {v:.4g}" for k, v in result.last.items())
+    print(f"trained {result.steps} steps ({result.steps - result.resumed_from} now, "
+          f"{result.images_per_s:.2f} images/s); last loss: {terms or 'n/a'}")
+    print(f"weights in {Path(args.out) / 'clothnet.pt'}")
+    return 0
+
+
+def _eval_source(text: str) -> tuple[str, str, str]:
+    from clothwild.data import DATASETS
+
+    parts = text.split(":")
+    name = parts.pop(0) if len(parts) > 1 and parts[0] in DATASETS else "synthetic"
+    if not parts or len(parts) > 2 or not all(parts):
+        raise ValueError(f"--data {text!r}: expected [NAME:]DIR[:SPLIT]")
+    return name, parts[0], parts[1] if len(parts) == 2 else "test"
+
+
+def _run_eval(args: argparse.Namespace) -> int:
+    from clothwild.api import load_body_model, load_cloth_assets
+    from clothwild.data import load_dataset
+    from clothwild.eval.clothnet import evaluate_clothnet
+    from clothwild.net.shipped import load_default_clothnet
+    from clothwild.train.loop import load_clothnet_weights
+
+    name, root, split = _eval_source(args.data)
+    body = load_body_model(args.body_model, smpl_dir=args.smpl_dir)
+    assets = load_cloth_assets(args.cloth_model, body, smplicit_dir=args.smplicit_dir)
+    net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
+    dataset = load_dataset(name, root, split, augment=False)
+    scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
+                               resolution=args.resolution, limit=args.limit, progress=True)
+    doc = scores.as_dict()
+
+    def fmt(v: float | None) -> str:
+        return "n/a" if v is None else f"{v:.3f}"
+
+    print(f"{name} {split} at {root}: {scores.people} people in {scores.seconds:.1f} s")
+    print(f"  existence accuracy {fmt(scores.existence_acc)}  ("
+          + ", ".join(f"{g} {fmt(v)}" for g, v in scores.existence_per_garment.items()) + ")")
+    print(f"  gender accuracy    {fmt(scores.gender_acc)}")
+    print(f"  BCC                {fmt(scores.bcc)}  ("
+          + ", ".join(f"{k} {fmt(v)}" for k, v in scores.bcc_per_category.items()) + ")")
+    print(json.dumps(doc))
+    return 0
+
+
 def _run_train(args: argparse.Namespace) -> int:
     from dataclasses import replace
     from pathlib import Path
+
+    if args.what == "clothnet":
+        return _run_train_clothnet(args)
 
     from clothwild.api import load_body_model
     from clothwild.cloth.decoder import DecoderWidths
@@ -121,7 +232,7 @@ def _run_train(args: argparse.Namespace) -> int:
     widths = NARROW_WIDTHS if args.widths == "narrow" else DecoderWidths()
     configs = {}
     for g in garments:
-        c = TrainConfig(garment=g, widths=widths, seed=args.seed)
+        c = TrainConfig(garment=g, widths=widths, seed=args.seed or 0)
         if args.steps is not None:
             c = replace(c, steps=args.steps)
         if args.n_garments is not None:
@@ -258,6 +369,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _run_reconstruct(args)
         if args.command == "train":
             return _run_train(args)
+        if args.command == "eval":
+            return _run_eval(args)
         if args.command == "render":
             return _run_render(args)
         if args.command == "synth":

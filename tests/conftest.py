@@ -36,3 +36,21 @@ def release_dirs(tmp_path_factory: pytest.TempPathFactory):
     write_fake_smplicit_folder(root / "smplicit", num_vertices=600)
     (root / "p2p.json").write_text(json.dumps(POSE2POSE_DOC))
     return root
+
+
+@pytest.fixture(scope="session")
+def tiny_synth(anny_body, tmp_path_factory):
+    """A synthetic data set folder with 8 ``val`` samples rendered at 64x48 (no codes)."""
+    from dataclasses import replace
+
+    from clothwild.synth.engine import SynthConfig, generate
+    from clothwild.synth.render import RenderConfig
+    from clothwild.synth.scene import SceneConfig
+    from clothwild.synth.writer import WriterConfig
+
+    config = SynthConfig(scene=replace(SceneConfig(group_size=2), p_bystander=0.0),
+                         render=RenderConfig(height=64, width=48),
+                         writer=WriterConfig(codes=False))
+    root = tmp_path_factory.mktemp("tiny_synth")
+    generate(root, 8, seed=5, split="val", workers=1, config=config, model=anny_body)
+    return root

@@ -280,7 +280,14 @@ def write_synthetic_fixture(root: Path, split: str = "train") -> dict[str, Any]:
     )
     (root / "gender").mkdir(parents=True, exist_ok=True)
     (root / "gender" / f"{split}.json").write_text(json.dumps({"70": "female"}))
-    return {"labels": [1, 3, -1], "vertices": [12000, 5, 7]}
+    body = {"ann_id": 70, "body_model": "anny", "gender": "female",
+            "betas": {"age": 0.5, "muscle": 0.4, "weight": 0.6, "height": 0.7,
+                      "proportions": 0.5}}
+    (root / "gt" / split).mkdir(parents=True, exist_ok=True)
+    (root / "gt" / split / "s0.json").write_text(json.dumps({"people": [
+        {"ann_id": 71, "body_model": "anny", "gender": "male", "betas": {}}, body]}))
+    return {"labels": [1, 3, -1], "vertices": [12000, 5, 7],
+            "body": {k: body[k] for k in ("body_model", "gender", "betas")}}
 
 
 def write_df2_fixture(root: Path, split: str = "train") -> dict[str, Any]:

@@ -125,6 +125,13 @@ def test_synthetic_layout_full_image_parsing_and_anny_vertices(tmp_path: Path) -
     assert s.cloth_label.tolist() == expected["labels"]
     assert s.dp_vertex.tolist() == expected["vertices"]  # beyond SMPL's 6890: not checked
     assert s.gender == 1 and s.keypoints is None
+    assert s.meta["body"] == expected["body"]  # the right person of the image's gt file
+    (tmp_path / "gt" / "train" / "s0.json").write_text('{"people": []}')
+    with pytest.raises(DataError, match=r"s0\.json: no person with ann_id 70"):
+        ds[0]
+    (tmp_path / "gt" / "train" / "s0.json").unlink()
+    with pytest.raises(DataFileNotFoundError, match=r"s0\.json"):
+        ds[0]
 
 
 def test_missing_files_and_malformed_json(tmp_path: Path) -> None:

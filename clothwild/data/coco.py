@@ -84,6 +84,10 @@ class CocoLayout:
         densepose: The DensePose ``.npz`` of an annotation.
         gender: The gender JSON, or ``None`` for none.
         densepose_convention: How ``dp_x`` / ``dp_y`` are stored.
+        body: Per image, a JSON with the people's body parameters (the synthetic
+            ``gt/{split}/{stem}.json``: ``people[k]`` with ``ann_id``, ``body_model``,
+            ``gender`` and ``betas`` by name), read into ``Sample.meta["body"]``; or
+            ``None`` (real data: the body identity is unknown).
     """
 
     annotations: str = "annotations/person_keypoints_{split}.json"
@@ -93,13 +97,15 @@ class CocoLayout:
     densepose: str = "densepose/{split}/{ann_id}.npz"
     gender: str | None = "gender/{split}.json"
     densepose_convention: DensePoseConvention = field(default_factory=DensePoseConvention)
+    body: str | None = None
 
     def __post_init__(self) -> None:
         check_parsing_frame(self.parsing_frame)
 
 
-#: The synthetic data set's layout: COCO's, with full-image parsing.
-SYNTHETIC_LAYOUT = CocoLayout(parsing_frame="image")
+#: The synthetic data set's layout: COCO's, with full-image parsing and the 3D ground
+#: truth as the people's body parameters.
+SYNTHETIC_LAYOUT = CocoLayout(parsing_frame="image", body="gt/{split}/{stem}.json")
 
 
 @dataclass(frozen=True)
@@ -318,6 +324,8 @@ class CocoDataset(PersonDataset):
             gender=gender,
             keypoints=keypoints,
             image_wh=image_wh,
+            body_path=None if self.layout.body is None else self._path(self.layout.body,
+                                                                       **values),
             meta={
                 "dataset": self.name,
                 "image_id": image_id,

@@ -72,6 +72,8 @@ class PersonRecord:
         gender: ``-1`` unknown, ``0`` male, ``1`` female.
         keypoints: ``(17, 3)`` COCO keypoints in image pixels, or ``None``.
         image_wh: ``(width, height)`` the annotation claims, checked on load; or ``None``.
+        body_path: A JSON with the person's body parameters (see
+            :func:`read_body_params`), or ``None``.
         meta: Entries copied into :attr:`Sample.meta`.
     """
 
@@ -83,7 +85,37 @@ class PersonRecord:
     gender: int = GENDER_UNKNOWN
     keypoints: np.ndarray | None = None
     image_wh: tuple[int, int] | None = None
+    body_path: Path | None = None
     meta: dict[str, Any] = field(default_factory=dict)
+
+
+def read_body_params(path: Path, ann_id: Any) -> dict[str, Any]:
+    """The body parameters of annotation ``ann_id`` from a per-image ground-truth JSON.
+
+    Args:
+        path: A JSON with ``people``: a list of dicts with ``ann_id``, ``body_model``,
+            ``gender`` and ``betas`` (a dict shape name -> value, or a list).
+        ann_id: The annotation.
+
+    Returns:
+        ``{"body_model": str, "gender": str, "betas": dict | list}``.
+
+    Raises:
+        DataFileNotFoundError: If the file is missing.
+        DataError: If it is malformed or has no person with that ``ann_id``.
+    """
+    doc = read_json(path, "body parameters")
+    people = doc.get("people") if isinstance(doc, dict) else None
+    if not isinstance(people, list):
+        raise DataError(f"{path}: expected a JSON object with a 'people' list")
+    for person in people:
+        if isinstance(person, dict) and person.get("ann_id") == ann_id:
+            missing = [k for k in ("gender", "betas") if k not in person]
+            if missing:
+                raise DataError(f"{path}: person {ann_id!r} lacks {', '.join(missing)}")
+            return {"body_model": str(person.get("body_model", "anny")),
+                    "gender": str(person["gender"]), "betas": person["betas"]}
+    raise DataError(f"{path}: no person with ann_id {ann_id!r}")
 
 
 def load_gender_table(path: Path | None) -> dict[str, Any]:
@@ -207,6 +239,8 @@ def build_sample(
             "image_path": str(record.image_path),
             "bbox_raw": [float(v) for v in record.box_raw],
             "augment": crop.params,
+            **({} if record.body_path is None else
+               {"body": read_body_params(record.body_path, record.meta.get("ann_id"))}),
         },
     )
 

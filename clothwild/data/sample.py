@@ -136,7 +136,7 @@ def collate(
     samples: Sequence[Sample],
     *,
     num_points: int = DP_POINTS,
-    generator: torch.Generator | None = None,
+    generator: torch.Generator | Sequence[torch.Generator] | None = None,
 ) -> dict[str, Any]:
     """Batch samples into tensors, padding DensePose points to ``num_points`` each.
 
@@ -146,7 +146,9 @@ def collate(
     Args:
         samples: ``B`` samples (all crops the same size).
         num_points: ``P``, DensePose points per sample (196 in the paper).
-        generator: Random source for the point draws.
+        generator: Random source for the point draws, or one per sample (so that a
+            sample's draws do not depend on the rest of its batch: data-parallel
+            training splits a batch over processes).
 
     Returns:
         A dict with ``image (B, 3, H, W)`` float32, ``box (B, 4)``, ``crop_to_image
@@ -169,8 +171,15 @@ def collate(
     fields: dict[str, list[torch.Tensor]] = {
         k: [] for k in ("dp_xy", "dp_vertex", "dp_part", "cloth_label", "dp_mask")
     }
-    for s in samples:
-        index, valid = _pad_indices(s.num_points, num_points, generator)
+    if generator is None or isinstance(generator, torch.Generator):
+        generators: list[torch.Generator | None] = [generator] * len(samples)
+    else:
+        generators = list(generator)
+        if len(generators) != len(samples):
+            raise ValueError(f"collate: {len(generators)} generators for {len(samples)} "
+                             "samples")
+    for s, gen in zip(samples, generators, strict=True):
+        index, valid = _pad_indices(s.num_points, num_points, gen)
         fields["dp_mask"].append(valid)
         if s.num_points == 0:
             fields["dp_xy"].append(torch.zeros(num_points, 2))

@@ -846,34 +846,46 @@ def regulariser_loss(
     return (cut + style) / 2
 
 
-def existence_loss(logits: Tensor, targets: Tensor, valid: Tensor) -> Tensor:
+def existence_loss(logits: Tensor, targets: Tensor, valid: Tensor,
+                   denominator: float | Tensor | None = None) -> Tensor:
     """``L_exist`` (Sec. 4.2): BCE of ``sigmoid(logits)`` where the body region is visible.
 
     Args:
         logits: ``(B, 5)``.
         targets: ``(B, 5)`` in ``{0, 1}`` (:func:`~clothwild.train.labels.existence_targets`).
         valid: ``(B, 5)`` bool (:func:`~clothwild.train.labels.existence_valid`).
+        denominator: Divide the sum of the valid entries by this instead of their count
+            (data-parallel training passes the group's count over its size, so that
+            the averaged gradients are those of one process with the whole batch).
 
     Returns:
         Scalar: mean over the valid entries (0 if none).
     """
     bce = F.binary_cross_entropy_with_logits(logits, targets.to(logits.dtype), reduction="none")
+    if denominator is not None:
+        return (bce * valid.to(bce.dtype)).sum() / max(float(denominator), 1e-12)
     if not bool(valid.any()):
         return logits.sum() * 0.0
     return bce[valid.bool()].mean()
 
 
-def gender_loss(logits: Tensor, gender: Tensor) -> Tensor:
+def gender_loss(logits: Tensor, gender: Tensor,
+                denominator: float | Tensor | None = None) -> Tensor:
     """``L_gender`` (Sec. 4.2): cross-entropy over (male, female), unknown ignored.
 
     Args:
         logits: ``(B, 2)``.
         gender: ``(B,)`` int64: ``0`` male, ``1`` female, ``-1`` unknown / neutral.
+        denominator: Divide the sum over the known samples by this instead of their
+            count (see :func:`existence_loss`).
 
     Returns:
         Scalar: mean over the known samples (0 if none).
     """
     valid = gender >= 0
+    if denominator is not None:
+        ce = F.cross_entropy(logits, gender.clamp_min(0).long(), reduction="none")
+        return (ce * valid.to(ce.dtype)).sum() / max(float(denominator), 1e-12)
     if not bool(valid.any()):
         return logits.sum() * 0.0
     return F.cross_entropy(logits[valid], gender[valid].long())
@@ -988,6 +1000,7 @@ def clothwild_loss(
     bodies: Mapping[Garment, CanonicalBatch], config: LossConfig = LossConfig(),
     silhouette: Mapping[Garment, SilhouetteTarget] | None = None,
     num_verts: int | None = None,
+    denominators: Mapping[str, float] | None = None,
 ) -> LossTerms:
     """ClothWild's training loss (Eq. 2) for one batch.
 
@@ -1001,6 +1014,8 @@ def clothwild_loss(
         config: Weights and per-garment settings.
         silhouette: Optional garment -> :class:`SilhouetteTarget` (ablation).
         num_verts: ``V`` when ``bodies`` is empty.
+        denominators: Optional ``existence`` / ``gender`` normalisers replacing the
+            local counts (see :func:`existence_loss`; data-parallel training).
 
     Returns:
         :class:`LossTerms`.
@@ -1021,9 +1036,10 @@ def clothwild_loss(
     zero = output.existence_logits.sum() * 0.0
     dp = sum(per.values(), start=zero.expand(b)).mean() if per else zero
     reg = regulariser_loss(output.z_cut, output.z_style, labels.cloth, config)
+    den = denominators or {}
     exist = existence_loss(output.existence_logits, existence_targets(labels.cloth),
-                           existence_valid(labels.part))
-    gend = gender_loss(output.gender_logits, batch["gender"])
+                           existence_valid(labels.part), den.get("existence"))
+    gend = gender_loss(output.gender_logits, batch["gender"], den.get("gender"))
     total = (config.weight_dp * dp + config.weight_reg * reg
              + config.weight_existence * exist + config.weight_gender * gend)
     sil = None

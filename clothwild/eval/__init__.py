@@ -1,0 +1,5 @@
+"""Evaluation metrics (ClothWild, ECCV 2022, Sec. 5.1; REFERENCE.md §5) and runners."""
+
+from clothwild.eval.bcc import BCC_CATEGORIES, BCCCounts, bcc_counts, bcc_counts_reference
+
+__all__ = ["BCC_CATEGORIES", "BCCCounts", "bcc_counts", "bcc_counts_reference"]

@@ -1,0 +1,136 @@
+"""Body-cloth correspondence, BCC (ClothWild, Sec. 5.1 "Evaluation metrics"; REFERENCE.md §5).
+
+The ground truth is the cloth-to-body mapping of Sec. 4.1: each DensePose point of a
+person puts its parsing label on a vertex of the canonical (T-posed) body. A point
+counts as *covered* by a reconstructed garment when some vertex of that garment's
+canonical mesh lies within 3 cm of it (the point placed on the body in that garment's
+canonical pose: T-pose, or the A* pose pants and skirts are decoded in). Labels are
+grouped as in the paper's comparison with BCNet (Table 2): **upper** (upper cloth,
+coat), **lower** (pants, skirt) and **non-cloth**; shoes are left out. A point is correct when
+
+* upper: an upper garment (upper cloth or coat) covers it;
+* lower: a lower garment (pants or skirt) covers it;
+* non-cloth: neither an upper nor a lower garment covers it.
+
+Accuracy is the fraction of correct points per category, pooled over the data set, and
+BCC is the mean of the three (paper, ClothWild on MSCOCO: upper 0.830, lower 0.820,
+non-cloth 0.887, BCC 0.846). :class:`BCCCounts` accumulates the counts;
+:func:`bcc_counts_reference` is a brute-force twin for tests.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+__all__ = ["BCC_CATEGORIES", "BCC_THRESHOLD", "BCCCounts", "bcc_counts",
+           "bcc_counts_reference"]
+
+#: Category -> the cloth labels (``clothwild.data.sample``: 1 upper cloth, 2 coat,
+#: 3 pants, 4 skirt; 0 non-cloth) it gathers.
+BCC_CATEGORIES: dict[str, tuple[int, ...]] = {"upper": (1, 2), "lower": (3, 4),
+                                              "non_cloth": (0,)}
+#: Garments of each covering group.
+_GROUPS: dict[str, tuple[str, ...]] = {"upper": ("uppercloth", "coat"),
+                                       "lower": ("pants", "skirts")}
+#: Coverage distance, metres.
+BCC_THRESHOLD = 0.03
+
+
+@dataclass
+class BCCCounts:
+    """Correct and total points per category (add with ``+=``)."""
+
+    correct: dict[str, int] = field(default_factory=lambda: dict.fromkeys(BCC_CATEGORIES, 0))
+    total: dict[str, int] = field(default_factory=lambda: dict.fromkeys(BCC_CATEGORIES, 0))
+
+    def __iadd__(self, other: BCCCounts) -> BCCCounts:
+        for k in BCC_CATEGORIES:
+            self.correct[k] += other.correct[k]
+            self.total[k] += other.total[k]
+        return self
+
+    def accuracy(self) -> dict[str, float | None]:
+        """Per-category accuracy (``None`` for a category without points)."""
+        return {k: (self.correct[k] / self.total[k] if self.total[k] else None)
+                for k in BCC_CATEGORIES}
+
+    def bcc(self) -> float | None:
+        """Mean accuracy over the categories that have points."""
+        acc = [a for a in self.accuracy().values() if a is not None]
+        return float(np.mean(acc)) if acc else None
+
+
+def _check(vertex: np.ndarray, label: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    vertex, label = np.asarray(vertex).reshape(-1), np.asarray(label).reshape(-1)
+    if vertex.shape != label.shape:
+        raise ValueError(f"point vertices {vertex.shape} and labels {label.shape} differ")
+    keep = np.isin(label, [c for cats in BCC_CATEGORIES.values() for c in cats])
+    return vertex[keep], label[keep]
+
+
+def _score(points_label: np.ndarray, covered: Mapping[str, np.ndarray]) -> BCCCounts:
+    out = BCCCounts()
+    up, low = covered["upper"], covered["lower"]
+    right = {"upper": up, "lower": low, "non_cloth": ~up & ~low}
+    for k, labels in BCC_CATEGORIES.items():
+        mine = np.isin(points_label, labels)
+        out.total[k] = int(mine.sum())
+        out.correct[k] = int((mine & right[k]).sum())
+    return out
+
+
+def bcc_counts(vertex: np.ndarray, label: np.ndarray,
+               garments: Mapping[str, tuple[np.ndarray, np.ndarray]],
+               threshold: float = BCC_THRESHOLD) -> BCCCounts:
+    """BCC counts of one person.
+
+    Args:
+        vertex: ``(N,)`` body vertex index of each DensePose point.
+        label: ``(N,)`` its cloth label (``-1`` unknown and ``5`` shoes are left out).
+        garments: Garment -> ``(body_verts (V, 3), mesh_verts (M, 3))``: the person's
+            body in the garment's canonical pose and the garment's canonical mesh,
+            metres (predicted present garments only).
+        threshold: Coverage distance (3 cm).
+
+    Returns:
+        :class:`BCCCounts`.
+    """
+    vertex, lab = _check(vertex, label)
+    covered = {}
+    for group, names in _GROUPS.items():
+        hit = np.zeros(len(vertex), dtype=bool)
+        for name in names:
+            if name not in garments or len(vertex) == 0:
+                continue
+            body, mesh = garments[name]
+            if len(mesh) == 0:
+                continue
+            pts = np.asarray(body, np.float64)[vertex]
+            d, _ = cKDTree(np.asarray(mesh, np.float64)).query(
+                pts, k=1, distance_upper_bound=threshold)
+            hit |= d < threshold
+        covered[group] = hit
+    return _score(lab, covered)
+
+
+def bcc_counts_reference(vertex: np.ndarray, label: np.ndarray,
+                         garments: Mapping[str, tuple[np.ndarray, np.ndarray]],
+                         threshold: float = BCC_THRESHOLD) -> BCCCounts:
+    """Brute-force twin of :func:`bcc_counts` (all point-vertex distances)."""
+    vertex, lab = _check(vertex, label)
+    covered = {}
+    for group, names in _GROUPS.items():
+        hit = np.zeros(len(vertex), dtype=bool)
+        for name in names:
+            if name not in garments:
+                continue
+            body, mesh = (np.asarray(a, np.float64) for a in garments[name])
+            for i, v in enumerate(vertex):
+                if len(mesh) and np.sqrt(((mesh - body[v]) ** 2).sum(1)).min() < threshold:
+                    hit[i] = True
+        covered[group] = hit
+    return _score(lab, covered)

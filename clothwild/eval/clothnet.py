@@ -1,0 +1,154 @@
+"""``clothwild eval clothnet``: existence, gender and BCC of a ClothNet on a data set.
+
+On any data set of :func:`clothwild.data.load_dataset` (the synthetic held-out split,
+MSCOCO + LIP + DensePose, DeepFashion2), without augmentation:
+
+* **existence accuracy**: ``sigmoid(logit) > 0.5`` against the targets of the loss
+  (a garment exists when one of the person's DensePose points carries its label), over
+  the (person, garment) pairs whose body region is visible in DensePose (the entries the
+  existence loss supervises, :func:`clothwild.train.labels.existence_valid`);
+* **gender accuracy**: ``argmax`` over (male, female) for people of known gender;
+* **BCC** (:mod:`clothwild.eval.bcc`): every garment predicted present (shoes aside) is
+  decoded to its canonical mesh with the mesh pipeline, around the person's canonical
+  body (synthetic: the true body; real data: the mean body of the labelled gender, as in
+  training, :func:`clothwild.train.loop.sample_body_shape`), and all the person's
+  DensePose points are scored.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import torch
+
+from clothwild.body.model import BodyModel
+from clothwild.cloth.assets import ClothAssets
+from clothwild.cloth.config import garment_config
+from clothwild.data.sample import Sample, collate
+from clothwild.eval.bcc import BCCCounts, bcc_counts
+from clothwild.names import GARMENTS
+from clothwild.net.clothnet import ClothNet
+from clothwild.recon.pipeline import ReconConfig, decode_garment
+from clothwild.train.labels import VertexLabels, existence_targets, existence_valid
+from clothwild.train.loop import sample_body_shape
+
+__all__ = ["ClothNetScores", "evaluate_clothnet"]
+
+logger = logging.getLogger(__name__)
+
+_BCC_GARMENTS = ("uppercloth", "coat", "pants", "skirts")
+
+
+@dataclass
+class ClothNetScores:
+    """Metrics of one evaluation run.
+
+    Attributes:
+        existence_acc: Existence accuracy over the supervised pairs.
+        existence_per_garment: Garment -> accuracy (``None`` without pairs).
+        gender_acc: Gender accuracy over people of known gender (``None`` if none).
+        bcc: Mean of the BCC categories (``None`` without points).
+        bcc_per_category: ``upper`` / ``lower`` / ``non_cloth`` accuracies.
+        people: People evaluated.
+        seconds: Wall time.
+    """
+
+    existence_acc: float | None
+    existence_per_garment: dict[str, float | None]
+    gender_acc: float | None
+    bcc: float | None
+    bcc_per_category: dict[str, float | None]
+    people: int
+    seconds: float
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON line of the command."""
+        return {"existence_acc": self.existence_acc, "gender_acc": self.gender_acc,
+                "bcc": self.bcc, "bcc_per_category": self.bcc_per_category,
+                "existence_per_garment": self.existence_per_garment,
+                "people": self.people, "seconds": round(self.seconds, 2)}
+
+
+def _ratio(num: float, den: float) -> float | None:
+    return float(num / den) if den else None
+
+
+def evaluate_clothnet(
+    net: ClothNet, dataset: Sequence[Sample], body: BodyModel, assets: ClothAssets,
+    *, batch_size: int = 8, resolution: int | None = None, limit: int | None = None,
+    progress: bool = False,
+) -> ClothNetScores:
+    """Score ``net`` on ``dataset`` (see the module docstring).
+
+    Args:
+        net: The network (put in eval mode here).
+        dataset: People (``Sample`` s; a :func:`clothwild.data.load_dataset` data set).
+        body: The body model the DensePose vertex indices refer to.
+        assets: The cloth model the codes are decoded with.
+        batch_size: People per network call.
+        resolution: Decoding grid resolution (``None``: the cloth model's own).
+        limit: Evaluate only the first ``limit`` people.
+        progress: Show a progress bar.
+
+    Returns:
+        :class:`ClothNetScores`.
+    """
+    t0 = time.perf_counter()
+    net.eval()
+    n = len(dataset) if limit is None else min(limit, len(dataset))
+    recon = ReconConfig(resolution=resolution, smooth=True)
+    exist_right = np.zeros(len(GARMENTS))
+    exist_total = np.zeros(len(GARMENTS))
+    gender_right = gender_total = 0
+    counts = BCCCounts()
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=n, unit="person", desc="eval clothnet", dynamic_ncols=True)
+    for start in range(0, n, batch_size):
+        samples = [dataset[i] for i in range(start, min(start + batch_size, n))]
+        width = max(1, max(s.num_points for s in samples))
+        batch = collate(samples, num_points=width)  # every point once, padding masked
+        with torch.no_grad():
+            out = net(batch["image"])
+        labels = VertexLabels.from_batch(batch, body.num_verts, True)
+        target = existence_targets(labels.cloth).bool()
+        valid = existence_valid(labels.part).bool()
+        pred = torch.sigmoid(out.existence_logits) > 0.5
+        exist_right += ((pred == target) & valid).sum(0).numpy()
+        exist_total += valid.sum(0).numpy()
+        known = batch["gender"] >= 0
+        gender_right += int(((out.gender_logits.argmax(1) == batch["gender"]) & known).sum())
+        gender_total += int(known.sum())
+        for b, s in enumerate(samples):
+            shape = sample_body_shape(s.meta, s.gender, body)
+            canon = {}
+            meshes = {}
+            for g in _BCC_GARMENTS:
+                if not bool(pred[b, GARMENTS.index(g)]):
+                    continue
+                kind = garment_config(g).canonical_pose
+                if kind not in canon:
+                    canon[kind] = body.canonical(shape, kind)
+                (verts, _), _, _ = decode_garment(assets, g, canon[kind],
+                                                  out.z_cut[g][b], out.z_style[g][b],
+                                                  recon)
+                meshes[g] = (canon[kind].verts.detach().double().numpy(), verts)
+            counts += bcc_counts(s.dp_vertex, s.cloth_label, meshes)
+        if bar is not None:
+            bar.update(len(samples))
+    if bar is not None:
+        bar.close()
+    per = {g: _ratio(exist_right[i], exist_total[i]) for i, g in enumerate(GARMENTS)}
+    return ClothNetScores(
+        existence_acc=_ratio(exist_right.sum(), exist_total.sum()),
+        existence_per_garment=per,
+        gender_acc=_ratio(gender_right, gender_total),
+        bcc=counts.bcc(), bcc_per_category=counts.accuracy(), people=n,
+        seconds=time.perf_counter() - t0)

@@ -1,0 +1,78 @@
+"""BCC against its brute-force twin, and the ClothNet evaluation on a tiny synthetic set."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from clothwild.eval.bcc import BCCCounts, bcc_counts, bcc_counts_reference
+
+
+def test_bcc_matches_the_brute_force_reference():
+    rng = np.random.default_rng(0)
+    body = rng.uniform(-0.5, 0.5, (200, 3))
+    vertex = rng.integers(0, 200, 300)
+    label = rng.integers(-1, 6, 300)
+    # each garment: the body slightly moved (its canonical pose) and a random half of it,
+    # shifted by 2 cm, as the mesh, so that some points are covered and some are not
+    meshes = {}
+    for g in ("uppercloth", "pants"):
+        posed = body + rng.normal(0, 0.01, body.shape)
+        meshes[g] = (posed, posed[rng.random(200) < 0.5] + [0.02, 0.0, 0.0])
+    meshes["coat"] = (body, np.zeros((0, 3)))
+    fast = bcc_counts(vertex, label, meshes)
+    slow = bcc_counts_reference(vertex, label, meshes)
+    assert fast == slow
+    assert all(0 < fast.correct[k] < fast.total[k] for k in fast.total)
+    assert fast.total["upper"] == int(np.isin(label, (1, 2)).sum())
+
+
+def test_bcc_categories_on_a_hand_made_case():
+    body = np.array([[0.0, 0, 0], [1.0, 0, 0], [2.0, 0, 0], [3.0, 0, 0]])
+    mesh_up = np.array([[0.0, 0.01, 0]])  # covers vertex 0
+    mesh_low = np.array([[1.0, 0.05, 0], [2.0, 0.0, 0.02]])  # covers vertex 2 only
+    counts = bcc_counts(np.array([0, 1, 2, 3, 3]), np.array([1, 3, 4, 0, 5]),
+                        {"uppercloth": (body, mesh_up), "skirts": (body, mesh_low)})
+    assert counts.total == {"upper": 1, "lower": 2, "non_cloth": 1}
+    assert counts.correct == {"upper": 1, "lower": 1, "non_cloth": 1}
+    assert counts.accuracy() == {"upper": 1.0, "lower": 0.5, "non_cloth": 1.0}
+    assert counts.bcc() == pytest.approx(2.5 / 3)
+    total = BCCCounts()
+    total += counts
+    total += counts
+    assert total.total["lower"] == 4 and total.bcc() == counts.bcc()
+    with pytest.raises(ValueError, match="differ"):
+        bcc_counts(np.array([0, 1]), np.array([1]), {})
+
+
+def test_evaluate_clothnet_on_a_tiny_set(tiny_synth, anny_body):
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.data import load_dataset
+    from clothwild.eval.clothnet import evaluate_clothnet
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+
+    torch.manual_seed(0)
+    net = ClothNet(ClothNetConfig(backbone="efficientnet_lite0"))
+    with torch.no_grad():  # a network that says "upper cloth and pants, female"
+        head = net.cloth_net
+        head.cloth_cls_layer[0].weight.zero_()
+        head.cloth_cls_layer[0].bias.copy_(torch.tensor([5.0, -5, 5, -5, -5]))
+        head.gender_cls_layer[0].weight.zero_()
+        head.gender_cls_layer[0].bias.copy_(torch.tensor([-5.0, 5]))
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    scores = evaluate_clothnet(net, ds, anny_body, TrainedClothAssets(), batch_size=4,
+                               resolution=48)
+    genders = json.loads((tiny_synth / "gender" / "val.json").read_text())
+    female = [ds[i].gender == 1 for i in range(len(ds))]
+    assert scores.people == len(ds)
+    assert scores.gender_acc == pytest.approx(np.mean(female))
+    assert set(genders.values()) <= {"male", "female"}
+    # the fixed answer is right for upper cloth exactly where a top is visible
+    assert scores.existence_per_garment["uppercloth"] == 1.0
+    assert scores.bcc is not None and 0.3 < scores.bcc <= 1.0
+    doc = scores.as_dict()
+    assert {"existence_acc", "gender_acc", "bcc"} <= set(doc)
+    json.dumps(doc)

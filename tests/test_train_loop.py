@@ -1,0 +1,237 @@
+"""The ClothNet training loop: config files, bodies, exact resume, data parallel, weights."""
+
+from __future__ import annotations
+
+import json
+import os
+import socket
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+import torch
+import torch.multiprocessing as mp
+
+from clothwild.body.model import BodyShape
+from clothwild.errors import AssetError
+from clothwild.train.distributed import DistInfo, GlobalBatchNorm2d, convert_batchnorm
+from clothwild.train.loop import (
+    ClothNetTrainConfig,
+    DataSource,
+    EpochBatchSampler,
+    Trainer,
+    load_clothnet_weights,
+    load_train_config,
+    sample_body_shape,
+    train_clothnet,
+)
+
+
+def _config(root: Path, **kw) -> ClothNetTrainConfig:
+    base = ClothNetTrainConfig(data=(DataSource("synthetic", str(root), "val"),),
+                               batch_size=2, max_steps=4, log_every=1, checkpoint_every=2,
+                               threads=1)
+    return replace(base, **kw)
+
+
+def _state(net: torch.nn.Module) -> dict[str, torch.Tensor]:
+    return {k: v.detach().clone() for k, v in net.state_dict().items()}
+
+
+def test_config_file_round_trip_and_errors(tmp_path):
+    toml = tmp_path / "c.toml"
+    toml.write_text('batch_size = 4\nlr_decay_epochs = [1.5]\n'
+                    '[[data]]\nname = "synthetic"\nroot = "/d"\n'
+                    '[loss_weights]\nweight_reg = 0.0\n')
+    cfg = load_train_config(toml)
+    assert cfg.batch_size == 4 and cfg.lr_decay_epochs == (1.5,)
+    assert cfg.data == (DataSource("synthetic", "/d"),)
+    assert cfg.loss_weights == {"weight_reg": 0.0}
+    js = tmp_path / "c.json"
+    js.write_text(json.dumps(cfg.to_dict()))
+    assert load_train_config(js) == cfg
+    (tmp_path / "bad.toml").write_text("batchsize = 4\n")
+    with pytest.raises(ValueError, match=r"bad\.toml.*unknown settings.*batchsize"):
+        load_train_config(tmp_path / "bad.toml")
+    (tmp_path / "broken.json").write_text("{")
+    with pytest.raises(ValueError, match="broken.json: not valid JSON"):
+        load_train_config(tmp_path / "broken.json")
+    with pytest.raises(ValueError, match="loss_weights"):
+        ClothNetTrainConfig(loss_weights={"weight_typo": 1.0})
+    with pytest.raises(ValueError, match="precision"):
+        ClothNetTrainConfig(precision="fp8")  # type: ignore[arg-type]
+
+
+def test_sampler_is_a_function_of_seed_and_epoch_and_splits_batches():
+    full = EpochBatchSampler(10, 4, seed=3)
+    parts = [EpochBatchSampler(10, 4, seed=3, info=DistInfo(r, 2)) for r in range(2)]
+    for epoch in (0, 1):
+        for s in (full, *parts):
+            s.set_position(epoch, 0)
+        a = list(full)
+        assert len(a) == 2 and all(len(b) == 4 for b in a)  # the last 2 are dropped
+        b0, b1 = list(parts[0]), list(parts[1])
+        for whole, x, y in zip(a, b0, b1, strict=True):
+            assert sorted(whole) == sorted(x + y) and len(x) == len(y) == 2
+    full.set_position(0, 0)
+    e0 = list(full)
+    full.set_position(1, 0)
+    assert list(full) != e0
+    full.set_position(0, 1)
+    assert list(full) == e0[1:]
+    with pytest.raises(ValueError, match="divisible"):
+        EpochBatchSampler(10, 3, 0, DistInfo(0, 2))
+
+
+def test_sample_body_shape(anny_body):
+    meta = {"body": {"body_model": "anny", "gender": "female",
+                     "betas": {n: 0.25 for n in anny_body.shape_names}}}
+    shape = sample_body_shape(meta, 1, anny_body)
+    assert shape == BodyShape("female", (0.25,) * len(anny_body.shape_names))
+    assert sample_body_shape({}, 0, anny_body) == BodyShape("male")
+    assert sample_body_shape({}, -1, anny_body) == BodyShape("neutral")
+    other = {"body": {"body_model": "smpl", "gender": "male", "betas": [0.0] * 10}}
+    assert sample_body_shape(other, 1, anny_body) == BodyShape("female")
+
+
+def test_synthetic_samples_carry_their_body(tiny_synth):
+    from clothwild.data import load_dataset
+
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    gt = json.loads((tiny_synth / "gt" / "val" / "00000000.json").read_text())
+    s = ds[0]
+    person = next(p for p in gt["people"] if p["ann_id"] == s.meta["ann_id"])
+    assert s.meta["body"] == {"body_model": "anny", "gender": person["gender"],
+                              "betas": person["betas"]}
+
+
+def test_resume_reproduces_the_uninterrupted_run(tiny_synth, tmp_path):
+    full = train_clothnet(_config(tiny_synth), tmp_path / "full", progress=False)
+    assert full.steps == 4 and full.resumed_from == 0
+    ref = _state(load_clothnet_weights(tmp_path / "full" / "clothnet.pt"))
+
+    part = train_clothnet(_config(tiny_synth, max_steps=2), tmp_path / "cut", progress=False)
+    assert part.steps == 2
+    again = train_clothnet(_config(tiny_synth), tmp_path / "cut", progress=False)
+    assert again.resumed_from == 2 and again.steps == 4
+    got = _state(load_clothnet_weights(tmp_path / "cut" / "clothnet.pt"))
+    assert ref.keys() == got.keys()
+    for k in ref:
+        assert torch.equal(ref[k], got[k]), k
+    rows = (tmp_path / "cut" / "log.csv").read_text().splitlines()
+    assert rows[0].startswith("step,epoch,lr,total") and len(rows) == 5
+    assert json.loads((tmp_path / "cut" / "config.json").read_text())["max_steps"] == 4
+
+
+def test_resume_refuses_other_settings(tiny_synth, tmp_path):
+    train_clothnet(_config(tiny_synth, max_steps=1), tmp_path / "r", progress=False)
+    with pytest.raises(AssetError, match="other settings.*lr"):
+        train_clothnet(_config(tiny_synth, lr=1e-3), tmp_path / "r", progress=False)
+
+
+def test_training_lowers_the_loss_on_a_fixed_batch(tiny_synth, tmp_path):
+    trainer = Trainer(_config(tiny_synth, lr=1e-3, drop_connect_rate=0.0), tmp_path,
+                      info=DistInfo())
+    trainer.sampler.set_position(0, 0)
+    batch = next(iter(trainer._loader(0, 0)))
+    first = trainer.train_step(batch)["total"]
+    for _ in range(5):
+        last = trainer.train_step(batch)["total"]
+    assert last < first
+
+
+def test_global_batchnorm_is_batchnorm_in_one_process():
+    torch.manual_seed(0)
+    bn = torch.nn.Sequential(torch.nn.BatchNorm2d(3))
+    bn[0].weight.data.uniform_()
+    ref = bn[0]
+    conv = convert_batchnorm(torch.nn.Sequential(torch.nn.BatchNorm2d(3)))
+    conv.load_state_dict(bn.state_dict())
+    assert type(conv[0]) is GlobalBatchNorm2d
+    x = torch.randn(4, 3, 5, 5)
+    assert torch.allclose(conv(x), ref(x))
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _ddp_worker(rank: int, world: int, port: int, root: str, out: str) -> None:
+    import torch.distributed as dist
+
+    os.environ.update(MASTER_ADDR="127.0.0.1", MASTER_PORT=str(port))
+    dist.init_process_group("gloo", rank=rank, world_size=world)
+    try:
+        cfg = _config(Path(root), batch_size=4, max_steps=2, drop_connect_rate=0.0)
+        trainer = Trainer(cfg, Path(out) / f"rank{rank}", info=DistInfo(rank, world))
+        trainer.run(progress=False)
+        if rank == 0:
+            torch.save(_state(trainer.net), Path(out) / "ddp.pt")
+    finally:
+        dist.destroy_process_group()
+
+
+def test_two_process_ddp_equals_one_process(tiny_synth, tmp_path):
+    """gloo, 2 CPU processes x 2 samples vs 1 process x 4 samples: same parameters."""
+    mp.spawn(_ddp_worker, args=(2, _free_port(), str(tiny_synth), str(tmp_path)), nprocs=2)
+    ddp = torch.load(tmp_path / "ddp.pt", weights_only=True)
+    single = Trainer(_config(tiny_synth, batch_size=4, max_steps=2, drop_connect_rate=0.0),
+                     tmp_path / "single", info=DistInfo())
+    start = _state(single.net)
+    single.run(progress=False)
+    ref = _state(single.net)
+    moved = max(float((ref[k].float() - start[k].float()).abs().max()) for k in ref)
+    assert moved > 1e-5
+    for k in ref:
+        diff = float((ddp[k].float() - ref[k].float()).abs().max())
+        assert diff < 2e-6 + 1e-3 * moved, (k, diff)
+
+
+def test_cli_train_then_eval(tiny_synth, tmp_path, capsys):
+    from clothwild.cli import main
+
+    out = tmp_path / "run"
+    code = main(["train", "clothnet", "-o", str(out), "--data", f"synthetic:{tiny_synth}:val",
+                 "--steps", "1", "--batch-size", "2", "--threads", "1"])
+    assert code == 0, capsys.readouterr().err
+    assert (out / "clothnet.pt").is_file() and (out / "checkpoints" / "last.pt").is_file()
+    assert "trained 1 steps" in capsys.readouterr().out
+    code = main(["eval", "clothnet", "--data", f"{tiny_synth}:val", "--weights",
+                 str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32"])
+    assert code == 0, capsys.readouterr().err
+    doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert doc["people"] == 2 and {"existence_acc", "gender_acc", "bcc"} <= set(doc)
+
+
+def test_cli_train_bad_input(tiny_synth, tmp_path, capsys):
+    from clothwild.cli import main
+
+    out = tmp_path / "bad"
+    assert main(["train", "clothnet", "-o", str(out), "--data", "synthetic"]) == 2
+    assert "NAME:DIR" in capsys.readouterr().err
+    assert main(["train", "clothnet", "-o", str(out), "--data",
+                 f"synthetic:{tmp_path / 'nowhere'}"]) == 2
+    assert "nowhere" in capsys.readouterr().err
+    assert main(["train", "clothnet", "-o", str(out), "--config", str(tmp_path / "x.toml")]) == 2
+    assert "x.toml" in capsys.readouterr().err
+    assert not (out / "clothnet.pt").exists()
+    assert main(["eval", "clothnet", "--data", str(tiny_synth) + ":val", "--weights",
+                 str(tmp_path / "none.pt")]) == 2
+    assert "none.pt" in capsys.readouterr().err
+
+
+def test_weights_file_checks(tmp_path):
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+    from clothwild.train.loop import save_clothnet_weights
+
+    net = ClothNet(ClothNetConfig(backbone="efficientnet_lite0"))
+    path = save_clothnet_weights(tmp_path / "w.pt", net)
+    back = load_clothnet_weights(path)
+    assert back.config.backbone == "efficientnet_lite0"
+    with pytest.raises(AssetError, match="resnet50"):
+        load_clothnet_weights(path, ClothNet(ClothNetConfig(backbone="resnet50")))
+    (tmp_path / "junk.pt").write_bytes(b"not a file")
+    with pytest.raises(AssetError, match="junk.pt"):
+        load_clothnet_weights(tmp_path / "junk.pt")
