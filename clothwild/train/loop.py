@@ -52,6 +52,7 @@ import time
 import tomllib
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, fields, replace
+from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
 
@@ -60,6 +61,7 @@ import torch
 from torch import Tensor, nn
 
 from clothwild.body.model import BodyModel, BodyShape
+from clothwild.cloth.config import garment_config
 from clothwild.data.sample import Sample, collate
 from clothwild.errors import AssetError
 from clothwild.io.atomic import atomic_write_bytes, atomic_write_text
@@ -67,7 +69,7 @@ from clothwild.names import GARMENTS
 from clothwild.net.clothnet import ClothNet, ClothNetConfig
 from clothwild.train.distributed import DistInfo, all_reduce_sum, convert_batchnorm
 from clothwild.train.labels import VertexLabels, existence_valid
-from clothwild.train.losses import LossConfig, canonical_batch, clothwild_loss
+from clothwild.train.losses import CanonicalBatch, LossConfig, canonical_batch, clothwild_loss
 
 __all__ = [
     "CHECKPOINT_FORMAT",
@@ -326,17 +328,35 @@ class _EpochItems(torch.utils.data.Dataset):
         return key, ds.get(int(index - self.offsets[k]), rng)
 
 
-class _Collate:
-    """``collate`` with each sample's point draws seeded by ``(seed, epoch, index)``
-    (picklable; the same draws whichever process or batch slice holds the sample)."""
+@lru_cache(maxsize=2)
+def _body_model(name: str, smpl_dir: str | None) -> BodyModel:
+    from clothwild.api import load_body_model
 
-    def __init__(self, seed: int) -> None:
-        self.seed = seed
+    return load_body_model(name, smpl_dir=smpl_dir)
+
+
+class _Collate:
+    """``collate`` with each sample's point draws seeded by ``(seed, epoch, index)`` (the
+    same draws whichever process or batch slice holds the sample), plus the samples'
+    canonical bodies, ``batch["canonical"][pose] = (verts (B, V, 3), joints (B, 24, 3))``
+    (built here so that loader workers do it beside the training step). Picklable."""
+
+    def __init__(self, seed: int, body_model: str, smpl_dir: str | None) -> None:
+        self.seed, self.body_model, self.smpl_dir = seed, body_model, smpl_dir
 
     def __call__(self, items: list[tuple[tuple[int, int, int], Sample]]) -> dict[str, Any]:
         gens = [torch.Generator().manual_seed(_mix(self.seed, epoch, index, 0xC0))
                 for (epoch, _, index), _ in items]
-        return collate([s for _, s in items], generator=gens)
+        batch = collate([s for _, s in items], generator=gens)
+        model = _body_model(self.body_model, self.smpl_dir)
+        shapes = [sample_body_shape(m, int(g), model)
+                  for m, g in zip(batch["meta"], batch["gender"].tolist(), strict=True)]
+        batch["canonical"] = {}
+        for kind in sorted({garment_config(g).canonical_pose for g in GARMENTS}):
+            garment = next(g for g in GARMENTS if garment_config(g).canonical_pose == kind)
+            cb = canonical_batch(model, shapes, garment, np.zeros(0, dtype=np.int64))
+            batch["canonical"][kind] = (cb.verts, cb.joints)
+        return batch
 
 
 def _open_data(config: ClothNetTrainConfig) -> list[Any]:
@@ -538,16 +558,16 @@ class Trainer:
 
     # ------------------------------------------------------------------ one step
 
-    def _bodies(self, batch: Mapping[str, Any]) -> dict[str, Any]:
-        shapes = [sample_body_shape(m, int(g), self.body)
-                  for m, g in zip(batch["meta"], batch["gender"].tolist(), strict=True)]
+    def _bodies(self, batch: Mapping[str, Any]) -> dict[str, CanonicalBatch]:
+        """The batch's canonical bodies per garment (from ``batch["canonical"]``)."""
+        mask = torch.as_tensor(np.asarray(self.body.surface_mask, dtype=bool),
+                               device=self.device)
         out = {}
         for g in GARMENTS:
-            cb = canonical_batch(self.body, shapes, g, self.anchors[g])
-            out[g] = replace(cb, verts=cb.verts.to(self.device), joints=cb.joints.to(self.device),
-                             anchors=cb.anchors.to(self.device),
-                             surface_mask=None if cb.surface_mask is None
-                             else cb.surface_mask.to(self.device))
+            verts, joints = batch["canonical"][garment_config(g).canonical_pose]
+            verts, joints = verts.to(self.device), joints.to(self.device)
+            idx = torch.as_tensor(self.anchors[g], dtype=torch.long, device=self.device)
+            out[g] = CanonicalBatch(verts, joints, verts[:, idx], mask)
         return out
 
     def _denominators(self, batch: Mapping[str, Any]) -> dict[str, float] | None:
@@ -593,7 +613,8 @@ class Trainer:
         self.sampler.set_position(epoch, start)
         return torch.utils.data.DataLoader(
             self.items, batch_sampler=self.sampler, num_workers=self.config.num_workers,
-            collate_fn=_Collate(self.config.seed),
+            collate_fn=_Collate(self.config.seed, self.config.body_model,
+                                self.config.smpl_dir),
             generator=torch.Generator().manual_seed(_mix(self.config.seed, epoch, 0x77)),
             persistent_workers=False)
 
