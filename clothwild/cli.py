@@ -42,7 +42,7 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="bfloat16 decoder (about 2x faster; meshes move by a few mm)")
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
-    b.add_argument("name", choices=["decode", "cloth-model", "synth"])
+    b.add_argument("name", choices=["decode", "cloth-model", "synth", "train-step"])
     b.add_argument("--resolution", type=int, default=128)
     b.add_argument("--skip-reference", action="store_true",
                    help="time only ours (the dense reference takes minutes)")
@@ -62,6 +62,11 @@ def _build_parser() -> argparse.ArgumentParser:
     b.add_argument("--workers", type=int, default=2, help="synth: worker processes")
     b.add_argument("--group-size", type=int, default=None,
                    help="synth: samples sharing a person (default: the data default)")
+    b.add_argument("--data", default=None,
+                   help="train-step: a synthetic data folder (default: render a few samples)")
+    b.add_argument("--batch", type=int, default=8, help="train-step: batch")
+    b.add_argument("--steps", type=int, default=3, help="train-step: timed steps of ours")
+    b.add_argument("--threads", type=int, default=None, help="train-step: CPU threads")
 
     t = sub.add_parser("train", help="train a model (cloth-model: the garment decoders; "
                        "clothnet: the image regressor, also under torchrun)")
@@ -341,6 +346,28 @@ def _run_bench(args: argparse.Namespace) -> int:
         cfg = SynthBenchConfig(n=args.n, workers=args.workers,
                                synth=_synth_config(256, 192, args.group_size))
         result = run_synth_bench(cfg, report=print)
+        print(json.dumps(result, sort_keys=True))
+        return 0
+    if args.name == "train-step":
+        from clothwild.train.bench import bench_train_step
+
+        runs = {}
+        for kind in ("official", "shipped"):
+            r = bench_train_step(args.data, batch=args.batch, steps=args.steps,
+                                 threads=args.threads, decoders=kind)
+            runs[kind] = r
+            what = ("decoders of SMPLicit's widths (the release's loss network)"
+                    if kind == "official" else "clothwild's shipped cloth model")
+            print(f"ClothNet training step, batch {r['batch']}, {r['threads']} thread(s), "
+                  f"{r['backbone']}, {what}:")
+            print(f"  ours       {r['ours_step_s']:.2f} s/step  {r['ours_img_s']:.2f} images/s")
+            print(f"  reference  {r['reference_step_s']:.2f} s/step  "
+                  f"{r['reference_img_s']:.2f} images/s  (the release's dense L_dp)")
+            print(f"  ratio      {r['ratio']:.1f}x   (L_dp ours {r['dp_fast']:.6f}, "
+                  f"reference {r['dp_reference']:.6f})")
+        result = dict(runs["official"])
+        result["shipped_model"] = {k: runs["shipped"][k] for k in
+                                   ("ours_img_s", "reference_img_s", "ratio")}
         print(json.dumps(result, sort_keys=True))
         return 0
     raise ValueError(f"unknown benchmark {args.name!r}")

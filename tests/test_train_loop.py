@@ -235,3 +235,12 @@ def test_weights_file_checks(tmp_path):
     (tmp_path / "junk.pt").write_bytes(b"not a file")
     with pytest.raises(AssetError, match="junk.pt"):
         load_clothnet_weights(tmp_path / "junk.pt")
+
+
+@pytest.mark.parametrize("name", ["clothnet_synthetic.toml", "clothnet_release.toml"])
+def test_shipped_config_files_parse(name):
+    cfg = load_train_config(Path(__file__).parent.parent / "configs" / name)
+    assert cfg.data and cfg.batch_size == 8
+    if "release" in name:
+        assert (cfg.backbone, cfg.lr, cfg.epochs, cfg.lr_decay_epochs) == (
+            "resnet50", 1e-4, 8, (5.0,))

@@ -11,6 +11,12 @@ bench`` subcommand can wrap :func:`main`). Prints one JSON document:
   bodies with 196 random DensePose points per sample labelled by body part, all five
   garments. Decoders: clothwild's trained cloth model if its files are there, else
   random decoders of its widths (the output says which).
+
+:func:`bench_train_step` (``clothwild bench train-step``) times whole ClothNet training
+steps (network forward and backward, loss, Adam) of :class:`clothwild.train.loop.Trainer`
+with our loss and with the release's dense computation of ``L_dp`` (every query point
+decoded with the full network, every query point against every labelled vertex), on the
+same batches in the same run.
 """
 
 from __future__ import annotations
@@ -25,7 +31,7 @@ import torch
 
 from clothwild.names import BODY_PARTS, GARMENTS
 
-__all__ = ["bench_backbones", "bench_loss", "main"]
+__all__ = ["bench_backbones", "bench_loss", "bench_train_step", "main"]
 
 
 def _best_of(fn: Callable[[], object], repeats: int) -> float:
@@ -136,6 +142,96 @@ def bench_loss(
         "max_abs_diff": diff,
         "near_fraction": near / total,
     }
+
+
+def bench_train_step(data: str | None = None, batch: int = 8, steps: int = 3,
+                     reference_steps: int = 2, threads: int | None = None,
+                     backbone: str = "efficientnet_lite0",
+                     decoders: str = "official") -> dict[str, object]:
+    """Training images per second, ours vs the release's dense loss (see the module doc).
+
+    ``decoders``: ``official`` runs both losses through decoders of SMPLicit's
+    architecture and widths (random weights: the release's loss network, whose cost does
+    not depend on the weights); ``shipped`` through clothwild's own trained (narrower)
+    cloth model, the one the shipped ClothNet was trained with.
+
+    Args:
+        data: A synthetic data set folder (its ``val`` split, else ``train``); ``None``
+            renders ``2 * batch`` samples into a temporary folder first.
+        batch: Training batch.
+        steps: Timed steps of ours (after one warm-up step).
+        reference_steps: Timed steps of the reference (after one warm-up step).
+        threads: CPU threads (``None``: torch's default).
+        backbone: ClothNet backbone.
+
+    Returns:
+        The figures (the JSON line's fields).
+    """
+    import tempfile
+    from pathlib import Path
+
+    from clothwild.train.distributed import DistInfo
+    from clothwild.train.loop import ClothNetTrainConfig, DataSource, Trainer
+    from clothwild.train.losses import clothwild_loss
+
+    if threads:
+        torch.set_num_threads(threads)
+    with tempfile.TemporaryDirectory(prefix="clothwild-bench-") as tmp:
+        if data is None:
+            from clothwild.synth.engine import generate
+
+            generate(Path(tmp) / "data", 2 * batch, seed=0, split="val", workers=1)
+            root, split = Path(tmp) / "data", "val"
+        else:
+            root = Path(data)
+            split = "val" if (root / "annotations" / "person_keypoints_val.json").is_file() \
+                else "train"
+        n = max(steps, reference_steps) + 1
+        config = ClothNetTrainConfig(data=(DataSource("synthetic", str(root), split),),
+                                     batch_size=batch, backbone=backbone, threads=threads)
+        trainer = Trainer(config, Path(tmp) / "run", info=DistInfo())
+        if decoders == "official":
+            from clothwild.cloth.config import garment_config
+            from clothwild.cloth.decoder import ClothDecoder, DecoderWidths
+
+            torch.manual_seed(0)
+            trainer.decoders = {
+                g: ClothDecoder(garment_config(g).n_z_cut, garment_config(g).n_z_style,
+                                garment_config(g).num_anchors, DecoderWidths())
+                .eval().requires_grad_(False) for g in GARMENTS}
+        elif decoders != "shipped":
+            raise ValueError(f"decoders={decoders!r}; expected 'official' or 'shipped'")
+        batches, it = [], iter(trainer._loader(0, 0))
+        while len(batches) < n:
+            try:
+                batches.append(next(it))
+            except StopIteration:
+                it = iter(trainer._loader(len(batches), 0))
+
+        # the two computations agree on a batch (no step in between)
+        b = batches[0]
+        with torch.no_grad():
+            out = trainer.net(b["image"].contiguous(memory_format=torch.channels_last))
+            bodies = trainer._bodies(b)
+            fast = clothwild_loss(out, b, trainer.decoders, bodies, trainer.loss_config)
+            dense = clothwild_loss(out, b, trainer.decoders, bodies, trainer.loss_config,
+                                   dense_reference=True)
+        diff = abs(float(fast.dp) - float(dense.dp))
+
+        def timed(k: int, reference: bool) -> float:
+            trainer.dense_reference = reference
+            trainer.train_step(batches[0])  # warm-up
+            t0 = time.perf_counter()
+            for i in range(k):
+                trainer.train_step(batches[1 + i])
+            return (time.perf_counter() - t0) / k
+
+        ours = timed(steps, False)
+        ref = timed(reference_steps, True)
+    return {"ours_img_s": batch / ours, "reference_img_s": batch / ref, "ratio": ref / ours,
+            "ours_step_s": ours, "reference_step_s": ref, "batch": batch,
+            "threads": torch.get_num_threads(), "backbone": backbone, "decoders": decoders,
+            "dp_fast": float(fast.dp), "dp_reference": float(dense.dp), "dp_abs_diff": diff}
 
 
 def _release_cfg(garment: str):

@@ -1001,6 +1001,7 @@ def clothwild_loss(
     silhouette: Mapping[Garment, SilhouetteTarget] | None = None,
     num_verts: int | None = None,
     denominators: Mapping[str, float] | None = None,
+    dense_reference: bool = False,
 ) -> LossTerms:
     """ClothWild's training loss (Eq. 2) for one batch.
 
@@ -1016,6 +1017,8 @@ def clothwild_loss(
         num_verts: ``V`` when ``bodies`` is empty.
         denominators: Optional ``existence`` / ``gender`` normalisers replacing the
             local counts (see :func:`existence_loss`; data-parallel training).
+        dense_reference: Compute ``L_dp`` as the release does
+            (:func:`dense_reference_loss`; same value, for benchmarks).
 
     Returns:
         :class:`LossTerms`.
@@ -1031,7 +1034,8 @@ def clothwild_loss(
             f"the bodies and num_verts must agree on one vertex count, got {sorted(sizes)}"
         )
     labels = VertexLabels.from_batch(batch, sizes.pop(), config.relabel_coat)
-    per = densepose_loss(output.z_cut, output.z_style, decoders, bodies, labels.cloth, config)
+    dp_fn = dense_reference_loss if dense_reference else densepose_loss
+    per = dp_fn(output.z_cut, output.z_style, decoders, bodies, labels.cloth, config)
     b = labels.cloth.shape[0]
     zero = output.existence_logits.sum() * 0.0
     dp = sum(per.values(), start=zero.expand(b)).mean() if per else zero
