@@ -1,0 +1,399 @@
+"""BodyNet by fitting: the body model's pose, size and camera from 33 landmarks.
+
+The paper's BodyNet (Sec. 3.1) is Pose2Pose, a regressor of SMPL pose and shape. Its
+weights are licensed, so clothwild's default BodyNet fits the body model in use (Anny or
+SMPL) to mediapipe Pose's landmarks (:mod:`clothwild.bodynet.landmarks`) instead:
+
+* **keypoints** of the body model matching mediapipe's (REFERENCE.md §8, ANNY.md
+  "Keypoints"): Anny's own COCO keypoint regressor (a fixed blend of vertices: nose,
+  eyes, ears, shoulders, elbows, wrists, hips, knees, ankles, big toes, heels); for SMPL
+  its joints, plus the usual face and foot vertices when the mesh is SMPL's 6890;
+* **energy** (minimised with Adam over the root orientation, the local rotations of the
+  main bones and the translation; everything else stays at the rest pose):
+
+  - 2D: ``sum_k c_k |pi(K_k) - u_k|^2 / s^2``, the perspective projection of the
+    keypoints against the image landmarks, ``s`` the person's size in pixels;
+  - 3D: ``sum_(a,b) c_ab (1 - <d_ab, w_ab>)`` over limbs: the direction of each limb of
+    the body against that of mediapipe's metric "world" landmarks, which fixes depth
+    (scale-free, so a wrong stature estimate does not bend the body);
+  - prior: ``sum_j lambda_j |theta_j|^2`` on the axis-angle of each bone relative to the
+    model's rest pose (a relaxed standing pose), stronger on the spine and neck;
+
+  ``c_k`` is mediapipe's visibility where it passes :attr:`FitConfig.min_visibility`,
+  else 0, so truncated and occluded limbs are left to the prior and stay plausible;
+* **size**: Anny's ``height`` phenotype from the stature measured on the world landmarks
+  (ANNY.md: stature is linear in ``height`` at adult age); SMPL keeps its mean shape;
+* **camera**: a pinhole with focal :attr:`FitConfig.focal_factor` times the image's
+  longer side and the principal point at the centre (a photo's intrinsics are unknown);
+  the body is expressed in that camera's frame (``x`` right, ``y`` down, ``z`` forward),
+  as the release's Pose2Pose output is.
+
+Two starts (facing the camera, and facing away) are optimised for a fifth of the steps
+and the one with the lower energy is carried on. Tested on bodies posed and projected
+with known parameters.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from torch import Tensor
+
+from clothwild.body import lbs as _lbs
+from clothwild.body.model import BodyModel, BodyShape
+from clothwild.bodynet.landmarks import PoseLandmarks
+
+__all__ = ["BodyFit", "FitConfig", "KeypointModel", "fit_body", "keypoint_model",
+           "project", "stature_to_anny_height"]
+
+#: mediapipe index -> keypoint name (``left`` = the subject's left).
+MP_KEYPOINTS: dict[int, str] = {
+    0: "nose", 2: "left_eye", 5: "right_eye", 7: "left_ear", 8: "right_ear",
+    11: "left_shoulder", 12: "right_shoulder", 13: "left_elbow", 14: "right_elbow",
+    15: "left_wrist", 16: "right_wrist", 23: "left_hip", 24: "right_hip",
+    25: "left_knee", 26: "right_knee", 27: "left_ankle", 28: "right_ankle",
+    29: "left_heel", 30: "right_heel", 31: "left_big_toe", 32: "right_big_toe",
+}
+
+#: Limbs of the 3D direction term (mediapipe indices).
+LIMBS: tuple[tuple[int, int], ...] = (
+    (11, 13), (13, 15), (12, 14), (14, 16),  # arms
+    (23, 25), (25, 27), (24, 26), (26, 28),  # legs
+    (11, 12), (23, 24), (23, 11), (24, 12),  # shoulders, hips, flanks
+    (27, 31), (28, 32), (29, 31), (30, 32),  # feet
+    (11, 0), (12, 0), (7, 8),                # head
+)
+
+#: Anny bones whose rotation is fitted, with their prior weight.
+ANNY_FIT_BONES: dict[str, float] = {
+    "spine04": 4.0, "spine02": 4.0, "neck01": 4.0, "head": 2.0,
+    "clavicle.L": 4.0, "clavicle.R": 4.0,
+    "upperarm01.L": 0.3, "upperarm01.R": 0.3, "lowerarm01.L": 0.3, "lowerarm01.R": 0.3,
+    "upperleg01.L": 0.3, "upperleg01.R": 0.3, "lowerleg01.L": 0.3, "lowerleg01.R": 0.3,
+    "foot.L": 1.0, "foot.R": 1.0,
+}
+#: SMPL joints fitted (the same role as :data:`ANNY_FIT_BONES`).
+SMPL_FIT_BONES: dict[str, float] = {
+    "spine1": 4.0, "spine2": 4.0, "spine3": 4.0, "neck": 4.0, "head": 2.0,
+    "left_collar": 4.0, "right_collar": 4.0,
+    "left_shoulder": 0.3, "right_shoulder": 0.3, "left_elbow": 0.3, "right_elbow": 0.3,
+    "left_hip": 0.3, "right_hip": 0.3, "left_knee": 0.3, "right_knee": 0.3,
+    "left_ankle": 1.0, "right_ankle": 1.0,
+}
+#: SMPL joints of the body keypoints and SMPL (6890) vertices of the others.
+_SMPL_KEY_JOINTS = {"left_shoulder": "left_shoulder", "right_shoulder": "right_shoulder",
+                    "left_elbow": "left_elbow", "right_elbow": "right_elbow",
+                    "left_wrist": "left_wrist", "right_wrist": "right_wrist",
+                    "left_hip": "left_hip", "right_hip": "right_hip",
+                    "left_knee": "left_knee", "right_knee": "right_knee",
+                    "left_ankle": "left_ankle", "right_ankle": "right_ankle"}
+_SMPL_KEY_VERTS = {"nose": 332, "left_eye": 2800, "right_eye": 6260, "left_ear": 583,
+                   "right_ear": 4071, "left_big_toe": 3216, "right_big_toe": 6617,
+                   "left_heel": 3387, "right_heel": 6787}
+
+#: Vertices per Anny keypoint kept for fitting.
+_TOP_VERTICES = 48
+
+#: Rotating the model's frame (``x`` left, ``y`` up, ``z`` forward) into a camera's
+#: (``x`` right, ``y`` down, ``z`` forward) for a body facing the camera.
+FACING_CAMERA = torch.tensor([[1.0, 0, 0], [0, -1.0, 0], [0, 0, -1.0]])
+
+
+@dataclass(frozen=True)
+class FitConfig:
+    """Settings of :func:`fit_body`.
+
+    Attributes:
+        iterations: Adam steps per start.
+        lr: Adam learning rate (radians, metres).
+        weight_2d: Weight of the reprojection term.
+        weight_3d: Weight of the limb-direction term.
+        weight_prior: Scale of the pose prior.
+        min_visibility: Landmarks below this visibility do not count.
+        focal_factor: Focal length over the image's longer side.
+        fit_height: Set Anny's ``height`` from the measured stature.
+    """
+
+    iterations: int = 120
+    lr: float = 0.04
+    weight_2d: float = 1.0
+    weight_3d: float = 0.05
+    weight_prior: float = 0.002
+    min_visibility: float = 0.5
+    focal_factor: float = 1.2
+    fit_height: bool = True
+
+
+@dataclass
+class KeypointModel:
+    """Where a body model's keypoints are: ``K = W @ verts[vertex_index] + A @ joints``.
+
+    Attributes:
+        mp_index: ``(K,)`` mediapipe index of each keypoint.
+        vertex_index: ``(S,)`` vertices used.
+        vertex_weights: ``(K, S)`` blend weights.
+        joint_weights: ``(K, J)`` weights of the posed joint positions.
+    """
+
+    mp_index: np.ndarray
+    vertex_index: np.ndarray
+    vertex_weights: Tensor
+    joint_weights: Tensor
+
+    def __call__(self, verts_s: Tensor, joints: Tensor) -> Tensor:
+        """``(B, S, 3)`` posed used vertices, ``(B, J, 3)`` joints -> ``(B, K, 3)``."""
+        return (torch.einsum("ks,bsd->bkd", self.vertex_weights, verts_s)
+                + torch.einsum("kj,bjd->bkd", self.joint_weights, joints))
+
+
+def keypoint_model(model: BodyModel) -> KeypointModel:
+    """The keypoints of ``model`` matching mediapipe's (see the module docstring)."""
+    names = list(MP_KEYPOINTS.values())
+    J = model.num_joints
+    if model.name == "anny":
+        import anny
+
+        reg = anny.KeypointsRegressor.coco(model._anny)  # type: ignore[attr-defined]
+        W = reg.regression_weights.detach().float()
+        rows = [reg.labels.index(n) for n in names]
+        W = W[rows]
+        # keep each keypoint's strongest vertices (the ears blend ~4000): fitting needs
+        # the keypoints only to ~1 mm, and skinning fewer vertices is what makes it fast
+        keep = torch.zeros_like(W, dtype=torch.bool)
+        top = W.abs().topk(min(_TOP_VERTICES, W.shape[1]), dim=1).indices
+        keep.scatter_(1, top, True)
+        W = torch.where(keep, W, torch.zeros_like(W))
+        W = W / W.sum(1, keepdim=True)
+        used = np.nonzero((W.abs() > 0).any(0).numpy())[0]
+        return KeypointModel(np.array(list(MP_KEYPOINTS)), used, W[:, used],
+                             torch.zeros(len(names), J))
+    from clothwild.body.model import SMPL_JOINT_NAMES
+
+    mp, verts, vw, jw = [], [], [], []
+    for i, n in MP_KEYPOINTS.items():
+        if n in _SMPL_KEY_JOINTS:
+            row = torch.zeros(J)
+            row[SMPL_JOINT_NAMES.index(_SMPL_KEY_JOINTS[n])] = 1.0
+            mp.append(i)
+            jw.append(row)
+            verts.append(None)
+        elif n in _SMPL_KEY_VERTS and model.num_verts == 6890:
+            mp.append(i)
+            jw.append(torch.zeros(J))
+            verts.append(_SMPL_KEY_VERTS[n])
+    used = np.array(sorted({v for v in verts if v is not None}), dtype=np.int64)
+    W = torch.zeros(len(mp), max(len(used), 1))
+    for k, v in enumerate(verts):
+        if v is not None:
+            W[k, int(np.searchsorted(used, v))] = 1.0
+    if not len(used):
+        used = np.zeros(1, dtype=np.int64)
+    return KeypointModel(np.array(mp), used, W, torch.stack(jw))
+
+
+def stature_to_anny_height(stature: float, gender: str) -> float:
+    """Anny's ``height`` phenotype for a standing height in metres (adult, ANNY.md)."""
+    base = {"male": 1.352, "female": 1.219}.get(gender, 1.2855)
+    return float(np.clip((stature - base) / 1.089, 0.05, 0.95))
+
+
+def _stature(lm: PoseLandmarks, min_vis: float) -> float | None:
+    """Standing height from the world landmarks: heel to nose, plus the head above it."""
+    w, v = lm.world, lm.visibility
+    need = [0, 11, 12, 23, 24, 25, 26, 27, 28]
+    if (v[need] < min_vis).any():
+        return None
+
+    def seg(a: int, b: int) -> float:
+        return float(np.linalg.norm(w[a] - w[b]))
+
+    leg = 0.5 * (seg(23, 25) + seg(25, 27) + seg(24, 26) + seg(26, 28))
+    hips = 0.5 * (w[23] + w[24])
+    shoulders = 0.5 * (w[11] + w[12])
+    trunk = float(np.linalg.norm(shoulders - hips))
+    neck_nose = float(np.linalg.norm(w[0] - shoulders))
+    # ankle height above the floor ~0.07 m, crown above the nose ~0.11 m
+    return leg + trunk + neck_nose + 0.07 + 0.11
+
+
+@dataclass
+class BodyFit:
+    """A fitted body in the camera frame.
+
+    Attributes:
+        shape: The identity used.
+        rotations: ``(1, J, 3, 3)`` local rotations (the root's includes the camera
+            orientation).
+        translation: ``(1, 3)`` metres, camera frame.
+        focal: ``(fx, fy)`` pixels.
+        principal: ``(cx, cy)`` pixels.
+        keypoints_2d: ``(33, 2)`` projected model keypoints (NaN where the model has
+            none).
+        reprojection_px: Mean visible-keypoint reprojection error, pixels.
+        seconds: Fitting time.
+    """
+
+    shape: BodyShape
+    rotations: Tensor
+    translation: Tensor
+    focal: tuple[float, float]
+    principal: tuple[float, float]
+    keypoints_2d: np.ndarray
+    reprojection_px: float
+    seconds: float
+
+    def pose_vector(self) -> list[float]:
+        """The rotations as the backend's axis-angle pose vector (``3 J`` values)."""
+        return _lbs.matrix_to_axis_angle(self.rotations[0].double()).reshape(-1).tolist()
+
+
+def project(points: Tensor, focal: tuple[float, float], principal: tuple[float, float]
+            ) -> Tensor:
+    """Pinhole projection of ``(..., 3)`` camera-frame points to pixels ``(..., 2)``."""
+    z = points[..., 2:3].clamp_min(1e-3)
+    f = points.new_tensor(focal)
+    c = points.new_tensor(principal)
+    return points[..., :2] / z * f + c
+
+
+def _yaw(angle: float) -> Tensor:
+    c, s = float(np.cos(angle)), float(np.sin(angle))
+    return torch.tensor([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
+             config: FitConfig = FitConfig()) -> BodyFit:
+    """Fit pose, size and camera of ``model`` to a person's landmarks.
+
+    Args:
+        model: Anny or SMPL.
+        landmarks: The person's landmarks.
+        shape: Identity to start from (gender; Anny's ``height`` is replaced by the
+            measured stature when :attr:`FitConfig.fit_height`).
+        config: Settings.
+
+    Returns:
+        :class:`BodyFit`.
+
+    Raises:
+        ValueError: If fewer than 4 landmarks are visible enough to fit.
+    """
+    t0 = time.perf_counter()
+    vis = np.asarray(landmarks.visibility, np.float64)
+    if int((vis >= config.min_visibility).sum()) < 4:
+        raise ValueError(f"only {int((vis >= config.min_visibility).sum())} landmarks are "
+                         f"visible (>= {config.min_visibility}); need 4 to fit a body")
+    if model.name == "anny" and config.fit_height:
+        stature = _stature(landmarks, config.min_visibility)
+        if stature is not None:
+            from clothwild.body.anny import ANNY_SHAPE_DEFAULTS, ANNY_SHAPE_NAMES
+
+            betas = list(shape.betas) + list(ANNY_SHAPE_DEFAULTS[len(shape.betas):])
+            betas[ANNY_SHAPE_NAMES.index("height")] = stature_to_anny_height(
+                stature, shape.gender)
+            shape = BodyShape(shape.gender, tuple(betas))
+    rest = model.rest(shape)
+    keys = keypoint_model(model)
+    weights = model.weights[torch.as_tensor(keys.vertex_index)].float()
+    rest_v = rest.verts[torch.as_tensor(keys.vertex_index)].float()
+    frames = rest.frames.float()
+
+    w, h = landmarks.image_size
+    f = config.focal_factor * max(w, h)
+    focal, principal = (f, f), ((w - 1) / 2.0, (h - 1) / 2.0)
+    mp = keys.mp_index
+    uv = torch.as_tensor(landmarks.xy[mp], dtype=torch.float32)
+    c = torch.as_tensor(np.where(vis[mp] >= config.min_visibility, vis[mp], 0.0),
+                        dtype=torch.float32)
+    vis_pts = landmarks.xy[vis >= config.min_visibility]
+    scale = float(max(np.ptp(vis_pts[:, 1]), np.ptp(vis_pts[:, 0]), 16.0))
+    limb = [(a, b) for a, b in LIMBS if a in mp and b in mp]
+    pos = {int(i): k for k, i in enumerate(mp)}
+    la = torch.as_tensor([pos[a] for a, _ in limb])
+    lb = torch.as_tensor([pos[b] for _, b in limb])
+    world = torch.as_tensor(landmarks.world, dtype=torch.float32)
+    wd = world[[b for _, b in limb]] - world[[a for a, _ in limb]]
+    wd = wd / wd.norm(dim=-1, keepdim=True).clamp_min(1e-6)
+    lc = torch.as_tensor([min(vis[a], vis[b]) if min(vis[a], vis[b]) >= config.min_visibility
+                          else 0.0 for a, b in limb], dtype=torch.float32)
+
+    bones = ANNY_FIT_BONES if model.name == "anny" else SMPL_FIT_BONES
+    names = list(model.joint_names) if model.name == "anny" else None
+    if names is None:
+        from clothwild.body.model import SMPL_JOINT_NAMES
+
+        names = list(SMPL_JOINT_NAMES)
+    idx = torch.as_tensor([names.index(b) for b in bones])
+    lam = torch.as_tensor(list(bones.values()), dtype=torch.float32)
+    J = model.num_joints
+    levels = _lbs.kinematic_levels(model.parents)
+
+    def rotations(root: Tensor, theta: Tensor) -> Tensor:
+        rot = torch.eye(3).expand(J, 3, 3).index_put((idx,), _lbs.axis_angle_to_matrix(theta))
+        return torch.cat([(root @ rot[0])[None], rot[1:]])[None]
+
+    def keypoints(root: Tensor, theta: Tensor, trans: Tensor) -> Tensor:
+        rot = rotations(root, theta)
+        world_f = _lbs.forward_kinematics(rot, frames, model.parents, levels)
+        T = _lbs.skinning_transforms(world_f, frames)
+        VT = _lbs.blend_transforms(weights, T)
+        v = _lbs.apply_transforms(VT, rest_v[None])
+        k = keys(v, world_f[..., :3, 3])
+        return k[0] + trans
+
+    # translation start: depth from the person's size, x/y from the landmark centre
+    rest_k = keypoints(torch.eye(3), torch.zeros(len(bones), 3), torch.zeros(3)).detach()
+    span = float((rest_k.max(0).values - rest_k.min(0).values)[:2].max())
+    depth = f * span / scale
+    centre = torch.as_tensor(vis_pts.mean(0), dtype=torch.float32)
+    def energy_of(root: Tensor, theta: Tensor, trans: Tensor) -> Tensor:
+        k = keypoints(root, theta, trans)
+        e2 = (c * ((project(k, focal, principal) - uv) / scale).square().sum(-1)).sum()
+        d = k[lb] - k[la]
+        d = d / d.norm(dim=-1, keepdim=True).clamp_min(1e-6)
+        e3 = (lc * (1.0 - (d * wd).sum(-1))).sum()
+        ep = (lam[:, None] * theta.square()).sum()
+        return config.weight_2d * e2 + config.weight_3d * e3 + config.weight_prior * ep
+
+    def run(state: dict, first: int, last: int) -> float:
+        for it in range(first, last):
+            for g in state["opt"].param_groups:
+                g["lr"] = config.lr * (0.1 ** (it / config.iterations))
+            state["opt"].zero_grad()
+            root = _lbs.axis_angle_to_matrix(state["r"][None])[0] @ state["base"]
+            energy = energy_of(root, state["theta"], state["trans"])
+            energy.backward()
+            state["opt"].step()
+        return float(energy.detach())
+
+    # both starts for a few steps, then the better one to the end
+    starts = []
+    for yaw in (0.0, np.pi):
+        base = _yaw(yaw) @ FACING_CAMERA
+        k0 = (base @ rest_k.T).T
+        xy0 = (centre - torch.tensor(principal)) * depth / f - k0[:, :2].mean(0)
+        state = {"base": base, "r": torch.zeros(3, requires_grad=True),
+                 "theta": torch.zeros(len(bones), 3, requires_grad=True),
+                 "trans": torch.tensor([float(xy0[0]), float(xy0[1]), depth],
+                                       requires_grad=True)}
+        state["opt"] = torch.optim.Adam([state["r"], state["theta"], state["trans"]],
+                                        lr=config.lr)
+        probe = max(1, config.iterations // 5)
+        starts.append((run(state, 0, probe), state))
+    _, state = min(starts, key=lambda p: p[0])
+    e = run(state, max(1, config.iterations // 5), config.iterations)
+    root = (_lbs.axis_angle_to_matrix(state["r"][None])[0] @ state["base"]).detach()
+    best = (e, root, state["theta"].detach().clone(), state["trans"].detach().clone())
+    _, root, theta, trans = best
+    with torch.no_grad():
+        rot = rotations(root, theta)
+        k2 = project(keypoints(root, theta, trans), focal, principal).numpy()
+    full = np.full((33, 2), np.nan)
+    full[mp] = k2
+    seen = vis[mp] >= config.min_visibility
+    err = float(np.linalg.norm(k2[seen] - landmarks.xy[mp][seen], axis=1).mean())
+    return BodyFit(shape, rot, trans[None], focal, principal, full, err,
+                   time.perf_counter() - t0)
