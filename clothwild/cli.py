@@ -21,6 +21,24 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("-v", "--verbose", action="store_true", help="log progress")
     sub = p.add_subparsers(dest="command", required=True)
 
+    ph = sub.add_parser("reconstruct", help="reconstruct the clothed people of a photo")
+    ph.add_argument("image", help="a photo (JPEG, PNG, ...)")
+    ph.add_argument("-o", "--out", required=True,
+                    help="output folder (one sub-folder per person when there are several)")
+    ph.add_argument("--bbox", action="append", default=None, metavar="X,Y,W,H",
+                    help="person box in pixels (repeatable; default: the main person)")
+    ph.add_argument("--detections", default=None,
+                    help="a COCO-style detections JSON (a list of objects with 'bbox')")
+    ph.add_argument("--clothnet", default=None,
+                    help="ClothNet weights (default: the shipped ones)")
+    ph.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
+    ph.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit", "sheets"],
+                    default="auto")
+    ph.add_argument("--smpl-dir", default=None)
+    ph.add_argument("--smplicit-dir", default=None)
+    ph.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
+    ph.add_argument("--fast", action="store_true", help="bfloat16 decoder")
+
     r = sub.add_parser("reconstruct-params",
                        help="rebuild a clothed body from a params.json or Pose2Pose JSON")
     r.add_argument("params", help="clothwild.params/1 JSON or the release's Pose2Pose JSON")
@@ -222,6 +240,59 @@ def _run_eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def _timing_table(timings: dict[str, float]) -> str:
+    order = ("detection", "bodynet", "clothnet", "decoding", "marching_cubes", "smoothing",
+             "posing", "export", "total")
+    rows = [(k, timings[k]) for k in order if k in timings]
+    return "\n".join(f"  {k:<15} {v:7.3f} s" for k, v in rows)
+
+
+def _run_photo(args: argparse.Namespace) -> int:
+    import time
+
+    from clothwild.data.files import read_json
+    from clothwild.io.image import load_image
+    from clothwild.photo import Pipeline, PipelineConfig, parse_bbox
+    from clothwild.recon.pipeline import ReconConfig
+
+    image = load_image(args.image)  # bad images fail here, before any model loads
+    boxes = [parse_bbox(b) for b in args.bbox or []]
+    if args.detections:
+        doc = read_json(args.detections, "detections JSON (a list of objects with 'bbox')")
+        if not isinstance(doc, list) or not all(isinstance(d, dict) and "bbox" in d
+                                                for d in doc):
+            raise ValueError(f"{args.detections}: expected a list of objects with 'bbox'")
+        boxes += [parse_bbox(",".join(str(v) for v in d["bbox"])) for d in doc]
+    config = PipelineConfig(
+        body_model=args.body_model, cloth_model=args.cloth_model, clothnet=args.clothnet,
+        smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
+        recon=ReconConfig(resolution=args.resolution,
+                          precision="bf16" if args.fast else "fp32"))
+    pipe = Pipeline(config)
+    try:
+        results = ([pipe.reconstruct(image)] if not boxes
+                   else [pipe.reconstruct(image, b) for b in boxes])
+        from clothwild.io.export import write_outputs
+
+        out = Path(args.out)
+        files = []
+        for r in results:  # every file of every person is made before any is written
+            t0 = time.perf_counter()
+            files.append(r.files())
+            r.timings["export"] = time.perf_counter() - t0
+            r.timings["total"] = r.timings.get("total", 0.0) + r.timings["export"]
+        for i, (r, f) in enumerate(zip(results, files, strict=True)):
+            folder = out if len(results) == 1 else out / f"person{i}"
+            write_outputs(folder, f)
+            present = ", ".join(f"{g} {s:.2f}" for g, s in r.existence.items())
+            print(f"person {i}: {r.gender}; existence {present}")
+            print(f"  garments: {', '.join(r.garments) or 'none'}; files in {folder}")
+            print(_timing_table(r.timings))
+    finally:
+        pipe.close()
+    return 0
+
+
 def _run_train(args: argparse.Namespace) -> int:
     from dataclasses import replace
     from pathlib import Path
@@ -394,6 +465,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if args.command == "reconstruct-params":
             return _run_reconstruct(args)
+        if args.command == "reconstruct":
+            return _run_photo(args)
         if args.command == "train":
             return _run_train(args)
         if args.command == "eval":
@@ -403,7 +476,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "synth":
             return _run_synth(args)
         return _run_bench(args)
-    except (FileNotFoundError, ClothwildError, ValueError) as err:
+    except (FileNotFoundError, ClothwildError, ValueError, ImportError) as err:
         print(f"clothwild: error: {err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -172,7 +172,7 @@ def keypoint_model(model: BodyModel) -> KeypointModel:
                              torch.zeros(len(names), J))
     from clothwild.body.model import SMPL_JOINT_NAMES
 
-    mp, verts, vw, jw = [], [], [], []
+    mp, verts, jw = [], [], []
     for i, n in MP_KEYPOINTS.items():
         if n in _SMPL_KEY_JOINTS:
             row = torch.zeros(J)
@@ -346,8 +346,13 @@ def fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
 
     # translation start: depth from the person's size, x/y from the landmark centre
     rest_k = keypoints(torch.eye(3), torch.zeros(len(bones), 3), torch.zeros(3)).detach()
-    span = float((rest_k.max(0).values - rest_k.min(0).values)[:2].max())
-    depth = f * span / scale
+    # depth from the visible keypoints only (a half-body photo must not fit a whole body
+    # into the frame): their extent at rest over their extent in the image
+    seen = torch.as_tensor(vis[mp] >= config.min_visibility)
+    rk = rest_k[seen]
+    span = float((rk.max(0).values - rk.min(0).values)[:2].max())
+    seen_xy = landmarks.xy[mp][seen.numpy()]
+    depth = f * max(span, 0.05) / max(float(np.ptp(seen_xy, axis=0).max()), 16.0)
     centre = torch.as_tensor(vis_pts.mean(0), dtype=torch.float32)
     def energy_of(root: Tensor, theta: Tensor, trans: Tensor) -> Tensor:
         k = keypoints(root, theta, trans)

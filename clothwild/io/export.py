@@ -38,8 +38,13 @@ def obj_bytes(verts: np.ndarray, faces: np.ndarray) -> bytes:
     return buf.getvalue().encode("ascii")
 
 
-def glb_bytes(meshes: dict[str, tuple[np.ndarray, np.ndarray]]) -> bytes:
-    """A binary glTF scene holding every non-empty mesh, one node per name."""
+def glb_bytes(meshes: dict[str, tuple[np.ndarray, np.ndarray]],
+              colors: dict[str, tuple[int, int, int, int]] | None = None) -> bytes:
+    """A binary glTF scene holding every non-empty mesh, one node per name.
+
+    ``colors``: RGBA per name, replacing :data:`MESH_COLORS` (one colour per garment
+    type by default).
+    """
     import trimesh
 
     scene = trimesh.Scene()
@@ -47,7 +52,7 @@ def glb_bytes(meshes: dict[str, tuple[np.ndarray, np.ndarray]]) -> bytes:
         if len(v) == 0 or len(f) == 0:
             continue
         m = trimesh.Trimesh(np.asarray(v, dtype=np.float64), np.asarray(f), process=False)
-        color = MESH_COLORS.get(name, (200, 200, 200, 255))
+        color = (colors or {}).get(name) or MESH_COLORS.get(name, (200, 200, 200, 255))
         m.visual = trimesh.visual.ColorVisuals(
             m, vertex_colors=np.tile(np.asarray(color, dtype=np.uint8), (len(v), 1))
         )

@@ -1,0 +1,414 @@
+"""From a photo to a clothed 3D human (ClothWild, ECCV 2022, Fig. 2): :class:`Pipeline`.
+
+One straight line per person (DESIGN.md "Data flow"):
+
+1. **person box**: given (``bbox=``), or the box of mediapipe Pose's landmarks and person
+   mask on the whole photo (:mod:`clothwild.bodynet.landmarks`);
+2. **crop**: the release's 256x192 crop of the box (aspect 0.75, x1.25,
+   :mod:`clothwild.data.crop`);
+3. **ClothNet** (Sec. 3.1) on the crop: cloth existence, latent codes, gender (the shipped
+   weights by default, :mod:`clothwild.net.shipped`);
+4. **BodyNet**: the body model fitted to the landmarks, with ClothNet's gender
+   (:mod:`clothwild.bodynet.fit`);
+5. **cloth decoding and posing** (Sec. 3.3): every garment whose existence score passes
+   :attr:`PipelineConfig.existence_threshold` is decoded on the canonical body, meshed
+   and posed with the fitted body (:func:`clothwild.recon.pipeline.reconstruct`).
+
+The result (:class:`PhotoReconstruction`) holds trimesh meshes in the fitted camera's
+frame (``x`` right, ``y`` down, ``z`` forward, the frame of the release's Pose2Pose
+output), the scores, the parameters that rebuild it (``params.json``, readable by
+``clothwild reconstruct-params``), per-stage timings, and writes ``body.obj``, one OBJ
+per garment, ``scene.glb`` (garment colours sampled from the photo where visible),
+``params.json`` and ``preview.png`` (the meshes over the photo, and front, side and back
+renders).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import time
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from clothwild.body.model import BodyShape
+from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body
+from clothwild.bodynet.landmarks import NoPersonError, PoseConfig, PoseLandmarks
+from clothwild.cloth.config import garment_config
+from clothwild.names import GARMENTS, Garment
+from clothwild.recon.pipeline import ReconConfig, reconstruct
+
+__all__ = ["PhotoReconstruction", "Pipeline", "PipelineConfig", "parse_bbox"]
+
+logger = logging.getLogger(__name__)
+
+ImageSource = str | os.PathLike[str] | bytes | np.ndarray
+
+
+@dataclass(frozen=True)
+class PipelineConfig:
+    """Settings of :class:`Pipeline`.
+
+    Attributes:
+        body_model: ``anny`` (embedded) or ``smpl`` (user files).
+        cloth_model: ``auto`` (clothwild's model for Anny, SMPLicit for SMPL),
+            ``clothwild``, ``smplicit`` or ``sheets``.
+        clothnet: A ``clothnet.pt`` / release snapshot, or ``None`` for the shipped one.
+        smpl_dir: Folder of the SMPL files.
+        smplicit_dir: Folder of the SMPLicit files.
+        existence_threshold: Existence score above which a garment is reconstructed.
+        recon: Mesh pipeline settings.
+        fit: Body fitting settings.
+        pose: mediapipe settings.
+        preview_size: Longer side of the preview's photo panel, pixels.
+    """
+
+    body_model: str = "anny"
+    cloth_model: str = "auto"
+    clothnet: str | None = None
+    smpl_dir: str | None = None
+    smplicit_dir: str | None = None
+    existence_threshold: float = 0.5
+    recon: ReconConfig = ReconConfig()
+    fit: FitConfig = FitConfig()
+    pose: PoseConfig = PoseConfig()
+    preview_size: int = 480
+
+
+def parse_bbox(text: str) -> np.ndarray:
+    """``"x,y,w,h"`` -> ``(4,)`` float64 (``ValueError`` with the expected form)."""
+    try:
+        box = np.array([float(v) for v in text.split(",")], dtype=np.float64)
+    except ValueError as err:
+        raise ValueError(f"--bbox {text!r}: expected x,y,w,h in pixels") from err
+    if box.shape != (4,) or not np.isfinite(box).all() or box[2] <= 0 or box[3] <= 0:
+        raise ValueError(f"--bbox {text!r}: expected x,y,w,h with positive w and h")
+    return box
+
+
+class _Timer:
+    def __init__(self) -> None:
+        self.t: dict[str, float] = {}
+
+    @contextmanager
+    def __call__(self, stage: str):
+        t0 = time.perf_counter()
+        try:
+            yield
+        finally:
+            self.t[stage] = self.t.get(stage, 0.0) + time.perf_counter() - t0
+
+
+@dataclass
+class PhotoReconstruction:
+    """One person reconstructed from a photo.
+
+    Attributes:
+        existence: Garment -> existence score in ``[0, 1]``.
+        gender: ``male`` or ``female`` (ClothNet's).
+        body: Posed body (``trimesh.Trimesh``, camera frame, metres).
+        garments: Garment -> posed mesh, for the garments reconstructed.
+        params: The ``clothwild.params/1`` document that rebuilds it.
+        timings: Seconds per stage (``detection``, ``bodynet``, ``clothnet``,
+            ``decoding``, ``marching_cubes``, ``posing``, ``smoothing``, ``export`` once
+            saved, ``total``).
+        box: ``(4,)`` the person box, image pixels.
+        fit: The fitted body.
+        colors: Mesh name -> RGBA sampled from the photo (defaults where not visible).
+        image: The photo (RGB uint8), for previews.
+        landmarks: mediapipe's landmarks.
+    """
+
+    existence: dict[str, float]
+    gender: str
+    body: Any
+    garments: dict[str, Any]
+    params: dict[str, Any]
+    timings: dict[str, float]
+    box: np.ndarray
+    fit: BodyFit
+    colors: dict[str, tuple[int, int, int, int]] = field(default_factory=dict)
+    image: np.ndarray | None = None
+    landmarks: PoseLandmarks | None = None
+
+    def files(self) -> dict[str, bytes]:
+        """The output files (name -> bytes)."""
+        from clothwild.io.export import glb_bytes, obj_bytes
+
+        out = {"body.obj": obj_bytes(self.body.vertices, self.body.faces)}
+        meshes = {"body": (self.body.vertices, self.body.faces)}
+        for g, m in self.garments.items():
+            out[f"{g}.obj"] = obj_bytes(m.vertices, m.faces)
+            meshes[g] = (m.vertices, m.faces)
+        out["scene.glb"] = glb_bytes(meshes, self.colors)
+        out["params.json"] = (json.dumps(self.params, indent=2) + "\n").encode()
+        if self.image is not None:
+            import io
+
+            from PIL import Image
+
+            buf = io.BytesIO()
+            Image.fromarray(self.preview()).save(buf, format="PNG")
+            out["preview.png"] = buf.getvalue()
+        return out
+
+    def save(self, folder: str | os.PathLike[str]) -> list[Path]:
+        """Write :meth:`files` into ``folder`` (each file atomically; all files are
+        computed before the first is written)."""
+        from clothwild.io.export import write_outputs
+
+        t0 = time.perf_counter()
+        files = self.files()
+        paths = write_outputs(folder, files)
+        self.timings["export"] = time.perf_counter() - t0
+        return paths
+
+    def preview(self, size: int = 480) -> np.ndarray:
+        """The meshes over the photo, then front, side and back renders (uint8 RGB)."""
+        from clothwild.render.raster import Camera, image_grid, rasterize, render_meshes, shade
+
+        meshes = [(self.body.vertices, self.body.faces, _rgb(self.colors, "body"))]
+        meshes += [(m.vertices, m.faces, _rgb(self.colors, g))
+                   for g, m in self.garments.items()]
+        img = self.image
+        h, w = img.shape[:2]
+        k = min(1.0, size / max(h, w))
+        ph, pw = max(1, round(h * k)), max(1, round(w * k))
+        from PIL import Image
+
+        photo = np.asarray(Image.fromarray(img).resize((pw, ph), Image.BILINEAR))
+        cam = Camera("pinhole", pw, ph, focal=self.fit.focal[0] * k,
+                     principal=((self.fit.principal[0] + 0.5) * k - 0.5,
+                                (self.fit.principal[1] + 0.5) * k - 0.5))
+        verts = np.concatenate([m[0] for m in meshes])
+        offsets = np.cumsum([0] + [len(m[0]) for m in meshes])
+        faces = np.concatenate([m[1] + o for m, o in zip(meshes, offsets, strict=False)])
+        colors = np.concatenate([np.broadcast_to(m[2], (len(m[1]), 3)) for m in meshes])
+        frags = rasterize(verts, faces, cam)
+        shaded = shade(frags, verts, faces, colors)
+        mask = frags.mask[..., None]
+        overlay = np.where(mask, (0.35 * photo + 0.65 * shaded), photo).astype(np.uint8)
+        # turntable renders in a y-up frame (the camera frame has y down)
+        flip = np.diag([1.0, -1.0, -1.0])
+        up = [(m[0] @ flip.T, m[1], m[2]) for m in meshes]
+        allv = np.concatenate([m[0] for m in up])
+        lo, hi = allv.min(0), allv.max(0)
+        tiles = [render_meshes(up, Camera.ortho_view(lo, hi, ph, max(ph * 3 // 4, 1),
+                                                     azimuth_deg=az, elevation_deg=5))
+                 for az in (0, 90, 180)]
+        return image_grid([photo, overlay, *tiles], cols=5,
+                          labels=["photo", "overlay", "front", "side", "back"])
+
+
+def _rgb(colors: dict[str, tuple[int, int, int, int]], name: str) -> np.ndarray:
+    from clothwild.cloth.preview import PREVIEW_COLORS
+
+    if name in colors:
+        return np.asarray(colors[name][:3], dtype=np.float64) / 255.0
+    return np.asarray(PREVIEW_COLORS.get(name, (0.7, 0.7, 0.7)))
+
+
+class Pipeline:
+    """Photo -> clothed 3D people, on embedded defaults (see the module docstring).
+
+    Models load lazily on first use and are reused across calls.
+    """
+
+    def __init__(self, config: PipelineConfig = PipelineConfig(), **overrides: Any) -> None:
+        """Args:
+            config: Settings.
+            **overrides: Fields of :class:`PipelineConfig` to replace
+                (``Pipeline(body_model="smpl", smpl_dir=...)``).
+        """
+        from dataclasses import replace
+
+        self.config = replace(config, **overrides) if overrides else config
+        self._body = self._assets = self._net = self._pose = None
+
+    # ------------------------------------------------------------------ models
+    @property
+    def body_model(self):
+        """The body model (loaded on first use)."""
+        if self._body is None:
+            from clothwild.api import load_body_model
+
+            self._body = load_body_model(self.config.body_model, smpl_dir=self.config.smpl_dir)
+        return self._body
+
+    @property
+    def cloth_assets(self):
+        """The cloth model (loaded on first use)."""
+        if self._assets is None:
+            from clothwild.api import load_cloth_assets
+
+            self._assets = load_cloth_assets(self.config.cloth_model,  # type: ignore[arg-type]
+                                             self.body_model, self.config.smplicit_dir)
+        return self._assets
+
+    @property
+    def clothnet(self):
+        """ClothNet (loaded on first use)."""
+        if self._net is None:
+            if self.config.clothnet:
+                from clothwild.train.loop import load_clothnet_weights
+
+                self._net = load_clothnet_weights(self.config.clothnet).eval()
+            else:
+                from clothwild.net.shipped import load_default_clothnet
+
+                self._net = load_default_clothnet()
+        return self._net
+
+    @property
+    def pose_estimator(self):
+        """mediapipe Pose (created on first use)."""
+        if self._pose is None:
+            from clothwild.bodynet.landmarks import MediapipePose
+
+            self._pose = MediapipePose(self.config.pose)
+        return self._pose
+
+    def close(self) -> None:
+        """Release mediapipe."""
+        if self._pose is not None:
+            self._pose.close()
+            self._pose = None
+
+    # ------------------------------------------------------------------ running
+    def reconstruct(self, image: ImageSource, bbox: Any = None) -> PhotoReconstruction:
+        """Reconstruct the main person of ``image`` (or the person in ``bbox``).
+
+        Args:
+            image: A path, encoded bytes or an RGB / grey / RGBA array
+                (:func:`clothwild.io.image.load_image`).
+            bbox: Optional ``x, y, w, h`` in pixels (a sequence or ``"x,y,w,h"``).
+
+        Returns:
+            :class:`PhotoReconstruction`.
+
+        Raises:
+            clothwild.errors.ImageError: If the image cannot be read.
+            NoPersonError: If no person is found (in the box).
+            ValueError: If the box lies outside the image.
+        """
+        from clothwild.io.image import load_image
+
+        timer = _Timer()
+        t0 = time.perf_counter()
+        with timer("load"):
+            rgb = load_image(image)
+        box = None if bbox is None else (parse_bbox(bbox) if isinstance(bbox, str)
+                                         else np.asarray(bbox, dtype=np.float64))
+        if box is not None:
+            h, w = rgb.shape[:2]
+            if box.shape != (4,) or box[2] <= 0 or box[3] <= 0:
+                raise ValueError(f"bbox {box.tolist()}: expected x, y, w, h with w, h > 0")
+            if box[0] >= w or box[1] >= h or box[0] + box[2] <= 0 or box[1] + box[3] <= 0:
+                raise ValueError(f"bbox {box.tolist()} lies outside the {w}x{h} image")
+        result = self._person(rgb, box, timer)
+        result.timings["total"] = time.perf_counter() - t0
+        return result
+
+    def reconstruct_all(self, image: ImageSource, boxes: Any) -> list[PhotoReconstruction]:
+        """Reconstruct one person per box (``(N, 4)`` ``xywh``, or a COCO detections list
+        of dicts with ``bbox``)."""
+        if isinstance(boxes, list | tuple) and boxes and isinstance(boxes[0], dict):
+            boxes = [d["bbox"] for d in boxes]
+        return [self.reconstruct(image, b) for b in np.asarray(boxes, dtype=np.float64)]
+
+    def _person(self, rgb: np.ndarray, box: np.ndarray | None, timer: _Timer
+                ) -> PhotoReconstruction:
+        import trimesh
+
+        from clothwild.data.crop import crop_person, process_box
+
+        h, w = rgb.shape[:2]
+        with timer("detection"):
+            lm = self.pose_estimator.detect(rgb, box)
+        if lm is None:
+            where = "in the image" if box is None else f"in the box {box.tolist()}"
+            raise NoPersonError(f"no person found {where}")
+        person_box = lm.box() if box is None else box
+        crop_box = process_box(person_box, (w, h))
+        if crop_box is None:
+            raise NoPersonError(f"the person box {person_box.tolist()} is empty")
+        with timer("clothnet"):
+            crop = crop_person(rgb, crop_box)
+            x = torch.from_numpy(crop.image.transpose(2, 0, 1).copy())[None]
+            with torch.no_grad():
+                out = self.clothnet(x)
+        scores = torch.sigmoid(out.existence_logits[0]).tolist()
+        existence = dict(zip(GARMENTS, (float(s) for s in scores), strict=True))
+        gender = ("male", "female")[int(out.gender_logits[0].argmax())]
+        model = self.body_model
+        shape = BodyShape(gender if model.name == "anny" else "neutral")
+        with timer("bodynet"):
+            fit = fit_body(model, lm, shape, self.config.fit)
+        present: dict[Garment, tuple[torch.Tensor, torch.Tensor]] = {
+            g: (out.z_cut[g][0], out.z_style[g][0]) for g in GARMENTS
+            if existence[g] > self.config.existence_threshold}
+        recon = reconstruct(model, fit.shape, fit.rotations, present, self.cloth_assets,
+                            fit.translation, self.config.recon)
+        stage = {"decode": "decoding", "marching_cubes": "marching_cubes",
+                 "smoothing": "smoothing", "posing": "posing", "body": "bodynet"}
+        for k, v in recon.timings.items():
+            if k != "total":
+                timer.t[stage.get(k, k)] = timer.t.get(stage.get(k, k), 0.0) + v
+        body = trimesh.Trimesh(*recon.body, process=False)
+        garments = {g: trimesh.Trimesh(*r.posed, process=False)
+                    for g, r in recon.garments.items() if len(r.posed[1])}
+        colors = _photo_colors(rgb, body, garments, fit)
+        params = {
+            "format": "clothwild.params/1",
+            "body": {"backend": model.name, "gender": fit.shape.gender,
+                     "betas": list(fit.shape.betas), "pose": fit.pose_vector(),
+                     "translation": fit.translation[0].tolist(),
+                     "camera": {"focal": list(fit.focal), "princpt": list(fit.principal)}},
+            "garments": {g: {"exists": True, "z_cut": present[g][0].tolist(),
+                             "z_style": present[g][1].tolist()} for g in present},
+            "clothnet": {"existence": existence, "gender": gender},
+            "box": [float(v) for v in person_box],
+        }
+        return PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
+                                   np.asarray(person_box, dtype=np.float64), fit, colors,
+                                   rgb, lm)
+
+
+def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: BodyFit,
+                  max_side: int = 320) -> dict[str, tuple[int, int, int, int]]:
+    """Median photo colour of each mesh's visible pixels (meshes seen by the fitted camera)."""
+    from PIL import Image
+
+    from clothwild.render.raster import Camera, rasterize
+
+    h, w = rgb.shape[:2]
+    k = min(1.0, max_side / max(h, w))
+    ph, pw = max(1, round(h * k)), max(1, round(w * k))
+    small = np.asarray(Image.fromarray(rgb).resize((pw, ph), Image.BILINEAR))
+    cam = Camera("pinhole", pw, ph, focal=fit.focal[0] * k,
+                 principal=((fit.principal[0] + 0.5) * k - 0.5,
+                            (fit.principal[1] + 0.5) * k - 0.5))
+    names = ["body", *garments]
+    parts = [body, *garments.values()]
+    verts = np.concatenate([np.asarray(m.vertices) for m in parts])
+    offsets = np.cumsum([0] + [len(m.vertices) for m in parts])
+    faces = np.concatenate([np.asarray(m.faces) + o for m, o in
+                            zip(parts, offsets, strict=False)])
+    owner = np.concatenate([np.full(len(m.faces), i) for i, m in enumerate(parts)])
+    frags = rasterize(verts, faces, cam)
+    out: dict[str, tuple[int, int, int, int]] = {}
+    visible = frags.face >= 0
+    for i, name in enumerate(names):
+        if name == "body":
+            continue
+        sel = visible & (owner[np.clip(frags.face, 0, None)] == i)
+        if int(sel.sum()) >= 20:
+            c = np.median(small[sel], axis=0)
+            out[name] = (int(c[0]), int(c[1]), int(c[2]), 255)
+    return out
