@@ -40,7 +40,6 @@ import torch
 from clothwild.body.model import BodyShape
 from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body
 from clothwild.bodynet.landmarks import NoPersonError, PoseConfig, PoseLandmarks
-from clothwild.cloth.config import garment_config
 from clothwild.names import GARMENTS, Garment
 from clothwild.recon.pipeline import ReconConfig, reconstruct
 
