@@ -22,7 +22,8 @@ def _build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
 
     ph = sub.add_parser("reconstruct", help="reconstruct the clothed people of a photo")
-    ph.add_argument("image", help="a photo (JPEG, PNG, ...)")
+    ph.add_argument("image", help="a photo (JPEG, PNG, ...), or a folder of photos / a .txt "
+                                  "list of paths (batch mode: resumes, writes summary.json)")
     ph.add_argument("-o", "--out", required=True,
                     help="output folder (one sub-folder per person when there are several)")
     ph.add_argument("--bbox", action="append", default=None, metavar="X,Y,W,H",
@@ -38,6 +39,10 @@ def _build_parser() -> argparse.ArgumentParser:
     ph.add_argument("--smplicit-dir", default=None)
     ph.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
     ph.add_argument("--fast", action="store_true", help="bfloat16 decoder")
+
+    d = sub.add_parser("demo", help="reconstruct the bundled example photo (scikit-image's "
+                       "public-domain astronaut) into a folder")
+    d.add_argument("-o", "--out", default="out/demo", help="output folder")
 
     r = sub.add_parser("reconstruct-params",
                        help="rebuild a clothed body from a params.json or Pose2Pose JSON")
@@ -255,7 +260,8 @@ def _run_photo(args: argparse.Namespace) -> int:
     from clothwild.photo import Pipeline, PipelineConfig, parse_bbox
     from clothwild.recon.pipeline import ReconConfig
 
-    image = load_image(args.image)  # bad images fail here, before any model loads
+    batch = Path(args.image).is_dir() or Path(args.image).suffix.lower() == ".txt"
+    image = None if batch else load_image(args.image)  # bad images fail before any model
     boxes = [parse_bbox(b) for b in args.bbox or []]
     if args.detections:
         doc = read_json(args.detections, "detections JSON (a list of objects with 'bbox')")
@@ -269,6 +275,18 @@ def _run_photo(args: argparse.Namespace) -> int:
         recon=ReconConfig(resolution=args.resolution,
                           precision="bf16" if args.fast else "fp32"))
     pipe = Pipeline(config)
+    if batch:
+        from clothwild.batch import reconstruct_batch
+
+        try:
+            summary = reconstruct_batch(pipe, args.image, args.out, boxes or None,
+                                        report=lambda line: print(line, file=sys.stderr))
+        finally:
+            pipe.close()
+        c = summary.counts
+        print(f"{c['done']} reconstructed, {c['skipped']} already done, {c['failed']} "
+              f"failed; summary in {Path(args.out) / 'summary.json'}")
+        return 1 if c["failed"] else 0
     try:
         results = ([pipe.reconstruct(image)] if not boxes
                    else [pipe.reconstruct(image, b) for b in boxes])
@@ -467,6 +485,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _run_reconstruct(args)
         if args.command == "reconstruct":
             return _run_photo(args)
+        if args.command == "demo":
+            from clothwild.photo import demo_image_path
+
+            return _run_photo(_build_parser().parse_args(
+                ["reconstruct", str(demo_image_path()), "-o", args.out]))
         if args.command == "train":
             return _run_train(args)
         if args.command == "eval":

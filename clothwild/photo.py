@@ -43,7 +43,7 @@ from clothwild.bodynet.landmarks import NoPersonError, PoseConfig, PoseLandmarks
 from clothwild.names import GARMENTS, Garment
 from clothwild.recon.pipeline import ReconConfig, reconstruct
 
-__all__ = ["PhotoReconstruction", "Pipeline", "PipelineConfig", "parse_bbox"]
+__all__ = ["PhotoReconstruction", "Pipeline", "PipelineConfig", "demo_image_path", "parse_bbox"]
 
 logger = logging.getLogger(__name__)
 
@@ -78,6 +78,16 @@ class PipelineConfig:
     fit: FitConfig = FitConfig()
     pose: PoseConfig = PoseConfig()
     preview_size: int = 480
+
+
+def demo_image_path() -> Path:
+    """The example photo: scikit-image's astronaut (Eileen Collins, NASA, public domain)."""
+    import skimage.data
+
+    path = Path(skimage.data.__file__).parent / "astronaut.png"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: scikit-image's example photo is missing")
+    return path
 
 
 def parse_bbox(text: str) -> np.ndarray:

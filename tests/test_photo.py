@@ -1,0 +1,136 @@
+"""The photo pipeline: mediapipe on a real photo, reconstruction, outputs, bad input."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+from skimage import data
+
+from clothwild.bodynet.landmarks import NoPersonError
+
+pytest.importorskip("mediapipe")
+
+
+@pytest.fixture(scope="module")
+def fixed_clothnet(tmp_path_factory):
+    """A ClothNet weights file whose answer is fixed: upper cloth and pants, female."""
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+    from clothwild.train.loop import save_clothnet_weights
+
+    torch.manual_seed(0)
+    net = ClothNet(ClothNetConfig(backbone="efficientnet_lite0"))
+    with torch.no_grad():
+        for name in ("cloth_cls_layer", "gender_cls_layer"):
+            getattr(net.cloth_net, name)[0].weight.zero_()
+        net.cloth_net.cloth_cls_layer[0].bias.copy_(torch.tensor([5.0, -5, 5, -5, -5]))
+        net.cloth_net.gender_cls_layer[0].bias.copy_(torch.tensor([-5.0, 5]))
+    return save_clothnet_weights(tmp_path_factory.mktemp("net") / "clothnet.pt", net)
+
+
+@pytest.fixture(scope="module")
+def pipeline(fixed_clothnet):
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    pipe = Pipeline(clothnet=str(fixed_clothnet), recon=ReconConfig(resolution=40))
+    yield pipe
+    pipe.close()
+
+
+def test_mediapipe_finds_the_astronaut(pipeline):
+    img = data.astronaut()
+    lm = pipeline.pose_estimator.detect(img)
+    assert lm is not None
+    assert (lm.visibility > 0.5).sum() >= 10  # head, shoulders, elbows at least
+    x, y, w, h = lm.box()
+    assert 0 <= x and 0 <= y and x + w <= 512 and y + h <= 512 and w > 150 and h > 200
+    nose, left_shoulder, right_shoulder = lm.xy[0], lm.xy[11], lm.xy[12]
+    assert nose[1] < left_shoulder[1] and right_shoulder[0] < left_shoulder[0]
+    assert lm.mask is not None and lm.mask.shape == (512, 512)
+
+
+def test_reconstruct_a_photo(pipeline, tmp_path, anny_body):
+    from clothwild.api import reconstruct_from_params
+    from clothwild.recon.pipeline import ReconConfig
+
+    r = pipeline.reconstruct(data.astronaut())
+    assert r.gender == "female" and set(r.garments) == {"uppercloth", "pants"}
+    assert r.existence["uppercloth"] > 0.99 and r.existence["coat"] < 0.01
+    assert {"detection", "bodynet", "clothnet", "decoding", "marching_cubes", "posing",
+            "total"} <= set(r.timings)
+    # the fitted body lies in front of the camera and projects onto the person
+    assert float(r.body.vertices[:, 2].min()) > 0.2
+    assert r.fit.reprojection_px < 60
+    paths = {p.name for p in r.save(tmp_path)}
+    assert paths == {"body.obj", "uppercloth.obj", "pants.obj", "scene.glb", "params.json",
+                     "preview.png"}
+    params = json.loads((tmp_path / "params.json").read_text())
+    again = reconstruct_from_params(tmp_path / "params.json",
+                                    config=ReconConfig(resolution=40))
+    assert np.allclose(again.body[0], r.body.vertices, atol=1e-4)
+    assert set(again.garments) == set(params["garments"])
+    from PIL import Image
+
+    preview = np.asarray(Image.open(tmp_path / "preview.png"))
+    assert preview.shape[1] > 4 * preview.shape[0] // 2  # photo, overlay and 3 views
+
+
+def test_bad_input(pipeline, tmp_path, capsys):
+    from clothwild.cli import main
+    from clothwild.errors import ImageError
+
+    with pytest.raises(NoPersonError, match="no person"):
+        pipeline.reconstruct(np.full((64, 48, 3), 200, np.uint8))
+    with pytest.raises(ValueError, match="outside"):
+        pipeline.reconstruct(data.astronaut(), bbox=(600, 10, 50, 50))
+    with pytest.raises(ImageError):
+        pipeline.reconstruct(b"not an image")
+    (tmp_path / "x.jpg").write_bytes(b"\xff\xd8\xff\xe0 truncated")
+    out = tmp_path / "out"
+    assert main(["reconstruct", str(tmp_path / "x.jpg"), "-o", str(out)]) == 2
+    assert "x.jpg" in capsys.readouterr().err and not out.exists()
+    blank = tmp_path / "blank.png"
+    from PIL import Image
+
+    Image.fromarray(np.full((80, 60, 3), 128, np.uint8)).save(blank)
+    assert main(["reconstruct", str(blank), "-o", str(out), "--clothnet",
+                 str(pipeline.config.clothnet)]) == 2
+    assert "no person" in capsys.readouterr().err and not out.exists()
+    assert main(["reconstruct", str(blank), "-o", str(out), "--bbox", "1,2,3"]) == 2
+    assert "x,y,w,h" in capsys.readouterr().err
+
+
+def test_batch_mode_reports_failures_and_resumes(pipeline, tmp_path, capsys):
+    from clothwild.batch import reconstruct_batch
+
+    src = tmp_path / "in"
+    (src / "sub").mkdir(parents=True)
+    from PIL import Image
+
+    Image.fromarray(data.astronaut()).save(src / "a.png")
+    (src / "sub" / "b.jpg").write_bytes(b"junk")
+    Image.fromarray(np.full((40, 30, 3), 90, np.uint8)).save(src / "sub" / "c.png")
+    out = tmp_path / "out"
+    lines = []
+    s = reconstruct_batch(pipeline, src, out, progress=False, report=lines.append)
+    assert s.counts == {"done": 1, "skipped": 0, "failed": 2}
+    assert (out / "a" / "done.json").is_file() and (out / "a" / "params.json").is_file()
+    assert not (out / "sub" / "b").exists() and not (out / "sub" / "c").exists()
+    reasons = {it["image"].split("/")[-1]: it.get("reason", "") for it in s.items}
+    assert "not a recognised image" in reasons["b.jpg"] and "no person" in reasons["c.png"]
+    assert len(lines) == 2
+    doc = json.loads((out / "summary.json").read_text())
+    assert doc["counts"]["failed"] == 2
+    again = reconstruct_batch(pipeline, src, out, progress=False, report=lines.append)
+    assert again.counts == {"done": 0, "skipped": 1, "failed": 2}
+    listing = tmp_path / "list.txt"
+    listing.write_text(f"# one photo\n{src / 'a.png'}\n")
+    from clothwild.batch import list_images
+
+    assert list_images(listing)[1] == [src / "a.png"]
+    listing.write_text("missing.png\n")
+    with pytest.raises(ValueError, match="list.txt:1"):
+        list_images(listing)
