@@ -65,7 +65,8 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="bfloat16 decoder (about 2x faster; meshes move by a few mm)")
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
-    b.add_argument("name", choices=["decode", "cloth-model", "synth", "train-step"])
+    b.add_argument("name", choices=["decode", "cloth-model", "synth", "train-step",
+                                    "reconstruct"])
     b.add_argument("--resolution", type=int, default=128)
     b.add_argument("--skip-reference", action="store_true",
                    help="time only ours (the dense reference takes minutes)")
@@ -81,12 +82,14 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="cloth-model: instead, measure narrow vs official decoder widths")
     b.add_argument("--write-card", action="store_true",
                    help="cloth-model: write the figures into the model folder's MODEL_CARD.md")
-    b.add_argument("--n", type=int, default=200, help="synth: samples of the engine run")
+    b.add_argument("--n", type=int, default=None,
+                   help="synth: samples of the engine run (200); reconstruct: photos (8)")
     b.add_argument("--workers", type=int, default=2, help="synth: worker processes")
     b.add_argument("--group-size", type=int, default=None,
                    help="synth: samples sharing a person (default: the data default)")
     b.add_argument("--data", default=None,
-                   help="train-step: a synthetic data folder (default: render a few samples)")
+                   help="train-step / reconstruct: a synthetic data folder (default: render "
+                        "a few samples)")
     b.add_argument("--batch", type=int, default=8, help="train-step: batch")
     b.add_argument("--steps", type=int, default=3, help="train-step: timed steps of ours")
     b.add_argument("--threads", type=int, default=None, help="train-step: CPU threads")
@@ -432,9 +435,20 @@ def _run_bench(args: argparse.Namespace) -> int:
     if args.name == "synth":
         from clothwild.synth.bench import SynthBenchConfig, run_synth_bench
 
-        cfg = SynthBenchConfig(n=args.n, workers=args.workers,
+        cfg = SynthBenchConfig(n=args.n or 200, workers=args.workers,
                                synth=_synth_config(256, 192, args.group_size))
         result = run_synth_bench(cfg, report=print)
+        print(json.dumps(result, sort_keys=True))
+        return 0
+    if args.name == "reconstruct":
+        from clothwild.bench.reconstruct import bench_reconstruct
+
+        result = bench_reconstruct(args.data, n=args.n or 8,
+                                   threads=args.threads)
+        print(f"photo pipeline, {result['people']} people, {result['threads']} thread(s): "
+              f"median {result['median_s_per_person']:.2f} s per person "
+              f"({result['median_s_without_export']:.2f} s without writing outputs)")
+        print(_timing_table(result["stages"]))
         print(json.dumps(result, sort_keys=True))
         return 0
     if args.name == "train-step":

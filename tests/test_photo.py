@@ -134,3 +134,16 @@ def test_batch_mode_reports_failures_and_resumes(pipeline, tmp_path, capsys):
     listing.write_text("missing.png\n")
     with pytest.raises(ValueError, match="list.txt:1"):
         list_images(listing)
+
+
+def test_bench_reconstruct_times_every_stage(fixed_clothnet):
+    from clothwild.bench.reconstruct import bench_reconstruct
+    from clothwild.recon.pipeline import ReconConfig
+
+    lines = []
+    r = bench_reconstruct(None, n=1, pipeline_options={
+        "clothnet": str(fixed_clothnet), "recon": ReconConfig(resolution=32)},
+        report=lines.append)
+    assert (r["people"], r["failures"]) == (1, 0) and len(lines) == 1
+    assert r["median_s_per_person"] >= r["median_s_without_export"] > 0
+    assert all(r["stages"][k] > 0 for k in ("bodynet", "clothnet", "decoding", "export"))

@@ -6,7 +6,6 @@ Functions return bytes; :func:`write_outputs` writes them atomically. Only this 
 
 from __future__ import annotations
 
-import io
 import os
 from pathlib import Path
 
@@ -29,13 +28,13 @@ def obj_bytes(verts: np.ndarray, faces: np.ndarray) -> bytes:
     """Wavefront OBJ text of a triangle mesh (1-based faces, 6 decimals)."""
     v = np.asarray(verts, dtype=np.float64).reshape(-1, 3)
     f = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
-    buf = io.StringIO()
-    buf.write("# clothwild\n")
+    # one %-format over the whole array: ~3x faster than np.savetxt, same text
+    parts = ["# clothwild\n"]
     if len(v):
-        np.savetxt(buf, v, fmt="v %.6f %.6f %.6f")
+        parts.append(("v %.6f %.6f %.6f\n" * len(v)) % tuple(v.ravel().tolist()))
     if len(f):
-        np.savetxt(buf, f + 1, fmt="f %d %d %d")
-    return buf.getvalue().encode("ascii")
+        parts.append(("f %d %d %d\n" * len(f)) % tuple((f + 1).ravel().tolist()))
+    return "".join(parts).encode("ascii")
 
 
 def glb_bytes(meshes: dict[str, tuple[np.ndarray, np.ndarray]],

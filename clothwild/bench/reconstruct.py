@@ -1,0 +1,74 @@
+"""``clothwild bench reconstruct``: seconds per person of the photo pipeline.
+
+Runs :class:`clothwild.photo.Pipeline` (shipped defaults) on synthetic test photos (a
+data folder's ``images/test/``, or ``n`` photos rendered into a temporary folder first),
+one warm-up photo first, and reports the median seconds per person of every stage
+(detection, BodyNet, ClothNet, decoding, marching cubes, smoothing, posing, export: the
+output files made in memory) and end to end. Photos where no person is found are counted
+as failures, not timed.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["bench_reconstruct"]
+
+
+def bench_reconstruct(data: str | None = None, n: int = 8, threads: int | None = None,
+                      pipeline_options: dict[str, Any] | None = None,
+                      report: Any = print) -> dict[str, Any]:
+    """Time the photo pipeline (see the module docstring); returns the JSON fields."""
+    import torch
+
+    from clothwild.photo import Pipeline
+
+    if threads:
+        torch.set_num_threads(threads)
+    with tempfile.TemporaryDirectory(prefix="clothwild-bench-") as tmp:
+        if data is None:
+            from clothwild.synth.engine import generate
+
+            generate(Path(tmp), n + 1, seed=0, split="test", workers=1)
+            folder = Path(tmp) / "images" / "test"
+        else:
+            folder = Path(data) / "images" / "test"
+        photos = sorted(folder.glob("*.jpg")) + sorted(folder.glob("*.png"))
+        if len(photos) < 2:
+            raise FileNotFoundError(f"{folder}: fewer than 2 test photos")
+        photos = photos[: n + 1]
+        pipe = Pipeline(**(pipeline_options or {}))
+        rows, failures = [], 0
+        try:
+            for i, photo in enumerate(photos):
+                t0 = time.perf_counter()
+                try:
+                    r = pipe.reconstruct(photo)
+                except ValueError:
+                    failures += 1
+                    continue
+                t1 = time.perf_counter()
+                r.files()
+                r.timings["export"] = time.perf_counter() - t1
+                r.timings["end_to_end"] = time.perf_counter() - t0
+                if i > 0:  # the first photo warms the models up
+                    rows.append(r.timings)
+                    report(f"{photo.name}: {r.timings['end_to_end']:.2f} s, garments "
+                           f"{', '.join(r.garments) or 'none'}")
+        finally:
+            pipe.close()
+    if not rows:
+        raise RuntimeError("no photo was reconstructed")
+    stages = ("detection", "bodynet", "clothnet", "decoding", "marching_cubes",
+              "smoothing", "posing", "export")
+    med = {k: float(np.median([r.get(k, 0.0) for r in rows])) for k in stages}
+    return {"median_s_per_person": float(np.median([r["end_to_end"] for r in rows])),
+            "median_s_without_export": float(np.median(
+                [r["end_to_end"] - r["export"] for r in rows])),
+            "stages": med, "people": len(rows), "failures": failures,
+            "threads": torch.get_num_threads()}
