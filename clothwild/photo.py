@@ -18,7 +18,9 @@ The result (:class:`PhotoReconstruction`) holds trimesh meshes in the fitted cam
 frame (``x`` right, ``y`` down, ``z`` forward, the frame of the release's Pose2Pose
 output), the scores, the parameters that rebuild it (``params.json``, readable by
 ``clothwild reconstruct-params``), per-stage timings, and writes ``body.obj``, one OBJ
-per garment, ``scene.glb`` (garment colours sampled from the photo where visible),
+per garment, ``scene.glb`` (rigged: the body's skeleton and skin weights, garments
+skinned with the weights of the body vertex each of their vertices follows; y up; garment
+colours sampled from the photo where visible),
 ``params.json`` and ``preview.png`` (the meshes over the photo, and front, side and back
 renders).
 """
@@ -145,17 +147,29 @@ class PhotoReconstruction:
     colors: dict[str, tuple[int, int, int, int]] = field(default_factory=dict)
     image: np.ndarray | None = None
     landmarks: PoseLandmarks | None = None
+    rig: Any = None
+    body_vertex: dict[str, np.ndarray] = field(default_factory=dict)
 
     def files(self) -> dict[str, bytes]:
         """The output files (name -> bytes)."""
-        from clothwild.io.export import glb_bytes, obj_bytes
+        from clothwild.io.export import MESH_COLORS, glb_bytes, obj_bytes
+        from clothwild.io.gltf import rigged_glb_bytes
 
         out = {"body.obj": obj_bytes(self.body.vertices, self.body.faces)}
-        meshes = {"body": (self.body.vertices, self.body.faces)}
         for g, m in self.garments.items():
             out[f"{g}.obj"] = obj_bytes(m.vertices, m.faces)
-            meshes[g] = (m.vertices, m.faces)
-        out["scene.glb"] = glb_bytes(meshes, self.colors)
+        colors = {**MESH_COLORS, **self.colors}
+        if self.rig is not None:  # skinned: body and garments follow the skeleton
+            w = self.rig.weights
+            meshes = {"body": (self.body.vertices, self.body.faces, w)}
+            meshes.update({g: (m.vertices, m.faces, w[self.body_vertex[g]])
+                           for g, m in self.garments.items()})
+            out["scene.glb"] = rigged_glb_bytes(meshes, self.rig.world, self.rig.parents,
+                                                self.rig.joint_names, colors, up="y-down")
+        else:
+            meshes2 = {"body": (self.body.vertices, self.body.faces)}
+            meshes2.update({g: (m.vertices, m.faces) for g, m in self.garments.items()})
+            out["scene.glb"] = glb_bytes(meshes2, self.colors)
         out["params.json"] = (json.dumps(self.params, indent=2) + "\n").encode()
         if self.image is not None:
             import io
@@ -384,9 +398,10 @@ class Pipeline:
             "clothnet": {"existence": existence, "gender": gender},
             "box": [float(v) for v in person_box],
         }
+        body_vertex = {g: r.body_vertex for g, r in recon.garments.items() if g in garments}
         return PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
                                    np.asarray(person_box, dtype=np.float64), fit, colors,
-                                   rgb, lm)
+                                   rgb, lm, recon.rig, body_vertex)
 
 
 def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: BodyFit,

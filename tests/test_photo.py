@@ -67,6 +67,15 @@ def test_reconstruct_a_photo(pipeline, tmp_path, anny_body):
     paths = {p.name for p in r.save(tmp_path)}
     assert paths == {"body.obj", "uppercloth.obj", "pants.obj", "scene.glb", "params.json",
                      "preview.png"}
+    glb = (tmp_path / "scene.glb").read_bytes()
+    n = int.from_bytes(glb[12:16], "little")
+    gltf = json.loads(glb[20:20 + n])
+    assert len(gltf["skins"][0]["joints"]) == anny_body.num_joints
+    assert {m["name"] for m in gltf["meshes"]} == {"body", "uppercloth", "pants"}
+    import trimesh
+
+    scene = trimesh.load(tmp_path / "scene.glb")
+    assert len(scene.geometry) == 3
     params = json.loads((tmp_path / "params.json").read_text())
     again = reconstruct_from_params(tmp_path / "params.json",
                                     config=ReconConfig(resolution=40))

@@ -60,12 +60,39 @@ class ReconConfig:
 
 @dataclass
 class GarmentResult:
-    """One reconstructed garment."""
+    """One reconstructed garment.
+
+    Attributes:
+        canonical: Mesh on the canonical body.
+        posed: Mesh posed with the body.
+        evaluated: Grid points that reached the network.
+        grid_points: Points of the full grid.
+        body_vertex: ``(V_g,)`` the canonical body vertex each garment vertex follows
+            (its skinning weights are that vertex's), or ``None``.
+    """
 
     canonical: Mesh
     posed: Mesh
     evaluated: int
     grid_points: int
+    body_vertex: np.ndarray | None = None
+
+
+@dataclass
+class Rig:
+    """The skeleton of a posed reconstruction, for a rigged export.
+
+    Attributes:
+        joint_names: ``J`` names.
+        parents: ``(J,)`` parent indices (``-1`` for the root).
+        world: ``(J, 4, 4)`` posed joint frames (the bind pose of the export).
+        weights: ``(V, J)`` skinning weights of the body vertices.
+    """
+
+    joint_names: tuple[str, ...]
+    parents: np.ndarray
+    world: np.ndarray
+    weights: np.ndarray
 
 
 @dataclass
@@ -82,6 +109,7 @@ class Reconstruction:
     body: Mesh
     garments: dict[Garment, GarmentResult]
     timings: dict[str, float] = field(default_factory=dict)
+    rig: Rig | None = None
 
     def files(self) -> dict[str, bytes]:
         """``body.obj``, one OBJ per garment and the merged ``scene.glb``, as bytes."""
@@ -224,8 +252,11 @@ def reconstruct(
         if config.smooth and len(cf):
             with timer("smoothing"):
                 pv = laplacian_smooth(pv, cf, lamb=0.5, nan_fallback=True)
-        results[g] = GarmentResult((cv, cf), (pv, cf), evaluated, total)
+        results[g] = GarmentResult((cv, cf), (pv, cf), evaluated, total, corr)
     body_mesh = (target.verts[0].detach().double().numpy(), body_model.faces)
     timings = dict(timer.t)
     timings["total"] = sum(timings.values())
-    return Reconstruction(body_mesh, results, timings)
+    world = (target.transforms[0].double() @ rest.frames.double()).detach().numpy()
+    rig = Rig(tuple(body_model.joint_names), np.asarray(body_model.parents), world,
+              body_model.weights.detach().double().numpy())
+    return Reconstruction(body_mesh, results, timings, rig)

@@ -1,0 +1,157 @@
+"""A rigged binary glTF 2.0 (``.glb``) writer: meshes skinned to one skeleton.
+
+:func:`rigged_glb_bytes` writes every mesh with ``JOINTS_0`` / ``WEIGHTS_0`` (the four
+largest weights per vertex, renormalised), one ``skin`` whose joints are nodes in the
+skeleton's hierarchy, and ``inverseBindMatrices`` that make the stored vertices the bind
+pose: the file shows the meshes as reconstructed, and rotating a joint (Blender, three.js)
+deforms body and garments together. A colour per mesh goes into its material's
+``baseColorFactor``. ``up="y-down"`` turns a camera-frame scene (``x`` right, ``y`` down)
+into glTF's ``y`` up by a half turn about ``x``.
+
+Written from the glTF 2.0 specification with numpy and json only (trimesh's exporter has
+no skins).
+"""
+
+from __future__ import annotations
+
+import json
+import struct
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+__all__ = ["rigged_glb_bytes", "top_weights"]
+
+_FLOAT, _UINT, _USHORT = 5126, 5125, 5123
+_ARRAY, _ELEMENTS = 34962, 34963
+
+
+def top_weights(weights: np.ndarray, k: int = 4) -> tuple[np.ndarray, np.ndarray]:
+    """The ``k`` largest weights of each row and their column indices, renormalised.
+
+    Args:
+        weights: ``(V, J)`` non-negative.
+
+    Returns:
+        ``(joints (V, k) uint16, weights (V, k) float32)`` (rows sum to 1).
+    """
+    w = np.asarray(weights, np.float64)
+    k = min(k, w.shape[1])
+    idx = np.argpartition(-w, k - 1, axis=1)[:, :k]
+    val = np.take_along_axis(w, idx, axis=1)
+    order = np.argsort(-val, axis=1)
+    idx, val = np.take_along_axis(idx, order, 1), np.take_along_axis(val, order, 1)
+    total = val.sum(1, keepdims=True)
+    val = np.where(total > 0, val / np.where(total > 0, total, 1), 0.0)
+    val[total[:, 0] <= 0, 0] = 1.0
+    return idx.astype(np.uint16), val.astype(np.float32)
+
+
+class _Buffer:
+    def __init__(self) -> None:
+        self.data = bytearray()
+        self.views: list[dict] = []
+        self.accessors: list[dict] = []
+
+    def add(self, array: np.ndarray, component: int, kind: str, target: int | None,
+            bounds: bool = False) -> int:
+        while len(self.data) % 4:
+            self.data.append(0)
+        raw = np.ascontiguousarray(array).tobytes()
+        view = {"buffer": 0, "byteOffset": len(self.data), "byteLength": len(raw)}
+        if target is not None:
+            view["target"] = target
+        self.data.extend(raw)
+        self.views.append(view)
+        acc = {"bufferView": len(self.views) - 1, "componentType": component,
+               "count": int(array.shape[0]), "type": kind}
+        if bounds:
+            acc["min"] = array.min(0).astype(float).tolist()
+            acc["max"] = array.max(0).astype(float).tolist()
+        self.accessors.append(acc)
+        return len(self.accessors) - 1
+
+
+def rigged_glb_bytes(
+    meshes: Mapping[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
+    joint_world: np.ndarray, parents: Sequence[int], joint_names: Sequence[str],
+    colors: Mapping[str, Sequence[float]] | None = None, up: str = "y-up",
+) -> bytes:
+    """A skinned glTF scene (see the module docstring).
+
+    Args:
+        meshes: Name -> ``(verts (V, 3), faces (F, 3), weights (V, J))``; empty meshes
+            are left out.
+        joint_world: ``(J, 4, 4)`` joint frames of the bind pose (the meshes' pose).
+        parents: ``(J,)`` parent index per joint (``-1`` root; parents first).
+        joint_names: ``J`` names.
+        colors: Name -> RGB or RGBA, 0-255 (default grey).
+        up: ``y-up`` (as given) or ``y-down`` (camera frame; flipped to y up).
+
+    Returns:
+        The ``.glb`` bytes.
+
+    Raises:
+        ValueError: On inconsistent shapes or an unknown ``up``.
+    """
+    if up not in ("y-up", "y-down"):
+        raise ValueError(f"up={up!r}; expected 'y-up' or 'y-down'")
+    flip = np.diag([1.0, -1.0, -1.0, 1.0]) if up == "y-down" else np.eye(4)
+    world = np.einsum("ij,njk->nik", flip, np.asarray(joint_world, np.float64))
+    parents = [int(p) for p in parents]
+    J = len(parents)
+    if world.shape != (J, 4, 4) or len(joint_names) != J:
+        raise ValueError(f"joint_world {world.shape}, {len(joint_names)} names and {J} "
+                         "parents disagree")
+    buf = _Buffer()
+    nodes: list[dict] = []
+    for j in range(J):  # joint nodes: local = parent^-1 @ world
+        local = world[j] if parents[j] < 0 else np.linalg.inv(world[parents[j]]) @ world[j]
+        nodes.append({"name": str(joint_names[j]),
+                      "matrix": local.T.reshape(-1).astype(float).tolist()})
+    for j, p in enumerate(parents):
+        if p >= 0:
+            nodes[p].setdefault("children", []).append(j)
+    ibm = np.stack([np.linalg.inv(w).T for w in world]).astype(np.float32).reshape(J, 16)
+    skin = {"joints": list(range(J)), "skeleton": parents.index(-1),
+            "inverseBindMatrices": buf.add(ibm, _FLOAT, "MAT4", None)}
+    gl_meshes, materials, mesh_nodes = [], [], []
+    for name, (v, f, w) in meshes.items():
+        v = np.asarray(v, np.float64)
+        f = np.asarray(f, np.int64)
+        if len(v) == 0 or len(f) == 0:
+            continue
+        if np.asarray(w).shape != (len(v), J):
+            raise ValueError(f"{name}: weights {np.asarray(w).shape}, expected {(len(v), J)}")
+        pos = (v @ flip[:3, :3].T).astype(np.float32)
+        joints, weights = top_weights(w)
+        if joints.shape[1] < 4:  # fewer than 4 joints: pad (VEC4 attributes)
+            pad = 4 - joints.shape[1]
+            joints = np.pad(joints, ((0, 0), (0, pad)))
+            weights = np.pad(weights, ((0, 0), (0, pad)))
+        prim = {"attributes": {
+            "POSITION": buf.add(pos, _FLOAT, "VEC3", _ARRAY, bounds=True),
+            "JOINTS_0": buf.add(joints, _USHORT, "VEC4", _ARRAY),
+            "WEIGHTS_0": buf.add(weights, _FLOAT, "VEC4", _ARRAY)},
+            "indices": buf.add(f.astype(np.uint32).reshape(-1), _UINT, "SCALAR", _ELEMENTS),
+            "material": len(materials)}
+        c = list((colors or {}).get(name, (200, 200, 200)))[:3]
+        materials.append({"name": name, "pbrMetallicRoughness": {
+            "baseColorFactor": [x / 255.0 for x in c] + [1.0], "metallicFactor": 0.0,
+            "roughnessFactor": 0.8}, "doubleSided": True})
+        gl_meshes.append({"name": name, "primitives": [prim]})
+        nodes.append({"name": name, "mesh": len(gl_meshes) - 1, "skin": 0})
+        mesh_nodes.append(len(nodes) - 1)
+    roots = [j for j in range(J) if parents[j] < 0]
+    doc = {"asset": {"version": "2.0", "generator": "clothwild"},
+           "scene": 0, "scenes": [{"nodes": roots + mesh_nodes}], "nodes": nodes,
+           "meshes": gl_meshes, "materials": materials, "skins": [skin],
+           "accessors": buf.accessors, "bufferViews": buf.views,
+           "buffers": [{"byteLength": len(buf.data)}]}
+    text = json.dumps(doc, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    data = bytes(buf.data) + b"\0" * (-len(buf.data) % 4)
+    total = 12 + 8 + len(text) + 8 + len(data)
+    return (struct.pack("<III", 0x46546C67, 2, total)
+            + struct.pack("<II", len(text), 0x4E4F534A) + text
+            + struct.pack("<II", len(data), 0x004E4942) + data)

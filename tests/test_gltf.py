@@ -1,0 +1,92 @@
+"""The rigged glTF writer: structure, bind pose and skinning read back from the bytes."""
+
+from __future__ import annotations
+
+import json
+import struct
+
+import numpy as np
+import pytest
+
+from clothwild.io.gltf import rigged_glb_bytes, top_weights
+
+_TYPES = {"SCALAR": 1, "VEC3": 3, "VEC4": 4, "MAT4": 16}
+_DTYPES = {5126: np.float32, 5125: np.uint32, 5123: np.uint16}
+
+
+def _read(glb: bytes):
+    magic, version, total = struct.unpack("<III", glb[:12])
+    assert (magic, version, total) == (0x46546C67, 2, len(glb))
+    n = struct.unpack("<I", glb[12:16])[0]
+    doc = json.loads(glb[20:20 + n])
+    m = struct.unpack("<I", glb[20 + n:24 + n])[0]
+    binary = glb[28 + n:28 + n + m]
+
+    def acc(i):
+        a = doc["accessors"][i]
+        v = doc["bufferViews"][a["bufferView"]]
+        raw = binary[v["byteOffset"]:v["byteOffset"] + v["byteLength"]]
+        return np.frombuffer(raw, _DTYPES[a["componentType"]]).reshape(
+            a["count"], _TYPES[a["type"]])
+
+    return doc, acc
+
+
+def _chain():
+    """Two joints along x; a bar of 3 vertices skinned to them."""
+    world = np.stack([np.eye(4), np.eye(4)])
+    world[1, 0, 3] = 1.0
+    verts = np.array([[0.0, 0, 0], [1.0, 0, 0], [2.0, 0, 0]])
+    faces = np.array([[0, 1, 2]])
+    weights = np.array([[1.0, 0], [0.5, 0.5], [0, 1.0]])
+    return world, verts, faces, weights
+
+
+def test_top_weights():
+    w = np.array([[0.1, 0.5, 0.2, 0.05, 0.15], [0, 0, 0, 0, 0.0]])
+    idx, val = top_weights(w, 3)
+    assert idx[0].tolist() == [1, 2, 4]
+    assert np.allclose(val[0], np.array([0.5, 0.2, 0.15]) / 0.85)
+    assert val[1].tolist() == [1.0, 0.0, 0.0]
+
+
+@pytest.mark.parametrize("up", ["y-up", "y-down"])
+def test_bind_pose_reproduces_the_meshes(up):
+    world, verts, faces, weights = _chain()
+    glb = rigged_glb_bytes({"bar": (verts, faces, weights)}, world, [-1, 0], ["a", "b"],
+                           {"bar": (10, 20, 30)}, up=up)
+    doc, acc = _read(glb)
+    assert [n["name"] for n in doc["nodes"]] == ["a", "b", "bar"]
+    assert doc["nodes"][0]["children"] == [1] and doc["nodes"][2]["skin"] == 0
+    prim = doc["meshes"][0]["primitives"][0]
+    pos = acc(prim["attributes"]["POSITION"])
+    flip = np.diag([1.0, -1, -1]) if up == "y-down" else np.eye(3)
+    assert np.allclose(pos, verts @ flip.T)
+    # skinning with the node matrices (the bind pose) returns the stored positions
+    local = [np.array(n["matrix"]).reshape(4, 4).T for n in doc["nodes"][:2]]
+    glob = [local[0], local[0] @ local[1]]
+    ibm = acc(doc["skins"][0]["inverseBindMatrices"]).reshape(-1, 4, 4).transpose(0, 2, 1)
+    joints, w = acc(prim["attributes"]["JOINTS_0"]), acc(prim["attributes"]["WEIGHTS_0"])
+    hom = np.c_[pos, np.ones(len(pos))]
+    skinned = np.stack([sum(w[i, k] * (glob[joints[i, k]] @ ibm[joints[i, k]] @ hom[i])
+                            for k in range(4)) for i in range(len(pos))])[:, :3]
+    assert np.allclose(skinned, pos, atol=1e-6)
+    # bending joint b by 90 degrees about z moves only what it carries
+    rot = np.eye(4)
+    rot[:3, :3] = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]
+    glob_b = [local[0], local[0] @ local[1] @ rot]
+    bent = np.stack([sum(w[i, k] * (glob_b[joints[i, k]] @ ibm[joints[i, k]] @ hom[i])
+                         for k in range(4)) for i in range(len(pos))])[:, :3]
+    assert np.allclose(bent[0], pos[0]) and not np.allclose(bent[2], pos[2])
+    assert doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"][:3] == \
+        pytest.approx([10 / 255, 20 / 255, 30 / 255])
+
+
+def test_bad_shapes():
+    world, verts, faces, weights = _chain()
+    with pytest.raises(ValueError, match="weights"):
+        rigged_glb_bytes({"bar": (verts, faces, weights[:, :1])}, world, [-1, 0], ["a", "b"])
+    with pytest.raises(ValueError, match="disagree"):
+        rigged_glb_bytes({"bar": (verts, faces, weights)}, world, [-1, 0], ["a"])
+    with pytest.raises(ValueError, match="up"):
+        rigged_glb_bytes({}, world, [-1, 0], ["a", "b"], up="z-up")
