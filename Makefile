@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.clothwild-installed
 
-.PHONY: install demo test lint bench fuzz clean
+.PHONY: install demo test lint bench fuzz clean chromium viewer
 
 $(PY):
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "need $(PYTHON) (Python 3.11)"; exit 1; }
@@ -23,7 +23,14 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(PY) -m clothwild -v reconstruct-params examples/demo_params.json -o out/demo
 
-test: $(STAMP)
+# Debian's chromium runs the viewer test headless; installed here when apt-get can (the
+# test is skipped, with its reason, where it cannot)
+chromium:
+	@command -v chromium >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 \
+	  && apt-get install -y -q chromium >/dev/null 2>&1; } \
+	  || echo "note: chromium not installed; the viewer test will be skipped"
+
+test: $(STAMP) chromium
 	$(PY) -m pytest -q
 
 lint: $(STAMP)
@@ -34,6 +41,10 @@ bench: $(STAMP)
 
 fuzz: $(STAMP)
 	$(PY) -m clothwild.bench.fuzz_image --inputs 10000
+
+# rebuild clothwild/assets/viewer/viewer.js from viewer/main.js and three.js (npm)
+viewer:
+	viewer/build.sh
 
 clean:
 	rm -rf out .pytest_cache .ruff_cache

@@ -21,8 +21,8 @@ output), the scores, the parameters that rebuild it (``params.json``, readable b
 per garment, ``scene.glb`` (rigged: the body's skeleton and skin weights, garments
 skinned with the weights of the body vertex each of their vertices follows; y up; garment
 colours sampled from the photo where visible),
-``params.json`` and ``preview.png`` (the meshes over the photo, and front, side and back
-renders).
+``params.json``, ``preview.png`` (the meshes over the photo, and front, side and back
+renders) and ``viewer.html`` (self-contained, offline; :mod:`clothwild.viewer`).
 """
 
 from __future__ import annotations
@@ -170,6 +170,9 @@ class PhotoReconstruction:
             meshes2 = {"body": (self.body.vertices, self.body.faces)}
             meshes2.update({g: (m.vertices, m.faces) for g, m in self.garments.items()})
             out["scene.glb"] = glb_bytes(meshes2, self.colors)
+        from clothwild.viewer import viewer_html
+
+        out["viewer.html"] = viewer_html(out["scene.glb"], "clothwild reconstruction").encode()
         out["params.json"] = (json.dumps(self.params, indent=2) + "\n").encode()
         if self.image is not None:
             import io
