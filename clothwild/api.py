@@ -144,6 +144,8 @@ def reconstruct_from_params(
         assets.anchor_index(g)
     trans = torch.tensor([body_p.translation], dtype=torch.float32)
     recon = reconstruct(model, shape, rotations, codes, assets, trans, config)
+    if body_p.camera is not None:  # a camera's frame (Pose2Pose, photos): y down
+        recon.frame = "y-down"
     if out is not None:
         recon.save(str(Path(out)))
     return recon

@@ -40,6 +40,42 @@ def _build_parser() -> argparse.ArgumentParser:
     ph.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
     ph.add_argument("--fast", action="store_true", help="bfloat16 decoder")
 
+    ed = sub.add_parser("edit", help="edit a reconstruction's params.json and rebuild it")
+    ed.add_argument("params", help="a params.json (clothwild.params/1)")
+    ed.add_argument("-o", "--out", required=True, help="output folder")
+    ed.add_argument("--gender", choices=["male", "female", "neutral"], default=None)
+    ed.add_argument("--shape", action="append", default=[], metavar="NAME=VALUE",
+                    help="a shape value (Anny: age, muscle, weight, height, proportions)")
+    ed.add_argument("--bone", action="append", default=[], metavar="NAME=AX,AY,AZ",
+                    help="set a bone's local axis-angle rotation")
+    ed.add_argument("--pose-from", default=None, help="take the whole pose of another "
+                    "params.json")
+    ed.add_argument("--control", action="append", default=[], metavar="GARMENT.NAME=VALUE",
+                    help="a semantic control, e.g. uppercloth.sleeve_length=0.9")
+    ed.add_argument("--swap", action="append", default=[], metavar="GARMENT=PARAMS.json",
+                    help="take a garment from another reconstruction")
+    ed.add_argument("--add", action="append", default=[], metavar="GARMENT",
+                    help="add a mean garment")
+    ed.add_argument("--remove", action="append", default=[], metavar="GARMENT")
+    ed.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit", "sheets"],
+                    default="auto")
+    ed.add_argument("--smpl-dir", default=None)
+    ed.add_argument("--smplicit-dir", default=None)
+    ed.add_argument("--resolution", type=int, default=None)
+
+    an = sub.add_parser("animate", help="pose a reconstruction through a motion: an animated "
+                        "rigged motion.glb")
+    an.add_argument("params", help="a params.json")
+    an.add_argument("--motion", required=True,
+                    help="motion JSON: {'fps': 30, 'frames': [pose vector | {'bones': ...}]}")
+    an.add_argument("-o", "--out", required=True, help="output folder")
+    an.add_argument("--frames", action="store_true", help="also write OBJs per frame")
+    an.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit", "sheets"],
+                    default="auto")
+    an.add_argument("--smpl-dir", default=None)
+    an.add_argument("--smplicit-dir", default=None)
+    an.add_argument("--resolution", type=int, default=None)
+
     d = sub.add_parser("demo", help="reconstruct the bundled example photo (scikit-image's "
                        "public-domain astronaut) into a folder")
     d.add_argument("-o", "--out", default="out/demo", help="output folder")
@@ -314,6 +350,73 @@ def _run_photo(args: argparse.Namespace) -> int:
     return 0
 
 
+def _pairs(items: list[str], flag: str) -> list[tuple[str, str]]:
+    out = []
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key or not value:
+            raise ValueError(f"{flag} {item!r}: expected KEY=VALUE")
+        out.append((key.strip(), value.strip()))
+    return out
+
+
+def _number(text: str, flag: str) -> float:
+    try:
+        return float(text)
+    except ValueError as err:
+        raise ValueError(f"{flag}: {text!r} is not a number") from err
+
+
+def _run_edit(args: argparse.Namespace) -> int:
+    from clothwild.api import reconstruct_from_params
+    from clothwild.edit import Edit, edit_params
+    from clothwild.io.export import write_outputs
+    from clothwild.io.params import load_params
+    from clothwild.recon.pipeline import ReconConfig
+
+    params = load_params(args.params)
+    controls: dict[str, dict[str, float]] = {}
+    for key, value in _pairs(args.control, "--control"):
+        garment, dot, name = key.partition(".")
+        if not dot:
+            raise ValueError(f"--control {key!r}: expected GARMENT.NAME=VALUE")
+        controls.setdefault(garment, {})[name] = _number(value, "--control")
+    bones = {}
+    for name, value in _pairs(args.bone, "--bone"):
+        bones[name] = [_number(v, "--bone") for v in value.split(",")]
+    edit = Edit(
+        gender=args.gender,
+        shape={k: _number(v, "--shape") for k, v in _pairs(args.shape, "--shape")},
+        pose=None if args.pose_from is None else load_params(args.pose_from).body.pose,
+        bones=bones, controls=controls,
+        swap={g: load_params(p) for g, p in _pairs(args.swap, "--swap")},
+        add=tuple(args.add), remove=tuple(args.remove))
+    new = edit_params(params, edit)
+    recon = reconstruct_from_params(new, cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
+                                    smplicit_dir=args.smplicit_dir,
+                                    config=ReconConfig(resolution=args.resolution))
+    files = recon.files()
+    files["params.json"] = (json.dumps(new.to_json(), indent=2) + "\n").encode()
+    write_outputs(args.out, files)
+    print(f"edited reconstruction ({', '.join(recon.garments) or 'no garments'}) in "
+          f"{args.out}")
+    return 0
+
+
+def _run_animate(args: argparse.Namespace) -> int:
+    from clothwild.edit import animate
+    from clothwild.recon.pipeline import ReconConfig
+
+    files = animate(args.params, args.motion, args.out, frames_obj=args.frames,
+                    cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
+                    smplicit_dir=args.smplicit_dir,
+                    config=ReconConfig(resolution=args.resolution))
+    doc = json.loads(files["motion.json"])
+    print(f"animated {doc['frames']} frames at {doc['fps']:g} fps: "
+          f"{Path(args.out) / 'motion.glb'}")
+    return 0
+
+
 def _run_train(args: argparse.Namespace) -> int:
     from dataclasses import replace
     from pathlib import Path
@@ -499,6 +602,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _run_reconstruct(args)
         if args.command == "reconstruct":
             return _run_photo(args)
+        if args.command == "edit":
+            return _run_edit(args)
+        if args.command == "animate":
+            return _run_animate(args)
         if args.command == "demo":
             from clothwild.photo import demo_image_path
 

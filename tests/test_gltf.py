@@ -32,6 +32,16 @@ def _read(glb: bytes):
     return doc, acc
 
 
+def _node_matrix(node) -> np.ndarray:
+    x, y, z, w = node["rotation"]
+    m = np.eye(4)
+    m[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    m[:3, 3] = node["translation"]
+    return m
+
+
 def _chain():
     """Two joints along x; a bar of 3 vertices skinned to them."""
     world = np.stack([np.eye(4), np.eye(4)])
@@ -63,7 +73,7 @@ def test_bind_pose_reproduces_the_meshes(up):
     flip = np.diag([1.0, -1, -1]) if up == "y-down" else np.eye(3)
     assert np.allclose(pos, verts @ flip.T)
     # skinning with the node matrices (the bind pose) returns the stored positions
-    local = [np.array(n["matrix"]).reshape(4, 4).T for n in doc["nodes"][:2]]
+    local = [_node_matrix(n) for n in doc["nodes"][:2]]
     glob = [local[0], local[0] @ local[1]]
     ibm = acc(doc["skins"][0]["inverseBindMatrices"]).reshape(-1, 4, 4).transpose(0, 2, 1)
     joints, w = acc(prim["attributes"]["JOINTS_0"]), acc(prim["attributes"]["WEIGHTS_0"])
@@ -90,3 +100,38 @@ def test_bad_shapes():
         rigged_glb_bytes({"bar": (verts, faces, weights)}, world, [-1, 0], ["a"])
     with pytest.raises(ValueError, match="up"):
         rigged_glb_bytes({}, world, [-1, 0], ["a", "b"], up="z-up")
+
+
+def test_quaternions_round_trip():
+    import torch
+
+    from clothwild.body.lbs import axis_angle_to_matrix
+    from clothwild.io.gltf import matrix_to_quaternion
+
+    rng = np.random.default_rng(0)
+    aa = rng.normal(0, 1.5, (50, 3))
+    R = axis_angle_to_matrix(torch.as_tensor(aa)).numpy()
+    q = matrix_to_quaternion(R)
+    back = np.stack([_node_matrix({"rotation": qi, "translation": [0, 0, 0]})[:3, :3]
+                     for qi in q])
+    assert np.allclose(back, R, atol=1e-9)
+
+
+def test_animation_channels():
+    world, verts, faces, weights = _chain()
+    frames = np.stack([world, world])
+    frames[1, 1, :3, :3] = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]
+    glb = rigged_glb_bytes({"bar": (verts, faces, weights)}, world, [-1, 0], ["a", "b"],
+                           animation=(np.array([0.0, 0.5]), frames))
+    doc, acc = _read(glb)
+    anim = doc["animations"][0]
+    assert len(anim["channels"]) == 4  # 2 joints x (translation, rotation)
+    ch = next(c for c in anim["channels"] if c["target"] == {"node": 1, "path": "rotation"})
+    sampler = anim["samplers"][ch["sampler"]]
+    assert acc(sampler["input"]).ravel().tolist() == [0.0, 0.5]
+    q = acc(sampler["output"])
+    assert np.allclose(q[0], [0, 0, 0, 1]) and np.allclose(q[1], [0, 0, np.sqrt(0.5),
+                                                                   np.sqrt(0.5)], atol=1e-6)
+    with pytest.raises(ValueError, match="animation"):
+        rigged_glb_bytes({"bar": (verts, faces, weights)}, world, [-1, 0], ["a", "b"],
+                         animation=(np.array([0.0]), frames))

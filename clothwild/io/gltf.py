@@ -20,7 +20,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["rigged_glb_bytes", "top_weights"]
+__all__ = ["matrix_to_quaternion", "rigged_glb_bytes", "top_weights"]
 
 _FLOAT, _UINT, _USHORT = 5126, 5125, 5123
 _ARRAY, _ELEMENTS = 34962, 34963
@@ -66,16 +66,41 @@ class _Buffer:
         acc = {"bufferView": len(self.views) - 1, "componentType": component,
                "count": int(array.shape[0]), "type": kind}
         if bounds:
-            acc["min"] = array.min(0).astype(float).tolist()
-            acc["max"] = array.max(0).astype(float).tolist()
+            acc["min"] = np.asarray(array).reshape(len(array), -1).min(0).astype(float).tolist()
+            acc["max"] = np.asarray(array).reshape(len(array), -1).max(0).astype(float).tolist()
         self.accessors.append(acc)
         return len(self.accessors) - 1
+
+
+def matrix_to_quaternion(R: np.ndarray) -> np.ndarray:
+    """``(..., 3, 3)`` rotations -> ``(..., 4)`` unit quaternions ``(x, y, z, w)``, ``w >= 0``."""
+    R = np.asarray(R, np.float64)
+    m00, m11, m22 = R[..., 0, 0], R[..., 1, 1], R[..., 2, 2]
+    q = np.stack([
+        np.sqrt(np.maximum(0.0, 1 + m00 - m11 - m22)) / 2,
+        np.sqrt(np.maximum(0.0, 1 - m00 + m11 - m22)) / 2,
+        np.sqrt(np.maximum(0.0, 1 - m00 - m11 + m22)) / 2,
+        np.sqrt(np.maximum(0.0, 1 + m00 + m11 + m22)) / 2], -1)
+    q[..., 0] = np.copysign(q[..., 0], R[..., 2, 1] - R[..., 1, 2])
+    q[..., 1] = np.copysign(q[..., 1], R[..., 0, 2] - R[..., 2, 0])
+    q[..., 2] = np.copysign(q[..., 2], R[..., 1, 0] - R[..., 0, 1])
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def _locals(world: np.ndarray, parents: Sequence[int]) -> np.ndarray:
+    """``(..., J, 4, 4)`` world frames -> local frames (``parent^-1 @ world``)."""
+    out = world.copy()
+    for j, p in enumerate(parents):
+        if p >= 0:
+            out[..., j, :, :] = np.linalg.inv(world[..., p, :, :]) @ world[..., j, :, :]
+    return out
 
 
 def rigged_glb_bytes(
     meshes: Mapping[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
     joint_world: np.ndarray, parents: Sequence[int], joint_names: Sequence[str],
     colors: Mapping[str, Sequence[float]] | None = None, up: str = "y-up",
+    animation: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> bytes:
     """A skinned glTF scene (see the module docstring).
 
@@ -87,6 +112,8 @@ def rigged_glb_bytes(
         joint_names: ``J`` names.
         colors: Name -> RGB or RGBA, 0-255 (default grey).
         up: ``y-up`` (as given) or ``y-down`` (camera frame; flipped to y up).
+        animation: Optional ``(times (T,) seconds, joint_world (T, J, 4, 4))``: one
+            glTF animation moving every joint (rotation and translation channels).
 
     Returns:
         The ``.glb`` bytes.
@@ -105,10 +132,12 @@ def rigged_glb_bytes(
                          "parents disagree")
     buf = _Buffer()
     nodes: list[dict] = []
-    for j in range(J):  # joint nodes: local = parent^-1 @ world
-        local = world[j] if parents[j] < 0 else np.linalg.inv(world[parents[j]]) @ world[j]
+    local = _locals(world, parents)  # joint nodes as TRS (animation targets need TRS)
+    quats = matrix_to_quaternion(local[:, :3, :3])
+    for j in range(J):
         nodes.append({"name": str(joint_names[j]),
-                      "matrix": local.T.reshape(-1).astype(float).tolist()})
+                      "translation": local[j, :3, 3].astype(float).tolist(),
+                      "rotation": quats[j].astype(float).tolist()})
     for j, p in enumerate(parents):
         if p >= 0:
             nodes[p].setdefault("children", []).append(j)
@@ -148,6 +177,25 @@ def rigged_glb_bytes(
            "meshes": gl_meshes, "materials": materials, "skins": [skin],
            "accessors": buf.accessors, "bufferViews": buf.views,
            "buffers": [{"byteLength": len(buf.data)}]}
+    if animation is not None:
+        times = np.asarray(animation[0], np.float32).reshape(-1)
+        frames = np.einsum("ij,tnjk->tnik", flip, np.asarray(animation[1], np.float64))
+        if frames.shape != (len(times), J, 4, 4):
+            raise ValueError(f"animation frames {frames.shape}, expected {(len(times), J, 4, 4)}")
+        loc = _locals(frames, parents)
+        t_acc = buf.add(times[:, None], _FLOAT, "SCALAR", None, bounds=True)
+        samplers, channels = [], []
+        for j in range(J):
+            for path, values, kind in (
+                    ("translation", loc[:, j, :3, 3], "VEC3"),
+                    ("rotation", matrix_to_quaternion(loc[:, j, :3, :3]), "VEC4")):
+                out_acc = buf.add(np.ascontiguousarray(values, np.float32), _FLOAT, kind, None)
+                samplers.append({"input": t_acc, "output": out_acc,
+                                 "interpolation": "LINEAR"})
+                channels.append({"sampler": len(samplers) - 1,
+                                 "target": {"node": j, "path": path}})
+        doc["animations"] = [{"name": "motion", "samplers": samplers, "channels": channels}]
+        doc["buffers"] = [{"byteLength": len(buf.data)}]
     text = json.dumps(doc, separators=(",", ":")).encode()
     text += b" " * (-len(text) % 4)
     data = bytes(buf.data) + b"\0" * (-len(buf.data) % 4)

@@ -110,17 +110,31 @@ class Reconstruction:
     garments: dict[Garment, GarmentResult]
     timings: dict[str, float] = field(default_factory=dict)
     rig: Rig | None = None
+    #: the meshes' frame: ``y-up`` (the body model's) or ``y-down`` (a camera's, as
+    #: Pose2Pose and photo parameters are); ``scene.glb`` is always written y up
+    frame: Literal["y-up", "y-down"] = "y-up"
 
     def files(self) -> dict[str, bytes]:
-        """``body.obj``, one OBJ per garment and the merged ``scene.glb``, as bytes."""
-        from clothwild.io.export import glb_bytes, obj_bytes
+        """``body.obj``, one OBJ per garment (the meshes' frame) and ``scene.glb`` (rigged
+        when the skeleton is known: body and garments skinned to it), as bytes."""
+        from clothwild.io.export import MESH_COLORS, glb_bytes, obj_bytes
 
         out = {"body.obj": obj_bytes(*self.body)}
-        meshes = {"body": self.body}
         for g, r in self.garments.items():
             out[f"{g}.obj"] = obj_bytes(*r.posed)
-            meshes[g] = r.posed
-        out["scene.glb"] = glb_bytes(meshes)
+        if self.rig is not None and all(r.body_vertex is not None
+                                        for r in self.garments.values()):
+            from clothwild.io.gltf import rigged_glb_bytes
+
+            w = self.rig.weights
+            skinned = {"body": (*self.body, w)}
+            skinned.update({g: (*r.posed, w[r.body_vertex]) for g, r in self.garments.items()})
+            out["scene.glb"] = rigged_glb_bytes(skinned, self.rig.world, self.rig.parents,
+                                                self.rig.joint_names, MESH_COLORS, self.frame)
+        else:
+            meshes = {"body": self.body}
+            meshes.update({g: r.posed for g, r in self.garments.items()})
+            out["scene.glb"] = glb_bytes(meshes)
         return out
 
     def save(self, folder: str) -> list[str]:

@@ -1,0 +1,271 @@
+"""Editing and animating a reconstruction from its ``params.json``.
+
+* :func:`edit_params` changes a :class:`~clothwild.io.params.ReconParams`: gender, shape
+  values (Anny phenotypes by name), the whole pose or single bones, a garment's codes or
+  semantic controls (a partial change keeps the rest of the garment: its code is mapped
+  back to parameters, the given ones replaced, and mapped forward again), garments
+  swapped in from another reconstruction, added (mean garment) or removed.
+  ``clothwild edit params.json -o OUT/ ...`` writes the edited reconstruction and its
+  ``params.json``.
+* :func:`animate` poses one reconstruction through a motion: the garments are decoded
+  once, and every frame re-poses body and garments with the body's skinning (the
+  garments follow their body vertices), written as an animated, rigged ``motion.glb``
+  (one glTF animation; plays in Blender and the viewer) and optionally one OBJ set per
+  frame. A motion file is JSON: ``{"fps": 30, "frames": [pose, ...]}`` where a pose is
+  the backend's full axis-angle vector, or ``{"bones": {name: [ax, ay, az], ...}}``
+  (local axis-angle of the named bones relative to the reconstruction's own pose).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from clothwild.io.params import GarmentParams, ReconParams, load_params, zero_garment
+from clothwild.names import check_garment
+
+__all__ = ["Edit", "Motion", "animate", "edit_params", "load_motion"]
+
+
+@dataclass(frozen=True)
+class Edit:
+    """What to change (empty fields change nothing).
+
+    Attributes:
+        gender: New gender.
+        shape: Shape values by name (Anny: ``age``, ``muscle``, ``weight``, ``height``,
+            ``proportions``; SMPL: ``beta0`` .. ``beta9``).
+        pose: A full pose vector.
+        bones: Bone name -> local axis-angle ``(3,)`` replacing that bone's rotation.
+        controls: Garment -> semantic control values (clothwild's cloth model).
+        codes: Garment -> ``(z_cut, z_style)``.
+        swap: Garment -> the reconstruction to take it from.
+        add: Garments to add as mean garments.
+        remove: Garments to take off.
+    """
+
+    gender: str | None = None
+    shape: Mapping[str, float] = field(default_factory=dict)
+    pose: Sequence[float] | None = None
+    bones: Mapping[str, Sequence[float]] = field(default_factory=dict)
+    controls: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
+    codes: Mapping[str, tuple[Sequence[float], Sequence[float]]] = field(default_factory=dict)
+    swap: Mapping[str, ReconParams] = field(default_factory=dict)
+    add: tuple[str, ...] = ()
+    remove: tuple[str, ...] = ()
+
+
+def _shape_names(backend: str) -> tuple[str, ...]:
+    if backend == "anny":
+        from clothwild.body.anny import ANNY_SHAPE_NAMES
+
+        return ANNY_SHAPE_NAMES
+    return tuple(f"beta{i}" for i in range(10))
+
+
+def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> ReconParams:
+    """Apply an :class:`Edit` (see the module docstring).
+
+    Args:
+        params: The reconstruction's parameters.
+        edit: The changes.
+        body_model: The backend's model (needed for ``bones``; loaded if ``None``).
+
+    Returns:
+        New parameters.
+
+    Raises:
+        ValueError: For unknown names, wrong lengths or controls without clothwild's
+            cloth model.
+    """
+    body = params.body
+    if edit.gender is not None:
+        body = replace(body, gender=edit.gender)
+    if edit.shape:
+        names = _shape_names(body.backend)
+        unknown = sorted(set(edit.shape) - set(names))
+        if unknown:
+            raise ValueError(f"unknown shape value(s) {unknown}; expected some of {names}")
+        if body.backend == "anny":
+            from clothwild.body.anny import ANNY_SHAPE_DEFAULTS
+
+            values = list(body.betas) + list(ANNY_SHAPE_DEFAULTS[len(body.betas):])
+        else:
+            values = list(body.betas) + [0.0] * (10 - len(body.betas))
+        for k, v in edit.shape.items():
+            values[names.index(k)] = float(v)
+        body = replace(body, betas=tuple(values))
+    if edit.pose is not None:
+        body = replace(body, pose=tuple(float(v) for v in edit.pose))
+    if edit.bones:
+        from clothwild.api import load_body_model
+
+        model = body_model or load_body_model(body.backend)
+        pose = list(body.pose) if body.pose is not None else [0.0] * model.pose_size
+        names = list(model.joint_names)
+        for bone, aa in edit.bones.items():
+            if bone not in names:
+                raise ValueError(f"unknown bone {bone!r} of the {model.name} body")
+            if len(aa) != 3:
+                raise ValueError(f"bone {bone!r}: expected 3 axis-angle values, got {len(aa)}")
+            j = names.index(bone)
+            pose[3 * j:3 * j + 3] = [float(x) for x in aa]
+        body = replace(body, pose=tuple(pose))
+    garments: dict[str, GarmentParams] = dict(params.garments)
+    for g in edit.remove:
+        garments.pop(check_garment(g), None)
+    for g in edit.add:
+        garments.setdefault(check_garment(g), zero_garment(g))
+    for g, other in edit.swap.items():
+        g = check_garment(g)
+        if g not in other.garments:
+            raise ValueError(f"the other reconstruction has no {g}")
+        garments[g] = other.garments[g]
+    for g, (z_cut, z_style) in edit.codes.items():
+        g = check_garment(g)
+        garments[g] = GarmentParams(True, tuple(map(float, z_cut)), tuple(map(float, z_style)))
+    if edit.controls:
+        from clothwild.cloth.trained import TrainedClothAssets
+
+        assets = TrainedClothAssets()
+        for g, values in edit.controls.items():
+            g = check_garment(g)
+            controls = assets.controls(g)
+            current = garments.get(g)
+            if current is None:
+                base: dict[str, float] = {}
+            elif current.controls is not None:
+                base = dict(current.controls)
+            else:  # a code: back to parameters, then the requested ones replaced
+                code = torch.tensor([*current.z_cut, *current.z_style], dtype=torch.float32)
+                base = {k: min(max(v, 0.0), 1.0) for k, v in controls.params(code).items()}
+            garments[g] = GarmentParams(True, (0.0,) * controls.n_cut,
+                                        (0.0,) * (len(controls.mu) - controls.n_cut),
+                                        {**base, **{k: float(v) for k, v in values.items()}})
+            controls.code(garments[g].controls)  # validates names and ranges now
+    return ReconParams(body, garments)
+
+
+# ----------------------------------------------------------------------------- motion
+
+
+@dataclass
+class Motion:
+    """A pose sequence.
+
+    Attributes:
+        fps: Frames per second.
+        frames: ``F`` full pose vectors (the backend's axis-angle, ``3 J`` values).
+    """
+
+    fps: float
+    frames: list[list[float]]
+
+
+def load_motion(path: str | os.PathLike[str], params: ReconParams, model: Any) -> Motion:
+    """Read a motion JSON (see the module docstring) for a reconstruction.
+
+    Raises:
+        FileNotFoundError: If the file is missing.
+        ValueError: If it is malformed (the message names the frame and what was
+            expected).
+    """
+    from clothwild.data.files import read_json
+
+    doc = read_json(path, "motion JSON ({'fps': ..., 'frames': [...]})")
+    if not isinstance(doc, dict) or not isinstance(doc.get("frames"), list) or not doc["frames"]:
+        raise ValueError(f"{path}: expected an object with a non-empty 'frames' list")
+    fps = float(doc.get("fps", 30.0))
+    if not fps > 0:
+        raise ValueError(f"{path}: fps must be > 0, got {fps}")
+    base = list(params.body.pose) if params.body.pose is not None else [0.0] * model.pose_size
+    names = list(model.joint_names)
+    frames = []
+    for i, fr in enumerate(doc["frames"]):
+        if isinstance(fr, dict) and isinstance(fr.get("bones"), dict):
+            pose = list(base)
+            for bone, aa in fr["bones"].items():
+                if bone not in names or not isinstance(aa, list) or len(aa) != 3:
+                    raise ValueError(f"{path}: frames[{i}].bones.{bone}: expected a bone of "
+                                     f"the {model.name} body and 3 numbers")
+                j = names.index(bone)
+                pose[3 * j:3 * j + 3] = [float(x) for x in aa]
+        elif isinstance(fr, list) and len(fr) == model.pose_size:
+            pose = [float(x) for x in fr]
+        else:
+            raise ValueError(f"{path}: frames[{i}]: expected {model.pose_size} numbers or "
+                             "{'bones': {...}}")
+        if not np.isfinite(pose).all():
+            raise ValueError(f"{path}: frames[{i}]: not finite")
+        frames.append(pose)
+    return Motion(fps, frames)
+
+
+def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str | os.PathLike,
+            out: str | os.PathLike[str] | None = None, *, frames_obj: bool = False,
+            **options: Any) -> dict[str, bytes]:
+    """Animate a reconstruction through a motion (see the module docstring).
+
+    Args:
+        params: The reconstruction's parameters (or its ``params.json``).
+        motion: A :class:`Motion` or a motion JSON path.
+        out: Folder to write ``motion.glb`` (and ``frames/NNNN/*.obj``) into.
+        frames_obj: Also make one OBJ set per frame.
+        **options: Passed to :func:`clothwild.api.reconstruct_from_params` (``cloth_model``,
+            ``smpl_dir``, ``config``, ...).
+
+    Returns:
+        The files, name -> bytes.
+    """
+    from clothwild.api import load_body_model, reconstruct_from_params
+    from clothwild.body.model import BodyShape
+    from clothwild.io.export import MESH_COLORS, obj_bytes, write_outputs
+    from clothwild.io.gltf import rigged_glb_bytes
+
+    p = params if isinstance(params, ReconParams) else load_params(params)
+    model = load_body_model(p.body.backend, p.body.gender, options.get("smpl_dir"))
+    m = motion if isinstance(motion, Motion) else load_motion(motion, p, model)
+    recon = reconstruct_from_params(p, **options)
+    rest = model.rest(BodyShape(p.body.gender, p.body.betas))
+    trans = torch.tensor([p.body.translation], dtype=torch.float32)
+    poses = torch.tensor(m.frames, dtype=torch.float32)
+    rot = model.rotations_from_pose(poses)
+    outs = model.forward(rest, rot, trans.expand(len(m.frames), 3))
+    world = (outs.transforms.double() @ rest.frames.double()).numpy()
+    rig = recon.rig
+    w = rig.weights
+    meshes = {"body": (*recon.body, w)}
+    meshes.update({g: (*r.posed, w[r.body_vertex]) for g, r in recon.garments.items()
+                   if len(r.posed[1])})
+    files = {"motion.glb": rigged_glb_bytes(
+        meshes, rig.world, rig.parents, rig.joint_names, MESH_COLORS,
+        up="y-down" if p.body.camera is not None else "y-up",
+        animation=(np.arange(len(m.frames)) / m.fps, world))}
+    if frames_obj:
+        VT = outs.vertex_transforms.double()  # (F, V, 4, 4) rest -> frame
+        # rest -> the reconstruction's own pose, blended per body vertex
+        T_recon = rig.world @ np.linalg.inv(rest.frames.double().numpy())
+        for i in range(len(m.frames)):
+            files[f"frames/{i:04d}/body.obj"] = obj_bytes(outs.verts[i].double().numpy(),
+                                                          recon.body[1])
+            for g, r in recon.garments.items():
+                if not len(r.posed[1]):
+                    continue
+                # a garment vertex moves as its body vertex does, from the recon's pose
+                bv = r.body_vertex
+                own = np.einsum("nj,jab->nab", w[bv], T_recon)
+                M = VT[i, torch.as_tensor(bv)].numpy() @ np.linalg.inv(own)
+                v = np.einsum("nab,nb->na", M[:, :3, :3], r.posed[0]) + M[:, :3, 3]
+                files[f"frames/{i:04d}/{g}.obj"] = obj_bytes(v, r.posed[1])
+    files["motion.json"] = (json.dumps({"fps": m.fps, "frames": len(m.frames)}) + "\n"
+                            ).encode()
+    if out is not None:
+        write_outputs(Path(out), files)
+    return files

@@ -1,0 +1,118 @@
+"""Editing a reconstruction's parameters, and animating it through a motion."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from clothwild.edit import Edit, Motion, animate, edit_params, load_motion
+from clothwild.io.params import load_params
+from clothwild.recon.pipeline import ReconConfig
+
+DEMO = Path(__file__).parent.parent / "examples" / "demo_params.json"
+FAST = ReconConfig(resolution=32)
+
+
+def test_edit_fields(anny_body):
+    p = load_params(DEMO)
+    e = edit_params(p, Edit(gender="male", shape={"height": 0.7},
+                            bones={"lowerarm01.L": [0.0, 0.0, 1.0]},
+                            remove=("shoes",), add=("coat",)), anny_body)
+    assert e.body.gender == "male" and e.body.betas[3] == 0.7
+    j = list(anny_body.joint_names).index("lowerarm01.L")
+    assert list(e.body.pose[3 * j:3 * j + 3]) == [0.0, 0.0, 1.0]
+    assert "shoes" not in e.garments and e.garments["coat"].z_cut == (0.0,) * 6
+    assert p.body.gender == "female"  # the input is not changed
+    with pytest.raises(ValueError, match="unknown shape"):
+        edit_params(p, Edit(shape={"girth": 1.0}))
+    with pytest.raises(ValueError, match="unknown bone"):
+        edit_params(p, Edit(bones={"tail": [0, 0, 0]}), anny_body)
+
+
+def test_partial_controls_keep_the_rest_of_the_garment():
+    from clothwild.cloth.trained import TrainedClothAssets
+
+    controls = TrainedClothAssets().controls("uppercloth")
+    code = controls.code(sleeve_length=0.2, hem=0.8)
+    p = load_params(DEMO)
+    from clothwild.io.params import GarmentParams, ReconParams
+
+    n = controls.n_cut
+    p = ReconParams(p.body, {"uppercloth": GarmentParams(
+        True, tuple(code[:n].tolist()), tuple(code[n:].tolist()))})
+    e = edit_params(p, Edit(controls={"uppercloth": {"sleeve_length": 0.9}}))
+    got = e.garments["uppercloth"].controls
+    assert got["sleeve_length"] == 0.9
+    assert got["hem"] == pytest.approx(0.8, abs=0.15)  # read back from the code
+    with pytest.raises(ValueError):
+        edit_params(p, Edit(controls={"uppercloth": {"sleeve_length": 1.5}}))
+
+
+def test_cli_edit_and_swap(tmp_path, capsys):
+    from clothwild.cli import main
+
+    other = tmp_path / "other.json"
+    doc = json.loads(DEMO.read_text())
+    doc["garments"] = {"skirts": {"exists": True, "controls": {"length": 0.6}}}
+    other.write_text(json.dumps(doc))
+    out = tmp_path / "edited"
+    code = main(["edit", str(DEMO), "-o", str(out), "--swap", f"skirts={other}",
+                 "--remove", "pants", "--control", "uppercloth.sleeve_length=0.8",
+                 "--shape", "weight=0.7", "--resolution", "32"])
+    assert code == 0, capsys.readouterr().err
+    new = json.loads((out / "params.json").read_text())
+    assert "pants" not in new["garments"] and new["garments"]["skirts"]["controls"] == {
+        "length": 0.6}
+    assert (out / "skirts.obj").is_file() and not (out / "pants.obj").exists()
+    assert main(["edit", str(DEMO), "-o", str(tmp_path / "bad"), "--shape", "weight"]) == 2
+    assert "KEY=VALUE" in capsys.readouterr().err and not (tmp_path / "bad").exists()
+
+
+def test_animate_moves_body_and_garments_together(tmp_path, anny_body):
+    p = load_params(DEMO)
+    j = list(anny_body.joint_names).index("upperarm01.L")
+    frames = []
+    for a in (0.0, 0.6):
+        pose = list(p.body.pose)
+        pose[3 * j + 2] += a
+        frames.append(pose)
+    files = animate(p, Motion(10.0, frames), tmp_path, frames_obj=True, config=FAST)
+    assert json.loads(files["motion.json"]) == {"fps": 10.0, "frames": 2}
+    import trimesh
+
+    def load(name):
+        return np.asarray(trimesh.load(tmp_path / name, process=False).vertices)
+
+    b0, b1 = load("frames/0000/body.obj"), load("frames/0001/body.obj")
+    u0, u1 = load("frames/0000/uppercloth.obj"), load("frames/0001/uppercloth.obj")
+    # frame 0 is the reconstruction's own pose; in frame 1 the left arm moved, so did
+    # the sleeve, while the right side stayed
+    recon_body = load("frames/0000/body.obj")
+    assert np.allclose(b0, recon_body)
+    moved_b = np.linalg.norm(b1 - b0, axis=1)
+    moved_u = np.linalg.norm(u1 - u0, axis=1)
+    assert moved_b.max() > 0.1 and moved_u.max() > 0.1
+    right = b0[:, 0] < -0.25
+    assert moved_b[right].max() < 1e-6
+    glb = files["motion.glb"]
+    n = int.from_bytes(glb[12:16], "little")
+    gltf = json.loads(glb[20:20 + n])
+    assert len(gltf["animations"][0]["channels"]) == 2 * anny_body.num_joints
+
+
+def test_motion_file_errors(tmp_path, anny_body):
+    p = load_params(DEMO)
+    bad = tmp_path / "m.json"
+    bad.write_text(json.dumps({"fps": 30, "frames": [[0.0, 1.0]]}))
+    with pytest.raises(ValueError, match=r"frames\[0\]"):
+        load_motion(bad, p, anny_body)
+    bad.write_text(json.dumps({"frames": [{"bones": {"upperarm01.L": [0, 0, 0.5]}}]}))
+    m = load_motion(bad, p, anny_body)
+    j = list(anny_body.joint_names).index("upperarm01.L")
+    assert m.frames[0][3 * j + 2] == 0.5 and m.fps == 30.0
+    bad.write_text("[]")
+    with pytest.raises(ValueError, match="frames"):
+        load_motion(bad, p, anny_body)
