@@ -66,7 +66,7 @@ def test_reconstruct_a_photo(pipeline, tmp_path, anny_body):
     assert r.fit.reprojection_px < 60
     paths = {p.name for p in r.save(tmp_path)}
     assert paths == {"body.obj", "uppercloth.obj", "pants.obj", "scene.glb", "params.json",
-                     "preview.png"}
+                     "viewer.html", "preview.png"}
     glb = (tmp_path / "scene.glb").read_bytes()
     n = int.from_bytes(glb[12:16], "little")
     gltf = json.loads(glb[20:20 + n])
