@@ -84,3 +84,31 @@ def test_landmark_box():
     xy[6] = [500, 500]  # invisible: ignored
     box = PoseLandmarks(xy, vis, np.zeros((33, 3)), None, (200, 100)).box()
     assert box.tolist() == [10.0, 20.0, 41.0, 61.0]
+
+
+def test_fit_works_for_the_smpl_backend(smpl_body):
+    from clothwild.bodynet.fit import SMPL_FIT_BONES
+
+    keys = keypoint_model(smpl_body)  # a fake SMPL of 300 vertices: joints only
+    assert len(keys.mp_index) == 12
+    rng = np.random.default_rng(2)
+    rot = smpl_body.identity_rotations(1)
+    from clothwild.body.model import SMPL_JOINT_NAMES
+
+    for b in SMPL_FIT_BONES:
+        aa = torch.as_tensor(rng.normal(0, 0.15, 3), dtype=torch.float32)
+        rot[0, SMPL_JOINT_NAMES.index(b)] = lbs.axis_angle_to_matrix(aa)
+    rot[0, 0] = FACING_CAMERA @ rot[0, 0]
+    out = smpl_body.forward(smpl_body.rest(BodyShape("neutral")), rot,
+                            torch.tensor([[0.0, 0.1, 3.0]]))
+    k3 = keys(out.verts[:, torch.as_tensor(keys.vertex_index)], out.joints)[0]
+    f = 1.2 * 640
+    xy = project(k3, (f, f), (319.5, 239.5)).numpy()
+    mp = keys.mp_index.tolist()
+    full_xy, full_w, vis = np.zeros((33, 2)), np.zeros((33, 3)), np.zeros(33)
+    full_xy[mp], vis[mp] = xy, 1.0
+    full_w[mp] = (k3 - 0.5 * (k3[mp.index(23)] + k3[mp.index(24)])).numpy()
+    fit = fit_body(smpl_body, PoseLandmarks(full_xy, vis, full_w, None, (640, 480)),
+                   BodyShape("neutral"))
+    assert fit.reprojection_px < 5.0
+    assert fit.shape == BodyShape("neutral")  # SMPL keeps its mean shape
