@@ -1,0 +1,59 @@
+"""Shipping ClothNet weights: model folder, card, checksums; tampered files are refused."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from clothwild.errors import AssetError
+from clothwild.net.model_card import ship_clothnet
+from clothwild.net.shipped import SHIPPED_CLOTHNET_DIR, load_default_clothnet
+from clothwild.train.loop import ClothNetTrainConfig, DataSource, train_clothnet
+
+
+@pytest.fixture(scope="module")
+def shipped(tiny_synth, tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("ship")
+    cfg = ClothNetTrainConfig(data=(DataSource("synthetic", str(tiny_synth), "val"),),
+                              batch_size=2, max_steps=1, threads=1, log_every=1)
+    train_clothnet(cfg, tmp / "run", progress=False)
+    scores = {"existence_acc": 0.9, "gender_acc": 0.8, "bcc": 0.7, "people": 3,
+              "bcc_per_category": {"upper": 0.7, "lower": 0.6, "non_cloth": 0.8},
+              "existence_per_garment": {"uppercloth": 1.0}}
+    (tmp / "eval.txt").write_text("some output\n" + json.dumps(scores) + "\n")
+    return ship_clothnet(tmp / "run", tmp / "eval.txt", tmp / "model", notes="a test")
+
+
+def test_ship_writes_a_loadable_folder(shipped):
+    names = {p.name for p in shipped.iterdir()}
+    assert names == {"clothnet.pt", "config.json", "train_log.csv", "eval.json",
+                     "MODEL_CARD.md", "checksums.json"}
+    card = (shipped / "MODEL_CARD.md").read_text()
+    assert "| BCC | 0.700 | 0.846 |" in card and "a test" in card
+    net = load_default_clothnet(shipped)
+    assert net.config.backbone == "efficientnet_lite0" and not net.training
+
+
+def test_tampered_weights_are_refused(shipped, tmp_path):
+    import shutil
+
+    copy = tmp_path / "m"
+    shutil.copytree(shipped, copy)
+    data = bytearray((copy / "clothnet.pt").read_bytes())
+    data[-100] ^= 0xFF
+    (copy / "clothnet.pt").write_bytes(bytes(data))
+    with pytest.raises(AssetError, match="checksum mismatch"):
+        load_default_clothnet(copy)
+    (copy / "clothnet.pt").unlink()
+    with pytest.raises(AssetError, match="no ClothNet weights"):
+        load_default_clothnet(copy)
+
+
+def test_the_shipped_weights_load_when_present():
+    if not (SHIPPED_CLOTHNET_DIR / "clothnet.pt").is_file():
+        pytest.skip("no ClothNet weights shipped in this checkout")
+    net = load_default_clothnet()
+    assert net.config.backbone == "efficientnet_lite0"
+    size = (SHIPPED_CLOTHNET_DIR / "clothnet.pt").stat().st_size
+    assert size < 25e6
