@@ -30,6 +30,9 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="person box in pixels (repeatable; default: the main person)")
     ph.add_argument("--detections", default=None,
                     help="a COCO-style detections JSON (a list of objects with 'bbox')")
+    ph.add_argument("--pose2pose", default=None,
+                    help="the release's Pose2Pose result JSON as the body (SMPL backend; "
+                         "needs --bbox, the box it was made for)")
     ph.add_argument("--clothnet", default=None,
                     help="ClothNet weights (default: the shipped ones)")
     ph.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
@@ -327,8 +330,10 @@ def _run_photo(args: argparse.Namespace) -> int:
               f"failed; summary in {Path(args.out) / 'summary.json'}")
         return 1 if c["failed"] else 0
     try:
+        if args.pose2pose and len(boxes) != 1:
+            raise ValueError("--pose2pose needs exactly one --bbox (the box it was made for)")
         results = ([pipe.reconstruct(image)] if not boxes
-                   else [pipe.reconstruct(image, b) for b in boxes])
+                   else [pipe.reconstruct(image, b, pose2pose=args.pose2pose) for b in boxes])
         from clothwild.io.export import write_outputs
 
         out = Path(args.out)

@@ -307,13 +307,20 @@ class Pipeline:
             self._pose = None
 
     # ------------------------------------------------------------------ running
-    def reconstruct(self, image: ImageSource, bbox: Any = None) -> PhotoReconstruction:
+    def reconstruct(self, image: ImageSource, bbox: Any = None,
+                    pose2pose: str | os.PathLike[str] | dict | None = None
+                    ) -> PhotoReconstruction:
         """Reconstruct the main person of ``image`` (or the person in ``bbox``).
 
         Args:
             image: A path, encoded bytes or an RGB / grey / RGBA array
                 (:func:`clothwild.io.image.load_image`).
             bbox: Optional ``x, y, w, h`` in pixels (a sequence or ``"x,y,w,h"``).
+            pose2pose: Optional body source replacing BodyNet: the release's Pose2Pose
+                result (a JSON path or the parsed document) for this person, SMPL
+                backend; its camera is the release's crop camera (focal 5000, principal
+                point (96, 128) in the 192x256 crop of the person box), mapped to the
+                photo through the crop. Needs ``bbox`` (the box Pose2Pose ran on).
 
         Returns:
             :class:`PhotoReconstruction`.
@@ -337,7 +344,26 @@ class Pipeline:
                 raise ValueError(f"bbox {box.tolist()}: expected x, y, w, h with w, h > 0")
             if box[0] >= w or box[1] >= h or box[0] + box[2] <= 0 or box[1] + box[3] <= 0:
                 raise ValueError(f"bbox {box.tolist()} lies outside the {w}x{h} image")
-        result = self._person(rgb, box, timer)
+        body_source = None
+        if pose2pose is not None:
+            from clothwild.io.params import parse_pose2pose
+
+            if box is None:
+                raise ValueError("a Pose2Pose body needs the person box it was made for "
+                                 "(bbox=...)")
+            if self.body_model.name != "smpl":
+                raise ValueError("a Pose2Pose body needs the SMPL backend (body_model='smpl')")
+            if isinstance(pose2pose, dict):
+                doc, src = pose2pose, "<pose2pose>"
+            else:
+                from clothwild.data.files import read_json
+
+                doc = read_json(pose2pose, "Pose2Pose result JSON")
+                src = str(pose2pose)
+            if not isinstance(doc, dict):
+                raise ValueError(f"{src}: expected a Pose2Pose result object")
+            body_source = parse_pose2pose(doc, src)
+        result = self._person(rgb, box, timer, body_source)
         result.timings["total"] = time.perf_counter() - t0
         return result
 
@@ -348,18 +374,20 @@ class Pipeline:
             boxes = [d["bbox"] for d in boxes]
         return [self.reconstruct(image, b) for b in np.asarray(boxes, dtype=np.float64)]
 
-    def _person(self, rgb: np.ndarray, box: np.ndarray | None, timer: _Timer
-                ) -> PhotoReconstruction:
+    def _person(self, rgb: np.ndarray, box: np.ndarray | None, timer: _Timer,
+                body_source: Any = None) -> PhotoReconstruction:
         import trimesh
 
         from clothwild.data.crop import crop_person, process_box
 
         h, w = rgb.shape[:2]
-        with timer("detection"):
-            lm = self.pose_estimator.detect(rgb, box)
-        if lm is None:
-            where = "in the image" if box is None else f"in the box {box.tolist()}"
-            raise NoPersonError(f"no person found {where}")
+        lm = None
+        if body_source is None:
+            with timer("detection"):
+                lm = self.pose_estimator.detect(rgb, box)
+            if lm is None:
+                where = "in the image" if box is None else f"in the box {box.tolist()}"
+                raise NoPersonError(f"no person found {where}")
         person_box = lm.box() if box is None else box
         crop_box = process_box(person_box, (w, h))
         if crop_box is None:
@@ -373,16 +401,20 @@ class Pipeline:
         existence = dict(zip(GARMENTS, (float(s) for s in scores), strict=True))
         gender = ("male", "female")[int(out.gender_logits[0].argmax())]
         model = self.body_model
-        shape = BodyShape(gender if model.name == "anny" else "neutral")
-        with timer("bodynet"):
-            fit = fit_body(model, lm, shape, self.config.fit)
+        if body_source is not None:
+            fit = _pose2pose_fit(model, body_source, crop.crop_to_image)
+        else:
+            shape = BodyShape(gender if model.name == "anny" else "neutral")
+            with timer("bodynet"):
+                fit = fit_body(model, lm, shape, self.config.fit)
         present: dict[Garment, tuple[torch.Tensor, torch.Tensor]] = {
             g: (out.z_cut[g][0], out.z_style[g][0]) for g in GARMENTS
             if existence[g] > self.config.existence_threshold}
         recon = reconstruct(model, fit.shape, fit.rotations, present, self.cloth_assets,
                             fit.translation, self.config.recon)
+        # the body model's own work (shaping, canonical and target poses) counts as posing
         stage = {"decode": "decoding", "marching_cubes": "marching_cubes",
-                 "smoothing": "smoothing", "posing": "posing", "body": "bodynet"}
+                 "smoothing": "smoothing", "posing": "posing", "body": "posing"}
         for k, v in recon.timings.items():
             if k != "total":
                 timer.t[stage.get(k, k)] = timer.t.get(stage.get(k, k), 0.0) + v
@@ -405,6 +437,24 @@ class Pipeline:
         return PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
                                    np.asarray(person_box, dtype=np.float64), fit, colors,
                                    rgb, lm, recon.rig, body_vertex)
+
+
+def _pose2pose_fit(model: Any, body: Any, crop_to_image: np.ndarray) -> BodyFit:
+    """A :class:`BodyFit` from a Pose2Pose body (crop camera mapped to the photo)."""
+    if body.camera is None:
+        raise ValueError("the Pose2Pose result has no cam_param")
+    if len(body.pose) != model.pose_size:
+        raise ValueError(f"the Pose2Pose pose has {len(body.pose)} values; the {model.name} "
+                         f"body expects {model.pose_size}")
+    a = np.asarray(crop_to_image, np.float64)
+    s = float(np.sqrt(abs(np.linalg.det(a[:, :2]))))  # the crop is a similarity of the box
+    fx, fy = (float(f) * s for f in body.camera.focal)
+    cx, cy = (a @ np.array([*body.camera.princpt, 1.0])).tolist()
+    shape = BodyShape(body.gender, tuple(body.betas))
+    rot = model.rotations_from_pose(torch.tensor([body.pose], dtype=torch.float32))
+    trans = torch.tensor([body.translation], dtype=torch.float32)
+    return BodyFit(shape, rot, trans, (fx, fy), (cx, cy), np.full((33, 2), np.nan),
+                   float("nan"), 0.0)
 
 
 def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: BodyFit,

@@ -156,3 +156,29 @@ def test_bench_reconstruct_times_every_stage(fixed_clothnet):
     assert (r["people"], r["failures"]) == (1, 0) and len(lines) == 1
     assert r["median_s_per_person"] >= r["median_s_without_export"] > 0
     assert all(r["stages"][k] > 0 for k in ("bodynet", "clothnet", "decoding", "export"))
+
+
+def test_pose2pose_body_source(fixed_clothnet, release_dirs, tmp_path):
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    pipe = Pipeline(body_model="smpl", smpl_dir=str(release_dirs / "smpl"),
+                    smplicit_dir=str(release_dirs / "smplicit"), clothnet=str(fixed_clothnet),
+                    recon=ReconConfig(resolution=32))
+    box = (100.0, 50.0, 300.0, 400.0)
+    r = pipe.reconstruct(data.astronaut(), bbox=box, pose2pose=release_dirs / "p2p.json")
+    assert "detection" not in r.timings and "bodynet" not in r.timings
+    assert r.params["body"]["backend"] == "smpl"
+    assert np.allclose(r.params["body"]["translation"], [0.0, 0.0, 2.0])
+    # the crop camera (focal 5000, centre (96, 128) of the 192x256 crop) in photo pixels:
+    # the processed box is 400 / 256 * 1.25 pixels per crop pixel, centred on the box
+    from clothwild.data.crop import process_box
+
+    x, y, w, h = process_box(np.asarray(box), (512, 512))  # the release's box: ~375x500
+    assert r.fit.focal[0] == pytest.approx(5000 * h / 256)
+    assert r.fit.principal == pytest.approx((x + w / 2, y + h / 2), abs=1.0)
+    with pytest.raises(ValueError, match="bbox"):
+        pipe.reconstruct(data.astronaut(), pose2pose=release_dirs / "p2p.json")
+    anny = Pipeline(clothnet=str(fixed_clothnet))
+    with pytest.raises(ValueError, match="SMPL"):
+        anny.reconstruct(data.astronaut(), bbox=box, pose2pose=release_dirs / "p2p.json")
