@@ -184,7 +184,9 @@ def _build_parser() -> argparse.ArgumentParser:
 
     e = sub.add_parser("eval", help="evaluate a model (prints figures, ends with one JSON "
                        "line)")
-    e.add_argument("what", choices=["clothnet"])
+    e.add_argument("what", choices=["clothnet", "reconstruct"],
+                   help="clothnet: existence, gender, BCC; reconstruct: aligned CD of the "
+                        "photo pipeline and its baselines (synthetic data)")
     e.add_argument("--data", required=True, metavar="[NAME:]DIR[:SPLIT]",
                    help="data set (default name synthetic, split test)")
     e.add_argument("--weights", default=None,
@@ -258,7 +260,33 @@ def _eval_source(text: str) -> tuple[str, str, str]:
     return name, parts[0], parts[1] if len(parts) == 2 else "test"
 
 
+def _run_eval_reconstruct(args: argparse.Namespace) -> int:
+    from clothwild.eval.reconstruct import evaluate_reconstruction
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    name, root, split = _eval_source(args.data)
+    if name != "synthetic":
+        raise ValueError("eval reconstruct needs 3D ground truth: a synthetic data folder")
+    pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution))
+    try:
+        result = evaluate_reconstruction(root, split, args.limit, pipe, progress=True)
+    finally:
+        pipe.close()
+    print(f"aligned Chamfer distance, synthetic {split} split, {result['people']} photos "
+          f"({result['failures']} failed):")
+    for m, r in result["methods"].items():
+        cd = "n/a" if r["cd_mm"] is None else f"{r['cd_mm']:.1f} mm"
+        sc = "n/a" if r["surface_cd_mm"] is None else f"{r['surface_cd_mm']:.1f} mm"
+        sp = "n/a" if r["s_per_image"] is None else f"{r['s_per_image']:.2f} s"
+        print(f"  {m:<14} CD {cd:>9}   surface CD {sc:>9}   {sp}/image")
+    print(json.dumps(result))
+    return 0
+
+
 def _run_eval(args: argparse.Namespace) -> int:
+    if args.what == "reconstruct":
+        return _run_eval_reconstruct(args)
     from clothwild.api import load_body_model, load_cloth_assets
     from clothwild.data import load_dataset
     from clothwild.eval.clothnet import evaluate_clothnet

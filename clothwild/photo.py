@@ -45,7 +45,8 @@ from clothwild.bodynet.landmarks import NoPersonError, PoseConfig, PoseLandmarks
 from clothwild.names import GARMENTS, Garment
 from clothwild.recon.pipeline import ReconConfig, reconstruct
 
-__all__ = ["PhotoReconstruction", "Pipeline", "PipelineConfig", "demo_image_path", "parse_bbox"]
+__all__ = ["PhotoReconstruction", "Pipeline", "PipelineConfig", "demo_image_path",
+           "fit_raster_camera", "parse_bbox"]
 
 logger = logging.getLogger(__name__)
 
@@ -209,9 +210,7 @@ class PhotoReconstruction:
         from PIL import Image
 
         photo = np.asarray(Image.fromarray(img).resize((pw, ph), Image.BILINEAR))
-        cam = Camera("pinhole", pw, ph, focal=self.fit.focal[0] * k,
-                     principal=((self.fit.principal[0] + 0.5) * k - 0.5,
-                                (self.fit.principal[1] + 0.5) * k - 0.5))
+        cam = fit_raster_camera(self.fit, pw, ph, k)
         verts = np.concatenate([m[0] for m in meshes])
         offsets = np.cumsum([0] + [len(m[0]) for m in meshes])
         faces = np.concatenate([m[1] + o for m, o in zip(meshes, offsets, strict=False)])
@@ -230,6 +229,15 @@ class PhotoReconstruction:
                  for az in (0, 90, 180)]
         return image_grid([photo, overlay, *tiles], cols=5,
                           labels=["photo", "overlay", "front", "side", "back"])
+
+
+def fit_raster_camera(fit: BodyFit, width: int, height: int, k: float = 1.0) -> Any:
+    """The fitted camera as a :class:`clothwild.render.raster.Camera` for a picture scaled
+    by ``k`` (the rasterizer puts pixel centres at ``+0.5``, the fit at integers)."""
+    from clothwild.render.raster import Camera
+
+    return Camera("pinhole", width, height, focal=fit.focal[0] * k,
+                  principal=((fit.principal[0] + 0.5) * k, (fit.principal[1] + 0.5) * k))
 
 
 def _rgb(colors: dict[str, tuple[int, int, int, int]], name: str) -> np.ndarray:
@@ -462,15 +470,13 @@ def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: Bod
     """Median photo colour of each mesh's visible pixels (meshes seen by the fitted camera)."""
     from PIL import Image
 
-    from clothwild.render.raster import Camera, rasterize
+    from clothwild.render.raster import rasterize
 
     h, w = rgb.shape[:2]
     k = min(1.0, max_side / max(h, w))
     ph, pw = max(1, round(h * k)), max(1, round(w * k))
     small = np.asarray(Image.fromarray(rgb).resize((pw, ph), Image.BILINEAR))
-    cam = Camera("pinhole", pw, ph, focal=fit.focal[0] * k,
-                 principal=((fit.principal[0] + 0.5) * k - 0.5,
-                            (fit.principal[1] + 0.5) * k - 0.5))
+    cam = fit_raster_camera(fit, pw, ph, k)
     names = ["body", *garments]
     parts = [body, *garments.values()]
     verts = np.concatenate([np.asarray(m.vertices) for m in parts])

@@ -1,0 +1,142 @@
+"""Chamfer distance with the paper's rasterisation-based alignment (Sec. 5.1; REFERENCE.md §5).
+
+A reconstruction and its ground truth live in different frames (the prediction's body
+is estimated, the ground truth is a registered scan), so ClothWild aligns them through
+the image before measuring:
+
+1. both clothed meshes (body and garments merged) are rasterised into the same image
+   (the person crop) with their own cameras: per pixel, the index of the visible face;
+2. every pixel covered by both gives a pair of face centroids (prediction, ground truth);
+   at least :data:`MIN_PAIRS` pairs are needed;
+3. a similarity transform (scale, rotation, translation; Umeyama's least squares) maps
+   the predicted centroids onto the ground-truth ones and is applied to the whole
+   prediction;
+4. CD is the mean of the two directed mean nearest-*vertex* distances, in millimetres.
+
+:func:`aligned_chamfer` also reports the same with point-to-*surface* distances
+(``surface_cd_mm``: each mesh's vertices to the other's triangles, exact), which does not
+depend on how finely each mesh is tessellated.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from clothwild.render.raster import Camera, rasterize
+
+__all__ = ["MIN_PAIRS", "ChamferResult", "aligned_chamfer", "merge_meshes", "similarity_fit"]
+
+#: Fewest pixel pairs for an alignment (the paper's threshold).
+MIN_PAIRS = 32
+
+Mesh = tuple[np.ndarray, np.ndarray]
+
+
+def merge_meshes(meshes: Sequence[Mesh]) -> Mesh:
+    """One mesh from several (faces re-indexed)."""
+    verts, faces, off = [], [], 0
+    for v, f in meshes:
+        v = np.asarray(v, np.float64).reshape(-1, 3)
+        f = np.asarray(f, np.int64).reshape(-1, 3)
+        verts.append(v)
+        faces.append(f + off)
+        off += len(v)
+    if not verts:
+        return np.zeros((0, 3)), np.zeros((0, 3), np.int64)
+    return np.concatenate(verts), np.concatenate(faces)
+
+
+def similarity_fit(src: np.ndarray, dst: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
+    """Least-squares ``s, R, t`` with ``dst ~ s R src + t`` (Umeyama 1991).
+
+    Args:
+        src, dst: ``(N, 3)`` corresponding points, ``N >= 3``.
+
+    Returns:
+        ``(s, R (3, 3) proper rotation, t (3,))``.
+    """
+    src, dst = np.asarray(src, np.float64), np.asarray(dst, np.float64)
+    mu_s, mu_d = src.mean(0), dst.mean(0)
+    a, b = src - mu_s, dst - mu_d
+    cov = b.T @ a / len(src)
+    U, S, Vt = np.linalg.svd(cov)
+    D = np.eye(3)
+    if np.linalg.det(U) * np.linalg.det(Vt) < 0:
+        D[2, 2] = -1.0
+    R = U @ D @ Vt
+    var = (a ** 2).sum() / len(src)
+    s = float(np.trace(np.diag(S) @ D) / var) if var > 0 else 1.0
+    return s, R, mu_d - s * R @ mu_s
+
+
+@dataclass
+class ChamferResult:
+    """Aligned Chamfer distances of one person.
+
+    Attributes:
+        cd_mm: Mean of the two directed mean nearest-vertex distances, mm.
+        surface_cd_mm: The same with point-to-surface distances, mm.
+        pairs: Pixel pairs the alignment used.
+        scale: Scale of the alignment.
+    """
+
+    cd_mm: float
+    surface_cd_mm: float
+    pairs: int
+    scale: float
+
+
+def _centroids(mesh: Mesh, camera: Camera) -> tuple[np.ndarray, np.ndarray]:
+    v, f = mesh
+    frags = rasterize(v, f, camera)
+    hit = frags.face >= 0
+    cent = v[f].mean(1)
+    out = np.full(frags.face.shape + (3,), np.nan)
+    out[hit] = cent[frags.face[hit]]
+    return out, hit
+
+
+def _surface_mean(points: np.ndarray, mesh: Mesh) -> float:
+    from clothwild.ops.mesh_distance import MeshDistance
+
+    d = MeshDistance(*mesh)(points)
+    return float(np.mean(d))
+
+
+def aligned_chamfer(pred: Mesh, pred_camera: Camera, gt: Mesh, gt_camera: Camera,
+                    min_pairs: int = MIN_PAIRS) -> ChamferResult | None:
+    """Align ``pred`` to ``gt`` through the image and measure (see the module docstring).
+
+    Args:
+        pred: Predicted clothed mesh ``(verts, faces)`` in metres, its camera's frame.
+        pred_camera: Camera the prediction is seen with.
+        gt: Ground-truth clothed mesh in metres.
+        gt_camera: The ground truth's camera (same image size as ``pred_camera``).
+        min_pairs: Fewest shared pixels.
+
+    Returns:
+        :class:`ChamferResult`, or ``None`` when fewer than ``min_pairs`` pixels are
+        covered by both.
+
+    Raises:
+        ValueError: If the two cameras' images differ in size.
+    """
+    if (pred_camera.width, pred_camera.height) != (gt_camera.width, gt_camera.height):
+        raise ValueError("the two cameras must render images of the same size")
+    pc, ph = _centroids(pred, pred_camera)
+    gc, gh = _centroids(gt, gt_camera)
+    both = ph & gh
+    n = int(both.sum())
+    if n < min_pairs:
+        return None
+    s, R, t = similarity_fit(pc[both], gc[both])
+    pv = s * pred[0] @ R.T + t
+    d1, _ = cKDTree(gt[0]).query(pv)
+    d2, _ = cKDTree(pv).query(gt[0])
+    cd = 1000.0 * 0.5 * (float(d1.mean()) + float(d2.mean()))
+    surf = 1000.0 * 0.5 * (_surface_mean(pv, gt) + _surface_mean(gt[0], (pv, pred[1])))
+    return ChamferResult(cd, surf, n, s)

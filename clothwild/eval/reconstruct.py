@@ -1,0 +1,137 @@
+"""``clothwild eval reconstruct``: aligned Chamfer distance on the synthetic benchmark.
+
+For the main person of each photo of a synthetic split (full 3D ground truth), the photo
+pipeline runs from the person's ground-truth box, and the aligned CD
+(:mod:`clothwild.eval.chamfer`) of the clothed result (body and garments merged) against
+the ground truth (the posed Anny body and the posed garment meshes the photo was
+rendered from; hair left out, as the reconstruction has none) is measured, in the photo
+with both cameras, for three methods that share the same body fit:
+
+* ``clothwild``: the garments ClothNet predicts, with its codes;
+* ``mean_garments``: the same garments with ``z = 0`` (the mean garment of each type);
+* ``body_only``: no garments.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from clothwild.eval.chamfer import aligned_chamfer, merge_meshes
+
+__all__ = ["METHODS", "evaluate_reconstruction", "synthetic_ground_truth"]
+
+METHODS = ("clothwild", "mean_garments", "body_only")
+
+
+def synthetic_ground_truth(root: Path, split: str, index: int, model: Any
+                           ) -> tuple[dict, tuple[np.ndarray, np.ndarray], Any]:
+    """``(gt doc, clothed mesh of the main person, its raster camera)`` of a sample."""
+    from clothwild.body.model import BodyShape
+    from clothwild.render.raster import Camera
+
+    stem = f"{index:08d}"
+    doc = json.loads((root / "gt" / split / f"{stem}.json").read_text())
+    person = doc["people"][0]
+    names = list(model.shape_names)
+    betas = tuple(float(person["betas"][n]) for n in names)
+    rest = model.rest(BodyShape(person["gender"], betas))
+    pose = torch.tensor(np.asarray(person["pose"]["axis_angle"]).reshape(1, -1),
+                        dtype=torch.float32)
+    out = model.forward(rest, model.rotations_from_pose(pose),
+                        torch.tensor([person["translation"]], dtype=torch.float32))
+    parts = [(out.verts[0].detach().double().numpy(), model.faces)]
+    meshes = np.load(root / doc["meshes"])
+    for g in person["garments"]:
+        for key in g["meshes"]:
+            parts.append((meshes[f"{key}_verts"], meshes[f"{key}_faces"]))
+    c = doc["camera"]
+    cam = Camera("pinhole", int(c["width"]), int(c["height"]), R=np.asarray(c["R"]),
+                 t=np.asarray(c["t"]), focal=float(c["focal"]),
+                 principal=np.asarray(c["principal"]) + 0.5)
+    return doc, merge_meshes(parts), cam
+
+
+def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | None = None,
+                            pipeline: Any = None, progress: bool = False) -> dict[str, Any]:
+    """Aligned CD of the methods on a synthetic split (see the module docstring).
+
+    Returns:
+        ``{"methods": {name: {"cd_mm", "surface_cd_mm", "people", "s_per_image"}},
+        "failures": int, "people": int}`` (medians over people; a person whose meshes
+        share fewer than 32 pixels counts as a failure of that method).
+    """
+    from clothwild.cloth.config import garment_config
+    from clothwild.photo import Pipeline, fit_raster_camera
+    from clothwild.recon.pipeline import reconstruct
+
+    root = Path(root)
+    pipe = pipeline or Pipeline()
+    images = sorted((root / "images" / split).glob("*.jpg"))
+    images += sorted((root / "images" / split).glob("*.png"))
+    if limit is not None:
+        images = images[:limit]
+    if not images:
+        raise FileNotFoundError(f"{root / 'images' / split}: no photos")
+    rows: dict[str, list[tuple[float, float]]] = {m: [] for m in METHODS}
+    seconds: dict[str, list[float]] = {m: [] for m in METHODS}
+    failures = 0
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(images), unit="photo", desc="eval reconstruct")
+    for path in images:
+        index = int(path.stem)
+        doc, gt, gt_cam = synthetic_ground_truth(root, split, index, pipe.body_model)
+        box = doc["people"][0]["box"]
+        if box is None:
+            failures += 1
+            continue
+        t0 = time.perf_counter()
+        try:
+            r = pipe.reconstruct(path, bbox=box)
+        except ValueError:
+            failures += 1
+            if bar is not None:
+                bar.update(1)
+            continue
+        t_full = time.perf_counter() - t0
+        cam = fit_raster_camera(r.fit, gt_cam.width, gt_cam.height)
+        body = (np.asarray(r.body.vertices), np.asarray(r.body.faces))
+        garments = [(np.asarray(m.vertices), np.asarray(m.faces)) for m in r.garments.values()]
+        t1 = time.perf_counter()
+        zero = {g: (torch.zeros(garment_config(g).n_z_cut),
+                    torch.zeros(garment_config(g).n_z_style)) for g in r.params["garments"]}
+        mean = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations, zero,
+                           pipe.cloth_assets, r.fit.translation, pipe.config.recon)
+        t_mean = time.perf_counter() - t1
+        preds = {"clothwild": merge_meshes([body, *garments]),
+                 "mean_garments": merge_meshes([body, *[g.posed for g in
+                                                        mean.garments.values()]]),
+                 "body_only": body}
+        cost = {"clothwild": t_full, "mean_garments": t_full - r.timings.get("decoding", 0)
+                + t_mean, "body_only": t_full - r.timings.get("decoding", 0)}
+        for m, pred in preds.items():
+            res = aligned_chamfer(pred, cam, gt, gt_cam)
+            if res is None:
+                continue
+            rows[m].append((res.cd_mm, res.surface_cd_mm))
+            seconds[m].append(cost[m])
+        if bar is not None:
+            bar.update(1)
+    if bar is not None:
+        bar.close()
+    methods = {}
+    for m in METHODS:
+        v = np.asarray(rows[m]) if rows[m] else np.zeros((0, 2))
+        methods[m] = {"cd_mm": float(np.median(v[:, 0])) if len(v) else None,
+                      "surface_cd_mm": float(np.median(v[:, 1])) if len(v) else None,
+                      "people": len(v),
+                      "s_per_image": float(np.median(seconds[m])) if seconds[m] else None}
+    return {"methods": methods, "failures": failures, "people": len(images)}

@@ -1,0 +1,90 @@
+"""The aligned Chamfer distance on constructed cases with known answers."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from clothwild.body.lbs import axis_angle_to_matrix
+from clothwild.eval.chamfer import aligned_chamfer, merge_meshes, similarity_fit
+from clothwild.render.raster import Camera
+
+
+def _rotation(aa) -> np.ndarray:
+    import torch
+
+    return axis_angle_to_matrix(torch.tensor(aa, dtype=torch.float64)).numpy()
+
+
+def test_similarity_fit_recovers_a_transform():
+    rng = np.random.default_rng(0)
+    src = rng.normal(size=(50, 3))
+    R = _rotation([0.3, -1.2, 0.5])
+    dst = 1.7 * src @ R.T + [0.1, -2.0, 3.0]
+    s, R2, t = similarity_fit(src, dst)
+    assert s == pytest.approx(1.7) and np.allclose(R2, R) and np.allclose(t, [0.1, -2, 3])
+    assert np.linalg.det(R2) == pytest.approx(1.0)
+
+
+def _person():
+    """A crude 'person': a tall box (torso) and a sphere (head), metres."""
+    torso = trimesh.creation.box((0.4, 0.9, 0.25))
+    head = trimesh.creation.icosphere(3, 0.12)
+    head.apply_translation([0, 0.6, 0])
+    return merge_meshes([(torso.vertices, torso.faces), (head.vertices, head.faces)])
+
+
+def test_the_same_body_in_another_frame_has_zero_distance():
+    gt = _person()
+    gt_cam = Camera("pinhole", 96, 128, focal=200.0, t=np.array([0.0, 0.0, 3.0]))
+    # the prediction: the same mesh scaled, turned and moved, seen by a camera that
+    # makes it project to the same pixels
+    s0, R0, t0 = 0.8, _rotation([0.2, 0.9, -0.1]), np.array([0.5, -0.3, 1.0])
+    pred = (s0 * gt[0] @ R0.T + t0, gt[1])
+    R_c = gt_cam.R @ R0.T
+    pred_cam = Camera("pinhole", 96, 128, R=R_c, focal=200.0,
+                      t=s0 * gt_cam.t - R_c @ t0)
+    r = aligned_chamfer(pred, pred_cam, gt, gt_cam)
+    assert r is not None and r.pairs > 1000
+    assert r.cd_mm == pytest.approx(0.0, abs=1e-6)
+    assert r.surface_cd_mm == pytest.approx(0.0, abs=1e-6)
+    assert r.scale == pytest.approx(1 / s0)
+
+
+def test_a_wider_prediction_costs_its_offset():
+    gt = _person()
+    cam = Camera("pinhole", 96, 128, focal=200.0, t=np.array([0.0, 0.0, 3.0]))
+    torso = trimesh.creation.box((0.44, 0.9, 0.25))  # 2 cm wider on each side
+    head = trimesh.creation.icosphere(3, 0.12)
+    head.apply_translation([0, 0.6, 0])
+    pred = merge_meshes([(torso.vertices, torso.faces), (head.vertices, head.faces)])
+    r = aligned_chamfer(pred, cam, gt, cam)
+    # the similarity shrinks the wider box a little, so the cost is at most the offset
+    assert 0.5 < r.surface_cd_mm < 20.0 and r.cd_mm > r.surface_cd_mm
+
+
+def test_too_few_shared_pixels():
+    gt = _person()
+    cam = Camera("pinhole", 96, 128, focal=200.0, t=np.array([0.0, 0.0, 3.0]))
+    away = Camera("pinhole", 96, 128, focal=200.0, t=np.array([5.0, 0.0, 3.0]))
+    assert aligned_chamfer(gt, away, gt, cam) is None
+    with pytest.raises(ValueError, match="same size"):
+        aligned_chamfer(gt, Camera("pinhole", 50, 50, focal=1.0), gt, cam)
+
+
+def test_synthetic_ground_truth_projects_onto_the_person(tiny_synth, anny_body):
+    from clothwild.data.parsing import read_parsing
+    from clothwild.eval.reconstruct import synthetic_ground_truth
+    from clothwild.render.raster import rasterize
+
+    doc, (v, f), cam = synthetic_ground_truth(tiny_synth, "val", 0, anny_body)
+    person = doc["people"][0]
+    frags = rasterize(v, f, cam)
+    parsing = read_parsing(tiny_synth / "parsing" / "val" / f"1_{person['ann_id']}.png")
+    mask = parsing > 0  # the person's own labelled pixels (hair aside: 2)
+    mesh = frags.face >= 0
+    hair = parsing == 2
+    inter = (mask & mesh & ~hair).sum()
+    union = ((mask & ~hair) | mesh).sum()
+    assert inter / union > 0.8, inter / union
