@@ -9,7 +9,10 @@ with both cameras, for three methods that share the same body fit:
 
 * ``clothwild``: the garments ClothNet predicts, with its codes;
 * ``mean_garments``: the same garments with ``z = 0`` (the mean garment of each type);
-* ``body_only``: no garments.
+* ``body_only``: no garments;
+* ``smplicit_fits``: codes fitted at test time to the ground-truth parsing with the
+  silhouette loss, 200 iterations (:mod:`clothwild.eval.fits`), for the garments the
+  parsing shows (the paper's "SMPLicit fits").
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ from clothwild.eval.chamfer import aligned_chamfer, merge_meshes
 
 __all__ = ["METHODS", "evaluate_reconstruction", "synthetic_ground_truth"]
 
-METHODS = ("clothwild", "mean_garments", "body_only")
+METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 
 
 def synthetic_ground_truth(root: Path, split: str, index: int, model: Any
@@ -58,7 +61,9 @@ def synthetic_ground_truth(root: Path, split: str, index: int, model: Any
 
 
 def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | None = None,
-                            pipeline: Any = None, progress: bool = False) -> dict[str, Any]:
+                            pipeline: Any = None, progress: bool = False,
+                            methods: tuple[str, ...] = METHODS, fits: Any = None
+                            ) -> dict[str, Any]:
     """Aligned CD of the methods on a synthetic split (see the module docstring).
 
     Returns:
@@ -115,9 +120,28 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                  "mean_garments": merge_meshes([body, *[g.posed for g in
                                                         mean.garments.values()]]),
                  "body_only": body}
-        cost = {"clothwild": t_full, "mean_garments": t_full - r.timings.get("decoding", 0)
-                + t_mean, "body_only": t_full - r.timings.get("decoding", 0)}
+        base = t_full - r.timings.get("decoding", 0)
+        cost = {"clothwild": t_full, "mean_garments": base + t_mean, "body_only": base}
+        if "smplicit_fits" in methods:
+            from clothwild.data.parsing import read_parsing
+            from clothwild.eval.fits import FitsConfig, fit_garment_codes, garments_in_parsing
+
+            person = doc["people"][0]
+            parsing = read_parsing(root / "parsing" / split /
+                                   f"{index + 1}_{person['ann_id']}.png")
+            model = pipe.body_model
+            posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
+            codes, t_fit = fit_garment_codes(model, pipe.cloth_assets, r.fit, posed,
+                                             garments_in_parsing(parsing), fits or FitsConfig())
+            t2 = time.perf_counter()
+            fitted = reconstruct(model, r.fit.shape, r.fit.rotations, codes,
+                                 pipe.cloth_assets, r.fit.translation, pipe.config.recon)
+            preds["smplicit_fits"] = merge_meshes(
+                [body, *[g.posed for g in fitted.garments.values()]])
+            cost["smplicit_fits"] = base + t_fit + time.perf_counter() - t2
         for m, pred in preds.items():
+            if m not in methods:
+                continue
             res = aligned_chamfer(pred, cam, gt, gt_cam)
             if res is None:
                 continue
@@ -127,11 +151,11 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             bar.update(1)
     if bar is not None:
         bar.close()
-    methods = {}
-    for m in METHODS:
+    summary = {}
+    for m in methods:
         v = np.asarray(rows[m]) if rows[m] else np.zeros((0, 2))
-        methods[m] = {"cd_mm": float(np.median(v[:, 0])) if len(v) else None,
+        summary[m] = {"cd_mm": float(np.median(v[:, 0])) if len(v) else None,
                       "surface_cd_mm": float(np.median(v[:, 1])) if len(v) else None,
                       "people": len(v),
                       "s_per_image": float(np.median(seconds[m])) if seconds[m] else None}
-    return {"methods": methods, "failures": failures, "people": len(images)}
+    return {"methods": summary, "failures": failures, "people": len(images)}

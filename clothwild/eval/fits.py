@@ -1,0 +1,128 @@
+"""The "SMPLicit fits" baseline (ClothWild, Table 2-3): latent codes fitted per image.
+
+Instead of regressing codes, SMPLicit fits them at test time to the person's cloth
+segmentation. Here, as in the paper's comparison, with the ground-truth parsing and the
+same body as the other methods:
+
+* the garments are those the parsing shows (LIP ids, :mod:`clothwild.data.labels`);
+* per garment, its ``21^3`` query grid around the canonical body
+  (:func:`clothwild.train.losses.garment_query_points`) is posed with the fitted body
+  (each point follows its nearest body vertex) and projected into the photo;
+* its code starts at ``z = 0`` and takes :attr:`FitsConfig.iterations` Adam steps (200 as
+  the release) on the silhouette loss (:func:`clothwild.train.losses.silhouette_loss`:
+  per pixel, the smallest field value of the points in it should be 0 on the garment's
+  mask and the largest ``d_max`` off it) plus ``lambda |z|^2`` (the regulariser of the
+  ClothWild loss, its weight 0.1).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import torch
+
+from clothwild.cloth.config import garment_config
+from clothwild.cloth.train import batched_forward
+from clothwild.data.labels import cloth_labels_from_lip
+from clothwild.names import GARMENTS
+from clothwild.recon.pose import nearest_body_vertices, repose_points
+from clothwild.train.losses import (
+    RELEASE_GARMENT_LOSS,
+    CanonicalBatch,
+    garment_query_points,
+    silhouette_loss,
+)
+
+__all__ = ["FitsConfig", "fit_garment_codes", "garments_in_parsing"]
+
+
+@dataclass(frozen=True)
+class FitsConfig:
+    """Settings of :func:`fit_garment_codes`.
+
+    Attributes:
+        iterations: Adam steps per garment (the release: 200).
+        lr: Adam learning rate.
+        weight_reg: Weight of ``|z|^2``.
+    """
+
+    iterations: int = 200
+    lr: float = 0.05
+    weight_reg: float = 0.1
+
+
+def garments_in_parsing(parsing: np.ndarray, min_pixels: int = 20) -> dict[str, np.ndarray]:
+    """Garment -> ``(H, W)`` bool mask, for the garments a LIP parsing shows."""
+    labels = cloth_labels_from_lip(parsing)
+    out = {}
+    for i, g in enumerate(GARMENTS, start=1):
+        m = labels == i
+        if int(m.sum()) >= min_pixels:
+            out[g] = m
+    return out
+
+
+def fit_garment_codes(body_model: Any, assets: Any, fit: Any, target: Any,
+                      masks: dict[str, np.ndarray], config: FitsConfig = FitsConfig()
+                      ) -> tuple[dict[str, tuple[torch.Tensor, torch.Tensor]], float]:
+    """Fit each garment's code to its mask (see the module docstring).
+
+    Args:
+        body_model: The body model.
+        assets: The cloth model (decoders, anchors).
+        fit: The body fit (:class:`clothwild.bodynet.fit.BodyFit`: shape, camera).
+        target: The posed body (:class:`clothwild.body.model.BodyOutput` of the fit).
+        masks: Garment -> ``(H, W)`` bool mask in the photo.
+        config: Settings.
+
+    Returns:
+        ``(garment -> (z_cut, z_style), seconds)``.
+    """
+    t0 = time.perf_counter()
+    out = {}
+    f = torch.tensor(fit.focal, dtype=torch.float64)
+    c = torch.tensor(fit.principal, dtype=torch.float64)
+    for g, mask in masks.items():
+        cfg = garment_config(g)
+        canon = body_model.canonical(fit.shape, cfg.canonical_pose)
+        verts = canon.verts.detach().float()
+        joints = torch.stack([canon.named_joints[n].detach().float()
+                              for n in _joint_names()])
+        idx = torch.as_tensor(np.asarray(assets.anchor_index(g)), dtype=torch.long)
+        mask_t = None if body_model.surface_mask is None else torch.as_tensor(
+            np.asarray(body_model.surface_mask, dtype=bool))
+        cb = CanonicalBatch(verts[None], joints[None], verts[idx][None], mask_t)
+        q = garment_query_points(g, cb, RELEASE_GARMENT_LOSS[g])
+        pts = q.points[0].double()
+        corr = torch.as_tensor(nearest_body_vertices(pts.numpy(), canon))
+        posed = repose_points(pts, corr, canon.vertex_transforms, canon.pose_offsets,
+                              target.vertex_transforms[0],
+                              None if target.pose_offsets is None else target.pose_offsets[0])
+        z = posed[:, 2:3].clamp_min(1e-3)
+        # +0.5: the loss truncates, the fit's pixel centres are at integers
+        pixels = (posed[:, :2] / z * f + c + 0.5).float()[None]
+        target_mask = torch.as_tensor(mask.astype(np.int64))[None]
+        decoder = assets.decoder(g)
+        z_cut = torch.zeros(1, cfg.n_z_cut, requires_grad=True)
+        z_style = torch.zeros(1, cfg.n_z_style, requires_grad=True)
+        opt = torch.optim.Adam([z_cut, z_style], lr=config.lr)
+        decode = q.decode.float()
+        anchors = cb.anchors.float()
+        for _ in range(config.iterations):
+            opt.zero_grad()
+            values = batched_forward(decoder, decode, anchors, z_cut, z_style)[:, q.source]
+            loss = silhouette_loss(values, pixels, target_mask, cfg.d_max).sum()
+            loss = loss + config.weight_reg * (z_cut.square().sum() + z_style.square().sum())
+            loss.backward()
+            opt.step()
+        out[g] = (z_cut.detach()[0], z_style.detach()[0])
+    return out, time.perf_counter() - t0
+
+
+def _joint_names() -> tuple[str, ...]:
+    from clothwild.body.model import SMPL_JOINT_NAMES
+
+    return SMPL_JOINT_NAMES
