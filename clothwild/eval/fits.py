@@ -11,8 +11,8 @@ same body as the other methods:
 * its code starts at ``z = 0`` and takes :attr:`FitsConfig.iterations` Adam steps (200 as
   the release) on the silhouette loss (:func:`clothwild.train.losses.silhouette_loss`:
   per pixel, the smallest field value of the points in it should be 0 on the garment's
-  mask and the largest ``d_max`` off it) plus ``lambda |z|^2`` (the regulariser of the
-  ClothWild loss, its weight 0.1).
+  mask and the largest ``d_max`` off it), taken per pixel of the garment's mask, plus
+  ``lambda`` times the mean square of the code (a weak pull to the mean garment).
 """
 
 from __future__ import annotations
@@ -46,12 +46,12 @@ class FitsConfig:
     Attributes:
         iterations: Adam steps per garment (the release: 200).
         lr: Adam learning rate.
-        weight_reg: Weight of ``|z|^2``.
+        weight_reg: Weight of the code's mean square.
     """
 
     iterations: int = 200
     lr: float = 0.05
-    weight_reg: float = 0.1
+    weight_reg: float = 1e-3
 
 
 def garments_in_parsing(parsing: np.ndarray, min_pixels: int = 20) -> dict[str, np.ndarray]:
@@ -105,6 +105,7 @@ def fit_garment_codes(body_model: Any, assets: Any, fit: Any, target: Any,
         # +0.5: the loss truncates, the fit's pixel centres are at integers
         pixels = (posed[:, :2] / z * f + c + 0.5).float()[None]
         target_mask = torch.as_tensor(mask.astype(np.int64))[None]
+        scale = mask.size / max(int(mask.sum()), 1)
         decoder = assets.decoder(g)
         z_cut = torch.zeros(1, cfg.n_z_cut, requires_grad=True)
         z_style = torch.zeros(1, cfg.n_z_style, requires_grad=True)
@@ -114,8 +115,9 @@ def fit_garment_codes(body_model: Any, assets: Any, fit: Any, target: Any,
         for _ in range(config.iterations):
             opt.zero_grad()
             values = batched_forward(decoder, decode, anchors, z_cut, z_style)[:, q.source]
-            loss = silhouette_loss(values, pixels, target_mask, cfg.d_max).sum()
-            loss = loss + config.weight_reg * (z_cut.square().sum() + z_style.square().sum())
+            # per pixel of the garment (the loss itself is over the whole image)
+            loss = silhouette_loss(values, pixels, target_mask, cfg.d_max).sum() * scale
+            loss = loss + config.weight_reg * (z_cut.square().mean() + z_style.square().mean())
             loss.backward()
             opt.step()
         out[g] = (z_cut.detach()[0], z_style.detach()[0])
