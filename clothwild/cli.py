@@ -184,9 +184,10 @@ def _build_parser() -> argparse.ArgumentParser:
 
     e = sub.add_parser("eval", help="evaluate a model (prints figures, ends with one JSON "
                        "line)")
-    e.add_argument("what", choices=["clothnet", "reconstruct"],
+    e.add_argument("what", choices=["clothnet", "reconstruct", "report"],
                    help="clothnet: existence, gender, BCC; reconstruct: aligned CD of the "
-                        "photo pipeline and its baselines (synthetic data)")
+                        "photo pipeline and its baselines (synthetic data); report: both, "
+                        "written as RESULTS.md + results.json + cd.png into -o")
     e.add_argument("--data", required=True, metavar="[NAME:]DIR[:SPLIT]",
                    help="data set (default name synthetic, split test)")
     e.add_argument("--weights", default=None,
@@ -194,6 +195,11 @@ def _build_parser() -> argparse.ArgumentParser:
     e.add_argument("--limit", type=int, default=None, help="evaluate the first N people")
     e.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
     e.add_argument("--batch-size", type=int, default=8)
+    e.add_argument("--methods", default="clothwild,mean_garments,body_only,smplicit_fits",
+                   help="reconstruct: comma-separated methods")
+    e.add_argument("--recon-limit", type=int, default=None,
+                   help="report: photos for the reconstruction part (default --limit)")
+    e.add_argument("-o", "--out", default="reports", help="report: output folder")
     e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
     e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
     e.add_argument("--smpl-dir", default=None)
@@ -270,7 +276,14 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
         raise ValueError("eval reconstruct needs 3D ground truth: a synthetic data folder")
     pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution))
     try:
-        result = evaluate_reconstruction(root, split, args.limit, pipe, progress=True)
+        from clothwild.eval.reconstruct import METHODS
+
+        methods = tuple(m.strip() for m in args.methods.split(",") if m.strip())
+        bad = sorted(set(methods) - set(METHODS))
+        if bad:
+            raise ValueError(f"--methods: unknown {bad}; expected some of {list(METHODS)}")
+        result = evaluate_reconstruction(root, split, args.limit, pipe, progress=True,
+                                         methods=methods)
     finally:
         pipe.close()
     print(f"aligned Chamfer distance, synthetic {split} split, {result['people']} photos "
@@ -284,9 +297,49 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run_eval_report(args: argparse.Namespace) -> int:
+    from clothwild.api import load_body_model, load_cloth_assets
+    from clothwild.data import load_dataset
+    from clothwild.eval.clothnet import evaluate_clothnet
+    from clothwild.eval.reconstruct import evaluate_reconstruction
+    from clothwild.eval.report import write_report
+    from clothwild.net.shipped import load_default_clothnet
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+    from clothwild.train.loop import load_clothnet_weights
+
+    name, root, split = _eval_source(args.data)
+    if name != "synthetic":
+        raise ValueError("eval report needs 3D ground truth: a synthetic data folder")
+    body = load_body_model("anny")
+    net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
+    scores = evaluate_clothnet(net, load_dataset(name, root, split, augment=False), body,
+                               load_cloth_assets("auto", body), batch_size=args.batch_size,
+                               resolution=args.resolution, limit=args.limit, progress=True)
+    pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution))
+    try:
+        recon = evaluate_reconstruction(root, split, args.recon_limit or args.limit, pipe,
+                                        progress=True)
+    finally:
+        pipe.close()
+    lim = f" --limit {args.limit}" if args.limit else ""
+    rlim = args.recon_limit or args.limit
+    commands = [f"clothwild eval clothnet --data {args.data}{lim}",
+                f"clothwild eval reconstruct --data {args.data}"
+                + (f" --limit {rlim}" if rlim else ""),
+                "# the synthetic benchmark: clothwild synth --n 1000 -o DIR --seed 0 "
+                "--split test"]
+    path = write_report(args.out, scores.as_dict(), recon, commands)
+    print(f"report in {path}")
+    print(json.dumps({"clothnet": scores.as_dict(), "reconstruct": recon}))
+    return 0
+
+
 def _run_eval(args: argparse.Namespace) -> int:
     if args.what == "reconstruct":
         return _run_eval_reconstruct(args)
+    if args.what == "report":
+        return _run_eval_report(args)
     from clothwild.api import load_body_model, load_cloth_assets
     from clothwild.data import load_dataset
     from clothwild.eval.clothnet import evaluate_clothnet

@@ -88,3 +88,24 @@ def test_synthetic_ground_truth_projects_onto_the_person(tiny_synth, anny_body):
     inter = (mask & mesh & ~hair).sum()
     union = ((mask & ~hair) | mesh).sum()
     assert inter / union > 0.8, inter / union
+
+
+def test_report_files(tmp_path):
+    import json
+
+    from clothwild.eval.report import write_report
+
+    scores = {"existence_acc": 0.91, "gender_acc": 0.96, "bcc": 0.87, "people": 10,
+              "bcc_per_category": {"upper": 0.9, "lower": 0.8, "non_cloth": 0.9}}
+    recon = {"people": 4, "failures": 0, "methods": {
+        "clothwild": {"cd_mm": 30.0, "surface_cd_mm": 28.0, "s_per_image": 4.0, "people": 4},
+        "smplicit_fits": {"cd_mm": 35.0, "surface_cd_mm": 33.0, "s_per_image": 40.0,
+                          "people": 4}}}
+    path = write_report(tmp_path, scores, recon, ["clothwild eval report ..."])
+    text = path.read_text()
+    assert "| clothwild | 30.0 | 28.0 | 4.00 | 40.34 | 10.21 |" in text
+    assert "| BCC | 0.870 | 0.846 |" in text and "Not run for this report" in text
+    doc = json.loads((tmp_path / "results.json").read_text())
+    assert doc["clothwild"]["cd_mm"] == 30.0 and doc["clothwild"]["bcc"] == 0.87
+    assert doc["smplicit_fits"]["s_per_image"] == 40.0
+    assert (tmp_path / "cd.png").stat().st_size > 1000

@@ -1,0 +1,164 @@
+"""``clothwild eval report``: the paper's tables on our benchmark, as one Markdown report.
+
+:func:`write_report` runs (or reads) the two evaluations on a synthetic benchmark folder:
+
+* :func:`clothwild.eval.clothnet.evaluate_clothnet` (existence, gender, BCC), and
+* :func:`clothwild.eval.reconstruct.evaluate_reconstruction` (aligned CD of clothwild,
+  SMPLicit fits, mean garments and body only),
+
+and writes ``RESULTS.md`` (tables with the paper's numbers beside ours, clearly marked as
+different benchmarks, running times, the commands and seeds), ``results.json``
+(``{"<method>": {"cd_mm": ..., "bcc": ..., "s_per_image": ...}}``) and ``cd.png`` (a bar
+chart drawn with Pillow). The paper's ablations (Table 4) need ClothNet trained several
+times with other losses; ``ablations`` may pass their scores, and the report says
+plainly when they were not run.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from clothwild.io.atomic import atomic_write_text
+
+__all__ = ["PAPER", "bar_chart", "write_report"]
+
+#: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
+PAPER = {
+    "cd_mm": {"clothwild": 40.34, "smplicit_fits": 45.66, "pifu": 67.25, "icon": 75.00,
+              "bcnet": 118.75, "pifuhd": 137.50},
+    "bcc": {"clothwild": 0.846, "smplicit_fits": 0.700, "bcnet": 0.648},
+    "bcc_per_category": {"upper": 0.830, "lower": 0.820, "non_cloth": 0.887},
+    "existence_acc": 0.848, "gender_acc": 0.918,
+    "s_per_image": {"clothwild": 10.21, "smplicit_fits": 105.43},
+    "ablation_bcc": {"silhouette": 0.644, "densepose+silhouette": 0.684, "densepose": 0.689,
+                     "without_regulariser": 0.381},
+}
+
+
+def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, int] = (520, 260)
+              ) -> np.ndarray:
+    """A horizontal bar chart (uint8 RGB) of ``name -> value``."""
+    from PIL import Image, ImageDraw, ImageFont
+
+    w, h = size
+    img = Image.new("RGB", size, (255, 255, 255))
+    d = ImageDraw.Draw(img)
+    font = ImageFont.load_default()
+    d.text((10, 6), title, fill=(0, 0, 0), font=font)
+    items = [(k, v) for k, v in values.items() if v is not None]
+    if not items:
+        return np.asarray(img)
+    top, left, right = 30, 130, w - 70
+    row = (h - top - 10) / len(items)
+    vmax = max(v for _, v in items) or 1.0
+    for i, (k, v) in enumerate(items):
+        y0 = top + i * row + 3
+        y1 = top + (i + 1) * row - 3
+        d.text((10, (y0 + y1) / 2 - 5), k, fill=(0, 0, 0), font=font)
+        x1 = left + (right - left) * v / vmax
+        d.rectangle([left, y0, x1, y1], fill=(70, 110, 190) if k == "clothwild"
+                    else (160, 160, 160))
+        d.text((x1 + 4, (y0 + y1) / 2 - 5), f"{v:.1f} {unit}", fill=(0, 0, 0), font=font)
+    return np.asarray(img)
+
+
+def _f(v: Any, digits: int = 3) -> str:
+    return "n/a" if v is None else f"{v:.{digits}f}"
+
+
+def write_report(out: str | Path, clothnet_scores: dict[str, Any],
+                 recon: dict[str, Any], commands: list[str],
+                 ablations: dict[str, float] | None = None, notes: str = "") -> Path:
+    """Write ``RESULTS.md``, ``results.json`` and ``cd.png`` into ``out``.
+
+    Args:
+        out: Folder.
+        clothnet_scores: :meth:`ClothNetScores.as_dict` of the shipped ClothNet.
+        recon: :func:`evaluate_reconstruction`'s result.
+        commands: The commands that produced the numbers.
+        ablations: Optional variant -> BCC.
+        notes: Extra Markdown.
+
+    Returns:
+        The ``RESULTS.md`` path.
+    """
+    from clothwild.render.raster import save_png
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    methods = recon["methods"]
+    results = {m: {"cd_mm": r.get("cd_mm"), "surface_cd_mm": r.get("surface_cd_mm"),
+                   "s_per_image": r.get("s_per_image"), "people": r.get("people")}
+               for m, r in methods.items()}
+    results.setdefault("clothwild", {})["bcc"] = clothnet_scores.get("bcc")
+    for name, v in (ablations or {}).items():
+        results.setdefault(f"ablation_{name}", {})["bcc"] = v
+    atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
+    save_png(out / "cd.png", bar_chart({m: r.get("cd_mm") for m, r in methods.items()},
+                                       "aligned CD on the synthetic test split (lower is "
+                                       "better)", "mm"))
+    p = PAPER
+    bcc = clothnet_scores.get("bcc_per_category", {})
+    lines = [
+        "# clothwild results",
+        "",
+        "Our numbers are measured on clothwild's **synthetic** benchmark (held-out bodies,",
+        "garments and scenes with exact 3D ground truth); the paper's on 3DPW (CD) and",
+        "MSCOCO (BCC, existence, gender). They are different benchmarks: the columns sit",
+        "side by side for orientation, not as a like-for-like comparison.",
+        "",
+        "## Reconstruction: aligned Chamfer distance (Table 2 / 3 analogue)",
+        "",
+        f"{recon.get('people')} test photos ({recon.get('failures')} without a result); CD as",
+        "the paper (rasterised face-centroid pairs, similarity alignment, mean of both",
+        "directed nearest-vertex distances), and the same with point-to-surface distances.",
+        "",
+        "| method | CD (mm) | surface CD (mm) | s / image (this CPU) | paper CD on 3DPW (mm) "
+        "| paper s / image (GPU) |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    for m, r in methods.items():
+        lines.append(f"| {m} | {_f(r.get('cd_mm'), 1)} | {_f(r.get('surface_cd_mm'), 1)} | "
+                     f"{_f(r.get('s_per_image'), 2)} | {_f(p['cd_mm'].get(m), 2)} | "
+                     f"{_f(p['s_per_image'].get(m), 2)} |")
+    lines += [
+        "",
+        "![CD](cd.png)",
+        "",
+        "## ClothNet: existence, gender, body-cloth correspondence",
+        "",
+        f"{clothnet_scores.get('people')} test people.",
+        "",
+        "| metric | clothwild (synthetic) | paper (MSCOCO) |",
+        "|---|---:|---:|",
+        f"| existence accuracy | {_f(clothnet_scores.get('existence_acc'))} | "
+        f"{p['existence_acc']} |",
+        f"| gender accuracy | {_f(clothnet_scores.get('gender_acc'))} | {p['gender_acc']} |",
+        f"| BCC | {_f(clothnet_scores.get('bcc'))} | {p['bcc']['clothwild']} |",
+        f"| BCC upper | {_f(bcc.get('upper'))} | {p['bcc_per_category']['upper']} |",
+        f"| BCC lower | {_f(bcc.get('lower'))} | {p['bcc_per_category']['lower']} |",
+        f"| BCC non-cloth | {_f(bcc.get('non_cloth'))} | {p['bcc_per_category']['non_cloth']} |",
+        "",
+        "## Ablations (Table 4 analogue)",
+        "",
+    ]
+    if ablations:
+        lines += ["| loss | BCC (ours) | BCC (paper) |", "|---|---:|---:|"]
+        lines += [f"| {k} | {_f(v)} | {_f(p['ablation_bcc'].get(k))} |"
+                  for k, v in ablations.items()]
+    else:
+        lines += ["Not run for this report: each variant is a full ClothNet training on the",
+                  "same data and steps (`clothwild train clothnet --config ... ` with",
+                  "`loss_weights`), which this CPU could not fit in the session. The paper's",
+                  "order: DensePose 0.689 >= DensePose + silhouette 0.684 > silhouette 0.644;",
+                  "without the regulariser 0.381."]
+    lines += ["", "## Commands", "", "```sh", *commands, "```"]
+    if notes:
+        lines += ["", "## Notes", "", notes]
+    path = out / "RESULTS.md"
+    atomic_write_text(path, "\n".join(lines) + "\n")
+    return path
