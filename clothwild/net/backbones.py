@@ -507,13 +507,10 @@ def load_efficientnet_lite0_weights(
         FileNotFoundError: If the file (or the package) is missing.
         AssetError: If the file is not that state dict (keys or shapes differ).
     """
+    from clothwild.io.safe_torch import load_tensor_file
+
     path = Path(path) if path is not None else efficientnet_lite0_weights_path()
-    if not path.is_file():
-        raise FileNotFoundError(f"{path}: no such EfficientNet-Lite0 weights file")
-    try:
-        raw = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as err:
-        raise AssetError(f"{path}: not a PyTorch state dict ({err})") from err
+    raw = load_tensor_file(path, "EfficientNet-Lite0 weights file (a PyTorch state dict)")
     if not isinstance(raw, Mapping):
         raise AssetError(f"{path}: holds a {type(raw).__name__}, expected a state dict")
     mapped: dict[str, Tensor] = {}

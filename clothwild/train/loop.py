@@ -535,13 +535,12 @@ class Trainer:
             AssetError: If the file is not a checkpoint of this format or its settings
                 differ from this run's (other than the stopping point and logging).
         """
+        from clothwild.io.safe_torch import load_tensor_file
+
         path = self.checkpoint_path
         if not path.is_file():
             return False
-        try:
-            state = torch.load(path, map_location="cpu", weights_only=True)
-        except Exception as err:
-            raise AssetError(f"{path}: not a readable checkpoint ({err})") from err
+        state = load_tensor_file(path, "training checkpoint")
         if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
             raise AssetError(f"{path}: not a {CHECKPOINT_FORMAT} checkpoint")
         theirs = json.loads(state["config"])
@@ -742,15 +741,11 @@ def load_clothnet_weights(path: str | os.PathLike[str], net: ClothNet | None = N
         FileNotFoundError: If the file is missing.
         AssetError: If it is neither format, or its backbone differs from ``net``'s.
     """
+    from clothwild.io.safe_torch import load_tensor_file
     from clothwild.net.clothnet import read_release_snapshot
 
     path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"{path}: no such ClothNet weights file")
-    try:
-        doc = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as err:
-        raise AssetError(f"{path}: not a readable weights file ({err})") from err
+    doc = load_tensor_file(path, "ClothNet weights file")
     if isinstance(doc, dict) and doc.get("format") == WEIGHTS_FORMAT:
         backbone = str(doc["backbone"])
         net = net or ClothNet(ClothNetConfig(backbone=backbone))  # type: ignore[arg-type]
