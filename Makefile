@@ -16,6 +16,8 @@ $(STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet "torch==2.13.0"
 	$(PY) -m pip install --quiet -e ".[dev]"
+	@# build Anny's model cache once per machine (~80 s the first time, then ~1 s)
+	$(PY) -c "from clothwild.body.anny import AnnyBody; AnnyBody()" >/dev/null 2>&1
 	@touch $(STAMP)
 
 install: $(STAMP)
