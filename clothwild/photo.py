@@ -69,6 +69,9 @@ class PipelineConfig:
         fit: Body fitting settings.
         pose: mediapipe settings.
         preview_size: Longer side of the preview's photo panel, pixels.
+        max_side: Photos larger than this (longer side, pixels) are processed downscaled
+            to it; boxes are given in the original photo's pixels, and the outputs' camera
+            and box then refer to the downscaled photo (``params["image_scale"]``).
     """
 
     body_model: str = "anny"
@@ -81,6 +84,7 @@ class PipelineConfig:
     fit: FitConfig = FitConfig()
     pose: PoseConfig = PoseConfig()
     preview_size: int = 480
+    max_side: int = 2048
 
 
 def demo_image_path() -> Path:
@@ -344,8 +348,11 @@ class Pipeline:
         t0 = time.perf_counter()
         with timer("load"):
             rgb = load_image(image)
+            rgb, scale = _downscale(rgb, self.config.max_side)
         box = None if bbox is None else (parse_bbox(bbox) if isinstance(bbox, str)
                                          else np.asarray(bbox, dtype=np.float64))
+        if box is not None and scale != 1.0:
+            box = box * scale
         if box is not None:
             h, w = rgb.shape[:2]
             if box.shape != (4,) or box[2] <= 0 or box[3] <= 0:
@@ -372,6 +379,8 @@ class Pipeline:
                 raise ValueError(f"{src}: expected a Pose2Pose result object")
             body_source = parse_pose2pose(doc, src)
         result = self._person(rgb, box, timer, body_source)
+        if scale != 1.0:
+            result.params["image_scale"] = scale
         result.timings["total"] = time.perf_counter() - t0
         return result
 
@@ -445,6 +454,20 @@ class Pipeline:
         return PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
                                    np.asarray(person_box, dtype=np.float64), fit, colors,
                                    rgb, lm, recon.rig, body_vertex)
+
+
+def _downscale(rgb: np.ndarray, max_side: int) -> tuple[np.ndarray, float]:
+    """The photo with its longer side at most ``max_side`` pixels, and the scale used."""
+    h, w = rgb.shape[:2]
+    if max(h, w) <= max_side:
+        return rgb, 1.0
+    from PIL import Image
+
+    k = max_side / max(h, w)
+    size = (max(1, round(w * k)), max(1, round(h * k)))
+    out = np.asarray(Image.fromarray(rgb).resize(size, Image.LANCZOS))
+    logger.info("photo %dx%d processed at %dx%d", w, h, size[0], size[1])
+    return out, size[0] / w
 
 
 def _pose2pose_fit(model: Any, body: Any, crop_to_image: np.ndarray) -> BodyFit:

@@ -182,3 +182,18 @@ def test_pose2pose_body_source(fixed_clothnet, release_dirs, tmp_path):
     anny = Pipeline(clothnet=str(fixed_clothnet))
     with pytest.raises(ValueError, match="SMPL"):
         anny.reconstruct(data.astronaut(), bbox=box, pose2pose=release_dirs / "p2p.json")
+
+
+def test_a_large_photo_is_processed_downscaled(fixed_clothnet):
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    from PIL import Image
+
+    big = np.asarray(Image.fromarray(data.astronaut()).resize((1024, 1024)))
+    pipe = Pipeline(clothnet=str(fixed_clothnet), recon=ReconConfig(resolution=32),
+                    max_side=512)
+    r = pipe.reconstruct(big, bbox=(40, 40, 900, 980))
+    assert r.params["image_scale"] == 0.5 and r.image.shape == (512, 512, 3)
+    assert max(r.box) <= 512  # the box in the processed photo's pixels
+    pipe.close()

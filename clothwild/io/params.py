@@ -158,9 +158,10 @@ def parse_params(data: Any, source: str = "<params>") -> ReconParams:
     fmt = doc.get("format", PARAMS_FORMAT)
     if fmt != PARAMS_FORMAT:
         raise r.fail("format", repr(PARAMS_FORMAT), fmt)
-    # "clothnet" (scores) and "box" (the person box) are what the photo pipeline saw:
+    # "clothnet" (scores), "box" (the person box) and "image_scale" are what the photo
+    # pipeline saw:
     # informational, not needed to rebuild
-    r.unknown(doc, {"format", "body", "garments", "clothnet", "box"}, "")
+    r.unknown(doc, {"format", "body", "garments", "clothnet", "box", "image_scale"}, "")
     body_doc = r.obj(doc.get("body", {}), "body")
     r.unknown(body_doc, {"backend", "gender", "betas", "pose", "translation", "camera"}, "body")
     backend = body_doc.get("backend", "anny")
