@@ -105,7 +105,7 @@ def _build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
     b.add_argument("name", choices=["decode", "cloth-model", "synth", "train-step",
-                                    "reconstruct"])
+                                    "reconstruct", "batch"])
     b.add_argument("--resolution", type=int, default=128)
     b.add_argument("--skip-reference", action="store_true",
                    help="time only ours (the dense reference takes minutes)")
@@ -122,7 +122,8 @@ def _build_parser() -> argparse.ArgumentParser:
     b.add_argument("--write-card", action="store_true",
                    help="cloth-model: write the figures into the model folder's MODEL_CARD.md")
     b.add_argument("--n", type=int, default=None,
-                   help="synth: samples of the engine run (200); reconstruct: photos (8)")
+                   help="synth: samples of the engine run (200); reconstruct: photos (8); "
+                        "batch: photos (200)")
     b.add_argument("--workers", type=int, default=2, help="synth: worker processes")
     b.add_argument("--group-size", type=int, default=None,
                    help="synth: samples sharing a person (default: the data default)")
@@ -627,6 +628,17 @@ def _run_bench(args: argparse.Namespace) -> int:
         cfg = SynthBenchConfig(n=args.n or 200, workers=args.workers,
                                synth=_synth_config(256, 192, args.group_size))
         result = run_synth_bench(cfg, report=print)
+        print(json.dumps(result, sort_keys=True))
+        return 0
+    if args.name == "batch":
+        from clothwild.bench.batch import bench_batch
+
+        result = bench_batch(args.data, n=args.n or 200)
+        print(f"batch of {result['images']} photos ({result['bad']} broken): "
+              f"{result['done']} reconstructed, {result['failed']} reported in "
+              f"{result['seconds']:.0f} s; peak RSS {result['peak_rss_single_mb']:.0f} MB "
+              f"after one photo, {result['peak_rss_batch_mb']:.0f} MB after all "
+              f"({result['rss_ratio']:.2f}x)")
         print(json.dumps(result, sort_keys=True))
         return 0
     if args.name == "reconstruct":

@@ -197,3 +197,14 @@ def test_a_large_photo_is_processed_downscaled(fixed_clothnet):
     assert r.params["image_scale"] == 0.5 and r.image.shape == (512, 512, 3)
     assert max(r.box) <= 512  # the box in the processed photo's pixels
     pipe.close()
+
+
+def test_bench_batch_reports_memory_and_failures(fixed_clothnet):
+    from clothwild.bench.batch import bench_batch
+    from clothwild.recon.pipeline import ReconConfig
+
+    r = bench_batch(None, n=3, bad_every=3, pipeline_options={
+        "clothnet": str(fixed_clothnet), "recon": ReconConfig(resolution=32)})
+    assert (r["images"], r["bad"]) == (3, 1)
+    assert r["failed"] >= 1 and r["done"] + r["failed"] == 3 and r["all_bad_reported"]
+    assert r["peak_rss_batch_mb"] >= r["peak_rss_single_mb"] > 100

@@ -1,0 +1,76 @@
+"""``clothwild bench batch``: memory of a long batch against a single photo.
+
+Builds a folder of ``n`` photos (synthetic test photos, one in ``bad_every`` replaced by a
+broken file: random bytes, a truncated JPEG, an empty file), runs
+:func:`clothwild.batch.reconstruct_batch` over it, and reads the process's peak resident
+memory (``ru_maxrss``) after the first photo and at the end: a flat batch keeps the ratio
+near 1 (target <= 1.5). Every good photo must be reconstructed and every bad one reported.
+"""
+
+from __future__ import annotations
+
+import resource
+import shutil
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["bench_batch"]
+
+
+def _peak_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
+                pipeline_options: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Run the batch benchmark (see the module docstring); returns the JSON fields."""
+    from clothwild.batch import reconstruct_batch
+    from clothwild.photo import Pipeline
+
+    rng = np.random.default_rng(0)
+    with tempfile.TemporaryDirectory(prefix="clothwild-batch-") as tmp:
+        src = Path(tmp) / "in"
+        src.mkdir()
+        if data is None:
+            from clothwild.synth.engine import generate
+
+            generate(Path(tmp) / "data", n, seed=0, split="test", workers=1)
+            data = str(Path(tmp) / "data")
+        photos = sorted((Path(data) / "images" / "test").glob("*.jpg"))
+        if not photos:
+            raise FileNotFoundError(f"{data}/images/test: no photos")
+        bad = 0
+        for i in range(n):
+            dst = src / f"{i:05d}.jpg"
+            if bad_every and i % bad_every == bad_every - 1:
+                kind = bad % 3
+                raw = photos[i % len(photos)].read_bytes()
+                dst.write_bytes([rng.bytes(512), raw[: len(raw) // 3], b""][kind])
+                bad += 1
+            else:
+                shutil.copyfile(photos[i % len(photos)], dst)
+        pipe = Pipeline(**(pipeline_options or {}))
+        try:
+            first = src / "00000.jpg"
+            one = Path(tmp) / "one"
+            (one / "in").mkdir(parents=True)
+            shutil.copyfile(first, one / "in" / first.name)
+            reconstruct_batch(pipe, one / "in", one / "out", progress=False,
+                              report=lambda s: None)
+            single = _peak_mb()
+            t0 = time.perf_counter()
+            summary = reconstruct_batch(pipe, src, Path(tmp) / "out", progress=True,
+                                        report=lambda s: None)
+            seconds = time.perf_counter() - t0
+        finally:
+            pipe.close()
+        peak = _peak_mb()
+    c = summary.counts
+    return {"images": n, "bad": bad, "done": c["done"], "failed": c["failed"],
+            "peak_rss_single_mb": round(single, 1), "peak_rss_batch_mb": round(peak, 1),
+            "rss_ratio": round(peak / single, 3), "seconds": round(seconds, 1),
+            "all_bad_reported": c["failed"] >= bad}
