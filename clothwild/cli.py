@@ -355,6 +355,12 @@ def _run_eval(args: argparse.Namespace) -> int:
     scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
                                resolution=args.resolution, limit=args.limit, progress=True)
     doc = scores.as_dict()
+    if name == "synthetic" and body.name == "anny":  # the metric's ceiling on this data
+        from clothwild.eval.clothnet import ground_truth_bcc
+
+        ceiling = ground_truth_bcc(dataset, body, args.limit)
+        doc["bcc_ground_truth_garments"] = ceiling.bcc()
+        doc["bcc_ground_truth_per_category"] = ceiling.accuracy()
 
     def fmt(v: float | None) -> str:
         return "n/a" if v is None else f"{v:.3f}"
@@ -365,6 +371,9 @@ def _run_eval(args: argparse.Namespace) -> int:
     print(f"  gender accuracy    {fmt(scores.gender_acc)}")
     print(f"  BCC                {fmt(scores.bcc)}  ("
           + ", ".join(f"{k} {fmt(v)}" for k, v in scores.bcc_per_category.items()) + ")")
+    if "bcc_ground_truth_garments" in doc:
+        print(f"  BCC of the true garments (the metric's ceiling here) "
+              f"{fmt(doc['bcc_ground_truth_garments'])}")
     print(json.dumps(doc))
     return 0
 

@@ -76,3 +76,13 @@ def test_evaluate_clothnet_on_a_tiny_set(tiny_synth, anny_body):
     doc = scores.as_dict()
     assert {"existence_acc", "gender_acc", "bcc"} <= set(doc)
     json.dumps(doc)
+
+
+def test_ground_truth_bcc_is_a_ceiling(tiny_synth, anny_body):
+    from clothwild.data import load_dataset
+    from clothwild.eval.clothnet import ground_truth_bcc
+
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    c = ground_truth_bcc(ds, anny_body)
+    assert c.bcc() is not None and 0.5 < c.bcc() <= 1.0
+    assert sum(c.total.values()) > 0

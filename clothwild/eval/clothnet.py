@@ -21,6 +21,7 @@ import logging
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -37,7 +38,7 @@ from clothwild.recon.pipeline import ReconConfig, decode_garment
 from clothwild.train.labels import VertexLabels, existence_targets, existence_valid
 from clothwild.train.loop import sample_body_shape
 
-__all__ = ["ClothNetScores", "evaluate_clothnet"]
+__all__ = ["ClothNetScores", "evaluate_clothnet", "ground_truth_bcc"]
 
 logger = logging.getLogger(__name__)
 
@@ -152,3 +153,48 @@ def evaluate_clothnet(
         gender_acc=_ratio(gender_right, gender_total),
         bcc=counts.bcc(), bcc_per_category=counts.accuracy(), people=n,
         seconds=time.perf_counter() - t0)
+
+
+def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None) -> BCCCounts:
+    """BCC of the *true* garments on a synthetic split: the metric's ceiling there.
+
+    Each person's posed ground-truth garment meshes (``gt/{split}/{stem}_meshes.npz``) and
+    posed true body are scored like a reconstruction (shoes aside). On clothwild's data
+    it stays below 1 because loose garments (wide tops, coats, flared skirts) lie more
+    than the metric's 3 cm from the skin they cover.
+
+    Args:
+        dataset: A synthetic data set (``load_dataset("synthetic", ...)``).
+        body: The Anny model.
+        limit: The first ``limit`` people only.
+
+    Returns:
+        :class:`BCCCounts`.
+    """
+    import json
+
+    from clothwild.body.model import BodyShape
+
+    root, split = Path(dataset.root), dataset.split
+    counts = BCCCounts()
+    n = len(dataset) if limit is None else min(limit, len(dataset))
+    for i in range(n):
+        s = dataset[i]
+        doc = json.loads((root / "gt" / split / f"{int(s.meta['image_id']) - 1:08d}.json")
+                         .read_text())
+        person = next(p for p in doc["people"] if p["ann_id"] == s.meta["ann_id"])
+        betas = tuple(float(person["betas"][k]) for k in body.shape_names)
+        pose = torch.tensor(np.asarray(person["pose"]["axis_angle"]).reshape(1, -1),
+                            dtype=torch.float32)
+        out = body.forward(body.rest(BodyShape(person["gender"], betas)),
+                           body.rotations_from_pose(pose),
+                           torch.tensor([person["translation"]], dtype=torch.float32))
+        verts = out.verts[0].detach().double().numpy()
+        meshes = np.load(root / doc["meshes"])
+        garments = {}
+        for g in person["garments"]:
+            if g["type"] in _BCC_GARMENTS and g["meshes"]:
+                garments[g["type"]] = (verts, np.concatenate(
+                    [meshes[f"{k}_verts"] for k in g["meshes"]]))
+        counts += bcc_counts(s.dp_vertex, s.cloth_label, garments)
+    return counts
