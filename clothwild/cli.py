@@ -314,9 +314,13 @@ def _run_eval_report(args: argparse.Namespace) -> int:
         raise ValueError("eval report needs 3D ground truth: a synthetic data folder")
     body = load_body_model("anny")
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
-    scores = evaluate_clothnet(net, load_dataset(name, root, split, augment=False), body,
-                               load_cloth_assets("auto", body), batch_size=args.batch_size,
-                               resolution=args.resolution, limit=args.limit, progress=True)
+    from clothwild.eval.clothnet import ground_truth_bcc
+
+    dataset = load_dataset(name, root, split, augment=False)
+    scores = evaluate_clothnet(net, dataset, body, load_cloth_assets("auto", body),
+                               batch_size=args.batch_size, resolution=args.resolution,
+                               limit=args.limit, progress=True)
+    ceiling = ground_truth_bcc(dataset, body, args.limit)
     pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution))
     try:
         recon = evaluate_reconstruction(root, split, args.recon_limit or args.limit, pipe,
@@ -330,9 +334,11 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                 + (f" --limit {rlim}" if rlim else ""),
                 "# the synthetic benchmark: clothwild synth --n 1000 -o DIR --seed 0 "
                 "--split test"]
-    path = write_report(args.out, scores.as_dict(), recon, commands)
+    doc = {**scores.as_dict(), "bcc_ground_truth_garments": ceiling.bcc(),
+           "bcc_ground_truth_per_category": ceiling.accuracy()}
+    path = write_report(args.out, doc, recon, commands)
     print(f"report in {path}")
-    print(json.dumps({"clothnet": scores.as_dict(), "reconstruct": recon}))
+    print(json.dumps({"clothnet": doc, "reconstruct": recon}))
     return 0
 
 

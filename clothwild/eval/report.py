@@ -143,6 +143,19 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         f"| BCC lower | {_f(bcc.get('lower'))} | {p['bcc_per_category']['lower']} |",
         f"| BCC non-cloth | {_f(bcc.get('non_cloth'))} | {p['bcc_per_category']['non_cloth']} |",
         "",
+    ]
+    if clothnet_scores.get("bcc_ground_truth_garments") is not None:
+        gt = clothnet_scores.get("bcc_ground_truth_per_category", {})
+        lines += [
+            f"The true garments themselves score BCC "
+            f"{_f(clothnet_scores['bcc_ground_truth_garments'])} here (upper "
+            f"{_f(gt.get('upper'))}, lower {_f(gt.get('lower'))}, non-cloth "
+            f"{_f(gt.get('non_cloth'))}): our garments are often looser than the metric's "
+            "3 cm coverage radius (wide tops, coats, flared skirts), so this is the "
+            "ceiling of BCC on this benchmark.",
+            "",
+        ]
+    lines += [
         "## Ablations (Table 4 analogue)",
         "",
     ]
