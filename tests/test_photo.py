@@ -185,10 +185,10 @@ def test_pose2pose_body_source(fixed_clothnet, release_dirs, tmp_path):
 
 
 def test_a_large_photo_is_processed_downscaled(fixed_clothnet):
+    from PIL import Image
+
     from clothwild.photo import Pipeline
     from clothwild.recon.pipeline import ReconConfig
-
-    from PIL import Image
 
     big = np.asarray(Image.fromarray(data.astronaut()).resize((1024, 1024)))
     pipe = Pipeline(clothnet=str(fixed_clothnet), recon=ReconConfig(resolution=32),
