@@ -23,7 +23,7 @@ $(STAMP): pyproject.toml | $(PY)
 install: $(STAMP)
 
 demo: $(STAMP)
-	$(PY) -m clothwild -v reconstruct-params examples/demo_params.json -o out/demo
+	$(PY) -m clothwild demo -o out/demo
 
 # Debian's chromium runs the viewer test headless; installed here when apt-get can (the
 # test is skipped, with its reason, where it cannot)

@@ -50,9 +50,7 @@ def test_tampered_weights_are_refused(shipped, tmp_path):
         load_default_clothnet(copy)
 
 
-def test_the_shipped_weights_load_when_present():
-    if not (SHIPPED_CLOTHNET_DIR / "clothnet.pt").is_file():
-        pytest.skip("no ClothNet weights shipped in this checkout")
+def test_the_shipped_weights_load():
     net = load_default_clothnet()
     assert net.config.backbone == "efficientnet_lite0"
     size = (SHIPPED_CLOTHNET_DIR / "clothnet.pt").stat().st_size
