@@ -129,9 +129,11 @@ def reconstruct_batch(
                 results = ([pipeline.reconstruct(image)] if not boxes
                            else [pipeline.reconstruct(image, b) for b in boxes])
                 files = [r.files() for r in results]
-            except (ClothwildError, ValueError, OSError) as err:
+            except Exception as err:  # noqa: BLE001 - one bad photo must not end a batch
                 item.update(status="failed", reason=f"{type(err).__name__}: {err}")
                 say(f"failed: {image}: {err}")
+                if not isinstance(err, ClothwildError | ValueError | OSError):
+                    logger.exception("unexpected error on %s", image)
             else:
                 from clothwild.io.export import write_outputs
 

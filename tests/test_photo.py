@@ -208,3 +208,28 @@ def test_bench_batch_reports_memory_and_failures(fixed_clothnet):
     assert (r["images"], r["bad"]) == (3, 1)
     assert r["failed"] >= 1 and r["done"] + r["failed"] == 3 and r["all_bad_reported"]
     assert r["peak_rss_batch_mb"] >= r["peak_rss_single_mb"] > 100
+
+
+def test_batch_survives_an_unexpected_error(tmp_path):
+    from clothwild.batch import reconstruct_batch
+
+    class Result:
+        gender, garments, existence = "male", {}, {}
+
+        def files(self):
+            return {"body.obj": b"# clothwild\n"}
+
+    class Flaky:
+        def reconstruct(self, image, bbox=None):
+            if "b" in image.name:
+                raise RuntimeError("mediapipe graph error")
+            return Result()
+
+    src = tmp_path / "in"
+    src.mkdir()
+    for name in ("a.png", "b.png", "c.png"):
+        (src / name).write_bytes(b"x")
+    s = reconstruct_batch(Flaky(), src, tmp_path / "out", progress=False, report=lambda _: None)
+    assert s.counts == {"done": 2, "skipped": 0, "failed": 1}
+    assert "RuntimeError: mediapipe graph error" in s.items[1]["reason"]
+    assert (tmp_path / "out" / "c" / "body.obj").is_file()
