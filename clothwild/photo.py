@@ -31,7 +31,6 @@ import json
 import logging
 import os
 import time
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -43,7 +42,7 @@ from clothwild.body.model import BodyShape
 from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body
 from clothwild.bodynet.landmarks import NoPersonError, PoseConfig, PoseLandmarks
 from clothwild.names import GARMENTS, Garment
-from clothwild.recon.pipeline import ReconConfig, reconstruct
+from clothwild.recon.pipeline import ReconConfig, _Timer, reconstruct
 
 __all__ = ["PhotoReconstruction", "Pipeline", "PipelineConfig", "demo_image_path",
            "fit_raster_camera", "parse_bbox"]
@@ -106,19 +105,6 @@ def parse_bbox(text: str) -> np.ndarray:
     if box.shape != (4,) or not np.isfinite(box).all() or box[2] <= 0 or box[3] <= 0:
         raise ValueError(f"--bbox {text!r}: expected x,y,w,h with positive w and h")
     return box
-
-
-class _Timer:
-    def __init__(self) -> None:
-        self.t: dict[str, float] = {}
-
-    @contextmanager
-    def __call__(self, stage: str):
-        t0 = time.perf_counter()
-        try:
-            yield
-        finally:
-            self.t[stage] = self.t.get(stage, 0.0) + time.perf_counter() - t0
 
 
 @dataclass
