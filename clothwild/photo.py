@@ -188,7 +188,14 @@ class PhotoReconstruction:
 
     def preview(self, size: int = 480) -> np.ndarray:
         """The meshes over the photo, then front, side and back renders (uint8 RGB)."""
-        from clothwild.render.raster import Camera, image_grid, rasterize, render_meshes, shade
+        from clothwild.render.raster import (
+            Camera,
+            image_grid,
+            merge_meshes,
+            rasterize,
+            render_meshes,
+            shade,
+        )
 
         meshes = [(self.body.vertices, self.body.faces, _rgb(self.colors, "body"))]
         meshes += [(m.vertices, m.faces, _rgb(self.colors, g))
@@ -201,10 +208,8 @@ class PhotoReconstruction:
 
         photo = np.asarray(Image.fromarray(img).resize((pw, ph), Image.BILINEAR))
         cam = fit_raster_camera(self.fit, pw, ph, k)
-        verts = np.concatenate([m[0] for m in meshes])
-        offsets = np.cumsum([0] + [len(m[0]) for m in meshes])
-        faces = np.concatenate([m[1] + o for m, o in zip(meshes, offsets, strict=False)])
-        colors = np.concatenate([np.broadcast_to(m[2], (len(m[1]), 3)) for m in meshes])
+        verts, faces, owner = merge_meshes(meshes)
+        colors = np.stack([m[2] for m in meshes])[owner]
         frags = rasterize(verts, faces, cam)
         shaded = shade(frags, verts, faces, colors)
         mask = frags.mask[..., None]
@@ -479,7 +484,7 @@ def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: Bod
     """Median photo colour of each mesh's visible pixels (meshes seen by the fitted camera)."""
     from PIL import Image
 
-    from clothwild.render.raster import rasterize
+    from clothwild.render.raster import merge_meshes, rasterize
 
     h, w = rgb.shape[:2]
     k = min(1.0, max_side / max(h, w))
@@ -487,12 +492,8 @@ def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: Bod
     small = np.asarray(Image.fromarray(rgb).resize((pw, ph), Image.BILINEAR))
     cam = fit_raster_camera(fit, pw, ph, k)
     names = ["body", *garments]
-    parts = [body, *garments.values()]
-    verts = np.concatenate([np.asarray(m.vertices) for m in parts])
-    offsets = np.cumsum([0] + [len(m.vertices) for m in parts])
-    faces = np.concatenate([np.asarray(m.faces) + o for m, o in
-                            zip(parts, offsets, strict=False)])
-    owner = np.concatenate([np.full(len(m.faces), i) for i, m in enumerate(parts)])
+    verts, faces, owner = merge_meshes(
+        [(m.vertices, m.faces) for m in (body, *garments.values())])
     frags = rasterize(verts, faces, cam)
     out: dict[str, tuple[int, int, int, int]] = {}
     visible = frags.face >= 0

@@ -196,3 +196,32 @@ def test_wrong_pose_length_raises(anny_body: AnnyBody) -> None:
         anny_body.rotations_from_pose(torch.zeros(anny_body.pose_size))
     with pytest.raises(ValueError):
         anny_body.forward(anny_body.rest(NEUTRAL), torch.eye(3).expand(1, 24, 3, 3))
+
+
+def test_cached_shapes_do_not_depend_on_the_thread_count(anny_body: AnnyBody) -> None:
+    from clothwild.threads import torch_threads
+
+    shape = BodyShape("female", (0.3, 0.6, 0.4, 0.7, 0.5))
+    got = []
+    for n in (2, 1):
+        anny_body._cache.clear()
+        with torch_threads(n):
+            assert torch.get_num_threads() == n
+            rest = anny_body.rest(shape)
+            rot = anny_body.canonical_rotations("tpose", rest)
+        got.append((rest.verts.clone(), rest.frames.clone(), rot.clone()))
+    anny_body._cache.clear()
+    for a, b in zip(got[0], got[1], strict=True):
+        assert torch.equal(a, b)
+
+
+def test_torch_threads_restores_the_count() -> None:
+    from clothwild.threads import torch_threads
+
+    before = torch.get_num_threads()
+    with pytest.raises(RuntimeError), torch_threads(1):
+        assert torch.get_num_threads() == 1
+        raise RuntimeError("inside")
+    assert torch.get_num_threads() == before
+    with pytest.raises(ValueError, match="positive integer"), torch_threads(0):
+        pass

@@ -7,8 +7,8 @@ import pytest
 import trimesh
 
 from clothwild.body.lbs import axis_angle_to_matrix
-from clothwild.eval.chamfer import aligned_chamfer, merge_meshes, similarity_fit
-from clothwild.render.raster import Camera
+from clothwild.eval.chamfer import aligned_chamfer, similarity_fit
+from clothwild.render.raster import Camera, merge_meshes
 
 
 def _rotation(aa) -> np.ndarray:
@@ -32,7 +32,7 @@ def _person():
     torso = trimesh.creation.box((0.4, 0.9, 0.25))
     head = trimesh.creation.icosphere(3, 0.12)
     head.apply_translation([0, 0.6, 0])
-    return merge_meshes([(torso.vertices, torso.faces), (head.vertices, head.faces)])
+    return merge_meshes([(torso.vertices, torso.faces), (head.vertices, head.faces)])[:2]
 
 
 def test_the_same_body_in_another_frame_has_zero_distance():
@@ -58,7 +58,7 @@ def test_a_wider_prediction_costs_its_offset():
     torso = trimesh.creation.box((0.44, 0.9, 0.25))  # 2 cm wider on each side
     head = trimesh.creation.icosphere(3, 0.12)
     head.apply_translation([0, 0.6, 0])
-    pred = merge_meshes([(torso.vertices, torso.faces), (head.vertices, head.faces)])
+    pred = merge_meshes([(torso.vertices, torso.faces), (head.vertices, head.faces)])[:2]
     r = aligned_chamfer(pred, cam, gt, cam)
     # the similarity shrinks the wider box a little, so the cost is at most the offset
     assert 0.5 < r.surface_cd_mm < 20.0 and r.cd_mm > r.surface_cd_mm

@@ -17,6 +17,9 @@ from clothwild.recon.grid import (
     mc_level,
     narrow_band_field,
     outside_value,
+    region_field,
+    region_for_box,
+    region_mask,
 )
 
 D_MAX = 0.1
@@ -248,6 +251,55 @@ def test_narrow_band_reports_a_too_small_lipschitz_bound(caplog):
     assert nb.bound_violations > 0
     assert nb.closure_rounds >= 2  # the closure grew around the inside points it found
     assert "Lipschitz" in caplog.text
+
+
+def _counting(fn):
+    seen = []
+
+    def f(p: torch.Tensor) -> torch.Tensor:
+        seen.append(p.clone())
+        return fn(p)
+
+    return f, seen
+
+
+@pytest.mark.parametrize("cut", [False, True], ids=["around", "cutting"])
+def test_narrow_band_region_equals_the_restricted_dense_grid(cut):
+    g = GridSpec(*ANISO, 64)
+    fn, iso = slab_sphere(0.004, center=(0.2, 0.1, 0.0), radius=0.12), 0.002
+    # a region around the sphere, or one that cuts it in half along x
+    lo, hi = np.array([0.2 - 0.18, 0.1 - 0.18, -0.18]), np.array([0.2 + 0.18, 0.28, 0.18])
+    if cut:
+        hi[0] = 0.2
+    region = region_for_box(g, lo, hi)
+    counted, seen = _counting(fn)
+    nb = narrow_band_field(counted, g, iso, region=region)
+    dense = region_field(dense_field(fn, g), g, region, iso)
+    full = narrow_band_field(fn, g, iso)
+    _assert_valid_volume(dense, nb, iso)
+    n_faces = _assert_same_mesh(dense, nb, iso)
+    assert n_faces > 500 and nb.bound_violations == 0 and nb.region == region
+    # nothing outside the region is evaluated (points rounded to float32 on the grid)
+    pts = torch.cat(seen).double().numpy()
+    ijk = np.rint((pts - np.asarray(g.b_min)) / g.spacing).astype(int)
+    assert ((ijk >= region[0]) & (ijk < region[1])).all()
+    assert nb.evaluated < full.evaluated
+    if not cut:  # the region holds the whole surface: the very same mesh as without it
+        _assert_same_mesh(full.volume, nb, iso)
+
+
+def test_region_helpers_and_errors():
+    g = GridSpec(*CUBE, 10)  # spacing 0.1, points at -0.5 .. 0.4
+    assert region_for_box(g, [-0.26, -9, 0.0], [0.05, 9, 0.0]) == ((2, 0, 5), (7, 10, 6))
+    m = region_mask(g, ((1, 2, 3), (4, 5, 6)))
+    assert m.sum() == 27 and m[1, 2, 3] and not m[4, 2, 3]
+    vol = np.zeros(g.shape, np.float32)
+    out = region_field(vol, g, ((1, 2, 3), (4, 5, 6)), 0.01)
+    assert (out[m] == 0).all() and not mc_inside(out[~m], 0.01).any()
+    assert region_field(vol, g, None, 0.01) is vol
+    for bad in [((0, 0, 0), (0, 5, 5)), ((0, 0, 0), (11, 5, 5)), ((0, 0), (5, 5)), "abc"]:
+        with pytest.raises(ValueError, match="region: expected"):
+            narrow_band_field(shell(), g, 0.01, region=bad)
 
 
 def test_narrow_band_empty_field():

@@ -13,6 +13,7 @@ from clothwild.render.raster import (
     camera_light,
     image_grid,
     label_height,
+    merge_meshes,
     rasterize,
     render_meshes,
     save_png,
@@ -388,6 +389,19 @@ def test_render_meshes_one_z_buffer():
         red = (img == [255, 0, 0]).all(axis=2)
         assert blue.sum() > red.sum() > 50  # the front sphere hides most of the back one
         assert blue[H // 2, W // 2 + 5] and red[H // 2, W // 2 - 12]
+
+
+def test_merge_meshes_reindexes_and_names_the_owner():
+    a = (np.eye(3), np.array([[0, 1, 2]]))
+    b = (np.ones((4, 3)), np.array([[0, 1, 2], [1, 2, 3]]))
+    v, f, owner = merge_meshes([a, (np.zeros((0, 3)), np.zeros((0, 3), int)), b])
+    assert v.shape == (7, 3) and v.dtype == np.float64
+    assert f.tolist() == [[0, 1, 2], [3, 4, 5], [4, 5, 6]]
+    assert owner.tolist() == [0, 2, 2]
+    v, f, owner = merge_meshes([])
+    assert v.shape == (0, 3) and f.shape == (0, 3) and owner.shape == (0,)
+    with pytest.raises(ValueError, match=r"meshes\[1\]: faces: expected indices in \[0, 4\)"):
+        merge_meshes([a, (b[0], b[1] + 1)])
 
 
 def test_image_grid_layout():

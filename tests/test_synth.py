@@ -306,11 +306,9 @@ def test_loader_reads_the_output(anny_body, dataset):
     assert (labels >= 1).any()
 
 
-@pytest.mark.xfail(strict=False, reason=(
-    "known defect, open: in a pytest session whose shared Anny model has served other "
-    "work, a 2-worker run's DensePose files can differ from the in-process run's (a fresh "
-    "process gives identical bytes for 1 and 2 workers); see the issue notes"))
 def test_workers_give_the_same_bytes(anny_body, dataset, tmp_path):
+    # the shared model has served other tests, some with two torch threads: its cached
+    # rest shapes (the DensePose charts come from the neutral one) must not depend on that
     root, _ = dataset
     other = tmp_path / "w2"
     generate(other, 5, seed=2, split="val", workers=2, config=TINY)

@@ -44,6 +44,7 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
         if not photos:
             raise FileNotFoundError(f"{data}/images/test: no photos")
         bad = 0
+        bad_names: set[str] = set()
         for i in range(n):
             dst = src / f"{i:05d}.jpg"
             if bad_every and i % bad_every == bad_every - 1:
@@ -51,6 +52,7 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
                 raw = photos[i % len(photos)].read_bytes()
                 dst.write_bytes([rng.bytes(512), raw[: len(raw) // 3], b""][kind])
                 bad += 1
+                bad_names.add(str(dst))
             else:
                 shutil.copyfile(photos[i % len(photos)], dst)
         pipe = Pipeline(**(pipeline_options or {}))
@@ -70,7 +72,10 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
             pipe.close()
         peak = _peak_mb()
     c = summary.counts
+    failed = {it["image"] for it in summary.items if it["status"] == "failed"}
+    done = {it["image"] for it in summary.items if it["status"] == "done"}
     return {"images": n, "bad": bad, "done": c["done"], "failed": c["failed"],
             "peak_rss_single_mb": round(single, 1), "peak_rss_batch_mb": round(peak, 1),
             "rss_ratio": round(peak / single, 3), "seconds": round(seconds, 1),
-            "all_bad_reported": c["failed"] >= bad}
+            "all_bad_reported": bad_names <= failed,
+            "all_good_reconstructed": len(done) == n - bad and not (done & bad_names)}

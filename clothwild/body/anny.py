@@ -38,6 +38,7 @@ from clothwild.body.model import (
     smooth_labels,
 )
 from clothwild.names import BODY_PARTS
+from clothwild.threads import torch_threads
 
 logger = logging.getLogger(__name__)
 
@@ -154,7 +155,8 @@ class AnnyBody(BodyModel):
         if key in self._cache:
             self._cache.move_to_end(key)
             return self._cache[key]
-        value = build()
+        with torch_threads(1):  # cached values must not depend on the caller's thread count
+            value = build()
         self._cache[key] = value
         if len(self._cache) > self._cache_size:
             self._cache.popitem(last=False)

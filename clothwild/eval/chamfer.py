@@ -20,7 +20,6 @@ depend on how finely each mesh is tessellated.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,26 +27,12 @@ from scipy.spatial import cKDTree
 
 from clothwild.render.raster import Camera, rasterize
 
-__all__ = ["MIN_PAIRS", "ChamferResult", "aligned_chamfer", "merge_meshes", "similarity_fit"]
+__all__ = ["MIN_PAIRS", "ChamferResult", "aligned_chamfer", "similarity_fit"]
 
 #: Fewest pixel pairs for an alignment (the paper's threshold).
 MIN_PAIRS = 32
 
 Mesh = tuple[np.ndarray, np.ndarray]
-
-
-def merge_meshes(meshes: Sequence[Mesh]) -> Mesh:
-    """One mesh from several (faces re-indexed)."""
-    verts, faces, off = [], [], 0
-    for v, f in meshes:
-        v = np.asarray(v, np.float64).reshape(-1, 3)
-        f = np.asarray(f, np.int64).reshape(-1, 3)
-        verts.append(v)
-        faces.append(f + off)
-        off += len(v)
-    if not verts:
-        return np.zeros((0, 3)), np.zeros((0, 3), np.int64)
-    return np.concatenate(verts), np.concatenate(faces)
 
 
 def similarity_fit(src: np.ndarray, dst: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:

@@ -25,7 +25,8 @@ from typing import Any
 import numpy as np
 import torch
 
-from clothwild.eval.chamfer import aligned_chamfer, merge_meshes
+from clothwild.eval.chamfer import aligned_chamfer
+from clothwild.render.raster import merge_meshes
 
 __all__ = ["METHODS", "evaluate_reconstruction", "synthetic_ground_truth"]
 
@@ -57,7 +58,7 @@ def synthetic_ground_truth(root: Path, split: str, index: int, model: Any
     cam = Camera("pinhole", int(c["width"]), int(c["height"]), R=np.asarray(c["R"]),
                  t=np.asarray(c["t"]), focal=float(c["focal"]),
                  principal=np.asarray(c["principal"]) + 0.5)
-    return doc, merge_meshes(parts), cam
+    return doc, merge_meshes(parts)[:2], cam
 
 
 def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | None = None,
@@ -116,9 +117,9 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         mean = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations, zero,
                            pipe.cloth_assets, r.fit.translation, pipe.config.recon)
         t_mean = time.perf_counter() - t1
-        preds = {"clothwild": merge_meshes([body, *garments]),
+        preds = {"clothwild": merge_meshes([body, *garments])[:2],
                  "mean_garments": merge_meshes([body, *[g.posed for g in
-                                                        mean.garments.values()]]),
+                                                        mean.garments.values()]])[:2],
                  "body_only": body}
         base = t_full - r.timings.get("decoding", 0)
         cost = {"clothwild": t_full, "mean_garments": base + t_mean, "body_only": base}
@@ -137,7 +138,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             fitted = reconstruct(model, r.fit.shape, r.fit.rotations, codes,
                                  pipe.cloth_assets, r.fit.translation, pipe.config.recon)
             preds["smplicit_fits"] = merge_meshes(
-                [body, *[g.posed for g in fitted.garments.values()]])
+                [body, *[g.posed for g in fitted.garments.values()]])[:2]
             cost["smplicit_fits"] = base + t_fit + time.perf_counter() - t2
         for m, pred in preds.items():
             if m not in methods:

@@ -39,6 +39,14 @@ bounds are rounded towards lower values and the certification threshold carries 
 for float32 rounding. On analytic garment-like fields at 128^3 about 3-6% of the grid is
 evaluated, within 10-20% of the closure band itself (the points that must be exact).
 
+**Region.** A cloth model may know that its garment lives in part of the box (clothwild's
+shoes: around the foot, a few percent of the release's shoe box, whose truncated field
+saturates 1 cm from the shoe and so defeats the Lipschitz pruning). ``region`` restricts the
+grid to an index sub-box: no point outside it is evaluated, and every point outside holds the
+outside value, as if the field were saturated there. The grid itself -- its points and so the
+mesh inside the region -- is unchanged; :func:`region_field` applies the same restriction to a
+dense volume.
+
 "Inside" is decided exactly as scikit-image's marching cubes decides it:
 ``float64(float32(-100 * f)) > -100 * iso`` (:func:`mc_inside`).
 """
@@ -216,6 +224,56 @@ def outside_value(iso: float) -> float:
 # --------------------------------------------------------------------------------------------
 
 
+GridRegion = tuple[tuple[int, int, int], tuple[int, int, int]]
+"""An index sub-box of a grid: ``(lo, hi)`` per axis, ``lo`` included, ``hi`` excluded."""
+
+
+def check_region(region: object, grid: GridSpec) -> GridRegion:
+    """Validate a :data:`GridRegion` of ``grid``: integers with ``0 <= lo < hi <= R``."""
+    r = grid.resolution
+    try:
+        lo, hi = (tuple(int(v) for v in part) for part in region)  # type: ignore[union-attr]
+        ok = len(lo) == 3 and len(hi) == 3 and all(
+            0 <= a < b <= r for a, b in zip(lo, hi, strict=True))
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:
+        raise ValueError(f"region: expected ((i0, j0, k0), (i1, j1, k1)) with 0 <= lo < hi <= "
+                         f"{r} on every axis, got {region!r}")
+    return lo, hi  # type: ignore[return-value]
+
+
+def region_for_box(grid: GridSpec, b_min: np.ndarray, b_max: np.ndarray) -> GridRegion:
+    """The smallest :data:`GridRegion` of ``grid`` holding every grid point of the world box
+    ``[b_min, b_max]`` (clipped to the grid; at least one point per axis)."""
+    h = grid.spacing
+    o = np.asarray(grid.b_min)
+    r = grid.resolution
+    lo = np.clip(np.floor((np.asarray(b_min, np.float64) - o) / h), 0, r - 1).astype(int)
+    hi = np.clip(np.ceil((np.asarray(b_max, np.float64) - o) / h) + 1, 1, r).astype(int)
+    hi = np.maximum(hi, lo + 1)
+    return (tuple(int(v) for v in lo), tuple(int(v) for v in hi))  # type: ignore[return-value]
+
+
+def region_mask(grid: GridSpec, region: GridRegion) -> np.ndarray:
+    """``(R, R, R)`` bool, True inside ``region``."""
+    (i0, j0, k0), (i1, j1, k1) = check_region(region, grid)
+    mask = np.zeros(grid.shape, dtype=bool)
+    mask[i0:i1, j0:j1, k0:k1] = True
+    return mask
+
+
+def region_field(volume: np.ndarray, grid: GridSpec, region: GridRegion | None,
+                 iso: float) -> np.ndarray:
+    """A dense ``(R, R, R)`` volume restricted to ``region`` the way :func:`narrow_band_field`
+    restricts it: every point outside holds :func:`outside_value` of ``iso`` (a copy; the
+    volume itself when ``region`` is None)."""
+    if region is None:
+        return volume
+    out = np.array(volume, dtype=np.float32, copy=True)
+    out[~region_mask(grid, region)] = np.float32(outside_value(iso))
+    return out
+
 def _call_field(fn: FieldFn, pts: np.ndarray, chunk: int) -> np.ndarray:
     """``fn`` on ``(N, 3)`` float32 points in chunks; ``(N,)`` float32 numpy."""
     n = len(pts)
@@ -302,6 +360,7 @@ class NarrowBandResult:
         seconds_total: wall time of the call.
         seconds_fn: time spent inside ``fn``.
         fn_calls: batches handed to ``fn`` in all (each chunked at ``chunk`` points).
+        region: the index sub-box the grid was restricted to, or None.
     """
 
     volume: np.ndarray
@@ -315,6 +374,7 @@ class NarrowBandResult:
     seconds_total: float
     seconds_fn: float
     fn_calls: int = 0
+    region: GridRegion | None = None
 
     @property
     def seconds_bookkeeping(self) -> float:
@@ -431,9 +491,21 @@ def _octant_keep(corners: np.ndarray, far: np.ndarray, thr: np.float32) -> np.nd
     return keep
 
 
+def _meets_region(org: np.ndarray, size: int, region: GridRegion | None) -> np.ndarray:
+    """``(n,)`` bool: which cells ``[org, org + size]`` (``(3, n)`` origins) hold a point of
+    ``region`` (all of them without one)."""
+    if region is None:
+        return np.ones(org.shape[1], dtype=bool)
+    lo, hi = region
+    ok = np.ones(org.shape[1], dtype=bool)
+    for a in range(3):
+        ok &= (org[a] < hi[a]) & (org[a] + size >= lo[a])
+    return ok
+
+
 def _children(
     block: np.ndarray, org: np.ndarray, s: int, h: np.ndarray, lip: float, thr: np.float32,
-    r: int,
+    r: int, region: GridRegion | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Split every ``(27, nc)`` block into its eight cells of stride ``s``; keep the active ones.
 
@@ -455,6 +527,7 @@ def _children(
     corners = cc.reshape(8, 8 * nc)
     child_org = (org[:, None, :] + s * _CHILD_LOCAL[:, :, None]).reshape(3, 8 * nc)
     keep = _octant_keep(corners, _far_table(s, h, lip), thr) & (child_org < r - 1).all(axis=0)
+    keep &= _meets_region(child_org, s, region)
     return np.compress(keep, corners, axis=1), np.compress(keep, child_org, axis=1)
 
 
@@ -532,8 +605,10 @@ class _Evaluator:
     the store the copies read their values back from.
     """
 
-    def __init__(self, fn: FieldFn, grid: GridSpec, n_lattice: int, fill: float, chunk: int):
+    def __init__(self, fn: FieldFn, grid: GridSpec, n_lattice: int, fill: float, chunk: int,
+                 region: GridRegion | None = None):
         self.fn = fn
+        self.region = region
         self.chunk = chunk
         r = grid.resolution
         self.r = r
@@ -572,7 +647,8 @@ class _Evaluator:
 
         Args:
             key: ``(n,)`` distinct lattice keys.
-            grid_only: skip (return NaN for) points past the grid.
+            grid_only: skip (return NaN for) points past the grid. With a region, points
+                outside it are always skipped.
 
         Returns:
             ``(n,)`` float32 values.
@@ -580,6 +656,11 @@ class _Evaluator:
         n_lat, r = self.n_lat, self.r
         ijk = np.stack((key // (n_lat * n_lat), key // n_lat % n_lat, key % n_lat))
         ing = (ijk < r).all(axis=0)
+        if self.region is not None:
+            lo, hi = self.region
+            for a in range(3):
+                ing &= (ijk[a] >= lo[a]) & (ijk[a] < hi[a])
+            grid_only = True
         all_in = bool(ing.all())
         if grid_only and not all_in:
             out = np.full(len(key), np.nan, dtype=np.float32)
@@ -680,6 +761,7 @@ def narrow_band_field(
     coarse_stride: int = 16,
     margin: float = 1e-6,
     chunk: int = _FN_CHUNK,
+    region: GridRegion | None = None,
 ) -> NarrowBandResult:
     """``fn`` on the grid, exact wherever marching cubes at ``iso`` looks (module docstring).
 
@@ -696,10 +778,13 @@ def narrow_band_field(
             rounding of ``fn``), metres. Bounds are kept in float32; a further
             ``1e-6 * max|f|`` covers their rounding.
         chunk: most points per ``fn`` call.
+        region: evaluate only this index sub-box of the grid (a :data:`GridRegion`); every
+            point outside it holds the outside value.
 
     Returns:
         :class:`NarrowBandResult`; marching cubes on ``.volume`` equals marching cubes on
-        :func:`dense_field`'s volume.
+        :func:`dense_field`'s volume (restricted by :func:`region_field` when a region is
+        given).
     """
     t_start = time.perf_counter()
     if not isinstance(grid, GridSpec):
@@ -717,6 +802,8 @@ def narrow_band_field(
     if isinstance(cs, bool) or not isinstance(cs, int | np.integer) or cs < 1 or cs & (cs - 1):
         raise ValueError(f"coarse_stride: expected a power of two >= 1, got {coarse_stride!r}")
     chunk = _check_chunk(chunk)
+    if region is not None:
+        region = check_region(region, grid)
 
     r = grid.resolution
     h = grid.spacing
@@ -726,7 +813,7 @@ def narrow_band_field(
     extent = stride * -(-(r - 1) // stride)  # the lattice spans indices 0..extent >= r - 1
     n_lat = extent + 1
     fill = outside_value(iso)
-    ev = _Evaluator(fn, grid, n_lat, fill, chunk)
+    ev = _Evaluator(fn, grid, n_lat, fill, chunk, region)
     levels: list[LevelStats] = []
     violations = 0
 
@@ -739,6 +826,8 @@ def narrow_band_field(
     n_ax = len(ax)
     lat = np.stack(np.meshgrid(ax, ax, ax, indexing="ij"), axis=0).reshape(3, -1)
     lat_vals = ev.evaluate(ev.key(lat)).reshape(n_ax, n_ax, n_ax)
+    if region is not None:  # lattice points outside the region: no bound at all
+        lat_vals[np.isnan(lat_vals)] = -np.inf
     levels.append(LevelStats(stride, lat.shape[1], lat.shape[1], 1))
     c = np.arange(n_ax - 1)
     org = np.stack(np.meshgrid(c, c, c, indexing="ij"), axis=0).reshape(3, -1)
@@ -749,7 +838,7 @@ def narrow_band_field(
     org = org * stride
     if stride > 1:
         keep = _octant_keep(corners, _far_table(stride, h, lip), threshold())
-        keep &= (org < r - 1).all(axis=0)
+        keep &= (org < r - 1).all(axis=0) & _meets_region(org, stride, region)
         org, corners = np.compress(keep, org, axis=1), np.compress(keep, corners, axis=1)
 
     # ---- refinement, stride s = S/2 .. 1
@@ -780,7 +869,7 @@ def narrow_band_field(
                     v = ev.store[key]
                 b = bound.reshape(-1)[flat]
                 pos = flat + ((targets - np.arange(len(targets))) * nc)[tcol]
-                if s == 1:
+                if s == 1 or region is not None:  # skipped points keep their bound
                     got = ~np.isnan(v)
                     if not got.all():
                         pos, b, v = pos[got], b[got], v[got]
@@ -788,7 +877,7 @@ def narrow_band_field(
                 block.reshape(-1)[pos] = v
         levels.append(LevelStats(s, nc, ev.count - count0, ev.calls - calls0))
         if s > 1 and nc:
-            corners, org = _children(block, org, s, h, lip, threshold(), r)
+            corners, org = _children(block, org, s, h, lip, threshold(), r, region)
         s //= 2
 
     # ---- closure: 3x3x3 neighbourhood of every inside point, until no new inside points
@@ -796,8 +885,9 @@ def narrow_band_field(
     count0, calls0 = ev.count, ev.calls
     frontier = ev.inside.reshape(grid.shape)
     evaluated = ev.evaluated.reshape(grid.shape)
+    outside = None if region is None else ~region_mask(grid, region)
     while True:
-        idx = _closure_targets(frontier, evaluated)
+        idx = _closure_targets(frontier, evaluated if outside is None else evaluated | outside)
         if len(idx) == 0:
             break
         rounds += 1
@@ -831,4 +921,5 @@ def narrow_band_field(
         seconds_total=total,
         seconds_fn=ev.seconds_fn,
         fn_calls=ev.calls,
+        region=region,
     )

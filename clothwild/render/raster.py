@@ -62,6 +62,7 @@ __all__ = [
     "face_normals",
     "image_grid",
     "label_height",
+    "merge_meshes",
     "rasterize",
     "render_meshes",
     "save_png",
@@ -99,6 +100,39 @@ def _check_mesh(verts: ArrayLike, faces: ArrayLike) -> tuple[np.ndarray, np.ndar
         raise ValueError(f"faces: expected indices in [0, {len(v)}), got [{f.min()}, {f.max()}]")
     return v.astype(np.float64, copy=False), f.astype(np.int64, copy=False)
 
+
+
+def merge_meshes(
+    meshes: Sequence[tuple[ArrayLike, ArrayLike]],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One mesh from several, so that they share one z-buffer (or one distance query).
+
+    Args:
+        meshes: ``(verts (V_i, 3), faces (F_i, 3))`` per mesh (extra items, such as a
+            colour, are ignored).
+
+    Returns:
+        ``(verts (sum V_i, 3) float64, faces (sum F_i, 3) int64, owner (sum F_i,) int64)``:
+        the faces re-indexed into the stacked vertices, and for every face the index of the
+        mesh it came from.
+
+    Raises:
+        ValueError: If a mesh has bad shapes or indices (the message names it).
+    """
+    verts = [np.zeros((0, 3))]
+    faces = [np.zeros((0, 3), dtype=np.int64)]
+    owner = [np.zeros(0, dtype=np.int64)]
+    offset = 0
+    for i, mesh in enumerate(meshes):
+        try:
+            v, f = _check_mesh(mesh[0], mesh[1])
+        except ValueError as err:
+            raise ValueError(f"meshes[{i}]: {err}") from None
+        verts.append(v)
+        faces.append(f + offset)
+        owner.append(np.full(len(f), i, dtype=np.int64))
+        offset += len(v)
+    return np.concatenate(verts), np.concatenate(faces), np.concatenate(owner)
 
 def _vector(value: ArrayLike, n: int, name: str) -> np.ndarray:
     a = np.array(value, dtype=np.float64)
@@ -766,28 +800,17 @@ def render_meshes(
     Returns:
         ``(camera.height, camera.width, 3)`` uint8 image.
     """
-    all_v: list[np.ndarray] = [np.zeros((0, 3))]
-    all_f: list[np.ndarray] = [np.zeros((0, 3), dtype=np.int64)]
-    all_c: list[np.ndarray] = [np.zeros((0, 3))]
-    offset = 0
     for i, mesh in enumerate(meshes):
         if len(mesh) != 3:
             raise ValueError(f"meshes[{i}]: expected (verts, faces, color), got {len(mesh)} items")
-        v, f = _check_mesh(mesh[0], mesh[1])
+    verts, faces, owner = merge_meshes(meshes)
+    colors = np.zeros((len(faces), 3))
+    for i, mesh in enumerate(meshes):
         c = np.asarray(mesh[2], dtype=np.float64)
-        if c.shape == (3,):
-            c = np.broadcast_to(c, (len(f), 3))
-        elif c.shape != (len(f), 3):
-            raise ValueError(
-                f"meshes[{i}]: color: expected shape (3,) or ({len(f)}, 3), got {c.shape}"
-            )
-        all_v.append(v)
-        all_f.append(f + offset)
-        all_c.append(c)
-        offset += len(v)
-    verts = np.concatenate(all_v)
-    faces = np.concatenate(all_f)
-    colors = np.concatenate(all_c)
+        n = int(np.count_nonzero(owner == i))
+        if c.shape not in ((3,), (n, 3)):
+            raise ValueError(f"meshes[{i}]: color: expected shape (3,) or ({n}, 3), got {c.shape}")
+        colors[owner == i] = c
     light = camera_light(camera) if light_dir is None else light_dir
     fragments = rasterize(verts, faces, camera)
     return shade(fragments, verts, faces, colors, light, ambient, background)

@@ -30,8 +30,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from clothwild.synth.engine import SampleGenerator, SynthConfig, _OneThread, generate
+from clothwild.synth.engine import SampleGenerator, SynthConfig, generate
 from clothwild.synth.render import StageTimer
+from clothwild.threads import torch_threads
 
 __all__ = ["SynthBenchConfig", "run_synth_bench"]
 
@@ -133,7 +134,7 @@ def _first_group(marks: list[tuple[float, int]], group: int) -> tuple[float, int
 def _profile(config: SynthBenchConfig, root: str, report: Callable[[str], None]
              ) -> dict[str, float]:
     cfg = config.synth
-    with _OneThread():
+    with torch_threads(1):
         t0 = time.perf_counter()
         gen = SampleGenerator(root, config.seed, "train", cfg)
         load = time.perf_counter() - t0

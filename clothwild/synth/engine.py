@@ -40,6 +40,7 @@ from clothwild.synth.writer import (
     read_fragment,
     write_sample,
 )
+from clothwild.threads import torch_threads
 
 __all__ = ["SynthConfig", "SynthSummary", "SampleGenerator", "generate", "manifest_path"]
 
@@ -187,21 +188,6 @@ def _run_group(indices: Sequence[int]) -> list[tuple[int, dict[str, float]]]:
     return _WORKER.run_many(indices)
 
 
-class _OneThread:
-    """Run torch with one thread inside the block (as the workers do), then restore."""
-
-    def __enter__(self) -> None:
-        import torch
-
-        self.saved = torch.get_num_threads()
-        torch.set_num_threads(1)
-
-    def __exit__(self, *exc: object) -> None:
-        import torch
-
-        torch.set_num_threads(self.saved)
-
-
 # ----------------------------------------------------------------------------- driver
 
 
@@ -302,7 +288,7 @@ def _produce(root: Path, seed: int, split: str, workers: int, config: SynthConfi
     if not groups:
         return
     if workers <= 1:
-        with _OneThread():
+        with torch_threads(1):
             gen = SampleGenerator(root, seed, split, config, model)
             for group in groups:
                 yield from gen.run_many(group)

@@ -95,12 +95,13 @@ def render_preview(path: str | os.PathLike[str], seed: int, split: str, config=N
     Returns:
         The path written.
     """
-    from clothwild.synth.engine import SampleGenerator, SynthConfig, _OneThread
+    from clothwild.synth.engine import SampleGenerator, SynthConfig
+    from clothwild.threads import torch_threads
 
     if count < 1:
         raise ValueError(f"preview count must be >= 1, got {count}")
     config = SynthConfig() if config is None else config
-    with _OneThread():
+    with torch_threads(1):
         gen = SampleGenerator(Path(path).parent, seed, split, config, model)
         samples = [gen.render(i) for i in range(count)]
     return write_preview(path, samples, config.writer.min_area)
