@@ -653,7 +653,9 @@ def _run_bench(args: argparse.Namespace) -> int:
               f"{result['done']} reconstructed, {result['failed']} reported in "
               f"{result['seconds']:.0f} s; peak RSS {result['peak_rss_single_mb']:.0f} MB "
               f"after one photo, {result['peak_rss_batch_mb']:.0f} MB after all "
-              f"({result['rss_ratio']:.2f}x); every good photo reconstructed: "
+              f"({result['rss_ratio']:.2f}x); no person found in {result['no_person']} good "
+              f"photos ({result['no_person_alone']} alone); every other good photo "
+              f"reconstructed: "
               f"{result['all_good_reconstructed']}, every broken one reported: "
               f"{result['all_bad_reported']}")
         print(json.dumps(result, sort_keys=True))

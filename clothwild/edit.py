@@ -227,7 +227,7 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
     from clothwild.api import load_body_model, reconstruct_from_params
     from clothwild.body.model import BodyShape
     from clothwild.io.export import MESH_COLORS, obj_bytes, write_outputs
-    from clothwild.io.gltf import rigged_glb_bytes
+    from clothwild.io.gltf import rigged_glb_bytes, skinned_meshes
 
     p = params if isinstance(params, ReconParams) else load_params(params)
     model = load_body_model(p.body.backend, p.body.gender, options.get("smpl_dir"))
@@ -240,10 +240,9 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
     outs = model.forward(rest, rot, trans.expand(len(m.frames), 3))
     world = (outs.transforms.double() @ rest.frames.double()).numpy()
     rig = recon.rig
-    w = rig.weights
-    meshes = {"body": (*recon.body, w)}
-    meshes.update({g: (*r.posed, w[r.body_vertex]) for g, r in recon.garments.items()
-                   if len(r.posed[1])})
+    meshes = skinned_meshes(recon.body, {g: (*r.posed, r.body_vertex)
+                                         for g, r in recon.garments.items() if len(r.posed[1])},
+                            rig.weights)
     files = {"motion.glb": rigged_glb_bytes(
         meshes, rig.world, rig.parents, rig.joint_names, MESH_COLORS,
         up="y-down" if p.body.camera is not None else "y-up",
@@ -260,7 +259,7 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
                     continue
                 # a garment vertex moves as its body vertex does, from the recon's pose
                 bv = r.body_vertex
-                own = np.einsum("nj,jab->nab", w[bv], T_recon)
+                own = np.einsum("nj,jab->nab", rig.weights[bv], T_recon)
                 M = VT[i, torch.as_tensor(bv)].numpy() @ np.linalg.inv(own)
                 v = np.einsum("nab,nb->na", M[:, :3, :3], r.posed[0]) + M[:, :3, 3]
                 files[f"frames/{i:04d}/{g}.obj"] = obj_bytes(v, r.posed[1])

@@ -31,6 +31,7 @@ import json
 import logging
 import os
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -39,10 +40,11 @@ import numpy as np
 import torch
 
 from clothwild.body.model import BodyShape
-from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body
+from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body, fitted_shape
 from clothwild.bodynet.landmarks import NoPersonError, PoseConfig, PoseLandmarks
 from clothwild.names import GARMENTS, Garment
-from clothwild.recon.pipeline import ReconConfig, _Timer, reconstruct
+from clothwild.recon.pipeline import ReconConfig, _Timer, decode_canonical, pose_garments
+from clothwild.threads import torch_threads
 
 __all__ = ["PhotoReconstruction", "Pipeline", "PipelineConfig", "demo_image_path",
            "fit_raster_camera", "parse_bbox"]
@@ -144,17 +146,17 @@ class PhotoReconstruction:
     def files(self) -> dict[str, bytes]:
         """The output files (name -> bytes)."""
         from clothwild.io.export import MESH_COLORS, glb_bytes, obj_bytes
-        from clothwild.io.gltf import rigged_glb_bytes
+        from clothwild.io.gltf import rigged_glb_bytes, skinned_meshes
 
         out = {"body.obj": obj_bytes(self.body.vertices, self.body.faces)}
         for g, m in self.garments.items():
             out[f"{g}.obj"] = obj_bytes(m.vertices, m.faces)
         colors = {**MESH_COLORS, **self.colors}
         if self.rig is not None:  # skinned: body and garments follow the skeleton
-            w = self.rig.weights
-            meshes = {"body": (self.body.vertices, self.body.faces, w)}
-            meshes.update({g: (m.vertices, m.faces, w[self.body_vertex[g]])
-                           for g, m in self.garments.items()})
+            meshes = skinned_meshes(
+                (self.body.vertices, self.body.faces),
+                {g: (m.vertices, m.faces, self.body_vertex[g]) for g, m in self.garments.items()},
+                self.rig.weights)
             out["scene.glb"] = rigged_glb_bytes(meshes, self.rig.world, self.rig.parents,
                                                 self.rig.joint_names, colors, up="y-down")
         else:
@@ -193,7 +195,7 @@ class PhotoReconstruction:
             image_grid,
             merge_meshes,
             rasterize,
-            render_meshes,
+            render_views,
             shade,
         )
 
@@ -219,9 +221,9 @@ class PhotoReconstruction:
         up = [(m[0] @ flip.T, m[1], m[2]) for m in meshes]
         allv = np.concatenate([m[0] for m in up])
         lo, hi = allv.min(0), allv.max(0)
-        tiles = [render_meshes(up, Camera.ortho_view(lo, hi, ph, max(ph * 3 // 4, 1),
-                                                     azimuth_deg=az, elevation_deg=5))
-                 for az in (0, 90, 180)]
+        tiles = render_views(up, [Camera.ortho_view(lo, hi, ph, max(ph * 3 // 4, 1),
+                                                    azimuth_deg=az, elevation_deg=5)
+                                  for az in (0, 90, 180)])
         return image_grid([photo, overlay, *tiles], cols=5,
                           labels=["photo", "overlay", "front", "side", "back"])
 
@@ -375,6 +377,22 @@ class Pipeline:
         result.timings["total"] = time.perf_counter() - t0
         return result
 
+    def detect(self, image: ImageSource, bbox: Any = None) -> PoseLandmarks | None:
+        """The landmarks of the person :meth:`reconstruct` would take (in the processed
+        photo's pixels), or None where the detector finds nobody.
+
+        Raises:
+            clothwild.errors.ImageError: If the image cannot be read.
+        """
+        from clothwild.io.image import load_image
+
+        rgb, scale = _downscale(load_image(image), self.config.max_side)
+        box = None
+        if bbox is not None:
+            box = (parse_bbox(bbox) if isinstance(bbox, str)
+                   else np.asarray(bbox, dtype=np.float64)) * scale
+        return self.pose_estimator.detect(rgb, box)
+
     def reconstruct_all(self, image: ImageSource, boxes: Any) -> list[PhotoReconstruction]:
         """Reconstruct one person per box (``(N, 4)`` ``xywh``, or a COCO detections list
         of dicts with ``bbox``)."""
@@ -409,17 +427,33 @@ class Pipeline:
         existence = dict(zip(GARMENTS, (float(s) for s in scores), strict=True))
         gender = ("male", "female")[int(out.gender_logits[0].argmax())]
         model = self.body_model
-        if body_source is not None:
-            fit = _pose2pose_fit(model, body_source, crop.crop_to_image)
-        else:
-            shape = BodyShape(gender if model.name == "anny" else "neutral")
-            with timer("bodynet"):
-                fit = fit_body(model, lm, shape, self.config.fit)
         present: dict[Garment, tuple[torch.Tensor, torch.Tensor]] = {
             g: (out.z_cut[g][0], out.z_style[g][0]) for g in GARMENTS
             if existence[g] > self.config.existence_threshold}
-        recon = reconstruct(model, fit.shape, fit.rotations, present, self.cloth_assets,
-                            fit.translation, self.config.recon)
+        assets = self.cloth_assets
+        if body_source is not None:
+            fit = _pose2pose_fit(model, body_source, crop.crop_to_image)
+            decoded = decode_canonical(model, fit.shape, present, assets, self.config.recon)
+        else:
+            # The identity is known from the landmarks before the pose is fitted, and the
+            # garments are decoded on the canonical body: BodyNet's fit (small autograd
+            # steps) runs in a thread beside the decoding, each on one core (two torch
+            # threads for the decoding would fight the fit for the cores). Each computes
+            # what it would alone; the stages' seconds overlap.
+            shape = fitted_shape(model, lm, BodyShape(gender if model.name == "anny"
+                                                      else "neutral"), self.config.fit)
+            model.rest(shape)  # built here, so the fit thread only reads the model's caches
+
+            def fit_pose() -> tuple[BodyFit, float]:
+                t = time.perf_counter()
+                return fit_body(model, lm, shape, self.config.fit), time.perf_counter() - t
+
+            with torch_threads(1), ThreadPoolExecutor(1, thread_name_prefix="bodynet") as pool:
+                pending = pool.submit(fit_pose)
+                decoded = decode_canonical(model, shape, present, assets, self.config.recon)
+                fit, timer.t["bodynet"] = pending.result()
+        recon = pose_garments(model, decoded, fit.rotations, fit.translation,
+                              self.config.recon)
         # the body model's own work (shaping, canonical and target poses) counts as posing
         stage = {"decode": "decoding", "marching_cubes": "marching_cubes",
                  "smoothing": "smoothing", "posing": "posing", "body": "posing"}

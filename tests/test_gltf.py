@@ -8,7 +8,7 @@ import struct
 import numpy as np
 import pytest
 
-from clothwild.io.gltf import rigged_glb_bytes, top_weights
+from clothwild.io.gltf import rigged_glb_bytes, skinned_meshes, top_weights
 
 _TYPES = {"SCALAR": 1, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 _DTYPES = {5126: np.float32, 5125: np.uint32, 5123: np.uint16}
@@ -135,3 +135,21 @@ def test_animation_channels():
     with pytest.raises(ValueError, match="animation"):
         rigged_glb_bytes({"bar": (verts, faces, weights)}, world, [-1, 0], ["a", "b"],
                          animation=(np.array([0.0]), frames))
+
+
+def test_skinned_meshes_give_the_same_file_as_dense_weights():
+    world, verts, faces, weights = _chain()
+    src = np.array([2, 0, 1])
+    garment = (verts[src] + 0.01, faces)
+    dense = {"body": (verts, faces, weights), "shirt": (*garment, weights[src])}
+    sparse = skinned_meshes((verts, faces), {"shirt": (*garment, src)}, weights)
+    assert list(sparse) == ["body", "shirt"]
+    a = rigged_glb_bytes(dense, world, [-1, 0], ["a", "b"])
+    b = rigged_glb_bytes(sparse, world, [-1, 0], ["a", "b"])
+    assert a == b
+    bad = {"body": (verts, faces, (sparse["body"][2][0] + 5, sparse["body"][2][1]))}
+    with pytest.raises(ValueError, match="joint indices"):
+        rigged_glb_bytes(bad, world, [-1, 0], ["a", "b"])
+    with pytest.raises(ValueError, match="sparse skin"):
+        rigged_glb_bytes({"body": (verts, faces, (np.zeros((2, 4)), np.zeros((2, 4))))},
+                         world, [-1, 0], ["a", "b"])

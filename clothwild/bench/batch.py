@@ -4,7 +4,10 @@ Builds a folder of ``n`` photos (synthetic test photos, one in ``bad_every`` rep
 broken file: random bytes, a truncated JPEG, an empty file), runs
 :func:`clothwild.batch.reconstruct_batch` over it, and reads the process's peak resident
 memory (``ru_maxrss``) after the first photo and at the end: a flat batch keeps the ratio
-near 1 (target <= 1.5). Every good photo must be reconstructed and every bad one reported.
+near 1 (target <= 1.5). Every broken file must be reported, and every good photo
+reconstructed -- except those in which the person detector, run on the photo alone before
+the batch, finds nobody (heavily truncated or occluded synthetic people; they are reported
+as "no person found" and counted apart, since they measure the detector, not the batch).
 """
 
 from __future__ import annotations
@@ -57,6 +60,8 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
                 shutil.copyfile(photos[i % len(photos)], dst)
         pipe = Pipeline(**(pipeline_options or {}))
         try:
+            good = sorted(str(p) for p in src.iterdir() if str(p) not in bad_names)
+            findable = {p for p in good if pipe.detect(p) is not None}
             first = src / "00000.jpg"
             one = Path(tmp) / "one"
             (one / "in").mkdir(parents=True)
@@ -74,8 +79,11 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
     c = summary.counts
     failed = {it["image"] for it in summary.items if it["status"] == "failed"}
     done = {it["image"] for it in summary.items if it["status"] == "done"}
+    no_person = {it["image"] for it in summary.items
+                 if it["status"] == "failed" and it["reason"].startswith("NoPersonError")}
     return {"images": n, "bad": bad, "done": c["done"], "failed": c["failed"],
             "peak_rss_single_mb": round(single, 1), "peak_rss_batch_mb": round(peak, 1),
             "rss_ratio": round(peak / single, 3), "seconds": round(seconds, 1),
             "all_bad_reported": bad_names <= failed,
-            "all_good_reconstructed": len(done) == n - bad and not (done & bad_names)}
+            "no_person": len(no_person), "no_person_alone": len(good) - len(findable),
+            "all_good_reconstructed": done == findable and no_person == set(good) - findable}

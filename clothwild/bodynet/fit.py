@@ -46,7 +46,7 @@ from clothwild.body import lbs as _lbs
 from clothwild.body.model import BodyModel, BodyShape
 from clothwild.bodynet.landmarks import PoseLandmarks
 
-__all__ = ["BodyFit", "FitConfig", "KeypointModel", "fit_body", "keypoint_model",
+__all__ = ["BodyFit", "FitConfig", "KeypointModel", "fit_body", "fitted_shape", "keypoint_model",
            "project", "stature_to_anny_height"]
 
 #: mediapipe index -> keypoint name (``left`` = the subject's left).
@@ -264,6 +264,24 @@ def _yaw(angle: float) -> Tensor:
     return torch.tensor([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 
 
+def fitted_shape(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
+                 config: FitConfig = FitConfig()) -> BodyShape:
+    """The identity :func:`fit_body` fits with: ``shape``, its Anny ``height`` replaced by
+    the stature measured on the world landmarks (when :attr:`FitConfig.fit_height` and the
+    legs, hips, shoulders and nose are visible). Known before any pose is fitted, so the
+    garments can be decoded on it meanwhile."""
+    if model.name != "anny" or not config.fit_height:
+        return shape
+    stature = _stature(landmarks, config.min_visibility)
+    if stature is None:
+        return shape
+    from clothwild.body.anny import ANNY_SHAPE_DEFAULTS, ANNY_SHAPE_NAMES
+
+    betas = list(shape.betas) + list(ANNY_SHAPE_DEFAULTS[len(shape.betas):])
+    betas[ANNY_SHAPE_NAMES.index("height")] = stature_to_anny_height(stature, shape.gender)
+    return BodyShape(shape.gender, tuple(betas))
+
+
 def fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
              config: FitConfig = FitConfig()) -> BodyFit:
     """Fit pose, size and camera of ``model`` to a person's landmarks.
@@ -286,15 +304,7 @@ def fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
     if int((vis >= config.min_visibility).sum()) < 4:
         raise ValueError(f"only {int((vis >= config.min_visibility).sum())} landmarks are "
                          f"visible (>= {config.min_visibility}); need 4 to fit a body")
-    if model.name == "anny" and config.fit_height:
-        stature = _stature(landmarks, config.min_visibility)
-        if stature is not None:
-            from clothwild.body.anny import ANNY_SHAPE_DEFAULTS, ANNY_SHAPE_NAMES
-
-            betas = list(shape.betas) + list(ANNY_SHAPE_DEFAULTS[len(shape.betas):])
-            betas[ANNY_SHAPE_NAMES.index("height")] = stature_to_anny_height(
-                stature, shape.gender)
-            shape = BodyShape(shape.gender, tuple(betas))
+    shape = fitted_shape(model, landmarks, shape, config)
     rest = model.rest(shape)
     keys = keypoint_model(model)
     weights = model.weights[torch.as_tensor(keys.vertex_index)].float()

@@ -29,6 +29,7 @@ from clothwild.cloth.controls import SemanticControls
 from clothwild.cloth.decoder import ClothDecoder, DecoderWidths
 from clothwild.errors import AssetError
 from clothwild.names import GARMENTS, Garment, check_garment
+from clothwild.recon.grid import GridRegion
 
 __all__ = ["CLOTH_MODEL_DIR", "FORMAT", "TrainedClothAssets", "garment_file_bytes",
            "read_checksums", "write_checksums"]
@@ -190,6 +191,37 @@ class TrainedClothAssets:
 
         g = check_garment(garment)
         return (garment_library_box if g in self.GROWN_BOX else garment_box)(g, body)
+
+    #: Shoes: how far the shoe region reaches past the foot (metres): the library's largest
+    #: shoe offset (2.1 cm at the toe), the shoes' saturation distance (1 cm) and 1.4 cm more.
+    SHOE_REGION_MARGIN = 0.045
+    #: Shoes: the region's top above the ankle joint (the library's ankle boot ends 12 cm
+    #: above it).
+    SHOE_REGION_TOP = 0.14
+
+    def grid_region(self, garment: Garment, body, grid) -> GridRegion | None:
+        """The part of the grid this model's garment can occupy, or None for all of it.
+
+        Shoes only: the release's shoe box (0.3 x ~0.6 x 0.5 m) is mostly empty space,
+        and the shoe field saturates 1 cm from the shoe, where the Lipschitz pruning of the
+        narrow band certifies almost nothing (half of a 128^3 grid reached the network).
+        Our shoes are offsets of the left foot and ankle up to 12 cm above the ankle (
+        :func:`clothwild.cloth.garments.make_garment`), so the grid is restricted to the
+        box of those body vertices grown by :data:`SHOE_REGION_MARGIN`: the same grid
+        points, the same mesh (``clothwild bench decode`` checks it against the full box),
+        about a sixth of the points.
+        """
+        from clothwild.recon.grid import region_for_box
+
+        if check_garment(garment) != "shoes":
+            return None
+        v = body.verts.detach().double().cpu().numpy()[body.surface_index]
+        ankle_y = float(body.named_joints["left_ankle"].detach().double()[1])
+        sel = v[(v[:, 0] > 0) & (v[:, 1] <= ankle_y + self.SHOE_REGION_TOP)]
+        if len(sel) == 0:
+            return None
+        m = self.SHOE_REGION_MARGIN
+        return region_for_box(grid, sel.min(0) - m, sel.max(0) + m)
 
     def controls(self, garment: Garment) -> SemanticControls:
         """The garment's :class:`SemanticControls`."""

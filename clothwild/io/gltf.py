@@ -20,7 +20,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["matrix_to_quaternion", "rigged_glb_bytes", "top_weights"]
+__all__ = ["matrix_to_quaternion", "rigged_glb_bytes", "skinned_meshes", "top_weights"]
 
 _FLOAT, _UINT, _USHORT = 5126, 5125, 5123
 _ARRAY, _ELEMENTS = 34962, 34963
@@ -45,6 +45,37 @@ def top_weights(weights: np.ndarray, k: int = 4) -> tuple[np.ndarray, np.ndarray
     val = np.where(total > 0, val / np.where(total > 0, total, 1), 0.0)
     val[total[:, 0] <= 0, 0] = 1.0
     return idx.astype(np.uint16), val.astype(np.float32)
+
+
+Skin = np.ndarray | tuple[np.ndarray, np.ndarray]
+"""Skin weights of a mesh: dense ``(V, J)``, or :func:`top_weights`' ``(joints, weights)``."""
+
+
+def skinned_meshes(
+    body: tuple[np.ndarray, np.ndarray],
+    garments: Mapping[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
+    weights: np.ndarray, k: int = 4,
+) -> dict[str, tuple[np.ndarray, np.ndarray, tuple[np.ndarray, np.ndarray]]]:
+    """The meshes of :func:`rigged_glb_bytes` for a body and garments that follow it.
+
+    Every garment vertex takes the skin of the body vertex it moves with, so the body's
+    ``k`` largest weights are found once and indexed (rather than a dense ``(V, J)`` copy
+    per garment).
+
+    Args:
+        body: ``(verts (V, 3), faces)``.
+        garments: Name -> ``(verts, faces, body_vertex (V_g,))``.
+        weights: ``(V, J)`` body skinning weights.
+
+    Returns:
+        Name -> ``(verts, faces, (joints (V_i, k), weights (V_i, k)))``, body first.
+    """
+    joints, w = top_weights(np.asarray(weights), k)
+    out = {"body": (body[0], body[1], (joints, w))}
+    for name, (v, f, src) in garments.items():
+        src = np.asarray(src, np.int64)
+        out[name] = (v, f, (joints[src], w[src]))
+    return out
 
 
 class _Buffer:
@@ -97,7 +128,7 @@ def _locals(world: np.ndarray, parents: Sequence[int]) -> np.ndarray:
 
 
 def rigged_glb_bytes(
-    meshes: Mapping[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
+    meshes: Mapping[str, tuple[np.ndarray, np.ndarray, Skin]],
     joint_world: np.ndarray, parents: Sequence[int], joint_names: Sequence[str],
     colors: Mapping[str, Sequence[float]] | None = None, up: str = "y-up",
     animation: tuple[np.ndarray, np.ndarray] | None = None,
@@ -105,8 +136,9 @@ def rigged_glb_bytes(
     """A skinned glTF scene (see the module docstring).
 
     Args:
-        meshes: Name -> ``(verts (V, 3), faces (F, 3), weights (V, J))``; empty meshes
-            are left out.
+        meshes: Name -> ``(verts (V, 3), faces (F, 3), skin)``, the skin dense weights
+            ``(V, J)`` or the sparse ``(joints (V, k), weights (V, k))`` of
+            :func:`top_weights` (:func:`skinned_meshes`); empty meshes are left out.
         joint_world: ``(J, 4, 4)`` joint frames of the bind pose (the meshes' pose).
         parents: ``(J,)`` parent index per joint (``-1`` root; parents first).
         joint_names: ``J`` names.
@@ -150,10 +182,21 @@ def rigged_glb_bytes(
         f = np.asarray(f, np.int64)
         if len(v) == 0 or len(f) == 0:
             continue
-        if np.asarray(w).shape != (len(v), J):
-            raise ValueError(f"{name}: weights {np.asarray(w).shape}, expected {(len(v), J)}")
+        if isinstance(w, tuple):
+            joints, weights = (np.asarray(a) for a in w)
+            if (joints.shape != weights.shape or joints.ndim != 2 or len(joints) != len(v)
+                    or not 1 <= joints.shape[1] <= 4):
+                raise ValueError(f"{name}: sparse skin {joints.shape} / {weights.shape}, "
+                                 f"expected two ({len(v)}, k <= 4) arrays")
+            if joints.size and (joints.min() < 0 or joints.max() >= J):
+                raise ValueError(f"{name}: skin joint indices outside [0, {J})")
+            joints, weights = joints.astype(np.uint16), weights.astype(np.float32)
+        else:
+            if np.asarray(w).shape != (len(v), J):
+                raise ValueError(
+                    f"{name}: weights {np.asarray(w).shape}, expected {(len(v), J)}")
+            joints, weights = top_weights(w)
         pos = (v @ flip[:3, :3].T).astype(np.float32)
-        joints, weights = top_weights(w)
         if joints.shape[1] < 4:  # fewer than 4 joints: pad (VEC4 attributes)
             pad = 4 - joints.shape[1]
             joints = np.pad(joints, ((0, 0), (0, pad)))

@@ -25,7 +25,7 @@ from clothwild.cloth.assets import ClothAssets
 from clothwild.cloth.config import anchor_points, garment_box, garment_config
 from clothwild.cloth.decoder import fold_decoder
 from clothwild.names import GARMENTS, Garment
-from clothwild.recon.grid import GridSpec, dense_field, narrow_band_field
+from clothwild.recon.grid import GridSpec, dense_field, narrow_band_field, region_field
 from clothwild.recon.mesh import extract_mesh, laplacian_smooth, with_mirror_x
 from clothwild.recon.pose import nearest_body_vertices, pose_garment
 
@@ -124,11 +124,11 @@ class Reconstruction:
             out[f"{g}.obj"] = obj_bytes(*r.posed)
         if self.rig is not None and all(r.body_vertex is not None
                                         for r in self.garments.values()):
-            from clothwild.io.gltf import rigged_glb_bytes
+            from clothwild.io.gltf import rigged_glb_bytes, skinned_meshes
 
-            w = self.rig.weights
-            skinned = {"body": (*self.body, w)}
-            skinned.update({g: (*r.posed, w[r.body_vertex]) for g, r in self.garments.items()})
+            skinned = skinned_meshes(self.body, {g: (*r.posed, r.body_vertex)
+                                                 for g, r in self.garments.items()},
+                                     self.rig.weights)
             out["scene.glb"] = rigged_glb_bytes(skinned, self.rig.world, self.rig.parents,
                                                 self.rig.joint_names, MESH_COLORS, self.frame)
         else:
@@ -201,12 +201,15 @@ def decode_garment(
         own_box = getattr(assets, "grid_box", None)
         b_min, b_max = (own_box if own_box is not None else garment_box)(garment, body)
         grid = GridSpec(tuple(b_min), tuple(b_max), res)
+        # and restrict the grid to where its garment can be (clothwild's shoes)
+        own_region = getattr(assets, "grid_region", None)
+        region = own_region(garment, body, grid) if own_region is not None else None
         if config.field == "dense":
-            volume = dense_field(folded, grid)
+            volume = region_field(dense_field(folded, grid), grid, region, cfg.iso)
             evaluated = res**3
         else:
             lip = config.lipschitz if config.lipschitz is not None else assets.lipschitz(garment)
-            nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=lip)
+            nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=lip, region=region)
             volume, evaluated = nb.volume, nb.evaluated
         if garment == "pants" and assets.crotch_gap:
             apply_crotch_gap(volume, cfg.iso)
@@ -220,6 +223,100 @@ def decode_garment(
     return (verts, faces), evaluated, res**3
 
 
+@dataclass
+class CanonicalGarments:
+    """The garments decoded on the canonical bodies of one identity (no pose yet).
+
+    The first half of :func:`reconstruct`: everything here depends on the body's shape
+    and the garments' codes, not on the pose, so it can run while the pose is still being
+    fitted (the photo pipeline does).
+
+    Attributes:
+        shape: the identity.
+        canon: canonical pose kind -> the shaped body in it.
+        meshes: garment -> ``((verts, faces) canonical mesh, evaluated points, grid points)``.
+        timings: seconds per stage so far.
+    """
+
+    shape: BodyShape
+    canon: dict[str, CanonicalBody]
+    meshes: dict[Garment, tuple[Mesh, int, int]]
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+def decode_canonical(
+    body_model: BodyModel,
+    shape: BodyShape,
+    garments: dict[Garment, tuple[torch.Tensor, torch.Tensor]],
+    assets: ClothAssets,
+    config: ReconConfig = ReconConfig(),
+) -> CanonicalGarments:
+    """Decode every present garment on its canonical body (:func:`decode_garment`).
+
+    Args: as :func:`reconstruct`.
+
+    Returns:
+        :class:`CanonicalGarments`, for :func:`pose_garments`.
+    """
+    timer = _Timer()
+    canon: dict[str, CanonicalBody] = {}
+    meshes: dict[Garment, tuple[Mesh, int, int]] = {}
+    for g in GARMENTS:
+        if g not in garments:
+            continue
+        kind = garment_config(g).canonical_pose
+        with timer("body"):
+            if kind not in canon:
+                canon[kind] = body_model.canonical(shape, kind)
+        z_cut, z_style = garments[g]
+        meshes[g] = decode_garment(assets, g, canon[kind], z_cut, z_style, config, timer)
+    return CanonicalGarments(shape, canon, meshes, dict(timer.t))
+
+
+def pose_garments(
+    body_model: BodyModel,
+    decoded: CanonicalGarments,
+    rotations: torch.Tensor,
+    translation: torch.Tensor | None = None,
+    config: ReconConfig = ReconConfig(),
+) -> Reconstruction:
+    """Pose the body and the garments of :func:`decode_canonical` (the second half of
+    :func:`reconstruct`).
+
+    Args:
+        body_model: the backend that decoded them.
+        decoded: :class:`CanonicalGarments`.
+        rotations: ``(1, J, 3, 3)`` local joint rotations of the target pose.
+        translation: optional ``(1, 3)``.
+        config: mesh pipeline settings.
+
+    Returns:
+        :class:`Reconstruction` (timings of both halves).
+    """
+    timer = _Timer()
+    timer.t.update(decoded.timings)
+    with timer("body"):
+        rest = body_model.rest(decoded.shape)
+        target: BodyOutput = body_model.forward(rest, rotations, translation)
+    results: dict[Garment, GarmentResult] = {}
+    for g, ((cv, cf), evaluated, total) in decoded.meshes.items():
+        body = decoded.canon[garment_config(g).canonical_pose]
+        with timer("posing"):
+            corr = nearest_body_vertices(cv, body)
+            pv = pose_garment(cv, body, target, corr)
+        if config.smooth and len(cf):
+            with timer("smoothing"):
+                pv = laplacian_smooth(pv, cf, lamb=0.5, nan_fallback=True)
+        results[g] = GarmentResult((cv, cf), (pv, cf), evaluated, total, corr)
+    body_mesh = (target.verts[0].detach().double().numpy(), body_model.faces)
+    timings = dict(timer.t)
+    timings["total"] = sum(timings.values())
+    world = (target.transforms[0].double() @ rest.frames.double()).detach().numpy()
+    rig = Rig(tuple(body_model.joint_names), np.asarray(body_model.parents), world,
+              body_model.weights.detach().double().numpy())
+    return Reconstruction(body_mesh, results, timings, rig)
+
+
 def reconstruct(
     body_model: BodyModel,
     shape: BodyShape,
@@ -229,7 +326,8 @@ def reconstruct(
     translation: torch.Tensor | None = None,
     config: ReconConfig = ReconConfig(),
 ) -> Reconstruction:
-    """Reconstruct a posed clothed body.
+    """Reconstruct a posed clothed body: :func:`decode_canonical`, then
+    :func:`pose_garments`.
 
     Args:
         body_model: SMPL or Anny backend.
@@ -243,34 +341,5 @@ def reconstruct(
     Returns:
         :class:`Reconstruction`.
     """
-    timer = _Timer()
-    with timer("body"):
-        rest = body_model.rest(shape)
-        target: BodyOutput = body_model.forward(rest, rotations, translation)
-        canon: dict[str, CanonicalBody] = {}
-    results: dict[Garment, GarmentResult] = {}
-    for g in GARMENTS:
-        if g not in garments:
-            continue
-        kind = garment_config(g).canonical_pose
-        with timer("body"):
-            if kind not in canon:
-                canon[kind] = body_model.canonical(shape, kind)
-        z_cut, z_style = garments[g]
-        (cv, cf), evaluated, total = decode_garment(
-            assets, g, canon[kind], z_cut, z_style, config, timer
-        )
-        with timer("posing"):
-            corr = nearest_body_vertices(cv, canon[kind])
-            pv = pose_garment(cv, canon[kind], target, corr)
-        if config.smooth and len(cf):
-            with timer("smoothing"):
-                pv = laplacian_smooth(pv, cf, lamb=0.5, nan_fallback=True)
-        results[g] = GarmentResult((cv, cf), (pv, cf), evaluated, total, corr)
-    body_mesh = (target.verts[0].detach().double().numpy(), body_model.faces)
-    timings = dict(timer.t)
-    timings["total"] = sum(timings.values())
-    world = (target.transforms[0].double() @ rest.frames.double()).detach().numpy()
-    rig = Rig(tuple(body_model.joint_names), np.asarray(body_model.parents), world,
-              body_model.weights.detach().double().numpy())
-    return Reconstruction(body_mesh, results, timings, rig)
+    decoded = decode_canonical(body_model, shape, garments, assets, config)
+    return pose_garments(body_model, decoded, rotations, translation, config)

@@ -65,6 +65,7 @@ __all__ = [
     "merge_meshes",
     "rasterize",
     "render_meshes",
+    "render_views",
     "save_png",
     "shade",
     "view_rotation",
@@ -542,6 +543,17 @@ def _eval_edge(
     return a * u + (b * v + c)
 
 
+def _min3(a: np.ndarray) -> np.ndarray:
+    """``a.min(axis=1)`` of an ``(n, 3)`` array (NaN propagates), without the slow reduction
+    over a short axis."""
+    return np.minimum(np.minimum(a[:, 0], a[:, 1]), a[:, 2])
+
+
+def _max3(a: np.ndarray) -> np.ndarray:
+    """``a.max(axis=1)`` of an ``(n, 3)`` array (NaN propagates)."""
+    return np.maximum(np.maximum(a[:, 0], a[:, 1]), a[:, 2])
+
+
 def rasterize(verts: ArrayLike, faces: ArrayLike, camera: Camera) -> Fragments:
     """The nearest triangle, its depth and barycentrics at every pixel centre.
 
@@ -577,6 +589,14 @@ def rasterize(verts: ArrayLike, faces: ArrayLike, camera: Camera) -> Fragments:
         tri, face_of, weights = _clip_near(tri, camera.near)
     with np.errstate(all="ignore"):
         x, y = camera._image_xy(tri)
+        # most triangles of a fine mesh hold no pixel centre: drop them before the per-
+        # triangle work (the bounding-box test below does not depend on vertex order)
+        pre = np.flatnonzero(
+            (np.clip(np.ceil(_min3(x) - 0.5), 0, width)
+             <= np.clip(np.floor(_max3(x) - 0.5), -1, width - 1))
+            & (np.clip(np.ceil(_min3(y) - 0.5), 0, height)
+               <= np.clip(np.floor(_max3(y) - 0.5), -1, height - 1)))
+        x, y, tri = x[pre], y[pre], tri[pre]
         # vertices in a canonical order (by u, then v): a triangle listed twice with its
         # vertices in another order gets bit-identical depths, so the face-id rule decides
         perm = np.lexsort((y, x), axis=-1)  # (T, 3)
@@ -590,12 +610,12 @@ def rasterize(verts: ArrayLike, faces: ArrayLike, camera: Camera) -> Fragments:
         ok = np.isfinite(area) & (np.abs(area) > tol)
         ok &= np.all(np.isfinite(x) & np.isfinite(y) & np.isfinite(z), axis=1)
         # pixel bounding boxes: columns j with x_min <= j + 0.5 <= x_max, within the image
-        x0 = np.clip(np.ceil(x.min(axis=1) - 0.5), 0, width)
-        x1 = np.clip(np.floor(x.max(axis=1) - 0.5), -1, width - 1)
-        y0 = np.clip(np.ceil(y.min(axis=1) - 0.5), 0, height)
-        y1 = np.clip(np.floor(y.max(axis=1) - 0.5), -1, height - 1)
+        x0 = np.clip(np.ceil(_min3(x) - 0.5), 0, width)
+        x1 = np.clip(np.floor(_max3(x) - 0.5), -1, width - 1)
+        y0 = np.clip(np.ceil(_min3(y) - 0.5), 0, height)
+        y1 = np.clip(np.floor(_max3(y) - 0.5), -1, height - 1)
     ok &= (x0 <= x1) & (y0 <= y1)
-    keep = np.flatnonzero(ok)  # triangle (piece) ids that may draw something
+    keep = np.flatnonzero(ok)  # triangles that may draw something (indices into ``pre``)
     if len(keep) == 0:
         return Fragments(face_buf, depth_buf, bary_buf)
 
@@ -676,7 +696,7 @@ def rasterize(verts: ArrayLike, faces: ArrayLike, camera: Camera) -> Fragments:
         bary /= bary.sum(axis=1, keepdims=True)
     bary_sorted, bary = bary, np.empty_like(bary)
     np.put_along_axis(bary, perm[t], bary_sorted, axis=1)  # back to the piece's vertex order
-    piece = keep[t]
+    piece = pre[keep[t]]  # the (clipped) triangle piece
     if weights is not None:
         bary = np.einsum("pj,pjk->pk", bary, weights[piece])
     face_buf.reshape(npix)[p] = face_of[piece]
@@ -692,9 +712,16 @@ def rasterize(verts: ArrayLike, faces: ArrayLike, camera: Camera) -> Fragments:
 def face_normals(verts: ArrayLike, faces: ArrayLike) -> np.ndarray:
     """Unit face normals ``(F, 3)`` (right-hand rule on the winding; zero for degenerate faces)."""
     v, f = _check_mesh(verts, faces)
-    tri = v[f]
-    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    norm = np.linalg.norm(n, axis=1, keepdims=True)
+    p0 = v[f[:, 0]]
+    a = v[f[:, 1]] - p0
+    b = v[f[:, 2]] - p0
+    # the cross product and norm written per column (np.cross and a norm over the short
+    # axis are several times slower on (F, 3) arrays); the same float operations
+    n = np.empty_like(a)
+    n[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    n[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    n[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    norm = np.sqrt(n[:, 0] * n[:, 0] + n[:, 1] * n[:, 1] + n[:, 2] * n[:, 2])[:, None]
     return np.divide(n, norm, out=np.zeros_like(n), where=norm > 0)
 
 
@@ -713,6 +740,7 @@ def shade(
     light_dir: ArrayLike = (0.3, 0.5, 1.0),
     ambient: float = 0.35,
     background: ArrayLike = (1.0, 1.0, 1.0),
+    normals: ArrayLike | None = None,
 ) -> np.ndarray:
     """Flat two-sided Lambertian shading of rasterized faces.
 
@@ -728,13 +756,19 @@ def shade(
         light_dir: ``(3,)`` direction of the light, world coordinates (not normalised).
         ambient: the light's share that ignores orientation, in ``[0, 1]``.
         background: ``(3,)`` RGB in ``[0, 1]`` where no face is visible.
+        normals: ``(F, 3)`` the faces' :func:`face_normals`, when already known.
 
     Returns:
         ``(H, W, 3)`` uint8 image.
     """
     if not isinstance(fragments, Fragments):
         raise ValueError(f"fragments: expected Fragments, got {type(fragments).__name__}")
-    normals = face_normals(verts, faces)
+    if normals is None:
+        normals = face_normals(verts, faces)
+    else:
+        normals = np.asarray(normals, dtype=np.float64)
+        if normals.shape != (len(np.asarray(faces).reshape(-1, 3)), 3):
+            raise ValueError(f"normals: expected one (3,) row per face, got {normals.shape}")
     colors = np.asarray(face_colors, dtype=np.float64)
     if colors.shape != (len(normals), 3):
         raise ValueError(f"face_colors: expected shape ({len(normals)}, 3), got {colors.shape}")
@@ -800,6 +834,18 @@ def render_meshes(
     Returns:
         ``(camera.height, camera.width, 3)`` uint8 image.
     """
+    return render_views(meshes, [camera], light_dir, ambient, background)[0]
+
+
+def render_views(
+    meshes: Sequence[tuple[ArrayLike, ArrayLike, ArrayLike]],
+    cameras: Sequence[Camera],
+    light_dir: ArrayLike | None = None,
+    ambient: float = 0.35,
+    background: ArrayLike = (1.0, 1.0, 1.0),
+) -> list[np.ndarray]:
+    """:func:`render_meshes` through several cameras; the meshes are merged and their
+    normals computed once."""
     for i, mesh in enumerate(meshes):
         if len(mesh) != 3:
             raise ValueError(f"meshes[{i}]: expected (verts, faces, color), got {len(mesh)} items")
@@ -811,9 +857,13 @@ def render_meshes(
         if c.shape not in ((3,), (n, 3)):
             raise ValueError(f"meshes[{i}]: color: expected shape (3,) or ({n}, 3), got {c.shape}")
         colors[owner == i] = c
-    light = camera_light(camera) if light_dir is None else light_dir
-    fragments = rasterize(verts, faces, camera)
-    return shade(fragments, verts, faces, colors, light, ambient, background)
+    normals = face_normals(verts, faces)
+    out = []
+    for camera in cameras:
+        light = camera_light(camera) if light_dir is None else light_dir
+        fragments = rasterize(verts, faces, camera)
+        out.append(shade(fragments, verts, faces, colors, light, ambient, background, normals))
+    return out
 
 
 # --------------------------------------------------------------------------------------------
