@@ -111,9 +111,9 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="time only ours (the dense reference takes minutes)")
     b.add_argument("--fit-steps", type=int, default=None, help="sheet decoder fitting steps")
     b.add_argument("--repeats", type=int, default=3)
-    b.add_argument("--cloth-model", choices=["sheets", "clothwild"], default="sheets",
-                   help="decode: sheet-fitted official-architecture decoders (default) or "
-                        "clothwild's trained ones")
+    b.add_argument("--cloth-model", choices=["sheets", "clothwild"], default="clothwild",
+                   help="decode: clothwild's trained decoders (default) or the sheet-fitted "
+                        "decoders of the official widths")
     b.add_argument("--model", default=None,
                    help="cloth-model: a model folder (default: the shipped one)")
     b.add_argument("--heldout", type=int, default=6, help="cloth-model: garments per type")

@@ -11,7 +11,9 @@ from clothwild.body.model import BodyShape
 from clothwild.bodynet.fit import (
     ANNY_FIT_BONES,
     FACING_CAMERA,
+    SMPL_FIT_BONES,
     FitConfig,
+    PosedKeypoints,
     _yaw,
     fit_body,
     keypoint_model,
@@ -112,3 +114,30 @@ def test_fit_works_for_the_smpl_backend(smpl_body):
                    BodyShape("neutral"))
     assert fit.reprojection_px < 5.0
     assert fit.shape == BodyShape("neutral")  # SMPL keeps its mean shape
+
+
+@pytest.mark.parametrize("backend", ["anny", "smpl"])
+def test_posed_keypoints_equal_the_general_skinning(backend, anny_body, smpl_body):
+    from clothwild.body.model import SMPL_JOINT_NAMES
+
+    model = anny_body if backend == "anny" else smpl_body
+    keys = keypoint_model(model)
+    bones = ANNY_FIT_BONES if backend == "anny" else SMPL_FIT_BONES
+    names = list(model.joint_names) if backend == "anny" else list(SMPL_JOINT_NAMES)
+    idx = torch.as_tensor([names.index(b) for b in bones])
+    rest = model.rest(BodyShape("male", (0.3, 0.6, 0.5)) if backend == "anny"
+                      else BodyShape("neutral"))
+    vi = torch.as_tensor(keys.vertex_index)
+    fast = PosedKeypoints(model, rest.frames.float(), keys, idx)
+    gen = torch.Generator().manual_seed(3)
+    for _ in range(3):
+        theta = 0.4 * torch.randn(len(bones), 3, generator=gen)
+        root = lbs.axis_angle_to_matrix(torch.randn(1, 3, generator=gen))[0]
+        rot = torch.eye(3).expand(model.num_joints, 3, 3).index_put(
+            (idx,), lbs.axis_angle_to_matrix(theta)).clone()
+        rot[0] = root @ rot[0]
+        out = model.forward(rest, rot[None])
+        want = keys(out.verts[:, vi], out.joints)[0]
+        got = fast(rest.verts[vi].float(), root, lbs.axis_angle_to_matrix(theta))
+        assert torch.allclose(got, want, atol=2e-6), (got - want).abs().max()
+    assert fast.n < model.num_joints or backend == "smpl"

@@ -1,10 +1,12 @@
 """``clothwild bench decode``: the mesh pipeline, ours against the release's algorithm.
 
 Four garments (upper cloth, coat, pants, shoes) plus the body, every garment at the
-same grid resolution (128 by default), with decoders of the official SMPLicit
-architecture. Until clothwild's trained cloth model exists these are decoders fitted
-briefly to analytic garment sheets around the Anny body (:mod:`clothwild.cloth.sheets`;
-fitted once and cached); the output says so. In the same run it times
+same grid resolution (128 by default). The decoders (``--cloth-model``) are clothwild's
+trained cloth model (the default: the SMPLicit architecture at the widths its model card
+measured, mean garments, each garment in the model's own box; the shoes in their foot
+region of it), or ``sheets``: decoders of the official widths fitted briefly to analytic
+garment sheets around the Anny body (:mod:`clothwild.cloth.sheets`; fitted once and
+cached), the stand-in used before the trained model existed. In the same run it times
 
 * the reference: the release's dense algorithm (full grid, full ``3K``-wide offsets,
   10k-point chunks, trimesh smoothing, brute-force nearest-vertex posing), once;
@@ -13,7 +15,8 @@ fitted once and cached); the output says so. In the same run it times
   time so the body is rebuilt too;
 
 checks that the narrow band gives the dense mesh (same faces, vertices within 1e-5 of
-the grid spacing) and prints a per-stage table and a final JSON line.
+the grid spacing; the dense grid is the whole box, so a region must not lose any of the
+surface) and prints a per-stage table and a final JSON line.
 """
 
 from __future__ import annotations
@@ -43,9 +46,9 @@ class DecodeBenchConfig:
     repeats: int = 3
     fit_steps: int | None = None
     threads: int = 2
-    #: ``sheets`` (the official architecture, fitted to analytic sheets) or ``clothwild``
-    #: (the shipped trained decoders, mean garments; their widths are in the model card)
-    cloth_model: str = "sheets"
+    #: ``clothwild`` (the shipped trained decoders, mean garments; their widths are in the
+    #: model card) or ``sheets`` (the official widths, fitted to analytic sheets)
+    cloth_model: str = "clothwild"
 
 
 def bench_pose(model: BodyModel) -> torch.Tensor:
@@ -186,8 +189,11 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     for g in BENCH_GARMENTS:
         cfg = garment_config(g)
         body = canon[cfg.canonical_pose]
+        own_box = getattr(assets, "grid_box", None)
+        box = own_box(g, body) if own_box is not None else garment_box(g, body)
         out = reference_garment(assets.decoder(g), g, assets.anchor_index(g), body, target,
-                                *codes[g], resolution=config.resolution, timings=ref_t)
+                                *codes[g], resolution=config.resolution, timings=ref_t,
+                                box=box)
         # (1) the narrow band against the dense grid of the same (folded) network: the
         # narrow band must not change the answer; (2) the folded network's mesh against
         # the release's (plain network, 3K-wide offsets): float32 rounding only
@@ -197,10 +203,12 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
 
         anchors = anchor_points(body, assets.anchor_index(g))
         folded = fold_decoder(assets.decoder(g), *codes[g], anchors)
-        b_min, b_max = garment_box(g, body)
-        grid = GridSpec(tuple(b_min), tuple(b_max), config.resolution)
+        grid = GridSpec(tuple(box[0]), tuple(box[1]), config.resolution)
         spacing = np.asarray(grid.spacing)
-        nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=assets.lipschitz(g))
+        own_region = getattr(assets, "grid_region", None)
+        region = own_region(g, body, grid) if own_region is not None else None
+        nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=assets.lipschitz(g),
+                               region=region)
         nb_mesh = extract_mesh(nb.volume, grid, cfg.iso)
         dense_mesh = extract_mesh(dense_field(folded, grid), grid, cfg.iso)
         ok, dev = _mesh_match(nb_mesh, dense_mesh, spacing)

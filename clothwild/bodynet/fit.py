@@ -46,8 +46,8 @@ from clothwild.body import lbs as _lbs
 from clothwild.body.model import BodyModel, BodyShape
 from clothwild.bodynet.landmarks import PoseLandmarks
 
-__all__ = ["BodyFit", "FitConfig", "KeypointModel", "fit_body", "fitted_shape", "keypoint_model",
-           "project", "stature_to_anny_height"]
+__all__ = ["BodyFit", "FitConfig", "KeypointModel", "PosedKeypoints", "fit_body", "fitted_shape",
+           "keypoint_model", "project", "stature_to_anny_height"]
 
 #: mediapipe index -> keypoint name (``left`` = the subject's left).
 MP_KEYPOINTS: dict[int, str] = {
@@ -147,6 +147,100 @@ class KeypointModel:
         """``(B, S, 3)`` posed used vertices, ``(B, J, 3)`` joints -> ``(B, K, 3)``."""
         return (torch.einsum("ks,bsd->bkd", self.vertex_weights, verts_s)
                 + torch.einsum("kj,bjd->bkd", self.joint_weights, joints))
+
+
+class PosedKeypoints:
+    """The keypoints of one shaped body as a function of its fitted rotations, fast.
+
+    The same linear blend skinning as :meth:`BodyModel.forward` followed by the
+    :class:`KeypointModel`, written for the fitting loop, where the per-step cost is the
+    number of small autograd operations rather than arithmetic: only the joints the
+    keypoints depend on (the fitted bones, the bones skinning the keypoint vertices, and
+    their ancestors; 54 of Anny's 104) are posed; frames are rotation plus translation
+    instead of 4x4 matrices; the constant parent-to-child rest transforms and inverse rest
+    frames are computed once. Equal to the general path up to float32 rounding (tested).
+    """
+
+    def __init__(self, model: BodyModel, rest_frames: Tensor, keys: KeypointModel,
+                 bones: Tensor) -> None:
+        """Args:
+            model: The backend (parents, skinning weights).
+            rest_frames: ``(J, 4, 4)`` rest world frames of the shaped body.
+            keys: The keypoint model.
+            bones: ``(Q,)`` joint index of each fitted bone (``theta`` rows).
+        """
+        parents = np.asarray(model.parents, np.int64)
+        vi = torch.as_tensor(keys.vertex_index, dtype=torch.long)
+        w = model.weights[vi].float()
+        needed = set(np.nonzero((w > 0).any(0).numpy())[0].tolist())
+        needed |= set(np.nonzero((keys.joint_weights != 0).any(0).numpy())[0].tolist())
+        needed |= {int(b) for b in bones} | {int(np.flatnonzero(parents < 0)[0])}
+        sub: set[int] = set()
+        for j in needed:
+            while j >= 0 and j not in sub:
+                sub.add(j)
+                j = int(parents[j])
+        order = sorted(sub)  # parents precede children in the model, so also here
+        pos = {j: i for i, j in enumerate(order)}
+        sp = np.array([pos[int(parents[j])] if parents[j] >= 0 else -1 for j in order])
+        frames = rest_frames.double()[torch.as_tensor(order)]
+        rel = frames.clone()
+        child = torch.as_tensor(np.flatnonzero(sp >= 0))
+        rel[child] = torch.linalg.inv(frames[torch.as_tensor(sp[child.numpy()])]) @ frames[child]
+        inv = torch.linalg.inv(frames)
+        self.rel_R, self.rel_t = rel[:, :3, :3].float(), rel[:, :3, 3].float()
+        self.inv_R, self.inv_t = inv[:, :3, :3].float(), inv[:, :3, 3].float()
+        self.weights = w[:, torch.as_tensor(order)]
+        self.rest_v = None  # set by ``for_rest``
+        self.vertex_weights = keys.vertex_weights.float()
+        self.joint_weights = keys.joint_weights.float()[:, torch.as_tensor(order)]
+        # per kinematic level: its joints (positions in ``order``) and their parents' rows
+        # in the previous level (a joint's parent is one level up), then the reordering
+        levels = _lbs.kinematic_levels(sp)
+        done: list[int] = []
+        self.levels: list[tuple[Tensor, Tensor | None]] = []
+        for k, lv in enumerate(levels):
+            par = None
+            if k:
+                at = {int(j): i for i, j in enumerate(levels[k - 1])}
+                par = torch.as_tensor([at[int(p)] for p in sp[lv]])
+            self.levels.append((torch.as_tensor(lv), par))
+            done.extend(int(j) for j in lv)
+        self.unsort = torch.as_tensor(np.argsort(done))
+        # which fitted bone (row of theta) drives each posed joint; the root is separate
+        self.root = int(np.flatnonzero(sp < 0)[0])
+        self.bone_slot = torch.as_tensor([pos[int(b)] for b in bones])
+        self.n = len(order)
+
+    def __call__(self, rest_v: Tensor, root: Tensor, rot: Tensor) -> Tensor:
+        """Keypoints ``(K, 3)`` (no translation).
+
+        Args:
+            rest_v: ``(S, 3)`` rest positions of the keypoint vertices.
+            root: ``(3, 3)`` the root joint's local rotation.
+            rot: ``(Q, 3, 3)`` the fitted bones' local rotations.
+        """
+        n = self.n
+        R = torch.eye(3).expand(n, 3, 3).index_put((self.bone_slot,), rot)
+        R = torch.cat([R[: self.root], (root @ R[self.root])[None], R[self.root + 1:]])
+        Rl = self.rel_R @ R  # local frame: rest transform from the parent, then rotation
+        Rw: list[Tensor] = []
+        tw: list[Tensor] = []
+        for lv, par in self.levels:
+            if par is None:
+                Rw.append(Rl[lv])
+                tw.append(self.rel_t[lv])
+                continue
+            Rp, tp = Rw[-1][par], tw[-1][par]
+            Rw.append(Rp @ Rl[lv])
+            tw.append((Rp @ self.rel_t[lv][..., None])[..., 0] + tp)
+        Rw_all = torch.cat(Rw)[self.unsort]
+        tw_all = torch.cat(tw)[self.unsort]
+        RT = Rw_all @ self.inv_R  # skinning transforms, rest -> posed
+        tT = (Rw_all @ self.inv_t[..., None])[..., 0] + tw_all
+        blend = self.weights @ torch.cat([RT.reshape(n, 9), tT], dim=1)  # (S, 12)
+        v = (blend[:, :9].reshape(-1, 3, 3) @ rest_v[..., None])[..., 0] + blend[:, 9:]
+        return self.vertex_weights @ v + self.joint_weights @ tw_all
 
 
 def keypoint_model(model: BodyModel) -> KeypointModel:
@@ -307,7 +401,6 @@ def fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
     shape = fitted_shape(model, landmarks, shape, config)
     rest = model.rest(shape)
     keys = keypoint_model(model)
-    weights = model.weights[torch.as_tensor(keys.vertex_index)].float()
     rest_v = rest.verts[torch.as_tensor(keys.vertex_index)].float()
     frames = rest.frames.float()
 
@@ -339,20 +432,15 @@ def fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
     idx = torch.as_tensor([names.index(b) for b in bones])
     lam = torch.as_tensor(list(bones.values()), dtype=torch.float32)
     J = model.num_joints
-    levels = _lbs.kinematic_levels(model.parents)
 
     def rotations(root: Tensor, theta: Tensor) -> Tensor:
         rot = torch.eye(3).expand(J, 3, 3).index_put((idx,), _lbs.axis_angle_to_matrix(theta))
         return torch.cat([(root @ rot[0])[None], rot[1:]])[None]
 
+    posed = PosedKeypoints(model, frames, keys, idx)
+
     def keypoints(root: Tensor, theta: Tensor, trans: Tensor) -> Tensor:
-        rot = rotations(root, theta)
-        world_f = _lbs.forward_kinematics(rot, frames, model.parents, levels)
-        T = _lbs.skinning_transforms(world_f, frames)
-        VT = _lbs.blend_transforms(weights, T)
-        v = _lbs.apply_transforms(VT, rest_v[None])
-        k = keys(v, world_f[..., :3, 3])
-        return k[0] + trans
+        return posed(rest_v, root, _lbs.axis_angle_to_matrix(theta)) + trans
 
     # translation start: depth from the person's size, x/y from the landmark centre
     rest_k = keypoints(torch.eye(3), torch.zeros(len(bones), 3), torch.zeros(3)).detach()
@@ -373,13 +461,21 @@ def fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
         ep = (lam[:, None] * theta.square()).sum()
         return config.weight_2d * e2 + config.weight_3d * e3 + config.weight_prior * ep
 
+    Q = len(bones)
+
+    def unpack(x: Tensor) -> tuple[Tensor, Tensor, Tensor]:
+        # one parameter vector (root axis-angle, bone axis-angles, translation): Adam is
+        # elementwise, so this is the same optimisation in a third of the update kernels
+        return x[:3], x[3:3 + 3 * Q].view(Q, 3), x[3 + 3 * Q:]
+
     def run(state: dict, first: int, last: int) -> float:
         for it in range(first, last):
             for g in state["opt"].param_groups:
                 g["lr"] = config.lr * (0.1 ** (it / config.iterations))
             state["opt"].zero_grad()
-            root = _lbs.axis_angle_to_matrix(state["r"][None])[0] @ state["base"]
-            energy = energy_of(root, state["theta"], state["trans"])
+            r, theta, trans = unpack(state["x"])
+            root = _lbs.axis_angle_to_matrix(r[None])[0] @ state["base"]
+            energy = energy_of(root, theta, trans)
             energy.backward()
             state["opt"].step()
         return float(energy.detach())
@@ -390,18 +486,17 @@ def fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
         base = _yaw(yaw) @ FACING_CAMERA
         k0 = (base @ rest_k.T).T
         xy0 = (centre - torch.tensor(principal)) * depth / f - k0[:, :2].mean(0)
-        state = {"base": base, "r": torch.zeros(3, requires_grad=True),
-                 "theta": torch.zeros(len(bones), 3, requires_grad=True),
-                 "trans": torch.tensor([float(xy0[0]), float(xy0[1]), depth],
-                                       requires_grad=True)}
-        state["opt"] = torch.optim.Adam([state["r"], state["theta"], state["trans"]],
-                                        lr=config.lr)
+        x = torch.zeros(3 + 3 * Q + 3)
+        x[-3:] = torch.tensor([float(xy0[0]), float(xy0[1]), depth])
+        state = {"base": base, "x": x.requires_grad_(True)}
+        state["opt"] = torch.optim.Adam([state["x"]], lr=config.lr)
         probe = max(1, config.iterations // 5)
         starts.append((run(state, 0, probe), state))
     _, state = min(starts, key=lambda p: p[0])
     e = run(state, max(1, config.iterations // 5), config.iterations)
-    root = (_lbs.axis_angle_to_matrix(state["r"][None])[0] @ state["base"]).detach()
-    best = (e, root, state["theta"].detach().clone(), state["trans"].detach().clone())
+    r, theta, trans = (t.detach().clone() for t in unpack(state["x"]))
+    root = _lbs.axis_angle_to_matrix(r[None])[0] @ state["base"]
+    best = (e, root, theta, trans)
     _, root, theta, trans = best
     with torch.no_grad():
         rot = rotations(root, theta)

@@ -59,11 +59,14 @@ def reference_garment(
     resolution: int | None = None,
     timings: dict[str, float] | None = None,
     crotch_gap: bool = False,
+    box: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> dict[str, object]:
     """One garment through the release's algorithm.
 
     Args:
         crotch_gap: apply the release's pants heuristic (SMPLicit decoders).
+        box: the grid box (default: the release's, :func:`garment_box`); a cloth model
+            with its own boxes passes them, so both algorithms scan the same grid.
 
     Returns:
         dict with ``volume``, ``grid``, ``canonical`` ``(verts, faces)`` before smoothing,
@@ -74,7 +77,7 @@ def reference_garment(
     t = timings if timings is not None else {}
     cfg = garment_config(garment)
     res = resolution or cfg.resolution
-    b_min, b_max = garment_box(garment, canonical)
+    b_min, b_max = box if box is not None else garment_box(garment, canonical)
     grid = GridSpec(tuple(b_min), tuple(b_max), res)
     s = time.perf_counter()
     vol = dense_reference_field(decoder, z_cut, z_style, anchor_points(canonical, anchor_index),

@@ -1,0 +1,24 @@
+"""``clothwild bench decode`` on a small grid: ours against the release's algorithm."""
+
+from __future__ import annotations
+
+import json
+
+from clothwild.bench.decode import BENCH_GARMENTS, DecodeBenchConfig, run_decode_bench
+
+
+def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
+    lines: list[str] = []
+    r = run_decode_bench(DecodeBenchConfig(resolution=32, repeats=1, cloth_model="clothwild"),
+                         report=lines.append)
+    json.dumps(r)  # the final line is JSON
+    assert r["decoders"].startswith("clothwild trained")
+    assert set(r["stages"]) >= {"decode", "marching_cubes", "smoothing", "posing"}
+    assert r["ours_s"] > 0 and r["reference_s"] > r["ours_s"] and r["ratio"] > 1
+    for g in BENCH_GARMENTS:
+        m = r["narrow_band_equals_dense"][g]
+        # the shoes' region loses none of the surface the whole box holds
+        assert m["same_faces"] and m["max_vertex_dev_spacing"] <= 1e-5, (g, m)
+        assert m["folded_vs_release_same_faces"], (g, m)
+        assert 0 < r["evaluated_fraction"][g] < 1
+    assert any("narrow band == dense" in line for line in lines)
