@@ -144,9 +144,24 @@ class PhotoReconstruction:
     body_vertex: dict[str, np.ndarray] = field(default_factory=dict)
 
     def files(self) -> dict[str, bytes]:
-        """The output files (name -> bytes)."""
+        """The output files (name -> bytes).
+
+        The preview is drawn in a thread beside the mesh files (both are numpy work that
+        mostly runs outside the GIL), so the two cores share the export.
+        """
+        with ThreadPoolExecutor(1, thread_name_prefix="preview") as pool:
+            preview = pool.submit(self._preview_png) if self.image is not None else None
+            out = self._mesh_files()
+            out["params.json"] = (json.dumps(self.params, indent=2) + "\n").encode()
+            if preview is not None:
+                out["preview.png"] = preview.result()
+        return out
+
+    def _mesh_files(self) -> dict[str, bytes]:
+        """The OBJs, ``scene.glb`` and ``viewer.html``."""
         from clothwild.io.export import MESH_COLORS, glb_bytes, obj_bytes
         from clothwild.io.gltf import rigged_glb_bytes, skinned_meshes
+        from clothwild.viewer import viewer_html
 
         out = {"body.obj": obj_bytes(self.body.vertices, self.body.faces)}
         for g, m in self.garments.items():
@@ -163,19 +178,17 @@ class PhotoReconstruction:
             meshes2 = {"body": (self.body.vertices, self.body.faces)}
             meshes2.update({g: (m.vertices, m.faces) for g, m in self.garments.items()})
             out["scene.glb"] = glb_bytes(meshes2, self.colors)
-        from clothwild.viewer import viewer_html
-
         out["viewer.html"] = viewer_html(out["scene.glb"], "clothwild reconstruction").encode()
-        out["params.json"] = (json.dumps(self.params, indent=2) + "\n").encode()
-        if self.image is not None:
-            import io
-
-            from PIL import Image
-
-            buf = io.BytesIO()
-            Image.fromarray(self.preview()).save(buf, format="PNG")
-            out["preview.png"] = buf.getvalue()
         return out
+
+    def _preview_png(self) -> bytes:
+        import io
+
+        from PIL import Image
+
+        buf = io.BytesIO()
+        Image.fromarray(self.preview()).save(buf, format="PNG")
+        return buf.getvalue()
 
     def save(self, folder: str | os.PathLike[str]) -> list[Path]:
         """Write :meth:`files` into ``folder`` (each file atomically; all files are

@@ -87,6 +87,16 @@ def test_reconstruct_a_photo(pipeline, tmp_path, anny_body):
     assert preview.shape[1] > 4 * preview.shape[0] // 2  # photo, overlay and 3 views
 
 
+def test_the_same_photo_gives_byte_identical_files(pipeline):
+    # BodyNet's fit runs in a thread beside the decoding, and the preview beside the mesh
+    # files: neither may change a byte
+    img = data.astronaut()
+    a, b = pipeline.reconstruct(img).files(), pipeline.reconstruct(img).files()
+    assert sorted(a) == sorted(b)
+    for name in a:
+        assert a[name] == b[name], name
+
+
 def test_bad_input(pipeline, tmp_path, capsys):
     from clothwild.cli import main
     from clothwild.errors import ImageError

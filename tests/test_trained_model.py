@@ -79,6 +79,34 @@ def test_mean_code_decodes_a_plausible_garment(anny_body, shipped, garment):
     assert np.linalg.norm(verts - j, axis=1).min() < (0.2 if garment == "skirts" else 0.12)
 
 
+def test_the_shoe_region_loses_none_of_the_surface(anny_body, shipped):
+    from clothwild.recon.grid import GridSpec, narrow_band_field
+    from clothwild.recon.mesh import extract_mesh
+
+    g = "shoes"
+    cfg, ctl = garment_config(g), shipped.controls(g)
+    body = anny_body.canonical(BodyShape("male", (0.3, 0.8, 0.7, 0.9)), cfg.canonical_pose)
+    lo, hi = shipped.grid_box(g, body)
+    grid = GridSpec(tuple(lo), tuple(hi), 128)
+    region = shipped.grid_region(g, body, grid)
+    assert shipped.grid_region("pants", body, grid) is None
+    size = np.subtract(region[1], region[0])
+    assert size.prod() < 0.2 * grid.num_points
+    codes = [torch.zeros(4), torch.as_tensor(ctl.code(height=1.0, toe_volume=1.0)).float(),
+             torch.as_tensor(ctl.code(height=0.0, toe_volume=0.0)).float()]
+    anchors = body.verts[torch.as_tensor(shipped.anchor_index(g))].float()
+    from clothwild.cloth.decoder import fold_decoder
+
+    for z in codes:
+        fn = fold_decoder(shipped.decoder(g), torch.zeros(0), z, anchors)
+        full = narrow_band_field(fn, grid, cfg.iso, lipschitz=shipped.lipschitz(g))
+        part = narrow_band_field(fn, grid, cfg.iso, lipschitz=shipped.lipschitz(g),
+                                 region=region)
+        a, b = extract_mesh(full.volume, grid, cfg.iso), extract_mesh(part.volume, grid, cfg.iso)
+        assert len(a[1]) > 1000 and np.array_equal(a[1], b[1]) and np.array_equal(a[0], b[0])
+        assert part.evaluated < full.evaluated / 4
+
+
 def test_controls_move_the_sleeve(anny_body, shipped):
     body = anny_body.canonical(BodyShape("male"), "tpose")
     ctl = shipped.controls("uppercloth")

@@ -193,8 +193,10 @@ class TrainedClothAssets:
         return (garment_library_box if g in self.GROWN_BOX else garment_box)(g, body)
 
     #: Shoes: how far the shoe region reaches past the foot (metres): the library's largest
-    #: shoe offset (2.1 cm at the toe), the shoes' saturation distance (1 cm) and 1.4 cm more.
-    SHOE_REGION_MARGIN = 0.045
+    #: shoe offset (2.1 cm at the toe) plus two grid spacings (the cells marching cubes
+    #: reads around the surface); ``bench decode`` and the tests check that the region
+    #: loses none of the whole box's surface.
+    SHOE_REGION_MARGIN = 0.03
     #: Shoes: the region's top above the ankle joint (the library's ankle boot ends 12 cm
     #: above it).
     SHOE_REGION_TOP = 0.14
