@@ -88,6 +88,10 @@ class PipelineConfig:
     max_side: int = 2048
 
 
+#: Longer side of the preview's tiles (pixels) and of the raster the colours come from.
+PREVIEW_SIZE = 480
+
+
 def demo_image_path() -> Path:
     """The example photo: scikit-image's astronaut (Eileen Collins, NASA, public domain)."""
     import skimage.data
@@ -142,6 +146,9 @@ class PhotoReconstruction:
     landmarks: PoseLandmarks | None = None
     rig: Any = None
     body_vertex: dict[str, np.ndarray] = field(default_factory=dict)
+    #: ``(size, photo, fragments)``: the fitted camera's raster of the meshes, made when
+    #: the colours were sampled; the preview's overlay reuses it at the same size
+    _view: Any = field(default=None, repr=False, compare=False)
 
     def files(self) -> dict[str, bytes]:
         """The output files (name -> bytes).
@@ -201,7 +208,7 @@ class PhotoReconstruction:
         self.timings["export"] = time.perf_counter() - t0
         return paths
 
-    def preview(self, size: int = 480) -> np.ndarray:
+    def preview(self, size: int = PREVIEW_SIZE) -> np.ndarray:
         """The meshes over the photo, then front, side and back renders (uint8 RGB)."""
         from clothwild.render.raster import (
             Camera,
@@ -221,11 +228,13 @@ class PhotoReconstruction:
         ph, pw = max(1, round(h * k)), max(1, round(w * k))
         from PIL import Image
 
-        photo = np.asarray(Image.fromarray(img).resize((pw, ph), Image.BILINEAR))
-        cam = fit_raster_camera(self.fit, pw, ph, k)
         verts, faces, owner = merge_meshes(meshes)
         colors = np.stack([m[2] for m in meshes])[owner]
-        frags = rasterize(verts, faces, cam)
+        if self._view is not None and self._view[0] == size:
+            _, photo, frags = self._view
+        else:
+            photo = np.asarray(Image.fromarray(img).resize((pw, ph), Image.BILINEAR))
+            frags = rasterize(verts, faces, fit_raster_camera(self.fit, pw, ph, k))
         shaded = shade(frags, verts, faces, colors)
         mask = frags.mask[..., None]
         overlay = np.where(mask, (0.35 * photo + 0.65 * shaded), photo).astype(np.uint8)
@@ -476,7 +485,7 @@ class Pipeline:
         body = trimesh.Trimesh(*recon.body, process=False)
         garments = {g: trimesh.Trimesh(*r.posed, process=False)
                     for g, r in recon.garments.items() if len(r.posed[1])}
-        colors = _photo_colors(rgb, body, garments, fit)
+        colors, view = _photo_colors(rgb, body, garments, fit)
         params = {
             "format": "clothwild.params/1",
             "body": {"backend": model.name, "gender": fit.shape.gender,
@@ -491,7 +500,7 @@ class Pipeline:
         body_vertex = {g: r.body_vertex for g, r in recon.garments.items() if g in garments}
         return PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
                                    np.asarray(person_box, dtype=np.float64), fit, colors,
-                                   rgb, lm, recon.rig, body_vertex)
+                                   rgb, lm, recon.rig, body_vertex, view)
 
 
 def _downscale(rgb: np.ndarray, max_side: int) -> tuple[np.ndarray, float]:
@@ -527,8 +536,11 @@ def _pose2pose_fit(model: Any, body: Any, crop_to_image: np.ndarray) -> BodyFit:
 
 
 def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: BodyFit,
-                  max_side: int = 320) -> dict[str, tuple[int, int, int, int]]:
-    """Median photo colour of each mesh's visible pixels (meshes seen by the fitted camera)."""
+                  max_side: int = PREVIEW_SIZE
+                  ) -> tuple[dict[str, tuple[int, int, int, int]], tuple[int, np.ndarray, Any]]:
+    """Median photo colour of each mesh's visible pixels (meshes seen by the fitted camera),
+    and ``(max_side, photo, fragments)``: the scaled photo and the raster, which the
+    preview's overlay reuses."""
     from PIL import Image
 
     from clothwild.render.raster import merge_meshes, rasterize
@@ -551,4 +563,4 @@ def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: Bod
         if int(sel.sum()) >= 20:
             c = np.median(small[sel], axis=0)
             out[name] = (int(c[0]), int(c[1]), int(c[2]), 255)
-    return out
+    return out, (max_side, small, frags)

@@ -93,7 +93,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     """Run the benchmark; returns the JSON-serialisable result."""
     from clothwild.api import load_body_model
     from clothwild.cloth.sheets import FitConfig
-    from clothwild.recon.grid import GridSpec, narrow_band_field
+    from clothwild.recon.grid import GridSpec, mc_inside, narrow_band_field
     from clothwild.recon.mesh import extract_mesh
     from clothwild.recon.pipeline import ReconConfig, Reconstruction, reconstruct
     from clothwild.recon.reference import reference_garment
@@ -210,15 +210,28 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=assets.lipschitz(g),
                                region=region)
         nb_mesh = extract_mesh(nb.volume, grid, cfg.iso)
-        dense_mesh = extract_mesh(dense_field(folded, grid), grid, cfg.iso)
+        dense_vol = dense_field(folded, grid)
+        dense_mesh = extract_mesh(dense_vol, grid, cfg.iso)
         ok, dev = _mesh_match(nb_mesh, dense_mesh, spacing)
-        ok_ref, dev_ref = _mesh_match(dense_mesh, out["canonical"], spacing)
+        # the two networks differ by float32 rounding: compare marching cubes' own output
+        # (the near-duplicate vertex merge after it may pick other, equivalent pairs when
+        # vertices move by 1e-7), how many grid points cross the iso level, and by how much
+        # the values differ
+        ok_ref, dev_ref = _mesh_match(extract_mesh(dense_vol, grid, cfg.iso, merge=False),
+                                      extract_mesh(out["volume"], grid, cfg.iso, merge=False),
+                                      spacing)
+        flips = int(np.count_nonzero(mc_inside(dense_vol, cfg.iso)
+                                     != mc_inside(out["volume"], cfg.iso)))
+        vdiff = float(np.abs(dense_vol.astype(np.float64) - out["volume"]).max())
         matches[g] = {"same_faces": ok, "max_vertex_dev_spacing": dev,
                       "folded_vs_release_same_faces": ok_ref,
-                      "folded_vs_release_max_dev_spacing": dev_ref}
+                      "folded_vs_release_max_dev_spacing": dev_ref,
+                      "folded_vs_release_inside_flips": flips,
+                      "folded_vs_release_max_value_diff_m": vdiff}
         report(f"  {g:11s} narrow band == dense: faces {'equal' if ok else 'DIFFER'}, "
                f"max vertex deviation {dev:.2e} x spacing; folded vs release network: "
-               f"faces {'equal' if ok_ref else 'DIFFER'}, {dev_ref:.2e} x spacing")
+               f"faces {'equal' if ok_ref else 'DIFFER'}, {dev_ref:.2e} x spacing, "
+               f"{flips} grid points across the iso level, values within {vdiff:.1e} m")
     reference_s = sum(ref_t.values())
     report(f"reference: {reference_s:.1f} s")
     for k, v in ref_t.items():
