@@ -385,9 +385,10 @@ def _run_eval(args: argparse.Namespace) -> int:
 
 
 def _timing_table(timings: dict[str, float]) -> str:
-    order = ("detection", "bodynet", "clothnet", "decoding", "marching_cubes", "smoothing",
-             "posing", "export", "total")
+    order = ("load", "detection", "clothnet", "bodynet", "decoding", "marching_cubes",
+             "smoothing", "posing", "colors", "export", "total")
     rows = [(k, timings[k]) for k in order if k in timings]
+    rows += [(k, v) for k, v in timings.items() if k not in order]
     return "\n".join(f"  {k:<15} {v:7.3f} s" for k, v in rows)
 
 
@@ -669,6 +670,7 @@ def _run_bench(args: argparse.Namespace) -> int:
               f"median {result['median_s_per_person']:.2f} s per person "
               f"({result['median_s_without_export']:.2f} s without writing outputs)")
         print(_timing_table(result["stages"]))
+        print("  (BodyNet's fit runs beside the decoding: those two stages overlap)")
         print(json.dumps(result, sort_keys=True))
         return 0
     if args.name == "train-step":

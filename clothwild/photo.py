@@ -485,7 +485,8 @@ class Pipeline:
         body = trimesh.Trimesh(*recon.body, process=False)
         garments = {g: trimesh.Trimesh(*r.posed, process=False)
                     for g, r in recon.garments.items() if len(r.posed[1])}
-        colors, view = _photo_colors(rgb, body, garments, fit)
+        with timer("colors"):
+            colors, view = _photo_colors(rgb, body, garments, fit)
         params = {
             "format": "clothwild.params/1",
             "body": {"backend": model.name, "gender": fit.shape.gender,
