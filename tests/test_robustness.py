@@ -42,8 +42,11 @@ def test_interrupted_run_leaves_no_partial_file(dirs, tmp_path, sig):
     # the dense reference grid at 160^3 takes far longer (>30 s) than the 5 s before the
     # signal, which leave time for the interpreter and torch to start on a slow machine
     argv = [*_argv(dirs, out, 160), "--dense"]
+    # a shell's background job inherits SIGINT ignored, and Python then keeps ignoring it:
+    # give the child the default disposition, as a terminal would
     proc = subprocess.Popen([sys.executable, "-m", "clothwild", *argv],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     time.sleep(5.0)
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
