@@ -54,6 +54,10 @@ logger = logging.getLogger(__name__)
 ImageSource = str | os.PathLike[str] | bytes | np.ndarray
 
 
+#: Default longer side of the preview's photo panel and of the raster the colours come from.
+PREVIEW_SIZE = 480
+
+
 @dataclass(frozen=True)
 class PipelineConfig:
     """Settings of :class:`Pipeline`.
@@ -69,7 +73,12 @@ class PipelineConfig:
         recon: Mesh pipeline settings.
         fit: Body fitting settings.
         pose: mediapipe settings.
-        preview_size: Longer side of the preview's photo panel, pixels.
+        preview_size: Longer side of the preview's photo panel, pixels (the photo colours
+            are sampled from a raster of the same size, which the preview reuses).
+        bodynet_beside_decoding: Fit the body in a thread while the garments are decoded
+            on the canonical body, each on one core; ``None``: when the cloth model is
+            clothwild's (its narrow decoders cost about as much as the fit; the official
+            SMPLicit widths would make one-core decoding the longer path).
         max_side: Photos larger than this (longer side, pixels) are processed downscaled
             to it; boxes are given in the original photo's pixels, and the outputs' camera
             and box then refer to the downscaled photo (``params["image_scale"]``).
@@ -84,12 +93,9 @@ class PipelineConfig:
     recon: ReconConfig = ReconConfig()
     fit: FitConfig = FitConfig()
     pose: PoseConfig = PoseConfig()
-    preview_size: int = 480
+    preview_size: int = PREVIEW_SIZE
+    bodynet_beside_decoding: bool | None = None
     max_side: int = 2048
-
-
-#: Longer side of the preview's tiles (pixels) and of the raster the colours come from.
-PREVIEW_SIZE = 480
 
 
 def demo_image_path() -> Path:
@@ -146,9 +152,14 @@ class PhotoReconstruction:
     landmarks: PoseLandmarks | None = None
     rig: Any = None
     body_vertex: dict[str, np.ndarray] = field(default_factory=dict)
-    #: ``(size, photo, fragments)``: the fitted camera's raster of the meshes, made when
-    #: the colours were sampled; the preview's overlay reuses it at the same size
+    #: ``(size, meshes key, photo, fragments)``: the fitted camera's raster of the meshes,
+    #: made when the colours were sampled; the preview's overlay reuses it at the same size
+    #: while the meshes are the same objects (:meth:`_meshes_key`)
     _view: Any = field(default=None, repr=False, compare=False)
+
+    def _meshes_key(self) -> tuple:
+        return tuple((name, id(m), len(m.faces))
+                     for name, m in (("body", self.body), *self.garments.items()))
 
     def files(self) -> dict[str, bytes]:
         """The output files (name -> bytes).
@@ -208,8 +219,15 @@ class PhotoReconstruction:
         self.timings["export"] = time.perf_counter() - t0
         return paths
 
-    def preview(self, size: int = PREVIEW_SIZE) -> np.ndarray:
-        """The meshes over the photo, then front, side and back renders (uint8 RGB)."""
+    def preview(self, size: int | None = None) -> np.ndarray:
+        """The meshes over the photo, then front, side and back renders (uint8 RGB).
+
+        Args:
+            size: Longer side of the photo panel, pixels (default: the pipeline's
+                ``preview_size``).
+        """
+        if size is None:
+            size = self._view[0] if self._view is not None else PREVIEW_SIZE
         from clothwild.render.raster import (
             Camera,
             image_grid,
@@ -230,8 +248,8 @@ class PhotoReconstruction:
 
         verts, faces, owner = merge_meshes(meshes)
         colors = np.stack([m[2] for m in meshes])[owner]
-        if self._view is not None and self._view[0] == size:
-            _, photo, frags = self._view
+        if self._view is not None and self._view[:2] == (size, self._meshes_key()):
+            _, _, photo, frags = self._view
         else:
             photo = np.asarray(Image.fromarray(img).resize((pw, ph), Image.BILINEAR))
             frags = rasterize(verts, faces, fit_raster_camera(self.fit, pw, ph, k))
@@ -332,6 +350,10 @@ class Pipeline:
         if self._pose is not None:
             self._pose.close()
             self._pose = None
+
+    def _bodynet_beside_decoding(self, assets: Any) -> bool:
+        choice = self.config.bodynet_beside_decoding
+        return getattr(assets, "name", "") == "clothwild" if choice is None else bool(choice)
 
     # ------------------------------------------------------------------ running
     def reconstruct(self, image: ImageSource, bbox: Any = None,
@@ -456,6 +478,11 @@ class Pipeline:
         if body_source is not None:
             fit = _pose2pose_fit(model, body_source, crop.crop_to_image)
             decoded = decode_canonical(model, fit.shape, present, assets, self.config.recon)
+        elif not self._bodynet_beside_decoding(assets):
+            shape = BodyShape(gender if model.name == "anny" else "neutral")
+            with timer("bodynet"):
+                fit = fit_body(model, lm, shape, self.config.fit)
+            decoded = decode_canonical(model, fit.shape, present, assets, self.config.recon)
         else:
             # The identity is known from the landmarks before the pose is fitted, and the
             # garments are decoded on the canonical body: BodyNet's fit (small autograd
@@ -486,7 +513,8 @@ class Pipeline:
         garments = {g: trimesh.Trimesh(*r.posed, process=False)
                     for g, r in recon.garments.items() if len(r.posed[1])}
         with timer("colors"):
-            colors, view = _photo_colors(rgb, body, garments, fit)
+            colors, (size, small, frags) = _photo_colors(rgb, body, garments, fit,
+                                                         self.config.preview_size)
         params = {
             "format": "clothwild.params/1",
             "body": {"backend": model.name, "gender": fit.shape.gender,
@@ -499,9 +527,11 @@ class Pipeline:
             "box": [float(v) for v in person_box],
         }
         body_vertex = {g: r.body_vertex for g, r in recon.garments.items() if g in garments}
-        return PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
-                                   np.asarray(person_box, dtype=np.float64), fit, colors,
-                                   rgb, lm, recon.rig, body_vertex, view)
+        result = PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
+                                     np.asarray(person_box, dtype=np.float64), fit, colors,
+                                     rgb, lm, recon.rig, body_vertex)
+        result._view = (size, result._meshes_key(), small, frags)
+        return result
 
 
 def _downscale(rgb: np.ndarray, max_side: int) -> tuple[np.ndarray, float]:
@@ -564,4 +594,4 @@ def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: Bod
         if int(sel.sum()) >= 20:
             c = np.median(small[sel], axis=0)
             out[name] = (int(c[0]), int(c[1]), int(c[2]), 255)
-    return out, (max_side, small, frags)
+    return out, (max_side, small, frags)  # the caller adds the meshes' key

@@ -97,6 +97,34 @@ def test_the_same_photo_gives_byte_identical_files(pipeline):
         assert a[name] == b[name], name
 
 
+def test_bodynet_beside_the_decoding_changes_nothing(pipeline, fixed_clothnet):
+    from clothwild.photo import Pipeline
+
+    img = data.astronaut()
+    seq = Pipeline(clothnet=str(fixed_clothnet), recon=pipeline.config.recon,
+                   bodynet_beside_decoding=False)
+    assert pipeline._bodynet_beside_decoding(pipeline.cloth_assets)
+    try:
+        a, b = pipeline.reconstruct(img), seq.reconstruct(img)
+    finally:
+        seq.close()
+    assert a.params == b.params
+    fa, fb = a.files(), b.files()
+    for name in ("body.obj", "uppercloth.obj", "pants.obj", "scene.glb"):
+        assert fa[name] == fb[name], name
+
+
+def test_the_preview_follows_changed_meshes(pipeline):
+    import trimesh
+
+    r = pipeline.reconstruct(data.astronaut())
+    before = r.preview()
+    # a garment replaced after the reconstruction: the overlay is drawn afresh
+    r.garments = {**r.garments, "uppercloth": trimesh.creation.icosphere(1, 0.01)}
+    after = r.preview()
+    assert after.shape == before.shape and not np.array_equal(after, before)
+
+
 def test_bad_input(pipeline, tmp_path, capsys):
     from clothwild.cli import main
     from clothwild.errors import ImageError

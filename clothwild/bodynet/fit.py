@@ -45,6 +45,7 @@ from torch import Tensor
 from clothwild.body import lbs as _lbs
 from clothwild.body.model import BodyModel, BodyShape
 from clothwild.bodynet.landmarks import PoseLandmarks
+from clothwild.threads import torch_threads
 
 __all__ = ["BodyFit", "FitConfig", "KeypointModel", "PosedKeypoints", "fit_body", "fitted_shape",
            "keypoint_model", "project", "stature_to_anny_height"]
@@ -393,6 +394,14 @@ def fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
     Raises:
         ValueError: If fewer than 4 landmarks are visible enough to fit.
     """
+    # small tensors: one thread is as fast, and the fit then does not depend on the
+    # caller's thread count (the photo pipeline runs it beside the decoding)
+    with torch_threads(1):
+        return _fit_body(model, landmarks, shape, config)
+
+
+def _fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
+              config: FitConfig) -> BodyFit:
     t0 = time.perf_counter()
     vis = np.asarray(landmarks.visibility, np.float64)
     if int((vis >= config.min_visibility).sum()) < 4:
