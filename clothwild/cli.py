@@ -386,7 +386,7 @@ def _run_eval(args: argparse.Namespace) -> int:
 
 def _timing_table(timings: dict[str, float]) -> str:
     order = ("load", "detection", "clothnet", "bodynet", "decoding", "marching_cubes",
-             "smoothing", "posing", "colors", "export", "total")
+             "smoothing", "posing", "export", "total")
     rows = [(k, timings[k]) for k in order if k in timings]
     rows += [(k, v) for k, v in timings.items() if k not in order]
     return "\n".join(f"  {k:<15} {v:7.3f} s" for k, v in rows)

@@ -134,7 +134,8 @@ class PhotoReconstruction:
             saved, ``total``).
         box: ``(4,)`` the person box, image pixels.
         fit: The fitted body.
-        colors: Mesh name -> RGBA sampled from the photo (defaults where not visible).
+        colors: Mesh name -> RGBA; ``None`` (the pipeline's results): sampled from the
+            photo where the mesh is visible, on first use (:meth:`mesh_colors`).
         image: The photo (RGB uint8), for previews.
         landmarks: mediapipe's landmarks.
     """
@@ -147,7 +148,7 @@ class PhotoReconstruction:
     timings: dict[str, float]
     box: np.ndarray
     fit: BodyFit
-    colors: dict[str, tuple[int, int, int, int]] = field(default_factory=dict)
+    colors: dict[str, tuple[int, int, int, int]] | None = None
     image: np.ndarray | None = None
     landmarks: PoseLandmarks | None = None
     rig: Any = None
@@ -156,35 +157,55 @@ class PhotoReconstruction:
     #: made when the colours were sampled; the preview's overlay reuses it at the same size
     #: while the meshes are the same objects (:meth:`_meshes_key`)
     _view: Any = field(default=None, repr=False, compare=False)
+    #: longer side of the colour raster and the preview's photo panel, pixels
+    _preview_size: int = field(default=PREVIEW_SIZE, repr=False, compare=False)
 
     def _meshes_key(self) -> tuple:
         return tuple((name, id(m), len(m.faces))
                      for name, m in (("body", self.body), *self.garments.items()))
 
+    def mesh_colors(self) -> dict[str, tuple[int, int, int, int]]:
+        """:attr:`colors`, sampled from the photo on the first call when not given: the
+        median colour of each garment's visible pixels under the fitted camera."""
+        if self.colors is None:
+            if self.image is None:
+                self.colors = {}
+            else:
+                self.colors, (size, small, frags) = _photo_colors(
+                    self.image, self.body, self.garments, self.fit, self._preview_size)
+                self._view = (size, self._meshes_key(), small, frags)
+        return self.colors
+
     def files(self) -> dict[str, bytes]:
         """The output files (name -> bytes).
 
-        The preview is drawn in a thread beside the mesh files (both are numpy work that
-        mostly runs outside the GIL), so the two cores share the export.
+        A thread samples the photo colours and then draws the preview while this one
+        writes the OBJs and, once the colours are known, the GLB and the viewer (all numpy
+        work that mostly runs outside the GIL), so the two cores share the export.
         """
+        from clothwild.io.export import obj_bytes
+
         with ThreadPoolExecutor(1, thread_name_prefix="preview") as pool:
+            colors = pool.submit(self.mesh_colors)
             preview = pool.submit(self._preview_png) if self.image is not None else None
-            out = self._mesh_files()
+            out = {"body.obj": obj_bytes(self.body.vertices, self.body.faces)}
+            for g, m in self.garments.items():
+                out[f"{g}.obj"] = obj_bytes(m.vertices, m.faces)
+            colors.result()
+            out.update(self._scene_files())
             out["params.json"] = (json.dumps(self.params, indent=2) + "\n").encode()
             if preview is not None:
                 out["preview.png"] = preview.result()
         return out
 
-    def _mesh_files(self) -> dict[str, bytes]:
-        """The OBJs, ``scene.glb`` and ``viewer.html``."""
-        from clothwild.io.export import MESH_COLORS, glb_bytes, obj_bytes
+    def _scene_files(self) -> dict[str, bytes]:
+        """``scene.glb`` and ``viewer.html``."""
+        from clothwild.io.export import MESH_COLORS, glb_bytes
         from clothwild.io.gltf import rigged_glb_bytes, skinned_meshes
         from clothwild.viewer import viewer_html
 
-        out = {"body.obj": obj_bytes(self.body.vertices, self.body.faces)}
-        for g, m in self.garments.items():
-            out[f"{g}.obj"] = obj_bytes(m.vertices, m.faces)
-        colors = {**MESH_COLORS, **self.colors}
+        out = {}
+        colors = {**MESH_COLORS, **self.mesh_colors()}
         if self.rig is not None:  # skinned: body and garments follow the skeleton
             meshes = skinned_meshes(
                 (self.body.vertices, self.body.faces),
@@ -195,7 +216,7 @@ class PhotoReconstruction:
         else:
             meshes2 = {"body": (self.body.vertices, self.body.faces)}
             meshes2.update({g: (m.vertices, m.faces) for g, m in self.garments.items()})
-            out["scene.glb"] = glb_bytes(meshes2, self.colors)
+            out["scene.glb"] = glb_bytes(meshes2, self.mesh_colors())
         out["viewer.html"] = viewer_html(out["scene.glb"], "clothwild reconstruction").encode()
         return out
 
@@ -227,7 +248,7 @@ class PhotoReconstruction:
                 ``preview_size``).
         """
         if size is None:
-            size = self._view[0] if self._view is not None else PREVIEW_SIZE
+            size = self._preview_size
         from clothwild.render.raster import (
             Camera,
             image_grid,
@@ -237,8 +258,9 @@ class PhotoReconstruction:
             shade,
         )
 
-        meshes = [(self.body.vertices, self.body.faces, _rgb(self.colors, "body"))]
-        meshes += [(m.vertices, m.faces, _rgb(self.colors, g))
+        palette = self.mesh_colors()
+        meshes = [(self.body.vertices, self.body.faces, _rgb(palette, "body"))]
+        meshes += [(m.vertices, m.faces, _rgb(palette, g))
                    for g, m in self.garments.items()]
         img = self.image
         h, w = img.shape[:2]
@@ -512,9 +534,6 @@ class Pipeline:
         body = trimesh.Trimesh(*recon.body, process=False)
         garments = {g: trimesh.Trimesh(*r.posed, process=False)
                     for g, r in recon.garments.items() if len(r.posed[1])}
-        with timer("colors"):
-            colors, (size, small, frags) = _photo_colors(rgb, body, garments, fit,
-                                                         self.config.preview_size)
         params = {
             "format": "clothwild.params/1",
             "body": {"backend": model.name, "gender": fit.shape.gender,
@@ -528,9 +547,9 @@ class Pipeline:
         }
         body_vertex = {g: r.body_vertex for g, r in recon.garments.items() if g in garments}
         result = PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
-                                     np.asarray(person_box, dtype=np.float64), fit, colors,
+                                     np.asarray(person_box, dtype=np.float64), fit, None,
                                      rgb, lm, recon.rig, body_vertex)
-        result._view = (size, result._meshes_key(), small, frags)
+        result._preview_size = self.config.preview_size
         return result
 
 

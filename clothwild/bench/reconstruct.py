@@ -3,8 +3,8 @@
 Runs :class:`clothwild.photo.Pipeline` (shipped defaults) on synthetic test photos (a
 data folder's ``images/test/``, or ``n`` photos rendered into a temporary folder first),
 one warm-up photo first, and reports the median seconds per person of every stage
-(loading, detection, ClothNet, BodyNet, decoding, marching cubes, smoothing, posing, photo
-colours, export: the output files made in memory) and end to end. BodyNet's fit runs
+(loading, detection, ClothNet, BodyNet, decoding, marching cubes, smoothing, posing,
+export: the photo colours and the output files made in memory) and end to end. BodyNet's fit runs
 beside the decoding (each on one core), so those stages overlap and the stages add up to
 more than the end-to-end time. Photos where no person is found are counted as failures,
 not timed.
@@ -67,7 +67,7 @@ def bench_reconstruct(data: str | None = None, n: int = 8, threads: int | None =
     if not rows:
         raise RuntimeError("no photo was reconstructed")
     stages = ("load", "detection", "clothnet", "bodynet", "decoding", "marching_cubes",
-              "smoothing", "posing", "colors", "export")
+              "smoothing", "posing", "export")
     med = {k: float(np.median([r.get(k, 0.0) for r in rows])) for k in stages}
     return {"median_s_per_person": float(np.median([r["end_to_end"] for r in rows])),
             "median_s_without_export": float(np.median(
