@@ -244,8 +244,9 @@ def check_region(region: object, grid: GridSpec) -> GridRegion:
 
 
 def region_for_box(grid: GridSpec, b_min: np.ndarray, b_max: np.ndarray) -> GridRegion:
-    """The smallest :data:`GridRegion` of ``grid`` holding every grid point of the world box
-    ``[b_min, b_max]`` (clipped to the grid; at least one point per axis)."""
+    """The smallest :data:`GridRegion` of ``grid`` that covers the world box
+    ``[b_min, b_max]``: every grid point inside it and the nearest grid point past each of
+    its faces (clipped to the grid; at least one point per axis)."""
     h = grid.spacing
     o = np.asarray(grid.b_min)
     r = grid.resolution
