@@ -102,7 +102,16 @@ def _uneven(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     return verts, faces
 
 
-MESHES = {"noisy_sphere": _noisy_sphere, "soup": _soup, "uneven": _uneven}
+def _stray_vertex(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """A fine sphere with one vertex pulled a metre away (a broken reconstruction)."""
+    verts, faces = _noisy_sphere(rng)
+    verts = verts.copy()
+    verts[7] = verts[7] * 4.0 + [1.0, 0.0, 0.0]
+    return verts, faces
+
+
+MESHES = {"noisy_sphere": _noisy_sphere, "soup": _soup, "uneven": _uneven,
+          "stray_vertex": _stray_vertex}
 
 
 def _points_for(verts: np.ndarray, faces: np.ndarray, rng: np.random.Generator) -> np.ndarray:
@@ -233,6 +242,18 @@ def test_mesh_distance_is_exact(name: str, k: int) -> None:
     _, on = closest_point_on_triangles(q.closest, verts[f[:, 0]], verts[f[:, 1]], verts[f[:, 2]])
     assert (np.sqrt(on) < 1e-12).all()
     np.testing.assert_array_equal(md(pts), q.distance)
+
+
+def test_oversized_triangles_stay_out_of_the_tree() -> None:
+    # one stray vertex makes a few metre-sized triangles; the tree's search radius must stay
+    # that of the ordinary ones (else every point's ball holds most of the mesh)
+    verts, faces = _stray_vertex(np.random.default_rng(5))
+    md = MeshDistance(verts, faces)
+    stray = np.flatnonzero((faces == 7).any(axis=1))
+    assert set(md._big.tolist()) == set(stray.tolist())
+    assert md.max_radius < 0.05 and len(md._small) == len(faces) - len(stray)
+    plain = MeshDistance(*_noisy_sphere(np.random.default_rng(5)))
+    assert len(plain._big) == 0
 
 
 @pytest.mark.parametrize("name", sorted(MESHES))

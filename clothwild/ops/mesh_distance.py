@@ -26,6 +26,10 @@
   distance transform of the cells holding centroids, built once per ``max_distance``) are
   skipped without a tree query. (A point that is nearly equidistant from much of the mesh,
   such as the centre of a sphere without ``max_distance``, visits most of its triangles.)
+  ``R_max`` is that of the ordinary triangles: the few whose radius exceeds
+  :data:`_BIG_FACTOR` times the 99th percentile (at most :data:`_BIG_FACES`; a stray vertex
+  a metre away makes one) are kept out of the tree and measured against every point
+  directly, since one of them would otherwise widen every point's search ball to its size.
 * :func:`sample_surface` draws area-weighted uniform points on a mesh.
 """
 
@@ -57,6 +61,10 @@ _BALL_ENTRIES = 1 << 22
 _BALL_PAIRS = 1 << 20
 # Most cells of the truncation grid (:class:`_FarGrid`), 64^3.
 _GRID_CELLS = 1 << 18
+# Triangles with a bounding radius over _BIG_FACTOR x the 99th percentile (at most
+# _BIG_FACES of them, the largest) are measured by brute force instead of through the tree.
+_BIG_FACTOR = 4.0
+_BIG_FACES = 256
 # Relative slack on the fallback radius: including more centroids is always safe.
 _RADIUS_SLACK = 1e-9
 
@@ -362,8 +370,19 @@ class MeshDistance:
         self._disk = np.ascontiguousarray(
             np.concatenate([centroids, normal, radius[:, None] * (1.0 + 1e-12)], axis=1).T
         )
-        self.max_radius = float(self._disk[6].max())
-        self._tree = cKDTree(centroids, leafsize=64, balanced_tree=False)
+        # the tree holds the ordinary triangles; the oversized few are brute-forced
+        cut = _BIG_FACTOR * float(np.quantile(radius, 0.99))
+        big = np.flatnonzero(radius > cut)
+        if len(big) > _BIG_FACES:
+            big = np.argsort(radius)[len(radius) - _BIG_FACES:]
+        if len(big) == len(f):  # a tiny mesh: nothing is oversized
+            big = big[:0]
+        small = np.ones(len(f), dtype=bool)
+        small[big] = False
+        self._big = np.sort(big)
+        self._small = np.flatnonzero(small)  # tree index -> face index
+        self.max_radius = float(self._disk[6, self._small].max())
+        self._tree = cKDTree(centroids[self._small], leafsize=64, balanced_tree=False)
         self._workers = -1
         self._grids: dict[float, _FarGrid] = {}
 
@@ -439,7 +458,7 @@ class MeshDistance:
         if grid is None or grid.cells < cells // 8:
             if len(self._grids) >= 4:
                 self._grids.clear()
-            grid = _FarGrid(self.centroids, limit + self.max_radius, cells)
+            grid = _FarGrid(self.centroids[self._small], limit + self.max_radius, cells)
             self._grids[limit] = grid
         return grid
 
@@ -449,7 +468,7 @@ class MeshDistance:
         Rows whose distance is ``>= limit`` may come back with any ``dist2 >= limit**2``
         (inf included) and face ``-1``.
         """
-        tree, n_faces, r_max = self._tree, self.num_faces, self.max_radius
+        tree, n_faces, r_max = self._tree, len(self._small), self.max_radius
         n = len(x)
         xT = np.ascontiguousarray(x.T)
         best2 = np.full(n, np.inf)
@@ -461,7 +480,7 @@ class MeshDistance:
         # the nearest centroid lies on the mesh: its distance bounds the point's from above
         upper = np.minimum(d[:, 0], limit)
         rows, cols = np.nonzero(idx < n_faces)
-        self._improve(xT, rows, idx[rows, cols], upper, best2, face)
+        self._improve(xT, rows, self._small[idx[rows, cols]], upper, best2, face)
         # 2. certified: every triangle beyond the k-th centroid is at least d_k - R_max away
         upper = np.minimum(np.sqrt(best2), upper)
         todo = np.flatnonzero(d[:, -1] - r_max < upper)
@@ -479,8 +498,8 @@ class MeshDistance:
             radius = (upper[g] + r_max) * (1.0 + _RADIUS_SLACK)
             lists = tree.query_ball_point(x[g], radius, workers=workers, return_sorted=False)
             length = np.fromiter(map(len, lists), dtype=np.int64, count=len(g))
-            acc_f.append(np.fromiter(chain.from_iterable(lists), dtype=np.int64,
-                                     count=int(length.sum())))
+            acc_f.append(self._small[np.fromiter(chain.from_iterable(lists), dtype=np.int64,
+                                                 count=int(length.sum()))])
             acc_r.append(np.repeat(g, length))
             acc_n += len(acc_f[-1])
             if acc_n >= _BALL_PAIRS or s + group >= len(todo):
@@ -488,6 +507,26 @@ class MeshDistance:
                               face)
                 acc_r, acc_f, acc_n = [], [], 0
         return best2, face
+
+    def _brute_big(self, x: np.ndarray, best2: np.ndarray, face: np.ndarray) -> None:
+        """Lower ``best2``/``face`` (in place) with the oversized triangles, every point
+        against every one of them."""
+        if len(self._big) == 0 or len(x) == 0:
+            return
+        xT = np.ascontiguousarray(x.T)
+        per = max(1, _PAIR_BATCH // len(self._big))
+        for s in range(0, len(x), per):
+            r = np.repeat(np.arange(s, min(s + per, len(x))), len(self._big))
+            f = np.tile(self._big, len(r) // len(self._big))
+            p = np.take(xT, r, axis=1)
+            d2 = _kernel(p[0], p[1], p[2], np.take(self._tab, f, axis=1))[2]
+            d2 = d2.reshape(-1, len(self._big))
+            j = np.argmin(d2, axis=1)
+            m = d2[np.arange(len(d2)), j]
+            rows = np.arange(s, s + len(d2))
+            win = m < best2[rows]
+            best2[rows[win]] = m[win]
+            face[rows[win]] = self._big[j[win]]
 
     # ----------------------------------------------------------------------------------------
 
@@ -549,6 +588,7 @@ class MeshDistance:
         for s in range(0, len(todo), chunk):
             g = todo[s:s + chunk]
             best2[g], face[g] = self._search(x[g], limit)
+        self._brute_big(x, best2, face)
         distance = np.sqrt(best2)
         if math.isfinite(limit):
             cut = ~(distance < limit)  # not searched, or a face at limit or beyond
