@@ -93,12 +93,20 @@ def test_extract_mesh_merges_coincident_vertices_like_trimesh():
     g = GridSpec((0, 0, 0), (1, 1, 1), 6)
     raw_v, raw_f = extract_mesh(vol, g, 0.003, merge=False)
     verts, faces = extract_mesh(vol, g, 0.003)
-    assert len(verts) < len(raw_v) and len(faces) == len(raw_f)
     v, f, _, _ = marching_cubes(-100 * vol, -100 * 0.003, method="lewiner")
-    mesh = trimesh.Trimesh(np.float64(v), f[:, ::-1])
-    np.testing.assert_array_equal(faces, mesh.faces)
-    np.testing.assert_array_equal(verts, np.asarray(mesh.vertices) / 6)
-    np.testing.assert_array_equal(raw_v[raw_f], verts[faces])
+    mesh = trimesh.Trimesh(np.float64(v), f[:, ::-1])  # the release: merged, as process=True
+    tf = np.asarray(mesh.faces)
+    empty = (tf[:, 0] == tf[:, 1]) | (tf[:, 1] == tf[:, 2]) | (tf[:, 0] == tf[:, 2])
+    assert empty.any() and len(verts) < len(raw_v)
+    # ours: trimesh's merge, then without the faces it left with a repeated vertex
+    np.testing.assert_array_equal(verts[faces], np.asarray(mesh.vertices)[tf[~empty]] / 6)
+    assert len(faces) == len(raw_f) - empty.sum()
+    # trimesh's Laplacian on the kept faces pulls the merged vertex towards the origin; on
+    # ours every vertex stays within a grid spacing (1/6) of where it was
+    kept = laplacian_smooth_naive(np.asarray(mesh.vertices) / 6, tf, volume_constraint=False)
+    assert np.abs(kept - np.asarray(mesh.vertices) / 6).max() > 0.2
+    ours = laplacian_smooth(verts, faces, volume_constraint=False)
+    assert np.abs(ours - verts).max() < 1 / 6
 
 
 def test_extract_mesh_on_the_narrow_band_volume():

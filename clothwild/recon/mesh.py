@@ -82,7 +82,12 @@ def extract_mesh(
         grid: the grid the volume was sampled on.
         iso: distance threshold (metres).
         merge: merge coincident vertices as the release's ``Trimesh`` does (rarely changes
-            anything: a vertex lands on a grid point within float32 precision).
+            anything: a vertex lands on a grid point within float32 precision), then drop
+            the faces the merge left with a repeated vertex. Dropping them is a deviation:
+            trimesh keeps them, and their repeated directed edges make its Laplacian rows
+            sum to less than one, so the release's smoothing pulls their vertex towards the
+            origin (measured: a shoe vertex moved 0.47 m, to the crotch, and posing then tore
+            the shoe). They have no area, so the surface is unchanged.
         crop: skip the cells with no inside corner (exact); ``False`` runs scikit-image on
             the whole volume, the plain path it is tested against.
 
@@ -117,6 +122,7 @@ def extract_mesh(
     verts = np.float64(verts)
     if merge:
         verts, faces = merge_close_vertices(verts, faces)
+        verts, faces = drop_repeated_vertex_faces(verts, faces)
     lo = np.asarray(grid.b_min, dtype=np.float64)
     size = np.asarray(grid.b_max, dtype=np.float64) - lo
     verts = verts / grid.resolution  # in place from here: (v / R) * size + lo, as before
@@ -187,6 +193,25 @@ def _lewiner_near_inside(
     mask[box] = _dilate(inside[box])
     verts, faces, _, _ = marching_cubes(sub, level=level, method="lewiner", mask=mask)
     return verts, faces
+
+
+def drop_repeated_vertex_faces(verts: np.ndarray, faces: np.ndarray
+                               ) -> tuple[np.ndarray, np.ndarray]:
+    """Remove the faces that name a vertex twice (no area) and the vertices left unused.
+
+    Returns:
+        ``verts (V', 3)`` and ``faces (F', 3)``, order kept (the input itself when no face
+        repeats a vertex).
+    """
+    v, f = _check_mesh(verts, faces)
+    bad = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
+    if not bad.any():
+        return v, f
+    f = f[~bad]
+    used = np.zeros(len(v), dtype=bool)
+    used[f.reshape(-1)] = True
+    new_index = np.cumsum(used) - 1
+    return v[used], new_index[f]
 
 
 def merge_close_vertices(
