@@ -12,6 +12,7 @@ import logging
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 logger = logging.getLogger("clothwild")
 
@@ -267,26 +268,51 @@ def _eval_source(text: str) -> tuple[str, str, str]:
     return name, parts[0], parts[1] if len(parts) == 2 else "test"
 
 
-def _run_eval_reconstruct(args: argparse.Namespace) -> int:
-    from clothwild.eval.reconstruct import evaluate_reconstruction
+def _clothnet_scores(net: Any, name: str, root: str, split: str, body: Any, assets: Any,
+                     args: argparse.Namespace) -> tuple[Any, dict[str, Any]]:
+    """``evaluate_clothnet`` on a data set, and its JSON fields with, on synthetic Anny data,
+    the BCC of the true garments (the metric's ceiling there)."""
+    from clothwild.data import load_dataset
+    from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
+
+    dataset = load_dataset(name, root, split, augment=False)
+    scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
+                               resolution=args.resolution, limit=args.limit, progress=True)
+    doc = scores.as_dict()
+    if name == "synthetic" and body.name == "anny":
+        ceiling = ground_truth_bcc(dataset, body, args.limit)
+        doc["bcc_ground_truth_garments"] = ceiling.bcc()
+        doc["bcc_ground_truth_per_category"] = ceiling.accuracy()
+    return scores, doc
+
+
+def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | None,
+                           methods: tuple[str, ...] | None = None) -> tuple[str, dict]:
+    """``evaluate_reconstruction`` of the photo pipeline on a synthetic data folder; returns
+    the split and the result."""
+    from clothwild.eval.reconstruct import METHODS, evaluate_reconstruction
     from clothwild.photo import Pipeline
     from clothwild.recon.pipeline import ReconConfig
 
     name, root, split = _eval_source(args.data)
     if name != "synthetic":
-        raise ValueError("eval reconstruct needs 3D ground truth: a synthetic data folder")
+        raise ValueError(f"eval {what} needs 3D ground truth: a synthetic data folder")
     pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution))
     try:
-        from clothwild.eval.reconstruct import METHODS
-
-        methods = tuple(m.strip() for m in args.methods.split(",") if m.strip())
-        bad = sorted(set(methods) - set(METHODS))
-        if bad:
-            raise ValueError(f"--methods: unknown {bad}; expected some of {list(METHODS)}")
-        result = evaluate_reconstruction(root, split, args.limit, pipe, progress=True,
-                                         methods=methods)
+        return split, evaluate_reconstruction(root, split, limit, pipe, progress=True,
+                                              methods=methods or METHODS)
     finally:
         pipe.close()
+
+
+def _run_eval_reconstruct(args: argparse.Namespace) -> int:
+    from clothwild.eval.reconstruct import METHODS
+
+    methods = tuple(m.strip() for m in args.methods.split(",") if m.strip())
+    bad = sorted(set(methods) - set(METHODS))
+    if bad:
+        raise ValueError(f"--methods: unknown {bad}; expected some of {list(METHODS)}")
+    split, result = _reconstruction_scores(args, "reconstruct", args.limit, methods)
     print(f"aligned Chamfer distance, synthetic {split} split, {result['people']} photos "
           f"({result['failures']} failed):")
     for m, r in result["methods"].items():
@@ -300,13 +326,8 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
 
 def _run_eval_report(args: argparse.Namespace) -> int:
     from clothwild.api import load_body_model, load_cloth_assets
-    from clothwild.data import load_dataset
-    from clothwild.eval.clothnet import evaluate_clothnet
-    from clothwild.eval.reconstruct import evaluate_reconstruction
     from clothwild.eval.report import write_report
     from clothwild.net.shipped import load_default_clothnet
-    from clothwild.photo import Pipeline
-    from clothwild.recon.pipeline import ReconConfig
     from clothwild.train.loop import load_clothnet_weights
 
     name, root, split = _eval_source(args.data)
@@ -314,19 +335,9 @@ def _run_eval_report(args: argparse.Namespace) -> int:
         raise ValueError("eval report needs 3D ground truth: a synthetic data folder")
     body = load_body_model("anny")
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
-    from clothwild.eval.clothnet import ground_truth_bcc
-
-    dataset = load_dataset(name, root, split, augment=False)
-    scores = evaluate_clothnet(net, dataset, body, load_cloth_assets("auto", body),
-                               batch_size=args.batch_size, resolution=args.resolution,
-                               limit=args.limit, progress=True)
-    ceiling = ground_truth_bcc(dataset, body, args.limit)
-    pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution))
-    try:
-        recon = evaluate_reconstruction(root, split, args.recon_limit or args.limit, pipe,
-                                        progress=True)
-    finally:
-        pipe.close()
+    _, doc = _clothnet_scores(net, name, root, split, body, load_cloth_assets("auto", body),
+                              args)
+    _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
     lim = f" --limit {args.limit}" if args.limit else ""
     rlim = args.recon_limit or args.limit
     commands = [f"clothwild eval clothnet --data {args.data}{lim}",
@@ -334,8 +345,6 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                 + (f" --limit {rlim}" if rlim else ""),
                 "# the synthetic benchmark: clothwild synth --n 1000 -o DIR --seed 0 "
                 "--split test"]
-    doc = {**scores.as_dict(), "bcc_ground_truth_garments": ceiling.bcc(),
-           "bcc_ground_truth_per_category": ceiling.accuracy()}
     path = write_report(args.out, doc, recon, commands)
     print(f"report in {path}")
     print(json.dumps({"clothnet": doc, "reconstruct": recon}))
@@ -348,8 +357,6 @@ def _run_eval(args: argparse.Namespace) -> int:
     if args.what == "report":
         return _run_eval_report(args)
     from clothwild.api import load_body_model, load_cloth_assets
-    from clothwild.data import load_dataset
-    from clothwild.eval.clothnet import evaluate_clothnet
     from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights
 
@@ -357,16 +364,7 @@ def _run_eval(args: argparse.Namespace) -> int:
     body = load_body_model(args.body_model, smpl_dir=args.smpl_dir)
     assets = load_cloth_assets(args.cloth_model, body, smplicit_dir=args.smplicit_dir)
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
-    dataset = load_dataset(name, root, split, augment=False)
-    scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
-                               resolution=args.resolution, limit=args.limit, progress=True)
-    doc = scores.as_dict()
-    if name == "synthetic" and body.name == "anny":  # the metric's ceiling on this data
-        from clothwild.eval.clothnet import ground_truth_bcc
-
-        ceiling = ground_truth_bcc(dataset, body, args.limit)
-        doc["bcc_ground_truth_garments"] = ceiling.bcc()
-        doc["bcc_ground_truth_per_category"] = ceiling.accuracy()
+    scores, doc = _clothnet_scores(net, name, root, split, body, assets, args)
 
     def fmt(v: float | None) -> str:
         return "n/a" if v is None else f"{v:.3f}"

@@ -401,17 +401,10 @@ class Pipeline:
             NoPersonError: If no person is found (in the box).
             ValueError: If the box lies outside the image.
         """
-        from clothwild.io.image import load_image
-
         timer = _Timer()
         t0 = time.perf_counter()
         with timer("load"):
-            rgb = load_image(image)
-            rgb, scale = _downscale(rgb, self.config.max_side)
-        box = None if bbox is None else (parse_bbox(bbox) if isinstance(bbox, str)
-                                         else np.asarray(bbox, dtype=np.float64))
-        if box is not None and scale != 1.0:
-            box = box * scale
+            rgb, scale, box = self._load(image, bbox)
         if box is not None:
             h, w = rgb.shape[:2]
             if box.shape != (4,) or box[2] <= 0 or box[3] <= 0:
@@ -450,14 +443,20 @@ class Pipeline:
         Raises:
             clothwild.errors.ImageError: If the image cannot be read.
         """
+        rgb, _, box = self._load(image, bbox)
+        return self.pose_estimator.detect(rgb, box)
+
+    def _load(self, image: ImageSource, bbox: Any
+              ) -> tuple[np.ndarray, float, np.ndarray | None]:
+        """The processed photo (downscaled to ``max_side``), its scale, and the box in its
+        pixels (None when not given)."""
         from clothwild.io.image import load_image
 
         rgb, scale = _downscale(load_image(image), self.config.max_side)
-        box = None
-        if bbox is not None:
-            box = (parse_bbox(bbox) if isinstance(bbox, str)
-                   else np.asarray(bbox, dtype=np.float64)) * scale
-        return self.pose_estimator.detect(rgb, box)
+        if bbox is None:
+            return rgb, scale, None
+        box = parse_bbox(bbox) if isinstance(bbox, str) else np.asarray(bbox, dtype=np.float64)
+        return rgb, scale, box * scale if scale != 1.0 else box
 
     def reconstruct_all(self, image: ImageSource, boxes: Any) -> list[PhotoReconstruction]:
         """Reconstruct one person per box (``(N, 4)`` ``xywh``, or a COCO detections list
@@ -465,6 +464,26 @@ class Pipeline:
         if isinstance(boxes, list | tuple) and boxes and isinstance(boxes[0], dict):
             boxes = [d["bbox"] for d in boxes]
         return [self.reconstruct(image, b) for b in np.asarray(boxes, dtype=np.float64)]
+
+    def _fit_beside_decoding(self, lm: PoseLandmarks, shape: BodyShape,
+                             present: dict[Garment, tuple[torch.Tensor, torch.Tensor]],
+                             timer: _Timer) -> tuple[BodyFit, Any]:
+        """BodyNet's fit (small autograd steps) in a thread while the garments are decoded on
+        the canonical body of ``shape``, each on one core (two torch threads for the decoding
+        would fight the fit for the cores). Each computes what it would alone; the stages'
+        seconds overlap."""
+        model, assets = self.body_model, self.cloth_assets
+        model.rest(shape)  # built here, so the fit thread only reads the model's caches
+
+        def fit_pose() -> tuple[BodyFit, float]:
+            t = time.perf_counter()
+            return fit_body(model, lm, shape, self.config.fit), time.perf_counter() - t
+
+        with torch_threads(1), ThreadPoolExecutor(1, thread_name_prefix="bodynet") as pool:
+            pending = pool.submit(fit_pose)
+            decoded = decode_canonical(model, shape, present, assets, self.config.recon)
+            fit, timer.t["bodynet"] = pending.result()
+        return fit, decoded
 
     def _person(self, rgb: np.ndarray, box: np.ndarray | None, timer: _Timer,
                 body_source: Any = None) -> PhotoReconstruction:
@@ -500,29 +519,16 @@ class Pipeline:
         if body_source is not None:
             fit = _pose2pose_fit(model, body_source, crop.crop_to_image)
             decoded = decode_canonical(model, fit.shape, present, assets, self.config.recon)
-        elif not self._bodynet_beside_decoding(assets):
-            shape = BodyShape(gender if model.name == "anny" else "neutral")
-            with timer("bodynet"):
-                fit = fit_body(model, lm, shape, self.config.fit)
-            decoded = decode_canonical(model, fit.shape, present, assets, self.config.recon)
         else:
-            # The identity is known from the landmarks before the pose is fitted, and the
-            # garments are decoded on the canonical body: BodyNet's fit (small autograd
-            # steps) runs in a thread beside the decoding, each on one core (two torch
-            # threads for the decoding would fight the fit for the cores). Each computes
-            # what it would alone; the stages' seconds overlap.
+            # the identity is known from the landmarks before any pose is fitted
             shape = fitted_shape(model, lm, BodyShape(gender if model.name == "anny"
                                                       else "neutral"), self.config.fit)
-            model.rest(shape)  # built here, so the fit thread only reads the model's caches
-
-            def fit_pose() -> tuple[BodyFit, float]:
-                t = time.perf_counter()
-                return fit_body(model, lm, shape, self.config.fit), time.perf_counter() - t
-
-            with torch_threads(1), ThreadPoolExecutor(1, thread_name_prefix="bodynet") as pool:
-                pending = pool.submit(fit_pose)
+            if self._bodynet_beside_decoding(assets):
+                fit, decoded = self._fit_beside_decoding(lm, shape, present, timer)
+            else:
+                with timer("bodynet"):
+                    fit = fit_body(model, lm, shape, self.config.fit)
                 decoded = decode_canonical(model, shape, present, assets, self.config.recon)
-                fit, timer.t["bodynet"] = pending.result()
         recon = pose_garments(model, decoded, fit.rotations, fit.translation,
                               self.config.recon)
         # the body model's own work (shaping, canonical and target poses) counts as posing

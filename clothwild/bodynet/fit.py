@@ -192,7 +192,6 @@ class PosedKeypoints:
         self.rel_R, self.rel_t = rel[:, :3, :3].float(), rel[:, :3, 3].float()
         self.inv_R, self.inv_t = inv[:, :3, :3].float(), inv[:, :3, 3].float()
         self.weights = w[:, torch.as_tensor(order)]
-        self.rest_v = None  # set by ``for_rest``
         self.vertex_weights = keys.vertex_weights.float()
         self.joint_weights = keys.joint_weights.float()[:, torch.as_tensor(order)]
         # per kinematic level: its joints (positions in ``order``) and their parents' rows
