@@ -34,7 +34,14 @@ from clothwild.data.sample import DataError
 from clothwild.errors import ImageError
 from clothwild.io.image import load_image
 
-__all__ = ["ParsingFrame", "check_parsing_frame", "lip_palette", "lookup_parsing", "read_parsing"]
+__all__ = [
+    "ParsingFrame",
+    "check_parsing_frame",
+    "lip_palette",
+    "lookup_parsing",
+    "parsing_in_crop",
+    "read_parsing",
+]
 
 ParsingFrame = Literal["image", "box"]
 
@@ -231,3 +238,33 @@ def lookup_parsing(
     out = np.full(pts.shape[0], -1, dtype=np.int64)
     out[inside] = parsing[row[inside], col[inside]]
     return out
+
+
+def parsing_in_crop(
+    parsing: np.ndarray,
+    frame: ParsingFrame,
+    crop_to_image: np.ndarray,
+    out_hw: tuple[int, int],
+    box: np.ndarray | None = None,
+) -> np.ndarray:
+    """The parsing id under every pixel centre of a crop (nearest parsing pixel).
+
+    Crop pixel ``[i, j]`` (centre ``(x, y) = (j, i)``) reads the parsing at image point
+    ``crop_to_image @ (j, i, 1)``, as :func:`lookup_parsing` reads a DensePose point.
+
+    Args:
+        parsing: ``(H_p, W_p)`` ids from :func:`read_parsing`.
+        frame: ``"image"`` or ``"box"``.
+        crop_to_image: ``(2, 3)`` affine from crop pixels to image pixels.
+        out_hw: The crop's ``(H, W)``.
+        box: ``(4,)`` raw annotation ``xywh``; required for ``"box"``.
+
+    Returns:
+        ``(H, W)`` int64 ids, ``-1`` where the crop pixel is off the parsing.
+    """
+    h, w = (int(v) for v in out_hw)
+    rows, cols = np.mgrid[0:h, 0:w]
+    pts = np.stack([cols.ravel(), rows.ravel()], axis=1).astype(np.float64)
+    a = np.asarray(crop_to_image, dtype=np.float64).reshape(2, 3)
+    image_pts = pts @ a[:, :2].T + a[:, 2]
+    return lookup_parsing(parsing, image_pts, frame, box).reshape(h, w)

@@ -8,7 +8,8 @@ A loader turns its annotation files into :class:`PersonRecord` s (paths and boxe
 2. draw the augmentation (training only) and crop to 256x192;
 3. read the DensePose points (image pixels) and the parsing id under each point
    (nearest pixel), map ids to cloth labels, apply the coat rule over *all* of the
-   annotation's points (so augmentation never changes a label);
+   annotation's points (so augmentation never changes a label); the same labels for
+   every crop pixel give ``Sample.cloth_map``;
 4. move points and keypoints into the crop; DensePose points outside it are dropped,
    keypoints outside it get visibility 0.
 
@@ -39,11 +40,12 @@ from clothwild.data.crop import (
 from clothwild.data.densepose import DensePoseConvention, load_densepose
 from clothwild.data.files import read_json, read_rgb
 from clothwild.data.labels import (
+    cloth_label,
     cloth_labels_from_lip,
     parse_gender,
     relabel_coat_without_upper,
 )
-from clothwild.data.parsing import ParsingFrame, lookup_parsing, read_parsing
+from clothwild.data.parsing import ParsingFrame, lookup_parsing, parsing_in_crop, read_parsing
 from clothwild.data.sample import GENDER_UNKNOWN, DataError, Sample
 
 __all__ = [
@@ -51,6 +53,7 @@ __all__ = [
     "PersonRecord",
     "build_sample",
     "load_gender_table",
+    "read_body_pose",
     "log_index",
     "lookup_gender",
     "transform_keypoints",
@@ -89,6 +92,18 @@ class PersonRecord:
     meta: dict[str, Any] = field(default_factory=dict)
 
 
+def _find_person(path: Path, ann_id: Any) -> tuple[dict[str, Any], dict[str, Any]]:
+    """``(document, person)`` of annotation ``ann_id`` in a per-image ground-truth JSON."""
+    doc = read_json(path, "body parameters")
+    people = doc.get("people") if isinstance(doc, dict) else None
+    if not isinstance(people, list):
+        raise DataError(f"{path}: expected a JSON object with a 'people' list")
+    for person in people:
+        if isinstance(person, dict) and person.get("ann_id") == ann_id:
+            return doc, person
+    raise DataError(f"{path}: no person with ann_id {ann_id!r}")
+
+
 def read_body_params(path: Path, ann_id: Any) -> dict[str, Any]:
     """The body parameters of annotation ``ann_id`` from a per-image ground-truth JSON.
 
@@ -104,18 +119,64 @@ def read_body_params(path: Path, ann_id: Any) -> dict[str, Any]:
         DataFileNotFoundError: If the file is missing.
         DataError: If it is malformed or has no person with that ``ann_id``.
     """
-    doc = read_json(path, "body parameters")
-    people = doc.get("people") if isinstance(doc, dict) else None
-    if not isinstance(people, list):
-        raise DataError(f"{path}: expected a JSON object with a 'people' list")
-    for person in people:
-        if isinstance(person, dict) and person.get("ann_id") == ann_id:
-            missing = [k for k in ("gender", "betas") if k not in person]
-            if missing:
-                raise DataError(f"{path}: person {ann_id!r} lacks {', '.join(missing)}")
-            return {"body_model": str(person.get("body_model", "anny")),
-                    "gender": str(person["gender"]), "betas": person["betas"]}
-    raise DataError(f"{path}: no person with ann_id {ann_id!r}")
+    _, person = _find_person(path, ann_id)
+    return _identity(path, ann_id, person)
+
+
+def _identity(path: Path, ann_id: Any, person: dict[str, Any]) -> dict[str, Any]:
+    missing = [k for k in ("gender", "betas") if k not in person]
+    if missing:
+        raise DataError(f"{path}: person {ann_id!r} lacks {', '.join(missing)}")
+    return {"body_model": str(person.get("body_model", "anny")),
+            "gender": str(person["gender"]), "betas": person["betas"]}
+
+
+def read_body_pose(path: Path, ann_id: Any) -> dict[str, Any] | None:
+    """The posed body and camera of annotation ``ann_id``, where the file has them.
+
+    Args:
+        path: A ground-truth JSON as :func:`read_body_params`'s whose person also has
+            ``pose.axis_angle`` (``(J, 3)``, the body model's joints) and ``translation``,
+            and whose document has a pinhole ``camera`` (``R``, ``t``, ``focal``,
+            ``principal``; image pixel centres at integer coordinates), as the synthetic
+            data's files do.
+        ann_id: The annotation.
+
+    Returns:
+        ``{"axis_angle": (J, 3) list, "translation": (3,), "camera": {"R", "t", "focal",
+        "principal"}}``, or ``None`` if the person has no pose or the file no camera.
+
+    Raises:
+        DataFileNotFoundError: If the file is missing.
+        DataError: If it is malformed.
+    """
+    doc, person = _find_person(path, ann_id)
+    return _pose(path, ann_id, doc, person)
+
+
+def _pose(path: Path, ann_id: Any, doc: dict[str, Any], person: dict[str, Any]
+          ) -> dict[str, Any] | None:
+    pose, camera = person.get("pose"), doc.get("camera")
+    if not isinstance(pose, dict) or not isinstance(camera, dict):
+        return None
+    try:
+        axis_angle = np.asarray(pose["axis_angle"], dtype=np.float64)
+        translation = np.asarray(person.get("translation", (0.0, 0.0, 0.0)), dtype=np.float64)
+        cam = {"R": np.asarray(camera["R"], dtype=np.float64),
+               "t": np.asarray(camera["t"], dtype=np.float64),
+               "focal": np.broadcast_to(np.asarray(camera["focal"], dtype=np.float64), (2,)),
+               "principal": np.asarray(camera["principal"], dtype=np.float64)}
+    except (KeyError, TypeError, ValueError) as err:
+        raise DataError(f"{path}: person {ann_id!r}: malformed pose or camera ({err})") from err
+    shapes = {"axis_angle": (axis_angle.ndim == 2 and axis_angle.shape[1] == 3),
+              "translation": translation.shape == (3,), "R": cam["R"].shape == (3, 3),
+              "t": cam["t"].shape == (3,), "principal": cam["principal"].shape == (2,)}
+    bad = [k for k, ok in shapes.items() if not ok]
+    if bad:
+        raise DataError(f"{path}: person {ann_id!r}: pose or camera fields of the wrong "
+                        f"shape: {', '.join(bad)}")
+    return {"axis_angle": axis_angle.tolist(), "translation": translation.tolist(),
+            "camera": {k: v.tolist() for k, v in cam.items()}}
 
 
 def load_gender_table(path: Path | None) -> dict[str, Any]:
@@ -220,7 +281,12 @@ def build_sample(
             f"image {width}x{height}; expected a full-image parsing (frame 'image')"
         )
     lip_ids = lookup_parsing(parsing, dp.xy, record.parsing_frame, record.box_raw)
-    labels = relabel_coat_without_upper(cloth_labels_from_lip(lip_ids))
+    raw_labels = cloth_labels_from_lip(lip_ids)
+    labels = relabel_coat_without_upper(raw_labels)
+    cloth_map = cloth_labels_from_lip(parsing_in_crop(
+        parsing, record.parsing_frame, crop.crop_to_image, CROP_HW, record.box_raw))
+    if not (raw_labels == cloth_label("uppercloth")).any():  # the points' coat rule
+        cloth_map[cloth_map == cloth_label("coat")] = cloth_label("uppercloth")
 
     xy = apply_affine(crop.image_to_crop, dp.xy)
     keep = points_in_crop(xy, CROP_HW)
@@ -239,10 +305,22 @@ def build_sample(
             "image_path": str(record.image_path),
             "bbox_raw": [float(v) for v in record.box_raw],
             "augment": crop.params,
-            **({} if record.body_path is None else
-               {"body": read_body_params(record.body_path, record.meta.get("ann_id"))}),
+            **({} if record.body_path is None else _body_meta(record)),
         },
+        cloth_map=cloth_map.astype(np.int8),
     )
+
+
+def _body_meta(record: PersonRecord) -> dict[str, Any]:
+    """``{"body": ...}`` and, where the file has them, ``{"body_pose": ...}``."""
+    assert record.body_path is not None
+    ann_id = record.meta.get("ann_id")
+    doc, person = _find_person(record.body_path, ann_id)
+    out: dict[str, Any] = {"body": _identity(record.body_path, ann_id, person)}
+    pose = _pose(record.body_path, ann_id, doc, person)
+    if pose is not None:
+        out["body_pose"] = pose
+    return out
 
 
 class PersonDataset(torch.utils.data.Dataset):

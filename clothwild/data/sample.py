@@ -83,7 +83,11 @@ class Sample:
             ``None`` where the data set has no keypoints. Visibility is COCO's ``0, 1, 2``,
             set to 0 for points outside the crop.
         meta: ``dataset``, ``image_id``, ``ann_id``, ``body_model``, ``image_path``,
-            ``bbox_raw`` and loader-specific entries.
+            ``bbox_raw`` and loader-specific entries (``body``: the true body identity,
+            ``body_pose``: its pose and camera, where the data set has them).
+        cloth_map: ``(H, W)`` int8 cloth label of every crop pixel, from the parsing
+            (labels as ``cloth_label``, ``-1`` off the parsing; the coat rule of the
+            points applied), or ``None``. The silhouette-loss ablation's target.
     """
 
     image: np.ndarray
@@ -96,6 +100,7 @@ class Sample:
     gender: int
     keypoints: np.ndarray | None
     meta: dict[str, Any] = field(default_factory=dict)
+    cloth_map: np.ndarray | None = None
 
     @property
     def num_points(self) -> int:
@@ -156,7 +161,8 @@ def collate(
         ``cloth_label`` ``(B, P)`` int64 (labels ``-1`` where nothing was drawn),
         ``dp_mask (B, P)`` bool (True for the drawn points that are not padding),
         ``gender (B,)`` int64, ``keypoints (B, 17, 3)`` float32 (zeros where absent),
-        ``keypoints_valid (B,)`` bool and ``meta`` (a list of the samples' dicts).
+        ``keypoints_valid (B,)`` bool and ``meta`` (a list of the samples' dicts); and
+        ``cloth_map (B, H, W)`` int8 when every sample has one.
 
     Raises:
         ValueError: For an empty batch, crops of different sizes or ``num_points < 1``.
@@ -207,4 +213,7 @@ def collate(
         "meta": [s.meta for s in samples],
     }
     batch.update({k: torch.stack(v) for k, v in fields.items()})
+    if all(s.cloth_map is not None for s in samples):
+        batch["cloth_map"] = torch.from_numpy(
+            np.stack([np.asarray(s.cloth_map, dtype=np.int8) for s in samples]))
     return batch

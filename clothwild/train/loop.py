@@ -62,14 +62,19 @@ from torch import Tensor, nn
 
 from clothwild.body.model import BodyModel, BodyShape
 from clothwild.cloth.config import garment_config
-from clothwild.data.sample import Sample, collate
+from clothwild.data.sample import DataError, Sample, collate
 from clothwild.errors import AssetError
 from clothwild.io.atomic import atomic_write_bytes, atomic_write_text
 from clothwild.names import GARMENTS
 from clothwild.net.clothnet import ClothNet, ClothNetConfig
 from clothwild.train.distributed import DistInfo, all_reduce_sum, convert_batchnorm
 from clothwild.train.labels import VertexLabels, existence_valid
-from clothwild.train.losses import CanonicalBatch, LossConfig, canonical_batch, clothwild_loss
+from clothwild.train.losses import (
+    CanonicalBatch,
+    LossConfig,
+    clothwild_loss,
+    stack_canonical,
+)
 
 __all__ = [
     "CHECKPOINT_FORMAT",
@@ -150,6 +155,10 @@ class ClothNetTrainConfig:
         checkpoint_every: Steps between checkpoints.
         loss_weights: Overrides of :class:`LossConfig`'s ``weight_*`` fields, e.g.
             ``{"weight_reg": 0.0}`` for the "without regulariser" ablation.
+        silhouette: Add SMPLicit's silhouette loss (weight ``weight_silhouette``): the
+            ablation of Sec. 6.4; with ``{"weight_dp": 0.0}`` it replaces the
+            DensePose-based loss. Needs data with posed bodies and cameras
+            (:mod:`clothwild.train.silhouette`).
     """
 
     data: tuple[DataSource, ...] = ()
@@ -175,6 +184,7 @@ class ClothNetTrainConfig:
     log_every: int = 20
     checkpoint_every: int = 200
     loss_weights: Mapping[str, float] = field(default_factory=dict)
+    silhouette: bool = False
 
     def __post_init__(self) -> None:
         """Check the values.
@@ -338,11 +348,15 @@ def _body_model(name: str, smpl_dir: str | None) -> BodyModel:
 class _Collate:
     """``collate`` with each sample's point draws seeded by ``(seed, epoch, index)`` (the
     same draws whichever process or batch slice holds the sample), plus the samples'
-    canonical bodies, ``batch["canonical"][pose] = (verts (B, V, 3), joints (B, 24, 3))``
-    (built here so that loader workers do it beside the training step). Picklable."""
+    canonical bodies, ``batch["canonical"][pose] = (verts (B, V, 3), joints (B, 24, 3))``,
+    and, for the silhouette ablation (``silhouette`` given), the posed query points'
+    crop pixels ``batch["silhouette_pixels"][garment] (B, N_q, 2)`` (built here so that
+    loader workers do it beside the training step). Picklable."""
 
-    def __init__(self, seed: int, body_model: str, smpl_dir: str | None) -> None:
+    def __init__(self, seed: int, body_model: str, smpl_dir: str | None,
+                 silhouette: LossConfig | None = None) -> None:
         self.seed, self.body_model, self.smpl_dir = seed, body_model, smpl_dir
+        self.silhouette = silhouette
 
     def __call__(self, items: list[tuple[tuple[int, int, int], Sample]]) -> dict[str, Any]:
         gens = [torch.Generator().manual_seed(_mix(self.seed, epoch, index, 0xC0))
@@ -351,11 +365,18 @@ class _Collate:
         model = _body_model(self.body_model, self.smpl_dir)
         shapes = [sample_body_shape(m, int(g), model)
                   for m, g in zip(batch["meta"], batch["gender"].tolist(), strict=True)]
-        batch["canonical"] = {}
-        for kind in sorted({garment_config(g).canonical_pose for g in GARMENTS}):
-            garment = next(g for g in GARMENTS if garment_config(g).canonical_pose == kind)
-            cb = canonical_batch(model, shapes, garment, np.zeros(0, dtype=np.int64))
-            batch["canonical"][kind] = (cb.verts, cb.joints)
+        kinds = sorted({garment_config(g).canonical_pose for g in GARMENTS})
+        bodies = {kind: [model.canonical(s, kind) for s in shapes] for kind in kinds}
+        batch["canonical"] = {kind: stack_canonical(bodies[kind]) for kind in kinds}
+        if self.silhouette is not None:
+            from clothwild.train.silhouette import silhouette_pixels
+
+            if "cloth_map" not in batch:
+                raise DataError("the silhouette loss needs every sample's cloth_map; a "
+                                "data set of this run gives none")
+            batch["silhouette_pixels"] = silhouette_pixels(
+                model, shapes, bodies, batch["canonical"], batch["meta"],
+                batch["crop_to_image"].double().numpy(), self.silhouette)
         return batch
 
 
@@ -547,7 +568,9 @@ class Trainer:
         ours = self.config.to_dict()
         free = {"max_steps", "epochs", "log_every", "checkpoint_every", "num_workers",
                 "threads", "device"}
-        diff = sorted(k for k in ours if k not in free and theirs.get(k) != ours[k])
+        defaults = ClothNetTrainConfig().to_dict()  # settings added after the file
+        diff = sorted(k for k in ours
+                      if k not in free and theirs.get(k, defaults.get(k)) != ours[k])
         if diff:
             raise AssetError(f"{path}: written with other settings ({', '.join(diff)}); "
                              "use another output folder or the same settings")
@@ -598,7 +621,14 @@ class Trainer:
             {g: z.float() for g, z in output.z_cut.items()},
             {g: z.float() for g, z in output.z_style.items()},
             output.existence_logits.float(), output.gender_logits.float())
+        silhouette = None
+        if self.config.silhouette:
+            from clothwild.train.silhouette import silhouette_targets
+
+            silhouette = silhouette_targets(batch["silhouette_pixels"], batch["cloth_map"],
+                                            self.device)
         terms = clothwild_loss(output, tensors, self.decoders, bodies, self.loss_config,
+                               silhouette=silhouette,
                                denominators=self._denominators(tensors),
                                dense_reference=self.dense_reference)
         if not torch.isfinite(terms.total):
@@ -617,7 +647,8 @@ class Trainer:
         return torch.utils.data.DataLoader(
             self.items, batch_sampler=self.sampler, num_workers=self.config.num_workers,
             collate_fn=_Collate(self.config.seed, self.config.body_model,
-                                self.config.smpl_dir),
+                                self.config.smpl_dir,
+                                self.loss_config if self.config.silhouette else None),
             generator=torch.Generator().manual_seed(_mix(self.config.seed, epoch, 0x77)),
             persistent_workers=False)
 

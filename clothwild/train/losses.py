@@ -83,7 +83,7 @@ import torch
 import torch.nn.functional as F
 from torch import Tensor
 
-from clothwild.body.model import SMPL_JOINT_NAMES, BodyModel, BodyShape
+from clothwild.body.model import SMPL_JOINT_NAMES, BodyModel, BodyShape, CanonicalBody
 from clothwild.cloth.config import garment_config
 from clothwild.cloth.decoder import ClothDecoder, encode_offsets
 from clothwild.cloth.train import batched_forward
@@ -98,12 +98,12 @@ from clothwild.train.labels import (
 )
 
 __all__ = [
-    "RELEASE_GARMENT_LOSS",
     "CanonicalBatch",
     "GarmentLossConfig",
     "LossConfig",
     "LossTerms",
     "QueryPoints",
+    "RELEASE_GARMENT_LOSS",
     "SilhouetteTarget",
     "canonical_batch",
     "clothwild_loss",
@@ -119,6 +119,7 @@ __all__ = [
     "query_box",
     "regulariser_loss",
     "silhouette_loss",
+    "stack_canonical",
     "upper_body_empty_cells",
 ]
 
@@ -277,6 +278,17 @@ class CanonicalBatch:
         return int(self.verts.shape[1])
 
 
+def stack_canonical(bodies: Sequence[CanonicalBody]) -> tuple[Tensor, Tensor]:
+    """``(verts (B, V, 3), joints (B, 24, 3))`` float32 of ``B`` canonical bodies (joints in
+    :data:`SMPL_JOINT_NAMES` order), what :class:`CanonicalBatch` is built from."""
+    verts = torch.stack([b.verts.detach().float() for b in bodies])
+    joints = torch.stack(
+        [torch.stack([b.named_joints[n].detach().float() for n in SMPL_JOINT_NAMES])
+         for b in bodies]
+    )
+    return verts, joints
+
+
 def canonical_batch(
     model: BodyModel, shapes: Sequence[BodyShape], garment: str, anchor_index: np.ndarray
 ) -> CanonicalBatch:
@@ -292,12 +304,7 @@ def canonical_batch(
         :class:`CanonicalBatch` in float32.
     """
     cfg = garment_config(garment)
-    bodies = [model.canonical(s, cfg.canonical_pose) for s in shapes]
-    verts = torch.stack([b.verts.detach().float() for b in bodies])
-    joints = torch.stack(
-        [torch.stack([b.named_joints[n].detach().float() for n in SMPL_JOINT_NAMES])
-         for b in bodies]
-    )
+    verts, joints = stack_canonical([model.canonical(s, cfg.canonical_pose) for s in shapes])
     idx = torch.as_tensor(np.asarray(anchor_index), dtype=torch.long)
     mask = torch.as_tensor(np.asarray(model.surface_mask, dtype=bool))
     return CanonicalBatch(verts, joints, verts[:, idx], mask)
