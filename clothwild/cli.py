@@ -202,6 +202,9 @@ def _build_parser() -> argparse.ArgumentParser:
     e.add_argument("--recon-limit", type=int, default=None,
                    help="report: photos for the reconstruction part (default --limit)")
     e.add_argument("-o", "--out", default="reports", help="report: output folder")
+    e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
+                   help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "
+                        "densepose+silhouette, densepose, without_regulariser); repeatable")
     e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
     e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
     e.add_argument("--smpl-dir", default=None)
@@ -269,9 +272,10 @@ def _eval_source(text: str) -> tuple[str, str, str]:
 
 
 def _clothnet_scores(net: Any, name: str, root: str, split: str, body: Any, assets: Any,
-                     args: argparse.Namespace) -> tuple[Any, dict[str, Any]]:
-    """``evaluate_clothnet`` on a data set, and its JSON fields with, on synthetic Anny data,
-    the BCC of the true garments (the metric's ceiling there)."""
+                     args: argparse.Namespace, ceiling: bool = True
+                     ) -> tuple[Any, dict[str, Any]]:
+    """``evaluate_clothnet`` on a data set, and its JSON fields with, on synthetic Anny data
+    (and ``ceiling``), the BCC of the true garments (the metric's ceiling there)."""
     from clothwild.data import load_dataset
     from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
 
@@ -279,10 +283,10 @@ def _clothnet_scores(net: Any, name: str, root: str, split: str, body: Any, asse
     scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
                                resolution=args.resolution, limit=args.limit, progress=True)
     doc = scores.as_dict()
-    if name == "synthetic" and body.name == "anny":
-        ceiling = ground_truth_bcc(dataset, body, args.limit)
-        doc["bcc_ground_truth_garments"] = ceiling.bcc()
-        doc["bcc_ground_truth_per_category"] = ceiling.accuracy()
+    if ceiling and name == "synthetic" and body.name == "anny":
+        counts = ground_truth_bcc(dataset, body, args.limit)
+        doc["bcc_ground_truth_garments"] = counts.bcc()
+        doc["bcc_ground_truth_per_category"] = counts.accuracy()
     return scores, doc
 
 
@@ -324,6 +328,43 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
     return 0
 
 
+def _ablation_weights(items: list[str]) -> dict[str, Path]:
+    """``--ablation NAME=WEIGHTS`` values -> ``{name: path}`` (checked)."""
+    from clothwild.eval.report import ABLATIONS
+
+    out: dict[str, Path] = {}
+    for item in items:
+        name, sep, path = item.partition("=")
+        if not sep or not path or name not in ABLATIONS:
+            raise ValueError(f"--ablation {item!r}: expected NAME=WEIGHTS with NAME one of "
+                             f"{', '.join(ABLATIONS)}")
+        if name in out:
+            raise ValueError(f"--ablation: {name} given twice")
+        if not Path(path).is_file():
+            raise FileNotFoundError(f"--ablation {name}: {path}: no such weights file")
+        out[name] = Path(path)
+    return out
+
+
+def _training_summary(weights: Path) -> str | None:
+    """How a ``clothnet.pt`` was trained, from the ``config.json`` of its run folder."""
+    cfg_path = weights.parent / "config.json"
+    try:
+        cfg = json.loads(cfg_path.read_text())
+    except (OSError, ValueError):
+        return None
+    if not isinstance(cfg, dict):
+        return None
+    data = ", ".join(f"{d.get('name')}:{d.get('split')}" for d in cfg.get("data", [])
+                     if isinstance(d, dict))
+    steps = cfg.get("max_steps") or f"{cfg.get('epochs')} epochs"
+    start = cfg.get("init") or ("ImageNet backbone" if cfg.get("pretrained") else "random")
+    return (f"{steps} steps of batch {cfg.get('batch_size')} on {data} from {start}, lr "
+            f"{cfg.get('lr')} (x{cfg.get('lr_decay')} after epoch "
+            f"{cfg.get('lr_decay_epochs')}), seed {cfg.get('seed')}, loss weights "
+            f"{cfg.get('loss_weights') or 'default'}, silhouette {bool(cfg.get('silhouette'))}")
+
+
 def _run_eval_report(args: argparse.Namespace) -> int:
     from clothwild.api import load_body_model, load_cloth_assets
     from clothwild.eval.report import write_report
@@ -333,10 +374,17 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     name, root, split = _eval_source(args.data)
     if name != "synthetic":
         raise ValueError("eval report needs 3D ground truth: a synthetic data folder")
+    variants = _ablation_weights(args.ablation)
     body = load_body_model("anny")
+    assets = load_cloth_assets("auto", body)
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
-    _, doc = _clothnet_scores(net, name, root, split, body, load_cloth_assets("auto", body),
-                              args)
+    _, doc = _clothnet_scores(net, name, root, split, body, assets, args)
+    ablations, trained = {}, []
+    for variant, path in variants.items():
+        _, ablations[variant] = _clothnet_scores(load_clothnet_weights(path), name, root,
+                                                 split, body, assets, args, ceiling=False)
+        summary = _training_summary(path)
+        trained.append(f"- {variant} (`{path}`): {summary or 'no config.json beside it'}")
     _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
     lim = f" --limit {args.limit}" if args.limit else ""
     rlim = args.recon_limit or args.limit
@@ -345,9 +393,14 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                 + (f" --limit {rlim}" if rlim else ""),
                 "# the synthetic benchmark: clothwild synth --n 1000 -o DIR --seed 0 "
                 "--split test"]
-    path = write_report(args.out, doc, recon, commands)
+    commands += [f"clothwild eval clothnet --data {args.data}{lim} --weights {p}"
+                 for p in variants.values()]
+    notes = ("Each variant was evaluated on the same test people as above; trained as:\n\n"
+             + "\n".join(trained)) if trained else ""
+    path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
+                        ablation_notes=notes)
     print(f"report in {path}")
-    print(json.dumps({"clothnet": doc, "reconstruct": recon}))
+    print(json.dumps({"clothnet": doc, "reconstruct": recon, "ablations": ablations}))
     return 0
 
 

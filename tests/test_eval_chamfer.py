@@ -109,3 +109,36 @@ def test_report_files(tmp_path):
     assert doc["clothwild"]["cd_mm"] == 30.0 and doc["clothwild"]["bcc"] == 0.87
     assert doc["smplicit_fits"]["s_per_image"] == 40.0
     assert (tmp_path / "cd.png").stat().st_size > 1000
+
+
+def test_ablation_order_checks_the_paper_claims():
+    from clothwild.eval.report import ablation_order
+
+    paper = {"silhouette": 0.644, "densepose+silhouette": 0.684, "densepose": 0.689,
+             "without_regulariser": 0.381}
+    assert all(ok for _, ok in ablation_order(paper)) and len(ablation_order(paper)) == 3
+    flipped = dict(paper, silhouette=0.70)
+    assert [ok for _, ok in ablation_order(flipped)] == [True, False, True]
+    close = dict(paper, without_regulariser=0.63)  # lowest, but not clearly
+    assert ablation_order(close)[-1] == ("without the regulariser clearly worst (by >= 0.02)",
+                                         False)
+    assert ablation_order({"densepose": 0.7, "silhouette": 0.6}) == [
+        ("DensePose > silhouette", True)]
+    assert ablation_order({"densepose": 0.7}) == []
+
+
+def test_report_with_ablations(tmp_path):
+    import json
+
+    from clothwild.eval.report import write_report
+
+    scores = {"existence_acc": 0.91, "gender_acc": 0.96, "bcc": 0.87, "people": 10}
+    recon = {"people": 1, "failures": 0, "methods": {}}
+    ablations = {"densepose": {"bcc": 0.70, "existence_acc": 0.9, "gender_acc": 0.8},
+                 "silhouette": {"bcc": 0.72, "existence_acc": 0.9, "gender_acc": 0.8}}
+    text = write_report(tmp_path, scores, recon, [], ablations=ablations,
+                        ablation_notes="600 steps each").read_text()
+    assert "| yes | no | yes | 0.700 | 0.900 | 0.800 | 0.689 |" in text
+    assert "- DensePose > silhouette: **does not hold**" in text and "600 steps each" in text
+    doc = json.loads((tmp_path / "results.json").read_text())
+    assert doc["ablation_silhouette"] == {"bcc": 0.72, "existence_acc": 0.9, "gender_acc": 0.8}

@@ -10,8 +10,10 @@ and writes ``RESULTS.md`` (tables with the paper's numbers beside ours, clearly 
 different benchmarks, running times, the commands and seeds), ``results.json``
 (``{"<method>": {"cd_mm": ..., "bcc": ..., "s_per_image": ...}}``) and ``cd.png`` (a bar
 chart drawn with Pillow). The paper's ablations (Table 4) need ClothNet trained several
-times with other losses; ``ablations`` may pass their scores, and the report says
-plainly when they were not run.
+times with other losses (``clothwild train clothnet`` with ``loss_weights`` and
+``silhouette``); ``ablations`` passes their scores, :func:`ablation_order` checks the
+paper's order on them, and the report says plainly when they were not run or when the
+order does not hold.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ import numpy as np
 
 from clothwild.io.atomic import atomic_write_text
 
-__all__ = ["PAPER", "bar_chart", "write_report"]
+__all__ = ["ABLATIONS", "PAPER", "ablation_order", "bar_chart", "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
 PAPER = {
@@ -37,6 +39,45 @@ PAPER = {
     "ablation_bcc": {"silhouette": 0.644, "densepose+silhouette": 0.684, "densepose": 0.689,
                      "without_regulariser": 0.381},
 }
+
+
+#: The Table 4 variants: name -> (DensePose loss, silhouette loss, regulariser).
+ABLATIONS = {
+    "silhouette": (False, True, True),
+    "densepose+silhouette": (True, True, True),
+    "densepose": (True, False, True),
+    "without_regulariser": (True, False, False),
+}
+
+
+def ablation_order(bcc: dict[str, float], margin: float = 0.02) -> list[tuple[str, bool]]:
+    """The paper's claims on the Table 4 variants, each with whether ``bcc`` upholds it.
+
+    Claims (each only when its variants are present): ``densepose >=
+    densepose+silhouette``, ``densepose+silhouette > silhouette`` and ``without_regulariser``
+    lower than every other variant by at least ``margin`` ("clearly worst").
+
+    Args:
+        bcc: Variant name (:data:`ABLATIONS`) -> BCC.
+        margin: How much lower "clearly worst" is.
+
+    Returns:
+        ``[(claim, holds), ...]``.
+    """
+    out = []
+    dp, both, sil = bcc.get("densepose"), bcc.get("densepose+silhouette"), bcc.get("silhouette")
+    if dp is not None and both is not None:
+        out.append(("DensePose >= DensePose + silhouette", dp >= both))
+    if both is not None and sil is not None:
+        out.append(("DensePose + silhouette > silhouette", both > sil))
+    elif dp is not None and sil is not None:
+        out.append(("DensePose > silhouette", dp > sil))
+    noreg = bcc.get("without_regulariser")
+    others = [v for k, v in bcc.items() if k != "without_regulariser"]
+    if noreg is not None and others:
+        out.append((f"without the regulariser clearly worst (by >= {margin})",
+                    noreg <= min(others) - margin))
+    return out
 
 
 def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, int] = (520, 260)
@@ -72,7 +113,8 @@ def _f(v: Any, digits: int = 3) -> str:
 
 def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                  recon: dict[str, Any], commands: list[str],
-                 ablations: dict[str, float] | None = None, notes: str = "") -> Path:
+                 ablations: dict[str, dict[str, Any]] | None = None, notes: str = "",
+                 ablation_notes: str = "") -> Path:
     """Write ``RESULTS.md``, ``results.json`` and ``cd.png`` into ``out``.
 
     Args:
@@ -80,8 +122,11 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         clothnet_scores: :meth:`ClothNetScores.as_dict` of the shipped ClothNet.
         recon: :func:`evaluate_reconstruction`'s result.
         commands: The commands that produced the numbers.
-        ablations: Optional variant -> BCC.
+        ablations: Optional variant (:data:`ABLATIONS` names) -> its
+            :meth:`ClothNetScores.as_dict` (``bcc``, ``existence_acc``, ``gender_acc``).
         notes: Extra Markdown.
+        ablation_notes: Markdown under the ablation table (how the variants were
+            trained).
 
     Returns:
         The ``RESULTS.md`` path.
@@ -96,7 +141,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                for m, r in methods.items()}
     results.setdefault("clothwild", {})["bcc"] = clothnet_scores.get("bcc")
     for name, v in (ablations or {}).items():
-        results.setdefault(f"ablation_{name}", {})["bcc"] = v
+        results[f"ablation_{name}"] = {"bcc": v.get("bcc"),
+                                       "existence_acc": v.get("existence_acc"),
+                                       "gender_acc": v.get("gender_acc")}
     atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
     save_png(out / "cd.png", bar_chart({m: r.get("cd_mm") for m, r in methods.items()},
                                        "aligned CD on the synthetic test split (lower is "
@@ -160,15 +207,26 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "",
     ]
     if ablations:
-        lines += ["| loss | BCC (ours) | BCC (paper) |", "|---|---:|---:|"]
-        lines += [f"| {k} | {_f(v)} | {_f(p['ablation_bcc'].get(k))} |"
-                  for k, v in ablations.items()]
+        mark = {True: "yes", False: "no"}
+        lines += ["| DensePose | silhouette | regulariser | BCC (ours) | existence | gender "
+                  "| BCC (paper, MSCOCO) |", "|---|---|---|---:|---:|---:|---:|"]
+        for k, v in ablations.items():
+            flags = ABLATIONS.get(k)
+            cols = " | ".join(mark[f] for f in flags) if flags else f"{k} | | "
+            lines.append(f"| {cols} | {_f(v.get('bcc'))} | {_f(v.get('existence_acc'))} | "
+                         f"{_f(v.get('gender_acc'))} | {_f(p['ablation_bcc'].get(k))} |")
+        lines += ["", "The paper's claims on these numbers:", ""]
+        claims = ablation_order({k: v["bcc"] for k, v in ablations.items()
+                                 if v.get("bcc") is not None})
+        lines += [f"- {c}: **{'holds' if ok else 'does not hold'}**" for c, ok in claims]
+        if ablation_notes:
+            lines += ["", ablation_notes]
     else:
         lines += ["Not run for this report: each variant is a full ClothNet training on the",
-                  "same data and steps (`clothwild train clothnet --config ... ` with",
-                  "`loss_weights`), which this CPU could not fit in the session. The paper's",
-                  "order: DensePose 0.689 >= DensePose + silhouette 0.684 > silhouette 0.644;",
-                  "without the regulariser 0.381."]
+                  "same data and steps (`clothwild train clothnet --config ...` with",
+                  "`loss_weights` and `silhouette`); pass them with `--ablation NAME=WEIGHTS`.",
+                  "The paper's order: DensePose 0.689 >= DensePose + silhouette 0.684 >",
+                  "silhouette 0.644; without the regulariser 0.381."]
     lines += ["", "## Commands", "", "```sh", *commands, "```"]
     if notes:
         lines += ["", "## Notes", "", notes]
