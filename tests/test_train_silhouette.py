@@ -16,7 +16,12 @@ from clothwild.data.sample import DataError, collate
 from clothwild.names import GARMENTS
 from clothwild.train.loop import ClothNetTrainConfig, DataSource, _Collate, train_clothnet
 from clothwild.train.losses import LossConfig, silhouette_loss
-from clothwild.train.silhouette import posed_pixels, silhouette_pixels, silhouette_targets
+from clothwild.train.silhouette import (
+    posed_body,
+    posed_pixels,
+    silhouette_pixels,
+    silhouette_targets,
+)
 
 
 def test_parsing_in_crop_reads_the_nearest_parsing_pixel():
@@ -79,7 +84,8 @@ def test_posed_body_vertices_project_onto_their_densepose_points(tiny_synth, ann
         shape = sample_body_shape(s.meta, s.gender, anny_body)
         canon = anny_body.canonical(shape, "tpose")
         pts = canon.verts.detach()[torch.as_tensor(s.dp_vertex)]
-        pix = posed_pixels(pts, canon, anny_body, shape, s.meta["body_pose"], s.crop_to_image)
+        target = posed_body(anny_body, shape, s.meta["body_pose"])
+        pix = posed_pixels(pts, canon, target, s.meta["body_pose"]["camera"], s.crop_to_image)
         errors.append(np.linalg.norm(pix.numpy() - 0.5 - s.dp_xy, axis=1))
     err = np.concatenate(errors)
     # a DensePose point is a pixel of the triangle its vertex belongs to (crop pixels are

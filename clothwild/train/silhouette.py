@@ -26,7 +26,7 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from clothwild.body.model import BodyModel, BodyShape, CanonicalBody
+from clothwild.body.model import BodyModel, BodyOutput, BodyShape, CanonicalBody
 from clothwild.cloth.config import garment_config
 from clothwild.data.crop import apply_affine, invert_affine
 from clothwild.data.labels import cloth_label
@@ -40,41 +40,41 @@ from clothwild.train.losses import (
     garment_query_points,
 )
 
-__all__ = ["posed_pixels", "silhouette_pixels", "silhouette_targets"]
+__all__ = ["posed_body", "posed_pixels", "silhouette_pixels", "silhouette_targets"]
 
 
-def posed_pixels(points: Tensor, canonical: CanonicalBody, model: BodyModel,
-                 shape: BodyShape, body_pose: Mapping[str, Any],
-                 crop_to_image: np.ndarray) -> Tensor:
+def posed_body(model: BodyModel, shape: BodyShape, body_pose: Mapping[str, Any]) -> BodyOutput:
+    """The person's posed body from ``Sample.meta["body_pose"]`` (batch of one)."""
+    pose = torch.as_tensor(np.asarray(body_pose["axis_angle"]), dtype=torch.float32)
+    transl = torch.as_tensor(np.asarray(body_pose["translation"]), dtype=torch.float32)
+    with torch.no_grad():
+        return model.forward(model.rest(shape), model.rotations_from_pose(pose.reshape(1, -1)),
+                             transl.reshape(1, 3))
+
+
+def posed_pixels(points: Tensor, canonical: CanonicalBody, target: BodyOutput,
+                 camera: Mapping[str, Any], crop_to_image: np.ndarray) -> Tensor:
     """Pose canonical points with a person's body and project them into its crop.
 
     Args:
         points: ``(N, 3)`` points around ``canonical``.
         canonical: The person's body in the points' canonical pose.
-        model: The body model.
-        shape: The person's identity (``canonical``'s).
-        body_pose: ``Sample.meta["body_pose"]`` (``axis_angle``, ``translation``,
-            ``camera``).
+        target: The person's posed body (:func:`posed_body`).
+        camera: ``body_pose["camera"]`` (``R``, ``t``, ``focal``, ``principal``).
         crop_to_image: ``(2, 3)`` the sample's crop -> image affine.
 
     Returns:
         ``(N, 2)`` float32 crop pixel coordinates plus ``0.5`` (the loss truncates to the
         pixel index; crop pixel centres are at integer coordinates).
     """
-    pose = torch.as_tensor(np.asarray(body_pose["axis_angle"]), dtype=torch.float32)
-    transl = torch.as_tensor(np.asarray(body_pose["translation"]), dtype=torch.float32)
-    with torch.no_grad():
-        target = model.forward(model.rest(shape), model.rotations_from_pose(pose.reshape(1, -1)),
-                               transl.reshape(1, 3))
     pts = points.detach().cpu().double()
     corr = torch.as_tensor(nearest_body_vertices(pts.numpy(), canonical, workers=1))
     posed = repose_points(pts, corr, canonical.vertex_transforms, canonical.pose_offsets,
                           target.vertex_transforms[0],
                           None if target.pose_offsets is None else target.pose_offsets[0])
-    cam = body_pose["camera"]
-    cam_pts = posed.numpy() @ np.asarray(cam["R"]).T + np.asarray(cam["t"])
+    cam_pts = posed.numpy() @ np.asarray(camera["R"]).T + np.asarray(camera["t"])
     z = np.maximum(cam_pts[:, 2:3], 1e-3)
-    image = cam_pts[:, :2] / z * np.asarray(cam["focal"]) + np.asarray(cam["principal"])
+    image = cam_pts[:, :2] / z * np.asarray(camera["focal"]) + np.asarray(camera["principal"])
     crop = apply_affine(invert_affine(np.asarray(crop_to_image, dtype=np.float64)), image)
     return torch.from_numpy(crop + 0.5).float()
 
@@ -110,17 +110,20 @@ def silhouette_pixels(model: BodyModel, shapes: Sequence[BodyShape],
                 "person's posed body and camera (meta['body_pose'], e.g. the synthetic "
                 "data's ground truth); this data set has none")
     mask = torch.as_tensor(np.asarray(model.surface_mask, dtype=bool))
-    out: dict[Garment, Tensor] = {}
+    queries = {}
     for g in GARMENTS:
         kind = garment_config(g).canonical_pose
         verts, joints = canonical[kind]
         batch = CanonicalBatch(verts, joints, verts[:, :0], mask)
-        q = garment_query_points(g, batch, config.garments[g], config.resolution)
-        out[g] = torch.stack([
-            posed_pixels(q.points[i], bodies[kind][i], model, shapes[i], metas[i]["body_pose"],
-                         np.asarray(crop_to_image[i]))
-            for i in range(len(metas))])
-    return out
+        queries[g] = garment_query_points(g, batch, config.garments[g], config.resolution).points
+    per_sample = []
+    for i, meta in enumerate(metas):
+        target = posed_body(model, shapes[i], meta["body_pose"])
+        per_sample.append({
+            g: posed_pixels(queries[g][i], bodies[garment_config(g).canonical_pose][i], target,
+                            meta["body_pose"]["camera"], np.asarray(crop_to_image[i]))
+            for g in GARMENTS})
+    return {g: torch.stack([p[g] for p in per_sample]) for g in GARMENTS}
 
 
 def silhouette_targets(pixels: Mapping[Garment, Tensor], cloth_map: Tensor,
