@@ -205,6 +205,8 @@ def _build_parser() -> argparse.ArgumentParser:
     e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
                    help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "
                         "densepose+silhouette, densepose, without_regulariser); repeatable")
+    e.add_argument("--ablation-limit", type=int, default=None,
+                   help="report: people for each ablation variant (default --limit)")
     e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
     e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
     e.add_argument("--smpl-dir", default=None)
@@ -380,9 +382,12 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
     _, doc = _clothnet_scores(net, name, root, split, body, assets, args)
     ablations, trained = {}, []
+    alim = args.ablation_limit or args.limit
+    ablation_args = argparse.Namespace(**{**vars(args), "limit": alim})
     for variant, path in variants.items():
         _, ablations[variant] = _clothnet_scores(load_clothnet_weights(path), name, root,
-                                                 split, body, assets, args, ceiling=False)
+                                                 split, body, assets, ablation_args,
+                                                 ceiling=False)
         summary = _training_summary(path)
         trained.append(f"- {variant} (`{path}`): {summary or 'no config.json beside it'}")
     _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
@@ -393,9 +398,11 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                 + (f" --limit {rlim}" if rlim else ""),
                 "# the synthetic benchmark: clothwild synth --n 1000 -o DIR --seed 0 "
                 "--split test"]
-    commands += [f"clothwild eval clothnet --data {args.data}{lim} --weights {p}"
+    commands += [f"clothwild eval clothnet --data {args.data}"
+                 + (f" --limit {alim}" if alim else "") + f" --weights {p}"
                  for p in variants.values()]
-    notes = ("Each variant was evaluated on the same test people as above; trained as:\n\n"
+    people = (f"the first {alim} test people" if alim else "all test people")
+    notes = (f"Each variant was evaluated on {people}; trained as:\n\n"
              + "\n".join(trained)) if trained else ""
     path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
                         ablation_notes=notes)
