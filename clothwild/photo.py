@@ -157,6 +157,8 @@ class PhotoReconstruction:
     #: made when the colours were sampled; the preview's overlay reuses it at the same size
     #: while the meshes are the same objects (:meth:`_meshes_key`)
     _view: Any = field(default=None, repr=False, compare=False)
+    #: ``(size, meshes key, turntable rasters)`` (:meth:`_turntable`), reused likewise
+    _tiles: Any = field(default=None, repr=False, compare=False)
     #: longer side of the colour raster and the preview's photo panel, pixels
     _preview_size: int = field(default=PREVIEW_SIZE, repr=False, compare=False)
 
@@ -179,23 +181,27 @@ class PhotoReconstruction:
     def files(self) -> dict[str, bytes]:
         """The output files (name -> bytes).
 
-        A thread samples the photo colours and then draws the preview while this one
-        writes the OBJs and, once the colours are known, the GLB and the viewer (all numpy
-        work that mostly runs outside the GIL), so the two cores share the export.
+        Two threads start the preview while this one writes the OBJs: one samples the
+        photo colours (the raster of the fitted camera, which the overlay reuses), the
+        other rasterizes the turntable views (which need no colours). This thread then
+        writes the GLB and the viewer once the colours are known, and shades and encodes
+        the preview (numpy work that mostly runs outside the GIL, so the two cores share
+        the export; the bytes are those of a sequential run).
         """
         from clothwild.io.export import obj_bytes
 
-        with ThreadPoolExecutor(1, thread_name_prefix="preview") as pool:
+        with ThreadPoolExecutor(2, thread_name_prefix="preview") as pool:
             colors = pool.submit(self.mesh_colors)
-            preview = pool.submit(self._preview_png) if self.image is not None else None
+            tiles = pool.submit(self._turntable) if self.image is not None else None
             out = {"body.obj": obj_bytes(self.body.vertices, self.body.faces)}
             for g, m in self.garments.items():
                 out[f"{g}.obj"] = obj_bytes(m.vertices, m.faces)
             colors.result()
             out.update(self._scene_files())
             out["params.json"] = (json.dumps(self.params, indent=2) + "\n").encode()
-            if preview is not None:
-                out["preview.png"] = preview.result()
+            if tiles is not None:
+                tiles.result()
+                out["preview.png"] = self._preview_png()
         return out
 
     def _scene_files(self) -> dict[str, bytes]:
@@ -226,7 +232,8 @@ class PhotoReconstruction:
         from PIL import Image
 
         buf = io.BytesIO()
-        Image.fromarray(self.preview()).save(buf, format="PNG")
+        # zlib level 1: a quarter of the default's time for a file about 15% larger
+        Image.fromarray(self.preview()).save(buf, format="PNG", compress_level=1)
         return buf.getvalue()
 
     def save(self, folder: str | os.PathLike[str]) -> list[Path]:
@@ -250,11 +257,11 @@ class PhotoReconstruction:
         if size is None:
             size = self._preview_size
         from clothwild.render.raster import (
-            Camera,
+            camera_light,
+            face_normals,
             image_grid,
             merge_meshes,
             rasterize,
-            render_views,
             shade,
         )
 
@@ -275,19 +282,41 @@ class PhotoReconstruction:
         else:
             photo = np.asarray(Image.fromarray(img).resize((pw, ph), Image.BILINEAR))
             frags = rasterize(verts, faces, fit_raster_camera(self.fit, pw, ph, k))
-        shaded = shade(frags, verts, faces, colors)
+        normals = face_normals(verts, faces)
+        shaded = shade(frags, verts, faces, colors, normals=normals)
         mask = frags.mask[..., None]
         overlay = np.where(mask, (0.35 * photo + 0.65 * shaded), photo).astype(np.uint8)
-        # turntable renders in a y-up frame (the camera frame has y down)
-        flip = np.diag([1.0, -1.0, -1.0])
-        up = [(m[0] @ flip.T, m[1], m[2]) for m in meshes]
-        allv = np.concatenate([m[0] for m in up])
-        lo, hi = allv.min(0), allv.max(0)
-        tiles = render_views(up, [Camera.ortho_view(lo, hi, ph, max(ph * 3 // 4, 1),
-                                                    azimuth_deg=az, elevation_deg=5)
-                                  for az in (0, 90, 180)])
+        up, cameras, views = self._turntable(size)
+        # the turntable frame is the camera frame with y and z flipped: the same faces
+        up_normals = normals * np.array([1.0, -1.0, -1.0])
+        tiles = [shade(f, up, faces, colors, camera_light(c), normals=up_normals)
+                 for c, f in zip(cameras, views, strict=True)]
         return image_grid([photo, overlay, *tiles], cols=5,
                           labels=["photo", "overlay", "front", "side", "back"])
+
+    def _turntable(self, size: int | None = None) -> tuple[np.ndarray, list[Any], list[Any]]:
+        """``(vertices, cameras, fragments)`` of the preview's front, side and back views:
+        the merged meshes in a y-up frame (the camera frame has y down) and their rasters,
+        made once per size while the meshes are the same objects (they need no colours,
+        so :meth:`files` makes them beside the colour sampling)."""
+        from clothwild.render.raster import Camera, merge_meshes, rasterize
+
+        if size is None:
+            size = self._preview_size
+        key = (size, self._meshes_key())
+        if self._tiles is not None and self._tiles[:2] == key:
+            return self._tiles[2]
+        h, w = self.image.shape[:2]
+        ph = max(1, round(h * min(1.0, size / max(h, w))))
+        verts, faces, _ = merge_meshes(
+            [(m.vertices, m.faces) for m in (self.body, *self.garments.values())])
+        up = np.asarray(verts, dtype=np.float64) * np.array([1.0, -1.0, -1.0])
+        lo, hi = up.min(0), up.max(0)
+        cameras = [Camera.ortho_view(lo, hi, ph, max(ph * 3 // 4, 1), azimuth_deg=az,
+                                     elevation_deg=5) for az in (0, 90, 180)]
+        result = (up, cameras, [rasterize(up, faces, c) for c in cameras])
+        self._tiles = (*key, result)
+        return result
 
 
 def fit_raster_camera(fit: BodyFit, width: int, height: int, k: float = 1.0) -> Any:
