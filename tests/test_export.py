@@ -34,6 +34,38 @@ def test_obj_parses_back_to_the_same_mesh() -> None:
     np.testing.assert_array_equal(m.faces, f)
 
 
+def _percent_obj(v: np.ndarray, f: np.ndarray) -> bytes:
+    """The OBJ text by Python's %-formatting (the slow reference)."""
+    text = "# clothwild\n" + "".join(f"v {a:.6f} {b:.6f} {c:.6f}\n" for a, b, c in v.tolist())
+    return (text + "".join(f"f {a} {b} {c}\n" for a, b, c in (f + 1).tolist())).encode()
+
+
+def test_obj_text_equals_percent_formatting() -> None:
+    rng = np.random.default_rng(4)
+    for scale in (1e-7, 1e-3, 1.0, 1e3, 1e9, 1e15):
+        v = rng.normal(0, scale, (300, 3))
+        v[::5] = np.round(v[::5] * 2e6) / 2e6  # exact and near half-way points
+        f = rng.integers(0, 10 ** rng.integers(1, 8), (200, 3))
+        assert obj_bytes(v, f) == _percent_obj(v, f), scale
+    special = np.array([[0.0, -0.0, 1e-9], [-1e-9, 5e-7, -5e-7], [2.5e-6, -2.5e-6, 1.0000005],
+                        [9.9999995, -9.9999995, 999.9999996], [np.nan, np.inf, -np.inf],
+                        [1e20, -1e20, 4503599627.370496], [0.1234565, 123456.1234565, 7.0]])
+    faces = np.array([[0, 9, 99], [999, 1000, 2 ** 40]])
+    assert obj_bytes(special, faces) == _percent_obj(special, faces)
+
+
+def test_format_ints_and_fixed_edge_cases() -> None:
+    from clothwild.io.export import format_fixed, format_ints
+
+    ints = np.array([0, 1, -1, 9, -10, 999, 1000, 2 ** 62, -(2 ** 62), 10 ** 18, 2 ** 63 - 1,
+                     -(2 ** 63)])
+    rows = format_ints(ints)
+    assert [bytes(r[r != 0]) for r in rows] == [b"%d" % x for x in ints.tolist()]
+    assert format_fixed(np.zeros(0)).shape[0] == 0 and format_ints(np.zeros(0)).shape[0] == 0
+    x = np.array([0.125, -0.5, 2.675])
+    assert [bytes(r[r != 0]) for r in format_fixed(x, 2)] == [b"%.2f" % y for y in x]
+
+
 def test_obj_of_an_empty_mesh() -> None:
     assert obj_bytes(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64)) == b"# clothwild\n"
 

@@ -25,16 +25,136 @@ MESH_COLORS: dict[str, tuple[int, int, int, int]] = {
 
 
 def obj_bytes(verts: np.ndarray, faces: np.ndarray) -> bytes:
-    """Wavefront OBJ text of a triangle mesh (1-based faces, 6 decimals)."""
+    """Wavefront OBJ text of a triangle mesh (1-based faces, 6 decimals).
+
+    The text is exactly ``"v %.6f %.6f %.6f"`` / ``"f %d %d %d"`` per line; the numbers are
+    formatted by numpy array operations (:func:`format_fixed`, :func:`format_ints`), which
+    release the GIL, so the preview threads of the photo export run beside it.
+    """
     v = np.asarray(verts, dtype=np.float64).reshape(-1, 3)
     f = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
-    # one %-format over the whole array: ~3x faster than np.savetxt, same text
-    parts = ["# clothwild\n"]
+    parts = [b"# clothwild\n"]
     if len(v):
-        parts.append(("v %.6f %.6f %.6f\n" * len(v)) % tuple(v.ravel().tolist()))
+        parts.append(_lines(b"v", format_fixed(v.ravel(), 6), 3))
     if len(f):
-        parts.append(("f %d %d %d\n" * len(f)) % tuple((f + 1).ravel().tolist()))
-    return "".join(parts).encode("ascii")
+        parts.append(_lines(b"f", format_ints((f + 1).ravel()), 3))
+    return b"".join(parts)
+
+
+def _lines(tag: bytes, fields: np.ndarray, per_line: int) -> bytes:
+    """``tag f1 f2 ...\n`` per ``per_line`` fields of a ``(N, W)`` uint8 array whose
+    fields are right-aligned in ``W`` bytes, padded with zero bytes on the left."""
+    n, w = fields.shape
+    rows = n // per_line
+    cells = fields.reshape(rows, per_line, w)
+    space = np.full((rows, 1), ord(" "), dtype=np.uint8)
+    pieces = [np.broadcast_to(np.frombuffer(tag, dtype=np.uint8), (rows, len(tag)))]
+    for k in range(per_line):
+        pieces += [space, cells[:, k]]
+    pieces.append(np.full((rows, 1), ord("\n"), dtype=np.uint8))
+    flat = np.concatenate(pieces, axis=1).ravel()
+    return flat[flat != 0].tobytes()
+
+
+#: ``(1000,)`` uint32 whose little-endian bytes are the three ASCII digits of ``0..999``
+#: and a zero (one 4-byte gather per group instead of a 3-byte row gather)
+_DIGITS3 = np.array([list(b"%03d\0" % i) for i in range(1000)], dtype=np.uint8).view("<u4")[:, 0]
+_POW10 = np.array([10 ** i for i in range(1, 19)], dtype=np.int64)
+
+
+def _digits(values: np.ndarray, width: int) -> np.ndarray:
+    """``(N, width)`` uint8 ASCII digits of non-negative int64 ``values`` below
+    ``10^width``, zero-padded on the left with ``0`` digits (three at a time from a
+    table: int64 division is slow)."""
+    groups = -(-width // 3)
+    rest = values.astype(np.int32) if width <= 9 else values.copy()
+    out = np.empty((len(values), groups), dtype="<u4")
+    for g in range(groups - 1, -1, -1):
+        rest, d = np.divmod(rest, 1000)
+        out[:, g] = _DIGITS3.take(d)
+    chars = out.view(np.uint8).reshape(len(values), groups, 4)[:, :, :3]
+    return chars.reshape(len(values), 3 * groups)[:, 3 * groups - width:]
+
+
+def _strip_leading(digits: np.ndarray, ndig: np.ndarray) -> np.ndarray:
+    """``digits`` with the padding zeros in front of each value's ``ndig`` digits set to
+    zero bytes."""
+    width = digits.shape[1]
+    pad = np.arange(width)[None, :] < (width - ndig)[:, None]
+    return np.where(pad, np.uint8(0), digits)
+
+
+def format_ints(values: np.ndarray) -> np.ndarray:
+    """``"%d" % v`` of every int64 value, as a ``(N, W)`` uint8 array right-aligned in
+    ``W`` bytes, zero bytes on the left (see :func:`obj_bytes`)."""
+    v = np.asarray(values, dtype=np.int64).ravel()
+    if len(v) == 0:
+        return np.zeros((0, 1), dtype=np.uint8)
+    if int(v.min()) == np.iinfo(np.int64).min:
+        return _python_fields([b"%d" % int(x) for x in v])
+    mag = np.abs(v)
+    width = len(str(int(mag.max())))
+    ndig = _digit_count(mag)
+    out = np.zeros((len(v), width + 1), dtype=np.uint8)
+    out[:, 1:] = _strip_leading(_digits(mag, width), ndig)
+    neg = np.flatnonzero(v < 0)
+    out[neg, width - ndig[neg]] = ord("-")
+    return out
+
+
+def _digit_count(mag: np.ndarray) -> np.ndarray:
+    """Decimal digits of non-negative int64 values (``0`` has one)."""
+    return np.searchsorted(_POW10, mag, side="right") + 1
+
+
+def format_fixed(values: np.ndarray, decimals: int = 6) -> np.ndarray:
+    """``"%.{decimals}f" % v`` of every float64 value, as :func:`format_ints` lays out.
+
+    Each value is scaled to an integer count of ``10^-decimals`` and rounded half to even;
+    where that product is within ``1e-7`` of a half-way point (its own rounding error could
+    decide the digit) or the value is not finite or too large for int64, the value is
+    formatted by Python instead, so the text equals ``%``-formatting for every value.
+    """
+    v = np.asarray(values, dtype=np.float64).ravel()
+    if len(v) == 0:
+        return np.zeros((0, 1), dtype=np.uint8)
+    scale = 10.0 ** decimals
+    with np.errstate(invalid="ignore", over="ignore"):
+        scaled = np.abs(v) * scale
+        frac = scaled - np.floor(scaled)
+        slow = ~np.isfinite(scaled) | (scaled >= 2.0 ** 52) | (np.abs(frac - 0.5) < 1e-7)
+    fmt = b"%." + str(decimals).encode() + b"f"
+    if slow.all():
+        return _python_fields([fmt % float(x) for x in v])
+    q = np.rint(np.where(slow, 0.0, scaled)).astype(np.int64)
+    ip, fp = np.divmod(q, 10 ** decimals)
+    iwidth = len(str(int(ip.max())))
+    ndig = _digit_count(ip)
+    width = 1 + iwidth + 1 + decimals  # sign, integer digits, point, decimals
+    out = np.zeros((len(v), width), dtype=np.uint8)
+    out[:, 1:1 + iwidth] = _strip_leading(_digits(ip, iwidth), ndig)
+    out[:, 1 + iwidth] = ord(".")
+    out[:, 2 + iwidth:] = _digits(fp, decimals)
+    neg = np.flatnonzero(np.signbit(v) & ~slow)
+    out[neg, iwidth - ndig[neg]] = ord("-")
+    idx = np.flatnonzero(slow)
+    if len(idx):
+        text = [fmt % float(v[i]) for i in idx]
+        longest = max(len(t) for t in text)
+        if longest > width:
+            out = np.concatenate([np.zeros((len(v), longest - width), dtype=np.uint8), out], 1)
+            width = longest
+        out[idx] = _python_fields(text, width)
+    return out
+
+
+def _python_fields(text: list[bytes], width: int | None = None) -> np.ndarray:
+    """Byte strings right-aligned in a zero-padded ``(N, width)`` uint8 array."""
+    width = max(max((len(t) for t in text), default=1), width or 1)
+    out = np.zeros((len(text), width), dtype=np.uint8)
+    for i, t in enumerate(text):
+        out[i, width - len(t):] = np.frombuffer(t, dtype=np.uint8)
+    return out
 
 
 def glb_bytes(meshes: dict[str, tuple[np.ndarray, np.ndarray]],
