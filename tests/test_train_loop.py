@@ -245,3 +245,20 @@ def test_shipped_config_files_parse(name):
     if "release" in name:
         assert (cfg.backbone, cfg.lr, cfg.epochs, cfg.lr_decay_epochs) == (
             "resnet50", 1e-4, 8, (5.0,))
+
+
+def test_ablation_configs_differ_only_in_the_loss():
+    from clothwild.eval.report import ABLATIONS
+
+    folder = Path(__file__).parent.parent / "configs" / "ablations"
+    cfgs = {p.stem.replace("_silhouette", "+silhouette"): load_train_config(p).to_dict()
+            for p in sorted(folder.glob("*.toml"))}
+    assert set(cfgs) == set(ABLATIONS)
+    loss_keys = {"silhouette", "loss_weights"}
+    rest = {n: {k: v for k, v in c.items() if k not in loss_keys} for n, c in cfgs.items()}
+    assert all(r == rest["densepose"] for r in rest.values())
+    for name, (dp, sil, reg) in ABLATIONS.items():
+        c = cfgs[name]
+        assert c["silhouette"] is sil
+        assert (c["loss_weights"].get("weight_dp", 1.0) > 0) is dp
+        assert (c["loss_weights"].get("weight_reg", 0.1) > 0) is reg
