@@ -120,6 +120,9 @@ def test_a_silhouette_training_step(tiny_synth, anny_body, tmp_path):
     result = train_clothnet(cfg, tmp_path / "run", progress=False)
     assert result.steps == 1 and result.last["silhouette"] > 0
     assert np.isfinite(result.last["total"])
+    header, row = (tmp_path / "run" / "log.csv").read_text().splitlines()[:2]
+    assert header.split(",")[-2:] == ["silhouette", "images_per_s"]
+    assert float(row.split(",")[-2]) == pytest.approx(result.last["silhouette"], rel=1e-5)
 
 
 def test_silhouette_pixels_need_a_posed_body(anny_body):

@@ -663,7 +663,7 @@ class Trainer:
             if resumed:
                 logger.info("resuming %s at step %d", self.checkpoint_path, self.step)
         total = self.total_steps
-        log = _Log(self.out_dir, enabled=self.info.main)
+        log = _Log(self.out_dir, enabled=self.info.main, silhouette=self.config.silhouette)
         bar = None
         if progress and self.info.main:
             from tqdm import tqdm
@@ -706,12 +706,13 @@ class Trainer:
 
 
 class _Log:
-    """``log.csv`` rows and, when ``tensorboard`` is installed, TensorBoard scalars."""
+    """``log.csv`` rows and, when ``tensorboard`` is installed, TensorBoard scalars (a
+    ``silhouette`` column for the silhouette ablation)."""
 
-    COLUMNS = ("step", "epoch", "lr", "total", "dp", "reg", "existence", "gender",
-               "images_per_s")
+    TERMS = ("total", "dp", "reg", "existence", "gender")
 
-    def __init__(self, out_dir: Path, enabled: bool) -> None:
+    def __init__(self, out_dir: Path, enabled: bool, silhouette: bool = False) -> None:
+        self.terms = self.TERMS + (("silhouette",) if silhouette else ())
         self.enabled, self.writer, self.file = enabled, None, None
         if not enabled:
             return
@@ -720,7 +721,7 @@ class _Log:
         self.file = path.open("a", newline="")
         self.csv = csv.writer(self.file)
         if new:
-            self.csv.writerow(self.COLUMNS)
+            self.csv.writerow(("step", "epoch", "lr", *self.terms, "images_per_s"))
         try:
             from torch.utils.tensorboard import SummaryWriter
         except ImportError:
@@ -732,8 +733,8 @@ class _Log:
               rate: float) -> None:
         if not self.enabled:
             return
-        row = [step, epoch, f"{lr:.3g}"] + [f"{terms.get(k, math.nan):.6g}" for k in
-                                            ("total", "dp", "reg", "existence", "gender")]
+        row = [step, epoch, f"{lr:.3g}"] + [f"{terms.get(k, math.nan):.6g}"
+                                            for k in self.terms]
         self.csv.writerow(row + [f"{rate:.3f}"])
         self.file.flush()  # type: ignore[union-attr]
         if self.writer is not None:
