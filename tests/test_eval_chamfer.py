@@ -116,14 +116,18 @@ def test_ablation_order_checks_the_paper_claims():
 
     paper = {"silhouette": 0.644, "densepose+silhouette": 0.684, "densepose": 0.689,
              "without_regulariser": 0.381}
-    assert all(ok for _, ok in ablation_order(paper)) and len(ablation_order(paper)) == 3
+    assert all(ok for _, ok, _ in ablation_order(paper)) and len(ablation_order(paper)) == 3
     flipped = dict(paper, silhouette=0.70)
-    assert [ok for _, ok in ablation_order(flipped)] == [True, False, True]
+    assert [ok for _, ok, _ in ablation_order(flipped)] == [True, False, True]
     close = dict(paper, without_regulariser=0.63)  # lowest, but not clearly
-    assert ablation_order(close)[-1] == ("without the regulariser clearly worst (by >= 0.02)",
-                                         False)
-    assert ablation_order({"densepose": 0.7, "silhouette": 0.6}) == [
-        ("DensePose > silhouette", True)]
+    claim, ok, detail = ablation_order(close)[-1]
+    assert claim == "without the regulariser clearly worst (by >= 0.02)" and not ok
+    assert detail == "difference -0.014 (against silhouette)"
+    se = {k: 0.01 for k in paper}
+    (_, ok, d), = ablation_order({"densepose": 0.7, "silhouette": 0.6}, stderr=se)
+    assert ok and d == "difference +0.100 +- 0.014, resolved"
+    (_, ok, d), = ablation_order({"densepose": 0.7, "silhouette": 0.69}, stderr=se)
+    assert ok and d.endswith("within the noise of this sample")
     assert ablation_order({"densepose": 0.7}) == []
 
 
@@ -134,11 +138,15 @@ def test_report_with_ablations(tmp_path):
 
     scores = {"existence_acc": 0.91, "gender_acc": 0.96, "bcc": 0.87, "people": 10}
     recon = {"people": 1, "failures": 0, "methods": {}}
-    ablations = {"densepose": {"bcc": 0.70, "existence_acc": 0.9, "gender_acc": 0.8},
+    ablations = {"densepose": {"bcc": 0.70, "existence_acc": 0.9, "gender_acc": 0.8,
+                               "bcc_stderr": 0.01},
                  "silhouette": {"bcc": 0.72, "existence_acc": 0.9, "gender_acc": 0.8}}
     text = write_report(tmp_path, scores, recon, [], ablations=ablations,
                         ablation_notes="600 steps each").read_text()
-    assert "| yes | no | yes | 0.700 | 0.900 | 0.800 | 0.689 |" in text
-    assert "- DensePose > silhouette: **does not hold**" in text and "600 steps each" in text
+    assert "| yes | no | yes | 0.700 +- 0.010 | 0.900 | 0.800 | 0.689 |" in text
+    assert "| no | yes | yes | 0.720 | 0.900 | 0.800 | 0.644 |" in text
+    assert ("- DensePose > silhouette: **does not hold** (difference -0.020)" in text
+            and "600 steps each" in text)
     doc = json.loads((tmp_path / "results.json").read_text())
-    assert doc["ablation_silhouette"] == {"bcc": 0.72, "existence_acc": 0.9, "gender_acc": 0.8}
+    assert doc["ablation_silhouette"] == {"bcc": 0.72, "bcc_stderr": None,
+                                          "existence_acc": 0.9, "gender_acc": 0.8}

@@ -73,9 +73,26 @@ def test_evaluate_clothnet_on_a_tiny_set(tiny_synth, anny_body):
     # the fixed answer is right for upper cloth exactly where a top is visible
     assert scores.existence_per_garment["uppercloth"] == 1.0
     assert scores.bcc is not None and 0.3 < scores.bcc <= 1.0
+    assert scores.bcc_stderr is not None and 0 <= scores.bcc_stderr < 0.5
     doc = scores.as_dict()
-    assert {"existence_acc", "gender_acc", "bcc"} <= set(doc)
+    assert {"existence_acc", "gender_acc", "bcc", "bcc_stderr"} <= set(doc)
     json.dumps(doc)
+
+
+def test_bcc_stderr_bootstraps_over_people():
+    from clothwild.eval.bcc import bcc_stderr
+
+    def person(up: int, low: int, non: int) -> BCCCounts:
+        return BCCCounts({"upper": up, "lower": low, "non_cloth": non},
+                         {"upper": 10, "lower": 10, "non_cloth": 10})
+
+    same = [person(7, 5, 9)] * 20
+    assert bcc_stderr(same) == pytest.approx(0.0, abs=1e-12)
+    assert bcc_stderr(same[:1]) is None
+    mixed = [person(10, 10, 10), person(0, 0, 0)] * 50
+    se = bcc_stderr(mixed)
+    # BCC is the mean of 100 per-person scores of 1 or 0: the binomial 0.5 / sqrt(100)
+    assert se == pytest.approx(0.05, rel=0.15) and bcc_stderr(mixed) == se
 
 
 def test_ground_truth_bcc_is_a_ceiling(tiny_synth, anny_body):

@@ -27,7 +27,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 __all__ = ["BCC_CATEGORIES", "BCC_THRESHOLD", "BCCCounts", "bcc_counts",
-           "bcc_counts_reference"]
+           "bcc_counts_reference", "bcc_stderr"]
 
 #: Category -> the cloth labels (``clothwild.data.sample``: 1 upper cloth, 2 coat,
 #: 3 pants, 4 skirt; 0 non-cloth) it gathers.
@@ -62,6 +62,32 @@ class BCCCounts:
         """Mean accuracy over the categories that have points."""
         acc = [a for a in self.accuracy().values() if a is not None]
         return float(np.mean(acc)) if acc else None
+
+
+def bcc_stderr(people: list[BCCCounts], resamples: int = 1000, seed: int = 0) -> float | None:
+    """Bootstrap standard error of BCC over people (resampled with replacement).
+
+    Args:
+        people: Each person's counts (their sum is the scored set).
+        resamples: Bootstrap draws.
+        seed: Seed of the draws (the result is deterministic).
+
+    Returns:
+        The standard deviation of the resampled BCCs, or ``None`` for fewer than two
+        people.
+    """
+    if len(people) < 2:
+        return None
+    cats = list(BCC_CATEGORIES)
+    correct = np.array([[p.correct[k] for k in cats] for p in people], dtype=np.float64)
+    total = np.array([[p.total[k] for k in cats] for p in people], dtype=np.float64)
+    rng = np.random.default_rng(seed)
+    draws = rng.integers(0, len(people), (resamples, len(people)))
+    c, t = correct[draws].sum(axis=1), total[draws].sum(axis=1)  # (R, 3)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        acc = np.where(t > 0, c / t, np.nan)
+    values = np.nanmean(acc, axis=1)  # BCC: the mean over the categories with points
+    return float(np.nanstd(values))
 
 
 def _check(vertex: np.ndarray, label: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

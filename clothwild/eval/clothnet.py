@@ -31,7 +31,7 @@ from clothwild.body.model import BodyModel
 from clothwild.cloth.assets import ClothAssets
 from clothwild.cloth.config import garment_config
 from clothwild.data.sample import Sample, collate
-from clothwild.eval.bcc import BCCCounts, bcc_counts
+from clothwild.eval.bcc import BCCCounts, bcc_counts, bcc_stderr
 from clothwild.names import GARMENTS
 from clothwild.net.clothnet import ClothNet
 from clothwild.recon.pipeline import ReconConfig, decode_garment
@@ -57,6 +57,8 @@ class ClothNetScores:
         bcc_per_category: ``upper`` / ``lower`` / ``non_cloth`` accuracies.
         people: People evaluated.
         seconds: Wall time.
+        bcc_stderr: Bootstrap standard error of ``bcc`` over the people
+            (:func:`clothwild.eval.bcc.bcc_stderr`).
     """
 
     existence_acc: float | None
@@ -66,11 +68,13 @@ class ClothNetScores:
     bcc_per_category: dict[str, float | None]
     people: int
     seconds: float
+    bcc_stderr: float | None = None
 
     def as_dict(self) -> dict[str, Any]:
         """The JSON line of the command."""
         return {"existence_acc": self.existence_acc, "gender_acc": self.gender_acc,
-                "bcc": self.bcc, "bcc_per_category": self.bcc_per_category,
+                "bcc": self.bcc, "bcc_stderr": self.bcc_stderr,
+                "bcc_per_category": self.bcc_per_category,
                 "existence_per_garment": self.existence_per_garment,
                 "people": self.people, "seconds": round(self.seconds, 2)}
 
@@ -107,6 +111,7 @@ def evaluate_clothnet(
     exist_total = np.zeros(len(GARMENTS))
     gender_right = gender_total = 0
     counts = BCCCounts()
+    people: list[BCCCounts] = []
     bar = None
     if progress:
         from tqdm import tqdm
@@ -141,7 +146,8 @@ def evaluate_clothnet(
                                                   out.z_cut[g][b], out.z_style[g][b],
                                                   recon)
                 meshes[g] = (canon[kind].verts.detach().double().numpy(), verts)
-            counts += bcc_counts(s.dp_vertex, s.cloth_label, meshes)
+            people.append(bcc_counts(s.dp_vertex, s.cloth_label, meshes))
+            counts += people[-1]
         if bar is not None:
             bar.update(len(samples))
     if bar is not None:
@@ -152,7 +158,7 @@ def evaluate_clothnet(
         existence_per_garment=per,
         gender_acc=_ratio(gender_right, gender_total),
         bcc=counts.bcc(), bcc_per_category=counts.accuracy(), people=n,
-        seconds=time.perf_counter() - t0)
+        seconds=time.perf_counter() - t0, bcc_stderr=bcc_stderr(people))
 
 
 def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None) -> BCCCounts:

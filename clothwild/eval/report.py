@@ -50,7 +50,9 @@ ABLATIONS = {
 }
 
 
-def ablation_order(bcc: dict[str, float], margin: float = 0.02) -> list[tuple[str, bool]]:
+def ablation_order(bcc: dict[str, float], margin: float = 0.02,
+                   stderr: dict[str, float | None] | None = None
+                   ) -> list[tuple[str, bool, str]]:
     """The paper's claims on the Table 4 variants, each with whether ``bcc`` upholds it.
 
     Claims (each only when its variants are present): ``densepose >=
@@ -60,23 +62,43 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02) -> list[tuple[st
     Args:
         bcc: Variant name (:data:`ABLATIONS`) -> BCC.
         margin: How much lower "clearly worst" is.
+        stderr: Optional variant -> bootstrap standard error of its BCC; a difference
+            within two combined standard errors is called unresolved.
 
     Returns:
-        ``[(claim, holds), ...]``.
+        ``[(claim, holds, detail), ...]``; ``detail`` gives the difference (and whether the
+        sample resolves it).
     """
+    se = stderr or {}
+
+    def detail(a: str, b: str) -> str:
+        d = bcc[a] - bcc[b]
+        sa, sb = se.get(a), se.get(b)
+        if sa is None or sb is None:
+            return f"difference {d:+.3f}"
+        both = float(np.hypot(sa, sb))
+        verdict = "resolved" if abs(d) > 2 * both else "within the noise of this sample"
+        return f"difference {d:+.3f} +- {both:.3f}, {verdict}"
+
     out = []
-    dp, both, sil = bcc.get("densepose"), bcc.get("densepose+silhouette"), bcc.get("silhouette")
-    if dp is not None and both is not None:
-        out.append(("DensePose >= DensePose + silhouette", dp >= both))
-    if both is not None and sil is not None:
-        out.append(("DensePose + silhouette > silhouette", both > sil))
-    elif dp is not None and sil is not None:
-        out.append(("DensePose > silhouette", dp > sil))
-    noreg = bcc.get("without_regulariser")
-    others = [v for k, v in bcc.items() if k != "without_regulariser"]
-    if noreg is not None and others:
+    have = {k for k in ("densepose", "densepose+silhouette", "silhouette") if k in bcc}
+    if {"densepose", "densepose+silhouette"} <= have:
+        out.append(("DensePose >= DensePose + silhouette",
+                    bcc["densepose"] >= bcc["densepose+silhouette"],
+                    detail("densepose", "densepose+silhouette")))
+    if {"densepose+silhouette", "silhouette"} <= have:
+        out.append(("DensePose + silhouette > silhouette",
+                    bcc["densepose+silhouette"] > bcc["silhouette"],
+                    detail("densepose+silhouette", "silhouette")))
+    elif {"densepose", "silhouette"} <= have:
+        out.append(("DensePose > silhouette", bcc["densepose"] > bcc["silhouette"],
+                    detail("densepose", "silhouette")))
+    others = [k for k in bcc if k != "without_regulariser"]
+    if "without_regulariser" in bcc and others:
+        best = min(others, key=lambda k: bcc[k])
         out.append((f"without the regulariser clearly worst (by >= {margin})",
-                    noreg <= min(others) - margin))
+                    bcc["without_regulariser"] <= bcc[best] - margin,
+                    detail("without_regulariser", best) + f" (against {best})"))
     return out
 
 
@@ -105,6 +127,10 @@ def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, 
                     else (160, 160, 160))
         d.text((x1 + 4, (y0 + y1) / 2 - 5), f"{v:.1f} {unit}", fill=(0, 0, 0), font=font)
     return np.asarray(img)
+
+
+def _pm(se: float | None) -> str:
+    return "" if se is None else f" +- {se:.3f}"
 
 
 def _f(v: Any, digits: int = 3) -> str:
@@ -141,7 +167,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                for m, r in methods.items()}
     results.setdefault("clothwild", {})["bcc"] = clothnet_scores.get("bcc")
     for name, v in (ablations or {}).items():
-        results[f"ablation_{name}"] = {"bcc": v.get("bcc"),
+        results[f"ablation_{name}"] = {"bcc": v.get("bcc"), "bcc_stderr": v.get("bcc_stderr"),
                                        "existence_acc": v.get("existence_acc"),
                                        "gender_acc": v.get("gender_acc")}
     atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
@@ -185,7 +211,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         f"| existence accuracy | {_f(clothnet_scores.get('existence_acc'))} | "
         f"{p['existence_acc']} |",
         f"| gender accuracy | {_f(clothnet_scores.get('gender_acc'))} | {p['gender_acc']} |",
-        f"| BCC | {_f(clothnet_scores.get('bcc'))} | {p['bcc']['clothwild']} |",
+        f"| BCC | {_f(clothnet_scores.get('bcc'))}{_pm(clothnet_scores.get('bcc_stderr'))} | "
+        f"{p['bcc']['clothwild']} |",
         f"| BCC upper | {_f(bcc.get('upper'))} | {p['bcc_per_category']['upper']} |",
         f"| BCC lower | {_f(bcc.get('lower'))} | {p['bcc_per_category']['lower']} |",
         f"| BCC non-cloth | {_f(bcc.get('non_cloth'))} | {p['bcc_per_category']['non_cloth']} |",
@@ -213,12 +240,16 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         for k, v in ablations.items():
             flags = ABLATIONS.get(k)
             cols = " | ".join(mark[f] for f in flags) if flags else f"{k} | | "
-            lines.append(f"| {cols} | {_f(v.get('bcc'))} | {_f(v.get('existence_acc'))} | "
+            lines.append(f"| {cols} | {_f(v.get('bcc'))}{_pm(v.get('bcc_stderr'))} | "
+                         f"{_f(v.get('existence_acc'))} | "
                          f"{_f(v.get('gender_acc'))} | {_f(p['ablation_bcc'].get(k))} |")
-        lines += ["", "The paper's claims on these numbers:", ""]
+        lines += ["", "BCC +- its bootstrap standard error over the people. The paper's claims "
+                  "on these numbers:", ""]
         claims = ablation_order({k: v["bcc"] for k, v in ablations.items()
-                                 if v.get("bcc") is not None})
-        lines += [f"- {c}: **{'holds' if ok else 'does not hold'}**" for c, ok in claims]
+                                 if v.get("bcc") is not None},
+                                stderr={k: v.get("bcc_stderr") for k, v in ablations.items()})
+        lines += [f"- {c}: **{'holds' if ok else 'does not hold'}** ({d})"
+                  for c, ok, d in claims]
         if ablation_notes:
             lines += ["", ablation_notes]
     else:
