@@ -13,6 +13,9 @@ with both cameras, for three methods that share the same body fit:
 * ``smplicit_fits``: codes fitted at test time to the ground-truth parsing with the
   silhouette loss, 200 iterations (:mod:`clothwild.eval.fits`), for the garments the
   parsing shows (the paper's "SMPLicit fits").
+
+It also scores the shared body fit (BodyNet) on the true COCO-17 keypoints: the 2D error
+in pixels and the PA-MPJPE in mm (:mod:`clothwild.eval.keypoints`).
 """
 
 from __future__ import annotations
@@ -69,8 +72,10 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
 
     Returns:
         ``{"methods": {name: {"cd_mm", "surface_cd_mm", "people", "s_per_image"}},
-        "failures": int, "people": int}`` (medians over people; a person whose meshes
-        share fewer than 32 pixels counts as a failure of that method).
+        "failures": int, "people": int, "bodynet": {"keypoint_px", "pa_mpjpe_mm",
+        "people"}}`` (medians over people; a person whose meshes share fewer than 32
+        pixels counts as a failure of that method; ``bodynet``: the fit's COCO-17
+        keypoint errors, :mod:`clothwild.eval.keypoints`).
     """
     from clothwild.cloth.config import garment_config
     from clothwild.photo import Pipeline, fit_raster_camera
@@ -84,6 +89,13 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         images = images[:limit]
     if not images:
         raise FileNotFoundError(f"{root / 'images' / split}: no photos")
+    from clothwild.eval.keypoints import keypoint_error_px, pa_mpjpe_mm, project_pinhole
+    from clothwild.synth.charts import build_body_charts
+    from clothwild.synth.render import coco_keypoints_3d
+
+    charts = build_body_charts(pipe.body_model) if pipe.body_model.name == "anny" else None
+    kp_px: list[float] = []
+    kp_mm: list[float] = []
     rows: dict[str, list[tuple[float, float]]] = {m: [] for m in METHODS}
     seconds: dict[str, list[float]] = {m: [] for m in METHODS}
     failures = 0
@@ -108,6 +120,15 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                 bar.update(1)
             continue
         t_full = time.perf_counter() - t0
+        person = doc["people"][0]
+        if charts is not None and r.rig is not None and "keypoints_3d" in person:
+            kp3 = coco_keypoints_3d(np.asarray(r.body.vertices), r.rig.world[:, :3, 3],
+                                    charts, pipe.body_model.joint_names)
+            err = keypoint_error_px(project_pinhole(kp3, r.fit.focal, r.fit.principal),
+                                    np.asarray(person["keypoints"]))
+            if err is not None:
+                kp_px.append(err)
+            kp_mm.append(pa_mpjpe_mm(kp3, np.asarray(person["keypoints_3d"])))
         cam = fit_raster_camera(r.fit, gt_cam.width, gt_cam.height)
         body = (np.asarray(r.body.vertices), np.asarray(r.body.faces))
         garments = [(np.asarray(m.vertices), np.asarray(m.faces)) for m in r.garments.values()]
@@ -127,7 +148,6 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             from clothwild.data.parsing import read_parsing
             from clothwild.eval.fits import FitsConfig, fit_garment_codes, garments_in_parsing
 
-            person = doc["people"][0]
             parsing = read_parsing(root / "parsing" / split /
                                    f"{index + 1}_{person['ann_id']}.png")
             model = pipe.body_model
@@ -159,4 +179,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                       "surface_cd_mm": float(np.median(v[:, 1])) if len(v) else None,
                       "people": len(v),
                       "s_per_image": float(np.median(seconds[m])) if seconds[m] else None}
-    return {"methods": summary, "failures": failures, "people": len(images)}
+    bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,
+               "pa_mpjpe_mm": float(np.median(kp_mm)) if kp_mm else None,
+               "people": len(kp_mm)}
+    return {"methods": summary, "failures": failures, "people": len(images),
+            "bodynet": bodynet}

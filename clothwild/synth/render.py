@@ -42,6 +42,7 @@ from __future__ import annotations
 import logging
 import time
 from collections import OrderedDict
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -72,6 +73,7 @@ __all__ = [
     "RenderedSample",
     "SynthRenderer",
     "StageTimer",
+    "coco_keypoints_3d",
     "local_rotations",
 ]
 
@@ -89,6 +91,34 @@ _KEYPOINT_BONES: dict[int, str] = {
     8: "lowerarm01.R", 9: "wrist.L", 10: "wrist.R", 11: "upperleg01.L", 12: "upperleg01.R",
     13: "lowerleg01.L", 14: "lowerleg01.R", 15: "foot.L", 16: "foot.R",
 }
+
+
+def coco_keypoints_3d(verts: np.ndarray, joints: np.ndarray, charts: BodyCharts,
+                      joint_names: Sequence[str]) -> np.ndarray:
+    """The COCO-17 keypoints of a posed Anny body, as the synthetic data define them.
+
+    Nose and ears are the charts' keypoint vertices; the other fourteen are bone heads
+    (:data:`_KEYPOINT_BONES`).
+
+    Args:
+        verts: ``(V, 3)`` posed vertices.
+        joints: ``(J, 3)`` posed bone heads, in ``joint_names`` order.
+        charts: The body's :class:`~clothwild.synth.charts.BodyCharts`.
+        joint_names: The model's joint names.
+
+    Returns:
+        ``(17, 3)`` float64, :data:`COCO_KEYPOINTS` order.
+    """
+    index = {n: i for i, n in enumerate(joint_names)}
+    kp3 = np.zeros((17, 3))
+    kp3[0] = verts[charts.nose]
+    kp3[3] = verts[charts.ears[0]]
+    kp3[4] = verts[charts.ears[1]]
+    for i, bone in _KEYPOINT_BONES.items():
+        kp3[i] = joints[index[bone]]
+    return kp3
+
+
 #: Pieces made as body offsets, under which body faces can be culled.
 _OFFSET_PIECES = ("uppercloth", "pants", "shoes_left", "hair")
 _GARMENT_LIP = {"uppercloth": LIP["uppercloth"], "coat": LIP["coat"], "pants": LIP["pants"],
@@ -501,7 +531,6 @@ class SynthRenderer:
         self.charts = build_body_charts(model) if charts is None else charts
         self.faces = np.asarray(model.faces, dtype=np.int64)
         self._cache: OrderedDict[PersonSpec, PersonAssets] = OrderedDict()
-        self._joint = {n: i for i, n in enumerate(model.joint_names)}
         self._nonsurface = ~np.asarray(model.surface_mask, dtype=bool)
         self._body_incidence = _incidence(self.faces, model.num_verts)
         # skin LIP id of the surface vertex each body vertex stands for (as the vertex map)
@@ -824,13 +853,7 @@ class SynthRenderer:
                        maps: dict[str, np.ndarray], frags: Fragments, camera: Camera
                        ) -> RenderedPerson:
         a = p.assets
-        ch = self.charts
-        kp3 = np.zeros((17, 3))
-        kp3[0] = p.body[ch.nose]
-        kp3[3] = p.body[ch.ears[0]]
-        kp3[4] = p.body[ch.ears[1]]
-        for i, bone in _KEYPOINT_BONES.items():
-            kp3[i] = p.joints[self._joint[bone]]
+        kp3 = coco_keypoints_3d(p.body, p.joints, self.charts, self.model.joint_names)
         uv, depth = camera.project(kp3)
         xy = uv - 0.5
         H, W = self.config.height, self.config.width

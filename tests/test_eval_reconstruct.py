@@ -1,0 +1,52 @@
+"""The reconstruction evaluation end to end on a tiny synthetic test split."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+pytest.importorskip("mediapipe")
+
+
+@pytest.fixture(scope="module")
+def photo_synth(anny_body, tmp_path_factory):
+    """Three synthetic test photos at the benchmark's 256x192, one person each."""
+    from dataclasses import replace
+
+    from clothwild.synth.engine import SynthConfig, generate
+    from clothwild.synth.scene import SceneConfig
+    from clothwild.synth.writer import WriterConfig
+
+    config = SynthConfig(scene=replace(SceneConfig(group_size=1), p_bystander=0.0),
+                         writer=WriterConfig(codes=False))
+    root = tmp_path_factory.mktemp("photo_synth")
+    generate(root, 3, seed=11, split="test", workers=1, config=config, model=anny_body)
+    return root
+
+
+def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synth):
+    from clothwild.eval.fits import FitsConfig
+    from clothwild.eval.reconstruct import METHODS, evaluate_reconstruction
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    pipe = Pipeline(recon=ReconConfig(resolution=32))
+    try:
+        result = evaluate_reconstruction(photo_synth, "test", pipeline=pipe,
+                                         fits=FitsConfig(iterations=3))
+    finally:
+        pipe.close()
+    json.dumps(result)
+    assert result["people"] == 3
+    done = result["people"] - result["failures"]
+    assert done >= 2  # mediapipe finds these people from their true boxes
+    for m in METHODS:
+        r = result["methods"][m]
+        assert r["people"] >= 1 and 0 < r["cd_mm"] < 500 and r["s_per_image"] > 0, m
+        assert r["surface_cd_mm"] <= r["cd_mm"] + 1e-9  # surface distances are no longer
+    body = result["bodynet"]
+    assert body["people"] == done
+    # a fitted body lands on its person: a few pixels in 256x192, a few centimetres in 3D
+    assert 0 < body["keypoint_px"] < 25 and 5 < body["pa_mpjpe_mm"] < 150
