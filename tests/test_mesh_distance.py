@@ -110,8 +110,19 @@ def _stray_vertex(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     return verts, faces
 
 
+def _coarse_beside_fine(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """A fine sphere (a body) inside a coarse open shell (a garment of few big triangles)."""
+    fine = trimesh.creation.icosphere(subdivisions=4, radius=0.2)
+    coarse = trimesh.creation.icosphere(subdivisions=1, radius=0.3)
+    cv = np.asarray(coarse.vertices) * rng.uniform(0.95, 1.05, (len(coarse.vertices), 1))
+    cf = np.asarray(coarse.faces)
+    cf = cf[cv[cf].mean(1)[:, 1] < 0.1]  # open: the top cut away
+    verts = np.concatenate([np.asarray(fine.vertices), cv])
+    return verts, np.concatenate([np.asarray(fine.faces), cf + len(fine.vertices)])
+
+
 MESHES = {"noisy_sphere": _noisy_sphere, "soup": _soup, "uneven": _uneven,
-          "stray_vertex": _stray_vertex}
+          "stray_vertex": _stray_vertex, "coarse_beside_fine": _coarse_beside_fine}
 
 
 def _points_for(verts: np.ndarray, faces: np.ndarray, rng: np.random.Generator) -> np.ndarray:
@@ -242,6 +253,16 @@ def test_mesh_distance_is_exact(name: str, k: int) -> None:
     _, on = closest_point_on_triangles(q.closest, verts[f[:, 0]], verts[f[:, 1]], verts[f[:, 2]])
     assert (np.sqrt(on) < 1e-12).all()
     np.testing.assert_array_equal(md(pts), q.distance)
+
+
+def test_radius_classes_split_coarse_from_fine_triangles() -> None:
+    verts, faces = _coarse_beside_fine(np.random.default_rng(2))
+    md = MeshDistance(verts, faces)
+    sizes = [len(f) for _, f, _ in md._levels]
+    assert len(sizes) >= 2 and sizes[0] == 5120  # the fine sphere's faces, alone
+    radii = [r for _, _, r in md._levels]
+    assert radii == sorted(radii) and radii[-1] > 5 * radii[0]
+    assert sum(sizes) + len(md._big) == len(faces)
 
 
 def test_oversized_triangles_stay_out_of_the_tree() -> None:
