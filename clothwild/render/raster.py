@@ -554,6 +554,16 @@ def _max3(a: np.ndarray) -> np.ndarray:
     return np.maximum(np.maximum(a[:, 0], a[:, 1]), a[:, 2])
 
 
+def _holds_pixel_centre(x: np.ndarray, y: np.ndarray, width: int, height: int) -> np.ndarray:
+    """Indices of the triangles (``x, y``: ``(T, 3)`` corner pixels) whose bounding box
+    holds a pixel centre of the image."""
+    return np.flatnonzero(
+        (np.clip(np.ceil(_min3(x) - 0.5), 0, width)
+         <= np.clip(np.floor(_max3(x) - 0.5), -1, width - 1))
+        & (np.clip(np.ceil(_min3(y) - 0.5), 0, height)
+           <= np.clip(np.floor(_max3(y) - 0.5), -1, height - 1)))
+
+
 def rasterize(verts: ArrayLike, faces: ArrayLike, camera: Camera) -> Fragments:
     """The nearest triangle, its depth and barycentrics at every pixel centre.
 
@@ -581,22 +591,25 @@ def rasterize(verts: ArrayLike, faces: ArrayLike, camera: Camera) -> Fragments:
     if len(f) == 0:
         return Fragments(face_buf, depth_buf, bary_buf)
 
-    tri = camera.to_camera(v)[f]  # (F, 3, 3)
+    cam = camera.to_camera(v)
     pinhole = camera.kind == "pinhole"
     weights = None
     face_of = np.arange(len(f))
-    if pinhole:
-        tri, face_of, weights = _clip_near(tri, camera.near)
     with np.errstate(all="ignore"):
-        x, y = camera._image_xy(tri)
         # most triangles of a fine mesh hold no pixel centre: drop them before the per-
-        # triangle work (the bounding-box test below does not depend on vertex order)
-        pre = np.flatnonzero(
-            (np.clip(np.ceil(_min3(x) - 0.5), 0, width)
-             <= np.clip(np.floor(_max3(x) - 0.5), -1, width - 1))
-            & (np.clip(np.ceil(_min3(y) - 0.5), 0, height)
-               <= np.clip(np.floor(_max3(y) - 0.5), -1, height - 1)))
-        x, y, tri = x[pre], y[pre], tri[pre]
+        # triangle work (the bounding-box test does not depend on vertex order)
+        if not pinhole or bool(np.all(cam[:, 2] >= camera.near)):
+            # nothing to clip: project the vertices once, gather the survivors' corners
+            xv, yv = camera._image_xy(cam)
+            x, y = xv[f], yv[f]
+            pre = _holds_pixel_centre(x, y, width, height)
+            x, y, tri = x[pre], y[pre], cam[f[pre]]
+        else:
+            tri = cam[f]  # (F, 3, 3)
+            tri, face_of, weights = _clip_near(tri, camera.near)
+            x, y = camera._image_xy(tri)
+            pre = _holds_pixel_centre(x, y, width, height)
+            x, y, tri = x[pre], y[pre], tri[pre]
         # vertices in a canonical order (by u, then v): a triangle listed twice with its
         # vertices in another order gets bit-identical depths, so the face-id rule decides
         perm = np.lexsort((y, x), axis=-1)  # (T, 3)
