@@ -16,6 +16,10 @@ use the backend's mean body of the sample's gender (neutral when unknown). The r
 takes the shape from its frozen BodyNet run on the training image instead; a user with
 such fits can put them in the layout's ``body`` files.
 
+**Silhouette ablation** (``silhouette``, Sec. 6.4): the loader workers also pose and
+project every garment's query points into the crop (:mod:`clothwild.train.silhouette`),
+and the step adds SMPLicit's silhouette loss against the crop's parsing.
+
 **Exact resume.** The checkpoint (``checkpoints/last.pt``, written atomically every
 ``checkpoint_every`` steps and at the end) holds the network, the optimiser, the step and
 the torch random state. The data order is a function of ``(seed, epoch)``, an item's
@@ -75,6 +79,7 @@ from clothwild.train.losses import (
     clothwild_loss,
     stack_canonical,
 )
+from clothwild.train.silhouette import silhouette_pixels, silhouette_targets
 
 __all__ = [
     "CHECKPOINT_FORMAT",
@@ -369,8 +374,6 @@ class _Collate:
         bodies = {kind: [model.canonical(s, kind) for s in shapes] for kind in kinds}
         batch["canonical"] = {kind: stack_canonical(bodies[kind]) for kind in kinds}
         if self.silhouette is not None:
-            from clothwild.train.silhouette import silhouette_pixels
-
             if "cloth_map" not in batch:
                 raise DataError("the silhouette loss needs every sample's cloth_map; a "
                                 "data set of this run gives none")
@@ -623,8 +626,6 @@ class Trainer:
             output.existence_logits.float(), output.gender_logits.float())
         silhouette = None
         if self.config.silhouette:
-            from clothwild.train.silhouette import silhouette_targets
-
             silhouette = silhouette_targets(batch["silhouette_pixels"], batch["cloth_map"],
                                             self.device)
         terms = clothwild_loss(output, tensors, self.decoders, bodies, self.loss_config,
