@@ -348,6 +348,19 @@ def _ablation_weights(items: list[str]) -> dict[str, Path]:
     return out
 
 
+def _zero_codes(net: Any) -> Any:
+    """``net`` with its latent-code heads zeroed: every garment it predicts is the mean
+    garment of its type (existence and gender unchanged)."""
+    import torch
+
+    with torch.no_grad():
+        for head, module in net.cloth_net.named_children():
+            if head.startswith("z_"):
+                for p in module.parameters():
+                    p.zero_()
+    return net
+
+
 def _training_summary(weights: Path) -> str | None:
     """How a ``clothnet.pt`` was trained, from the ``config.json`` of its run folder."""
     cfg_path = weights.parent / "config.json"
@@ -390,6 +403,10 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                                                  ceiling=False)
         summary = _training_summary(path)
         trained.append(f"- {variant} (`{path}`): {summary or 'no config.json beside it'}")
+    if "densepose" in variants:  # the control: what the codes add to the mean garment
+        _, ablations["mean_garments"] = _clothnet_scores(
+            _zero_codes(load_clothnet_weights(variants["densepose"])), name, root, split,
+            body, assets, ablation_args, ceiling=False)
     _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
     lim = f" --limit {args.limit}" if args.limit else ""
     rlim = args.recon_limit or args.limit

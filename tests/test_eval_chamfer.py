@@ -140,13 +140,29 @@ def test_report_with_ablations(tmp_path):
     recon = {"people": 1, "failures": 0, "methods": {}}
     ablations = {"densepose": {"bcc": 0.70, "existence_acc": 0.9, "gender_acc": 0.8,
                                "bcc_stderr": 0.01},
-                 "silhouette": {"bcc": 0.72, "existence_acc": 0.9, "gender_acc": 0.8}}
+                 "silhouette": {"bcc": 0.72, "existence_acc": 0.9, "gender_acc": 0.8,
+                                "code_rms": 0.5},
+                 "mean_garments": {"bcc": 0.10, "code_rms": 0.0}}
     text = write_report(tmp_path, scores, recon, [], ablations=ablations,
                         ablation_notes="600 steps each").read_text()
-    assert "| yes | no | yes | 0.700 +- 0.010 | 0.900 | 0.800 | 0.689 |" in text
-    assert "| no | yes | yes | 0.720 | 0.900 | 0.800 | 0.644 |" in text
+    assert "| yes | no | yes | 0.700 +- 0.010 | 0.900 | 0.800 | n/a | 0.689 |" in text
+    assert "| no | yes | yes | 0.720 | 0.900 | 0.800 | 0.500 | 0.644 |" in text
+    assert "(mean garments) | | | 0.100 | n/a | n/a | 0.000 | n/a |" in text
+    assert "The mean-garment control scores BCC 0.100." in text
+    assert "It differs from densepose, silhouette." in text
     assert ("- DensePose > silhouette: **does not hold** (difference -0.020)" in text
             and "600 steps each" in text)
     doc = json.loads((tmp_path / "results.json").read_text())
-    assert doc["ablation_silhouette"] == {"bcc": 0.72, "bcc_stderr": None,
+    assert doc["ablation_silhouette"] == {"bcc": 0.72, "bcc_stderr": None, "code_rms": 0.5,
                                           "existence_acc": 0.9, "gender_acc": 0.8}
+
+
+def test_control_reading_names_the_variants_the_mean_garments_match():
+    from clothwild.eval.report import _control_reading
+
+    abl = {"densepose": {"bcc": 0.748, "bcc_stderr": 0.016},
+           "without_regulariser": {"bcc": 0.797, "bcc_stderr": 0.011},
+           "mean_garments": {"bcc": 0.747, "bcc_stderr": 0.016}}
+    text = " ".join(_control_reading(abl))
+    assert "equals densepose:" in text and "It differs from without_regulariser." in text
+    assert _control_reading({"densepose": {"bcc": 0.7}}) == []

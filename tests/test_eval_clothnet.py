@@ -74,6 +74,8 @@ def test_evaluate_clothnet_on_a_tiny_set(tiny_synth, anny_body):
     assert scores.existence_per_garment["uppercloth"] == 1.0
     assert scores.bcc is not None and 0.3 < scores.bcc <= 1.0
     assert scores.bcc_stderr is not None and 0 <= scores.bcc_stderr < 0.5
+    # the fixed network's code heads are random: their RMS is that of their outputs
+    assert scores.code_rms is not None and scores.code_rms > 0
     doc = scores.as_dict()
     assert {"existence_acc", "gender_acc", "bcc", "bcc_stderr"} <= set(doc)
     json.dumps(doc)

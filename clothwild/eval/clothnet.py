@@ -59,6 +59,9 @@ class ClothNetScores:
         seconds: Wall time.
         bcc_stderr: Bootstrap standard error of ``bcc`` over the people
             (:func:`clothwild.eval.bcc.bcc_stderr`).
+        code_rms: Root mean square of the latent codes (``z_cut`` and ``z_style``) of the
+            garments predicted present (shoes aside): how far the network moves from the
+            mean garment (``z = 0``).
     """
 
     existence_acc: float | None
@@ -69,11 +72,12 @@ class ClothNetScores:
     people: int
     seconds: float
     bcc_stderr: float | None = None
+    code_rms: float | None = None
 
     def as_dict(self) -> dict[str, Any]:
         """The JSON line of the command."""
         return {"existence_acc": self.existence_acc, "gender_acc": self.gender_acc,
-                "bcc": self.bcc, "bcc_stderr": self.bcc_stderr,
+                "bcc": self.bcc, "bcc_stderr": self.bcc_stderr, "code_rms": self.code_rms,
                 "bcc_per_category": self.bcc_per_category,
                 "existence_per_garment": self.existence_per_garment,
                 "people": self.people, "seconds": round(self.seconds, 2)}
@@ -112,6 +116,7 @@ def evaluate_clothnet(
     gender_right = gender_total = 0
     counts = BCCCounts()
     people: list[BCCCounts] = []
+    code_sq = code_n = 0.0
     bar = None
     if progress:
         from tqdm import tqdm
@@ -139,6 +144,9 @@ def evaluate_clothnet(
             for g in _BCC_GARMENTS:
                 if not bool(pred[b, GARMENTS.index(g)]):
                     continue
+                z = torch.cat([out.z_cut[g][b], out.z_style[g][b]])
+                code_sq += float(z.double().square().sum())
+                code_n += z.numel()
                 kind = garment_config(g).canonical_pose
                 if kind not in canon:
                     canon[kind] = body.canonical(shape, kind)
@@ -158,7 +166,8 @@ def evaluate_clothnet(
         existence_per_garment=per,
         gender_acc=_ratio(gender_right, gender_total),
         bcc=counts.bcc(), bcc_per_category=counts.accuracy(), people=n,
-        seconds=time.perf_counter() - t0, bcc_stderr=bcc_stderr(people))
+        seconds=time.perf_counter() - t0, bcc_stderr=bcc_stderr(people),
+        code_rms=float(np.sqrt(code_sq / code_n)) if code_n else None)
 
 
 def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None) -> BCCCounts:

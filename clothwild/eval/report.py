@@ -26,7 +26,7 @@ import numpy as np
 
 from clothwild.io.atomic import atomic_write_text
 
-__all__ = ["ABLATIONS", "PAPER", "ablation_order", "bar_chart", "write_report"]
+__all__ = ["ABLATIONS", "CONTROLS", "PAPER", "ablation_order", "bar_chart", "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
 PAPER = {
@@ -50,6 +50,33 @@ ABLATIONS = {
 }
 
 
+#: Control rows of the ablation table (no claim is made on them): name -> label.
+CONTROLS = {"mean_garments": "the densepose variant with its codes zeroed (mean garments)"}
+
+
+def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
+    """Which variants the mean-garment control cannot tell apart (BCC within two combined
+    standard errors): their codes did not change what BCC sees."""
+    ctrl = ablations.get("mean_garments")
+    if not ctrl or ctrl.get("bcc") is None:
+        return []
+    same, other = [], []
+    for k, v in ablations.items():
+        if k == "mean_garments" or v.get("bcc") is None:
+            continue
+        se = [x for x in (v.get("bcc_stderr"), ctrl.get("bcc_stderr")) if x is not None]
+        both = float(np.hypot(*se)) if len(se) == 2 else 0.0
+        (same if abs(v["bcc"] - ctrl["bcc"]) <= 2 * both else other).append(k)
+    out = ["", f"The mean-garment control scores BCC {_f(ctrl['bcc'])}."]
+    if same:
+        out.append(f"Within the noise of this sample it equals {', '.join(same)}: there the "
+                   "predicted codes change nothing BCC measures, so the order of those "
+                   "variants says nothing about their losses.")
+    if other:
+        out.append(f"It differs from {', '.join(other)}.")
+    return out
+
+
 def ablation_order(bcc: dict[str, float], margin: float = 0.02,
                    stderr: dict[str, float | None] | None = None
                    ) -> list[tuple[str, bool, str]]:
@@ -70,6 +97,7 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
         sample resolves it).
     """
     se = stderr or {}
+    bcc = {k: v for k, v in bcc.items() if k in ABLATIONS}  # controls make no claim
 
     def detail(a: str, b: str) -> str:
         d = bcc[a] - bcc[b]
@@ -168,6 +196,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     results.setdefault("clothwild", {})["bcc"] = clothnet_scores.get("bcc")
     for name, v in (ablations or {}).items():
         results[f"ablation_{name}"] = {"bcc": v.get("bcc"), "bcc_stderr": v.get("bcc_stderr"),
+                                       "code_rms": v.get("code_rms"),
                                        "existence_acc": v.get("existence_acc"),
                                        "gender_acc": v.get("gender_acc")}
     atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
@@ -236,20 +265,24 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     if ablations:
         mark = {True: "yes", False: "no"}
         lines += ["| DensePose | silhouette | regulariser | BCC (ours) | existence | gender "
-                  "| BCC (paper, MSCOCO) |", "|---|---|---|---:|---:|---:|---:|"]
+                  "| code RMS | BCC (paper, MSCOCO) |", "|---|---|---|---:|---:|---:|---:|---:|"]
         for k, v in ablations.items():
             flags = ABLATIONS.get(k)
-            cols = " | ".join(mark[f] for f in flags) if flags else f"{k} | | "
+            cols = (" | ".join(mark[f] for f in flags) if flags
+                    else f"{CONTROLS.get(k, k)} | |")
             lines.append(f"| {cols} | {_f(v.get('bcc'))}{_pm(v.get('bcc_stderr'))} | "
                          f"{_f(v.get('existence_acc'))} | "
-                         f"{_f(v.get('gender_acc'))} | {_f(p['ablation_bcc'].get(k))} |")
-        lines += ["", "BCC +- its bootstrap standard error over the people. The paper's claims "
-                  "on these numbers:", ""]
+                         f"{_f(v.get('gender_acc'))} | {_f(v.get('code_rms'))} | "
+                         f"{_f(p['ablation_bcc'].get(k))} |")
+        lines += ["", "BCC +- its bootstrap standard error over the people; code RMS: the root "
+                  "mean square of the predicted latent codes (0: the mean garment). The "
+                  "paper's claims on these numbers:", ""]
         claims = ablation_order({k: v["bcc"] for k, v in ablations.items()
                                  if v.get("bcc") is not None},
                                 stderr={k: v.get("bcc_stderr") for k, v in ablations.items()})
         lines += [f"- {c}: **{'holds' if ok else 'does not hold'}** ({d})"
                   for c, ok, d in claims]
+        lines += _control_reading(ablations)
         if ablation_notes:
             lines += ["", ablation_notes]
     else:
