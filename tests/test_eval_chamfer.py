@@ -137,7 +137,8 @@ def test_report_with_ablations(tmp_path):
     from clothwild.eval.report import write_report
 
     scores = {"existence_acc": 0.91, "gender_acc": 0.96, "bcc": 0.87, "people": 10}
-    recon = {"people": 1, "failures": 0, "methods": {}}
+    recon = {"people": 1, "failures": 0, "methods": {},
+             "bodynet": {"keypoint_px": 5.04, "pa_mpjpe_mm": 68.58, "people": 1}}
     ablations = {"densepose": {"bcc": 0.70, "existence_acc": 0.9, "gender_acc": 0.8,
                                "bcc_stderr": 0.01},
                  "silhouette": {"bcc": 0.72, "existence_acc": 0.9, "gender_acc": 0.8,
@@ -149,6 +150,7 @@ def test_report_with_ablations(tmp_path):
     assert "| no | yes | yes | 0.720 | 0.900 | 0.800 | 0.500 | 0.644 |" in text
     assert "(mean garments) | | | 0.100 | n/a | n/a | 0.000 | n/a |" in text
     assert "The mean-garment control scores BCC 0.100." in text
+    assert "5.0 px 2D error, PA-MPJPE 68.6 mm." in text
     assert "It differs from densepose, silhouette." in text
     assert ("- DensePose > silhouette: **does not hold** (difference -0.020)" in text
             and "600 steps each" in text)

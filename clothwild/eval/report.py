@@ -227,6 +227,15 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         lines.append(f"| {m} | {_f(r.get('cd_mm'), 1)} | {_f(r.get('surface_cd_mm'), 1)} | "
                      f"{_f(r.get('s_per_image'), 2)} | {_f(p['cd_mm'].get(m), 2)} | "
                      f"{_f(p['s_per_image'].get(m), 2)} |")
+    body = recon.get("bodynet") or {}
+    if body.get("people"):
+        lines += [
+            "",
+            f"The body fit all methods share (BodyNet), on the same photos' true COCO-17 "
+            f"keypoints ({body['people']} people, medians): "
+            f"{_f(body.get('keypoint_px'), 1)} px 2D error, "
+            f"PA-MPJPE {_f(body.get('pa_mpjpe_mm'), 1)} mm.",
+        ]
     lines += [
         "",
         "![CD](cd.png)",
