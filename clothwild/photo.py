@@ -232,7 +232,7 @@ class PhotoReconstruction:
         from PIL import Image
 
         buf = io.BytesIO()
-        # zlib level 1: a quarter of the default's time for a file about 15% larger
+        # zlib level 1: half the default level's time for a file about 15% larger
         Image.fromarray(self.preview()).save(buf, format="PNG", compress_level=1)
         return buf.getvalue()
 
