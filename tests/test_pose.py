@@ -116,3 +116,26 @@ def test_repose_points_empty() -> None:
     eye = torch.eye(4).expand(5, 4, 4)
     out = repose_points(empty, torch.zeros(0, dtype=torch.long), eye, None, eye, None)
     assert out.shape == (0, 3)
+
+
+def test_grouped_queries_equal_one_query_per_garment(anny_body):
+    from clothwild.body.model import BodyShape
+    from clothwild.recon.pipeline import CanonicalGarments, _nearest_by_canonical_pose
+    from clothwild.recon.pose import nearest_body_vertices
+
+    shape = BodyShape("female")
+    canon = {k: anny_body.canonical(shape, k) for k in ("tpose", "astar")}
+    rng = np.random.default_rng(0)
+
+    def cloud(kind, n):
+        v = canon[kind].verts.detach().double().numpy()
+        return v[rng.integers(0, len(v), n)] + rng.normal(0, 0.03, (n, 3))
+
+    meshes = {"uppercloth": (cloud("tpose", 500), 0, 0), "pants": (cloud("astar", 300), 0, 0),
+              "coat": (np.zeros((0, 3)), 0, 0), "shoes": (cloud("tpose", 200), 0, 0)}
+    meshes = {g: ((v, np.zeros((0, 3), dtype=np.int64)), a, b) for g, (v, a, b) in meshes.items()}
+    got = _nearest_by_canonical_pose(CanonicalGarments(shape, canon, meshes))
+    assert set(got) == set(meshes)
+    for g, ((v, _), _, _) in meshes.items():
+        kind = "astar" if g == "pants" else "tpose"
+        assert np.array_equal(got[g], nearest_body_vertices(v, canon[kind])), g

@@ -273,6 +273,23 @@ def decode_canonical(
     return CanonicalGarments(shape, canon, meshes, dict(timer.t))
 
 
+def _nearest_by_canonical_pose(decoded: CanonicalGarments) -> dict[Garment, np.ndarray]:
+    """Every garment's nearest body vertices, one KD-tree query per canonical body (the
+    garments that share a canonical pose are searched together: the same answers as one
+    query each, with fewer thread starts)."""
+    groups: dict[str, list[Garment]] = {}
+    for g in decoded.meshes:
+        groups.setdefault(garment_config(g).canonical_pose, []).append(g)
+    out: dict[Garment, np.ndarray] = {}
+    for kind, names in groups.items():
+        verts = [np.asarray(decoded.meshes[g][0][0], dtype=np.float64) for g in names]
+        corr = nearest_body_vertices(np.concatenate(verts), decoded.canon[kind])
+        ends = np.cumsum([len(v) for v in verts])
+        for g, part in zip(names, np.split(corr, ends[:-1]), strict=True):
+            out[g] = part
+    return out
+
+
 def pose_garments(
     body_model: BodyModel,
     decoded: CanonicalGarments,
@@ -299,10 +316,12 @@ def pose_garments(
         rest = body_model.rest(decoded.shape)
         target: BodyOutput = body_model.forward(rest, rotations, translation)
     results: dict[Garment, GarmentResult] = {}
+    with timer("posing"):
+        corrs = _nearest_by_canonical_pose(decoded)
     for g, ((cv, cf), evaluated, total) in decoded.meshes.items():
         body = decoded.canon[garment_config(g).canonical_pose]
+        corr = corrs[g]
         with timer("posing"):
-            corr = nearest_body_vertices(cv, body)
             pv = pose_garment(cv, body, target, corr)
         if config.smooth and len(cf):
             with timer("smoothing"):
