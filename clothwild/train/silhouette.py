@@ -109,7 +109,8 @@ def silhouette_pixels(model: BodyModel, shapes: Sequence[BodyShape],
                 f"{meta.get('image_path', 'a sample')}: the silhouette loss needs the "
                 "person's posed body and camera (meta['body_pose'], e.g. the synthetic "
                 "data's ground truth); this data set has none")
-    mask = torch.as_tensor(np.asarray(model.surface_mask, dtype=bool))
+    mask = (None if model.surface_mask is None
+            else torch.as_tensor(np.asarray(model.surface_mask, dtype=bool)))
     queries = {}
     for g in GARMENTS:
         kind = garment_config(g).canonical_pose
