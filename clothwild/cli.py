@@ -273,20 +273,19 @@ def _eval_source(text: str) -> tuple[str, str, str]:
     return name, parts[0], parts[1] if len(parts) == 2 else "test"
 
 
-def _clothnet_scores(net: Any, name: str, root: str, split: str, body: Any, assets: Any,
-                     args: argparse.Namespace, ceiling: bool = True
+def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
+                     args: argparse.Namespace, limit: int | None, ceiling: bool = True
                      ) -> tuple[Any, dict[str, Any]]:
-    """``evaluate_clothnet`` on a data set, and its JSON fields with, on synthetic Anny data
-    (and ``ceiling``), the BCC of the true garments (the metric's ceiling there)."""
-    from clothwild.data import load_dataset
+    """``evaluate_clothnet`` on the first ``limit`` people of a data set, and its JSON
+    fields with, on synthetic Anny data (and ``ceiling``), the BCC of the true garments
+    (the metric's ceiling there)."""
     from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
 
-    dataset = load_dataset(name, root, split, augment=False)
     scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
-                               resolution=args.resolution, limit=args.limit, progress=True)
+                               resolution=args.resolution, limit=limit, progress=True)
     doc = scores.as_dict()
     if ceiling and name == "synthetic" and body.name == "anny":
-        counts = ground_truth_bcc(dataset, body, args.limit)
+        counts = ground_truth_bcc(dataset, body, limit)
         doc["bcc_ground_truth_garments"] = counts.bcc()
         doc["bcc_ground_truth_per_category"] = counts.accuracy()
     return scores, doc
@@ -348,19 +347,6 @@ def _ablation_weights(items: list[str]) -> dict[str, Path]:
     return out
 
 
-def _zero_codes(net: Any) -> Any:
-    """``net`` with its latent-code heads zeroed: every garment it predicts is the mean
-    garment of its type (existence and gender unchanged)."""
-    import torch
-
-    with torch.no_grad():
-        for head, module in net.cloth_net.named_children():
-            if head.startswith("z_"):
-                for p in module.parameters():
-                    p.zero_()
-    return net
-
-
 def _training_summary(weights: Path) -> str | None:
     """How a ``clothnet.pt`` was trained, from the ``config.json`` of its run folder."""
     cfg_path = weights.parent / "config.json"
@@ -382,6 +368,8 @@ def _training_summary(weights: Path) -> str | None:
 
 def _run_eval_report(args: argparse.Namespace) -> int:
     from clothwild.api import load_body_model, load_cloth_assets
+    from clothwild.data import load_dataset
+    from clothwild.eval.clothnet import with_mean_garments
     from clothwild.eval.report import write_report
     from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights
@@ -392,21 +380,20 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     variants = _ablation_weights(args.ablation)
     body = load_body_model("anny")
     assets = load_cloth_assets("auto", body)
+    dataset = load_dataset(name, root, split, augment=False)
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
-    _, doc = _clothnet_scores(net, name, root, split, body, assets, args)
+    _, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
     ablations, trained = {}, []
     alim = args.ablation_limit or args.limit
-    ablation_args = argparse.Namespace(**{**vars(args), "limit": alim})
     for variant, path in variants.items():
-        _, ablations[variant] = _clothnet_scores(load_clothnet_weights(path), name, root,
-                                                 split, body, assets, ablation_args,
-                                                 ceiling=False)
+        _, ablations[variant] = _clothnet_scores(load_clothnet_weights(path), dataset, name,
+                                                 body, assets, args, alim, ceiling=False)
         summary = _training_summary(path)
         trained.append(f"- {variant} (`{path}`): {summary or 'no config.json beside it'}")
     if "densepose" in variants:  # the control: what the codes add to the mean garment
         _, ablations["mean_garments"] = _clothnet_scores(
-            _zero_codes(load_clothnet_weights(variants["densepose"])), name, root, split,
-            body, assets, ablation_args, ceiling=False)
+            with_mean_garments(load_clothnet_weights(variants["densepose"])), dataset, name,
+            body, assets, args, alim, ceiling=False)
     _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
     lim = f" --limit {args.limit}" if args.limit else ""
     rlim = args.recon_limit or args.limit
@@ -441,7 +428,10 @@ def _run_eval(args: argparse.Namespace) -> int:
     body = load_body_model(args.body_model, smpl_dir=args.smpl_dir)
     assets = load_cloth_assets(args.cloth_model, body, smplicit_dir=args.smplicit_dir)
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
-    scores, doc = _clothnet_scores(net, name, root, split, body, assets, args)
+    from clothwild.data import load_dataset
+
+    dataset = load_dataset(name, root, split, augment=False)
+    scores, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
 
     def fmt(v: float | None) -> str:
         return "n/a" if v is None else f"{v:.3f}"

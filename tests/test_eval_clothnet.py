@@ -105,3 +105,19 @@ def test_ground_truth_bcc_is_a_ceiling(tiny_synth, anny_body):
     c = ground_truth_bcc(ds, anny_body)
     assert c.bcc() is not None and 0.5 < c.bcc() <= 1.0
     assert sum(c.total.values()) > 0
+
+
+def test_with_mean_garments_zeroes_only_the_codes():
+    from clothwild.eval.clothnet import with_mean_garments
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+
+    torch.manual_seed(0)
+    net = ClothNet(ClothNetConfig(backbone="efficientnet_lite0")).eval()
+    x = torch.rand(1, 3, 256, 192)
+    with torch.no_grad():
+        before = net(x)
+        after = with_mean_garments(net)(x)
+    assert all(bool((z == 0).all()) for z in [*after.z_cut.values(), *after.z_style.values()])
+    assert float(before.z_cut["uppercloth"].abs().max()) > 0
+    assert torch.equal(before.existence_logits, after.existence_logits)
+    assert torch.equal(before.gender_logits, after.gender_logits)

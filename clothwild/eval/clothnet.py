@@ -38,7 +38,7 @@ from clothwild.recon.pipeline import ReconConfig, decode_garment
 from clothwild.train.labels import VertexLabels, existence_targets, existence_valid
 from clothwild.train.loop import sample_body_shape
 
-__all__ = ["ClothNetScores", "evaluate_clothnet", "ground_truth_bcc"]
+__all__ = ["ClothNetScores", "evaluate_clothnet", "ground_truth_bcc", "with_mean_garments"]
 
 logger = logging.getLogger(__name__)
 
@@ -168,6 +168,18 @@ def evaluate_clothnet(
         bcc=counts.bcc(), bcc_per_category=counts.accuracy(), people=n,
         seconds=time.perf_counter() - t0, bcc_stderr=bcc_stderr(people),
         code_rms=float(np.sqrt(code_sq / code_n)) if code_n else None)
+
+
+def with_mean_garments(net: ClothNet) -> ClothNet:
+    """``net`` (in place) with its latent-code heads zeroed: every garment it predicts
+    present is the mean garment of its type; existence and gender are unchanged. The
+    ablation report's control."""
+    with torch.no_grad():
+        for head, module in net.cloth_net.named_children():
+            if head.startswith("z_"):
+                for p in module.parameters():
+                    p.zero_()
+    return net
 
 
 def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None) -> BCCCounts:

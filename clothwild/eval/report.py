@@ -54,6 +54,12 @@ ABLATIONS = {
 CONTROLS = {"mean_garments": "the densepose variant with its codes zeroed (mean garments)"}
 
 
+def _combined_se(a: float | None, b: float | None) -> float | None:
+    """Standard error of the difference of two independent estimates (``None`` if either
+    is unknown); a difference beyond twice it is called resolved."""
+    return None if a is None or b is None else float(np.hypot(a, b))
+
+
 def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
     """Which variants the mean-garment control cannot tell apart (BCC within two combined
     standard errors): their codes did not change what BCC sees."""
@@ -64,8 +70,7 @@ def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
     for k, v in ablations.items():
         if k == "mean_garments" or v.get("bcc") is None:
             continue
-        se = [x for x in (v.get("bcc_stderr"), ctrl.get("bcc_stderr")) if x is not None]
-        both = float(np.hypot(*se)) if len(se) == 2 else 0.0
+        both = _combined_se(v.get("bcc_stderr"), ctrl.get("bcc_stderr")) or 0.0
         (same if abs(v["bcc"] - ctrl["bcc"]) <= 2 * both else other).append(k)
     out = ["", f"The mean-garment control scores BCC {_f(ctrl['bcc'])}."]
     if same:
@@ -101,10 +106,9 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
 
     def detail(a: str, b: str) -> str:
         d = bcc[a] - bcc[b]
-        sa, sb = se.get(a), se.get(b)
-        if sa is None or sb is None:
+        both = _combined_se(se.get(a), se.get(b))
+        if both is None:
             return f"difference {d:+.3f}"
-        both = float(np.hypot(sa, sb))
         verdict = "resolved" if abs(d) > 2 * both else "within the noise of this sample"
         return f"difference {d:+.3f} +- {both:.3f}, {verdict}"
 
@@ -123,10 +127,10 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
                     detail("densepose", "silhouette")))
     others = [k for k in bcc if k != "without_regulariser"]
     if "without_regulariser" in bcc and others:
-        best = min(others, key=lambda k: bcc[k])
+        lowest = min(others, key=lambda k: bcc[k])
         out.append((f"without the regulariser clearly worst (by >= {margin})",
-                    bcc["without_regulariser"] <= bcc[best] - margin,
-                    detail("without_regulariser", best) + f" (against {best})"))
+                    bcc["without_regulariser"] <= bcc[lowest] - margin,
+                    detail("without_regulariser", lowest) + f" (against {lowest})"))
     return out
 
 
