@@ -28,7 +28,7 @@ from clothwild.cloth.config import garment_config
 from clothwild.cloth.train import batched_forward
 from clothwild.data.labels import cloth_labels_from_lip
 from clothwild.names import GARMENTS
-from clothwild.recon.pose import nearest_body_vertices, repose_points
+from clothwild.recon.pose import pose_garment
 from clothwild.train.losses import (
     RELEASE_GARMENT_LOSS,
     CanonicalBatch,
@@ -97,10 +97,7 @@ def fit_garment_codes(body_model: Any, assets: Any, fit: Any, target: Any,
         cb = CanonicalBatch(verts[None], joints[None], verts[idx][None], mask_t)
         q = garment_query_points(g, cb, RELEASE_GARMENT_LOSS[g])
         pts = q.points[0].double()
-        corr = torch.as_tensor(nearest_body_vertices(pts.numpy(), canon))
-        posed = repose_points(pts, corr, canon.vertex_transforms, canon.pose_offsets,
-                              target.vertex_transforms[0],
-                              None if target.pose_offsets is None else target.pose_offsets[0])
+        posed = torch.from_numpy(pose_garment(pts.numpy(), canon, target))
         z = posed[:, 2:3].clamp_min(1e-3)
         # +0.5: the loss truncates, the fit's pixel centres are at integers
         pixels = (posed[:, :2] / z * f + c + 0.5).float()[None]

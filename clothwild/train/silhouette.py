@@ -32,7 +32,7 @@ from clothwild.data.crop import apply_affine, invert_affine
 from clothwild.data.labels import cloth_label
 from clothwild.data.sample import DataError
 from clothwild.names import GARMENTS, Garment
-from clothwild.recon.pose import nearest_body_vertices, repose_points
+from clothwild.recon.pose import nearest_body_vertices, pose_garment
 from clothwild.train.losses import (
     CanonicalBatch,
     LossConfig,
@@ -67,12 +67,10 @@ def posed_pixels(points: Tensor, canonical: CanonicalBody, target: BodyOutput,
         ``(N, 2)`` float32 crop pixel coordinates plus ``0.5`` (the loss truncates to the
         pixel index; crop pixel centres are at integer coordinates).
     """
-    pts = points.detach().cpu().double()
-    corr = torch.as_tensor(nearest_body_vertices(pts.numpy(), canonical, workers=1))
-    posed = repose_points(pts, corr, canonical.vertex_transforms, canonical.pose_offsets,
-                          target.vertex_transforms[0],
-                          None if target.pose_offsets is None else target.pose_offsets[0])
-    cam_pts = posed.numpy() @ np.asarray(camera["R"]).T + np.asarray(camera["t"])
+    pts = points.detach().cpu().double().numpy()
+    # one KD-tree thread: this runs in the loader workers
+    posed = pose_garment(pts, canonical, target, nearest_body_vertices(pts, canonical, workers=1))
+    cam_pts = posed @ np.asarray(camera["R"]).T + np.asarray(camera["t"])
     z = np.maximum(cam_pts[:, 2:3], 1e-3)
     image = cam_pts[:, :2] / z * np.asarray(camera["focal"]) + np.asarray(camera["principal"])
     crop = apply_affine(invert_affine(np.asarray(crop_to_image, dtype=np.float64)), image)
