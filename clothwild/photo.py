@@ -159,12 +159,25 @@ class PhotoReconstruction:
     _view: Any = field(default=None, repr=False, compare=False)
     #: ``(size, meshes key, turntable rasters)`` (:meth:`_turntable`), reused likewise
     _tiles: Any = field(default=None, repr=False, compare=False)
+    #: ``(meshes key, (verts, faces, owner))``: body and garments merged (:meth:`_merged`)
+    _merge: Any = field(default=None, repr=False, compare=False)
     #: longer side of the colour raster and the preview's photo panel, pixels
     _preview_size: int = field(default=PREVIEW_SIZE, repr=False, compare=False)
 
     def _meshes_key(self) -> tuple:
         return tuple((name, id(m), len(m.faces))
                      for name, m in (("body", self.body), *self.garments.items()))
+
+    def _merged(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(verts, faces, owner)`` of body and garments in one mesh (owner 0 the body,
+        then the garments in order), made once while the meshes are the same objects."""
+        from clothwild.render.raster import merge_meshes
+
+        key = self._meshes_key()
+        if self._merge is None or self._merge[0] != key:
+            self._merge = (key, merge_meshes(
+                [(m.vertices, m.faces) for m in (self.body, *self.garments.values())]))
+        return self._merge[1]
 
     def mesh_colors(self) -> dict[str, tuple[int, int, int, int]]:
         """:attr:`colors`, sampled from the photo on the first call when not given: the
@@ -174,7 +187,8 @@ class PhotoReconstruction:
                 self.colors = {}
             else:
                 self.colors, (size, small, frags) = _photo_colors(
-                    self.image, self.body, self.garments, self.fit, self._preview_size)
+                    self.image, self._merged(), list(self.garments), self.fit,
+                    self._preview_size)
                 self._view = (size, self._meshes_key(), small, frags)
         return self.colors
 
@@ -190,6 +204,7 @@ class PhotoReconstruction:
         """
         from clothwild.io.export import obj_bytes
 
+        self._merged()  # once, before both threads need it
         with ThreadPoolExecutor(2, thread_name_prefix="preview") as pool:
             colors = pool.submit(self.mesh_colors)
             tiles = pool.submit(self._turntable) if self.image is not None else None
@@ -260,7 +275,6 @@ class PhotoReconstruction:
             camera_light,
             face_normals,
             image_grid,
-            merge_meshes,
             rasterize,
             shade,
         )
@@ -275,7 +289,7 @@ class PhotoReconstruction:
         ph, pw = max(1, round(h * k)), max(1, round(w * k))
         from PIL import Image
 
-        verts, faces, owner = merge_meshes(meshes)
+        verts, faces, owner = self._merged()
         colors = np.stack([m[2] for m in meshes])[owner]
         if self._view is not None and self._view[:2] == (size, self._meshes_key()):
             _, _, photo, frags = self._view
@@ -299,7 +313,7 @@ class PhotoReconstruction:
         the merged meshes in a y-up frame (the camera frame has y down) and their rasters,
         made once per size while the meshes are the same objects (they need no colours,
         so :meth:`files` makes them beside the colour sampling)."""
-        from clothwild.render.raster import Camera, merge_meshes, rasterize
+        from clothwild.render.raster import Camera, rasterize
 
         if size is None:
             size = self._preview_size
@@ -308,8 +322,7 @@ class PhotoReconstruction:
             return self._tiles[2]
         h, w = self.image.shape[:2]
         ph = max(1, round(h * min(1.0, size / max(h, w))))
-        verts, faces, _ = merge_meshes(
-            [(m.vertices, m.faces) for m in (self.body, *self.garments.values())])
+        verts, faces, _ = self._merged()
         up = np.asarray(verts, dtype=np.float64) * np.array([1.0, -1.0, -1.0])
         lo, hi = up.min(0), up.max(0)
         cameras = [Camera.ortho_view(lo, hi, ph, max(ph * 3 // 4, 1), azimuth_deg=az,
@@ -620,15 +633,16 @@ def _pose2pose_fit(model: Any, body: Any, crop_to_image: np.ndarray) -> BodyFit:
                    float("nan"), 0.0)
 
 
-def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: BodyFit,
-                  max_side: int = PREVIEW_SIZE
+def _photo_colors(rgb: np.ndarray, merged: tuple[np.ndarray, np.ndarray, np.ndarray],
+                  garments: list[str], fit: BodyFit, max_side: int = PREVIEW_SIZE
                   ) -> tuple[dict[str, tuple[int, int, int, int]], tuple[int, np.ndarray, Any]]:
-    """Median photo colour of each mesh's visible pixels (meshes seen by the fitted camera),
+    """Median photo colour of each garment's visible pixels (seen by the fitted camera),
     and ``(max_side, photo, fragments)``: the scaled photo and the raster, which the
-    preview's overlay reuses."""
+    preview's overlay reuses. ``merged``: body and ``garments`` in one mesh, ``(verts,
+    faces, owner)`` with owner 0 the body."""
     from PIL import Image
 
-    from clothwild.render.raster import merge_meshes, rasterize
+    from clothwild.render.raster import rasterize
 
     h, w = rgb.shape[:2]
     k = min(1.0, max_side / max(h, w))
@@ -636,8 +650,7 @@ def _photo_colors(rgb: np.ndarray, body: Any, garments: dict[str, Any], fit: Bod
     small = np.asarray(Image.fromarray(rgb).resize((pw, ph), Image.BILINEAR))
     cam = fit_raster_camera(fit, pw, ph, k)
     names = ["body", *garments]
-    verts, faces, owner = merge_meshes(
-        [(m.vertices, m.faces) for m in (body, *garments.values())])
+    verts, faces, owner = merged
     frags = rasterize(verts, faces, cam)
     out: dict[str, tuple[int, int, int, int]] = {}
     visible = frags.face >= 0
