@@ -33,6 +33,8 @@ def test_nearest_matches_naive_on_anny(anny_body: AnnyBody) -> None:
     fast = nearest_body_vertices(pts, can)
     assert fast.dtype == np.int64 and fast.shape == (600,)
     np.testing.assert_array_equal(fast, nearest_body_vertices_naive(pts, can))
+    # scipy's tree, which a caller with a fixed thread count gets, agrees
+    np.testing.assert_array_equal(nearest_body_vertices(pts, can, workers=1), fast)
     assert can.surface_mask[fast].all()  # only surface vertices are ever picked
     assert len(np.unique(fast)) > 200
     assert nearest_body_vertices(np.zeros((0, 3)), can).shape == (0,)
@@ -41,8 +43,9 @@ def test_nearest_matches_naive_on_anny(anny_body: AnnyBody) -> None:
 def test_nearest_matches_naive_on_smpl(smpl_body: SMPLBody) -> None:
     can = smpl_body.canonical(_smpl_shape(), "astar")
     pts = _points_around(can.verts.numpy(), 2500, 1)  # more than one chunk of 1000
-    np.testing.assert_array_equal(nearest_body_vertices(pts, can),
-                                  nearest_body_vertices_naive(pts, can))
+    naive = nearest_body_vertices_naive(pts, can)
+    np.testing.assert_array_equal(nearest_body_vertices(pts, can), naive)
+    np.testing.assert_array_equal(nearest_body_vertices(pts, can, workers=2), naive)
     # and the naive search really is nearest
     d = np.linalg.norm(pts[:, None] - can.verts.double().numpy()[None], axis=-1)
     np.testing.assert_array_equal(nearest_body_vertices_naive(pts, can), d.argmin(1))
