@@ -40,6 +40,25 @@ def test_nearest_matches_naive_on_anny(anny_body: AnnyBody) -> None:
     assert nearest_body_vertices(np.zeros((0, 3)), can).shape == (0,)
 
 
+def _nearest_in_child(args: tuple) -> np.ndarray:
+    pts, can = args
+    return nearest_body_vertices(pts, can)
+
+
+def test_nearest_in_a_process_forked_after_a_query(anny_body: AnnyBody) -> None:
+    """libgomp's pool does not survive fork: a child of a process that has run pykdtree
+    would hang in it; there the search takes scipy's tree, with the same answer."""
+    import multiprocessing as mp
+
+    can = anny_body.canonical(BodyShape("neutral"), "tpose")
+    pts = _points_around(can.verts.numpy(), 3000, 3)
+    parent = nearest_body_vertices(pts, can)  # starts this process's OpenMP pool
+    with mp.get_context("fork").Pool(1) as pool:
+        res = pool.map_async(_nearest_in_child, [(pts, can)])
+        child = res.get(timeout=60)[0]
+    np.testing.assert_array_equal(child, parent)
+
+
 def test_nearest_matches_naive_on_smpl(smpl_body: SMPLBody) -> None:
     can = smpl_body.canonical(_smpl_shape(), "astar")
     pts = _points_around(can.verts.numpy(), 2500, 1)  # more than one chunk of 1000

@@ -1,13 +1,15 @@
 """Pose deformation of garments (ClothWild Sec. 3.4, "Pose deformation").
 
 Every garment vertex takes the skinning of its nearest canonical body vertex
-(SMPLicit's rule; the release searches all 6890 vertices by brute force in chunks of
-1000, we use a KD-tree over the body's surface vertices: ``pykdtree``'s OpenMP tree, about
-1.6x faster than scipy's for these queries, or scipy's ``cKDTree`` where the caller fixes
-the number of threads, since pykdtree takes its thread count only from
-``OMP_NUM_THREADS``). With ``T_c``/``o_c`` the canonical pose's per-vertex transform and
-pose offset of that body vertex and ``T_t``/``o_t`` the target pose's, a garment point
-``x`` moves to::
+(SMPLicit's rule). The release searches all 6890 vertices by brute force in chunks of
+1000; we use a KD-tree over the body's surface vertices: ``pykdtree``'s OpenMP tree, about
+1.6x faster than scipy's for these queries. Scipy's ``cKDTree`` serves a caller that fixes
+the number of threads (pykdtree takes its count only from ``OMP_NUM_THREADS``) and a
+process forked from one that has run a pykdtree query (the OpenMP thread pool does not
+survive the fork; a query there would hang).
+
+With ``T_c``/``o_c`` the canonical pose's per-vertex transform and pose offset of that
+body vertex and ``T_t``/``o_t`` the target pose's, a garment point ``x`` moves to::
 
     x_rest = T_c^-1 x - o_c                # un-pose from the canonical pose (A* for
     x_t    = T_t (x_rest + o_t)            # pants and skirts, T for the rest)
@@ -18,6 +20,8 @@ coincides with a body vertex therefore moves exactly with it.
 """
 
 from __future__ import annotations
+
+import os
 
 import numpy as np
 import torch
@@ -30,6 +34,17 @@ from clothwild.body.model import BodyOutput, CanonicalBody
 __all__ = ["nearest_body_vertices", "nearest_body_vertices_naive", "repose_points", "pose_garment"]
 
 _TREES: dict[tuple[int, bool], tuple[CanonicalBody, KDTree | cKDTree]] = {}
+#: The process that ran the first pykdtree query (its OpenMP pool); None before that.
+_OPENMP_PID: int | None = None
+
+
+def _openmp_safe() -> bool:
+    """Whether pykdtree may run here: not in a child forked after the parent's OpenMP
+    pool was started (libgomp's pool is not fork-safe)."""
+    global _OPENMP_PID
+    if _OPENMP_PID is None:
+        _OPENMP_PID = os.getpid()
+    return _OPENMP_PID == os.getpid()
 
 
 def _tree(body: CanonicalBody, openmp: bool) -> KDTree | cKDTree:
@@ -53,8 +68,9 @@ def nearest_body_vertices(points: np.ndarray, body: CanonicalBody, workers: int 
     Args:
         points: ``(N, 3)`` canonical-space points.
         body: the canonical body the points were made around.
-        workers: ``-1`` for every core (pykdtree's OpenMP queries), or a fixed number of
-            threads (scipy's tree; the training loader's processes ask for one).
+        workers: ``-1`` for every core (pykdtree's OpenMP queries; scipy's tree, on every
+            core, in a process forked after one), or a fixed number of threads (scipy's
+            tree; the training loader's processes ask for one).
 
     Returns:
         ``(N,)`` int64 indices into the body's full vertex array.
@@ -62,7 +78,7 @@ def nearest_body_vertices(points: np.ndarray, body: CanonicalBody, workers: int 
     if len(points) == 0:
         return np.zeros(0, dtype=np.int64)
     q = np.ascontiguousarray(points, dtype=np.float64)
-    if workers == -1:
+    if workers == -1 and _openmp_safe():
         _, i = _tree(body, True).query(q, k=1)
     else:
         _, i = _tree(body, False).query(q, k=1, workers=workers)
