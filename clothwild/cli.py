@@ -117,7 +117,9 @@ def _build_parser() -> argparse.ArgumentParser:
                         "decoders of the official widths")
     b.add_argument("--model", default=None,
                    help="cloth-model: a model folder (default: the shipped one)")
-    b.add_argument("--heldout", type=int, default=6, help="cloth-model: garments per type")
+    b.add_argument("--heldout", type=int, default=24, help="cloth-model: garments per type")
+    b.add_argument("--garments", default=None,
+                   help="cloth-model: comma-separated types (default: every trained one)")
     b.add_argument("--compare-widths", action="store_true",
                    help="cloth-model: instead, measure narrow vs official decoder widths")
     b.add_argument("--write-card", action="store_true",
@@ -697,7 +699,9 @@ def _run_bench(args: argparse.Namespace) -> int:
         if args.compare_widths:
             run_width_comparison()
         else:
-            result = run_cloth_model_bench(args.model, n_heldout=args.heldout)
+            garments = None if args.garments is None else _garment_list(args.garments)
+            result = run_cloth_model_bench(args.model, n_heldout=args.heldout,
+                                           garments=garments)
             if args.write_card:
                 from clothwild.cloth.model_card import write_model_card
 

@@ -13,6 +13,10 @@ garment parameters (and from ``z = 0``), then is refined once on samples of the 
 field around the surface the code decodes to (:func:`fit_garment_code`): fixed samples
 rarely fall on a surface a code wrongly adds, such as a hem too low.
 
+Each type's figure is the median over ``n_heldout`` garments (24 by default; 6 before
+stop 14, too few for a median to be told from a 10 mm target), with its quartiles and a
+bootstrap standard error (:func:`median_summary`).
+
 It then checks the semantic controls: codes for requested lengths (sleeve length for
 upper cloth and coat, length for pants and skirts, height for shoes), decoded on a
 held-out body, and the length they realise (:func:`clothwild.cloth.garments.garment_extent`),
@@ -55,6 +59,40 @@ def chamfer_mm(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray
     d_ab = MeshDistance(b[0], b[1])(pa).mean()
     d_ba = MeshDistance(a[0], a[1])(pb).mean()
     return float(500.0 * (d_ab + d_ba))
+
+
+def median_summary(values: list[float], resamples: int = 2000,
+                   seed: int = 0) -> dict[str, float | int]:
+    """Median of per-garment figures with its spread.
+
+    Args:
+        values: One figure per garment (``inf`` for a garment that decoded to nothing:
+            it counts as the worst).
+        resamples: Bootstrap draws for the standard error.
+        seed: Seed of the draws (the result is deterministic).
+
+    Returns:
+        ``median``, ``q25``, ``q75``, ``se`` (the standard deviation of the medians of
+        resampled sets; ``nan`` for fewer than two values or when a resample's median is
+        infinite) and ``n``.
+    """
+    v = np.asarray(values, dtype=np.float64)
+    if v.ndim != 1 or len(v) == 0:
+        raise ValueError(f"expected a non-empty list of figures, got shape {v.shape}")
+    if np.isnan(v).any():
+        raise ValueError("figures must not be NaN")
+    with np.errstate(invalid="ignore"):
+        # interpolating towards an infinite figure gives NaN (inf * 0): that quantile is inf
+        q25, q75 = np.nan_to_num(np.percentile(v, [25, 75]), nan=np.inf)
+    med = np.median(v)
+    se = float("nan")
+    if len(v) > 1:
+        rng = np.random.default_rng(seed)
+        meds = np.median(v[rng.integers(0, len(v), (resamples, len(v)))], axis=1)
+        if np.isfinite(meds).all():
+            se = float(meds.std())
+    return {"median": float(med), "q25": float(q25), "q75": float(q75), "se": se,
+            "n": int(len(v))}
 
 
 def _left_half(mesh: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
@@ -109,7 +147,7 @@ def fit_garment_code(assets, garment: str, body, truth, points: torch.Tensor,
 
 
 def run_cloth_model_bench(
-    folder: str | None = None, n_heldout: int = 6, fit_steps: int = 200,
+    folder: str | None = None, n_heldout: int = 24, fit_steps: int = 200,
     fit_points: int = 8192, seed: int = 10_000, garments: tuple[str, ...] | None = None,
 ) -> dict:
     """Run the benchmark and return its summary (also printed)."""
@@ -126,6 +164,7 @@ def run_cloth_model_bench(
     if not todo:
         raise SystemExit(f"no trained decoders in {assets.folder}")
     median_cd: dict[str, float] = {}
+    cd_spread: dict[str, dict] = {}
     control_error: dict[str, float] = {}
     monotonic: dict[str, bool] = {}
     details: dict[str, dict] = {}
@@ -151,7 +190,8 @@ def run_cloth_model_bench(
                 mesh = _left_half(mesh)
             cds.append(chamfer_mm(mesh, (truth.verts, truth.faces)) if len(mesh[1])
                        else float("inf"))
-        median_cd[g] = float(np.median(cds))
+        cd_spread[g] = median_summary(cds)
+        median_cd[g] = cd_spread[g]["median"]
         # Semantic controls on a held-out body (not a training draw).
         gi = GARMENTS.index(g)
         shape = BodyShape("female" if gi % 2 else "male", (0.85, 0.45, 0.6, 0.55, 0.45))
@@ -169,12 +209,17 @@ def run_cloth_model_bench(
         monotonic[g] = bool(np.all(np.diff(got_a) > 0))
         details[g] = {"cd_mm": [round(c, 2) for c in cds], "control": name,
                       "asked": asked.round(2).tolist(), "got": got_a.round(3).tolist()}
-        print(f"{g:11s} median CD {median_cd[g]:6.2f} mm  (held-out: "
+        sp = cd_spread[g]
+        print(f"{g:11s} median CD {median_cd[g]:6.2f} mm +- {sp['se']:.2f} (quartiles "
+              f"{sp['q25']:.2f}-{sp['q75']:.2f}; held-out: "
               f"{', '.join(f'{c:.1f}' for c in cds)})")
         print(f"{'':11s} {name}: asked {asked.round(2).tolist()} got "
               f"{got_a.round(2).tolist()}  max error {control_error[g]:.3f} of the segment"
               f"{'' if monotonic[g] else '  NOT monotonic'}", flush=True)
-    result = {"median_cd_mm": median_cd, "control_error": control_error,
+    result = {"median_cd_mm": median_cd,
+              "cd_spread_mm": {g: {k: (round(v, 3) if isinstance(v, float) else v)
+                                   for k, v in sp.items()} for g, sp in cd_spread.items()},
+              "control_error": control_error,
               "control_monotonic": monotonic, "heldout_per_type": n_heldout,
               "fit_steps": fit_steps, "model": str(Path(assets.folder)),
               "seconds": round(time.perf_counter() - t_start, 1)}

@@ -27,6 +27,9 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         c = assets.train_config(g)
         cfg0 = cfg0 or c
         cd = "" if not bench else f"{bench['median_cd_mm'].get(g, float('nan')):.2f}"
+        spread = (bench or {}).get("cd_spread_mm", {}).get(g)
+        if spread:
+            cd += f" ± {spread['se']:.2f} ({spread['n']})"
         ce = "" if not bench else f"{bench['control_error'].get(g, float('nan')):.3f}"
         rows.append(f"| {g} | {m['parameters']:,} | {c['steps']} | {m['train_seconds']:.0f} | "
                     f"{m['train_l1_mm']:.2f} | {m['lipschitz']:.2f} | {cd} | {ce} |")
@@ -81,7 +84,7 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         "## Figures",
         "",
         "| type | parameters | steps | train s | train L1 mm | Lipschitz | held-out median "
-        "CD mm | control error |",
+        "CD mm ± SE (garments) | control error |",
         "|---|---:|---:|---:|---:|---:|---:|---:|",
         *rows,
         "",
@@ -89,7 +92,8 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         "never drew; a code fitted to each garment's samples, decoded at the garment's grid "
         "resolution; Chamfer distance = mean of both directed surface distances; the learnt "
         "shell lies 6 mm from the true surface, so about 4-6 mm is the representation's own "
-        "floor). Control error: largest |requested - obtained| length of five requests, as a "
+        "floor; SE: bootstrap standard error of the median). Control error: largest "
+        "|requested - obtained| length of five requests, as a "
         "fraction of the body segment (sleeves: shoulder-wrist; pants and skirts: hip-ankle; "
         "shoes: height / 0.14 m).",
     ]
@@ -115,14 +119,38 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         "* Garments are procedural (body offsets and hanging tubes), without wrinkles, "
         "pockets or collars; the model knows only what the library can make.",
         "* Trained on the Anny body only; with SMPL use the SMPLicit files.",
-        "* Coat: a sleeve-length request of 0.1 decodes to an empty mesh (the control is "
-        "not monotonic at the short end), the open front is not reproduced by fitted "
-        "codes, and the held-out median Chamfer distance is just above the 10 mm target.",
+        *_bench_limitations(bench),
         "* The learnt field is a 12 mm thick shell (shoes 5 mm), meshed as a double surface "
         "like SMPLicit's.",
         "",
     ]
     return "\n".join(lines)
+
+
+def _bench_limitations(bench: dict | None) -> list[str]:
+    """Limitation lines that the held-out figures show (targets: CD <= 10 mm, shoes 5;
+    length controls monotonic and within 0.1 of the segment)."""
+    out = ["* Coat: the open front is not reproduced by fitted codes."]
+    if not bench:
+        return out
+    for g, cd in bench.get("median_cd_mm", {}).items():
+        target = 5.0 if g == "shoes" else 10.0
+        if cd > target:
+            out.append(f"* {g}: the held-out median Chamfer distance, {cd:.2f} mm, is above "
+                       f"the {target:.0f} mm target.")
+    for g, ok in bench.get("control_monotonic", {}).items():
+        d = bench.get("details", {}).get(g, {})
+        empty = [a for a, v in zip(d.get("asked", []), d.get("got", []), strict=False)
+                 if v != v]  # NaN: decoded to nothing
+        if not ok:
+            why = (f"requests of {', '.join(f'{a:g}' for a in empty)} decode to an empty mesh"
+                   if empty else "a longer request can decode shorter")
+            out.append(f"* {g}: the {d.get('control', 'length')} control is not monotonic "
+                       f"({why}).")
+        elif bench.get("control_error", {}).get(g, 0.0) > 0.1 and g != "shoes":
+            out.append(f"* {g}: the {d.get('control', 'length')} control misses a request "
+                       f"by {bench['control_error'][g]:.3f} of the segment (target 0.1).")
+    return out
 
 
 def write_model_card(folder: str | Path | None = None, bench: dict | None = None,
