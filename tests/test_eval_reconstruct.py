@@ -45,6 +45,12 @@ def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synt
         r = result["methods"][m]
         assert r["people"] >= 1 and 0 < r["cd_mm"] < 500 and r["s_per_image"] > 0, m
         assert r["surface_cd_mm"] <= r["cd_mm"] + 1e-9  # surface distances are no longer
+        # every person's DensePose points scored with the method's garment codes
+        assert r["bcc_people"] == done and 0 <= r["bcc"] <= 1, m
+    # no garments: every non-cloth point right, every clothed one wrong
+    acc = result["methods"]["body_only"]["bcc_per_category"]
+    assert acc["upper"] == 0 and acc["non_cloth"] == 1
+    assert acc["lower"] in (0, None)
     body = result["bodynet"]
     assert body["people"] == done
     # a fitted body lands on its person: a few pixels in 256x192, a few centimetres in 3D

@@ -38,7 +38,8 @@ from clothwild.recon.pipeline import ReconConfig, decode_garment
 from clothwild.train.labels import VertexLabels, existence_targets, existence_valid
 from clothwild.train.loop import sample_body_shape
 
-__all__ = ["ClothNetScores", "evaluate_clothnet", "ground_truth_bcc", "with_mean_garments"]
+__all__ = ["ClothNetScores", "decoded_bcc_counts", "evaluate_clothnet", "ground_truth_bcc",
+           "with_mean_garments"]
 
 logger = logging.getLogger(__name__)
 
@@ -85,6 +86,40 @@ class ClothNetScores:
 
 def _ratio(num: float, den: float) -> float | None:
     return float(num / den) if den else None
+
+
+def decoded_bcc_counts(
+    body: BodyModel, shape: Any, codes: dict[str, tuple[torch.Tensor, torch.Tensor]],
+    assets: ClothAssets, dp_vertex: np.ndarray, cloth_label: np.ndarray,
+    recon: ReconConfig,
+) -> BCCCounts:
+    """BCC counts of one person's garment codes: each garment (shoes aside) decoded to its
+    canonical mesh around ``shape``'s canonical body (:func:`decode_garment`) and the
+    person's DensePose points scored (:func:`clothwild.eval.bcc.bcc_counts`).
+
+    Args:
+        body: The body model the DensePose vertex indices refer to.
+        shape: The body shape the garments are decoded around.
+        codes: Garment -> ``(z_cut, z_style)``, the garments present.
+        assets: The cloth model.
+        dp_vertex: ``(N,)`` body vertex of each DensePose point.
+        cloth_label: ``(N,)`` its cloth label.
+        recon: Decoding settings.
+
+    Returns:
+        :class:`BCCCounts`.
+    """
+    canon = {}
+    meshes = {}
+    for g, (z_cut, z_style) in codes.items():
+        if g not in _BCC_GARMENTS:
+            continue
+        kind = garment_config(g).canonical_pose
+        if kind not in canon:
+            canon[kind] = body.canonical(shape, kind)
+        (verts, _), _, _ = decode_garment(assets, g, canon[kind], z_cut, z_style, recon)
+        meshes[g] = (canon[kind].verts.detach().double().numpy(), verts)
+    return bcc_counts(dp_vertex, cloth_label, meshes)
 
 
 def evaluate_clothnet(
@@ -139,22 +174,14 @@ def evaluate_clothnet(
         gender_total += int(known.sum())
         for b, s in enumerate(samples):
             shape = sample_body_shape(s.meta, s.gender, body)
-            canon = {}
-            meshes = {}
-            for g in _BCC_GARMENTS:
-                if not bool(pred[b, GARMENTS.index(g)]):
-                    continue
-                z = torch.cat([out.z_cut[g][b], out.z_style[g][b]])
+            present = {g: (out.z_cut[g][b], out.z_style[g][b]) for g in _BCC_GARMENTS
+                       if bool(pred[b, GARMENTS.index(g)])}
+            for z_cut, z_style in present.values():
+                z = torch.cat([z_cut, z_style])
                 code_sq += float(z.double().square().sum())
                 code_n += z.numel()
-                kind = garment_config(g).canonical_pose
-                if kind not in canon:
-                    canon[kind] = body.canonical(shape, kind)
-                (verts, _), _, _ = decode_garment(assets, g, canon[kind],
-                                                  out.z_cut[g][b], out.z_style[g][b],
-                                                  recon)
-                meshes[g] = (canon[kind].verts.detach().double().numpy(), verts)
-            people.append(bcc_counts(s.dp_vertex, s.cloth_label, meshes))
+            people.append(decoded_bcc_counts(body, shape, present, assets, s.dp_vertex,
+                                             s.cloth_label, recon))
             counts += people[-1]
         if bar is not None:
             bar.update(len(samples))

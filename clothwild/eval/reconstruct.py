@@ -14,6 +14,11 @@ with both cameras, for three methods that share the same body fit:
   silhouette loss, 200 iterations (:mod:`clothwild.eval.fits`), for the garments the
   parsing shows (the paper's "SMPLicit fits").
 
+Each method's garment codes are also scored with BCC (:mod:`clothwild.eval.bcc`, the
+paper's Table 2 compares it between ClothWild and the fits): decoded to canonical meshes
+around the fitted body's canonical pose and checked against the person's DensePose
+points (:func:`clothwild.eval.clothnet.decoded_bcc_counts`); ``body_only`` covers nothing.
+
 It also scores the shared body fit (BodyNet) on the true COCO-17 keypoints: the 2D error
 in pixels and the PA-MPJPE in mm (:mod:`clothwild.eval.keypoints`).
 """
@@ -71,15 +76,19 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     """Aligned CD of the methods on a synthetic split (see the module docstring).
 
     Returns:
-        ``{"methods": {name: {"cd_mm", "surface_cd_mm", "people", "s_per_image"}},
+        ``{"methods": {name: {"cd_mm", "surface_cd_mm", "people", "s_per_image", "bcc",
+        "bcc_stderr", "bcc_per_category"}},
         "failures": int, "people": int, "bodynet": {"keypoint_px", "pa_mpjpe_mm",
         "people"}}`` (medians over people; a person whose meshes share fewer than 32
         pixels counts as a failure of that method; ``bodynet``: the fit's COCO-17
         keypoint errors, :mod:`clothwild.eval.keypoints`).
     """
     from clothwild.cloth.config import garment_config
+    from clothwild.data import load_dataset
+    from clothwild.eval.bcc import BCCCounts, bcc_stderr
+    from clothwild.eval.clothnet import decoded_bcc_counts
     from clothwild.photo import Pipeline, fit_raster_camera
-    from clothwild.recon.pipeline import reconstruct
+    from clothwild.recon.pipeline import ReconConfig, reconstruct
 
     root = Path(root)
     pipe = pipeline or Pipeline()
@@ -96,6 +105,11 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     charts = build_body_charts(pipe.body_model) if pipe.body_model.name == "anny" else None
     kp_px: list[float] = []
     kp_mm: list[float] = []
+    people_dp = load_dataset("synthetic", root, split, augment=False)
+    dp_index = {(int(r.meta["image_id"]), r.meta["ann_id"]): i
+                for i, r in enumerate(people_dp.records)}
+    bcc_recon = ReconConfig(resolution=pipe.config.recon.resolution, smooth=True)
+    bcc_people: dict[str, list[BCCCounts]] = {m: [] for m in METHODS}
     rows: dict[str, list[tuple[float, float]]] = {m: [] for m in METHODS}
     seconds: dict[str, list[float]] = {m: [] for m in METHODS}
     failures = 0
@@ -144,6 +158,9 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                  "body_only": body}
         base = t_full - r.timings.get("decoding", 0)
         cost = {"clothwild": t_full, "mean_garments": base + t_mean, "body_only": base}
+        method_codes = {"clothwild": {g: (torch.tensor(v["z_cut"]), torch.tensor(v["z_style"]))
+                                      for g, v in r.params["garments"].items()},
+                        "mean_garments": zero, "body_only": {}}
         if "smplicit_fits" in methods:
             from clothwild.data.parsing import read_parsing
             from clothwild.eval.fits import FitsConfig, fit_garment_codes, garments_in_parsing
@@ -160,6 +177,15 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             preds["smplicit_fits"] = merge_meshes(
                 [body, *[g.posed for g in fitted.garments.values()]])[:2]
             cost["smplicit_fits"] = base + t_fit + time.perf_counter() - t2
+            method_codes["smplicit_fits"] = codes
+        dp_i = dp_index.get((index + 1, person["ann_id"]))
+        if dp_i is not None:
+            sample = people_dp[dp_i]
+            for m, c in method_codes.items():
+                if m in methods:
+                    bcc_people[m].append(decoded_bcc_counts(
+                        pipe.body_model, r.fit.shape, c, pipe.cloth_assets,
+                        sample.dp_vertex, sample.cloth_label, bcc_recon))
         for m, pred in preds.items():
             if m not in methods:
                 continue
@@ -179,6 +205,12 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                       "surface_cd_mm": float(np.median(v[:, 1])) if len(v) else None,
                       "people": len(v),
                       "s_per_image": float(np.median(seconds[m])) if seconds[m] else None}
+        pooled = BCCCounts()
+        for c in bcc_people[m]:
+            pooled += c
+        summary[m].update({"bcc": pooled.bcc(), "bcc_stderr": bcc_stderr(bcc_people[m]),
+                           "bcc_per_category": pooled.accuracy(),
+                           "bcc_people": len(bcc_people[m])})
     bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,
                "pa_mpjpe_mm": float(np.median(kp_mm)) if kp_mm else None,
                "people": len(kp_mm)}

@@ -134,6 +134,32 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
     return out
 
 
+def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
+    """The paper's claims against the SMPLicit fits (Table 2; the evaluation issue's
+    targets), each read off the reconstruction figures: lower CD, higher BCC (beyond
+    twice the combined standard error, else "within the noise"), >= 50x faster."""
+    a, b = methods.get("clothwild"), methods.get("smplicit_fits")
+    if not a or not b:
+        return []
+    out = []
+    if a.get("cd_mm") is not None and b.get("cd_mm") is not None:
+        ok = a["cd_mm"] < b["cd_mm"]
+        out.append(f"- lower CD than the fits: **{'holds' if ok else 'does not hold'}** "
+                   f"({a['cd_mm']:.1f} vs {b['cd_mm']:.1f} mm)")
+    if a.get("bcc") is not None and b.get("bcc") is not None:
+        d = a["bcc"] - b["bcc"]
+        se = _combined_se(a.get("bcc_stderr"), b.get("bcc_stderr"))
+        noise = se is not None and abs(d) <= 2 * se
+        verdict = "within the noise" if noise else ("holds" if d > 0 else "does not hold")
+        out.append(f"- higher BCC than the fits: **{verdict}** ({a['bcc']:.3f} vs "
+                   f"{b['bcc']:.3f}, difference {d:+.3f}{_pm(se)})")
+    if a.get("s_per_image") and b.get("s_per_image"):
+        r = b["s_per_image"] / a["s_per_image"]
+        out.append(f"- at least 50x faster per image: **{'holds' if r >= 50 else 'does not hold'}"
+                   f"** ({r:.1f}x)")
+    return out
+
+
 def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, int] = (520, 260)
               ) -> np.ndarray:
     """A horizontal bar chart (uint8 RGB) of ``name -> value``."""
@@ -194,10 +220,14 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     methods = recon["methods"]
+    # every method's BCC on the same photos (its own codes, the shared body fit); the
+    # ClothNet evaluation (more people, the true bodies) under its own key
     results = {m: {"cd_mm": r.get("cd_mm"), "surface_cd_mm": r.get("surface_cd_mm"),
-                   "s_per_image": r.get("s_per_image"), "people": r.get("people")}
+                   "s_per_image": r.get("s_per_image"), "people": r.get("people"),
+                   "bcc": r.get("bcc"), "bcc_stderr": r.get("bcc_stderr")}
                for m, r in methods.items()}
-    results.setdefault("clothwild", {})["bcc"] = clothnet_scores.get("bcc")
+    results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in (
+        "bcc", "bcc_stderr", "existence_acc", "gender_acc", "people")}
     for name, v in (ablations or {}).items():
         results[f"ablation_{name}"] = {"bcc": v.get("bcc"), "bcc_stderr": v.get("bcc_stderr"),
                                        "code_rms": v.get("code_rms"),
@@ -223,14 +253,21 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "the paper (rasterised face-centroid pairs, similarity alignment, mean of both",
         "directed nearest-vertex distances), and the same with point-to-surface distances.",
         "",
-        "| method | CD (mm) | surface CD (mm) | s / image (this CPU) | paper CD on 3DPW (mm) "
-        "| paper s / image (GPU) |",
-        "|---|---:|---:|---:|---:|---:|",
+        "BCC: each method's garment codes decoded around the fitted body's canonical pose",
+        "and scored on the same people's DensePose points (+- bootstrap standard error).",
+        "",
+        "| method | CD (mm) | surface CD (mm) | BCC | s / image (this CPU) "
+        "| paper CD on 3DPW (mm) | paper BCC (MSCOCO) | paper s / image (GPU) |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for m, r in methods.items():
         lines.append(f"| {m} | {_f(r.get('cd_mm'), 1)} | {_f(r.get('surface_cd_mm'), 1)} | "
+                     f"{_f(r.get('bcc'))}{_pm(r.get('bcc_stderr'))} | "
                      f"{_f(r.get('s_per_image'), 2)} | {_f(p['cd_mm'].get(m), 2)} | "
-                     f"{_f(p['s_per_image'].get(m), 2)} |")
+                     f"{_f(p['bcc'].get(m))} | {_f(p['s_per_image'].get(m), 2)} |")
+    claims = fits_claims(methods)
+    if claims:
+        lines += ["", "ClothWild against the SMPLicit fits (the paper's claim):", "", *claims]
     body = recon.get("bodynet") or {}
     if body.get("people"):
         lines += [
