@@ -138,8 +138,9 @@ def _build_parser() -> argparse.ArgumentParser:
     b.add_argument("--threads", type=int, default=None, help="train-step: CPU threads")
 
     t = sub.add_parser("train", help="train a model (cloth-model: the garment decoders; "
-                       "clothnet: the image regressor, also under torchrun)")
-    t.add_argument("what", choices=["cloth-model", "clothnet"])
+                       "clothnet: the image regressor, also under torchrun; gender-head: "
+                       "refit a trained ClothNet's gender head on frozen features)")
+    t.add_argument("what", choices=["cloth-model", "clothnet", "gender-head"])
     t.add_argument("-o", "--out", required=True,
                    help="model / run folder (resumes what is there)")
     t.add_argument("--garments", default=",".join(_GARMENTS), help="comma-separated")
@@ -158,7 +159,12 @@ def _build_parser() -> argparse.ArgumentParser:
     t.add_argument("--device", choices=["auto", "cpu", "cuda"], default=None)
     t.add_argument("--workers", type=int, default=None, help="clothnet: data-loader workers")
     t.add_argument("--threads", type=int, default=None, help="clothnet: CPU threads")
-    t.add_argument("--init", default=None, help="clothnet: weights to start from")
+    t.add_argument("--init", default=None,
+                   help="clothnet: weights to start from; gender-head: the trained weights")
+    t.add_argument("--val", default=None, metavar="[NAME:]DIR[:SPLIT]",
+                   help="gender-head: held-out people for the accuracy before and after")
+    t.add_argument("--limit", type=int, default=None,
+                   help="gender-head: use the first N people of --data")
     t.add_argument("--body-model", choices=["anny", "smpl"], default=None)
     t.add_argument("--cloth-model-name", dest="cloth_model",
                    choices=["auto", "clothwild", "smplicit"], default=None,
@@ -262,6 +268,46 @@ def _run_train_clothnet(args: argparse.Namespace) -> int:
     print(f"trained {result.steps} steps ({result.steps - result.resumed_from} now, "
           f"{result.images_per_s:.2f} images/s); last loss: {terms or 'n/a'}")
     print(f"weights in {Path(args.out) / 'clothnet.pt'}")
+    return 0
+
+
+def _run_train_gender_head(args: argparse.Namespace) -> int:
+    import torch
+
+    from clothwild.data import load_dataset
+    from clothwild.io.atomic import atomic_write_text
+    from clothwild.train.heads import GenderHeadConfig, refit_gender_head
+    from clothwild.train.loop import load_clothnet_weights, save_clothnet_weights
+
+    if not args.init:
+        raise ValueError("train gender-head needs --init (the trained ClothNet weights)")
+    if not args.data or len(args.data) != 1:
+        raise ValueError("train gender-head needs one --data NAME:DIR[:SPLIT] (the people "
+                         "to fit on)")
+    source = _data_source(args.data[0])
+    net = load_clothnet_weights(args.init)
+    train = load_dataset(source.name, source.root, source.split or "train", augment=False,
+                         **source.options)
+    val = None
+    if args.val:
+        name, root, split = _eval_source(args.val)
+        val = load_dataset(name, root, split, augment=False)
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    config = GenderHeadConfig(limit=args.limit,
+                              workers=1 if args.workers is None else args.workers)
+    summary = refit_gender_head(net, train, config, val=val, progress=True)
+    out = Path(args.out)
+    save_clothnet_weights(out / "clothnet.pt", net)
+    doc = {"init": str(args.init), "data": args.data[0], "val": args.val,
+           "config": {"l2": config.l2, "max_iter": config.max_iter, "limit": config.limit},
+           **summary}
+    atomic_write_text(out / "gender_head.json", json.dumps(doc, indent=2) + "\n")
+    print(f"gender head refit on {summary['people']} people: train accuracy "
+          f"{summary['train_acc_before']:.3f} -> {summary['train_acc_after']:.3f}"
+          + ("" if val is None else f"; held-out {summary['val_acc_before']:.3f} -> "
+             f"{summary['val_acc_after']:.3f} ({summary['val_people']} people)"))
+    print(f"weights in {out / 'clothnet.pt'}")
     return 0
 
 
@@ -593,6 +639,8 @@ def _run_train(args: argparse.Namespace) -> int:
 
     if args.what == "clothnet":
         return _run_train_clothnet(args)
+    if args.what == "gender-head":
+        return _run_train_gender_head(args)
 
     from clothwild.api import load_body_model
     from clothwild.cloth.decoder import DecoderWidths
