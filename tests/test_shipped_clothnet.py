@@ -55,3 +55,27 @@ def test_the_shipped_weights_load():
     assert net.config.backbone == "efficientnet_lite0"
     size = (SHIPPED_CLOTHNET_DIR / "clothnet.pt").stat().st_size
     assert size < 25e6
+
+
+def test_ship_other_weights_with_their_reproduce_text(shipped, tmp_path):
+    import torch
+
+    from clothwild.train.loop import load_clothnet_weights, save_clothnet_weights
+
+    run = shipped.parent / "run"
+    net = load_clothnet_weights(run / "clothnet.pt")
+    with torch.no_grad():
+        net.cloth_net.gender_cls_layer[0].bias.add_(1.0)  # a refit head, say
+    other = save_clothnet_weights(tmp_path / "refit.pt", net)
+    out = ship_clothnet(run, shipped.parent / "eval.txt", tmp_path / "model",
+                        reproduce="`three commands`", weights=other)
+    assert (out / "clothnet.pt").read_bytes() == other.read_bytes()
+    card = (out / "MODEL_CARD.md").read_text()
+    assert "* Reproduce: `three commands`" in card and "configs/clothnet_synthetic" not in card
+    back = load_default_clothnet(out)  # its checksum is the new file's
+    torch.testing.assert_close(back.cloth_net.gender_cls_layer[0].bias,
+                               net.cloth_net.gender_cls_layer[0].bias)
+    with pytest.raises(FileNotFoundError, match="none.pt"):
+        ship_clothnet(run, shipped.parent / "eval.txt", tmp_path / "m2",
+                      weights=tmp_path / "none.pt")
+    assert not (tmp_path / "m2").exists()

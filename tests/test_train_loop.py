@@ -238,7 +238,7 @@ def test_weights_file_checks(tmp_path):
 
 
 @pytest.mark.parametrize("name", ["clothnet_synthetic.toml", "clothnet_synthetic_stage2.toml",
-                                  "clothnet_release.toml"])
+                                  "clothnet_synthetic_stage3.toml", "clothnet_release.toml"])
 def test_shipped_config_files_parse(name):
     cfg = load_train_config(Path(__file__).parent.parent / "configs" / name)
     assert cfg.data and cfg.batch_size == 8

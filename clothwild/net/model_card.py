@@ -25,8 +25,10 @@ def _fmt(v: Any, digits: int = 3) -> str:
 
 
 def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
-                        scores: dict[str, Any], notes: str = "") -> str:
-    """The card's Markdown text."""
+                        scores: dict[str, Any], notes: str = "",
+                        reproduce: str | None = None) -> str:
+    """The card's Markdown text (``reproduce``: the *Reproduce* item, Markdown, for a
+    network trained in more than the one run the default text describes)."""
     steps = int(log_rows[-1]["step"]) if log_rows else 0
     rate = [float(r["images_per_s"]) for r in log_rows[-50:] if r.get("images_per_s")]
     data = ", ".join(f"{d['name']} `{d['split']}`" for d in config.get("data", []))
@@ -63,10 +65,14 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
         f"{last.get('total')}, DensePose {first.get('dp')} -> {last.get('dp')}, existence "
         f"{first.get('existence')} -> {last.get('existence')}, gender {first.get('gender')} "
         f"-> {last.get('gender')} (`train_log.csv`).",
-        "* Reproduce: `clothwild synth --n 20000 -o data/synth --seed 0 --split train`, then",
-        "  `clothwild train clothnet --config configs/clothnet_synthetic.toml -o runs/clothnet`",
-        "  and `python -m clothwild.net.model_card runs/clothnet eval.json` (copies the weights",
-        "  here with this card and the checksums).",
+        *(["* Reproduce: " + reproduce] if reproduce else [
+            "* Reproduce: `clothwild synth --n 20000 -o data/synth --seed 0 --split train`, "
+            "then",
+            "  `clothwild train clothnet --config configs/clothnet_synthetic.toml -o "
+            "runs/clothnet`",
+            "  and `python -m clothwild.net.model_card runs/clothnet eval.json` (copies the "
+            "weights",
+            "  here with this card and the checksums)."]),
         "",
         "## Evaluation (held-out synthetic test split: bodies and garments never trained on)",
         "",
@@ -92,8 +98,13 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
 
 
 def ship_clothnet(run: str | Path, eval_json: str | Path,
-                  folder: str | Path | None = None, notes: str = "") -> Path:
+                  folder: str | Path | None = None, notes: str = "",
+                  reproduce: str | None = None, weights: str | Path | None = None) -> Path:
     """Copy a run's weights and write the card and checksums (see the module docstring).
+
+    ``weights`` ships another ``clothnet.pt`` than the run's own (the run's refit gender
+    head, :mod:`clothwild.train.heads`); ``reproduce`` replaces the card's default
+    *Reproduce* text.
 
     Returns:
         The model folder.
@@ -105,12 +116,15 @@ def ship_clothnet(run: str | Path, eval_json: str | Path,
 
     run = Path(run)
     out = Path(folder or SHIPPED_CLOTHNET_DIR)
-    out.mkdir(parents=True, exist_ok=True)
     for name in ("clothnet.pt", "config.json", "log.csv"):
         if not (run / name).is_file():
             raise FileNotFoundError(f"{run / name}: missing; is {run} a finished run?")
+    source = Path(weights) if weights is not None else run / "clothnet.pt"
+    if not source.is_file():
+        raise FileNotFoundError(f"{source}: missing")
+    out.mkdir(parents=True, exist_ok=True)
     tmp = out / ".clothnet.pt.tmp"
-    shutil.copyfile(run / "clothnet.pt", tmp)
+    shutil.copyfile(source, tmp)
     tmp.replace(out / "clothnet.pt")
     config = json.loads((run / "config.json").read_text())
     atomic_write_text(out / "config.json", json.dumps(config, indent=2) + "\n")
@@ -118,7 +132,8 @@ def ship_clothnet(run: str | Path, eval_json: str | Path,
     atomic_write_text(out / "train_log.csv", (run / "log.csv").read_text())
     doc = json.loads(Path(eval_json).read_text().strip().splitlines()[-1])
     atomic_write_text(out / "eval.json", json.dumps(doc, indent=2) + "\n")
-    atomic_write_text(out / "MODEL_CARD.md", clothnet_model_card(config, rows, doc, notes))
+    atomic_write_text(out / "MODEL_CARD.md",
+                      clothnet_model_card(config, rows, doc, notes, reproduce))
     atomic_write_text(out / "checksums.json", json.dumps(
         {"clothnet.pt": sha256_file(out / "clothnet.pt")}, indent=2) + "\n")
     return out
