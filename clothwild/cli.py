@@ -326,7 +326,7 @@ def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
                      ) -> tuple[Any, dict[str, Any]]:
     """``evaluate_clothnet`` on the first ``limit`` people of a data set, and its JSON
     fields with, on synthetic Anny data (and ``ceiling``), the BCC of the true garments
-    (the metric's ceiling there)."""
+    (for reference)."""
     from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
 
     scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
@@ -491,7 +491,7 @@ def _run_eval(args: argparse.Namespace) -> int:
     print(f"  BCC                {fmt(scores.bcc)}  ("
           + ", ".join(f"{k} {fmt(v)}" for k, v in scores.bcc_per_category.items()) + ")")
     if "bcc_ground_truth_garments" in doc:
-        print(f"  BCC of the true garments (the metric's ceiling here) "
+        print(f"  BCC of the true garments (for reference) "
               f"{fmt(doc['bcc_ground_truth_garments'])}")
     print(json.dumps(doc))
     return 0

@@ -97,7 +97,7 @@ def test_bcc_stderr_bootstraps_over_people():
     assert se == pytest.approx(0.05, rel=0.15) and bcc_stderr(mixed) == se
 
 
-def test_ground_truth_bcc_is_a_ceiling(tiny_synth, anny_body):
+def test_ground_truth_bcc_scores_the_true_garments(tiny_synth, anny_body):
     from clothwild.data import load_dataset
     from clothwild.eval.clothnet import ground_truth_bcc
 

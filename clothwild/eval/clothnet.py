@@ -210,12 +210,13 @@ def with_mean_garments(net: ClothNet) -> ClothNet:
 
 
 def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None) -> BCCCounts:
-    """BCC of the *true* garments on a synthetic split: the metric's ceiling there.
+    """BCC of the *true* garments on a synthetic split, for reference.
 
     Each person's posed ground-truth garment meshes (``gt/{split}/{stem}_meshes.npz``) and
     posed true body are scored like a reconstruction (shoes aside). On clothwild's data
     it stays below 1 because loose garments (wide tops, coats, flared skirts) lie more
-    than the metric's 3 cm from the skin they cover.
+    than the metric's 3 cm from the skin they cover; a network trained with the
+    DensePose loss (which asks for that coverage) can score more.
 
     Args:
         dataset: A synthetic data set (``load_dataset("synthetic", ...)``).

@@ -304,8 +304,11 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
             f"{_f(clothnet_scores['bcc_ground_truth_garments'])} here (upper "
             f"{_f(gt.get('upper'))}, lower {_f(gt.get('lower'))}, non-cloth "
             f"{_f(gt.get('non_cloth'))}): our garments are often looser than the metric's "
-            "3 cm coverage radius (wide tops, coats, flared skirts), so this is the "
-            "ceiling of BCC on this benchmark.",
+            "3 cm coverage radius (wide tops, coats, flared skirts). A network can score "
+            "more: the DensePose loss asks for garment points within the same 3 cm of the "
+            "labelled skin, so its garments may hug the body more than the true ones do; "
+            "BCC alone does not say which garments are more faithful (the aligned CD above "
+            "does).",
             "",
         ]
     lines += [
