@@ -13,9 +13,9 @@ garment parameters (and from ``z = 0``), then is refined once on samples of the 
 field around the surface the code decodes to (:func:`fit_garment_code`): fixed samples
 rarely fall on a surface a code wrongly adds, such as a hem too low.
 
-Each type's figure is the median over ``n_heldout`` garments (24 by default; 6 before
-stop 14, too few for a median to be told from a 10 mm target), with its quartiles and a
-bootstrap standard error (:func:`median_summary`).
+Each type's figure is the median over ``n_heldout`` garments (24 by default; the 6 of
+earlier versions were too few to tell a median from a 10 mm target), with its quartiles
+and a bootstrap standard error (:func:`median_summary`).
 
 It then checks the semantic controls: codes for requested lengths (sleeve length for
 upper cloth and coat, length for pants and skirts, height for shoes), decoded on a
