@@ -38,8 +38,8 @@ from clothwild.recon.pipeline import ReconConfig, decode_garment
 from clothwild.train.labels import VertexLabels, existence_targets, existence_valid
 from clothwild.train.loop import sample_body_shape
 
-__all__ = ["ClothNetScores", "decoded_bcc_counts", "evaluate_clothnet", "ground_truth_bcc",
-           "with_mean_garments"]
+__all__ = ["ClothNetScores", "canonical_bcc_counts", "decoded_bcc_counts", "evaluate_clothnet",
+           "ground_truth_bcc", "with_mean_garments"]
 
 logger = logging.getLogger(__name__)
 
@@ -88,38 +88,61 @@ def _ratio(num: float, den: float) -> float | None:
     return float(num / den) if den else None
 
 
+def canonical_bcc_counts(
+    body: BodyModel, shape: Any, meshes: dict[str, np.ndarray], dp_vertex: np.ndarray,
+    cloth_label: np.ndarray,
+) -> BCCCounts:
+    """BCC counts of one person's canonical garment meshes (shoes aside), each around
+    ``shape``'s canonical body in its garment's canonical pose, scored on the person's
+    DensePose points (:func:`clothwild.eval.bcc.bcc_counts`).
+
+    Args:
+        body: The body model the DensePose vertex indices refer to.
+        shape: The body shape the meshes were decoded around.
+        meshes: Garment -> ``(M, 3)`` canonical mesh vertices.
+        dp_vertex: ``(N,)`` body vertex of each DensePose point.
+        cloth_label: ``(N,)`` its cloth label.
+
+    Returns:
+        :class:`BCCCounts`.
+    """
+    canon: dict[str, np.ndarray] = {}
+    scored = {}
+    for g, verts in meshes.items():
+        if g not in _BCC_GARMENTS:
+            continue
+        kind = garment_config(g).canonical_pose
+        if kind not in canon:
+            canon[kind] = body.canonical(shape, kind).verts.detach().double().numpy()
+        scored[g] = (canon[kind], verts)
+    return bcc_counts(dp_vertex, cloth_label, scored)
+
+
 def decoded_bcc_counts(
     body: BodyModel, shape: Any, codes: dict[str, tuple[torch.Tensor, torch.Tensor]],
     assets: ClothAssets, dp_vertex: np.ndarray, cloth_label: np.ndarray,
     recon: ReconConfig,
 ) -> BCCCounts:
-    """BCC counts of one person's garment codes: each garment (shoes aside) decoded to its
-    canonical mesh around ``shape``'s canonical body (:func:`decode_garment`) and the
-    person's DensePose points scored (:func:`clothwild.eval.bcc.bcc_counts`).
+    """:func:`canonical_bcc_counts` of garment codes: each garment (shoes aside) decoded
+    to its canonical mesh around ``shape``'s canonical body (:func:`decode_garment`).
 
     Args:
-        body: The body model the DensePose vertex indices refer to.
-        shape: The body shape the garments are decoded around.
         codes: Garment -> ``(z_cut, z_style)``, the garments present.
         assets: The cloth model.
-        dp_vertex: ``(N,)`` body vertex of each DensePose point.
-        cloth_label: ``(N,)`` its cloth label.
         recon: Decoding settings.
+        (the others as :func:`canonical_bcc_counts`)
 
     Returns:
         :class:`BCCCounts`.
     """
-    canon = {}
     meshes = {}
     for g, (z_cut, z_style) in codes.items():
         if g not in _BCC_GARMENTS:
             continue
-        kind = garment_config(g).canonical_pose
-        if kind not in canon:
-            canon[kind] = body.canonical(shape, kind)
-        (verts, _), _, _ = decode_garment(assets, g, canon[kind], z_cut, z_style, recon)
-        meshes[g] = (canon[kind].verts.detach().double().numpy(), verts)
-    return bcc_counts(dp_vertex, cloth_label, meshes)
+        can = body.canonical(shape, garment_config(g).canonical_pose)
+        (verts, _), _, _ = decode_garment(assets, g, can, z_cut, z_style, recon)
+        meshes[g] = verts
+    return canonical_bcc_counts(body, shape, meshes, dp_vertex, cloth_label)
 
 
 def evaluate_clothnet(

@@ -14,10 +14,10 @@ with both cameras, for three methods that share the same body fit:
   silhouette loss, 200 iterations (:mod:`clothwild.eval.fits`), for the garments the
   parsing shows (the paper's "SMPLicit fits").
 
-Each method's garment codes are also scored with BCC (:mod:`clothwild.eval.bcc`, the
-paper's Table 2 compares it between ClothWild and the fits): decoded to canonical meshes
-around the fitted body's canonical pose and checked against the person's DensePose
-points (:func:`clothwild.eval.clothnet.decoded_bcc_counts`); ``body_only`` covers nothing.
+Each method's garments are also scored with BCC (:mod:`clothwild.eval.bcc`, the paper's
+Table 2 compares it between ClothWild and the fits): their canonical meshes around the
+fitted body's canonical pose, checked against the person's DensePose points
+(:func:`clothwild.eval.clothnet.canonical_bcc_counts`); ``body_only`` covers nothing.
 
 It also scores the shared body fit (BodyNet) on the true COCO-17 keypoints: the 2D error
 in pixels and the PA-MPJPE in mm (:mod:`clothwild.eval.keypoints`).
@@ -86,9 +86,9 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     from clothwild.cloth.config import garment_config
     from clothwild.data import load_dataset
     from clothwild.eval.bcc import BCCCounts, bcc_stderr
-    from clothwild.eval.clothnet import decoded_bcc_counts
+    from clothwild.eval.clothnet import canonical_bcc_counts, decoded_bcc_counts
     from clothwild.photo import Pipeline, fit_raster_camera
-    from clothwild.recon.pipeline import ReconConfig, reconstruct
+    from clothwild.recon.pipeline import reconstruct
 
     root = Path(root)
     pipe = pipeline or Pipeline()
@@ -108,7 +108,6 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     people_dp = load_dataset("synthetic", root, split, augment=False)
     dp_index = {(int(r.meta["image_id"]), r.meta["ann_id"]): i
                 for i, r in enumerate(people_dp.records)}
-    bcc_recon = ReconConfig(resolution=pipe.config.recon.resolution, smooth=True)
     bcc_people: dict[str, list[BCCCounts]] = {m: [] for m in METHODS}
     rows: dict[str, list[tuple[float, float]]] = {m: [] for m in METHODS}
     seconds: dict[str, list[float]] = {m: [] for m in METHODS}
@@ -158,9 +157,10 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                  "body_only": body}
         base = t_full - r.timings.get("decoding", 0)
         cost = {"clothwild": t_full, "mean_garments": base + t_mean, "body_only": base}
-        method_codes = {"clothwild": {g: (torch.tensor(v["z_cut"]), torch.tensor(v["z_style"]))
-                                      for g, v in r.params["garments"].items()},
-                        "mean_garments": zero, "body_only": {}}
+        # canonical meshes to score with BCC: the baselines' from their reconstructions;
+        # the photo result keeps only posed meshes, so ClothNet's codes are decoded again
+        canonical = {"mean_garments": {g: res.canonical[0] for g, res in mean.garments.items()},
+                     "body_only": {}}
         if "smplicit_fits" in methods:
             from clothwild.data.parsing import read_parsing
             from clothwild.eval.fits import FitsConfig, fit_garment_codes, garments_in_parsing
@@ -177,15 +177,22 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             preds["smplicit_fits"] = merge_meshes(
                 [body, *[g.posed for g in fitted.garments.values()]])[:2]
             cost["smplicit_fits"] = base + t_fit + time.perf_counter() - t2
-            method_codes["smplicit_fits"] = codes
+            canonical["smplicit_fits"] = {g: res.canonical[0]
+                                          for g, res in fitted.garments.items()}
         dp_i = dp_index.get((index + 1, person["ann_id"]))
         if dp_i is not None:
             sample = people_dp[dp_i]
-            for m, c in method_codes.items():
+            if "clothwild" in methods:
+                codes_cw = {g: (torch.tensor(v["z_cut"]), torch.tensor(v["z_style"]))
+                            for g, v in r.params["garments"].items()}
+                bcc_people["clothwild"].append(decoded_bcc_counts(
+                    pipe.body_model, r.fit.shape, codes_cw, pipe.cloth_assets,
+                    sample.dp_vertex, sample.cloth_label, pipe.config.recon))
+            for m, meshes in canonical.items():
                 if m in methods:
-                    bcc_people[m].append(decoded_bcc_counts(
-                        pipe.body_model, r.fit.shape, c, pipe.cloth_assets,
-                        sample.dp_vertex, sample.cloth_label, bcc_recon))
+                    bcc_people[m].append(canonical_bcc_counts(
+                        pipe.body_model, r.fit.shape, meshes, sample.dp_vertex,
+                        sample.cloth_label))
         for m, pred in preds.items():
             if m not in methods:
                 continue

@@ -60,6 +60,11 @@ def _combined_se(a: float | None, b: float | None) -> float | None:
     return None if a is None or b is None else float(np.hypot(a, b))
 
 
+def _within_noise(difference: float, se: float | None) -> bool:
+    """Whether a difference lies within twice its standard error (``se`` unknown: no)."""
+    return se is not None and abs(difference) <= 2 * se
+
+
 def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
     """Which variants the mean-garment control cannot tell apart (BCC within two combined
     standard errors): their codes did not change what BCC sees."""
@@ -71,7 +76,7 @@ def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
         if k == "mean_garments" or v.get("bcc") is None:
             continue
         both = _combined_se(v.get("bcc_stderr"), ctrl.get("bcc_stderr")) or 0.0
-        (same if abs(v["bcc"] - ctrl["bcc"]) <= 2 * both else other).append(k)
+        (same if _within_noise(v["bcc"] - ctrl["bcc"], both) else other).append(k)
     out = ["", f"The mean-garment control scores BCC {_f(ctrl['bcc'])}."]
     if same:
         out.append(f"Within the noise of this sample it equals {', '.join(same)}: there the "
@@ -109,7 +114,7 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
         both = _combined_se(se.get(a), se.get(b))
         if both is None:
             return f"difference {d:+.3f}"
-        verdict = "resolved" if abs(d) > 2 * both else "within the noise of this sample"
+        verdict = "within the noise of this sample" if _within_noise(d, both) else "resolved"
         return f"difference {d:+.3f} +- {both:.3f}, {verdict}"
 
     out = []
@@ -149,8 +154,8 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
     if a.get("bcc") is not None and b.get("bcc") is not None:
         d = a["bcc"] - b["bcc"]
         se = _combined_se(a.get("bcc_stderr"), b.get("bcc_stderr"))
-        noise = se is not None and abs(d) <= 2 * se
-        verdict = "within the noise" if noise else ("holds" if d > 0 else "does not hold")
+        verdict = ("within the noise" if _within_noise(d, se)
+                   else "holds" if d > 0 else "does not hold")
         out.append(f"- higher BCC than the fits: **{verdict}** ({a['bcc']:.3f} vs "
                    f"{b['bcc']:.3f}, difference {d:+.3f}{_pm(se)})")
     if a.get("s_per_image") and b.get("s_per_image"):
