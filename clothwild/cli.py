@@ -118,6 +118,8 @@ def _build_parser() -> argparse.ArgumentParser:
     b.add_argument("--model", default=None,
                    help="cloth-model: a model folder (default: the shipped one)")
     b.add_argument("--heldout", type=int, default=24, help="cloth-model: garments per type")
+    b.add_argument("--fit-prior", type=float, default=None,
+                   help="cloth-model: weight of the code prior in the fits (default 1e-5)")
     b.add_argument("--garments", default=None,
                    help="cloth-model: comma-separated types (default: every trained one)")
     b.add_argument("--compare-widths", action="store_true",
@@ -173,6 +175,8 @@ def _build_parser() -> argparse.ArgumentParser:
     t.add_argument("--smplicit-dir", default=None)
     t.add_argument("--n-garments", type=int, default=None,
                    help="override the number of training garments per type")
+    t.add_argument("--no-extension", action="store_true",
+                   help="cloth-model: skip the extension stage (the coat's short sleeves)")
     t.add_argument("--widths", choices=["narrow", "official"], default="narrow")
     t.add_argument("--lambda-z", type=float, default=None,
                    help="override the Gaussian prior weight on the codes")
@@ -644,13 +648,15 @@ def _run_train(args: argparse.Namespace) -> int:
 
     from clothwild.api import load_body_model
     from clothwild.cloth.decoder import DecoderWidths
-    from clothwild.cloth.train import NARROW_WIDTHS, TrainConfig, train_cloth_model
+    from clothwild.cloth.train import NARROW_WIDTHS, default_train_config, train_cloth_model
 
     garments = _garment_list(args.garments)
     widths = NARROW_WIDTHS if args.widths == "narrow" else DecoderWidths()
     configs = {}
     for g in garments:
-        c = TrainConfig(garment=g, widths=widths, seed=args.seed or 0)
+        c = default_train_config(g, widths=widths, seed=args.seed or 0)
+        if args.no_extension:
+            c = c.first_stage()
         if args.steps is not None:
             c = replace(c, steps=args.steps)
         if args.n_garments is not None:
@@ -748,8 +754,9 @@ def _run_bench(args: argparse.Namespace) -> int:
             run_width_comparison()
         else:
             garments = None if args.garments is None else _garment_list(args.garments)
+            extra = {} if args.fit_prior is None else {"fit_prior": args.fit_prior}
             result = run_cloth_model_bench(args.model, n_heldout=args.heldout,
-                                           garments=garments)
+                                           garments=garments, **extra)
             if args.write_card:
                 from clothwild.cloth.model_card import write_model_card
 

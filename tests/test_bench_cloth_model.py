@@ -60,3 +60,45 @@ def test_model_card_reports_the_spread_and_the_missed_targets() -> None:
     assert "uppercloth: the held-out" not in card
     assert "coat: the sleeve_length control is not monotonic (requests of 0.1 decode" in card
     assert "shoes: the" not in card  # 3.9 <= 5 mm, and the shoe control has no 0.1 target
+
+
+def test_heldout_set_draws_the_extension_share(anny_body) -> None:
+    from clothwild.bench.cloth_model import heldout_set
+    from clothwild.cloth.anchors import anny_anchor_indices
+    from clothwild.cloth.train import default_train_config
+
+    anchors = anny_anchor_indices(anny_body, "coat")
+    coat = default_train_config("coat").to_dict()  # 256 + 96 garments
+    held, n_ext = heldout_set(anny_body, "coat", 8, 64, 123, anchors, coat)
+    assert n_ext == 2 and len(held) == 8
+    assert (held.params[:6, 0] >= 0.4).all() and (held.params[6:, 0] <= 0.4).all()
+    plain, none = heldout_set(anny_body, "coat", 8, 64, 123, anchors,
+                              default_train_config("coat").first_stage().to_dict())
+    assert none == 0 and len(plain) == 8
+    np.testing.assert_array_equal(plain.params[:6], held.params[:6])  # same first draws
+
+
+def test_write_model_card_merges_a_partial_run(tmp_path) -> None:
+    import json
+    import shutil
+
+    from clothwild.cloth.model_card import merge_bench, write_model_card
+    from clothwild.cloth.trained import CLOTH_MODEL_DIR
+
+    folder = tmp_path / "model"
+    shutil.copytree(CLOTH_MODEL_DIR, folder)
+    full = {"median_cd_mm": {"uppercloth": 7.6, "coat": 9.3}, "heldout_per_type": 24,
+            "control_monotonic": {"uppercloth": True, "coat": False},
+            "control_error": {"uppercloth": 0.05, "coat": 0.06}}
+    (folder / "bench.json").write_text(json.dumps(full))
+    coat = {"median_cd_mm": {"coat": 9.1}, "control_monotonic": {"coat": True},
+            "control_error": {"coat": 0.02}, "heldout_per_type": 24, "seconds": 400.0}
+    merged = merge_bench(full, coat)
+    assert merged["median_cd_mm"] == {"uppercloth": 7.6, "coat": 9.1}
+    assert merged["control_monotonic"] == {"uppercloth": True, "coat": True}
+    assert merged["seconds"] == 400.0 and merged["heldout_per_type"] == 24
+    card = write_model_card(folder, coat).read_text()
+    assert json.loads((folder / "bench.json").read_text()) == merged
+    assert "| 7.60 |" in card and "| 9.10 |" in card and "not monotonic" not in card
+    # without a new result the card is rebuilt from the saved one
+    assert write_model_card(folder).read_text() == card

@@ -13,9 +13,13 @@ from clothwild.cloth.anchors import anny_anchor_indices
 from clothwild.cloth.controls import SemanticControls, fit_inverse, param_encoder
 from clothwild.cloth.decoder import ClothDecoder, DecoderWidths, encode_offsets
 from clothwild.cloth.train import (
+    DEFAULT_EXTENSIONS,
+    ExtensionConfig,
+    GarmentSet,
     TrainConfig,
     batched_forward,
     build_garment_set,
+    default_train_config,
     fit_code,
     shell_target,
     train_cloth_model,
@@ -181,3 +185,95 @@ def test_train_cloth_model_writes_a_verified_model_folder(anny_body, tmp_path):
         TrainedClothAssets(out).decoder("shoes")
     with pytest.raises(AssetError, match="no coat decoder"):
         TrainedClothAssets(out).decoder("coat")
+
+
+def test_extension_stage_keeps_the_first_stage_and_its_whitening(anny_body, tiny_set, tmp_path):
+    ext = ExtensionConfig(ranges=(("length", 0.0, 0.1),), n_garments=2, steps=30, lr=1e-3)
+    cfg = TrainConfig(garment="pants", widths=TINY, n_garments=4, samples_per_garment=1024,
+                      steps=20, garments_per_step=2, points_per_garment=128, extension=ext)
+    with pytest.raises(ValueError, match="one stage"):
+        train_decoder(tiny_set, cfg)
+    first = train_decoder(tiny_set, cfg.first_stage())
+    anchors = anny_anchor_indices(anny_body, "pants")
+    extra = build_garment_set(anny_body, "pants", 2, 1024, seed=11, anchor_index=anchors,
+                              ranges=ext.range_map())
+    assert (extra.params[:, 0] <= 0.1).all()
+    joined = GarmentSet.concat(tiny_set, extra)
+    assert len(joined) == 6 and joined.params.shape == (6, 3)
+    stage = cfg.extension_stage()
+    assert stage.extension is None and stage.steps == 30 and stage.n_garments == 6
+    ckpt = tmp_path / "ext.pt"
+    with pytest.raises(KeyboardInterrupt):
+        train_decoder(joined, stage, checkpoint=ckpt, checkpoint_every=10, init=first,
+                      on_step=lambda s, _loss: _stop_at(s, 15))
+    out = train_decoder(joined, stage, checkpoint=ckpt, checkpoint_every=10, init=first)
+    straight = train_decoder(joined, stage, init=first)
+    torch.testing.assert_close(out.codes, straight.codes)  # resumable like stage 1
+    # the first stage's codes are frozen; the new ones moved from their nearest-parameter start
+    torch.testing.assert_close(out.codes[:4], first.codes, rtol=0, atol=0)
+    nearest = ((extra.params[:, None] - tiny_set.params[None]) ** 2).sum(-1).argmin(1)
+    assert not torch.allclose(out.codes[4:], first.codes[nearest])
+    # the decoder changed, and the first stage's decoder was left alone
+    assert not torch.equal(out.decoder.fc4.bias, first.decoder.fc4.bias)
+    assert first.decoder.training is False
+    # whitening by the first stage's codes: the same mu / sigma as the first stage alone
+    _, u, mu, sigma = whiten_codes(out.decoder, out.codes, out.codes[:4])
+    _, _, mu1, sigma1 = whiten_codes(first.decoder, first.codes)
+    torch.testing.assert_close(mu, mu1)
+    torch.testing.assert_close(sigma, sigma1)
+    assert u.shape == (6, 18)
+    with pytest.raises(ValueError, match="more garments"):
+        train_decoder(tiny_set, stage, init=first)
+    with pytest.raises(ValueError, match="cannot join"):
+        GarmentSet.concat(tiny_set, build_garment_set(anny_body, "pants", 1, 512, seed=2,
+                                                      anchor_index=anchors))
+
+
+def test_default_configs_extend_the_coat_only():
+    coat = default_train_config("coat")
+    assert coat.extension is DEFAULT_EXTENSIONS["coat"]
+    assert coat.extension.range_map() == {"sleeve_length": (0.0, 0.4)}
+    assert default_train_config("pants").extension is None
+    assert default_train_config("coat", steps=7).steps == 7
+    d = coat.to_dict()
+    assert d["extension"]["ranges"] == [["sleeve_length", 0.0, 0.4]]
+    assert "extension" not in coat.first_stage().to_dict()
+    assert json.loads(json.dumps(d)) == d
+
+
+def test_train_cloth_model_runs_the_extension_stage(anny_body, tmp_path):
+    ext = ExtensionConfig(ranges=(("height", 0.0, 0.1),), n_garments=2, steps=4)
+    cfg = TrainConfig(garment="shoes", widths=TINY, n_garments=3, samples_per_garment=512,
+                      steps=6, garments_per_step=2, points_per_garment=128, extension=ext)
+    out = tmp_path / "model"
+    # a cached data file made with other anchors (an older anchor choice): both stages
+    # and the written model use the anchors the data was made with
+    other = anny_anchor_indices(anny_body, "shoes")[::-1].copy()
+    out.mkdir()
+    build_garment_set(anny_body, "shoes", 3, 512, seed=0,
+                      anchor_index=other).save(out / "data-shoes.pt")
+    assert np.array_equal(GarmentSet.load(out / "data-shoes.pt").anchor_index, other)
+    train_cloth_model(anny_body, out, ("shoes",), {"shoes": cfg}, progress=False)
+    for name in ("data-shoes.pt", "data-shoes-extension.pt", "ckpt-shoes.pt",
+                 "ckpt-shoes-extension.pt"):
+        assert (out / name).exists(), name
+    extra = GarmentSet.load(out / "data-shoes-extension.pt")
+    assert len(extra) == 2 and (extra.params[:, 0] <= 0.1).all()
+    log = json.loads((out / "train.log").read_text().splitlines()[-1])
+    assert len(log["history"]) and len(log["extension_history"])
+    assert np.array_equal(extra.anchor_index, other)
+    assets = TrainedClothAssets(out)
+    assert np.array_equal(assets.anchor_index("shoes"), other)
+    assert assets.train_config("shoes")["extension"]["steps"] == 4
+    m = assets.metrics("shoes")
+    assert m["optimise_s"] > 0 and m["extension_optimise_s"] > 0
+    from clothwild.cloth.model_card import model_card
+
+    card = model_card(out)
+    assert "| shoes | " in card and "| 6 + 4 |" in card
+    assert "adds 2 garments with `height` in [0, 0.1], 4 steps" in card
+    # the codes are whitened by the first stage's: its codes have mean 0 in the shipped space
+    first = torch.load(out / "ckpt-shoes.pt", weights_only=True)["codes"]
+    ctl = assets.controls("shoes")
+    torch.testing.assert_close(ctl.mu, first.mean(0))
+    torch.testing.assert_close(ctl.sigma, first.std(0))

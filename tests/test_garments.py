@@ -150,6 +150,16 @@ def test_parameter_validation():
         param_vector("hat")
     p = sample_params("coat", np.random.default_rng(0))
     assert p.shape == (4,) and ((p >= 0) & (p <= 1)).all()
+    draws = np.stack([sample_params("coat", np.random.default_rng(i)) for i in range(200)])
+    assert draws[:, 0].min() >= 0.4  # coats are trained with sleeves of 0.4-1
+    short = np.stack([sample_params("coat", np.random.default_rng(i),
+                                    {"sleeve_length": (0.0, 0.4)}) for i in range(200)])
+    assert short[:, 0].max() <= 0.4 and short[:, 0].min() < 0.05
+    np.testing.assert_array_equal(short[:, 1:], draws[:, 1:])  # the others as usual
+    with pytest.raises(ValueError, match="unknown coat parameter"):
+        sample_params("coat", np.random.default_rng(0), {"hem": (0, 1)})
+    with pytest.raises(ValueError, match="not within"):
+        sample_params("coat", np.random.default_rng(0), {"length": (0.5, 1.2)})
 
 
 @pytest.mark.parametrize("garment", GARMENTS)

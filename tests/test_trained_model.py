@@ -107,16 +107,20 @@ def test_the_shoe_region_loses_none_of_the_surface(anny_body, shipped):
         assert part.evaluated < full.evaluated / 4
 
 
-def test_controls_move_the_sleeve(anny_body, shipped):
+@pytest.mark.parametrize("garment", ["uppercloth", "coat"])
+def test_controls_move_the_sleeve(anny_body, shipped, garment):
+    """Short to long sleeves, the coat's included (its extension stage: without it a
+    request of 0.1 decoded to an empty mesh)."""
     body = anny_body.canonical(BodyShape("male"), "tpose")
-    ctl = shipped.controls("uppercloth")
+    ctl = shipped.controls(garment)
     got = []
-    for v in (0.1, 0.9):
+    for v in (0.1, 0.5, 0.9):
         zc, zs = ctl.split(ctl.code(sleeve_length=v))
-        (verts, _), _, _ = decode_garment(shipped, "uppercloth", body, zc, zs,
-                                          ReconConfig(resolution=64))
-        got.append(garment_extent("uppercloth", verts, body))
-    assert got[1] > got[0] + 0.4
+        (verts, faces), _, _ = decode_garment(shipped, garment, body, zc, zs,
+                                              ReconConfig(resolution=64))
+        assert len(faces) > 1000, v
+        got.append(garment_extent(garment, verts, body))
+    assert got[0] < 0.3 < got[1] < got[2] and got[2] > 0.7, got
 
 
 def test_params_file_with_controls_reconstructs(tmp_path):

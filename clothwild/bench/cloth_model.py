@@ -101,6 +101,14 @@ def _left_half(mesh: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndar
     return v, f[v[f].mean(1)[:, 0] > 0]
 
 
+#: Weight of the code prior in the benchmark's fits. The fit asks what the decoder can
+#: represent, so the prior only breaks ties: at 1e-3 (``fit_code``'s default, made for
+#: codes near the mean) it outweighed the L1 about tenfold for a typical code (``|z|^2``
+#: about 18) and pulled the fits of the coat's short sleeves (codes with ``|z|^2`` about
+#: 43) to the mean coat's long sleeves (Chamfer 20-24 mm; at 1e-5, 7 mm).
+FIT_PRIOR = 1e-5
+
+
 def prior_candidates(controls, levels: tuple[float, ...] = (0.15, 0.5, 0.85)) -> torch.Tensor:
     """``(L^P, D)`` codes of the semantic controls on a grid of garment parameters: the
     starting points a code fit chooses from (:func:`clothwild.cloth.train.fit_code`)."""
@@ -114,7 +122,7 @@ def prior_candidates(controls, levels: tuple[float, ...] = (0.15, 0.5, 0.85)) ->
 def fit_garment_code(assets, garment: str, body, truth, points: torch.Tensor,
                      targets: torch.Tensor, anchors: torch.Tensor, steps: int,
                      candidates: torch.Tensor, rounds: int = 1, n_hard: int = 4096,
-                     seed: int = 0) -> torch.Tensor:
+                     seed: int = 0, prior: float = 1e-5) -> torch.Tensor:
     """Fit a code to a garment's distance samples, then refine it on hard samples.
 
     The first fit (:func:`clothwild.cloth.train.fit_code`) sees fixed samples, which
@@ -122,6 +130,8 @@ def fit_garment_code(assets, garment: str, body, truth, points: torch.Tensor,
     such a surface costs almost nothing in the loss. Each refinement round decodes the
     current code on a coarse grid, adds ``n_hard`` samples of the garment's true field
     around the decoded surface, and refits from the current code for ``steps // 2``.
+    ``prior`` weighs the Gaussian prior ``|z|^2`` against the L1 (metres) of the fit
+    (:data:`FIT_PRIOR`).
     """
     from clothwild.cloth.train import fit_code, shell_target
     from clothwild.ops.mesh_distance import sample_surface
@@ -129,7 +139,8 @@ def fit_garment_code(assets, garment: str, body, truth, points: torch.Tensor,
 
     dec = assets.decoder(garment)
     n_cut = dec.n_z_cut
-    z = fit_code(dec, points, targets, anchors, steps=steps, candidates=candidates)
+    z = fit_code(dec, points, targets, anchors, steps=steps, candidates=candidates,
+                 lambda_z=prior)
     rng = np.random.default_rng(seed)
     for _ in range(rounds):
         (v, f), _, _ = decode_garment(assets, garment, body, z[:n_cut], z[n_cut:],
@@ -142,19 +153,41 @@ def fit_garment_code(assets, garment: str, body, truth, points: torch.Tensor,
         points = torch.cat([points, torch.from_numpy(hard).float()])
         targets = torch.cat([targets, torch.from_numpy(t).float()])
         z = fit_code(dec, points, targets, anchors, steps=max(1, steps // 2),
-                     candidates=z[None])
+                     candidates=z[None], lambda_z=prior)
     return z
+
+
+def heldout_set(model, garment: str, n: int, n_points: int, seed: int, anchors: np.ndarray,
+                train_config: dict):
+    """``n`` held-out garments drawn like the decoder's training garments: a model trained
+    with an extension stage (:class:`clothwild.cloth.train.ExtensionConfig`, the coat's
+    short sleeves) gets the same share of them from the extension's ranges (seeds the
+    training never drew). Returns ``(GarmentSet, number from the extension)``."""
+    from clothwild.cloth.train import GarmentSet, build_garment_set
+
+    ext = train_config.get("extension")
+    n_ext = 0
+    if ext:
+        share = ext["n_garments"] / (ext["n_garments"] + train_config["n_garments"])
+        n_ext = min(n - 1, round(n * share))
+    held = build_garment_set(model, garment, n - n_ext, n_points, seed, anchors)
+    if n_ext:
+        ranges = {name: (lo, hi) for name, lo, hi in ext["ranges"]}
+        extra = build_garment_set(model, garment, n_ext, n_points,
+                                  seed + int(ext["seed_offset"]), anchors, ranges=ranges)
+        held = GarmentSet.concat(held, extra)
+    return held, n_ext
 
 
 def run_cloth_model_bench(
     folder: str | None = None, n_heldout: int = 24, fit_steps: int = 200,
+    fit_prior: float = FIT_PRIOR,
     fit_points: int = 8192, seed: int = 10_000, garments: tuple[str, ...] | None = None,
 ) -> dict:
     """Run the benchmark and return its summary (also printed)."""
     from clothwild.api import load_body_model
     from clothwild.cloth.config import garment_config
     from clothwild.cloth.garments import garment_extent, make_garment
-    from clothwild.cloth.train import build_garment_set
     from clothwild.cloth.trained import TrainedClothAssets
     from clothwild.recon.pipeline import ReconConfig, decode_garment
 
@@ -174,8 +207,8 @@ def run_cloth_model_bench(
         dec = assets.decoder(g)
         anchors = assets.anchor_index(g)
         # one seed per garment type, whichever types run
-        held = build_garment_set(model, g, n_heldout, fit_points + 4096,
-                                 seed + GARMENTS.index(g), anchors)
+        held, n_ext = heldout_set(model, g, n_heldout, fit_points + 4096,
+                                  seed + GARMENTS.index(g), anchors, assets.train_config(g))
         controls = assets.controls(g)
         cds = []
         for i in range(len(held)):
@@ -183,7 +216,7 @@ def run_cloth_model_bench(
             truth = make_garment(model, body, g, held.params[i])
             z = fit_garment_code(assets, g, body, truth, held.points[i, :fit_points],
                                  held.targets[i, :fit_points], held.anchors[i], fit_steps,
-                                 prior_candidates(controls))
+                                 prior_candidates(controls), prior=fit_prior)
             mesh, _, _ = decode_garment(assets, g, body, z[:dec.n_z_cut], z[dec.n_z_cut:],
                                         ReconConfig())
             if g == "shoes":
@@ -207,12 +240,14 @@ def run_cloth_model_bench(
         got_a = np.asarray(got)
         control_error[g] = float(np.nanmax(np.abs(got_a - asked)) * seg)
         monotonic[g] = bool(np.all(np.diff(got_a) > 0))
-        details[g] = {"cd_mm": [round(c, 2) for c in cds], "control": name,
+        details[g] = {"cd_mm": [round(c, 2) for c in cds], "from_extension": n_ext,
+                      "control": name,
                       "asked": asked.round(2).tolist(), "got": got_a.round(3).tolist()}
         sp = cd_spread[g]
         print(f"{g:11s} median CD {median_cd[g]:6.2f} mm +- {sp['se']:.2f} (quartiles "
               f"{sp['q25']:.2f}-{sp['q75']:.2f}; held-out: "
-              f"{', '.join(f'{c:.1f}' for c in cds)})")
+              f"{', '.join(f'{c:.1f}' for c in cds)})"
+              + (f"; the last {n_ext} from the extension ranges" if n_ext else ""))
         print(f"{'':11s} {name}: asked {asked.round(2).tolist()} got "
               f"{got_a.round(2).tolist()}  max error {control_error[g]:.3f} of the segment"
               f"{'' if monotonic[g] else '  NOT monotonic'}", flush=True)
@@ -221,7 +256,8 @@ def run_cloth_model_bench(
                                    for k, v in sp.items()} for g, sp in cd_spread.items()},
               "control_error": control_error,
               "control_monotonic": monotonic, "heldout_per_type": n_heldout,
-              "fit_steps": fit_steps, "model": str(Path(assets.folder)),
+              "fit_steps": fit_steps, "fit_prior": fit_prior,
+              "model": str(Path(assets.folder)),
               "seconds": round(time.perf_counter() - t_start, 1)}
     print(json.dumps(result))
     return {**result, "details": details}

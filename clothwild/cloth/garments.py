@@ -120,10 +120,24 @@ def default_params(garment: str) -> np.ndarray:
     return np.array([(lo + hi) / 2 for lo, hi in _SAMPLE_RANGES[g].values()])
 
 
-def sample_params(garment: str, rng: np.random.Generator) -> np.ndarray:
-    """Parameters drawn uniformly from the training ranges (``(P,)`` float64)."""
+def sample_params(garment: str, rng: np.random.Generator,
+                  ranges: Mapping[str, tuple[float, float]] | None = None) -> np.ndarray:
+    """Parameters drawn uniformly from the training ranges (``(P,)`` float64).
+
+    ``ranges`` overrides the range of some parameters (``name -> (lo, hi)`` within
+    ``[0, 1]``), e.g. the short sleeves of the coat decoder's extension stage
+    (:class:`clothwild.cloth.train.ExtensionConfig`); ``ValueError`` on an unknown name
+    or a range outside ``[0, 1]``.
+    """
     g = check_garment(garment)
-    lo, hi = np.array(list(_SAMPLE_RANGES[g].values()), dtype=np.float64).T
+    table = dict(_SAMPLE_RANGES[g])
+    for name, (lo, hi) in (ranges or {}).items():
+        if name not in table:
+            raise ValueError(f"unknown {g} parameter {name!r}; expected one of {list(table)}")
+        if not 0.0 <= lo <= hi <= 1.0:
+            raise ValueError(f"{g} range {name}=({lo}, {hi}) is not within [0, 1]")
+        table[name] = (float(lo), float(hi))
+    lo, hi = np.array(list(table.values()), dtype=np.float64).T
     return lo + rng.random(len(lo)) * (hi - lo)
 
 

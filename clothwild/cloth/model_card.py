@@ -20,18 +20,22 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
     saved = Path(assets.folder) / "widths_measurement.json"
     if widths_measurement is None and saved.exists():
         widths_measurement = json.loads(saved.read_text())
-    rows, params_rows = [], []
+    rows, params_rows, stage_notes = [], [], []
     cfg0 = None
     for g in assets.available():
         m = assets.metrics(g)
         c = assets.train_config(g)
         cfg0 = cfg0 or c
+        ext = c.get("extension")
+        steps = f"{c['steps']} + {ext['steps']}" if ext else f"{c['steps']}"
+        if ext:
+            stage_notes.append(_extension_note(g, c, m))
         cd = "" if not bench else f"{bench['median_cd_mm'].get(g, float('nan')):.2f}"
         spread = (bench or {}).get("cd_spread_mm", {}).get(g)
         if spread:
             cd += f" ± {spread['se']:.2f} ({spread['n']})"
         ce = "" if not bench else f"{bench['control_error'].get(g, float('nan')):.3f}"
-        rows.append(f"| {g} | {m['parameters']:,} | {c['steps']} | {m['train_seconds']:.0f} | "
+        rows.append(f"| {g} | {m['parameters']:,} | {steps} | {m['train_seconds']:.0f} | "
                     f"{m['train_l1_mm']:.2f} | {m['lipschitz']:.2f} | {cd} | {ce} |")
         params_rows.append(f"| {g} | " + "; ".join(
             f"`{k}`: {v}" for k, v in GARMENT_PARAMETERS[g].items()) + " |")
@@ -74,8 +78,14 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         f" (codes {cfg0['lr_latent'] if cfg0 else '?'}), cosine decay, L1 loss, Gaussian "
         f"prior weight {cfg0['lambda_z'] if cfg0 else '?'}, parameter-consistency weight "
         f"{cfg0['lambda_param'] if cfg0 else '?'}, seed {cfg0['seed'] if cfg0 else '?'}.",
+        *stage_notes,
         "* Codes whitened after training (zero mean, unit variance per dimension; folded "
         "exactly into the first layers): `z = 0` is the mean garment and N(0, I) the prior.",
+        "* Anchors: each file stores the body vertices its decoder reads offsets to, and a "
+        "run takes them from its cached data file when there is one. The shipped upper cloth "
+        "and coat were trained with anchors picked by an earlier version of the code: 233 "
+        "of their 500 are other vertices than `anny_anchor_indices` picks now (not traced "
+        "further), so a fresh run gives decoders of the same recipe, not the same bits.",
         "* Reproduce: `clothwild train cloth-model -o DIR` (resumable), then copy "
         "`DIR/{garment}.pt` here and rewrite `checksums.json` "
         "(`clothwild.cloth.trained.write_checksums`). The 2-core CPU of the project's "
@@ -127,6 +137,25 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
     return "\n".join(lines)
 
 
+def _extension_note(garment: str, config: dict, metrics: dict) -> str:
+    """The card's line on a garment's extension stage (:class:`~clothwild.cloth.train.
+    ExtensionConfig`)."""
+    ext = config["extension"]
+    ranges = ", ".join(f"`{n}` in [{lo:g}, {hi:g}]" for n, lo, hi in ext["ranges"])
+    line = (f"* {garment}: a second stage (extension) adds {ext['n_garments']} garments with "
+            f"{ranges}, {ext['steps']} steps at lr {ext['lr']:g} (new codes "
+            f"{ext['lr_latent']:g}), the first stage's codes frozen and its whitening kept, "
+            "so codes of the first stage's latent space (ClothNet's) decode as before.")
+    first, second = metrics.get("optimise_s"), metrics.get("extension_optimise_s")
+    if first is not None and second is not None:
+        line += f" Optimisation: {first:.0f} s + {second:.0f} s"
+        if metrics["train_seconds"] < first + second:
+            line += (" (the first stage was finished by an earlier run; train s counts "
+                     "what the run that wrote the file did)")
+        line += "."
+    return line
+
+
 def _bench_limitations(bench: dict | None) -> list[str]:
     """Limitation lines that the held-out figures show (targets: CD <= 10 mm, shoes 5;
     length controls monotonic and within 0.1 of the segment)."""
@@ -153,12 +182,41 @@ def _bench_limitations(bench: dict | None) -> list[str]:
     return out
 
 
+#: Keys of a ``bench cloth-model`` result that hold one entry per garment type.
+PER_GARMENT_KEYS = ("median_cd_mm", "cd_spread_mm", "control_error", "control_monotonic",
+                    "details")
+
+
+def merge_bench(old: dict | None, new: dict) -> dict:
+    """A benchmark result of some garment types laid over an earlier one: the types the
+    new run measured replace theirs, the others keep the earlier figures."""
+    out = {k: v for k, v in (old or {}).items() if k not in PER_GARMENT_KEYS}
+    out.update({k: v for k, v in new.items() if k not in PER_GARMENT_KEYS})
+    for key in PER_GARMENT_KEYS:
+        merged = dict((old or {}).get(key, {}))
+        merged.update(new.get(key, {}))
+        out[key] = merged
+    return out
+
+
 def write_model_card(folder: str | Path | None = None, bench: dict | None = None,
                      widths_measurement: dict | None = None) -> Path:
-    """Write ``MODEL_CARD.md`` into the model folder (atomically) and return its path."""
+    """Write ``MODEL_CARD.md`` into the model folder (atomically) and return its path.
+
+    ``bench`` (a ``bench cloth-model`` result) is merged into the folder's ``bench.json``
+    (:func:`merge_bench`, so a run on some garment types keeps the others' figures), which
+    is rewritten; without it the card uses the saved ``bench.json``.
+    """
     from clothwild.io.atomic import atomic_write_bytes
 
     assets = TrainedClothAssets(folder)
+    saved = Path(assets.folder) / "bench.json"
+    old = json.loads(saved.read_text()) if saved.exists() else None
+    if bench is not None:
+        bench = merge_bench(old, bench)
+        atomic_write_bytes(saved, (json.dumps(bench, indent=1) + "\n").encode())
+    else:
+        bench = old
     path = Path(assets.folder) / "MODEL_CARD.md"
     atomic_write_bytes(path, model_card(folder, bench, widths_measurement).encode())
     return path

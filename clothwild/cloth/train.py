@@ -32,13 +32,14 @@ Training runs on the CPU through the exact collapse of the first layer
 
 from __future__ import annotations
 
+import copy
 import io
 import json
 import logging
 import math
 import time
-from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from collections.abc import Callable, Mapping
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -100,6 +101,9 @@ class GarmentSet:
         anchors: ``(G, K, 3)`` float32 anchor positions on each garment's body.
         params: ``(G, P)`` float64 garment parameters.
         shapes: the ``G`` bodies.
+        anchor_index: ``(K,)`` the body vertices ``anchors`` are taken at (``None`` in
+            data files written before it was stored). A decoder must be decoded with the
+            index its training data used, so :func:`train_cloth_model` takes it from here.
     """
 
     garment: Garment
@@ -108,6 +112,7 @@ class GarmentSet:
     anchors: Tensor
     params: np.ndarray
     shapes: list[BodyShape]
+    anchor_index: np.ndarray | None = None
 
     def __len__(self) -> int:
         return self.points.shape[0]
@@ -116,16 +121,36 @@ class GarmentSet:
         from clothwild.io.atomic import atomic_write_bytes
 
         buf = io.BytesIO()
-        torch.save({"garment": self.garment, "points": self.points, "targets": self.targets,
-                    "anchors": self.anchors, "params": torch.from_numpy(self.params),
-                    "shapes": [[s.gender, list(s.betas)] for s in self.shapes]}, buf)
+        doc = {"garment": self.garment, "points": self.points, "targets": self.targets,
+               "anchors": self.anchors, "params": torch.from_numpy(self.params),
+               "shapes": [[s.gender, list(s.betas)] for s in self.shapes]}
+        if self.anchor_index is not None:
+            doc["anchor_index"] = torch.from_numpy(np.asarray(self.anchor_index, np.int64))
+        torch.save(doc, buf)
         atomic_write_bytes(path, buf.getvalue())
+
+    @classmethod
+    def concat(cls, first: GarmentSet, second: GarmentSet) -> GarmentSet:
+        """The garments of ``first`` then ``second`` (same type and sample count)."""
+        if first.garment != second.garment or first.points.shape[1:] != second.points.shape[1:]:
+            raise ValueError(f"cannot join a {first.garment} set of {tuple(first.points.shape)}"
+                             f" with a {second.garment} set of {tuple(second.points.shape)}")
+        a, b = first.anchor_index, second.anchor_index
+        if a is not None and b is not None and not np.array_equal(a, b):
+            raise ValueError("cannot join garment sets whose anchors are different vertices")
+        return cls(first.garment, torch.cat([first.points, second.points]),
+                   torch.cat([first.targets, second.targets]),
+                   torch.cat([first.anchors, second.anchors]),
+                   np.concatenate([first.params, second.params]),
+                   [*first.shapes, *second.shapes], a if a is not None else b)
 
     @classmethod
     def load(cls, path: Path) -> GarmentSet:
         doc = torch.load(path, map_location="cpu", weights_only=True)
+        index = doc.get("anchor_index")
         return cls(doc["garment"], doc["points"], doc["targets"], doc["anchors"],
-                   doc["params"].numpy(), [BodyShape(g, tuple(b)) for g, b in doc["shapes"]])
+                   doc["params"].numpy(), [BodyShape(g, tuple(b)) for g, b in doc["shapes"]],
+                   None if index is None else index.numpy())
 
 
 def garment_samples(
@@ -170,10 +195,12 @@ def garment_samples(
 def build_garment_set(
     model: BodyModel, garment: str, n_garments: int, samples_per_garment: int, seed: int,
     anchor_index: np.ndarray, progress: Callable[[int], None] | None = None,
+    ranges: Mapping[str, tuple[float, float]] | None = None,
 ) -> GarmentSet:
     """Generate ``n_garments`` random garments (random body, random parameters) with
     their distance samples. Deterministic for a ``seed``; different seeds give disjoint
-    draws of bodies and parameters (the held-out sets use their own seeds)."""
+    draws of bodies and parameters (the held-out sets use their own seeds). ``ranges``
+    overrides parameter ranges (:func:`clothwild.cloth.garments.sample_params`)."""
     g = check_garment(garment)
     cfg = garment_config(g)
     rng = np.random.default_rng(seed)
@@ -182,7 +209,7 @@ def build_garment_set(
     for i in range(n_garments):
         shape = sample_body_shape(rng)
         body = model.canonical(shape, cfg.canonical_pose)
-        p = sample_params(g, rng)
+        p = sample_params(g, rng, ranges)
         gm = make_garment(model, body, g, p)
         b_min, b_max = garment_library_box(g, body)
         skin = body.verts.detach().double().numpy()[body.surface_index]
@@ -195,7 +222,7 @@ def build_garment_set(
         if progress is not None:
             progress(i + 1)
     return GarmentSet(g, torch.stack(pts), torch.stack(tgt), torch.stack(anc),
-                      np.stack(params), shapes)
+                      np.stack(params), shapes, np.asarray(anchor_index, np.int64).copy())
 
 
 # ----------------------------------------------------------------------------- network
@@ -240,6 +267,48 @@ def batched_forward(
 
 
 @dataclass(frozen=True)
+class ExtensionConfig:
+    """A second training stage that widens a trained decoder's garment distribution.
+
+    The first stage's garments and codes stay (codes frozen, still in the loss), so the
+    decoder keeps what it represented and the whitening of its codes (which ClothNet's
+    code heads are trained in) is unchanged; ``n_garments`` new garments, with the
+    parameters in ``ranges`` drawn from those ranges (others from the usual ones), get
+    codes of their own, initialised at the code of the nearest first-stage garment in
+    parameter space. The decoder trains on all garments at ``lr``, the new codes at
+    ``lr_latent``, the parameter map ``E`` on all of them (cosine decay, as in stage 1).
+
+    Why: the coat's training distribution has sleeves of 0.4-1 (coats mostly have long
+    sleeves), and the first stage's latent space has no short-sleeved coat at all, so the
+    sleeve control could not give one. The extension adds vests and short-sleeved
+    coats to the shipped decoder without retraining ClothNet against a new latent space.
+
+    Attributes:
+        ranges: ``((name, lo, hi), ...)`` parameter ranges of the new garments.
+        n_garments: new garments (each on its own random body).
+        steps: optimisation steps of the stage.
+        lr, lr_latent: learning rates of the decoder (and ``E``) and of the new codes.
+        seed_offset: the new garments are drawn with ``seed + seed_offset``.
+    """
+
+    ranges: tuple[tuple[str, float, float], ...]
+    n_garments: int = 96
+    steps: int = 2500
+    lr: float = 3e-4
+    lr_latent: float = 3e-3
+    seed_offset: int = 104_729
+
+    def range_map(self) -> dict[str, tuple[float, float]]:
+        return {name: (float(lo), float(hi)) for name, lo, hi in self.ranges}
+
+
+#: The extension stage of each garment type's default training (:func:`default_train_config`).
+DEFAULT_EXTENSIONS: dict[Garment, ExtensionConfig] = {
+    "coat": ExtensionConfig(ranges=(("sleeve_length", 0.0, 0.4),)),
+}
+
+
+@dataclass(frozen=True)
 class TrainConfig:
     """Settings of :func:`train_decoder` (defaults: what the shipped model used).
 
@@ -258,6 +327,7 @@ class TrainConfig:
             space by the garment parameters, which the semantic controls need
             (:mod:`clothwild.cloth.controls`). 0 gives a plain auto-decoder.
         seed: seed of everything (data, init, batches).
+        extension: an optional second stage (:class:`ExtensionConfig`).
     """
 
     garment: Garment = "uppercloth"
@@ -272,12 +342,37 @@ class TrainConfig:
     lambda_z: float = 1e-3
     lambda_param: float = 1e-2
     seed: int = 0
+    extension: ExtensionConfig | None = None
 
     def to_dict(self) -> dict:
+        """JSON-ready settings; ``extension`` only when there is one (so the files of
+        single-stage runs read as before)."""
         d = asdict(self)
         d["widths"] = {"cloth": self.widths.cloth, "query": list(self.widths.query),
                        "trunk": list(self.widths.trunk)}
+        if self.extension is None:
+            del d["extension"]
+        else:
+            d["extension"]["ranges"] = [list(r) for r in self.extension.ranges]
         return d
+
+    def first_stage(self) -> TrainConfig:
+        return replace(self, extension=None)
+
+    def extension_stage(self) -> TrainConfig:
+        """The settings :func:`train_decoder` runs the extension with."""
+        ext = self.extension
+        if ext is None:
+            raise ValueError("this training config has no extension stage")
+        return replace(self, extension=None, n_garments=self.n_garments + ext.n_garments,
+                       steps=ext.steps, lr=ext.lr, lr_latent=ext.lr_latent,
+                       seed=self.seed + ext.seed_offset)
+
+
+def default_train_config(garment: str, **overrides) -> TrainConfig:
+    """The settings the shipped decoder of ``garment`` was trained with (plus overrides)."""
+    g = check_garment(garment)
+    return replace(TrainConfig(garment=g, extension=DEFAULT_EXTENSIONS.get(g)), **overrides)
 
 
 def widths_from_dict(d: dict) -> DecoderWidths:
@@ -307,26 +402,51 @@ def _new_state(config: TrainConfig, n: int) -> TrainState:
     return TrainState(dec, codes, param_encoder(n_params, dim))
 
 
+def _extended_state(init: TrainState, data: GarmentSet) -> TrainState:
+    """``init`` grown to ``data``'s garments: codes of the new ones copied from the
+    nearest (Euclidean, in parameter space) of the first ``len(init.codes)``."""
+    n_old = len(init.codes)
+    if len(data) <= n_old:
+        raise ValueError(f"an extension needs more garments than the {n_old} trained ones, "
+                         f"got {len(data)}")
+    old, new = data.params[:n_old], data.params[n_old:]
+    nearest = ((new[:, None] - old[None]) ** 2).sum(-1).argmin(1)
+    codes = torch.cat([init.codes, init.codes[torch.from_numpy(nearest)]])
+    return TrainState(copy.deepcopy(init.decoder).train(), codes, copy.deepcopy(init.encoder))
+
+
 def train_decoder(
     data: GarmentSet,
     config: TrainConfig,
     checkpoint: Path | None = None,
     checkpoint_every: int = 250,
     on_step: Callable[[int, float], None] | None = None,
+    init: TrainState | None = None,
 ) -> TrainState:
     """Jointly optimise a decoder and one code per training garment (auto-decoder).
 
     Loss: L1 between the decoder and the target field on random points of random
     garments, plus ``lambda_z * mean |z|^2``. Resumable: with ``checkpoint``, the run
     continues from the file if it exists and writes it (atomically) every
-    ``checkpoint_every`` steps and at the end.
+    ``checkpoint_every`` steps and at the end. One stage: a config with an
+    ``extension`` is refused (:func:`train_cloth_model` runs both).
+
+    Args:
+        init: continue from this state (the extension stage, :class:`ExtensionConfig`):
+            its codes belong to the first ``len(init.codes)`` garments of ``data`` and
+            stay frozen; each further garment starts from the code of the nearest of
+            them in parameter space.
 
     Returns:
         The final :class:`TrainState` (decoder in eval mode).
     """
+    if config.extension is not None:
+        raise ValueError("train_decoder runs one stage; pass config.first_stage() or "
+                         "config.extension_stage()")
     cfg = garment_config(data.garment)
     n_cut = cfg.n_z_cut
-    state = _new_state(config, len(data))
+    state = _new_state(config, len(data)) if init is None else _extended_state(init, data)
+    n_frozen = 0 if init is None else len(init.codes)
     opt_state = None
     if checkpoint is not None and checkpoint.exists():
         doc = torch.load(checkpoint, map_location="cpu", weights_only=True)
@@ -382,6 +502,8 @@ def train_decoder(
             loss = loss + config.lambda_param * ((z - enc) ** 2).sum(1).mean()
         opt.zero_grad(set_to_none=True)
         loss.backward()
+        if n_frozen:
+            codes.grad[:n_frozen] = 0  # Adam then never moves them (zero moments)
         scale = 0.5 * (1 + math.cos(math.pi * step / config.steps))
         for group, lr in zip(opt.param_groups, base, strict=True):
             group["lr"] = lr * (0.02 + 0.98 * scale)
@@ -407,9 +529,10 @@ def train_decoder(
 
 
 @torch.no_grad()
-def whiten_codes(decoder: ClothDecoder, codes: Tensor) -> tuple[ClothDecoder, Tensor, Tensor,
-                                                                 Tensor]:
-    """Re-parameterise a decoder so that ``codes`` have zero mean and unit variance.
+def whiten_codes(decoder: ClothDecoder, codes: Tensor, reference: Tensor | None = None,
+                 ) -> tuple[ClothDecoder, Tensor, Tensor, Tensor]:
+    """Re-parameterise a decoder so that ``codes`` (or, if given, ``reference``: the
+    first stage's codes of an extended decoder) have zero mean and unit variance.
 
     With ``z = mu + sigma * u``, ``fc0_cloth(z_style) = (W diag sigma) u + (W mu + b)``
     and the ``z_cut`` columns of ``fc0`` likewise: the new decoder on ``u`` equals the old
@@ -420,8 +543,9 @@ def whiten_codes(decoder: ClothDecoder, codes: Tensor) -> tuple[ClothDecoder, Te
         ``(decoder', u, mu, sigma)`` with ``u = (codes - mu) / sigma``.
     """
     cfg_cut = decoder.n_z_cut
-    mu = codes.mean(0)
-    sigma = codes.std(0).clamp_min(1e-6)
+    ref = codes if reference is None else reference
+    mu = ref.mean(0)
+    sigma = ref.std(0).clamp_min(1e-6)
     new = ClothDecoder(decoder.n_z_cut, decoder.n_z_style, decoder.num_anchors, decoder.widths)
     new.load_state_dict(decoder.state_dict())
 
@@ -548,17 +672,20 @@ def train_cloth_model(
     summary: dict[str, dict] = {}
     for g in garments:
         g = check_garment(g)
-        config = (configs or {}).get(g) or TrainConfig(garment=g)
+        config = (configs or {}).get(g) or default_train_config(g)
         final = out_dir / f"{g}.pt"
         if final.exists():
             logger.info("%s: %s exists, skipping", g, final)
             continue
         t0 = time.perf_counter()
-        anchors = anny_anchor_indices(model, g)
         data_path = out_dir / f"data-{g}.pt"
         if data_path.exists():
             data = GarmentSet.load(data_path)
+            # the decoder is decoded with the anchors its data was made with
+            anchors = (data.anchor_index if data.anchor_index is not None
+                       else anny_anchor_indices(model, g))
         else:
+            anchors = anny_anchor_indices(model, g)
             bar = tqdm(total=config.n_garments, desc=f"{g} data", disable=not progress)
             data = build_garment_set(model, g, config.n_garments, config.samples_per_garment,
                                      config.seed, anchors,
@@ -574,10 +701,17 @@ def train_cloth_model(
             if step % 50 == 0:
                 bar.set_postfix(l1_mm=f"{l1_mm:.2f}")
 
-        state = train_decoder(data, config, checkpoint=out_dir / f"ckpt-{g}.pt",
+        state = train_decoder(data, config.first_stage(), checkpoint=out_dir / f"ckpt-{g}.pt",
                               on_step=on_step)
         bar.close()
-        dec, u, mu, sigma = whiten_codes(state.decoder, state.codes)
+        history = {"history": state.history}
+        n_first = len(data)
+        if config.extension is not None:
+            data, state = _run_extension(model, out_dir, config, anchors, data, state,
+                                         progress)
+            history["extension_history"] = state.history
+        # Whitened by the first stage's codes: an extension keeps the latent space.
+        dec, u, mu, sigma = whiten_codes(state.decoder, state.codes, state.codes[:n_first])
         lip = measure_trained_lipschitz(dec, data, u)
         inverse = fit_inverse(u, torch.from_numpy(data.params).float(), seed=config.seed)
         controls = SemanticControls(g, state.encoder, inverse, mu, sigma, dec.n_z_cut)
@@ -586,10 +720,50 @@ def train_cloth_model(
         metrics = {"train_l1_mm": float(np.mean([h["l1_mm"] for h in tail])),
                    "lipschitz": lip, "train_seconds": round(seconds, 1),
                    "parameters": sum(p.numel() for p in dec.parameters())}
+        # optimisation time of each stage, as its history recorded it (a stage finished
+        # by an earlier, resumed run keeps that run's figure; data generation excluded)
+        for key, hist in history.items():
+            if hist:
+                metrics[key.replace("history", "optimise_s")] = hist[-1]["elapsed_s"]
         atomic_write_bytes(final, garment_file_bytes(
             g, dec, anchors, lip, SHELL_HALF_THICKNESS[g], controls, config.to_dict(), metrics))
         write_checksums(out_dir)
         with open(log, "a") as fh:
-            fh.write(json.dumps({"garment": g, **metrics, "history": state.history}) + "\n")
+            fh.write(json.dumps({"garment": g, **metrics, **history}) + "\n")
         summary[g] = metrics
     return summary
+
+
+def _run_extension(model: BodyModel, out_dir: Path, config: TrainConfig, anchors: np.ndarray,
+                   data: GarmentSet, state: TrainState, progress: bool,
+                   ) -> tuple[GarmentSet, TrainState]:
+    """The extension stage of :func:`train_cloth_model` (data cached as
+    ``data-{g}-extension.pt``, checkpoint ``ckpt-{g}-extension.pt``)."""
+    from tqdm import tqdm
+
+    ext = config.extension
+    assert ext is not None
+    g = data.garment
+    path = out_dir / f"data-{g}-extension.pt"
+    if path.exists():
+        extra = GarmentSet.load(path)
+    else:
+        bar = tqdm(total=ext.n_garments, desc=f"{g} extension data", disable=not progress)
+        extra = build_garment_set(model, g, ext.n_garments, config.samples_per_garment,
+                                  config.seed + ext.seed_offset, anchors,
+                                  progress=lambda i: bar.update(1), ranges=ext.range_map())
+        bar.close()
+        extra.save(path)
+    joined = GarmentSet.concat(data, extra)
+    bar = tqdm(total=ext.steps, desc=f"{g} extension", disable=not progress)
+    last = [0]
+
+    def on_step(step: int, l1_mm: float) -> None:
+        bar.update(step - last[0])
+        last[0] = step
+
+    out = train_decoder(joined, config.extension_stage(),
+                        checkpoint=out_dir / f"ckpt-{g}-extension.pt", on_step=on_step,
+                        init=state)
+    bar.close()
+    return joined, out
