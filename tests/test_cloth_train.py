@@ -277,3 +277,22 @@ def test_train_cloth_model_runs_the_extension_stage(anny_body, tmp_path):
     ctl = assets.controls("shoes")
     torch.testing.assert_close(ctl.mu, first.mean(0))
     torch.testing.assert_close(ctl.sigma, first.std(0))
+
+
+def test_a_data_file_without_its_anchor_index_is_checked(anny_body, tmp_path):
+    cfg = TrainConfig(garment="shoes", widths=TINY, n_garments=2, samples_per_garment=256,
+                      steps=2, garments_per_step=2, points_per_garment=64)
+    anchors = anny_anchor_indices(anny_body, "shoes")
+    for name, index, ok in (("same", anchors, True), ("other", anchors[::-1].copy(), False)):
+        out = tmp_path / name
+        out.mkdir()
+        data = build_garment_set(anny_body, "shoes", 2, 256, seed=0, anchor_index=index)
+        data.anchor_index = None  # as written before the index was stored
+        data.save(out / "data-shoes.pt")
+        if ok:
+            train_cloth_model(anny_body, out, ("shoes",), {"shoes": cfg}, progress=False)
+            assert np.array_equal(TrainedClothAssets(out).anchor_index("shoes"), anchors)
+        else:
+            with pytest.raises(ValueError, match="data-shoes.pt: its anchors are not"):
+                train_cloth_model(anny_body, out, ("shoes",), {"shoes": cfg}, progress=False)
+            assert not (out / "shoes.pt").exists()

@@ -683,7 +683,8 @@ def train_cloth_model(
             data = GarmentSet.load(data_path)
             # the decoder is decoded with the anchors its data was made with
             anchors = (data.anchor_index if data.anchor_index is not None
-                       else anny_anchor_indices(model, g))
+                       else _check_anchors(model, data, anny_anchor_indices(model, g),
+                                           data_path))
         else:
             anchors = anny_anchor_indices(model, g)
             bar = tqdm(total=config.n_garments, desc=f"{g} data", disable=not progress)
@@ -732,6 +733,20 @@ def train_cloth_model(
             fh.write(json.dumps({"garment": g, **metrics, **history}) + "\n")
         summary[g] = metrics
     return summary
+
+
+def _check_anchors(model: BodyModel, data: GarmentSet, index: np.ndarray, path: Path,
+                   ) -> np.ndarray:
+    """``index`` if a data file without a stored anchor index was made with it (checked on
+    its first garment's body); otherwise an error, since a decoder trained on that data
+    and decoded with ``index`` would read the wrong body vertices."""
+    body = model.canonical(data.shapes[0], garment_config(data.garment).canonical_pose)
+    here = body.verts.detach()[torch.as_tensor(index, dtype=torch.long)].float()
+    if not torch.allclose(here, data.anchors[0], atol=1e-5):
+        raise ValueError(f"{path}: its anchors are not the vertices anny_anchor_indices picks "
+                         "now and the file does not store its own; store them as "
+                         "'anchor_index' or delete the file to regenerate the data")
+    return index
 
 
 def _run_extension(model: BodyModel, out_dir: Path, config: TrainConfig, anchors: np.ndarray,
