@@ -128,6 +128,10 @@ def test_fits_claims_read_the_noise():
     assert "**within the noise**" in bcc and "+0.020 +- 0.028" in bcc
     assert "**holds** (60.0x)" in speed
     assert fits_claims({"clothwild": a}) == []
+    # the paired error of the same people, when the evaluation has it, decides instead
+    paired = {**a, "bcc_paired_stderr": {"smplicit_fits": 0.005}}
+    _, bcc, _ = fits_claims({"clothwild": paired, "smplicit_fits": b})
+    assert "**holds**" in bcc and "+0.020 +- 0.005 (paired SE, same people)" in bcc
 
 
 def test_ablation_order_checks_the_paper_claims():

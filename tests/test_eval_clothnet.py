@@ -97,6 +97,27 @@ def test_bcc_stderr_bootstraps_over_people():
     assert se == pytest.approx(0.05, rel=0.15) and bcc_stderr(mixed) == se
 
 
+def test_paired_bcc_stderr_cancels_what_the_people_share():
+    from clothwild.eval.bcc import bcc_difference_stderr, bcc_stderr
+
+    def person(k: int) -> BCCCounts:
+        return BCCCounts({"upper": k, "lower": k, "non_cloth": k},
+                         {"upper": 10, "lower": 10, "non_cloth": 10})
+
+    # easy and hard people; method b is method a minus one point on every person
+    a = [person(10), person(2)] * 30
+    b = [person(9), person(1)] * 30
+    separate = float(np.hypot(bcc_stderr(a), bcc_stderr(b)))
+    paired = bcc_difference_stderr(a, b)
+    assert separate > 0.05 and paired == pytest.approx(0.0, abs=1e-9)
+    # a difference that varies per person has a paired error of the usual size
+    c = [person(10), person(2), person(2), person(10)] * 15
+    assert 0.02 < bcc_difference_stderr(a, c) < 0.2
+    assert bcc_difference_stderr(a[:1], b[:1]) is None
+    with pytest.raises(ValueError, match="same people"):
+        bcc_difference_stderr(a, b[:-1])
+
+
 def test_ground_truth_bcc_scores_the_true_garments(tiny_synth, anny_body):
     from clothwild.data import load_dataset
     from clothwild.eval.clothnet import ground_truth_bcc

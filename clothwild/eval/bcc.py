@@ -78,16 +78,41 @@ def bcc_stderr(people: list[BCCCounts], resamples: int = 1000, seed: int = 0) ->
     """
     if len(people) < 2:
         return None
+    draws = np.random.default_rng(seed).integers(0, len(people), (resamples, len(people)))
+    return float(np.nanstd(_bootstrap_bcc(people, draws)))
+
+
+def _bootstrap_bcc(people: list[BCCCounts], draws: np.ndarray) -> np.ndarray:
+    """``(R,)`` BCC of each bootstrap draw (``draws``: ``(R, N)`` person indices)."""
     cats = list(BCC_CATEGORIES)
     correct = np.array([[p.correct[k] for k in cats] for p in people], dtype=np.float64)
     total = np.array([[p.total[k] for k in cats] for p in people], dtype=np.float64)
-    rng = np.random.default_rng(seed)
-    draws = rng.integers(0, len(people), (resamples, len(people)))
     c, t = correct[draws].sum(axis=1), total[draws].sum(axis=1)  # (R, 3)
     with np.errstate(invalid="ignore", divide="ignore"):
         acc = np.where(t > 0, c / t, np.nan)
-    values = np.nanmean(acc, axis=1)  # BCC: the mean over the categories with points
-    return float(np.nanstd(values))
+    return np.nanmean(acc, axis=1)  # BCC: the mean over the categories with points
+
+
+def bcc_difference_stderr(a: list[BCCCounts], b: list[BCCCounts], resamples: int = 1000,
+                          seed: int = 0) -> float | None:
+    """Paired bootstrap standard error of ``BCC(a) - BCC(b)`` for two methods scored on
+    the same people (``a[i]`` and ``b[i]`` are one person): each draw resamples people,
+    not methods, so what the people share (an easy photo is easy for both) cancels.
+    Smaller than the two separate errors combined when the methods agree per person.
+
+    Returns:
+        The standard deviation of the resampled differences, or ``None`` for fewer than
+        two people.
+
+    Raises:
+        ValueError: if ``a`` and ``b`` have different lengths.
+    """
+    if len(a) != len(b):
+        raise ValueError(f"paired BCC needs the same people: {len(a)} vs {len(b)}")
+    if len(a) < 2:
+        return None
+    draws = np.random.default_rng(seed).integers(0, len(a), (resamples, len(a)))
+    return float(np.nanstd(_bootstrap_bcc(a, draws) - _bootstrap_bcc(b, draws)))
 
 
 def _check(vertex: np.ndarray, label: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

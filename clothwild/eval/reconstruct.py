@@ -85,7 +85,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     """
     from clothwild.cloth.config import garment_config
     from clothwild.data import load_dataset
-    from clothwild.eval.bcc import BCCCounts, bcc_stderr
+    from clothwild.eval.bcc import BCCCounts, bcc_difference_stderr, bcc_stderr
     from clothwild.eval.clothnet import canonical_bcc_counts, decoded_bcc_counts
     from clothwild.photo import Pipeline, fit_raster_camera
     from clothwild.recon.pipeline import reconstruct
@@ -218,6 +218,11 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         summary[m].update({"bcc": pooled.bcc(), "bcc_stderr": bcc_stderr(bcc_people[m]),
                            "bcc_per_category": pooled.accuracy(),
                            "bcc_people": len(bcc_people[m])})
+    if "clothwild" in summary:
+        # every method is scored on the same people, in the same order
+        summary["clothwild"]["bcc_paired_stderr"] = {
+            m: bcc_difference_stderr(bcc_people["clothwild"], bcc_people[m])
+            for m in methods if m != "clothwild"}
     bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,
                "pa_mpjpe_mm": float(np.median(kp_mm)) if kp_mm else None,
                "people": len(kp_mm)}

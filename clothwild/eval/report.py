@@ -153,11 +153,14 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
                    f"({a['cd_mm']:.1f} vs {b['cd_mm']:.1f} mm)")
     if a.get("bcc") is not None and b.get("bcc") is not None:
         d = a["bcc"] - b["bcc"]
-        se = _combined_se(a.get("bcc_stderr"), b.get("bcc_stderr"))
+        paired = (a.get("bcc_paired_stderr") or {}).get("smplicit_fits")
+        se = paired if paired is not None else _combined_se(a.get("bcc_stderr"),
+                                                            b.get("bcc_stderr"))
         verdict = ("within the noise" if _within_noise(d, se)
                    else "holds" if d > 0 else "does not hold")
+        how = " (paired SE, same people)" if paired is not None else ""
         out.append(f"- higher BCC than the fits: **{verdict}** ({a['bcc']:.3f} vs "
-                   f"{b['bcc']:.3f}, difference {d:+.3f}{_pm(se)})")
+                   f"{b['bcc']:.3f}, difference {d:+.3f}{_pm(se)}{how})")
     if a.get("s_per_image") and b.get("s_per_image"):
         r = b["s_per_image"] / a["s_per_image"]
         out.append(f"- at least 50x faster per image: **{'holds' if r >= 50 else 'does not hold'}"
