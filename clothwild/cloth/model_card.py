@@ -20,7 +20,9 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
     saved = Path(assets.folder) / "widths_measurement.json"
     if widths_measurement is None and saved.exists():
         widths_measurement = json.loads(saved.read_text())
-    rows, params_rows, stage_notes = [], [], []
+    from clothwild.bench.cloth_model import extension_share
+
+    rows, params_rows, stage_notes, heldout_notes = [], [], [], []
     cfg0 = None
     for g in assets.available():
         m = assets.metrics(g)
@@ -28,14 +30,22 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         cfg0 = cfg0 or c
         ext = c.get("extension")
         steps = f"{c['steps']} + {ext['steps']}" if ext else f"{c['steps']}"
+        train_s = f"{m['train_seconds']:.0f}"
         if ext:
             stage_notes.append(_extension_note(g, c, m))
+            if "optimise_s" in m and "extension_optimise_s" in m:
+                train_s = f"{m['optimise_s']:.0f} + {m['extension_optimise_s']:.0f}"
+        if bench and bench.get("heldout_per_type"):
+            n_ext = extension_share(int(bench["heldout_per_type"]), c)
+            if n_ext:
+                heldout_notes.append(f"{g}: {n_ext} of the {bench['heldout_per_type']} "
+                                     "from the extension's ranges")
         cd = "" if not bench else f"{bench['median_cd_mm'].get(g, float('nan')):.2f}"
         spread = (bench or {}).get("cd_spread_mm", {}).get(g)
         if spread:
             cd += f" ± {spread['se']:.2f} ({spread['n']})"
         ce = "" if not bench else f"{bench['control_error'].get(g, float('nan')):.3f}"
-        rows.append(f"| {g} | {m['parameters']:,} | {steps} | {m['train_seconds']:.0f} | "
+        rows.append(f"| {g} | {m['parameters']:,} | {steps} | {train_s} | "
                     f"{m['train_l1_mm']:.2f} | {m['lipschitz']:.2f} | {cd} | {ce} |")
         params_rows.append(f"| {g} | " + "; ".join(
             f"`{k}`: {v}" for k, v in GARMENT_PARAMETERS[g].items()) + " |")
@@ -99,7 +109,11 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         *rows,
         "",
         "Held-out: `clothwild bench cloth-model` (garments and bodies from seeds the training "
-        "never drew; a code fitted to each garment's samples, decoded at the garment's grid "
+        "never drew, in the training's proportions"
+        + (f" ({'; '.join(heldout_notes)})" if heldout_notes else "")
+        + "; a code fitted to each garment's samples"
+        + (f" (prior weight {bench['fit_prior']:g})" if bench and "fit_prior" in bench else "")
+        + ", decoded at the garment's grid "
         "resolution; Chamfer distance = mean of both directed surface distances; the learnt "
         "shell lies 6 mm from the true surface, so about 4-6 mm is the representation's own "
         "floor; SE: bootstrap standard error of the median). Control error: largest "
@@ -148,11 +162,8 @@ def _extension_note(garment: str, config: dict, metrics: dict) -> str:
             "so codes of the first stage's latent space (ClothNet's) decode as before.")
     first, second = metrics.get("optimise_s"), metrics.get("extension_optimise_s")
     if first is not None and second is not None:
-        line += f" Optimisation: {first:.0f} s + {second:.0f} s"
-        if metrics["train_seconds"] < first + second:
-            line += (" (the first stage was finished by an earlier run; train s counts "
-                     "what the run that wrote the file did)")
-        line += "."
+        line += (f" Its train s in the table is the two stages' optimisation, {first:.0f} s "
+                 f"+ {second:.0f} s (data generation not counted).")
     return line
 
 
