@@ -296,3 +296,14 @@ def test_a_data_file_without_its_anchor_index_is_checked(anny_body, tmp_path):
             with pytest.raises(ValueError, match="data-shoes.pt: its anchors are not"):
                 train_cloth_model(anny_body, out, ("shoes",), {"shoes": cfg}, progress=False)
             assert not (out / "shoes.pt").exists()
+
+
+def test_a_new_run_uses_the_shipped_anchors(anny_body):
+    from clothwild.cloth.train import default_anchor_index
+
+    shipped = TrainedClothAssets()
+    for g in ("coat", "shoes"):
+        assert np.array_equal(default_anchor_index(anny_body, g), shipped.anchor_index(g))
+    # the shipped coat's anchors are not what the current picker chooses
+    assert not np.array_equal(default_anchor_index(anny_body, "coat"),
+                              anny_anchor_indices(anny_body, "coat"))

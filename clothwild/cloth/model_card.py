@@ -91,11 +91,12 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         *stage_notes,
         "* Codes whitened after training (zero mean, unit variance per dimension; folded "
         "exactly into the first layers): `z = 0` is the mean garment and N(0, I) the prior.",
-        "* Anchors: each file stores the body vertices its decoder reads offsets to, and a "
-        "run takes them from its cached data file when there is one. The shipped upper cloth "
-        "and coat were trained with anchors picked by an earlier version of the code: 233 "
-        "of their 500 are other vertices than `anny_anchor_indices` picks now (not traced "
-        "further), so a fresh run gives decoders of the same recipe, not the same bits.",
+        "* Anchors: each file stores the body vertices its decoder reads offsets to. A run "
+        "takes them from its cached data file when there is one, else from the shipped "
+        "decoder of that type (`default_anchor_index`), so a fresh run uses the shipped "
+        "anchors. The shipped upper cloth and coat were trained with anchors an earlier "
+        "version of `anny_anchor_indices` picked: 233 of their 500 are other vertices than "
+        "it picks now (not traced further).",
         "* Reproduce: `clothwild train cloth-model -o DIR` (resumable), then copy "
         "`DIR/{garment}.pt` here and rewrite `checksums.json` "
         "(`clothwild.cloth.trained.write_checksums`). The 2-core CPU of the project's "

@@ -686,7 +686,7 @@ def train_cloth_model(
                        else _check_anchors(model, data, anny_anchor_indices(model, g),
                                            data_path))
         else:
-            anchors = anny_anchor_indices(model, g)
+            anchors = default_anchor_index(model, g)
             bar = tqdm(total=config.n_garments, desc=f"{g} data", disable=not progress)
             data = build_garment_set(model, g, config.n_garments, config.samples_per_garment,
                                      config.seed, anchors,
@@ -733,6 +733,23 @@ def train_cloth_model(
             fh.write(json.dumps({"garment": g, **metrics, **history}) + "\n")
         summary[g] = metrics
     return summary
+
+
+def default_anchor_index(model: BodyModel, garment: str) -> np.ndarray:
+    """The anchors a new training run of ``garment`` uses: those of the shipped decoder
+    (a fixed, versioned part of the model, like SMPLicit's cluster files), so that
+    ``clothwild train cloth-model`` reproduces the shipped recipe; the shipped upper
+    cloth and coat were trained with anchors an earlier version of
+    :func:`~clothwild.cloth.anchors.anny_anchor_indices` picked. Without a shipped
+    decoder of that type: :func:`~clothwild.cloth.anchors.anny_anchor_indices`."""
+    from clothwild.cloth.anchors import anny_anchor_indices
+    from clothwild.cloth.trained import TrainedClothAssets
+
+    g = check_garment(garment)
+    shipped = TrainedClothAssets()
+    if model.name == "anny" and g in shipped.available():
+        return shipped.anchor_index(g).copy()
+    return anny_anchor_indices(model, g)
 
 
 def _check_anchors(model: BodyModel, data: GarmentSet, index: np.ndarray, path: Path,
