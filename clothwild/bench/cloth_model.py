@@ -122,7 +122,7 @@ def prior_candidates(controls, levels: tuple[float, ...] = (0.15, 0.5, 0.85)) ->
 def fit_garment_code(assets, garment: str, body, truth, points: torch.Tensor,
                      targets: torch.Tensor, anchors: torch.Tensor, steps: int,
                      candidates: torch.Tensor, rounds: int = 1, n_hard: int = 4096,
-                     seed: int = 0, prior: float = 1e-5) -> torch.Tensor:
+                     seed: int = 0, prior: float = FIT_PRIOR) -> torch.Tensor:
     """Fit a code to a garment's distance samples, then refine it on hard samples.
 
     The first fit (:func:`clothwild.cloth.train.fit_code`) sees fixed samples, which
