@@ -157,23 +157,13 @@ def fit_garment_code(assets, garment: str, body, truth, points: torch.Tensor,
     return z
 
 
-def extension_share(n: int, train_config: dict) -> int:
-    """How many of ``n`` held-out garments :func:`heldout_set` draws from the extension's
-    ranges: the extension's share of the training garments (0 without one)."""
-    ext = train_config.get("extension")
-    if not ext:
-        return 0
-    share = ext["n_garments"] / (ext["n_garments"] + train_config["n_garments"])
-    return min(n - 1, round(n * share))
-
-
 def heldout_set(model, garment: str, n: int, n_points: int, seed: int, anchors: np.ndarray,
                 train_config: dict):
     """``n`` held-out garments drawn like the decoder's training garments: a model trained
     with an extension stage (:class:`clothwild.cloth.train.ExtensionConfig`, the coat's
     short sleeves) gets the same share of them from the extension's ranges (seeds the
     training never drew). Returns ``(GarmentSet, number from the extension)``."""
-    from clothwild.cloth.train import GarmentSet, build_garment_set
+    from clothwild.cloth.train import GarmentSet, build_garment_set, extension_share
 
     ext = train_config.get("extension")
     n_ext = extension_share(n, train_config)

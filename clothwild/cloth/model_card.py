@@ -20,7 +20,7 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
     saved = Path(assets.folder) / "widths_measurement.json"
     if widths_measurement is None and saved.exists():
         widths_measurement = json.loads(saved.read_text())
-    from clothwild.bench.cloth_model import extension_share
+    from clothwild.cloth.train import extension_share
 
     rows, params_rows, stage_notes, heldout_notes = [], [], [], []
     cfg0 = None

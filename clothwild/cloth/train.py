@@ -302,6 +302,17 @@ class ExtensionConfig:
         return {name: (float(lo), float(hi)) for name, lo, hi in self.ranges}
 
 
+def extension_share(n: int, train_config: Mapping) -> int:
+    """How many of ``n`` garments drawn like a decoder's training garments come from its
+    extension's ranges (``train_config``: :meth:`TrainConfig.to_dict`): the extension's
+    share of the training garments, 0 without one."""
+    ext = train_config.get("extension")
+    if not ext:
+        return 0
+    share = ext["n_garments"] / (ext["n_garments"] + train_config["n_garments"])
+    return min(n - 1, round(n * share))
+
+
 #: The extension stage of each garment type's default training (:func:`default_train_config`).
 DEFAULT_EXTENSIONS: dict[Garment, ExtensionConfig] = {
     "coat": ExtensionConfig(ranges=(("sleeve_length", 0.0, 0.4),)),
@@ -659,9 +670,7 @@ def train_cloth_model(
     Returns:
         garment -> summary (final L1, steps, seconds).
     """
-    from tqdm import tqdm
 
-    from clothwild.cloth.anchors import anny_anchor_indices
     from clothwild.cloth.controls import SemanticControls, fit_inverse
     from clothwild.cloth.trained import garment_file_bytes, write_checksums
     from clothwild.io.atomic import atomic_write_bytes
@@ -683,25 +692,13 @@ def train_cloth_model(
             data = GarmentSet.load(data_path)
             # the decoder is decoded with the anchors its data was made with
             anchors = (data.anchor_index if data.anchor_index is not None
-                       else _check_anchors(model, data, anny_anchor_indices(model, g),
+                       else _check_anchors(model, data, default_anchor_index(model, g),
                                            data_path))
         else:
             anchors = default_anchor_index(model, g)
-            bar = tqdm(total=config.n_garments, desc=f"{g} data", disable=not progress)
-            data = build_garment_set(model, g, config.n_garments, config.samples_per_garment,
-                                     config.seed, anchors,
-                                     progress=lambda i, bar=bar: bar.update(1))
-            bar.close()
-            data.save(data_path)
-        bar = tqdm(total=config.steps, desc=f"{g} train", disable=not progress)
-        last = [0]
-
-        def on_step(step: int, l1_mm: float, bar=bar, last=last) -> None:
-            bar.update(step - last[0])
-            last[0] = step
-            if step % 50 == 0:
-                bar.set_postfix(l1_mm=f"{l1_mm:.2f}")
-
+            data = _cached_garment_set(data_path, model, g, config.n_garments, config,
+                                       config.seed, anchors, progress, f"{g} data")
+        bar, on_step = _step_bar(config.steps, f"{g} train", progress)
         state = train_decoder(data, config.first_stage(), checkpoint=out_dir / f"ckpt-{g}.pt",
                               on_step=on_step)
         bar.close()
@@ -760,10 +757,44 @@ def _check_anchors(model: BodyModel, data: GarmentSet, index: np.ndarray, path: 
     body = model.canonical(data.shapes[0], garment_config(data.garment).canonical_pose)
     here = body.verts.detach()[torch.as_tensor(index, dtype=torch.long)].float()
     if not torch.allclose(here, data.anchors[0], atol=1e-5):
-        raise ValueError(f"{path}: its anchors are not the vertices anny_anchor_indices picks "
-                         "now and the file does not store its own; store them as "
+        raise ValueError(f"{path}: its anchors are not the default ones (default_anchor_index) "
+                         "and the file does not store its own; store them as "
                          "'anchor_index' or delete the file to regenerate the data")
     return index
+
+
+def _cached_garment_set(path: Path, model: BodyModel, garment: str, n: int,
+                        config: TrainConfig, seed: int, anchors: np.ndarray, progress: bool,
+                        desc: str, ranges: Mapping[str, tuple[float, float]] | None = None,
+                        ) -> GarmentSet:
+    """The garment set cached at ``path``, or :func:`build_garment_set` (with a progress
+    bar) written there."""
+    from tqdm import tqdm
+
+    if path.exists():
+        return GarmentSet.load(path)
+    bar = tqdm(total=n, desc=desc, disable=not progress)
+    data = build_garment_set(model, garment, n, config.samples_per_garment, seed, anchors,
+                             progress=lambda i: bar.update(1), ranges=ranges)
+    bar.close()
+    data.save(path)
+    return data
+
+
+def _step_bar(steps: int, desc: str, progress: bool):
+    """A tqdm bar over training steps and the ``on_step`` hook that advances it."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=steps, desc=desc, disable=not progress)
+    last = [0]
+
+    def on_step(step: int, l1_mm: float) -> None:
+        bar.update(step - last[0])
+        last[0] = step
+        if step % 50 == 0:
+            bar.set_postfix(l1_mm=f"{l1_mm:.2f}")
+
+    return bar, on_step
 
 
 def _run_extension(model: BodyModel, out_dir: Path, config: TrainConfig, anchors: np.ndarray,
@@ -771,29 +802,14 @@ def _run_extension(model: BodyModel, out_dir: Path, config: TrainConfig, anchors
                    ) -> tuple[GarmentSet, TrainState]:
     """The extension stage of :func:`train_cloth_model` (data cached as
     ``data-{g}-extension.pt``, checkpoint ``ckpt-{g}-extension.pt``)."""
-    from tqdm import tqdm
-
     ext = config.extension
     assert ext is not None
     g = data.garment
-    path = out_dir / f"data-{g}-extension.pt"
-    if path.exists():
-        extra = GarmentSet.load(path)
-    else:
-        bar = tqdm(total=ext.n_garments, desc=f"{g} extension data", disable=not progress)
-        extra = build_garment_set(model, g, ext.n_garments, config.samples_per_garment,
-                                  config.seed + ext.seed_offset, anchors,
-                                  progress=lambda i: bar.update(1), ranges=ext.range_map())
-        bar.close()
-        extra.save(path)
+    extra = _cached_garment_set(out_dir / f"data-{g}-extension.pt", model, g, ext.n_garments,
+                                config, config.seed + ext.seed_offset, anchors, progress,
+                                f"{g} extension data", ext.range_map())
     joined = GarmentSet.concat(data, extra)
-    bar = tqdm(total=ext.steps, desc=f"{g} extension", disable=not progress)
-    last = [0]
-
-    def on_step(step: int, l1_mm: float) -> None:
-        bar.update(step - last[0])
-        last[0] = step
-
+    bar, on_step = _step_bar(ext.steps, f"{g} extension", progress)
     out = train_decoder(joined, config.extension_stage(),
                         checkpoint=out_dir / f"ckpt-{g}-extension.pt", on_step=on_step,
                         init=state)
