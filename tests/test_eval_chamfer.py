@@ -99,21 +99,27 @@ def test_report_files(tmp_path):
               "bcc_per_category": {"upper": 0.9, "lower": 0.8, "non_cloth": 0.9}}
     recon = {"people": 4, "failures": 0, "methods": {
         "clothwild": {"cd_mm": 30.0, "surface_cd_mm": 28.0, "s_per_image": 4.0, "people": 4,
-                      "bcc": 0.81, "bcc_stderr": 0.02},
+                      "bcc": 0.81, "bcc_stderr": 0.02, "code_s_per_image": 0.05},
         "smplicit_fits": {"cd_mm": 35.0, "surface_cd_mm": 33.0, "s_per_image": 40.0,
-                          "people": 4, "bcc": 0.75}}}
+                          "people": 4, "bcc": 0.75, "code_s_per_image": 36.5}}}
     path = write_report(tmp_path, scores, recon, ["clothwild eval report ..."])
     text = path.read_text()
-    assert "| clothwild | 30.0 | 28.0 | 0.810 +- 0.020 | 4.00 | 40.34 | 0.846 | 10.21 |" in text
-    assert "| smplicit_fits | 35.0 | 33.0 | 0.750 | 40.00 | 45.66 | 0.700 | 105.43 |" in text
+    assert ("| clothwild | 30.0 | 28.0 | 0.810 +- 0.020 | 4.00 | 0.050 | 40.34 | 0.846 | 10.21 |"
+            in text)
+    assert ("| smplicit_fits | 35.0 | 33.0 | 0.750 | 40.00 | 36.500 | 45.66 | 0.700 | 105.43 |"
+            in text)
     assert "| BCC | 0.870 | 0.846 |" in text and "Not run for this report" in text
     assert "- lower CD than the fits: **holds** (30.0 vs 35.0 mm)" in text
     assert "- higher BCC than the fits: **holds** (0.810 vs 0.750, difference +0.060)" in text
-    assert "- at least 50x faster per image: **does not hold** (10.0x)" in text
+    assert "- at least 50x faster per image: **does not hold** (10.0x; the paper's" in text
+    # the codes alone, and the bound the shared stages (3.95 s) put on the whole
+    assert "codes alone (ClothNet's forward pass against the fits' optimisation): 730x" in text
+    assert "(0.050 vs 36.50 s)" in text and "end-to-end ratio at 10.1x" in text
     doc = json.loads((tmp_path / "results.json").read_text())
     # each method's BCC on the reconstruction's photos; the ClothNet evaluation apart
     assert doc["clothwild"]["cd_mm"] == 30.0 and doc["clothwild"]["bcc"] == 0.81
     assert doc["smplicit_fits"]["s_per_image"] == 40.0 and doc["smplicit_fits"]["bcc"] == 0.75
+    assert doc["smplicit_fits"]["code_s_per_image"] == 36.5
     assert doc["clothnet_eval"]["bcc"] == 0.87 and doc["clothnet_eval"]["gender_acc"] == 0.96
     assert (tmp_path / "cd.png").stat().st_size > 1000
 
@@ -123,10 +129,10 @@ def test_fits_claims_read_the_noise():
 
     a = {"cd_mm": 50.0, "bcc": 0.80, "bcc_stderr": 0.02, "s_per_image": 1.0}
     b = {"cd_mm": 46.0, "bcc": 0.78, "bcc_stderr": 0.02, "s_per_image": 60.0}
-    cd, bcc, speed = fits_claims({"clothwild": a, "smplicit_fits": b})
+    cd, bcc, speed = fits_claims({"clothwild": a, "smplicit_fits": b})  # no code times
     assert "**does not hold** (50.0 vs 46.0 mm)" in cd
     assert "**within the noise**" in bcc and "+0.020 +- 0.028" in bcc
-    assert "**holds** (60.0x)" in speed
+    assert "**holds** (60.0x; the paper's own figures: 10.3x)" in speed
     assert fits_claims({"clothwild": a}) == []
     # the paired error of the same people, when the evaluation has it, decides instead
     paired = {**a, "bcc_paired_stderr": {"smplicit_fits": 0.005}}

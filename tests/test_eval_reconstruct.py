@@ -45,6 +45,11 @@ def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synt
         r = result["methods"][m]
         assert r["people"] >= 1 and 0 < r["cd_mm"] < 500 and r["s_per_image"] > 0, m
         assert r["surface_cd_mm"] <= r["cd_mm"] + 1e-9  # surface distances are no longer
+        # finding the codes is part of the whole, and only the two regressors/fitters do it
+        if m in ("clothwild", "smplicit_fits"):
+            assert 0 < r["code_s_per_image"] < r["s_per_image"], m
+        else:
+            assert r["code_s_per_image"] is None, m
         # every person's DensePose points scored with the method's garment codes
         assert r["bcc_people"] == done and 0 <= r["bcc"] <= 1, m
     # no garments: every non-cloth point right, every clothed one wrong

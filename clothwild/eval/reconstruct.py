@@ -76,12 +76,15 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     """Aligned CD of the methods on a synthetic split (see the module docstring).
 
     Returns:
-        ``{"methods": {name: {"cd_mm", "surface_cd_mm", "people", "s_per_image", "bcc",
-        "bcc_stderr", "bcc_per_category"}},
+        ``{"methods": {name: {"cd_mm", "surface_cd_mm", "people", "s_per_image",
+        "code_s_per_image", "bcc", "bcc_stderr", "bcc_per_category"}},
         "failures": int, "people": int, "bodynet": {"keypoint_px", "pa_mpjpe_mm",
         "people"}}`` (medians over people; a person whose meshes share fewer than 32
         pixels counts as a failure of that method; ``bodynet``: the fit's COCO-17
-        keypoint errors, :mod:`clothwild.eval.keypoints`).
+        keypoint errors, :mod:`clothwild.eval.keypoints`; ``code_s_per_image``: the
+        seconds spent finding the garment codes, ClothNet's forward pass for
+        ``clothwild`` and the optimisation for ``smplicit_fits``, ``None`` for the
+        methods that find none).
     """
     from clothwild.cloth.config import garment_config
     from clothwild.data import load_dataset
@@ -111,6 +114,9 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     bcc_people: dict[str, list[BCCCounts]] = {m: [] for m in METHODS}
     rows: dict[str, list[tuple[float, float]]] = {m: [] for m in METHODS}
     seconds: dict[str, list[float]] = {m: [] for m in METHODS}
+    # the part of each method's time spent finding the garment codes (ClothNet's forward
+    # pass, the fits' optimisation); the rest (detection, body fit, meshing) is shared
+    code_seconds: dict[str, list[float]] = {m: [] for m in METHODS}
     failures = 0
     bar = None
     if progress:
@@ -157,6 +163,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                  "body_only": body}
         base = t_full - r.timings.get("decoding", 0)
         cost = {"clothwild": t_full, "mean_garments": base + t_mean, "body_only": base}
+        code_cost = {"clothwild": r.timings.get("clothnet")}
         # canonical meshes to score with BCC: the baselines' from their reconstructions;
         # the photo result keeps only posed meshes, so ClothNet's codes are decoded again
         canonical = {"mean_garments": {g: res.canonical[0] for g, res in mean.garments.items()},
@@ -177,6 +184,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             preds["smplicit_fits"] = merge_meshes(
                 [body, *[g.posed for g in fitted.garments.values()]])[:2]
             cost["smplicit_fits"] = base + t_fit + time.perf_counter() - t2
+            code_cost["smplicit_fits"] = t_fit
             canonical["smplicit_fits"] = {g: res.canonical[0]
                                           for g, res in fitted.garments.items()}
         dp_i = dp_index.get((index + 1, person["ann_id"]))
@@ -201,6 +209,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                 continue
             rows[m].append((res.cd_mm, res.surface_cd_mm))
             seconds[m].append(cost[m])
+            if code_cost.get(m) is not None:
+                code_seconds[m].append(code_cost[m])
         if bar is not None:
             bar.update(1)
     if bar is not None:
@@ -211,7 +221,9 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         summary[m] = {"cd_mm": float(np.median(v[:, 0])) if len(v) else None,
                       "surface_cd_mm": float(np.median(v[:, 1])) if len(v) else None,
                       "people": len(v),
-                      "s_per_image": float(np.median(seconds[m])) if seconds[m] else None}
+                      "s_per_image": float(np.median(seconds[m])) if seconds[m] else None,
+                      "code_s_per_image": (float(np.median(code_seconds[m]))
+                                           if code_seconds[m] else None)}
         pooled = BCCCounts()
         for c in bcc_people[m]:
             pooled += c

@@ -163,8 +163,20 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
                    f"{b['bcc']:.3f}, difference {d:+.3f}{_pm(se)}{how})")
     if a.get("s_per_image") and b.get("s_per_image"):
         r = b["s_per_image"] / a["s_per_image"]
+        paper = PAPER["s_per_image"]
         out.append(f"- at least 50x faster per image: **{'holds' if r >= 50 else 'does not hold'}"
-                   f"** ({r:.1f}x)")
+                   f"** ({r:.1f}x; the paper's own figures: "
+                   f"{paper['smplicit_fits'] / paper['clothwild']:.1f}x)")
+        ca, cb = a.get("code_s_per_image"), b.get("code_s_per_image")
+        if ca and cb:
+            shared = a["s_per_image"] - ca
+            out.append(f"  - finding the garment codes alone (ClothNet's forward pass against "
+                       f"the fits' optimisation): {cb / ca:.0f}x ({ca:.3f} vs {cb:.2f} s)")
+            if shared > 0:
+                out.append(f"  - the stages both methods run (detection, body fit, decoding, "
+                           f"meshing, posing: {shared:.2f} s of clothwild's time) bound the "
+                           f"end-to-end ratio at {b['s_per_image'] / shared:.1f}x even for a "
+                           f"ClothNet that took no time")
     return out
 
 
@@ -231,7 +243,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     # every method's BCC on the same photos (its own codes, the shared body fit); the
     # ClothNet evaluation (more people, the true bodies) under its own key
     results = {m: {"cd_mm": r.get("cd_mm"), "surface_cd_mm": r.get("surface_cd_mm"),
-                   "s_per_image": r.get("s_per_image"), "people": r.get("people"),
+                   "s_per_image": r.get("s_per_image"),
+                   "code_s_per_image": r.get("code_s_per_image"), "people": r.get("people"),
                    "bcc": r.get("bcc"), "bcc_stderr": r.get("bcc_stderr")}
                for m, r in methods.items()}
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in (
@@ -265,13 +278,15 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "and scored on the same people's DensePose points (+- bootstrap standard error).",
         "",
         "| method | CD (mm) | surface CD (mm) | BCC | s / image (this CPU) "
-        "| paper CD on 3DPW (mm) | paper BCC (MSCOCO) | paper s / image (GPU) |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
+        "| of it, finding the codes | paper CD on 3DPW (mm) | paper BCC (MSCOCO) "
+        "| paper s / image (GPU) |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for m, r in methods.items():
         lines.append(f"| {m} | {_f(r.get('cd_mm'), 1)} | {_f(r.get('surface_cd_mm'), 1)} | "
                      f"{_f(r.get('bcc'))}{_pm(r.get('bcc_stderr'))} | "
-                     f"{_f(r.get('s_per_image'), 2)} | {_f(p['cd_mm'].get(m), 2)} | "
+                     f"{_f(r.get('s_per_image'), 2)} | {_f(r.get('code_s_per_image'), 3)} | "
+                     f"{_f(p['cd_mm'].get(m), 2)} | "
                      f"{_f(p['bcc'].get(m))} | {_f(p['s_per_image'].get(m), 2)} |")
     claims = fits_claims(methods)
     if claims:
