@@ -213,6 +213,9 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="reconstruct: comma-separated methods")
     e.add_argument("--recon-limit", type=int, default=None,
                    help="report: photos for the reconstruction part (default --limit)")
+    e.add_argument("--every-photo", action="store_true",
+                   help="reconstruct, report: evaluate every photo (default: the first photo "
+                        "of each synthetic person, so that the photos are independent people)")
     e.add_argument("-o", "--out", default="reports", help="report: output folder")
     e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
                    help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "
@@ -357,7 +360,8 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
     pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution))
     try:
         return split, evaluate_reconstruction(root, split, limit, pipe, progress=True,
-                                              methods=methods or METHODS)
+                                              methods=methods or METHODS,
+                                              one_per_person=not args.every_photo)
     finally:
         pipe.close()
 
@@ -371,7 +375,8 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
         raise ValueError(f"--methods: unknown {bad}; expected some of {list(METHODS)}")
     split, result = _reconstruction_scores(args, "reconstruct", args.limit, methods)
     print(f"aligned Chamfer distance, synthetic {split} split, {result['people']} photos "
-          f"({result['failures']} failed):")
+          f"({result['failures']} failed; {result['photos_skipped']} photos of people already "
+          "evaluated skipped):")
     for m, r in result["methods"].items():
         cd = "n/a" if r["cd_mm"] is None else f"{r['cd_mm']:.1f} mm"
         sc = "n/a" if r["surface_cd_mm"] is None else f"{r['surface_cd_mm']:.1f} mm"
@@ -488,11 +493,12 @@ def _run_eval(args: argparse.Namespace) -> int:
     def fmt(v: float | None) -> str:
         return "n/a" if v is None else f"{v:.3f}"
 
-    print(f"{name} {split} at {root}: {scores.people} people in {scores.seconds:.1f} s")
+    print(f"{name} {split} at {root}: {scores.people} people ({scores.distinct_people} "
+          f"distinct) in {scores.seconds:.1f} s")
     print(f"  existence accuracy {fmt(scores.existence_acc)}  ("
           + ", ".join(f"{g} {fmt(v)}" for g, v in scores.existence_per_garment.items()) + ")")
-    print(f"  gender accuracy    {fmt(scores.gender_acc)}")
-    print(f"  BCC                {fmt(scores.bcc)}  ("
+    print(f"  gender accuracy    {fmt(scores.gender_acc)} +- {fmt(scores.gender_stderr)}")
+    print(f"  BCC                {fmt(scores.bcc)} +- {fmt(scores.bcc_stderr)}  ("
           + ", ".join(f"{k} {fmt(v)}" for k, v in scores.bcc_per_category.items()) + ")")
     if "bcc_ground_truth_garments" in doc:
         print(f"  BCC of the true garments (for reference) "

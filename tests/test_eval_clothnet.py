@@ -76,8 +76,15 @@ def test_evaluate_clothnet_on_a_tiny_set(tiny_synth, anny_body):
     assert scores.bcc_stderr is not None and 0 <= scores.bcc_stderr < 0.5
     # the fixed network's code heads are random: their RMS is that of their outputs
     assert scores.code_rms is not None and scores.code_rms > 0
+    # the set shows each person in 2 samples (group_size 2): 4 people, resampled as such
+    keys = [ds[i].meta["person"] for i in range(len(ds))]
+    assert keys[0] == keys[1] and keys[2] == keys[3] and len(set(keys)) == 4
+    assert scores.distinct_people == 4
+    if 0 < scores.gender_acc < 1:
+        assert scores.gender_stderr is not None and scores.gender_stderr > 0
     doc = scores.as_dict()
-    assert {"existence_acc", "gender_acc", "bcc", "bcc_stderr"} <= set(doc)
+    assert {"existence_acc", "gender_acc", "gender_stderr", "bcc", "bcc_stderr",
+            "distinct_people"} <= set(doc)
     json.dumps(doc)
 
 
@@ -142,3 +149,50 @@ def test_with_mean_garments_zeroes_only_the_codes():
     assert float(before.z_cut["uppercloth"].abs().max()) > 0
     assert torch.equal(before.existence_logits, after.existence_logits)
     assert torch.equal(before.gender_logits, after.gender_logits)
+
+
+def test_pool_by_person_sums_the_samples_of_one_person():
+    from clothwild.eval.bcc import bcc_stderr, pool_by_person
+
+    def counts(k: int) -> BCCCounts:
+        return BCCCounts({"upper": k, "lower": k, "non_cloth": k},
+                         {"upper": 10, "lower": 10, "non_cloth": 10})
+
+    samples = [counts(10), counts(10), counts(0), counts(0)] * 10
+    keys = [f"p{i // 2}" for i in range(len(samples))]
+    pooled = pool_by_person(samples, keys)
+    assert len(pooled) == 20 and pooled[0].correct["upper"] == 20
+    assert pooled[0].total["upper"] == 20 and pooled[1].correct["upper"] == 0
+    # the same scores, but half as many independent units: the error grows by sqrt(2)
+    assert bcc_stderr(pooled) == pytest.approx(bcc_stderr(samples) * np.sqrt(2), rel=0.2)
+    assert pool_by_person(samples, range(len(samples))) == samples
+    with pytest.raises(ValueError, match="person keys"):
+        pool_by_person(samples, keys[:-1])
+
+
+def test_accuracy_stderr_against_a_slow_bootstrap():
+    from clothwild.eval.bcc import accuracy_stderr
+
+    rng = np.random.default_rng(1)
+    right = rng.integers(0, 2, 40)
+    total = np.ones(40, dtype=int)
+    total[5] = 0  # a sample without an answer (unknown gender) counts for nothing
+    right[5] = 0
+    keys = [i // 4 for i in range(40)]
+    # the obvious version: pool per key, drop empty units, draw units with replacement
+    units = {}
+    for r, t, k in zip(right, total, keys, strict=True):
+        units.setdefault(k, [0, 0])
+        units[k][0] += r
+        units[k][1] += t
+    r_u = np.array([u[0] for u in units.values()], dtype=float)
+    t_u = np.array([u[1] for u in units.values()], dtype=float)
+    draws = np.random.default_rng(0).integers(0, len(t_u), (1000, len(t_u)))
+    slow = np.std([r_u[d].sum() / t_u[d].sum() for d in draws])
+    assert accuracy_stderr(right, total, keys) == pytest.approx(slow, rel=1e-12)
+    # samples as units: 39 independent answers
+    p = right[total > 0].mean()
+    assert accuracy_stderr(right, total) == pytest.approx(np.sqrt(p * (1 - p) / 39), rel=0.2)
+    assert accuracy_stderr([1, 0], [1, 0]) is None
+    with pytest.raises(ValueError, match="length"):
+        accuracy_stderr([1, 0], [1])

@@ -64,3 +64,31 @@ def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synt
     assert body["people"] == done
     # a fitted body lands on its person: a few pixels in 256x192, a few centimetres in 3D
     assert 0 < body["keypoint_px"] < 25 and 5 < body["pa_mpjpe_mm"] < 150
+
+
+def test_one_photo_per_person(photo_synth, tmp_path):
+    """Photos of a person already evaluated are skipped, and ``limit`` counts people."""
+    import shutil
+
+    from clothwild.eval.reconstruct import evaluate_reconstruction
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    root = tmp_path / "synth"
+    shutil.copytree(photo_synth, root)
+    gt = root / "gt" / "test"
+    first = json.loads((gt / "00000000.json").read_text())["people"][0]["person_key"]
+    doc = json.loads((gt / "00000001.json").read_text())
+    doc["people"][0]["person_key"] = first  # photo 1 now shows photo 0's person
+    (gt / "00000001.json").write_text(json.dumps(doc))
+    pipe = Pipeline(recon=ReconConfig(resolution=32))
+    try:
+        one = evaluate_reconstruction(root, "test", limit=2, pipeline=pipe,
+                                      methods=("body_only",))
+        every = evaluate_reconstruction(root, "test", limit=2, pipeline=pipe,
+                                        methods=("body_only",), one_per_person=False)
+    finally:
+        pipe.close()
+    assert one["people"] == 2 and one["photos_skipped"] == 1  # photos 0 and 2
+    assert every["people"] == 2 and every["photos_skipped"] == 0  # photos 0 and 1
+    assert one["bodynet"]["people"] + one["failures"] == 2

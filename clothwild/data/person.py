@@ -312,11 +312,15 @@ def build_sample(
 
 
 def _body_meta(record: PersonRecord) -> dict[str, Any]:
-    """``{"body": ...}`` and, where the file has them, ``{"body_pose": ...}``."""
+    """``{"body": ...}`` and, where the file has them, ``{"body_pose": ...}`` and
+    ``{"person": key}`` (the synthetic person's identity, shared by the samples that show
+    the same body and clothes: evaluations resample them together)."""
     assert record.body_path is not None
     ann_id = record.meta.get("ann_id")
     doc, person = _find_person(record.body_path, ann_id)
     out: dict[str, Any] = {"body": _identity(record.body_path, ann_id, person)}
+    if isinstance(person.get("person_key"), str):
+        out["person"] = person["person_key"]
     pose = _pose(record.body_path, ann_id, doc, person)
     if pose is not None:
         out["body_pose"] = pose

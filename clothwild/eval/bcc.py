@@ -20,14 +20,14 @@ non-cloth 0.887, BCC 0.846). :class:`BCCCounts` accumulates the counts;
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Hashable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial import cKDTree
 
-__all__ = ["BCC_CATEGORIES", "BCC_THRESHOLD", "BCCCounts", "bcc_counts",
-           "bcc_counts_reference", "bcc_stderr"]
+__all__ = ["BCC_CATEGORIES", "BCC_THRESHOLD", "BCCCounts", "accuracy_stderr", "bcc_counts",
+           "bcc_counts_reference", "bcc_stderr", "pool_by_person"]
 
 #: Category -> the cloth labels (``clothwild.data.sample``: 1 upper cloth, 2 coat,
 #: 3 pants, 4 skirt; 0 non-cloth) it gathers.
@@ -80,6 +80,67 @@ def bcc_stderr(people: list[BCCCounts], resamples: int = 1000, seed: int = 0) ->
         return None
     draws = np.random.default_rng(seed).integers(0, len(people), (resamples, len(people)))
     return float(np.nanstd(_bootstrap_bcc(people, draws)))
+
+
+def pool_by_person(people: Sequence[BCCCounts], keys: Sequence[Hashable]) -> list[BCCCounts]:
+    """Sum the counts of the samples that show the same person, in first-seen order.
+
+    The bootstrap errors resample independent units. When one person appears in several
+    samples (clothwild's synthetic splits show each person, body and clothes, in
+    ``group_size`` = 4 samples), those samples are not independent: resampling them one
+    by one understates the error. Pool them first, then bootstrap the pooled list.
+
+    Args:
+        people: Each sample's counts.
+        keys: Each sample's person identity (same length).
+
+    Returns:
+        One :class:`BCCCounts` per distinct key.
+
+    Raises:
+        ValueError: If the lengths differ.
+    """
+    if len(people) != len(keys):
+        raise ValueError(f"{len(people)} counts but {len(keys)} person keys")
+    pooled: dict[Hashable, BCCCounts] = {}
+    for c, k in zip(people, keys, strict=True):
+        pooled.setdefault(k, BCCCounts())
+        pooled[k] += c
+    return list(pooled.values())
+
+
+def accuracy_stderr(right: Sequence[int], total: Sequence[int],
+                    keys: Sequence[Hashable] | None = None, resamples: int = 1000,
+                    seed: int = 0) -> float | None:
+    """Bootstrap standard error of a pooled accuracy ``sum(right) / sum(total)``.
+
+    Args:
+        right: Correct answers per sample.
+        total: Answers per sample (0 for a sample without any).
+        keys: Each sample's person identity; the samples of one person are resampled
+            together (:func:`pool_by_person` says why). ``None``: every sample is its own.
+        resamples: Bootstrap draws.
+        seed: Seed of the draws.
+
+    Returns:
+        The standard deviation of the resampled accuracies, or ``None`` for fewer than
+        two units with answers.
+    """
+    r = np.asarray(right, dtype=np.float64)
+    t = np.asarray(total, dtype=np.float64)
+    if r.shape != t.shape or (keys is not None and len(keys) != len(r)):
+        raise ValueError(f"right {r.shape}, total {t.shape} and keys differ in length")
+    if keys is not None:
+        index: dict[Hashable, int] = {}
+        unit = np.array([index.setdefault(k, len(index)) for k in keys], dtype=np.int64)
+        r = np.bincount(unit, r, len(index)) if len(r) else r
+        t = np.bincount(unit, t, len(index)) if len(t) else t
+    keep = t > 0
+    r, t = r[keep], t[keep]
+    if len(t) < 2:
+        return None
+    draws = np.random.default_rng(seed).integers(0, len(t), (resamples, len(t)))
+    return float(np.std(r[draws].sum(axis=1) / t[draws].sum(axis=1)))
 
 
 def _bootstrap_bcc(people: list[BCCCounts], draws: np.ndarray) -> np.ndarray:

@@ -31,7 +31,13 @@ from clothwild.body.model import BodyModel
 from clothwild.cloth.assets import ClothAssets
 from clothwild.cloth.config import garment_config
 from clothwild.data.sample import Sample, collate
-from clothwild.eval.bcc import BCCCounts, bcc_counts, bcc_stderr
+from clothwild.eval.bcc import (
+    BCCCounts,
+    accuracy_stderr,
+    bcc_counts,
+    bcc_stderr,
+    pool_by_person,
+)
 from clothwild.names import GARMENTS
 from clothwild.net.clothnet import ClothNet
 from clothwild.recon.pipeline import ReconConfig, decode_garment
@@ -59,7 +65,12 @@ class ClothNetScores:
         people: People evaluated.
         seconds: Wall time.
         bcc_stderr: Bootstrap standard error of ``bcc`` over the people
-            (:func:`clothwild.eval.bcc.bcc_stderr`).
+            (:func:`clothwild.eval.bcc.bcc_stderr`); the samples that show the same person
+            (the synthetic splits' ``group_size``) are resampled together
+            (:func:`clothwild.eval.bcc.pool_by_person`).
+        gender_stderr: Bootstrap standard error of ``gender_acc``, resampled the same way.
+        distinct_people: Distinct people among the samples (``people`` when the data set
+            does not say who is who).
         code_rms: Root mean square of the latent codes (``z_cut`` and ``z_style``) of the
             garments predicted present (shoes aside): how far the network moves from the
             mean garment (``z = 0``).
@@ -74,14 +85,18 @@ class ClothNetScores:
     seconds: float
     bcc_stderr: float | None = None
     code_rms: float | None = None
+    gender_stderr: float | None = None
+    distinct_people: int | None = None
 
     def as_dict(self) -> dict[str, Any]:
         """The JSON line of the command."""
         return {"existence_acc": self.existence_acc, "gender_acc": self.gender_acc,
+                "gender_stderr": self.gender_stderr,
                 "bcc": self.bcc, "bcc_stderr": self.bcc_stderr, "code_rms": self.code_rms,
                 "bcc_per_category": self.bcc_per_category,
                 "existence_per_garment": self.existence_per_garment,
-                "people": self.people, "seconds": round(self.seconds, 2)}
+                "people": self.people, "distinct_people": self.distinct_people,
+                "seconds": round(self.seconds, 2)}
 
 
 def _ratio(num: float, den: float) -> float | None:
@@ -171,9 +186,11 @@ def evaluate_clothnet(
     recon = ReconConfig(resolution=resolution, smooth=True)
     exist_right = np.zeros(len(GARMENTS))
     exist_total = np.zeros(len(GARMENTS))
-    gender_right = gender_total = 0
     counts = BCCCounts()
     people: list[BCCCounts] = []
+    keys: list[str] = []  # who each sample shows (the bootstrap resamples people)
+    gender_right: list[int] = []
+    gender_known: list[int] = []
     code_sq = code_n = 0.0
     bar = None
     if progress:
@@ -193,9 +210,11 @@ def evaluate_clothnet(
         exist_right += ((pred == target) & valid).sum(0).numpy()
         exist_total += valid.sum(0).numpy()
         known = batch["gender"] >= 0
-        gender_right += int(((out.gender_logits.argmax(1) == batch["gender"]) & known).sum())
-        gender_total += int(known.sum())
+        gender_right += (((out.gender_logits.argmax(1) == batch["gender"]) & known)
+                         .int().tolist())
+        gender_known += known.int().tolist()
         for b, s in enumerate(samples):
+            keys.append(str(s.meta.get("person", f"sample {start + b}")))
             shape = sample_body_shape(s.meta, s.gender, body)
             present = {g: (out.z_cut[g][b], out.z_style[g][b]) for g in _BCC_GARMENTS
                        if bool(pred[b, GARMENTS.index(g)])}
@@ -214,10 +233,12 @@ def evaluate_clothnet(
     return ClothNetScores(
         existence_acc=_ratio(exist_right.sum(), exist_total.sum()),
         existence_per_garment=per,
-        gender_acc=_ratio(gender_right, gender_total),
+        gender_acc=_ratio(sum(gender_right), sum(gender_known)),
         bcc=counts.bcc(), bcc_per_category=counts.accuracy(), people=n,
-        seconds=time.perf_counter() - t0, bcc_stderr=bcc_stderr(people),
-        code_rms=float(np.sqrt(code_sq / code_n)) if code_n else None)
+        seconds=time.perf_counter() - t0, bcc_stderr=bcc_stderr(pool_by_person(people, keys)),
+        code_rms=float(np.sqrt(code_sq / code_n)) if code_n else None,
+        gender_stderr=accuracy_stderr(gender_right, gender_known, keys),
+        distinct_people=len(set(keys)))
 
 
 def with_mean_garments(net: ClothNet) -> ClothNet:

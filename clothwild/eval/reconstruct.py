@@ -21,6 +21,12 @@ fitted body's canonical pose, checked against the person's DensePose points
 
 It also scores the shared body fit (BodyNet) on the true COCO-17 keypoints: the 2D error
 in pixels and the PA-MPJPE in mm (:mod:`clothwild.eval.keypoints`).
+
+**One photo per person.** The synthetic splits show each person (body and clothes) in
+``group_size`` = 4 consecutive samples, with other poses, cameras and scenes. By default
+only the first photo of each person is evaluated, so ``limit`` photos are ``limit``
+different people and the medians and bootstrap errors rest on independent people
+(``one_per_person=False`` takes every photo, as the release's test loop would).
 """
 
 from __future__ import annotations
@@ -71,14 +77,15 @@ def synthetic_ground_truth(root: Path, split: str, index: int, model: Any
 
 def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | None = None,
                             pipeline: Any = None, progress: bool = False,
-                            methods: tuple[str, ...] = METHODS, fits: Any = None
-                            ) -> dict[str, Any]:
+                            methods: tuple[str, ...] = METHODS, fits: Any = None,
+                            one_per_person: bool = True) -> dict[str, Any]:
     """Aligned CD of the methods on a synthetic split (see the module docstring).
 
     Returns:
         ``{"methods": {name: {"cd_mm", "surface_cd_mm", "people", "s_per_image",
         "code_s_per_image", "bcc", "bcc_stderr", "bcc_per_category"}},
-        "failures": int, "people": int, "bodynet": {"keypoint_px", "pa_mpjpe_mm",
+        "failures": int, "people": int (photos evaluated), "photos_skipped": int (photos
+        of a person already evaluated), "bodynet": {"keypoint_px", "pa_mpjpe_mm",
         "people"}}`` (medians over people; a person whose meshes share fewer than 32
         pixels counts as a failure of that method; ``bodynet``: the fit's COCO-17
         keypoint errors, :mod:`clothwild.eval.keypoints`; ``code_s_per_image``: the
@@ -97,8 +104,6 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     pipe = pipeline or Pipeline()
     images = sorted((root / "images" / split).glob("*.jpg"))
     images += sorted((root / "images" / split).glob("*.png"))
-    if limit is not None:
-        images = images[:limit]
     if not images:
         raise FileNotFoundError(f"{root / 'images' / split}: no photos")
     from clothwild.eval.keypoints import keypoint_error_px, pa_mpjpe_mm, project_pinhole
@@ -122,13 +127,28 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     if progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=len(images), unit="photo", desc="eval reconstruct")
+        bar = tqdm(total=min(len(images), limit or len(images)), unit="photo",
+                   desc="eval reconstruct")
+    seen: set[str] = set()
+    evaluated = skipped = 0
     for path in images:
+        if limit is not None and evaluated >= limit:
+            break
         index = int(path.stem)
+        if one_per_person:
+            doc = json.loads((root / "gt" / split / f"{index:08d}.json").read_text())
+            key = doc["people"][0].get("person_key") if doc["people"] else None
+            if key is not None and key in seen:
+                skipped += 1
+                continue
+            seen.add(key)
+        evaluated += 1
         doc, gt, gt_cam = synthetic_ground_truth(root, split, index, pipe.body_model)
         box = doc["people"][0]["box"]
         if box is None:
             failures += 1
+            if bar is not None:
+                bar.update(1)
             continue
         t0 = time.perf_counter()
         try:
@@ -238,5 +258,5 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,
                "pa_mpjpe_mm": float(np.median(kp_mm)) if kp_mm else None,
                "people": len(kp_mm)}
-    return {"methods": summary, "failures": failures, "people": len(images),
-            "bodynet": bodynet}
+    return {"methods": summary, "failures": failures, "people": evaluated,
+            "photos_skipped": skipped, "bodynet": bodynet}

@@ -248,7 +248,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                    "bcc": r.get("bcc"), "bcc_stderr": r.get("bcc_stderr")}
                for m, r in methods.items()}
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in (
-        "bcc", "bcc_stderr", "existence_acc", "gender_acc", "people")}
+        "bcc", "bcc_stderr", "existence_acc", "gender_acc", "gender_stderr", "people",
+        "distinct_people")}
     for name, v in (ablations or {}).items():
         results[f"ablation_{name}"] = {"bcc": v.get("bcc"), "bcc_stderr": v.get("bcc_stderr"),
                                        "code_rms": v.get("code_rms"),
@@ -270,7 +271,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "",
         "## Reconstruction: aligned Chamfer distance (Table 2 / 3 analogue)",
         "",
-        f"{recon.get('people')} test photos ({recon.get('failures')} without a result); CD as",
+        f"{recon.get('people')} test photos ({recon.get('failures')} without a result"
+        + (f"; one photo per person: {recon['photos_skipped']} photos of people already "
+           "evaluated were skipped" if recon.get("photos_skipped") else "") + "); CD as",
         "the paper (rasterised face-centroid pairs, similarity alignment, mean of both",
         "directed nearest-vertex distances), and the same with point-to-surface distances.",
         "",
@@ -306,13 +309,18 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "",
         "## ClothNet: existence, gender, body-cloth correspondence",
         "",
-        f"{clothnet_scores.get('people')} test people.",
+        f"{clothnet_scores.get('people')} test people"
+        + (f" ({clothnet_scores['distinct_people']} distinct: the synthetic splits show each "
+           "person in several samples; the standard errors resample people, not samples)"
+           if clothnet_scores.get("distinct_people") not in (None, clothnet_scores.get("people"))
+           else "") + ".",
         "",
         "| metric | clothwild (synthetic) | paper (MSCOCO) |",
         "|---|---:|---:|",
         f"| existence accuracy | {_f(clothnet_scores.get('existence_acc'))} | "
         f"{p['existence_acc']} |",
-        f"| gender accuracy | {_f(clothnet_scores.get('gender_acc'))} | {p['gender_acc']} |",
+        f"| gender accuracy | {_f(clothnet_scores.get('gender_acc'))}"
+        f"{_pm(clothnet_scores.get('gender_stderr'))} | {p['gender_acc']} |",
         f"| BCC | {_f(clothnet_scores.get('bcc'))}{_pm(clothnet_scores.get('bcc_stderr'))} | "
         f"{p['bcc']['clothwild']} |",
         f"| BCC upper | {_f(bcc.get('upper'))} | {p['bcc_per_category']['upper']} |",
