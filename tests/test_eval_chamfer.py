@@ -138,6 +138,32 @@ def test_fits_claims_read_the_noise():
     paired = {**a, "bcc_paired_stderr": {"smplicit_fits": 0.005}}
     _, bcc, _ = fits_claims({"clothwild": paired, "smplicit_fits": b})
     assert "**holds**" in bcc and "+0.020 +- 0.005 (paired SE, same people)" in bcc
+    # the CD claim reads the paired error of the medians the same way
+    noisy = {**a, "cd_paired_stderr": {"smplicit_fits": 2.5}}
+    cd, _, _ = fits_claims({"clothwild": noisy, "smplicit_fits": b})
+    assert "**within the noise** (50.0 vs 46.0 mm, difference +4.0 +- 2.5 mm" in cd
+    sure = {**a, "cd_mm": 40.0, "cd_paired_stderr": {"smplicit_fits": 2.5}}
+    cd, _, _ = fits_claims({"clothwild": sure, "smplicit_fits": b})
+    assert cd.startswith("- lower CD than the fits: **holds** (40.0 vs 46.0 mm")
+
+
+def test_median_difference_stderr_is_paired():
+    from clothwild.eval.chamfer import median_difference_stderr
+
+    rng = np.random.default_rng(0)
+    a = rng.uniform(20, 80, 40)  # people differ a lot
+    # a constant offset on every person: the medians differ by exactly it in every draw
+    assert median_difference_stderr(a, a - 3.0) == pytest.approx(0.0, abs=1e-9)
+    b = a + rng.normal(0, 2.0, 40)  # a per-person difference of 2 mm
+    se = median_difference_stderr(a, b)
+    assert 0.05 < se < 2.0
+    # unpaired draws would carry the spread of the people themselves
+    draws = np.random.default_rng(1).integers(0, 40, (1000, 40))
+    unpaired = np.std(np.median(a[draws], 1) - np.median(b[draws[::-1]], 1))
+    assert se < unpaired / 2
+    assert median_difference_stderr(a[:1], b[:1]) is None
+    with pytest.raises(ValueError, match="same people"):
+        median_difference_stderr(a, b[:-1])
 
 
 def test_ablation_order_checks_the_paper_claims():

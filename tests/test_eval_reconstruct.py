@@ -57,9 +57,10 @@ def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synt
     assert acc["upper"] == 0 and acc["non_cloth"] == 1
     assert acc["lower"] in (0, None)
     # paired errors of ClothWild against each other method, on the same people
-    paired = result["methods"]["clothwild"]["bcc_paired_stderr"]
-    assert set(paired) == set(METHODS) - {"clothwild"}
-    assert all(v is None or v >= 0 for v in paired.values())
+    for key in ("bcc_paired_stderr", "cd_paired_stderr"):
+        paired = result["methods"]["clothwild"][key]
+        assert set(paired) == set(METHODS) - {"clothwild"}, key
+        assert all(v is None or v >= 0 for v in paired.values()), key
     body = result["bodynet"]
     assert body["people"] == done
     # a fitted body lands on its person: a few pixels in 256x192, a few centimetres in 3D

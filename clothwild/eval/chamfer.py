@@ -27,7 +27,8 @@ from scipy.spatial import cKDTree
 
 from clothwild.render.raster import Camera, rasterize
 
-__all__ = ["MIN_PAIRS", "ChamferResult", "aligned_chamfer", "similarity_fit"]
+__all__ = ["MIN_PAIRS", "ChamferResult", "aligned_chamfer", "median_difference_stderr",
+           "similarity_fit"]
 
 #: Fewest pixel pairs for an alignment (the paper's threshold).
 MIN_PAIRS = 32
@@ -125,3 +126,26 @@ def aligned_chamfer(pred: Mesh, pred_camera: Camera, gt: Mesh, gt_camera: Camera
     cd = 1000.0 * 0.5 * (float(d1.mean()) + float(d2.mean()))
     surf = 1000.0 * 0.5 * (_surface_mean(pv, gt) + _surface_mean(gt[0], (pv, pred[1])))
     return ChamferResult(cd, surf, n, s)
+
+
+def median_difference_stderr(a: np.ndarray, b: np.ndarray, resamples: int = 1000,
+                             seed: int = 0) -> float | None:
+    """Paired bootstrap standard error of ``median(a) - median(b)``.
+
+    ``a[i]`` and ``b[i]`` are two methods' scores (e.g. CD in mm) on the same person; each
+    draw resamples people, so what a person's photo does to both methods cancels.
+
+    Returns:
+        The standard deviation of the resampled differences, or ``None`` for fewer than
+        two people.
+
+    Raises:
+        ValueError: If the lengths differ.
+    """
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    if a.shape != b.shape or a.ndim != 1:
+        raise ValueError(f"paired scores need the same people: {a.shape} vs {b.shape}")
+    if len(a) < 2:
+        return None
+    draws = np.random.default_rng(seed).integers(0, len(a), (resamples, len(a)))
+    return float(np.std(np.median(a[draws], axis=1) - np.median(b[draws], axis=1)))

@@ -96,6 +96,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     from clothwild.cloth.config import garment_config
     from clothwild.data import load_dataset
     from clothwild.eval.bcc import BCCCounts, bcc_difference_stderr, bcc_stderr
+    from clothwild.eval.chamfer import median_difference_stderr
     from clothwild.eval.clothnet import canonical_bcc_counts, decoded_bcc_counts
     from clothwild.photo import Pipeline, fit_raster_camera
     from clothwild.recon.pipeline import reconstruct
@@ -118,6 +119,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                 for i, r in enumerate(people_dp.records)}
     bcc_people: dict[str, list[BCCCounts]] = {m: [] for m in METHODS}
     rows: dict[str, list[tuple[float, float]]] = {m: [] for m in METHODS}
+    cd_by_photo: dict[str, dict[int, float]] = {m: {} for m in METHODS}
     seconds: dict[str, list[float]] = {m: [] for m in METHODS}
     # the part of each method's time spent finding the garment codes (ClothNet's forward
     # pass, the fits' optimisation); the rest (detection, body fit, meshing) is shared
@@ -228,6 +230,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             if res is None:
                 continue
             rows[m].append((res.cd_mm, res.surface_cd_mm))
+            cd_by_photo[m][index] = res.cd_mm
             seconds[m].append(cost[m])
             if code_cost.get(m) is not None:
                 code_seconds[m].append(code_cost[m])
@@ -255,6 +258,13 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         summary["clothwild"]["bcc_paired_stderr"] = {
             m: bcc_difference_stderr(bcc_people["clothwild"], bcc_people[m])
             for m in methods if m != "clothwild"}
+        # the same for the median CD, on the photos both methods have a result for
+        mine = cd_by_photo["clothwild"]
+        summary["clothwild"]["cd_paired_stderr"] = {
+            m: median_difference_stderr(np.array([mine[i] for i in common]),
+                                        np.array([cd_by_photo[m][i] for i in common]))
+            for m in methods if m != "clothwild"
+            for common in [sorted(set(mine) & set(cd_by_photo[m]))]}
     bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,
                "pa_mpjpe_mm": float(np.median(kp_mm)) if kp_mm else None,
                "people": len(kp_mm)}

@@ -141,16 +141,24 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
 
 def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
     """The paper's claims against the SMPLicit fits (Table 2; the evaluation issue's
-    targets), each read off the reconstruction figures: lower CD, higher BCC (beyond
-    twice the combined standard error, else "within the noise"), >= 50x faster."""
+    targets), each read off the reconstruction figures: lower CD and higher BCC (each
+    beyond twice the paired standard error of the difference on the same people, where the
+    evaluation has it, else "within the noise"; BCC without it: the combined error),
+    >= 50x faster (with what finding the codes alone takes, and the bound the shared
+    stages put on the ratio)."""
     a, b = methods.get("clothwild"), methods.get("smplicit_fits")
     if not a or not b:
         return []
     out = []
     if a.get("cd_mm") is not None and b.get("cd_mm") is not None:
-        ok = a["cd_mm"] < b["cd_mm"]
-        out.append(f"- lower CD than the fits: **{'holds' if ok else 'does not hold'}** "
-                   f"({a['cd_mm']:.1f} vs {b['cd_mm']:.1f} mm)")
+        d = a["cd_mm"] - b["cd_mm"]
+        se = (a.get("cd_paired_stderr") or {}).get("smplicit_fits")
+        verdict = ("within the noise" if _within_noise(d, se)
+                   else "holds" if d < 0 else "does not hold")
+        how = (f", difference {d:+.1f} +- {se:.1f} mm (paired SE of the medians, same "
+               "people)") if se is not None else ""
+        out.append(f"- lower CD than the fits: **{verdict}** "
+                   f"({a['cd_mm']:.1f} vs {b['cd_mm']:.1f} mm{how})")
     if a.get("bcc") is not None and b.get("bcc") is not None:
         d = a["bcc"] - b["bcc"]
         paired = (a.get("bcc_paired_stderr") or {}).get("smplicit_fits")
