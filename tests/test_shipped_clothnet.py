@@ -18,7 +18,8 @@ def shipped(tiny_synth, tmp_path_factory):
     cfg = ClothNetTrainConfig(data=(DataSource("synthetic", str(tiny_synth), "val"),),
                               batch_size=2, max_steps=1, threads=1, log_every=1)
     train_clothnet(cfg, tmp / "run", progress=False)
-    scores = {"existence_acc": 0.9, "gender_acc": 0.8, "bcc": 0.7, "people": 3,
+    scores = {"existence_acc": 0.9, "gender_acc": 0.8, "gender_stderr": 0.05, "bcc": 0.7,
+              "people": 4, "distinct_people": 2,
               "bcc_per_category": {"upper": 0.7, "lower": 0.6, "non_cloth": 0.8},
               "existence_per_garment": {"uppercloth": 1.0}}
     (tmp / "eval.txt").write_text("some output\n" + json.dumps(scores) + "\n")
@@ -31,6 +32,8 @@ def test_ship_writes_a_loadable_folder(shipped):
                      "MODEL_CARD.md", "checksums.json"}
     card = (shipped / "MODEL_CARD.md").read_text()
     assert "| BCC | 0.700 | 0.846 |" in card and "a test" in card
+    assert "| gender accuracy | 0.800 +- 0.050 | 0.918 |" in card
+    assert "4 people (2 distinct; the standard errors resample people):" in card
     net = load_default_clothnet(shipped)
     assert net.config.backbone == "efficientnet_lite0" and not net.training
 

@@ -24,6 +24,10 @@ def _fmt(v: Any, digits: int = 3) -> str:
     return "n/a" if v is None else f"{v:.{digits}f}"
 
 
+def _pm(se: Any) -> str:
+    return "" if se is None else f" +- {se:.3f}"
+
+
 def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
                         scores: dict[str, Any], notes: str = "",
                         reproduce: str | None = None) -> str:
@@ -76,13 +80,17 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
         "",
         "## Evaluation (held-out synthetic test split: bodies and garments never trained on)",
         "",
-        f"`clothwild eval clothnet --data data/synth:test`, {scores.get('people')} people:",
+        f"`clothwild eval clothnet --data data/synth:test`, {scores.get('people')} people"
+        + (f" ({scores['distinct_people']} distinct; the standard errors resample people)"
+           if scores.get("distinct_people") not in (None, scores.get("people")) else "")
+        + ":",
         "",
         "| metric | clothwild (synthetic test) | paper (MSCOCO) |",
         "|---|---:|---:|",
         f"| existence accuracy | {_fmt(scores.get('existence_acc'))} | 0.848 |",
-        f"| gender accuracy | {_fmt(scores.get('gender_acc'))} | 0.918 |",
-        f"| BCC | {_fmt(scores.get('bcc'))} | 0.846 |",
+        f"| gender accuracy | {_fmt(scores.get('gender_acc'))}{_pm(scores.get('gender_stderr'))}"
+        " | 0.918 |",
+        f"| BCC | {_fmt(scores.get('bcc'))}{_pm(scores.get('bcc_stderr'))} | 0.846 |",
         f"| BCC upper / lower / non-cloth | {_fmt(bcc.get('upper'))} / "
         f"{_fmt(bcc.get('lower'))} / {_fmt(bcc.get('non_cloth'))} | 0.830 / 0.820 / 0.887 |",
         "",
