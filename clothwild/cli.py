@@ -43,6 +43,10 @@ def _build_parser() -> argparse.ArgumentParser:
     ph.add_argument("--smplicit-dir", default=None)
     ph.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
     ph.add_argument("--fast", action="store_true", help="bfloat16 decoder")
+    ph.add_argument("--existence-threshold", type=float, default=0.5,
+                    help="existence score above which a garment is reconstructed (default "
+                         "0.5, the release's; lower it to dress parts the photo does not "
+                         "show, e.g. the legs of a portrait)")
 
     ed = sub.add_parser("edit", help="edit a reconstruction's params.json and rebuild it")
     ed.add_argument("params", help="a params.json (clothwild.params/1)")
@@ -535,6 +539,7 @@ def _run_photo(args: argparse.Namespace) -> int:
     config = PipelineConfig(
         body_model=args.body_model, cloth_model=args.cloth_model, clothnet=args.clothnet,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
+        existence_threshold=args.existence_threshold,
         recon=ReconConfig(resolution=args.resolution,
                           precision="bf16" if args.fast else "fp32"))
     pipe = Pipeline(config)

@@ -97,6 +97,11 @@ class PipelineConfig:
     bodynet_beside_decoding: bool | None = None
     max_side: int = 2048
 
+    def __post_init__(self) -> None:
+        t = self.existence_threshold
+        if isinstance(t, bool) or not isinstance(t, int | float) or not 0.0 <= t <= 1.0:
+            raise ValueError(f"existence_threshold: expected a number in [0, 1], got {t!r}")
+
 
 def demo_image_path() -> Path:
     """The example photo: scikit-image's astronaut (Eileen Collins, NASA, public domain)."""

@@ -148,6 +148,26 @@ def test_bad_input(pipeline, tmp_path, capsys):
     assert "no person" in capsys.readouterr().err and not out.exists()
     assert main(["reconstruct", str(blank), "-o", str(out), "--bbox", "1,2,3"]) == 2
     assert "x,y,w,h" in capsys.readouterr().err
+    assert main(["reconstruct", str(blank), "-o", str(out), "--existence-threshold",
+                 "1.5"]) == 2
+    assert "existence_threshold" in capsys.readouterr().err and not out.exists()
+
+
+def test_the_existence_threshold_chooses_the_garments(pipeline):
+    from dataclasses import replace
+
+    from clothwild.photo import Pipeline
+
+    # the fixed network scores upper cloth and pants sigmoid(5) = 0.9933, the rest 0.0067
+    strict = Pipeline(replace(pipeline.config, existence_threshold=0.995))
+    loose = Pipeline(replace(pipeline.config, existence_threshold=0.005))
+    try:
+        assert strict.reconstruct(data.astronaut()).garments == {}
+        assert set(loose.reconstruct(data.astronaut()).garments) == {
+            "uppercloth", "coat", "pants", "skirts", "shoes"}
+    finally:
+        strict.close()
+        loose.close()
 
 
 def test_batch_mode_reports_failures_and_resumes(pipeline, tmp_path, capsys):
