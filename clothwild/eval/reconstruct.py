@@ -260,11 +260,14 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             for m in methods if m != "clothwild"}
         # the same for the median CD, on the photos both methods have a result for
         mine = cd_by_photo["clothwild"]
-        summary["clothwild"]["cd_paired_stderr"] = {
-            m: median_difference_stderr(np.array([mine[i] for i in common]),
-                                        np.array([cd_by_photo[m][i] for i in common]))
-            for m in methods if m != "clothwild"
-            for common in [sorted(set(mine) & set(cd_by_photo[m]))]}
+        cd_paired: dict[str, float | None] = {}
+        for m in methods:
+            if m != "clothwild":
+                common = sorted(set(mine) & set(cd_by_photo[m]))
+                cd_paired[m] = median_difference_stderr(
+                    np.array([mine[i] for i in common]),
+                    np.array([cd_by_photo[m][i] for i in common]))
+        summary["clothwild"]["cd_paired_stderr"] = cd_paired
     bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,
                "pa_mpjpe_mm": float(np.median(kp_mm)) if kp_mm else None,
                "people": len(kp_mm)}
