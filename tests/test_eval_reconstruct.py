@@ -93,3 +93,8 @@ def test_one_photo_per_person(photo_synth, tmp_path):
     assert one["people"] == 2 and one["photos_skipped"] == 1  # photos 0 and 2
     assert every["people"] == 2 and every["photos_skipped"] == 0  # photos 0 and 1
     assert one["bodynet"]["people"] + one["failures"] == 2
+    # every photo: photos 0 and 1 are one person, so its bootstrap has a single unit
+    if every["failures"] == 0 and one["failures"] == 0:
+        assert every["methods"]["body_only"]["bcc_people"] == 2
+        assert every["methods"]["body_only"]["bcc_stderr"] is None
+        assert one["methods"]["body_only"]["bcc_stderr"] == pytest.approx(0.0, abs=1e-12)

@@ -95,7 +95,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     """
     from clothwild.cloth.config import garment_config
     from clothwild.data import load_dataset
-    from clothwild.eval.bcc import BCCCounts, bcc_difference_stderr, bcc_stderr
+    from clothwild.eval.bcc import BCCCounts, bcc_difference_stderr, bcc_stderr, pool_by_person
     from clothwild.eval.chamfer import median_difference_stderr
     from clothwild.eval.clothnet import canonical_bcc_counts, decoded_bcc_counts
     from clothwild.photo import Pipeline, fit_raster_camera
@@ -118,6 +118,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     dp_index = {(int(r.meta["image_id"]), r.meta["ann_id"]): i
                 for i, r in enumerate(people_dp.records)}
     bcc_people: dict[str, list[BCCCounts]] = {m: [] for m in METHODS}
+    bcc_keys: list[str] = []  # who each scored photo shows (errors resample people)
     rows: dict[str, list[tuple[float, float]]] = {m: [] for m in METHODS}
     cd_by_photo: dict[str, dict[int, float]] = {m: {} for m in METHODS}
     seconds: dict[str, list[float]] = {m: [] for m in METHODS}
@@ -212,6 +213,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         dp_i = dp_index.get((index + 1, person["ann_id"]))
         if dp_i is not None:
             sample = people_dp[dp_i]
+            bcc_keys.append(str(person.get("person_key", f"photo {index}")))
             if "clothwild" in methods:
                 codes_cw = {g: (torch.tensor(v["z_cut"]), torch.tensor(v["z_style"]))
                             for g, v in r.params["garments"].items()}
@@ -250,13 +252,15 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         pooled = BCCCounts()
         for c in bcc_people[m]:
             pooled += c
-        summary[m].update({"bcc": pooled.bcc(), "bcc_stderr": bcc_stderr(bcc_people[m]),
+        by_person = pool_by_person(bcc_people[m], bcc_keys) if bcc_people[m] else []
+        summary[m].update({"bcc": pooled.bcc(), "bcc_stderr": bcc_stderr(by_person),
                            "bcc_per_category": pooled.accuracy(),
                            "bcc_people": len(bcc_people[m])})
     if "clothwild" in summary:
         # every method is scored on the same people, in the same order
         summary["clothwild"]["bcc_paired_stderr"] = {
-            m: bcc_difference_stderr(bcc_people["clothwild"], bcc_people[m])
+            m: bcc_difference_stderr(pool_by_person(bcc_people["clothwild"], bcc_keys),
+                                     pool_by_person(bcc_people[m], bcc_keys))
             for m in methods if m != "clothwild"}
         # the same for the median CD, on the photos both methods have a result for
         mine = cd_by_photo["clothwild"]
