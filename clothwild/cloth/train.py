@@ -670,7 +670,6 @@ def train_cloth_model(
     Returns:
         garment -> summary (final L1, steps, seconds).
     """
-
     from clothwild.cloth.controls import SemanticControls, fit_inverse
     from clothwild.cloth.trained import garment_file_bytes, write_checksums
     from clothwild.io.atomic import atomic_write_bytes

@@ -133,8 +133,8 @@ def accuracy_stderr(right: Sequence[int], total: Sequence[int],
     if keys is not None:
         index: dict[Hashable, int] = {}
         unit = np.array([index.setdefault(k, len(index)) for k in keys], dtype=np.int64)
-        r = np.bincount(unit, r, len(index)) if len(r) else r
-        t = np.bincount(unit, t, len(index)) if len(t) else t
+        r = np.bincount(unit, r, len(index))
+        t = np.bincount(unit, t, len(index))
     keep = t > 0
     r, t = r[keep], t[keep]
     if len(t) < 2:

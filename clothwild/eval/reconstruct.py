@@ -47,14 +47,21 @@ __all__ = ["METHODS", "evaluate_reconstruction", "synthetic_ground_truth"]
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 
 
-def synthetic_ground_truth(root: Path, split: str, index: int, model: Any
+def _gt_doc(root: Path, split: str, index: int) -> dict:
+    """The per-sample ground-truth JSON of a synthetic split."""
+    return json.loads((root / "gt" / split / f"{index:08d}.json").read_text())
+
+
+def synthetic_ground_truth(root: Path, split: str, index: int, model: Any,
+                           doc: dict | None = None
                            ) -> tuple[dict, tuple[np.ndarray, np.ndarray], Any]:
-    """``(gt doc, clothed mesh of the main person, its raster camera)`` of a sample."""
+    """``(gt doc, clothed mesh of the main person, its raster camera)`` of a sample
+    (``doc``: its ground-truth JSON when already read)."""
     from clothwild.body.model import BodyShape
     from clothwild.render.raster import Camera
 
-    stem = f"{index:08d}"
-    doc = json.loads((root / "gt" / split / f"{stem}.json").read_text())
+    if doc is None:
+        doc = _gt_doc(root, split, index)
     person = doc["people"][0]
     names = list(model.shape_names)
     betas = tuple(float(person["betas"][n]) for n in names)
@@ -138,15 +145,15 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         if limit is not None and evaluated >= limit:
             break
         index = int(path.stem)
-        if one_per_person:
-            doc = json.loads((root / "gt" / split / f"{index:08d}.json").read_text())
-            key = doc["people"][0].get("person_key") if doc["people"] else None
-            if key is not None and key in seen:
+        doc = _gt_doc(root, split, index)
+        key = doc["people"][0].get("person_key") if doc["people"] else None
+        if one_per_person and key is not None:
+            if key in seen:
                 skipped += 1
                 continue
             seen.add(key)
         evaluated += 1
-        doc, gt, gt_cam = synthetic_ground_truth(root, split, index, pipe.body_model)
+        doc, gt, gt_cam = synthetic_ground_truth(root, split, index, pipe.body_model, doc)
         box = doc["people"][0]["box"]
         if box is None:
             failures += 1
@@ -213,7 +220,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         dp_i = dp_index.get((index + 1, person["ann_id"]))
         if dp_i is not None:
             sample = people_dp[dp_i]
-            bcc_keys.append(str(person.get("person_key", f"photo {index}")))
+            bcc_keys.append(str(key if key is not None else f"photo {index}"))
             if "clothwild" in methods:
                 codes_cw = {g: (torch.tensor(v["z_cut"]), torch.tensor(v["z_style"]))
                             for g, v in r.params["garments"].items()}
@@ -241,6 +248,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     if bar is not None:
         bar.close()
     summary = {}
+    # one entry per person (a photo each by default), the units the bootstraps resample
+    by_person = {m: pool_by_person(bcc_people[m], bcc_keys) for m in methods}
     for m in methods:
         v = np.asarray(rows[m]) if rows[m] else np.zeros((0, 2))
         summary[m] = {"cd_mm": float(np.median(v[:, 0])) if len(v) else None,
@@ -252,15 +261,13 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         pooled = BCCCounts()
         for c in bcc_people[m]:
             pooled += c
-        by_person = pool_by_person(bcc_people[m], bcc_keys) if bcc_people[m] else []
-        summary[m].update({"bcc": pooled.bcc(), "bcc_stderr": bcc_stderr(by_person),
+        summary[m].update({"bcc": pooled.bcc(), "bcc_stderr": bcc_stderr(by_person[m]),
                            "bcc_per_category": pooled.accuracy(),
                            "bcc_people": len(bcc_people[m])})
     if "clothwild" in summary:
         # every method is scored on the same people, in the same order
         summary["clothwild"]["bcc_paired_stderr"] = {
-            m: bcc_difference_stderr(pool_by_person(bcc_people["clothwild"], bcc_keys),
-                                     pool_by_person(bcc_people[m], bcc_keys))
+            m: bcc_difference_stderr(by_person["clothwild"], by_person[m])
             for m in methods if m != "clothwild"}
         # the same for the median CD, on the photos both methods have a result for
         mine = cd_by_photo["clothwild"]
