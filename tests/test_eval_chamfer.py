@@ -166,6 +166,28 @@ def test_median_difference_stderr_is_paired():
         median_difference_stderr(a, b[:-1])
 
 
+def test_median_difference_stderr_draws_a_persons_photos_together():
+    from clothwild.eval.chamfer import median_difference_stderr
+
+    rng = np.random.default_rng(2)
+    a = rng.uniform(20, 80, 12)
+    b = a + rng.normal(0, 3.0, 12)
+    # a key per photo is the plain paired bootstrap, draw for draw
+    draws = np.random.default_rng(0).integers(0, 12, (1000, 12))
+    plain = np.std(np.median(a[draws], 1) - np.median(b[draws], 1))
+    assert median_difference_stderr(a, b) == pytest.approx(plain, rel=1e-12)
+    assert median_difference_stderr(a, b, keys=list("abcdefghijkl")) == pytest.approx(plain)
+    # each person photographed 4 times with the same scores: 48 photos are still 12
+    # people, so the error is the 12-person one (drawing photos one by one gives another)
+    a4, b4 = np.repeat(a, 4), np.repeat(b, 4)
+    keys = np.repeat(np.arange(12), 4).tolist()
+    assert median_difference_stderr(a4, b4, keys=keys) == pytest.approx(plain, rel=1e-12)
+    assert median_difference_stderr(a4, b4) != pytest.approx(plain, rel=1e-3)
+    assert median_difference_stderr(a4, b4, keys=[0] * 48) is None
+    with pytest.raises(ValueError, match="person keys"):
+        median_difference_stderr(a4, b4, keys=keys[:-1])
+
+
 def test_ablation_order_checks_the_paper_claims():
     from clothwild.eval.report import ablation_order
 

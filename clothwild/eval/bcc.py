@@ -26,6 +26,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 
+from clothwild.eval.bootstrap import bootstrap_draws, unit_index
+
 __all__ = ["BCC_CATEGORIES", "BCC_THRESHOLD", "BCCCounts", "accuracy_stderr", "bcc_counts",
            "bcc_counts_reference", "bcc_stderr", "pool_by_person"]
 
@@ -78,8 +80,8 @@ def bcc_stderr(people: list[BCCCounts], resamples: int = 1000, seed: int = 0) ->
     """
     if len(people) < 2:
         return None
-    draws = np.random.default_rng(seed).integers(0, len(people), (resamples, len(people)))
-    return float(np.nanstd(_bootstrap_bcc(people, draws)))
+    return float(np.nanstd(_bootstrap_bcc(people, bootstrap_draws(len(people), resamples,
+                                                                   seed))))
 
 
 def pool_by_person(people: Sequence[BCCCounts], keys: Sequence[Hashable]) -> list[BCCCounts]:
@@ -131,15 +133,14 @@ def accuracy_stderr(right: Sequence[int], total: Sequence[int],
     if r.shape != t.shape or (keys is not None and len(keys) != len(r)):
         raise ValueError(f"right {r.shape}, total {t.shape} and keys differ in length")
     if keys is not None:
-        index: dict[Hashable, int] = {}
-        unit = np.array([index.setdefault(k, len(index)) for k in keys], dtype=np.int64)
-        r = np.bincount(unit, r, len(index))
-        t = np.bincount(unit, t, len(index))
+        unit, units = unit_index(keys)
+        r = np.bincount(unit, r, units)
+        t = np.bincount(unit, t, units)
     keep = t > 0
     r, t = r[keep], t[keep]
     if len(t) < 2:
         return None
-    draws = np.random.default_rng(seed).integers(0, len(t), (resamples, len(t)))
+    draws = bootstrap_draws(len(t), resamples, seed)
     return float(np.std(r[draws].sum(axis=1) / t[draws].sum(axis=1)))
 
 
@@ -172,7 +173,7 @@ def bcc_difference_stderr(a: list[BCCCounts], b: list[BCCCounts], resamples: int
         raise ValueError(f"paired BCC needs the same people: {len(a)} vs {len(b)}")
     if len(a) < 2:
         return None
-    draws = np.random.default_rng(seed).integers(0, len(a), (resamples, len(a)))
+    draws = bootstrap_draws(len(a), resamples, seed)
     return float(np.nanstd(_bootstrap_bcc(a, draws) - _bootstrap_bcc(b, draws)))
 
 

@@ -20,11 +20,13 @@ depend on how finely each mesh is tessellated.
 
 from __future__ import annotations
 
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.spatial import cKDTree
 
+from clothwild.eval.bootstrap import bootstrap_draws, unit_index, weighted_medians
 from clothwild.render.raster import Camera, rasterize
 
 __all__ = ["MIN_PAIRS", "ChamferResult", "aligned_chamfer", "median_difference_stderr",
@@ -128,12 +130,21 @@ def aligned_chamfer(pred: Mesh, pred_camera: Camera, gt: Mesh, gt_camera: Camera
     return ChamferResult(cd, surf, n, s)
 
 
-def median_difference_stderr(a: np.ndarray, b: np.ndarray, resamples: int = 1000,
+def median_difference_stderr(a: np.ndarray, b: np.ndarray,
+                             keys: Sequence[Hashable] | None = None, resamples: int = 1000,
                              seed: int = 0) -> float | None:
     """Paired bootstrap standard error of ``median(a) - median(b)``.
 
-    ``a[i]`` and ``b[i]`` are two methods' scores (e.g. CD in mm) on the same person; each
+    ``a[i]`` and ``b[i]`` are two methods' scores (e.g. CD in mm) on the same photo; each
     draw resamples people, so what a person's photo does to both methods cancels.
+
+    Args:
+        a, b: ``(N,)`` the two methods' scores.
+        keys: Each photo's person identity; the photos of one person are drawn together
+            (:func:`clothwild.eval.bcc.pool_by_person` says why). ``None``: every photo is
+            its own person.
+        resamples: Bootstrap draws.
+        seed: Seed of the draws.
 
     Returns:
         The standard deviation of the resampled differences, or ``None`` for fewer than
@@ -143,9 +154,14 @@ def median_difference_stderr(a: np.ndarray, b: np.ndarray, resamples: int = 1000
         ValueError: If the lengths differ.
     """
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
-    if a.shape != b.shape or a.ndim != 1:
-        raise ValueError(f"paired scores need the same people: {a.shape} vs {b.shape}")
-    if len(a) < 2:
+    if a.shape != b.shape or a.ndim != 1 or (keys is not None and len(keys) != len(a)):
+        raise ValueError(f"paired scores need the same people: {a.shape} vs {b.shape}"
+                         + ("" if keys is None else f", {len(keys)} person keys"))
+    unit, units = unit_index(keys if keys is not None else range(len(a)))
+    if units < 2:
         return None
-    draws = np.random.default_rng(seed).integers(0, len(a), (resamples, len(a)))
-    return float(np.std(np.median(a[draws], axis=1) - np.median(b[draws], axis=1)))
+    draws = bootstrap_draws(units, resamples, seed)  # (R, people)
+    # a photo's multiplicity in a draw is how often its person was drawn
+    per_person = np.stack([np.bincount(d, minlength=units) for d in draws])
+    weights = per_person[:, unit]
+    return float(np.std(weighted_medians(a, weights) - weighted_medians(b, weights)))

@@ -126,6 +126,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                 for i, r in enumerate(people_dp.records)}
     bcc_people: dict[str, list[BCCCounts]] = {m: [] for m in METHODS}
     bcc_keys: list[str] = []  # who each scored photo shows (errors resample people)
+    person_of: dict[int, str] = {}  # photo index -> who it shows, for the paired CD error
     rows: dict[str, list[tuple[float, float]]] = {m: [] for m in METHODS}
     cd_by_photo: dict[str, dict[int, float]] = {m: {} for m in METHODS}
     seconds: dict[str, list[float]] = {m: [] for m in METHODS}
@@ -153,6 +154,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                 continue
             seen.add(key)
         evaluated += 1
+        person_of[index] = str(key if key is not None else f"photo {index}")
         doc, gt, gt_cam = synthetic_ground_truth(root, split, index, pipe.body_model, doc)
         box = doc["people"][0]["box"]
         if box is None:
@@ -220,7 +222,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         dp_i = dp_index.get((index + 1, person["ann_id"]))
         if dp_i is not None:
             sample = people_dp[dp_i]
-            bcc_keys.append(str(key if key is not None else f"photo {index}"))
+            bcc_keys.append(person_of[index])
             if "clothwild" in methods:
                 codes_cw = {g: (torch.tensor(v["z_cut"]), torch.tensor(v["z_style"]))
                             for g, v in r.params["garments"].items()}
@@ -269,7 +271,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         summary["clothwild"]["bcc_paired_stderr"] = {
             m: bcc_difference_stderr(by_person["clothwild"], by_person[m])
             for m in methods if m != "clothwild"}
-        # the same for the median CD, on the photos both methods have a result for
+        # the same for the median CD, on the photos both methods have a result for (the
+        # photos of one person drawn together, as for BCC)
         mine = cd_by_photo["clothwild"]
         cd_paired: dict[str, float | None] = {}
         for m in methods:
@@ -277,7 +280,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                 common = sorted(set(mine) & set(cd_by_photo[m]))
                 cd_paired[m] = median_difference_stderr(
                     np.array([mine[i] for i in common]),
-                    np.array([cd_by_photo[m][i] for i in common]))
+                    np.array([cd_by_photo[m][i] for i in common]),
+                    keys=[person_of[i] for i in common])
         summary["clothwild"]["cd_paired_stderr"] = cd_paired
     bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,
                "pa_mpjpe_mm": float(np.median(kp_mm)) if kp_mm else None,
