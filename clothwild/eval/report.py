@@ -25,6 +25,8 @@ from typing import Any
 import numpy as np
 
 from clothwild.io.atomic import atomic_write_text
+from clothwild.io.markdown import number as _f
+from clothwild.io.markdown import plus_minus as _pm
 
 __all__ = ["ABLATIONS", "CONTROLS", "PAPER", "ablation_order", "bar_chart", "write_report"]
 
@@ -213,14 +215,6 @@ def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, 
                     else (160, 160, 160))
         d.text((x1 + 4, (y0 + y1) / 2 - 5), f"{v:.1f} {unit}", fill=(0, 0, 0), font=font)
     return np.asarray(img)
-
-
-def _pm(se: float | None) -> str:
-    return "" if se is None else f" +- {se:.3f}"
-
-
-def _f(v: Any, digits: int = 3) -> str:
-    return "n/a" if v is None else f"{v:.{digits}f}"
 
 
 def write_report(out: str | Path, clothnet_scores: dict[str, Any],

@@ -16,16 +16,11 @@ from typing import Any
 
 from clothwild.cloth.trained import sha256_file
 from clothwild.io.atomic import atomic_write_text
+from clothwild.io.markdown import number as _fmt
+from clothwild.io.markdown import plus_minus as _pm
 
 __all__ = ["clothnet_model_card", "ship_clothnet"]
 
-
-def _fmt(v: Any, digits: int = 3) -> str:
-    return "n/a" if v is None else f"{v:.{digits}f}"
-
-
-def _pm(se: Any) -> str:
-    return "" if se is None else f" +- {se:.3f}"
 
 
 def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
