@@ -280,6 +280,37 @@ def test_densepose_loss_against_loops(setup, garment):
     torch.testing.assert_close(fast, ref, atol=1e-6, rtol=1e-5)
 
 
+def test_grid_offset_shifts_the_query_grid_and_the_fast_loss_follows(setup):
+    """``LossConfig.grid_jitter``'s per-sample shift: the grid moves by ``offset * step``
+    (its box size and point count unchanged), a zero shift is the release's grid, and the
+    fast loss still equals the dense reference on the shifted grid."""
+    bodies, _, _, labels = setup
+    offset = torch.rand(3, 3, generator=torch.Generator().manual_seed(8))
+    cfg = RELEASE_GARMENT_LOSS["uppercloth"]
+    plain = garment_query_points("uppercloth", bodies, cfg)
+    moved = garment_query_points("uppercloth", bodies, cfg, offset=offset)
+    zero = garment_query_points("uppercloth", bodies, cfg, offset=torch.zeros(3, 3))
+    torch.testing.assert_close(zero.points, plain.points, atol=0, rtol=0)
+    assert moved.points.shape == plain.points.shape
+    torch.testing.assert_close(moved.step, plain.step)
+    torch.testing.assert_close(moved.points - plain.points,
+                               (offset * plain.step)[:, None, :].expand_as(plain.points),
+                               atol=1e-6, rtol=0)
+    with pytest.raises(ValueError, match=r"grid offset is \(3, 2\)"):
+        garment_query_points("uppercloth", bodies, cfg, offset=torch.zeros(3, 2))
+
+    decs = tiny_decoders(seed=9)
+    all_bodies = dict.fromkeys(GARMENTS, bodies)
+    z_cut, z_style = random_codes(3, seed=10, requires_grad=False)
+    fast = densepose_loss(z_cut, z_style, decs, all_bodies, labels.cloth, offset=offset)
+    dense = dense_reference_loss(z_cut, z_style, decs, all_bodies, labels.cloth,
+                                 offset=offset, collapsed=True)
+    unshifted = densepose_loss(z_cut, z_style, decs, all_bodies, labels.cloth)
+    for g in GARMENTS:
+        torch.testing.assert_close(fast[g], dense[g], atol=1e-7, rtol=1e-5)
+    assert any(not torch.allclose(fast[g], unshifted[g]) for g in GARMENTS)
+
+
 def test_fast_loss_equals_dense_reference_values_and_gradients(setup):
     bodies, _, _, labels = setup
     decs = tiny_decoders(seed=4)
@@ -614,6 +645,15 @@ def test_total_loss_combines_the_terms_with_the_release_weights(setup):
     # presence gates the regulariser: a garment absent from every sample gets no pull
     present = {g: bool(garment_present(labels.cloth, g).any()) for g in GARMENTS}
     assert present["uppercloth"] and present["shoes"]
+    # grid_jitter takes L_dp on the grid shifted by the batch's offsets, and needs them
+    jitter = LossConfig(grid_jitter=True)
+    offset = torch.rand(3, 3, generator=torch.Generator().manual_seed(3))
+    shifted = clothwild_loss(out, {**batch, "grid_offset": offset}, decs, all_bodies, jitter)
+    per = densepose_loss(out.z_cut, out.z_style, decs, all_bodies, labels.cloth,
+                         offset=offset)
+    torch.testing.assert_close(shifted.dp, sum(per.values()).mean())
+    with pytest.raises(ValueError, match="grid_jitter needs batch"):
+        clothwild_loss(out, batch, decs, all_bodies, jitter)
 
 
 def test_total_loss_with_silhouette_and_validation(setup):

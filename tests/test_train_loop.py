@@ -262,3 +262,22 @@ def test_ablation_configs_differ_only_in_the_loss():
         assert c["silhouette"] is sil
         assert (c["loss_weights"].get("weight_dp", 1.0) > 0) is dp
         assert (c["loss_weights"].get("weight_reg", 0.1) > 0) is reg
+
+
+def test_grid_offsets_are_per_sample_draws_and_jitter_trains(tiny_synth, tmp_path):
+    from clothwild.data import load_dataset
+    from clothwild.train.loop import _Collate
+
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    collate = _Collate(0, "anny", None)
+    a = collate([((0, 0, 0), ds[0]), ((0, 0, 1), ds[1])])["grid_offset"]
+    b = collate([((0, 0, 1), ds[1])])["grid_offset"]
+    assert a.shape == (2, 3) and bool(((a >= 0) & (a < 1)).all())
+    assert torch.equal(a[1], b[0])  # a function of (seed, epoch, index), not the batch
+    assert not torch.equal(a[0], a[1])
+    assert not torch.equal(a, _Collate(0, "anny", None)(
+        [((1, 0, 0), ds[0]), ((1, 0, 1), ds[1])])["grid_offset"])  # a fresh draw per epoch
+    result = train_clothnet(_config(tiny_synth, max_steps=1, grid_jitter=True),
+                            tmp_path / "jit", progress=False)
+    assert result.steps == 1
+    assert json.loads((tmp_path / "jit" / "config.json").read_text())["grid_jitter"] is True

@@ -164,6 +164,9 @@ class ClothNetTrainConfig:
             ablation of Sec. 6.4; with ``{"weight_dp": 0.0}`` it replaces the
             DensePose-based loss. Needs data with posed bodies and cameras
             (:mod:`clothwild.train.silhouette`).
+        grid_jitter: Shift each sample's DensePose-loss query grid by a random sub-cell
+            offset drawn with its other draws (:attr:`LossConfig.grid_jitter`; not in the
+            paper or the release).
     """
 
     data: tuple[DataSource, ...] = ()
@@ -190,6 +193,7 @@ class ClothNetTrainConfig:
     checkpoint_every: int = 200
     loss_weights: Mapping[str, float] = field(default_factory=dict)
     silhouette: bool = False
+    grid_jitter: bool = False
 
     def __post_init__(self) -> None:
         """Check the values.
@@ -354,7 +358,8 @@ class _Collate:
     """``collate`` with each sample's point draws seeded by ``(seed, epoch, index)`` (the
     same draws whichever process or batch slice holds the sample), plus the samples'
     canonical bodies, ``batch["canonical"][pose] = (verts (B, V, 3), joints (B, 24, 3))``,
-    and, for the silhouette ablation (``silhouette`` given), the posed query points'
+    their query-grid shifts ``batch["grid_offset"] (B, 3)`` (uniform cell fractions), and,
+    for the silhouette ablation (``silhouette`` given), the posed query points'
     crop pixels ``batch["silhouette_pixels"][garment] (B, N_q, 2)`` (built here so that
     loader workers do it beside the training step). Picklable."""
 
@@ -367,6 +372,9 @@ class _Collate:
         gens = [torch.Generator().manual_seed(_mix(self.seed, epoch, index, 0xC0))
                 for (epoch, _, index), _ in items]
         batch = collate([s for _, s in items], generator=gens)
+        # each sample's query-grid shift (used when grid_jitter is on), drawn after its
+        # points so that the point draws do not depend on the setting
+        batch["grid_offset"] = torch.stack([torch.rand(3, generator=g) for g in gens])
         model = _body_model(self.body_model, self.smpl_dir)
         shapes = [sample_body_shape(m, int(g), model)
                   for m, g in zip(batch["meta"], batch["gender"].tolist(), strict=True)]
@@ -478,7 +486,8 @@ class Trainer:
         self.decoders = {g: assets.decoder(g).to(self.device).eval().requires_grad_(False)
                          for g in GARMENTS}
         self.anchors = {g: np.asarray(assets.anchor_index(g)) for g in GARMENTS}
-        self.loss_config = replace(LossConfig(), **dict(config.loss_weights))
+        self.loss_config = replace(LossConfig(), **dict(config.loss_weights),
+                                   grid_jitter=config.grid_jitter)
 
         torch.manual_seed(config.seed)
         net_cfg = ClothNetConfig(backbone=config.backbone)  # type: ignore[arg-type]

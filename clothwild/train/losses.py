@@ -191,6 +191,15 @@ class LossConfig:
         weight_silhouette: Weight of the silhouette loss, used only when silhouette
             targets are passed (the ablation).
         relabel_coat: Relabel coat as upper cloth in samples without upper cloth.
+        grid_jitter: Shift each sample's ``L_dp`` query grid by its own random
+            sub-cell offset (``batch["grid_offset"]``, a fraction of a cell per axis;
+            the box keeps its size and the grid its ``R^3`` points). **Not in the paper
+            or the release** (default off). The fixed grid of the upper cloth box,
+            which spans the arms, has about 8 cm between points along the arms, so a
+            sleeve end is only supervised where a grid plane crosses the arm, and a
+            sleeve that ends anywhere between two planes costs the same; a fresh offset
+            every step supervises every position over training. The silhouette
+            ablation's query points stay on the fixed grid.
     """
 
     garments: Mapping[Garment, GarmentLossConfig] = field(
@@ -203,6 +212,7 @@ class LossConfig:
     weight_gender: float = 0.01
     weight_silhouette: float = 1.0
     relabel_coat: bool = True
+    grid_jitter: bool = False
 
     def __post_init__(self) -> None:
         """Check the garment table and the resolution.
@@ -437,7 +447,8 @@ class QueryPoints:
 
 
 def garment_query_points(
-    garment: str, bodies: CanonicalBatch, config: GarmentLossConfig, resolution: int = 21
+    garment: str, bodies: CanonicalBatch, config: GarmentLossConfig, resolution: int = 21,
+    offset: Tensor | None = None,
 ) -> QueryPoints:
     """Build a garment's query points (step 2 of Sec. 4.1).
 
@@ -446,12 +457,21 @@ def garment_query_points(
         bodies: The batch's canonical bodies for that garment.
         config: Its settings (``drop_empty``, ``mirror_x``).
         resolution: Grid points per axis.
+        offset: Optional ``(B, 3)`` shift of each sample's grid, in cells (the box moves
+            by ``offset * step``; :attr:`LossConfig.grid_jitter`). ``None``: the
+            release's grid.
 
     Returns:
         :class:`QueryPoints` (no gradient).
     """
     with torch.no_grad():
         b_min, b_max = query_box(garment, bodies.joints, bodies.verts, bodies.surface_mask)
+        if offset is not None:
+            if tuple(offset.shape) != (b_min.shape[0], 3):
+                raise ValueError(f"grid offset is {tuple(offset.shape)}, expected "
+                                 f"({b_min.shape[0]}, 3)")
+            shift = offset.to(b_min) * (b_max - b_min) / resolution
+            b_min, b_max = b_min + shift, b_max + shift
         grid = grid_points(b_min, b_max, resolution)
         keep = torch.ones(resolution**3, dtype=torch.bool, device=grid.device)
         if config.drop_empty:
@@ -743,7 +763,7 @@ def _check_labels(labels: Tensor, bodies: CanonicalBatch, garment: str) -> None:
 def densepose_loss(
     z_cut: Mapping[Garment, Tensor], z_style: Mapping[Garment, Tensor],
     decoders: Mapping[Garment, ClothDecoder], bodies: Mapping[Garment, CanonicalBatch],
-    labels: Tensor, config: LossConfig = LossConfig(),
+    labels: Tensor, config: LossConfig = LossConfig(), offset: Tensor | None = None,
 ) -> dict[Garment, Tensor]:
     """The DensePose-based loss per garment (Sec. 4.1), fast path.
 
@@ -754,6 +774,8 @@ def densepose_loss(
         bodies: Garment -> canonical bodies (for every garment in ``decoders``).
         labels: ``(B, V)`` per-vertex cloth labels.
         config: Settings.
+        offset: Optional ``(B, 3)`` grid shift in cells, the same for every garment
+            (:func:`garment_query_points`).
 
     Returns:
         Garment -> ``(B,)`` ``L_i``; ``L_dp = mean_b sum_i L_i``.
@@ -768,7 +790,7 @@ def densepose_loss(
             raise ValueError(f"no canonical bodies for {g}; pass bodies[{g!r}]")
         body, gcfg = bodies[g], config.garments[g]
         _check_labels(labels, body, g)
-        queries = garment_query_points(g, body, gcfg, config.resolution)
+        queries = garment_query_points(g, body, gcfg, config.resolution, offset)
         out[g] = garment_densepose_loss(decoder, z_cut[g], z_style[g], queries, body.verts,
                                         labels, body.anchors, g, gcfg)
     return out
@@ -790,7 +812,8 @@ def _decode_dense(
 def dense_reference_loss(
     z_cut: Mapping[Garment, Tensor], z_style: Mapping[Garment, Tensor],
     decoders: Mapping[Garment, ClothDecoder], bodies: Mapping[Garment, CanonicalBatch],
-    labels: Tensor, config: LossConfig = LossConfig(), collapsed: bool = False,
+    labels: Tensor, config: LossConfig = LossConfig(), offset: Tensor | None = None,
+    collapsed: bool = False,
 ) -> dict[Garment, Tensor]:
     """:func:`densepose_loss` computed as the release does, for tests and benchmarks.
 
@@ -799,7 +822,8 @@ def dense_reference_loss(
     labelled vertices (release ``SdfDPLoss``).
 
     Args:
-        z_cut, z_style, decoders, bodies, labels, config: As :func:`densepose_loss`.
+        z_cut, z_style, decoders, bodies, labels, config, offset: As
+            :func:`densepose_loss`.
         collapsed: Decode with :func:`batched_forward` (exact first-layer collapse)
             instead of the release's network input.
 
@@ -811,7 +835,7 @@ def dense_reference_loss(
         g = check_garment(garment)
         body, gcfg = bodies[g], config.garments[g]
         _check_labels(labels, body, g)
-        queries = garment_query_points(g, body, gcfg, config.resolution)
+        queries = garment_query_points(g, body, gcfg, config.resolution, offset)
         with torch.no_grad():
             dist, label = _nearest_dense(queries.points, body.verts, labels, gcfg.min_dist)
         exist = _in_set(label, TARGET_LABELS[g]).any(dim=1)
@@ -1041,8 +1065,15 @@ def clothwild_loss(
             f"the bodies and num_verts must agree on one vertex count, got {sorted(sizes)}"
         )
     labels = VertexLabels.from_batch(batch, sizes.pop(), config.relabel_coat)
+    offset = None
+    if config.grid_jitter:
+        if "grid_offset" not in batch:
+            raise ValueError("grid_jitter needs batch['grid_offset'] ((B, 3) cell fractions, "
+                             "drawn by the training loop's collate)")
+        offset = batch["grid_offset"]
     dp_fn = dense_reference_loss if dense_reference else densepose_loss
-    per = dp_fn(output.z_cut, output.z_style, decoders, bodies, labels.cloth, config)
+    per = dp_fn(output.z_cut, output.z_style, decoders, bodies, labels.cloth, config,
+                offset)
     b = labels.cloth.shape[0]
     zero = output.existence_logits.sum() * 0.0
     dp = sum(per.values(), start=zero.expand(b)).mean() if per else zero
