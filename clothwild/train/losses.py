@@ -194,12 +194,13 @@ class LossConfig:
         grid_jitter: Shift each sample's ``L_dp`` query grid by its own random
             sub-cell offset (``batch["grid_offset"]``, a fraction of a cell per axis;
             the box keeps its size and the grid its ``R^3`` points). **Not in the paper
-            or the release** (default off). The fixed grid of the upper cloth box,
-            which spans the arms, has about 8 cm between points along the arms, so a
-            sleeve end is only supervised where a grid plane crosses the arm, and a
-            sleeve that ends anywhere between two planes costs the same; a fresh offset
-            every step supervises every position over training. The silhouette
-            ablation's query points stay on the fixed grid.
+            or the release** (default off). The fixed grid is coarse along the limbs
+            (Anny's mean female: 7 cm between points along the arms in the upper-body
+            box, 5-5.6 cm up the body in every box), so a sleeve end or a hem is only
+            supervised where a grid plane crosses it, and one that ends anywhere
+            between two planes costs the same; a fresh offset every step supervises
+            every position over training. The silhouette ablation's query points stay
+            on the fixed grid.
     """
 
     garments: Mapping[Garment, GarmentLossConfig] = field(
