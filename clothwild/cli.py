@@ -226,6 +226,10 @@ def _build_parser() -> argparse.ArgumentParser:
                         "densepose+silhouette, densepose, without_regulariser); repeatable")
     e.add_argument("--ablation-limit", type=int, default=None,
                    help="report: people for each ablation variant (default --limit)")
+    e.add_argument("--threads", type=int, default=None,
+                   help="CPU threads of the network and decoding (default: torch's, one per "
+                        "core; give 1 when another job shares the cores: two jobs that each "
+                        "use every core slow each other several times over)")
     e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
     e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
     e.add_argument("--smpl-dir", default=None)
@@ -477,6 +481,15 @@ def _run_eval_report(args: argparse.Namespace) -> int:
 
 
 def _run_eval(args: argparse.Namespace) -> int:
+    if args.threads is None:
+        return _run_eval_what(args)
+    from clothwild.threads import torch_threads
+
+    with torch_threads(args.threads):
+        return _run_eval_what(args)
+
+
+def _run_eval_what(args: argparse.Namespace) -> int:
     if args.what == "reconstruct":
         return _run_eval_reconstruct(args)
     if args.what == "report":

@@ -198,11 +198,14 @@ def test_cli_train_then_eval(tiny_synth, tmp_path, capsys):
     assert code == 0, capsys.readouterr().err
     assert (out / "clothnet.pt").is_file() and (out / "checkpoints" / "last.pt").is_file()
     assert "trained 1 steps" in capsys.readouterr().out
+    threads = torch.get_num_threads()
     code = main(["eval", "clothnet", "--data", f"{tiny_synth}:val", "--weights",
-                 str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32"])
+                 str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32",
+                 "--threads", "1"])
     assert code == 0, capsys.readouterr().err
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert doc["people"] == 2 and {"existence_acc", "gender_acc", "bcc"} <= set(doc)
+    assert torch.get_num_threads() == threads  # --threads is restored afterwards
 
 
 def test_cli_train_bad_input(tiny_synth, tmp_path, capsys):
@@ -220,6 +223,8 @@ def test_cli_train_bad_input(tiny_synth, tmp_path, capsys):
     assert main(["eval", "clothnet", "--data", str(tiny_synth) + ":val", "--weights",
                  str(tmp_path / "none.pt")]) == 2
     assert "none.pt" in capsys.readouterr().err
+    assert main(["eval", "clothnet", "--data", str(tiny_synth) + ":val", "--threads", "0"]) == 2
+    assert "threads: expected a positive integer, got 0" in capsys.readouterr().err
 
 
 def test_weights_file_checks(tmp_path):
