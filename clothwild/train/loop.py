@@ -166,7 +166,7 @@ class ClothNetTrainConfig:
             (:mod:`clothwild.train.silhouette`).
         grid_jitter: Shift each sample's DensePose-loss query grid by a random sub-cell
             offset drawn with its other draws (:attr:`LossConfig.grid_jitter`; not in the
-            paper or the release).
+            paper or the release; no measured gain on the synthetic data).
     """
 
     data: tuple[DataSource, ...] = ()

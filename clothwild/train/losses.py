@@ -200,7 +200,9 @@ class LossConfig:
             supervised where a grid plane crosses it, and one that ends anywhere
             between two planes costs the same; a fresh offset every step supervises
             every position over training. The silhouette ablation's query points stay
-            on the fixed grid.
+            on the fixed grid. Measured: 1500 steps from the stage-5 ClothNet, the same
+            seed and data with and without it, gave test BCC 0.835 and 0.837 (1000
+            people, SE 0.005), so the shipped weights do not use it.
     """
 
     garments: Mapping[Garment, GarmentLossConfig] = field(
