@@ -242,8 +242,9 @@ def test_weights_file_checks(tmp_path):
         load_clothnet_weights(tmp_path / "junk.pt")
 
 
-@pytest.mark.parametrize("name", ["clothnet_synthetic.toml", "clothnet_synthetic_stage2.toml",
-                                  "clothnet_synthetic_stage3.toml", "clothnet_release.toml"])
+@pytest.mark.parametrize("name", ["clothnet_synthetic.toml",
+                                  *(f"clothnet_synthetic_stage{k}.toml" for k in range(2, 8)),
+                                  "clothnet_release.toml"])
 def test_shipped_config_files_parse(name):
     cfg = load_train_config(Path(__file__).parent.parent / "configs" / name)
     assert cfg.data and cfg.batch_size == 8
