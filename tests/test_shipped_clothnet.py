@@ -82,3 +82,15 @@ def test_ship_other_weights_with_their_reproduce_text(shipped, tmp_path):
         ship_clothnet(run, shipped.parent / "eval.txt", tmp_path / "m2",
                       weights=tmp_path / "none.pt")
     assert not (tmp_path / "m2").exists()
+
+
+def test_card_names_the_folders_of_two_sources_of_one_kind():
+    from clothwild.net.model_card import clothnet_model_card
+
+    scores = {"existence_acc": 0.9, "gender_acc": 0.8, "bcc": 0.7, "people": 4}
+    two = {"data": [{"name": "synthetic", "root": "data/synth", "split": "train"},
+                    {"name": "synthetic", "root": "data/synth_g1", "split": "train"}]}
+    card = clothnet_model_card(two, [], scores)
+    assert "* synthetic `train` (`synth`), synthetic `train` (`synth_g1`):" in card
+    one = {"data": [{"name": "synthetic", "root": "data/synth", "split": "train"}]}
+    assert "* synthetic `train`: clothwild" in clothnet_model_card(one, [], scores)

@@ -30,7 +30,12 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
     network trained in more than the one run the default text describes)."""
     steps = int(log_rows[-1]["step"]) if log_rows else 0
     rate = [float(r["images_per_s"]) for r in log_rows[-50:] if r.get("images_per_s")]
-    data = ", ".join(f"{d['name']} `{d['split']}`" for d in config.get("data", []))
+    sources = config.get("data", [])
+    # the folder's name tells apart two sources of the same kind and split
+    data = ", ".join(f"{d['name']} `{d['split']}`"
+                     + (f" (`{Path(d['root']).name}`)" if len(sources) > 1 and d.get("root")
+                        else "")
+                     for d in sources)
     first = log_rows[0] if log_rows else {}
     last = log_rows[-1] if log_rows else {}
     per = scores.get("existence_per_garment", {})
