@@ -161,7 +161,9 @@ def median_difference_stderr(a: np.ndarray, b: np.ndarray,
     if units < 2:
         return None
     draws = bootstrap_draws(units, resamples, seed)  # (R, people)
-    # a photo's multiplicity in a draw is how often its person was drawn
-    per_person = np.stack([np.bincount(d, minlength=units) for d in draws])
+    # a photo's multiplicity in a draw is how often its person was drawn (row r's people
+    # counted in bins r * units ...)
+    rows = np.arange(len(draws))[:, None] * units
+    per_person = np.bincount((draws + rows).ravel(), minlength=draws.size).reshape(draws.shape)
     weights = per_person[:, unit]
     return float(np.std(weighted_medians(a, weights) - weighted_medians(b, weights)))

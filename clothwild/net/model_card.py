@@ -22,7 +22,6 @@ from clothwild.io.markdown import plus_minus as _pm
 __all__ = ["clothnet_model_card", "ship_clothnet"]
 
 
-
 def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
                         scores: dict[str, Any], notes: str = "",
                         reproduce: str | None = None) -> str:
