@@ -230,6 +230,11 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="CPU threads of the network and decoding (default: torch's, one per "
                         "core; give 1 when another job shares the cores: two jobs that each "
                         "use every core slow each other several times over)")
+    e.add_argument("--label-fit", type=int, default=None, metavar="STEPS",
+                   help="clothnet only: also fit the codes to each person's own labels with the "
+                        "training loss for STEPS Adam steps and report that BCC, the "
+                        "ceiling of a regressor of the loss (a diagnostic: it reads the "
+                        "test labels; about 1.5 s per person for 60 steps)")
     e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
     e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
     e.add_argument("--smpl-dir", default=None)
@@ -337,15 +342,18 @@ def _eval_source(text: str) -> tuple[str, str, str]:
 
 
 def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
-                     args: argparse.Namespace, limit: int | None, ceiling: bool = True
-                     ) -> tuple[Any, dict[str, Any]]:
+                     args: argparse.Namespace, limit: int | None, ceiling: bool = True,
+                     label_fit_steps: int | None = None) -> tuple[Any, dict[str, Any]]:
     """``evaluate_clothnet`` on the first ``limit`` people of a data set, and its JSON
     fields with, on synthetic Anny data (and ``ceiling``), the BCC of the true garments
-    (for reference)."""
+    (for reference); ``label_fit_steps``: also the BCC of codes fitted to the labels."""
     from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
+    from clothwild.eval.label_fit import LabelFitConfig
 
+    fit = None if label_fit_steps is None else LabelFitConfig(label_fit_steps)
     scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
-                               resolution=args.resolution, limit=limit, progress=True)
+                               resolution=args.resolution, limit=limit, progress=True,
+                               label_fit=fit)
     doc = scores.as_dict()
     if ceiling and name == "synthetic" and body.name == "anny":
         counts = ground_truth_bcc(dataset, body, limit)
@@ -505,7 +513,8 @@ def _run_eval_what(args: argparse.Namespace) -> int:
     from clothwild.data import load_dataset
 
     dataset = load_dataset(name, root, split, augment=False)
-    scores, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
+    scores, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit,
+                                   label_fit_steps=args.label_fit)
 
     def fmt(v: float | None) -> str:
         return "n/a" if v is None else f"{v:.3f}"
@@ -520,6 +529,10 @@ def _run_eval_what(args: argparse.Namespace) -> int:
     if "bcc_ground_truth_garments" in doc:
         print(f"  BCC of the true garments (for reference) "
               f"{fmt(doc['bcc_ground_truth_garments'])}")
+    if scores.label_fit_steps is not None:
+        print(f"  BCC with the true existence {fmt(scores.bcc_true_existence)}; codes fitted "
+              f"to the labels ({scores.label_fit_steps} steps) {fmt(scores.bcc_label_fit)} "
+              f"+- {fmt(scores.bcc_label_fit_stderr)}")
     print(json.dumps(doc))
     return 0
 

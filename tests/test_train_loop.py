@@ -60,6 +60,8 @@ def test_config_file_round_trip_and_errors(tmp_path):
         ClothNetTrainConfig(loss_weights={"weight_typo": 1.0})
     with pytest.raises(ValueError, match="precision"):
         ClothNetTrainConfig(precision="fp8")  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="dp_points=0"):
+        ClothNetTrainConfig(dp_points=0)
 
 
 def test_sampler_is_a_function_of_seed_and_epoch_and_splits_batches():
@@ -205,7 +207,16 @@ def test_cli_train_then_eval(tiny_synth, tmp_path, capsys):
     assert code == 0, capsys.readouterr().err
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert doc["people"] == 2 and {"existence_acc", "gender_acc", "bcc"} <= set(doc)
+    assert "bcc_label_fit" not in doc
     assert torch.get_num_threads() == threads  # --threads is restored afterwards
+    code = main(["eval", "clothnet", "--data", f"{tiny_synth}:val", "--weights",
+                 str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32",
+                 "--label-fit", "2"])
+    assert code == 0, capsys.readouterr().err
+    printed = capsys.readouterr().out
+    fitted = json.loads(printed.strip().splitlines()[-1])
+    assert fitted["label_fit_steps"] == 2 and fitted["bcc"] == doc["bcc"]
+    assert "codes fitted to the labels (2 steps)" in printed
 
 
 def test_cli_train_bad_input(tiny_synth, tmp_path, capsys):
@@ -225,6 +236,9 @@ def test_cli_train_bad_input(tiny_synth, tmp_path, capsys):
     assert "none.pt" in capsys.readouterr().err
     assert main(["eval", "clothnet", "--data", str(tiny_synth) + ":val", "--threads", "0"]) == 2
     assert "threads: expected a positive integer, got 0" in capsys.readouterr().err
+    assert main(["eval", "clothnet", "--data", str(tiny_synth) + ":val", "--limit", "1",
+                 "--label-fit", "-1"]) == 2
+    assert "steps=-1" in capsys.readouterr().err
 
 
 def test_weights_file_checks(tmp_path):
@@ -243,7 +257,7 @@ def test_weights_file_checks(tmp_path):
 
 
 @pytest.mark.parametrize("name", ["clothnet_synthetic.toml",
-                                  *(f"clothnet_synthetic_stage{k}.toml" for k in range(2, 8)),
+                                  *(f"clothnet_synthetic_stage{k}.toml" for k in range(2, 9)),
                                   "clothnet_release.toml"])
 def test_shipped_config_files_parse(name):
     cfg = load_train_config(Path(__file__).parent.parent / "configs" / name)
@@ -268,6 +282,31 @@ def test_ablation_configs_differ_only_in_the_loss():
         assert c["silhouette"] is sil
         assert (c["loss_weights"].get("weight_dp", 1.0) > 0) is dp
         assert (c["loss_weights"].get("weight_reg", 0.1) > 0) is reg
+
+
+def test_dp_points_sets_the_points_per_sample_and_a_large_value_takes_each_once(
+        tiny_synth, tmp_path):
+    from clothwild.data import load_dataset
+    from clothwild.train.loop import _Collate
+
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    items = [((0, 0, 0), ds[0]), ((0, 0, 1), ds[1])]
+    n = [ds[0].num_points, ds[1].num_points]
+    assert min(n) > 0
+    default = _Collate(0, "anny", None)(items)
+    assert default["dp_vertex"].shape == (2, 196)  # the paper's N_p
+    big = max(n) + 5
+    every = _Collate(0, "anny", None, dp_points=big)(items)
+    assert every["dp_vertex"].shape == (2, big)
+    for b, s in enumerate((ds[0], ds[1])):
+        # each point once, in order, then padding that the loss masks out
+        assert every["dp_mask"][b].sum() == s.num_points
+        assert torch.equal(every["dp_vertex"][b, :s.num_points],
+                           torch.as_tensor(s.dp_vertex, dtype=torch.int64))
+    result = train_clothnet(_config(tiny_synth, max_steps=1, dp_points=big),
+                            tmp_path / "dense", progress=False)
+    assert result.steps == 1
+    assert json.loads((tmp_path / "dense" / "config.json").read_text())["dp_points"] == big
 
 
 def test_grid_offsets_are_per_sample_draws_and_jitter_trains(tiny_synth, tmp_path):

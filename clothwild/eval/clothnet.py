@@ -13,6 +13,11 @@ MSCOCO + LIP + DensePose, DeepFashion2), without augmentation:
   body (synthetic: the true body; real data: the mean body of the labelled gender, as in
   training, :func:`clothwild.train.loop.sample_body_shape`), and all the person's
   DensePose points are scored.
+
+With ``label_fit`` (:mod:`clothwild.eval.label_fit`, a diagnostic), two more BCC figures:
+the network's codes for the garments the labels show (``bcc_true_existence``: the
+existence errors taken out) and those codes fitted to each person's own labels with the
+training loss (``bcc_label_fit``: the ceiling of a regressor of that loss).
 """
 
 from __future__ import annotations
@@ -38,11 +43,13 @@ from clothwild.eval.bcc import (
     bcc_stderr,
     pool_by_person,
 )
+from clothwild.eval.label_fit import LabelFitConfig, fit_codes_to_labels
 from clothwild.names import GARMENTS
 from clothwild.net.clothnet import ClothNet
 from clothwild.recon.pipeline import ReconConfig, decode_garment
 from clothwild.train.labels import VertexLabels, existence_targets, existence_valid
 from clothwild.train.loop import sample_body_shape
+from clothwild.train.losses import LossConfig, canonical_batch
 
 __all__ = ["ClothNetScores", "canonical_bcc_counts", "decoded_bcc_counts", "evaluate_clothnet",
            "ground_truth_bcc", "with_mean_garments"]
@@ -74,6 +81,14 @@ class ClothNetScores:
         code_rms: Root mean square of the latent codes (``z_cut`` and ``z_style``) of the
             garments predicted present (shoes aside): how far the network moves from the
             mean garment (``z = 0``).
+        bcc_true_existence: With ``label_fit``: BCC of the network's codes for the
+            garments the labels show (the existence targets) instead of those it
+            predicts.
+        bcc_label_fit: With ``label_fit``: BCC of those codes after
+            :func:`clothwild.eval.label_fit.fit_codes_to_labels` on each person's labels.
+        bcc_label_fit_per_category: Its categories.
+        bcc_label_fit_stderr: Its bootstrap standard error over the people.
+        label_fit_steps: The fit's Adam steps.
     """
 
     existence_acc: float | None
@@ -87,9 +102,24 @@ class ClothNetScores:
     code_rms: float | None = None
     gender_stderr: float | None = None
     distinct_people: int | None = None
+    bcc_true_existence: float | None = None
+    bcc_label_fit: float | None = None
+    bcc_label_fit_per_category: dict[str, float | None] | None = None
+    bcc_label_fit_stderr: float | None = None
+    label_fit_steps: int | None = None
 
     def as_dict(self) -> dict[str, Any]:
-        """The JSON line of the command."""
+        """The JSON line of the command (the label-fit figures when they were made)."""
+        doc = self._base_dict()
+        if self.label_fit_steps is not None:
+            doc.update(bcc_true_existence=self.bcc_true_existence,
+                       bcc_label_fit=self.bcc_label_fit,
+                       bcc_label_fit_stderr=self.bcc_label_fit_stderr,
+                       bcc_label_fit_per_category=self.bcc_label_fit_per_category,
+                       label_fit_steps=self.label_fit_steps)
+        return doc
+
+    def _base_dict(self) -> dict[str, Any]:
         return {"existence_acc": self.existence_acc, "gender_acc": self.gender_acc,
                 "gender_stderr": self.gender_stderr,
                 "bcc": self.bcc, "bcc_stderr": self.bcc_stderr, "code_rms": self.code_rms,
@@ -163,7 +193,7 @@ def decoded_bcc_counts(
 def evaluate_clothnet(
     net: ClothNet, dataset: Sequence[Sample], body: BodyModel, assets: ClothAssets,
     *, batch_size: int = 8, resolution: int | None = None, limit: int | None = None,
-    progress: bool = False,
+    progress: bool = False, label_fit: LabelFitConfig | None = None,
 ) -> ClothNetScores:
     """Score ``net`` on ``dataset`` (see the module docstring).
 
@@ -176,6 +206,8 @@ def evaluate_clothnet(
         resolution: Decoding grid resolution (``None``: the cloth model's own).
         limit: Evaluate only the first ``limit`` people.
         progress: Show a progress bar.
+        label_fit: Also score the codes fitted to each person's labels (module
+            docstring; about 1.5 s per person for 60 steps on 2 CPU cores).
 
     Returns:
         :class:`ClothNetScores`.
@@ -191,6 +223,9 @@ def evaluate_clothnet(
     keys: list[str] = []  # who each sample shows (the bootstrap resamples people)
     gender_right: list[int] = []
     gender_known: list[int] = []
+    fit_people: list[BCCCounts] = []
+    true_exist = BCCCounts()
+    fit_counts = BCCCounts()
     code_sq = code_n = 0.0
     bar = None
     if progress:
@@ -213,9 +248,25 @@ def evaluate_clothnet(
         gender_right += (((out.gender_logits.argmax(1) == batch["gender"]) & known)
                          .int().tolist())
         gender_known += known.int().tolist()
+        shapes = [sample_body_shape(s.meta, s.gender, body) for s in samples]
+        if label_fit is not None:
+            bodies = {g: canonical_batch(body, shapes, g, assets.anchor_index(g))
+                      for g in _BCC_GARMENTS}
+            fit_cut, fit_style = fit_codes_to_labels(
+                out.z_cut, out.z_style, target, labels.cloth,
+                {g: assets.decoder(g) for g in _BCC_GARMENTS}, bodies, LossConfig(), label_fit)
         for b, s in enumerate(samples):
             keys.append(str(s.meta.get("person", f"sample {start + b}")))
-            shape = sample_body_shape(s.meta, s.gender, body)
+            shape = shapes[b]
+            if label_fit is not None:
+                shown = [g for g in _BCC_GARMENTS if bool(target[b, GARMENTS.index(g)])]
+                true_exist += decoded_bcc_counts(
+                    body, shape, {g: (out.z_cut[g][b], out.z_style[g][b]) for g in shown},
+                    assets, s.dp_vertex, s.cloth_label, recon)
+                fit_people.append(decoded_bcc_counts(
+                    body, shape, {g: (fit_cut[g][b], fit_style[g][b]) for g in shown},
+                    assets, s.dp_vertex, s.cloth_label, recon))
+                fit_counts += fit_people[-1]
             present = {g: (out.z_cut[g][b], out.z_style[g][b]) for g in _BCC_GARMENTS
                        if bool(pred[b, GARMENTS.index(g)])}
             for z_cut, z_style in present.values():
@@ -238,7 +289,12 @@ def evaluate_clothnet(
         seconds=time.perf_counter() - t0, bcc_stderr=bcc_stderr(pool_by_person(people, keys)),
         code_rms=float(np.sqrt(code_sq / code_n)) if code_n else None,
         gender_stderr=accuracy_stderr(gender_right, gender_known, keys),
-        distinct_people=len(set(keys)))
+        distinct_people=len(set(keys)),
+        **({} if label_fit is None else dict(
+            bcc_true_existence=true_exist.bcc(), bcc_label_fit=fit_counts.bcc(),
+            bcc_label_fit_per_category=fit_counts.accuracy(),
+            bcc_label_fit_stderr=bcc_stderr(pool_by_person(fit_people, keys)),
+            label_fit_steps=label_fit.steps)))
 
 
 def with_mean_garments(net: ClothNet) -> ClothNet:

@@ -66,7 +66,7 @@ from torch import Tensor, nn
 
 from clothwild.body.model import BodyModel, BodyShape
 from clothwild.cloth.config import garment_config
-from clothwild.data.sample import DataError, Sample, collate
+from clothwild.data.sample import DP_POINTS, DataError, Sample, collate
 from clothwild.errors import AssetError
 from clothwild.io.atomic import atomic_write_bytes, atomic_write_text
 from clothwild.names import GARMENTS
@@ -167,6 +167,13 @@ class ClothNetTrainConfig:
         grid_jitter: Shift each sample's DensePose-loss query grid by a random sub-cell
             offset drawn with its other draws (:attr:`LossConfig.grid_jitter`; not in the
             paper or the release; no measured gain on the synthetic data).
+        dp_points: DensePose points drawn per sample and step (``N_p``; the paper's
+            196, drawn with replacement as the release does). A sample with fewer
+            points gives each once (the rest padding). MSCOCO annotates at most about
+            that many points per person; clothwild's synthetic samples carry up to 1000 (a
+            fixed random subset of the person's visible pixels,
+            :attr:`clothwild.synth.writer.WriterConfig.dp_points`), so a larger value
+            uses more of the labels per step. A deviation from the paper where it is not 196.
     """
 
     data: tuple[DataSource, ...] = ()
@@ -194,6 +201,7 @@ class ClothNetTrainConfig:
     loss_weights: Mapping[str, float] = field(default_factory=dict)
     silhouette: bool = False
     grid_jitter: bool = False
+    dp_points: int = DP_POINTS
 
     def __post_init__(self) -> None:
         """Check the values.
@@ -205,7 +213,7 @@ class ClothNetTrainConfig:
             raise ValueError(f"precision={self.precision!r}; expected fp32, bf16 or amp")
         if self.device not in ("auto", "cpu", "cuda"):
             raise ValueError(f"device={self.device!r}; expected auto, cpu or cuda")
-        for name in ("epochs", "batch_size", "log_every", "checkpoint_every"):
+        for name in ("epochs", "batch_size", "log_every", "checkpoint_every", "dp_points"):
             if int(getattr(self, name)) < 1:
                 raise ValueError(f"{name}={getattr(self, name)}; expected >= 1")
         if self.max_steps is not None and self.max_steps < 0:
@@ -364,14 +372,14 @@ class _Collate:
     loader workers do it beside the training step). Picklable."""
 
     def __init__(self, seed: int, body_model: str, smpl_dir: str | None,
-                 silhouette: LossConfig | None = None) -> None:
+                 silhouette: LossConfig | None = None, dp_points: int = DP_POINTS) -> None:
         self.seed, self.body_model, self.smpl_dir = seed, body_model, smpl_dir
-        self.silhouette = silhouette
+        self.silhouette, self.dp_points = silhouette, int(dp_points)
 
     def __call__(self, items: list[tuple[tuple[int, int, int], Sample]]) -> dict[str, Any]:
         gens = [torch.Generator().manual_seed(_mix(self.seed, epoch, index, 0xC0))
                 for (epoch, _, index), _ in items]
-        batch = collate([s for _, s in items], generator=gens)
+        batch = collate([s for _, s in items], num_points=self.dp_points, generator=gens)
         # each sample's query-grid shift (used when grid_jitter is on), drawn after its
         # points so that the point draws do not depend on the setting
         batch["grid_offset"] = torch.stack([torch.rand(3, generator=g) for g in gens])
@@ -658,7 +666,8 @@ class Trainer:
             self.items, batch_sampler=self.sampler, num_workers=self.config.num_workers,
             collate_fn=_Collate(self.config.seed, self.config.body_model,
                                 self.config.smpl_dir,
-                                self.loss_config if self.config.silhouette else None),
+                                self.loss_config if self.config.silhouette else None,
+                                self.config.dp_points),
             generator=torch.Generator().manual_seed(_mix(self.config.seed, epoch, 0x77)),
             persistent_workers=False)
 
