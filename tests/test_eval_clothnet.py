@@ -168,6 +168,16 @@ def test_pool_by_person_sums_the_samples_of_one_person():
     assert pool_by_person(samples, range(len(samples))) == samples
     with pytest.raises(ValueError, match="person keys"):
         pool_by_person(samples, keys[:-1])
+    # the errors also take the keys and pool the samples themselves
+    from clothwild.eval.bcc import bcc_difference_stderr
+
+    assert bcc_stderr(samples, keys) == bcc_stderr(pooled)
+    other = [counts(9), counts(10), counts(1), counts(0)] * 10
+    assert bcc_difference_stderr(samples, other, keys) == bcc_difference_stderr(
+        pooled, pool_by_person(other, keys))
+    assert bcc_difference_stderr(samples, other, keys) != bcc_difference_stderr(samples, other)
+    with pytest.raises(ValueError, match="person keys"):
+        bcc_stderr(samples, keys[:-1])
 
 
 def test_accuracy_stderr_against_a_slow_bootstrap():

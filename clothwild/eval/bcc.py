@@ -66,18 +66,26 @@ class BCCCounts:
         return float(np.mean(acc)) if acc else None
 
 
-def bcc_stderr(people: list[BCCCounts], resamples: int = 1000, seed: int = 0) -> float | None:
+def bcc_stderr(people: Sequence[BCCCounts], keys: Sequence[Hashable] | None = None,
+               resamples: int = 1000, seed: int = 0) -> float | None:
     """Bootstrap standard error of BCC over people (resampled with replacement).
 
     Args:
-        people: Each person's counts (their sum is the scored set).
+        people: Each sample's counts (their sum is the scored set).
+        keys: Each sample's person identity; the samples of one person are resampled
+            together (:func:`pool_by_person`). ``None``: every entry is its own person.
         resamples: Bootstrap draws.
         seed: Seed of the draws (the result is deterministic).
 
     Returns:
         The standard deviation of the resampled BCCs, or ``None`` for fewer than two
         people.
+
+    Raises:
+        ValueError: If ``keys`` and ``people`` differ in length.
     """
+    if keys is not None:
+        people = pool_by_person(people, keys)
     if len(people) < 2:
         return None
     return float(np.nanstd(_bootstrap_bcc(people, bootstrap_draws(len(people), resamples,
@@ -144,7 +152,7 @@ def accuracy_stderr(right: Sequence[int], total: Sequence[int],
     return float(np.std(r[draws].sum(axis=1) / t[draws].sum(axis=1)))
 
 
-def _bootstrap_bcc(people: list[BCCCounts], draws: np.ndarray) -> np.ndarray:
+def _bootstrap_bcc(people: Sequence[BCCCounts], draws: np.ndarray) -> np.ndarray:
     """``(R,)`` BCC of each bootstrap draw (``draws``: ``(R, N)`` person indices)."""
     cats = list(BCC_CATEGORIES)
     correct = np.array([[p.correct[k] for k in cats] for p in people], dtype=np.float64)
@@ -155,22 +163,32 @@ def _bootstrap_bcc(people: list[BCCCounts], draws: np.ndarray) -> np.ndarray:
     return np.nanmean(acc, axis=1)  # BCC: the mean over the categories with points
 
 
-def bcc_difference_stderr(a: list[BCCCounts], b: list[BCCCounts], resamples: int = 1000,
+def bcc_difference_stderr(a: Sequence[BCCCounts], b: Sequence[BCCCounts],
+                          keys: Sequence[Hashable] | None = None, resamples: int = 1000,
                           seed: int = 0) -> float | None:
     """Paired bootstrap standard error of ``BCC(a) - BCC(b)`` for two methods scored on
-    the same people (``a[i]`` and ``b[i]`` are one person): each draw resamples people,
+    the same samples (``a[i]`` and ``b[i]`` are one sample): each draw resamples people,
     not methods, so what the people share (an easy photo is easy for both) cancels.
     Smaller than the two separate errors combined when the methods agree per person.
+
+    Args:
+        a: Each sample's counts under the first method.
+        b: The same samples' counts under the second.
+        keys: Each sample's person identity, as in :func:`bcc_stderr`.
+        resamples: Bootstrap draws.
+        seed: Seed of the draws.
 
     Returns:
         The standard deviation of the resampled differences, or ``None`` for fewer than
         two people.
 
     Raises:
-        ValueError: if ``a`` and ``b`` have different lengths.
+        ValueError: if ``a``, ``b`` (and ``keys``) have different lengths.
     """
     if len(a) != len(b):
         raise ValueError(f"paired BCC needs the same people: {len(a)} vs {len(b)}")
+    if keys is not None:
+        a, b = pool_by_person(a, keys), pool_by_person(b, keys)
     if len(a) < 2:
         return None
     draws = bootstrap_draws(len(a), resamples, seed)

@@ -41,7 +41,6 @@ from clothwild.eval.bcc import (
     accuracy_stderr,
     bcc_counts,
     bcc_stderr,
-    pool_by_person,
 )
 from clothwild.eval.label_fit import LabelFitConfig, fit_codes_to_labels
 from clothwild.names import GARMENTS
@@ -286,14 +285,14 @@ def evaluate_clothnet(
         existence_per_garment=per,
         gender_acc=_ratio(sum(gender_right), sum(gender_known)),
         bcc=counts.bcc(), bcc_per_category=counts.accuracy(), people=n,
-        seconds=time.perf_counter() - t0, bcc_stderr=bcc_stderr(pool_by_person(people, keys)),
+        seconds=time.perf_counter() - t0, bcc_stderr=bcc_stderr(people, keys),
         code_rms=float(np.sqrt(code_sq / code_n)) if code_n else None,
         gender_stderr=accuracy_stderr(gender_right, gender_known, keys),
         distinct_people=len(set(keys)),
         **({} if label_fit is None else dict(
             bcc_true_existence=true_exist.bcc(), bcc_label_fit=fit_counts.bcc(),
             bcc_label_fit_per_category=fit_counts.accuracy(),
-            bcc_label_fit_stderr=bcc_stderr(pool_by_person(fit_people, keys)),
+            bcc_label_fit_stderr=bcc_stderr(fit_people, keys),
             label_fit_steps=label_fit.steps)))
 
 
