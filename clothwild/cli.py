@@ -234,7 +234,7 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="clothnet only: also fit the codes to each person's own labels with the "
                         "training loss for STEPS Adam steps and report that BCC, the "
                         "ceiling of a regressor of the loss (a diagnostic: it reads the "
-                        "test labels; about 1.5 s per person for 60 steps)")
+                        "test labels; 1.5-2 s per person for 60 steps)")
     e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
     e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
     e.add_argument("--smpl-dir", default=None)
@@ -498,6 +498,8 @@ def _run_eval(args: argparse.Namespace) -> int:
 
 
 def _run_eval_what(args: argparse.Namespace) -> int:
+    if args.label_fit is not None and args.what != "clothnet":
+        raise ValueError(f"--label-fit applies to 'eval clothnet', not 'eval {args.what}'")
     if args.what == "reconstruct":
         return _run_eval_reconstruct(args)
     if args.what == "report":

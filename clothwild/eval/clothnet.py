@@ -206,7 +206,7 @@ def evaluate_clothnet(
         limit: Evaluate only the first ``limit`` people.
         progress: Show a progress bar.
         label_fit: Also score the codes fitted to each person's labels (module
-            docstring; about 1.5 s per person for 60 steps on 2 CPU cores).
+            docstring; 1.5-2 s per person for 60 steps on 2 CPU cores).
 
     Returns:
         :class:`ClothNetScores`.
