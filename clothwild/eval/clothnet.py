@@ -109,7 +109,13 @@ class ClothNetScores:
 
     def as_dict(self) -> dict[str, Any]:
         """The JSON line of the command (the label-fit figures when they were made)."""
-        doc = self._base_dict()
+        doc = {"existence_acc": self.existence_acc, "gender_acc": self.gender_acc,
+               "gender_stderr": self.gender_stderr,
+               "bcc": self.bcc, "bcc_stderr": self.bcc_stderr, "code_rms": self.code_rms,
+               "bcc_per_category": self.bcc_per_category,
+               "existence_per_garment": self.existence_per_garment,
+               "people": self.people, "distinct_people": self.distinct_people,
+               "seconds": round(self.seconds, 2)}
         if self.label_fit_steps is not None:
             doc.update(bcc_true_existence=self.bcc_true_existence,
                        bcc_label_fit=self.bcc_label_fit,
@@ -117,15 +123,6 @@ class ClothNetScores:
                        bcc_label_fit_per_category=self.bcc_label_fit_per_category,
                        label_fit_steps=self.label_fit_steps)
         return doc
-
-    def _base_dict(self) -> dict[str, Any]:
-        return {"existence_acc": self.existence_acc, "gender_acc": self.gender_acc,
-                "gender_stderr": self.gender_stderr,
-                "bcc": self.bcc, "bcc_stderr": self.bcc_stderr, "code_rms": self.code_rms,
-                "bcc_per_category": self.bcc_per_category,
-                "existence_per_garment": self.existence_per_garment,
-                "people": self.people, "distinct_people": self.distinct_people,
-                "seconds": round(self.seconds, 2)}
 
 
 def _ratio(num: float, den: float) -> float | None:

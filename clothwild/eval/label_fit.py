@@ -12,7 +12,9 @@ The fit (:func:`fit_codes_to_labels`): for the garments the labels show (the exi
 targets of the loss), Adam on ``sum_b sum_i L_i(b)`` over every DensePose point of the
 person, plus ``weight_reg`` times the mean square of each present garment's code, from
 given starting codes (the network's, or the mean garment ``z = 0``). The loss is a sum
-over people and Adam works per element, so a batch fits each person exactly as alone.
+over people and Adam works per element, so a batch fits each person exactly as alone
+(hence a per-person code term rather than :func:`clothwild.train.losses.regulariser_loss`,
+whose means over the batch would tie each person's weight to the batch size).
 
 Not in the paper: a diagnostic of the training setup (``clothwild eval clothnet
 --label-fit STEPS``). It reads the test labels, so its BCC is a ceiling, not a method.
