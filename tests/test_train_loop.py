@@ -261,7 +261,7 @@ def test_weights_file_checks(tmp_path):
 
 
 @pytest.mark.parametrize("name", ["clothnet_synthetic.toml",
-                                  *(f"clothnet_synthetic_stage{k}.toml" for k in range(2, 9)),
+                                  *(f"clothnet_synthetic_stage{k}.toml" for k in range(2, 10)),
                                   "clothnet_release.toml"])
 def test_shipped_config_files_parse(name):
     cfg = load_train_config(Path(__file__).parent.parent / "configs" / name)
