@@ -235,6 +235,10 @@ def _build_parser() -> argparse.ArgumentParser:
                         "training loss for STEPS Adam steps and report that BCC, the "
                         "ceiling of a regressor of the loss (a diagnostic: it reads the "
                         "test labels; 1.5-2 s per person for 60 steps)")
+    e.add_argument("--baseline", default=None, metavar="WEIGHTS",
+                   help="clothnet only: also score these weights (a clothnet.pt or release "
+                        "snapshot) on the same people and report the differences with "
+                        "their paired bootstrap errors (doubles the time)")
     e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
     e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
     e.add_argument("--smpl-dir", default=None)
@@ -500,6 +504,10 @@ def _run_eval(args: argparse.Namespace) -> int:
 def _run_eval_what(args: argparse.Namespace) -> int:
     if args.label_fit is not None and args.what != "clothnet":
         raise ValueError(f"--label-fit applies to 'eval clothnet', not 'eval {args.what}'")
+    if args.baseline is not None and args.what != "clothnet":
+        raise ValueError(f"--baseline applies to 'eval clothnet', not 'eval {args.what}'")
+    if args.baseline is not None and not Path(args.baseline).is_file():
+        raise FileNotFoundError(f"--baseline: {args.baseline}: no such weights file")
     if args.what == "reconstruct":
         return _run_eval_reconstruct(args)
     if args.what == "report":
@@ -512,11 +520,20 @@ def _run_eval_what(args: argparse.Namespace) -> int:
     body = load_body_model(args.body_model, smpl_dir=args.smpl_dir)
     assets = load_cloth_assets(args.cloth_model, body, smplicit_dir=args.smplicit_dir)
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
+    base_net = None if args.baseline is None else load_clothnet_weights(args.baseline)
     from clothwild.data import load_dataset
 
     dataset = load_dataset(name, root, split, augment=False)
     scores, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit,
                                    label_fit_steps=args.label_fit)
+    paired = None
+    if base_net is not None:
+        from clothwild.eval.clothnet import compare_clothnet
+
+        base, doc["baseline"] = _clothnet_scores(base_net, dataset, name, body, assets, args,
+                                                 args.limit, ceiling=False)
+        doc["baseline"]["weights"] = str(args.baseline)
+        paired = doc["paired"] = compare_clothnet(scores, base)
 
     def fmt(v: float | None) -> str:
         return "n/a" if v is None else f"{v:.3f}"
@@ -535,6 +552,17 @@ def _run_eval_what(args: argparse.Namespace) -> int:
         print(f"  BCC with the true existence {fmt(scores.bcc_true_existence)}; codes fitted "
               f"to the labels ({scores.label_fit_steps} steps) {fmt(scores.bcc_label_fit)} "
               f"+- {fmt(scores.bcc_label_fit_stderr)}")
+    if paired is not None:
+        def signed(v: float | None) -> str:
+            return "n/a" if v is None else f"{v:+.3f}"
+
+        b = doc["baseline"]
+        print(f"  baseline {args.baseline}: existence {fmt(b['existence_acc'])}, gender "
+              f"{fmt(b['gender_acc'])}, BCC {fmt(b['bcc'])}")
+        print(f"  minus the baseline (paired, same people): BCC {signed(paired['bcc_diff'])} "
+              f"+- {fmt(paired['bcc_diff_stderr'])}, gender {signed(paired['gender_diff'])} "
+              f"+- {fmt(paired['gender_diff_stderr'])}, existence "
+              f"{signed(paired['existence_diff'])}")
     print(json.dumps(doc))
     return 0
 

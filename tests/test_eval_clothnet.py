@@ -206,3 +206,61 @@ def test_accuracy_stderr_against_a_slow_bootstrap():
     assert accuracy_stderr([1, 0], [1, 0]) is None
     with pytest.raises(ValueError, match="length"):
         accuracy_stderr([1, 0], [1])
+
+
+def test_paired_accuracy_stderr_against_a_slow_bootstrap():
+    from clothwild.eval.bcc import accuracy_difference_stderr, accuracy_stderr
+
+    rng = np.random.default_rng(2)
+    total = np.ones(48, dtype=int)
+    total[7] = 0  # unknown gender: no answer from either method
+    a = rng.integers(0, 2, 48) * total
+    b = a.copy()
+    b[::6] = 1 - b[::6]  # the second method differs on a few answers
+    b *= total
+    keys = [i // 4 for i in range(48)]
+    units: dict[int, list[int]] = {}
+    for ra, rb, t, k in zip(a, b, total, keys, strict=True):
+        units.setdefault(k, [0, 0, 0])
+        units[k][0] += ra
+        units[k][1] += rb
+        units[k][2] += t
+    u = np.array(list(units.values()), dtype=float)
+    draws = np.random.default_rng(0).integers(0, len(u), (1000, len(u)))
+    slow = np.std([(u[d, 0].sum() - u[d, 1].sum()) / u[d, 2].sum() for d in draws])
+    assert accuracy_difference_stderr(a, b, total, keys) == pytest.approx(slow, rel=1e-12)
+    # the same answers: no difference in any draw; what the people share cancels
+    assert accuracy_difference_stderr(a, a, total, keys) == 0.0
+    assert accuracy_difference_stderr(a, b, total, keys) < np.hypot(
+        accuracy_stderr(a, total, keys), accuracy_stderr(b, total, keys))
+    assert accuracy_difference_stderr([1], [0], [1]) is None
+    with pytest.raises(ValueError, match="same people"):
+        accuracy_difference_stderr(a, b[:-1], total)
+
+
+def test_compare_clothnet_pairs_two_runs(tiny_synth, anny_body):
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.data import load_dataset
+    from clothwild.eval.clothnet import compare_clothnet, evaluate_clothnet, with_mean_garments
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    assets = TrainedClothAssets()
+    torch.manual_seed(0)
+    net = ClothNet(ClothNetConfig(backbone="efficientnet_lite0"))
+    with torch.no_grad():  # upper cloth and pants present, so the codes count
+        net.cloth_net.cloth_cls_layer[0].bias.copy_(torch.tensor([5.0, -5, 5, -5, -5]))
+    a = evaluate_clothnet(net, ds, anny_body, assets, resolution=32, limit=3)
+    assert a.per_person is not None and len(a.per_person.keys) == 3
+    assert "per_person" not in a.as_dict()
+    same = compare_clothnet(a, a)
+    assert same["bcc_diff"] == 0.0 and same["bcc_diff_stderr"] == 0.0
+    assert same["gender_diff"] == 0.0 and same["people"] == 3
+    b = evaluate_clothnet(with_mean_garments(net), ds, anny_body, assets, resolution=32,
+                          limit=3)
+    d = compare_clothnet(a, b)
+    assert d["bcc_diff"] == pytest.approx(a.bcc - b.bcc)
+    assert d["gender_diff"] == 0.0  # the mean garments keep the gender head
+    fewer = evaluate_clothnet(net, ds, anny_body, assets, resolution=32, limit=2)
+    with pytest.raises(ValueError, match="same people"):
+        compare_clothnet(a, fewer)

@@ -217,6 +217,15 @@ def test_cli_train_then_eval(tiny_synth, tmp_path, capsys):
     fitted = json.loads(printed.strip().splitlines()[-1])
     assert fitted["label_fit_steps"] == 2 and fitted["bcc"] == doc["bcc"]
     assert "codes fitted to the labels (2 steps)" in printed
+    code = main(["eval", "clothnet", "--data", f"{tiny_synth}:val", "--weights",
+                 str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32",
+                 "--baseline", str(out / "clothnet.pt")])
+    assert code == 0, capsys.readouterr().err
+    printed = capsys.readouterr().out
+    both = json.loads(printed.strip().splitlines()[-1])
+    assert both["bcc"] == doc["bcc"] and both["baseline"]["bcc"] == doc["bcc"]
+    assert both["paired"]["bcc_diff"] == 0.0 and both["paired"]["people"] == 2
+    assert "minus the baseline (paired, same people): BCC +0.000" in printed
 
 
 def test_cli_train_bad_input(tiny_synth, tmp_path, capsys):
@@ -242,6 +251,12 @@ def test_cli_train_bad_input(tiny_synth, tmp_path, capsys):
     assert main(["eval", "report", "--data", str(tiny_synth) + ":val", "--label-fit", "5",
                  "-o", str(tmp_path / "report")]) == 2
     assert "--label-fit applies to 'eval clothnet'" in capsys.readouterr().err
+    assert main(["eval", "clothnet", "--data", str(tiny_synth) + ":val", "--baseline",
+                 str(tmp_path / "nothing.pt")]) == 2
+    assert "--baseline: " in capsys.readouterr().err
+    assert main(["eval", "reconstruct", "--data", str(tiny_synth) + ":val", "--baseline",
+                 str(tmp_path / "nothing.pt")]) == 2
+    assert "--baseline applies to 'eval clothnet'" in capsys.readouterr().err
     assert not (tmp_path / "report").exists()
 
 

@@ -28,8 +28,9 @@ from scipy.spatial import cKDTree
 
 from clothwild.eval.bootstrap import bootstrap_draws, unit_index
 
-__all__ = ["BCC_CATEGORIES", "BCC_THRESHOLD", "BCCCounts", "accuracy_stderr", "bcc_counts",
-           "bcc_counts_reference", "bcc_stderr", "pool_by_person"]
+__all__ = ["BCC_CATEGORIES", "BCC_THRESHOLD", "BCCCounts", "accuracy_difference_stderr",
+           "accuracy_stderr", "bcc_counts", "bcc_counts_reference", "bcc_difference_stderr",
+           "bcc_stderr", "pool_by_person"]
 
 #: Category -> the cloth labels (``clothwild.data.sample``: 1 upper cloth, 2 coat,
 #: 3 pants, 4 skirt; 0 non-cloth) it gathers.
@@ -150,6 +151,48 @@ def accuracy_stderr(right: Sequence[int], total: Sequence[int],
         return None
     draws = bootstrap_draws(len(t), resamples, seed)
     return float(np.std(r[draws].sum(axis=1) / t[draws].sum(axis=1)))
+
+
+def accuracy_difference_stderr(right_a: Sequence[int], right_b: Sequence[int],
+                               total: Sequence[int], keys: Sequence[Hashable] | None = None,
+                               resamples: int = 1000, seed: int = 0) -> float | None:
+    """Paired bootstrap standard error of ``acc(a) - acc(b)``, two methods answering the
+    same questions (``right_a[i]`` and ``right_b[i]`` are correct answers of sample ``i``
+    out of ``total[i]``): each draw resamples people, so what they share cancels, as in
+    :func:`bcc_difference_stderr`.
+
+    Args:
+        right_a: Correct answers per sample of the first method.
+        right_b: The same samples' correct answers of the second.
+        total: Answers per sample (0 for a sample without any).
+        keys: Each sample's person identity, as in :func:`accuracy_stderr`.
+        resamples: Bootstrap draws.
+        seed: Seed of the draws.
+
+    Returns:
+        The standard deviation of the resampled differences, or ``None`` for fewer than
+        two units with answers.
+
+    Raises:
+        ValueError: If the sequences differ in length.
+    """
+    ra = np.asarray(right_a, dtype=np.float64)
+    rb = np.asarray(right_b, dtype=np.float64)
+    t = np.asarray(total, dtype=np.float64)
+    if ra.shape != t.shape or rb.shape != t.shape or (keys is not None and len(keys) != len(t)):
+        raise ValueError(f"paired accuracy needs the same people: right {ra.shape} and "
+                         f"{rb.shape}, total {t.shape}"
+                         + ("" if keys is None else f", {len(keys)} keys"))
+    if keys is not None:
+        unit, units = unit_index(keys)
+        ra, rb, t = (np.bincount(unit, v, units) for v in (ra, rb, t))
+    keep = t > 0
+    ra, rb, t = ra[keep], rb[keep], t[keep]
+    if len(t) < 2:
+        return None
+    draws = bootstrap_draws(len(t), resamples, seed)
+    n = t[draws].sum(axis=1)
+    return float(np.std((ra[draws].sum(axis=1) - rb[draws].sum(axis=1)) / n))
 
 
 def _bootstrap_bcc(people: Sequence[BCCCounts], draws: np.ndarray) -> np.ndarray:

@@ -18,6 +18,10 @@ With ``label_fit`` (:mod:`clothwild.eval.label_fit`, a diagnostic), two more BCC
 the network's codes for the garments the labels show (``bcc_true_existence``: the
 existence errors taken out) and those codes fitted to each person's own labels with the
 training loss (``bcc_label_fit``: the ceiling of a regressor of that loss).
+
+:func:`compare_clothnet` sets two runs on the same people side by side: the differences
+in BCC and gender accuracy with their paired bootstrap errors (``clothwild eval clothnet
+--baseline WEIGHTS``), the test of whether one checkpoint beats another beyond the noise.
 """
 
 from __future__ import annotations
@@ -25,7 +29,7 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -38,8 +42,10 @@ from clothwild.cloth.config import garment_config
 from clothwild.data.sample import Sample, collate
 from clothwild.eval.bcc import (
     BCCCounts,
+    accuracy_difference_stderr,
     accuracy_stderr,
     bcc_counts,
+    bcc_difference_stderr,
     bcc_stderr,
 )
 from clothwild.eval.label_fit import LabelFitConfig, fit_codes_to_labels
@@ -50,12 +56,30 @@ from clothwild.train.labels import VertexLabels, existence_targets, existence_va
 from clothwild.train.loop import sample_body_shape
 from clothwild.train.losses import LossConfig, canonical_batch
 
-__all__ = ["ClothNetScores", "canonical_bcc_counts", "decoded_bcc_counts", "evaluate_clothnet",
-           "ground_truth_bcc", "with_mean_garments"]
+__all__ = ["ClothNetScores", "PersonRecords", "canonical_bcc_counts", "compare_clothnet",
+           "decoded_bcc_counts", "evaluate_clothnet", "ground_truth_bcc", "with_mean_garments"]
 
 logger = logging.getLogger(__name__)
 
 _BCC_GARMENTS = ("uppercloth", "coat", "pants", "skirts")
+
+
+@dataclass
+class PersonRecords:
+    """What each evaluated sample contributed, in data set order: what the paired
+    comparison of two runs (:func:`compare_clothnet`) resamples.
+
+    Attributes:
+        keys: Who each sample shows (samples of one person are resampled together).
+        bcc: Each sample's BCC counts.
+        gender_right: 1 where the gender was right (0 where wrong or unknown).
+        gender_known: 1 where the sample's gender is known.
+    """
+
+    keys: list[str]
+    bcc: list[BCCCounts]
+    gender_right: list[int]
+    gender_known: list[int]
 
 
 @dataclass
@@ -88,6 +112,7 @@ class ClothNetScores:
         bcc_label_fit_per_category: Its categories.
         bcc_label_fit_stderr: Its bootstrap standard error over the people.
         label_fit_steps: The fit's Adam steps.
+        per_person: Each sample's records (not part of :meth:`as_dict`).
     """
 
     existence_acc: float | None
@@ -106,6 +131,7 @@ class ClothNetScores:
     bcc_label_fit_per_category: dict[str, float | None] | None = None
     bcc_label_fit_stderr: float | None = None
     label_fit_steps: int | None = None
+    per_person: PersonRecords | None = field(default=None, repr=False, compare=False)
 
     def as_dict(self) -> dict[str, Any]:
         """The JSON line of the command (the label-fit figures when they were made)."""
@@ -286,11 +312,47 @@ def evaluate_clothnet(
         code_rms=float(np.sqrt(code_sq / code_n)) if code_n else None,
         gender_stderr=accuracy_stderr(gender_right, gender_known, keys),
         distinct_people=len(set(keys)),
+        per_person=PersonRecords(keys, people, gender_right, gender_known),
         **({} if label_fit is None else dict(
             bcc_true_existence=true_exist.bcc(), bcc_label_fit=fit_counts.bcc(),
             bcc_label_fit_per_category=fit_counts.accuracy(),
             bcc_label_fit_stderr=bcc_stderr(fit_people, keys),
             label_fit_steps=label_fit.steps)))
+
+
+def compare_clothnet(scores: ClothNetScores, baseline: ClothNetScores) -> dict[str, Any]:
+    """``scores`` minus ``baseline``, two runs of :func:`evaluate_clothnet` on the same
+    people: the BCC and gender-accuracy differences and their paired bootstrap errors
+    (:func:`clothwild.eval.bcc.bcc_difference_stderr`,
+    :func:`clothwild.eval.bcc.accuracy_difference_stderr`; people resampled, not runs).
+
+    Returns:
+        ``{"bcc_diff", "bcc_diff_stderr", "gender_diff", "gender_diff_stderr",
+        "existence_diff", "people"}`` (a difference is ``None`` where either run has no
+        figure).
+
+    Raises:
+        ValueError: If either run lacks its per-person records or the two runs did not
+            score the same samples in the same order.
+    """
+    a, b = scores.per_person, baseline.per_person
+    if a is None or b is None:
+        raise ValueError("compare_clothnet needs both runs' per-person records "
+                         "(ClothNetScores from evaluate_clothnet)")
+    if a.keys != b.keys or a.gender_known != b.gender_known:
+        raise ValueError(f"compare_clothnet needs the same people in the same order: "
+                         f"{len(a.keys)} vs {len(b.keys)} samples")
+
+    def diff(x: float | None, y: float | None) -> float | None:
+        return None if x is None or y is None else x - y
+
+    return {"bcc_diff": diff(scores.bcc, baseline.bcc),
+            "bcc_diff_stderr": bcc_difference_stderr(a.bcc, b.bcc, a.keys),
+            "gender_diff": diff(scores.gender_acc, baseline.gender_acc),
+            "gender_diff_stderr": accuracy_difference_stderr(
+                a.gender_right, b.gender_right, a.gender_known, a.keys),
+            "existence_diff": diff(scores.existence_acc, baseline.existence_acc),
+            "people": len(a.keys)}
 
 
 def with_mean_garments(net: ClothNet) -> ClothNet:
