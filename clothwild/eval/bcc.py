@@ -120,6 +120,17 @@ def pool_by_person(people: Sequence[BCCCounts], keys: Sequence[Hashable]) -> lis
     return list(pooled.values())
 
 
+def _answer_units(keys: Sequence[Hashable] | None, *columns: np.ndarray
+                  ) -> tuple[np.ndarray, ...]:
+    """Per-sample answer counts summed per person (``keys``; ``None``: each sample is its
+    own unit), units without answers (the last column, the totals, is 0) dropped."""
+    if keys is not None:
+        unit, units = unit_index(keys)
+        columns = tuple(np.bincount(unit, c, units) for c in columns)
+    keep = columns[-1] > 0
+    return tuple(c[keep] for c in columns)
+
+
 def accuracy_stderr(right: Sequence[int], total: Sequence[int],
                     keys: Sequence[Hashable] | None = None, resamples: int = 1000,
                     seed: int = 0) -> float | None:
@@ -141,12 +152,7 @@ def accuracy_stderr(right: Sequence[int], total: Sequence[int],
     t = np.asarray(total, dtype=np.float64)
     if r.shape != t.shape or (keys is not None and len(keys) != len(r)):
         raise ValueError(f"right {r.shape}, total {t.shape} and keys differ in length")
-    if keys is not None:
-        unit, units = unit_index(keys)
-        r = np.bincount(unit, r, units)
-        t = np.bincount(unit, t, units)
-    keep = t > 0
-    r, t = r[keep], t[keep]
+    r, t = _answer_units(keys, r, t)
     if len(t) < 2:
         return None
     draws = bootstrap_draws(len(t), resamples, seed)
@@ -183,11 +189,7 @@ def accuracy_difference_stderr(right_a: Sequence[int], right_b: Sequence[int],
         raise ValueError(f"paired accuracy needs the same people: right {ra.shape} and "
                          f"{rb.shape}, total {t.shape}"
                          + ("" if keys is None else f", {len(keys)} keys"))
-    if keys is not None:
-        unit, units = unit_index(keys)
-        ra, rb, t = (np.bincount(unit, v, units) for v in (ra, rb, t))
-    keep = t > 0
-    ra, rb, t = ra[keep], rb[keep], t[keep]
+    ra, rb, t = _answer_units(keys, ra, rb, t)
     if len(t) < 2:
         return None
     draws = bootstrap_draws(len(t), resamples, seed)
