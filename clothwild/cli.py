@@ -47,6 +47,9 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="existence score above which a garment is reconstructed (default "
                          "0.5, the release's; lower it to dress parts the photo does not "
                          "show, e.g. the legs of a portrait)")
+    ph.add_argument("--no-gender-tta", action="store_true",
+                    help="read the gender from the plain crop only, as the paper (default: "
+                         "averaged over 6 mirrored and rescaled views, clothwild.net.tta)")
 
     ed = sub.add_parser("edit", help="edit a reconstruction's params.json and rebuild it")
     ed.add_argument("params", help="a params.json (clothwild.params/1)")
@@ -239,6 +242,10 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="clothnet only: also score these weights (a clothnet.pt or release "
                         "snapshot) on the same people and report the differences with "
                         "their paired bootstrap errors (doubles the time)")
+    e.add_argument("--no-gender-tta", action="store_true",
+                   help="clothnet, report: score the gender of the plain crop only, as the "
+                        "paper (default: averaged over the photo pipeline's 6 views, with "
+                        "the plain crop's accuracy beside it)")
     e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
     e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
     e.add_argument("--smpl-dir", default=None)
@@ -353,11 +360,13 @@ def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
     (for reference); ``label_fit_steps``: also the BCC of codes fitted to the labels."""
     from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
     from clothwild.eval.label_fit import LabelFitConfig
+    from clothwild.net.tta import GenderTTA
 
     fit = None if label_fit_steps is None else LabelFitConfig(label_fit_steps)
     scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
                                resolution=args.resolution, limit=limit, progress=True,
-                               label_fit=fit)
+                               label_fit=fit,
+                               gender_tta=None if args.no_gender_tta else GenderTTA())
     doc = scores.as_dict()
     if ceiling and name == "synthetic" and body.name == "anny":
         counts = ground_truth_bcc(dataset, body, limit)
@@ -371,13 +380,15 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
     """``evaluate_reconstruction`` of the photo pipeline on a synthetic data folder; returns
     the split and the result."""
     from clothwild.eval.reconstruct import METHODS, evaluate_reconstruction
+    from clothwild.net.tta import GenderTTA
     from clothwild.photo import Pipeline
     from clothwild.recon.pipeline import ReconConfig
 
     name, root, split = _eval_source(args.data)
     if name != "synthetic":
         raise ValueError(f"eval {what} needs 3D ground truth: a synthetic data folder")
-    pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution))
+    pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution),
+                    gender_tta=None if args.no_gender_tta else GenderTTA())
     try:
         return split, evaluate_reconstruction(root, split, limit, pipe, progress=True,
                                               methods=methods or METHODS,
@@ -542,7 +553,13 @@ def _run_eval_what(args: argparse.Namespace) -> int:
           f"distinct) in {scores.seconds:.1f} s")
     print(f"  existence accuracy {fmt(scores.existence_acc)}  ("
           + ", ".join(f"{g} {fmt(v)}" for g, v in scores.existence_per_garment.items()) + ")")
-    print(f"  gender accuracy    {fmt(scores.gender_acc)} +- {fmt(scores.gender_stderr)}")
+    print(f"  gender accuracy    {fmt(scores.gender_acc)} +- {fmt(scores.gender_stderr)}"
+          + ("" if scores.gender_tta_views is None or scores.gender_acc is None
+                  or scores.gender_acc_plain is None else
+             f"  (averaged over {scores.gender_tta_views} views; the plain crop "
+             f"{fmt(scores.gender_acc_plain)}, paired gain "
+             f"{scores.gender_acc - scores.gender_acc_plain:+.3f} +- "
+             f"{fmt(scores.gender_tta_gain_stderr)})"))
     print(f"  BCC                {fmt(scores.bcc)} +- {fmt(scores.bcc_stderr)}  ("
           + ", ".join(f"{k} {fmt(v)}" for k, v in scores.bcc_per_category.items()) + ")")
     if "bcc_ground_truth_garments" in doc:
@@ -580,6 +597,7 @@ def _run_photo(args: argparse.Namespace) -> int:
 
     from clothwild.data.files import read_json
     from clothwild.io.image import load_image
+    from clothwild.net.tta import GenderTTA
     from clothwild.photo import Pipeline, PipelineConfig, parse_bbox
     from clothwild.recon.pipeline import ReconConfig
 
@@ -596,6 +614,7 @@ def _run_photo(args: argparse.Namespace) -> int:
         body_model=args.body_model, cloth_model=args.cloth_model, clothnet=args.clothnet,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
         existence_threshold=args.existence_threshold,
+        gender_tta=None if args.no_gender_tta else GenderTTA(),
         recon=ReconConfig(resolution=args.resolution,
                           precision="bf16" if args.fast else "fp32"))
     pipe = Pipeline(config)

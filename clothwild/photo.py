@@ -7,7 +7,9 @@ One straight line per person (DESIGN.md "Data flow"):
 2. **crop**: the release's 256x192 crop of the box (aspect 0.75, x1.25,
    :mod:`clothwild.data.crop`);
 3. **ClothNet** (Sec. 3.1) on the crop: cloth existence, latent codes, gender (the shipped
-   weights by default, :mod:`clothwild.net.shipped`);
+   weights by default, :mod:`clothwild.net.shipped`); the gender averaged over mirrored
+   and rescaled views of the crop (:mod:`clothwild.net.tta`, a clothwild addition;
+   :attr:`PipelineConfig.gender_tta`);
 4. **BodyNet**: the body model fitted to the landmarks, with ClothNet's gender
    (:mod:`clothwild.bodynet.fit`);
 5. **cloth decoding and posing** (Sec. 3.3): every garment whose existence score passes
@@ -43,6 +45,7 @@ from clothwild.body.model import BodyShape
 from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body, fitted_shape
 from clothwild.bodynet.landmarks import NoPersonError, PoseConfig, PoseLandmarks
 from clothwild.names import GARMENTS, Garment
+from clothwild.net.tta import GenderTTA, predict_with_gender_tta, tta_views
 from clothwild.recon.pipeline import ReconConfig, _Timer, decode_canonical, pose_garments
 from clothwild.threads import torch_threads
 
@@ -70,6 +73,9 @@ class PipelineConfig:
         smpl_dir: Folder of the SMPL files.
         smplicit_dir: Folder of the SMPLicit files.
         existence_threshold: Existence score above which a garment is reconstructed.
+        gender_tta: The views ClothNet's gender is averaged over
+            (:class:`clothwild.net.tta.GenderTTA`; 6 by default), or ``None`` for the plain
+            crop only, as the paper.
         recon: Mesh pipeline settings.
         fit: Body fitting settings.
         pose: mediapipe settings.
@@ -90,6 +96,7 @@ class PipelineConfig:
     smpl_dir: str | None = None
     smplicit_dir: str | None = None
     existence_threshold: float = 0.5
+    gender_tta: GenderTTA | None = GenderTTA()
     recon: ReconConfig = ReconConfig()
     fit: FitConfig = FitConfig()
     pose: PoseConfig = PoseConfig()
@@ -552,9 +559,12 @@ class Pipeline:
             raise NoPersonError(f"the person box {person_box.tolist()} is empty")
         with timer("clothnet"):
             crop = crop_person(rgb, crop_box)
-            x = torch.from_numpy(crop.image.transpose(2, 0, 1).copy())[None]
+            tta = self.config.gender_tta
+            views = (crop.image[None] if tta is None
+                     else tta_views(rgb, crop.image_to_crop, tta, plain=crop.image))
+            x = torch.from_numpy(np.ascontiguousarray(views.transpose(0, 3, 1, 2)))[None]
             with torch.no_grad():
-                out = self.clothnet(x)
+                out = predict_with_gender_tta(self.clothnet, x)
         scores = torch.sigmoid(out.existence_logits[0]).tolist()
         existence = dict(zip(GARMENTS, (float(s) for s in scores), strict=True))
         gender = ("male", "female")[int(out.gender_logits[0].argmax())]

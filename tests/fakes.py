@@ -11,6 +11,8 @@ tested without the real assets.
   strings (as Python 2 wrote them). ``chumpy=False`` writes a plain-numpy file instead.
 * :func:`write_pickle_with_code` -- an SMPL-like pickle that carries a code-running
   global, for testing that loaders refuse it.
+* :func:`rig_gender_head` -- a ClothNet whose gender on one crop and averaged over
+  several views disagree (the test of :mod:`clothwild.net.tta`).
 """
 
 from __future__ import annotations
@@ -478,3 +480,25 @@ POSE2POSE_DOC: dict[str, Any] = {
     "smpl_param": {"pose": [0.1] * 72, "shape": [0.0] * 10, "trans": [0.0, 0.0, 2.0]},
     "cam_param": {"focal": [5000.0, 5000.0], "princpt": [96.0, 128.0]},
 }
+
+
+def rig_gender_head(net: Any, plain: Any, others: Any) -> None:
+    """Set ``net``'s gender head (in place) so that the plain view ``(1, 3, H, W)`` reads
+    male and the mean over it and ``others`` ``(V - 1, 3, H, W)`` reads female.
+
+    For two classes the mean log-probability difference over the views is the mean logit
+    difference, ``w . mean(f) + b``; with ``d = mean(f) - f_plain``, ``w = 10 d / |d|^2``
+    and ``b`` half-way between the two, the plain view scores -5 and the mean +5.
+    """
+    import torch
+
+    with torch.no_grad():
+        f = net.backbone(torch.cat([plain, others]))
+        f0, fm = f[0], f.mean(0)
+        w = (fm - f0).double()
+        w = w * 10 / (w @ w)
+        layer = net.cloth_net.gender_cls_layer[0]
+        layer.weight.zero_()
+        layer.weight[1] = w.float()
+        layer.bias.zero_()
+        layer.bias[1] = -float(w @ (f0 + fm).double()) / 2

@@ -264,3 +264,54 @@ def test_compare_clothnet_pairs_two_runs(tiny_synth, anny_body):
     fewer = evaluate_clothnet(net, ds, anny_body, assets, resolution=32, limit=2)
     with pytest.raises(ValueError, match="same people"):
         compare_clothnet(a, fewer)
+
+
+def test_the_gender_is_scored_over_the_pipeline_views(tiny_synth, anny_body):
+    from dataclasses import replace
+
+    from fakes import rig_gender_head
+
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.data import load_dataset
+    from clothwild.data.crop import invert_affine
+    from clothwild.data.files import read_rgb
+    from clothwild.eval.clothnet import evaluate_clothnet
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+    from clothwild.net.tta import GenderTTA, predict_with_gender_tta, tta_views
+
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    assets = TrainedClothAssets()
+    torch.manual_seed(0)
+    net = ClothNet(ClothNetConfig(backbone="efficientnet_lite0")).eval()
+
+    def views(s):
+        v = tta_views(read_rgb(s.meta["image_path"]), invert_affine(s.crop_to_image),
+                      GenderTTA(), plain=s.image)
+        return torch.from_numpy(np.ascontiguousarray(v.transpose(0, 3, 1, 2)))[None]
+
+    first = ds[0]
+    x = views(first)
+    rig_gender_head(net, x[:, 0], x[0, 1:])  # sample 0: male on its crop, female averaged
+    plain = evaluate_clothnet(net, ds, anny_body, assets, resolution=32, limit=4,
+                              gender_tta=None)
+    tta = evaluate_clothnet(net, ds, anny_body, assets, resolution=32, limit=4)
+    with torch.no_grad():
+        want = [int(int(predict_with_gender_tta(net, views(ds[i])).gender_logits.argmax())
+                    == ds[i].gender) for i in range(4)]
+        want_plain = [int(int(net(views(ds[i])[:, 0]).gender_logits.argmax()) == ds[i].gender)
+                      for i in range(4)]
+    assert tta.per_person.gender_right == want and plain.per_person.gender_right == want_plain
+    assert want[0] != want_plain[0]  # the rigged sample: the views overrule its crop
+    assert tta.gender_acc == pytest.approx(np.mean(want))
+    assert tta.gender_acc_plain == plain.gender_acc == pytest.approx(np.mean(want_plain))
+    assert tta.gender_tta_views == 6 and plain.gender_tta_views is None
+    assert tta.gender_tta_gain_stderr is not None and tta.gender_tta_gain_stderr > 0
+    assert {"gender_tta_views", "gender_acc_plain", "gender_tta_gain_stderr"} <= set(
+        tta.as_dict()) and "gender_acc_plain" not in plain.as_dict()
+    # the rest of the scores does not depend on the views
+    assert (tta.bcc, tta.existence_acc) == (plain.bcc, plain.existence_acc)
+
+    lost = [replace(ds[i], meta={k: v for k, v in ds[i].meta.items() if k != "image_path"})
+            for i in range(2)]
+    with pytest.raises(ValueError, match="image_path"):
+        evaluate_clothnet(net, lost, anny_body, assets, resolution=32)

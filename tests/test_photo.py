@@ -170,6 +170,46 @@ def test_the_existence_threshold_chooses_the_garments(pipeline):
         loose.close()
 
 
+def test_the_gender_is_averaged_over_the_views(pipeline, fixed_clothnet, tmp_path):
+    from dataclasses import replace
+
+    from fakes import rig_gender_head
+
+    from clothwild.data.crop import crop_person, process_box
+    from clothwild.net.tta import GenderTTA, tta_views
+    from clothwild.photo import Pipeline
+    from clothwild.train.loop import load_clothnet_weights, save_clothnet_weights
+
+    img = data.astronaut()
+    crop = crop_person(img, process_box(pipeline.pose_estimator.detect(img).box(), (512, 512)))
+    views = tta_views(img, crop.image_to_crop, GenderTTA(), plain=crop.image)
+    x = torch.from_numpy(np.ascontiguousarray(views.transpose(0, 3, 1, 2)))
+    net = load_clothnet_weights(fixed_clothnet).eval()
+    rig_gender_head(net, x[:1], x[1:])  # male on the plain crop, female over the 6 views
+    rigged = save_clothnet_weights(tmp_path / "clothnet.pt", net)
+    config = replace(pipeline.config, clothnet=str(rigged))
+    averaged, single = Pipeline(config), Pipeline(replace(config, gender_tta=None))
+    try:
+        a, b = averaged.reconstruct(img), single.reconstruct(img)
+    finally:
+        averaged.close()
+        single.close()
+    assert (a.gender, b.gender) == ("female", "male")
+    assert a.params["clothnet"]["gender"] == "female" and a.params["body"]["gender"] == "female"
+    # codes and existence come from the plain crop either way
+    assert a.existence == b.existence and a.params["garments"] == b.params["garments"]
+    # the command line's switch
+    from skimage.io import imsave
+
+    from clothwild.cli import main
+
+    imsave(tmp_path / "astronaut.png", img)
+    assert main(["reconstruct", str(tmp_path / "astronaut.png"), "-o", str(tmp_path / "out"),
+                 "--clothnet", str(rigged), "--resolution", "40", "--no-gender-tta"]) == 0
+    doc = json.loads((tmp_path / "out" / "params.json").read_text())
+    assert doc["clothnet"]["gender"] == "male"
+
+
 def test_batch_mode_reports_failures_and_resumes(pipeline, tmp_path, capsys):
     from clothwild.batch import reconstruct_batch
 

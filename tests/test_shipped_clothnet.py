@@ -94,3 +94,15 @@ def test_card_names_the_folders_of_two_sources_of_one_kind():
     assert "* synthetic `train` (`synth`), synthetic `train` (`synth_g1`):" in card
     one = {"data": [{"name": "synthetic", "root": "data/synth", "split": "train"}]}
     assert "* synthetic `train`: clothwild" in clothnet_model_card(one, [], scores)
+
+
+def test_card_says_how_the_gender_was_read():
+    from clothwild.net.model_card import clothnet_model_card
+
+    plain = {"existence_acc": 0.9, "gender_acc": 0.8, "bcc": 0.7, "people": 4}
+    card = clothnet_model_card({}, [], plain)
+    assert "| gender accuracy | 0.800 |" in card and "plain crop" not in card
+    tta = dict(plain, gender_acc=0.85, gender_tta_views=6, gender_acc_plain=0.8)
+    card = clothnet_model_card({}, [], tta)
+    assert "| gender accuracy (6 views, `clothwild.net.tta`) | 0.850 |" in card
+    assert "| gender accuracy, the plain crop only (as the paper) | 0.800 | |" in card

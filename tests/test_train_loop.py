@@ -205,9 +205,18 @@ def test_cli_train_then_eval(tiny_synth, tmp_path, capsys):
                  str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32",
                  "--threads", "1"])
     assert code == 0, capsys.readouterr().err
-    doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    printed = capsys.readouterr().out
+    doc = json.loads(printed.strip().splitlines()[-1])
     assert doc["people"] == 2 and {"existence_acc", "gender_acc", "bcc"} <= set(doc)
     assert "bcc_label_fit" not in doc
+    assert doc["gender_tta_views"] == 6 and "gender_acc_plain" in doc
+    assert "averaged over 6 views; the plain crop" in printed
+    code = main(["eval", "clothnet", "--data", f"{tiny_synth}:val", "--weights",
+                 str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32",
+                 "--no-gender-tta"])
+    assert code == 0, capsys.readouterr().err
+    single = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert single["gender_acc"] == doc["gender_acc_plain"] and "gender_tta_views" not in single
     assert torch.get_num_threads() == threads  # --threads is restored afterwards
     code = main(["eval", "clothnet", "--data", f"{tiny_synth}:val", "--weights",
                  str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32",

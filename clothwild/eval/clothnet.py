@@ -7,7 +7,10 @@ MSCOCO + LIP + DensePose, DeepFashion2), without augmentation:
   (a garment exists when one of the person's DensePose points carries its label), over
   the (person, garment) pairs whose body region is visible in DensePose (the entries the
   existence loss supervises, :func:`clothwild.train.labels.existence_valid`);
-* **gender accuracy**: ``argmax`` over (male, female) for people of known gender;
+* **gender accuracy**: ``argmax`` over (male, female) for people of known gender, by
+  default averaged over the views of :mod:`clothwild.net.tta` as the photo pipeline does
+  (``gender_tta``; the plain crop's accuracy is reported beside it, with the paired
+  error of the difference);
 * **BCC** (:mod:`clothwild.eval.bcc`): every garment predicted present (shoes aside) is
   decoded to its canonical mesh with the mesh pipeline, around the person's canonical
   body (synthetic: the true body; real data: the mean body of the labelled gender, as in
@@ -39,6 +42,8 @@ import torch
 from clothwild.body.model import BodyModel
 from clothwild.cloth.assets import ClothAssets
 from clothwild.cloth.config import garment_config
+from clothwild.data.crop import invert_affine
+from clothwild.data.files import read_rgb
 from clothwild.data.sample import Sample, collate
 from clothwild.eval.bcc import (
     BCCCounts,
@@ -51,6 +56,7 @@ from clothwild.eval.bcc import (
 from clothwild.eval.label_fit import LabelFitConfig, fit_codes_to_labels
 from clothwild.names import GARMENTS
 from clothwild.net.clothnet import ClothNet
+from clothwild.net.tta import GenderTTA, gender_over_views, tta_views
 from clothwild.recon.pipeline import ReconConfig, decode_garment
 from clothwild.train.labels import VertexLabels, existence_targets, existence_valid
 from clothwild.train.loop import sample_body_shape
@@ -112,6 +118,11 @@ class ClothNetScores:
         bcc_label_fit_per_category: Its categories.
         bcc_label_fit_stderr: Its bootstrap standard error over the people.
         label_fit_steps: The fit's Adam steps.
+        gender_tta_views: Views the gender was averaged over (``None``: the plain crop
+            only, and then the two fields below are ``None`` too).
+        gender_acc_plain: Gender accuracy of the plain crop alone.
+        gender_tta_gain_stderr: Paired bootstrap error of ``gender_acc -
+            gender_acc_plain`` (people resampled).
         per_person: Each sample's records (not part of :meth:`as_dict`).
     """
 
@@ -131,6 +142,9 @@ class ClothNetScores:
     bcc_label_fit_per_category: dict[str, float | None] | None = None
     bcc_label_fit_stderr: float | None = None
     label_fit_steps: int | None = None
+    gender_tta_views: int | None = None
+    gender_acc_plain: float | None = None
+    gender_tta_gain_stderr: float | None = None
     per_person: PersonRecords | None = field(default=None, repr=False, compare=False)
 
     def as_dict(self) -> dict[str, Any]:
@@ -142,6 +156,10 @@ class ClothNetScores:
                "existence_per_garment": self.existence_per_garment,
                "people": self.people, "distinct_people": self.distinct_people,
                "seconds": round(self.seconds, 2)}
+        if self.gender_tta_views is not None:
+            doc.update(gender_tta_views=self.gender_tta_views,
+                       gender_acc_plain=self.gender_acc_plain,
+                       gender_tta_gain_stderr=self.gender_tta_gain_stderr)
         if self.label_fit_steps is not None:
             doc.update(bcc_true_existence=self.bcc_true_existence,
                        bcc_label_fit=self.bcc_label_fit,
@@ -216,6 +234,7 @@ def evaluate_clothnet(
     net: ClothNet, dataset: Sequence[Sample], body: BodyModel, assets: ClothAssets,
     *, batch_size: int = 8, resolution: int | None = None, limit: int | None = None,
     progress: bool = False, label_fit: LabelFitConfig | None = None,
+    gender_tta: GenderTTA | None = GenderTTA(),
 ) -> ClothNetScores:
     """Score ``net`` on ``dataset`` (see the module docstring).
 
@@ -230,9 +249,16 @@ def evaluate_clothnet(
         progress: Show a progress bar.
         label_fit: Also score the codes fitted to each person's labels (module
             docstring; 1.5-2 s per person for 60 steps on 2 CPU cores).
+        gender_tta: Average the gender over these views (:mod:`clothwild.net.tta`; the
+            samples' source images are read again for them), or ``None`` for the plain
+            crop only.
 
     Returns:
         :class:`ClothNetScores`.
+
+    Raises:
+        ValueError: With ``gender_tta``, if a sample does not name its source image
+            (``meta["image_path"]``).
     """
     t0 = time.perf_counter()
     net.eval()
@@ -245,6 +271,9 @@ def evaluate_clothnet(
     keys: list[str] = []  # who each sample shows (the bootstrap resamples people)
     gender_right: list[int] = []
     gender_known: list[int] = []
+    plain_right: list[int] = []
+    views = _GenderViews(gender_tta) if gender_tta is not None and gender_tta.num_views > 1 \
+        else None
     fit_people: list[BCCCounts] = []
     true_exist = BCCCounts()
     fit_counts = BCCCounts()
@@ -267,8 +296,12 @@ def evaluate_clothnet(
         exist_right += ((pred == target) & valid).sum(0).numpy()
         exist_total += valid.sum(0).numpy()
         known = batch["gender"] >= 0
-        gender_right += (((out.gender_logits.argmax(1) == batch["gender"]) & known)
-                         .int().tolist())
+        plain_right += (((out.gender_logits.argmax(1) == batch["gender"]) & known)
+                        .int().tolist())
+        if views is not None:
+            gender_logits = views.gender_logits(net, samples, out.gender_logits)
+            gender_right += (((gender_logits.argmax(1) == batch["gender"]) & known)
+                             .int().tolist())
         gender_known += known.int().tolist()
         shapes = [sample_body_shape(s.meta, s.gender, body) for s in samples]
         if label_fit is not None:
@@ -303,6 +336,14 @@ def evaluate_clothnet(
     if bar is not None:
         bar.close()
     per = {g: _ratio(exist_right[i], exist_total[i]) for i, g in enumerate(GARMENTS)}
+    tta: dict[str, Any] = {}
+    if views is None:
+        gender_right = plain_right
+    else:
+        tta = dict(gender_tta_views=views.config.num_views,
+                   gender_acc_plain=_ratio(sum(plain_right), sum(gender_known)),
+                   gender_tta_gain_stderr=accuracy_difference_stderr(
+                       gender_right, plain_right, gender_known, keys))
     return ClothNetScores(
         existence_acc=_ratio(exist_right.sum(), exist_total.sum()),
         existence_per_garment=per,
@@ -312,12 +353,43 @@ def evaluate_clothnet(
         code_rms=float(np.sqrt(code_sq / code_n)) if code_n else None,
         gender_stderr=accuracy_stderr(gender_right, gender_known, keys),
         distinct_people=len(set(keys)),
-        per_person=PersonRecords(keys, people, gender_right, gender_known),
+        per_person=PersonRecords(keys, people, gender_right, gender_known), **tta,
         **({} if label_fit is None else dict(
             bcc_true_existence=true_exist.bcc(), bcc_label_fit=fit_counts.bcc(),
             bcc_label_fit_per_category=fit_counts.accuracy(),
             bcc_label_fit_stderr=bcc_stderr(fit_people, keys),
             label_fit_steps=label_fit.steps)))
+
+
+class _GenderViews:
+    """The extra views of :mod:`clothwild.net.tta` for a batch of samples (the source
+    image of consecutive samples read once)."""
+
+    def __init__(self, config: GenderTTA) -> None:
+        self.config = config
+        self._path: str | None = None
+        self._image: np.ndarray | None = None
+
+    def _source(self, sample: Sample) -> np.ndarray:
+        path = sample.meta.get("image_path")
+        if path is None:
+            raise ValueError(f"gender test-time augmentation needs each sample's source "
+                             f"image, but sample {sample.meta.get('ann_id', '?')} of "
+                             f"{sample.meta.get('dataset', 'the data set')} names none "
+                             f"(meta['image_path']); evaluate with gender_tta=None")
+        if path != self._path:
+            self._image, self._path = read_rgb(path, "person image"), str(path)
+        assert self._image is not None
+        return self._image
+
+    def gender_logits(self, net: ClothNet, samples: Sequence[Sample],
+                      plain_logits: torch.Tensor) -> torch.Tensor:
+        """``(B, 2)`` averaged gender log-probabilities; ``plain_logits`` are view 0's."""
+        crops = np.stack([tta_views(self._source(s), invert_affine(s.crop_to_image),
+                                    self.config, plain=s.image)[1:] for s in samples])
+        x = torch.from_numpy(np.ascontiguousarray(crops.transpose(0, 1, 4, 2, 3)))
+        with torch.no_grad():
+            return gender_over_views(net, plain_logits, x)
 
 
 def compare_clothnet(scores: ClothNetScores, baseline: ClothNetScores) -> dict[str, Any]:
