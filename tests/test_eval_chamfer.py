@@ -122,6 +122,14 @@ def test_report_files(tmp_path):
     assert doc["smplicit_fits"]["code_s_per_image"] == 36.5
     assert doc["clothnet_eval"]["bcc"] == 0.87 and doc["clothnet_eval"]["gender_acc"] == 0.96
     assert (tmp_path / "cd.png").stat().st_size > 1000
+    assert "| gender accuracy | 0.960 | 0.918 |" in text and "plain crop" not in text
+    # the gender read over the pipeline's views says so, with the plain crop's beside it
+    tta = dict(scores, gender_tta_views=6, gender_acc_plain=0.94)
+    text = write_report(tmp_path / "tta", tta, recon, []).read_text()
+    assert "| gender accuracy (6 views) | 0.960 | 0.918 |" in text
+    assert "| gender accuracy, the plain crop only (as the paper) | 0.940 | |" in text
+    doc = json.loads((tmp_path / "tta" / "results.json").read_text())
+    assert doc["clothnet_eval"]["gender_acc_plain"] == 0.94
 
 
 def test_fits_claims_read_the_noise():

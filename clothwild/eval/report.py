@@ -217,6 +217,12 @@ def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, 
     return np.asarray(img)
 
 
+def _views(scores: dict[str, Any]) -> str:
+    """How the gender was read (:mod:`clothwild.net.tta`), for its table row."""
+    views = scores.get("gender_tta_views")
+    return "" if views is None else f" ({views} views)"
+
+
 def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                  recon: dict[str, Any], commands: list[str],
                  ablations: dict[str, dict[str, Any]] | None = None, notes: str = "",
@@ -251,7 +257,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                for m, r in methods.items()}
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in (
         "bcc", "bcc_stderr", "existence_acc", "gender_acc", "gender_stderr", "people",
-        "distinct_people")}
+        "distinct_people", "gender_tta_views", "gender_acc_plain")}
     for name, v in (ablations or {}).items():
         results[f"ablation_{name}"] = {"bcc": v.get("bcc"), "bcc_stderr": v.get("bcc_stderr"),
                                        "code_rms": v.get("code_rms"),
@@ -321,8 +327,11 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "|---|---:|---:|",
         f"| existence accuracy | {_f(clothnet_scores.get('existence_acc'))} | "
         f"{p['existence_acc']} |",
-        f"| gender accuracy | {_f(clothnet_scores.get('gender_acc'))}"
+        f"| gender accuracy{_views(clothnet_scores)} | {_f(clothnet_scores.get('gender_acc'))}"
         f"{_pm(clothnet_scores.get('gender_stderr'))} | {p['gender_acc']} |",
+        *([] if clothnet_scores.get("gender_tta_views") is None else [
+            f"| gender accuracy, the plain crop only (as the paper) | "
+            f"{_f(clothnet_scores.get('gender_acc_plain'))} | |"]),
         f"| BCC | {_f(clothnet_scores.get('bcc'))}{_pm(clothnet_scores.get('bcc_stderr'))} | "
         f"{p['bcc']['clothwild']} |",
         f"| BCC upper | {_f(bcc.get('upper'))} | {p['bcc_per_category']['upper']} |",
