@@ -126,7 +126,7 @@ def test_report_files(tmp_path):
     # the gender read over the pipeline's views says so, with the plain crop's beside it
     tta = dict(scores, gender_tta_views=6, gender_acc_plain=0.94)
     text = write_report(tmp_path / "tta", tta, recon, []).read_text()
-    assert "| gender accuracy (6 views) | 0.960 | 0.918 |" in text
+    assert "| gender accuracy (6 views, `clothwild.net.tta`) | 0.960 | 0.918 |" in text
     assert "| gender accuracy, the plain crop only (as the paper) | 0.940 | |" in text
     doc = json.loads((tmp_path / "tta" / "results.json").read_text())
     assert doc["clothnet_eval"]["gender_acc_plain"] == 0.94

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from clothwild.io.atomic import atomic_write_text
+from clothwild.io.markdown import gender_rows
 from clothwild.io.markdown import number as _f
 from clothwild.io.markdown import plus_minus as _pm
 
@@ -217,12 +218,6 @@ def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, 
     return np.asarray(img)
 
 
-def _views(scores: dict[str, Any]) -> str:
-    """How the gender was read (:mod:`clothwild.net.tta`), for its table row."""
-    views = scores.get("gender_tta_views")
-    return "" if views is None else f" ({views} views)"
-
-
 def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                  recon: dict[str, Any], commands: list[str],
                  ablations: dict[str, dict[str, Any]] | None = None, notes: str = "",
@@ -327,11 +322,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "|---|---:|---:|",
         f"| existence accuracy | {_f(clothnet_scores.get('existence_acc'))} | "
         f"{p['existence_acc']} |",
-        f"| gender accuracy{_views(clothnet_scores)} | {_f(clothnet_scores.get('gender_acc'))}"
-        f"{_pm(clothnet_scores.get('gender_stderr'))} | {p['gender_acc']} |",
-        *([] if clothnet_scores.get("gender_tta_views") is None else [
-            f"| gender accuracy, the plain crop only (as the paper) | "
-            f"{_f(clothnet_scores.get('gender_acc_plain'))} | |"]),
+        *gender_rows(clothnet_scores, p["gender_acc"]),
         f"| BCC | {_f(clothnet_scores.get('bcc'))}{_pm(clothnet_scores.get('bcc_stderr'))} | "
         f"{p['bcc']['clothwild']} |",
         f"| BCC upper | {_f(bcc.get('upper'))} | {p['bcc_per_category']['upper']} |",

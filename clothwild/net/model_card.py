@@ -16,6 +16,7 @@ from typing import Any
 
 from clothwild.cloth.trained import sha256_file
 from clothwild.io.atomic import atomic_write_text
+from clothwild.io.markdown import gender_rows
 from clothwild.io.markdown import number as _fmt
 from clothwild.io.markdown import plus_minus as _pm
 
@@ -87,11 +88,7 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
         "| metric | clothwild (synthetic test) | paper (MSCOCO) |",
         "|---|---:|---:|",
         f"| existence accuracy | {_fmt(scores.get('existence_acc'))} | 0.848 |",
-        f"| gender accuracy{_tta_label(scores)} | {_fmt(scores.get('gender_acc'))}"
-        f"{_pm(scores.get('gender_stderr'))} | 0.918 |",
-        *([] if scores.get("gender_tta_views") is None else [
-            f"| gender accuracy, the plain crop only (as the paper) | "
-            f"{_fmt(scores.get('gender_acc_plain'))} | |"]),
+        *gender_rows(scores, 0.918),
         f"| BCC | {_fmt(scores.get('bcc'))}{_pm(scores.get('bcc_stderr'))} | 0.846 |",
         f"| BCC upper / lower / non-cloth | {_fmt(bcc.get('upper'))} / "
         f"{_fmt(bcc.get('lower'))} / {_fmt(bcc.get('non_cloth'))} | 0.830 / 0.820 / 0.887 |",
@@ -105,11 +102,6 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
     if notes:
         lines += ["", "## Notes", "", notes]
     return "\n".join(lines) + "\n"
-
-
-def _tta_label(scores: dict) -> str:
-    views = scores.get("gender_tta_views")
-    return "" if views is None else f" ({views} views, `clothwild.net.tta`)"
 
 
 def ship_clothnet(run: str | Path, eval_json: str | Path,
