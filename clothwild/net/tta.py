@@ -16,8 +16,14 @@ split; the stage-9 weights): gender accuracy 0.947 with the plain crop, 0.952 wi
 mirror only, 0.947 with the three scales only, 0.956 with all six (paired +0.009 +- 0.003
 over the people). The figures on the test split are the model card's.
 
-Everything is batched: ``views`` tensors are ``(B, V, 3, H, W)``; one network call per
-``V * B`` crops.
+Cost: one network pass per view and a warp per extra scale; on 2 CPU threads the six
+views take about 0.09 s against 0.02 s for the plain crop (the photo pipeline's ClothNet
+stage: about 0.15 s against 0.06 s). Cheaper sets are a :class:`GenderTTA` away; one of
+them, the scales 0.9 and 1.0 with their mirrors (4 views, one warp), scored the same as
+the six on the validation split (0.9556 against 0.9560), and the six were kept as chosen.
+
+Tensors of views are ``(B, V, 3, H, W)``; the views after view 0 go through the network
+in chunks.
 """
 
 from __future__ import annotations
