@@ -352,6 +352,13 @@ def _eval_source(text: str) -> tuple[str, str, str]:
     return name, parts[0], parts[1] if len(parts) == 2 else "test"
 
 
+def _gender_tta(args: argparse.Namespace) -> Any:
+    """The views the gender is read over (``None`` with ``--no-gender-tta``)."""
+    from clothwild.net.tta import GenderTTA
+
+    return None if args.no_gender_tta else GenderTTA()
+
+
 def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
                      args: argparse.Namespace, limit: int | None, ceiling: bool = True,
                      label_fit_steps: int | None = None) -> tuple[Any, dict[str, Any]]:
@@ -360,13 +367,12 @@ def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
     (for reference); ``label_fit_steps``: also the BCC of codes fitted to the labels."""
     from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
     from clothwild.eval.label_fit import LabelFitConfig
-    from clothwild.net.tta import GenderTTA
 
     fit = None if label_fit_steps is None else LabelFitConfig(label_fit_steps)
     scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
                                resolution=args.resolution, limit=limit, progress=True,
                                label_fit=fit,
-                               gender_tta=None if args.no_gender_tta else GenderTTA())
+                               gender_tta=_gender_tta(args))
     doc = scores.as_dict()
     if ceiling and name == "synthetic" and body.name == "anny":
         counts = ground_truth_bcc(dataset, body, limit)
@@ -380,7 +386,6 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
     """``evaluate_reconstruction`` of the photo pipeline on a synthetic data folder; returns
     the split and the result."""
     from clothwild.eval.reconstruct import METHODS, evaluate_reconstruction
-    from clothwild.net.tta import GenderTTA
     from clothwild.photo import Pipeline
     from clothwild.recon.pipeline import ReconConfig
 
@@ -388,7 +393,7 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
     if name != "synthetic":
         raise ValueError(f"eval {what} needs 3D ground truth: a synthetic data folder")
     pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution),
-                    gender_tta=None if args.no_gender_tta else GenderTTA())
+                    gender_tta=_gender_tta(args))
     try:
         return split, evaluate_reconstruction(root, split, limit, pipe, progress=True,
                                               methods=methods or METHODS,
@@ -597,7 +602,6 @@ def _run_photo(args: argparse.Namespace) -> int:
 
     from clothwild.data.files import read_json
     from clothwild.io.image import load_image
-    from clothwild.net.tta import GenderTTA
     from clothwild.photo import Pipeline, PipelineConfig, parse_bbox
     from clothwild.recon.pipeline import ReconConfig
 
@@ -614,7 +618,7 @@ def _run_photo(args: argparse.Namespace) -> int:
         body_model=args.body_model, cloth_model=args.cloth_model, clothnet=args.clothnet,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
         existence_threshold=args.existence_threshold,
-        gender_tta=None if args.no_gender_tta else GenderTTA(),
+        gender_tta=_gender_tta(args),
         recon=ReconConfig(resolution=args.resolution,
                           precision="bf16" if args.fast else "fp32"))
     pipe = Pipeline(config)

@@ -42,6 +42,7 @@ __all__ = [
     "apply_affine",
     "box_to_crop_affine",
     "crop_person",
+    "crop_with_affine",
     "invert_affine",
     "pad_box",
     "points_in_crop",
@@ -350,7 +351,27 @@ def crop_person(
         The :class:`Crop`; its image is ``clip(warp(image) / 255 * color, 0, 1)``.
     """
     affine = box_to_crop_affine(box, out_hw, params.scale, params.rot_deg)
-    warped = warp_affine(image, affine, out_hw) / np.float32(255.0)
-    color = np.asarray(params.color, dtype=np.float32)
-    out = np.clip(warped * color, 0.0, 1.0).astype(np.float32)
-    return Crop(out, affine, invert_affine(affine), params)
+    return Crop(crop_with_affine(image, affine, params.color, out_hw), affine,
+                invert_affine(affine), params)
+
+
+def crop_with_affine(
+    image: np.ndarray,
+    image_to_crop: np.ndarray,
+    color: tuple[float, float, float] = (1.0, 1.0, 1.0),
+    out_hw: tuple[int, int] = CROP_HW,
+) -> np.ndarray:
+    """The network input of a crop given by its affine: ``clip(warp(image) / 255 * color,
+    0, 1)``.
+
+    Args:
+        image: ``(h, w, 3)`` uint8 (``0..255``).
+        image_to_crop: ``(2, 3)`` affine, image pixels to crop pixels.
+        color: Per-channel RGB factors.
+        out_hw: Crop ``(H, W)``.
+
+    Returns:
+        ``(H, W, 3)`` float32 in ``[0, 1]``.
+    """
+    warped = warp_affine(image, image_to_crop, out_hw) / np.float32(255.0)
+    return np.clip(warped * np.asarray(color, dtype=np.float32), 0.0, 1.0).astype(np.float32)

@@ -34,7 +34,7 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from clothwild.data.crop import CROP_HW, warp_affine
+from clothwild.data.crop import CROP_HW, crop_with_affine
 from clothwild.net.clothnet import ClothNet, ClothNetOutput
 
 __all__ = ["GenderTTA", "average_gender_logits", "gender_over_views", "predict_with_gender_tta",
@@ -117,8 +117,8 @@ def tta_views(image: np.ndarray, image_to_crop: np.ndarray, config: GenderTTA = 
         if s == 1.0 and plain is not None:
             crops[s] = np.asarray(plain, dtype=np.float32)
         else:
-            warped = warp_affine(image, scaled_affine(image_to_crop, s, out_hw), out_hw)
-            crops[s] = np.clip(warped / np.float32(255.0), 0.0, 1.0)
+            crops[s] = crop_with_affine(image, scaled_affine(image_to_crop, s, out_hw),
+                                        out_hw=out_hw)
     return np.stack([crops[s][:, ::-1] if mirrored else crops[s]
                      for s, mirrored in config.views])
 
