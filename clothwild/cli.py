@@ -222,7 +222,11 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="report: photos for the reconstruction part (default --limit)")
     e.add_argument("--every-photo", action="store_true",
                    help="reconstruct, report: evaluate every photo (default: the first photo "
-                        "of each synthetic person, so that the photos are independent people)")
+                        "of each synthetic person, so that the photos are independent "
+                        "people; in the report also for the ablation variants)")
+    e.add_argument("--one-per-person", action="store_true",
+                   help="clothnet: score only the first sample of each synthetic person, so "
+                        "that --limit counts distinct people (default: every sample)")
     e.add_argument("-o", "--out", default="reports", help="report: output folder")
     e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
                    help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "
@@ -361,21 +365,23 @@ def _gender_tta(args: argparse.Namespace) -> Any:
 
 def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
                      args: argparse.Namespace, limit: int | None, ceiling: bool = True,
-                     label_fit_steps: int | None = None) -> tuple[Any, dict[str, Any]]:
+                     label_fit_steps: int | None = None, one_per_person: bool = False
+                     ) -> tuple[Any, dict[str, Any]]:
     """``evaluate_clothnet`` on the first ``limit`` people of a data set, and its JSON
     fields with, on synthetic Anny data (and ``ceiling``), the BCC of the true garments
-    (for reference); ``label_fit_steps``: also the BCC of codes fitted to the labels."""
+    (for reference); ``label_fit_steps``: also the BCC of codes fitted to the labels;
+    ``one_per_person``: each person's first sample only."""
     from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
     from clothwild.eval.label_fit import LabelFitConfig
 
     fit = None if label_fit_steps is None else LabelFitConfig(label_fit_steps)
     scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
                                resolution=args.resolution, limit=limit, progress=True,
-                               label_fit=fit,
-                               gender_tta=_gender_tta(args))
+                               label_fit=fit, gender_tta=_gender_tta(args),
+                               one_per_person=one_per_person)
     doc = scores.as_dict()
     if ceiling and name == "synthetic" and body.name == "anny":
-        counts = ground_truth_bcc(dataset, body, limit)
+        counts = ground_truth_bcc(dataset, body, limit, one_per_person)
         doc["bcc_ground_truth_garments"] = counts.bcc()
         doc["bcc_ground_truth_per_category"] = counts.accuracy()
     return scores, doc
@@ -462,7 +468,7 @@ def _training_summary(weights: Path) -> str | None:
 def _run_eval_report(args: argparse.Namespace) -> int:
     from clothwild.api import load_body_model, load_cloth_assets
     from clothwild.data import load_dataset
-    from clothwild.eval.clothnet import with_mean_garments
+    from clothwild.eval.clothnet import compare_clothnet, with_mean_garments
     from clothwild.eval.report import write_report
     from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights
@@ -476,17 +482,23 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     dataset = load_dataset(name, root, split, augment=False)
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
     _, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
-    ablations, trained = {}, []
+    ablations, trained, runs = {}, [], {}
     alim = args.ablation_limit or args.limit
+    distinct = not args.every_photo  # the variants' people: one sample each
     for variant, path in variants.items():
-        _, ablations[variant] = _clothnet_scores(load_clothnet_weights(path), dataset, name,
-                                                 body, assets, args, alim, ceiling=False)
+        runs[variant], ablations[variant] = _clothnet_scores(
+            load_clothnet_weights(path), dataset, name, body, assets, args, alim,
+            ceiling=False, one_per_person=distinct)
         summary = _training_summary(path)
         trained.append(f"- {variant} (`{path}`): {summary or 'no config.json beside it'}")
     if "densepose" in variants:  # the control: what the codes add to the mean garment
-        _, ablations["mean_garments"] = _clothnet_scores(
+        runs["mean_garments"], ablations["mean_garments"] = _clothnet_scores(
             with_mean_garments(load_clothnet_weights(variants["densepose"])), dataset, name,
-            body, assets, args, alim, ceiling=False)
+            body, assets, args, alim, ceiling=False, one_per_person=distinct)
+    for a, doc_a in ablations.items():  # the same people: paired errors of the differences
+        doc_a["bcc_paired_stderr"] = {
+            b: compare_clothnet(runs[a], runs[b])["bcc_diff_stderr"] for b in ablations
+            if b != a}
     _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
     lim = f" --limit {args.limit}" if args.limit else ""
     rlim = args.recon_limit or args.limit
@@ -496,9 +508,11 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                 "# the synthetic benchmark: clothwild synth --n 1000 -o DIR --seed 0 "
                 "--split test"]
     commands += [f"clothwild eval clothnet --data {args.data}"
-                 + (f" --limit {alim}" if alim else "") + f" --weights {p}"
+                 + (f" --limit {alim}" if alim else "")
+                 + (" --one-per-person" if distinct else "") + f" --weights {p}"
                  for p in variants.values()]
-    people = (f"the first {alim} test people" if alim else "all test people")
+    people = ((f"the first {alim} test people" if alim else "all test people")
+              + (", one sample of each" if distinct else ", every sample"))
     notes = (f"Each variant was evaluated on {people}; trained as:\n\n"
              + "\n".join(trained)) if trained else ""
     path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
@@ -541,13 +555,15 @@ def _run_eval_what(args: argparse.Namespace) -> int:
 
     dataset = load_dataset(name, root, split, augment=False)
     scores, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit,
-                                   label_fit_steps=args.label_fit)
+                                   label_fit_steps=args.label_fit,
+                                   one_per_person=args.one_per_person)
     paired = None
     if base_net is not None:
         from clothwild.eval.clothnet import compare_clothnet
 
         base, doc["baseline"] = _clothnet_scores(base_net, dataset, name, body, assets, args,
-                                                 args.limit, ceiling=False)
+                                                 args.limit, ceiling=False,
+                                                 one_per_person=args.one_per_person)
         doc["baseline"]["weights"] = str(args.baseline)
         paired = doc["paired"] = compare_clothnet(scores, base)
 

@@ -210,9 +210,15 @@ def test_ablation_order_checks_the_paper_claims():
     assert detail == "difference -0.014 (against silhouette)"
     se = {k: 0.01 for k in paper}
     (_, ok, d), = ablation_order({"densepose": 0.7, "silhouette": 0.6}, stderr=se)
-    assert ok and d == "difference +0.100 +- 0.014, resolved"
+    assert ok and d == "difference +0.100 +- 0.014 (combined), resolved"
     (_, ok, d), = ablation_order({"densepose": 0.7, "silhouette": 0.69}, stderr=se)
     assert ok and d.endswith("within the noise of this sample")
+    # the same people: the paired error of the difference overrules the combined one,
+    # whichever way round it is given
+    for paired in ({"densepose": {"silhouette": 0.004}}, {"silhouette": {"densepose": 0.004}}):
+        (_, ok, d), = ablation_order({"densepose": 0.7, "silhouette": 0.69}, stderr=se,
+                                     paired=paired)
+        assert ok and d == "difference +0.010 +- 0.004 (paired), resolved"
     assert ablation_order({"densepose": 0.7}) == []
 
 
@@ -241,7 +247,9 @@ def test_report_with_ablations(tmp_path):
             and "600 steps each" in text)
     doc = json.loads((tmp_path / "results.json").read_text())
     assert doc["ablation_silhouette"] == {"bcc": 0.72, "bcc_stderr": None, "code_rms": 0.5,
-                                          "existence_acc": 0.9, "gender_acc": 0.8}
+                                          "existence_acc": 0.9, "gender_acc": 0.8,
+                                          "people": None, "distinct_people": None,
+                                          "bcc_paired_stderr": None}
 
 
 def test_control_reading_names_the_variants_the_mean_garments_match():
@@ -252,4 +260,8 @@ def test_control_reading_names_the_variants_the_mean_garments_match():
            "mean_garments": {"bcc": 0.747, "bcc_stderr": 0.016}}
     text = " ".join(_control_reading(abl))
     assert "equals densepose:" in text and "It differs from without_regulariser." in text
+    # paired on the same people, a difference of 0.005 can be resolved
+    abl["densepose"].update(bcc=0.752, bcc_paired_stderr={"mean_garments": 0.002})
+    text = " ".join(_control_reading(abl))
+    assert "It differs from densepose, without_regulariser." in text
     assert _control_reading({"densepose": {"bcc": 0.7}}) == []

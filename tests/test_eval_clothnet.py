@@ -315,3 +315,44 @@ def test_the_gender_is_scored_over_the_pipeline_views(tiny_synth, anny_body):
             for i in range(2)]
     with pytest.raises(ValueError, match="image_path"):
         evaluate_clothnet(net, lost, anny_body, assets, resolution=32)
+
+
+def test_one_sample_per_person(tiny_synth, anny_body):
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.data import load_dataset
+    from clothwild.eval.clothnet import (
+        evaluate_clothnet,
+        first_sample_per_person,
+        ground_truth_bcc,
+    )
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    # the key is read from the body JSON, without the pixels, and equals the sample's
+    keys = [ds.person_key(i) for i in range(len(ds))]
+    assert keys == [ds[i].meta["person"] for i in range(len(ds))]
+    with pytest.raises(IndexError):
+        ds.person_key(len(ds))
+    first = first_sample_per_person(ds)
+    assert first == [0, 2, 4, 6]  # group_size 2: each person in two consecutive samples
+    assert first_sample_per_person([object()] * 3) == [0, 1, 2]  # no keys: each its own
+
+    torch.manual_seed(0)
+    net = ClothNet(ClothNetConfig(backbone="efficientnet_lite0"))
+    with torch.no_grad():
+        net.cloth_net.cloth_cls_layer[0].bias.copy_(torch.tensor([5.0, -5, 5, -5, -5]))
+    assets = TrainedClothAssets()
+    one = evaluate_clothnet(net, ds, anny_body, assets, resolution=32, limit=3,
+                            one_per_person=True, gender_tta=None)
+    assert one.people == 3 and one.distinct_people == 3
+    assert one.per_person is not None and one.per_person.keys == [keys[i] for i in (0, 2, 4)]
+    # the same as scoring those samples alone
+    subset = torch.utils.data.Subset(ds, [0, 2, 4])
+    alone = evaluate_clothnet(net, subset, anny_body, assets, resolution=32,
+                              gender_tta=None)
+    assert alone.bcc == one.bcc and alone.gender_acc == one.gender_acc
+    assert alone.existence_acc == one.existence_acc
+    gt_one = ground_truth_bcc(ds, anny_body, limit=2, one_per_person=True)
+    gt_every = ground_truth_bcc(ds, anny_body, limit=3)  # samples 0, 1, 2
+    assert sum(gt_one.total.values()) > 0
+    assert gt_one.total != gt_every.total

@@ -235,6 +235,14 @@ def test_cli_train_then_eval(tiny_synth, tmp_path, capsys):
     assert both["bcc"] == doc["bcc"] and both["baseline"]["bcc"] == doc["bcc"]
     assert both["paired"]["bcc_diff"] == 0.0 and both["paired"]["people"] == 2
     assert "minus the baseline (paired, same people): BCC +0.000" in printed
+    code = main(["eval", "clothnet", "--data", f"{tiny_synth}:val", "--weights",
+                 str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32",
+                 "--no-gender-tta", "--one-per-person"])
+    assert code == 0, capsys.readouterr().err
+    distinct = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    # samples 0 and 2 (each person is shown twice): two people against one
+    assert distinct["people"] == 2 and distinct["distinct_people"] == 2
+    assert doc["distinct_people"] == 1
 
 
 def test_cli_train_bad_input(tiny_synth, tmp_path, capsys):

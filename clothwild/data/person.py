@@ -367,6 +367,24 @@ class PersonDataset(torch.utils.data.Dataset):
     def __len__(self) -> int:
         return len(self.records)
 
+    def person_key(self, index: int) -> str | None:
+        """Who item ``index`` shows: the synthetic person's ``person_key`` from its body
+        JSON (shared by the samples of one body and clothes), or ``None`` where the data
+        set does not say (real photos: each annotation its own person). Reads no pixels.
+
+        Raises:
+            IndexError: If ``index`` is out of range.
+            DataError: If the body JSON is malformed.
+        """
+        if not -len(self) <= index < len(self):
+            raise IndexError(f"index {index} out of range for {len(self)} samples")
+        record = self.records[index]
+        if record.body_path is None:
+            return None
+        _, person = _find_person(record.body_path, record.meta.get("ann_id"))
+        key = person.get("person_key")
+        return key if isinstance(key, str) else None
+
     def set_epoch(self, epoch: int) -> None:
         """Select the epoch whose augmentation draws :meth:`__getitem__` makes."""
         self.epoch = int(epoch)

@@ -63,7 +63,8 @@ from clothwild.train.loop import sample_body_shape
 from clothwild.train.losses import LossConfig, canonical_batch
 
 __all__ = ["ClothNetScores", "PersonRecords", "canonical_bcc_counts", "compare_clothnet",
-           "decoded_bcc_counts", "evaluate_clothnet", "ground_truth_bcc", "with_mean_garments"]
+           "decoded_bcc_counts", "evaluate_clothnet", "first_sample_per_person",
+           "ground_truth_bcc", "with_mean_garments"]
 
 logger = logging.getLogger(__name__)
 
@@ -235,6 +236,7 @@ def evaluate_clothnet(
     *, batch_size: int = 8, resolution: int | None = None, limit: int | None = None,
     progress: bool = False, label_fit: LabelFitConfig | None = None,
     gender_tta: GenderTTA | None = GenderTTA(),
+    one_per_person: bool = False,
 ) -> ClothNetScores:
     """Score ``net`` on ``dataset`` (see the module docstring).
 
@@ -252,6 +254,10 @@ def evaluate_clothnet(
         gender_tta: Average the gender over these views (:mod:`clothwild.net.tta`; the
             samples' source images are read again for them), or ``None`` for the plain
             crop only.
+        one_per_person: Score only the first sample of each person (the data set's
+            ``person_key``; samples it cannot name count as people of their own), so that
+            ``limit`` counts distinct people: the synthetic splits show each person in
+            several consecutive samples, which add less than new people do.
 
     Returns:
         :class:`ClothNetScores`.
@@ -262,7 +268,8 @@ def evaluate_clothnet(
     """
     t0 = time.perf_counter()
     net.eval()
-    n = len(dataset) if limit is None else min(limit, len(dataset))
+    order = first_sample_per_person(dataset) if one_per_person else range(len(dataset))
+    n = len(order) if limit is None else min(limit, len(order))
     recon = ReconConfig(resolution=resolution, smooth=True)
     exist_right = np.zeros(len(GARMENTS))
     exist_total = np.zeros(len(GARMENTS))
@@ -284,7 +291,8 @@ def evaluate_clothnet(
 
         bar = tqdm(total=n, unit="person", desc="eval clothnet", dynamic_ncols=True)
     for start in range(0, n, batch_size):
-        samples = [dataset[i] for i in range(start, min(start + batch_size, n))]
+        chosen = order[start:min(start + batch_size, n)]
+        samples = [dataset[i] for i in chosen]
         width = max(1, max(s.num_points for s in samples))
         batch = collate(samples, num_points=width)  # every point once, padding masked
         with torch.no_grad():
@@ -311,7 +319,7 @@ def evaluate_clothnet(
                 out.z_cut, out.z_style, target, labels.cloth,
                 {g: assets.decoder(g) for g in _BCC_GARMENTS}, bodies, LossConfig(), label_fit)
         for b, s in enumerate(samples):
-            keys.append(str(s.meta.get("person", f"sample {start + b}")))
+            keys.append(str(s.meta.get("person", f"sample {chosen[b]}")))
             shape = shapes[b]
             if label_fit is not None:
                 shown = [g for g in _BCC_GARMENTS if bool(target[b, GARMENTS.index(g)])]
@@ -359,6 +367,25 @@ def evaluate_clothnet(
             bcc_label_fit_per_category=fit_counts.accuracy(),
             bcc_label_fit_stderr=bcc_stderr(fit_people, keys),
             label_fit_steps=label_fit.steps)))
+
+
+def first_sample_per_person(dataset: Sequence[Sample]) -> list[int]:
+    """The index of each person's first sample, in order (``dataset.person_key``; a data
+    set without it, or a sample it names no person for, counts each sample as its own
+    person). Reads no pixels."""
+    key_of = getattr(dataset, "person_key", None)
+    if key_of is None:
+        return list(range(len(dataset)))
+    seen: set[str] = set()
+    out = []
+    for i in range(len(dataset)):
+        key = key_of(i)
+        if key is not None:
+            if key in seen:
+                continue
+            seen.add(key)
+        out.append(i)
+    return out
 
 
 class _GenderViews:
@@ -439,7 +466,8 @@ def with_mean_garments(net: ClothNet) -> ClothNet:
     return net
 
 
-def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None) -> BCCCounts:
+def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None,
+                     one_per_person: bool = False) -> BCCCounts:
     """BCC of the *true* garments on a synthetic split, for reference.
 
     Each person's posed ground-truth garment meshes (``gt/{split}/{stem}_meshes.npz``) and
@@ -452,6 +480,7 @@ def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None) ->
         dataset: A synthetic data set (``load_dataset("synthetic", ...)``).
         body: The Anny model.
         limit: The first ``limit`` people only.
+        one_per_person: Each person's first sample only (as :func:`evaluate_clothnet`).
 
     Returns:
         :class:`BCCCounts`.
@@ -462,8 +491,9 @@ def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None) ->
 
     root, split = Path(dataset.root), dataset.split
     counts = BCCCounts()
-    n = len(dataset) if limit is None else min(limit, len(dataset))
-    for i in range(n):
+    order = first_sample_per_person(dataset) if one_per_person else range(len(dataset))
+    n = len(order) if limit is None else min(limit, len(order))
+    for i in order[:n]:
         s = dataset[i]
         doc = json.loads((root / "gt" / split / f"{int(s.meta['image_id']) - 1:08d}.json")
                          .read_text())

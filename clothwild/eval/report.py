@@ -68,9 +68,19 @@ def _within_noise(difference: float, se: float | None) -> bool:
     return se is not None and abs(difference) <= 2 * se
 
 
+def _pair_se(a: dict[str, Any], b: dict[str, Any], name_a: str, name_b: str) -> float | None:
+    """The standard error of ``bcc(a) - bcc(b)``: paired (same people) where either entry
+    carries it in ``bcc_paired_stderr``, else combined from the two errors."""
+    se = (a.get("bcc_paired_stderr") or {}).get(name_b)
+    if se is None:
+        se = (b.get("bcc_paired_stderr") or {}).get(name_a)
+    return se if se is not None else _combined_se(a.get("bcc_stderr"), b.get("bcc_stderr"))
+
+
 def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
-    """Which variants the mean-garment control cannot tell apart (BCC within two combined
-    standard errors): their codes did not change what BCC sees."""
+    """Which variants the mean-garment control cannot tell apart (BCC within two standard
+    errors of the difference, paired where known): their codes did not change what BCC
+    sees."""
     ctrl = ablations.get("mean_garments")
     if not ctrl or ctrl.get("bcc") is None:
         return []
@@ -78,7 +88,7 @@ def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
     for k, v in ablations.items():
         if k == "mean_garments" or v.get("bcc") is None:
             continue
-        both = _combined_se(v.get("bcc_stderr"), ctrl.get("bcc_stderr")) or 0.0
+        both = _pair_se(v, ctrl, k, "mean_garments") or 0.0
         (same if _within_noise(v["bcc"] - ctrl["bcc"], both) else other).append(k)
     out = ["", f"The mean-garment control scores BCC {_f(ctrl['bcc'])}."]
     if same:
@@ -91,7 +101,8 @@ def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
 
 
 def ablation_order(bcc: dict[str, float], margin: float = 0.02,
-                   stderr: dict[str, float | None] | None = None
+                   stderr: dict[str, float | None] | None = None,
+                   paired: dict[str, dict[str, float | None]] | None = None
                    ) -> list[tuple[str, bool, str]]:
     """The paper's claims on the Table 4 variants, each with whether ``bcc`` upholds it.
 
@@ -104,21 +115,31 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
         margin: How much lower "clearly worst" is.
         stderr: Optional variant -> bootstrap standard error of its BCC; a difference
             within two combined standard errors is called unresolved.
+        paired: Optional ``{a: {b: se}}``, the paired bootstrap error of ``bcc[a] -
+            bcc[b]`` on the same people (:func:`clothwild.eval.clothnet.compare_clothnet`);
+            used instead of the combined errors where given (either order), since the
+            variants' people are the same and their per-person scores correlate.
 
     Returns:
         ``[(claim, holds, detail), ...]``; ``detail`` gives the difference (and whether the
         sample resolves it).
     """
     se = stderr or {}
+    pairs = paired or {}
     bcc = {k: v for k, v in bcc.items() if k in ABLATIONS}  # controls make no claim
 
     def detail(a: str, b: str) -> str:
         d = bcc[a] - bcc[b]
-        both = _combined_se(se.get(a), se.get(b))
+        both = (pairs.get(a) or {}).get(b)
+        if both is None:
+            both = (pairs.get(b) or {}).get(a)
+        kind = "paired" if both is not None else "combined"
+        if both is None:
+            both = _combined_se(se.get(a), se.get(b))
         if both is None:
             return f"difference {d:+.3f}"
         verdict = "within the noise of this sample" if _within_noise(d, both) else "resolved"
-        return f"difference {d:+.3f} +- {both:.3f}, {verdict}"
+        return f"difference {d:+.3f} +- {both:.3f} ({kind}), {verdict}"
 
     out = []
     have = {k for k in ("densepose", "densepose+silhouette", "silhouette") if k in bcc}
@@ -257,7 +278,10 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         results[f"ablation_{name}"] = {"bcc": v.get("bcc"), "bcc_stderr": v.get("bcc_stderr"),
                                        "code_rms": v.get("code_rms"),
                                        "existence_acc": v.get("existence_acc"),
-                                       "gender_acc": v.get("gender_acc")}
+                                       "gender_acc": v.get("gender_acc"),
+                                       "people": v.get("people"),
+                                       "distinct_people": v.get("distinct_people"),
+                                       "bcc_paired_stderr": v.get("bcc_paired_stderr")}
     atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
     save_png(out / "cd.png", bar_chart({m: r.get("cd_mm") for m, r in methods.items()},
                                        "aligned CD on the synthetic test split (lower is "
@@ -365,7 +389,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                   "paper's claims on these numbers:", ""]
         claims = ablation_order({k: v["bcc"] for k, v in ablations.items()
                                  if v.get("bcc") is not None},
-                                stderr={k: v.get("bcc_stderr") for k, v in ablations.items()})
+                                stderr={k: v.get("bcc_stderr") for k, v in ablations.items()},
+                                paired={k: v.get("bcc_paired_stderr") or {}
+                                        for k, v in ablations.items()})
         lines += [f"- {c}: **{'holds' if ok else 'does not hold'}** ({d})"
                   for c, ok, d in claims]
         lines += _control_reading(ablations)
