@@ -14,6 +14,7 @@ from fakes import FAKE_SMPL_JOINTS, SMPL_KINTREE_PARENTS
 from clothwild.body.model import SMPL_JOINT_NAMES, CanonicalBody
 from clothwild.cloth.config import garment_box
 from clothwild.cloth.decoder import ClothDecoder, DecoderWidths, encode_offsets
+from clothwild.cloth.train import batched_forward
 from clothwild.names import GARMENTS
 from clothwild.net.clothnet import ClothNetOutput
 from clothwild.train.labels import (
@@ -670,6 +671,27 @@ def test_total_loss_with_silhouette_and_validation(setup):
     assert terms.silhouette is not None and float(terms.silhouette.detach()) > 0
     base = clothwild_loss(out, batch, {"pants": decs["pants"]}, {"pants": bodies})
     torch.testing.assert_close(terms.total, base.total + terms.silhouette)
+    # a sample whose parsing lacks the garment is not decoded: the term and its gradients
+    # equal decoding every sample and zeroing that one's loss
+    mask[1] = 0
+    mask[1, :5] = -1
+    terms = clothwild_loss(out, batch, {"pants": decs["pants"]}, {"pants": bodies},
+                           silhouette={"pants": SilhouetteTarget(pixels, mask)})
+    values = batched_forward(decs["pants"], q.decode.to(bodies.anchors.dtype), bodies.anchors,
+                             out.z_cut["pants"], out.z_style["pants"])
+    slow = silhouette_loss(values[:, q.source], pixels, mask,
+                           RELEASE_GARMENT_LOSS["pants"].d_max)
+    assert float(slow[1].detach()) == 0.0 and float(slow[0].detach()) > 0
+    torch.testing.assert_close(terms.silhouette, slow.mean())
+    grads = torch.autograd.grad(terms.silhouette, [out.z_cut["pants"], out.z_style["pants"]])
+    slow_grads = torch.autograd.grad(slow.mean(), [out.z_cut["pants"], out.z_style["pants"]])
+    for a, b in zip(grads, slow_grads, strict=True):
+        torch.testing.assert_close(a, b)
+    assert float(grads[1][1].abs().sum()) == 0.0 and float(grads[1][0].abs().sum()) > 0
+    mask[:] = 0  # nobody shows it: no term at all, and no decoding
+    none = clothwild_loss(out, batch, {"pants": decs["pants"]}, {"pants": bodies},
+                          silhouette={"pants": SilhouetteTarget(pixels, mask)})
+    assert none.silhouette is not None and float(none.silhouette.detach()) == 0.0
     with pytest.raises(ValueError, match="vertex count"):
         clothwild_loss(out, batch, {}, {})
     with pytest.raises(ValueError, match="five garments"):

@@ -1092,12 +1092,19 @@ def clothwild_loss(
         sil_per = zero.expand(b)
         for garment, target in silhouette.items():
             g = check_garment(garment)
+            # the loss is zero for a sample whose parsing lacks the garment: decode only
+            # the samples that show it (the same loss and gradients, a fraction of the cost)
+            rows = (target.mask == 1).flatten(1).any(dim=1).nonzero().squeeze(1)
+            if rows.numel() == 0:
+                continue
             body, gcfg = bodies[g], config.garments[g]
             queries = garment_query_points(g, body, gcfg, config.resolution)
-            values = batched_forward(decoders[g], queries.decode.to(body.anchors.dtype),
-                                     body.anchors, output.z_cut[g], output.z_style[g])
-            sil_per = sil_per + silhouette_loss(values[:, queries.source], target.pixels,
-                                                target.mask, gcfg.d_max)
+            values = batched_forward(decoders[g], queries.decode[rows].to(body.anchors.dtype),
+                                     body.anchors[rows], output.z_cut[g][rows],
+                                     output.z_style[g][rows])
+            sil_per = sil_per.index_add(0, rows, silhouette_loss(
+                values[:, queries.source], target.pixels[rows], target.mask[rows],
+                gcfg.d_max))
         sil = sil_per.mean()
         total = total + config.weight_silhouette * sil
     return LossTerms(total, dp, reg, exist, gend, sil, per)
