@@ -10,11 +10,19 @@ import pytest
 import torch
 
 from clothwild.data import load_dataset
+from clothwild.data.labels import cloth_label
 from clothwild.data.parsing import lookup_parsing, parsing_in_crop
 from clothwild.data.person import read_body_pose
 from clothwild.data.sample import DataError, collate
 from clothwild.names import GARMENTS
-from clothwild.train.loop import ClothNetTrainConfig, DataSource, _Collate, train_clothnet
+from clothwild.train.loop import (
+    ClothNetTrainConfig,
+    DataSource,
+    _body_model,
+    _Collate,
+    sample_body_shape,
+    train_clothnet,
+)
 from clothwild.train.losses import LossConfig, silhouette_loss
 from clothwild.train.silhouette import (
     posed_body,
@@ -100,6 +108,22 @@ def test_a_silhouette_training_step(tiny_synth, anny_body, tmp_path):
     pixels = batch["silhouette_pixels"]
     assert set(pixels) == set(GARMENTS)
     assert all(p.shape[0] == 2 and p.shape[2] == 2 for p in pixels.values())
+    # a garment a sample's parsing lacks is not posed (NaN); the others equal posing all
+    model = _body_model("anny", None)
+    shapes = [sample_body_shape(m, int(g), model)
+              for m, g in zip(batch["meta"], batch["gender"].tolist(), strict=True)]
+    bodies = {k: [model.canonical(sh, k) for sh in shapes] for k in batch["canonical"]}
+    every = silhouette_pixels(model, shapes, bodies, batch["canonical"], batch["meta"],
+                              batch["crop_to_image"].double().numpy(), LossConfig())
+    skipped = 0
+    for g in GARMENTS:
+        for i in range(2):
+            if bool((batch["cloth_map"][i] == cloth_label(g)).any()):
+                torch.testing.assert_close(pixels[g][i], every[g][i])
+            else:
+                assert bool(pixels[g][i].isnan().all()) and not every[g][i].isnan().any()
+                skipped += 1
+    assert 0 < skipped < 2 * len(GARMENTS)
     targets = silhouette_targets(pixels, batch["cloth_map"])
     upper = targets["uppercloth"]
     assert set(upper.mask.unique().tolist()) <= {-1, 0, 1}

@@ -395,7 +395,7 @@ class _Collate:
                                 "data set of this run gives none")
             batch["silhouette_pixels"] = silhouette_pixels(
                 model, shapes, bodies, batch["canonical"], batch["meta"],
-                batch["crop_to_image"].double().numpy(), self.silhouette)
+                batch["crop_to_image"].double().numpy(), self.silhouette, batch["cloth_map"])
         return batch
 
 

@@ -81,7 +81,8 @@ def silhouette_pixels(model: BodyModel, shapes: Sequence[BodyShape],
                       bodies: Mapping[str, Sequence[CanonicalBody]],
                       canonical: Mapping[str, tuple[Tensor, Tensor]],
                       metas: Sequence[Mapping[str, Any]], crop_to_image: np.ndarray,
-                      config: LossConfig = LossConfig()) -> dict[Garment, Tensor]:
+                      config: LossConfig = LossConfig(),
+                      cloth_map: Tensor | None = None) -> dict[Garment, Tensor]:
     """Every garment's query points of a batch, posed and projected into the crops.
 
     Args:
@@ -94,6 +95,10 @@ def silhouette_pixels(model: BodyModel, shapes: Sequence[BodyShape],
         metas: The samples' ``meta`` (each needs ``body_pose``).
         crop_to_image: ``(B, 2, 3)``.
         config: The loss settings (grid resolution, per-garment query options).
+        cloth_map: Optional ``(B, H, W)`` the batch's ``cloth_map``: a garment its sample's
+            parsing lacks is not posed (its silhouette loss is zero and
+            :func:`~clothwild.train.losses.clothwild_loss` does not decode it); its pixels
+            are NaN.
 
     Returns:
         Garment -> ``(B, N_q, 2)`` float32 (:attr:`SilhouetteTarget.pixels`).
@@ -118,9 +123,12 @@ def silhouette_pixels(model: BodyModel, shapes: Sequence[BodyShape],
     per_sample = []
     for i, meta in enumerate(metas):
         target = posed_body(model, shapes[i], meta["body_pose"])
+        shown = set(GARMENTS) if cloth_map is None else {
+            g for g in GARMENTS if bool((cloth_map[i] == cloth_label(g)).any())}
         per_sample.append({
             g: posed_pixels(queries[g][i], bodies[garment_config(g).canonical_pose][i], target,
                             meta["body_pose"]["camera"], np.asarray(crop_to_image[i]))
+            if g in shown else torch.full((queries[g].shape[1], 2), float("nan"))
             for g in GARMENTS})
     return {g: torch.stack([p[g] for p in per_sample]) for g in GARMENTS}
 
