@@ -446,29 +446,10 @@ def _ablation_weights(items: list[str]) -> dict[str, Path]:
     return out
 
 
-def _training_summary(weights: Path) -> str | None:
-    """How a ``clothnet.pt`` was trained, from the ``config.json`` of its run folder."""
-    cfg_path = weights.parent / "config.json"
-    try:
-        cfg = json.loads(cfg_path.read_text())
-    except (OSError, ValueError):
-        return None
-    if not isinstance(cfg, dict):
-        return None
-    data = ", ".join(f"{d.get('name')}:{d.get('split')}" for d in cfg.get("data", [])
-                     if isinstance(d, dict))
-    steps = cfg.get("max_steps") or f"{cfg.get('epochs')} epochs"
-    start = cfg.get("init") or ("ImageNet backbone" if cfg.get("pretrained") else "random")
-    return (f"{steps} steps of batch {cfg.get('batch_size')} on {data} from {start}, lr "
-            f"{cfg.get('lr')} (x{cfg.get('lr_decay')} after epoch "
-            f"{cfg.get('lr_decay_epochs')}), seed {cfg.get('seed')}, loss weights "
-            f"{cfg.get('loss_weights') or 'default'}, silhouette {bool(cfg.get('silhouette'))}")
-
-
 def _run_eval_report(args: argparse.Namespace) -> int:
     from clothwild.api import load_body_model, load_cloth_assets
     from clothwild.data import load_dataset
-    from clothwild.eval.clothnet import compare_clothnet, with_mean_garments
+    from clothwild.eval.ablation import evaluate_ablations, training_summary
     from clothwild.eval.report import write_report
     from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights
@@ -482,23 +463,14 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     dataset = load_dataset(name, root, split, augment=False)
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
     _, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
-    ablations, trained, runs = {}, [], {}
     alim = args.ablation_limit or args.limit
     distinct = not args.every_photo  # the variants' people: one sample each
-    for variant, path in variants.items():
-        runs[variant], ablations[variant] = _clothnet_scores(
-            load_clothnet_weights(path), dataset, name, body, assets, args, alim,
-            ceiling=False, one_per_person=distinct)
-        summary = _training_summary(path)
-        trained.append(f"- {variant} (`{path}`): {summary or 'no config.json beside it'}")
-    if "densepose" in variants:  # the control: what the codes add to the mean garment
-        runs["mean_garments"], ablations["mean_garments"] = _clothnet_scores(
-            with_mean_garments(load_clothnet_weights(variants["densepose"])), dataset, name,
-            body, assets, args, alim, ceiling=False, one_per_person=distinct)
-    for a, doc_a in ablations.items():  # the same people: paired errors of the differences
-        doc_a["bcc_paired_stderr"] = {
-            b: compare_clothnet(runs[a], runs[b])["bcc_diff_stderr"] for b in ablations
-            if b != a}
+    ablations = evaluate_ablations(
+        {v: load_clothnet_weights(p) for v, p in variants.items()}, dataset, body, assets,
+        limit=alim, one_per_person=distinct, batch_size=args.batch_size,
+        resolution=args.resolution, gender_tta=_gender_tta(args), progress=True)
+    trained = [f"- {v} (`{p}`): {training_summary(p) or 'no config.json beside it'}"
+               for v, p in variants.items()]
     _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
     lim = f" --limit {args.limit}" if args.limit else ""
     rlim = args.recon_limit or args.limit

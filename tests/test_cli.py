@@ -100,17 +100,17 @@ def test_eval_report_checks_its_ablations_first(tmp_path, capsys):
 
 
 def test_training_summary_reads_the_run_config(tmp_path):
-    from clothwild.cli import _training_summary
+    from clothwild.eval.ablation import training_summary
 
     run = tmp_path / "run"
     run.mkdir()
     (run / "clothnet.pt").write_bytes(b"")
-    assert _training_summary(run / "clothnet.pt") is None
+    assert training_summary(run / "clothnet.pt") is None
     (run / "config.json").write_text(json.dumps({
         "data": [{"name": "synthetic", "split": "train"}], "max_steps": 600,
         "batch_size": 8, "pretrained": True, "init": None, "lr": 2e-4, "lr_decay": 0.1,
         "lr_decay_epochs": [0.15], "seed": 1, "loss_weights": {"weight_dp": 0.0},
         "silhouette": True}))
-    text = _training_summary(run / "clothnet.pt")
+    text = training_summary(run / "clothnet.pt")
     assert text.startswith("600 steps of batch 8 on synthetic:train from ImageNet backbone")
     assert "{'weight_dp': 0.0}, silhouette True" in text

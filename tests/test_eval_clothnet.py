@@ -356,3 +356,39 @@ def test_one_sample_per_person(tiny_synth, anny_body):
     gt_every = ground_truth_bcc(ds, anny_body, limit=3)  # samples 0, 1, 2
     assert sum(gt_one.total.values()) > 0
     assert gt_one.total != gt_every.total
+
+
+def test_evaluate_ablations_pairs_the_variants_and_adds_the_control(tiny_synth, anny_body):
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.data import load_dataset
+    from clothwild.eval.ablation import evaluate_ablations
+    from clothwild.eval.clothnet import compare_clothnet, evaluate_clothnet
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    nets = {}
+    for seed, name in ((0, "densepose"), (1, "silhouette")):
+        torch.manual_seed(seed)
+        nets[name] = ClothNet(ClothNetConfig(backbone="efficientnet_lite0"))
+        with torch.no_grad():
+            nets[name].cloth_net.cloth_cls_layer[0].bias.copy_(
+                torch.tensor([5.0, -5, 5, -5, -5]))
+    before = {k: v.clone() for k, v in nets["densepose"].state_dict().items()}
+    assets = TrainedClothAssets()
+    docs = evaluate_ablations(nets, ds, anny_body, assets, limit=2, resolution=32,
+                              gender_tta=None)
+    assert set(docs) == {"densepose", "silhouette", "mean_garments"}
+    # the control zeroes a copy: the variant itself is untouched
+    after = nets["densepose"].state_dict()
+    assert all(torch.equal(before[k], after[k]) for k in before)
+    assert docs["mean_garments"]["code_rms"] == 0.0 and docs["densepose"]["code_rms"] > 0
+    # one sample of each person, the same people in every run
+    assert all(d["people"] == 2 and d["distinct_people"] == 2 for d in docs.values())
+    assert set(docs["densepose"]["bcc_paired_stderr"]) == {"silhouette", "mean_garments"}
+    a = evaluate_clothnet(nets["densepose"], ds, anny_body, assets, resolution=32, limit=2,
+                          gender_tta=None, one_per_person=True)
+    b = evaluate_clothnet(nets["silhouette"], ds, anny_body, assets, resolution=32, limit=2,
+                          gender_tta=None, one_per_person=True)
+    assert docs["densepose"]["bcc"] == a.bcc
+    assert docs["densepose"]["bcc_paired_stderr"]["silhouette"] == \
+        compare_clothnet(a, b)["bcc_diff_stderr"]

@@ -318,6 +318,9 @@ def test_ablation_configs_differ_only_in_the_loss():
         assert c["silhouette"] is sil
         assert (c["loss_weights"].get("weight_dp", 1.0) > 0) is dp
         assert (c["loss_weights"].get("weight_reg", 0.1) > 0) is reg
+    # the regularised variants share one weight
+    assert len({c["loss_weights"].get("weight_reg", 0.1) for n, c in cfgs.items()
+                if ABLATIONS[n][2]}) == 1
 
 
 def test_dp_points_sets_the_points_per_sample_and_a_large_value_takes_each_once(
