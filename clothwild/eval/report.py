@@ -68,12 +68,17 @@ def _within_noise(difference: float, se: float | None) -> bool:
     return se is not None and abs(difference) <= 2 * se
 
 
+def _paired(pairs: dict[str, Any], a: str, b: str) -> float | None:
+    """The paired error of the ``a - b`` difference in ``{a: {b: se}}``, either order."""
+    se = (pairs.get(a) or {}).get(b)
+    return se if se is not None else (pairs.get(b) or {}).get(a)
+
+
 def _pair_se(a: dict[str, Any], b: dict[str, Any], name_a: str, name_b: str) -> float | None:
     """The standard error of ``bcc(a) - bcc(b)``: paired (same people) where either entry
     carries it in ``bcc_paired_stderr``, else combined from the two errors."""
-    se = (a.get("bcc_paired_stderr") or {}).get(name_b)
-    if se is None:
-        se = (b.get("bcc_paired_stderr") or {}).get(name_a)
+    se = _paired({name_a: a.get("bcc_paired_stderr"), name_b: b.get("bcc_paired_stderr")},
+                 name_a, name_b)
     return se if se is not None else _combined_se(a.get("bcc_stderr"), b.get("bcc_stderr"))
 
 
@@ -130,9 +135,7 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
 
     def detail(a: str, b: str) -> str:
         d = bcc[a] - bcc[b]
-        both = (pairs.get(a) or {}).get(b)
-        if both is None:
-            both = (pairs.get(b) or {}).get(a)
+        both = _paired(pairs, a, b)
         kind = "paired" if both is not None else "combined"
         if both is None:
             both = _combined_se(se.get(a), se.get(b))
