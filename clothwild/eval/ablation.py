@@ -21,10 +21,17 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from torch.utils.data import Subset
+
 from clothwild.body.model import BodyModel
 from clothwild.cloth.assets import ClothAssets
 from clothwild.data.sample import Sample
-from clothwild.eval.clothnet import compare_clothnet, evaluate_clothnet, with_mean_garments
+from clothwild.eval.clothnet import (
+    compare_clothnet,
+    evaluate_clothnet,
+    first_sample_per_person,
+    with_mean_garments,
+)
 from clothwild.net.clothnet import ClothNet
 from clothwild.net.tta import GenderTTA
 
@@ -64,9 +71,12 @@ def evaluate_ablations(
     for control, source in CONTROL_OF.items():
         if source in nets:
             nets[control] = with_mean_garments(copy.deepcopy(nets[source]))
+    if one_per_person:  # the people once, not once per run
+        dataset = Subset(dataset, first_sample_per_person(dataset, limit))
+        limit = None
     runs = {name: evaluate_clothnet(net, dataset, body, assets, batch_size=batch_size,
                                     resolution=resolution, limit=limit, progress=progress,
-                                    gender_tta=gender_tta, one_per_person=one_per_person)
+                                    gender_tta=gender_tta)
             for name, net in nets.items()}
     docs = {}
     for a, run in runs.items():

@@ -268,8 +268,8 @@ def evaluate_clothnet(
     """
     t0 = time.perf_counter()
     net.eval()
-    order = first_sample_per_person(dataset) if one_per_person else range(len(dataset))
-    n = len(order) if limit is None else min(limit, len(order))
+    order = _chosen(dataset, limit, one_per_person)
+    n = len(order)
     recon = ReconConfig(resolution=resolution, smooth=True)
     exist_right = np.zeros(len(GARMENTS))
     exist_total = np.zeros(len(GARMENTS))
@@ -369,16 +369,18 @@ def evaluate_clothnet(
             label_fit_steps=label_fit.steps)))
 
 
-def first_sample_per_person(dataset: Sequence[Sample]) -> list[int]:
-    """The index of each person's first sample, in order (``dataset.person_key``; a data
-    set without it, or a sample it names no person for, counts each sample as its own
-    person). Reads no pixels."""
+def first_sample_per_person(dataset: Sequence[Sample], limit: int | None = None) -> list[int]:
+    """The index of each person's first sample, in order, the first ``limit`` of them
+    (``dataset.person_key``; a data set without it, or a sample it names no person for,
+    counts each sample as its own person). Reads no pixels, and stops at ``limit``."""
     key_of = getattr(dataset, "person_key", None)
     if key_of is None:
-        return list(range(len(dataset)))
+        return list(range(len(dataset)))[:limit]
     seen: set[str] = set()
-    out = []
+    out: list[int] = []
     for i in range(len(dataset)):
+        if limit is not None and len(out) >= limit:
+            break
         key = key_of(i)
         if key is not None:
             if key in seen:
@@ -386,6 +388,14 @@ def first_sample_per_person(dataset: Sequence[Sample]) -> list[int]:
             seen.add(key)
         out.append(i)
     return out
+
+
+def _chosen(dataset: Sequence[Sample], limit: int | None, one_per_person: bool) -> list[int]:
+    """The samples an evaluation scores: the first ``limit``, or with ``one_per_person``
+    the first sample of each of the first ``limit`` people."""
+    if one_per_person:
+        return first_sample_per_person(dataset, limit)
+    return list(range(len(dataset)))[:limit]
 
 
 class _GenderViews:
@@ -491,9 +501,7 @@ def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None,
 
     root, split = Path(dataset.root), dataset.split
     counts = BCCCounts()
-    order = first_sample_per_person(dataset) if one_per_person else range(len(dataset))
-    n = len(order) if limit is None else min(limit, len(order))
-    for i in order[:n]:
+    for i in _chosen(dataset, limit, one_per_person):
         s = dataset[i]
         doc = json.loads((root / "gt" / split / f"{int(s.meta['image_id']) - 1:08d}.json")
                          .read_text())
