@@ -48,7 +48,8 @@ def test_the_same_body_in_another_frame_has_zero_distance():
     r = aligned_chamfer(pred, pred_cam, gt, gt_cam)
     assert r is not None and r.pairs > 1000
     assert r.cd_mm == pytest.approx(0.0, abs=1e-6)
-    assert r.surface_cd_mm == pytest.approx(0.0, abs=1e-6)
+    # point-to-surface distances come from a float32 BVH: zero to well under a micrometre
+    assert r.surface_cd_mm == pytest.approx(0.0, abs=1e-3)
     assert r.scale == pytest.approx(1 / s0)
 
 

@@ -14,8 +14,10 @@ the image before measuring:
 4. CD is the mean of the two directed mean nearest-*vertex* distances, in millimetres.
 
 :func:`aligned_chamfer` also reports the same with point-to-*surface* distances
-(``surface_cd_mm``: each mesh's vertices to the other's triangles, exact), which does not
-depend on how finely each mesh is tessellated.
+(``surface_cd_mm``: each mesh's vertices to the other's triangles), which does not depend
+on how finely each mesh is tessellated. They are found by a float32 BVH
+(:class:`clothwild.ops.bvh_distance.BVHMeshDistance`, 10-15x faster than the exact float64
+search on these meshes, within micrometres of it).
 """
 
 from __future__ import annotations
@@ -89,9 +91,9 @@ def _centroids(mesh: Mesh, camera: Camera) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _surface_mean(points: np.ndarray, mesh: Mesh) -> float:
-    from clothwild.ops.mesh_distance import MeshDistance
+    from clothwild.ops.bvh_distance import BVHMeshDistance
 
-    d = MeshDistance(*mesh)(points)
+    d = BVHMeshDistance(*mesh)(points)
     return float(np.mean(d))
 
 
