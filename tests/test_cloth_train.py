@@ -19,8 +19,10 @@ from clothwild.cloth.train import (
     TrainConfig,
     batched_forward,
     build_garment_set,
+    code_forward,
     default_train_config,
     fit_code,
+    query_features,
     shell_target,
     train_cloth_model,
     train_decoder,
@@ -66,6 +68,24 @@ def test_batched_forward_equals_the_network():
     ref = dec(z[:, :6], z[:, 6:], encode_offsets(pts, anchors))
     out = batched_forward(dec, pts, anchors, z[:, :6], z[:, 6:])
     torch.testing.assert_close(out, ref, atol=1e-5, rtol=0)
+
+
+def test_query_features_then_code_forward_is_the_batched_forward():
+    # the code fits run the query branch once and the rest per step: the same numbers, and
+    # the codes' gradients flow through the rest alone
+    torch.manual_seed(2)
+    dec = ClothDecoder(6, 12, 20, TINY)
+    pts, anchors = torch.randn(2, 9, 3) * 0.3, torch.randn(2, 20, 3) * 0.3
+    z = torch.randn(2, 18, requires_grad=True)
+    feats = query_features(dec, pts, anchors)
+    assert feats.shape == (2, 9, TINY.query[1])
+    split = code_forward(dec, feats, z[:, :6], z[:, 6:])
+    torch.testing.assert_close(split, batched_forward(dec, pts, anchors, z[:, :6], z[:, 6:]),
+                               atol=0, rtol=0)
+    (g_split,) = torch.autograd.grad(split.sum(), z)
+    (g_full,) = torch.autograd.grad(batched_forward(dec, pts, anchors, z[:, :6],
+                                                    z[:, 6:]).sum(), z)
+    torch.testing.assert_close(g_split, g_full, atol=0, rtol=0)
 
 
 def test_whitening_is_exact():

@@ -45,6 +45,9 @@ def test_fitting_a_code_to_a_sleeve_mask(anny_body):
 
     assert iou(got, target) > iou(start, target) + 0.02, (iou(start, target), iou(got, target))
     assert seconds > 0
+    # the fit froze the decoder only while it ran: its weights train again, no gradient left
+    params = list(assets.decoder("uppercloth").parameters())
+    assert all(p.requires_grad for p in params) and all(p.grad is None for p in params)
 
 
 def test_garments_in_parsing():

@@ -228,6 +228,50 @@ def build_garment_set(
 # ----------------------------------------------------------------------------- network
 
 
+def query_features(decoder: ClothDecoder, points: Tensor, anchors: Tensor) -> Tensor:
+    """The query branch of the decoder (``fc0_query`` collapsed, then ``fc1_query``).
+
+    It sees only the points and the anchors, not the codes: a code fit
+    (:mod:`clothwild.eval.fits`) computes it once and runs :func:`code_forward` per step.
+
+    Args:
+        points: ``(G, N, 3)``; anchors ``(G, K, 3)``.
+
+    Returns:
+        ``(G, N, q1)`` point features.
+    """
+    K = decoder.num_anchors
+    W = decoder.fc0_query.effective_weight().reshape(-1, K, 3)
+    A = W.sum(1)  # (q0, 3)
+    c = decoder.fc0_query.bias - torch.einsum("okc,gkc->go", W, anchors)  # (G, q0)
+    x = torch.relu(points @ A.T + c[:, None])
+    G, N = points.shape[:2]
+    return torch.relu(decoder.fc1_query(x.reshape(-1, x.shape[-1]))).reshape(G, N, -1)
+
+
+def code_forward(decoder: ClothDecoder, features: Tensor, z_cut: Tensor,
+                 z_style: Tensor) -> Tensor:
+    """The rest of the decoder on :func:`query_features`: the style branch and the ``z_cut``
+    columns of ``fc0`` become a per-garment bias, then the trunk.
+
+    Args:
+        features: ``(G, N, q1)``; z_cut ``(G, n_cut)``; z_style ``(G, n_style)``.
+
+    Returns:
+        ``(G, N)`` field values.
+    """
+    style = torch.relu(decoder.fc1_cloth(torch.relu(decoder.fc0_cloth(z_style))))  # (G, C)
+    w0 = decoder.fc0.effective_weight()
+    cw, q1 = decoder.widths.cloth, decoder.widths.query[1]
+    bias0 = decoder.fc0.bias + style @ w0[:, :cw].T + z_cut @ w0[:, cw + q1:].T  # (G, t0)
+    G, N = features.shape[:2]
+    x = features.reshape(G * N, -1) @ w0[:, cw:cw + q1].T
+    x = torch.relu(x.reshape(G, N, -1) + bias0[:, None]).reshape(G * N, -1)
+    for layer in (decoder.fc1, decoder.fc2, decoder.fc3):
+        x = torch.relu(layer(x))
+    return decoder.fc4(x)[:, 0].reshape(G, N)
+
+
 def batched_forward(
     decoder: ClothDecoder, points: Tensor, anchors: Tensor, z_cut: Tensor, z_style: Tensor
 ) -> Tensor:
@@ -236,7 +280,8 @@ def batched_forward(
     Equal to ``decoder(z_cut, z_style, encode_offsets(points, anchors))`` up to rounding
     (tested), at the cost of the folded network: ``fc0_query`` on ``p - v_k`` becomes
     ``(sum_k W_k) p + (b - sum_k W_k v_k)`` per garment, and the style and ``z_cut``
-    parts of ``fc0`` become a per-garment bias.
+    parts of ``fc0`` become a per-garment bias (:func:`query_features`, then
+    :func:`code_forward`).
 
     Args:
         points: ``(G, N, 3)``; anchors ``(G, K, 3)``; z_cut ``(G, n_cut)``;
@@ -245,22 +290,7 @@ def batched_forward(
     Returns:
         ``(G, N)`` field values.
     """
-    K = decoder.num_anchors
-    W = decoder.fc0_query.effective_weight().reshape(-1, K, 3)
-    A = W.sum(1)  # (q0, 3)
-    c = decoder.fc0_query.bias - torch.einsum("okc,gkc->go", W, anchors)  # (G, q0)
-    x = torch.relu(points @ A.T + c[:, None])
-    x = torch.relu(decoder.fc1_query(x.reshape(-1, x.shape[-1])))
-    style = torch.relu(decoder.fc1_cloth(torch.relu(decoder.fc0_cloth(z_style))))  # (G, C)
-    w0 = decoder.fc0.effective_weight()
-    cw, q1 = decoder.widths.cloth, decoder.widths.query[1]
-    bias0 = decoder.fc0.bias + style @ w0[:, :cw].T + z_cut @ w0[:, cw + q1:].T  # (G, t0)
-    G, N = points.shape[:2]
-    x = torch.relu((x @ w0[:, cw:cw + q1].T).reshape(G, N, -1) + bias0[:, None])
-    x = x.reshape(G * N, -1)
-    for layer in (decoder.fc1, decoder.fc2, decoder.fc3):
-        x = torch.relu(layer(x))
-    return decoder.fc4(x)[:, 0].reshape(G, N)
+    return code_forward(decoder, query_features(decoder, points, anchors), z_cut, z_style)
 
 
 # ----------------------------------------------------------------------------- training

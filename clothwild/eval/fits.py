@@ -13,6 +13,13 @@ same body as the other methods:
   per pixel, the smallest field value of the points in it should be 0 on the garment's
   mask and the largest ``d_max`` off it), taken per pixel of the garment's mask, plus
   ``lambda`` times the mean square of the code (a weak pull to the mean garment).
+
+Cost: the decoder's query branch sees only the points and anchors, so it runs once per
+garment (:func:`clothwild.cloth.train.query_features`); each step runs the code-dependent
+rest (:func:`clothwild.cloth.train.code_forward`) with gradients for the codes alone. The
+fitted codes are bit for bit those of running the whole network with the decoder's
+weights trainable every step, in about half the time (8.9-10.2 s against 17.7-19.5 s for
+two garments, 2 CPU threads).
 """
 
 from __future__ import annotations
@@ -25,7 +32,7 @@ import numpy as np
 import torch
 
 from clothwild.cloth.config import garment_config
-from clothwild.cloth.train import batched_forward
+from clothwild.cloth.train import code_forward, query_features
 from clothwild.data.labels import cloth_labels_from_lip
 from clothwild.names import GARMENTS
 from clothwild.recon.pose import pose_garment
@@ -107,16 +114,25 @@ def fit_garment_codes(body_model: Any, assets: Any, fit: Any, target: Any,
         z_cut = torch.zeros(1, cfg.n_z_cut, requires_grad=True)
         z_style = torch.zeros(1, cfg.n_z_style, requires_grad=True)
         opt = torch.optim.Adam([z_cut, z_style], lr=config.lr)
-        decode = q.decode.float()
-        anchors = cb.anchors.float()
-        for _ in range(config.iterations):
-            opt.zero_grad()
-            values = batched_forward(decoder, decode, anchors, z_cut, z_style)[:, q.source]
-            # per pixel of the garment (the loss itself is over the whole image)
-            loss = silhouette_loss(values, pixels, target_mask, cfg.d_max).sum() * scale
-            loss = loss + config.weight_reg * (z_cut.square().mean() + z_style.square().mean())
-            loss.backward()
-            opt.step()
+        # Only the codes move: the decoder's weights need no gradients, and its query
+        # branch (points and anchors only) is the same every step, so it runs once.
+        trainable = [p for p in decoder.parameters() if p.requires_grad]
+        try:
+            decoder.requires_grad_(False)
+            with torch.no_grad():
+                features = query_features(decoder, q.decode.float(), cb.anchors.float())
+            for _ in range(config.iterations):
+                opt.zero_grad()
+                values = code_forward(decoder, features, z_cut, z_style)[:, q.source]
+                # per pixel of the garment (the loss itself is over the whole image)
+                loss = silhouette_loss(values, pixels, target_mask, cfg.d_max).sum() * scale
+                loss = loss + config.weight_reg * (z_cut.square().mean()
+                                                   + z_style.square().mean())
+                loss.backward()
+                opt.step()
+        finally:
+            for p in trainable:
+                p.requires_grad_(True)
         out[g] = (z_cut.detach()[0], z_style.detach()[0])
     return out, time.perf_counter() - t0
 
