@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from test_mesh_distance import MESHES, _brute, _degenerate_triangles, _points_for
 
+from clothwild.ops import bvh_distance
 from clothwild.ops.bvh_distance import BVHMeshDistance
 from clothwild.ops.mesh_distance import MeshDistance
 
@@ -52,6 +53,22 @@ def test_degenerate_triangles_get_finite_exact_answers() -> None:
     d = BVHMeshDistance(verts, faces)(pts)
     assert np.isfinite(d).all()
     assert (np.abs(d - exact) <= _tolerance(verts, exact)).all()
+
+
+def test_many_degenerate_triangles_beside_regular_ones() -> None:
+    # past _FEW_DEGENERATE they are searched together, with the same answers
+    rng = np.random.default_rng(4)
+    sphere_v, sphere_f = MESHES["noisy_sphere"](rng)
+    tris = [t for _ in range(3) for t in _degenerate_triangles(rng)]
+    assert len(tris) > bvh_distance._FEW_DEGENERATE
+    flat_v = np.concatenate([np.stack(t) for t in tris]) * 0.3
+    verts = np.concatenate([sphere_v, flat_v])
+    faces = np.concatenate([sphere_f, len(sphere_v) + np.arange(len(flat_v)).reshape(-1, 3)])
+    pts = _points_for(verts, faces, rng)
+    exact, _, _ = _brute(pts, verts, faces)
+    bvh = BVHMeshDistance(verts, faces)
+    assert len(bvh.degenerate) > bvh_distance._FEW_DEGENERATE and bvh._flat_search is not None
+    assert (np.abs(bvh(pts) - exact) <= _tolerance(verts, exact)).all()
 
 
 def test_one_mesh_answers_many_queries() -> None:

@@ -23,7 +23,8 @@ Warp's closest point on a triangle of (near) zero area is wrong, so those triang
 degenerate class of :mod:`clothwild.ops.mesh_distance`: an angle at ``a`` under 0.6
 degrees, including zero-length edges) stay out of the BVH. Every point is measured
 exactly against each of them whose bounding ball could beat its BVH distance (a person's
-meshes hold 0-20 of them). A point whose float32 answer is not finite is measured again
+meshes hold 0-20 of them; past :data:`_FEW_DEGENERATE` they are searched together by a
+:class:`MeshDistance` of their own). A point whose float32 answer is not finite is measured again
 by :class:`MeshDistance`.
 """
 
@@ -40,6 +41,10 @@ from clothwild.ops.mesh_distance import (
 )
 
 __all__ = ["BVHMeshDistance"]
+
+#: Up to this many degenerate faces are measured one by one against the points their
+#: bounding balls may reach; more go to one :class:`MeshDistance` over them all.
+_FEW_DEGENERATE = 64
 
 _kernel = None
 
@@ -97,6 +102,8 @@ class BVHMeshDistance:
         centroid = (a + b + c)[flat] / 3.0
         radius = np.sqrt(np.max([((x[flat] - centroid) ** 2).sum(1) for x in (a, b, c)], 0))
         self._flat = (a[flat], b[flat], c[flat], centroid, radius)
+        self._flat_search = (MeshDistance(v, f[flat]) if len(self.degenerate) > _FEW_DEGENERATE
+                             else None)
         self._exact: MeshDistance | None = None
         regular = f[~flat]
         self._mesh = None
@@ -142,8 +149,12 @@ class BVHMeshDistance:
         # a point the BVH gave no finite answer is measured again over the whole mesh
         bad = np.flatnonzero(~np.isfinite(d)) if self._mesh is not None else np.zeros(0, int)
         d[bad] = np.inf
-        # the degenerate faces, exactly, for the points their bounding balls may reach
-        for a, b, c, centre, radius in zip(*self._flat, strict=True):
+        # the degenerate faces, exactly: all together, or each for the points its bounding
+        # ball may reach
+        if self._flat_search is not None:
+            d = np.minimum(d, self._flat_search(x))
+        for a, b, c, centre, radius in ([] if self._flat_search is not None
+                                        else zip(*self._flat, strict=True)):
             near = np.flatnonzero(~(np.linalg.norm(x - centre, axis=1) - radius >= d))
             if len(near):
                 _, d2 = closest_point_on_triangles(x[near], a, b, c)
