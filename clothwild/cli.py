@@ -227,6 +227,10 @@ def _build_parser() -> argparse.ArgumentParser:
     e.add_argument("--one-per-person", action="store_true",
                    help="clothnet: score only the first sample of each synthetic person, so "
                         "that --limit counts distinct people (default: every sample)")
+    e.add_argument("--records", default=None, metavar="FILE",
+                   help="reconstruct, report: keep each evaluated photo's scores in this JSON "
+                        "file and reuse those it holds (resume a run, or extend it to a larger "
+                        "--limit; the settings must match)")
     e.add_argument("-o", "--out", default="reports", help="report: output folder")
     e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
                    help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "
@@ -403,7 +407,8 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
     try:
         return split, evaluate_reconstruction(root, split, limit, pipe, progress=True,
                                               methods=methods or METHODS,
-                                              one_per_person=not args.every_photo)
+                                              one_per_person=not args.every_photo,
+                                              records=args.records)
     finally:
         pipe.close()
 

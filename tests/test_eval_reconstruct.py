@@ -98,3 +98,50 @@ def test_one_photo_per_person(photo_synth, tmp_path):
         assert every["methods"]["body_only"]["bcc_people"] == 2
         assert every["methods"]["body_only"]["bcc_stderr"] is None
         assert one["methods"]["body_only"]["bcc_stderr"] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_records_resume_and_extend_a_run(photo_synth, tmp_path, monkeypatch):
+    """A records file keeps every photo's scores: a later run reuses them and evaluates only
+    the photos past them; other settings or a broken file are refused."""
+    from clothwild.eval import reconstruct as rc
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    records = tmp_path / "records.json"
+    calls: list[int] = []
+    score = rc._score_photo
+
+    def counted(root, split, path, *args):
+        calls.append(int(path.stem))
+        return score(root, split, path, *args)
+
+    monkeypatch.setattr(rc, "_score_photo", counted)
+    pipe = Pipeline(recon=ReconConfig(resolution=32))
+    try:
+        first = rc.evaluate_reconstruction(photo_synth, "test", limit=2, pipeline=pipe,
+                                           methods=("body_only",), records=records)
+        assert calls == [0, 1]
+        doc = json.loads(records.read_text())
+        assert doc["format"] == rc.RECORDS_FORMAT and [r["index"] for r in doc["photos"]] == [0, 1]
+        # the same run again: nothing evaluated, the same result
+        again = rc.evaluate_reconstruction(photo_synth, "test", limit=2, pipeline=pipe,
+                                           methods=("body_only",), records=records)
+        assert calls == [0, 1] and again == first
+        # a larger limit evaluates only the new photo
+        more = rc.evaluate_reconstruction(photo_synth, "test", limit=3, pipeline=pipe,
+                                          methods=("body_only",), records=records)
+        assert calls == [0, 1, 2] and more["people"] == 3
+        assert more == rc.summarise_records(json.loads(records.read_text())["photos"],
+                                            ("body_only",))
+        # other settings: refused, naming the file and what differs
+        with pytest.raises(ValueError, match="records.json.*methods"):
+            rc.evaluate_reconstruction(photo_synth, "test", limit=3, pipeline=pipe,
+                                       methods=("body_only", "mean_garments"), records=records)
+        bad = tmp_path / "bad.json"
+        bad.write_text("{not json")
+        with pytest.raises(ValueError, match="bad.json"):
+            rc.evaluate_reconstruction(photo_synth, "test", limit=1, pipeline=pipe,
+                                       methods=("body_only",), records=bad)
+        assert bad.read_text() == "{not json"  # left as it was
+    finally:
+        pipe.close()

@@ -27,6 +27,12 @@ in pixels and the PA-MPJPE in mm (:mod:`clothwild.eval.keypoints`).
 only the first photo of each person is evaluated, so ``limit`` photos are ``limit``
 different people and the medians and bootstrap errors rest on independent people
 (``one_per_person=False`` takes every photo, as the release's test loop would).
+
+**Records.** A person costs about 20 s here (most of it the fits' 200 steps per garment),
+so a few hundred people take hours. With ``records`` every photo's scores are kept in a
+JSON file as soon as they exist (:func:`summarise_records` turns them into the result): an
+interrupted run resumes where it stopped, and a larger ``limit`` evaluates only the people
+past the earlier run's.
 """
 
 from __future__ import annotations
@@ -42,7 +48,8 @@ import torch
 from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.render.raster import merge_meshes
 
-__all__ = ["METHODS", "evaluate_reconstruction", "synthetic_ground_truth"]
+__all__ = ["METHODS", "RECORDS_FORMAT", "evaluate_reconstruction", "summarise_records",
+           "synthetic_ground_truth"]
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 
@@ -82,173 +89,159 @@ def synthetic_ground_truth(root: Path, split: str, index: int, model: Any,
     return doc, merge_meshes(parts)[:2], cam
 
 
-def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | None = None,
-                            pipeline: Any = None, progress: bool = False,
-                            methods: tuple[str, ...] = METHODS, fits: Any = None,
-                            one_per_person: bool = True) -> dict[str, Any]:
-    """Aligned CD of the methods on a synthetic split (see the module docstring).
+#: ``format`` of a records file (:func:`evaluate_reconstruction`'s ``records``).
+RECORDS_FORMAT = "clothwild.eval.reconstruct.records/1"
+
+
+def _counts_doc(c: Any) -> dict[str, dict[str, int]]:
+    return {"correct": {k: int(v) for k, v in c.correct.items()},
+            "total": {k: int(v) for k, v in c.total.items()}}
+
+
+def _counts(doc: dict[str, dict[str, int]]) -> Any:
+    from clothwild.eval.bcc import BCCCounts
+
+    return BCCCounts({k: int(v) for k, v in doc["correct"].items()},
+                     {k: int(v) for k, v in doc["total"].items()})
+
+
+def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, charts: Any,
+                 methods: tuple[str, ...], fits: Any, people_dp: Any,
+                 dp_index: dict) -> dict[str, Any]:
+    """Everything one photo contributes, as a JSON-serialisable record.
 
     Returns:
-        ``{"methods": {name: {"cd_mm", "surface_cd_mm", "people", "s_per_image",
-        "code_s_per_image", "bcc", "bcc_stderr", "bcc_per_category"}},
-        "failures": int, "people": int (photos evaluated), "photos_skipped": int (photos
-        of a person already evaluated), "bodynet": {"keypoint_px", "pa_mpjpe_mm",
-        "people"}}`` (medians over people; a person whose meshes share fewer than 32
-        pixels counts as a failure of that method; ``bodynet``: the fit's COCO-17
-        keypoint errors, :mod:`clothwild.eval.keypoints`; ``code_s_per_image``: the
-        seconds spent finding the garment codes, ClothNet's forward pass for
-        ``clothwild`` and the optimisation for ``smplicit_fits``, ``None`` for the
-        methods that find none).
+        ``{"index", "person", "result" (False: no box, or the pipeline found no person),
+        "bcc_key" (who the BCC counts show, ``None`` without DensePose points), "kp_px",
+        "kp_mm", "methods": {name: {"cd_mm", "surface_cd_mm", "seconds", "code_seconds",
+        "bcc"}}}``; a method's CD entries are ``None`` when its meshes share too few
+        pixels with the ground truth, its ``bcc`` counts ``None`` without DensePose points.
     """
     from clothwild.cloth.config import garment_config
-    from clothwild.data import load_dataset
-    from clothwild.eval.bcc import BCCCounts, bcc_difference_stderr, bcc_stderr, pool_by_person
-    from clothwild.eval.chamfer import median_difference_stderr
     from clothwild.eval.clothnet import canonical_bcc_counts, decoded_bcc_counts
-    from clothwild.photo import Pipeline, fit_raster_camera
-    from clothwild.recon.pipeline import reconstruct
-
-    root = Path(root)
-    pipe = pipeline or Pipeline()
-    images = sorted((root / "images" / split).glob("*.jpg"))
-    images += sorted((root / "images" / split).glob("*.png"))
-    if not images:
-        raise FileNotFoundError(f"{root / 'images' / split}: no photos")
     from clothwild.eval.keypoints import keypoint_error_px, pa_mpjpe_mm, project_pinhole
-    from clothwild.synth.charts import build_body_charts
+    from clothwild.photo import fit_raster_camera
+    from clothwild.recon.pipeline import reconstruct
     from clothwild.synth.render import coco_keypoints_3d
 
-    charts = build_body_charts(pipe.body_model) if pipe.body_model.name == "anny" else None
-    kp_px: list[float] = []
-    kp_mm: list[float] = []
-    people_dp = load_dataset("synthetic", root, split, augment=False)
-    dp_index = {(int(r.meta["image_id"]), r.meta["ann_id"]): i
-                for i, r in enumerate(people_dp.records)}
-    bcc_people: dict[str, list[BCCCounts]] = {m: [] for m in METHODS}
-    bcc_keys: list[str] = []  # who each scored photo shows (errors resample people)
-    person_of: dict[int, str] = {}  # photo index -> who it shows, for the paired CD error
-    rows: dict[str, list[tuple[float, float]]] = {m: [] for m in METHODS}
-    cd_by_photo: dict[str, dict[int, float]] = {m: {} for m in METHODS}
-    seconds: dict[str, list[float]] = {m: [] for m in METHODS}
+    index = int(path.stem)
+    key = doc["people"][0].get("person_key") if doc["people"] else None
+    rec: dict[str, Any] = {"index": index,
+                           "person": str(key if key is not None else f"photo {index}"),
+                           "result": False, "bcc_key": None, "kp_px": None, "kp_mm": None,
+                           "methods": {}}
+    doc, gt, gt_cam = synthetic_ground_truth(root, split, index, pipe.body_model, doc)
+    box = doc["people"][0]["box"]
+    if box is None:
+        return rec
+    t0 = time.perf_counter()
+    try:
+        r = pipe.reconstruct(path, bbox=box)
+    except ValueError:
+        return rec
+    t_full = time.perf_counter() - t0
+    rec["result"] = True
+    person = doc["people"][0]
+    if charts is not None and r.rig is not None and "keypoints_3d" in person:
+        kp3 = coco_keypoints_3d(np.asarray(r.body.vertices), r.rig.world[:, :3, 3],
+                                charts, pipe.body_model.joint_names)
+        err = keypoint_error_px(project_pinhole(kp3, r.fit.focal, r.fit.principal),
+                                np.asarray(person["keypoints"]))
+        rec["kp_px"] = None if err is None else float(err)
+        rec["kp_mm"] = float(pa_mpjpe_mm(kp3, np.asarray(person["keypoints_3d"])))
+    cam = fit_raster_camera(r.fit, gt_cam.width, gt_cam.height)
+    body = (np.asarray(r.body.vertices), np.asarray(r.body.faces))
+    garments = [(np.asarray(m.vertices), np.asarray(m.faces)) for m in r.garments.values()]
+    t1 = time.perf_counter()
+    zero = {g: (torch.zeros(garment_config(g).n_z_cut),
+                torch.zeros(garment_config(g).n_z_style)) for g in r.params["garments"]}
+    mean = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations, zero,
+                       pipe.cloth_assets, r.fit.translation, pipe.config.recon)
+    t_mean = time.perf_counter() - t1
+    preds = {"clothwild": merge_meshes([body, *garments])[:2],
+             "mean_garments": merge_meshes([body, *[g.posed for g in
+                                                    mean.garments.values()]])[:2],
+             "body_only": body}
+    base = t_full - r.timings.get("decoding", 0)
+    cost = {"clothwild": t_full, "mean_garments": base + t_mean, "body_only": base}
+    code_cost = {"clothwild": r.timings.get("clothnet")}
+    # canonical meshes to score with BCC: the baselines' from their reconstructions;
+    # the photo result keeps only posed meshes, so ClothNet's codes are decoded again
+    canonical = {"mean_garments": {g: res.canonical[0] for g, res in mean.garments.items()},
+                 "body_only": {}}
+    if "smplicit_fits" in methods:
+        from clothwild.data.parsing import read_parsing
+        from clothwild.eval.fits import FitsConfig, fit_garment_codes, garments_in_parsing
+
+        parsing = read_parsing(root / "parsing" / split /
+                               f"{index + 1}_{person['ann_id']}.png")
+        model = pipe.body_model
+        posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
+        codes, t_fit = fit_garment_codes(model, pipe.cloth_assets, r.fit, posed,
+                                         garments_in_parsing(parsing), fits or FitsConfig())
+        t2 = time.perf_counter()
+        fitted = reconstruct(model, r.fit.shape, r.fit.rotations, codes,
+                             pipe.cloth_assets, r.fit.translation, pipe.config.recon)
+        preds["smplicit_fits"] = merge_meshes(
+            [body, *[g.posed for g in fitted.garments.values()]])[:2]
+        cost["smplicit_fits"] = base + t_fit + time.perf_counter() - t2
+        code_cost["smplicit_fits"] = t_fit
+        canonical["smplicit_fits"] = {g: res.canonical[0]
+                                      for g, res in fitted.garments.items()}
+    bcc: dict[str, Any] = {}
+    dp_i = dp_index.get((index + 1, person["ann_id"]))
+    if dp_i is not None:
+        sample = people_dp[dp_i]
+        rec["bcc_key"] = rec["person"]
+        if "clothwild" in methods:
+            codes_cw = {g: (torch.tensor(v["z_cut"]), torch.tensor(v["z_style"]))
+                        for g, v in r.params["garments"].items()}
+            bcc["clothwild"] = decoded_bcc_counts(
+                pipe.body_model, r.fit.shape, codes_cw, pipe.cloth_assets,
+                sample.dp_vertex, sample.cloth_label, pipe.config.recon)
+        for m, meshes in canonical.items():
+            if m in methods:
+                bcc[m] = canonical_bcc_counts(pipe.body_model, r.fit.shape, meshes,
+                                              sample.dp_vertex, sample.cloth_label)
+    for m in methods:
+        res = aligned_chamfer(preds[m], cam, gt, gt_cam)
+        rec["methods"][m] = {
+            "cd_mm": None if res is None else float(res.cd_mm),
+            "surface_cd_mm": None if res is None else float(res.surface_cd_mm),
+            "seconds": float(cost[m]),
+            "code_seconds": None if code_cost.get(m) is None else float(code_cost[m]),
+            "bcc": None if m not in bcc else _counts_doc(bcc[m])}
+    return rec
+
+
+def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = METHODS,
+                      photos_skipped: int = 0) -> dict[str, Any]:
+    """:func:`evaluate_reconstruction`'s result from its per-photo records, in order."""
+    from clothwild.eval.bcc import BCCCounts, bcc_difference_stderr, bcc_stderr, pool_by_person
+    from clothwild.eval.chamfer import median_difference_stderr
+
+    person_of = {r["index"]: r["person"] for r in records}
+    bcc_keys = [r["bcc_key"] for r in records if r["result"] and r["bcc_key"] is not None]
+    bcc_people = {m: [_counts(r["methods"][m]["bcc"]) for r in records
+                      if r["result"] and r["bcc_key"] is not None] for m in methods}
+    rows: dict[str, list[tuple[float, float]]] = {m: [] for m in methods}
+    cd_by_photo: dict[str, dict[int, float]] = {m: {} for m in methods}
+    seconds: dict[str, list[float]] = {m: [] for m in methods}
     # the part of each method's time spent finding the garment codes (ClothNet's forward
     # pass, the fits' optimisation); the rest (detection, body fit, meshing) is shared
-    code_seconds: dict[str, list[float]] = {m: [] for m in METHODS}
-    failures = 0
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=min(len(images), limit or len(images)), unit="photo",
-                   desc="eval reconstruct")
-    seen: set[str] = set()
-    evaluated = skipped = 0
-    for path in images:
-        if limit is not None and evaluated >= limit:
-            break
-        index = int(path.stem)
-        doc = _gt_doc(root, split, index)
-        key = doc["people"][0].get("person_key") if doc["people"] else None
-        if one_per_person and key is not None:
-            if key in seen:
-                skipped += 1
-                continue
-            seen.add(key)
-        evaluated += 1
-        person_of[index] = str(key if key is not None else f"photo {index}")
-        doc, gt, gt_cam = synthetic_ground_truth(root, split, index, pipe.body_model, doc)
-        box = doc["people"][0]["box"]
-        if box is None:
-            failures += 1
-            if bar is not None:
-                bar.update(1)
+    code_seconds: dict[str, list[float]] = {m: [] for m in methods}
+    for r in records:
+        if not r["result"]:
             continue
-        t0 = time.perf_counter()
-        try:
-            r = pipe.reconstruct(path, bbox=box)
-        except ValueError:
-            failures += 1
-            if bar is not None:
-                bar.update(1)
-            continue
-        t_full = time.perf_counter() - t0
-        person = doc["people"][0]
-        if charts is not None and r.rig is not None and "keypoints_3d" in person:
-            kp3 = coco_keypoints_3d(np.asarray(r.body.vertices), r.rig.world[:, :3, 3],
-                                    charts, pipe.body_model.joint_names)
-            err = keypoint_error_px(project_pinhole(kp3, r.fit.focal, r.fit.principal),
-                                    np.asarray(person["keypoints"]))
-            if err is not None:
-                kp_px.append(err)
-            kp_mm.append(pa_mpjpe_mm(kp3, np.asarray(person["keypoints_3d"])))
-        cam = fit_raster_camera(r.fit, gt_cam.width, gt_cam.height)
-        body = (np.asarray(r.body.vertices), np.asarray(r.body.faces))
-        garments = [(np.asarray(m.vertices), np.asarray(m.faces)) for m in r.garments.values()]
-        t1 = time.perf_counter()
-        zero = {g: (torch.zeros(garment_config(g).n_z_cut),
-                    torch.zeros(garment_config(g).n_z_style)) for g in r.params["garments"]}
-        mean = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations, zero,
-                           pipe.cloth_assets, r.fit.translation, pipe.config.recon)
-        t_mean = time.perf_counter() - t1
-        preds = {"clothwild": merge_meshes([body, *garments])[:2],
-                 "mean_garments": merge_meshes([body, *[g.posed for g in
-                                                        mean.garments.values()]])[:2],
-                 "body_only": body}
-        base = t_full - r.timings.get("decoding", 0)
-        cost = {"clothwild": t_full, "mean_garments": base + t_mean, "body_only": base}
-        code_cost = {"clothwild": r.timings.get("clothnet")}
-        # canonical meshes to score with BCC: the baselines' from their reconstructions;
-        # the photo result keeps only posed meshes, so ClothNet's codes are decoded again
-        canonical = {"mean_garments": {g: res.canonical[0] for g, res in mean.garments.items()},
-                     "body_only": {}}
-        if "smplicit_fits" in methods:
-            from clothwild.data.parsing import read_parsing
-            from clothwild.eval.fits import FitsConfig, fit_garment_codes, garments_in_parsing
-
-            parsing = read_parsing(root / "parsing" / split /
-                                   f"{index + 1}_{person['ann_id']}.png")
-            model = pipe.body_model
-            posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
-            codes, t_fit = fit_garment_codes(model, pipe.cloth_assets, r.fit, posed,
-                                             garments_in_parsing(parsing), fits or FitsConfig())
-            t2 = time.perf_counter()
-            fitted = reconstruct(model, r.fit.shape, r.fit.rotations, codes,
-                                 pipe.cloth_assets, r.fit.translation, pipe.config.recon)
-            preds["smplicit_fits"] = merge_meshes(
-                [body, *[g.posed for g in fitted.garments.values()]])[:2]
-            cost["smplicit_fits"] = base + t_fit + time.perf_counter() - t2
-            code_cost["smplicit_fits"] = t_fit
-            canonical["smplicit_fits"] = {g: res.canonical[0]
-                                          for g, res in fitted.garments.items()}
-        dp_i = dp_index.get((index + 1, person["ann_id"]))
-        if dp_i is not None:
-            sample = people_dp[dp_i]
-            bcc_keys.append(person_of[index])
-            if "clothwild" in methods:
-                codes_cw = {g: (torch.tensor(v["z_cut"]), torch.tensor(v["z_style"]))
-                            for g, v in r.params["garments"].items()}
-                bcc_people["clothwild"].append(decoded_bcc_counts(
-                    pipe.body_model, r.fit.shape, codes_cw, pipe.cloth_assets,
-                    sample.dp_vertex, sample.cloth_label, pipe.config.recon))
-            for m, meshes in canonical.items():
-                if m in methods:
-                    bcc_people[m].append(canonical_bcc_counts(
-                        pipe.body_model, r.fit.shape, meshes, sample.dp_vertex,
-                        sample.cloth_label))
-        for m, pred in preds.items():
-            if m not in methods:
+        for m in methods:
+            e = r["methods"][m]
+            if e["cd_mm"] is None:
                 continue
-            res = aligned_chamfer(pred, cam, gt, gt_cam)
-            if res is None:
-                continue
-            rows[m].append((res.cd_mm, res.surface_cd_mm))
-            cd_by_photo[m][index] = res.cd_mm
-            seconds[m].append(cost[m])
-            if code_cost.get(m) is not None:
-                code_seconds[m].append(code_cost[m])
-        if bar is not None:
-            bar.update(1)
-    if bar is not None:
-        bar.close()
+            rows[m].append((e["cd_mm"], e["surface_cd_mm"]))
+            cd_by_photo[m][r["index"]] = e["cd_mm"]
+            seconds[m].append(e["seconds"])
+            if e["code_seconds"] is not None:
+                code_seconds[m].append(e["code_seconds"])
     summary = {}
     # one entry per person (a photo each by default), the units the bootstraps resample
     by_person = {m: pool_by_person(bcc_people[m], bcc_keys) for m in methods}
@@ -283,8 +276,129 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                     np.array([cd_by_photo[m][i] for i in common]),
                     keys=[person_of[i] for i in common])
         summary["clothwild"]["cd_paired_stderr"] = cd_paired
+    kp_px = [r["kp_px"] for r in records if r["kp_px"] is not None]
+    kp_mm = [r["kp_mm"] for r in records if r["kp_mm"] is not None]
     bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,
                "pa_mpjpe_mm": float(np.median(kp_mm)) if kp_mm else None,
                "people": len(kp_mm)}
-    return {"methods": summary, "failures": failures, "people": evaluated,
-            "photos_skipped": skipped, "bodynet": bodynet}
+    return {"methods": summary, "failures": sum(not r["result"] for r in records),
+            "people": len(records), "photos_skipped": photos_skipped, "bodynet": bodynet}
+
+
+def _records_config(root: Path, split: str, methods: tuple[str, ...], fits: Any,
+                    one_per_person: bool, pipe: Any) -> dict[str, Any]:
+    """What a records file must agree on to be reused."""
+    from dataclasses import asdict
+
+    from clothwild.eval.fits import FitsConfig
+
+    return {"root": str(root.resolve()), "split": split, "methods": list(methods),
+            "fits": asdict(fits or FitsConfig()), "one_per_person": bool(one_per_person),
+            "pipeline": repr(getattr(pipe, "config", None))}
+
+
+def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any]]:
+    """The records of an earlier run with the same ``config`` (none if no file)."""
+    if not path.exists():
+        return {}
+    try:
+        doc = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ValueError(f"{path}: not a records file of clothwild eval reconstruct "
+                         f"({exc})") from exc
+    if not isinstance(doc, dict) or doc.get("format") != RECORDS_FORMAT or not isinstance(
+            doc.get("photos"), list):
+        raise ValueError(f"{path}: expected a records file (format {RECORDS_FORMAT!r})")
+    theirs = doc.get("config", {})
+    differ = sorted(k for k in set(config) | set(theirs) if config.get(k) != theirs.get(k))
+    if differ:
+        raise ValueError(f"{path}: written by a run with other settings ({', '.join(differ)}"
+                         "); give another records file to start afresh")
+    return {int(r["index"]): r for r in doc["photos"]}
+
+
+def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | None = None,
+                            pipeline: Any = None, progress: bool = False,
+                            methods: tuple[str, ...] = METHODS, fits: Any = None,
+                            one_per_person: bool = True,
+                            records: str | Path | None = None) -> dict[str, Any]:
+    """Aligned CD of the methods on a synthetic split (see the module docstring).
+
+    Args:
+        records: A JSON file that keeps every evaluated photo's record (rewritten
+            atomically after each photo). Photos it already holds are not evaluated again,
+            so an interrupted run resumes and a larger ``limit`` only evaluates the photos
+            past the earlier one's; it must come from a run with the same data, split,
+            methods, fits, photo choice and pipeline settings (else ``ValueError``). The
+            seconds of reused records are those of the run that made them.
+
+    Returns:
+        ``{"methods": {name: {"cd_mm", "surface_cd_mm", "people", "s_per_image",
+        "code_s_per_image", "bcc", "bcc_stderr", "bcc_per_category"}},
+        "failures": int, "people": int (photos evaluated), "photos_skipped": int (photos
+        of a person already evaluated), "bodynet": {"keypoint_px", "pa_mpjpe_mm",
+        "people"}}`` (medians over people; a person whose meshes share fewer than 32
+        pixels counts as a failure of that method; ``bodynet``: the fit's COCO-17
+        keypoint errors, :mod:`clothwild.eval.keypoints`; ``code_s_per_image``: the
+        seconds spent finding the garment codes, ClothNet's forward pass for
+        ``clothwild`` and the optimisation for ``smplicit_fits``, ``None`` for the
+        methods that find none). :func:`summarise_records` makes it from the records.
+    """
+    from clothwild.data import load_dataset
+    from clothwild.io.atomic import atomic_write_text
+    from clothwild.photo import Pipeline
+    from clothwild.synth.charts import build_body_charts
+
+    root = Path(root)
+    methods = tuple(methods)
+    pipe = pipeline or Pipeline()
+    images = sorted((root / "images" / split).glob("*.jpg"))
+    images += sorted((root / "images" / split).glob("*.png"))
+    if not images:
+        raise FileNotFoundError(f"{root / 'images' / split}: no photos")
+    records_path = None if records is None else Path(records)
+    config = _records_config(root, split, methods, fits, one_per_person, pipe)
+    done = {} if records_path is None else _read_records(records_path, config)
+    charts = None
+    people_dp = dp_index = None
+    scored: list[dict[str, Any]] = []
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=min(len(images), limit or len(images)), unit="photo",
+                   desc="eval reconstruct")
+    seen: set[str] = set()
+    skipped = 0
+    for path in images:
+        if limit is not None and len(scored) >= limit:
+            break
+        index = int(path.stem)
+        doc = _gt_doc(root, split, index)
+        key = doc["people"][0].get("person_key") if doc["people"] else None
+        if one_per_person and key is not None:
+            if key in seen:
+                skipped += 1
+                continue
+            seen.add(key)
+        rec = done.get(index)
+        if rec is None:
+            if people_dp is None:  # loaded when a photo needs them, not for reused records
+                charts = (build_body_charts(pipe.body_model)
+                          if pipe.body_model.name == "anny" else None)
+                people_dp = load_dataset("synthetic", root, split, augment=False)
+                dp_index = {(int(r.meta["image_id"]), r.meta["ann_id"]): i
+                            for i, r in enumerate(people_dp.records)}
+            rec = _score_photo(root, split, path, doc, pipe, charts, methods, fits,
+                               people_dp, dp_index)
+            done[index] = rec
+            if records_path is not None:
+                atomic_write_text(records_path, json.dumps(
+                    {"format": RECORDS_FORMAT, "config": config,
+                     "photos": [done[i] for i in sorted(done)]}))
+        scored.append(rec)
+        if bar is not None:
+            bar.update(1)
+    if bar is not None:
+        bar.close()
+    return summarise_records(scored, methods, skipped)
