@@ -22,3 +22,18 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
         assert m["folded_vs_release_same_faces"], (g, m)
         assert 0 < r["evaluated_fraction"][g] < 1
     assert any("narrow band == dense" in line for line in lines)
+    # the machine's float32 throughput, to compare runs on different machines by
+    assert r["matmul_gflops"] > 0 and any("GFLOP/s" in line for line in lines)
+
+
+def test_matmul_gflops_measures_and_restores_the_threads():
+    import pytest
+    import torch
+
+    from clothwild.bench.machine import matmul_gflops
+
+    before = torch.get_num_threads()
+    assert matmul_gflops(threads=1, rows=4096, repeats=2) > 0
+    assert torch.get_num_threads() == before
+    with pytest.raises(ValueError, match="positive"):
+        matmul_gflops(rows=0)

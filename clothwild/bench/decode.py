@@ -92,6 +92,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
                      report: Callable[[str], None] = print) -> dict[str, object]:
     """Run the benchmark; returns the JSON-serialisable result."""
     from clothwild.api import load_body_model
+    from clothwild.bench.machine import matmul_gflops
     from clothwild.cloth.sheets import FitConfig
     from clothwild.recon.grid import GridSpec, mc_inside, narrow_band_field
     from clothwild.recon.mesh import extract_mesh
@@ -99,6 +100,9 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     from clothwild.recon.reference import reference_garment
 
     torch.set_num_threads(config.threads)
+    gflops = matmul_gflops(config.threads)
+    report(f"machine: {platform.processor() or platform.machine()}, {config.threads} threads, "
+           f"{gflops:.0f} GFLOP/s float32 (128-wide matmul; compare runs on this figure)")
     model = load_body_model("anny")
     shape = BodyShape("female")
     fit = FitConfig() if config.fit_steps is None else FitConfig(steps=config.fit_steps)
@@ -173,6 +177,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         "stages": stages, "evaluated_fraction": {
             g: round(evaluated[g] / grid_pts[g], 5) for g in BENCH_GARMENTS},
         "threads": config.threads, "machine": platform.processor() or platform.machine(),
+        "matmul_gflops": round(gflops, 1),
         "ours_bf16_s": round(fast_s, 4), "bf16_vs_fp32_mm": dev_mm,
     }
     if not config.reference:
