@@ -66,6 +66,17 @@ class BCCCounts:
         acc = [a for a in self.accuracy().values() if a is not None]
         return float(np.mean(acc)) if acc else None
 
+    def to_doc(self) -> dict[str, dict[str, int]]:
+        """JSON-serialisable ``{"correct": {...}, "total": {...}}`` (:meth:`from_doc`)."""
+        return {"correct": {k: int(v) for k, v in self.correct.items()},
+                "total": {k: int(v) for k, v in self.total.items()}}
+
+    @classmethod
+    def from_doc(cls, doc: dict[str, dict[str, int]]) -> BCCCounts:
+        """The counts :meth:`to_doc` wrote."""
+        return cls({k: int(v) for k, v in doc["correct"].items()},
+                   {k: int(v) for k, v in doc["total"].items()})
+
 
 def bcc_stderr(people: Sequence[BCCCounts], keys: Sequence[Hashable] | None = None,
                resamples: int = 1000, seed: int = 0) -> float | None:

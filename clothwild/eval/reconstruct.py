@@ -93,18 +93,6 @@ def synthetic_ground_truth(root: Path, split: str, index: int, model: Any,
 RECORDS_FORMAT = "clothwild.eval.reconstruct.records/1"
 
 
-def _counts_doc(c: Any) -> dict[str, dict[str, int]]:
-    return {"correct": {k: int(v) for k, v in c.correct.items()},
-            "total": {k: int(v) for k, v in c.total.items()}}
-
-
-def _counts(doc: dict[str, dict[str, int]]) -> Any:
-    from clothwild.eval.bcc import BCCCounts
-
-    return BCCCounts({k: int(v) for k, v in doc["correct"].items()},
-                     {k: int(v) for k, v in doc["total"].items()})
-
-
 def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, charts: Any,
                  methods: tuple[str, ...], fits: Any, people_dp: Any,
                  dp_index: dict) -> dict[str, Any]:
@@ -210,7 +198,7 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
             "surface_cd_mm": None if res is None else float(res.surface_cd_mm),
             "seconds": float(cost[m]),
             "code_seconds": None if code_cost.get(m) is None else float(code_cost[m]),
-            "bcc": None if m not in bcc else _counts_doc(bcc[m])}
+            "bcc": None if m not in bcc else bcc[m].to_doc()}
     return rec
 
 
@@ -222,7 +210,7 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
 
     person_of = {r["index"]: r["person"] for r in records}
     bcc_keys = [r["bcc_key"] for r in records if r["result"] and r["bcc_key"] is not None]
-    bcc_people = {m: [_counts(r["methods"][m]["bcc"]) for r in records
+    bcc_people = {m: [BCCCounts.from_doc(r["methods"][m]["bcc"]) for r in records
                       if r["result"] and r["bcc_key"] is not None] for m in methods}
     rows: dict[str, list[tuple[float, float]]] = {m: [] for m in methods}
     cd_by_photo: dict[str, dict[int, float]] = {m: {} for m in methods}

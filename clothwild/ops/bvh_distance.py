@@ -99,11 +99,15 @@ class BVHMeshDistance:
             (ab**2).sum(1) * (ac**2).sum(1))
         #: ``(D,)`` indices of the degenerate faces, measured exactly
         self.degenerate = np.flatnonzero(flat)
-        centroid = (a + b + c)[flat] / 3.0
-        radius = np.sqrt(np.max([((x[flat] - centroid) ** 2).sum(1) for x in (a, b, c)], 0))
-        self._flat = (a[flat], b[flat], c[flat], centroid, radius)
-        self._flat_search = (MeshDistance(v, f[flat]) if len(self.degenerate) > _FEW_DEGENERATE
-                             else None)
+        self._flat_search = None
+        self._flat: list[tuple[np.ndarray, ...]] = []  # (a, b, c, centroid, radius) each
+        if len(self.degenerate) > _FEW_DEGENERATE:
+            self._flat_search = MeshDistance(v, f[flat])
+        elif len(self.degenerate):
+            centroid = (a + b + c)[flat] / 3.0
+            radius = np.sqrt(np.max([((x[flat] - centroid) ** 2).sum(1) for x in (a, b, c)],
+                                    0))
+            self._flat = list(zip(a[flat], b[flat], c[flat], centroid, radius, strict=True))
         self._exact: MeshDistance | None = None
         regular = f[~flat]
         self._mesh = None
@@ -153,8 +157,7 @@ class BVHMeshDistance:
         # ball may reach
         if self._flat_search is not None:
             d = np.minimum(d, self._flat_search(x))
-        for a, b, c, centre, radius in ([] if self._flat_search is not None
-                                        else zip(*self._flat, strict=True)):
+        for a, b, c, centre, radius in self._flat:
             near = np.flatnonzero(~(np.linalg.norm(x - centre, axis=1) - radius >= d))
             if len(near):
                 _, d2 = closest_point_on_triangles(x[near], a, b, c)
