@@ -100,15 +100,17 @@ def test_report_files(tmp_path):
               "bcc_per_category": {"upper": 0.9, "lower": 0.8, "non_cloth": 0.9}}
     recon = {"people": 4, "failures": 0, "methods": {
         "clothwild": {"cd_mm": 30.0, "surface_cd_mm": 28.0, "s_per_image": 4.0, "people": 4,
-                      "bcc": 0.81, "bcc_stderr": 0.02, "code_s_per_image": 0.05},
+                      "bcc": 0.81, "bcc_stderr": 0.02, "code_s_per_image": 0.05,
+                      "model_s_per_image": 1.5, "model_s_people": 2},
         "smplicit_fits": {"cd_mm": 35.0, "surface_cd_mm": 33.0, "s_per_image": 40.0,
-                          "people": 4, "bcc": 0.75, "code_s_per_image": 36.5}}}
+                          "people": 4, "bcc": 0.75, "code_s_per_image": 36.5,
+                          "model_s_per_image": 37.8, "model_s_people": 2}}}
     path = write_report(tmp_path, scores, recon, ["clothwild eval report ..."])
     text = path.read_text()
-    assert ("| clothwild | 30.0 | 28.0 | 0.810 +- 0.020 | 4.00 | 0.050 | 40.34 | 0.846 | 10.21 |"
-            in text)
-    assert ("| smplicit_fits | 35.0 | 33.0 | 0.750 | 40.00 | 36.500 | 45.66 | 0.700 | 105.43 |"
-            in text)
+    assert ("| clothwild | 30.0 | 28.0 | 0.810 +- 0.020 | 4.00 | 0.050 | 1.50 | 40.34 | 0.846 "
+            "| 10.21 |" in text)
+    assert ("| smplicit_fits | 35.0 | 33.0 | 0.750 | 40.00 | 36.500 | 37.80 | 45.66 | 0.700 "
+            "| 105.43 |" in text)
     assert "| BCC | 0.870 | 0.846 |" in text and "Not run for this report" in text
     assert "- lower CD than the fits: **holds** (30.0 vs 35.0 mm)" in text
     assert "- higher BCC than the fits: **holds** (0.810 vs 0.750, difference +0.060)" in text
@@ -116,11 +118,16 @@ def test_report_files(tmp_path):
     # the codes alone, and the bound the shared stages (3.95 s) put on the whole
     assert "codes alone (ClothNet's forward pass against the fits' optimisation): 730x" in text
     assert "(0.050 vs 36.50 s)" in text and "end-to-end ratio at 10.1x" in text
+    # without pre-processing, as the paper times it; only 2 of the 4 records hold it
+    assert ("as the paper measures it (pre-processing excluded: the codes' network, decoding, "
+            "meshing, posing): 25.2x (1.50 vs 37.80 s, over the 2 people whose records hold "
+            "it)") in text
     doc = json.loads((tmp_path / "results.json").read_text())
     # each method's BCC on the reconstruction's photos; the ClothNet evaluation apart
     assert doc["clothwild"]["cd_mm"] == 30.0 and doc["clothwild"]["bcc"] == 0.81
     assert doc["smplicit_fits"]["s_per_image"] == 40.0 and doc["smplicit_fits"]["bcc"] == 0.75
     assert doc["smplicit_fits"]["code_s_per_image"] == 36.5
+    assert doc["smplicit_fits"]["model_s_per_image"] == 37.8
     assert doc["clothnet_eval"]["bcc"] == 0.87 and doc["clothnet_eval"]["gender_acc"] == 0.96
     assert (tmp_path / "cd.png").stat().st_size > 1000
     assert "| gender accuracy | 0.960 | 0.918 |" in text and "plain crop" not in text

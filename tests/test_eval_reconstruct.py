@@ -50,6 +50,14 @@ def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synt
             assert 0 < r["code_s_per_image"] < r["s_per_image"], m
         else:
             assert r["code_s_per_image"] is None, m
+        # without pre-processing (the paper's protocol): the codes and the meshes, which
+        # body only has none of; more than the codes, less than the whole
+        if m == "body_only":
+            assert r["model_s_per_image"] is None and r["model_s_people"] == 0
+        else:
+            assert r["model_s_people"] == r["people"], m
+            assert r["model_s_per_image"] < r["s_per_image"], m
+            assert r["model_s_per_image"] > (r["code_s_per_image"] or 0), m
         # every person's DensePose points scored with the method's garment codes
         assert r["bcc_people"] == done and 0 <= r["bcc"] <= 1, m
     # no garments: every non-cloth point right, every clothed one wrong
@@ -145,3 +153,23 @@ def test_records_resume_and_extend_a_run(photo_synth, tmp_path, monkeypatch):
         assert bad.read_text() == "{not json"  # left as it was
     finally:
         pipe.close()
+
+
+def test_records_of_before_the_paper_timing_still_summarise():
+    """Records written before ``model_seconds`` existed count for everything else; the
+    paper-protocol seconds come from the records that hold them, and say how many."""
+    from clothwild.eval.reconstruct import summarise_records
+
+    def rec(i, cd, seconds, model=None):
+        entry = {"cd_mm": cd, "surface_cd_mm": cd - 1, "seconds": seconds,
+                 "code_seconds": 0.1, "bcc": None}
+        if model is not None:
+            entry["model_seconds"] = model
+        return {"index": i, "person": f"p{i}", "result": True, "bcc_key": None,
+                "kp_px": None, "kp_mm": None, "methods": {"clothwild": entry}}
+
+    out = summarise_records([rec(0, 30.0, 2.0), rec(1, 40.0, 3.0, 1.25),
+                             rec(2, 50.0, 4.0, 1.75)], ("clothwild",))
+    r = out["methods"]["clothwild"]
+    assert r["people"] == 3 and r["cd_mm"] == 40.0 and r["s_per_image"] == 3.0
+    assert r["model_s_people"] == 2 and r["model_s_per_image"] == 1.5

@@ -19,6 +19,15 @@ Table 2 compares it between ClothWild and the fits): their canonical meshes arou
 fitted body's canonical pose, checked against the person's DensePose points
 (:func:`clothwild.eval.clothnet.canonical_bcc_counts`); ``body_only`` covers nothing.
 
+**Seconds per image** are measured twice: end to end (``s_per_image``: the photo
+pipeline from the box, detection and body fit included; each baseline adds its own work to
+the shared part), and as the paper measures them (``model_s_per_image``; its Table 5 and
+the supplementary's component table "exclude pre-processing stages, such as 3D body pose
+estimation, human segmentation, and cloth segmentations"): the network that finds the
+codes (ClothNet, or the fits' optimisation) plus decoding, marching cubes, smoothing and
+posing. ``mean_garments`` counts ClothNet, which chooses its garments; ``body_only`` has
+no such time.
+
 It also scores the shared body fit (BodyNet) on the true COCO-17 keypoints: the 2D error
 in pixels and the PA-MPJPE in mm (:mod:`clothwild.eval.keypoints`).
 
@@ -91,6 +100,8 @@ def synthetic_ground_truth(root: Path, split: str, index: int, model: Any,
 
 #: ``format`` of a records file (:func:`evaluate_reconstruction`'s ``records``).
 RECORDS_FORMAT = "clothwild.eval.reconstruct.records/1"
+#: The photo pipeline's stages from the codes to the posed meshes (its ``timings`` keys).
+_MESH_STAGES = ("decoding", "marching_cubes", "smoothing", "posing")
 
 
 def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, charts: Any,
@@ -153,6 +164,11 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     base = t_full - r.timings.get("decoding", 0)
     cost = {"clothwild": t_full, "mean_garments": base + t_mean, "body_only": base}
     code_cost = {"clothwild": r.timings.get("clothnet")}
+    # the paper's protocol (its Table 5 and supplementary): from the codes' network to the
+    # posed meshes, without the pre-processing (detection, body fit, segmentation)
+    t_net = r.timings.get("clothnet", 0.0)
+    model_cost = {"clothwild": t_net + sum(r.timings.get(k, 0.0) for k in _MESH_STAGES),
+                  "mean_garments": t_net + t_mean}
     # canonical meshes to score with BCC: the baselines' from their reconstructions;
     # the photo result keeps only posed meshes, so ClothNet's codes are decoded again
     canonical = {"mean_garments": {g: res.canonical[0] for g, res in mean.garments.items()},
@@ -172,8 +188,10 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
                              pipe.cloth_assets, r.fit.translation, pipe.config.recon)
         preds["smplicit_fits"] = merge_meshes(
             [body, *[g.posed for g in fitted.garments.values()]])[:2]
-        cost["smplicit_fits"] = base + t_fit + time.perf_counter() - t2
+        t_mesh = time.perf_counter() - t2
+        cost["smplicit_fits"] = base + t_fit + t_mesh
         code_cost["smplicit_fits"] = t_fit
+        model_cost["smplicit_fits"] = t_fit + t_mesh
         canonical["smplicit_fits"] = {g: res.canonical[0]
                                       for g, res in fitted.garments.items()}
     bcc: dict[str, Any] = {}
@@ -198,6 +216,7 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
             "surface_cd_mm": None if res is None else float(res.surface_cd_mm),
             "seconds": float(cost[m]),
             "code_seconds": None if code_cost.get(m) is None else float(code_cost[m]),
+            "model_seconds": None if model_cost.get(m) is None else float(model_cost[m]),
             "bcc": None if m not in bcc else bcc[m].to_doc()}
     return rec
 
@@ -218,6 +237,8 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
     # the part of each method's time spent finding the garment codes (ClothNet's forward
     # pass, the fits' optimisation); the rest (detection, body fit, meshing) is shared
     code_seconds: dict[str, list[float]] = {m: [] for m in methods}
+    # the paper's protocol, without pre-processing (absent from records of before stop 23)
+    model_seconds: dict[str, list[float]] = {m: [] for m in methods}
     for r in records:
         if not r["result"]:
             continue
@@ -230,6 +251,8 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
             seconds[m].append(e["seconds"])
             if e["code_seconds"] is not None:
                 code_seconds[m].append(e["code_seconds"])
+            if e.get("model_seconds") is not None:
+                model_seconds[m].append(e["model_seconds"])
     summary = {}
     # one entry per person (a photo each by default), the units the bootstraps resample
     by_person = {m: pool_by_person(bcc_people[m], bcc_keys) for m in methods}
@@ -240,7 +263,10 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
                       "people": len(v),
                       "s_per_image": float(np.median(seconds[m])) if seconds[m] else None,
                       "code_s_per_image": (float(np.median(code_seconds[m]))
-                                           if code_seconds[m] else None)}
+                                           if code_seconds[m] else None),
+                      "model_s_per_image": (float(np.median(model_seconds[m]))
+                                            if model_seconds[m] else None),
+                      "model_s_people": len(model_seconds[m])}
         pooled = BCCCounts()
         for c in bcc_people[m]:
             pooled += c

@@ -212,6 +212,13 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
                            f"meshing, posing: {shared:.2f} s of clothwild's time) bound the "
                            f"end-to-end ratio at {b['s_per_image'] / shared:.1f}x even for a "
                            f"ClothNet that took no time")
+        ma, mb = a.get("model_s_per_image"), b.get("model_s_per_image")
+        if ma and mb:
+            n = min(a.get("model_s_people") or 0, b.get("model_s_people") or 0)
+            out.append(f"  - as the paper measures it (pre-processing excluded: the codes' "
+                       f"network, decoding, meshing, posing): {mb / ma:.1f}x ({ma:.2f} vs "
+                       f"{mb:.2f} s" + (f", over the {n} people whose records hold it"
+                                        if n and n < (a.get("people") or 0) else "") + ")")
     return out
 
 
@@ -271,7 +278,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     # ClothNet evaluation (more people, the true bodies) under its own key
     results = {m: {"cd_mm": r.get("cd_mm"), "surface_cd_mm": r.get("surface_cd_mm"),
                    "s_per_image": r.get("s_per_image"),
-                   "code_s_per_image": r.get("code_s_per_image"), "people": r.get("people"),
+                   "code_s_per_image": r.get("code_s_per_image"),
+                   "model_s_per_image": r.get("model_s_per_image"), "people": r.get("people"),
                    "bcc": r.get("bcc"), "bcc_stderr": r.get("bcc_stderr")}
                for m, r in methods.items()}
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in (
@@ -311,15 +319,15 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "and scored on the same people's DensePose points (+- bootstrap standard error).",
         "",
         "| method | CD (mm) | surface CD (mm) | BCC | s / image (this CPU) "
-        "| of it, finding the codes | paper CD on 3DPW (mm) | paper BCC (MSCOCO) "
-        "| paper s / image (GPU) |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| of it, finding the codes | without pre-processing | paper CD on 3DPW (mm) "
+        "| paper BCC (MSCOCO) | paper s / image (GPU, without pre-processing) |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for m, r in methods.items():
         lines.append(f"| {m} | {_f(r.get('cd_mm'), 1)} | {_f(r.get('surface_cd_mm'), 1)} | "
                      f"{_f(r.get('bcc'))}{_pm(r.get('bcc_stderr'))} | "
                      f"{_f(r.get('s_per_image'), 2)} | {_f(r.get('code_s_per_image'), 3)} | "
-                     f"{_f(p['cd_mm'].get(m), 2)} | "
+                     f"{_f(r.get('model_s_per_image'), 2)} | {_f(p['cd_mm'].get(m), 2)} | "
                      f"{_f(p['bcc'].get(m))} | {_f(p['s_per_image'].get(m), 2)} |")
     claims = fits_claims(methods)
     if claims:
