@@ -190,11 +190,8 @@ class MediapipePose:
             crop = np.ascontiguousarray(image[y0:y1, x0:x1])
         ch, cw = crop.shape[:2]
         for confidence, view in self._attempts(crop):
-            if view is None:
-                result, side, (px, py) = self._graph(confidence).process(crop), None, (0, 0)
-            else:
-                side, (px, py), pixels = view
-                result = self._graph(confidence).process(pixels)
+            side, (px, py), pixels = (None, (0, 0), crop) if view is None else view
+            result = self._graph(confidence).process(pixels)
             if result.pose_landmarks is not None:
                 break
         else:
