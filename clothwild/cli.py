@@ -866,6 +866,8 @@ def _run_bench(args: argparse.Namespace) -> int:
               f"reconstructed: "
               f"{result['all_good_reconstructed']}, every broken one reported: "
               f"{result['all_bad_reported']}")
+        for line in result["unexpected_failures"]:
+            print(f"  unexpected failure: {line}")
         print(json.dumps(result, sort_keys=True))
         return 0
     if args.name == "reconstruct":

@@ -67,6 +67,62 @@ def test_a_blank_image_stays_empty(pose):
         assert pose.detect(np.full((96, 72, 3), value, np.uint8)) is None
 
 
+class _Result:
+    """A mediapipe result with ``seen`` landmarks at visibility 0.9, the rest at 0.1."""
+
+    def __init__(self, seen: int) -> None:
+        from types import SimpleNamespace as NS
+
+        vis = [0.9] * seen + [0.1] * (33 - seen)
+        marks = [NS(x=0.5, y=0.1 + 0.02 * i, z=0.0, visibility=v) for i, v in enumerate(vis)]
+        self.pose_landmarks = NS(landmark=marks)
+        self.pose_world_landmarks = NS(landmark=marks)
+        self.segmentation_mask = None
+
+
+def _scripted(pose, monkeypatch, seen_per_attempt):
+    """Make mediapipe answer attempt ``j`` with ``seen_per_attempt[j]`` seen landmarks
+    (None: nobody); returns the list the calls are recorded in."""
+    from types import SimpleNamespace as NS
+
+    calls = []
+
+    def process(pixels):
+        j = len(calls)
+        calls.append(pixels.shape)
+        seen = seen_per_attempt[j] if j < len(seen_per_attempt) else None
+        return NS(pose_landmarks=None) if seen is None else _Result(seen)
+
+    monkeypatch.setattr(pose, "_graph", lambda confidence: NS(process=process))
+    return calls
+
+
+def test_a_person_too_few_landmarks_of_whom_are_seen_is_a_miss(pose, monkeypatch):
+    """A retry that returns a "person" with 2 confident landmarks (the body fit needs 4)
+    does not end the search: the next attempt's person wins."""
+    img = np.zeros((64, 48, 3), np.uint8)
+    calls = _scripted(pose, monkeypatch, [None, 2, 33])
+    lm = pose.detect(img)
+    assert len(calls) == 3
+    assert lm is not None and int((lm.visibility >= 0.5).sum()) == 33
+
+
+def test_only_people_too_few_landmarks_of_whom_are_seen_is_nobody(pose, monkeypatch):
+    img = np.zeros((64, 48, 3), np.uint8)
+    attempts = len(list(pose._attempts(img)))
+    calls = _scripted(pose, monkeypatch, [3] * attempts)
+    assert pose.detect(img) is None
+    assert len(calls) == attempts == 12  # per threshold (3): the crop and 3 square views
+
+
+def test_the_seen_landmarks_needed_are_a_setting(monkeypatch):
+    with MediapipePose(PoseConfig(min_visible=2, retry_confidences=())) as p:
+        _scripted(p, monkeypatch, [2])
+        assert p.detect(np.zeros((64, 48, 3), np.uint8)) is not None
+    with pytest.raises(ValueError, match="min_visible"):
+        PoseConfig(min_visible=34)
+
+
 def test_bad_settings():
     with pytest.raises(ValueError, match="thresholds"):
         PoseConfig(retry_confidences=(0.2, 1.5))

@@ -306,6 +306,7 @@ def test_bench_batch_reports_memory_and_failures(fixed_clothnet):
     assert (r["images"], r["bad"]) == (3, 1)
     assert r["failed"] >= 1 and r["done"] + r["failed"] == 3 and r["all_bad_reported"]
     assert r["all_good_reconstructed"] and r["no_person"] == r["no_person_alone"]
+    assert r["unexpected_failures"] == []
     assert r["peak_rss_batch_mb"] >= r["peak_rss_single_mb"] > 100
 
 

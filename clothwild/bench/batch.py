@@ -81,7 +81,15 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
     done = {it["image"] for it in summary.items if it["status"] == "done"}
     no_person = {it["image"] for it in summary.items
                  if it["status"] == "failed" and it["reason"].startswith("NoPersonError")}
+    # a good photo that failed other than for "no person found" alone is a defect: name it
+    unexpected = sorted(
+        (Path(it["image"]).name, it["reason"]) for it in summary.items
+        if it["status"] == "failed" and it["image"] not in bad_names
+        and not (it["image"] in no_person and it["image"] not in findable))
+    missed = sorted(Path(p).name for p in findable - done - failed)
     return {"images": n, "bad": bad, "done": c["done"], "failed": c["failed"],
+            "unexpected_failures": [f"{name}: {reason}" for name, reason in unexpected]
+            + [f"{name}: not reported" for name in missed],
             "peak_rss_single_mb": round(single, 1), "peak_rss_batch_mb": round(peak, 1),
             "rss_ratio": round(peak / single, 3), "seconds": round(seconds, 1),
             "all_bad_reported": bad_names <= failed,

@@ -69,6 +69,12 @@ class PoseConfig:
         retry_pad: The padded square canvas of a retry is the crop's longer side times
             ``1 + 2 * retry_pad``.
         retry_size: Side in pixels of the square view a retry passes to mediapipe.
+        min_visible: An attempt finds a person only if at least this many landmarks have
+            visibility ``>= visible_at``: the body fit needs 4, and a low-threshold retry
+            may return a "person" with one or two confident landmarks, which then counts
+            as a miss (the next attempt is tried) rather than a person nobody can fit.
+        visible_at: The visibility that counts a landmark as seen (the body fit's
+            ``FitConfig.min_visibility``).
     """
 
     model_complexity: int = 1
@@ -77,8 +83,13 @@ class PoseConfig:
     retry_confidences: tuple[float, ...] = (0.2, 0.05)
     retry_pad: float = 0.25
     retry_size: int = 256
+    min_visible: int = 4
+    visible_at: float = 0.5
 
     def __post_init__(self) -> None:
+        if not 0 <= self.min_visible <= 33 or not 0.0 <= self.visible_at <= 1.0:
+            raise ValueError(f"PoseConfig: expected 0 <= min_visible <= 33 and visible_at in "
+                             f"[0, 1], got {self.min_visible!r} and {self.visible_at!r}")
         for c in (self.min_detection_confidence, *self.retry_confidences):
             if not 0.0 <= c <= 1.0:
                 raise ValueError(f"PoseConfig: detector thresholds must lie in [0, 1], got {c!r}")
@@ -192,7 +203,7 @@ class MediapipePose:
         for confidence, view in self._attempts(crop):
             side, (px, py), pixels = (None, (0, 0), crop) if view is None else view
             result = self._graph(confidence).process(pixels)
-            if result.pose_landmarks is not None:
+            if result.pose_landmarks is not None and self._enough_seen(result):
                 break
         else:
             return None
@@ -211,6 +222,12 @@ class MediapipePose:
             mask = np.zeros((h, w), np.float32)
             mask[y0:y0 + ch, x0:x0 + cw] = seg
         return PoseLandmarks(xy, vis, world, mask, (w, h))
+
+    def _enough_seen(self, result: object) -> bool:
+        """Whether a mediapipe result holds :attr:`PoseConfig.min_visible` seen landmarks."""
+        seen = sum(p.visibility >= self.config.visible_at
+                   for p in result.pose_landmarks.landmark)  # type: ignore[attr-defined]
+        return seen >= self.config.min_visible
 
     def _attempts(self, crop: np.ndarray
                   ) -> Iterator[tuple[float, tuple[int, tuple[int, int], np.ndarray] | None]]:
