@@ -253,6 +253,28 @@ def test_narrow_band_reports_a_too_small_lipschitz_bound(caplog):
     assert "Lipschitz" in caplog.text
 
 
+def test_narrow_band_starts_again_with_a_larger_bound_on_violations(caplog):
+    """With retries, a bound 8x too small is doubled until no point violates it, and the
+    result is the dense mesh; only a last pass that still violates warns."""
+    g = GridSpec(*CUBE, 40)
+    fn, iso = shell(gain=3.0), 0.01
+    dense = dense_field(fn, g)
+    with caplog.at_level(logging.WARNING, logger="clothwild.recon.grid"):
+        nb = narrow_band_field(fn, g, iso, lipschitz=0.375, retries=3)
+    assert nb.bound_violations == 0 and nb.lipschitz >= 3.0 and 2 <= nb.attempts <= 4
+    assert "Lipschitz" not in caplog.text
+    _assert_valid_volume(dense, nb, iso)
+    _assert_same_mesh(dense, nb, iso)
+    with caplog.at_level(logging.WARNING, logger="clothwild.recon.grid"):
+        short = narrow_band_field(fn, g, iso, lipschitz=0.375, retries=1)
+    assert short.attempts == 2 and short.lipschitz == 0.75 and short.bound_violations > 0
+    assert "Lipschitz" in caplog.text
+    once = narrow_band_field(fn, g, iso, lipschitz=4.0, retries=2)
+    assert (once.attempts, once.lipschitz, once.bound_violations) == (1, 4.0, 0)
+    with pytest.raises(ValueError, match="retries"):
+        narrow_band_field(fn, g, iso, retries=-1)
+
+
 def _counting(fn):
     seen = []
 

@@ -114,3 +114,34 @@ def test_bf16_fast_mode_stays_close(assets_dirs, tmp_path):
     va, vb = a.garments["pants"].posed[0], b.garments["pants"].posed[0]
     assert len(vb) > 0
     assert cKDTree(va).query(vb)[0].max() < 0.005  # within 5 mm of the exact mesh
+
+
+def test_the_pipeline_starts_the_narrow_band_again_on_violations(assets_dirs, monkeypatch):
+    """``ReconConfig.lipschitz_retries`` reaches the narrow band (the retries themselves
+    are tested in test_grid.py)."""
+    import clothwild.recon.pipeline as P
+    from clothwild.body.model import BodyShape
+    from clothwild.cloth.config import garment_config
+
+    smpl_dir, smplicit_dir = assets_dirs
+    body = SMPLBody.from_folder(smpl_dir)
+    assets = SMPLicitAssets(smplicit_dir, num_vertices=body.num_verts)
+    seen = []
+
+    def spy(*args, **kwargs):
+        nb = narrow_band(*args, **kwargs)
+        seen.append((kwargs["retries"], nb.attempts, nb.lipschitz))
+        return nb
+
+    narrow_band = P.narrow_band_field
+    monkeypatch.setattr(P, "narrow_band_field", spy)
+    cfg = garment_config("uppercloth")
+    canon = body.canonical(BodyShape("neutral"), cfg.canonical_pose)
+    z = (torch.zeros(cfg.n_z_cut), torch.zeros(cfg.n_z_style))
+    for retries in (0, 3):
+        decode_garment(assets, "uppercloth", canon, *z,
+                       ReconConfig(resolution=24, lipschitz=0.5, lipschitz_retries=retries))
+    assert seen[0] == (0, 1, 0.5)
+    assert seen[1][0] == 3 and 1 <= seen[1][1] <= 4
+    assert seen[1][2] == 0.5 * 2 ** (seen[1][1] - 1)
+    assert ReconConfig().lipschitz_retries == 2

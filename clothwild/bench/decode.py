@@ -213,7 +213,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         own_region = getattr(assets, "grid_region", None)
         region = own_region(g, body, grid) if own_region is not None else None
         nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=assets.lipschitz(g),
-                               region=region)
+                               region=region, retries=ReconConfig().lipschitz_retries)
         nb_mesh = extract_mesh(nb.volume, grid, cfg.iso)
         dense_vol = dense_field(folded, grid)
         dense_mesh = extract_mesh(dense_vol, grid, cfg.iso)

@@ -57,7 +57,7 @@ import logging
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import torch
@@ -362,6 +362,10 @@ class NarrowBandResult:
         seconds_fn: time spent inside ``fn``.
         fn_calls: batches handed to ``fn`` in all (each chunked at ``chunk`` points).
         region: the index sub-box the grid was restricted to, or None.
+        lipschitz: the bound this result was computed with (larger than the one asked for
+            when bound violations made :func:`narrow_band_field` start again).
+        attempts: passes over the grid (1 unless it started again); ``seconds_total``
+            and ``seconds_fn`` cover all of them, the other fields the last one.
     """
 
     volume: np.ndarray
@@ -376,6 +380,8 @@ class NarrowBandResult:
     seconds_fn: float
     fn_calls: int = 0
     region: GridRegion | None = None
+    lipschitz: float = 1.0
+    attempts: int = 1
 
     @property
     def seconds_bookkeeping(self) -> float:
@@ -763,6 +769,7 @@ def narrow_band_field(
     margin: float = 1e-6,
     chunk: int = _FN_CHUNK,
     region: GridRegion | None = None,
+    retries: int = 0,
 ) -> NarrowBandResult:
     """``fn`` on the grid, exact wherever marching cubes at ``iso`` looks (module docstring).
 
@@ -781,12 +788,49 @@ def narrow_band_field(
         chunk: most points per ``fn`` call.
         region: evaluate only this index sub-box of the grid (a :data:`GridRegion`); every
             point outside it holds the outside value.
+        retries: when a pass finds bound violations (``lipschitz`` does not bound ``fn``:
+            a point certified outside may be inside), start again with ``lipschitz``
+            doubled, at most this many times. The last pass is returned; it warns only if
+            it still violates. A learned field's bound is measured, not proven, so the
+            photo pipeline passes 2: a rare excess costs a second pass instead of
+            possibly a different mesh.
 
     Returns:
         :class:`NarrowBandResult`; marching cubes on ``.volume`` equals marching cubes on
         :func:`dense_field`'s volume (restricted by :func:`region_field` when a region is
         given).
     """
+    if isinstance(retries, bool) or not isinstance(retries, int | np.integer) or retries < 0:
+        raise ValueError(f"retries: expected an int >= 0, got {retries!r}")
+    t_start = time.perf_counter()
+    seconds_fn = 0.0
+    lip = lipschitz  # checked by the pass
+    for attempt in range(1, int(retries) + 2):
+        last = attempt == retries + 1
+        nb = _narrow_band_pass(fn, grid, iso, lip, coarse_stride, margin, chunk, region,
+                               warn=last)
+        seconds_fn += nb.seconds_fn
+        if nb.bound_violations == 0 or last:
+            break
+        logger.info("narrow band: %d bound violations at lipschitz=%.3g; starting again "
+                    "with %.3g", nb.bound_violations, nb.lipschitz, 2 * nb.lipschitz)
+        lip = 2 * nb.lipschitz
+    return replace(nb, seconds_total=time.perf_counter() - t_start, seconds_fn=seconds_fn,
+                   attempts=attempt)
+
+
+def _narrow_band_pass(
+    fn: FieldFn,
+    grid: GridSpec,
+    iso: float,
+    lipschitz: float,
+    coarse_stride: int,
+    margin: float,
+    chunk: int,
+    region: GridRegion | None,
+    warn: bool,
+) -> NarrowBandResult:
+    """One pass of :func:`narrow_band_field` at one Lipschitz bound."""
     t_start = time.perf_counter()
     if not isinstance(grid, GridSpec):
         raise ValueError(f"grid: expected a GridSpec, got {type(grid).__name__}")
@@ -903,7 +947,7 @@ def narrow_band_field(
         frontier = np.zeros(grid.shape, dtype=bool)
         frontier.reshape(-1)[idx[new_in]] = True
     levels.append(LevelStats(0, rounds, ev.count - count0, ev.calls - calls0))
-    if violations:
+    if violations and warn:
         logger.warning(
             "narrow band: %d points fell below their Lipschitz bound (lipschitz=%.3g is too "
             "small for this field; the closure ran %d rounds); raise it for an exact result",
@@ -923,4 +967,5 @@ def narrow_band_field(
         seconds_fn=ev.seconds_fn,
         fn_calls=ev.calls,
         region=region,
+        lipschitz=lip,
     )

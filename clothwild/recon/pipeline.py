@@ -49,6 +49,9 @@ class ReconConfig:
         precision: ``fp32`` (exact, default) or ``bf16``, an opt-in fast mode for the
             decoder's hidden layers (~2.4x faster decoding; vertices move by up to a few
             millimetres, so the meshes are no longer the release's).
+        lipschitz_retries: when the narrow band finds the bound too small for a field, it
+            starts again with the bound doubled, at most this many times
+            (:func:`clothwild.recon.grid.narrow_band_field`'s ``retries``).
     """
 
     field: Literal["narrow_band", "dense"] = "narrow_band"
@@ -56,6 +59,7 @@ class ReconConfig:
     resolution: int | None = None
     smooth: bool = True
     precision: Literal["fp32", "bf16"] = "fp32"
+    lipschitz_retries: int = 2
 
 
 @dataclass
@@ -209,7 +213,8 @@ def decode_garment(
             evaluated = res**3
         else:
             lip = config.lipschitz if config.lipschitz is not None else assets.lipschitz(garment)
-            nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=lip, region=region)
+            nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=lip, region=region,
+                                   retries=config.lipschitz_retries)
             volume, evaluated = nb.volume, nb.evaluated
         if garment == "pants" and assets.crotch_gap:
             apply_crotch_gap(volume, cfg.iso)
