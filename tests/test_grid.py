@@ -310,6 +310,55 @@ def test_narrow_band_region_equals_the_restricted_dense_grid(cut):
         _assert_same_mesh(full.volume, nb, iso)
 
 
+def _ball_mask(g, center, radius):
+    pts = g.points().reshape(*g.shape, 3).astype(np.float64)
+    return np.linalg.norm(pts - np.asarray(center), axis=-1) <= radius
+
+
+@pytest.mark.parametrize("cut", [False, True], ids=["around", "cutting"])
+@pytest.mark.parametrize("with_region", [False, True], ids=["mask", "mask_and_region"])
+def test_narrow_band_mask_equals_the_masked_dense_grid(cut, with_region):
+    """A mask of any shape restricts the grid like a region: the masked dense volume's
+    mesh, nothing evaluated outside it; a mask that holds the whole surface changes
+    nothing but the work."""
+    g = GridSpec(*ANISO, 64)
+    center, radius = (0.2, 0.1, 0.0), 0.12
+    fn, iso = slab_sphere(0.004, center=center, radius=radius), 0.002
+    # a ball around the whole sphere, or one that cuts a cap off it
+    mask = _ball_mask(g, center, 0.16) if not cut else _ball_mask(g, (0.3, 0.1, 0.0), 0.14)
+    region = region_for_box(g, np.array(center) - 0.2, np.array(center) + 0.2) \
+        if with_region else None
+    counted, seen = _counting(fn)
+    nb = narrow_band_field(counted, g, iso, region=region, mask=mask)
+    dense = region_field(dense_field(fn, g), g, region, iso, mask=mask)
+    full = narrow_band_field(fn, g, iso)
+    _assert_valid_volume(dense, nb, iso)
+    n_faces = _assert_same_mesh(dense, nb, iso)
+    assert n_faces > 500 and nb.bound_violations == 0
+    pts = torch.cat(seen).double().numpy()
+    ijk = np.rint((pts - np.asarray(g.b_min)) / g.spacing).astype(int)
+    assert mask[ijk[:, 0], ijk[:, 1], ijk[:, 2]].all()
+    assert nb.evaluated < full.evaluated
+    if not cut:
+        _assert_same_mesh(full.volume, nb, iso)
+    empty = narrow_band_field(fn, g, iso, mask=np.zeros(g.shape, bool))
+    assert empty.evaluated == 0 and not mc_inside(empty.volume, iso).any()
+
+
+def test_mask_counts_equal_a_brute_force_count():
+    from clothwild.recon.grid import _MaskCounts
+
+    rng = np.random.default_rng(0)
+    mask = np.zeros((20, 20, 20), bool)
+    mask[3:15, 5:9, 2:18] = rng.random((12, 4, 16)) < 0.05
+    counts = _MaskCounts(mask)
+    org = rng.integers(-3, 20, (3, 500))
+    for size in (1, 2, 4, 8):
+        want = [mask[max(0, a):max(0, a + size + 1), max(0, b):max(0, b + size + 1),
+                     max(0, c):max(0, c + size + 1)].any() for a, b, c in org.T]
+        np.testing.assert_array_equal(counts.meets(org, size), want)
+
+
 def test_region_helpers_and_errors():
     g = GridSpec(*CUBE, 10)  # spacing 0.1, points at -0.5 .. 0.4
     assert region_for_box(g, [-0.26, -9, 0.0], [0.05, 9, 0.0]) == ((2, 0, 5), (7, 10, 6))
@@ -322,6 +371,13 @@ def test_region_helpers_and_errors():
     for bad in [((0, 0, 0), (0, 5, 5)), ((0, 0, 0), (11, 5, 5)), ((0, 0), (5, 5)), "abc"]:
         with pytest.raises(ValueError, match="region: expected"):
             narrow_band_field(shell(), g, 0.01, region=bad)
+    for bad in [np.ones((10, 10, 9), bool), np.ones(g.shape, np.uint8)]:
+        with pytest.raises(ValueError, match="mask: expected"):
+            narrow_band_field(shell(), g, 0.01, mask=bad)
+    half = np.zeros(g.shape, bool)
+    half[:5] = True
+    out = region_field(vol, g, ((1, 2, 3), (4, 5, 6)), 0.01, mask=half)
+    assert (out[m & half] == 0).all() and not mc_inside(out[~(m & half)], 0.01).any()
 
 
 def test_narrow_band_empty_field():

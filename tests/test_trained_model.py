@@ -79,7 +79,7 @@ def test_mean_code_decodes_a_plausible_garment(anny_body, shipped, garment):
     assert np.linalg.norm(verts - j, axis=1).min() < (0.2 if garment == "skirts" else 0.12)
 
 
-def test_the_shoe_region_loses_none_of_the_surface(anny_body, shipped):
+def test_the_shoe_region_and_mask_lose_none_of_the_surface(anny_body, shipped):
     from clothwild.recon.grid import GridSpec, narrow_band_field
     from clothwild.recon.mesh import extract_mesh
 
@@ -97,14 +97,25 @@ def test_the_shoe_region_loses_none_of_the_surface(anny_body, shipped):
     anchors = body.verts[torch.as_tensor(shipped.anchor_index(g))].float()
     from clothwild.cloth.decoder import fold_decoder
 
+    mask = shipped.grid_mask(g, body, grid)
+    assert shipped.grid_mask("pants", body, grid) is None
+    outside = np.ones(grid.shape, bool)
+    outside[tuple(slice(a, b) for a, b in zip(*region, strict=True))] = False
+    assert not mask[outside].any() and mask.sum() < 0.7 * size.prod()
     for z in codes:
         fn = fold_decoder(shipped.decoder(g), torch.zeros(0), z, anchors)
         full = narrow_band_field(fn, grid, cfg.iso, lipschitz=shipped.lipschitz(g))
         part = narrow_band_field(fn, grid, cfg.iso, lipschitz=shipped.lipschitz(g),
                                  region=region)
-        a, b = extract_mesh(full.volume, grid, cfg.iso), extract_mesh(part.volume, grid, cfg.iso)
-        assert len(a[1]) > 1000 and np.array_equal(a[1], b[1]) and np.array_equal(a[0], b[0])
+        masked = narrow_band_field(fn, grid, cfg.iso, lipschitz=shipped.lipschitz(g),
+                                   region=region, mask=mask)
+        a = extract_mesh(full.volume, grid, cfg.iso)
+        assert len(a[1]) > 1000
+        for nb in (part, masked):
+            b = extract_mesh(nb.volume, grid, cfg.iso)
+            assert np.array_equal(a[1], b[1]) and np.array_equal(a[0], b[0])
         assert part.evaluated < full.evaluated / 4
+        assert masked.evaluated < 0.8 * part.evaluated
 
 
 @pytest.mark.parametrize("garment", ["uppercloth", "coat"])

@@ -212,8 +212,11 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         spacing = np.asarray(grid.spacing)
         own_region = getattr(assets, "grid_region", None)
         region = own_region(g, body, grid) if own_region is not None else None
+        own_mask = getattr(assets, "grid_mask", None)
+        mask = own_mask(g, body, grid) if own_mask is not None else None
         nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=assets.lipschitz(g),
-                               region=region, retries=ReconConfig().lipschitz_retries)
+                               region=region, retries=ReconConfig().lipschitz_retries,
+                               mask=mask)
         nb_mesh = extract_mesh(nb.volume, grid, cfg.iso)
         dense_vol = dense_field(folded, grid)
         dense_mesh = extract_mesh(dense_vol, grid, cfg.iso)

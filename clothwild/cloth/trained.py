@@ -215,15 +215,55 @@ class TrainedClothAssets:
         """
         from clothwild.recon.grid import region_for_box
 
+        sel = self._shoe_vertices(garment, body)
+        if sel is None:
+            return None
+        m = self.SHOE_REGION_MARGIN
+        return region_for_box(grid, sel.min(0) - m, sel.max(0) + m)
+
+    #: Shoes: the side, in grid points, of the blocks :meth:`grid_mask` keeps or drops.
+    SHOE_MASK_BLOCK = 4
+
+    def grid_mask(self, garment: Garment, body, grid) -> np.ndarray | None:
+        """``(R, R, R)`` bool: the grid points this model's garment can occupy, or None.
+
+        Shoes only: the points of :meth:`grid_region` within :data:`SHOE_REGION_MARGIN`
+        of a foot or ankle vertex, not just their box. The box is mostly air in front of
+        the shin and above the toes, where the saturated shoe field defeats the pruning
+        (the region's points nearly all reached the network). The mask is built from
+        blocks of :data:`SHOE_MASK_BLOCK`^3 points: a block is kept when its centre lies
+        within the margin plus the block's half-diagonal of a vertex, so every point
+        within the margin is kept (one KD-tree query per block, about a millisecond).
+        """
+        from scipy.spatial import cKDTree
+
+        sel = self._shoe_vertices(garment, body)
+        if sel is None:
+            return None
+        (lo, hi) = self.grid_region(garment, body, grid)
+        b = self.SHOE_MASK_BLOCK
+        lo_, n = np.asarray(lo), -(-(np.asarray(hi) - np.asarray(lo)) // b)
+        blocks = np.stack(np.meshgrid(*(np.arange(k) for k in n), indexing="ij"), -1)
+        centres = grid.index_to_world(lo_ + blocks.reshape(-1, 3) * b + (b - 1) / 2)
+        reach = self.SHOE_REGION_MARGIN + 0.5 * (b - 1) * float(np.linalg.norm(grid.spacing))
+        d, _ = cKDTree(sel).query(centres, distance_upper_bound=reach * (1 + 1e-9))
+        keep = np.isfinite(d).reshape(*n)
+        for a in range(3):
+            keep = np.repeat(keep, b, axis=a)
+        mask = np.zeros(grid.shape, dtype=bool)
+        size = np.asarray(hi) - lo_
+        mask[lo[0]:hi[0], lo[1]:hi[1], lo[2]:hi[2]] = keep[:size[0], :size[1], :size[2]]
+        return mask
+
+    def _shoe_vertices(self, garment: Garment, body) -> np.ndarray | None:
+        """``(n, 3)`` float64: the left foot and ankle vertices the shoe is built on, or
+        None for another garment (or a body without them)."""
         if check_garment(garment) != "shoes":
             return None
         v = body.verts.detach().double().cpu().numpy()[body.surface_index]
         ankle_y = float(body.named_joints["left_ankle"].detach().double()[1])
         sel = v[(v[:, 0] > 0) & (v[:, 1] <= ankle_y + self.SHOE_REGION_TOP)]
-        if len(sel) == 0:
-            return None
-        m = self.SHOE_REGION_MARGIN
-        return region_for_box(grid, sel.min(0) - m, sel.max(0) + m)
+        return sel if len(sel) else None
 
     def controls(self, garment: Garment) -> SemanticControls:
         """The garment's :class:`SemanticControls`."""

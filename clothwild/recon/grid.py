@@ -264,16 +264,60 @@ def region_mask(grid: GridSpec, region: GridRegion) -> np.ndarray:
     return mask
 
 
+def check_mask(mask: object, grid: GridSpec) -> np.ndarray:
+    """Validate a grid mask: an ``(R, R, R)`` bool array (returned C-contiguous)."""
+    arr = np.asarray(mask)
+    if arr.dtype != np.bool_ or arr.shape != grid.shape:
+        raise ValueError(f"mask: expected an {grid.shape} bool array, got "
+                         f"{arr.shape} {arr.dtype}")
+    return np.ascontiguousarray(arr)
+
+
 def region_field(volume: np.ndarray, grid: GridSpec, region: GridRegion | None,
-                 iso: float) -> np.ndarray:
-    """A dense ``(R, R, R)`` volume restricted to ``region`` the way :func:`narrow_band_field`
-    restricts it: every point outside holds :func:`outside_value` of ``iso`` (a copy; the
-    volume itself when ``region`` is None)."""
-    if region is None:
+                 iso: float, mask: np.ndarray | None = None) -> np.ndarray:
+    """A dense ``(R, R, R)`` volume restricted to ``region`` and ``mask`` the way
+    :func:`narrow_band_field` restricts it: every point outside holds :func:`outside_value`
+    of ``iso`` (a copy; the volume itself when both are None)."""
+    if region is None and mask is None:
         return volume
+    keep = np.ones(grid.shape, dtype=bool) if region is None else region_mask(grid, region)
+    if mask is not None:
+        keep &= check_mask(mask, grid)
     out = np.array(volume, dtype=np.float32, copy=True)
-    out[~region_mask(grid, region)] = np.float32(outside_value(iso))
+    out[~keep] = np.float32(outside_value(iso))
     return out
+
+
+class _MaskCounts:
+    """Counts of a grid mask's points in index boxes, from a summed-volume table over the
+    mask's bounding box (so a small mask costs little)."""
+
+    def __init__(self, mask: np.ndarray) -> None:
+        nz = [np.flatnonzero(mask.any(axis=tuple(b for b in range(3) if b != a)))
+              for a in range(3)]
+        self.empty = any(len(n) == 0 for n in nz)
+        self.lo = np.array([int(n[0]) if len(n) else 0 for n in nz])
+        self.hi = np.array([int(n[-1]) + 1 if len(n) else 1 for n in nz])
+        sub = mask[tuple(slice(a, b) for a, b in zip(self.lo, self.hi, strict=True))]
+        sat = np.zeros(tuple(int(v) + 1 for v in sub.shape), dtype=np.int32)
+        sat[1:, 1:, 1:] = sub.astype(np.int32).cumsum(0).cumsum(1).cumsum(2)
+        self.sat = sat
+
+    def meets(self, org: np.ndarray, size: int) -> np.ndarray:
+        """``(n,)`` bool: which index boxes ``[org, org + size]`` (inclusive, ``(3, n)``
+        origins) hold a mask point."""
+        if self.empty:
+            return np.zeros(org.shape[1], dtype=bool)
+        top = (self.hi - self.lo)[:, None]
+        a0 = np.clip(org - self.lo[:, None], 0, top)
+        a1 = np.clip(org + size + 1 - self.lo[:, None], 0, top)
+        ok = (a1 > a0).all(axis=0)
+        a0 = np.minimum(a0, a1)
+        t = self.sat
+        n = (t[a1[0], a1[1], a1[2]] - t[a0[0], a1[1], a1[2]] - t[a1[0], a0[1], a1[2]]
+             - t[a1[0], a1[1], a0[2]] + t[a0[0], a0[1], a1[2]] + t[a0[0], a1[1], a0[2]]
+             + t[a1[0], a0[1], a0[2]] - t[a0[0], a0[1], a0[2]])
+        return ok & (n > 0)
 
 def _call_field(fn: FieldFn, pts: np.ndarray, chunk: int) -> np.ndarray:
     """``fn`` on ``(N, 3)`` float32 points in chunks; ``(N,)`` float32 numpy."""
@@ -498,21 +542,23 @@ def _octant_keep(corners: np.ndarray, far: np.ndarray, thr: np.float32) -> np.nd
     return keep
 
 
-def _meets_region(org: np.ndarray, size: int, region: GridRegion | None) -> np.ndarray:
+def _meets_region(org: np.ndarray, size: int, region: GridRegion | None,
+                  counts: _MaskCounts | None = None) -> np.ndarray:
     """``(n,)`` bool: which cells ``[org, org + size]`` (``(3, n)`` origins) hold a point of
-    ``region`` (all of them without one)."""
-    if region is None:
-        return np.ones(org.shape[1], dtype=bool)
-    lo, hi = region
+    ``region`` and of the mask ``counts`` counts (all of them without either)."""
     ok = np.ones(org.shape[1], dtype=bool)
-    for a in range(3):
-        ok &= (org[a] < hi[a]) & (org[a] + size >= lo[a])
+    if region is not None:
+        lo, hi = region
+        for a in range(3):
+            ok &= (org[a] < hi[a]) & (org[a] + size >= lo[a])
+    if counts is not None:
+        ok &= counts.meets(org, size)
     return ok
 
 
 def _children(
     block: np.ndarray, org: np.ndarray, s: int, h: np.ndarray, lip: float, thr: np.float32,
-    r: int, region: GridRegion | None = None,
+    r: int, region: GridRegion | None = None, counts: _MaskCounts | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Split every ``(27, nc)`` block into its eight cells of stride ``s``; keep the active ones.
 
@@ -534,7 +580,7 @@ def _children(
     corners = cc.reshape(8, 8 * nc)
     child_org = (org[:, None, :] + s * _CHILD_LOCAL[:, :, None]).reshape(3, 8 * nc)
     keep = _octant_keep(corners, _far_table(s, h, lip), thr) & (child_org < r - 1).all(axis=0)
-    keep &= _meets_region(child_org, s, region)
+    keep &= _meets_region(child_org, s, region, counts)
     return np.compress(keep, corners, axis=1), np.compress(keep, child_org, axis=1)
 
 
@@ -613,9 +659,10 @@ class _Evaluator:
     """
 
     def __init__(self, fn: FieldFn, grid: GridSpec, n_lattice: int, fill: float, chunk: int,
-                 region: GridRegion | None = None):
+                 region: GridRegion | None = None, mask: np.ndarray | None = None):
         self.fn = fn
         self.region = region
+        self.mask = None if mask is None else mask.reshape(-1)
         self.chunk = chunk
         r = grid.resolution
         self.r = r
@@ -654,8 +701,8 @@ class _Evaluator:
 
         Args:
             key: ``(n,)`` distinct lattice keys.
-            grid_only: skip (return NaN for) points past the grid. With a region, points
-                outside it are always skipped.
+            grid_only: skip (return NaN for) points past the grid. With a region or a
+                mask, points outside them are always skipped.
 
         Returns:
             ``(n,)`` float32 values.
@@ -667,6 +714,10 @@ class _Evaluator:
             lo, hi = self.region
             for a in range(3):
                 ing &= (ijk[a] >= lo[a]) & (ijk[a] < hi[a])
+            grid_only = True
+        if self.mask is not None:
+            at = np.flatnonzero(ing)
+            ing[at] = self.mask[(ijk[0, at] * r + ijk[1, at]) * r + ijk[2, at]]
             grid_only = True
         all_in = bool(ing.all())
         if grid_only and not all_in:
@@ -770,6 +821,7 @@ def narrow_band_field(
     chunk: int = _FN_CHUNK,
     region: GridRegion | None = None,
     retries: int = 0,
+    mask: np.ndarray | None = None,
 ) -> NarrowBandResult:
     """``fn`` on the grid, exact wherever marching cubes at ``iso`` looks (module docstring).
 
@@ -794,11 +846,14 @@ def narrow_band_field(
             it still violates. A learned field's bound is measured, not proven, so the
             photo pipeline passes 2: a rare excess costs a second pass instead of
             possibly a different mesh.
+        mask: ``(R, R, R)`` bool, the grid points where the garment can be (a cloth
+            model's knowledge, like ``region`` but of any shape); no point outside it is
+            evaluated, and every one holds the outside value. Combined with ``region``.
 
     Returns:
         :class:`NarrowBandResult`; marching cubes on ``.volume`` equals marching cubes on
-        :func:`dense_field`'s volume (restricted by :func:`region_field` when a region is
-        given).
+        :func:`dense_field`'s volume (restricted by :func:`region_field` when a region or
+        a mask is given).
     """
     if isinstance(retries, bool) or not isinstance(retries, int | np.integer) or retries < 0:
         raise ValueError(f"retries: expected an int >= 0, got {retries!r}")
@@ -808,7 +863,7 @@ def narrow_band_field(
     for attempt in range(1, int(retries) + 2):
         last = attempt == retries + 1
         nb = _narrow_band_pass(fn, grid, iso, lip, coarse_stride, margin, chunk, region,
-                               warn=last)
+                               mask, warn=last)
         seconds_fn += nb.seconds_fn
         if nb.bound_violations == 0 or last:
             break
@@ -828,6 +883,7 @@ def _narrow_band_pass(
     margin: float,
     chunk: int,
     region: GridRegion | None,
+    mask: np.ndarray | None,
     warn: bool,
 ) -> NarrowBandResult:
     """One pass of :func:`narrow_band_field` at one Lipschitz bound."""
@@ -849,6 +905,11 @@ def _narrow_band_pass(
     chunk = _check_chunk(chunk)
     if region is not None:
         region = check_region(region, grid)
+    counts = None
+    if mask is not None:
+        mask = check_mask(mask, grid)
+        counts = _MaskCounts(mask)
+    restricted = region is not None or mask is not None
 
     r = grid.resolution
     h = grid.spacing
@@ -858,7 +919,7 @@ def _narrow_band_pass(
     extent = stride * -(-(r - 1) // stride)  # the lattice spans indices 0..extent >= r - 1
     n_lat = extent + 1
     fill = outside_value(iso)
-    ev = _Evaluator(fn, grid, n_lat, fill, chunk, region)
+    ev = _Evaluator(fn, grid, n_lat, fill, chunk, region, mask)
     levels: list[LevelStats] = []
     violations = 0
 
@@ -871,7 +932,7 @@ def _narrow_band_pass(
     n_ax = len(ax)
     lat = np.stack(np.meshgrid(ax, ax, ax, indexing="ij"), axis=0).reshape(3, -1)
     lat_vals = ev.evaluate(ev.key(lat)).reshape(n_ax, n_ax, n_ax)
-    if region is not None:  # lattice points outside the region: no bound at all
+    if restricted:  # lattice points outside the region or mask: no bound at all
         lat_vals[np.isnan(lat_vals)] = -np.inf
     levels.append(LevelStats(stride, lat.shape[1], lat.shape[1], 1))
     c = np.arange(n_ax - 1)
@@ -883,7 +944,7 @@ def _narrow_band_pass(
     org = org * stride
     if stride > 1:
         keep = _octant_keep(corners, _far_table(stride, h, lip), threshold())
-        keep &= (org < r - 1).all(axis=0) & _meets_region(org, stride, region)
+        keep &= (org < r - 1).all(axis=0) & _meets_region(org, stride, region, counts)
         org, corners = np.compress(keep, org, axis=1), np.compress(keep, corners, axis=1)
 
     # ---- refinement, stride s = S/2 .. 1
@@ -914,7 +975,7 @@ def _narrow_band_pass(
                     v = ev.store[key]
                 b = bound.reshape(-1)[flat]
                 pos = flat + ((targets - np.arange(len(targets))) * nc)[tcol]
-                if s == 1 or region is not None:  # skipped points keep their bound
+                if s == 1 or restricted:  # skipped points keep their bound
                     got = ~np.isnan(v)
                     if not got.all():
                         pos, b, v = pos[got], b[got], v[got]
@@ -922,7 +983,7 @@ def _narrow_band_pass(
                 block.reshape(-1)[pos] = v
         levels.append(LevelStats(s, nc, ev.count - count0, ev.calls - calls0))
         if s > 1 and nc:
-            corners, org = _children(block, org, s, h, lip, threshold(), r, region)
+            corners, org = _children(block, org, s, h, lip, threshold(), r, region, counts)
         s //= 2
 
     # ---- closure: 3x3x3 neighbourhood of every inside point, until no new inside points
@@ -931,6 +992,8 @@ def _narrow_band_pass(
     frontier = ev.inside.reshape(grid.shape)
     evaluated = ev.evaluated.reshape(grid.shape)
     outside = None if region is None else ~region_mask(grid, region)
+    if mask is not None:
+        outside = ~mask if outside is None else outside | ~mask
     while True:
         idx = _closure_targets(frontier, evaluated if outside is None else evaluated | outside)
         if len(idx) == 0:

@@ -208,13 +208,15 @@ def decode_garment(
         # and restrict the grid to where its garment can be (clothwild's shoes)
         own_region = getattr(assets, "grid_region", None)
         region = own_region(garment, body, grid) if own_region is not None else None
+        own_mask = getattr(assets, "grid_mask", None)
+        mask = own_mask(garment, body, grid) if own_mask is not None else None
         if config.field == "dense":
-            volume = region_field(dense_field(folded, grid), grid, region, cfg.iso)
+            volume = region_field(dense_field(folded, grid), grid, region, cfg.iso, mask)
             evaluated = res**3
         else:
             lip = config.lipschitz if config.lipschitz is not None else assets.lipschitz(garment)
             nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=lip, region=region,
-                                   retries=config.lipschitz_retries)
+                                   retries=config.lipschitz_retries, mask=mask)
             volume, evaluated = nb.volume, nb.evaluated
         if garment == "pants" and assets.crotch_gap:
             apply_crotch_gap(volume, cfg.iso)
