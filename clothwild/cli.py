@@ -583,7 +583,7 @@ def _run_eval_what(args: argparse.Namespace) -> int:
 
 
 def _timing_table(timings: dict[str, float]) -> str:
-    order = ("load", "detection", "clothnet", "bodynet", "decoding", "marching_cubes",
+    order = ("load", "models", "detection", "clothnet", "bodynet", "decoding", "marching_cubes",
              "smoothing", "posing", "export", "total")
     rows = [(k, timings[k]) for k in order if k in timings]
     rows += [(k, v) for k, v in timings.items() if k not in order]

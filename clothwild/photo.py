@@ -421,6 +421,21 @@ class Pipeline:
             self._pose = MediapipePose(self.config.pose)
         return self._pose
 
+    def load(self, detector: bool = True) -> Pipeline:
+        """Load every model the photo path needs now; returns the pipeline.
+
+        Otherwise each model loads on first use. :meth:`reconstruct` times that loading
+        apart either way (its ``models`` stage), so that no stage of the first photo's
+        timing table holds seconds of model loading.
+
+        Args:
+            detector: load mediapipe too (not needed with a Pose2Pose body).
+        """
+        _ = self.body_model, self.cloth_assets, self.clothnet
+        if detector:
+            _ = self.pose_estimator
+        return self
+
     def close(self) -> None:
         """Release mediapipe."""
         if self._pose is not None:
@@ -484,6 +499,8 @@ class Pipeline:
             if not isinstance(doc, dict):
                 raise ValueError(f"{src}: expected a Pose2Pose result object")
             body_source = parse_pose2pose(doc, src)
+        with timer("models"):  # loading on first use, apart from the stages
+            self.load(detector=body_source is None)
         result = self._person(rgb, box, timer, body_source)
         if scale != 1.0:
             result.params["image_scale"] = scale

@@ -87,6 +87,30 @@ def test_reconstruct_a_photo(pipeline, tmp_path, anny_body):
     assert preview.shape[1] > 4 * preview.shape[0] // 2  # photo, overlay and 3 views
 
 
+def test_model_loading_is_timed_apart_from_the_stages(fixed_clothnet):
+    """A fresh pipeline's first photo puts the loading of its models in the ``models``
+    stage, not in detection or decoding."""
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    img = data.astronaut()
+    with_load = Pipeline(clothnet=str(fixed_clothnet), recon=ReconConfig(resolution=24))
+    try:
+        first, second = with_load.reconstruct(img), with_load.reconstruct(img)
+    finally:
+        with_load.close()
+    assert first.timings["models"] > 0.05 and second.timings["models"] < 0.01
+    # building mediapipe's graph (0.1 s with the module imported, seconds cold) is not
+    # in the first photo's detection
+    assert first.timings["detection"] < 2 * second.timings["detection"] + 0.05
+    preloaded = Pipeline(clothnet=str(fixed_clothnet), recon=ReconConfig(resolution=24))
+    try:
+        assert preloaded.load() is preloaded and preloaded._pose is not None
+        assert preloaded.reconstruct(img).timings["models"] < 0.01
+    finally:
+        preloaded.close()
+
+
 def test_the_same_photo_gives_byte_identical_files(pipeline):
     # BodyNet's fit runs in a thread beside the decoding, and the preview beside the mesh
     # files: neither may change a byte

@@ -154,9 +154,13 @@ class MediapipePose:
     def _graph(self, confidence: float):
         """mediapipe's Pose graph at a detector threshold, built on first use."""
         if confidence not in self._graphs:
-            self._graphs[confidence] = self._mp_pose.Pose(
+            graph = self._mp_pose.Pose(
                 static_image_mode=True, model_complexity=self.config.model_complexity,
                 enable_segmentation=True, min_detection_confidence=confidence)
+            # mediapipe initialises its interpreters on the first image (~0.1 s): do it
+            # now, on a blank one, so that it is not counted as the first photo's detection
+            graph.process(np.zeros((64, 64, 3), np.uint8))
+            self._graphs[confidence] = graph
         return self._graphs[confidence]
 
     def close(self) -> None:

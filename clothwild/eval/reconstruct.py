@@ -138,7 +138,8 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
         r = pipe.reconstruct(path, bbox=box)
     except ValueError:
         return rec
-    t_full = time.perf_counter() - t0
+    # the first photo loads the models (its "models" stage): not a cost of the photo
+    t_full = time.perf_counter() - t0 - r.timings.get("models", 0.0)
     rec["result"] = True
     person = doc["people"][0]
     if charts is not None and r.rig is not None and "keypoints_3d" in person:
