@@ -115,12 +115,59 @@ def test_only_people_too_few_landmarks_of_whom_are_seen_is_nobody(pose, monkeypa
     assert len(calls) == attempts == 12  # per threshold (3): the crop and 3 square views
 
 
+def _noise(indices):
+    rng = np.random.default_rng(0)
+    imgs = [rng.integers(0, 255, (480, 640, 3), dtype=np.uint8) for _ in range(max(indices) + 1)]
+    return [imgs[i] for i in indices]
+
+
+def test_low_threshold_people_in_pure_noise_are_refused(pose):
+    """At a detector threshold of 0.05 mediapipe finds "people" in random noise (these
+    three images, among the first 20 of the seed); the body-like checks refuse them."""
+    imgs = _noise([1, 16, 19])
+    off = PoseConfig(retry_min_span=0.0, retry_min_aspect=0.0, retry_min_mask=0.0)
+    with MediapipePose(off) as lax:
+        assert sum(lax.detect(img) is not None for img in imgs) >= 2
+    assert all(pose.detect(img) is None for img in imgs)
+
+
+def test_the_body_like_checks_apply_to_lower_thresholds_only(pose, monkeypatch):
+    """A small cluster of landmarks, or one off mediapipe's person mask, is a miss at a
+    lower threshold; at the main threshold it is taken as it is."""
+    from types import SimpleNamespace as NS
+
+    def result(span: float, mask: float):
+        marks = [NS(x=0.5 + span * (i % 2 - 0.5) / 2, y=0.5 + span * (i / 32 - 0.5), z=0.0,
+                    visibility=0.9) for i in range(33)]
+        return NS(pose_landmarks=NS(landmark=marks), pose_world_landmarks=NS(landmark=marks),
+                  segmentation_mask=np.full((64, 48), mask, np.float32))
+
+    img = np.zeros((64, 48, 3), np.uint8)
+    plan = {}
+
+    def graph(confidence):
+        def process(pixels):
+            return plan.get(confidence, NS(pose_landmarks=None))
+        return NS(process=process)
+
+    monkeypatch.setattr(pose, "_graph", graph)
+    for span, mask, found in [(0.05, 1.0, False), (0.6, 0.1, False), (0.6, 0.9, True)]:
+        plan.clear()
+        plan[0.05] = result(span, mask)
+        assert (pose.detect(img) is not None) == found, (span, mask)
+    plan.clear()
+    plan[0.5] = result(0.05, 0.0)
+    assert pose.detect(img) is not None
+
+
 def test_the_seen_landmarks_needed_are_a_setting(monkeypatch):
     with MediapipePose(PoseConfig(min_visible=2, retry_confidences=())) as p:
         _scripted(p, monkeypatch, [2])
         assert p.detect(np.zeros((64, 48, 3), np.uint8)) is not None
     with pytest.raises(ValueError, match="min_visible"):
         PoseConfig(min_visible=34)
+    with pytest.raises(ValueError, match="retry_min_mask"):
+        PoseConfig(retry_min_mask=1.5)
 
 
 def test_bad_settings():

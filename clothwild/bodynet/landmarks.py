@@ -75,6 +75,15 @@ class PoseConfig:
             as a miss (the next attempt is tried) rather than a person nobody can fit.
         visible_at: The visibility that counts a landmark as seen (the body fit's
             ``FitConfig.min_visibility``).
+        retry_min_span: At a lower threshold, the seen landmarks must also look like a
+            body: their box's longer side at least this fraction of the crop's longer
+            side, its shorter side at least ``retry_min_aspect`` of its longer, and
+            mediapipe's own person mask at least ``retry_min_mask`` on average at them.
+            At 0.05 mediapipe finds "people" in pure noise (8 of 40 random 640 x 480
+            images: boxes like 8 x 7 or 151 x 90 px, or landmarks where its mask sees no
+            one, mean 0.001-0.19); at real people its mask holds 0.74-1.0.
+        retry_min_aspect: See ``retry_min_span``.
+        retry_min_mask: See ``retry_min_span``.
     """
 
     model_complexity: int = 1
@@ -85,8 +94,15 @@ class PoseConfig:
     retry_size: int = 256
     min_visible: int = 4
     visible_at: float = 0.5
+    retry_min_span: float = 0.3
+    retry_min_aspect: float = 0.08
+    retry_min_mask: float = 0.5
 
     def __post_init__(self) -> None:
+        body_like = (self.retry_min_span, self.retry_min_aspect, self.retry_min_mask)
+        if not all(0.0 <= v <= 1.0 for v in body_like):
+            raise ValueError(f"PoseConfig: expected retry_min_span, retry_min_aspect and "
+                             f"retry_min_mask in [0, 1], got {body_like!r}")
         if not 0 <= self.min_visible <= 33 or not 0.0 <= self.visible_at <= 1.0:
             raise ValueError(f"PoseConfig: expected 0 <= min_visible <= 33 and visible_at in "
                              f"[0, 1], got {self.min_visible!r} and {self.visible_at!r}")
@@ -207,7 +223,9 @@ class MediapipePose:
         for confidence, view in self._attempts(crop):
             side, (px, py), pixels = (None, (0, 0), crop) if view is None else view
             result = self._graph(confidence).process(pixels)
-            if result.pose_landmarks is not None and self._enough_seen(result):
+            if (result.pose_landmarks is not None and self._enough_seen(result)
+                    and (confidence >= self.config.min_detection_confidence
+                         or self._body_like(result, side, (cw, ch)))):
                 break
         else:
             return None
@@ -232,6 +250,35 @@ class MediapipePose:
         seen = sum(p.visibility >= self.config.visible_at
                    for p in result.pose_landmarks.landmark)  # type: ignore[attr-defined]
         return seen >= self.config.min_visible
+
+    def _body_like(self, result: object, view_side: int | None,
+                   crop_size: tuple[int, int]) -> bool:
+        """Whether the seen landmarks of a lower-threshold result span a body-like box on
+        mediapipe's person mask (:attr:`PoseConfig.retry_min_span`,
+        :attr:`PoseConfig.retry_min_aspect`, :attr:`PoseConfig.retry_min_mask`).
+
+        Args:
+            view_side: the side, in crop pixels, of the square view (None: the crop).
+            crop_size: ``(width, height)`` of the crop in pixels.
+        """
+        cw, ch = crop_size
+        sx, sy = (cw, ch) if view_side is None else (view_side, view_side)
+        uv = np.array([[p.x, p.y] for p in result.pose_landmarks.landmark  # type: ignore[attr-defined]
+                       if p.visibility >= self.config.visible_at])
+        if len(uv) < 2:
+            return False
+        w, h = np.ptp(uv * (sx, sy), axis=0)
+        longer, shorter = max(w, h), min(w, h)
+        if longer < self.config.retry_min_span * max(cw, ch) or (
+                shorter < self.config.retry_min_aspect * longer):
+            return False
+        seg = result.segmentation_mask  # type: ignore[attr-defined]
+        if seg is None:
+            return True
+        m = np.asarray(seg, np.float32)
+        col = np.clip((uv[:, 0] * m.shape[1]).astype(int), 0, m.shape[1] - 1)
+        row = np.clip((uv[:, 1] * m.shape[0]).astype(int), 0, m.shape[0] - 1)
+        return bool(m[row, col].mean() >= self.config.retry_min_mask)
 
     def _attempts(self, crop: np.ndarray
                   ) -> Iterator[tuple[float, tuple[int, tuple[int, int], np.ndarray] | None]]:
