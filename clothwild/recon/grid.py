@@ -45,7 +45,8 @@ saturates 1 cm from the shoe and so defeats the Lipschitz pruning). ``region`` r
 grid to an index sub-box: no point outside it is evaluated, and every point outside holds the
 outside value, as if the field were saturated there. The grid itself -- its points and so the
 mesh inside the region -- is unchanged; :func:`region_field` applies the same restriction to a
-dense volume.
+dense volume. A ``mask`` (any ``(R, R, R)`` bool array, e.g. the points near the foot) restricts
+it the same way, cells without a mask point pruned through a summed-volume table.
 
 "Inside" is decided exactly as scikit-image's marching cubes decides it:
 ``float64(float32(-100 * f)) > -100 * iso`` (:func:`mc_inside`).
@@ -318,6 +319,7 @@ class _MaskCounts:
              - t[a1[0], a1[1], a0[2]] + t[a0[0], a0[1], a1[2]] + t[a0[0], a1[1], a0[2]]
              + t[a1[0], a0[1], a0[2]] - t[a0[0], a0[1], a0[2]])
         return ok & (n > 0)
+
 
 def _call_field(fn: FieldFn, pts: np.ndarray, chunk: int) -> np.ndarray:
     """``fn`` on ``(N, 3)`` float32 points in chunks; ``(N,)`` float32 numpy."""
