@@ -233,7 +233,7 @@ class TrainedClothAssets:
         (the region's points nearly all reached the network). The mask is built from
         blocks of :data:`SHOE_MASK_BLOCK`^3 points: a block is kept when its centre lies
         within the margin plus the block's half-diagonal of a vertex, so every point
-        within the margin is kept (one KD-tree query per block, about a millisecond).
+        within the margin is kept (one KD-tree query per block: a few milliseconds).
         """
         from scipy.spatial import cKDTree
 
