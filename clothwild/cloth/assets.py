@@ -25,8 +25,16 @@ logger = logging.getLogger(__name__)
 class ClothAssets(Protocol):
     """What the reconstruction needs from a cloth model.
 
-    A model may also define ``grid_box(garment, body) -> (b_min, b_max)`` to replace the
-    release's reconstruction box (:func:`clothwild.cloth.config.garment_box`).
+    A model may also define, each optional (:func:`clothwild.recon.pipeline.decode_garment`
+    looks them up):
+
+    * ``grid_box(garment, body) -> (b_min, b_max)``, to replace the release's
+      reconstruction box (:func:`clothwild.cloth.config.garment_box`);
+    * ``grid_region(garment, body, grid) -> GridRegion | None``, the index sub-box of the
+      grid its garment can occupy, and ``grid_mask(garment, body, grid) -> (R, R, R) bool |
+      None``, the points themselves: no other grid point reaches the network (they hold
+      the outside value), so they must hold the whole surface
+      (:class:`clothwild.cloth.trained.TrainedClothAssets` restricts its shoes so).
     """
 
     name: str
