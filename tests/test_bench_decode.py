@@ -21,6 +21,9 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
         assert m["same_faces"] and m["max_vertex_dev_spacing"] <= 1e-5, (g, m)
         assert m["folded_vs_release_same_faces"], (g, m)
         assert 0 < r["evaluated_fraction"][g] < 1
+        # the narrow band evaluates at least the closure band (the corners marching cubes
+        # reads), which is not empty
+        assert 0 < m["closure_band_points"] <= m["evaluated_points"], (g, m)
     assert any("narrow band == dense" in line for line in lines)
     # the machine's float32 throughput, to compare runs on different machines by
     assert r["matmul_gflops"] > 0 and any("GFLOP/s" in line for line in lines)

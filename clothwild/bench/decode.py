@@ -16,7 +16,9 @@ cached), the stand-in used before the trained model existed. In the same run it 
 
 checks that the narrow band gives the dense mesh (same faces, vertices within 1e-5 of
 the grid spacing; the dense grid is the whole box, so a region must not lose any of the
-surface) and prints a per-stage table and a final JSON line.
+surface), counts the closure band (the corners of every cell marching cubes cuts: the
+points any exact method must evaluate, the floor under the narrow band's count) and prints a
+per-stage table and a final JSON line.
 """
 
 from __future__ import annotations
@@ -221,6 +223,12 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         dense_vol = dense_field(folded, grid)
         dense_mesh = extract_mesh(dense_vol, grid, cfg.iso)
         ok, dev = _mesh_match(nb_mesh, dense_mesh, spacing)
+        # the closure band: every corner of every cell marching cubes cuts, the points any
+        # exact method must evaluate (the floor under the narrow band's count)
+        from scipy.ndimage import binary_dilation
+
+        band = int(binary_dilation(mc_inside(dense_vol, cfg.iso),
+                                   structure=np.ones((3, 3, 3), bool)).sum())
         # the two networks differ by float32 rounding: compare marching cubes' own output
         # (the near-duplicate vertex merge after it may pick other, equivalent pairs when
         # vertices move by 1e-7), how many grid points cross the iso level, and by how much
@@ -235,11 +243,14 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
                       "folded_vs_release_same_faces": ok_ref,
                       "folded_vs_release_max_dev_spacing": dev_ref,
                       "folded_vs_release_inside_flips": flips,
-                      "folded_vs_release_max_value_diff_m": vdiff}
+                      "folded_vs_release_max_value_diff_m": vdiff,
+                      "evaluated_points": int(nb.evaluated), "closure_band_points": band}
         report(f"  {g:11s} narrow band == dense: faces {'equal' if ok else 'DIFFER'}, "
                f"max vertex deviation {dev:.2e} x spacing; folded vs release network: "
                f"faces {'equal' if ok_ref else 'DIFFER'}, {dev_ref:.2e} x spacing, "
-               f"{flips} grid points across the iso level, values within {vdiff:.1e} m")
+               f"{flips} grid points across the iso level, values within {vdiff:.1e} m; "
+               f"evaluated {nb.evaluated} points, the closure band any exact method "
+               f"evaluates {band}")
     reference_s = sum(ref_t.values())
     report(f"reference: {reference_s:.1f} s")
     for k, v in ref_t.items():
