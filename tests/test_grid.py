@@ -459,3 +459,18 @@ def test_octant_test_only_drops_certified_cells():
     bound = (corners.T[:, None, :].astype(np.float64) - lip * dist[None]).max(-1)  # (n, Q)
     assert np.all(bound[~keep] >= thr - 1e-7)
     assert (~keep).any() and keep.any()
+
+
+def test_closure_band_is_the_3x3x3_neighbourhood_of_the_inside_points():
+    from scipy.ndimage import binary_dilation
+
+    from clothwild.recon.grid import closure_band
+
+    g = GridSpec(*ANISO, 32)
+    fn, iso = shell(), 0.01
+    vol = dense_field(fn, g)
+    want = binary_dilation(mc_inside(vol, iso), structure=np.ones((3, 3, 3), bool))
+    np.testing.assert_array_equal(closure_band(vol, iso), want)
+    # the narrow band evaluates all of it
+    nb = narrow_band_field(fn, g, iso)
+    assert want.any() and (nb.evaluated_mask | ~want).all()

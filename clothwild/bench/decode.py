@@ -33,7 +33,7 @@ import torch
 
 from clothwild.body.model import BodyModel, BodyShape
 from clothwild.cloth.assets import SheetAssets
-from clothwild.cloth.config import garment_box, garment_config
+from clothwild.cloth.config import garment_config
 from clothwild.names import Garment
 
 BENCH_GARMENTS: tuple[Garment, ...] = ("uppercloth", "coat", "pants", "shoes")
@@ -96,9 +96,9 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     from clothwild.api import load_body_model
     from clothwild.bench.machine import matmul_gflops
     from clothwild.cloth.sheets import FitConfig
-    from clothwild.recon.grid import GridSpec, mc_inside, narrow_band_field
+    from clothwild.recon.grid import closure_band, mc_inside, narrow_band_field
     from clothwild.recon.mesh import extract_mesh
-    from clothwild.recon.pipeline import ReconConfig, Reconstruction, reconstruct
+    from clothwild.recon.pipeline import ReconConfig, Reconstruction, garment_grid, reconstruct
     from clothwild.recon.reference import reference_garment
 
     torch.set_num_threads(config.threads)
@@ -196,11 +196,10 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     for g in BENCH_GARMENTS:
         cfg = garment_config(g)
         body = canon[cfg.canonical_pose]
-        own_box = getattr(assets, "grid_box", None)
-        box = own_box(g, body) if own_box is not None else garment_box(g, body)
+        grid, region, mask = garment_grid(assets, g, body, config.resolution)
         out = reference_garment(assets.decoder(g), g, assets.anchor_index(g), body, target,
                                 *codes[g], resolution=config.resolution, timings=ref_t,
-                                box=box)
+                                box=(np.asarray(grid.b_min), np.asarray(grid.b_max)))
         # (1) the narrow band against the dense grid of the same (folded) network: the
         # narrow band must not change the answer; (2) the folded network's mesh against
         # the release's (plain network, 3K-wide offsets): float32 rounding only
@@ -210,12 +209,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
 
         anchors = anchor_points(body, assets.anchor_index(g))
         folded = fold_decoder(assets.decoder(g), *codes[g], anchors)
-        grid = GridSpec(tuple(box[0]), tuple(box[1]), config.resolution)
         spacing = np.asarray(grid.spacing)
-        own_region = getattr(assets, "grid_region", None)
-        region = own_region(g, body, grid) if own_region is not None else None
-        own_mask = getattr(assets, "grid_mask", None)
-        mask = own_mask(g, body, grid) if own_mask is not None else None
         nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=assets.lipschitz(g),
                                region=region, retries=ReconConfig().lipschitz_retries,
                                mask=mask)
@@ -223,12 +217,8 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         dense_vol = dense_field(folded, grid)
         dense_mesh = extract_mesh(dense_vol, grid, cfg.iso)
         ok, dev = _mesh_match(nb_mesh, dense_mesh, spacing)
-        # the closure band: every corner of every cell marching cubes cuts, the points any
-        # exact method must evaluate (the floor under the narrow band's count)
-        from scipy.ndimage import binary_dilation
-
-        band = int(binary_dilation(mc_inside(dense_vol, cfg.iso),
-                                   structure=np.ones((3, 3, 3), bool)).sum())
+        # the floor under the narrow band's count: the points any exact method evaluates
+        band = int(closure_band(dense_vol, cfg.iso).sum())
         # the two networks differ by float32 rounding: compare marching cubes' own output
         # (the near-duplicate vertex merge after it may pick other, equivalent pairs when
         # vertices move by 1e-7), how many grid points cross the iso level, and by how much

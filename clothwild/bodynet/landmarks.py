@@ -223,9 +223,7 @@ class MediapipePose:
         for confidence, view in self._attempts(crop):
             side, (px, py), pixels = (None, (0, 0), crop) if view is None else view
             result = self._graph(confidence).process(pixels)
-            if (result.pose_landmarks is not None and self._enough_seen(result)
-                    and (confidence >= self.config.min_detection_confidence
-                         or self._body_like(result, side, (cw, ch)))):
+            if self._accepts(result, confidence, side, (cw, ch)):
                 break
         else:
             return None
@@ -245,32 +243,34 @@ class MediapipePose:
             mask[y0:y0 + ch, x0:x0 + cw] = seg
         return PoseLandmarks(xy, vis, world, mask, (w, h))
 
-    def _enough_seen(self, result: object) -> bool:
-        """Whether a mediapipe result holds :attr:`PoseConfig.min_visible` seen landmarks."""
-        seen = sum(p.visibility >= self.config.visible_at
-                   for p in result.pose_landmarks.landmark)  # type: ignore[attr-defined]
-        return seen >= self.config.min_visible
-
-    def _body_like(self, result: object, view_side: int | None,
-                   crop_size: tuple[int, int]) -> bool:
-        """Whether the seen landmarks of a lower-threshold result span a body-like box on
-        mediapipe's person mask (:attr:`PoseConfig.retry_min_span`,
-        :attr:`PoseConfig.retry_min_aspect`, :attr:`PoseConfig.retry_min_mask`).
+    def _accepts(self, result: object, confidence: float, view_side: int | None,
+                 crop_size: tuple[int, int]) -> bool:
+        """Whether an attempt's mediapipe result is a person: :attr:`PoseConfig.min_visible`
+        seen landmarks and, below the main threshold, a body-like one -- the seen landmarks'
+        box spans :attr:`PoseConfig.retry_min_span` of the crop with aspect at least
+        :attr:`PoseConfig.retry_min_aspect`, and mediapipe's person mask averages
+        :attr:`PoseConfig.retry_min_mask` at them.
 
         Args:
             view_side: the side, in crop pixels, of the square view (None: the crop).
             crop_size: ``(width, height)`` of the crop in pixels.
         """
-        cw, ch = crop_size
-        sx, sy = (cw, ch) if view_side is None else (view_side, view_side)
-        uv = np.array([[p.x, p.y] for p in result.pose_landmarks.landmark  # type: ignore[attr-defined]
-                       if p.visibility >= self.config.visible_at])
+        if result.pose_landmarks is None:  # type: ignore[attr-defined]
+            return False
+        cfg = self.config
+        marks = result.pose_landmarks.landmark  # type: ignore[attr-defined]
+        uv = np.array([[p.x, p.y] for p in marks if p.visibility >= cfg.visible_at])
+        if len(uv) < cfg.min_visible:
+            return False
+        if confidence >= cfg.min_detection_confidence:
+            return True
         if len(uv) < 2:
             return False
+        cw, ch = crop_size
+        sx, sy = (cw, ch) if view_side is None else (view_side, view_side)
         w, h = np.ptp(uv * (sx, sy), axis=0)
         longer, shorter = max(w, h), min(w, h)
-        if longer < self.config.retry_min_span * max(cw, ch) or (
-                shorter < self.config.retry_min_aspect * longer):
+        if longer < cfg.retry_min_span * max(cw, ch) or shorter < cfg.retry_min_aspect * longer:
             return False
         seg = result.segmentation_mask  # type: ignore[attr-defined]
         if seg is None:
@@ -278,7 +278,7 @@ class MediapipePose:
         m = np.asarray(seg, np.float32)
         col = np.clip((uv[:, 0] * m.shape[1]).astype(int), 0, m.shape[1] - 1)
         row = np.clip((uv[:, 1] * m.shape[0]).astype(int), 0, m.shape[0] - 1)
-        return bool(m[row, col].mean() >= self.config.retry_min_mask)
+        return bool(m[row, col].mean() >= cfg.retry_min_mask)
 
     def _attempts(self, crop: np.ndarray
                   ) -> Iterator[tuple[float, tuple[int, tuple[int, int], np.ndarray] | None]]:

@@ -770,6 +770,13 @@ def _dilate26(mask: np.ndarray) -> np.ndarray:
     return out
 
 
+def closure_band(volume: np.ndarray, iso: float) -> np.ndarray:
+    """``(R, R, R)`` bool: every corner of every cell marching cubes at ``iso`` cuts -- the
+    3x3x3 neighbourhood of each inside point, the points any exact method must evaluate
+    (and :func:`narrow_band_field`'s closure guarantees it has)."""
+    return _dilate26(mc_inside(volume, iso))
+
+
 def _pack(mask: np.ndarray) -> np.ndarray:
     """``(R, R, R)`` bool -> ``(R, R, W)`` uint8, bits big-endian along the last axis."""
     r = mask.shape[2]
@@ -857,39 +864,9 @@ def narrow_band_field(
         :func:`dense_field`'s volume (restricted by :func:`region_field` when a region or
         a mask is given).
     """
+    t_start = time.perf_counter()
     if isinstance(retries, bool) or not isinstance(retries, int | np.integer) or retries < 0:
         raise ValueError(f"retries: expected an int >= 0, got {retries!r}")
-    t_start = time.perf_counter()
-    seconds_fn = 0.0
-    lip = lipschitz  # checked by the pass
-    for attempt in range(1, int(retries) + 2):
-        last = attempt == retries + 1
-        nb = _narrow_band_pass(fn, grid, iso, lip, coarse_stride, margin, chunk, region,
-                               mask, warn=last)
-        seconds_fn += nb.seconds_fn
-        if nb.bound_violations == 0 or last:
-            break
-        logger.info("narrow band: %d bound violations at lipschitz=%.3g; starting again "
-                    "with %.3g", nb.bound_violations, nb.lipschitz, 2 * nb.lipschitz)
-        lip = 2 * nb.lipschitz
-    return replace(nb, seconds_total=time.perf_counter() - t_start, seconds_fn=seconds_fn,
-                   attempts=attempt)
-
-
-def _narrow_band_pass(
-    fn: FieldFn,
-    grid: GridSpec,
-    iso: float,
-    lipschitz: float,
-    coarse_stride: int,
-    margin: float,
-    chunk: int,
-    region: GridRegion | None,
-    mask: np.ndarray | None,
-    warn: bool,
-) -> NarrowBandResult:
-    """One pass of :func:`narrow_band_field` at one Lipschitz bound."""
-    t_start = time.perf_counter()
     if not isinstance(grid, GridSpec):
         raise ValueError(f"grid: expected a GridSpec, got {type(grid).__name__}")
     iso = float(iso)
@@ -911,12 +888,44 @@ def _narrow_band_pass(
     if mask is not None:
         mask = check_mask(mask, grid)
         counts = _MaskCounts(mask)
+    seconds_fn = 0.0
+    for attempt in range(1, int(retries) + 2):
+        last = attempt == retries + 1
+        nb = _narrow_band_pass(fn, grid, iso, lip, int(cs), margin, chunk, region, mask,
+                               counts, warn=last)
+        seconds_fn += nb.seconds_fn
+        if nb.bound_violations == 0 or last:
+            break
+        logger.info("narrow band: %d bound violations at lipschitz=%.3g; starting again "
+                    "with %.3g", nb.bound_violations, nb.lipschitz, 2 * nb.lipschitz)
+        lip = 2 * nb.lipschitz
+    return replace(nb, seconds_total=time.perf_counter() - t_start, seconds_fn=seconds_fn,
+                   attempts=attempt)
+
+
+def _narrow_band_pass(
+    fn: FieldFn,
+    grid: GridSpec,
+    iso: float,
+    lipschitz: float,
+    coarse_stride: int,
+    margin: float,
+    chunk: int,
+    region: GridRegion | None,
+    mask: np.ndarray | None,
+    counts: _MaskCounts | None,
+    warn: bool,
+) -> NarrowBandResult:
+    """One pass of :func:`narrow_band_field` at one Lipschitz bound (arguments checked by
+    it; ``counts`` counts ``mask``)."""
+    t_start = time.perf_counter()
+    lip = lipschitz
     restricted = region is not None or mask is not None
 
     r = grid.resolution
     h = grid.spacing
     stride = 1
-    while stride * 2 <= min(int(cs), r - 1):
+    while stride * 2 <= min(coarse_stride, r - 1):
         stride *= 2
     extent = stride * -(-(r - 1) // stride)  # the lattice spans indices 0..extent >= r - 1
     n_lat = extent + 1

@@ -25,7 +25,13 @@ from clothwild.cloth.assets import ClothAssets
 from clothwild.cloth.config import anchor_points, garment_box, garment_config
 from clothwild.cloth.decoder import fold_decoder
 from clothwild.names import GARMENTS, Garment
-from clothwild.recon.grid import GridSpec, dense_field, narrow_band_field, region_field
+from clothwild.recon.grid import (
+    GridRegion,
+    GridSpec,
+    dense_field,
+    narrow_band_field,
+    region_field,
+)
 from clothwild.recon.mesh import extract_mesh, laplacian_smooth, with_mirror_x
 from clothwild.recon.pose import nearest_body_vertices, pose_garment
 
@@ -177,6 +183,27 @@ def apply_crotch_gap(volume: np.ndarray, iso: float) -> None:
     volume[R * 62 // 128 : R * 67 // 128, : R * 45 // 64, :] = outside
 
 
+def garment_grid(assets: ClothAssets, garment: Garment, body: CanonicalBody, resolution: int
+                 ) -> tuple[GridSpec, GridRegion | None, np.ndarray | None]:
+    """The grid a garment is decoded on, and the part of it its cloth model allows.
+
+    A cloth model may grow the release's box (``grid_box``; clothwild's: knee-length coats,
+    volumed skirts; SMPLicit and the sheet decoders use the release's) and restrict the
+    grid to where its garment can be (``grid_region``, ``grid_mask``: clothwild's shoes).
+
+    Returns:
+        ``(grid, region or None, mask or None)``, for :func:`narrow_band_field`.
+    """
+    own_box = getattr(assets, "grid_box", None)
+    b_min, b_max = (own_box if own_box is not None else garment_box)(garment, body)
+    grid = GridSpec(tuple(b_min), tuple(b_max), resolution)
+    own_region = getattr(assets, "grid_region", None)
+    region = own_region(garment, body, grid) if own_region is not None else None
+    own_mask = getattr(assets, "grid_mask", None)
+    mask = own_mask(garment, body, grid) if own_mask is not None else None
+    return grid, region, mask
+
+
 def decode_garment(
     assets: ClothAssets,
     garment: Garment,
@@ -200,16 +227,7 @@ def decode_garment(
         anchors = anchor_points(body, assets.anchor_index(garment))
         folded = fold_decoder(assets.decoder(garment), z_cut.float(), z_style.float(), anchors,
                               precision=config.precision)
-        # a cloth model may grow the release's box (clothwild's: knee-length coats,
-        # volumed skirts); SMPLicit and the sheet decoders use the release's
-        own_box = getattr(assets, "grid_box", None)
-        b_min, b_max = (own_box if own_box is not None else garment_box)(garment, body)
-        grid = GridSpec(tuple(b_min), tuple(b_max), res)
-        # and restrict the grid to where its garment can be (clothwild's shoes)
-        own_region = getattr(assets, "grid_region", None)
-        region = own_region(garment, body, grid) if own_region is not None else None
-        own_mask = getattr(assets, "grid_mask", None)
-        mask = own_mask(garment, body, grid) if own_mask is not None else None
+        grid, region, mask = garment_grid(assets, garment, body, res)
         if config.field == "dense":
             volume = region_field(dense_field(folded, grid), grid, region, cfg.iso, mask)
             evaluated = res**3
