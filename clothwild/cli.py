@@ -109,7 +109,8 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="use the release's dense grid algorithm (slow reference)")
     r.add_argument("--resolution", type=int, default=None, help="grid resolution override")
     r.add_argument("--fast", action="store_true",
-                   help="bfloat16 decoder (about 2x faster; meshes move by a few mm)")
+                   help="bfloat16 decoder (about 2x faster on CPUs with bf16 kernels, "
+                        "fp32 elsewhere; meshes move by a few mm)")
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
     b.add_argument("name", choices=["decode", "cloth-model", "synth", "train-step",

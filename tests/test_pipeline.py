@@ -101,9 +101,13 @@ def test_dense_and_narrow_band_configs_agree(assets_dirs, tmp_path):
     assert np.allclose(av, bv, atol=1e-6)
 
 
-def test_bf16_fast_mode_stays_close(assets_dirs, tmp_path):
+def test_bf16_fast_mode_stays_close(assets_dirs, tmp_path, monkeypatch):
     from scipy.spatial import cKDTree
 
+    import clothwild.recon.pipeline as P
+
+    # the bf16 path itself, also on a CPU that would only emulate it
+    monkeypatch.setattr(P, "bf16_matmul_supported", lambda: True)
     smpl_dir, smplicit_dir = assets_dirs
     params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(2))
     kw = dict(garments=["pants"], smpl_dir=smpl_dir, smplicit_dir=smplicit_dir)
@@ -114,6 +118,51 @@ def test_bf16_fast_mode_stays_close(assets_dirs, tmp_path):
     va, vb = a.garments["pants"].posed[0], b.garments["pants"].posed[0]
     assert len(vb) > 0
     assert cKDTree(va).query(vb)[0].max() < 0.005  # within 5 mm of the exact mesh
+
+
+def test_bf16_runs_fp32_where_the_cpu_has_no_bf16_kernels(assets_dirs, tmp_path, monkeypatch,
+                                                          caplog):
+    """Emulated bf16 is several times slower than fp32: the fast mode must not be slower."""
+    import logging
+
+    import clothwild.recon.pipeline as P
+
+    monkeypatch.setattr(P, "bf16_matmul_supported", lambda: False)
+    monkeypatch.setattr(P, "_warned_bf16", False)
+    smpl_dir, smplicit_dir = assets_dirs
+    params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(2))
+    kw = dict(garments=["pants"], smpl_dir=smpl_dir, smplicit_dir=smplicit_dir)
+    a = clothwild.reconstruct_from_params(
+        params, config=ReconConfig(resolution=20, lipschitz=1.0), **kw)
+    with caplog.at_level(logging.WARNING, logger=P.__name__):
+        b = clothwild.reconstruct_from_params(
+            params, config=ReconConfig(resolution=20, lipschitz=1.0, precision="bf16"), **kw)
+        clothwild.reconstruct_from_params(
+            params, config=ReconConfig(resolution=20, lipschitz=1.0, precision="bf16"), **kw)
+    (av, af), (bv, bf) = a.garments["pants"].posed, b.garments["pants"].posed
+    assert len(af) and np.array_equal(af, bf) and np.array_equal(av, bv)
+    warned = [r for r in caplog.records if "bfloat16" in r.getMessage()]
+    assert len(warned) == 1  # once per process
+    # a GPU decoder keeps bf16; fp32 stays fp32
+    assert P.decode_precision("bf16", "cuda") == "bf16"
+    assert P.decode_precision("fp32", "cpu") == "fp32"
+
+
+def test_bf16_matmul_supported_is_false_without_avx512():
+    """oneDNN's bf16 kernels need AVX-512 on x86: a CPU without it (this project's AMD Zen 3
+    CI machines) must answer False."""
+    import platform
+    from pathlib import Path
+
+    from clothwild.cloth.decoder import bf16_matmul_supported
+
+    info = Path("/proc/cpuinfo")
+    if platform.machine() != "x86_64" or not info.exists():
+        pytest.skip("reads the CPU flags of an x86-64 Linux machine")
+    flags = info.read_text()
+    assert isinstance(bf16_matmul_supported(), bool)
+    if "avx512" not in flags:
+        assert bf16_matmul_supported() is False
 
 
 def test_the_pipeline_starts_the_narrow_band_again_on_violations(assets_dirs, monkeypatch):

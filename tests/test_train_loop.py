@@ -142,6 +142,17 @@ def test_training_lowers_the_loss_on_a_fixed_batch(tiny_synth, tmp_path):
     assert last < first
 
 
+def test_bf16_on_a_cpu_without_bf16_kernels_warns(tiny_synth, tmp_path, monkeypatch, caplog):
+    import logging
+
+    import clothwild.cloth.decoder as D
+
+    monkeypatch.setattr(D, "bf16_matmul_supported", lambda: False)
+    with caplog.at_level(logging.WARNING, logger="clothwild.train.loop"):
+        Trainer(_config(tiny_synth, precision="bf16", device="cpu"), tmp_path, info=DistInfo())
+    assert any("bfloat16" in r.getMessage() for r in caplog.records)
+
+
 def test_global_batchnorm_is_batchnorm_in_one_process():
     torch.manual_seed(0)
     bn = torch.nn.Sequential(torch.nn.BatchNorm2d(3))

@@ -12,7 +12,8 @@ cached), the stand-in used before the trained model existed. In the same run it 
   10k-point chunks, trimesh smoothing, brute-force nearest-vertex posing), once;
 * ours: :func:`clothwild.recon.pipeline.reconstruct` (folded decoder, narrow band,
   KD-tree posing), best of ``repeats`` runs, the body model's shape cache cleared each
-  time so the body is rebuilt too;
+  time so the body is rebuilt too; and ours in the bf16 fast mode, where the CPU has
+  bfloat16 matrix kernels (``"bf16_supported"`` in the JSON says);
 
 checks that the narrow band gives the dense mesh (same faces, vertices within 1e-5 of
 the grid spacing; the dense grid is the whole box, so a region must not lose any of the
@@ -160,18 +161,28 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
                f"({100 * evaluated[g] / grid_pts[g]:.2f}%), "
                f"{len(recon.garments[g].posed[0])} vertices")
 
-    # the opt-in bf16 fast mode, reported separately, with its distance to the fp32 meshes
+    # the opt-in bf16 fast mode, reported separately, with its distance to the fp32 meshes;
+    # only where the CPU has bfloat16 matrix kernels (elsewhere the pipeline runs it in fp32)
     from scipy.spatial import cKDTree
 
-    fast_s, fast, _ = best_of(ReconConfig(resolution=config.resolution, precision="bf16"))
-    dev_mm = {}
-    for g in BENCH_GARMENTS:
-        a, b = recon.garments[g].posed[0], fast.garments[g].posed[0]
-        if len(a) and len(b):
-            d = np.concatenate([cKDTree(b).query(a)[0], cKDTree(a).query(b)[0]]) * 1000
-            dev_mm[g] = {"mean": round(float(d.mean()), 3), "max": round(float(d.max()), 2)}
-    report(f"ours, bf16 fast mode: {fast_s:.3f} s; distance to the fp32 meshes (mm): "
-           + ", ".join(f"{g} mean {v['mean']} max {v['max']}" for g, v in dev_mm.items()))
+    from clothwild.cloth.decoder import bf16_matmul_supported
+
+    bf16 = bf16_matmul_supported()
+    fast_s: float | None = None
+    dev_mm: dict[str, dict[str, float]] = {}
+    if bf16:
+        fast_s, fast, _ = best_of(ReconConfig(resolution=config.resolution, precision="bf16"))
+        for g in BENCH_GARMENTS:
+            a, b = recon.garments[g].posed[0], fast.garments[g].posed[0]
+            if len(a) and len(b):
+                d = np.concatenate([cKDTree(b).query(a)[0], cKDTree(a).query(b)[0]]) * 1000
+                dev_mm[g] = {"mean": round(float(d.mean()), 3), "max": round(float(d.max()), 2)}
+        report(f"ours, bf16 fast mode: {fast_s:.3f} s; distance to the fp32 meshes (mm): "
+               + ", ".join(f"{g} mean {v['mean']} max {v['max']}" for g, v in dev_mm.items()))
+    else:
+        report("ours, bf16 fast mode: not timed; this CPU has no bfloat16 matrix kernels "
+               "(emulated bf16 is several times slower than fp32, so the pipeline decodes "
+               "in fp32 when asked for bf16)")
 
     result: dict[str, object] = {
         "bench": "decode", "resolution": config.resolution, "garments": list(BENCH_GARMENTS),
@@ -180,7 +191,8 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
             g: round(evaluated[g] / grid_pts[g], 5) for g in BENCH_GARMENTS},
         "threads": config.threads, "machine": platform.processor() or platform.machine(),
         "matmul_gflops": round(gflops, 1),
-        "ours_bf16_s": round(fast_s, 4), "bf16_vs_fp32_mm": dev_mm,
+        "bf16_supported": bf16, "ours_bf16_s": None if fast_s is None else round(fast_s, 4),
+        "bf16_vs_fp32_mm": dev_mm,
     }
     if not config.reference:
         return result

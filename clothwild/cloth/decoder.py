@@ -35,6 +35,7 @@ __all__ = [
     "FoldedDecoder",
     "WeightNormConv1d",
     "WeightNormLinear",
+    "bf16_matmul_supported",
     "encode_offsets",
     "flush_denormals",
     "fold_decoder",
@@ -593,6 +594,21 @@ class FoldedDecoder(nn.Module):
         return out if dtype == torch.float32 else out.float()
 
 
+def bf16_matmul_supported() -> bool:
+    """Whether torch has native bfloat16 matrix kernels on this CPU (oneDNN's bf16 path).
+
+    Without them (no AVX-512 / AMX bf16 support, e.g. AMD EPYC Zen 3, many laptops) torch
+    emulates bfloat16 matrix products and the ``bf16`` fast mode is several times *slower*
+    than float32: measured on an AMD EPYC (Zen 3) 2-core machine, a 4096x128 by 128x128
+    product took 50 ms in bf16 against 17 ms in fp32, and ``clothwild bench decode``'s
+    bf16 mode 21.6 s against 0.87 s. The mesh pipeline asks this before using bf16.
+    """
+    try:
+        return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
+    except (AttributeError, RuntimeError):  # a build without oneDNN
+        return False
+
+
 @torch.no_grad()
 def fold_decoder(
     decoder: ClothDecoder,
@@ -618,7 +634,9 @@ def fold_decoder(
         precision: ``fp32`` (exact, the default) or ``bf16``: an opt-in fast mode that runs
             every layer after the first in bfloat16 (about 2.4x faster on CPUs with bf16
             matmul units; values move by up to a few tenths of a millimetre, so meshes are
-            no longer the release's). Outputs are float32 either way.
+            no longer the release's). Outputs are float32 either way. This function does
+            what it is asked; whether bf16 is worth it on this CPU is
+            :func:`bf16_matmul_supported`'s question.
 
     Returns:
         A :class:`FoldedDecoder` with ``folded(points (N, 3)) == decoder(z_cut[None],

@@ -23,7 +23,7 @@ import torch
 from clothwild.body.model import BodyModel, BodyOutput, BodyShape, CanonicalBody
 from clothwild.cloth.assets import ClothAssets
 from clothwild.cloth.config import anchor_points, garment_box, garment_config
-from clothwild.cloth.decoder import fold_decoder
+from clothwild.cloth.decoder import bf16_matmul_supported, fold_decoder
 from clothwild.names import GARMENTS, Garment
 from clothwild.recon.grid import (
     GridRegion,
@@ -53,8 +53,11 @@ class ReconConfig:
             model decodes shoes at 128).
         smooth: Laplacian smoothing after meshing and after posing (release: on).
         precision: ``fp32`` (exact, default) or ``bf16``, an opt-in fast mode for the
-            decoder's hidden layers (~2.4x faster decoding; vertices move by up to a few
-            millimetres, so the meshes are no longer the release's).
+            decoder's hidden layers (~2.4x faster decoding on CPUs with bfloat16 matrix
+            kernels; vertices move by up to a few millimetres, so the meshes are no longer
+            the release's). On a CPU without them
+            (:func:`~clothwild.cloth.decoder.bf16_matmul_supported` is False) bf16 would be
+            several times slower, so the pipeline warns once and decodes in fp32.
         lipschitz_retries: when the narrow band finds the bound too small for a field, it
             starts again with the bound doubled, at most this many times
             (:func:`clothwild.recon.grid.narrow_band_field`'s ``retries``).
@@ -204,6 +207,23 @@ def garment_grid(assets: ClothAssets, garment: Garment, body: CanonicalBody, res
     return grid, region, mask
 
 
+_warned_bf16 = False
+
+
+def decode_precision(precision: str, device: torch.device | str = "cpu") -> str:
+    """The precision a decoder on ``device`` runs in for ``ReconConfig.precision``: ``bf16``
+    on a GPU or a CPU with bfloat16 matrix kernels; elsewhere ``fp32``, with one warning per
+    process (emulated bf16 is several times slower than fp32, the opposite of a fast mode)."""
+    global _warned_bf16
+    if precision != "bf16" or torch.device(device).type != "cpu" or bf16_matmul_supported():
+        return precision
+    if not _warned_bf16:
+        logger.warning("bf16 fast mode: this CPU has no bfloat16 matrix kernels (torch would "
+                       "emulate them, several times slower than fp32); decoding in fp32")
+        _warned_bf16 = True
+    return "fp32"
+
+
 def decode_garment(
     assets: ClothAssets,
     garment: Garment,
@@ -225,8 +245,10 @@ def decode_garment(
     res = config.resolution or (own(garment) if own is not None else None) or cfg.resolution
     with timer("decode"):
         anchors = anchor_points(body, assets.anchor_index(garment))
-        folded = fold_decoder(assets.decoder(garment), z_cut.float(), z_style.float(), anchors,
-                              precision=config.precision)
+        decoder = assets.decoder(garment)
+        folded = fold_decoder(decoder, z_cut.float(), z_style.float(), anchors,
+                              precision=decode_precision(config.precision,
+                                                         decoder.fc0.bias.device))
         grid, region, mask = garment_grid(assets, garment, body, res)
         if config.field == "dense":
             volume = region_field(dense_field(folded, grid), grid, region, cfg.iso, mask)

@@ -480,6 +480,12 @@ class Trainer:
             else "cpu")
         if config.precision == "amp" and self.device.type != "cuda":
             raise ValueError("precision 'amp' needs CUDA; use 'bf16' or 'fp32' on the CPU")
+        if config.precision == "bf16" and self.device.type == "cpu":
+            from clothwild.cloth.decoder import bf16_matmul_supported
+
+            if not bf16_matmul_supported():
+                logger.warning("precision bf16: this CPU has no bfloat16 matrix kernels; "
+                               "torch emulates them, several times slower than fp32")
         if info is None:
             from clothwild.train.distributed import init_distributed
 
