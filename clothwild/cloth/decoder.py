@@ -582,14 +582,16 @@ class FoldedDecoder(nn.Module):
                 x = pts[start : start + self.chunk_size]
                 m = x.shape[0]
                 y0 = first[:m]
-                torch.mm(x, w_first, out=y0)
-                x = y0.add_(b_first).relu_()
+                # addmm: the bias in the product (4-5% faster than mm, then add_, on the
+                # 2-core CPU, and the same values there)
+                torch.addmm(b_first, x, w_first, out=y0)
+                x = y0.relu_()
                 if dtype != torch.float32:
                     x = x.to(dtype)
                 for i, (w, b) in enumerate(hidden):
                     y = flat[i % 2, : m * w.shape[1]].view(m, w.shape[1])
-                    torch.mm(x, w, out=y)
-                    x = y.add_(b).relu_()
+                    torch.addmm(b, x, w, out=y)
+                    x = y.relu_()
                 torch.addmv(b_last, x, w_out, out=out[start : start + m])
         return out if dtype == torch.float32 else out.float()
 
