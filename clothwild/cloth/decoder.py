@@ -599,8 +599,8 @@ class FoldedDecoder(nn.Module):
 def bf16_matmul_supported() -> bool:
     """Whether torch has native bfloat16 matrix kernels on this CPU (oneDNN's bf16 path).
 
-    Without them (no AVX-512 / AMX bf16 support, e.g. AMD EPYC Zen 3, many laptops) torch
-    emulates bfloat16 matrix products and the ``bf16`` fast mode is several times *slower*
+    oneDNN's bf16 kernels need AVX-512 (``avx512_core``) or AMX on x86. Without them (AMD
+    Zen 3 and older, many laptops) torch emulates bfloat16 matrix products and the ``bf16`` fast mode is several times *slower*
     than float32: measured on an AMD EPYC (Zen 3) 2-core machine, a 4096x128 by 128x128
     product took 50 ms in bf16 against 17 ms in fp32, and ``clothwild bench decode``'s
     bf16 mode 21.6 s against 0.87 s. The mesh pipeline asks this before using bf16.
