@@ -25,6 +25,12 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
         # reads), which is not empty
         assert 0 < m["closure_band_points"] <= m["evaluated_points"], (g, m)
     assert any("narrow band == dense" in line for line in lines)
+    # the bf16 fast mode is timed only where the CPU has bf16 kernels (else it runs fp32)
+    from clothwild.cloth.decoder import bf16_matmul_supported
+
+    assert r["bf16_supported"] is bf16_matmul_supported()
+    assert (r["ours_bf16_s"] is None) is (not r["bf16_supported"])
+    assert any("bf16 fast mode" in line for line in lines)
     # the machine's float32 throughput, to compare runs on different machines by
     assert r["matmul_gflops"] > 0 and any("GFLOP/s" in line for line in lines)
 
