@@ -600,10 +600,11 @@ def bf16_matmul_supported() -> bool:
     """Whether torch has native bfloat16 matrix kernels on this CPU (oneDNN's bf16 path).
 
     oneDNN's bf16 kernels need AVX-512 (``avx512_core``) or AMX on x86. Without them (AMD
-    Zen 3 and older, many laptops) torch emulates bfloat16 matrix products and the ``bf16`` fast mode is several times *slower*
-    than float32: measured on an AMD EPYC (Zen 3) 2-core machine, a 4096x128 by 128x128
-    product took 50 ms in bf16 against 17 ms in fp32, and ``clothwild bench decode``'s
-    bf16 mode 21.6 s against 0.87 s. The mesh pipeline asks this before using bf16.
+    Zen 3 and older, many laptops) torch emulates bfloat16 matrix products and the
+    ``bf16`` fast mode is several times *slower* than float32: measured on a 2-core AMD
+    EPYC (Zen 3), a 4096x128 by 128x128 product took 50 ms in bf16 against 17 ms in fp32,
+    and ``clothwild bench decode``'s bf16 mode 21.6 s against 0.87 s. The mesh pipeline
+    asks this before using bf16.
     """
     try:
         return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
