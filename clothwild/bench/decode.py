@@ -19,7 +19,10 @@ checks that the narrow band gives the dense mesh (same faces, vertices within 1e
 the grid spacing; the dense grid is the whole box, so a region must not lose any of the
 surface), counts the closure band (the corners of every cell marching cubes cuts: the
 points any exact method must evaluate, the floor under the narrow band's count) and prints a
-per-stage table and a final JSON line.
+per-stage table and a final JSON line. ``closure_band_bound`` in it is what an exact method
+that evaluated the network on the closure band alone would take, every other stage as ours
+(the network's seconds per point measured in the same run): the ratio no narrow band can
+pass on this machine without making the other stages faster.
 """
 
 from __future__ import annotations
@@ -205,6 +208,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     canon = {k: model.canonical(shape, k) for k in ("tpose", "astar")}
     ref_t["body"] = time.perf_counter() - s
     matches = {}
+    band_saving_s = 0.0  # network seconds an evaluation of the closure band alone would save
     for g in BENCH_GARMENTS:
         cfg = garment_config(g)
         body = canon[cfg.canonical_pose]
@@ -247,6 +251,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
                       "folded_vs_release_inside_flips": flips,
                       "folded_vs_release_max_value_diff_m": vdiff,
                       "evaluated_points": int(nb.evaluated), "closure_band_points": band}
+        band_saving_s += nb.seconds_fn * max(0.0, 1.0 - band / max(nb.evaluated, 1))
         report(f"  {g:11s} narrow band == dense: faces {'equal' if ok else 'DIFFER'}, "
                f"max vertex deviation {dev:.2e} x spacing; folded vs release network: "
                f"faces {'equal' if ok_ref else 'DIFFER'}, {dev_ref:.2e} x spacing, "
@@ -257,11 +262,18 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     report(f"reference: {reference_s:.1f} s")
     for k, v in ref_t.items():
         report(f"  {k:15s} {v:8.2f} s")
+    # the floor under any exact method on these grids: ours with the network run on the
+    # closure band alone (at the seconds per point the narrow band just measured) and
+    # every other stage as it is
+    band_s = max(ours_s - band_saving_s, 1e-9)
     result.update({
         "reference_s": round(reference_s, 2),
         "reference_stages": {k: round(v, 3) for k, v in ref_t.items()},
         "ratio": round(reference_s / ours_s, 1),
         "narrow_band_equals_dense": matches,
+        "closure_band_bound": {"s": round(band_s, 4), "ratio": round(reference_s / band_s, 1)},
     })
     report(f"ratio: {reference_s / ours_s:.0f}x")
+    report(f"bound: evaluating only the closure band (the rest as ours) would take about "
+           f"{band_s:.3f} s, {reference_s / band_s:.0f}x")
     return result
