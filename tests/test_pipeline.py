@@ -148,6 +148,33 @@ def test_bf16_runs_fp32_where_the_cpu_has_no_bf16_kernels(assets_dirs, tmp_path,
     assert P.decode_precision("fp32", "cpu") == "fp32"
 
 
+def test_each_garment_builds_its_smoothing_operator_once(assets_dirs, tmp_path, monkeypatch):
+    """Smoothing after posing reuses the operator the smoothing after meshing built, for
+    every garment (all are meshed before any is posed; two kept operators gave 8 builds
+    here)."""
+    import clothwild.recon.mesh as M
+
+    built = []
+    real = M.umbrella_operator
+
+    def counting(n_verts, faces, lamb, *args, **kwargs):
+        built.append(n_verts)
+        return real(n_verts, faces, lamb, *args, **kwargs)
+
+    monkeypatch.setattr(M, "umbrella_operator", counting)
+    M._OPERATORS.clear()
+    smpl_dir, smplicit_dir = assets_dirs
+    params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(2))
+    out = clothwild.reconstruct_from_params(
+        params, config=ReconConfig(resolution=20, lipschitz=1.0),
+        garments=["uppercloth", "coat", "pants", "shoes"], smpl_dir=smpl_dir,
+        smplicit_dir=smplicit_dir)
+    meshed = [g for g, r in out.garments.items() if len(r.canonical[1])]
+    assert len(meshed) >= 3
+    # the shoes are smoothed as the left shoe, then posed as the pair (other faces)
+    assert len(built) == len(meshed) + ("shoes" in meshed)
+
+
 def test_bf16_matmul_supported_is_false_without_avx512():
     """oneDNN's bf16 kernels need AVX-512 on x86: a CPU without it (this project's AMD Zen 3
     CI machines) must answer False."""

@@ -554,7 +554,9 @@ class SmoothingOperator:
 
 
 _OPERATORS: list[tuple[weakref.ref, SmoothingOperator]] = []
-_OPERATORS_KEPT = 2
+#: Operators kept: one per garment of a reconstruction (at most five types), so that the
+#: smoothing after posing finds the one the smoothing after meshing built.
+_OPERATORS_KEPT = 6
 
 
 def smoothing_operator(n_verts: int, faces: np.ndarray, lamb: float = 0.5) -> SmoothingOperator:
