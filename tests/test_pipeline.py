@@ -176,8 +176,8 @@ def test_each_garment_builds_its_smoothing_operator_once(assets_dirs, tmp_path, 
 
 
 def test_bf16_matmul_supported_is_false_without_avx512():
-    """oneDNN's bf16 kernels need AVX-512 on x86: a CPU without it (this project's AMD Zen 3
-    CI machines) must answer False."""
+    """oneDNN's bf16 kernels need AVX-512 on x86: a CPU without it (e.g. the AMD Zen 3
+    machines this project has run on) must answer False."""
     import platform
     from pathlib import Path
 

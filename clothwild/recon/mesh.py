@@ -554,8 +554,9 @@ class SmoothingOperator:
 
 
 _OPERATORS: list[tuple[weakref.ref, SmoothingOperator]] = []
-#: Operators kept: one per garment of a reconstruction (at most five types), so that the
-#: smoothing after posing finds the one the smoothing after meshing built.
+#: Operators kept: one per mesh a reconstruction smooths (at most five garments, the shoes
+#: twice: the left shoe after meshing, the pair after posing), so that the smoothing after
+#: posing finds the one the smoothing after meshing built.
 _OPERATORS_KEPT = 6
 
 
