@@ -42,7 +42,8 @@ def _build_parser() -> argparse.ArgumentParser:
     ph.add_argument("--smpl-dir", default=None)
     ph.add_argument("--smplicit-dir", default=None)
     ph.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
-    ph.add_argument("--fast", action="store_true", help="bfloat16 decoder")
+    ph.add_argument("--fast", action="store_true",
+                    help="bfloat16 decoder (on CPUs with bf16 kernels; fp32 elsewhere)")
     ph.add_argument("--existence-threshold", type=float, default=0.5,
                     help="existence score above which a garment is reconstructed (default "
                          "0.5, the release's; lower it to dress parts the photo does not "
