@@ -19,6 +19,7 @@ and the style branch and the ``z_cut`` columns of ``fc0`` fold into ``fc0``'s bi
 
 from __future__ import annotations
 
+import functools
 import logging
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -596,6 +597,7 @@ class FoldedDecoder(nn.Module):
         return out if dtype == torch.float32 else out.float()
 
 
+@functools.cache
 def bf16_matmul_supported() -> bool:
     """Whether torch has native bfloat16 matrix kernels on this CPU (oneDNN's bf16 path).
 
@@ -604,7 +606,8 @@ def bf16_matmul_supported() -> bool:
     ``bf16`` fast mode is several times *slower* than float32: measured on a 2-core AMD
     EPYC (Zen 3), a 4096x128 by 128x128 product took 50 ms in bf16 against 17 ms in fp32,
     and ``clothwild bench decode``'s bf16 mode 21.6 s against 0.87 s. The mesh pipeline
-    asks this before using bf16.
+    asks this before using bf16, once per garment, so the answer (a property of the
+    machine) is computed once per process.
     """
     try:
         return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
