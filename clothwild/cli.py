@@ -423,14 +423,16 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
     if bad:
         raise ValueError(f"--methods: unknown {bad}; expected some of {list(METHODS)}")
     split, result = _reconstruction_scores(args, "reconstruct", args.limit, methods)
-    print(f"aligned Chamfer distance, synthetic {split} split, {result['people']} photos "
+    print(f"aligned Chamfer distance (means over the photos, as the release), synthetic "
+          f"{split} split, {result['people']} photos "
           f"({result['failures']} failed; {result['photos_skipped']} photos of people already "
           "evaluated skipped):")
     for m, r in result["methods"].items():
         cd = "n/a" if r["cd_mm"] is None else f"{r['cd_mm']:.1f} mm"
+        md = "n/a" if r["cd_median_mm"] is None else f"{r['cd_median_mm']:.1f} mm"
         sc = "n/a" if r["surface_cd_mm"] is None else f"{r['surface_cd_mm']:.1f} mm"
         sp = "n/a" if r["s_per_image"] is None else f"{r['s_per_image']:.2f} s"
-        print(f"  {m:<14} CD {cd:>9}   surface CD {sc:>9}   {sp}/image")
+        print(f"  {m:<14} CD {cd:>9} (median {md:>9})   surface CD {sc:>9}   {sp}/image")
     print(json.dumps(result))
     return 0
 

@@ -99,7 +99,8 @@ def test_report_files(tmp_path):
     scores = {"existence_acc": 0.91, "gender_acc": 0.96, "bcc": 0.87, "people": 10,
               "bcc_per_category": {"upper": 0.9, "lower": 0.8, "non_cloth": 0.9}}
     recon = {"people": 4, "failures": 0, "methods": {
-        "clothwild": {"cd_mm": 30.0, "surface_cd_mm": 28.0, "s_per_image": 4.0, "people": 4,
+        "clothwild": {"cd_mm": 30.0, "cd_median_mm": 29.0, "surface_cd_mm": 28.0,
+                      "s_per_image": 4.0, "people": 4,
                       "bcc": 0.81, "bcc_stderr": 0.02, "code_s_per_image": 0.05,
                       "model_s_per_image": 1.5, "model_s_people": 2},
         "smplicit_fits": {"cd_mm": 35.0, "surface_cd_mm": 33.0, "s_per_image": 40.0,
@@ -107,12 +108,14 @@ def test_report_files(tmp_path):
                           "model_s_per_image": 37.8, "model_s_people": 2}}}
     path = write_report(tmp_path, scores, recon, ["clothwild eval report ..."])
     text = path.read_text()
-    assert ("| clothwild | 30.0 | 28.0 | 0.810 +- 0.020 | 4.00 | 0.050 | 1.50 | 40.34 | 0.846 "
-            "| 10.21 |" in text)
-    assert ("| smplicit_fits | 35.0 | 33.0 | 0.750 | 40.00 | 36.500 | 37.80 | 45.66 | 0.700 "
-            "| 105.43 |" in text)
+    assert ("| clothwild | 30.0 | 29.0 | 28.0 | 0.810 +- 0.020 | 4.00 | 0.050 | 1.50 | 40.34 "
+            "| 0.846 | 10.21 |" in text)
+    # a summary without medians (an older one) leaves their column empty
+    assert ("| smplicit_fits | 35.0 | n/a | 33.0 | 0.750 | 40.00 | 36.500 | 37.80 | 45.66 "
+            "| 0.700 | 105.43 |" in text)
     assert "| BCC | 0.870 | 0.846 |" in text and "Not run for this report" in text
-    assert "- lower CD than the fits: **holds** (30.0 vs 35.0 mm)" in text
+    assert "- lower CD than the fits: **holds** (mean 30.0 vs 35.0 mm)" in text
+    assert "on the medians" not in text  # the fits have none here
     assert "- higher BCC than the fits: **holds** (0.810 vs 0.750, difference +0.060)" in text
     assert "- at least 50x faster per image: **does not hold** (10.0x; the paper's" in text
     # the codes alone, and the bound the shared stages (3.95 s) put on the whole
@@ -125,6 +128,7 @@ def test_report_files(tmp_path):
     doc = json.loads((tmp_path / "results.json").read_text())
     # each method's BCC on the reconstruction's photos; the ClothNet evaluation apart
     assert doc["clothwild"]["cd_mm"] == 30.0 and doc["clothwild"]["bcc"] == 0.81
+    assert doc["clothwild"]["cd_median_mm"] == 29.0 and doc["smplicit_fits"]["cd_median_mm"] is None
     assert doc["smplicit_fits"]["s_per_image"] == 40.0 and doc["smplicit_fits"]["bcc"] == 0.75
     assert doc["smplicit_fits"]["code_s_per_image"] == 36.5
     assert doc["smplicit_fits"]["model_s_per_image"] == 37.8
@@ -146,7 +150,7 @@ def test_fits_claims_read_the_noise():
     a = {"cd_mm": 50.0, "bcc": 0.80, "bcc_stderr": 0.02, "s_per_image": 1.0}
     b = {"cd_mm": 46.0, "bcc": 0.78, "bcc_stderr": 0.02, "s_per_image": 60.0}
     cd, bcc, speed = fits_claims({"clothwild": a, "smplicit_fits": b})  # no code times
-    assert "**does not hold** (50.0 vs 46.0 mm)" in cd
+    assert "**does not hold** (mean 50.0 vs 46.0 mm)" in cd
     assert "**within the noise**" in bcc and "+0.020 +- 0.028" in bcc
     assert "**holds** (60.0x; the paper's own figures: 10.3x)" in speed
     assert fits_claims({"clothwild": a}) == []
@@ -154,13 +158,53 @@ def test_fits_claims_read_the_noise():
     paired = {**a, "bcc_paired_stderr": {"smplicit_fits": 0.005}}
     _, bcc, _ = fits_claims({"clothwild": paired, "smplicit_fits": b})
     assert "**holds**" in bcc and "+0.020 +- 0.005 (paired SE, same people)" in bcc
-    # the CD claim reads the paired error of the medians the same way
+    # the CD claim reads the paired error of the means the same way
     noisy = {**a, "cd_paired_stderr": {"smplicit_fits": 2.5}}
     cd, _, _ = fits_claims({"clothwild": noisy, "smplicit_fits": b})
-    assert "**within the noise** (50.0 vs 46.0 mm, difference +4.0 +- 2.5 mm" in cd
+    assert ("**within the noise** (mean 50.0 vs 46.0 mm, difference +4.0 +- 2.5 mm (paired "
+            "SE of the means, same people))") in cd
     sure = {**a, "cd_mm": 40.0, "cd_paired_stderr": {"smplicit_fits": 2.5}}
     cd, _, _ = fits_claims({"clothwild": sure, "smplicit_fits": b})
-    assert cd.startswith("- lower CD than the fits: **holds** (40.0 vs 46.0 mm")
+    assert cd.startswith("- lower CD than the fits: **holds** (mean 40.0 vs 46.0 mm")
+    # the claim is the mean's (the release's CD); the medians' reading follows it, and
+    # may differ: here the fits win on the mean and the two are level on the median
+    both = {**a, "cd_mm": 58.2, "cd_paired_stderr": {"smplicit_fits": 0.5},
+            "cd_median_mm": 41.5, "cd_median_paired_stderr": {"smplicit_fits": 0.6}}
+    fits = {**b, "cd_mm": 56.9, "cd_median_mm": 41.8}
+    cd, median, _, _ = fits_claims({"clothwild": both, "smplicit_fits": fits})
+    assert cd.startswith("- lower CD than the fits: **does not hold** (mean 58.2 vs 56.9 mm, "
+                         "difference +1.3 +- 0.5 mm")
+    assert median == ("  - on the medians, which the few photos with a failed body fit sway "
+                      "less: **within the noise** (median 41.5 vs 41.8 mm, difference -0.3 "
+                      "+- 0.6 mm (paired SE of the medians, same people))")
+
+
+def test_mean_difference_stderr_is_the_paired_bootstrap_of_the_means():
+    from clothwild.eval.chamfer import mean_difference_stderr, median_difference_stderr
+
+    rng = np.random.default_rng(3)
+    a = rng.uniform(20, 80, 30)
+    b = a + rng.normal(0, 2.0, 30)
+    assert mean_difference_stderr(a, a + 5.0) == pytest.approx(0.0, abs=1e-9)
+    # draw for draw the plain paired bootstrap (the draws of bootstrap_draws, seed 0)
+    draws = np.random.default_rng(0).integers(0, 30, (1000, 30))
+    plain = np.std(a[draws].mean(1) - b[draws].mean(1))
+    assert mean_difference_stderr(a, b) == pytest.approx(plain, rel=1e-12)
+    # near the textbook error of a mean of paired differences
+    assert mean_difference_stderr(a, b) == pytest.approx(
+        np.std(a - b, ddof=1) / np.sqrt(30), rel=0.15)
+    # a person's photos move together: four identical photos each are still 30 people
+    keys = np.repeat(np.arange(30), 4).tolist()
+    assert mean_difference_stderr(np.repeat(a, 4), np.repeat(b, 4), keys=keys) == \
+        pytest.approx(plain, rel=1e-12)
+    # one wild photo moves the mean's error, hardly the median's
+    wild_a, wild_b = a.copy(), b.copy()
+    wild_a[0], wild_b[0] = 300.0, 200.0
+    assert mean_difference_stderr(wild_a, wild_b) > 5 * mean_difference_stderr(a, b)
+    assert median_difference_stderr(wild_a, wild_b) < 2 * median_difference_stderr(a, b)
+    assert mean_difference_stderr(a[:1], b[:1]) is None
+    with pytest.raises(ValueError, match="same people"):
+        mean_difference_stderr(a, b[:-1])
 
 
 def test_median_difference_stderr_is_paired():

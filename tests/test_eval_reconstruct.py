@@ -173,3 +173,30 @@ def test_records_of_before_the_paper_timing_still_summarise():
     r = out["methods"]["clothwild"]
     assert r["people"] == 3 and r["cd_mm"] == 40.0 and r["s_per_image"] == 3.0
     assert r["model_s_people"] == 2 and r["model_s_per_image"] == 1.5
+    assert r["cd_median_mm"] == 40.0 and r["surface_cd_mm"] == 39.0
+
+
+def test_the_summary_cd_is_the_mean_over_the_photos_with_the_median_beside_it():
+    """The release prints ``np.mean`` of the per-photo CDs; one failed body fit moves the
+    mean, not the median, and the paired errors of both differences are reported."""
+    from clothwild.eval.reconstruct import summarise_records
+
+    def rec(i, cds):
+        return {"index": i, "person": f"p{i // 2}", "result": True, "bcc_key": None,
+                "kp_px": None, "kp_mm": None,
+                "methods": {m: {"cd_mm": cd, "surface_cd_mm": cd - 2.0, "seconds": 1.0,
+                                "code_seconds": None, "bcc": None}
+                            for m, cd in zip(("clothwild", "smplicit_fits"), cds, strict=True)}}
+
+    # ten people, two photos each; the fits 1 mm worse on every photo but the last, a
+    # failed body fit where the fits' garments come 50 mm closer
+    cds = [(30.0 + i, 31.0 + i) for i in range(19)] + [(200.0, 150.0)]
+    out = summarise_records([rec(i, c) for i, c in enumerate(cds)],
+                            ("clothwild", "smplicit_fits"))
+    cw, fits = out["methods"]["clothwild"], out["methods"]["smplicit_fits"]
+    assert cw["cd_mm"] == pytest.approx(47.05) and fits["cd_mm"] == pytest.approx(45.5)
+    assert cw["cd_median_mm"] == 39.5 and fits["cd_median_mm"] == 40.5
+    assert cw["surface_cd_mm"] == pytest.approx(45.05) and cw["surface_cd_median_mm"] == 37.5
+    # the mean's difference carries that one person, the median's does not
+    assert cw["cd_paired_stderr"]["smplicit_fits"] > 1.0
+    assert cw["cd_median_paired_stderr"]["smplicit_fits"] < 0.1

@@ -11,7 +11,8 @@ from collections.abc import Hashable, Sequence
 
 import numpy as np
 
-__all__ = ["bootstrap_draws", "unit_index", "weighted_medians"]
+__all__ = ["bootstrap_draws", "person_weights", "unit_index", "weighted_means",
+           "weighted_medians"]
 
 
 def bootstrap_draws(n: int, resamples: int = 1000, seed: int = 0) -> np.ndarray:
@@ -27,6 +28,38 @@ def unit_index(keys: Sequence[Hashable]) -> tuple[np.ndarray, int]:
     index: dict[Hashable, int] = {}
     unit = np.array([index.setdefault(k, len(index)) for k in keys], dtype=np.int64)
     return unit, len(index)
+
+
+def person_weights(keys: Sequence[Hashable], resamples: int = 1000, seed: int = 0
+                   ) -> np.ndarray | None:
+    """``(resamples, N)`` multiplicities of ``N`` samples under a bootstrap over people.
+
+    Each row draws the people (``keys``: each sample's person) with replacement; a sample's
+    multiplicity is how often its person was drawn, so a person's samples move together.
+    ``None`` for fewer than two people (nothing to resample).
+    """
+    unit, units = unit_index(keys)
+    if units < 2:
+        return None
+    draws = bootstrap_draws(units, resamples, seed)  # (R, people)
+    # row r's people counted in bins r * units ...
+    rows = np.arange(len(draws))[:, None] * units
+    per_person = np.bincount((draws + rows).ravel(), minlength=draws.size).reshape(draws.shape)
+    return per_person[:, unit]
+
+
+def weighted_means(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Mean of each row's multiset: ``values[j]`` counted ``weights[r, j]`` times.
+
+    Args:
+        values: ``(N,)`` values.
+        weights: ``(R, N)`` non-negative multiplicities, each row summing to > 0.
+
+    Returns:
+        ``(R,)`` means.
+    """
+    w = np.asarray(weights, dtype=np.float64)
+    return w @ np.asarray(values, dtype=np.float64) / w.sum(axis=1)
 
 
 def weighted_medians(values: np.ndarray, weights: np.ndarray) -> np.ndarray:

@@ -13,6 +13,12 @@ the image before measuring:
    prediction;
 4. CD is the mean of the two directed mean nearest-*vertex* distances, in millimetres.
 
+A test set's CD is the mean over its photos, as the release prints it
+(``PW3D.print_eval_result``: ``np.mean`` of the per-photo distances);
+:func:`mean_difference_stderr` gives the paired error of a difference of two such means,
+:func:`median_difference_stderr` the same for the medians (less swayed by the few photos
+whose body fit fails).
+
 :func:`aligned_chamfer` also reports the same with point-to-*surface* distances
 (``surface_cd_mm``: each mesh's vertices to the other's triangles), which does not depend
 on how finely each mesh is tessellated. They are found by a float32 BVH
@@ -22,17 +28,17 @@ search on these meshes, within micrometres of it).
 
 from __future__ import annotations
 
-from collections.abc import Hashable, Sequence
+from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.spatial import cKDTree
 
-from clothwild.eval.bootstrap import bootstrap_draws, unit_index, weighted_medians
+from clothwild.eval.bootstrap import person_weights, weighted_means, weighted_medians
 from clothwild.render.raster import Camera, rasterize
 
-__all__ = ["MIN_PAIRS", "ChamferResult", "aligned_chamfer", "median_difference_stderr",
-           "similarity_fit"]
+__all__ = ["MIN_PAIRS", "ChamferResult", "aligned_chamfer", "mean_difference_stderr",
+           "median_difference_stderr", "similarity_fit"]
 
 #: Fewest pixel pairs for an alignment (the paper's threshold).
 MIN_PAIRS = 32
@@ -132,13 +138,29 @@ def aligned_chamfer(pred: Mesh, pred_camera: Camera, gt: Mesh, gt_camera: Camera
     return ChamferResult(cd, surf, n, s)
 
 
-def median_difference_stderr(a: np.ndarray, b: np.ndarray,
-                             keys: Sequence[Hashable] | None = None, resamples: int = 1000,
-                             seed: int = 0) -> float | None:
-    """Paired bootstrap standard error of ``median(a) - median(b)``.
+def _difference_stderr(a: np.ndarray, b: np.ndarray, keys: Sequence[Hashable] | None,
+                       resamples: int, seed: int,
+                       statistic: Callable[[np.ndarray, np.ndarray], np.ndarray]
+                       ) -> float | None:
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    if a.shape != b.shape or a.ndim != 1 or (keys is not None and len(keys) != len(a)):
+        raise ValueError(f"paired scores need the same people: {a.shape} vs {b.shape}"
+                         + ("" if keys is None else f", {len(keys)} person keys"))
+    weights = person_weights(keys if keys is not None else range(len(a)), resamples, seed)
+    if weights is None:
+        return None
+    return float(np.std(statistic(a, weights) - statistic(b, weights)))
 
-    ``a[i]`` and ``b[i]`` are two methods' scores (e.g. CD in mm) on the same photo; each
-    draw resamples people, so what a person's photo does to both methods cancels.
+
+def mean_difference_stderr(a: np.ndarray, b: np.ndarray,
+                           keys: Sequence[Hashable] | None = None, resamples: int = 1000,
+                           seed: int = 0) -> float | None:
+    """Paired bootstrap standard error of ``mean(a) - mean(b)``.
+
+    The release's CD is the mean over the test photos (``PW3D.print_eval_result``), so
+    this is the error its comparisons need. ``a[i]`` and ``b[i]`` are two methods' scores
+    on the same photo; each draw resamples people, so what a person's photo does to both
+    methods cancels.
 
     Args:
         a, b: ``(N,)`` the two methods' scores.
@@ -155,17 +177,12 @@ def median_difference_stderr(a: np.ndarray, b: np.ndarray,
     Raises:
         ValueError: If the lengths differ.
     """
-    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
-    if a.shape != b.shape or a.ndim != 1 or (keys is not None and len(keys) != len(a)):
-        raise ValueError(f"paired scores need the same people: {a.shape} vs {b.shape}"
-                         + ("" if keys is None else f", {len(keys)} person keys"))
-    unit, units = unit_index(keys if keys is not None else range(len(a)))
-    if units < 2:
-        return None
-    draws = bootstrap_draws(units, resamples, seed)  # (R, people)
-    # a photo's multiplicity in a draw is how often its person was drawn (row r's people
-    # counted in bins r * units ...)
-    rows = np.arange(len(draws))[:, None] * units
-    per_person = np.bincount((draws + rows).ravel(), minlength=draws.size).reshape(draws.shape)
-    weights = per_person[:, unit]
-    return float(np.std(weighted_medians(a, weights) - weighted_medians(b, weights)))
+    return _difference_stderr(a, b, keys, resamples, seed, weighted_means)
+
+
+def median_difference_stderr(a: np.ndarray, b: np.ndarray,
+                             keys: Sequence[Hashable] | None = None, resamples: int = 1000,
+                             seed: int = 0) -> float | None:
+    """Paired bootstrap standard error of ``median(a) - median(b)``; arguments, result and
+    errors as :func:`mean_difference_stderr` (the same draws for the same ``seed``)."""
+    return _difference_stderr(a, b, keys, resamples, seed, weighted_medians)

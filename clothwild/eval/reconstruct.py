@@ -5,7 +5,7 @@ pipeline runs from the person's ground-truth box, and the aligned CD
 (:mod:`clothwild.eval.chamfer`) of the clothed result (body and garments merged) against
 the ground truth (the posed Anny body and the posed garment meshes the photo was
 rendered from; hair left out, as the reconstruction has none) is measured, in the photo
-with both cameras, for three methods that share the same body fit:
+with both cameras, for methods that share the same body fit:
 
 * ``clothwild``: the garments ClothNet predicts, with its codes;
 * ``mean_garments``: the same garments with ``z = 0`` (the mean garment of each type);
@@ -18,6 +18,12 @@ Each method's garments are also scored with BCC (:mod:`clothwild.eval.bcc`, the 
 Table 2 compares it between ClothWild and the fits): their canonical meshes around the
 fitted body's canonical pose, checked against the person's DensePose points
 (:func:`clothwild.eval.clothnet.canonical_bcc_counts`); ``body_only`` covers nothing.
+
+**The test set's CD** is the mean over its photos, as the release's 3DPW evaluation
+prints it (``np.mean`` of the per-photo distances); the median is reported beside it.
+The two can disagree: a photo whose body fit fails scores 100 mm or more for every
+method, and how each method's garments fare on those few photos moves the mean far more
+than the median. (Reports before stop 26 gave the median alone, under the name CD.)
 
 **Seconds per image** are measured twice: end to end (``s_per_image``: the photo
 pipeline from the box, detection and body fit included; each baseline adds its own work to
@@ -226,7 +232,7 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
                       photos_skipped: int = 0) -> dict[str, Any]:
     """:func:`evaluate_reconstruction`'s result from its per-photo records, in order."""
     from clothwild.eval.bcc import BCCCounts, bcc_difference_stderr, bcc_stderr, pool_by_person
-    from clothwild.eval.chamfer import median_difference_stderr
+    from clothwild.eval.chamfer import mean_difference_stderr, median_difference_stderr
 
     person_of = {r["index"]: r["person"] for r in records}
     bcc_keys = [r["bcc_key"] for r in records if r["result"] and r["bcc_key"] is not None]
@@ -259,8 +265,11 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
     by_person = {m: pool_by_person(bcc_people[m], bcc_keys) for m in methods}
     for m in methods:
         v = np.asarray(rows[m]) if rows[m] else np.zeros((0, 2))
-        summary[m] = {"cd_mm": float(np.median(v[:, 0])) if len(v) else None,
-                      "surface_cd_mm": float(np.median(v[:, 1])) if len(v) else None,
+        # the release's CD is the mean over the photos; the median beside it
+        summary[m] = {"cd_mm": float(np.mean(v[:, 0])) if len(v) else None,
+                      "cd_median_mm": float(np.median(v[:, 0])) if len(v) else None,
+                      "surface_cd_mm": float(np.mean(v[:, 1])) if len(v) else None,
+                      "surface_cd_median_mm": float(np.median(v[:, 1])) if len(v) else None,
                       "people": len(v),
                       "s_per_image": float(np.median(seconds[m])) if seconds[m] else None,
                       "code_s_per_image": (float(np.median(code_seconds[m]))
@@ -279,18 +288,21 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
         summary["clothwild"]["bcc_paired_stderr"] = {
             m: bcc_difference_stderr(by_person["clothwild"], by_person[m])
             for m in methods if m != "clothwild"}
-        # the same for the median CD, on the photos both methods have a result for (the
-        # photos of one person drawn together, as for BCC)
+        # the same for the mean and the median CD, on the photos both methods have a
+        # result for (the photos of one person drawn together, as for BCC)
         mine = cd_by_photo["clothwild"]
         cd_paired: dict[str, float | None] = {}
+        cd_median_paired: dict[str, float | None] = {}
         for m in methods:
             if m != "clothwild":
                 common = sorted(set(mine) & set(cd_by_photo[m]))
-                cd_paired[m] = median_difference_stderr(
-                    np.array([mine[i] for i in common]),
-                    np.array([cd_by_photo[m][i] for i in common]),
-                    keys=[person_of[i] for i in common])
+                pair = (np.array([mine[i] for i in common]),
+                        np.array([cd_by_photo[m][i] for i in common]))
+                keys = [person_of[i] for i in common]
+                cd_paired[m] = mean_difference_stderr(*pair, keys=keys)
+                cd_median_paired[m] = median_difference_stderr(*pair, keys=keys)
         summary["clothwild"]["cd_paired_stderr"] = cd_paired
+        summary["clothwild"]["cd_median_paired_stderr"] = cd_median_paired
     kp_px = [r["kp_px"] for r in records if r["kp_px"] is not None]
     kp_mm = [r["kp_mm"] for r in records if r["kp_mm"] is not None]
     bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,
@@ -348,16 +360,20 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             seconds of reused records are those of the run that made them.
 
     Returns:
-        ``{"methods": {name: {"cd_mm", "surface_cd_mm", "people", "s_per_image",
-        "code_s_per_image", "bcc", "bcc_stderr", "bcc_per_category"}},
-        "failures": int, "people": int (photos evaluated), "photos_skipped": int (photos
-        of a person already evaluated), "bodynet": {"keypoint_px", "pa_mpjpe_mm",
-        "people"}}`` (medians over people; a person whose meshes share fewer than 32
-        pixels counts as a failure of that method; ``bodynet``: the fit's COCO-17
-        keypoint errors, :mod:`clothwild.eval.keypoints`; ``code_s_per_image``: the
-        seconds spent finding the garment codes, ClothNet's forward pass for
-        ``clothwild`` and the optimisation for ``smplicit_fits``, ``None`` for the
-        methods that find none). :func:`summarise_records` makes it from the records.
+        ``{"methods": {name: {"cd_mm", "cd_median_mm", "surface_cd_mm",
+        "surface_cd_median_mm", "people", "s_per_image", "code_s_per_image", "bcc",
+        "bcc_stderr", "bcc_per_category"}}, "failures": int, "people": int (photos
+        evaluated), "photos_skipped": int (photos of a person already evaluated),
+        "bodynet": {"keypoint_px", "pa_mpjpe_mm", "people"}}`` (``cd_mm`` and
+        ``surface_cd_mm``: means over the photos, as the release's evaluation prints its CD;
+        ``*_median_mm``: medians; times and keypoint errors: medians; ``clothwild`` also
+        carries ``cd_paired_stderr`` and ``cd_median_paired_stderr``, the paired errors of
+        its differences from each other method; a person whose meshes share fewer than 32
+        pixels counts as a failure of that method, as the release skips such photos;
+        ``bodynet``: the fit's COCO-17 keypoint errors, :mod:`clothwild.eval.keypoints`;
+        ``code_s_per_image``: the seconds spent finding the garment codes, ClothNet's
+        forward pass for ``clothwild`` and the optimisation for ``smplicit_fits``, ``None``
+        for the methods that find none). :func:`summarise_records` makes it from the records.
     """
     from clothwild.data import load_dataset
     from clothwild.io.atomic import atomic_write_text

@@ -168,7 +168,8 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
 
 def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
     """The paper's claims against the SMPLicit fits (Table 2; the evaluation issue's
-    targets), each read off the reconstruction figures: lower CD and higher BCC (each
+    targets), each read off the reconstruction figures: lower CD (the mean over the photos,
+    as the release prints it; the medians' reading beside it) and higher BCC (each
     beyond twice the paired standard error of the difference on the same people, where the
     evaluation has it, else "within the noise"; BCC without it: the combined error),
     >= 50x faster (with what finding the codes alone takes, and the bound the shared
@@ -177,15 +178,26 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
     if not a or not b:
         return []
     out = []
-    if a.get("cd_mm") is not None and b.get("cd_mm") is not None:
-        d = a["cd_mm"] - b["cd_mm"]
-        se = (a.get("cd_paired_stderr") or {}).get("smplicit_fits")
+
+    def cd_claim(key: str, se_key: str, what: str) -> str | None:
+        if a.get(key) is None or b.get(key) is None:
+            return None
+        d = a[key] - b[key]
+        se = (a.get(se_key) or {}).get("smplicit_fits")
         verdict = ("within the noise" if _within_noise(d, se)
                    else "holds" if d < 0 else "does not hold")
-        how = (f", difference {d:+.1f} +- {se:.1f} mm (paired SE of the medians, same "
+        how = (f", difference {d:+.1f} +- {se:.1f} mm (paired SE of the {what}s, same "
                "people)") if se is not None else ""
-        out.append(f"- lower CD than the fits: **{verdict}** "
-                   f"({a['cd_mm']:.1f} vs {b['cd_mm']:.1f} mm{how})")
+        return f"**{verdict}** ({what} {a[key]:.1f} vs {b[key]:.1f} mm{how})"
+
+    # the release's CD is the mean over the photos: the claim is read on it
+    mean = cd_claim("cd_mm", "cd_paired_stderr", "mean")
+    if mean is not None:
+        out.append(f"- lower CD than the fits: {mean}")
+        median = cd_claim("cd_median_mm", "cd_median_paired_stderr", "median")
+        if median is not None:
+            out.append(f"  - on the medians, which the few photos with a failed body fit "
+                       f"sway less: {median}")
     if a.get("bcc") is not None and b.get("bcc") is not None:
         d = a["bcc"] - b["bcc"]
         paired = (a.get("bcc_paired_stderr") or {}).get("smplicit_fits")
@@ -276,7 +288,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     methods = recon["methods"]
     # every method's BCC on the same photos (its own codes, the shared body fit); the
     # ClothNet evaluation (more people, the true bodies) under its own key
-    results = {m: {"cd_mm": r.get("cd_mm"), "surface_cd_mm": r.get("surface_cd_mm"),
+    results = {m: {"cd_mm": r.get("cd_mm"), "cd_median_mm": r.get("cd_median_mm"),
+                   "surface_cd_mm": r.get("surface_cd_mm"),
+                   "surface_cd_median_mm": r.get("surface_cd_median_mm"),
                    "s_per_image": r.get("s_per_image"),
                    "code_s_per_image": r.get("code_s_per_image"),
                    "model_s_per_image": r.get("model_s_per_image"), "people": r.get("people"),
@@ -295,8 +309,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                                        "bcc_paired_stderr": v.get("bcc_paired_stderr")}
     atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
     save_png(out / "cd.png", bar_chart({m: r.get("cd_mm") for m, r in methods.items()},
-                                       "aligned CD on the synthetic test split (lower is "
-                                       "better)", "mm"))
+                                       "mean aligned CD on the synthetic test split "
+                                       "(lower is better)", "mm"))
     p = PAPER
     bcc = clothnet_scores.get("bcc_per_category", {})
     lines = [
@@ -314,17 +328,21 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
            "evaluated were skipped" if recon.get("photos_skipped") else "") + "); CD as",
         "the paper (rasterised face-centroid pairs, similarity alignment, mean of both",
         "directed nearest-vertex distances), and the same with point-to-surface distances.",
+        "Each is the mean over the photos, as the release's evaluation prints it; the",
+        "median CD beside it is less swayed by the few photos whose body fit fails.",
         "",
         "BCC: each method's garment codes decoded around the fitted body's canonical pose",
         "and scored on the same people's DensePose points (+- bootstrap standard error).",
         "",
-        "| method | CD (mm) | surface CD (mm) | BCC | s / image (this CPU) "
-        "| of it, finding the codes | without pre-processing | paper CD on 3DPW (mm) "
-        "| paper BCC (MSCOCO) | paper s / image (GPU, without pre-processing) |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| method | CD (mm) | median CD (mm) | surface CD (mm) | BCC "
+        "| s / image (this CPU, median) | of it, finding the codes | without pre-processing "
+        "| paper CD on 3DPW (mm) | paper BCC (MSCOCO) "
+        "| paper s / image (GPU, without pre-processing) |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for m, r in methods.items():
-        lines.append(f"| {m} | {_f(r.get('cd_mm'), 1)} | {_f(r.get('surface_cd_mm'), 1)} | "
+        lines.append(f"| {m} | {_f(r.get('cd_mm'), 1)} | {_f(r.get('cd_median_mm'), 1)} | "
+                     f"{_f(r.get('surface_cd_mm'), 1)} | "
                      f"{_f(r.get('bcc'))}{_pm(r.get('bcc_stderr'))} | "
                      f"{_f(r.get('s_per_image'), 2)} | {_f(r.get('code_s_per_image'), 3)} | "
                      f"{_f(r.get('model_s_per_image'), 2)} | {_f(p['cd_mm'].get(m), 2)} | "
