@@ -116,13 +116,22 @@ class FitConfig:
         min_visibility: Landmarks below this visibility do not count.
         focal_factor: Focal length over the image's longer side.
         fit_height: Set Anny's ``height`` from the measured stature.
+
+    ``lr`` and ``weight_prior`` were chosen on the synthetic validation split (the first
+    photo of each of its first 200 people, 199 fitted, with mediapipe's landmarks and the
+    true gender; COCO-17 keypoints as ``clothwild eval reconstruct`` scores them): the
+    earlier ``lr=0.04, weight_prior=0.002`` left the fit short of convergence in its 120
+    steps and let unseen or misplaced limbs bend freely, PA-MPJPE 94.6 mm (median 82.9;
+    2D 5.24 px); these give 82.7 mm (median 68.7; 4.68 px), the photos cut by the frame
+    gaining most (132 -> 111 mm). A stronger limb-direction term (``weight_3d``) did not
+    help at either setting.
     """
 
     iterations: int = 120
-    lr: float = 0.04
+    lr: float = 0.12
     weight_2d: float = 1.0
     weight_3d: float = 0.05
-    weight_prior: float = 0.002
+    weight_prior: float = 0.025
     min_visibility: float = 0.5
     focal_factor: float = 1.2
     fit_height: bool = True
