@@ -207,10 +207,11 @@ def _build_parser() -> argparse.ArgumentParser:
 
     e = sub.add_parser("eval", help="evaluate a model (prints figures, ends with one JSON "
                        "line)")
-    e.add_argument("what", choices=["clothnet", "reconstruct", "report"],
+    e.add_argument("what", choices=["clothnet", "reconstruct", "report", "bodynet"],
                    help="clothnet: existence, gender, BCC; reconstruct: aligned CD of the "
                         "photo pipeline and its baselines (synthetic data); report: both, "
-                        "written as RESULTS.md + results.json + cd.png into -o")
+                        "written as RESULTS.md + results.json + cd.png into -o; bodynet: "
+                        "the body fit alone, its keypoint errors (synthetic data)")
     e.add_argument("--data", required=True, metavar="[NAME:]DIR[:SPLIT]",
                    help="data set (default name synthetic, split test)")
     e.add_argument("--weights", default=None,
@@ -256,6 +257,9 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="clothnet, report: score the gender of the plain crop only, as the "
                         "paper (default: averaged over the photo pipeline's 6 views, with "
                         "the plain crop's accuracy beside it)")
+    e.add_argument("--fit", action="append", default=[], metavar="KEY=VALUE",
+                   help="bodynet only: a body fit setting (a FitConfig field, e.g. lr=0.04); "
+                        "repeatable")
     e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
     e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
     e.add_argument("--smpl-dir", default=None)
@@ -437,6 +441,36 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run_eval_bodynet(args: argparse.Namespace) -> int:
+    from clothwild.eval.bodynet import evaluate_bodynet, fit_config_overrides
+    from clothwild.photo import Pipeline
+
+    config = fit_config_overrides(args.fit)
+    name, root, split = _eval_source(args.data)
+    if name != "synthetic":
+        raise ValueError("eval bodynet needs 3D ground truth: a synthetic data folder")
+    pipe = Pipeline(fit=config)
+    try:
+        r = evaluate_bodynet(root, split, args.limit, pipe, config, progress=True)
+    finally:
+        pipe.close()
+
+    def line(what: str, s: dict) -> str:
+        if not s["people"]:
+            return f"  {what:<16} no people"
+        return (f"  {what:<16} {s['people']:>4} people  PA-MPJPE {s['pa_mpjpe_mm']:.1f} mm "
+                f"(median {s['pa_mpjpe_median_mm']:.1f}, {100 * s['share_over_100mm']:.0f}% "
+                f">= 100 mm)  2D {s['keypoint_px']:.2f} px (median)")
+
+    print(f"BodyNet fit, synthetic {split} split, first photo of each person, true gender "
+          f"({r['failures']} without a fit; {r['seconds_per_fit'] or 0:.2f} s per fit):")
+    print(line("all", r))
+    print(line("cut by the frame", r["truncated"]))
+    print(line("the others", r["not_truncated"]))
+    print(json.dumps(r))
+    return 0
+
+
 def _ablation_weights(items: list[str]) -> dict[str, Path]:
     """``--ablation NAME=WEIGHTS`` values -> ``{name: path}`` (checked)."""
     from clothwild.eval.report import ABLATIONS
@@ -519,10 +553,14 @@ def _run_eval_what(args: argparse.Namespace) -> int:
         raise ValueError(f"--baseline applies to 'eval clothnet', not 'eval {args.what}'")
     if args.baseline is not None and not Path(args.baseline).is_file():
         raise FileNotFoundError(f"--baseline: {args.baseline}: no such weights file")
+    if args.fit and args.what != "bodynet":
+        raise ValueError(f"--fit applies to 'eval bodynet', not 'eval {args.what}'")
     if args.what == "reconstruct":
         return _run_eval_reconstruct(args)
     if args.what == "report":
         return _run_eval_report(args)
+    if args.what == "bodynet":
+        return _run_eval_bodynet(args)
     from clothwild.api import load_body_model, load_cloth_assets
     from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights

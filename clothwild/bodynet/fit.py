@@ -136,6 +136,21 @@ class FitConfig:
     focal_factor: float = 1.2
     fit_height: bool = True
 
+    def __post_init__(self) -> None:
+        if isinstance(self.iterations, bool) or not isinstance(self.iterations, int) or \
+                self.iterations < 2:
+            raise ValueError(f"FitConfig.iterations: expected an integer >= 2 (a probe step "
+                             f"per start, then the rest), got {self.iterations!r}")
+        for name in ("lr", "focal_factor"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"FitConfig.{name}: expected > 0, got {getattr(self, name)!r}")
+        for name in ("weight_2d", "weight_3d", "weight_prior"):
+            if not getattr(self, name) >= 0:
+                raise ValueError(f"FitConfig.{name}: expected >= 0, got {getattr(self, name)!r}")
+        if not 0.0 <= self.min_visibility <= 1.0:
+            raise ValueError(f"FitConfig.min_visibility: expected a number in [0, 1], got "
+                             f"{self.min_visibility!r}")
+
 
 @dataclass
 class KeypointModel:

@@ -14,11 +14,14 @@ synthetic benchmark whose people have exact COCO-17 keypoints
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import Any
+
 import numpy as np
 
 from clothwild.eval.chamfer import similarity_fit
 
-__all__ = ["keypoint_error_px", "pa_mpjpe_mm", "project_pinhole"]
+__all__ = ["fit_keypoint_errors", "keypoint_error_px", "pa_mpjpe_mm", "project_pinhole"]
 
 
 def project_pinhole(points: np.ndarray, focal: tuple[float, float] | np.ndarray,
@@ -72,3 +75,35 @@ def pa_mpjpe_mm(pred: np.ndarray, gt: np.ndarray) -> float:
     s, R, t = similarity_fit(p, g)
     aligned = s * p @ R.T + t
     return float(np.linalg.norm(aligned - g, axis=1).mean() * 1000.0)
+
+
+def fit_keypoint_errors(verts: np.ndarray, joints: np.ndarray, charts: Any,
+                        joint_names: Sequence[str], focal: tuple[float, float],
+                        principal: tuple[float, float], person: dict[str, Any]
+                        ) -> tuple[float | None, float | None]:
+    """``(2D error px, PA-MPJPE mm)`` of a fitted Anny body against a synthetic person.
+
+    Args:
+        verts: ``(V, 3)`` the fitted body's posed vertices, camera frame.
+        joints: ``(J, 3)`` its posed bone heads.
+        charts: The body's :class:`~clothwild.synth.charts.BodyCharts`.
+        joint_names: The model's joint names.
+        focal, principal: The fitted camera.
+        person: The person's ground truth (``keypoints`` ``(17, 3)`` pixels and COCO
+            visibility, ``keypoints_3d`` ``(17, 3)`` metres; either may be absent).
+
+    Returns:
+        Each ``None`` where the ground truth lacks it (or, for the 2D error, where no
+        keypoint is labelled or one lies behind the camera).
+    """
+    from clothwild.synth.render import coco_keypoints_3d
+
+    kp3 = coco_keypoints_3d(np.asarray(verts), np.asarray(joints), charts, joint_names)
+    px = mm = None
+    if "keypoints" in person:
+        px = keypoint_error_px(project_pinhole(kp3, focal, principal),
+                               np.asarray(person["keypoints"]))
+    if "keypoints_3d" in person:
+        mm = pa_mpjpe_mm(kp3, np.asarray(person["keypoints_3d"]))
+    return px, mm
+

@@ -63,8 +63,8 @@ import torch
 from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.render.raster import merge_meshes
 
-__all__ = ["METHODS", "RECORDS_FORMAT", "evaluate_reconstruction", "summarise_records",
-           "synthetic_ground_truth"]
+__all__ = ["METHODS", "RECORDS_FORMAT", "evaluate_reconstruction", "first_photos",
+           "summarise_records", "synthetic_ground_truth"]
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 
@@ -124,10 +124,9 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     """
     from clothwild.cloth.config import garment_config
     from clothwild.eval.clothnet import canonical_bcc_counts, decoded_bcc_counts
-    from clothwild.eval.keypoints import keypoint_error_px, pa_mpjpe_mm, project_pinhole
+    from clothwild.eval.keypoints import fit_keypoint_errors
     from clothwild.photo import fit_raster_camera
     from clothwild.recon.pipeline import reconstruct
-    from clothwild.synth.render import coco_keypoints_3d
 
     index = int(path.stem)
     key = doc["people"][0].get("person_key") if doc["people"] else None
@@ -149,12 +148,11 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     rec["result"] = True
     person = doc["people"][0]
     if charts is not None and r.rig is not None and "keypoints_3d" in person:
-        kp3 = coco_keypoints_3d(np.asarray(r.body.vertices), r.rig.world[:, :3, 3],
-                                charts, pipe.body_model.joint_names)
-        err = keypoint_error_px(project_pinhole(kp3, r.fit.focal, r.fit.principal),
-                                np.asarray(person["keypoints"]))
-        rec["kp_px"] = None if err is None else float(err)
-        rec["kp_mm"] = float(pa_mpjpe_mm(kp3, np.asarray(person["keypoints_3d"])))
+        px, mm = fit_keypoint_errors(np.asarray(r.body.vertices), r.rig.world[:, :3, 3],
+                                     charts, pipe.body_model.joint_names, r.fit.focal,
+                                     r.fit.principal, person)
+        rec["kp_px"] = None if px is None else float(px)
+        rec["kp_mm"] = None if mm is None else float(mm)
     cam = fit_raster_camera(r.fit, gt_cam.width, gt_cam.height)
     body = (np.asarray(r.body.vertices), np.asarray(r.body.faces))
     garments = [(np.asarray(m.vertices), np.asarray(m.faces)) for m in r.garments.values()]
@@ -344,6 +342,45 @@ def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any
     return {int(r["index"]): r for r in doc["photos"]}
 
 
+def first_photos(root: str | Path, split: str, limit: int | None = None,
+                 one_per_person: bool = True) -> tuple[list[tuple[Path, dict]], int]:
+    """The photos an evaluation takes from a synthetic split, in order.
+
+    Args:
+        root: The data folder.
+        split: Its split.
+        limit: At most this many photos.
+        one_per_person: Only the first photo of each person (``person_key``).
+
+    Returns:
+        ``([(photo path, its ground-truth document)], photos skipped)``, the skipped ones
+        being the later photos of people already taken, before the ``limit``-th photo.
+
+    Raises:
+        FileNotFoundError: If the split has no photos.
+    """
+    root = Path(root)
+    images = sorted((root / "images" / split).glob("*.jpg"))
+    images += sorted((root / "images" / split).glob("*.png"))
+    if not images:
+        raise FileNotFoundError(f"{root / 'images' / split}: no photos")
+    out: list[tuple[Path, dict]] = []
+    seen: set[str] = set()
+    skipped = 0
+    for path in images:
+        if limit is not None and len(out) >= limit:
+            break
+        doc = _gt_doc(root, split, int(path.stem))
+        key = doc["people"][0].get("person_key") if doc["people"] else None
+        if one_per_person and key is not None:
+            if key in seen:
+                skipped += 1
+                continue
+            seen.add(key)
+        out.append((path, doc))
+    return out, skipped
+
+
 def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | None = None,
                             pipeline: Any = None, progress: bool = False,
                             methods: tuple[str, ...] = METHODS, fits: Any = None,
@@ -382,11 +419,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
 
     root = Path(root)
     methods = tuple(methods)
+    photos, skipped = first_photos(root, split, limit, one_per_person)
     pipe = pipeline or Pipeline()
-    images = sorted((root / "images" / split).glob("*.jpg"))
-    images += sorted((root / "images" / split).glob("*.png"))
-    if not images:
-        raise FileNotFoundError(f"{root / 'images' / split}: no photos")
     records_path = None if records is None else Path(records)
     config = _records_config(root, split, methods, fits, one_per_person, pipe)
     done = {} if records_path is None else _read_records(records_path, config)
@@ -397,21 +431,9 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     if progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=min(len(images), limit or len(images)), unit="photo",
-                   desc="eval reconstruct")
-    seen: set[str] = set()
-    skipped = 0
-    for path in images:
-        if limit is not None and len(scored) >= limit:
-            break
+        bar = tqdm(total=len(photos), unit="photo", desc="eval reconstruct")
+    for path, doc in photos:
         index = int(path.stem)
-        doc = _gt_doc(root, split, index)
-        key = doc["people"][0].get("person_key") if doc["people"] else None
-        if one_per_person and key is not None:
-            if key in seen:
-                skipped += 1
-                continue
-            seen.add(key)
         rec = done.get(index)
         if rec is None:
             if people_dp is None:  # loaded when a photo needs them, not for reused records
