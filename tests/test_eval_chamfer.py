@@ -294,6 +294,11 @@ def test_report_with_ablations(tmp_path):
     assert "(mean garments) | | | 0.100 | n/a | n/a | 0.000 | n/a |" in text
     assert "The mean-garment control scores BCC 0.100." in text
     assert "5.0 px 2D error, PA-MPJPE 68.6 mm." in text
+    # with the mean and the share of failed fits beside the median
+    recon["bodynet"].update(pa_mpjpe_mean_mm=81.27, share_over_100mm=0.3)
+    again = write_report(tmp_path / "b", scores, recon, []).read_text()
+    assert ("PA-MPJPE 68.6 mm (mean 81.3 mm; 30% of the people at 100 mm or more)."
+            in again)
     assert "It differs from densepose, silhouette." in text
     assert ("- DensePose > silhouette: **does not hold** (difference -0.020)" in text
             and "600 steps each" in text)

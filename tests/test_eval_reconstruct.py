@@ -73,6 +73,7 @@ def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synt
     assert body["people"] == done
     # a fitted body lands on its person: a few pixels in 256x192, a few centimetres in 3D
     assert 0 < body["keypoint_px"] < 25 and 5 < body["pa_mpjpe_mm"] < 150
+    assert 5 < body["pa_mpjpe_mean_mm"] < 150 and 0 <= body["share_over_100mm"] <= 1
 
 
 def test_one_photo_per_person(photo_synth, tmp_path):

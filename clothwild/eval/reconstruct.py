@@ -305,6 +305,9 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
     kp_mm = [r["kp_mm"] for r in records if r["kp_mm"] is not None]
     bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,
                "pa_mpjpe_mm": float(np.median(kp_mm)) if kp_mm else None,
+               "pa_mpjpe_mean_mm": float(np.mean(kp_mm)) if kp_mm else None,
+               "share_over_100mm": float(np.mean(np.asarray(kp_mm) >= 100.0)) if kp_mm
+               else None,
                "people": len(kp_mm)}
     return {"methods": summary, "failures": sum(not r["result"] for r in records),
             "people": len(records), "photos_skipped": photos_skipped, "bodynet": bodynet}
@@ -401,7 +404,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         "surface_cd_median_mm", "people", "s_per_image", "code_s_per_image", "bcc",
         "bcc_stderr", "bcc_per_category"}}, "failures": int, "people": int (photos
         evaluated), "photos_skipped": int (photos of a person already evaluated),
-        "bodynet": {"keypoint_px", "pa_mpjpe_mm", "people"}}`` (``cd_mm`` and
+        "bodynet": {"keypoint_px", "pa_mpjpe_mm", "pa_mpjpe_mean_mm",
+        "share_over_100mm", "people"}}`` (``cd_mm`` and
         ``surface_cd_mm``: means over the photos, as the release's evaluation prints its CD;
         ``*_median_mm``: medians; times and keypoint errors: medians; ``clothwild`` also
         carries ``cd_paired_stderr`` and ``cd_median_paired_stderr``, the paired errors of

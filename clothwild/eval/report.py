@@ -357,7 +357,11 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
             f"The body fit all methods share (BodyNet), on the same photos' true COCO-17 "
             f"keypoints ({body['people']} people, medians): "
             f"{_f(body.get('keypoint_px'), 1)} px 2D error, "
-            f"PA-MPJPE {_f(body.get('pa_mpjpe_mm'), 1)} mm.",
+            f"PA-MPJPE {_f(body.get('pa_mpjpe_mm'), 1)} mm"
+            + (f" (mean {_f(body['pa_mpjpe_mean_mm'], 1)} mm; "
+               f"{100 * body['share_over_100mm']:.0f}% of the people at 100 mm or more)"
+               if body.get("pa_mpjpe_mean_mm") is not None
+               and body.get("share_over_100mm") is not None else "") + ".",
         ]
     lines += [
         "",
