@@ -175,9 +175,10 @@ def test_each_garment_builds_its_smoothing_operator_once(assets_dirs, tmp_path, 
     assert len(built) == len(meshed) + ("shoes" in meshed)
 
 
-def test_bf16_matmul_supported_is_false_without_avx512():
-    """oneDNN's bf16 kernels need AVX-512 on x86: a CPU without it (e.g. the AMD Zen 3
-    machines this project has run on) must answer False."""
+def test_bf16_matmul_supported_needs_native_bf16_instructions():
+    """On x86 only ``avx512_bf16`` or AMX make bf16 products faster than float32: a CPU
+    without them (AMD Zen 3; an AVX-512 Xeon of the Ice Lake class, where oneDNN still
+    reports bf16 support and runs 3.7x slower) must answer False."""
     import platform
     from pathlib import Path
 
@@ -186,10 +187,34 @@ def test_bf16_matmul_supported_is_false_without_avx512():
     info = Path("/proc/cpuinfo")
     if platform.machine() != "x86_64" or not info.exists():
         pytest.skip("reads the CPU flags of an x86-64 Linux machine")
-    flags = info.read_text()
+    flags = set(info.read_text().split())
     assert isinstance(bf16_matmul_supported(), bool)
-    if "avx512" not in flags:
+    if not flags & {"avx512_bf16", "amx_bf16", "amx_tile"}:
         assert bf16_matmul_supported() is False
+
+
+def test_bf16_matmul_supported_on_x86_follows_the_native_instructions(monkeypatch):
+    """The x86 answer reads torch's CPU queries, and oneDNN's only after them (the
+    uncached function: the cached answer stays the machine's)."""
+    import torch
+
+    import clothwild.cloth.decoder as D
+
+    supported = D.bf16_matmul_supported.__wrapped__
+
+    monkeypatch.setattr(D.platform, "machine", lambda: "x86_64")
+    monkeypatch.setattr(torch.ops.mkldnn, "_is_mkldnn_bf16_supported", lambda: True,
+                        raising=False)
+    for avx512_bf16, amx, expected in [(False, False, False), (True, False, True),
+                                       (False, True, True)]:
+        monkeypatch.setattr(torch.cpu, "_is_avx512_bf16_supported", lambda v=avx512_bf16: v,
+                            raising=False)
+        monkeypatch.setattr(torch.cpu, "_is_amx_tile_supported", lambda v=amx: v,
+                            raising=False)
+        assert supported() is expected
+    monkeypatch.setattr(torch.ops.mkldnn, "_is_mkldnn_bf16_supported", lambda: False,
+                        raising=False)
+    assert supported() is False
 
 
 def test_the_pipeline_starts_the_narrow_band_again_on_violations(assets_dirs, monkeypatch):

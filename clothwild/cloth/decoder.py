@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import functools
 import logging
+import platform
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -599,16 +600,30 @@ class FoldedDecoder(nn.Module):
 
 @functools.cache
 def bf16_matmul_supported() -> bool:
-    """Whether torch has native bfloat16 matrix kernels on this CPU (oneDNN's bf16 path).
+    """Whether this CPU multiplies bfloat16 matrices natively (faster than float32).
 
-    oneDNN's bf16 kernels need AVX-512 (``avx512_core``) or AMX on x86. Without them (AMD
-    Zen 3 and older, many laptops) torch emulates bfloat16 matrix products and the
-    ``bf16`` fast mode is several times *slower* than float32: measured on a 2-core AMD
-    EPYC (Zen 3), a 4096x128 by 128x128 product took 50 ms in bf16 against 17 ms in fp32,
-    and ``clothwild bench decode``'s bf16 mode 21.6 s against 0.87 s. The mesh pipeline
-    asks this before using bf16, once per garment, so the answer (a property of the
-    machine) is computed once per process.
+    On x86 that takes the ``avx512_bf16`` instructions (Cooper Lake, Zen 4 and later) or
+    AMX (Sapphire Rapids and later). oneDNN reports bf16 support on any AVX-512 CPU
+    (``torch.ops.mkldnn._is_mkldnn_bf16_supported``), but without those instructions it
+    converts to float32 around each product, and the ``bf16`` fast mode is *slower* than
+    float32. Measured, 2 threads, a 4096x128 by 128x128 product:
+
+    * AMD EPYC (Zen 3, AVX2 only): 50 ms in bf16 against 17 ms in fp32
+      (``clothwild bench decode``'s bf16 mode 21.6 s against 0.87 s);
+    * Intel Xeon with AVX-512 but neither ``avx512_bf16`` nor AMX (Ice Lake class):
+      5.6 ms against 1.5 ms (``bench decode``: 1.81 s against 1.11 s).
+
+    On other architectures (ARM) the oneDNN answer stands. The mesh pipeline asks this
+    before using bf16; the answer, a property of the machine, is computed once per process.
     """
+    cpu = getattr(torch, "cpu", None)
+    native = [getattr(cpu, n, None) for n in ("_is_avx512_bf16_supported",
+                                              "_is_amx_tile_supported")]
+    if platform.machine().lower() in ("x86_64", "amd64", "i386", "i686", "x86"):
+        if not any(f is not None for f in native):  # a torch without the CPU queries
+            return False
+        if not any(bool(f()) for f in native if f is not None):
+            return False
     try:
         return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
     except (AttributeError, RuntimeError):  # a build without oneDNN
