@@ -124,7 +124,9 @@ class FitConfig:
     steps and let unseen or misplaced limbs bend freely, PA-MPJPE 94.6 mm (median 82.9;
     2D 5.24 px); these give 82.7 mm (median 68.7; 4.68 px), the photos cut by the frame
     gaining most (132 -> 111 mm). A stronger limb-direction term (``weight_3d``) did not
-    help at either setting.
+    help at either setting. Read once on the test split afterwards (``clothwild eval bodynet
+    --data DIR:test --limit 300``, 297 fitted): 97.2 -> 86.8 mm (median 86.5 -> 74.6; share
+    at 100 mm or more 39% -> 31%; 2D 5.72 -> 5.15 px; cut by the frame 137.9 -> 119.8 mm).
     """
 
     iterations: int = 120
