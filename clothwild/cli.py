@@ -220,7 +220,9 @@ def _build_parser() -> argparse.ArgumentParser:
     e.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
     e.add_argument("--batch-size", type=int, default=8)
     e.add_argument("--methods", default="clothwild,mean_garments,body_only,smplicit_fits",
-                   help="reconstruct: comma-separated methods")
+                   help="reconstruct: comma-separated methods (also the diagnostic "
+                        "clothwild_true_garments: ClothNet's codes for the garments the "
+                        "true parsing shows)")
     e.add_argument("--recon-limit", type=int, default=None,
                    help="report: photos for the reconstruction part (default --limit)")
     e.add_argument("--every-photo", action="store_true",
@@ -420,12 +422,13 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
 
 
 def _run_eval_reconstruct(args: argparse.Namespace) -> int:
-    from clothwild.eval.reconstruct import METHODS
+    from clothwild.eval.reconstruct import DIAGNOSTICS, METHODS
 
     methods = tuple(m.strip() for m in args.methods.split(",") if m.strip())
-    bad = sorted(set(methods) - set(METHODS))
-    if bad:
-        raise ValueError(f"--methods: unknown {bad}; expected some of {list(METHODS)}")
+    bad = sorted(set(methods) - set(METHODS) - set(DIAGNOSTICS))
+    if bad or not methods:
+        raise ValueError(f"--methods: unknown {bad}; expected some of "
+                         f"{list(METHODS) + list(DIAGNOSTICS)}")
     split, result = _reconstruction_scores(args, "reconstruct", args.limit, methods)
     print(f"aligned Chamfer distance (means over the photos, as the release), synthetic "
           f"{split} split, {result['people']} photos "
@@ -436,7 +439,13 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
         md = "n/a" if r["cd_median_mm"] is None else f"{r['cd_median_mm']:.1f} mm"
         sc = "n/a" if r["surface_cd_mm"] is None else f"{r['surface_cd_mm']:.1f} mm"
         sp = "n/a" if r["s_per_image"] is None else f"{r['s_per_image']:.2f} s"
-        print(f"  {m:<14} CD {cd:>9} (median {md:>9})   surface CD {sc:>9}   {sp}/image")
+        print(f"  {m:<23} CD {cd:>9} (median {md:>9})   surface CD {sc:>9}   {sp}/image")
+    cw = result["methods"].get("clothwild", {})
+    for m, d in cw.get("cd_paired_difference_mm", {}).items():
+        se = cw["cd_paired_stderr"].get(m)
+        if d is not None:
+            print(f"  clothwild - {m}: CD {d:+.2f}"
+                  + ("" if se is None else f" +- {se:.2f}") + " mm (paired, same photos)")
     print(json.dumps(result))
     return 0
 

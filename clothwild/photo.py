@@ -150,6 +150,13 @@ class PhotoReconstruction:
             photo where the mesh is visible, on first use (:meth:`mesh_colors`).
         image: The photo (RGB uint8), for previews.
         landmarks: mediapipe's landmarks.
+        rig: The posed skeleton of the rigged export.
+        body_vertex: Garment -> the body vertex each garment vertex follows in posing.
+        codes: Garment -> ``(z_cut, z_style)``, ClothNet's codes for *every* garment (from
+            the plain crop), the ones scored absent too: a garment can be added by hand
+            (``params`` with ``exists`` set, :func:`clothwild.reconstruct_from_params`), and
+            the evaluation's ``clothwild_true_garments`` decodes those the true parsing
+            shows. Empty for a result without ClothNet.
     """
 
     existence: dict[str, float]
@@ -165,6 +172,7 @@ class PhotoReconstruction:
     landmarks: PoseLandmarks | None = None
     rig: Any = None
     body_vertex: dict[str, np.ndarray] = field(default_factory=dict)
+    codes: dict[str, tuple[torch.Tensor, torch.Tensor]] = field(default_factory=dict)
     #: ``(size, meshes key, photo, fragments)``: the fitted camera's raster of the meshes,
     #: made when the colours were sampled; the preview's overlay reuses it at the same size
     #: while the meshes are the same objects (:meth:`_meshes_key`)
@@ -628,7 +636,9 @@ class Pipeline:
         body_vertex = {g: r.body_vertex for g, r in recon.garments.items() if g in garments}
         result = PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
                                      np.asarray(person_box, dtype=np.float64), fit, None,
-                                     rgb, lm, recon.rig, body_vertex)
+                                     rgb, lm, recon.rig, body_vertex,
+                                     {g: (out.z_cut[g][0], out.z_style[g][0])
+                                      for g in GARMENTS})
         result._preview_size = self.config.preview_size
         return result
 

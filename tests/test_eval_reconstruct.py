@@ -109,6 +109,49 @@ def test_one_photo_per_person(photo_synth, tmp_path):
         assert one["methods"]["body_only"]["bcc_stderr"] == pytest.approx(0.0, abs=1e-12)
 
 
+def test_the_true_garments_diagnostic_decodes_clothnets_codes_for_the_parsings_garments(
+        photo_synth, tmp_path, monkeypatch):
+    """``clothwild_true_garments`` is ``clothwild`` with the parsing's garments: when the
+    parsing "shows" every garment and the pipeline keeps every garment (threshold 0), the
+    two give the same meshes, so the same CD and BCC photo for photo."""
+    import clothwild.eval.fits as fits
+    from clothwild.eval.reconstruct import evaluate_reconstruction
+    from clothwild.names import GARMENTS
+    from clothwild.photo import Pipeline, PipelineConfig
+    from clothwild.recon.pipeline import ReconConfig
+
+    methods = ("clothwild", "clothwild_true_garments")
+    pipe = Pipeline(PipelineConfig(existence_threshold=0.0), recon=ReconConfig(resolution=32))
+    real = fits.garments_in_parsing
+    try:
+        # every result carries ClothNet's codes for every garment, the kept ones as params
+        r = pipe.reconstruct(sorted((photo_synth / "images" / "test").glob("*"))[0])
+        assert set(r.codes) == set(GARMENTS)
+        for g, v in r.params["garments"].items():
+            assert v["z_cut"] == r.codes[g][0].tolist() and v["z_style"] == \
+                r.codes[g][1].tolist()
+        monkeypatch.setattr(fits, "garments_in_parsing",
+                            lambda parsing, **kw: {g: None for g in GARMENTS})
+        every = tmp_path / "every.json"
+        result = evaluate_reconstruction(photo_synth, "test", pipeline=pipe, methods=methods,
+                                         records=every)
+        monkeypatch.setattr(fits, "garments_in_parsing", real)
+        with pytest.raises(ValueError, match="unknown"):
+            evaluate_reconstruction(photo_synth, "test", pipeline=pipe,
+                                    methods=("clothwild", "oracle"))
+    finally:
+        pipe.close()
+    photos = json.loads(every.read_text())["photos"]
+    scored = [p for p in photos if p["result"]]
+    assert len(scored) >= 2
+    for p in scored:
+        a, b = p["methods"]["clothwild"], p["methods"]["clothwild_true_garments"]
+        assert a["cd_mm"] == b["cd_mm"] and a["bcc"] == b["bcc"]
+    cw = result["methods"]["clothwild"]
+    assert cw["cd_paired_difference_mm"]["clothwild_true_garments"] == 0.0
+    assert result["methods"]["clothwild_true_garments"]["cd_mm"] == cw["cd_mm"]
+
+
 def test_records_resume_and_extend_a_run(photo_synth, tmp_path, monkeypatch):
     """A records file keeps every photo's scores: a later run reuses them and evaluates only
     the photos past them; other settings or a broken file are refused."""

@@ -12,7 +12,12 @@ with both cameras, for methods that share the same body fit:
 * ``body_only``: no garments;
 * ``smplicit_fits``: codes fitted at test time to the ground-truth parsing with the
   silhouette loss, 200 iterations (:mod:`clothwild.eval.fits`), for the garments the
-  parsing shows (the paper's "SMPLicit fits").
+  parsing shows (the paper's "SMPLicit fits");
+* ``clothwild_true_garments`` (a diagnostic, not among the default :data:`METHODS`):
+  ClothNet's codes for the garments the ground-truth parsing shows, the fits' garments,
+  instead of those its existence head picks. Against ``clothwild`` it measures what the
+  existence errors cost; against ``smplicit_fits`` it compares codes with codes, both
+  given the same garments.
 
 Each method's garments are also scored with BCC (:mod:`clothwild.eval.bcc`, the paper's
 Table 2 compares it between ClothWild and the fits): their canonical meshes around the
@@ -63,10 +68,12 @@ import torch
 from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.render.raster import merge_meshes
 
-__all__ = ["METHODS", "RECORDS_FORMAT", "evaluate_reconstruction", "first_photos",
-           "summarise_records", "synthetic_ground_truth"]
+__all__ = ["DIAGNOSTICS", "METHODS", "RECORDS_FORMAT", "evaluate_reconstruction",
+           "first_photos", "summarise_records", "synthetic_ground_truth"]
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
+#: Methods that may be asked for by name but are not run by default (module docstring).
+DIAGNOSTICS = ("clothwild_true_garments",)
 
 
 def _gt_doc(root: Path, split: str, index: int) -> dict:
@@ -178,16 +185,36 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     # the photo result keeps only posed meshes, so ClothNet's codes are decoded again
     canonical = {"mean_garments": {g: res.canonical[0] for g, res in mean.garments.items()},
                  "body_only": {}}
-    if "smplicit_fits" in methods:
+    shown = None  # the garments the true parsing shows, read once for those that use it
+    if "smplicit_fits" in methods or "clothwild_true_garments" in methods:
         from clothwild.data.parsing import read_parsing
-        from clothwild.eval.fits import FitsConfig, fit_garment_codes, garments_in_parsing
+        from clothwild.eval.fits import garments_in_parsing
 
-        parsing = read_parsing(root / "parsing" / split /
-                               f"{index + 1}_{person['ann_id']}.png")
+        shown = garments_in_parsing(read_parsing(root / "parsing" / split /
+                                                 f"{index + 1}_{person['ann_id']}.png"))
+    if "clothwild_true_garments" in methods:
+        if not r.codes:
+            raise ValueError("clothwild_true_garments needs ClothNet's codes for every "
+                             "garment (PhotoReconstruction.codes); this result has none")
+        t3 = time.perf_counter()
+        true = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations,
+                           {g: r.codes[g] for g in shown}, pipe.cloth_assets,
+                           r.fit.translation, pipe.config.recon)
+        t_true = time.perf_counter() - t3
+        preds["clothwild_true_garments"] = merge_meshes(
+            [body, *[g.posed for g in true.garments.values()]])[:2]
+        cost["clothwild_true_garments"] = base + t_true
+        code_cost["clothwild_true_garments"] = r.timings.get("clothnet")
+        model_cost["clothwild_true_garments"] = t_net + t_true
+        canonical["clothwild_true_garments"] = {g: res.canonical[0]
+                                                for g, res in true.garments.items()}
+    if "smplicit_fits" in methods:
+        from clothwild.eval.fits import FitsConfig, fit_garment_codes
+
         model = pipe.body_model
         posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
         codes, t_fit = fit_garment_codes(model, pipe.cloth_assets, r.fit, posed,
-                                         garments_in_parsing(parsing), fits or FitsConfig())
+                                         shown, fits or FitsConfig())
         t2 = time.perf_counter()
         fitted = reconstruct(model, r.fit.shape, r.fit.rotations, codes,
                              pipe.cloth_assets, r.fit.translation, pipe.config.recon)
@@ -291,6 +318,7 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
         mine = cd_by_photo["clothwild"]
         cd_paired: dict[str, float | None] = {}
         cd_median_paired: dict[str, float | None] = {}
+        cd_difference: dict[str, float | None] = {}
         for m in methods:
             if m != "clothwild":
                 common = sorted(set(mine) & set(cd_by_photo[m]))
@@ -299,6 +327,8 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
                 keys = [person_of[i] for i in common]
                 cd_paired[m] = mean_difference_stderr(*pair, keys=keys)
                 cd_median_paired[m] = median_difference_stderr(*pair, keys=keys)
+                cd_difference[m] = float((pair[0] - pair[1]).mean()) if common else None
+        summary["clothwild"]["cd_paired_difference_mm"] = cd_difference
         summary["clothwild"]["cd_paired_stderr"] = cd_paired
         summary["clothwild"]["cd_median_paired_stderr"] = cd_median_paired
     kp_px = [r["kp_px"] for r in records if r["kp_px"] is not None]
@@ -408,8 +438,9 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         "share_over_100mm", "people"}}`` (``cd_mm`` and
         ``surface_cd_mm``: means over the photos, as the release's evaluation prints its CD;
         ``*_median_mm``: medians; times and keypoint errors: medians; ``clothwild`` also
-        carries ``cd_paired_stderr`` and ``cd_median_paired_stderr``, the paired errors of
-        its differences from each other method; a person whose meshes share fewer than 32
+        carries ``cd_paired_difference_mm`` (its mean CD minus each other method's, on the
+        photos both have), ``cd_paired_stderr`` and ``cd_median_paired_stderr``, the paired
+        errors of its differences from each other method; a person whose meshes share fewer than 32
         pixels counts as a failure of that method, as the release skips such photos;
         ``bodynet``: the fit's COCO-17 keypoint errors, :mod:`clothwild.eval.keypoints`;
         ``code_s_per_image``: the seconds spent finding the garment codes, ClothNet's
@@ -423,6 +454,10 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
 
     root = Path(root)
     methods = tuple(methods)
+    unknown = sorted(set(methods) - set(METHODS) - set(DIAGNOSTICS))
+    if unknown or not methods:
+        raise ValueError(f"methods: unknown {unknown}; expected some of "
+                         f"{list(METHODS) + list(DIAGNOSTICS)}")
     photos, skipped = first_photos(root, split, limit, one_per_person)
     pipe = pipeline or Pipeline()
     records_path = None if records is None else Path(records)
