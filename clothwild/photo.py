@@ -150,7 +150,7 @@ class PhotoReconstruction:
             photo where the mesh is visible, on first use (:meth:`mesh_colors`).
         image: The photo (RGB uint8), for previews.
         landmarks: mediapipe's landmarks.
-        rig: The posed skeleton of the rigged export.
+        rig: The posed skeleton (joint world transforms) of the rigged export.
         body_vertex: Garment -> the body vertex each garment vertex follows in posing.
         codes: Garment -> ``(z_cut, z_style)``, ClothNet's codes for *every* garment (from
             the plain crop), the ones scored absent too: a garment can be added by hand

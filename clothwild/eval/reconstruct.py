@@ -440,8 +440,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         ``*_median_mm``: medians; times and keypoint errors: medians; ``clothwild`` also
         carries ``cd_paired_difference_mm`` (its mean CD minus each other method's, on the
         photos both have), ``cd_paired_stderr`` and ``cd_median_paired_stderr``, the paired
-        errors of its differences from each other method; a person whose meshes share fewer than 32
-        pixels counts as a failure of that method, as the release skips such photos;
+        errors of its differences from each other method; a person whose meshes share fewer
+        than 32 pixels counts as a failure of that method, as the release skips such photos;
         ``bodynet``: the fit's COCO-17 keypoint errors, :mod:`clothwild.eval.keypoints`;
         ``code_s_per_image``: the seconds spent finding the garment codes, ClothNet's
         forward pass for ``clothwild`` and the optimisation for ``smplicit_fits``, ``None``
