@@ -47,7 +47,11 @@ def _build_parser() -> argparse.ArgumentParser:
     ph.add_argument("--existence-threshold", type=float, default=0.5,
                     help="existence score above which a garment is reconstructed (default "
                          "0.5, the release's; lower it to dress parts the photo does not "
-                         "show, e.g. the legs of a portrait)")
+                         "show, e.g. the legs of a portrait, with --keep-unseen-shoes)")
+    ph.add_argument("--keep-unseen-shoes", action="store_true",
+                    help="reconstruct the shoes ClothNet scores present even when no foot "
+                         "is seen in the photo, as the paper (default: only with a foot "
+                         "in view; PipelineConfig.shoes_need_seen_feet)")
     ph.add_argument("--no-gender-tta", action="store_true",
                     help="read the gender from the plain crop only, as the paper (default: "
                          "averaged over 6 mirrored and rescaled views, clothwild.net.tta)")
@@ -662,6 +666,7 @@ def _run_photo(args: argparse.Namespace) -> int:
         body_model=args.body_model, cloth_model=args.cloth_model, clothnet=args.clothnet,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
         existence_threshold=args.existence_threshold,
+        shoes_need_seen_feet=not args.keep_unseen_shoes,
         gender_tta=_gender_tta(args),
         recon=ReconConfig(resolution=args.resolution,
                           precision="bf16" if args.fast else "fp32"))

@@ -43,7 +43,7 @@ import torch
 
 from clothwild.body.model import BodyShape
 from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body, fitted_shape
-from clothwild.bodynet.landmarks import NoPersonError, PoseConfig, PoseLandmarks
+from clothwild.bodynet.landmarks import FOOT_LANDMARKS, NoPersonError, PoseConfig, PoseLandmarks
 from clothwild.names import GARMENTS, Garment
 from clothwild.net.tta import GenderTTA, predict_with_gender_tta, tta_views
 from clothwild.recon.pipeline import ReconConfig, _Timer, decode_canonical, pose_garments
@@ -73,6 +73,16 @@ class PipelineConfig:
         smpl_dir: Folder of the SMPL files.
         smplicit_dir: Folder of the SMPLicit files.
         existence_threshold: Existence score above which a garment is reconstructed.
+        shoes_need_seen_feet: Reconstruct the shoes only when mediapipe sees a foot (an
+            ankle, heel or foot tip landmark visible inside the photo); always with a
+            Pose2Pose body (no landmarks). A clothwild deviation from the paper, which
+            dresses every garment ClothNet scores present: the existence loss only
+            supervises the shoes where DensePose sees the feet (Sec. 3.1;
+            :func:`clothwild.train.labels.existence_valid`), so for feet out of view the
+            score is a guess, and the shoes land on feet the body fit has guessed too.
+            Chosen on the synthetic validation split (first 250 people): aligned CD 53.5
+            -> 52.4 mm (paired -1.15 +- 0.34 mm; 24 people lose their shoes, 20 of whom
+            wear some out of view). ``False``: the paper's behaviour.
         gender_tta: The views ClothNet's gender is averaged over
             (:class:`clothwild.net.tta.GenderTTA`; 6 by default), or ``None`` for the plain
             crop only, as the paper.
@@ -96,6 +106,7 @@ class PipelineConfig:
     smpl_dir: str | None = None
     smplicit_dir: str | None = None
     existence_threshold: float = 0.5
+    shoes_need_seen_feet: bool = True
     gender_tta: GenderTTA | None = GenderTTA()
     recon: ReconConfig = ReconConfig()
     fit: FitConfig = FitConfig()
@@ -597,6 +608,13 @@ class Pipeline:
         present: dict[Garment, tuple[torch.Tensor, torch.Tensor]] = {
             g: (out.z_cut[g][0], out.z_style[g][0]) for g in GARMENTS
             if existence[g] > self.config.existence_threshold}
+        feet_seen = None if lm is None else lm.sees(FOOT_LANDMARKS,
+                                                     self.config.fit.min_visibility)
+        if "shoes" in present and feet_seen is False and self.config.shoes_need_seen_feet:
+            del present["shoes"]
+            logger.info("shoes scored %.2f, but no foot is seen in the photo: not "
+                        "reconstructed (PipelineConfig.shoes_need_seen_feet)",
+                        existence["shoes"])
         assets = self.cloth_assets
         if body_source is not None:
             fit = _pose2pose_fit(model, body_source, crop.crop_to_image)
@@ -630,7 +648,7 @@ class Pipeline:
                      "camera": {"focal": list(fit.focal), "princpt": list(fit.principal)}},
             "garments": {g: {"exists": True, "z_cut": present[g][0].tolist(),
                              "z_style": present[g][1].tolist()} for g in present},
-            "clothnet": {"existence": existence, "gender": gender},
+            "clothnet": {"existence": existence, "gender": gender, "feet_seen": feet_seen},
             "box": [float(v) for v in person_box],
         }
         body_vertex = {g: r.body_vertex for g, r in recon.garments.items() if g in garments}

@@ -184,7 +184,8 @@ def test_the_existence_threshold_chooses_the_garments(pipeline):
 
     # the fixed network scores upper cloth and pants sigmoid(5) = 0.9933, the rest 0.0067
     strict = Pipeline(replace(pipeline.config, existence_threshold=0.995))
-    loose = Pipeline(replace(pipeline.config, existence_threshold=0.005))
+    loose = Pipeline(replace(pipeline.config, existence_threshold=0.005,
+                             shoes_need_seen_feet=False))
     try:
         assert strict.reconstruct(data.astronaut()).garments == {}
         assert set(loose.reconstruct(data.astronaut()).garments) == {
@@ -192,6 +193,47 @@ def test_the_existence_threshold_chooses_the_garments(pipeline):
     finally:
         strict.close()
         loose.close()
+
+
+def test_shoes_need_a_foot_in_view(pipeline, monkeypatch):
+    """The astronaut is seen from the waist up: with every garment scored present, the
+    default drops the shoes (no foot landmark in view) and says so in the params; with a
+    foot in view, or ``shoes_need_seen_feet=False``, the shoes are reconstructed."""
+    from dataclasses import replace
+
+    from clothwild.bodynet.landmarks import PoseLandmarks
+    from clothwild.photo import Pipeline
+
+    every = Pipeline(replace(pipeline.config, existence_threshold=0.005))
+    try:
+        r = every.reconstruct(data.astronaut())
+        assert set(r.garments) == {"uppercloth", "coat", "pants", "skirts"}
+        assert r.params["clothnet"]["feet_seen"] is False
+        assert "shoes" not in r.params["garments"] and r.existence["shoes"] > 0.005
+        assert "shoes" in r.codes  # still ClothNet's codes for them, to add by hand
+        monkeypatch.setattr(PoseLandmarks, "sees", lambda self, idx, v=0.5: True)
+        seen = every.reconstruct(data.astronaut())
+        assert "shoes" in seen.garments and seen.params["clothnet"]["feet_seen"] is True
+    finally:
+        every.close()
+
+
+def test_landmarks_see_only_visible_points_inside_the_photo():
+    from clothwild.bodynet.landmarks import FOOT_LANDMARKS, PoseLandmarks
+
+    xy = np.full((33, 2), 50.0)
+    vis = np.zeros(33)
+    lm = PoseLandmarks(xy, vis, np.zeros((33, 3)), None, (100, 80))
+    assert not lm.sees(FOOT_LANDMARKS)  # none visible
+    vis[29] = 0.9
+    assert lm.sees(FOOT_LANDMARKS) and not lm.sees(FOOT_LANDMARKS, min_visibility=0.95)
+    xy[29] = (50.0, 80.0)  # on the bottom edge's far side: out of the 80-pixel-high photo
+    assert not lm.sees(FOOT_LANDMARKS)
+    xy[29] = (-0.5, 10.0)
+    assert not lm.sees(FOOT_LANDMARKS)
+    xy[29] = (99.9, 79.9)
+    assert lm.sees(FOOT_LANDMARKS)
+    assert not lm.sees([0, 1, 2])  # other landmarks
 
 
 def test_the_gender_is_averaged_over_the_views(pipeline, fixed_clothnet, tmp_path):

@@ -33,15 +33,15 @@ processed, so everything else works where it is missing.
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from clothwild.errors import ClothwildError
 
-__all__ = ["MP_TO_COCO17", "NUM_LANDMARKS", "MediapipePose", "NoPersonError", "PoseConfig",
-           "PoseLandmarks"]
+__all__ = ["FOOT_LANDMARKS", "MP_TO_COCO17", "NUM_LANDMARKS", "MediapipePose", "NoPersonError",
+           "PoseConfig", "PoseLandmarks"]
 
 logger = logging.getLogger(__name__)
 
@@ -49,6 +49,8 @@ logger = logging.getLogger(__name__)
 NUM_LANDMARKS = 33
 #: mediapipe index of each COCO-17 keypoint (REFERENCE.md §8).
 MP_TO_COCO17 = (0, 2, 5, 7, 8, 11, 12, 13, 14, 15, 16, 23, 24, 25, 26, 27, 28)
+#: mediapipe's foot landmarks: both ankles, heels and foot tips.
+FOOT_LANDMARKS = (27, 28, 29, 30, 31, 32)
 
 
 class NoPersonError(ClothwildError, ValueError):
@@ -133,6 +135,16 @@ class PoseLandmarks:
     world: np.ndarray
     mask: np.ndarray | None
     image_size: tuple[int, int]
+
+    def sees(self, indices: Sequence[int], min_visibility: float = 0.5) -> bool:
+        """Whether one of the landmarks ``indices`` is visible (``visibility >=
+        min_visibility``) and inside the image (mediapipe also places landmarks it guesses
+        beyond the frame)."""
+        idx = np.asarray(indices, dtype=np.int64)
+        xy, vis = self.xy[idx], self.visibility[idx]
+        w, h = self.image_size
+        inside = (xy[:, 0] >= 0) & (xy[:, 0] < w) & (xy[:, 1] >= 0) & (xy[:, 1] < h)
+        return bool(((vis >= min_visibility) & inside).any())
 
     def box(self, min_visibility: float = 0.5) -> np.ndarray:
         """``(4,)`` ``xywh`` around the visible landmarks and the mask (``> 0.5``)."""
