@@ -82,7 +82,9 @@ class PipelineConfig:
             score is a guess, and the shoes land on feet the body fit has guessed too.
             Chosen on the synthetic validation split (first 250 people): aligned CD 53.5
             -> 52.4 mm (paired -1.15 +- 0.34 mm; 24 people lose their shoes, 20 of whom
-            wear some out of view). ``False``: the paper's behaviour.
+            wear some out of view); read once on the test split afterwards (first 250
+            people): 53.0 -> 51.8 mm (paired -1.15 +- 0.39 mm; 27 people, 26 of them with
+            shoes out of view). ``False``: the paper's behaviour.
         gender_tta: The views ClothNet's gender is averaged over
             (:class:`clothwild.net.tta.GenderTTA`; 6 by default), or ``None`` for the plain
             crop only, as the paper.
