@@ -426,13 +426,10 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
 
 
 def _run_eval_reconstruct(args: argparse.Namespace) -> int:
-    from clothwild.eval.reconstruct import DIAGNOSTICS, METHODS
+    from clothwild.eval.reconstruct import check_methods
 
-    methods = tuple(m.strip() for m in args.methods.split(",") if m.strip())
-    bad = sorted(set(methods) - set(METHODS) - set(DIAGNOSTICS))
-    if bad or not methods:
-        raise ValueError(f"--methods: unknown {bad}; expected some of "
-                         f"{list(METHODS) + list(DIAGNOSTICS)}")
+    methods = check_methods([m.strip() for m in args.methods.split(",") if m.strip()],
+                            "--methods")
     split, result = _reconstruction_scores(args, "reconstruct", args.limit, methods)
     print(f"aligned Chamfer distance (means over the photos, as the release), synthetic "
           f"{split} split, {result['people']} photos "

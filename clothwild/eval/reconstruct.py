@@ -59,6 +59,7 @@ from __future__ import annotations
 
 import json
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -68,12 +69,23 @@ import torch
 from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.render.raster import merge_meshes
 
-__all__ = ["DIAGNOSTICS", "METHODS", "RECORDS_FORMAT", "evaluate_reconstruction",
+__all__ = ["DIAGNOSTICS", "METHODS", "RECORDS_FORMAT", "check_methods", "evaluate_reconstruction",
            "first_photos", "summarise_records", "synthetic_ground_truth"]
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 #: Methods that may be asked for by name but are not run by default (module docstring).
 DIAGNOSTICS = ("clothwild_true_garments",)
+
+
+def check_methods(methods: Sequence[str], what: str = "methods") -> tuple[str, ...]:
+    """``methods`` as a tuple, or ``ValueError`` naming ``what`` if one is unknown (or
+    none is given); :data:`METHODS` and :data:`DIAGNOSTICS` are known."""
+    methods = tuple(methods)
+    unknown = sorted(set(methods) - set(METHODS) - set(DIAGNOSTICS))
+    if unknown or not methods:
+        raise ValueError(f"{what}: unknown {unknown}; expected some of "
+                         f"{list(METHODS) + list(DIAGNOSTICS)}")
+    return methods
 
 
 def _gt_doc(root: Path, split: str, index: int) -> dict:
@@ -453,11 +465,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     from clothwild.synth.charts import build_body_charts
 
     root = Path(root)
-    methods = tuple(methods)
-    unknown = sorted(set(methods) - set(METHODS) - set(DIAGNOSTICS))
-    if unknown or not methods:
-        raise ValueError(f"methods: unknown {unknown}; expected some of "
-                         f"{list(METHODS) + list(DIAGNOSTICS)}")
+    methods = check_methods(methods)
     photos, skipped = first_photos(root, split, limit, one_per_person)
     pipe = pipeline or Pipeline()
     records_path = None if records is None else Path(records)
