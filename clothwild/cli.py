@@ -246,6 +246,12 @@ def _build_parser() -> argparse.ArgumentParser:
                         "densepose+silhouette, densepose, without_regulariser); repeatable")
     e.add_argument("--ablation-limit", type=int, default=None,
                    help="report: people for each ablation variant (default --limit)")
+    e.add_argument("--ablation-results", default=None, metavar="RESULTS_JSON",
+                   help="report: take the ablation variants' scores from an earlier report's "
+                        "results.json instead of evaluating --ablation weights (their "
+                        "trainings take hours); the report says where they come from")
+    e.add_argument("--notes", default=None, metavar="FILE",
+                   help="report: Markdown appended to the report under Notes")
     e.add_argument("--threads", type=int, default=None,
                    help="CPU threads of the network and decoding (default: torch's, one per "
                         "core; give 1 when another job shares the cores: two jobs that each "
@@ -503,7 +509,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     from clothwild.api import load_body_model, load_cloth_assets
     from clothwild.data import load_dataset
     from clothwild.eval.ablation import evaluate_ablations, training_summary
-    from clothwild.eval.report import write_report
+    from clothwild.eval.report import read_ablation_results, write_report
     from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights
 
@@ -511,6 +517,10 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     if name != "synthetic":
         raise ValueError("eval report needs 3D ground truth: a synthetic data folder")
     variants = _ablation_weights(args.ablation)
+    if variants and args.ablation_results:
+        raise ValueError("--ablation and --ablation-results: give one of them")
+    reused = read_ablation_results(args.ablation_results) if args.ablation_results else None
+    notes = _read_notes(args.notes)
     body = load_body_model("anny")
     assets = load_cloth_assets("auto", body)
     dataset = load_dataset(name, root, split, augment=False)
@@ -518,12 +528,15 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     _, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
     alim = args.ablation_limit or args.limit
     distinct = not args.every_photo  # the variants' people: one sample each
-    ablations = evaluate_ablations(
-        {v: load_clothnet_weights(p) for v, p in variants.items()}, dataset, body, assets,
-        limit=alim, one_per_person=distinct, batch_size=args.batch_size,
-        resolution=args.resolution, gender_tta=_gender_tta(args), progress=True)
-    trained = [f"- {v} (`{p}`): {training_summary(p) or 'no config.json beside it'}"
-               for v, p in variants.items()]
+    if reused is None:
+        ablations = evaluate_ablations(
+            {v: load_clothnet_weights(p) for v, p in variants.items()}, dataset, body,
+            assets, limit=alim, one_per_person=distinct, batch_size=args.batch_size,
+            resolution=args.resolution, gender_tta=_gender_tta(args), progress=True)
+        for v, p in variants.items():
+            ablations[v].update(weights=str(p), trained=training_summary(p))
+    else:
+        ablations = reused
     _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
     lim = f" --limit {args.limit}" if args.limit else ""
     rlim = args.recon_limit or args.limit
@@ -532,19 +545,64 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                 + (f" --limit {rlim}" if rlim else ""),
                 "# the synthetic benchmark: clothwild synth --n 1000 -o DIR --seed 0 "
                 "--split test"]
-    commands += [f"clothwild eval clothnet --data {args.data}"
-                 + (f" --limit {alim}" if alim else "")
-                 + (" --one-per-person" if distinct else "") + f" --weights {p}"
-                 for p in variants.values()]
-    people = ((f"the first {alim} test people" if alim else "all test people")
-              + (", one sample of each" if distinct else ", every sample"))
-    notes = (f"Each variant was evaluated on {people}; trained as:\n\n"
-             + "\n".join(trained)) if trained else ""
+    commands += _ablation_commands(args.data, ablations, args.ablation_results)
     path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
-                        ablation_notes=notes)
+                        notes=notes, ablation_notes=_ablation_notes(ablations,
+                                                                    args.ablation_results))
     print(f"report in {path}")
     print(json.dumps({"clothnet": doc, "reconstruct": recon, "ablations": ablations}))
     return 0
+
+
+def _read_notes(path: str | None) -> str:
+    """``--notes FILE``: its Markdown ("" without one)."""
+    if path is None:
+        return ""
+    try:
+        return Path(path).read_text().strip()
+    except (OSError, UnicodeDecodeError) as e:
+        raise ValueError(f"--notes {path}: expected a readable Markdown file ({e})") from e
+
+
+def _people_of(entry: dict) -> str:
+    """Which people an ablation entry was scored on, in words."""
+    n, distinct = entry.get("people"), entry.get("distinct_people")
+    if n is None:
+        return "the test people"
+    if n == distinct:
+        return f"the first {n} test people, one sample of each"
+    return f"{n} test samples" + (f" ({distinct} distinct people)" if distinct else "")
+
+
+def _ablation_commands(data: str, ablations: dict, source: str | None) -> list[str]:
+    """The ``eval clothnet`` commands that score each variant alone."""
+    lines = [f"# the ablation variants' scores: read from {source} (--ablation-results); "
+             "measured there by"] if source and ablations else []
+    for a in ablations.values():
+        if not a.get("weights"):
+            continue
+        n, distinct = a.get("people"), a.get("distinct_people")
+        lines.append(f"clothwild eval clothnet --data {data}" + (f" --limit {n}" if n else "")
+                     + (" --one-per-person" if n and n == distinct else "")
+                     + f" --weights {a['weights']}")
+    return lines
+
+
+def _ablation_notes(ablations: dict, source: str | None) -> str:
+    """Markdown under the ablation table: the people, how each variant was trained, and
+    where reused scores come from."""
+    trained = [f"- {v} (`{a['weights']}`): {a.get('trained') or 'no config.json beside it'}"
+               for v, a in ablations.items() if a.get("weights")]
+    if not trained:
+        return ""
+    first = next(iter(ablations.values()))
+    text = f"Each variant was evaluated on {_people_of(first)}; trained as:\n\n"
+    text += "\n".join(trained)
+    if source:
+        text = (f"The variants' scores are read from `{source}`, an earlier report's "
+                "results.json (`--ablation-results`); this run did not evaluate their weights "
+                "again. " + text)
+    return text
 
 
 def _run_eval(args: argparse.Namespace) -> int:

@@ -306,7 +306,48 @@ def test_report_with_ablations(tmp_path):
     assert doc["ablation_silhouette"] == {"bcc": 0.72, "bcc_stderr": None, "code_rms": 0.5,
                                           "existence_acc": 0.9, "gender_acc": 0.8,
                                           "people": None, "distinct_people": None,
-                                          "bcc_paired_stderr": None}
+                                          "bcc_paired_stderr": None, "weights": None,
+                                          "trained": None}
+
+
+def test_ablation_results_read_back_from_a_report(tmp_path):
+    import json
+    import re
+
+    import pytest
+
+    from clothwild.eval.report import read_ablation_results, write_report
+
+    scores = {"existence_acc": 0.91, "gender_acc": 0.96, "bcc": 0.87, "people": 10}
+    recon = {"people": 1, "failures": 0, "methods": {}}
+    ablations = {"densepose": {"bcc": 0.70, "bcc_stderr": 0.01, "existence_acc": 0.9,
+                               "gender_acc": 0.8, "code_rms": 0.4, "people": 4,
+                               "distinct_people": 4, "bcc_paired_stderr": {"silhouette": 0.003},
+                               "weights": "runs/dp/clothnet.pt", "trained": "900 steps"},
+                 "silhouette": {"bcc": 0.65, "bcc_paired_stderr": {"densepose": 0.003}},
+                 "mean_garments": {"bcc": 0.60}}
+    first = write_report(tmp_path / "a", scores, recon, [], ablations=ablations).read_text()
+    back = read_ablation_results(tmp_path / "a" / "results.json")
+    assert list(back) == list(ablations)
+    assert back["densepose"] == ablations["densepose"]
+    assert back["silhouette"]["bcc_paired_stderr"] == {"densepose": 0.003}
+    # a report from the read-back scores has the same ablation table and claims
+    second = write_report(tmp_path / "b", scores, recon, [], ablations=back).read_text()
+    section = slice(first.index("## Ablations"), first.index("## Commands"))
+    assert first[section] == second[second.index("## Ablations"):second.index("## Commands")]
+    bad = tmp_path / "bad.json"
+    for text, needle in (("{not json", "expected a report's results.json"),
+                         ("[1, 2]", "expected a JSON object"),
+                         (json.dumps({"clothwild": {"cd_mm": 1.0}}), "no ablation_* entries"),
+                         (json.dumps({"ablation_dense": {"bcc": 0.7}}), "unknown ablation"),
+                         (json.dumps({"ablation_densepose": {"bcc": "high"}}), "numeric bcc"),
+                         (json.dumps({"ablation_densepose": {"bcc": True}}), "numeric bcc")):
+        bad.write_text(text)
+        with pytest.raises(ValueError, match=re.escape(needle)) as e:
+            read_ablation_results(bad)
+        assert "bad.json" in str(e.value)
+    with pytest.raises(ValueError, match="nope.json"):
+        read_ablation_results(tmp_path / "nope.json")
 
 
 def test_control_reading_names_the_variants_the_mean_garments_match():

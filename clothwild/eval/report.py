@@ -13,7 +13,9 @@ chart drawn with Pillow). The paper's ablations (Table 4) need ClothNet trained 
 times with other losses (``clothwild train clothnet`` with ``loss_weights`` and
 ``silhouette``); ``ablations`` passes their scores, :func:`ablation_order` checks the
 paper's order on them, and the report says plainly when they were not run or when the
-order does not hold.
+order does not hold. Their trainings take hours, so a report may also take the variants'
+scores from an earlier report's ``results.json`` (:func:`read_ablation_results`) and says
+so.
 """
 
 from __future__ import annotations
@@ -29,7 +31,8 @@ from clothwild.io.markdown import gender_rows
 from clothwild.io.markdown import number as _f
 from clothwild.io.markdown import plus_minus as _pm
 
-__all__ = ["ABLATIONS", "CONTROLS", "PAPER", "ablation_order", "bar_chart", "write_report"]
+__all__ = ["ABLATIONS", "ABLATION_KEYS", "CONTROLS", "PAPER", "ablation_order", "bar_chart",
+           "read_ablation_results", "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
 PAPER = {
@@ -55,6 +58,49 @@ ABLATIONS = {
 
 #: Control rows of the ablation table (no claim is made on them): name -> label.
 CONTROLS = {"mean_garments": "the densepose variant with its codes zeroed (mean garments)"}
+
+
+#: The keys an ablation entry of ``results.json`` holds (``ablation_<name>``).
+ABLATION_KEYS = ("bcc", "bcc_stderr", "code_rms", "existence_acc", "gender_acc", "people",
+                 "distinct_people", "bcc_paired_stderr", "weights", "trained")
+
+
+def read_ablation_results(path: str | Path) -> dict[str, dict[str, Any]]:
+    """The ablation variants' scores from an earlier report's ``results.json``.
+
+    Args:
+        path: A ``results.json`` written by :func:`write_report`.
+
+    Returns:
+        Variant (:data:`ABLATIONS` or :data:`CONTROLS` name) -> its entry (the
+        :data:`ABLATION_KEYS` it holds), in the file's order.
+
+    Raises:
+        ValueError: The file is not JSON, or holds no ablation entry, or an entry of an
+            unknown variant or without a numeric ``bcc``; the message names the file.
+    """
+    path = Path(path)
+    try:
+        doc = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        raise ValueError(f"{path}: expected a report's results.json ({e})") from e
+    if not isinstance(doc, dict):
+        raise ValueError(f"{path}: expected a JSON object (a report's results.json)")
+    out: dict[str, dict[str, Any]] = {}
+    for key, entry in doc.items():
+        if not key.startswith("ablation_"):
+            continue
+        name = key.removeprefix("ablation_")
+        if name not in ABLATIONS and name not in CONTROLS:
+            raise ValueError(f"{path}: {key}: unknown ablation variant (expected one of "
+                             f"{', '.join(ABLATIONS | CONTROLS)})")
+        bcc = entry.get("bcc") if isinstance(entry, dict) else None
+        if isinstance(bcc, bool) or not isinstance(bcc, int | float):
+            raise ValueError(f"{path}: {key}: expected an object with a numeric bcc")
+        out[name] = {k: entry[k] for k in ABLATION_KEYS if k in entry}
+    if not out:
+        raise ValueError(f"{path}: no ablation_* entries (a report run with --ablation)")
+    return out
 
 
 def _combined_se(a: float | None, b: float | None) -> float | None:
@@ -273,7 +319,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         recon: :func:`evaluate_reconstruction`'s result.
         commands: The commands that produced the numbers.
         ablations: Optional variant (:data:`ABLATIONS` names) -> its
-            :meth:`ClothNetScores.as_dict` (``bcc``, ``existence_acc``, ``gender_acc``).
+            :meth:`ClothNetScores.as_dict` (``bcc``, ``existence_acc``, ``gender_acc``),
+            optionally with ``weights`` (its path) and ``trained`` (how, one line); kept in
+            ``results.json`` under :data:`ABLATION_KEYS`.
         notes: Extra Markdown.
         ablation_notes: Markdown under the ablation table (how the variants were
             trained).
@@ -300,13 +348,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "bcc", "bcc_stderr", "existence_acc", "gender_acc", "gender_stderr", "people",
         "distinct_people", "gender_tta_views", "gender_acc_plain")}
     for name, v in (ablations or {}).items():
-        results[f"ablation_{name}"] = {"bcc": v.get("bcc"), "bcc_stderr": v.get("bcc_stderr"),
-                                       "code_rms": v.get("code_rms"),
-                                       "existence_acc": v.get("existence_acc"),
-                                       "gender_acc": v.get("gender_acc"),
-                                       "people": v.get("people"),
-                                       "distinct_people": v.get("distinct_people"),
-                                       "bcc_paired_stderr": v.get("bcc_paired_stderr")}
+        results[f"ablation_{name}"] = {k: v.get(k) for k in ABLATION_KEYS}
     atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
     save_png(out / "cd.png", bar_chart({m: r.get("cd_mm") for m, r in methods.items()},
                                        "mean aligned CD on the synthetic test split "
