@@ -17,6 +17,8 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
     assert r["ours_s"] > 0 and r["reference_s"] > r["ours_s"] and r["ratio"] > 1
     bound = r["closure_band_bound"]
     assert 0 < bound["s"] <= r["ours_s"] and bound["ratio"] >= r["ratio"]
+    # only the network's share of the decode stage is saved, whatever the machine's load
+    assert bound["s"] >= r["ours_s"] - r["stages"]["decode"] - 1e-4
     for g in BENCH_GARMENTS:
         m = r["narrow_band_equals_dense"][g]
         # the shoes' region loses none of the surface the whole box holds

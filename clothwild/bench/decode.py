@@ -20,9 +20,12 @@ the grid spacing; the dense grid is the whole box, so a region must not lose any
 surface), counts the closure band (the corners of every cell marching cubes cuts: the
 points any exact method must evaluate, the floor under the narrow band's count) and prints a
 per-stage table and a final JSON line. ``closure_band_bound`` in it is what an exact method
-that evaluated the network on the closure band alone would take, every other stage as ours
-(the network's seconds per point measured in the same run): the ratio no narrow band can
-pass on this machine without making the other stages faster.
+that evaluated the network on the closure band alone would take, every other stage as ours:
+the timed decode stage less the network's share of it that the points outside the closure
+band cost (shares measured on the check's own narrow-band runs, so a machine whose load
+changes between the timed runs and the check still gives a bound between ours less its
+decode stage and ours): the ratio no narrow band can pass on this machine without making
+the other stages faster.
 """
 
 from __future__ import annotations
@@ -208,7 +211,8 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     canon = {k: model.canonical(shape, k) for k in ("tpose", "astar")}
     ref_t["body"] = time.perf_counter() - s
     matches = {}
-    band_saving_s = 0.0  # network seconds an evaluation of the closure band alone would save
+    # the check's narrow-band seconds: all of it, and the network's outside the closure band
+    nb_total_s = nb_saving_s = 0.0
     for g in BENCH_GARMENTS:
         cfg = garment_config(g)
         body = canon[cfg.canonical_pose]
@@ -251,7 +255,8 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
                       "folded_vs_release_inside_flips": flips,
                       "folded_vs_release_max_value_diff_m": vdiff,
                       "evaluated_points": int(nb.evaluated), "closure_band_points": band}
-        band_saving_s += nb.seconds_fn * max(0.0, 1.0 - band / max(nb.evaluated, 1))
+        nb_total_s += nb.seconds_total
+        nb_saving_s += nb.seconds_fn * max(0.0, 1.0 - band / max(nb.evaluated, 1))
         report(f"  {g:11s} narrow band == dense: faces {'equal' if ok else 'DIFFER'}, "
                f"max vertex deviation {dev:.2e} x spacing; folded vs release network: "
                f"faces {'equal' if ok_ref else 'DIFFER'}, {dev_ref:.2e} x spacing, "
@@ -263,9 +268,10 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     for k, v in ref_t.items():
         report(f"  {k:15s} {v:8.2f} s")
     # the floor under any exact method on these grids: ours with the network run on the
-    # closure band alone (at the seconds per point the narrow band just measured) and
-    # every other stage as it is
-    band_s = max(ours_s - band_saving_s, 1e-9)
+    # closure band alone and every other stage as it is; the saving is the timed decode
+    # stage times the share of the check's narrow-band time that the network spent outside
+    # the closure band (a ratio of seconds of the same calls, so the load cancels)
+    band_s = ours_s - stages["decode"] * nb_saving_s / max(nb_total_s, 1e-12)
     result.update({
         "reference_s": round(reference_s, 2),
         "reference_stages": {k: round(v, 3) for k, v in ref_t.items()},
