@@ -509,7 +509,12 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     from clothwild.api import load_body_model, load_cloth_assets
     from clothwild.data import load_dataset
     from clothwild.eval.ablation import evaluate_ablations, training_summary
-    from clothwild.eval.report import read_ablation_results, write_report
+    from clothwild.eval.report import (
+        ablation_commands,
+        ablation_notes,
+        read_ablation_results,
+        write_report,
+    )
     from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights
 
@@ -545,10 +550,10 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                 + (f" --limit {rlim}" if rlim else ""),
                 "# the synthetic benchmark: clothwild synth --n 1000 -o DIR --seed 0 "
                 "--split test"]
-    commands += _ablation_commands(args.data, ablations, args.ablation_results)
+    commands += ablation_commands(args.data, ablations, args.ablation_results)
     path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
-                        notes=notes, ablation_notes=_ablation_notes(ablations,
-                                                                    args.ablation_results))
+                        notes=notes, ablation_notes=ablation_notes(ablations,
+                                                                   args.ablation_results))
     print(f"report in {path}")
     print(json.dumps({"clothnet": doc, "reconstruct": recon, "ablations": ablations}))
     return 0
@@ -562,47 +567,6 @@ def _read_notes(path: str | None) -> str:
         return Path(path).read_text().strip()
     except (OSError, UnicodeDecodeError) as e:
         raise ValueError(f"--notes {path}: expected a readable Markdown file ({e})") from e
-
-
-def _people_of(entry: dict) -> str:
-    """Which people an ablation entry was scored on, in words."""
-    n, distinct = entry.get("people"), entry.get("distinct_people")
-    if n is None:
-        return "the test people"
-    if n == distinct:
-        return f"the first {n} test people, one sample of each"
-    return f"{n} test samples" + (f" ({distinct} distinct people)" if distinct else "")
-
-
-def _ablation_commands(data: str, ablations: dict, source: str | None) -> list[str]:
-    """The ``eval clothnet`` commands that score each variant alone."""
-    lines = [f"# the ablation variants' scores: read from {source} (--ablation-results); "
-             "measured there by"] if source and ablations else []
-    for a in ablations.values():
-        if not a.get("weights"):
-            continue
-        n, distinct = a.get("people"), a.get("distinct_people")
-        lines.append(f"clothwild eval clothnet --data {data}" + (f" --limit {n}" if n else "")
-                     + (" --one-per-person" if n and n == distinct else "")
-                     + f" --weights {a['weights']}")
-    return lines
-
-
-def _ablation_notes(ablations: dict, source: str | None) -> str:
-    """Markdown under the ablation table: the people, how each variant was trained, and
-    where reused scores come from."""
-    trained = [f"- {v} (`{a['weights']}`): {a.get('trained') or 'no config.json beside it'}"
-               for v, a in ablations.items() if a.get("weights")]
-    if not trained:
-        return ""
-    first = next(iter(ablations.values()))
-    text = f"Each variant was evaluated on {_people_of(first)}; trained as:\n\n"
-    text += "\n".join(trained)
-    if source:
-        text = (f"The variants' scores are read from `{source}`, an earlier report's "
-                "results.json (`--ablation-results`); this run did not evaluate their weights "
-                "again. " + text)
-    return text
 
 
 def _run_eval(args: argparse.Namespace) -> int:

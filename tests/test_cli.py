@@ -106,27 +106,6 @@ def test_eval_report_checks_its_ablations_first(tmp_path, capsys):
     _fails(base + ["--notes", str(tmp_path / "notes.md")], out, capsys, "notes.md")
 
 
-def test_eval_report_says_where_reused_ablation_scores_come_from():
-    from clothwild.cli import _ablation_commands, _ablation_notes
-
-    abl = {"densepose": {"bcc": 0.8, "people": 400, "distinct_people": 400,
-                         "weights": "runs/dp/clothnet.pt", "trained": "900 steps"},
-           "mean_garments": {"bcc": 0.7, "people": 400, "distinct_people": 400}}
-    fresh = _ablation_notes(abl, None)
-    assert fresh == ("Each variant was evaluated on the first 400 test people, one sample "
-                     "of each; trained as:\n\n- densepose (`runs/dp/clothnet.pt`): 900 steps")
-    reused = _ablation_notes(abl, "old/results.json")
-    assert reused.startswith("The variants' scores are read from `old/results.json`")
-    assert reused.endswith(fresh)
-    assert _ablation_commands("d:test", abl, None) == [
-        "clothwild eval clothnet --data d:test --limit 400 --one-per-person "
-        "--weights runs/dp/clothnet.pt"]
-    again = _ablation_commands("d:test", abl, "old/results.json")
-    assert again[0].startswith("# the ablation variants' scores: read from old/results.json")
-    assert again[1:] == _ablation_commands("d:test", abl, None)
-    assert _ablation_notes({"mean_garments": abl["mean_garments"]}, None) == ""
-
-
 def test_training_summary_reads_the_run_config(tmp_path):
     from clothwild.eval.ablation import training_summary
 

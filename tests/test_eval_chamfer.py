@@ -350,6 +350,27 @@ def test_ablation_results_read_back_from_a_report(tmp_path):
         read_ablation_results(tmp_path / "nope.json")
 
 
+def test_eval_report_says_where_reused_ablation_scores_come_from():
+    from clothwild.eval.report import ablation_commands, ablation_notes
+
+    abl = {"densepose": {"bcc": 0.8, "people": 400, "distinct_people": 400,
+                         "weights": "runs/dp/clothnet.pt", "trained": "900 steps"},
+           "mean_garments": {"bcc": 0.7, "people": 400, "distinct_people": 400}}
+    fresh = ablation_notes(abl, None)
+    assert fresh == ("Each variant was evaluated on the first 400 test people, one sample "
+                     "of each; trained as:\n\n- densepose (`runs/dp/clothnet.pt`): 900 steps")
+    reused = ablation_notes(abl, "old/results.json")
+    assert reused.startswith("The variants' scores are read from `old/results.json`")
+    assert reused.endswith(fresh)
+    assert ablation_commands("d:test", abl, None) == [
+        "clothwild eval clothnet --data d:test --limit 400 --one-per-person "
+        "--weights runs/dp/clothnet.pt"]
+    again = ablation_commands("d:test", abl, "old/results.json")
+    assert again[0].startswith("# the ablation variants' scores: read from old/results.json")
+    assert again[1:] == ablation_commands("d:test", abl, None)
+    assert ablation_notes({"mean_garments": abl["mean_garments"]}, None) == ""
+
+
 def test_control_reading_names_the_variants_the_mean_garments_match():
     from clothwild.eval.report import _control_reading
 

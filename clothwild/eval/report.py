@@ -31,8 +31,9 @@ from clothwild.io.markdown import gender_rows
 from clothwild.io.markdown import number as _f
 from clothwild.io.markdown import plus_minus as _pm
 
-__all__ = ["ABLATIONS", "ABLATION_KEYS", "CONTROLS", "PAPER", "ablation_order", "bar_chart",
-           "read_ablation_results", "write_report"]
+__all__ = ["ABLATIONS", "ABLATION_KEYS", "CONTROLS", "PAPER", "ablation_commands",
+           "ablation_notes", "ablation_order", "bar_chart", "read_ablation_results",
+           "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
 PAPER = {
@@ -101,6 +102,51 @@ def read_ablation_results(path: str | Path) -> dict[str, dict[str, Any]]:
     if not out:
         raise ValueError(f"{path}: no ablation_* entries (a report run with --ablation)")
     return out
+
+
+def _people_of(entry: dict[str, Any]) -> str:
+    """Which people an ablation entry was scored on, in words."""
+    n, distinct = entry.get("people"), entry.get("distinct_people")
+    if n is None:
+        return "the test people"
+    if n == distinct:
+        return f"the first {n} test people, one sample of each"
+    return f"{n} test samples" + (f" ({distinct} distinct people)" if distinct else "")
+
+
+def ablation_commands(data: str, ablations: dict[str, dict[str, Any]],
+                      source: str | None = None) -> list[str]:
+    """The ``eval clothnet`` commands that score each variant alone (of the entries with
+    ``weights``), under a comment naming ``source`` when the scores were read from an
+    earlier report (:func:`read_ablation_results`)."""
+    lines = [f"# the ablation variants' scores: read from {source} (--ablation-results); "
+             "measured there by"] if source and ablations else []
+    for a in ablations.values():
+        if not a.get("weights"):
+            continue
+        n, distinct = a.get("people"), a.get("distinct_people")
+        lines.append(f"clothwild eval clothnet --data {data}" + (f" --limit {n}" if n else "")
+                     + (" --one-per-person" if n and n == distinct else "")
+                     + f" --weights {a['weights']}")
+    return lines
+
+
+def ablation_notes(ablations: dict[str, dict[str, Any]],
+                   source: str | None = None) -> str:
+    """Markdown under the ablation table: the people, how each variant was trained, and
+    where reused scores come from."""
+    trained = [f"- {v} (`{a['weights']}`): {a.get('trained') or 'no config.json beside it'}"
+               for v, a in ablations.items() if a.get("weights")]
+    if not trained:
+        return ""
+    first = next(iter(ablations.values()))
+    text = f"Each variant was evaluated on {_people_of(first)}; trained as:\n\n"
+    text += "\n".join(trained)
+    if source:
+        text = (f"The variants' scores are read from `{source}`, an earlier report's "
+                "results.json (`--ablation-results`); this run did not evaluate their weights "
+                "again. " + text)
+    return text
 
 
 def _combined_se(a: float | None, b: float | None) -> float | None:
