@@ -250,6 +250,11 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="report: take the ablation variants' scores from an earlier report's "
                         "results.json instead of evaluating --ablation weights (their "
                         "trainings take hours); the report says where they come from")
+    e.add_argument("--clothnet-results", default=None, metavar="FILE",
+                   help="report: take the ClothNet part's scores from an earlier `eval "
+                        "clothnet` (its output) or report (its output or results.json) of "
+                        "the same weights instead of evaluating them again (half an hour on "
+                        "the whole test split); the report says where they come from")
     e.add_argument("--notes", default=None, metavar="FILE",
                    help="report: Markdown appended to the report under Notes")
     e.add_argument("--threads", type=int, default=None,
@@ -385,14 +390,28 @@ def _gender_tta(args: argparse.Namespace) -> Any:
     return None if args.no_gender_tta else GenderTTA()
 
 
+def _weights_sha256(weights: str | None) -> str:
+    """The SHA-256 of ``--weights`` (default: the shipped ClothNet's file)."""
+    from clothwild.cloth.trained import sha256_file
+    from clothwild.net.shipped import SHIPPED_CLOTHNET_DIR, WEIGHTS_FILE
+
+    path = Path(weights) if weights else SHIPPED_CLOTHNET_DIR / WEIGHTS_FILE
+    try:
+        return sha256_file(path)
+    except OSError as e:
+        raise FileNotFoundError(f"--weights: {path}: expected a readable weights file "
+                                f"({e})") from e
+
+
 def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
                      args: argparse.Namespace, limit: int | None, ceiling: bool = True,
-                     label_fit_steps: int | None = None, one_per_person: bool = False
-                     ) -> tuple[Any, dict[str, Any]]:
+                     label_fit_steps: int | None = None, one_per_person: bool = False,
+                     weights: str | None = None) -> tuple[Any, dict[str, Any]]:
     """``evaluate_clothnet`` on the first ``limit`` people of a data set, and its JSON
     fields with, on synthetic Anny data (and ``ceiling``), the BCC of the true garments
     (for reference); ``label_fit_steps``: also the BCC of codes fitted to the labels;
-    ``one_per_person``: each person's first sample only."""
+    ``one_per_person``: each person's first sample only; ``weights``: the file ``net``
+    came from, whose SHA-256 the scores record (default ``--weights``)."""
     from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
     from clothwild.eval.label_fit import LabelFitConfig
 
@@ -402,6 +421,7 @@ def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
                                label_fit=fit, gender_tta=_gender_tta(args),
                                one_per_person=one_per_person)
     doc = scores.as_dict()
+    doc["weights_sha256"] = _weights_sha256(weights or args.weights)
     if ceiling and name == "synthetic" and body.name == "anny":
         counts = ground_truth_bcc(dataset, body, limit, one_per_person)
         doc["bcc_ground_truth_garments"] = counts.bcc()
@@ -506,16 +526,14 @@ def _ablation_weights(items: list[str]) -> dict[str, Path]:
 
 
 def _run_eval_report(args: argparse.Namespace) -> int:
-    from clothwild.api import load_body_model, load_cloth_assets
-    from clothwild.data import load_dataset
     from clothwild.eval.ablation import evaluate_ablations, training_summary
     from clothwild.eval.report import (
         ablation_commands,
         ablation_notes,
         read_ablation_results,
+        read_clothnet_results,
         write_report,
     )
-    from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights
 
     name, root, split = _eval_source(args.data)
@@ -525,12 +543,20 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     if variants and args.ablation_results:
         raise ValueError("--ablation and --ablation-results: give one of them")
     reused = read_ablation_results(args.ablation_results) if args.ablation_results else None
+    doc = (None if args.clothnet_results is None else
+           read_clothnet_results(args.clothnet_results, _weights_sha256(args.weights)))
     notes = _read_notes(args.notes)
-    body = load_body_model("anny")
-    assets = load_cloth_assets("auto", body)
-    dataset = load_dataset(name, root, split, augment=False)
-    net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
-    _, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
+    if doc is None or reused is None:
+        from clothwild.api import load_body_model, load_cloth_assets
+        from clothwild.data import load_dataset
+        from clothwild.net.shipped import load_default_clothnet
+
+        body = load_body_model("anny")
+        assets = load_cloth_assets("auto", body)
+        dataset = load_dataset(name, root, split, augment=False)
+    if doc is None:
+        net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
+        _, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
     alim = args.ablation_limit or args.limit
     distinct = not args.every_photo  # the variants' people: one sample each
     if reused is None:
@@ -545,7 +571,9 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
     lim = f" --limit {args.limit}" if args.limit else ""
     rlim = args.recon_limit or args.limit
-    commands = [f"clothwild eval clothnet --data {args.data}{lim}",
+    commands = ([f"# the ClothNet scores: read from {args.clothnet_results} "
+                 "(--clothnet-results); measured there by"] if args.clothnet_results else [])
+    commands += [f"clothwild eval clothnet --data {args.data}{lim}",
                 f"clothwild eval reconstruct --data {args.data}"
                 + (f" --limit {rlim}" if rlim else ""),
                 "# the synthetic benchmark: clothwild synth --n 1000 -o DIR --seed 0 "
@@ -553,7 +581,8 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     commands += ablation_commands(args.data, ablations, args.ablation_results)
     path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
                         notes=notes, ablation_notes=ablation_notes(ablations,
-                                                                   args.ablation_results))
+                                                                   args.ablation_results),
+                        clothnet_source=args.clothnet_results)
     print(f"report in {path}")
     print(json.dumps({"clothnet": doc, "reconstruct": recon, "ablations": ablations}))
     return 0
@@ -614,7 +643,8 @@ def _run_eval_what(args: argparse.Namespace) -> int:
 
         base, doc["baseline"] = _clothnet_scores(base_net, dataset, name, body, assets, args,
                                                  args.limit, ceiling=False,
-                                                 one_per_person=args.one_per_person)
+                                                 one_per_person=args.one_per_person,
+                                                 weights=args.baseline)
         doc["baseline"]["weights"] = str(args.baseline)
         paired = doc["paired"] = compare_clothnet(scores, base)
 

@@ -104,6 +104,14 @@ def test_eval_report_checks_its_ablations_first(tmp_path, capsys):
     _fails(base + ["--ablation", f"silhouette={weights}", "--ablation-results", str(earlier)],
            out, capsys, "give one of them")
     _fails(base + ["--notes", str(tmp_path / "notes.md")], out, capsys, "notes.md")
+    _fails(base + ["--clothnet-results", str(earlier)], out, capsys, "results.json",
+           "numeric bcc")
+    # scores of other weights than --weights are refused before anything is evaluated
+    other = tmp_path / "eval.txt"
+    other.write_text(json.dumps({"bcc": 0.8, "existence_acc": 0.9,
+                                 "weights_sha256": "0" * 64}))
+    _fails(base + ["--weights", str(weights), "--clothnet-results", str(other)], out, capsys,
+           "eval.txt", "other weights")
 
 
 def test_training_summary_reads_the_run_config(tmp_path):

@@ -350,6 +350,67 @@ def test_ablation_results_read_back_from_a_report(tmp_path):
         read_ablation_results(tmp_path / "nope.json")
 
 
+def test_clothnet_results_read_back_from_an_evaluation_or_a_report(tmp_path):
+    import json
+    import re
+
+    import pytest
+
+    from clothwild.eval.report import CLOTHNET_KEYS, read_clothnet_results, write_report
+
+    scores = {"existence_acc": 0.91, "gender_acc": 0.96, "gender_stderr": 0.005, "bcc": 0.87,
+              "bcc_stderr": 0.003, "people": 10, "distinct_people": 5,
+              "bcc_per_category": {"upper": 0.9, "lower": 0.8, "non_cloth": 0.9},
+              "existence_per_garment": {"coat": 0.8}, "bcc_ground_truth_garments": 0.79,
+              "bcc_ground_truth_per_category": {"upper": 0.7, "lower": 0.8,
+                                                "non_cloth": 0.9},
+              "weights_sha256": "ab" * 32, "label_fit_steps": None}
+    recon = {"people": 1, "failures": 0, "methods": {}}
+    first = write_report(tmp_path / "a", scores, recon, []).read_text()
+    back = read_clothnet_results(tmp_path / "a" / "results.json", "ab" * 32)
+    assert back == {k: v for k, v in scores.items() if k in CLOTHNET_KEYS}
+    # a report from the read-back scores has the same ClothNet section, and says whence
+    second = write_report(tmp_path / "b", back, recon, [],
+                          clothnet_source="a/results.json").read_text()
+    part = "## ClothNet: existence, gender, body-cloth correspondence"
+    a = first[first.index(part):first.index("## Ablations")]
+    b = second[second.index(part):second.index("## Ablations")]
+    assert b.startswith(a)
+    assert b[len(a):] == ("These scores are read from `a/results.json` (`--clothnet-results`), "
+                          "an earlier evaluation; this run did not evaluate ClothNet again (the "
+                          "weights' sha256 abababababab..., checked).\n\n")
+    assert "read from" not in first
+    # the output of eval clothnet (progress lines, then its JSON) and of eval report
+    evaluated = tmp_path / "eval.txt"
+    evaluated.write_text("synthetic test: 10 people\n  BCC 0.870\n" + json.dumps(scores) + "\n")
+    assert read_clothnet_results(evaluated) == back
+    reported = tmp_path / "report.log"
+    reported.write_text("report in x\n" + json.dumps({"clothnet": scores, "reconstruct": {}}))
+    assert read_clothnet_results(reported, "ab" * 32) == back
+    # scores that name no weights are taken, and the report says they were not checked
+    old = {k: v for k, v in scores.items() if k != "weights_sha256"}
+    evaluated.write_text(json.dumps(old))
+    assert "weights_sha256" not in read_clothnet_results(evaluated, "cd" * 32)
+    text = write_report(tmp_path / "c", old, recon, [], clothnet_source="eval.txt").read_text()
+    assert "(it does not record which weights it scored: not checked)." in text
+    for body, needle in (("{not json", "expected the output of clothwild eval clothnet"),
+                         ("", "expected the output of clothwild eval clothnet"),
+                         ("[1, 2]", "expected the output of clothwild eval clothnet"),
+                         (json.dumps({"bcc": 0.8}), "numeric existence_acc"),
+                         (json.dumps({"bcc": True, "existence_acc": 0.9}), "numeric bcc"),
+                         (json.dumps({"clothnet_eval": {"bcc": None, "existence_acc": 0.9}}),
+                          "numeric bcc")):
+        evaluated.write_text(body)
+        with pytest.raises(ValueError, match=re.escape(needle)) as e:
+            read_clothnet_results(evaluated)
+        assert "eval.txt" in str(e.value)
+    with pytest.raises(ValueError, match="other weights") as e:
+        read_clothnet_results(tmp_path / "a" / "results.json", "cd" * 32)
+    assert "results.json" in str(e.value) and "cd" * 32 in str(e.value)
+    with pytest.raises(ValueError, match="nope.json"):
+        read_clothnet_results(tmp_path / "nope.json")
+
+
 def test_eval_report_says_where_reused_ablation_scores_come_from():
     from clothwild.eval.report import ablation_commands, ablation_notes
 

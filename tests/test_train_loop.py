@@ -222,6 +222,14 @@ def test_cli_train_then_eval(tiny_synth, tmp_path, capsys):
     assert "bcc_label_fit" not in doc
     assert doc["gender_tta_views"] == 6 and "gender_acc_plain" in doc
     assert "averaged over 6 views; the plain crop" in printed
+    # the scores name the weights they are of, so that a report can reuse them safely
+    from clothwild.cloth.trained import sha256_file
+    from clothwild.eval.report import read_clothnet_results
+
+    assert doc["weights_sha256"] == sha256_file(out / "clothnet.pt")
+    (tmp_path / "eval.txt").write_text(printed)
+    back = read_clothnet_results(tmp_path / "eval.txt", doc["weights_sha256"])
+    assert back["bcc"] == doc["bcc"] and back["weights_sha256"] == doc["weights_sha256"]
     code = main(["eval", "clothnet", "--data", f"{tiny_synth}:val", "--weights",
                  str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32",
                  "--no-gender-tta"])

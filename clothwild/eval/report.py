@@ -15,7 +15,9 @@ times with other losses (``clothwild train clothnet`` with ``loss_weights`` and
 paper's order on them, and the report says plainly when they were not run or when the
 order does not hold. Their trainings take hours, so a report may also take the variants'
 scores from an earlier report's ``results.json`` (:func:`read_ablation_results`) and says
-so.
+so; likewise the shipped ClothNet's own scores (:func:`read_clothnet_results`: half an
+hour on the whole test split), checked against the weights' SHA-256 where the earlier
+evaluation recorded it.
 """
 
 from __future__ import annotations
@@ -31,9 +33,9 @@ from clothwild.io.markdown import gender_rows
 from clothwild.io.markdown import number as _f
 from clothwild.io.markdown import plus_minus as _pm
 
-__all__ = ["ABLATIONS", "ABLATION_KEYS", "CONTROLS", "PAPER", "ablation_commands",
-           "ablation_notes", "ablation_order", "bar_chart", "read_ablation_results",
-           "write_report"]
+__all__ = ["ABLATIONS", "ABLATION_KEYS", "CLOTHNET_KEYS", "CONTROLS", "PAPER",
+           "ablation_commands", "ablation_notes", "ablation_order", "bar_chart",
+           "read_ablation_results", "read_clothnet_results", "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
 PAPER = {
@@ -96,12 +98,77 @@ def read_ablation_results(path: str | Path) -> dict[str, dict[str, Any]]:
             raise ValueError(f"{path}: {key}: unknown ablation variant (expected one of "
                              f"{', '.join(ABLATIONS | CONTROLS)})")
         bcc = entry.get("bcc") if isinstance(entry, dict) else None
-        if isinstance(bcc, bool) or not isinstance(bcc, int | float):
+        if not _numeric(bcc):
             raise ValueError(f"{path}: {key}: expected an object with a numeric bcc")
         out[name] = {k: entry[k] for k in ABLATION_KEYS if k in entry}
     if not out:
         raise ValueError(f"{path}: no ablation_* entries (a report run with --ablation)")
     return out
+
+
+#: The ClothNet evaluation's fields ``results.json`` keeps (``clothnet_eval``): all the
+#: report shows, so that a later report can reuse them (:func:`read_clothnet_results`).
+CLOTHNET_KEYS = ("bcc", "bcc_stderr", "existence_acc", "gender_acc", "gender_stderr",
+                 "people", "distinct_people", "gender_tta_views", "gender_acc_plain",
+                 "gender_tta_gain_stderr", "bcc_per_category", "existence_per_garment",
+                 "code_rms", "bcc_ground_truth_garments", "bcc_ground_truth_per_category",
+                 "seconds", "weights_sha256")
+
+
+def _numeric(value: Any) -> bool:
+    return not isinstance(value, bool) and isinstance(value, int | float)
+
+
+def read_clothnet_results(path: str | Path, weights_sha256: str | None = None
+                          ) -> dict[str, Any]:
+    """The ClothNet evaluation's scores (existence, gender, BCC) from an earlier run.
+
+    Args:
+        path: One of: the output of ``clothwild eval clothnet`` (its last line is the JSON
+            of the scores), that of ``clothwild eval report`` (its last line holds them
+            under ``clothnet``), a report's ``results.json`` (under ``clothnet_eval``), or
+            a JSON file of the scores themselves (the shipped ``eval.json``).
+        weights_sha256: The SHA-256 of the weights the report is about; scores that
+            name other weights (``weights_sha256``, recorded since stop 29) are refused.
+            Scores that name none are taken as they are.
+
+    Returns:
+        The scores (the :data:`CLOTHNET_KEYS` among :meth:`ClothNetScores.as_dict`'s
+        fields and the true garments' BCC; those it holds as null left out).
+
+    Raises:
+        ValueError: The file is unreadable or not one of those, lacks a numeric ``bcc``
+            or ``existence_acc``, or scored other weights; the message names the file.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as e:
+        raise ValueError(f"{path}: expected the output of clothwild eval clothnet or a "
+                         f"report's results.json ({e})") from e
+    try:
+        doc = json.loads(text)
+    except ValueError:
+        lines = [line for line in text.splitlines() if line.strip()]
+        try:
+            doc = json.loads(lines[-1]) if lines else None
+        except ValueError:
+            doc = None
+    if isinstance(doc, dict) and isinstance(doc.get("clothnet_eval"), dict):
+        doc = doc["clothnet_eval"]
+    elif isinstance(doc, dict) and isinstance(doc.get("clothnet"), dict):
+        doc = doc["clothnet"]
+    if not isinstance(doc, dict):
+        raise ValueError(f"{path}: expected the output of clothwild eval clothnet (a JSON "
+                         "object on its last line) or a report's results.json")
+    for key in ("bcc", "existence_acc"):
+        if not _numeric(doc.get(key)):
+            raise ValueError(f"{path}: expected ClothNet scores with a numeric {key}")
+    recorded = doc.get("weights_sha256")
+    if weights_sha256 is not None and recorded is not None and recorded != weights_sha256:
+        raise ValueError(f"{path}: these scores are of other weights (sha256 {recorded}), "
+                         f"not of the ones this report is about ({weights_sha256})")
+    return {k: doc[k] for k in CLOTHNET_KEYS if doc.get(k) is not None}
 
 
 def _people_of(entry: dict[str, Any]) -> str:
@@ -356,7 +423,7 @@ def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, 
 def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                  recon: dict[str, Any], commands: list[str],
                  ablations: dict[str, dict[str, Any]] | None = None, notes: str = "",
-                 ablation_notes: str = "") -> Path:
+                 ablation_notes: str = "", clothnet_source: str | None = None) -> Path:
     """Write ``RESULTS.md``, ``results.json`` and ``cd.png`` into ``out``.
 
     Args:
@@ -371,6 +438,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         notes: Extra Markdown.
         ablation_notes: Markdown under the ablation table (how the variants were
             trained).
+        clothnet_source: Where ``clothnet_scores`` were read from
+            (:func:`read_clothnet_results`), said under the ClothNet table; ``None``: this
+            run measured them.
 
     Returns:
         The ``RESULTS.md`` path.
@@ -390,9 +460,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                    "model_s_per_image": r.get("model_s_per_image"), "people": r.get("people"),
                    "bcc": r.get("bcc"), "bcc_stderr": r.get("bcc_stderr")}
                for m, r in methods.items()}
-    results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in (
-        "bcc", "bcc_stderr", "existence_acc", "gender_acc", "gender_stderr", "people",
-        "distinct_people", "gender_tta_views", "gender_acc_plain")}
+    results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in CLOTHNET_KEYS}
     for name, v in (ablations or {}).items():
         results[f"ablation_{name}"] = {k: v.get(k) for k in ABLATION_KEYS}
     atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
@@ -489,6 +557,12 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
             "does).",
             "",
         ]
+    if clothnet_source:
+        sha = clothnet_scores.get("weights_sha256")
+        lines += [f"These scores are read from `{clothnet_source}` (`--clothnet-results`), an "
+                  "earlier evaluation; this run did not evaluate ClothNet again"
+                  + (f" (the weights' sha256 {sha[:12]}..., checked)." if sha else
+                     " (it does not record which weights it scored: not checked)."), ""]
     lines += [
         "## Ablations (Table 4 analogue)",
         "",
