@@ -142,6 +142,18 @@ def test_report_files(tmp_path):
     assert "| gender accuracy, the plain crop only (as the paper) | 0.940 | |" in text
     doc = json.loads((tmp_path / "tta" / "results.json").read_text())
     assert doc["clothnet_eval"]["gender_acc_plain"] == 0.94
+    assert "cd_breakdown" not in doc and "groups of the photos" not in text
+    # the breakdown by body fit and garment worn: a table, kept in results.json
+    group = {"group": "wearing skirts", "people": 3,
+             "cd_mm": {"clothwild": 60.0, "smplicit_fits": 56.0},
+             "difference_mm": {"smplicit_fits": 4.0}, "stderr": {"smplicit_fits": 1.5}}
+    text = write_report(tmp_path / "groups", scores, dict(recon, breakdown=[group]),
+                        []).read_text()
+    assert "| wearing skirts | 3 | 60.0 | 56.0 | +4.0 +- 1.5 |" in text
+    assert ("clothwild is behind the fits beyond twice the error on: wearing skirts (+4.0 +- "
+            "1.5 mm).") in text
+    doc = json.loads((tmp_path / "groups" / "results.json").read_text())
+    assert doc["cd_breakdown"] == [group]
 
 
 def test_fits_claims_read_the_noise():

@@ -74,6 +74,15 @@ def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synt
     # a fitted body lands on its person: a few pixels in 256x192, a few centimetres in 3D
     assert 0 < body["keypoint_px"] < 25 and 5 < body["pa_mpjpe_mm"] < 150
     assert 5 < body["pa_mpjpe_mean_mm"] < 150 and 0 <= body["share_over_100mm"] <= 1
+    # the same means by body fit and by garment worn: the two fit groups hold every photo
+    groups = {e["group"]: e for e in result["breakdown"]}
+    fit = [e for g, e in groups.items() if g.startswith("body fit")]
+    assert sum(e["people"] for e in fit) == done
+    worn = [e for g, e in groups.items() if g.startswith("wearing ")]
+    assert worn and all(1 <= e["people"] <= done for e in worn)
+    if len(fit) == 1:  # one group holding every photo: the overall means
+        for m in METHODS:
+            assert fit[0]["cd_mm"][m] == pytest.approx(result["methods"][m]["cd_mm"]), m
 
 
 def test_one_photo_per_person(photo_synth, tmp_path):
@@ -183,8 +192,9 @@ def test_records_resume_and_extend_a_run(photo_synth, tmp_path, monkeypatch):
         more = rc.evaluate_reconstruction(photo_synth, "test", limit=3, pipeline=pipe,
                                           methods=("body_only",), records=records)
         assert calls == [0, 1, 2] and more["people"] == 3
+        worn = {i: rc.worn_garments(rc._gt_doc(photo_synth, "test", i)) for i in range(3)}
         assert more == rc.summarise_records(json.loads(records.read_text())["photos"],
-                                            ("body_only",))
+                                            ("body_only",), worn=worn)
         # other settings: refused, naming the file and what differs
         with pytest.raises(ValueError, match="records.json.*methods"):
             rc.evaluate_reconstruction(photo_synth, "test", limit=3, pipeline=pipe,
@@ -244,3 +254,50 @@ def test_the_summary_cd_is_the_mean_over_the_photos_with_the_median_beside_it():
     # the mean's difference carries that one person, the median's does not
     assert cw["cd_paired_stderr"]["smplicit_fits"] > 1.0
     assert cw["cd_median_paired_stderr"]["smplicit_fits"] < 0.1
+
+
+def test_cd_breakdown_groups_the_photos_by_body_fit_and_by_garment_worn():
+    """Each group's means and clothwild's paired differences are those of its photos; a
+    photo where a method has no CD is left out of every group."""
+    from clothwild.eval.reconstruct import cd_breakdown
+    from clothwild.eval.report import breakdown_lines
+
+    def rec(i, kp_mm, cw, fits):
+        return {"index": i, "person": f"p{i}", "result": True, "kp_mm": kp_mm,
+                "methods": {"clothwild": {"cd_mm": cw}, "smplicit_fits": {"cd_mm": fits}}}
+
+    records = [rec(0, 50.0, 30.0, 32.0), rec(1, 60.0, 40.0, 41.0), rec(2, 150.0, 90.0, 80.0),
+               rec(3, 120.0, 100.0, 96.0), rec(4, 70.0, 20.0, None),
+               {"index": 5, "person": "p5", "result": False, "kp_mm": None, "methods": {}}]
+    worn = {0: ("uppercloth", "pants"), 1: ("uppercloth", "skirts"),
+            2: ("coat", "skirts"), 3: ("uppercloth", "skirts"), 4: ("uppercloth",)}
+    out = cd_breakdown(records, worn, ("clothwild", "smplicit_fits"))
+    groups = {e["group"]: e for e in out}
+    assert list(groups) == ["body fit PA-MPJPE < 100 mm", "body fit PA-MPJPE >= 100 mm",
+                            "wearing uppercloth", "wearing coat", "wearing pants",
+                            "wearing skirts"]  # no one wears shoes: no group
+    good, poor = groups["body fit PA-MPJPE < 100 mm"], groups["body fit PA-MPJPE >= 100 mm"]
+    assert good["people"] == 2 and good["cd_mm"] == {"clothwild": 35.0, "smplicit_fits": 36.5}
+    assert good["difference_mm"]["smplicit_fits"] == -1.5
+    assert poor["people"] == 2 and poor["difference_mm"]["smplicit_fits"] == 7.0
+    assert groups["wearing skirts"]["people"] == 3
+    assert groups["wearing skirts"]["cd_mm"]["clothwild"] == pytest.approx(230 / 3)
+    assert groups["wearing uppercloth"]["people"] == 3  # photo 4 has no fits' CD
+    # a paired bootstrap error: zero where every photo's difference is the same
+    same = cd_breakdown([rec(i, 50.0, 30.0 + i, 31.0 + i) for i in range(5)], None,
+                        ("clothwild", "smplicit_fits"))
+    assert len(same) == 1 and same[0]["stderr"]["smplicit_fits"] == pytest.approx(0.0)
+    # the report's table, and the groups beyond twice the error named
+    lines = breakdown_lines(out)
+    assert lines[0] == "| photos | people | clothwild | smplicit_fits | clothwild - smplicit_fits |"
+    assert lines[2].startswith("| body fit PA-MPJPE < 100 mm | 2 | 35.0 | 36.5 | -1.5 +- ")
+    assert breakdown_lines(same)[-1] == ("clothwild is ahead of the fits beyond twice the "
+                                         "error on: body fit PA-MPJPE < 100 mm (-1.0 +- 0.0 "
+                                         "mm).")
+    mixed = [dict(e, difference_mm={"smplicit_fits": d}, stderr={"smplicit_fits": 0.5})
+             for e, d in zip(out[:2], (-2.0, 3.0), strict=True)]
+    assert breakdown_lines(mixed)[-1] == (
+        "clothwild is ahead of the fits beyond twice the error on: body fit PA-MPJPE < 100 mm "
+        "(-2.0 +- 0.5 mm). It is behind them on: body fit PA-MPJPE >= 100 mm (+3.0 +- 0.5 "
+        "mm).")
+    assert breakdown_lines([]) == []

@@ -53,6 +53,13 @@ so a few hundred people take hours. With ``records`` every photo's scores are ke
 JSON file as soon as they exist (:func:`summarise_records` turns them into the result): an
 interrupted run resumes where it stopped, and a larger ``limit`` evaluates only the people
 past the earlier run's.
+
+**Where the methods differ** (:func:`cd_breakdown`, the result's ``breakdown``): the same
+means and clothwild's paired differences on groups of the photos, by the body fit
+(BodyNet's PA-MPJPE under or at least :data:`POOR_BODY_FIT_MM`) and by each garment the
+person truly wears. A difference over all photos can hide opposite ones in groups (a
+garment the codes of one method render worse), and the body fit, shared by all, decides
+most of the CD.
 """
 
 from __future__ import annotations
@@ -69,12 +76,17 @@ import torch
 from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.render.raster import merge_meshes
 
-__all__ = ["DIAGNOSTICS", "METHODS", "RECORDS_FORMAT", "check_methods", "evaluate_reconstruction",
-           "first_photos", "summarise_records", "synthetic_ground_truth"]
+__all__ = ["DIAGNOSTICS", "METHODS", "POOR_BODY_FIT_MM", "RECORDS_FORMAT", "cd_breakdown",
+           "check_methods", "evaluate_reconstruction", "first_photos", "summarise_records",
+           "synthetic_ground_truth", "worn_garments"]
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 #: Methods that may be asked for by name but are not run by default (module docstring).
 DIAGNOSTICS = ("clothwild_true_garments",)
+
+
+#: BodyNet's PA-MPJPE (mm) from which :func:`cd_breakdown` calls a body fit poor.
+POOR_BODY_FIT_MM = 100.0
 
 
 def check_methods(methods: Sequence[str], what: str = "methods") -> tuple[str, ...]:
@@ -265,9 +277,72 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     return rec
 
 
+def worn_garments(doc: dict[str, Any]) -> tuple[str, ...]:
+    """The garment types the main person of a synthetic ground-truth JSON wears."""
+    return tuple(g["type"] for g in doc["people"][0]["garments"])
+
+
+def cd_breakdown(records: list[dict[str, Any]], worn: dict[int, Sequence[str]] | None = None,
+                 methods: tuple[str, ...] = METHODS,
+                 poor_fit_mm: float = POOR_BODY_FIT_MM) -> list[dict[str, Any]]:
+    """Each method's mean CD, and clothwild's paired difference from the others, on
+    groups of the photos.
+
+    The groups: the body fit under ``poor_fit_mm`` of PA-MPJPE and at or over it (photos
+    whose record has a ``kp_mm``), then, with ``worn``, one per garment type that some
+    person wears (in :data:`clothwild.names.GARMENTS` order). A group holds the photos
+    where every method has a CD, so its means compare like with like.
+
+    Args:
+        records: :func:`evaluate_reconstruction`'s per-photo records.
+        worn: Photo index -> the garment types its main person wears
+            (:func:`worn_garments`); ``None``: the body-fit groups alone.
+        methods: The methods, ``clothwild`` among them for the differences.
+        poor_fit_mm: The PA-MPJPE that splits the body fits.
+
+    Returns:
+        ``[{"group", "people", "cd_mm": {method: mean}, "difference_mm": {method:
+        clothwild's mean - its}, "stderr": {method: paired bootstrap error of that
+        difference}}]``, the empty groups left out (differences only with ``clothwild``
+        among ``methods``).
+    """
+    from clothwild.eval.chamfer import mean_difference_stderr
+    from clothwild.names import GARMENTS
+
+    scored = [r for r in records if r["result"]
+              and all(r["methods"][m]["cd_mm"] is not None for m in methods)]
+    groups: list[tuple[str, list[dict[str, Any]]]] = [
+        (f"body fit PA-MPJPE < {poor_fit_mm:g} mm",
+         [r for r in scored if r["kp_mm"] is not None and r["kp_mm"] < poor_fit_mm]),
+        (f"body fit PA-MPJPE >= {poor_fit_mm:g} mm",
+         [r for r in scored if r["kp_mm"] is not None and r["kp_mm"] >= poor_fit_mm])]
+    if worn is not None:
+        groups += [(f"wearing {g}", [r for r in scored if g in worn.get(r["index"], ())])
+                   for g in GARMENTS]
+    out = []
+    for label, group in groups:
+        if not group:
+            continue
+        cd = {m: np.array([r["methods"][m]["cd_mm"] for r in group]) for m in methods}
+        keys = [r["person"] for r in group]
+        entry: dict[str, Any] = {"group": label, "people": len(group),
+                                 "cd_mm": {m: float(v.mean()) for m, v in cd.items()},
+                                 "difference_mm": {}, "stderr": {}}
+        if "clothwild" in cd:
+            for m in methods:
+                if m != "clothwild":
+                    entry["difference_mm"][m] = float((cd["clothwild"] - cd[m]).mean())
+                    entry["stderr"][m] = mean_difference_stderr(cd["clothwild"], cd[m],
+                                                                keys=keys)
+        out.append(entry)
+    return out
+
+
 def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = METHODS,
-                      photos_skipped: int = 0) -> dict[str, Any]:
-    """:func:`evaluate_reconstruction`'s result from its per-photo records, in order."""
+                      photos_skipped: int = 0,
+                      worn: dict[int, Sequence[str]] | None = None) -> dict[str, Any]:
+    """:func:`evaluate_reconstruction`'s result from its per-photo records, in order
+    (``worn``: each photo's garments, for :func:`cd_breakdown`'s groups by garment)."""
     from clothwild.eval.bcc import BCCCounts, bcc_difference_stderr, bcc_stderr, pool_by_person
     from clothwild.eval.chamfer import mean_difference_stderr, median_difference_stderr
 
@@ -352,7 +427,8 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
                else None,
                "people": len(kp_mm)}
     return {"methods": summary, "failures": sum(not r["result"] for r in records),
-            "people": len(records), "photos_skipped": photos_skipped, "bodynet": bodynet}
+            "people": len(records), "photos_skipped": photos_skipped, "bodynet": bodynet,
+            "breakdown": cd_breakdown(records, worn, methods)}
 
 
 def _records_config(root: Path, split: str, methods: tuple[str, ...], fits: Any,
@@ -447,7 +523,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         "bcc_stderr", "bcc_per_category"}}, "failures": int, "people": int (photos
         evaluated), "photos_skipped": int (photos of a person already evaluated),
         "bodynet": {"keypoint_px", "pa_mpjpe_mm", "pa_mpjpe_mean_mm",
-        "share_over_100mm", "people"}}`` (``cd_mm`` and
+        "share_over_100mm", "people"}, "breakdown": [...]}`` (``cd_mm`` and
         ``surface_cd_mm``: means over the photos, as the release's evaluation prints its CD;
         ``*_median_mm``: medians; times and keypoint errors: medians; ``clothwild`` also
         carries ``cd_paired_difference_mm`` (its mean CD minus each other method's, on the
@@ -457,7 +533,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         ``bodynet``: the fit's COCO-17 keypoint errors, :mod:`clothwild.eval.keypoints`;
         ``code_s_per_image``: the seconds spent finding the garment codes, ClothNet's
         forward pass for ``clothwild`` and the optimisation for ``smplicit_fits``, ``None``
-        for the methods that find none). :func:`summarise_records` makes it from the records.
+        for the methods that find none; ``breakdown``: :func:`cd_breakdown` by body fit and
+        by garment worn). :func:`summarise_records` makes it from the records.
     """
     from clothwild.data import load_dataset
     from clothwild.io.atomic import atomic_write_text
@@ -501,4 +578,5 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             bar.update(1)
     if bar is not None:
         bar.close()
-    return summarise_records(scored, methods, skipped)
+    worn = {int(path.stem): worn_garments(doc) for path, doc in photos}
+    return summarise_records(scored, methods, skipped, worn)

@@ -35,6 +35,7 @@ from clothwild.io.markdown import plus_minus as _pm
 
 __all__ = ["ABLATIONS", "ABLATION_KEYS", "CLOTHNET_KEYS", "CONTROLS", "PAPER",
            "ablation_commands", "ablation_notes", "ablation_order", "bar_chart",
+           "breakdown_lines",
            "read_ablation_results", "read_clothnet_results", "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
@@ -393,6 +394,39 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
     return out
 
 
+def breakdown_lines(breakdown: list[dict[str, Any]], versus: str = "smplicit_fits"
+                    ) -> list[str]:
+    """Markdown of :func:`clothwild.eval.reconstruct.cd_breakdown`: each group's mean CD
+    per method and clothwild's paired difference from ``versus``, then the groups where
+    that difference lies beyond twice its error."""
+    if not breakdown:
+        return []
+    methods = list(breakdown[0]["cd_mm"])
+    lines = ["| photos | people | " + " | ".join(methods) + f" | clothwild - {versus} |",
+             "|---|---:|" + "---:|" * len(methods) + "---:|"]
+    ahead, behind = [], []
+    for e in breakdown:
+        d, se = e["difference_mm"].get(versus), e["stderr"].get(versus)
+        diff = "n/a" if d is None else f"{d:+.1f}" + ("" if se is None else f" +- {se:.1f}")
+        lines.append(f"| {e['group']} | {e['people']} | "
+                     + " | ".join(_f(e["cd_mm"][m], 1) for m in methods) + f" | {diff} |")
+        if d is not None and se is not None and not _within_noise(d, se):
+            (ahead if d < 0 else behind).append(f"{e['group']} ({d:+.1f} +- {se:.1f} mm)")
+    if versus not in methods:
+        return lines
+    other = "the fits" if versus == "smplicit_fits" else versus
+    said = []
+    if ahead:
+        said.append(f"clothwild is ahead of {other} beyond twice the error on: "
+                    + "; ".join(ahead))
+    if behind:
+        said.append(("It is behind them" if ahead else f"clothwild is behind {other} beyond "
+                     "twice the error") + " on: " + "; ".join(behind))
+    lines += ["", (". ".join(said) if said else
+                   f"No group's difference from {other} lies beyond twice its error") + "."]
+    return lines
+
+
 def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, int] = (520, 260)
               ) -> np.ndarray:
     """A horizontal bar chart (uint8 RGB) of ``name -> value``."""
@@ -461,6 +495,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                    "bcc": r.get("bcc"), "bcc_stderr": r.get("bcc_stderr")}
                for m, r in methods.items()}
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in CLOTHNET_KEYS}
+    if recon.get("breakdown"):
+        results["cd_breakdown"] = recon["breakdown"]
     for name, v in (ablations or {}).items():
         results[f"ablation_{name}"] = {k: v.get(k) for k in ABLATION_KEYS}
     atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
@@ -519,6 +555,12 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                if body.get("pa_mpjpe_mean_mm") is not None
                and body.get("share_over_100mm") is not None else "") + ".",
         ]
+    parts = breakdown_lines(recon.get("breakdown") or [])
+    if parts:
+        lines += ["", "The same means on groups of the photos: by the body fit (BodyNet's "
+                  "PA-MPJPE) and by each garment the person truly wears (a person is in "
+                  "every group of a garment they wear); mm, with clothwild's paired "
+                  "difference from the fits and its bootstrap error:", "", *parts]
     lines += [
         "",
         "![CD](cd.png)",
