@@ -473,6 +473,13 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
         if d is not None:
             print(f"  clothwild - {m}: CD {d:+.2f}"
                   + ("" if se is None else f" +- {se:.2f}") + " mm (paired, same photos)")
+    for e in result["breakdown"]:  # the same means on groups of the photos
+        means = ", ".join(f"{m} {v:.1f}" for m, v in e["cd_mm"].items())
+        diffs = "".join(f"; clothwild - {m} {d:+.1f}"
+                        + ("" if e["stderr"][m] is None else f" +- {e['stderr'][m]:.1f}")
+                        for m, d in e["difference_mm"].items())
+        n = e["people"]
+        print(f"  {e['group']} ({n} photo{'' if n == 1 else 's'}): {means} mm{diffs}")
     print(json.dumps(result))
     return 0
 

@@ -301,3 +301,31 @@ def test_cd_breakdown_groups_the_photos_by_body_fit_and_by_garment_worn():
         "(-2.0 +- 0.5 mm). It is behind them on: body fit PA-MPJPE >= 100 mm (+3.0 +- 0.5 "
         "mm).")
     assert breakdown_lines([]) == []
+
+
+def test_eval_reconstruct_prints_the_groups(tmp_path, capsys, monkeypatch):
+    """The CLI prints each group's means and differences, and the JSON line holds them."""
+    from clothwild import cli
+    from clothwild.eval.reconstruct import summarise_records
+
+    def rec(i, kp_mm, cw, fits):
+        return {"index": i, "person": f"p{i}", "result": True, "bcc_key": None,
+                "kp_px": 3.0, "kp_mm": kp_mm,
+                "methods": {m: {"cd_mm": cd, "surface_cd_mm": cd, "seconds": 1.0,
+                                "code_seconds": None, "bcc": None}
+                            for m, cd in (("clothwild", cw), ("smplicit_fits", fits))}}
+
+    methods = ("clothwild", "smplicit_fits")
+    result = summarise_records([rec(0, 50.0, 30.0, 32.0), rec(1, 150.0, 90.0, 80.0)], methods,
+                               worn={0: ("pants",), 1: ("skirts",)})
+    monkeypatch.setattr(cli, "_reconstruction_scores", lambda *a, **k: ("test", result))
+    assert cli.main(["eval", "reconstruct", "--data", str(tmp_path),
+                     "--methods", "clothwild,smplicit_fits"]) == 0
+    out = capsys.readouterr().out
+    assert ("  body fit PA-MPJPE < 100 mm (1 photo): clothwild 30.0, smplicit_fits 32.0 mm; "
+            "clothwild - smplicit_fits -2.0") in out
+    assert "  wearing skirts (1 photo): clothwild 90.0, smplicit_fits 80.0 mm" in out
+    doc = json.loads(out.strip().splitlines()[-1])
+    assert [e["group"] for e in doc["breakdown"]] == [
+        "body fit PA-MPJPE < 100 mm", "body fit PA-MPJPE >= 100 mm", "wearing pants",
+        "wearing skirts"]
