@@ -266,6 +266,12 @@ def _build_parser() -> argparse.ArgumentParser:
                         "training loss for STEPS Adam steps and report that BCC, the "
                         "ceiling of a regressor of the loss (a diagnostic: it reads the "
                         "test labels; 1.5-2 s per person for 60 steps)")
+    e.add_argument("--garment-fidelity", action="store_true",
+                   help="clothnet only (synthetic data): also decode ClothNet's codes, the "
+                        "true ones and the mean garment's for every garment each person "
+                        "wears and report how far ClothNet's garments lie from the true ones "
+                        "against the mean garment, one sample per person (a diagnostic; "
+                        "about 1.5 s a person)")
     e.add_argument("--baseline", default=None, metavar="WEIGHTS",
                    help="clothnet only: also score these weights (a clothnet.pt or release "
                         "snapshot) on the same people and report the differences with "
@@ -553,17 +559,18 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     doc = (None if args.clothnet_results is None else
            read_clothnet_results(args.clothnet_results, _weights_sha256(args.weights)))
     notes = _read_notes(args.notes)
-    if doc is None or reused is None:
-        from clothwild.api import load_body_model, load_cloth_assets
-        from clothwild.data import load_dataset
-        from clothwild.net.shipped import load_default_clothnet
+    from clothwild.api import load_body_model, load_cloth_assets
+    from clothwild.data import load_dataset
+    from clothwild.eval.garment_fidelity import garment_fidelity
+    from clothwild.net.shipped import load_default_clothnet
 
-        body = load_body_model("anny")
-        assets = load_cloth_assets("auto", body)
-        dataset = load_dataset(name, root, split, augment=False)
+    body = load_body_model("anny")
+    assets = load_cloth_assets("auto", body)
+    dataset = load_dataset(name, root, split, augment=False)
+    net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
     if doc is None:
-        net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
         _, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
+    fidelity = garment_fidelity(net, dataset, body, assets, limit=args.limit, progress=True)
     alim = args.ablation_limit or args.limit
     distinct = not args.every_photo  # the variants' people: one sample each
     if reused is None:
@@ -589,9 +596,10 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
                         notes=notes, ablation_notes=ablation_notes(ablations,
                                                                    args.ablation_results),
-                        clothnet_source=args.clothnet_results)
+                        clothnet_source=args.clothnet_results, fidelity=fidelity)
     print(f"report in {path}")
-    print(json.dumps({"clothnet": doc, "reconstruct": recon, "ablations": ablations}))
+    print(json.dumps({"clothnet": doc, "reconstruct": recon, "ablations": ablations,
+                      "garment_fidelity": fidelity}))
     return 0
 
 
@@ -619,6 +627,9 @@ def _run_eval_what(args: argparse.Namespace) -> int:
         raise ValueError(f"--label-fit applies to 'eval clothnet', not 'eval {args.what}'")
     if args.baseline is not None and args.what != "clothnet":
         raise ValueError(f"--baseline applies to 'eval clothnet', not 'eval {args.what}'")
+    if args.garment_fidelity and args.what != "clothnet":
+        raise ValueError(f"--garment-fidelity applies to 'eval clothnet', not "
+                         f"'eval {args.what}' (eval report measures it anyway)")
     if args.baseline is not None and not Path(args.baseline).is_file():
         raise FileNotFoundError(f"--baseline: {args.baseline}: no such weights file")
     if args.fit and args.what != "bodynet":
@@ -644,6 +655,13 @@ def _run_eval_what(args: argparse.Namespace) -> int:
     scores, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit,
                                    label_fit_steps=args.label_fit,
                                    one_per_person=args.one_per_person)
+    if args.garment_fidelity:
+        if name != "synthetic":
+            raise ValueError("--garment-fidelity needs the true codes: a synthetic data set")
+        from clothwild.eval.garment_fidelity import garment_fidelity
+
+        doc["garment_fidelity"] = garment_fidelity(net, dataset, body, assets,
+                                                   limit=args.limit, progress=True)
     paired = None
     if base_net is not None:
         from clothwild.eval.clothnet import compare_clothnet
@@ -678,6 +696,13 @@ def _run_eval_what(args: argparse.Namespace) -> int:
         print(f"  BCC with the true existence {fmt(scores.bcc_true_existence)}; codes fitted "
               f"to the labels ({scores.label_fit_steps} steps) {fmt(scores.bcc_label_fit)} "
               f"+- {fmt(scores.bcc_label_fit_stderr)}")
+    for g, r in doc.get("garment_fidelity", {}).get("garments", {}).items():
+        print(f"  {g:<10} garment fidelity ({r['people']} people): ClothNet "
+              f"{r['clothnet_mm']:.1f} mm from the true garment, the mean garment "
+              f"{r['mean_garment_mm']:.1f} ({r['difference_mm']:+.1f}"
+              + ("" if r["stderr"] is None else f" +- {r['stderr']:.1f}")
+              + f"); code spread {fmt(r['code_spread'])}, correlation "
+              f"{fmt(r['code_correlation'])}")
     if paired is not None:
         def signed(v: float | None) -> str:
             return "n/a" if v is None else f"{v:+.3f}"

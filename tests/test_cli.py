@@ -104,6 +104,8 @@ def test_eval_report_checks_its_ablations_first(tmp_path, capsys):
     _fails(base + ["--ablation", f"silhouette={weights}", "--ablation-results", str(earlier)],
            out, capsys, "give one of them")
     _fails(base + ["--notes", str(tmp_path / "notes.md")], out, capsys, "notes.md")
+    _fails(["eval", "reconstruct", "--data", str(tmp_path), "--garment-fidelity"], out, capsys,
+           "--garment-fidelity applies to 'eval clothnet'")
     _fails(base + ["--clothnet-results", str(earlier)], out, capsys, "results.json",
            "numeric bcc")
     # scores of other weights than --weights are refused before anything is evaluated

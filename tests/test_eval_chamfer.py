@@ -154,6 +154,17 @@ def test_report_files(tmp_path):
             "1.5 mm).") in text
     doc = json.loads((tmp_path / "groups" / "results.json").read_text())
     assert doc["cd_breakdown"] == [group]
+    assert "garment_fidelity" not in doc and "## Garment fidelity" not in text
+    # the garment fidelity diagnostic: its own table, kept in results.json
+    fidelity = {"people": 5, "resolution": 64, "garments": {"skirts": {
+        "people": 2, "clothnet_mm": 90.0, "mean_garment_mm": 70.0, "difference_mm": 20.0,
+        "stderr": 4.0, "closer_share": 0.5, "code_spread": 0.21, "code_correlation": 0.05}}}
+    text = write_report(tmp_path / "fid", scores, recon, [], fidelity=fidelity).read_text()
+    assert "## Garment fidelity (synthetic only; a diagnostic, not in the paper)" in text
+    assert "| skirts | 2 | 90.0 | 70.0 | +20.0 +- 4.0 | 50% | 0.21 | 0.05 |" in text
+    assert text.index("## Garment fidelity") < text.index("## Ablations")
+    doc = json.loads((tmp_path / "fid" / "results.json").read_text())
+    assert doc["garment_fidelity"] == fidelity
 
 
 def test_fits_claims_read_the_noise():

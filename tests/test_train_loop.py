@@ -230,6 +230,11 @@ def test_cli_train_then_eval(tiny_synth, tmp_path, capsys):
     (tmp_path / "eval.txt").write_text(printed)
     back = read_clothnet_results(tmp_path / "eval.txt", doc["weights_sha256"])
     assert back["bcc"] == doc["bcc"] and back["weights_sha256"] == doc["weights_sha256"]
+    # the garment fidelity needs the true codes, which this data set was written without
+    code = main(["eval", "clothnet", "--data", f"{tiny_synth}:val", "--weights",
+                 str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32",
+                 "--no-gender-tta", "--garment-fidelity"])
+    assert code == 2 and "has no code" in capsys.readouterr().err
     code = main(["eval", "clothnet", "--data", f"{tiny_synth}:val", "--weights",
                  str(out / "clothnet.pt"), "--limit", "2", "--resolution", "32",
                  "--no-gender-tta"])

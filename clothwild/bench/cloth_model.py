@@ -34,6 +34,7 @@ import numpy as np
 import torch
 
 from clothwild.body.model import BodyShape
+from clothwild.eval.chamfer import surface_chamfer_mm as chamfer_mm
 from clothwild.names import GARMENTS, Garment
 
 #: The parameter a garment's length control is checked on, and the body-segment
@@ -45,21 +46,6 @@ CONTROL_PARAM: dict[Garment, tuple[str, float]] = {
     "skirts": ("length", 0.75),
     "shoes": ("height", 1.0),
 }
-
-
-def chamfer_mm(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray],
-               n: int = 20_000, seed: int = 0) -> float:
-    """Symmetric Chamfer distance (mm) between two meshes ``(verts, faces)``: the mean of
-    both directed distances from ``n`` area-uniform samples of one to the other surface."""
-    from clothwild.ops.bvh_distance import BVHMeshDistance
-    from clothwild.ops.mesh_distance import sample_surface
-
-    rng = np.random.default_rng(seed)
-    pa, _ = sample_surface(a[0], a[1], n, rng)
-    pb, _ = sample_surface(b[0], b[1], n, rng)
-    d_ab = BVHMeshDistance(b[0], b[1])(pa).mean()
-    d_ba = BVHMeshDistance(a[0], a[1])(pb).mean()
-    return float(500.0 * (d_ab + d_ba))
 
 
 def median_summary(values: list[float], resamples: int = 2000,

@@ -38,7 +38,7 @@ from clothwild.eval.bootstrap import person_weights, weighted_means, weighted_me
 from clothwild.render.raster import Camera, rasterize
 
 __all__ = ["MIN_PAIRS", "ChamferResult", "aligned_chamfer", "mean_difference_stderr",
-           "median_difference_stderr", "similarity_fit"]
+           "median_difference_stderr", "similarity_fit", "surface_chamfer_mm"]
 
 #: Fewest pixel pairs for an alignment (the paper's threshold).
 MIN_PAIRS = 32
@@ -186,3 +186,19 @@ def median_difference_stderr(a: np.ndarray, b: np.ndarray,
     """Paired bootstrap standard error of ``median(a) - median(b)``; arguments, result and
     errors as :func:`mean_difference_stderr` (the same draws for the same ``seed``)."""
     return _difference_stderr(a, b, keys, resamples, seed, weighted_medians)
+
+
+def surface_chamfer_mm(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray],
+                       n: int = 20_000, seed: int = 0) -> float:
+    """Symmetric Chamfer distance (mm) between two meshes ``(verts, faces)`` in one frame
+    (no alignment): the mean of both directed mean distances from ``n`` area-uniform
+    samples of one surface to the other surface."""
+    from clothwild.ops.bvh_distance import BVHMeshDistance
+    from clothwild.ops.mesh_distance import sample_surface
+
+    rng = np.random.default_rng(seed)
+    pa, _ = sample_surface(a[0], a[1], n, rng)
+    pb, _ = sample_surface(b[0], b[1], n, rng)
+    d_ab = BVHMeshDistance(b[0], b[1])(pa).mean()
+    d_ba = BVHMeshDistance(a[0], a[1])(pb).mean()
+    return float(500.0 * (d_ab + d_ba))

@@ -35,7 +35,7 @@ from clothwild.io.markdown import plus_minus as _pm
 
 __all__ = ["ABLATIONS", "ABLATION_KEYS", "CLOTHNET_KEYS", "CONTROLS", "PAPER",
            "ablation_commands", "ablation_notes", "ablation_order", "bar_chart",
-           "breakdown_lines",
+           "breakdown_lines", "fidelity_lines",
            "read_ablation_results", "read_clothnet_results", "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
@@ -427,6 +427,35 @@ def breakdown_lines(breakdown: list[dict[str, Any]], versus: str = "smplicit_fit
     return lines
 
 
+def fidelity_lines(fidelity: dict[str, Any] | None) -> list[str]:
+    """Markdown of :func:`clothwild.eval.garment_fidelity.garment_fidelity` (none without
+    a result)."""
+    if not fidelity or not fidelity.get("garments"):
+        return []
+    lines = [
+        "## Garment fidelity (synthetic only; a diagnostic, not in the paper)",
+        "",
+        f"The first {fidelity['people']} test people, one sample each: ClothNet's codes and "
+        "the mean garment's (z = 0) for every garment the person truly wears, decoded around "
+        f"the true canonical body ({fidelity['resolution']}^3) and measured against the true "
+        "code's garment (symmetric surface Chamfer distance, mm; "
+        "`clothwild/eval/garment_fidelity.py`). Code spread: the standard deviation of "
+        "ClothNet's codes over the people relative to the true codes', and their "
+        "correlation, both averaged over the code's dimensions.",
+        "",
+        "| garment | people | ClothNet (mm) | mean garment (mm) | ClothNet - mean garment "
+        "| ClothNet closer | code spread | code correlation |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for g, r in fidelity["garments"].items():
+        lines.append(f"| {g} | {r['people']} | {_f(r['clothnet_mm'], 1)} | "
+                     f"{_f(r['mean_garment_mm'], 1)} | {r['difference_mm']:+.1f}"
+                     + ("" if r.get("stderr") is None else f" +- {r['stderr']:.1f}")
+                     + f" | {100 * r['closer_share']:.0f}% | "
+                     f"{_f(r.get('code_spread'), 2)} | {_f(r.get('code_correlation'), 2)} |")
+    return [*lines, ""]
+
+
 def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, int] = (520, 260)
               ) -> np.ndarray:
     """A horizontal bar chart (uint8 RGB) of ``name -> value``."""
@@ -457,7 +486,8 @@ def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, 
 def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                  recon: dict[str, Any], commands: list[str],
                  ablations: dict[str, dict[str, Any]] | None = None, notes: str = "",
-                 ablation_notes: str = "", clothnet_source: str | None = None) -> Path:
+                 ablation_notes: str = "", clothnet_source: str | None = None,
+                 fidelity: dict[str, Any] | None = None) -> Path:
     """Write ``RESULTS.md``, ``results.json`` and ``cd.png`` into ``out``.
 
     Args:
@@ -475,6 +505,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         clothnet_source: Where ``clothnet_scores`` were read from
             (:func:`read_clothnet_results`), said under the ClothNet table; ``None``: this
             run measured them.
+        fidelity: :func:`clothwild.eval.garment_fidelity.garment_fidelity`'s result, a
+            table of its own (kept in ``results.json`` as ``garment_fidelity``).
 
     Returns:
         The ``RESULTS.md`` path.
@@ -497,6 +529,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in CLOTHNET_KEYS}
     if recon.get("breakdown"):
         results["cd_breakdown"] = recon["breakdown"]
+    if fidelity:
+        results["garment_fidelity"] = fidelity
     for name, v in (ablations or {}).items():
         results[f"ablation_{name}"] = {k: v.get(k) for k in ABLATION_KEYS}
     atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
@@ -605,6 +639,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                   "earlier evaluation; this run did not evaluate ClothNet again"
                   + (f" (the weights' sha256 {sha[:12]}..., checked)." if sha else
                      " (it does not record which weights it scored: not checked)."), ""]
+    lines += fidelity_lines(fidelity)
     lines += [
         "## Ablations (Table 4 analogue)",
         "",

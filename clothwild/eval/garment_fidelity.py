@@ -1,0 +1,179 @@
+"""Garment fidelity: ClothNet's codes against the true garments' (synthetic data only).
+
+A diagnostic, not in the paper. BCC and the aligned CD both see the garments through a
+body: BCC counts the DensePose points a garment covers within 3 cm, the CD compares whole
+clothed people after the body fit. On clothwild's synthetic data each garment's code is
+known (the code clothwild's cloth model gives, through its semantic controls, for the
+parameters the garment was made from; :mod:`clothwild.synth.writer`), so the network's
+codes can be compared with it directly:
+
+* per person and garment the person truly wears (whatever the existence head says:
+  existence is scored elsewhere; shoes aside, as for BCC), the true code, ClothNet's code
+  and the mean garment's (``z = 0``) are decoded around the person's true canonical body
+  (:func:`clothwild.recon.pipeline.decode_garment`);
+* the symmetric surface Chamfer distance (:func:`clothwild.eval.chamfer.surface_chamfer_mm`)
+  of ClothNet's and of the mean garment to the true code's garment, mm.
+
+The mean garment is the reference: codes that do not come closer than it carry no shape
+information about that garment type. Beside the distances, how the codes themselves
+follow the true ones over the people: per code dimension the spread of ClothNet's codes
+relative to the true codes' (standard deviations; near 0: the network gives every person
+the same value) and their correlation, each averaged over the dimensions.
+
+The true code's garment is the cloth model's rendering of the parameters (about 6 mm
+from the procedural garment itself, README *Cloth model*), so distances of a few
+millimetres are the representation's, not the network's.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from clothwild.body.model import BodyModel, BodyShape
+from clothwild.cloth.assets import ClothAssets
+from clothwild.cloth.config import garment_config
+from clothwild.data.sample import Sample, collate
+from clothwild.net.clothnet import ClothNet
+from clothwild.recon.pipeline import ReconConfig, decode_garment
+
+__all__ = ["FIDELITY_GARMENTS", "code_agreement", "garment_fidelity", "true_person"]
+
+#: The garments scored (shoes aside, as for BCC).
+FIDELITY_GARMENTS = ("uppercloth", "coat", "pants", "skirts")
+
+
+def true_person(root: Path, split: str, sample: Sample) -> dict[str, Any]:
+    """The ground-truth entry of a synthetic sample's person (``gt/{split}/{stem}.json``)."""
+    path = root / "gt" / split / f"{int(sample.meta['image_id']) - 1:08d}.json"
+    doc = json.loads(path.read_text())
+    person = next((p for p in doc["people"] if str(p["ann_id"]) == str(sample.meta["ann_id"])),
+                  None)
+    if person is None:
+        raise ValueError(f"{path}: no person with ann_id {sample.meta['ann_id']}")
+    return person
+
+
+def code_agreement(predicted: np.ndarray, true: np.ndarray) -> dict[str, float | None]:
+    """How predicted codes follow the true ones over people.
+
+    Args:
+        predicted, true: ``(N, D)`` codes of the same ``N`` people.
+
+    Returns:
+        ``code_spread``: the mean over the dimensions of ``std(predicted) / std(true)``;
+        ``code_correlation``: the mean over the dimensions of their Pearson correlation
+        (0 for a dimension either side holds constant). ``None`` for fewer than 2 people.
+    """
+    predicted, true = np.asarray(predicted, np.float64), np.asarray(true, np.float64)
+    if predicted.shape != true.shape or predicted.ndim != 2:
+        raise ValueError(f"expected two (N, D) arrays of one shape, got {predicted.shape} "
+                         f"and {true.shape}")
+    if len(true) < 2:
+        return {"code_spread": None, "code_correlation": None}
+    sp, st = predicted.std(0), true.std(0)
+    live = (sp > 1e-12) & (st > 1e-12)
+    pc, tc = predicted - predicted.mean(0), true - true.mean(0)
+    corr = np.zeros(true.shape[1])
+    corr[live] = (pc[:, live] * tc[:, live]).mean(0) / (sp[live] * st[live])
+    spread = np.where(st > 1e-12, sp / np.where(st > 1e-12, st, 1.0), 0.0)
+    return {"code_spread": float(spread.mean()), "code_correlation": float(corr.mean())}
+
+
+def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
+                     assets: ClothAssets, *, limit: int | None = None,
+                     one_per_person: bool = True, resolution: int = 64,
+                     samples: int = 10_000, progress: bool = False) -> dict[str, Any]:
+    """ClothNet's garment codes against the true ones (module docstring).
+
+    Args:
+        net: ClothNet, in eval mode.
+        dataset: A synthetic data set (``load_dataset("synthetic", ...)``, no augmentation).
+        body: The Anny model the data set was made with.
+        assets: The cloth model the codes belong to.
+        limit: The first ``limit`` people (or samples without ``one_per_person``).
+        one_per_person: Each person's first sample only, so the people are independent.
+        resolution: Decoding grid resolution.
+        samples: Surface samples per mesh for the Chamfer distance.
+        progress: Show a progress bar.
+
+    Returns:
+        ``{"people", "resolution", "garments": {garment: {"people", "clothnet_mm",
+        "mean_garment_mm", "difference_mm" (ClothNet's minus the mean garment's),
+        "stderr" (its paired bootstrap error over the people), "closer_share" (the share
+        of people whose ClothNet garment is the closer), "code_spread", "code_correlation"
+        (:func:`code_agreement`)}}}``; distances are means over the people wearing the
+        garment, for whom every decode gave a surface.
+
+    Raises:
+        ValueError: A sample's ground truth names no such person, or holds no code.
+    """
+    from clothwild.eval.chamfer import mean_difference_stderr, surface_chamfer_mm
+    from clothwild.eval.clothnet import _chosen
+
+    root, split = Path(dataset.root), dataset.split  # type: ignore[attr-defined]
+    recon = ReconConfig(resolution=resolution)
+    chosen = _chosen(dataset, limit, one_per_person)
+    rows: dict[str, list[tuple[float, float, str]]] = {g: [] for g in FIDELITY_GARMENTS}
+    codes: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {g: [] for g in FIDELITY_GARMENTS}
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(chosen), unit="person", desc="garment fidelity")
+    for i in chosen:
+        s = dataset[i]
+        person = true_person(root, split, s)
+        worn = [g for g in person["garments"] if g["type"] in FIDELITY_GARMENTS]
+        if worn:
+            with torch.no_grad():
+                out = net(collate([s], num_points=max(1, s.num_points))["image"])
+            betas = tuple(float(person["betas"][k]) for k in body.shape_names)
+            shape = BodyShape(person["gender"], betas)
+        for g in worn:
+            name = g["type"]
+            if g.get("code") is None:
+                raise ValueError(f"{root}: sample {s.meta['ann_id']}: its {name} has no code "
+                                 "(data written without the cloth model's files)")
+            code = torch.tensor(g["code"], dtype=torch.float32)
+            n_cut = out.z_cut[name].shape[1]
+            can = body.canonical(shape, garment_config(name).canonical_pose)
+
+            def mesh(z_cut: torch.Tensor, z_style: torch.Tensor, name: str = name,
+                     can: Any = can) -> tuple[np.ndarray, np.ndarray]:
+                return decode_garment(assets, name, can, z_cut, z_style, recon)[0]
+
+            codes[name].append((torch.cat([out.z_cut[name][0], out.z_style[name][0]]).numpy(),
+                                code.numpy()))
+            truth = mesh(code[:n_cut], code[n_cut:])
+            ours = mesh(out.z_cut[name][0], out.z_style[name][0])
+            mean = mesh(torch.zeros(n_cut), torch.zeros(len(code) - n_cut))
+            if min(len(truth[1]), len(ours[1]), len(mean[1])) == 0:
+                continue
+            rows[name].append((surface_chamfer_mm(ours, truth, samples),
+                               surface_chamfer_mm(mean, truth, samples),
+                               str(s.meta.get("person", i))))
+        if bar is not None:
+            bar.update(1)
+    if bar is not None:
+        bar.close()
+    garments = {}
+    for g, r in rows.items():
+        if not r:
+            continue
+        ours_mm = np.array([x[0] for x in r])
+        mean_mm = np.array([x[1] for x in r])
+        garments[g] = {"people": len(r), "clothnet_mm": float(ours_mm.mean()),
+                       "mean_garment_mm": float(mean_mm.mean()),
+                       "difference_mm": float((ours_mm - mean_mm).mean()),
+                       "stderr": mean_difference_stderr(ours_mm, mean_mm,
+                                                        keys=[x[2] for x in r]),
+                       "closer_share": float((ours_mm < mean_mm).mean()),
+                       **code_agreement(np.array([c[0] for c in codes[g]]),
+                                        np.array([c[1] for c in codes[g]]))}
+    return {"people": len(chosen), "resolution": resolution, "garments": garments}
