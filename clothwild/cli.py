@@ -539,7 +539,10 @@ def _ablation_weights(items: list[str]) -> dict[str, Path]:
 
 
 def _run_eval_report(args: argparse.Namespace) -> int:
+    from clothwild.api import load_body_model, load_cloth_assets
+    from clothwild.data import load_dataset
     from clothwild.eval.ablation import evaluate_ablations, training_summary
+    from clothwild.eval.garment_fidelity import garment_fidelity, has_true_codes
     from clothwild.eval.report import (
         ablation_commands,
         ablation_notes,
@@ -547,6 +550,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
         read_clothnet_results,
         write_report,
     )
+    from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights
 
     name, root, split = _eval_source(args.data)
@@ -559,18 +563,19 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     doc = (None if args.clothnet_results is None else
            read_clothnet_results(args.clothnet_results, _weights_sha256(args.weights)))
     notes = _read_notes(args.notes)
-    from clothwild.api import load_body_model, load_cloth_assets
-    from clothwild.data import load_dataset
-    from clothwild.eval.garment_fidelity import garment_fidelity
-    from clothwild.net.shipped import load_default_clothnet
-
     body = load_body_model("anny")
     assets = load_cloth_assets("auto", body)
     dataset = load_dataset(name, root, split, augment=False)
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
     if doc is None:
         _, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
-    fidelity = garment_fidelity(net, dataset, body, assets, limit=args.limit, progress=True)
+    fidelity = None
+    if has_true_codes(dataset):
+        fidelity = garment_fidelity(net, dataset, body, assets, limit=args.limit,
+                                    progress=True)
+    else:
+        print(f"{root}: written without the garments' codes: no garment fidelity table",
+              file=sys.stderr)
     alim = args.ablation_limit or args.limit
     distinct = not args.every_photo  # the variants' people: one sample each
     if reused is None:

@@ -60,9 +60,14 @@ def _setup(root, anny_body):
 
 def test_the_true_codes_lie_on_the_truth_and_zeros_on_the_mean_garment(coded_synth,
                                                                         anny_body):
-    from clothwild.eval.garment_fidelity import FIDELITY_GARMENTS, garment_fidelity
+    from clothwild.eval.garment_fidelity import (
+        FIDELITY_GARMENTS,
+        garment_fidelity,
+        has_true_codes,
+    )
 
     dataset, assets, people = _setup(coded_synth, anny_body)
+    assert has_true_codes(dataset)
     true = [{g["type"]: np.asarray(g["code"]) for g in p["garments"]} for p in people]
     worn = {g["type"] for p in people for g in p["garments"]} & set(FIDELITY_GARMENTS)
     assert worn  # every synthetic person wears something scored
@@ -87,12 +92,12 @@ def test_the_true_codes_lie_on_the_truth_and_zeros_on_the_mean_garment(coded_syn
 
 
 def test_data_without_codes_is_refused(tiny_synth, anny_body):
+    from clothwild.api import load_cloth_assets
     from clothwild.data import load_dataset
-    from clothwild.eval.garment_fidelity import garment_fidelity
+    from clothwild.eval.garment_fidelity import garment_fidelity, has_true_codes
 
     dataset = load_dataset("synthetic", tiny_synth, "val", augment=False)
-    from clothwild.api import load_cloth_assets
-
+    assert not has_true_codes(dataset)
     with pytest.raises(ValueError, match="has no code"):
         garment_fidelity(_FixedCodes([{}] * 8), dataset, anny_body,
                          load_cloth_assets("auto", anny_body), resolution=32, samples=500)

@@ -42,7 +42,8 @@ from clothwild.data.sample import Sample, collate
 from clothwild.net.clothnet import ClothNet
 from clothwild.recon.pipeline import ReconConfig, decode_garment
 
-__all__ = ["FIDELITY_GARMENTS", "code_agreement", "garment_fidelity", "true_person"]
+__all__ = ["FIDELITY_GARMENTS", "code_agreement", "garment_fidelity", "has_true_codes",
+           "true_person"]
 
 #: The garments scored (shoes aside, as for BCC).
 FIDELITY_GARMENTS = ("uppercloth", "coat", "pants", "skirts")
@@ -57,6 +58,15 @@ def true_person(root: Path, split: str, sample: Sample) -> dict[str, Any]:
     if person is None:
         raise ValueError(f"{path}: no person with ann_id {sample.meta['ann_id']}")
     return person
+
+
+def has_true_codes(dataset: Sequence[Sample]) -> bool:
+    """Whether a synthetic data set was written with its garments' codes (judged on its
+    first sample; :attr:`clothwild.synth.writer.WriterConfig.codes`)."""
+    if len(dataset) == 0:
+        return False
+    person = true_person(Path(dataset.root), dataset.split, dataset[0])  # type: ignore[attr-defined]
+    return all(g.get("code") is not None for g in person["garments"])
 
 
 def code_agreement(predicted: np.ndarray, true: np.ndarray) -> dict[str, float | None]:
