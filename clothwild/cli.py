@@ -595,7 +595,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     commands += [f"clothwild eval clothnet --data {args.data}{lim}",
                 f"clothwild eval reconstruct --data {args.data}"
                 + (f" --limit {rlim}" if rlim else ""),
-                "# the synthetic benchmark: clothwild synth --n 1000 -o DIR --seed 0 "
+                "# the synthetic benchmark: clothwild synth --n 2000 -o DIR --seed 0 "
                 "--split test"]
     commands += ablation_commands(args.data, ablations, args.ablation_results)
     path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
