@@ -50,11 +50,11 @@ class _FixedCodes(torch.nn.Module):
 def _setup(root, anny_body):
     from clothwild.api import load_cloth_assets
     from clothwild.data import load_dataset
-    from clothwild.eval.clothnet import first_sample_per_person
-    from clothwild.eval.garment_fidelity import true_person
+    from clothwild.eval.clothnet import first_sample_per_person, true_person
 
     dataset = load_dataset("synthetic", root, "val", augment=False)
-    people = [true_person(root, "val", dataset[i]) for i in first_sample_per_person(dataset)]
+    people = [true_person(root, "val", dataset[i])[1]
+              for i in first_sample_per_person(dataset)]
     return dataset, load_cloth_assets("auto", anny_body), people
 
 

@@ -64,7 +64,7 @@ from clothwild.train.losses import LossConfig, canonical_batch
 
 __all__ = ["ClothNetScores", "PersonRecords", "canonical_bcc_counts", "compare_clothnet",
            "decoded_bcc_counts", "evaluate_clothnet", "first_sample_per_person",
-           "ground_truth_bcc", "with_mean_garments"]
+           "ground_truth_bcc", "true_person", "with_mean_garments"]
 
 logger = logging.getLogger(__name__)
 
@@ -476,6 +476,24 @@ def with_mean_garments(net: ClothNet) -> ClothNet:
     return net
 
 
+def true_person(root: Path, split: str, sample: Sample) -> tuple[dict[str, Any], dict[str, Any]]:
+    """``(ground-truth JSON, its entry of the sample's person)`` of a synthetic sample
+    (``gt/{split}/{stem}.json``, the person found by ``ann_id``).
+
+    Raises:
+        ValueError: The file names no person with the sample's ``ann_id``.
+    """
+    import json
+
+    path = Path(root) / "gt" / split / f"{int(sample.meta['image_id']) - 1:08d}.json"
+    doc = json.loads(path.read_text())
+    person = next((p for p in doc["people"] if str(p["ann_id"]) == str(sample.meta["ann_id"])),
+                  None)
+    if person is None:
+        raise ValueError(f"{path}: no person with ann_id {sample.meta['ann_id']}")
+    return doc, person
+
+
 def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None,
                      one_per_person: bool = False) -> BCCCounts:
     """BCC of the *true* garments on a synthetic split, for reference.
@@ -495,17 +513,13 @@ def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None,
     Returns:
         :class:`BCCCounts`.
     """
-    import json
-
     from clothwild.body.model import BodyShape
 
     root, split = Path(dataset.root), dataset.split
     counts = BCCCounts()
     for i in _chosen(dataset, limit, one_per_person):
         s = dataset[i]
-        doc = json.loads((root / "gt" / split / f"{int(s.meta['image_id']) - 1:08d}.json")
-                         .read_text())
-        person = next(p for p in doc["people"] if p["ann_id"] == s.meta["ann_id"])
+        doc, person = true_person(root, split, s)
         betas = tuple(float(person["betas"][k]) for k in body.shape_names)
         pose = torch.tensor(np.asarray(person["pose"]["axis_angle"]).reshape(1, -1),
                             dtype=torch.float32)

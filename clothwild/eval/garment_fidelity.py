@@ -27,7 +27,6 @@ millimetres are the representation's, not the network's.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -42,22 +41,10 @@ from clothwild.data.sample import Sample, collate
 from clothwild.net.clothnet import ClothNet
 from clothwild.recon.pipeline import ReconConfig, decode_garment
 
-__all__ = ["FIDELITY_GARMENTS", "code_agreement", "garment_fidelity", "has_true_codes",
-           "true_person"]
+__all__ = ["FIDELITY_GARMENTS", "code_agreement", "garment_fidelity", "has_true_codes"]
 
 #: The garments scored (shoes aside, as for BCC).
 FIDELITY_GARMENTS = ("uppercloth", "coat", "pants", "skirts")
-
-
-def true_person(root: Path, split: str, sample: Sample) -> dict[str, Any]:
-    """The ground-truth entry of a synthetic sample's person (``gt/{split}/{stem}.json``)."""
-    path = root / "gt" / split / f"{int(sample.meta['image_id']) - 1:08d}.json"
-    doc = json.loads(path.read_text())
-    person = next((p for p in doc["people"] if str(p["ann_id"]) == str(sample.meta["ann_id"])),
-                  None)
-    if person is None:
-        raise ValueError(f"{path}: no person with ann_id {sample.meta['ann_id']}")
-    return person
 
 
 def has_true_codes(dataset: Sequence[Sample]) -> bool:
@@ -65,7 +52,9 @@ def has_true_codes(dataset: Sequence[Sample]) -> bool:
     first sample; :attr:`clothwild.synth.writer.WriterConfig.codes`)."""
     if len(dataset) == 0:
         return False
-    person = true_person(Path(dataset.root), dataset.split, dataset[0])  # type: ignore[attr-defined]
+    from clothwild.eval.clothnet import true_person
+
+    _, person = true_person(Path(dataset.root), dataset.split, dataset[0])  # type: ignore[attr-defined]
     return all(g.get("code") is not None for g in person["garments"])
 
 
@@ -124,7 +113,7 @@ def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
         ValueError: A sample's ground truth names no such person, or holds no code.
     """
     from clothwild.eval.chamfer import mean_difference_stderr, surface_chamfer_mm
-    from clothwild.eval.clothnet import _chosen
+    from clothwild.eval.clothnet import _chosen, true_person
 
     root, split = Path(dataset.root), dataset.split  # type: ignore[attr-defined]
     recon = ReconConfig(resolution=resolution)
@@ -138,7 +127,7 @@ def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
         bar = tqdm(total=len(chosen), unit="person", desc="garment fidelity")
     for i in chosen:
         s = dataset[i]
-        person = true_person(root, split, s)
+        _, person = true_person(root, split, s)
         worn = [g for g in person["garments"] if g["type"] in FIDELITY_GARMENTS]
         if worn:
             with torch.no_grad():
