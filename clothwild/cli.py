@@ -459,6 +459,7 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
 
 def _run_eval_reconstruct(args: argparse.Namespace) -> int:
     from clothwild.eval.reconstruct import check_methods
+    from clothwild.io.markdown import plus_minus
 
     methods = check_methods([m.strip() for m in args.methods.split(",") if m.strip()],
                             "--methods")
@@ -481,8 +482,7 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
                   + ("" if se is None else f" +- {se:.2f}") + " mm (paired, same photos)")
     for e in result["breakdown"]:  # the same means on groups of the photos
         means = ", ".join(f"{m} {v:.1f}" for m, v in e["cd_mm"].items())
-        diffs = "".join(f"; clothwild - {m} {d:+.1f}"
-                        + ("" if e["stderr"][m] is None else f" +- {e['stderr'][m]:.1f}")
+        diffs = "".join(f"; clothwild - {m} {d:+.1f}{plus_minus(e['stderr'][m], 1)}"
                         for m, d in e["difference_mm"].items())
         n = e["people"]
         print(f"  {e['group']} ({n} photo{'' if n == 1 else 's'}): {means} mm{diffs}")
@@ -646,6 +646,7 @@ def _run_eval_what(args: argparse.Namespace) -> int:
     if args.what == "bodynet":
         return _run_eval_bodynet(args)
     from clothwild.api import load_body_model, load_cloth_assets
+    from clothwild.io.markdown import plus_minus
     from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights
 
@@ -705,9 +706,8 @@ def _run_eval_what(args: argparse.Namespace) -> int:
         print(f"  {g:<10} garment fidelity ({r['people']} people): ClothNet "
               f"{r['clothnet_mm']:.1f} mm from the true garment, the mean garment "
               f"{r['mean_garment_mm']:.1f} ({r['difference_mm']:+.1f}"
-              + ("" if r["stderr"] is None else f" +- {r['stderr']:.1f}")
-              + f"); code spread {fmt(r['code_spread'])}, correlation "
-              f"{fmt(r['code_correlation'])}")
+              f"{plus_minus(r['stderr'], 1)}); code spread {fmt(r['code_spread'])}, "
+              f"correlation {fmt(r['code_correlation'])}")
     if paired is not None:
         def signed(v: float | None) -> str:
             return "n/a" if v is None else f"{v:+.3f}"

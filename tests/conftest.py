@@ -39,8 +39,10 @@ def release_dirs(tmp_path_factory: pytest.TempPathFactory):
 
 
 @pytest.fixture(scope="session")
-def tiny_synth(anny_body, tmp_path_factory):
-    """A synthetic data set folder with 8 ``val`` samples rendered at 64x48 (no codes)."""
+def make_synth(anny_body, tmp_path_factory):
+    """A function that writes a small synthetic data set folder and returns it:
+    ``make_synth(name, n, seed=, split=, group_size=, size=(H, W) or None for the
+    benchmark's 256x192, codes=False)``, no bystanders, one worker."""
     from dataclasses import replace
 
     from clothwild.synth.engine import SynthConfig, generate
@@ -48,9 +50,21 @@ def tiny_synth(anny_body, tmp_path_factory):
     from clothwild.synth.scene import SceneConfig
     from clothwild.synth.writer import WriterConfig
 
-    config = SynthConfig(scene=replace(SceneConfig(group_size=2), p_bystander=0.0),
-                         render=RenderConfig(height=64, width=48),
-                         writer=WriterConfig(codes=False))
-    root = tmp_path_factory.mktemp("tiny_synth")
-    generate(root, 8, seed=5, split="val", workers=1, config=config, model=anny_body)
-    return root
+    def make(name: str, n: int, *, seed: int, split: str, group_size: int,
+             size: tuple[int, int] | None = None, codes: bool = False):
+        render = RenderConfig() if size is None else RenderConfig(height=size[0],
+                                                                  width=size[1])
+        config = SynthConfig(scene=replace(SceneConfig(group_size=group_size),
+                                           p_bystander=0.0),
+                             render=render, writer=WriterConfig(codes=codes))
+        root = tmp_path_factory.mktemp(name)
+        generate(root, n, seed=seed, split=split, workers=1, config=config, model=anny_body)
+        return root
+
+    return make
+
+
+@pytest.fixture(scope="session")
+def tiny_synth(make_synth):
+    """A synthetic data set folder with 8 ``val`` samples rendered at 64x48 (no codes)."""
+    return make_synth("tiny_synth", 8, seed=5, split="val", group_size=2, size=(64, 48))

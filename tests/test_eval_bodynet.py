@@ -71,20 +71,10 @@ def test_fit_keypoint_errors_are_zero_for_the_true_body_and_pa_ignores_similarit
 
 
 @pytest.fixture(scope="module")
-def bodynet_synth(anny_body, tmp_path_factory):
+def bodynet_synth(make_synth):
     """Four synthetic photos at the benchmark's 256x192: two people, two photos each."""
-    from dataclasses import replace
-
-    from clothwild.synth.engine import SynthConfig, generate
-    from clothwild.synth.scene import SceneConfig
-    from clothwild.synth.writer import WriterConfig
-
     pytest.importorskip("mediapipe")
-    config = SynthConfig(scene=replace(SceneConfig(group_size=2), p_bystander=0.0),
-                         writer=WriterConfig(codes=False))
-    root = tmp_path_factory.mktemp("bodynet_synth")
-    generate(root, 4, seed=5, split="val", workers=1, config=config, model=anny_body)
-    return root
+    return make_synth("bodynet_synth", 4, seed=5, split="val", group_size=2)
 
 
 def test_evaluate_bodynet_scores_one_photo_per_person_and_a_short_fit_scores_worse(

@@ -10,19 +10,9 @@ pytest.importorskip("mediapipe")
 
 
 @pytest.fixture(scope="module")
-def photo_synth(anny_body, tmp_path_factory):
+def photo_synth(make_synth):
     """Three synthetic test photos at the benchmark's 256x192, one person each."""
-    from dataclasses import replace
-
-    from clothwild.synth.engine import SynthConfig, generate
-    from clothwild.synth.scene import SceneConfig
-    from clothwild.synth.writer import WriterConfig
-
-    config = SynthConfig(scene=replace(SceneConfig(group_size=1), p_bystander=0.0),
-                         writer=WriterConfig(codes=False))
-    root = tmp_path_factory.mktemp("photo_synth")
-    generate(root, 3, seed=11, split="test", workers=1, config=config, model=anny_body)
-    return root
+    return make_synth("photo_synth", 3, seed=11, split="test", group_size=1)
 
 
 def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synth):

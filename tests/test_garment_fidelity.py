@@ -11,21 +11,10 @@ from clothwild.names import GARMENTS
 
 
 @pytest.fixture(scope="module")
-def coded_synth(anny_body, tmp_path_factory):
+def coded_synth(make_synth):
     """Four synthetic people at 64x48 whose garments carry their cloth-model codes."""
-    from dataclasses import replace
-
-    from clothwild.synth.engine import SynthConfig, generate
-    from clothwild.synth.render import RenderConfig
-    from clothwild.synth.scene import SceneConfig
-    from clothwild.synth.writer import WriterConfig
-
-    config = SynthConfig(scene=replace(SceneConfig(group_size=1), p_bystander=0.0),
-                         render=RenderConfig(height=64, width=48),
-                         writer=WriterConfig(codes=True))
-    root = tmp_path_factory.mktemp("coded_synth")
-    generate(root, 4, seed=21, split="val", workers=1, config=config, model=anny_body)
-    return root
+    return make_synth("coded_synth", 4, seed=21, split="val", group_size=1, size=(64, 48),
+                      codes=True)
 
 
 class _FixedCodes(torch.nn.Module):

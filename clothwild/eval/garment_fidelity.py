@@ -38,6 +38,8 @@ from clothwild.body.model import BodyModel, BodyShape
 from clothwild.cloth.assets import ClothAssets
 from clothwild.cloth.config import garment_config
 from clothwild.data.sample import Sample, collate
+from clothwild.eval.chamfer import mean_difference_stderr, surface_chamfer_mm
+from clothwild.eval.clothnet import _chosen, true_person
 from clothwild.net.clothnet import ClothNet
 from clothwild.recon.pipeline import ReconConfig, decode_garment
 
@@ -52,8 +54,6 @@ def has_true_codes(dataset: Sequence[Sample]) -> bool:
     first sample; :attr:`clothwild.synth.writer.WriterConfig.codes`)."""
     if len(dataset) == 0:
         return False
-    from clothwild.eval.clothnet import true_person
-
     _, person = true_person(Path(dataset.root), dataset.split, dataset[0])  # type: ignore[attr-defined]
     return all(g.get("code") is not None for g in person["garments"])
 
@@ -112,9 +112,6 @@ def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
     Raises:
         ValueError: A sample's ground truth names no such person, or holds no code.
     """
-    from clothwild.eval.chamfer import mean_difference_stderr, surface_chamfer_mm
-    from clothwild.eval.clothnet import _chosen, true_person
-
     root, split = Path(dataset.root), dataset.split  # type: ignore[attr-defined]
     recon = ReconConfig(resolution=resolution)
     chosen = _chosen(dataset, limit, one_per_person)
@@ -141,17 +138,14 @@ def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
                                  "(data written without the cloth model's files)")
             code = torch.tensor(g["code"], dtype=torch.float32)
             n_cut = out.z_cut[name].shape[1]
-            can = body.canonical(shape, garment_config(name).canonical_pose)
-
-            def mesh(z_cut: torch.Tensor, z_style: torch.Tensor, name: str = name,
-                     can: Any = can) -> tuple[np.ndarray, np.ndarray]:
-                return decode_garment(assets, name, can, z_cut, z_style, recon)[0]
-
             codes[name].append((torch.cat([out.z_cut[name][0], out.z_style[name][0]]).numpy(),
                                 code.numpy()))
-            truth = mesh(code[:n_cut], code[n_cut:])
-            ours = mesh(out.z_cut[name][0], out.z_style[name][0])
-            mean = mesh(torch.zeros(n_cut), torch.zeros(len(code) - n_cut))
+            can = body.canonical(shape, garment_config(name).canonical_pose)
+            truth, ours, mean = (
+                decode_garment(assets, name, can, z_cut, z_style, recon)[0]
+                for z_cut, z_style in ((code[:n_cut], code[n_cut:]),
+                                       (out.z_cut[name][0], out.z_style[name][0]),
+                                       (torch.zeros(n_cut), torch.zeros(len(code) - n_cut))))
             if min(len(truth[1]), len(ours[1]), len(mean[1])) == 0:
                 continue
             rows[name].append((surface_chamfer_mm(ours, truth, samples),

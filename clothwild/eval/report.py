@@ -407,7 +407,7 @@ def breakdown_lines(breakdown: list[dict[str, Any]], versus: str = "smplicit_fit
     ahead, behind = [], []
     for e in breakdown:
         d, se = e["difference_mm"].get(versus), e["stderr"].get(versus)
-        diff = "n/a" if d is None else f"{d:+.1f}" + ("" if se is None else f" +- {se:.1f}")
+        diff = "n/a" if d is None else f"{d:+.1f}{_pm(se, 1)}"
         lines.append(f"| {e['group']} | {e['people']} | "
                      + " | ".join(_f(e["cd_mm"][m], 1) for m in methods) + f" | {diff} |")
         if d is not None and se is not None and not _within_noise(d, se):
@@ -450,8 +450,7 @@ def fidelity_lines(fidelity: dict[str, Any] | None) -> list[str]:
     for g, r in fidelity["garments"].items():
         lines.append(f"| {g} | {r['people']} | {_f(r['clothnet_mm'], 1)} | "
                      f"{_f(r['mean_garment_mm'], 1)} | {r['difference_mm']:+.1f}"
-                     + ("" if r.get("stderr") is None else f" +- {r['stderr']:.1f}")
-                     + f" | {100 * r['closer_share']:.0f}% | "
+                     f"{_pm(r.get('stderr'), 1)} | {100 * r['closer_share']:.0f}% | "
                      f"{_f(r.get('code_spread'), 2)} | {_f(r.get('code_correlation'), 2)} |")
     return [*lines, ""]
 

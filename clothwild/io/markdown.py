@@ -12,9 +12,10 @@ def number(v: Any, digits: int = 3) -> str:
     return "n/a" if v is None else f"{v:.{digits}f}"
 
 
-def plus_minus(se: Any) -> str:
-    """`` +- se`` (3 decimals) after a figure, or nothing without a standard error."""
-    return "" if se is None else f" +- {se:.3f}"
+def plus_minus(se: Any, digits: int = 3) -> str:
+    """`` +- se`` (``digits`` decimals) after a figure, or nothing without a standard
+    error."""
+    return "" if se is None else f" +- {se:.{digits}f}"
 
 
 def gender_rows(scores: dict[str, Any], paper: Any) -> list[str]:
