@@ -154,8 +154,10 @@ def _build_parser() -> argparse.ArgumentParser:
 
     t = sub.add_parser("train", help="train a model (cloth-model: the garment decoders; "
                        "clothnet: the image regressor, also under torchrun; gender-head: "
-                       "refit a trained ClothNet's gender head on frozen features)")
-    t.add_argument("what", choices=["cloth-model", "clothnet", "gender-head"])
+                       "refit a trained ClothNet's gender head on frozen features; "
+                       "code-heads: refit its code heads on synthetic true codes, not in "
+                       "the paper)")
+    t.add_argument("what", choices=["cloth-model", "clothnet", "gender-head", "code-heads"])
     t.add_argument("-o", "--out", required=True,
                    help="model / run folder (resumes what is there)")
     t.add_argument("--garments", default=",".join(_GARMENTS), help="comma-separated")
@@ -175,11 +177,19 @@ def _build_parser() -> argparse.ArgumentParser:
     t.add_argument("--workers", type=int, default=None, help="clothnet: data-loader workers")
     t.add_argument("--threads", type=int, default=None, help="clothnet: CPU threads")
     t.add_argument("--init", default=None,
-                   help="clothnet: weights to start from; gender-head: the trained weights")
+                   help="clothnet: weights to start from; gender-head, code-heads: the "
+                        "trained weights")
     t.add_argument("--val", default=None, metavar="[NAME:]DIR[:SPLIT]",
-                   help="gender-head: held-out people for the accuracy before and after")
+                   help="gender-head: held-out people for the accuracy before and after; "
+                        "code-heads: held-out people that choose l2 and score the codes")
     t.add_argument("--limit", type=int, default=None,
-                   help="gender-head: use the first N people of --data")
+                   help="gender-head, code-heads: use the first N samples of --data")
+    t.add_argument("--l2", type=float, action="append", default=None,
+                   help="code-heads: a candidate ridge penalty (repeatable; default "
+                        "1e-3 .. 10)")
+    t.add_argument("--blend", type=float, default=None,
+                   help="code-heads: weight of the ridge head against the trained one "
+                        "(default 1)")
     t.add_argument("--body-model", choices=["anny", "smpl"], default=None)
     t.add_argument("--cloth-model-name", dest="cloth_model",
                    choices=["auto", "clothwild", "smplicit"], default=None,
@@ -378,6 +388,59 @@ def _run_train_gender_head(args: argparse.Namespace) -> int:
     print(f"weights in {out / 'clothnet.pt'}")
     return 0
 
+
+
+def _run_train_code_heads(args: argparse.Namespace) -> int:
+    import torch
+
+    from clothwild.data import load_dataset
+    from clothwild.io.atomic import atomic_write_text
+    from clothwild.train.heads import CodeHeadConfig, refit_code_heads
+    from clothwild.train.loop import load_clothnet_weights, save_clothnet_weights
+
+    if not args.init:
+        raise ValueError("train code-heads needs --init (the trained ClothNet weights)")
+    if not args.data or len(args.data) != 1:
+        raise ValueError("train code-heads needs one --data synthetic:DIR[:SPLIT] (the "
+                         "people to fit on, written with their garments' codes)")
+    source = _data_source(args.data[0])
+    if source.name != "synthetic":
+        raise ValueError(f"train code-heads: --data {args.data[0]}: the true codes exist "
+                         "only in clothwild's synthetic data (synthetic:DIR[:SPLIT])")
+    defaults = CodeHeadConfig()
+    config = CodeHeadConfig(l2=tuple(args.l2) if args.l2 else defaults.l2,
+                            blend=defaults.blend if args.blend is None else args.blend,
+                            limit=args.limit,
+                            workers=1 if args.workers is None else args.workers)
+    if args.val is None and len(config.l2) > 1:
+        raise ValueError("train code-heads needs --val DIR[:SPLIT] (held-out synthetic "
+                         "people) to choose among several --l2, or exactly one --l2")
+    net = load_clothnet_weights(args.init)
+    train = load_dataset(source.name, source.root, source.split or "train", augment=False,
+                         **source.options)
+    val = None
+    if args.val:
+        name, root, split = _eval_source(args.val)
+        val = load_dataset(name, root, split, augment=False)
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    summary = refit_code_heads(net, train, config, val=val, progress=True)
+    out = Path(args.out)
+    save_clothnet_weights(out / "clothnet.pt", net)
+    doc = {"init": str(args.init), "data": args.data[0], "val": args.val,
+           "config": {"l2": list(config.l2), "blend": config.blend, "limit": config.limit},
+           **summary}
+    atomic_write_text(out / "code_heads.json", json.dumps(doc, indent=2) + "\n")
+    for g, e in summary["garments"].items():
+        line = f"{g}: {e['train_people']} people, l2 {e['l2']:g}"
+        if e["before"] is not None:
+            b, a = e["before"], e["after"]
+            line += (f"; held-out ({e['val_people']}): code error {b['mse']:.3f} -> "
+                     f"{a['mse']:.3f}, correlation {b['correlation']:.2f} -> "
+                     f"{a['correlation']:.2f}, spread {b['spread']:.2f} -> {a['spread']:.2f}")
+        print(line)
+    print(f"weights in {out / 'clothnet.pt'}")
+    return 0
 
 def _eval_source(text: str) -> tuple[str, str, str]:
     from clothwild.data import DATASETS
@@ -870,6 +933,8 @@ def _run_train(args: argparse.Namespace) -> int:
         return _run_train_clothnet(args)
     if args.what == "gender-head":
         return _run_train_gender_head(args)
+    if args.what == "code-heads":
+        return _run_train_code_heads(args)
 
     from clothwild.api import load_body_model
     from clothwild.cloth.decoder import DecoderWidths

@@ -68,3 +68,10 @@ def make_synth(anny_body, tmp_path_factory):
 def tiny_synth(make_synth):
     """A synthetic data set folder with 8 ``val`` samples rendered at 64x48 (no codes)."""
     return make_synth("tiny_synth", 8, seed=5, split="val", group_size=2, size=(64, 48))
+
+
+@pytest.fixture(scope="session")
+def coded_synth(make_synth):
+    """Four synthetic people at 64x48 whose garments carry their cloth-model codes."""
+    return make_synth("coded_synth", 4, seed=21, split="val", group_size=1, size=(64, 48),
+                      codes=True)

@@ -10,13 +10,6 @@ import torch
 from clothwild.names import GARMENTS
 
 
-@pytest.fixture(scope="module")
-def coded_synth(make_synth):
-    """Four synthetic people at 64x48 whose garments carry their cloth-model codes."""
-    return make_synth("coded_synth", 4, seed=21, split="val", group_size=1, size=(64, 48),
-                      codes=True)
-
-
 class _FixedCodes(torch.nn.Module):
     """A stand-in ClothNet that answers each call with the next person's given codes."""
 

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 import torch
 
+from clothwild.names import GARMENTS
 from clothwild.train.heads import GenderHeadConfig, fit_gender_head
 
 
@@ -83,3 +84,111 @@ def test_refit_bad_input_writes_nothing(tiny_synth, tmp_path, capsys) -> None:
                  "--data", f"synthetic:{tiny_synth}:val"]) == 2
     assert "no.pt" in capsys.readouterr().err
     assert not out.exists()
+
+
+# ---- code heads: ridge regression of the true synthetic codes on frozen features ----
+
+
+def test_fit_code_head_matches_the_normal_equations_in_raw_coordinates() -> None:
+    from clothwild.train.heads import fit_code_head
+
+    rng = np.random.default_rng(3)
+    scale, offset = rng.uniform(0.1, 30, 9), rng.normal(0, 50, 9)
+    x = rng.normal(0, 1, (300, 9)) * scale + offset
+    a = rng.normal(0, 1, (9, 4))
+    z = ((x - offset) / scale) @ a + 0.5 + 0.01 * rng.normal(0, 1, (300, 4))
+    (w0, b0), (w1, b1) = fit_code_head(x, z, [0.0, 0.3])
+    assert w0.shape == (4, 9) and b0.shape == (4,) and w0.dtype == torch.float32
+    pred0 = (torch.from_numpy(x).float() @ w0.T + b0).numpy()
+    assert np.abs(pred0 - z).max() < 0.05  # the map is linear: recovered to the noise
+    # the slow reference: the penalised normal equations in standardised coordinates
+    mu, sd = x.mean(0), x.std(0)
+    xs = (x - mu) / sd
+    zc = z - z.mean(0)
+    w_s = np.linalg.solve(xs.T @ xs / len(x) + 0.3 * np.eye(9), xs.T @ zc / len(x))
+    ref = xs @ w_s + z.mean(0)
+    pred1 = (torch.from_numpy(x).float() @ w1.T + b1).numpy()
+    np.testing.assert_allclose(pred1, ref, atol=2e-3)
+    assert np.abs(pred1 - z).mean() > np.abs(pred0 - z).mean()  # the penalty shrinks
+    with pytest.raises(ValueError, match=r"\(N, D\)"):
+        fit_code_head(x, z[:10], [1.0])
+
+
+def test_true_codes_need_data_written_with_codes(tiny_synth, coded_synth) -> None:
+    from clothwild.data import load_dataset
+    from clothwild.train.heads import true_codes
+
+    coded = load_dataset("synthetic", coded_synth, "val", augment=False)
+    codes = true_codes(coded)
+    assert codes and all(len(r) == len(z) and z.shape[1] == (4 if g == "shoes" else 18)
+                         for g, (r, z) in codes.items())
+    with pytest.raises(ValueError, match="no code"):
+        true_codes(load_dataset("synthetic", tiny_synth, "val", augment=False))
+
+
+def test_refit_code_heads_changes_only_the_code_layers_cli(coded_synth, tmp_path,
+                                                           capsys) -> None:
+    from clothwild.cli import main
+    from clothwild.data import load_dataset
+    from clothwild.data.sample import collate
+    from clothwild.eval.clothnet import true_person
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+    from clothwild.train.loop import load_clothnet_weights, save_clothnet_weights
+
+    torch.manual_seed(0)
+    net = ClothNet(ClothNetConfig(backbone="efficientnet_lite0"))
+    init = save_clothnet_weights(tmp_path / "init.pt", net)
+    out = tmp_path / "refit"
+    code = main(["train", "code-heads", "--init", str(init), "-o", str(out),
+                 "--data", f"synthetic:{coded_synth}:val", "--val", f"{coded_synth}:val",
+                 "--l2", "1e-6", "--l2", "100", "--workers", "0"])
+    assert code == 0, capsys.readouterr().err
+    doc = json.loads((out / "code_heads.json").read_text())
+    assert doc["people"] == 4 and doc["garments"]
+    new_net = load_clothnet_weights(out / "clothnet.pt")
+    new, old = new_net.state_dict(), net.state_dict()
+    changed = {k for k in old if not torch.equal(old[k], new[k])}
+    expected = {f"cloth_net.{kind}_{g}.0.{p}" for g in doc["garments"]
+                for kind in ("z_cut", "z_style") for p in ("weight", "bias")
+                if f"cloth_net.{kind}_{g}.0.weight" in old}
+    assert changed == expected
+    data = load_dataset("synthetic", coded_synth, "val", augment=False)
+    for e in doc["garments"].values():
+        # the held-out people are the training people here: the weak penalty wins and
+        # (4 people, 1280 features) the codes are interpolated
+        assert e["l2"] == 1e-6 and e["val_mse_by_l2"]["1e-06"] < e["val_mse_by_l2"]["100.0"]
+        assert e["after"]["mse"] < 1e-3 < e["before"]["mse"]
+    new_net.eval()
+    s = data[0]
+    _, person = true_person(coded_synth, "val", s)
+    with torch.no_grad():
+        got = new_net(collate([s], num_points=max(1, s.num_points))["image"])
+    assert set(doc["kept"]) | set(doc["garments"]) == set(GARMENTS)
+    for g in person["garments"]:
+        if g["type"] not in doc["garments"]:
+            continue  # worn by fewer than two of the people: the head is kept
+        np.testing.assert_allclose(got.code(g["type"])[0].numpy(), g["code"], atol=0.05)
+
+
+def test_refit_code_heads_bad_input_writes_nothing(tiny_synth, coded_synth, tmp_path,
+                                                   capsys) -> None:
+    from clothwild.cli import main
+    from clothwild.train.heads import CodeHeadConfig
+
+    out = tmp_path / "bad"
+    assert main(["train", "code-heads", "-o", str(out), "--data",
+                 f"synthetic:{coded_synth}:val"]) == 2
+    assert "--init" in capsys.readouterr().err
+    assert main(["train", "code-heads", "-o", str(out), "--init", str(tmp_path / "w.pt"),
+                 "--data", f"coco:{coded_synth}:val"]) == 2
+    assert "synthetic" in capsys.readouterr().err
+    assert main(["train", "code-heads", "-o", str(out), "--init", str(tmp_path / "w.pt"),
+                 "--data", f"synthetic:{coded_synth}:val"]) == 2
+    assert "--val" in capsys.readouterr().err
+    assert main(["train", "code-heads", "-o", str(out), "--init", str(tmp_path / "w.pt"),
+                 "--data", f"synthetic:{coded_synth}:val", "--l2", "1"]) == 2
+    assert "w.pt" in capsys.readouterr().err
+    assert not out.exists()
+    for bad in ({"l2": ()}, {"l2": (-1.0,)}, {"blend": 1.5}, {"garments": ("hat",)}):
+        with pytest.raises(ValueError):
+            CodeHeadConfig(**bad)

@@ -1,18 +1,33 @@
-"""Refitting ClothNet's gender head on frozen backbone features (a clothwild stage).
+"""Refitting ClothNet's linear heads on frozen backbone features (clothwild stages).
 
-Not in the paper: the release learns ``gender_cls_layer`` jointly with everything else,
-at the loss weight 0.01 (REFERENCE.md §4), and so does clothwild's training
-(:mod:`clothwild.train.loop`). After that training the head is a linear map of the
-backbone's pooled feature that SGD has not converged (on clothwild's synthetic data the
-shipped network's gender loss was still about 0.4 at the end). This stage keeps the
-backbone and every other head as they are and solves for the gender head alone: a
-two-class logistic regression on the features of the training split (no augmentation),
-with an L2 penalty, by L-BFGS in standardised feature coordinates; the standardisation
-is folded back into the layer's weight and bias exactly. Codes, existence and the
-ClothWild loss are untouched, so every other figure of the network stays the same.
+Neither is in the paper; both keep the backbone as it is and solve for some of the linear
+heads in closed form (or by a convex fit) on the pooled features of a training split,
+without augmentation. The standardisation of the features is folded back into each
+layer's weight and bias exactly.
 
-``clothwild train gender-head --init W --data synthetic:DIR:train -o OUT`` runs it
-(:func:`refit_gender_head`).
+**Gender head** (:func:`refit_gender_head`). The release learns ``gender_cls_layer``
+jointly with everything else, at the loss weight 0.01 (REFERENCE.md §4), and so does
+clothwild's training (:mod:`clothwild.train.loop`). After that training the head is a
+linear map of the backbone's pooled feature that SGD has not converged (on clothwild's
+synthetic data the shipped network's gender loss was still about 0.4 at the end). The
+refit solves a two-class logistic regression with an L2 penalty by L-BFGS in
+standardised feature coordinates. Codes, existence and the ClothWild loss are untouched.
+``clothwild train gender-head --init W --data synthetic:DIR:train -o OUT`` runs it.
+
+**Code heads** (:func:`refit_code_heads`). A deviation from the paper, possible only on
+synthetic data: the paper's ClothNet learns its codes from 2D labels alone (the
+DensePose-based loss, Eq. 2, and the regulariser), because the real training sets have
+no 3D garments. On clothwild's synthetic data every garment's true code is known
+(:mod:`clothwild.synth.writer`), and the network trained with the paper's loss gives
+codes that barely follow it (:mod:`clothwild.eval.garment_fidelity`: correlation
+0.08-0.31): the loss teaches coverage, not shape. This stage replaces each garment's
+``z_cut_*`` / ``z_style_*`` layers by the ridge regression of the true codes on the
+features of the people wearing that garment, ``min |X W - Z|^2 / N + l2 |W|^2`` in
+standardised coordinates, with ``l2`` chosen per garment among
+:attr:`CodeHeadConfig.l2` by the code error on held-out people. ``blend`` < 1 keeps part
+of the trained head (``blend * ridge + (1 - blend) * trained``, again a linear layer).
+Existence and gender are untouched. ``clothwild train code-heads --init W --data
+synthetic:DIR:train --val DIR:val -o OUT`` runs it.
 """
 
 from __future__ import annotations
@@ -25,9 +40,11 @@ import numpy as np
 import torch
 
 from clothwild.data.sample import Sample
+from clothwild.names import GARMENTS, check_garment
 from clothwild.net.clothnet import ClothNet
 
-__all__ = ["GenderHeadConfig", "backbone_features", "fit_gender_head", "refit_gender_head"]
+__all__ = ["CodeHeadConfig", "GenderHeadConfig", "backbone_features", "fit_code_head",
+           "fit_gender_head", "refit_code_heads", "refit_gender_head", "true_codes"]
 
 logger = logging.getLogger(__name__)
 
@@ -203,4 +220,218 @@ def refit_gender_head(net: ClothNet, train: Sequence[Sample],
         layer.weight.copy_(weight)
         layer.bias.copy_(bias)
     logger.info("gender head refit: %s", out)
+    return out
+
+
+@dataclass(frozen=True)
+class CodeHeadConfig:
+    """Settings of the code heads' refit (module docstring).
+
+    Attributes:
+        l2: Candidate penalties ``l2 * |W|^2`` in standardised feature coordinates, added
+            to the mean squared code error; with several, each garment takes the one whose
+            code error on the held-out people is lowest.
+        blend: The new head is ``blend * ridge + (1 - blend) * trained`` (1: the ridge
+            regression alone).
+        garments: Garment types whose heads are refit (the others stay).
+        min_people: A garment worn by fewer training people keeps its trained head.
+        batch_size: People per backbone call while extracting features.
+        workers: Data-loader processes for the extraction.
+        limit: Use only the first ``limit`` samples of the training set.
+    """
+
+    l2: tuple[float, ...] = (1e-3, 1e-2, 1e-1, 1.0, 10.0)
+    blend: float = 1.0
+    garments: tuple[str, ...] = GARMENTS
+    min_people: int = 2
+    batch_size: int = 32
+    workers: int = 1
+    limit: int | None = None
+
+    def __post_init__(self) -> None:
+        if not self.l2 or not all(x >= 0 and np.isfinite(x) for x in self.l2):
+            raise ValueError(f"l2: expected finite values >= 0, got {self.l2!r}")
+        if not 0.0 <= self.blend <= 1.0:
+            raise ValueError(f"blend: expected a value in [0, 1], got {self.blend!r}")
+        for g in self.garments:
+            check_garment(g)
+        for name in ("batch_size", "min_people"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name}: expected >= 1, got {getattr(self, name)!r}")
+        if self.workers < 0:
+            raise ValueError(f"workers: expected >= 0, got {self.workers!r}")
+
+
+def true_codes(dataset: Sequence[Sample], limit: int | None = None
+               ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """The true codes of a synthetic data set's garments, by garment type.
+
+    Args:
+        dataset: A synthetic data set written with its garments' codes.
+        limit: Only the first ``limit`` samples.
+
+    Returns:
+        Garment -> ``(rows (M,) int64, codes (M, D) float32)``: the samples (positions in
+        the data set) whose person wears the garment and their codes ``[z_cut, z_style]``.
+
+    Raises:
+        ValueError: A garment without its code (data written without the cloth model's
+            files), naming the ground-truth file.
+    """
+    from pathlib import Path
+
+    from clothwild.eval.clothnet import true_person
+
+    root, split = Path(dataset.root), dataset.split  # type: ignore[attr-defined]
+    n = len(dataset) if limit is None else min(int(limit), len(dataset))
+    rows: dict[str, list[int]] = {}
+    codes: dict[str, list[list[float]]] = {}
+    for i in range(n):
+        s = dataset[i]
+        _, person = true_person(root, split, s)
+        for g in person["garments"]:
+            if g.get("code") is None:
+                raise ValueError(f"{root / 'gt' / split}: sample {s.meta['ann_id']}: its "
+                                 f"{g['type']} has no code (data written without the cloth "
+                                 "model's files)")
+            rows.setdefault(g["type"], []).append(i)
+            codes.setdefault(g["type"], []).append(g["code"])
+    return {g: (np.asarray(rows[g], np.int64), np.asarray(codes[g], np.float32))
+            for g in rows}
+
+
+def fit_code_head(features: np.ndarray, codes: np.ndarray, l2: Sequence[float]
+                  ) -> list[tuple[torch.Tensor, torch.Tensor]]:
+    """Ridge regression of codes on features, for each penalty in ``l2``.
+
+    Solves ``min_W,b |X_s W + b - Z|^2 / N + l2 |W|^2`` with ``X_s`` the standardised
+    features (the bias free), through one eigendecomposition of ``X_s^T X_s / N``.
+
+    Args:
+        features: ``(N, F)``.
+        codes: ``(N, D)`` target codes.
+        l2: Penalties.
+
+    Returns:
+        One ``(weight (D, F), bias (D,))`` float32 per penalty, for ``nn.Linear(F, D)`` on
+        the raw features.
+
+    Raises:
+        ValueError: On mismatched shapes or fewer than 2 rows.
+    """
+    x = np.asarray(features, dtype=np.float64)
+    z = np.asarray(codes, dtype=np.float64)
+    if x.ndim != 2 or z.ndim != 2 or len(x) != len(z):
+        raise ValueError(f"features (N, F) and codes (N, D) expected, got {x.shape} and "
+                         f"{z.shape}")
+    if len(x) < 2:
+        raise ValueError(f"the ridge regression needs at least 2 rows, got {len(x)}")
+    mu, sd = x.mean(0), x.std(0)
+    sd[sd < 1e-12] = 1.0  # constant features carry nothing
+    xs = (x - mu) / sd
+    z_mean = z.mean(0)
+    evals, evecs = np.linalg.eigh(xs.T @ xs / len(x))
+    proj = evecs.T @ (xs.T @ (z - z_mean) / len(x))  # (F, D) in the eigenbasis
+    out = []
+    for lam in l2:
+        w_s = evecs @ (proj / (np.clip(evals, 0.0, None) + float(lam))[:, None])  # (F, D)
+        weight = (w_s / sd[:, None]).T  # (D, F) on the raw features
+        bias = z_mean - weight @ mu
+        out.append((torch.from_numpy(weight).float(), torch.from_numpy(bias).float()))
+    return out
+
+
+def _code_layers(net: ClothNet, garment: str) -> list[torch.nn.Linear]:
+    """The linear layers of a garment's code, in ``[z_cut, z_style]`` order."""
+    heads = net.cloth_net
+    names = [f"z_cut_{garment}", f"z_style_{garment}"]
+    return [getattr(heads, n)[0] for n in names if hasattr(heads, n)]
+
+
+def _head(net: ClothNet, garment: str) -> tuple[torch.Tensor, torch.Tensor]:
+    layers = _code_layers(net, garment)
+    return (torch.cat([la.weight.detach() for la in layers]).clone(),
+            torch.cat([la.bias.detach() for la in layers]).clone())
+
+
+def _predict(features: np.ndarray, weight: torch.Tensor, bias: torch.Tensor) -> np.ndarray:
+    return (torch.from_numpy(features).float() @ weight.T + bias).numpy()
+
+
+def _code_scores(predicted: np.ndarray, true: np.ndarray) -> dict[str, float | None]:
+    from clothwild.eval.garment_fidelity import code_agreement
+
+    agree = code_agreement(predicted, true)
+    return {"mse": float(((predicted - true) ** 2).mean()),
+            "correlation": agree["code_correlation"], "spread": agree["code_spread"]}
+
+
+def refit_code_heads(net: ClothNet, train: Sequence[Sample],
+                     config: CodeHeadConfig = CodeHeadConfig(),
+                     val: Sequence[Sample] | None = None, progress: bool = False
+                     ) -> dict[str, object]:
+    """Replace ``net``'s code heads (in place) by the ridge regressions (module docstring).
+
+    Args:
+        net: The trained network.
+        train: Synthetic people with their garments' codes, to fit on (no augmentation).
+        config: Settings.
+        val: Held-out synthetic people with codes: choose ``l2`` and score the codes
+            before and after. Required when ``config.l2`` holds several candidates.
+        progress: Progress bars.
+
+    Returns:
+        ``{"people", "val_people", "garments": {garment: {"train_people", "l2",
+        "val_people", "val_mse_by_l2", "before": {"mse", "correlation", "spread"},
+        "after": {...}}}, "kept": [garment, ...]}``
+        (``before`` / ``after`` on the held-out people, ``None`` without ``val``); a
+        garment fewer than ``config.min_people`` in ``train`` wear keeps its head and is
+        listed under ``"kept"`` instead.
+
+    Raises:
+        ValueError: Several ``l2`` without ``val``, or data without codes.
+    """
+    if val is None and len(config.l2) > 1:
+        raise ValueError(f"choosing l2 among {list(config.l2)} needs held-out people (val)")
+    codes = true_codes(train, config.limit)
+    n = len(train) if config.limit is None else min(int(config.limit), len(train))
+    f, _ = backbone_features(net, train, config.batch_size, config.workers, n, progress)
+    fv = codes_v = None
+    if val is not None:
+        codes_v = true_codes(val)
+        fv, _ = backbone_features(net, val, config.batch_size, config.workers, None,
+                                  progress)
+    out: dict[str, object] = {"people": n, "val_people": None if val is None else len(val),
+                              "garments": {}, "kept": []}
+    for g in config.garments:
+        if g not in codes or len(codes[g][0]) < config.min_people:
+            out["kept"].append(g)  # type: ignore[attr-defined]
+            continue
+        rows, z = codes[g]
+        old_w, old_b = _head(net, g)
+        fits = fit_code_head(f[rows], z, config.l2)
+        fits = [(config.blend * w + (1 - config.blend) * old_w,
+                 config.blend * b + (1 - config.blend) * old_b) for w, b in fits]
+        entry: dict[str, object] = {"train_people": len(rows), "l2": config.l2[0],
+                                    "val_people": None, "before": None, "after": None}
+        choice = 0
+        if fv is not None and codes_v is not None and g in codes_v:
+            rows_v, z_v = codes_v[g]
+            errors = [float(((_predict(fv[rows_v], w, b) - z_v) ** 2).mean())
+                      for w, b in fits]
+            choice = int(np.argmin(errors))
+            entry.update(l2=config.l2[choice], val_people=len(rows_v),
+                         val_mse_by_l2=dict(zip(map(str, config.l2), errors, strict=True)),
+                         before=_code_scores(_predict(fv[rows_v], old_w, old_b), z_v),
+                         after=_code_scores(_predict(fv[rows_v], *fits[choice]), z_v))
+        weight, bias = fits[choice]
+        with torch.no_grad():
+            start = 0
+            for layer in _code_layers(net, g):
+                size = layer.out_features
+                layer.weight.copy_(weight[start:start + size])
+                layer.bias.copy_(bias[start:start + size])
+                start += size
+        out["garments"][g] = entry  # type: ignore[index]
+    logger.info("code heads refit: %s", out)
     return out
