@@ -192,3 +192,32 @@ def test_refit_code_heads_bad_input_writes_nothing(tiny_synth, coded_synth, tmp_
     for bad in ({"l2": ()}, {"l2": (-1.0,)}, {"blend": 1.5}, {"garments": ("hat",)}):
         with pytest.raises(ValueError):
             CodeHeadConfig(**bad)
+
+
+def test_refit_code_heads_from_given_features_equals_extracting_them(coded_synth) -> None:
+    import copy
+
+    from clothwild.data import load_dataset
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+    from clothwild.train.heads import CodeHeadConfig, backbone_features, refit_code_heads
+
+    torch.manual_seed(1)
+    net = ClothNet(ClothNetConfig(backbone="efficientnet_lite0"))
+    data = load_dataset("synthetic", coded_synth, "val", augment=False)
+    config = CodeHeadConfig(l2=(1e-2, 1.0), blend=0.5, workers=0)
+    a, b = copy.deepcopy(net), copy.deepcopy(net)
+    out_a = refit_code_heads(a, data, config, val=data)
+    f, _ = backbone_features(net, data, workers=0)
+    out_b = refit_code_heads(b, data, config, val=data, features=(f, f))
+    assert out_a == out_b
+    for (k, va), vb in zip(a.state_dict().items(), b.state_dict().values(), strict=True):
+        torch.testing.assert_close(va, vb, msg=k)
+    # blend 0.5: halfway between the trained head and the ridge one
+    full = copy.deepcopy(net)
+    refit_code_heads(full, data, CodeHeadConfig(l2=(out_a["garments"]["shoes"]["l2"],),
+                                                workers=0), features=(f, None))
+    w0 = net.cloth_net.z_style_shoes[0].weight
+    torch.testing.assert_close(a.cloth_net.z_style_shoes[0].weight,
+                               0.5 * w0 + 0.5 * full.cloth_net.z_style_shoes[0].weight)
+    with pytest.raises(ValueError, match="features"):
+        refit_code_heads(copy.deepcopy(net), data, config, val=data, features=(f[:2], f))

@@ -368,7 +368,8 @@ def _code_scores(predicted: np.ndarray, true: np.ndarray) -> dict[str, float | N
 
 def refit_code_heads(net: ClothNet, train: Sequence[Sample],
                      config: CodeHeadConfig = CodeHeadConfig(),
-                     val: Sequence[Sample] | None = None, progress: bool = False
+                     val: Sequence[Sample] | None = None, progress: bool = False,
+                     features: tuple[np.ndarray, np.ndarray | None] | None = None
                      ) -> dict[str, object]:
     """Replace ``net``'s code heads (in place) by the ridge regressions (module docstring).
 
@@ -379,6 +380,9 @@ def refit_code_heads(net: ClothNet, train: Sequence[Sample],
         val: Held-out synthetic people with codes: choose ``l2`` and score the codes
             before and after. Required when ``config.l2`` holds several candidates.
         progress: Progress bars.
+        features: The backbone features of ``train`` (its first ``config.limit``
+            samples) and of ``val`` (:func:`backbone_features`), when already extracted:
+            several settings can then be tried without extracting them again.
 
     Returns:
         ``{"people", "val_people", "garments": {garment: {"train_people", "l2",
@@ -395,12 +399,16 @@ def refit_code_heads(net: ClothNet, train: Sequence[Sample],
         raise ValueError(f"choosing l2 among {list(config.l2)} needs held-out people (val)")
     codes = true_codes(train, config.limit)
     n = len(train) if config.limit is None else min(int(config.limit), len(train))
-    f, _ = backbone_features(net, train, config.batch_size, config.workers, n, progress)
-    fv = codes_v = None
-    if val is not None:
-        codes_v = true_codes(val)
-        fv, _ = backbone_features(net, val, config.batch_size, config.workers, None,
-                                  progress)
+    if features is None:
+        f, _ = backbone_features(net, train, config.batch_size, config.workers, n, progress)
+        fv = None if val is None else backbone_features(
+            net, val, config.batch_size, config.workers, None, progress)[0]
+    else:
+        f, fv = features
+        if len(f) != n or (val is not None and (fv is None or len(fv) != len(val))):
+            raise ValueError(f"features: expected {n} training rows and "
+                             f"{None if val is None else len(val)} held-out rows")
+    codes_v = None if val is None else true_codes(val)
     out: dict[str, object] = {"people": n, "val_people": None if val is None else len(val),
                               "garments": {}, "kept": []}
     for g in config.garments:
