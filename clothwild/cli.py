@@ -160,7 +160,9 @@ def _build_parser() -> argparse.ArgumentParser:
     t.add_argument("what", choices=["cloth-model", "clothnet", "gender-head", "code-heads"])
     t.add_argument("-o", "--out", required=True,
                    help="model / run folder (resumes what is there)")
-    t.add_argument("--garments", default=",".join(_GARMENTS), help="comma-separated")
+    t.add_argument("--garments", default=",".join(_GARMENTS),
+                   help="comma-separated (cloth-model: the decoders to train; code-heads: "
+                        "the heads to refit)")
     t.add_argument("--seed", type=int, default=None, help="seed (default 0)")
     t.add_argument("--steps", type=int, default=None,
                    help="override the training steps (clothnet: stop after this many)")
@@ -410,6 +412,7 @@ def _run_train_code_heads(args: argparse.Namespace) -> int:
     defaults = CodeHeadConfig()
     config = CodeHeadConfig(l2=tuple(args.l2) if args.l2 else defaults.l2,
                             blend=defaults.blend if args.blend is None else args.blend,
+                            garments=tuple(g for g in args.garments.split(",") if g),
                             limit=args.limit,
                             workers=1 if args.workers is None else args.workers)
     if args.val is None and len(config.l2) > 1:
@@ -428,7 +431,8 @@ def _run_train_code_heads(args: argparse.Namespace) -> int:
     out = Path(args.out)
     save_clothnet_weights(out / "clothnet.pt", net)
     doc = {"init": str(args.init), "data": args.data[0], "val": args.val,
-           "config": {"l2": list(config.l2), "blend": config.blend, "limit": config.limit},
+           "config": {"l2": list(config.l2), "blend": config.blend,
+                      "garments": list(config.garments), "limit": config.limit},
            **summary}
     atomic_write_text(out / "code_heads.json", json.dumps(doc, indent=2) + "\n")
     for g, e in summary["garments"].items():

@@ -168,6 +168,16 @@ def test_refit_code_heads_changes_only_the_code_layers_cli(coded_synth, tmp_path
         if g["type"] not in doc["garments"]:
             continue  # worn by fewer than two of the people: the head is kept
         np.testing.assert_allclose(got.code(g["type"])[0].numpy(), g["code"], atol=0.05)
+    # --garments: only those heads; --blend, one --l2 without --val
+    out2 = tmp_path / "shoes"
+    assert main(["train", "code-heads", "--init", str(init), "-o", str(out2), "--data",
+                 f"synthetic:{coded_synth}:val", "--garments", "shoes", "--blend", "0.5",
+                 "--l2", "1", "--workers", "0"]) == 0
+    doc2 = json.loads((out2 / "code_heads.json").read_text())
+    assert list(doc2["garments"]) == ["shoes"] and doc2["config"]["blend"] == 0.5
+    new2 = load_clothnet_weights(out2 / "clothnet.pt").state_dict()
+    assert {k for k in old if not torch.equal(old[k], new2[k])} == {
+        "cloth_net.z_style_shoes.0.weight", "cloth_net.z_style_shoes.0.bias"}
 
 
 def test_refit_code_heads_bad_input_writes_nothing(tiny_synth, coded_synth, tmp_path,
