@@ -106,3 +106,20 @@ def test_card_says_how_the_gender_was_read():
     card = clothnet_model_card({}, [], tta)
     assert "| gender accuracy (6 views, `clothwild.net.tta`) | 0.850 |" in card
     assert "| gender accuracy, the plain crop only (as the paper) | 0.800 | |" in card
+
+
+def test_ship_refit_code_heads_lists_them_on_the_card(shipped, tmp_path):
+    run = shipped.parent / "run"
+    refit = {"config": {"blend": 0.5, "l2": [0.1, 1.0]},
+             "garments": {"skirts": {"l2": 0.1, "train_people": 2048, "val_people": 486,
+                                     "before": {"mse": 1.8, "correlation": 0.08},
+                                     "after": {"mse": 0.856, "correlation": 0.67}}}}
+    (tmp_path / "code_heads.json").write_text(json.dumps(refit))
+    out = ship_clothnet(run, shipped.parent / "eval.txt", tmp_path / "model",
+                        code_heads=[tmp_path / "code_heads.json"])
+    card = (out / "MODEL_CARD.md").read_text()
+    assert "some code heads refit on the synthetic garments' true codes" in card
+    assert "| skirts | 0.50 | 0.1 | 2048 | 486 | 1.800 -> 0.856 | 0.08 -> 0.67 |" in card
+    assert json.loads((out / "code_heads.json").read_text()) == [refit]
+    plain = (shipped / "MODEL_CARD.md").read_text()
+    assert "refit" not in plain and not (shipped / "code_heads.json").exists()

@@ -3,7 +3,8 @@
 :func:`ship_clothnet` takes a ``clothwild train clothnet`` run folder and an evaluation
 (``clothwild eval clothnet`` JSON) and writes into ``clothwild/assets/clothnet/`` (or any
 folder): ``clothnet.pt`` (the final weights), ``config.json`` (the training settings),
-``train_log.csv`` (the loss curve), ``eval.json``, ``checksums.json`` and ``MODEL_CARD.md``.
+``train_log.csv`` (the loss curve), ``eval.json``, ``checksums.json``, ``MODEL_CARD.md``
+and, for weights whose code heads were refit after training, ``code_heads.json``.
 """
 
 from __future__ import annotations
@@ -23,11 +24,39 @@ from clothwild.io.markdown import plus_minus as _pm
 __all__ = ["clothnet_model_card", "ship_clothnet"]
 
 
+def _code_heads_lines(refits: list[dict[str, Any]]) -> list[str]:
+    """The card's section on code heads refit after training (:mod:`clothwild.train.heads`;
+    ``refits``: the ``code_heads.json`` documents, in the order they were applied)."""
+    lines = ["", "## Code heads refit on synthetic true codes (not in the paper)", "",
+             "After the training below, these code layers were replaced by the ridge "
+             "regression of the",
+             "garments' true codes on the frozen backbone features (`clothwild train "
+             "code-heads`), with",
+             "`blend` of the ridge layer and `1 - blend` of the trained one; every other "
+             "weight is the",
+             "trained network's. Code error and correlation with the true codes on the "
+             "held-out people:", "",
+             "| garment | blend | l2 | training people | held-out people | code error "
+             "(trained -> refit) | correlation (trained -> refit) |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
+    for doc in refits:
+        blend = doc.get("config", {}).get("blend")
+        for g, e in doc.get("garments", {}).items():
+            b, a = e.get("before") or {}, e.get("after") or {}
+            lines.append(f"| {g} | {_fmt(blend, 2)} | {e.get('l2'):g} | "
+                         f"{e.get('train_people')} | {e.get('val_people')} | "
+                         f"{_fmt(b.get('mse'))} -> {_fmt(a.get('mse'))} | "
+                         f"{_fmt(b.get('correlation'), 2)} -> {_fmt(a.get('correlation'), 2)} |")
+    return lines
+
+
 def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
                         scores: dict[str, Any], notes: str = "",
-                        reproduce: str | None = None) -> str:
+                        reproduce: str | None = None,
+                        code_heads: list[dict[str, Any]] | None = None) -> str:
     """The card's Markdown text (``reproduce``: the *Reproduce* item, Markdown, for a
-    network trained in more than the one run the default text describes)."""
+    network trained in more than the one run the default text describes; ``code_heads``:
+    the ``code_heads.json`` of code-head refits applied after the training)."""
     steps = int(log_rows[-1]["step"]) if log_rows else 0
     rate = [float(r["images_per_s"]) for r in log_rows[-50:] if r.get("images_per_s")]
     sources = config.get("data", [])
@@ -47,8 +76,11 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
         "cloth existence (5), latent codes of the cloth model (upper cloth, coat, pants, skirts:",
         "6 + 12; shoes 4) and gender (2), trained with the paper's weakly supervised loss",
         "(DensePose-based loss, code regulariser, existence and gender terms; Eq. 2-3) through",
-        "clothwild's own frozen cloth model on the Anny body. Licence: Apache-2.0. No SMPL,",
-        "SMPLicit, ClothWild, MSCOCO or DeepFashion2 data was used.",
+        "clothwild's own frozen cloth model on the Anny body"
+        + ("; then some code heads refit on the synthetic garments' true codes (below)."
+           if code_heads else "."),
+        "Licence: Apache-2.0. No SMPL, SMPLicit, ClothWild, MSCOCO or DeepFashion2 data was "
+        "used.",
         "",
         "## Data",
         "",
@@ -99,6 +131,8 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
         "The two columns are different benchmarks (our renders have exact labels; MSCOCO's",
         "come from a parser and DensePose), so they are not a like-for-like comparison.",
     ]
+    if code_heads:
+        lines += _code_heads_lines(code_heads)
     if notes:
         lines += ["", "## Notes", "", notes]
     return "\n".join(lines) + "\n"
@@ -106,12 +140,15 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
 
 def ship_clothnet(run: str | Path, eval_json: str | Path,
                   folder: str | Path | None = None, notes: str = "",
-                  reproduce: str | None = None, weights: str | Path | None = None) -> Path:
+                  reproduce: str | None = None, weights: str | Path | None = None,
+                  code_heads: list[str | Path] | None = None) -> Path:
     """Copy a run's weights and write the card and checksums (see the module docstring).
 
     ``weights`` ships another ``clothnet.pt`` than the run's own (the run's refit gender
-    head, :mod:`clothwild.train.heads`); ``reproduce`` replaces the card's default
-    *Reproduce* text.
+    or code heads, :mod:`clothwild.train.heads`); ``code_heads`` names the
+    ``code_heads.json`` files of the code-head refits that made it, in order (the card
+    lists them and they are copied into the folder); ``reproduce`` replaces the card's
+    default *Reproduce* text.
 
     Returns:
         The model folder.
@@ -139,8 +176,11 @@ def ship_clothnet(run: str | Path, eval_json: str | Path,
     atomic_write_text(out / "train_log.csv", (run / "log.csv").read_text())
     doc = json.loads(Path(eval_json).read_text().strip().splitlines()[-1])
     atomic_write_text(out / "eval.json", json.dumps(doc, indent=2) + "\n")
+    refits = [json.loads(Path(p).read_text()) for p in code_heads or []]
+    if refits:
+        atomic_write_text(out / "code_heads.json", json.dumps(refits, indent=2) + "\n")
     atomic_write_text(out / "MODEL_CARD.md",
-                      clothnet_model_card(config, rows, doc, notes, reproduce))
+                      clothnet_model_card(config, rows, doc, notes, reproduce, refits))
     atomic_write_text(out / "checksums.json", json.dumps(
         {"clothnet.pt": sha256_file(out / "clothnet.pt")}, indent=2) + "\n")
     return out
