@@ -262,6 +262,13 @@ class CodeHeadConfig:
             raise ValueError(f"workers: expected >= 0, got {self.workers!r}")
 
 
+@dataclass(frozen=True)
+class _Meta:
+    """A sample's ``meta`` alone (what :func:`clothwild.eval.clothnet.true_person` reads)."""
+
+    meta: dict
+
+
 def true_codes(dataset: Sequence[Sample], limit: int | None = None
                ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """The true codes of a synthetic data set's garments, by garment type.
@@ -286,9 +293,10 @@ def true_codes(dataset: Sequence[Sample], limit: int | None = None
     n = len(dataset) if limit is None else min(int(limit), len(dataset))
     rows: dict[str, list[int]] = {}
     codes: dict[str, list[list[float]]] = {}
+    records = getattr(dataset, "records", None)  # their meta, without reading pixels
     for i in range(n):
-        s = dataset[i]
-        _, person = true_person(root, split, s)
+        s = dataset[i] if records is None else _Meta(records[i].meta)
+        _, person = true_person(root, split, s)  # type: ignore[arg-type]
         for g in person["garments"]:
             if g.get("code") is None:
                 raise ValueError(f"{root / 'gt' / split}: sample {s.meta['ann_id']}: its "
