@@ -116,8 +116,10 @@ def test_ship_refit_code_heads_lists_them_on_the_card(shipped, tmp_path):
                                      "after": {"mse": 0.856, "correlation": 0.67}}}}
     (tmp_path / "code_heads.json").write_text(json.dumps(refit))
     out = ship_clothnet(run, shipped.parent / "eval.txt", tmp_path / "model",
-                        code_heads=[tmp_path / "code_heads.json"])
+                        code_heads=[tmp_path / "code_heads.json"],
+                        eval_command="clothwild eval clothnet --one-per-person")
     card = (out / "MODEL_CARD.md").read_text()
+    assert "`clothwild eval clothnet --one-per-person`, 4 people" in card
     assert "some code heads refit on the synthetic garments' true codes" in card
     assert "| skirts | 0.50 | 0.1 | 2048 | 486 | 1.800 -> 0.856 | 0.08 -> 0.67 |" in card
     assert json.loads((out / "code_heads.json").read_text()) == [refit]

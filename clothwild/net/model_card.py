@@ -28,7 +28,7 @@ def _code_heads_lines(refits: list[dict[str, Any]]) -> list[str]:
     """The card's section on code heads refit after training (:mod:`clothwild.train.heads`;
     ``refits``: the ``code_heads.json`` documents, in the order they were applied)."""
     lines = ["", "## Code heads refit on synthetic true codes (not in the paper)", "",
-             "After the training below, these code layers were replaced by the ridge "
+             "After the training above, these code layers were replaced by the ridge "
              "regression of the",
              "garments' true codes on the frozen backbone features (`clothwild train "
              "code-heads`), with",
@@ -53,10 +53,13 @@ def _code_heads_lines(refits: list[dict[str, Any]]) -> list[str]:
 def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
                         scores: dict[str, Any], notes: str = "",
                         reproduce: str | None = None,
-                        code_heads: list[dict[str, Any]] | None = None) -> str:
+                        code_heads: list[dict[str, Any]] | None = None,
+                        eval_command: str = "clothwild eval clothnet --data data/synth:test"
+                        ) -> str:
     """The card's Markdown text (``reproduce``: the *Reproduce* item, Markdown, for a
     network trained in more than the one run the default text describes; ``code_heads``:
-    the ``code_heads.json`` of code-head refits applied after the training)."""
+    the ``code_heads.json`` of code-head refits applied after the training;
+    ``eval_command``: the command that gave ``scores``)."""
     steps = int(log_rows[-1]["step"]) if log_rows else 0
     rate = [float(r["images_per_s"]) for r in log_rows[-50:] if r.get("images_per_s")]
     sources = config.get("data", [])
@@ -112,7 +115,7 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
         "",
         "## Evaluation (held-out synthetic test split: bodies and garments never trained on)",
         "",
-        f"`clothwild eval clothnet --data data/synth:test`, {scores.get('people')} people"
+        f"`{eval_command}`, {scores.get('people')} people"
         + (f" ({scores['distinct_people']} distinct; the standard errors resample people)"
            if scores.get("distinct_people") not in (None, scores.get("people")) else "")
         + ":",
@@ -141,14 +144,16 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
 def ship_clothnet(run: str | Path, eval_json: str | Path,
                   folder: str | Path | None = None, notes: str = "",
                   reproduce: str | None = None, weights: str | Path | None = None,
-                  code_heads: list[str | Path] | None = None) -> Path:
+                  code_heads: list[str | Path] | None = None,
+                  eval_command: str | None = None) -> Path:
     """Copy a run's weights and write the card and checksums (see the module docstring).
 
     ``weights`` ships another ``clothnet.pt`` than the run's own (the run's refit gender
     or code heads, :mod:`clothwild.train.heads`); ``code_heads`` names the
     ``code_heads.json`` files of the code-head refits that made it, in order (the card
     lists them and they are copied into the folder); ``reproduce`` replaces the card's
-    default *Reproduce* text.
+    default *Reproduce* text; ``eval_command`` names the evaluation's command on the card
+    (default ``clothwild eval clothnet --data data/synth:test``).
 
     Returns:
         The model folder.
@@ -180,7 +185,8 @@ def ship_clothnet(run: str | Path, eval_json: str | Path,
     if refits:
         atomic_write_text(out / "code_heads.json", json.dumps(refits, indent=2) + "\n")
     atomic_write_text(out / "MODEL_CARD.md",
-                      clothnet_model_card(config, rows, doc, notes, reproduce, refits))
+                      clothnet_model_card(config, rows, doc, notes, reproduce, refits,
+                                          *([eval_command] if eval_command else [])))
     atomic_write_text(out / "checksums.json", json.dumps(
         {"clothnet.pt": sha256_file(out / "clothnet.pt")}, indent=2) + "\n")
     return out
