@@ -398,7 +398,8 @@ def refit_code_heads(net: ClothNet, train: Sequence[Sample],
         "after": {...}}}, "kept": [garment, ...]}``
         (``before`` / ``after`` on the held-out people, ``None`` without ``val``); a
         garment fewer than ``config.min_people`` in ``train`` wear keeps its head and is
-        listed under ``"kept"`` instead.
+        listed under ``"kept"`` instead; one nobody in ``val`` wears takes the first
+        ``l2``.
 
     Raises:
         ValueError: Several ``l2`` without ``val``, or data without codes.
