@@ -180,8 +180,7 @@ def test_refit_code_heads_changes_only_the_code_layers_cli(coded_synth, tmp_path
         "cloth_net.z_style_shoes.0.weight", "cloth_net.z_style_shoes.0.bias"}
 
 
-def test_refit_code_heads_bad_input_writes_nothing(tiny_synth, coded_synth, tmp_path,
-                                                   capsys) -> None:
+def test_refit_code_heads_bad_input_writes_nothing(coded_synth, tmp_path, capsys) -> None:
     from clothwild.cli import main
     from clothwild.train.heads import CodeHeadConfig
 
