@@ -558,6 +558,15 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
                         for m, d in e["difference_mm"].items())
         n = e["people"]
         print(f"  {e['group']} ({n} photo{'' if n == 1 else 's'}): {means} mm{diffs}")
+    for e in result.get("bcc_breakdown", []):  # BCC (upper / lower / non-cloth) likewise
+        cats = {m: "/".join(f"{v:.3f}" if v is not None else "n/a" for v in c.values())
+                for m, c in e["bcc_per_category"].items()}
+        scores = ", ".join(f"{m} {v:.3f} ({cats[m]})" if v is not None else f"{m} n/a"
+                           for m, v in e["bcc"].items())
+        diffs = "".join(f"; clothwild - {m} {d:+.3f}{plus_minus(e['stderr'][m])}"
+                        for m, d in e["difference"].items())
+        n = e["people"]
+        print(f"  BCC {e['group']} ({n} {'person' if n == 1 else 'people'}): {scores}{diffs}")
     print(json.dumps(result))
     return 0
 

@@ -154,6 +154,20 @@ def test_report_files(tmp_path):
             "1.5 mm).") in text
     doc = json.loads((tmp_path / "groups" / "results.json").read_text())
     assert doc["cd_breakdown"] == [group]
+    assert "bcc_breakdown" not in doc and "three categories" not in text
+    # BCC by group, with its categories: a table of its own, kept in results.json
+    bcc_group = {"group": "all photos", "people": 3,
+                 "bcc": {"clothwild": 0.8, "smplicit_fits": 0.83},
+                 "bcc_per_category": {m: {"upper": 0.85, "lower": 0.75, "non_cloth": 0.8}
+                                      for m in ("clothwild", "smplicit_fits")},
+                 "difference": {"smplicit_fits": -0.03}, "stderr": {"smplicit_fits": 0.01}}
+    text = write_report(tmp_path / "bcc", scores, dict(recon, bcc_breakdown=[bcc_group]),
+                        []).read_text()
+    assert ("| all photos | 3 | 0.800 (0.850 / 0.750 / 0.800) | 0.830 (0.850 / 0.750 / 0.800) "
+            "| -0.030 +- 0.010 |") in text
+    assert "three categories" in text
+    assert json.loads((tmp_path / "bcc" / "results.json").read_text())["bcc_breakdown"] == [
+        bcc_group]
     assert "garment_fidelity" not in doc and "## Garment fidelity" not in text
     # the garment fidelity diagnostic: its own table, kept in results.json
     fidelity = {"people": 5, "resolution": 64, "garments": {"skirts": {

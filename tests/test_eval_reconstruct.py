@@ -293,6 +293,76 @@ def test_cd_breakdown_groups_the_photos_by_body_fit_and_by_garment_worn():
     assert breakdown_lines([]) == []
 
 
+def test_bcc_breakdown_pools_each_groups_counts_and_pairs_the_differences(tmp_path, capsys,
+                                                                         monkeypatch):
+    """BCC by group is the pooled accuracy of its photos' counts, category by category; a
+    photo without DensePose points is in no group; the report's table and sentence, and
+    the lines `eval reconstruct` prints."""
+    from clothwild import cli
+    from clothwild.eval.reconstruct import bcc_breakdown, summarise_records
+    from clothwild.eval.report import bcc_breakdown_lines
+
+    def counts(up, low, non):
+        return {"correct": {"upper": up, "lower": low, "non_cloth": non},
+                "total": {"upper": 10, "lower": 10, "non_cloth": 10}}
+
+    def rec(i, kp_mm, cw, fits, key=True):
+        return {"index": i, "person": f"p{i}", "result": True,
+                "bcc_key": f"p{i}" if key else None, "kp_px": 3.0, "kp_mm": kp_mm,
+                "methods": {m: {"cd_mm": 40.0, "surface_cd_mm": 40.0, "seconds": 1.0,
+                                "code_seconds": None, "bcc": b}
+                            for m, b in (("clothwild", cw), ("smplicit_fits", fits))}}
+
+    # clothwild covers one more upper point than the fits on every person, and on the
+    # skirt wearer two fewer lower points
+    records = [rec(0, 50.0, counts(9, 8, 6), counts(8, 8, 6)),
+               rec(1, 150.0, counts(7, 3, 9), counts(6, 5, 9)),
+               rec(2, 60.0, counts(5, 10, 7), counts(4, 10, 7)),
+               rec(3, 70.0, None, None, key=False)]
+    worn = {0: ("pants",), 1: ("skirts",), 2: ("pants",), 3: ("skirts",)}
+    methods = ("clothwild", "smplicit_fits")
+    out = bcc_breakdown(records, worn, methods)
+    groups = {e["group"]: e for e in out}
+    assert list(groups) == ["all photos", "body fit PA-MPJPE < 100 mm",
+                            "body fit PA-MPJPE >= 100 mm", "wearing pants", "wearing skirts"]
+    everyone = groups["all photos"]
+    assert everyone["people"] == 3
+    assert everyone["bcc_per_category"]["clothwild"] == pytest.approx(
+        {"upper": 0.7, "lower": 0.7, "non_cloth": 22 / 30})
+    assert everyone["bcc"]["smplicit_fits"] == pytest.approx((0.6 + 23 / 30 + 22 / 30) / 3)
+    assert everyone["difference"]["smplicit_fits"] == pytest.approx((0.1 - 2 / 30) / 3)
+    pants = groups["wearing pants"]
+    assert pants["people"] == 2 and pants["bcc_per_category"]["clothwild"]["lower"] == 0.9
+    # the same gain on every person: the paired error is zero
+    assert pants["difference"]["smplicit_fits"] == pytest.approx(0.1 / 3)
+    assert pants["stderr"]["smplicit_fits"] == pytest.approx(0.0, abs=1e-12)
+    skirts = groups["wearing skirts"]
+    assert skirts["people"] == 1 and skirts["stderr"]["smplicit_fits"] is None
+    assert skirts["difference"]["smplicit_fits"] == pytest.approx((0.1 - 0.2) / 3)
+    assert summarise_records(records, methods, worn=worn)["bcc_breakdown"] == out
+    assert bcc_breakdown(records[3:], worn, methods) == []
+
+    lines = bcc_breakdown_lines(out)
+    assert lines[0] == ("| photos | people | clothwild | smplicit_fits "
+                        "| clothwild - smplicit_fits |")
+    assert lines[2].startswith("| all photos | 3 | 0.711 (0.700 / 0.700 / 0.733) | "
+                               "0.700 (0.600 / 0.767 / 0.733) | +0.011 +- ")
+    assert lines[-1].startswith("clothwild is ahead of the fits beyond twice the error on: ")
+    assert "wearing pants (+0.033 +- 0.000)" in lines[-1]
+    assert lines[-1].endswith("By category, on all photos: upper +0.100, lower -0.067, "
+                              "non-cloth +0.000.")
+    assert bcc_breakdown_lines([]) == []
+
+    result = summarise_records(records, methods, worn=worn)
+    monkeypatch.setattr(cli, "_reconstruction_scores", lambda *a, **k: ("test", result))
+    assert cli.main(["eval", "reconstruct", "--data", str(tmp_path),
+                     "--methods", "clothwild,smplicit_fits"]) == 0
+    out = capsys.readouterr().out
+    assert ("  BCC all photos (3 people): clothwild 0.711 (0.700/0.700/0.733), smplicit_fits "
+            "0.700 (0.600/0.767/0.733); clothwild - smplicit_fits +0.011 +- ") in out
+    assert "  BCC wearing skirts (1 person): clothwild 0.633 (0.700/0.300/0.900)" in out
+
+
 def test_eval_reconstruct_prints_the_groups(tmp_path, capsys, monkeypatch):
     """The CLI prints each group's means and differences, and the JSON line holds them."""
     from clothwild import cli

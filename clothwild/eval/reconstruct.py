@@ -59,7 +59,8 @@ means and clothwild's paired differences on groups of the photos, by the body fi
 (BodyNet's PA-MPJPE under or at least :data:`POOR_BODY_FIT_MM`) and by each garment the
 person truly wears. A difference over all photos can hide opposite ones in groups (a
 garment the codes of one method render worse), and the body fit, shared by all, decides
-most of the CD.
+most of the CD. :func:`bcc_breakdown` (``bcc_breakdown``) does the same for BCC and its
+three categories, on all photos and on the same groups.
 """
 
 from __future__ import annotations
@@ -76,9 +77,9 @@ import torch
 from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.render.raster import merge_meshes
 
-__all__ = ["DIAGNOSTICS", "METHODS", "POOR_BODY_FIT_MM", "RECORDS_FORMAT", "cd_breakdown",
-           "check_methods", "evaluate_reconstruction", "first_photos", "summarise_records",
-           "synthetic_ground_truth", "worn_garments"]
+__all__ = ["DIAGNOSTICS", "METHODS", "POOR_BODY_FIT_MM", "RECORDS_FORMAT", "bcc_breakdown",
+           "cd_breakdown", "check_methods", "evaluate_reconstruction", "first_photos",
+           "summarise_records", "synthetic_ground_truth", "worn_garments"]
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 #: Methods that may be asked for by name but are not run by default (module docstring).
@@ -282,6 +283,23 @@ def worn_garments(doc: dict[str, Any]) -> tuple[str, ...]:
     return tuple(g["type"] for g in doc["people"][0]["garments"])
 
 
+def _photo_groups(scored: list[dict[str, Any]], worn: dict[int, Sequence[str]] | None,
+                  poor_fit_mm: float) -> list[tuple[str, list[dict[str, Any]]]]:
+    """:func:`cd_breakdown`'s and :func:`bcc_breakdown`'s groups of the records
+    ``scored``: the body fit under ``poor_fit_mm`` and at or over it, then (with
+    ``worn``) one per garment type in :data:`clothwild.names.GARMENTS` order."""
+    from clothwild.names import GARMENTS
+
+    groups = [(f"body fit PA-MPJPE < {poor_fit_mm:g} mm",
+               [r for r in scored if r["kp_mm"] is not None and r["kp_mm"] < poor_fit_mm]),
+              (f"body fit PA-MPJPE >= {poor_fit_mm:g} mm",
+               [r for r in scored if r["kp_mm"] is not None and r["kp_mm"] >= poor_fit_mm])]
+    if worn is not None:
+        groups += [(f"wearing {g}", [r for r in scored if g in worn.get(r["index"], ())])
+                   for g in GARMENTS]
+    return groups
+
+
 def cd_breakdown(records: list[dict[str, Any]], worn: dict[int, Sequence[str]] | None = None,
                  methods: tuple[str, ...] = METHODS,
                  poor_fit_mm: float = POOR_BODY_FIT_MM) -> list[dict[str, Any]]:
@@ -307,20 +325,11 @@ def cd_breakdown(records: list[dict[str, Any]], worn: dict[int, Sequence[str]] |
         among ``methods``).
     """
     from clothwild.eval.chamfer import mean_difference_stderr
-    from clothwild.names import GARMENTS
 
     scored = [r for r in records if r["result"]
               and all(r["methods"][m]["cd_mm"] is not None for m in methods)]
-    groups: list[tuple[str, list[dict[str, Any]]]] = [
-        (f"body fit PA-MPJPE < {poor_fit_mm:g} mm",
-         [r for r in scored if r["kp_mm"] is not None and r["kp_mm"] < poor_fit_mm]),
-        (f"body fit PA-MPJPE >= {poor_fit_mm:g} mm",
-         [r for r in scored if r["kp_mm"] is not None and r["kp_mm"] >= poor_fit_mm])]
-    if worn is not None:
-        groups += [(f"wearing {g}", [r for r in scored if g in worn.get(r["index"], ())])
-                   for g in GARMENTS]
     out = []
-    for label, group in groups:
+    for label, group in _photo_groups(scored, worn, poor_fit_mm):
         if not group:
             continue
         cd = {m: np.array([r["methods"][m]["cd_mm"] for r in group]) for m in methods}
@@ -334,6 +343,63 @@ def cd_breakdown(records: list[dict[str, Any]], worn: dict[int, Sequence[str]] |
                     entry["difference_mm"][m] = float((cd["clothwild"] - cd[m]).mean())
                     entry["stderr"][m] = mean_difference_stderr(cd["clothwild"], cd[m],
                                                                 keys=keys)
+        out.append(entry)
+    return out
+
+
+def bcc_breakdown(records: list[dict[str, Any]], worn: dict[int, Sequence[str]] | None = None,
+                  methods: tuple[str, ...] = METHODS,
+                  poor_fit_mm: float = POOR_BODY_FIT_MM) -> list[dict[str, Any]]:
+    """Each method's BCC and its three categories (upper, lower, non-cloth), and
+    clothwild's paired difference from the others, on all photos and on
+    :func:`cd_breakdown`'s groups.
+
+    BCC averages three accuracies, and a method can gain in one category what it loses
+    in another (a garment that hugs the body covers the labelled skin it should not, a
+    loose one leaves the labelled cloth uncovered): the categories say which.
+
+    Args:
+        records: :func:`evaluate_reconstruction`'s per-photo records.
+        worn: Photo index -> the garment types its main person wears
+            (:func:`worn_garments`); ``None``: all photos and the body-fit groups.
+        methods: The methods, ``clothwild`` among them for the differences.
+        poor_fit_mm: The PA-MPJPE that splits the body fits.
+
+    Returns:
+        ``[{"group", "people", "bcc": {method: BCC}, "bcc_per_category": {method:
+        {category: accuracy}}, "difference": {method: clothwild's BCC - its}, "stderr":
+        {method: paired bootstrap error of that difference (people resampled)}}]``, the
+        first group ``"all photos"``, the empty groups left out; a photo is in a group when
+        it has DensePose points (``bcc_key``) and every method's counts.
+    """
+    from clothwild.eval.bcc import BCCCounts, bcc_difference_stderr
+
+    scored = [r for r in records if r["result"] and r["bcc_key"] is not None
+              and all(r["methods"][m].get("bcc") is not None for m in methods)]
+    out = []
+    for label, group in [("all photos", scored), *_photo_groups(scored, worn, poor_fit_mm)]:
+        if not group:
+            continue
+        keys = [r["bcc_key"] for r in group]
+        counts = {m: [BCCCounts.from_doc(r["methods"][m]["bcc"]) for r in group]
+                  for m in methods}
+        pooled = {}
+        for m in methods:
+            pooled[m] = BCCCounts()
+            for c in counts[m]:
+                pooled[m] += c
+        entry: dict[str, Any] = {
+            "group": label, "people": len(set(keys)),
+            "bcc": {m: pooled[m].bcc() for m in methods},
+            "bcc_per_category": {m: pooled[m].accuracy() for m in methods},
+            "difference": {}, "stderr": {}}
+        if "clothwild" in methods:
+            for m in methods:
+                if m != "clothwild" and entry["bcc"]["clothwild"] is not None \
+                        and entry["bcc"][m] is not None:
+                    entry["difference"][m] = entry["bcc"]["clothwild"] - entry["bcc"][m]
+                    entry["stderr"][m] = bcc_difference_stderr(counts["clothwild"], counts[m],
+                                                               keys=keys)
         out.append(entry)
     return out
 
@@ -428,7 +494,8 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
                "people": len(kp_mm)}
     return {"methods": summary, "failures": sum(not r["result"] for r in records),
             "people": len(records), "photos_skipped": photos_skipped, "bodynet": bodynet,
-            "breakdown": cd_breakdown(records, worn, methods)}
+            "breakdown": cd_breakdown(records, worn, methods),
+            "bcc_breakdown": bcc_breakdown(records, worn, methods)}
 
 
 def _records_config(root: Path, split: str, methods: tuple[str, ...], fits: Any,

@@ -28,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+from clothwild.eval.bcc import BCC_CATEGORIES
 from clothwild.io.atomic import atomic_write_text
 from clothwild.io.markdown import gender_rows
 from clothwild.io.markdown import number as _f
@@ -35,7 +36,7 @@ from clothwild.io.markdown import plus_minus as _pm
 
 __all__ = ["ABLATIONS", "ABLATION_KEYS", "CLOTHNET_KEYS", "CONTROLS", "PAPER",
            "ablation_commands", "ablation_notes", "ablation_order", "bar_chart",
-           "breakdown_lines", "fidelity_lines",
+           "bcc_breakdown_lines", "breakdown_lines", "fidelity_lines",
            "read_ablation_results", "read_clothnet_results", "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
@@ -414,6 +415,12 @@ def breakdown_lines(breakdown: list[dict[str, Any]], versus: str = "smplicit_fit
             (ahead if d < 0 else behind).append(f"{e['group']} ({d:+.1f} +- {se:.1f} mm)")
     if versus not in methods:
         return lines
+    return [*lines, "", _beyond_noise(ahead, behind, versus)]
+
+
+def _beyond_noise(ahead: list[str], behind: list[str], versus: str) -> str:
+    """The sentence under a table by group: where clothwild is ahead of ``versus`` and
+    where behind it, beyond twice the error."""
     other = "the fits" if versus == "smplicit_fits" else versus
     said = []
     if ahead:
@@ -422,8 +429,42 @@ def breakdown_lines(breakdown: list[dict[str, Any]], versus: str = "smplicit_fit
     if behind:
         said.append(("It is behind them" if ahead else f"clothwild is behind {other} beyond "
                      "twice the error") + " on: " + "; ".join(behind))
-    lines += ["", (". ".join(said) if said else
-                   f"No group's difference from {other} lies beyond twice its error") + "."]
+    return (". ".join(said) if said else
+            f"No group's difference from {other} lies beyond twice its error") + "."
+
+
+def bcc_breakdown_lines(breakdown: list[dict[str, Any]], versus: str = "smplicit_fits"
+                        ) -> list[str]:
+    """Markdown of :func:`clothwild.eval.reconstruct.bcc_breakdown`: each group's BCC per
+    method with its three categories (upper / lower / non-cloth) and clothwild's paired
+    difference from ``versus``, then the groups where that difference lies beyond twice
+    its error, and for all photos the categories where the two differ most."""
+    if not breakdown:
+        return []
+    methods = list(breakdown[0]["bcc"])
+    lines = ["| photos | people | " + " | ".join(methods) + f" | clothwild - {versus} |",
+             "|---|---:|" + "---:|" * len(methods) + "---:|"]
+    ahead, behind = [], []
+    for e in breakdown:
+        cells = []
+        for m in methods:
+            cat = " / ".join(_f(e["bcc_per_category"][m].get(k)) for k in BCC_CATEGORIES)
+            cells.append(f"{_f(e['bcc'][m])} ({cat})")
+        d, se = e["difference"].get(versus), e["stderr"].get(versus)
+        diff = "n/a" if d is None else f"{d:+.3f}{_pm(se)}"
+        lines.append(f"| {e['group']} | {e['people']} | " + " | ".join(cells) + f" | {diff} |")
+        if d is not None and se is not None and not _within_noise(d, se):
+            (ahead if d > 0 else behind).append(f"{e['group']} ({d:+.3f} +- {se:.3f})")
+    if versus not in methods:
+        return lines
+    lines += ["", _beyond_noise(ahead, behind, versus)]
+    first = breakdown[0]
+    if "clothwild" in methods and all(first["bcc_per_category"][m].get(k) is not None
+                                      for m in ("clothwild", versus) for k in BCC_CATEGORIES):
+        gaps = {k: first["bcc_per_category"]["clothwild"][k]
+                - first["bcc_per_category"][versus][k] for k in BCC_CATEGORIES}
+        lines[-1] += (f" By category, on {first['group']}: " + ", ".join(
+            f"{k.replace('_', '-')} {gaps[k]:+.3f}" for k in BCC_CATEGORIES) + ".")
     return lines
 
 
@@ -528,6 +569,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in CLOTHNET_KEYS}
     if recon.get("breakdown"):
         results["cd_breakdown"] = recon["breakdown"]
+    if recon.get("bcc_breakdown"):
+        results["bcc_breakdown"] = recon["bcc_breakdown"]
     if fidelity:
         results["garment_fidelity"] = fidelity
     for name, v in (ablations or {}).items():
@@ -594,6 +637,13 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                   "PA-MPJPE) and by each garment the person truly wears (a person is in "
                   "every group of a garment they wear); mm, with clothwild's paired "
                   "difference from the fits and its bootstrap error:", "", *parts]
+    parts = bcc_breakdown_lines(recon.get("bcc_breakdown") or [])
+    if parts:
+        lines += ["", "BCC on the same photos and groups, with its three categories "
+                  "(upper / lower / non-cloth: the accuracy on the DensePose points the true "
+                  "parsing labels upper cloth or coat, pants or skirt, and neither); "
+                  "clothwild's paired difference from the fits and its bootstrap error:",
+                  "", *parts]
     lines += [
         "",
         "![CD](cd.png)",
