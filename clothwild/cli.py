@@ -470,13 +470,12 @@ def _gender_tta(args: argparse.Namespace) -> Any:
 
 def _weights_sha256(weights: str | None) -> str:
     """The SHA-256 of ``--weights`` (default: the shipped ClothNet's file)."""
-    from clothwild.cloth.trained import sha256_file
-    from clothwild.net.shipped import SHIPPED_CLOTHNET_DIR, WEIGHTS_FILE
+    from clothwild.net.shipped import SHIPPED_CLOTHNET_DIR, WEIGHTS_FILE, clothnet_sha256
 
-    path = Path(weights) if weights else SHIPPED_CLOTHNET_DIR / WEIGHTS_FILE
     try:
-        return sha256_file(path)
+        return clothnet_sha256(weights)
     except OSError as e:
+        path = Path(weights) if weights else SHIPPED_CLOTHNET_DIR / WEIGHTS_FILE
         raise FileNotFoundError(f"--weights: {path}: expected a readable weights file "
                                 f"({e})") from e
 

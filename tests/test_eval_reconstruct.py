@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 
 import pytest
 
@@ -77,8 +78,6 @@ def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synt
 
 def test_one_photo_per_person(photo_synth, tmp_path):
     """Photos of a person already evaluated are skipped, and ``limit`` counts people."""
-    import shutil
-
     from clothwild.eval.reconstruct import evaluate_reconstruction
     from clothwild.photo import Pipeline
     from clothwild.recon.pipeline import ReconConfig
@@ -153,7 +152,8 @@ def test_the_true_garments_diagnostic_decodes_clothnets_codes_for_the_parsings_g
 
 def test_records_resume_and_extend_a_run(photo_synth, tmp_path, monkeypatch):
     """A records file keeps every photo's scores: a later run reuses them and evaluates only
-    the photos past them; other settings or a broken file are refused."""
+    the photos past them, wherever the data folder lies; other settings, other ClothNet
+    weights or a broken file are refused."""
     from clothwild.eval import reconstruct as rc
     from clothwild.photo import Pipeline
     from clothwild.recon.pipeline import ReconConfig
@@ -185,6 +185,21 @@ def test_records_resume_and_extend_a_run(photo_synth, tmp_path, monkeypatch):
         worn = {i: rc.worn_garments(rc._gt_doc(photo_synth, "test", i)) for i in range(3)}
         assert more == rc.summarise_records(json.loads(records.read_text())["photos"],
                                             ("body_only",), worn=worn)
+        # the same data elsewhere (a moved checkout): the records are reused
+        moved = tmp_path / "moved"
+        shutil.copytree(photo_synth, moved)
+        assert rc.evaluate_reconstruction(moved, "test", limit=3, pipeline=pipe,
+                                          methods=("body_only",), records=records) == more
+        assert calls == [0, 1, 2]
+        # other ClothNet weights under the same settings (a new stage shipped): refused
+        shipped = tmp_path / "other_stage"
+        shipped.mkdir()
+        (shipped / "clothnet.pt").write_bytes(b"other weights")
+        with monkeypatch.context() as m:
+            m.setattr("clothwild.net.shipped.SHIPPED_CLOTHNET_DIR", shipped)
+            with pytest.raises(ValueError, match=r"records.json.*\(clothnet_sha256\)"):
+                rc.evaluate_reconstruction(photo_synth, "test", limit=3, pipeline=pipe,
+                                           methods=("body_only",), records=records)
         # other settings: refused, naming the file and what differs
         with pytest.raises(ValueError, match="records.json.*methods"):
             rc.evaluate_reconstruction(photo_synth, "test", limit=3, pipeline=pipe,

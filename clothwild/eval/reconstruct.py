@@ -500,14 +500,30 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
 
 def _records_config(root: Path, split: str, methods: tuple[str, ...], fits: Any,
                     one_per_person: bool, pipe: Any) -> dict[str, Any]:
-    """What a records file must agree on to be reused."""
+    """What a records file must agree on to be reused.
+
+    The data are named by what made them, not by where they lie: the SHA-256 of the
+    split's manifest (``synth_{split}.json``: the generator's seed and settings), so a
+    checkout elsewhere, or a split regenerated from the same seed, resumes the same
+    records (a regenerated split's renders may differ in the last bits of a pixel on
+    another CPU; the people, garments and poses are the seed's). The ClothNet by the
+    SHA-256 of its weights file, so records of other weights are never reused under the
+    same pipeline settings (``clothnet=None`` names the shipped file, which changes when a
+    new stage ships).
+    """
     from dataclasses import asdict
 
+    from clothwild.cloth.trained import sha256_file
     from clothwild.eval.fits import FitsConfig
+    from clothwild.net.shipped import clothnet_sha256
+    from clothwild.synth.engine import manifest_path
 
-    return {"root": str(root.resolve()), "split": split, "methods": list(methods),
-            "fits": asdict(fits or FitsConfig()), "one_per_person": bool(one_per_person),
-            "pipeline": repr(getattr(pipe, "config", None))}
+    manifest = manifest_path(root, split)
+    config = getattr(pipe, "config", None)
+    return {"data": sha256_file(manifest) if manifest.is_file() else str(root.resolve()),
+            "split": split, "methods": list(methods), "fits": asdict(fits or FitsConfig()),
+            "one_per_person": bool(one_per_person), "pipeline": repr(config),
+            "clothnet_sha256": clothnet_sha256(getattr(config, "clothnet", None))}
 
 
 def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any]]:
@@ -580,9 +596,10 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         records: A JSON file that keeps every evaluated photo's record (rewritten
             atomically after each photo). Photos it already holds are not evaluated again,
             so an interrupted run resumes and a larger ``limit`` only evaluates the photos
-            past the earlier one's; it must come from a run with the same data, split,
-            methods, fits, photo choice and pipeline settings (else ``ValueError``). The
-            seconds of reused records are those of the run that made them.
+            past the earlier one's; it must come from a run with the same data (the split's
+            manifest, wherever the folder lies), split, methods, fits, photo choice,
+            pipeline settings and ClothNet weights (their SHA-256) (else ``ValueError``).
+            The seconds of reused records are those of the run that made them.
 
     Returns:
         ``{"methods": {name: {"cd_mm", "cd_median_mm", "surface_cd_mm",

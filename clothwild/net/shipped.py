@@ -17,7 +17,8 @@ from clothwild.cloth.trained import read_checksums, sha256_file
 from clothwild.errors import AssetError
 from clothwild.net.clothnet import ClothNet
 
-__all__ = ["SHIPPED_CLOTHNET_DIR", "load_default_clothnet", "shipped_clothnet_available"]
+__all__ = ["SHIPPED_CLOTHNET_DIR", "clothnet_sha256", "load_default_clothnet",
+           "shipped_clothnet_available"]
 
 #: Where the shipped weights live.
 SHIPPED_CLOTHNET_DIR = Path(__file__).resolve().parent.parent / "assets" / "clothnet"
@@ -27,6 +28,16 @@ WEIGHTS_FILE = "clothnet.pt"
 def shipped_clothnet_available(folder: str | os.PathLike[str] | None = None) -> bool:
     """Whether the folder (default: the shipped one) has ClothNet weights."""
     return (Path(folder or SHIPPED_CLOTHNET_DIR) / WEIGHTS_FILE).is_file()
+
+
+def clothnet_sha256(weights: str | os.PathLike[str] | None = None) -> str:
+    """The SHA-256 of a ClothNet weights file (``None``: the shipped one), which names the
+    weights an evaluation used (a new stage ships under the same path).
+
+    Raises:
+        OSError: If the file cannot be read.
+    """
+    return sha256_file(Path(weights) if weights else SHIPPED_CLOTHNET_DIR / WEIGHTS_FILE)
 
 
 def load_default_clothnet(folder: str | os.PathLike[str] | None = None) -> ClothNet:
