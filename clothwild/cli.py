@@ -266,7 +266,8 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="report: take the ClothNet part's scores from an earlier `eval "
                         "clothnet` (its output) or report (its output or results.json) of "
                         "the same weights instead of evaluating them again (half an hour on "
-                        "the whole test split); the report says where they come from")
+                        "the whole test split), and its garment fidelity table where it has "
+                        "one; the report says where they come from")
     e.add_argument("--notes", default=None, metavar="FILE",
                    help="report: Markdown appended to the report under Notes")
     e.add_argument("--threads", type=int, default=None,
@@ -628,6 +629,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
         ablation_notes,
         read_ablation_results,
         read_clothnet_results,
+        read_garment_fidelity,
         write_report,
     )
     from clothwild.net.shipped import load_default_clothnet
@@ -640,8 +642,12 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     if variants and args.ablation_results:
         raise ValueError("--ablation and --ablation-results: give one of them")
     reused = read_ablation_results(args.ablation_results) if args.ablation_results else None
-    doc = (None if args.clothnet_results is None else
-           read_clothnet_results(args.clothnet_results, _weights_sha256(args.weights)))
+    doc = fidelity = None
+    if args.clothnet_results is not None:  # and its garment fidelity, where it has one
+        sha = _weights_sha256(args.weights)
+        doc = read_clothnet_results(args.clothnet_results, sha)
+        fidelity = read_garment_fidelity(args.clothnet_results, sha)
+    fidelity_source = None if fidelity is None else args.clothnet_results
     notes = _read_notes(args.notes)
     body = load_body_model("anny")
     assets = load_cloth_assets("auto", body)
@@ -649,11 +655,10 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
     if doc is None:
         _, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
-    fidelity = None
-    if has_true_codes(dataset):
+    if fidelity is None and has_true_codes(dataset):  # else: that run's, or none
         fidelity = garment_fidelity(net, dataset, body, assets, limit=args.limit,
                                     progress=True)
-    else:
+    elif fidelity is None:
         print(f"{root}: written without the garments' codes: no garment fidelity table",
               file=sys.stderr)
     alim = args.ablation_limit or args.limit
@@ -681,7 +686,8 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
                         notes=notes, ablation_notes=ablation_notes(ablations,
                                                                    args.ablation_results),
-                        clothnet_source=args.clothnet_results, fidelity=fidelity)
+                        clothnet_source=args.clothnet_results, fidelity=fidelity,
+                        fidelity_source=fidelity_source)
     print(f"report in {path}")
     print(json.dumps({"clothnet": doc, "reconstruct": recon, "ablations": ablations,
                       "garment_fidelity": fidelity}))

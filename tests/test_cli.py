@@ -114,6 +114,11 @@ def test_eval_report_checks_its_ablations_first(tmp_path, capsys):
                                  "weights_sha256": "0" * 64}))
     _fails(base + ["--weights", str(weights), "--clothnet-results", str(other)], out, capsys,
            "eval.txt", "other weights")
+    # and a garment fidelity table beside the scores that is not one
+    other.write_text(json.dumps({"bcc": 0.8, "existence_acc": 0.9,
+                                 "garment_fidelity": {"garments": {}}}))
+    _fails(base + ["--clothnet-results", str(other)], out, capsys, "eval.txt",
+           "people, resolution and garments")
 
 
 def test_training_summary_reads_the_run_config(tmp_path):

@@ -448,6 +448,44 @@ def test_clothnet_results_read_back_from_an_evaluation_or_a_report(tmp_path):
         read_clothnet_results(tmp_path / "nope.json")
 
 
+def test_garment_fidelity_read_back_from_the_same_run(tmp_path):
+    """The fidelity table comes from the run the ClothNet scores come from: eval clothnet
+    --garment-fidelity's output (beside the scores), a report's results.json or output
+    (beside them); a run without one gives None; other weights and a broken table are
+    refused; the report says whence."""
+    import json
+
+    import pytest
+
+    from clothwild.eval.report import read_garment_fidelity, write_report
+
+    fidelity = {"people": 5, "resolution": 64, "garments": {"skirts": {
+        "people": 2, "clothnet_mm": 55.0, "mean_garment_mm": 70.0, "difference_mm": -15.0,
+        "stderr": 4.0, "closer_share": 0.5, "code_spread": 0.4, "code_correlation": 0.7}}}
+    scores = {"existence_acc": 0.91, "bcc": 0.8, "weights_sha256": "ab" * 32}
+    evaluated = tmp_path / "eval.txt"
+    evaluated.write_text("progress\n" + json.dumps(dict(scores, garment_fidelity=fidelity)))
+    assert read_garment_fidelity(evaluated, "ab" * 32) == fidelity
+    recon = {"people": 1, "failures": 0, "methods": {}}
+    write_report(tmp_path / "a", scores, recon, [], fidelity=fidelity)
+    assert read_garment_fidelity(tmp_path / "a" / "results.json", "ab" * 32) == fidelity
+    reported = tmp_path / "report.log"
+    reported.write_text(json.dumps({"clothnet": scores, "garment_fidelity": fidelity}))
+    assert read_garment_fidelity(reported) == fidelity
+    evaluated.write_text(json.dumps(scores))
+    assert read_garment_fidelity(evaluated) is None
+    with pytest.raises(ValueError, match="other weights"):
+        read_garment_fidelity(reported, "cd" * 32)
+    evaluated.write_text(json.dumps(dict(scores, garment_fidelity={"people": 5})))
+    with pytest.raises(ValueError, match="eval.txt.*people, resolution and garments"):
+        read_garment_fidelity(evaluated)
+    text = write_report(tmp_path / "b", scores, recon, [], fidelity=fidelity,
+                        fidelity_source="eval.txt").read_text()
+    assert "| skirts | 2 | 55.0 | 70.0 | -15.0 +- 4.0 | 50% | 0.40 | 0.70 |" in text
+    assert ("These numbers are read from `eval.txt` (`--clothnet-results`), the run that "
+            "measured the ClothNet scores; this run did not decode them again.") in text
+
+
 def test_eval_report_says_where_reused_ablation_scores_come_from():
     from clothwild.eval.report import ablation_commands, ablation_notes
 

@@ -37,7 +37,8 @@ from clothwild.io.markdown import plus_minus as _pm
 __all__ = ["ABLATIONS", "ABLATION_KEYS", "CLOTHNET_KEYS", "CONTROLS", "PAPER",
            "ablation_commands", "ablation_notes", "ablation_order", "bar_chart",
            "bcc_breakdown_lines", "breakdown_lines", "fidelity_lines",
-           "read_ablation_results", "read_clothnet_results", "write_report"]
+           "read_ablation_results", "read_clothnet_results", "read_garment_fidelity",
+           "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
 PAPER = {
@@ -142,7 +143,37 @@ def read_clothnet_results(path: str | Path, weights_sha256: str | None = None
         ValueError: The file is unreadable or not one of those, lacks a numeric ``bcc``
             or ``existence_acc``, or scored other weights; the message names the file.
     """
-    path = Path(path)
+    doc = _clothnet_doc(Path(path), weights_sha256)[0]
+    return {k: doc[k] for k in CLOTHNET_KEYS if doc.get(k) is not None}
+
+
+def read_garment_fidelity(path: str | Path, weights_sha256: str | None = None
+                          ) -> dict[str, Any] | None:
+    """The garment fidelity table's numbers from the same earlier run as
+    :func:`read_clothnet_results` (``eval clothnet --garment-fidelity`` keeps them beside
+    the scores, a report's ``results.json`` and output under ``garment_fidelity``), so a
+    report need not decode them again; ``None`` when that run has none.
+
+    Raises:
+        ValueError: As :func:`read_clothnet_results`, or the table is not one of
+            :func:`clothwild.eval.garment_fidelity.garment_fidelity` (``people``,
+            ``resolution``, ``garments``).
+    """
+    scores, outer = _clothnet_doc(Path(path), weights_sha256)
+    fidelity = scores.get("garment_fidelity", outer.get("garment_fidelity"))
+    if fidelity is None:
+        return None
+    if not isinstance(fidelity, dict) or not all(k in fidelity for k in
+                                                 ("people", "resolution", "garments")):
+        raise ValueError(f"{path}: expected garment_fidelity with people, resolution and "
+                         "garments")
+    return fidelity
+
+
+def _clothnet_doc(path: Path, weights_sha256: str | None
+                  ) -> tuple[dict[str, Any], dict[str, Any]]:
+    """:func:`read_clothnet_results`'s reading: (the scores, the document that holds
+    them), checked."""
     try:
         text = path.read_text()
     except (OSError, UnicodeDecodeError) as e:
@@ -156,6 +187,7 @@ def read_clothnet_results(path: str | Path, weights_sha256: str | None = None
             doc = json.loads(lines[-1]) if lines else None
         except ValueError:
             doc = None
+    outer = doc if isinstance(doc, dict) else {}
     if isinstance(doc, dict) and isinstance(doc.get("clothnet_eval"), dict):
         doc = doc["clothnet_eval"]
     elif isinstance(doc, dict) and isinstance(doc.get("clothnet"), dict):
@@ -170,7 +202,7 @@ def read_clothnet_results(path: str | Path, weights_sha256: str | None = None
     if weights_sha256 is not None and recorded is not None and recorded != weights_sha256:
         raise ValueError(f"{path}: these scores are of other weights (sha256 {recorded}), "
                          f"not of the ones this report is about ({weights_sha256})")
-    return {k: doc[k] for k in CLOTHNET_KEYS if doc.get(k) is not None}
+    return doc, outer
 
 
 def _people_of(entry: dict[str, Any]) -> str:
@@ -468,9 +500,9 @@ def bcc_breakdown_lines(breakdown: list[dict[str, Any]], versus: str = "smplicit
     return lines
 
 
-def fidelity_lines(fidelity: dict[str, Any] | None) -> list[str]:
+def fidelity_lines(fidelity: dict[str, Any] | None, source: str | None = None) -> list[str]:
     """Markdown of :func:`clothwild.eval.garment_fidelity.garment_fidelity` (none without
-    a result)."""
+    a result); ``source``: the earlier run's output it was read from, said under it."""
     if not fidelity or not fidelity.get("garments"):
         return []
     lines = [
@@ -493,6 +525,9 @@ def fidelity_lines(fidelity: dict[str, Any] | None) -> list[str]:
                      f"{_f(r['mean_garment_mm'], 1)} | {r['difference_mm']:+.1f}"
                      f"{_pm(r.get('stderr'), 1)} | {100 * r['closer_share']:.0f}% | "
                      f"{_f(r.get('code_spread'), 2)} | {_f(r.get('code_correlation'), 2)} |")
+    if source:
+        lines += ["", f"These numbers are read from `{source}` (`--clothnet-results`), the run "
+                  "that measured the ClothNet scores; this run did not decode them again."]
     return [*lines, ""]
 
 
@@ -527,7 +562,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                  recon: dict[str, Any], commands: list[str],
                  ablations: dict[str, dict[str, Any]] | None = None, notes: str = "",
                  ablation_notes: str = "", clothnet_source: str | None = None,
-                 fidelity: dict[str, Any] | None = None) -> Path:
+                 fidelity: dict[str, Any] | None = None,
+                 fidelity_source: str | None = None) -> Path:
     """Write ``RESULTS.md``, ``results.json`` and ``cd.png`` into ``out``.
 
     Args:
@@ -547,6 +583,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
             run measured them.
         fidelity: :func:`clothwild.eval.garment_fidelity.garment_fidelity`'s result, a
             table of its own (kept in ``results.json`` as ``garment_fidelity``).
+        fidelity_source: Where ``fidelity`` was read from (:func:`read_garment_fidelity`),
+            said under its table; ``None``: this run measured it.
 
     Returns:
         The ``RESULTS.md`` path.
@@ -688,7 +726,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                   "earlier evaluation; this run did not evaluate ClothNet again"
                   + (f" (the weights' sha256 {sha[:12]}..., checked)." if sha else
                      " (it does not record which weights it scored: not checked)."), ""]
-    lines += fidelity_lines(fidelity)
+    lines += fidelity_lines(fidelity, fidelity_source)
     lines += [
         "## Ablations (Table 4 analogue)",
         "",
