@@ -675,11 +675,18 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
     lim = f" --limit {args.limit}" if args.limit else ""
     rlim = args.recon_limit or args.limit
+    weights = f" --weights {args.weights}" if args.weights else ""
     commands = ([f"# the ClothNet scores: read from {args.clothnet_results} "
                  "(--clothnet-results); measured there by"] if args.clothnet_results else [])
-    commands += [f"clothwild eval clothnet --data {args.data}{lim}",
-                f"clothwild eval reconstruct --data {args.data}"
-                + (f" --limit {rlim}" if rlim else ""),
+    # a run read back says which people it scored (one sample each) and what it measured
+    single = (args.clothnet_results is not None and doc.get("people") is not None
+              and doc.get("people") == doc.get("distinct_people"))
+    commands += [f"clothwild eval clothnet --data {args.data}{lim}{weights}"
+                 + (" --one-per-person" if single else "")
+                 + (" --garment-fidelity" if fidelity_source else ""),
+                 f"clothwild eval reconstruct --data {args.data}"
+                 + (f" --limit {rlim}" if rlim else "") + weights
+                 + (f" --records {args.records}" if args.records else ""),
                 "# the synthetic benchmark: clothwild synth --n 2000 -o DIR --seed 0 "
                 "--split test"]
     commands += ablation_commands(args.data, ablations, args.ablation_results)

@@ -136,3 +136,53 @@ def test_training_summary_reads_the_run_config(tmp_path):
     text = training_summary(run / "clothnet.pt")
     assert text.startswith("600 steps of batch 8 on synthetic:train from ImageNet backbone")
     assert "{'weight_dp': 0.0}, silhouette True" in text
+
+
+def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path, capsys,
+                                                           monkeypatch):
+    """A report from an earlier eval clothnet run (its scores and garment fidelity) and
+    earlier ablation scores evaluates only the reconstruction part, and its command list
+    says how those runs were made (one sample per person, the fidelity, the records)."""
+    from clothwild import cli
+    from clothwild.eval.reconstruct import summarise_records
+    from clothwild.net.shipped import clothnet_sha256
+
+    fidelity = {"people": 2, "resolution": 64, "garments": {"pants": {
+        "people": 2, "clothnet_mm": 8.0, "mean_garment_mm": 15.0, "difference_mm": -7.0,
+        "stderr": 0.5, "closer_share": 1.0, "code_spread": 0.6, "code_correlation": 0.6}}}
+    earlier = tmp_path / "eval.txt"
+    earlier.write_text("progress\n" + json.dumps({
+        "existence_acc": 0.95, "bcc": 0.8, "gender_acc": 0.95, "people": 2,
+        "distinct_people": 2, "weights_sha256": clothnet_sha256(),
+        "garment_fidelity": fidelity}))
+    ablations = tmp_path / "results.json"
+    ablations.write_text(json.dumps({"ablation_densepose": {"bcc": 0.8, "people": 2,
+                                                            "distinct_people": 2}}))
+    record = {"index": 0, "person": "p0", "result": True, "bcc_key": None, "kp_px": 3.0,
+              "kp_mm": 50.0, "methods": {"clothwild": {
+                  "cd_mm": 40.0, "surface_cd_mm": 39.0, "seconds": 1.0, "code_seconds": 0.1,
+                  "bcc": None}}}
+    seen = {}
+
+    def scores(args, what, limit, methods=None):
+        seen.update(what=what, limit=limit, records=args.records)
+        return "val", summarise_records([record], ("clothwild",))
+
+    monkeypatch.setattr(cli, "_reconstruction_scores", scores)
+    monkeypatch.setattr("clothwild.eval.garment_fidelity.garment_fidelity",
+                        lambda *a, **k: pytest.fail("the fidelity was measured again"))
+    out = tmp_path / "report"
+    records = tmp_path / "records.json"
+    assert cli.main(["eval", "report", "--data", f"{tiny_synth}:val", "--recon-limit", "1",
+                     "--clothnet-results", str(earlier), "--ablation-results", str(ablations),
+                     "--records", str(records), "-o", str(out)]) == 0
+    assert seen == {"what": "report", "limit": 1, "records": str(records)}
+    text = (out / "RESULTS.md").read_text()
+    assert (f"clothwild eval clothnet --data {tiny_synth}:val --one-per-person "
+            "--garment-fidelity") in text
+    assert f"clothwild eval reconstruct --data {tiny_synth}:val --limit 1 --records {records}" \
+        in text
+    assert "| pants | 2 | 8.0 | 15.0 | -7.0 +- 0.5 | 100% | 0.60 | 0.60 |" in text
+    assert f"These numbers are read from `{earlier}`" in text
+    doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert doc["garment_fidelity"] == fidelity and doc["clothnet"]["bcc"] == 0.8
