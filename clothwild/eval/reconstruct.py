@@ -607,7 +607,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         "bcc_stderr", "bcc_per_category"}}, "failures": int, "people": int (photos
         evaluated), "photos_skipped": int (photos of a person already evaluated),
         "bodynet": {"keypoint_px", "pa_mpjpe_mm", "pa_mpjpe_mean_mm",
-        "share_over_100mm", "people"}, "breakdown": [...]}`` (``cd_mm`` and
+        "share_over_100mm", "people"}, "breakdown": [...], "bcc_breakdown": [...]}``
+        (``cd_mm`` and
         ``surface_cd_mm``: means over the photos, as the release's evaluation prints its CD;
         ``*_median_mm``: medians; times and keypoint errors: medians; ``clothwild`` also
         carries ``cd_paired_difference_mm`` (its mean CD minus each other method's, on the
@@ -618,7 +619,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         ``code_s_per_image``: the seconds spent finding the garment codes, ClothNet's
         forward pass for ``clothwild`` and the optimisation for ``smplicit_fits``, ``None``
         for the methods that find none; ``breakdown``: :func:`cd_breakdown` by body fit and
-        by garment worn). :func:`summarise_records` makes it from the records.
+        by garment worn; ``bcc_breakdown``: :func:`bcc_breakdown`, the same groups for BCC
+        and its categories). :func:`summarise_records` makes it from the records.
     """
     from clothwild.data import load_dataset
     from clothwild.io.atomic import atomic_write_text
