@@ -435,8 +435,7 @@ def breakdown_lines(breakdown: list[dict[str, Any]], versus: str = "smplicit_fit
     if not breakdown:
         return []
     methods = list(breakdown[0]["cd_mm"])
-    lines = ["| photos | people | " + " | ".join(methods) + f" | clothwild - {versus} |",
-             "|---|---:|" + "---:|" * len(methods) + "---:|"]
+    lines = _group_table_head(methods, versus)
     ahead, behind = [], []
     for e in breakdown:
         d, se = e["difference_mm"].get(versus), e["stderr"].get(versus)
@@ -448,6 +447,13 @@ def breakdown_lines(breakdown: list[dict[str, Any]], versus: str = "smplicit_fit
     if versus not in methods:
         return lines
     return [*lines, "", _beyond_noise(ahead, behind, versus)]
+
+
+def _group_table_head(methods: list[str], versus: str) -> list[str]:
+    """The header rows of a table by group: the groups, their people, a column per method
+    and clothwild's difference from ``versus``."""
+    return ["| photos | people | " + " | ".join(methods) + f" | clothwild - {versus} |",
+            "|---|---:|" + "---:|" * len(methods) + "---:|"]
 
 
 def _beyond_noise(ahead: list[str], behind: list[str], versus: str) -> str:
@@ -470,12 +476,11 @@ def bcc_breakdown_lines(breakdown: list[dict[str, Any]], versus: str = "smplicit
     """Markdown of :func:`clothwild.eval.reconstruct.bcc_breakdown`: each group's BCC per
     method with its three categories (upper / lower / non-cloth) and clothwild's paired
     difference from ``versus``, then the groups where that difference lies beyond twice
-    its error, and for all photos the categories where the two differ most."""
+    its error, and each category's difference on the first group (all photos)."""
     if not breakdown:
         return []
     methods = list(breakdown[0]["bcc"])
-    lines = ["| photos | people | " + " | ".join(methods) + f" | clothwild - {versus} |",
-             "|---|---:|" + "---:|" * len(methods) + "---:|"]
+    lines = _group_table_head(methods, versus)
     ahead, behind = [], []
     for e in breakdown:
         cells = []
