@@ -252,6 +252,12 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="reconstruct, report: keep each evaluated photo's scores in this JSON "
                         "file and reuse those it holds (resume a run, or extend it to a larger "
                         "--limit; the settings must match)")
+    e.add_argument("--baselines-from", default=None, metavar="FILE",
+                   help="reconstruct, report: take the scores of the methods that read no "
+                        "ClothNet codes (mean_garments, body_only, smplicit_fits) from an "
+                        "earlier run's records whose ClothNet differs only in its code heads "
+                        "(each photo's body fit is checked against them); only the other "
+                        "methods are run")
     e.add_argument("-o", "--out", default="reports", help="report: output folder")
     e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
                    help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "
@@ -524,7 +530,8 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
         return split, evaluate_reconstruction(root, split, limit, pipe, progress=True,
                                               methods=methods or METHODS,
                                               one_per_person=not args.every_photo,
-                                              records=args.records)
+                                              records=args.records,
+                                              baselines=args.baselines_from)
     finally:
         pipe.close()
 
@@ -686,7 +693,9 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                  + (" --garment-fidelity" if fidelity_source else ""),
                  f"clothwild eval reconstruct --data {args.data}"
                  + (f" --limit {rlim}" if rlim else "") + weights
-                 + (f" --records {args.records}" if args.records else ""),
+                 + (f" --records {args.records}" if args.records else "")
+                 + (f" --baselines-from {args.baselines_from}" if args.baselines_from
+                    else ""),
                 "# the synthetic benchmark: clothwild synth --n 2000 -o DIR --seed 0 "
                 "--split test"]
     commands += ablation_commands(args.data, ablations, args.ablation_results)

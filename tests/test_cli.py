@@ -165,23 +165,26 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
     seen = {}
 
     def scores(args, what, limit, methods=None):
-        seen.update(what=what, limit=limit, records=args.records)
+        seen.update(what=what, limit=limit, records=args.records,
+                    baselines=args.baselines_from)
         return "val", summarise_records([record], ("clothwild",))
 
     monkeypatch.setattr(cli, "_reconstruction_scores", scores)
     monkeypatch.setattr("clothwild.eval.garment_fidelity.garment_fidelity",
                         lambda *a, **k: pytest.fail("the fidelity was measured again"))
     out = tmp_path / "report"
-    records = tmp_path / "records.json"
+    records, fits = tmp_path / "records.json", tmp_path / "fits_records.json"
     assert cli.main(["eval", "report", "--data", f"{tiny_synth}:val", "--recon-limit", "1",
                      "--clothnet-results", str(earlier), "--ablation-results", str(ablations),
-                     "--records", str(records), "-o", str(out)]) == 0
-    assert seen == {"what": "report", "limit": 1, "records": str(records)}
+                     "--records", str(records), "--baselines-from", str(fits),
+                     "-o", str(out)]) == 0
+    assert seen == {"what": "report", "limit": 1, "records": str(records),
+                    "baselines": str(fits)}
     text = (out / "RESULTS.md").read_text()
     assert (f"clothwild eval clothnet --data {tiny_synth}:val --one-per-person "
             "--garment-fidelity") in text
-    assert f"clothwild eval reconstruct --data {tiny_synth}:val --limit 1 --records {records}" \
-        in text
+    assert (f"clothwild eval reconstruct --data {tiny_synth}:val --limit 1 --records {records}"
+            f" --baselines-from {fits}") in text
     assert "| pants | 2 | 8.0 | 15.0 | -7.0 +- 0.5 | 100% | 0.60 | 0.60 |" in text
     assert f"These numbers are read from `{earlier}`" in text
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])

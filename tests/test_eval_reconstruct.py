@@ -194,7 +194,7 @@ def test_records_resume_and_extend_a_run(photo_synth, tmp_path, monkeypatch):
         # other ClothNet weights under the same settings (a new stage shipped): refused
         shipped = tmp_path / "other_stage"
         shipped.mkdir()
-        (shipped / "clothnet.pt").write_bytes(b"other weights")
+        _write_variant(shipped / "clothnet.pt", codes=0.5)
         with monkeypatch.context() as m:
             m.setattr("clothwild.net.shipped.SHIPPED_CLOTHNET_DIR", shipped)
             with pytest.raises(ValueError, match=r"records.json.*\(clothnet_sha256\)"):
@@ -404,3 +404,116 @@ def test_eval_reconstruct_prints_the_groups(tmp_path, capsys, monkeypatch):
     assert [e["group"] for e in doc["breakdown"]] == [
         "body fit PA-MPJPE < 100 mm", "body fit PA-MPJPE >= 100 mm", "wearing pants",
         "wearing skirts"]
+
+
+def _write_variant(path, codes: float = 0.0, gender: float = 0.0) -> None:
+    """The shipped weights with every code head's bias moved by ``codes`` and the gender
+    head's by ``gender``."""
+    import torch
+
+    from clothwild.net.shipped import SHIPPED_CLOTHNET_DIR, is_code_head_key
+
+    doc = torch.load(SHIPPED_CLOTHNET_DIR / "clothnet.pt", weights_only=True)
+    model = dict(doc["model"])
+    for k, v in model.items():
+        if k.endswith(".bias") and is_code_head_key(k):
+            model[k] = v + codes
+        elif k.endswith(".bias") and "gender_cls_layer" in k:
+            model[k] = v + gender
+    torch.save(dict(doc, model=model), path)
+
+
+def test_the_except_codes_hash_ignores_the_code_heads_only(tmp_path):
+    from clothwild.net.shipped import clothnet_sha256, clothnet_sha256_except_codes
+
+    shipped = clothnet_sha256_except_codes()
+    _write_variant(tmp_path / "codes.pt", codes=0.5)
+    _write_variant(tmp_path / "gender.pt", gender=0.5)
+    assert clothnet_sha256(tmp_path / "codes.pt") != clothnet_sha256()
+    assert clothnet_sha256_except_codes(tmp_path / "codes.pt") == shipped
+    assert clothnet_sha256_except_codes(tmp_path / "gender.pt") != shipped
+
+
+def test_a_code_head_variant_takes_the_baselines_of_an_earlier_run(photo_synth, tmp_path,
+                                                                   monkeypatch):
+    """``baselines``: the code-free methods come from the earlier records, only clothwild
+    runs; the result is the earlier run's for them and clothwild's own for the variant;
+    runs that differ elsewhere, a different body fit and records without the except-codes
+    hash are refused."""
+    from clothwild.eval import reconstruct as rc
+    from clothwild.eval.fits import FitsConfig
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    methods = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
+    fits = FitsConfig(iterations=2)
+    earlier, later = tmp_path / "earlier.json", tmp_path / "later.json"
+    variant, gender = tmp_path / "variant.pt", tmp_path / "gender.pt"
+    _write_variant(variant, codes=0.5)
+    _write_variant(gender, gender=0.5)
+    ran: list[tuple[str, ...]] = []
+    score = rc._score_photo
+
+    def counted(root, split, path, doc, pipe, charts, methods, *args):
+        ran.append(methods)
+        return score(root, split, path, doc, pipe, charts, methods, *args)
+
+    monkeypatch.setattr(rc, "_score_photo", counted)
+    pipe = Pipeline(recon=ReconConfig(resolution=32))
+    try:
+        rc.evaluate_reconstruction(photo_synth, "test", limit=2, pipeline=pipe,
+                                   methods=methods, fits=fits, records=earlier)
+    finally:
+        pipe.close()
+    assert ran == [methods, methods]
+    ran.clear()
+    pipe = Pipeline(clothnet=str(variant), recon=ReconConfig(resolution=32))
+    try:
+        result = rc.evaluate_reconstruction(photo_synth, "test", limit=3, pipeline=pipe,
+                                            methods=methods, fits=fits, records=later,
+                                            baselines=earlier)
+        # photos 0 and 1 from the earlier run; photo 2, which it lacks, in full
+        assert ran == [("clothwild",), ("clothwild",), methods]
+        old = {r["index"]: r for r in json.loads(earlier.read_text())["photos"]}
+        new = json.loads(later.read_text())
+        assert new["config"]["clothnet_sha256"] != json.loads(earlier.read_text())[
+            "config"]["clothnet_sha256"]
+        photos = {r["index"]: r for r in new["photos"]}
+        assert result["people"] == 3
+        changed = 0
+        for i in (0, 1):
+            assert photos[i]["kp_px"] == old[i]["kp_px"]
+            for m in ("mean_garments", "body_only", "smplicit_fits"):
+                assert photos[i]["methods"].get(m) == old[i]["methods"].get(m), (i, m)
+            if photos[i]["result"]:
+                changed += photos[i]["methods"]["clothwild"] != old[i]["methods"]["clothwild"]
+        assert changed >= 1  # the variant's codes give other garments
+        # a tampered body fit: refused, naming the photo
+        doc = json.loads(earlier.read_text())
+        doc["photos"][0]["kp_px"] = (doc["photos"][0]["kp_px"] or 0.0) + 1.0
+        tampered = tmp_path / "tampered.json"
+        tampered.write_text(json.dumps(doc))
+        with pytest.raises(ValueError, match="tampered.json: photo 0: the body fit differs"):
+            rc.evaluate_reconstruction(photo_synth, "test", limit=1, pipeline=pipe,
+                                       methods=methods, fits=fits, baselines=tampered)
+        # records of before the except-codes hash: refused
+        del doc["config"]["clothnet_sha256_except_codes"]
+        tampered.write_text(json.dumps(doc))
+        with pytest.raises(ValueError, match="clothnet_sha256_except_codes"):
+            rc.evaluate_reconstruction(photo_synth, "test", limit=1, pipeline=pipe,
+                                       methods=methods, fits=fits, baselines=tampered)
+        # other fits settings: refused
+        with pytest.raises(ValueError, match="earlier.json.*fits"):
+            rc.evaluate_reconstruction(photo_synth, "test", limit=1, pipeline=pipe,
+                                       methods=methods, fits=FitsConfig(iterations=3),
+                                       baselines=earlier)
+    finally:
+        pipe.close()
+    # weights that differ in more than the codes (the gender head): refused
+    pipe = Pipeline(clothnet=str(gender), recon=ReconConfig(resolution=32))
+    try:
+        with pytest.raises(ValueError, match="earlier.json.*clothnet_sha256_except_codes"):
+            rc.evaluate_reconstruction(photo_synth, "test", limit=1, pipeline=pipe,
+                                       methods=methods, fits=fits, baselines=earlier)
+    finally:
+        pipe.close()

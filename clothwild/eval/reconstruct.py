@@ -52,7 +52,10 @@ different people and the medians and bootstrap errors rest on independent people
 so a few hundred people take hours. With ``records`` every photo's scores are kept in a
 JSON file as soon as they exist (:func:`summarise_records` turns them into the result): an
 interrupted run resumes where it stopped, and a larger ``limit`` evaluates only the people
-past the earlier run's.
+past the earlier run's. A ClothNet that differs from an earlier run's only in its code heads
+(a refit of the codes, :mod:`clothwild.train.heads`) can take that run's scores of the
+methods that read no codes (``baselines``: the fits, body only, mean garments) and run
+clothwild alone, about 4 s a person instead of 20.
 
 **Where the methods differ** (:func:`cd_breakdown`, the result's ``breakdown``): the same
 means and clothwild's paired differences on groups of the photos, by the body fit
@@ -77,9 +80,9 @@ import torch
 from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.render.raster import merge_meshes
 
-__all__ = ["DIAGNOSTICS", "METHODS", "POOR_BODY_FIT_MM", "RECORDS_FORMAT", "bcc_breakdown",
-           "cd_breakdown", "check_methods", "evaluate_reconstruction", "first_photos",
-           "summarise_records", "synthetic_ground_truth", "worn_garments"]
+__all__ = ["CODE_FREE_METHODS", "DIAGNOSTICS", "METHODS", "POOR_BODY_FIT_MM", "RECORDS_FORMAT",
+           "bcc_breakdown", "cd_breakdown", "check_methods", "evaluate_reconstruction",
+           "first_photos", "summarise_records", "synthetic_ground_truth", "worn_garments"]
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 #: Methods that may be asked for by name but are not run by default (module docstring).
@@ -188,28 +191,29 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     cam = fit_raster_camera(r.fit, gt_cam.width, gt_cam.height)
     body = (np.asarray(r.body.vertices), np.asarray(r.body.faces))
     garments = [(np.asarray(m.vertices), np.asarray(m.faces)) for m in r.garments.values()]
-    t1 = time.perf_counter()
-    zero = {g: (torch.zeros(garment_config(g).n_z_cut),
-                torch.zeros(garment_config(g).n_z_style)) for g in r.params["garments"]}
-    mean = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations, zero,
-                       pipe.cloth_assets, r.fit.translation, pipe.config.recon)
-    t_mean = time.perf_counter() - t1
-    preds = {"clothwild": merge_meshes([body, *garments])[:2],
-             "mean_garments": merge_meshes([body, *[g.posed for g in
-                                                    mean.garments.values()]])[:2],
-             "body_only": body}
+    preds = {"clothwild": merge_meshes([body, *garments])[:2], "body_only": body}
     base = t_full - r.timings.get("decoding", 0)
-    cost = {"clothwild": t_full, "mean_garments": base + t_mean, "body_only": base}
+    cost = {"clothwild": t_full, "body_only": base}
     code_cost = {"clothwild": r.timings.get("clothnet")}
     # the paper's protocol (its Table 5 and supplementary): from the codes' network to the
     # posed meshes, without the pre-processing (detection, body fit, segmentation)
     t_net = r.timings.get("clothnet", 0.0)
-    model_cost = {"clothwild": t_net + sum(r.timings.get(k, 0.0) for k in _MESH_STAGES),
-                  "mean_garments": t_net + t_mean}
+    model_cost = {"clothwild": t_net + sum(r.timings.get(k, 0.0) for k in _MESH_STAGES)}
     # canonical meshes to score with BCC: the baselines' from their reconstructions;
     # the photo result keeps only posed meshes, so ClothNet's codes are decoded again
-    canonical = {"mean_garments": {g: res.canonical[0] for g, res in mean.garments.items()},
-                 "body_only": {}}
+    canonical: dict[str, dict] = {"body_only": {}}
+    if "mean_garments" in methods:
+        t1 = time.perf_counter()
+        zero = {g: (torch.zeros(garment_config(g).n_z_cut),
+                    torch.zeros(garment_config(g).n_z_style)) for g in r.params["garments"]}
+        mean = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations, zero,
+                           pipe.cloth_assets, r.fit.translation, pipe.config.recon)
+        t_mean = time.perf_counter() - t1
+        preds["mean_garments"] = merge_meshes([body, *[g.posed for g in
+                                                       mean.garments.values()]])[:2]
+        cost["mean_garments"] = base + t_mean
+        model_cost["mean_garments"] = t_net + t_mean
+        canonical["mean_garments"] = {g: res.canonical[0] for g, res in mean.garments.items()}
     shown = None  # the garments the true parsing shows, read once for those that use it
     if "smplicit_fits" in methods or "clothwild_true_garments" in methods:
         from clothwild.data.parsing import read_parsing
@@ -508,42 +512,123 @@ def _records_config(root: Path, split: str, methods: tuple[str, ...], fits: Any,
     records (a regenerated split's renders may differ in the last bits of a pixel on
     another CPU; the people, garments and poses are the seed's). The ClothNet by the
     SHA-256 of its weights file, so records of other weights are never reused under the
-    same pipeline settings (``clothnet=None`` names the shipped file, which changes when a
-    new stage ships).
+    same pipeline settings (``clothnet=None`` names the shipped file, which changes when
+    a new stage ships), and by the SHA-256 of its tensors other than the code heads
+    (:func:`clothwild.net.shipped.clothnet_sha256_except_codes`), which says whose
+    baselines a run may take (``baselines`` of :func:`evaluate_reconstruction`). The
+    pipeline's settings are written with ``clothnet=None`` (the hashes name the weights,
+    not where their file lies: a weights file moved elsewhere resumes its records).
     """
-    from dataclasses import asdict
+    from dataclasses import asdict, is_dataclass, replace
 
     from clothwild.cloth.trained import sha256_file
     from clothwild.eval.fits import FitsConfig
-    from clothwild.net.shipped import clothnet_sha256
+    from clothwild.net.shipped import clothnet_sha256, clothnet_sha256_except_codes
     from clothwild.synth.engine import manifest_path
 
     manifest = manifest_path(root, split)
     config = getattr(pipe, "config", None)
+    weights = getattr(config, "clothnet", None)
+    if is_dataclass(config) and weights is not None:
+        # the weights are named by their hashes below, not by where their file lies
+        config = replace(config, clothnet=None)
     return {"data": sha256_file(manifest) if manifest.is_file() else str(root.resolve()),
             "split": split, "methods": list(methods), "fits": asdict(fits or FitsConfig()),
             "one_per_person": bool(one_per_person), "pipeline": repr(config),
-            "clothnet_sha256": clothnet_sha256(getattr(config, "clothnet", None))}
+            "clothnet_sha256": clothnet_sha256(weights),
+            _EXCEPT_CODES: clothnet_sha256_except_codes(weights)}
 
 
-def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any]]:
-    """The records of an earlier run with the same ``config`` (none if no file)."""
-    if not path.exists():
-        return {}
+#: The records config's key for the hash of ClothNet's tensors other than its code heads
+#: (absent from records of before stop 33: the full hash pins them there).
+_EXCEPT_CODES = "clothnet_sha256_except_codes"
+#: The methods that read nothing of ClothNet's codes (the body fit, its gender, the
+#: existence decisions and the true parsing only): an earlier run's scores of them serve a
+#: run whose ClothNet differs only in its code heads.
+CODE_FREE_METHODS = ("mean_garments", "body_only", "smplicit_fits")
+
+
+def _load_records(path: Path) -> dict[str, Any]:
+    """A records file's document (format checked)."""
     try:
         doc = json.loads(path.read_text())
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise ValueError(f"{path}: not a records file of clothwild eval reconstruct "
                          f"({exc})") from exc
     if not isinstance(doc, dict) or doc.get("format") != RECORDS_FORMAT or not isinstance(
-            doc.get("photos"), list):
+            doc.get("photos"), list) or not isinstance(doc.get("config", {}), dict):
         raise ValueError(f"{path}: expected a records file (format {RECORDS_FORMAT!r})")
+    return doc
+
+
+def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any]]:
+    """The records of an earlier run with the same ``config`` (none if no file)."""
+    if not path.exists():
+        return {}
+    doc = _load_records(path)
     theirs = doc.get("config", {})
-    differ = sorted(k for k in set(config) | set(theirs) if config.get(k) != theirs.get(k))
+    # records of before the except-codes hash: their full hash pins those tensors as well
+    keys = (set(config) | set(theirs)) - ({_EXCEPT_CODES} - set(theirs))
+    differ = sorted(k for k in keys if config.get(k) != theirs.get(k))
     if differ:
         raise ValueError(f"{path}: written by a run with other settings ({', '.join(differ)}"
                          "); give another records file to start afresh")
     return {int(r["index"]): r for r in doc["photos"]}
+
+
+def _read_baselines(path: Path, config: dict[str, Any], methods: tuple[str, ...]
+                    ) -> tuple[dict[int, dict[str, Any]], tuple[str, ...]]:
+    """The records of ``path`` whose code-free methods a run with ``config`` may take.
+
+    Returns:
+        ``({photo index: record}, the methods taken)``: those of :data:`CODE_FREE_METHODS`
+        that both runs score.
+
+    Raises:
+        ValueError: If the file is no records file, its run differs in anything but its
+            methods and ClothNet's code heads, or it holds none of the methods.
+    """
+    if not path.is_file():
+        raise ValueError(f"{path}: no such records file (baselines)")
+    doc = _load_records(path)
+    theirs = doc.get("config", {})
+    if _EXCEPT_CODES not in theirs:
+        raise ValueError(f"{path}: its records do not name the ClothNet's tensors other "
+                         f"than the code heads ({_EXCEPT_CODES}; written before stop 33), "
+                         "so its baselines cannot be shown to fit these weights")
+    keys = (set(config) | set(theirs)) - {"methods", "clothnet_sha256"}
+    differ = sorted(k for k in keys if config.get(k) != theirs.get(k))
+    if differ:
+        raise ValueError(f"{path}: its run differs in more than the ClothNet's code heads "
+                         f"({', '.join(differ)}); its baselines do not apply")
+    taken = tuple(m for m in methods
+                  if m in CODE_FREE_METHODS and m in theirs.get("methods", ()))
+    if not taken:
+        wanted = [m for m in methods if m in CODE_FREE_METHODS]
+        raise ValueError(f"{path}: scores none of {wanted} (it has {theirs.get('methods')})")
+    return {int(r["index"]): r for r in doc["photos"]}, taken
+
+
+def _merge_baselines(rec: dict[str, Any], base: dict[str, Any], taken: tuple[str, ...],
+                     source: Path) -> dict[str, Any]:
+    """``rec`` with ``base``'s scores of the methods ``taken``, after checking that both
+    runs saw the same photo: the same outcome, DensePose key and body fit (its keypoint
+    errors; the fit is deterministic, so a different one means another body)."""
+    for key in ("result", "bcc_key"):
+        if rec[key] != base[key]:
+            raise ValueError(f"{source}: photo {rec['index']}: {key} {base[key]!r} there, "
+                             f"{rec[key]!r} here; its baselines are of another run")
+    for key in ("kp_px", "kp_mm"):
+        a, b = rec[key], base[key]
+        if (a is None) != (b is None) or (a is not None and not np.isclose(a, b, rtol=1e-6,
+                                                                            atol=1e-6)):
+            raise ValueError(f"{source}: photo {rec['index']}: the body fit differs ({key} "
+                             f"{b} there, {a} here); its baselines are of another body fit")
+    out = dict(rec, methods=dict(rec["methods"]))
+    for m in taken:
+        if rec["result"]:
+            out["methods"][m] = base["methods"][m]
+    return out
 
 
 def first_photos(root: str | Path, split: str, limit: int | None = None,
@@ -589,7 +674,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                             pipeline: Any = None, progress: bool = False,
                             methods: tuple[str, ...] = METHODS, fits: Any = None,
                             one_per_person: bool = True,
-                            records: str | Path | None = None) -> dict[str, Any]:
+                            records: str | Path | None = None,
+                            baselines: str | Path | None = None) -> dict[str, Any]:
     """Aligned CD of the methods on a synthetic split (see the module docstring).
 
     Args:
@@ -600,6 +686,15 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             manifest, wherever the folder lies), split, methods, fits, photo choice,
             pipeline settings and ClothNet weights (their SHA-256) (else ``ValueError``).
             The seconds of reused records are those of the run that made them.
+        baselines: An earlier run's records file whose run differs from this one at most
+            in its methods and in ClothNet's code heads (the SHA-256 of the other tensors,
+            the data, split, fits, photo choice and pipeline settings agree; else
+            ``ValueError``). The scores of :data:`CODE_FREE_METHODS`, which read nothing
+            of the codes, are taken from it for the photos it holds, after checking that
+            each photo's outcome and body fit are the same; only the other methods are
+            run there. A code-head variant is scored against the SMPLicit fits at the cost
+            of clothwild alone (the fits' ~14 s a person are not spent again). The seconds
+            of the taken methods are the earlier run's.
 
     Returns:
         ``{"methods": {name: {"cd_mm", "cd_median_mm", "surface_cd_mm",
@@ -634,6 +729,10 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     records_path = None if records is None else Path(records)
     config = _records_config(root, split, methods, fits, one_per_person, pipe)
     done = {} if records_path is None else _read_records(records_path, config)
+    base: dict[int, dict[str, Any]] = {}
+    taken: tuple[str, ...] = ()
+    if baselines is not None:
+        base, taken = _read_baselines(Path(baselines), config, methods)
     charts = None
     people_dp = dp_index = None
     scored: list[dict[str, Any]] = []
@@ -652,8 +751,14 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                 people_dp = load_dataset("synthetic", root, split, augment=False)
                 dp_index = {(int(r.meta["image_id"]), r.meta["ann_id"]): i
                             for i, r in enumerate(people_dp.records)}
-            rec = _score_photo(root, split, path, doc, pipe, charts, methods, fits,
-                               people_dp, dp_index)
+            if index in base:
+                rec = _merge_baselines(
+                    _score_photo(root, split, path, doc, pipe, charts,
+                                 tuple(m for m in methods if m not in taken), fits,
+                                 people_dp, dp_index), base[index], taken, Path(baselines))
+            else:
+                rec = _score_photo(root, split, path, doc, pipe, charts, methods, fits,
+                                   people_dp, dp_index)
             done[index] = rec
             if records_path is not None:
                 atomic_write_text(records_path, json.dumps(

@@ -10,6 +10,7 @@ metrics, how to reproduce).
 
 from __future__ import annotations
 
+import hashlib
 import os
 from pathlib import Path
 
@@ -17,8 +18,8 @@ from clothwild.cloth.trained import read_checksums, sha256_file
 from clothwild.errors import AssetError
 from clothwild.net.clothnet import ClothNet
 
-__all__ = ["SHIPPED_CLOTHNET_DIR", "clothnet_sha256", "load_default_clothnet",
-           "shipped_clothnet_available"]
+__all__ = ["SHIPPED_CLOTHNET_DIR", "clothnet_sha256", "clothnet_sha256_except_codes",
+           "is_code_head_key", "load_default_clothnet", "shipped_clothnet_available"]
 
 #: Where the shipped weights live.
 SHIPPED_CLOTHNET_DIR = Path(__file__).resolve().parent.parent / "assets" / "clothnet"
@@ -38,6 +39,42 @@ def clothnet_sha256(weights: str | os.PathLike[str] | None = None) -> str:
         OSError: If the file cannot be read.
     """
     return sha256_file(Path(weights) if weights else SHIPPED_CLOTHNET_DIR / WEIGHTS_FILE)
+
+
+def is_code_head_key(key: str) -> bool:
+    """Whether a ClothNet state-dict key belongs to a code head (``z_cut_*`` /
+    ``z_style_*``, :data:`clothwild.net.clothnet.HEAD_SIZES`)."""
+    return any(part.startswith(("z_cut_", "z_style_")) for part in key.split("."))
+
+
+def clothnet_sha256_except_codes(weights: str | os.PathLike[str] | None = None) -> str:
+    """The SHA-256 of a ClothNet's tensors other than its code heads (``None``: the
+    shipped weights).
+
+    What the evaluation's baselines read of a ClothNet (the backbone, the existence and
+    gender heads; :mod:`clothwild.eval.reconstruct`): two weights with the same value give
+    the baselines the same inputs, whatever their codes. Each tensor is hashed with its
+    key, dtype and shape, in key order, from the loaded network (a release snapshot and a
+    ``clothnet.pt`` of the same tensors agree).
+
+    Raises:
+        FileNotFoundError: If the file is missing.
+        AssetError: If it does not load as ClothNet weights.
+    """
+    import torch
+
+    from clothwild.train.loop import load_clothnet_weights
+
+    net = load_clothnet_weights(Path(weights) if weights else SHIPPED_CLOTHNET_DIR
+                                / WEIGHTS_FILE)
+    digest = hashlib.sha256()
+    for key, value in sorted(net.state_dict().items()):
+        if is_code_head_key(key):
+            continue
+        value = value.detach().cpu().contiguous()
+        digest.update(f"{key}|{value.dtype}|{tuple(value.shape)}|".encode())
+        digest.update(value.reshape(-1).view(torch.uint8).numpy().tobytes())
+    return digest.hexdigest()
 
 
 def load_default_clothnet(folder: str | os.PathLike[str] | None = None) -> ClothNet:
