@@ -540,7 +540,7 @@ def _records_config(root: Path, split: str, methods: tuple[str, ...], fits: Any,
 
 
 #: The records config's key for the hash of ClothNet's tensors other than its code heads
-#: (absent from records of before stop 33: the full hash pins them there).
+#: (absent from records of before stop 32: the full hash pins them there).
 _EXCEPT_CODES = "clothnet_sha256_except_codes"
 #: The methods that read nothing of ClothNet's codes (the body fit, its gender, the
 #: existence decisions and the true parsing only): an earlier run's scores of them serve a
@@ -594,7 +594,7 @@ def _read_baselines(path: Path, config: dict[str, Any], methods: tuple[str, ...]
     theirs = doc.get("config", {})
     if _EXCEPT_CODES not in theirs:
         raise ValueError(f"{path}: its records do not name the ClothNet's tensors other "
-                         f"than the code heads ({_EXCEPT_CODES}; written before stop 33), "
+                         f"than the code heads ({_EXCEPT_CODES}; written by an older clothwild), "
                          "so its baselines cannot be shown to fit these weights")
     keys = (set(config) | set(theirs)) - {"methods", "clothnet_sha256"}
     differ = sorted(k for k in keys if config.get(k) != theirs.get(k))
