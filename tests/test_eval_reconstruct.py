@@ -191,6 +191,14 @@ def test_records_resume_and_extend_a_run(photo_synth, tmp_path, monkeypatch):
         assert rc.evaluate_reconstruction(moved, "test", limit=3, pipeline=pipe,
                                           methods=("body_only",), records=records) == more
         assert calls == [0, 1, 2]
+        # records of an older clothwild, without the except-codes hash: still resumed
+        doc = json.loads(records.read_text())
+        del doc["config"]["clothnet_sha256_except_codes"]
+        older = tmp_path / "older.json"
+        older.write_text(json.dumps(doc))
+        assert rc.evaluate_reconstruction(photo_synth, "test", limit=3, pipeline=pipe,
+                                          methods=("body_only",), records=older) == more
+        assert calls == [0, 1, 2]
         # other ClothNet weights under the same settings (a new stage shipped): refused
         shipped = tmp_path / "other_stage"
         shipped.mkdir()
