@@ -561,6 +561,13 @@ def _load_records(path: Path) -> dict[str, Any]:
     return doc
 
 
+def _differences(config: dict[str, Any], theirs: dict[str, Any],
+                 ignore: set[str] | frozenset[str] = frozenset()) -> list[str]:
+    """The settings (keys) in which two records configs differ, ``ignore`` aside."""
+    keys = (set(config) | set(theirs)) - set(ignore)
+    return sorted(k for k in keys if config.get(k) != theirs.get(k))
+
+
 def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any]]:
     """The records of an earlier run with the same ``config`` (none if no file)."""
     if not path.exists():
@@ -568,8 +575,7 @@ def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any
     doc = _load_records(path)
     theirs = doc.get("config", {})
     # records of before the except-codes hash: their full hash pins those tensors as well
-    keys = (set(config) | set(theirs)) - ({_EXCEPT_CODES} - set(theirs))
-    differ = sorted(k for k in keys if config.get(k) != theirs.get(k))
+    differ = _differences(config, theirs, {_EXCEPT_CODES} - set(theirs))
     if differ:
         raise ValueError(f"{path}: written by a run with other settings ({', '.join(differ)}"
                          "); give another records file to start afresh")
@@ -596,8 +602,7 @@ def _read_baselines(path: Path, config: dict[str, Any], methods: tuple[str, ...]
         raise ValueError(f"{path}: its records do not name the ClothNet's tensors other "
                          f"than the code heads ({_EXCEPT_CODES}; written by an older clothwild), "
                          "so its baselines cannot be shown to fit these weights")
-    keys = (set(config) | set(theirs)) - {"methods", "clothnet_sha256"}
-    differ = sorted(k for k in keys if config.get(k) != theirs.get(k))
+    differ = _differences(config, theirs, {"methods", "clothnet_sha256"})
     if differ:
         raise ValueError(f"{path}: its run differs in more than the ClothNet's code heads "
                          f"({', '.join(differ)}); its baselines do not apply")
@@ -624,11 +629,9 @@ def _merge_baselines(rec: dict[str, Any], base: dict[str, Any], taken: tuple[str
                                                                             atol=1e-6)):
             raise ValueError(f"{source}: photo {rec['index']}: the body fit differs ({key} "
                              f"{b} there, {a} here); its baselines are of another body fit")
-    out = dict(rec, methods=dict(rec["methods"]))
-    for m in taken:
-        if rec["result"]:
-            out["methods"][m] = base["methods"][m]
-    return out
+    if not rec["result"]:  # no scores on either side
+        return rec
+    return dict(rec, methods={**rec["methods"], **{m: base["methods"][m] for m in taken}})
 
 
 def first_photos(root: str | Path, split: str, limit: int | None = None,
@@ -727,7 +730,9 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     photos, skipped = first_photos(root, split, limit, one_per_person)
     pipe = pipeline or Pipeline()
     records_path = None if records is None else Path(records)
-    config = _records_config(root, split, methods, fits, one_per_person, pipe)
+    # hashing the data and the weights is only needed to match records
+    config = (None if records is None and baselines is None
+              else _records_config(root, split, methods, fits, one_per_person, pipe))
     done = {} if records_path is None else _read_records(records_path, config)
     base: dict[int, dict[str, Any]] = {}
     taken: tuple[str, ...] = ()
