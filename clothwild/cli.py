@@ -236,9 +236,10 @@ def _build_parser() -> argparse.ArgumentParser:
     e.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
     e.add_argument("--batch-size", type=int, default=8)
     e.add_argument("--methods", default="clothwild,mean_garments,body_only,smplicit_fits",
-                   help="reconstruct: comma-separated methods (also the diagnostic "
+                   help="reconstruct: comma-separated methods (also the diagnostics "
                         "clothwild_true_garments: ClothNet's codes for the garments the "
-                        "true parsing shows)")
+                        "true parsing shows; true_codes: the true garments with their true "
+                        "codes, the ceiling given the body fit)")
     e.add_argument("--recon-limit", type=int, default=None,
                    help="report: photos for the reconstruction part (default --limit)")
     e.add_argument("--every-photo", action="store_true",

@@ -5,7 +5,9 @@ from __future__ import annotations
 import json
 import shutil
 
+import numpy as np
 import pytest
+import torch
 
 pytest.importorskip("mediapipe")
 
@@ -525,3 +527,56 @@ def test_a_code_head_variant_takes_the_baselines_of_an_earlier_run(photo_synth, 
                                        methods=methods, fits=fits, baselines=earlier)
     finally:
         pipe.close()
+
+
+def test_the_true_codes_diagnostic_decodes_the_ground_truths_codes(make_synth, tmp_path,
+                                                                   monkeypatch):
+    """``true_codes`` decodes, around the fitted body, the garments the person wears with
+    the codes the ground truth holds (not ClothNet's), and scores them like the others;
+    data without codes, or another cloth model, is refused with the file named."""
+    import clothwild.recon.pipeline as rp
+    from clothwild.eval import reconstruct as rc
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    root = make_synth("coded_synth", 2, seed=11, split="test", group_size=1, codes=True)
+    decoded: list[dict] = []
+    real = rp.reconstruct
+
+    def spy(model, shape, rotations, codes, *args, **kwargs):
+        decoded.append({g: torch.cat(z).tolist() for g, z in codes.items()})
+        return real(model, shape, rotations, codes, *args, **kwargs)
+
+    monkeypatch.setattr(rp, "reconstruct", spy)
+    records = tmp_path / "records.json"
+    pipe = Pipeline(recon=ReconConfig(resolution=32))
+    try:
+        result = rc.evaluate_reconstruction(root, "test", pipeline=pipe, records=records,
+                                            methods=("clothwild", "true_codes"))
+        assert result["methods"]["true_codes"]["people"] >= 1
+        scored = [p for p in json.loads(records.read_text())["photos"] if p["result"]]
+        assert scored
+        for p in scored:
+            truth = json.loads((root / "gt" / "test" / f"{p['index']:08d}.json").read_text())
+            want = {g["type"]: g["code"] for g in truth["people"][0]["garments"]}
+            # the pipeline's own call decodes ClothNet's codes; one more decodes the truth's
+            assert any(d.keys() == want.keys() and all(
+                np.allclose(d[g], want[g], atol=1e-6) for g in want) for d in decoded)
+            m = p["methods"]["true_codes"]
+            assert m["cd_mm"] is not None and 0 < m["cd_mm"] < 500 and m["bcc"] is not None
+            assert m["code_seconds"] is None and m["model_seconds"] > 0
+        # a garment without its code (data written without the cloth model's files)
+        gt = root / "gt" / "test" / "00000000.json"
+        doc = json.loads(gt.read_text())
+        del doc["people"][0]["garments"][0]["code"]
+        person = doc["people"][0]
+        with pytest.raises(ValueError, match=r"00000000\.json: the \w+ has no code"):
+            rc.true_garment_codes(root, "test", 0, person, pipe.cloth_assets)
+    finally:
+        pipe.close()
+
+    class Other:
+        name = "smplicit"
+
+    with pytest.raises(ValueError, match="clothwild's own cloth model.*'smplicit'"):
+        rc.true_garment_codes(root, "test", 1, person, Other())

@@ -82,11 +82,12 @@ from clothwild.render.raster import merge_meshes
 
 __all__ = ["CODE_FREE_METHODS", "DIAGNOSTICS", "METHODS", "POOR_BODY_FIT_MM", "RECORDS_FORMAT",
            "bcc_breakdown", "cd_breakdown", "check_methods", "evaluate_reconstruction",
-           "first_photos", "summarise_records", "synthetic_ground_truth", "worn_garments"]
+           "first_photos", "summarise_records", "synthetic_ground_truth", "true_garment_codes",
+           "worn_garments"]
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 #: Methods that may be asked for by name but are not run by default (module docstring).
-DIAGNOSTICS = ("clothwild_true_garments",)
+DIAGNOSTICS = ("clothwild_true_garments", "true_codes")
 
 
 #: BodyNet's PA-MPJPE (mm) from which :func:`cd_breakdown` calls a body fit poor.
@@ -237,6 +238,17 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
         model_cost["clothwild_true_garments"] = t_net + t_true
         canonical["clothwild_true_garments"] = {g: res.canonical[0]
                                                 for g, res in true.garments.items()}
+    if "true_codes" in methods:
+        t4 = time.perf_counter()
+        known = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations,
+                            true_garment_codes(root, split, index, person, pipe.cloth_assets),
+                            pipe.cloth_assets, r.fit.translation, pipe.config.recon)
+        t_known = time.perf_counter() - t4
+        preds["true_codes"] = merge_meshes([body, *[g.posed for g in
+                                                    known.garments.values()]])[:2]
+        cost["true_codes"] = base + t_known
+        model_cost["true_codes"] = t_known
+        canonical["true_codes"] = {g: res.canonical[0] for g, res in known.garments.items()}
     if "smplicit_fits" in methods:
         from clothwild.eval.fits import FitsConfig, fit_garment_codes
 
@@ -280,6 +292,42 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
             "model_seconds": None if model_cost.get(m) is None else float(model_cost[m]),
             "bcc": None if m not in bcc else bcc[m].to_doc()}
     return rec
+
+
+def true_garment_codes(root: Path, split: str, index: int, person: dict[str, Any],
+                       assets: Any) -> dict[str, tuple[torch.Tensor, torch.Tensor]]:
+    """The true codes of the garments a synthetic person wears (``true_codes``).
+
+    Args:
+        root, split, index: Where the person's ground truth lies (named in errors).
+        person: Its entry in the ground-truth JSON (``garments``: ``type``, ``code``).
+        assets: The pipeline's cloth model; the codes are those of clothwild's own.
+
+    Returns:
+        Garment -> ``(z_cut, z_style)`` float32.
+
+    Raises:
+        ValueError: If the cloth model is not clothwild's, a garment has no code (data
+            written without the cloth model's files) or a code of the wrong length.
+    """
+    from clothwild.cloth.config import garment_config
+
+    path = root / "gt" / split / f"{index:08d}.json"
+    if getattr(assets, "name", None) != "clothwild":
+        raise ValueError(f"true_codes: {path} holds codes of clothwild's own cloth model; "
+                         f"this pipeline decodes with {getattr(assets, 'name', assets)!r}")
+    out = {}
+    for g in person["garments"]:
+        cfg = garment_config(g["type"])
+        code = g.get("code")
+        n = cfg.n_z_cut + cfg.n_z_style
+        if code is None or len(code) != n:
+            found = "no code" if code is None else f"a code of {len(code)} values"
+            raise ValueError(f"true_codes: {path}: the {g['type']} has {found}, expected {n} "
+                             "(data written without the cloth model's files?)")
+        z = torch.tensor(code, dtype=torch.float32)
+        out[g["type"]] = (z[:cfg.n_z_cut], z[cfg.n_z_cut:])
+    return out
 
 
 def worn_garments(doc: dict[str, Any]) -> tuple[str, ...]:
@@ -545,7 +593,7 @@ _EXCEPT_CODES = "clothnet_sha256_except_codes"
 #: The methods that read nothing of ClothNet's codes (the body fit, its gender, the
 #: existence decisions and the true parsing only): an earlier run's scores of them serve a
 #: run whose ClothNet differs only in its code heads.
-CODE_FREE_METHODS = ("mean_garments", "body_only", "smplicit_fits")
+CODE_FREE_METHODS = ("mean_garments", "body_only", "smplicit_fits", "true_codes")
 
 
 def _load_records(path: Path) -> dict[str, Any]:
