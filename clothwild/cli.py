@@ -255,8 +255,9 @@ def _build_parser() -> argparse.ArgumentParser:
                         "--limit; the settings must match)")
     e.add_argument("--baselines-from", default=None, metavar="FILE",
                    help="reconstruct, report: take the scores of the methods that read no "
-                        "ClothNet codes (mean_garments, body_only, smplicit_fits) from an "
-                        "earlier run's records whose ClothNet differs only in its code heads "
+                        "ClothNet codes (mean_garments, body_only, smplicit_fits, true_codes) "
+                        "from an earlier run's records whose ClothNet differs only in its code "
+                        "heads "
                         "(each photo's body fit is checked against them); only the other "
                         "methods are run")
     e.add_argument("-o", "--out", default="reports", help="report: output folder")

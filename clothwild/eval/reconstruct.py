@@ -591,8 +591,8 @@ def _records_config(root: Path, split: str, methods: tuple[str, ...], fits: Any,
 #: (absent from records of before stop 32: the full hash pins them there).
 _EXCEPT_CODES = "clothnet_sha256_except_codes"
 #: The methods that read nothing of ClothNet's codes (the body fit, its gender, the
-#: existence decisions and the true parsing only): an earlier run's scores of them serve a
-#: run whose ClothNet differs only in its code heads.
+#: existence decisions, the true parsing and the ground truth's codes only): an earlier
+#: run's scores of them serve a run whose ClothNet differs only in its code heads.
 CODE_FREE_METHODS = ("mean_garments", "body_only", "smplicit_fits", "true_codes")
 
 
