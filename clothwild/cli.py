@@ -257,9 +257,8 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="reconstruct, report: take the scores of the methods that read no "
                         "ClothNet codes (mean_garments, body_only, smplicit_fits, true_codes) "
                         "from an earlier run's records whose ClothNet differs only in its code "
-                        "heads "
-                        "(each photo's body fit is checked against them); only the other "
-                        "methods are run")
+                        "heads (each photo's body fit is checked against them); only the "
+                        "other methods are run")
     e.add_argument("-o", "--out", default="reports", help="report: output folder")
     e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
                    help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "

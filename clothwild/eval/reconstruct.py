@@ -55,7 +55,7 @@ interrupted run resumes where it stopped, and a larger ``limit`` evaluates only 
 past the earlier run's. A ClothNet that differs from an earlier run's only in its code heads
 (a refit of the codes, :mod:`clothwild.train.heads`) can take that run's scores of the
 methods that read no codes (``baselines``: the fits, body only, mean garments) and run
-clothwild alone, about 4 s a person instead of 20.
+clothwild alone, about 3 s a person instead of 18 (idle, the 2-core CPU).
 
 **Where the methods differ** (:func:`cd_breakdown`, the result's ``breakdown``): the same
 means and clothwild's paired differences on groups of the photos, by the body fit
@@ -162,7 +162,6 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     from clothwild.eval.clothnet import canonical_bcc_counts, decoded_bcc_counts
     from clothwild.eval.keypoints import fit_keypoint_errors
     from clothwild.photo import fit_raster_camera
-    from clothwild.recon.pipeline import reconstruct
 
     index = int(path.stem)
     key = doc["people"][0].get("person_key") if doc["people"] else None
@@ -204,17 +203,12 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     # the photo result keeps only posed meshes, so ClothNet's codes are decoded again
     canonical: dict[str, dict] = {"body_only": {}}
     if "mean_garments" in methods:
-        t1 = time.perf_counter()
         zero = {g: (torch.zeros(garment_config(g).n_z_cut),
                     torch.zeros(garment_config(g).n_z_style)) for g in r.params["garments"]}
-        mean = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations, zero,
-                           pipe.cloth_assets, r.fit.translation, pipe.config.recon)
-        t_mean = time.perf_counter() - t1
-        preds["mean_garments"] = merge_meshes([body, *[g.posed for g in
-                                                       mean.garments.values()]])[:2]
+        preds["mean_garments"], t_mean, canonical["mean_garments"] = _decode_around_fit(
+            pipe, r, zero, body)
         cost["mean_garments"] = base + t_mean
         model_cost["mean_garments"] = t_net + t_mean
-        canonical["mean_garments"] = {g: res.canonical[0] for g, res in mean.garments.items()}
     shown = None  # the garments the true parsing shows, read once for those that use it
     if "smplicit_fits" in methods or "clothwild_true_garments" in methods:
         from clothwild.data.parsing import read_parsing
@@ -226,29 +220,17 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
         if not r.codes:
             raise ValueError("clothwild_true_garments needs ClothNet's codes for every "
                              "garment (PhotoReconstruction.codes); this result has none")
-        t3 = time.perf_counter()
-        true = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations,
-                           {g: r.codes[g] for g in shown}, pipe.cloth_assets,
-                           r.fit.translation, pipe.config.recon)
-        t_true = time.perf_counter() - t3
-        preds["clothwild_true_garments"] = merge_meshes(
-            [body, *[g.posed for g in true.garments.values()]])[:2]
+        (preds["clothwild_true_garments"], t_true,
+         canonical["clothwild_true_garments"]) = _decode_around_fit(
+            pipe, r, {g: r.codes[g] for g in shown}, body)
         cost["clothwild_true_garments"] = base + t_true
         code_cost["clothwild_true_garments"] = r.timings.get("clothnet")
         model_cost["clothwild_true_garments"] = t_net + t_true
-        canonical["clothwild_true_garments"] = {g: res.canonical[0]
-                                                for g, res in true.garments.items()}
     if "true_codes" in methods:
-        t4 = time.perf_counter()
-        known = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations,
-                            true_garment_codes(root, split, index, person, pipe.cloth_assets),
-                            pipe.cloth_assets, r.fit.translation, pipe.config.recon)
-        t_known = time.perf_counter() - t4
-        preds["true_codes"] = merge_meshes([body, *[g.posed for g in
-                                                    known.garments.values()]])[:2]
+        preds["true_codes"], t_known, canonical["true_codes"] = _decode_around_fit(
+            pipe, r, true_garment_codes(root, split, index, person, pipe.cloth_assets), body)
         cost["true_codes"] = base + t_known
         model_cost["true_codes"] = t_known
-        canonical["true_codes"] = {g: res.canonical[0] for g, res in known.garments.items()}
     if "smplicit_fits" in methods:
         from clothwild.eval.fits import FitsConfig, fit_garment_codes
 
@@ -256,17 +238,11 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
         posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
         codes, t_fit = fit_garment_codes(model, pipe.cloth_assets, r.fit, posed,
                                          shown, fits or FitsConfig())
-        t2 = time.perf_counter()
-        fitted = reconstruct(model, r.fit.shape, r.fit.rotations, codes,
-                             pipe.cloth_assets, r.fit.translation, pipe.config.recon)
-        preds["smplicit_fits"] = merge_meshes(
-            [body, *[g.posed for g in fitted.garments.values()]])[:2]
-        t_mesh = time.perf_counter() - t2
+        preds["smplicit_fits"], t_mesh, canonical["smplicit_fits"] = _decode_around_fit(
+            pipe, r, codes, body)
         cost["smplicit_fits"] = base + t_fit + t_mesh
         code_cost["smplicit_fits"] = t_fit
         model_cost["smplicit_fits"] = t_fit + t_mesh
-        canonical["smplicit_fits"] = {g: res.canonical[0]
-                                      for g, res in fitted.garments.items()}
     bcc: dict[str, Any] = {}
     dp_i = dp_index.get((index + 1, person["ann_id"]))
     if dp_i is not None:
@@ -292,6 +268,25 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
             "model_seconds": None if model_cost.get(m) is None else float(model_cost[m]),
             "bcc": None if m not in bcc else bcc[m].to_doc()}
     return rec
+
+
+def _decode_around_fit(pipe: Any, r: Any, codes: dict[str, tuple[torch.Tensor, torch.Tensor]],
+                       body: tuple[np.ndarray, np.ndarray]
+                       ) -> tuple[tuple[np.ndarray, np.ndarray], float, dict[str, np.ndarray]]:
+    """A method's garment codes decoded around a photo result's fitted body.
+
+    Returns:
+        ``(posed body and garments merged (vertices, faces), seconds of the decoding,
+        garment -> canonical mesh vertices)``.
+    """
+    from clothwild.recon.pipeline import reconstruct
+
+    t0 = time.perf_counter()
+    out = reconstruct(pipe.body_model, r.fit.shape, r.fit.rotations, codes, pipe.cloth_assets,
+                      r.fit.translation, pipe.config.recon)
+    seconds = time.perf_counter() - t0
+    merged = merge_meshes([body, *[g.posed for g in out.garments.values()]])[:2]
+    return merged, seconds, {g: res.canonical[0] for g, res in out.garments.items()}
 
 
 def true_garment_codes(root: Path, split: str, index: int, person: dict[str, Any],
