@@ -225,7 +225,8 @@ def _build_parser() -> argparse.ArgumentParser:
                        "line)")
     e.add_argument("what", choices=["clothnet", "reconstruct", "report", "bodynet"],
                    help="clothnet: existence, gender, BCC; reconstruct: aligned CD of the "
-                        "photo pipeline and its baselines (synthetic data); report: both, "
+                        "photo pipeline and its baselines (synthetic data, or 3DPW with "
+                        "--data pw3d:DIR:test and the SMPL files); report: both, "
                         "written as RESULTS.md + results.json + cd.png into -o; bodynet: "
                         "the body fit alone, its keypoint errors (synthetic data)")
     e.add_argument("--data", required=True, metavar="[NAME:]DIR[:SPLIT]",
@@ -235,11 +236,13 @@ def _build_parser() -> argparse.ArgumentParser:
     e.add_argument("--limit", type=int, default=None, help="evaluate the first N people")
     e.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
     e.add_argument("--batch-size", type=int, default=8)
-    e.add_argument("--methods", default="clothwild,mean_garments,body_only,smplicit_fits",
-                   help="reconstruct: comma-separated methods (also the diagnostics "
+    e.add_argument("--methods", default=None,
+                   help="reconstruct, report: comma-separated methods (default "
+                        "clothwild,mean_garments,body_only,smplicit_fits; on 3DPW, which has "
+                        "no parsing for the fits, the first three); also the diagnostics "
                         "clothwild_true_garments: ClothNet's codes for the garments the "
                         "true parsing shows; true_codes: the true garments with their true "
-                        "codes, the ceiling given the body fit)")
+                        "codes, the ceiling given the body fit (synthetic data)")
     e.add_argument("--recon-limit", type=int, default=None,
                    help="report: photos for the reconstruction part (default --limit)")
     e.add_argument("--every-photo", action="store_true",
@@ -537,17 +540,53 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
         pipe.close()
 
 
+def _method_list(args: argparse.Namespace) -> list[str] | None:
+    """``--methods`` as a list, or ``None`` when not given."""
+    if args.methods is None:
+        return None
+    return [m.strip() for m in args.methods.split(",") if m.strip()]
+
+
+def _run_eval_pw3d(args: argparse.Namespace, root: str, split: str) -> dict:
+    """``eval reconstruct`` on 3DPW: the paper's CD against the registered clothed
+    templates (:mod:`clothwild.eval.pw3d`)."""
+    from clothwild.eval.pw3d import PW3D_METHODS, check_pw3d_methods, evaluate_pw3d
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    if args.baselines_from is not None:
+        raise ValueError("--baselines-from applies to synthetic data (its baselines include "
+                         "the fits, which 3DPW cannot run)")
+    if args.every_photo:
+        raise ValueError("--every-photo applies to synthetic data (3DPW's person-frames are "
+                         "every 25th frame of each sequence)")
+    methods = check_pw3d_methods(_method_list(args) or PW3D_METHODS)
+    pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution),
+                    gender_tta=_gender_tta(args), body_model=args.body_model,
+                    cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
+                    smplicit_dir=args.smplicit_dir)
+    try:
+        return evaluate_pw3d(root, split, args.limit, pipe, smpl_dir=args.smpl_dir,
+                             methods=methods, records=args.records, progress=True)
+    finally:
+        pipe.close()
+
+
 def _run_eval_reconstruct(args: argparse.Namespace) -> int:
-    from clothwild.eval.reconstruct import check_methods
+    from clothwild.eval.reconstruct import METHODS, check_methods
     from clothwild.io.markdown import plus_minus
 
-    methods = check_methods([m.strip() for m in args.methods.split(",") if m.strip()],
-                            "--methods")
-    split, result = _reconstruction_scores(args, "reconstruct", args.limit, methods)
-    print(f"aligned Chamfer distance (means over the photos, as the release), synthetic "
-          f"{split} split, {result['people']} photos "
-          f"({result['failures']} failed; {result['photos_skipped']} photos of people already "
-          "evaluated skipped):")
+    name, root, split = _eval_source(args.data)
+    if name == "pw3d":
+        result = _run_eval_pw3d(args, root, split)
+        what = f"3DPW {split}, {result['people']} person-frames ({result['failures']} failed)"
+    else:
+        methods = check_methods(_method_list(args) or METHODS, "--methods")
+        split, result = _reconstruction_scores(args, "reconstruct", args.limit, methods)
+        what = (f"synthetic {split} split, {result['people']} photos ({result['failures']} "
+                f"failed; {result['photos_skipped']} photos of people already evaluated "
+                "skipped)")
+    print(f"aligned Chamfer distance (means over the photos, as the release), {what}:")
     for m, r in result["methods"].items():
         cd = "n/a" if r["cd_mm"] is None else f"{r['cd_mm']:.1f} mm"
         md = "n/a" if r["cd_median_mm"] is None else f"{r['cd_median_mm']:.1f} mm"
@@ -560,6 +599,13 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
         if d is not None:
             print(f"  clothwild - {m}: CD {d:+.2f}"
                   + ("" if se is None else f" +- {se:.2f}") + " mm (paired, same photos)")
+    fit = result.get("bodynet", {})
+    if fit.get("pa_mpjpe_mm") is not None:
+        px = fit.get("keypoint_px")
+        print(f"  the body fit ({fit['people']} people): PA-MPJPE median "
+              f"{fit['pa_mpjpe_mm']:.1f} mm (mean {fit['pa_mpjpe_mean_mm']:.1f}, "
+              f"{100 * fit['share_over_100mm']:.0f}% at 100 mm or more)"
+              + ("" if px is None else f", 2D keypoints {px:.2f} px"))
     for e in result["breakdown"]:  # the same means on groups of the photos
         means = ", ".join(f"{m} {v:.1f}" for m, v in e["cd_mm"].items())
         diffs = "".join(f"; clothwild - {m} {d:+.1f}{plus_minus(e['stderr'][m], 1)}"

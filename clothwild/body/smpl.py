@@ -43,6 +43,7 @@ frames that are pure translations to the joints (``T_j = G_j R_j^-1``).
 
 from __future__ import annotations
 
+import copy
 import logging
 import os
 import re
@@ -709,6 +710,32 @@ class SMPLBody(BodyModel):
     ) -> SMPLBody:
         """Load the file of ``gender`` from the SMPL asset folder (:func:`find_smpl_file`)."""
         return cls.from_file(find_smpl_file(folder, gender), gender)
+
+    def with_template(self, v_template: np.ndarray | Tensor, source: str | None = None
+                      ) -> SMPLBody:
+        """This model with another template mesh: a registration in SMPL's topology.
+
+        3DPW's ground truth is such a model: each actor's registered clothed template
+        (``v_template_clothed``) shaped, posed and skinned as SMPL's own template would be
+        (the release's ``get_custom_template_layer``). Joints come from the new template
+        through ``J_regressor``; blend shapes, pose correctives and weights are this
+        model's. The arrays are shared, not copied.
+
+        Args:
+            v_template: ``(V, 3)`` the new template, ``V`` this model's vertex count.
+            source: what to call it in messages (default: this model's source).
+
+        Raises:
+            ValueError: If the template is not ``(V, 3)`` and finite.
+        """
+        v = torch.as_tensor(np.asarray(v_template, dtype=np.float32))
+        if v.shape != self.v_template.shape or not bool(torch.isfinite(v).all()):
+            raise ValueError(f"v_template: expected a finite {tuple(self.v_template.shape)} "
+                             f"array (this SMPL model's vertices), got {tuple(v.shape)}")
+        out = copy.copy(self)
+        out.v_template = v.to(self.v_template.dtype)
+        out.source = source or f"{self.source} with a custom template"
+        return out
 
     # ------------------------------------------------------------------ protocol
     @property

@@ -212,8 +212,8 @@ class Camera:
       ``v = height / 2 + scale * y_cam``; depth ``z_cam`` (may be negative: nothing is behind
       an orthographic camera). ``center`` projects to the image centre.
     * ``"pinhole"``: ``p_cam = R @ p + t``; ``u = focal * x_cam / z_cam + principal[0]``,
-      ``v = focal * y_cam / z_cam + principal[1]``; depth ``z_cam``. Geometry nearer than
-      ``near`` (camera ``z``) is clipped away.
+      ``v = focal_y * y_cam / z_cam + principal[1]`` (``focal_y`` defaults to ``focal``);
+      depth ``z_cam``. Geometry nearer than ``near`` (camera ``z``) is clipped away.
 
     Attributes:
         kind: ``"ortho"`` or ``"pinhole"``.
@@ -222,7 +222,9 @@ class Camera:
         R: ``(3, 3)`` world-to-camera rotation (rows: camera right, down, forward axes).
         center: ``(3,)`` ortho: the world point at the image centre.
         scale: ortho: pixels per metre (world unit).
-        focal: pinhole: focal length in pixels.
+        focal: pinhole: focal length in pixels (horizontal).
+        focal_y: pinhole: vertical focal length in pixels, for intrinsics with
+            ``f_x != f_y`` (3DPW's); ``None`` means ``focal``.
         principal: ``(2,)`` pinhole: principal point ``(u, v)`` in pixels; ``None`` means the
             image centre ``(width / 2, height / 2)``.
         t: ``(3,)`` pinhole: translation (the camera centre is ``-R.T @ t``).
@@ -239,6 +241,7 @@ class Camera:
     principal: np.ndarray | None = None
     t: np.ndarray = field(default_factory=lambda: np.zeros(3))
     near: float = 1e-3
+    focal_y: float | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in ("ortho", "pinhole"):
@@ -258,6 +261,8 @@ class Camera:
         object.__setattr__(self, "t", _frozen(_vector(self.t, 3, "t")))
         object.__setattr__(self, "scale", _positive(self.scale, "scale"))
         object.__setattr__(self, "focal", _positive(self.focal, "focal"))
+        fy = self.focal if self.focal_y is None else _positive(self.focal_y, "focal_y")
+        object.__setattr__(self, "focal_y", fy)
         object.__setattr__(self, "near", _positive(self.near, "near"))
         pp = (self.width / 2, self.height / 2) if self.principal is None else self.principal
         object.__setattr__(self, "principal", _frozen(_vector(pp, 2, "principal")))
@@ -380,7 +385,7 @@ class Camera:
         z = cam[..., 2]
         return (
             self.focal * cam[..., 0] / z + self.principal[0],
-            self.focal * cam[..., 1] / z + self.principal[1],
+            self.focal_y * cam[..., 1] / z + self.principal[1],
         )
 
     def project(self, points: ArrayLike) -> tuple[np.ndarray, np.ndarray]:

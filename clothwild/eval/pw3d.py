@@ -1,0 +1,369 @@
+"""The paper's Chamfer distance on 3DPW (ClothWild Sec. 4.2, Table 2; REFERENCE.md §5).
+
+``clothwild eval reconstruct --data pw3d:DIR:test --smpl-dir SMPL``. For every evaluated
+3DPW person-frame (:class:`clothwild.data.PW3DDataset`: every 25th frame of each test
+sequence, each person valid there, the box of the person's 2D joints) the photo pipeline
+runs from the person's box, and its clothed result (posed body and garments merged) is
+compared with the ground truth by the aligned CD of :mod:`clothwild.eval.chamfer`: both
+meshes rasterised into the person's 256x192 crop, each with its own camera, the face
+centroids of the pixels both cover paired, the prediction aligned to the ground truth by a
+similarity Procrustes on the pairs, the mean of both directed nearest-vertex distances in
+mm; a person-frame whose meshes share fewer than 32 pixels is skipped, and the test set's
+CD is the mean over the person-frames, as the release prints it.
+
+**Ground truth** (:func:`clothed_ground_truth`, the release's recipe, ``PW3D.
+get_clothed_mesh``): the actor's registered clothed template (``v_template_clothed``, SMPL's
+topology) is the template of an SMPL model of the actor's gender
+(:meth:`clothwild.body.smpl.SMPLBody.with_template`), shaped with the registration's
+``betas_clothed`` (the plain ``betas`` where a file has none), posed with the frame's true
+pose and translation, moved into the frame's camera, and shifted so that its vertex mean
+is that of the neutral SMPL body with the same shape and pose. So the user brings all
+three SMPL files (``SMPL_{NEUTRAL,MALE,FEMALE}.pkl``, ``--smpl-dir``); the photo pipeline
+may use any body model (Anny by default).
+
+**Methods**: ``clothwild``, ``mean_garments`` and ``body_only`` (:mod:`clothwild.eval.
+reconstruct`, the same definitions). The SMPLicit fits need a cloth parsing of every photo,
+which 3DPW does not have (the paper's fits ran a human parser; clothwild ships none), and
+the diagnostics need the synthetic data's ground truth: both are refused.
+
+**The body fit** is scored too where it can be: the PA-MPJPE of the fitted body's 24
+SMPL-equivalent joints against the true SMPL body's (the actor's gender and ``betas``, the
+frame's pose), in mm. (The usual 3DPW protocol regresses 14 joints from the mesh with the
+Human3.6M regressor, which is not among the files a user brings; these 24 are not
+comparable with the literature's numbers.)
+
+**Deviations from the release**: the release takes every 25th entry of its own
+person-frame JSON (preprocessed, with its own boxes); clothwild takes every 25th frame of
+each sequence from the official pickles (:mod:`clothwild.data.pw3d` says why), so the
+person-frames are not the same list.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from clothwild.eval.chamfer import aligned_chamfer
+from clothwild.render.raster import Camera, merge_meshes
+
+__all__ = ["PW3D_METHODS", "PW3D_RECORDS_FORMAT", "camera_through_affine",
+           "clothed_ground_truth", "evaluate_pw3d", "fit_crop_camera", "intrinsics_camera",
+           "true_smpl_joints"]
+
+#: The methods that run on 3DPW (no parsing, no synthetic ground truth there).
+PW3D_METHODS = ("clothwild", "mean_garments", "body_only")
+#: ``format`` of a 3DPW records file (:func:`evaluate_pw3d`'s ``records``).
+PW3D_RECORDS_FORMAT = "clothwild.eval.pw3d.records/1"
+
+
+def _gender(code: int) -> str:
+    """A 3DPW gender (``EvalSample.gender``: 0 male, 1 female, -1 unknown) as an SMPL
+    model's (unknown: the neutral model)."""
+    return {0: "male", 1: "female"}.get(int(code), "neutral")
+
+Mesh = tuple[np.ndarray, np.ndarray]
+
+
+def _to_camera(points: np.ndarray, cam_pose: np.ndarray) -> np.ndarray:
+    """``(N, 3)`` world points in the camera of a ``(4, 4)`` world-to-camera matrix."""
+    return points @ cam_pose[:3, :3].T + cam_pose[:3, 3]
+
+
+def _posed(model: Any, betas: np.ndarray, pose: np.ndarray, trans: np.ndarray) -> Any:
+    """An SMPL model posed with 72 axis-angle values and a translation (world frame)."""
+    from clothwild.body.model import BodyShape
+
+    rest = model.rest(BodyShape(model.gender, tuple(float(b) for b in betas[:10])))
+    rot = model.rotations_from_pose(torch.as_tensor(pose, dtype=torch.float32).reshape(1, 72))
+    return model.forward(rest, rot, torch.as_tensor(trans, dtype=torch.float32).reshape(1, 3))
+
+
+def clothed_ground_truth(sample: Any, bodies: Any) -> Mesh:
+    """The true clothed mesh of a 3DPW person-frame, in its camera's frame (metres).
+
+    Args:
+        sample: A :class:`clothwild.data.EvalSample`.
+        bodies: A :class:`clothwild.body.smpl.SMPLBodies` holding the neutral model and
+            the actor's gender's.
+
+    Returns:
+        ``(verts (V, 3) float64, faces (F, 3) int64)``, SMPL's topology (see the module
+        docstring for the recipe).
+
+    Raises:
+        ValueError: If the clothed template does not have the SMPL model's vertex count.
+        FileNotFoundError, AssetError: If an SMPL file is missing or broken.
+    """
+    gendered = bodies.get(_gender(sample.gender))
+    clothed = gendered.with_template(
+        sample.v_template_clothed, f"{sample.meta.get('sequence', '3DPW')} person "
+        f"{sample.meta.get('person', '?')}'s clothed template")
+    betas = sample.betas if sample.betas_clothed is None else sample.betas_clothed
+    mesh = _to_camera(_posed(clothed, betas, sample.pose, sample.trans).verts[0].detach()
+                      .double().numpy(), sample.cam_pose)
+    plain = _to_camera(_posed(bodies.get("neutral"), betas, sample.pose, sample.trans)
+                       .verts[0].detach().double().numpy(), sample.cam_pose)
+    mesh -= mesh.mean(axis=0) - plain.mean(axis=0)
+    return mesh, np.asarray(clothed.faces, dtype=np.int64)
+
+
+def true_smpl_joints(sample: Any, bodies: Any) -> np.ndarray:
+    """``(24, 3)`` the true SMPL body's joints (the actor's gender, ``betas``, the frame's
+    pose) in the frame's camera, metres: what the body fit's PA-MPJPE is measured
+    against."""
+    model = bodies.get(_gender(sample.gender))
+    joints = _posed(model, sample.betas, sample.pose, sample.trans).joints[0]
+    return _to_camera(joints.detach().double().numpy(), sample.cam_pose)
+
+
+def intrinsics_camera(K: np.ndarray, width: int, height: int) -> Camera:
+    """A pinhole :class:`~clothwild.render.raster.Camera` (at the origin, looking down
+    ``+z``) of OpenCV intrinsics ``K (3, 3)``, whose pixel centres sit at integers (the
+    rasterizer's at ``+0.5``).
+
+    Raises:
+        ValueError: If ``K`` has a skew or is not a pinhole matrix.
+    """
+    K = np.asarray(K, dtype=np.float64)
+    if K.shape != (3, 3) or abs(K[0, 1]) > 1e-9 * abs(K[0, 0]) or K[1, 0] or K[2, 0] or \
+            K[2, 1] or K[2, 2] != 1.0:
+        raise ValueError("intrinsics: expected [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] (no "
+                         f"skew), got {K.tolist()}")
+    return Camera("pinhole", width, height, focal=K[0, 0], focal_y=K[1, 1],
+                  principal=(K[0, 2] + 0.5, K[1, 2] + 0.5))
+
+
+def camera_through_affine(camera: Camera, affine: np.ndarray, width: int, height: int
+                          ) -> Camera:
+    """``camera`` seen through an image-to-crop ``affine (2, 3)`` (OpenCV pixel centres,
+    as :func:`clothwild.data.crop.box_to_crop_affine`), rendering a ``height x width`` crop.
+
+    Raises:
+        ValueError: If the camera is not a pinhole or the affine rotates or shears.
+    """
+    A = np.asarray(affine, dtype=np.float64)
+    if camera.kind != "pinhole":
+        raise ValueError(f"camera: expected a pinhole camera, got {camera.kind!r}")
+    if A.shape != (2, 3) or abs(A[0, 1]) > 1e-9 or abs(A[1, 0]) > 1e-9 or A[0, 0] <= 0 \
+            or A[1, 1] <= 0:
+        raise ValueError(f"affine: expected a scale and a shift (no rotation), got "
+                         f"{A.tolist()}")
+    # the rasterizer's coordinates are the OpenCV ones plus 0.5
+    cx = A[0, 0] * (camera.principal[0] - 0.5) + A[0, 2] + 0.5
+    cy = A[1, 1] * (camera.principal[1] - 0.5) + A[1, 2] + 0.5
+    return Camera("pinhole", width, height, R=camera.R, t=camera.t, near=camera.near,
+                  focal=A[0, 0] * camera.focal, focal_y=A[1, 1] * camera.focal_y,
+                  principal=(cx, cy))
+
+
+def fit_crop_camera(fit: Any, image_scale: float, image_to_crop: np.ndarray, width: int,
+                    height: int) -> Camera:
+    """The photo pipeline's fitted camera rendering the evaluation's crop.
+
+    Args:
+        fit: The :class:`~clothwild.bodynet.fit.BodyFit` (``focal``, ``principal`` in the
+            processed photo's pixels).
+        image_scale: How much the pipeline shrank the photo (``params["image_scale"]``; 1
+            when it did not).
+        image_to_crop: ``(2, 3)`` the original photo to the crop.
+        width, height: The crop's size.
+    """
+    fx, fy = (float(f) / image_scale for f in fit.focal)
+    # pixel edges scale with the photo: (p + 0.5) / scale in the original's pixels
+    cx, cy = ((float(p) + 0.5) / image_scale for p in fit.principal)
+    full = Camera("pinhole", width, height, focal=fx, focal_y=fy, principal=(cx, cy))
+    return camera_through_affine(full, image_to_crop, width, height)
+
+
+def check_pw3d_methods(methods: Sequence[str]) -> tuple[str, ...]:
+    """``methods`` if 3DPW can score them all, else a ValueError that says why not."""
+    methods = tuple(methods)
+    bad = [m for m in methods if m not in PW3D_METHODS]
+    if bad:
+        raise ValueError(f"--methods {','.join(bad)}: not on 3DPW, which has no cloth parsing "
+                         "(the SMPLicit fits need one) and no synthetic ground truth (the "
+                         f"diagnostics); expected some of {list(PW3D_METHODS)}")
+    if not methods:
+        raise ValueError(f"--methods: expected some of {list(PW3D_METHODS)}")
+    return methods
+
+
+def _score_sample(index: int, sample: Any, pipe: Any, bodies: Any,
+                  methods: tuple[str, ...]) -> dict[str, Any]:
+    """One person-frame's record, in :func:`clothwild.eval.reconstruct.summarise_records`'
+    shape (no BCC: 3DPW has no DensePose points)."""
+    from clothwild.cloth.config import garment_config
+    from clothwild.data.crop import CROP_HW, invert_affine
+    from clothwild.eval.keypoints import pa_mpjpe_mm
+    from clothwild.eval.reconstruct import _decode_around_fit
+
+    m = sample.meta
+    rec: dict[str, Any] = {"index": index, "person": f"{m['sequence']}/{m['person']}",
+                           "frame": f"{m['sequence']}/{m['frame']}/{m['person']}",
+                           "result": False, "bcc_key": None, "kp_px": None, "kp_mm": None,
+                           "methods": {}}
+    gt = clothed_ground_truth(sample, bodies)
+    height, width = CROP_HW
+    gt_cam = intrinsics_camera(sample.crop_intrinsics, width, height)
+    t0 = time.perf_counter()
+    try:
+        r = pipe.reconstruct(m["image_path"], bbox=m["bbox_raw"])
+    except ValueError:  # no person found in the box (NoPersonError), a box outside
+        return rec
+    t_full = time.perf_counter() - t0 - r.timings.get("models", 0.0)
+    rec["result"] = True
+    if r.rig is not None:
+        joints = pipe.body_model.smpl_joints(
+            torch.as_tensor(r.rig.world[:, :3, 3], dtype=torch.float32))
+        rec["kp_mm"] = float(pa_mpjpe_mm(joints.detach().double().numpy(),
+                                         true_smpl_joints(sample, bodies)))
+    cam = fit_crop_camera(r.fit, float(r.params.get("image_scale", 1.0)),
+                          invert_affine(sample.crop_to_image), width, height)
+    body = (np.asarray(r.body.vertices), np.asarray(r.body.faces))
+    garments = [(np.asarray(g.vertices), np.asarray(g.faces)) for g in r.garments.values()]
+    preds = {"clothwild": merge_meshes([body, *garments])[:2], "body_only": body}
+    base = t_full - r.timings.get("decoding", 0.0)
+    cost = {"clothwild": t_full, "body_only": base}
+    t_net = r.timings.get("clothnet", 0.0)
+    mesh_stages = ("decoding", "marching_cubes", "smoothing", "posing")
+    model_cost = {"clothwild": t_net + sum(r.timings.get(k, 0.0) for k in mesh_stages)}
+    if "mean_garments" in methods:
+        zero = {g: (torch.zeros(garment_config(g).n_z_cut),
+                    torch.zeros(garment_config(g).n_z_style)) for g in r.params["garments"]}
+        preds["mean_garments"], t_mean, _ = _decode_around_fit(pipe, r, zero, body)
+        cost["mean_garments"] = base + t_mean
+        model_cost["mean_garments"] = t_net + t_mean
+    for name in methods:
+        res = aligned_chamfer(preds[name], cam, gt, gt_cam)
+        rec["methods"][name] = {
+            "cd_mm": None if res is None else float(res.cd_mm),
+            "surface_cd_mm": None if res is None else float(res.surface_cd_mm),
+            "seconds": float(cost[name]),
+            "code_seconds": (float(r.timings.get("clothnet", 0.0)) if name == "clothwild"
+                             else None),
+            "model_seconds": None if name not in model_cost else float(model_cost[name]),
+            "bcc": None}
+    return rec
+
+
+def _records_config(split: str, methods: tuple[str, ...], dataset: Any, pipe: Any
+                    ) -> dict[str, Any]:
+    """What a 3DPW records file must agree on to be reused: the split's sequences (names
+    and sizes, wherever the folder lies), the frame stride, the methods, the pipeline's
+    settings (its ClothNet named by the weights' SHA-256, not by where the file lies)."""
+    from dataclasses import asdict, is_dataclass, replace
+
+    from clothwild.net.shipped import clothnet_sha256
+
+    config = getattr(pipe, "config", None)
+    weights = getattr(config, "clothnet", None)
+    if is_dataclass(config) and weights is not None:
+        config = replace(config, clothnet=None)
+    return {"split": split,
+            "sequences": sorted([s.name, s.num_frames, s.num_people]
+                                for s in dataset.sequences),
+            "frame_stride": int(dataset.frame_stride), "methods": list(methods),
+            "pipeline": (json.loads(json.dumps(asdict(config), default=str))
+                         if is_dataclass(config) else None),
+            "clothnet_sha256": clothnet_sha256(weights)}
+
+
+def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any]]:
+    """The records of an earlier run with the same ``config`` (none if no file)."""
+    if not path.exists():
+        return {}
+    try:
+        doc = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ValueError(f"{path}: not a 3DPW records file of clothwild eval reconstruct "
+                         f"({exc})") from exc
+    if not isinstance(doc, dict) or doc.get("format") != PW3D_RECORDS_FORMAT or \
+            not isinstance(doc.get("samples"), list):
+        raise ValueError(f"{path}: expected a 3DPW records file (format "
+                         f"{PW3D_RECORDS_FORMAT!r})")
+    theirs = doc.get("config", {})
+    differ = sorted(k for k in set(config) | set(theirs) if config.get(k) != theirs.get(k))
+    if differ:
+        raise ValueError(f"{path}: written by a run with other settings ({', '.join(differ)}"
+                         "); give another records file to start afresh")
+    return {int(r["index"]): r for r in doc["samples"]}
+
+
+def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = None,
+                  pipeline: Any = None, smpl_dir: str | Path | None = None,
+                  methods: Sequence[str] = PW3D_METHODS, records: str | Path | None = None,
+                  progress: bool = False) -> dict[str, Any]:
+    """Aligned CD of the methods on 3DPW (see the module docstring).
+
+    Args:
+        root: The 3DPW folder (:class:`clothwild.data.PW3DLayout`).
+        split: Its split (``test``).
+        limit: At most this many person-frames, in the data set's order.
+        pipeline: The photo pipeline (default: ``Pipeline()``, embedded defaults).
+        smpl_dir: The folder of the SMPL files the ground truth needs (default:
+            ``CLOTHWILD_SMPL_DIR`` or the per-user asset folder).
+        methods: Some of :data:`PW3D_METHODS`.
+        records: A JSON file that keeps every person-frame's record (rewritten atomically
+            after each); a rerun with the same settings resumes, a larger ``limit`` only
+            evaluates the person-frames past the earlier run's (else ``ValueError``).
+        progress: Show a progress bar.
+
+    Returns:
+        :func:`clothwild.eval.reconstruct.summarise_records`' result (``methods`` with
+        ``cd_mm`` and the rest, no BCC; ``bodynet``'s ``pa_mpjpe_mm`` on the 24 SMPL
+        joints, ``keypoint_px`` ``None``; ``breakdown`` by the body fit) plus
+        ``"dataset": "pw3d"`` and ``"split"``.
+
+    Raises:
+        ValueError: For a method 3DPW cannot score or records of another run.
+        FileNotFoundError, AssetError: If an SMPL file the ground truth needs is missing.
+        clothwild.data.DataError: For a malformed 3DPW folder.
+    """
+    from clothwild.body.smpl import SMPLBodies
+    from clothwild.data import load_dataset
+    from clothwild.eval.reconstruct import summarise_records
+    from clothwild.io.atomic import atomic_write_text
+    from clothwild.photo import Pipeline
+
+    methods = check_pw3d_methods(methods)
+    dataset = load_dataset("pw3d", root, split, augment=False)
+    bodies = SMPLBodies(smpl_dir)
+    for gender in ("neutral", "male", "female"):  # every file, before hours of work
+        bodies.get(gender)
+    pipe = pipeline or Pipeline()
+    n = len(dataset) if limit is None else min(int(limit), len(dataset))
+    records_path = None if records is None else Path(records)
+    config = None if records_path is None else _records_config(split, methods, dataset, pipe)
+    done = {} if records_path is None else _read_records(records_path, config)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=n, unit="person", desc="eval reconstruct (3DPW)")
+    scored = []
+    for i in range(n):
+        rec = done.get(i)
+        if rec is None:
+            rec = done[i] = _score_sample(i, dataset[i], pipe, bodies, methods)
+            if records_path is not None:
+                atomic_write_text(records_path, json.dumps(
+                    {"format": PW3D_RECORDS_FORMAT, "config": config,
+                     "samples": [done[k] for k in sorted(done)]}))
+        scored.append(rec)
+        if bar is not None:
+            bar.update(1)
+    if bar is not None:
+        bar.close()
+    out = summarise_records(scored, methods)
+    out.pop("bcc_breakdown", None)
+    for entry in out["methods"].values():
+        for key in ("bcc", "bcc_stderr", "bcc_per_category", "bcc_people"):
+            entry.pop(key, None)
+    out["methods"].get("clothwild", {}).pop("bcc_paired_stderr", None)
+    return {"dataset": "pw3d", "split": split, **out}

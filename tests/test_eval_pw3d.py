@@ -1,0 +1,324 @@
+"""The paper's CD on 3DPW (clothwild.eval.pw3d), on a fake sequence and fake SMPL files of
+the official layouts."""
+
+from __future__ import annotations
+
+import json
+import pickle
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import torch
+from data_fixtures import write_pw3d_fixture
+from fakes import write_fake_smpl_pkl
+
+from clothwild.body.model import BodyShape
+from clothwild.body.smpl import SMPLBodies
+from clothwild.data import PW3DDataset
+from clothwild.eval.chamfer import aligned_chamfer
+from clothwild.eval.pw3d import (
+    camera_through_affine,
+    check_pw3d_methods,
+    clothed_ground_truth,
+    evaluate_pw3d,
+    fit_crop_camera,
+    intrinsics_camera,
+    true_smpl_joints,
+)
+from clothwild.render.raster import Camera
+
+NUM_VERTS = 300
+
+
+@pytest.fixture(scope="module")
+def smpl_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The three SMPL files (fake, official layout), each gender's arrays its own."""
+    root = tmp_path_factory.mktemp("smpl3")
+    for seed, gender in enumerate(("neutral", "male", "female")):
+        write_fake_smpl_pkl(root / f"SMPL_{gender.upper()}.pkl", gender, NUM_VERTS, seed=seed)
+    return root
+
+
+@pytest.fixture(scope="module")
+def pw3d_root(tmp_path_factory: pytest.TempPathFactory, smpl_dir: Path) -> Path:
+    """The loader's fake sequence, rewritten with small poses and clothed templates of
+    the fake SMPL's vertex count (person 0: the template shifted by 5 cm; person 1:
+    scaled by 1.1 about its centre), and a camera rotated about the vertical axis."""
+    root = tmp_path_factory.mktemp("pw3d_eval")
+    seq = write_pw3d_fixture(root)["sequence"]
+    template = SMPLBodies(smpl_dir).get("male").v_template.double().numpy()
+    rng = np.random.default_rng(3)
+    frames = len(seq["img_frame_ids"])
+    seq["poses"] = [rng.normal(0, 0.1, (frames, 72)) for _ in range(2)]
+    for p in range(2):
+        seq["poses"][p][:, :3] = [np.pi, 0.0, 0.0]  # upright in the camera (y down)
+    seq["v_template_clothed"] = [template + [0.0, 0.05, 0.0],
+                                 (template - template.mean(0)) * 1.1 + template.mean(0)]
+    seq["trans"] = [np.tile([0.0, 0.0, 0.0], (frames, 1)) for _ in range(2)]
+    a = 0.3
+    cam = np.eye(4)
+    cam[:3, :3] = [[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]]
+    cam[:3, 3] = [0.0, 0.3, 4.0]
+    seq["cam_poses"] = np.tile(cam, (frames, 1, 1))
+    with open(root / "sequenceFiles" / "test" / "seqA.pkl", "wb") as fh:
+        pickle.dump(seq, fh, protocol=2)
+    return root
+
+
+def _posed_camera(model, betas, pose, trans, cam_pose) -> np.ndarray:
+    rest = model.rest(BodyShape(model.gender, tuple(float(b) for b in betas)))
+    out = model.forward(rest, model.rotations_from_pose(torch.tensor(pose[None]).float()),
+                        torch.tensor(trans[None]).float())
+    v = out.verts[0].double().numpy()
+    return v @ cam_pose[:3, :3].T + cam_pose[:3, 3]
+
+
+def test_the_ground_truth_is_the_release_recipe(pw3d_root: Path, smpl_dir: Path) -> None:
+    bodies = SMPLBodies(smpl_dir)
+    ds = PW3DDataset(pw3d_root)
+    shifted = ds[0]  # person 0: the template shifted, male
+    verts, faces = clothed_ground_truth(shifted, bodies)
+    assert verts.shape == (NUM_VERTS, 3) and faces.shape[1] == 3
+    # a shifted template moves the whole posed body rigidly by the shift, and the
+    # recentring on the neutral body takes it away: the ground truth is the male body,
+    # posed, with the neutral body's vertex mean
+    male = _posed_camera(bodies.get("male"), shifted.betas_clothed, shifted.pose,
+                         shifted.trans, shifted.cam_pose)
+    plain = _posed_camera(bodies.get("neutral"), shifted.betas_clothed, shifted.pose,
+                          shifted.trans, shifted.cam_pose)
+    np.testing.assert_allclose(verts, male - male.mean(0) + plain.mean(0), atol=2e-6)
+    assert np.abs(male - plain).max() > 1e-3  # the genders' models differ
+    # person 1 (female, template grown 1.1x): its own shape, the neutral body's mean
+    grown = ds[1]
+    assert grown.gender == 1
+    verts1, _ = clothed_ground_truth(grown, bodies)
+    plain1 = _posed_camera(bodies.get("neutral"), grown.betas_clothed, grown.pose,
+                           grown.trans, grown.cam_pose)
+    np.testing.assert_allclose(verts1.mean(0), plain1.mean(0), atol=1e-6)
+    spread = np.linalg.norm(verts1 - verts1.mean(0), axis=1).mean()
+    assert spread == pytest.approx(1.1 * np.linalg.norm(plain1 - plain1.mean(0), axis=1)
+                                   .mean(), rel=0.05)
+    # the true joints are the plain SMPL body's (the actor's gender, betas), in the camera
+    model = bodies.get("male")
+    rest = model.rest(BodyShape("male", tuple(shifted.betas)))
+    out = model.forward(rest, model.rotations_from_pose(torch.tensor(shifted.pose[None])
+                                                        .float()))
+    joints = out.joints[0].double().numpy() @ shifted.cam_pose[:3, :3].T + shifted.cam_pose[:3, 3]
+    np.testing.assert_allclose(true_smpl_joints(shifted, bodies), joints, atol=1e-6)
+
+
+def test_a_template_of_another_size_is_refused(smpl_dir: Path) -> None:
+    model = SMPLBodies(smpl_dir).get("male")
+    with pytest.raises(ValueError, match=rf"\({NUM_VERTS}, 3\).*\(30, 3\)"):
+        model.with_template(np.zeros((30, 3)))
+    moved = model.with_template(model.v_template.numpy() + 1.0)
+    shape = BodyShape("male", (0.5,))
+    np.testing.assert_allclose(moved.rest(shape).verts.numpy(),
+                               model.rest(shape).verts.numpy() + 1.0, atol=1e-6)
+    np.testing.assert_allclose(moved.rest(shape).joints.numpy(),
+                               model.rest(shape).joints.numpy() + 1.0, atol=1e-6)
+
+
+def test_cameras_through_the_crop() -> None:
+    K = np.array([[1961.8, 0.0, 540.3], [0.0, 1969.2, 960.1], [0.0, 0.0, 1.0]])
+    full = intrinsics_camera(K, 1080, 1920)
+    pts = np.array([[0.1, -0.2, 3.0], [-0.3, 0.4, 5.0]])
+    s, ox, oy = 0.21, -40.0, -100.0
+    A = np.array([[s, 0.0, ox], [0.0, s, oy]])
+    crop = camera_through_affine(full, A, 192, 256)
+    # OpenCV pixels: K's projection, then the affine; the rasterizer's are 0.5 further
+    uv = (pts @ K.T)[:, :2] / pts[:, 2:]
+    expected = uv * s + [ox, oy] + 0.5
+    np.testing.assert_allclose(crop.project(pts)[0], expected, atol=1e-9)
+    np.testing.assert_allclose(intrinsics_camera(np.vstack([A, [0, 0, 1]]) @ K, 192, 256)
+                               .project(pts)[0], expected, atol=1e-9)
+    with pytest.raises(ValueError, match="no rotation"):
+        camera_through_affine(full, np.array([[s, 0.1, 0.0], [-0.1, s, 0.0]]), 192, 256)
+    with pytest.raises(ValueError, match="skew"):
+        intrinsics_camera(np.array([[100.0, 3.0, 5.0], [0, 100.0, 5.0], [0, 0, 1]]), 8, 8)
+    # the pipeline's fit lives in the shrunk photo (by image_scale): the same camera
+    fit = SimpleNamespace(focal=(K[0, 0] * 0.5, K[1, 1] * 0.5),
+                          principal=((K[0, 2] + 0.5) * 0.5 - 0.5, (K[1, 2] + 0.5) * 0.5 - 0.5))
+    np.testing.assert_allclose(fit_crop_camera(fit, 0.5, A, 192, 256).project(pts)[0],
+                               expected, atol=1e-9)
+
+
+def test_a_vertical_focal_moves_rows_only() -> None:
+    cam = Camera("pinhole", 10, 10, focal=100.0, focal_y=50.0, principal=(5.0, 5.0))
+    uv, _ = cam.project(np.array([[0.01, 0.02, 1.0]]))
+    np.testing.assert_allclose(uv[0], [6.0, 6.0])
+    assert Camera("pinhole", 10, 10, focal=100.0).focal_y == 100.0
+    with pytest.raises(ValueError, match="focal_y"):
+        Camera("pinhole", 10, 10, focal=100.0, focal_y=-1.0)
+
+
+def test_the_fits_and_diagnostics_are_refused_on_3dpw() -> None:
+    assert check_pw3d_methods(["clothwild", "body_only"]) == ("clothwild", "body_only")
+    for m in ("smplicit_fits", "true_codes", "clothwild_true_garments"):
+        with pytest.raises(ValueError, match="no cloth parsing"):
+            check_pw3d_methods(["clothwild", m])
+
+
+@dataclass
+class _Mesh:
+    vertices: np.ndarray
+    faces: np.ndarray
+
+
+@dataclass
+class _GroundTruthPipeline:
+    """A stand-in photo pipeline that "reconstructs" the true clothed mesh of the
+    person-frame it is given, with a fitted camera equal to the data's: a perfect
+    method."""
+
+    bodies: SMPLBodies
+    dataset: PW3DDataset
+    calls: list = field(default_factory=list)
+    config: None = None
+
+    def reconstruct(self, path: str, bbox=None):  # noqa: ANN201
+        self.calls.append((path, list(bbox)))
+        sample = next(s for s in (self.dataset[i] for i in range(len(self.dataset)))
+                      if s.meta["image_path"] == path and s.meta["bbox_raw"] == list(bbox))
+        verts, faces = clothed_ground_truth(sample, self.bodies)
+        K = sample.cam_intrinsics
+        fit = SimpleNamespace(focal=(K[0, 0], K[1, 1]), principal=(K[0, 2], K[1, 2]))
+        return SimpleNamespace(body=_Mesh(verts, faces),
+                               garments={}, fit=fit, params={"garments": {}}, rig=None,
+                               timings={"clothnet": 0.01, "decoding": 0.1})
+
+
+def test_a_perfect_reconstruction_scores_zero_and_records_resume(
+        pw3d_root: Path, smpl_dir: Path, tmp_path: Path) -> None:
+    bodies = SMPLBodies(smpl_dir)
+    ds = PW3DDataset(pw3d_root)
+    pipe = _GroundTruthPipeline(bodies, ds)
+    records = tmp_path / "records.json"
+    out = evaluate_pw3d(pw3d_root, "test", 3, pipe, smpl_dir=smpl_dir,
+                        methods=("clothwild", "body_only"), records=records)
+    assert out["dataset"] == "pw3d" and out["people"] == 3 and out["failures"] == 0
+    cw = out["methods"]["clothwild"]
+    assert cw["people"] == 3 and cw["cd_mm"] == pytest.approx(0.0, abs=1e-3)
+    assert "bcc" not in cw and "bcc_breakdown" not in out
+    assert out["methods"]["body_only"]["cd_mm"] == pytest.approx(0.0, abs=1e-3)
+    assert len(pipe.calls) == 3
+    doc = json.loads(records.read_text())
+    assert doc["format"] == "clothwild.eval.pw3d.records/1" and len(doc["samples"]) == 3
+    # a larger limit evaluates only the rest; the first three come from the records
+    again = evaluate_pw3d(pw3d_root, "test", 5, pipe, smpl_dir=smpl_dir,
+                          methods=("clothwild", "body_only"), records=records)
+    assert again["people"] == 5 and len(pipe.calls) == 5
+    with pytest.raises(ValueError, match=rf"{records.name}.*methods"):
+        evaluate_pw3d(pw3d_root, "test", 5, pipe, smpl_dir=smpl_dir,
+                      methods=("clothwild",), records=records)
+
+
+def test_a_wrong_reconstruction_scores_its_error(pw3d_root: Path, smpl_dir: Path) -> None:
+    """The same check without the alignment's help: a prediction whose surface is another
+    body (the true one squashed vertically) scores what aligned_chamfer says of it."""
+    bodies = SMPLBodies(smpl_dir)
+    ds = PW3DDataset(pw3d_root)
+    s = ds[1]
+    gt = clothed_ground_truth(s, bodies)
+    cam = intrinsics_camera(s.crop_intrinsics, 192, 256)
+    other = (gt[0] * [1.0, 0.8, 1.0], gt[1])  # squashed vertically
+    expected = aligned_chamfer(other, cam, gt, cam)
+    assert expected is not None and expected.cd_mm > 1.0
+
+    class Squashed(_GroundTruthPipeline):
+        def reconstruct(self, path: str, bbox=None):  # noqa: ANN201
+            r = super().reconstruct(path, bbox)
+            r.body = _Mesh(r.body.vertices * [1.0, 0.8, 1.0], r.body.faces)
+            return r
+
+    first = clothed_ground_truth(ds[0], bodies)
+    cam0 = intrinsics_camera(ds[0].crop_intrinsics, 192, 256)
+    expected0 = aligned_chamfer((first[0] * [1.0, 0.8, 1.0], first[1]), cam0, first, cam0)
+    out = evaluate_pw3d(pw3d_root, "test", 2, Squashed(bodies, ds), smpl_dir=smpl_dir,
+                        methods=("clothwild",))
+    assert out["methods"]["clothwild"]["cd_mm"] == pytest.approx(
+        (expected0.cd_mm + expected.cd_mm) / 2, rel=1e-6)
+
+
+def test_missing_smpl_files_are_named(pw3d_root: Path, tmp_path: Path) -> None:
+    write_fake_smpl_pkl(tmp_path / "SMPL_NEUTRAL.pkl", "neutral", NUM_VERTS)
+    with pytest.raises(FileNotFoundError, match="MALE"):
+        evaluate_pw3d(pw3d_root, "test", 1, _GroundTruthPipeline(None, None),
+                      smpl_dir=tmp_path, methods=("clothwild",))
+
+
+def _pw3d_from_synthetic(synth: Path, out: Path, smpl_dir: Path) -> Path:
+    """A one-sequence 3DPW folder whose one frame is the first photo of a synthetic set:
+    its camera, the person's keypoints as ``poses2d``, and a fake SMPL actor standing at
+    the person's place (so the two meshes share pixels; the CD itself means nothing)."""
+    import shutil
+
+    doc = json.loads((synth / "gt" / "test" / "00000000.json").read_text())
+    person = doc["people"][0]
+    c = doc["camera"]
+    cam = np.eye(4)
+    cam[:3, :3], cam[:3, 3] = c["R"], c["t"]
+    K = np.array([[c["focal"], 0, c["principal"][0]], [0, c["focal"], c["principal"][1]],
+                  [0, 0, 1.0]])
+    kp = np.asarray(person["keypoints"], dtype=np.float64).reshape(17, 3)
+    joints = np.zeros((1, 3, 18))
+    joints[0, :, :17] = [kp[:, 0], kp[:, 1], (kp[:, 2] > 0).astype(float)]
+    template = SMPLBodies(smpl_dir).get("male").v_template.double().numpy()
+    seq = {"sequence": "synth", "poses": [np.zeros((1, 72))], "betas": [np.zeros(10)],
+           "trans": [np.asarray([person["translation"]], dtype=np.float64)],
+           "cam_poses": cam[None], "cam_intrinsics": K, "genders": ["m"],
+           "img_frame_ids": np.array([0]), "poses2d": [joints],
+           "campose_valid": [np.ones(1, dtype=bool)], "v_template_clothed": [template]}
+    (out / "sequenceFiles" / "test").mkdir(parents=True)
+    with open(out / "sequenceFiles" / "test" / "synth.pkl", "wb") as fh:
+        pickle.dump(seq, fh, protocol=2)
+    (out / "imageFiles" / "synth").mkdir(parents=True)
+    shutil.copy(synth / "images" / "test" / "00000000.jpg",
+                out / "imageFiles" / "synth" / "image_00000.jpg")
+    return out
+
+
+def test_the_photo_pipeline_runs_on_3dpw(make_synth, smpl_dir: Path, tmp_path: Path) -> None:
+    """The real pipeline (Anny, the shipped models) from a 3DPW-layout folder: every method
+    gets a CD against the SMPL ground truth, the body fit a PA-MPJPE."""
+    from clothwild.photo import Pipeline
+
+    synth = make_synth("pw3d_photo", 1, seed=11, split="test", group_size=1)
+    root = _pw3d_from_synthetic(synth, tmp_path / "pw3d", smpl_dir)
+    pipe = Pipeline()
+    try:
+        out = evaluate_pw3d(root, "test", None, pipe, smpl_dir=smpl_dir)
+    finally:
+        pipe.close()
+    assert out["people"] == 1 and out["failures"] == 0
+    for m in ("clothwild", "mean_garments", "body_only"):
+        r = out["methods"][m]
+        assert r["people"] == 1 and np.isfinite(r["cd_mm"]) and r["cd_mm"] > 0, (m, r)
+        assert r["s_per_image"] > 0
+    assert out["methods"]["clothwild"]["code_s_per_image"] > 0
+    assert out["methods"]["body_only"]["code_s_per_image"] is None
+    assert out["bodynet"]["people"] == 1 and out["bodynet"]["pa_mpjpe_mm"] > 0
+    assert set(out["methods"]["clothwild"]["cd_paired_difference_mm"]) == {
+        "mean_garments", "body_only"}
+
+
+def test_the_cli_refuses_what_3dpw_cannot_score(pw3d_root: Path, tmp_path: Path,
+                                               capsys: pytest.CaptureFixture) -> None:
+    from clothwild.cli import main
+
+    base = ["eval", "reconstruct", "--data", f"pw3d:{pw3d_root}:test"]
+    records = tmp_path / "records.json"
+    for extra, needle in ((["--methods", "clothwild,smplicit_fits"], "no cloth parsing"),
+                          (["--baselines-from", str(tmp_path / "b.json")], "synthetic data"),
+                          (["--every-photo"], "every 25th frame")):
+        assert main([*base, *extra, "--records", str(records)]) == 2
+        assert needle in capsys.readouterr().err
+        assert not records.exists()
+    # the ground truth's SMPL files are checked before any photo is reconstructed
+    assert main([*base, "--smpl-dir", str(tmp_path / "nowhere"), "--records",
+                 str(records)]) == 2
+    assert "nowhere" in capsys.readouterr().err
+    assert not records.exists()
