@@ -392,3 +392,18 @@ def test_evaluate_ablations_pairs_the_variants_and_adds_the_control(tiny_synth, 
     assert docs["densepose"]["bcc"] == a.bcc
     assert docs["densepose"]["bcc_paired_stderr"]["silhouette"] == \
         compare_clothnet(a, b)["bcc_diff_stderr"]
+
+
+def test_densepose_points_of_another_body_model_are_refused(anny_body) -> None:
+    """MSCOCO's DensePose points are SMPL vertices: scored against Anny's vertices they
+    would land on other body parts, so the evaluation refuses them and says which body
+    model to use."""
+    from types import SimpleNamespace
+
+    from clothwild.eval.clothnet import _check_topology
+
+    coco = SimpleNamespace(meta={"body_model": "smpl", "image_path": "coco/000001.jpg"})
+    with pytest.raises(ValueError, match=r"000001\.jpg.*smpl vertices.*--body-model smpl"):
+        _check_topology([coco], anny_body)
+    _check_topology([SimpleNamespace(meta={"body_model": "anny"}), SimpleNamespace(meta={})],
+                    anny_body)

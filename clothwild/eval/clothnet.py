@@ -231,6 +231,17 @@ def decoded_bcc_counts(
     return canonical_bcc_counts(body, shape, meshes, dp_vertex, cloth_label)
 
 
+def _check_topology(samples: Sequence[Sample], body: BodyModel) -> None:
+    """Refuse samples whose DensePose vertex indices are another body model's
+    (``meta["body_model"]``: MSCOCO's are SMPL's, the synthetic set's Anny's)."""
+    for s in samples:
+        theirs = s.meta.get("body_model")
+        if theirs is not None and theirs != body.name:
+            raise ValueError(f"{s.meta.get('image_path', 'a sample')}: its DensePose points "
+                             f"are {theirs} vertices, the evaluation's body model is "
+                             f"{body.name} (--body-model {theirs})")
+
+
 def evaluate_clothnet(
     net: ClothNet, dataset: Sequence[Sample], body: BodyModel, assets: ClothAssets,
     *, batch_size: int = 8, resolution: int | None = None, limit: int | None = None,
@@ -264,7 +275,8 @@ def evaluate_clothnet(
 
     Raises:
         ValueError: With ``gender_tta``, if a sample does not name its source image
-            (``meta["image_path"]``).
+            (``meta["image_path"]``); if a sample's DensePose points are another body
+            model's vertices than ``body``'s.
     """
     t0 = time.perf_counter()
     net.eval()
@@ -293,6 +305,7 @@ def evaluate_clothnet(
     for start in range(0, n, batch_size):
         chosen = order[start:min(start + batch_size, n)]
         samples = [dataset[i] for i in chosen]
+        _check_topology(samples, body)
         width = max(1, max(s.num_points for s in samples))
         batch = collate(samples, num_points=width)  # every point once, padding masked
         with torch.no_grad():
