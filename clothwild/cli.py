@@ -278,6 +278,11 @@ def _build_parser() -> argparse.ArgumentParser:
                         "the same weights instead of evaluating them again (half an hour on "
                         "the whole test split), and its garment fidelity table where it has "
                         "one; the report says where they come from")
+    e.add_argument("--pw3d", default=None, metavar="DIR[:SPLIT]",
+                   help="report: also the paper's CD on 3DPW (the SMPL files through "
+                        "--smpl-dir), a section of its own")
+    e.add_argument("--pw3d-records", default=None, metavar="FILE",
+                   help="report: --records for the 3DPW part")
     e.add_argument("--notes", default=None, metavar="FILE",
                    help="report: Markdown appended to the report under Notes")
     e.add_argument("--threads", type=int, default=None,
@@ -550,9 +555,7 @@ def _method_list(args: argparse.Namespace) -> list[str] | None:
 def _run_eval_pw3d(args: argparse.Namespace, root: str, split: str) -> dict:
     """``eval reconstruct`` on 3DPW: the paper's CD against the registered clothed
     templates (:mod:`clothwild.eval.pw3d`)."""
-    from clothwild.eval.pw3d import PW3D_METHODS, check_pw3d_methods, evaluate_pw3d
-    from clothwild.photo import Pipeline
-    from clothwild.recon.pipeline import ReconConfig
+    from clothwild.eval.pw3d import PW3D_METHODS, check_pw3d_methods
 
     if args.baselines_from is not None:
         raise ValueError("--baselines-from applies to synthetic data (its baselines include "
@@ -561,15 +564,42 @@ def _run_eval_pw3d(args: argparse.Namespace, root: str, split: str) -> dict:
         raise ValueError("--every-photo applies to synthetic data (3DPW's person-frames are "
                          "every 25th frame of each sequence)")
     methods = check_pw3d_methods(_method_list(args) or PW3D_METHODS)
+    return _pw3d_scores(args, root, split, methods, args.limit, args.records)
+
+
+def _pw3d_scores(args: argparse.Namespace, root: str, split: str, methods: tuple[str, ...],
+                 limit: int | None, records: str | None) -> dict:
+    """:func:`clothwild.eval.pw3d.evaluate_pw3d` with the photo pipeline of ``args``."""
+    from clothwild.eval.pw3d import evaluate_pw3d
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
     pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution),
                     gender_tta=_gender_tta(args), body_model=args.body_model,
                     cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
                     smplicit_dir=args.smplicit_dir)
     try:
-        return evaluate_pw3d(root, split, args.limit, pipe, smpl_dir=args.smpl_dir,
-                             methods=methods, records=args.records, progress=True)
+        return evaluate_pw3d(root, split, limit, pipe, smpl_dir=args.smpl_dir,
+                             methods=methods, records=records, progress=True)
     finally:
         pipe.close()
+
+
+def _pw3d_source(text: str, smpl_dir: str | None) -> tuple[str, str]:
+    """``--pw3d DIR[:SPLIT]`` as ``(DIR, SPLIT)``, the folder and the SMPL files the ground
+    truth needs checked (before the report's hours of synthetic work)."""
+    from clothwild.body.smpl import SMPLBodies
+    from clothwild.data import load_dataset
+
+    root, _, split = text.partition(":")
+    if not root or ":" in split:
+        raise ValueError(f"--pw3d {text!r}: expected DIR[:SPLIT]")
+    split = split or "test"
+    load_dataset("pw3d", root, split, augment=False)
+    bodies = SMPLBodies(smpl_dir)
+    for gender in ("neutral", "male", "female"):
+        bodies.get(gender)
+    return root, split
 
 
 def _run_eval_reconstruct(args: argparse.Namespace) -> int:
@@ -691,7 +721,11 @@ def _run_eval_report(args: argparse.Namespace) -> int:
 
     name, root, split = _eval_source(args.data)
     if name != "synthetic":
-        raise ValueError("eval report needs 3D ground truth: a synthetic data folder")
+        raise ValueError("eval report needs 3D ground truth: a synthetic data folder "
+                         "(3DPW's CD joins it through --pw3d DIR)")
+    if args.pw3d_records is not None and args.pw3d is None:
+        raise ValueError("--pw3d-records applies with --pw3d")
+    pw3d_src = None if args.pw3d is None else _pw3d_source(args.pw3d, args.smpl_dir)
     variants = _ablation_weights(args.ablation)
     if variants and args.ablation_results:
         raise ValueError("--ablation and --ablation-results: give one of them")
@@ -727,6 +761,12 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     else:
         ablations = reused
     _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
+    pw3d = None
+    if pw3d_src is not None:
+        from clothwild.eval.pw3d import PW3D_METHODS
+
+        pw3d = _pw3d_scores(args, *pw3d_src, PW3D_METHODS, args.recon_limit or args.limit,
+                            args.pw3d_records)
     lim = f" --limit {args.limit}" if args.limit else ""
     rlim = args.recon_limit or args.limit
     weights = f" --weights {args.weights}" if args.weights else ""
@@ -745,15 +785,22 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                     else ""),
                 "# the synthetic benchmark: clothwild synth --n 2000 -o DIR --seed 0 "
                 "--split test"]
+    if pw3d_src is not None:
+        commands.append(f"clothwild eval reconstruct --data pw3d:{pw3d_src[0]}:{pw3d_src[1]}"
+                        + (f" --limit {rlim}" if rlim else "") + weights
+                        + (f" --smpl-dir {args.smpl_dir}" if args.smpl_dir else "")
+                        + (f" --body-model {args.body_model}" if args.body_model != "anny"
+                           else "")
+                        + (f" --records {args.pw3d_records}" if args.pw3d_records else ""))
     commands += ablation_commands(args.data, ablations, args.ablation_results)
     path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
                         notes=notes, ablation_notes=ablation_notes(ablations,
                                                                    args.ablation_results),
                         clothnet_source=args.clothnet_results, fidelity=fidelity,
-                        fidelity_source=fidelity_source)
+                        fidelity_source=fidelity_source, pw3d=pw3d)
     print(f"report in {path}")
     print(json.dumps({"clothnet": doc, "reconstruct": recon, "ablations": ablations,
-                      "garment_fidelity": fidelity}))
+                      "garment_fidelity": fidelity, "pw3d": pw3d}))
     return 0
 
 

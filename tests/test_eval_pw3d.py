@@ -322,3 +322,40 @@ def test_the_cli_refuses_what_3dpw_cannot_score(pw3d_root: Path, tmp_path: Path,
                  str(records)]) == 2
     assert "nowhere" in capsys.readouterr().err
     assert not records.exists()
+    # the report checks its 3DPW part before hours of synthetic work
+    out = tmp_path / "report"
+    report = ["eval", "report", "--data", str(tmp_path), "-o", str(out)]
+    assert main([*report, "--pw3d", str(tmp_path / "no3dpw")]) == 2
+    assert "no3dpw" in capsys.readouterr().err
+    assert main([*report, "--pw3d", str(pw3d_root), "--smpl-dir",
+                 str(tmp_path / "nosmpl")]) == 2
+    assert "nosmpl" in capsys.readouterr().err
+    assert main([*report, "--pw3d-records", str(records)]) == 2
+    assert "--pw3d-records applies with --pw3d" in capsys.readouterr().err
+    assert not out.exists() and not records.exists()
+
+
+def test_the_report_has_a_3dpw_section(pw3d_root: Path, smpl_dir: Path,
+                                      tmp_path: Path) -> None:
+    from clothwild.eval.reconstruct import summarise_records
+    from clothwild.eval.report import write_report
+
+    bodies = SMPLBodies(smpl_dir)
+    pw3d = evaluate_pw3d(pw3d_root, "test", 2, _GroundTruthPipeline(bodies,
+                                                                    PW3DDataset(pw3d_root)),
+                         smpl_dir=smpl_dir, methods=("clothwild", "body_only"))
+    record = {"index": 0, "person": "p0", "result": True, "bcc_key": None, "kp_px": 3.0,
+              "kp_mm": 50.0, "methods": {"clothwild": {
+                  "cd_mm": 40.0, "surface_cd_mm": 39.0, "seconds": 1.0, "code_seconds": 0.1,
+                  "bcc": None}}}
+    path = write_report(tmp_path / "r", {"bcc": 0.8, "existence_acc": 0.9, "people": 2},
+                        summarise_records([record], ("clothwild",)), ["clothwild eval ..."],
+                        pw3d=pw3d)
+    text = path.read_text()
+    assert "## On 3DPW: aligned Chamfer distance (the paper's Table 2 benchmark)" in text
+    assert "2 person-frames of 3DPW's test split (0 without a result)" in text
+    assert "| clothwild | 0.0 | 0.0 | 0.0 |" in text and "| 40.34 |" in text
+    assert "- clothwild - body_only: +0.0" in text
+    doc = json.loads((tmp_path / "r" / "results.json").read_text())
+    assert doc["pw3d"]["clothwild"]["cd_mm"] == pytest.approx(0.0, abs=1e-3)
+    assert doc["pw3d"]["person_frames"] == 2 and doc["clothwild"]["cd_mm"] == 40.0

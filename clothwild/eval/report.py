@@ -36,7 +36,7 @@ from clothwild.io.markdown import plus_minus as _pm
 
 __all__ = ["ABLATIONS", "ABLATION_KEYS", "CLOTHNET_KEYS", "CONTROLS", "PAPER",
            "ablation_commands", "ablation_notes", "ablation_order", "bar_chart",
-           "bcc_breakdown_lines", "breakdown_lines", "fidelity_lines",
+           "bcc_breakdown_lines", "breakdown_lines", "fidelity_lines", "pw3d_lines",
            "read_ablation_results", "read_clothnet_results", "read_garment_fidelity",
            "write_report"]
 
@@ -563,12 +563,50 @@ def bar_chart(values: dict[str, float], title: str, unit: str, size: tuple[int, 
     return np.asarray(img)
 
 
+def pw3d_lines(pw3d: dict[str, Any]) -> list[str]:
+    """The report's 3DPW section: the paper's own benchmark, its CD column beside ours."""
+    methods = pw3d["methods"]
+    lines = [
+        "## On 3DPW: aligned Chamfer distance (the paper's Table 2 benchmark)",
+        "",
+        f"{pw3d.get('people')} person-frames of 3DPW's {pw3d.get('split', 'test')} split "
+        f"({pw3d.get('failures')} without a result): every 25th frame of each sequence, "
+        "each person valid there (clothwild's list: the release takes every 25th entry of "
+        "its own preprocessed file, so the person-frames differ). The ground truth is the "
+        "release's: each actor's registered clothed template posed with the frame's true "
+        "SMPL pose, recentred on the neutral SMPL body (`clothwild/eval/pw3d.py`). The CD "
+        "is the paper's, so the paper's column is the same measurement.",
+        "",
+        "| method | CD (mm) | median CD (mm) | surface CD (mm) | s / image (this CPU, median) "
+        "| paper CD on 3DPW (mm) |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    for m, r in methods.items():
+        lines.append(f"| {m} | {_f(r.get('cd_mm'), 1)} | {_f(r.get('cd_median_mm'), 1)} | "
+                     f"{_f(r.get('surface_cd_mm'), 1)} | {_f(r.get('s_per_image'), 2)} | "
+                     f"{_f(PAPER['cd_mm'].get(m), 2)} |")
+    cw = methods.get("clothwild", {})
+    diffs = [f"- clothwild - {m}: {d:+.1f}{_pm(cw.get('cd_paired_stderr', {}).get(m), 1)} mm "
+             "(paired, same person-frames)"
+             for m, d in (cw.get("cd_paired_difference_mm") or {}).items() if d is not None]
+    if diffs:
+        lines += ["", *diffs]
+    body = pw3d.get("bodynet") or {}
+    if body.get("people"):
+        lines += ["", f"The body fit (BodyNet) against the true SMPL bodies ({body['people']} "
+                  f"person-frames): PA-MPJPE {_f(body.get('pa_mpjpe_mm'), 1)} mm (median; mean "
+                  f"{_f(body.get('pa_mpjpe_mean_mm'), 1)} mm) on the 24 SMPL joints, not the "
+                  "literature's 14 Human3.6M-regressed joints."]
+    return [*lines, ""]
+
+
 def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                  recon: dict[str, Any], commands: list[str],
                  ablations: dict[str, dict[str, Any]] | None = None, notes: str = "",
                  ablation_notes: str = "", clothnet_source: str | None = None,
                  fidelity: dict[str, Any] | None = None,
-                 fidelity_source: str | None = None) -> Path:
+                 fidelity_source: str | None = None,
+                 pw3d: dict[str, Any] | None = None) -> Path:
     """Write ``RESULTS.md``, ``results.json`` and ``cd.png`` into ``out``.
 
     Args:
@@ -590,6 +628,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
             table of its own (kept in ``results.json`` as ``garment_fidelity``).
         fidelity_source: Where ``fidelity`` was read from (:func:`read_garment_fidelity`),
             said under its table; ``None``: this run measured it.
+        pw3d: :func:`clothwild.eval.pw3d.evaluate_pw3d`'s result, when the user has 3DPW:
+            a section of its own beside the paper's 3DPW column (kept in
+            ``results.json`` as ``pw3d``).
 
     Returns:
         The ``RESULTS.md`` path.
@@ -618,6 +659,13 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         results["garment_fidelity"] = fidelity
     for name, v in (ablations or {}).items():
         results[f"ablation_{name}"] = {k: v.get(k) for k in ABLATION_KEYS}
+    if pw3d is not None:
+        results["pw3d"] = {
+            **{m: {k: r.get(k) for k in ("cd_mm", "cd_median_mm", "surface_cd_mm",
+                                         "s_per_image", "model_s_per_image", "people")}
+               for m, r in pw3d["methods"].items()},
+            "bodynet": pw3d.get("bodynet"), "person_frames": pw3d.get("people"),
+            "failures": pw3d.get("failures")}
     atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
     save_png(out / "cd.png", bar_chart({m: r.get("cd_mm") for m, r in methods.items()},
                                        "mean aligned CD on the synthetic test split "
@@ -687,10 +735,10 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                   "parsing labels upper cloth or coat, pants or skirt, and neither); "
                   "clothwild's paired difference from the fits and its bootstrap error:",
                   "", *parts]
+    lines += ["", "![CD](cd.png)", ""]
+    if pw3d is not None:
+        lines += pw3d_lines(pw3d)
     lines += [
-        "",
-        "![CD](cd.png)",
-        "",
         "## ClothNet: existence, gender, body-cloth correspondence",
         "",
         f"{clothnet_scores.get('people')} test people"
