@@ -61,13 +61,13 @@ PW3D_METHODS = ("clothwild", "mean_garments", "body_only")
 #: ``format`` of a 3DPW records file (:func:`evaluate_pw3d`'s ``records``).
 PW3D_RECORDS_FORMAT = "clothwild.eval.pw3d.records/1"
 
+Mesh = tuple[np.ndarray, np.ndarray]
+
 
 def _gender(code: int) -> str:
     """A 3DPW gender (``EvalSample.gender``: 0 male, 1 female, -1 unknown) as an SMPL
     model's (unknown: the neutral model)."""
     return {0: "male", 1: "female"}.get(int(code), "neutral")
-
-Mesh = tuple[np.ndarray, np.ndarray]
 
 
 def _to_camera(points: np.ndarray, cam_pose: np.ndarray) -> np.ndarray:
