@@ -708,6 +708,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     from clothwild.data import load_dataset
     from clothwild.eval.ablation import evaluate_ablations, training_summary
     from clothwild.eval.garment_fidelity import garment_fidelity, has_true_codes
+    from clothwild.eval.reconstruct import METHODS, check_methods
     from clothwild.eval.report import (
         ablation_commands,
         ablation_notes,
@@ -725,6 +726,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                          "(3DPW's CD joins it through --pw3d DIR)")
     if args.pw3d_records is not None and args.pw3d is None:
         raise ValueError("--pw3d-records applies with --pw3d")
+    methods = check_methods(_method_list(args) or METHODS, "--methods")
     pw3d_src = None if args.pw3d is None else _pw3d_source(args.pw3d, args.smpl_dir)
     variants = _ablation_weights(args.ablation)
     if variants and args.ablation_results:
@@ -760,7 +762,8 @@ def _run_eval_report(args: argparse.Namespace) -> int:
             ablations[v].update(weights=str(p), trained=training_summary(p))
     else:
         ablations = reused
-    _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit)
+    _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit,
+                                      methods)
     pw3d = None
     if pw3d_src is not None:
         from clothwild.eval.pw3d import PW3D_METHODS
@@ -780,6 +783,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                  + (" --garment-fidelity" if fidelity_source else ""),
                  f"clothwild eval reconstruct --data {args.data}"
                  + (f" --limit {rlim}" if rlim else "") + weights
+                 + (f" --methods {','.join(methods)}" if args.methods else "")
                  + (f" --records {args.records}" if args.records else "")
                  + (f" --baselines-from {args.baselines_from}" if args.baselines_from
                     else ""),

@@ -104,6 +104,7 @@ def test_eval_report_checks_its_ablations_first(tmp_path, capsys):
     _fails(base + ["--ablation", f"silhouette={weights}", "--ablation-results", str(earlier)],
            out, capsys, "give one of them")
     _fails(base + ["--notes", str(tmp_path / "notes.md")], out, capsys, "notes.md")
+    _fails(base + ["--methods", "clothwild,nope"], out, capsys, "nope")
     _fails(["eval", "reconstruct", "--data", str(tmp_path), "--garment-fidelity"], out, capsys,
            "--garment-fidelity applies to 'eval clothnet'")
     _fails(base + ["--clothnet-results", str(earlier)], out, capsys, "results.json",
@@ -166,7 +167,7 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
 
     def scores(args, what, limit, methods=None):
         seen.update(what=what, limit=limit, records=args.records,
-                    baselines=args.baselines_from)
+                    baselines=args.baselines_from, methods=methods)
         return "val", summarise_records([record], ("clothwild",))
 
     monkeypatch.setattr(cli, "_reconstruction_scores", scores)
@@ -177,14 +178,14 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
     assert cli.main(["eval", "report", "--data", f"{tiny_synth}:val", "--recon-limit", "1",
                      "--clothnet-results", str(earlier), "--ablation-results", str(ablations),
                      "--records", str(records), "--baselines-from", str(fits),
-                     "-o", str(out)]) == 0
+                     "--methods", "clothwild", "-o", str(out)]) == 0
     assert seen == {"what": "report", "limit": 1, "records": str(records),
-                    "baselines": str(fits)}
+                    "baselines": str(fits), "methods": ("clothwild",)}
     text = (out / "RESULTS.md").read_text()
     assert (f"clothwild eval clothnet --data {tiny_synth}:val --one-per-person "
             "--garment-fidelity") in text
-    assert (f"clothwild eval reconstruct --data {tiny_synth}:val --limit 1 --records {records}"
-            f" --baselines-from {fits}") in text
+    assert (f"clothwild eval reconstruct --data {tiny_synth}:val --limit 1 --methods clothwild"
+            f" --records {records} --baselines-from {fits}") in text
     assert "| pants | 2 | 8.0 | 15.0 | -7.0 +- 0.5 | 100% | 0.60 | 0.60 |" in text
     assert f"These numbers are read from `{earlier}`" in text
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
