@@ -280,7 +280,10 @@ def _build_parser() -> argparse.ArgumentParser:
                         "one; the report says where they come from")
     e.add_argument("--pw3d", default=None, metavar="DIR[:SPLIT]",
                    help="report: also the paper's CD on 3DPW (the SMPL files through "
-                        "--smpl-dir), a section of its own")
+                        "--smpl-dir), a section of its own, with the same ClothNet and "
+                        "--body-model / --cloth-model as the photo pipeline (the release's "
+                        "SMPL + SMPLicit setup with its snapshot: run eval reconstruct "
+                        "--data pw3d:DIR on its own)")
     e.add_argument("--pw3d-records", default=None, metavar="FILE",
                    help="report: --records for the 3DPW part")
     e.add_argument("--notes", default=None, metavar="FILE",
@@ -794,6 +797,8 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                         + (f" --limit {rlim}" if rlim else "") + weights
                         + (f" --smpl-dir {args.smpl_dir}" if args.smpl_dir else "")
                         + (f" --body-model {args.body_model}" if args.body_model != "anny"
+                           else "")
+                        + (f" --cloth-model {args.cloth_model}" if args.cloth_model != "auto"
                            else "")
                         + (f" --records {args.pw3d_records}" if args.pw3d_records else ""))
     commands += ablation_commands(args.data, ablations, args.ablation_results)

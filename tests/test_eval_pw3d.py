@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import json
 import pickle
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -150,7 +150,9 @@ def test_a_vertical_focal_moves_rows_only() -> None:
     cam = Camera("pinhole", 10, 10, focal=100.0, focal_y=50.0, principal=(5.0, 5.0))
     uv, _ = cam.project(np.array([[0.01, 0.02, 1.0]]))
     np.testing.assert_allclose(uv[0], [6.0, 6.0])
-    assert Camera("pinhole", 10, 10, focal=100.0).focal_y == 100.0
+    plain = Camera("pinhole", 10, 10, focal=100.0)
+    assert plain.vertical_focal == 100.0
+    assert replace(plain, focal=50.0).vertical_focal == 50.0  # follows the focal
     with pytest.raises(ValueError, match="focal_y"):
         Camera("pinhole", 10, 10, focal=100.0, focal_y=-1.0)
 

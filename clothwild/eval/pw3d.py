@@ -158,7 +158,7 @@ def camera_through_affine(camera: Camera, affine: np.ndarray, width: int, height
     cx = A[0, 0] * (camera.principal[0] - 0.5) + A[0, 2] + 0.5
     cy = A[1, 1] * (camera.principal[1] - 0.5) + A[1, 2] + 0.5
     return Camera("pinhole", width, height, R=camera.R, t=camera.t, near=camera.near,
-                  focal=A[0, 0] * camera.focal, focal_y=A[1, 1] * camera.focal_y,
+                  focal=A[0, 0] * camera.focal, focal_y=A[1, 1] * camera.vertical_focal,
                   principal=(cx, cy))
 
 

@@ -261,11 +261,16 @@ class Camera:
         object.__setattr__(self, "t", _frozen(_vector(self.t, 3, "t")))
         object.__setattr__(self, "scale", _positive(self.scale, "scale"))
         object.__setattr__(self, "focal", _positive(self.focal, "focal"))
-        fy = self.focal if self.focal_y is None else _positive(self.focal_y, "focal_y")
-        object.__setattr__(self, "focal_y", fy)
+        if self.focal_y is not None:  # kept None otherwise, so replace(focal=...) follows
+            object.__setattr__(self, "focal_y", _positive(self.focal_y, "focal_y"))
         object.__setattr__(self, "near", _positive(self.near, "near"))
         pp = (self.width / 2, self.height / 2) if self.principal is None else self.principal
         object.__setattr__(self, "principal", _frozen(_vector(pp, 2, "principal")))
+
+    @property
+    def vertical_focal(self) -> float:
+        """The pinhole's vertical focal length in pixels (``focal_y``, else ``focal``)."""
+        return self.focal if self.focal_y is None else self.focal_y
 
     # -- construction -------------------------------------------------------------------------
 
@@ -385,7 +390,7 @@ class Camera:
         z = cam[..., 2]
         return (
             self.focal * cam[..., 0] / z + self.principal[0],
-            self.focal_y * cam[..., 1] / z + self.principal[1],
+            self.vertical_focal * cam[..., 1] / z + self.principal[1],
         )
 
     def project(self, points: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
