@@ -286,6 +286,15 @@ def _build_parser() -> argparse.ArgumentParser:
                         "--data pw3d:DIR on its own)")
     e.add_argument("--pw3d-records", default=None, metavar="FILE",
                    help="report: --records for the 3DPW part")
+    e.add_argument("--pw3d-list", default=None, metavar="3DPW_test.json",
+                   help="reconstruct, report (3DPW): the release's list of person-frames "
+                        "(its preprocessed COCO-style file: boxes, camera-frame SMPL "
+                        "parameters, every 25th annotation), so that they are the paper's "
+                        "(default: clothwild's, every 25th frame of each sequence)")
+    e.add_argument("--pw3d-pose2pose", default=None, metavar="3DPW_test_Pose2Pose.json",
+                   help="reconstruct, report (3DPW): the release's Pose2Pose bodies of that "
+                        "list instead of BodyNet, as the release (needs --pw3d-list and "
+                        "--body-model smpl)")
     e.add_argument("--notes", default=None, metavar="FILE",
                    help="report: Markdown appended to the report under Notes")
     e.add_argument("--threads", type=int, default=None,
@@ -567,7 +576,18 @@ def _run_eval_pw3d(args: argparse.Namespace, root: str, split: str) -> dict:
         raise ValueError("--every-photo applies to synthetic data (3DPW's person-frames are "
                          "every 25th frame of each sequence)")
     methods = check_pw3d_methods(_method_list(args) or PW3D_METHODS)
+    _check_pw3d_bodies(args)
     return _pw3d_scores(args, root, split, methods, args.limit, args.records)
+
+
+def _check_pw3d_bodies(args: argparse.Namespace) -> None:
+    """``--pw3d-pose2pose`` needs the release's list and the SMPL body model."""
+    if args.pw3d_pose2pose is not None and args.pw3d_list is None:
+        raise ValueError("--pw3d-pose2pose: the release's Pose2Pose bodies are keyed by the "
+                         "annotations of its list; give --pw3d-list too")
+    if args.pw3d_pose2pose is not None and args.body_model != "smpl":
+        raise ValueError("--pw3d-pose2pose: the release's Pose2Pose bodies are SMPL's; give "
+                         "--body-model smpl")
 
 
 def _pw3d_scores(args: argparse.Namespace, root: str, split: str, methods: tuple[str, ...],
@@ -583,22 +603,28 @@ def _pw3d_scores(args: argparse.Namespace, root: str, split: str, methods: tuple
                     smplicit_dir=args.smplicit_dir)
     try:
         return evaluate_pw3d(root, split, limit, pipe, smpl_dir=args.smpl_dir,
-                             methods=methods, records=records, progress=True)
+                             methods=methods, records=records, progress=True,
+                             release_list=args.pw3d_list, pose2pose=args.pw3d_pose2pose)
     finally:
         pipe.close()
 
 
-def _pw3d_source(text: str, smpl_dir: str | None) -> tuple[str, str]:
+def _pw3d_source(text: str, smpl_dir: str | None, list_path: str | None = None
+                 ) -> tuple[str, str]:
     """``--pw3d DIR[:SPLIT]`` as ``(DIR, SPLIT)``, the folder and the SMPL files the ground
     truth needs checked (before the report's hours of synthetic work)."""
     from clothwild.body.smpl import SMPLBodies
     from clothwild.data import load_dataset
+    from clothwild.data.pw3d import PW3DReleaseList
 
     root, _, split = text.partition(":")
     if not root or ":" in split:
         raise ValueError(f"--pw3d {text!r}: expected DIR[:SPLIT]")
     split = split or "test"
-    load_dataset("pw3d", root, split, augment=False)
+    if list_path is None:
+        load_dataset("pw3d", root, split, augment=False)
+    else:
+        _ = PW3DReleaseList(root, list_path, split).sequences  # read and checked
     bodies = SMPLBodies(smpl_dir)
     for gender in ("neutral", "male", "female"):
         bodies.get(gender)
@@ -614,6 +640,8 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
         result = _run_eval_pw3d(args, root, split)
         what = f"3DPW {split}, {result['people']} person-frames ({result['failures']} failed)"
     else:
+        if args.pw3d_list or args.pw3d_pose2pose:
+            raise ValueError("--pw3d-list and --pw3d-pose2pose apply to --data pw3d:DIR")
         methods = check_methods(_method_list(args) or METHODS, "--methods")
         split, result = _reconstruction_scores(args, "reconstruct", args.limit, methods)
         what = (f"synthetic {split} split, {result['people']} photos ({result['failures']} "
@@ -730,7 +758,11 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     if args.pw3d_records is not None and args.pw3d is None:
         raise ValueError("--pw3d-records applies with --pw3d")
     methods = check_methods(_method_list(args) or METHODS, "--methods")
-    pw3d_src = None if args.pw3d is None else _pw3d_source(args.pw3d, args.smpl_dir)
+    if args.pw3d is None and (args.pw3d_list or args.pw3d_pose2pose):
+        raise ValueError("--pw3d-list and --pw3d-pose2pose apply with --pw3d")
+    _check_pw3d_bodies(args)
+    pw3d_src = (None if args.pw3d is None
+                else _pw3d_source(args.pw3d, args.smpl_dir, args.pw3d_list))
     variants = _ablation_weights(args.ablation)
     if variants and args.ablation_results:
         raise ValueError("--ablation and --ablation-results: give one of them")
@@ -799,6 +831,9 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                         + (f" --body-model {args.body_model}" if args.body_model != "anny"
                            else "")
                         + (f" --cloth-model {args.cloth_model}" if args.cloth_model != "auto"
+                           else "")
+                        + (f" --pw3d-list {args.pw3d_list}" if args.pw3d_list else "")
+                        + (f" --pw3d-pose2pose {args.pw3d_pose2pose}" if args.pw3d_pose2pose
                            else "")
                         + (f" --records {args.pw3d_records}" if args.pw3d_records else ""))
     commands += ablation_commands(args.data, ablations, args.ablation_results)

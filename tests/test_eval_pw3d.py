@@ -18,6 +18,7 @@ from fakes import write_fake_smpl_pkl
 from clothwild.body.model import BodyShape
 from clothwild.body.smpl import SMPLBodies
 from clothwild.data import PW3DDataset
+from clothwild.data.crop import invert_affine
 from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.eval.pw3d import (
     camera_through_affine,
@@ -180,9 +181,10 @@ class _GroundTruthPipeline:
     dataset: PW3DDataset
     calls: list = field(default_factory=list)
     config: None = None
+    body_model: object = None
 
-    def reconstruct(self, path: str, bbox=None):  # noqa: ANN201
-        self.calls.append((path, list(bbox)))
+    def reconstruct(self, path: str, bbox=None, pose2pose=None):  # noqa: ANN201
+        self.calls.append((path, list(bbox), pose2pose))
         sample = next(s for s in (self.dataset[i] for i in range(len(self.dataset)))
                       if s.meta["image_path"] == path and s.meta["bbox_raw"] == list(bbox))
         verts, faces = clothed_ground_truth(sample, self.bodies)
@@ -231,8 +233,8 @@ def test_a_wrong_reconstruction_scores_its_error(pw3d_root: Path, smpl_dir: Path
     assert expected is not None and expected.cd_mm > 1.0
 
     class Squashed(_GroundTruthPipeline):
-        def reconstruct(self, path: str, bbox=None):  # noqa: ANN201
-            r = super().reconstruct(path, bbox)
+        def reconstruct(self, path: str, bbox=None, pose2pose=None):  # noqa: ANN201
+            r = super().reconstruct(path, bbox, pose2pose)
             r.body = _Mesh(r.body.vertices * [1.0, 0.8, 1.0], r.body.faces)
             return r
 
@@ -334,6 +336,13 @@ def test_the_cli_refuses_what_3dpw_cannot_score(pw3d_root: Path, tmp_path: Path,
     assert "nosmpl" in capsys.readouterr().err
     assert main([*report, "--pw3d-records", str(records)]) == 2
     assert "--pw3d-records applies with --pw3d" in capsys.readouterr().err
+    for extra, needle in ((["--pw3d-pose2pose", "p.json"], "give --pw3d-list too"),
+                          (["--pw3d-pose2pose", "p.json", "--pw3d-list", "l.json"],
+                           "--body-model smpl")):
+        assert main([*base, *extra]) == 2
+        assert needle in capsys.readouterr().err
+    assert main(["eval", "reconstruct", "--data", str(tmp_path), "--pw3d-list", "l.json"]) == 2
+    assert "apply to --data pw3d:DIR" in capsys.readouterr().err
     assert not out.exists() and not records.exists()
 
 
@@ -355,9 +364,107 @@ def test_the_report_has_a_3dpw_section(pw3d_root: Path, smpl_dir: Path,
                         pw3d=pw3d)
     text = path.read_text()
     assert "## On 3DPW: aligned Chamfer distance (the paper's Table 2 benchmark)" in text
-    assert "2 person-frames of 3DPW's test split (0 without a result)" in text
+    assert "2 person-frames of 3DPW's test split (0 without a result; every 25th frame" in text
     assert "| clothwild | 0.0 | 0.0 | 0.0 |" in text and "| 40.34 |" in text
     assert "- clothwild - body_only: +0.0" in text
     doc = json.loads((tmp_path / "r" / "results.json").read_text())
     assert doc["pw3d"]["clothwild"]["cd_mm"] == pytest.approx(0.0, abs=1e-3)
     assert doc["pw3d"]["person_frames"] == 2 and doc["clothwild"]["cd_mm"] == 40.0
+
+
+@pytest.fixture(scope="module")
+def pw3d_release(tmp_path_factory: pytest.TempPathFactory, smpl_dir: Path
+                 ) -> tuple[Path, Path, dict]:
+    """The loader's fake sequence with small poses, templates of the fake SMPL's size and
+    its identity camera (so world and camera frames agree), and a release-style list of
+    it: 26 annotations (frames 0, 25, 50 in turn, person 0), of which the release takes
+    the 1st and the 26th."""
+    root = tmp_path_factory.mktemp("pw3d_release")
+    seq = write_pw3d_fixture(root)["sequence"]
+    template = SMPLBodies(smpl_dir).get("male").v_template.double().numpy()
+    rng = np.random.default_rng(5)
+    frames = len(seq["img_frame_ids"])
+    seq["poses"] = [rng.normal(0, 0.1, (frames, 72)) for _ in range(2)]
+    for p in range(2):
+        seq["poses"][p][:, :3] = [np.pi, 0.0, 0.0]
+    seq["v_template_clothed"] = [template + [0.0, 0.03, 0.0], template * 1.05]
+    with open(root / "sequenceFiles" / "test" / "seqA.pkl", "wb") as fh:
+        pickle.dump(seq, fh, protocol=2)
+    K = seq["cam_intrinsics"]
+    images = [{"id": i, "file_name": f"image_{f + 7:05d}.jpg", "sequence": "seqA",
+               "width": 160, "height": 120,
+               "cam_param": {"focal": [K[0, 0], K[1, 1]], "princpt": [K[0, 2], K[1, 2]]}}
+              for i, f in enumerate((0, 25, 50))]
+    anns = []
+    for k in range(26):
+        f = (0, 25, 50)[k % 3]
+        anns.append({"id": 1000 + k, "image_id": k % 3, "person_id": 0,
+                     "bbox": [20.0, 20.0, 40.0, 80.0],
+                     "smpl_param": {"pose": seq["poses"][0][f].tolist(),
+                                    "shape": seq["betas"][0].tolist(),
+                                    "trans": seq["trans"][0][f].tolist(), "gender": "male"}})
+    listing = root / "3DPW_test.json"
+    listing.write_text(json.dumps({"images": images, "annotations": anns}))
+    return root, listing, seq
+
+
+def test_the_releases_list_gives_its_person_frames(pw3d_release, smpl_dir: Path) -> None:
+    from clothwild.data.pw3d import PW3DReleaseList
+
+    root, listing, _ = pw3d_release
+    release = PW3DReleaseList(root, listing)
+    assert [e[0]["id"] for e in release.entries] == [1000, 1025]  # every 25th, in order
+    ours = PW3DDataset(root)
+    bodies = SMPLBodies(smpl_dir)
+    for i, frame in ((0, 0), (1, 25)):
+        s = release[i]
+        assert s.meta["ann_id"] == 1000 + 25 * i and s.meta["frame"] == frame + 7
+        assert s.meta["image_path"].endswith(f"imageFiles/seqA/image_{frame + 7:05d}.jpg")
+        same = next(ours[j] for j in range(len(ours))
+                    if ours[j].meta["frame"] == frame and ours[j].meta["person"] == 0)
+        # the camera is the identity: the release's camera-frame parameters are the
+        # pickles' world ones, so the ground truth is the same mesh
+        np.testing.assert_allclose(clothed_ground_truth(s, bodies)[0],
+                                   clothed_ground_truth(same, bodies)[0], atol=1e-6)
+        to_crop = np.vstack([invert_affine(s.crop_to_image), [0, 0, 1]])
+        np.testing.assert_allclose(s.crop_intrinsics, to_crop @ s.cam_intrinsics)
+    bad = json.loads(listing.read_text())
+    del bad["annotations"][25]["smpl_param"]
+    broken = listing.with_name("broken.json")
+    broken.write_text(json.dumps(bad))
+    from clothwild.data import DataError
+
+    with pytest.raises(DataError, match=r"broken\.json.*smpl_param"):
+        PW3DReleaseList(root, broken)
+
+
+def test_the_releases_pose2pose_bodies_stand_in_for_bodynet(pw3d_release, smpl_dir: Path,
+                                                            tmp_path: Path) -> None:
+    from clothwild.data.pw3d import PW3DReleaseList
+
+    root, listing, _ = pw3d_release
+    bodies = SMPLBodies(smpl_dir)
+    p2p = {str(1000 + k): {"smpl_param": {"pose": [0.0] * 72, "shape": [0.0] * 10,
+                                          "trans": [0.0, 0.0, 3.0]},
+                           "cam_param": {"focal": [5000.0, 5000.0], "princpt": [96.0, 128.0]},
+                           "k": k} for k in range(26)}
+    path = tmp_path / "3DPW_test_Pose2Pose.json"
+    path.write_text(json.dumps(p2p))
+    pipe = _GroundTruthPipeline(bodies, PW3DReleaseList(root, listing),
+                                body_model=SimpleNamespace(name="smpl"))
+    out = evaluate_pw3d(root, "test", None, pipe, smpl_dir=smpl_dir, methods=("clothwild",),
+                        release_list=listing, pose2pose=path)
+    assert out["people"] == 2 and out["methods"]["clothwild"]["cd_mm"] == pytest.approx(
+        0.0, abs=1e-3)
+    assert [c[2]["k"] for c in pipe.calls] == [0, 25]  # each annotation's own body
+    with pytest.raises(ValueError, match="SMPL body model"):
+        evaluate_pw3d(root, "test", 1, _GroundTruthPipeline(
+            bodies, None, body_model=SimpleNamespace(name="anny")), smpl_dir=smpl_dir,
+            methods=("clothwild",), release_list=listing, pose2pose=path)
+    with pytest.raises(ValueError, match="give release_list"):
+        evaluate_pw3d(root, "test", 1, pipe, smpl_dir=smpl_dir, pose2pose=path)
+    del p2p["1025"]
+    path.write_text(json.dumps(p2p))
+    with pytest.raises(ValueError, match="no Pose2Pose result for annotation 1025"):
+        evaluate_pw3d(root, "test", None, pipe, smpl_dir=smpl_dir, methods=("clothwild",),
+                      release_list=listing, pose2pose=path)

@@ -54,6 +54,7 @@ __all__ = [
     "EvalSample",
     "PW3DDataset",
     "PW3DLayout",
+    "PW3DReleaseList",
     "PW3DSequence",
     "collate_eval",
     "joints_box",
@@ -535,3 +536,162 @@ def collate_eval(samples: list[EvalSample]) -> dict[str, Any]:
         else:
             out[key] = torch.as_tensor(np.stack(values))
     return out
+
+
+def _release_number(value: Any, shape: tuple[int, ...], what: str, name: str) -> np.ndarray:
+    """A list of numbers from the release's JSON as a float64 array of ``shape``."""
+    try:
+        a = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise DataError(f"{name}: {what} is not numeric ({e})") from e
+    if a.size != int(np.prod(shape)) or not np.all(np.isfinite(a)):
+        raise DataError(f"{name}: {what}: expected {int(np.prod(shape))} finite numbers, got "
+                        f"shape {a.shape}")
+    return a.reshape(shape)
+
+
+class PW3DReleaseList:
+    """3DPW's person-frames as the release evaluates them: its own list.
+
+    The release (``data/PW3D/PW3D.py``) reads a COCO-style file of the test split
+    (``3DPW_test.json``, made by the Pose2Pose / I2L-MeshNet preprocessing; not part of
+    3DPW) and takes every 25th of its annotations, in file order. Each annotation carries
+    the box, the person index and the true SMPL parameters in the **camera** frame
+    (``smpl_param``: ``pose`` 72, ``shape`` 10, ``trans`` 3, ``gender``); each image its
+    ``sequence``, ``file_name`` and intrinsics (``cam_param``: ``focal``, ``princpt``). The
+    clothed templates and ``betas_clothed`` still come from the sequence pickles. With this
+    list, :mod:`clothwild.eval.pw3d` measures on the paper's person-frames, and the
+    release's Pose2Pose bodies (``3DPW_test_Pose2Pose.json``, keyed by annotation id) can
+    stand in for BodyNet.
+
+    Items are :class:`EvalSample` s (``cam_pose`` the identity, ``joints2d`` ``None``,
+    ``meta["ann_id"]`` the annotation id; ``frame`` the image's frame number).
+
+    Attributes:
+        root: The 3DPW folder.
+        list_path: The release's list.
+        entries: ``(annotation, image)`` of every person-frame taken.
+        sequences: Sequence name -> :class:`PW3DSequence` (read on first use).
+        frame_stride: Every ``frame_stride``-th annotation is taken (25).
+    """
+
+    def __init__(self, root: str | os.PathLike[str], list_path: str | os.PathLike[str],
+                 split: str = "test", *, layout: PW3DLayout = PW3DLayout(),
+                 frame_stride: int = 25) -> None:
+        """Read the list (plain JSON) and index its person-frames.
+
+        Raises:
+            DataFileNotFoundError: If the list or the 3DPW folder is missing.
+            DataError: For a list without ``images`` and ``annotations`` or an
+                annotation without the fields the evaluation needs.
+        """
+        from clothwild.data.files import read_json
+
+        if isinstance(frame_stride, bool) or not isinstance(frame_stride, int) or frame_stride < 1:
+            raise ValueError(f"frame_stride={frame_stride!r}; expected a positive int")
+        self.root = require_dir(root, "3DPW folder")
+        self.list_path = Path(list_path)
+        self.split = split
+        self.layout = layout
+        self.frame_stride = frame_stride
+        doc = read_json(self.list_path, "the release's 3DPW list (3DPW_test.json)")
+        name = str(self.list_path)
+        if not isinstance(doc, dict) or not isinstance(doc.get("images"), list) or \
+                not isinstance(doc.get("annotations"), list):
+            raise DataError(f"{name}: expected a COCO-style document with images and "
+                            "annotations (the release's 3DPW_test.json)")
+        images = {img.get("id"): img for img in doc["images"] if isinstance(img, dict)}
+        self.entries: list[tuple[dict, dict]] = []
+        for i, ann in enumerate(doc["annotations"]):
+            if i % frame_stride:
+                continue
+            img = images.get(ann.get("image_id")) if isinstance(ann, dict) else None
+            if img is None:
+                raise DataError(f"{name}: annotation {i} names no image of the file")
+            for key in ("id", "person_id", "bbox", "smpl_param"):
+                if key not in ann:
+                    raise DataError(f"{name}: annotation {ann.get('id', i)} has no {key!r}")
+            for key in ("sequence", "file_name", "width", "height", "cam_param"):
+                if key not in img:
+                    raise DataError(f"{name}: image {img.get('id')} has no {key!r}")
+            self.entries.append((ann, img))
+        if not self.entries:
+            raise DataError(f"{name}: no annotations")
+        self._sequences: dict[str, PW3DSequence] = {}
+
+    @property
+    def sequences(self) -> list[PW3DSequence]:
+        """Every sequence the list names (read now if not yet)."""
+        for _, img in self.entries:
+            self.sequence(str(img["sequence"]))
+        return [self._sequences[k] for k in sorted(self._sequences)]
+
+    def sequence(self, name: str) -> PW3DSequence:
+        """The sequence pickle ``name`` (read once)."""
+        if name not in self._sequences:
+            path = self.root / format_template(self.layout.sequences, split=self.split) / \
+                f"{name}.pkl"
+            if not path.is_file():
+                from clothwild.data.sample import DataFileNotFoundError
+
+                raise DataFileNotFoundError(f"{path}: missing; the release's list "
+                                            f"{self.list_path} names sequence {name!r}")
+            self._sequences[name] = read_pw3d_sequence(path)
+        return self._sequences[name]
+
+    def __len__(self) -> int:
+        return len(self.entries)
+
+    def __getitem__(self, index: int) -> EvalSample:
+        """Load and crop one person-frame (see the class docstring).
+
+        Raises:
+            IndexError: If ``index`` is out of range.
+            DataError: For malformed parameters or a box outside the image.
+        """
+        if not -len(self) <= index < len(self):
+            raise IndexError(f"index {index} out of range for {len(self)} samples")
+        ann, img = self.entries[index]
+        name = str(self.list_path)
+        seq = self.sequence(str(img["sequence"]))
+        person = int(ann["person_id"])
+        if not 0 <= person < seq.num_people:
+            raise DataError(f"{name}: annotation {ann['id']}: person {person} of "
+                            f"{seq.num_people} in {seq.path}")
+        path = self.root / "imageFiles" / str(img["sequence"]) / str(img["file_name"])
+        image = read_rgb(path, "3DPW image")
+        raw = _release_number(ann["bbox"], (4,), "bbox", name)
+        box = process_box(raw, (image.shape[1], image.shape[0]))
+        if box is None:
+            raise DataError(f"{path}: person box {raw.tolist()} is outside the image")
+        crop = crop_person(image, box)
+        cam = img["cam_param"]
+        f = _release_number(cam.get("focal"), (2,), "cam_param.focal", name)
+        c = _release_number(cam.get("princpt"), (2,), "cam_param.princpt", name)
+        K = np.array([[f[0], 0.0, c[0]], [0.0, f[1], c[1]], [0.0, 0.0, 1.0]])
+        smpl = ann["smpl_param"]
+        to_crop = np.vstack([crop.image_to_crop, [0.0, 0.0, 1.0]])
+        stem = Path(str(img["file_name"])).stem
+        frame = int(stem.rsplit("_", 1)[-1]) if stem.rsplit("_", 1)[-1].isdigit() else -1
+        return EvalSample(
+            image=crop.image,
+            box=box.astype(np.float32),
+            crop_to_image=crop.crop_to_image,
+            pose=_release_number(smpl.get("pose"), (72,), "smpl_param.pose", name)
+            .astype(np.float32),
+            betas=_release_number(smpl.get("shape"), (10,), "smpl_param.shape", name)
+            .astype(np.float32),
+            betas_clothed=None if seq.betas_clothed is None
+            else seq.betas_clothed[person].copy(),
+            trans=_release_number(smpl.get("trans"), (3,), "smpl_param.trans", name)
+            .astype(np.float32),
+            gender=parse_gender(smpl.get("gender"), f"{name}: annotation {ann['id']}"),
+            cam_pose=np.eye(4),
+            cam_intrinsics=K,
+            crop_intrinsics=to_crop @ K,
+            v_template_clothed=seq.v_template_clothed[person],
+            joints2d=None,
+            meta={"dataset": "pw3d", "sequence": str(img["sequence"]), "frame": frame,
+                  "image_frame": frame, "person": person, "image_path": str(path),
+                  "bbox_raw": [float(v) for v in raw], "ann_id": ann["id"]},
+        )

@@ -32,10 +32,14 @@ frame's pose), in mm. (The usual 3DPW protocol regresses 14 joints from the mesh
 Human3.6M regressor, which is not among the files a user brings; these 24 are not
 comparable with the literature's numbers.)
 
-**Deviations from the release**: the release takes every 25th entry of its own
-person-frame JSON (preprocessed, with its own boxes); clothwild takes every 25th frame of
-each sequence from the official pickles (:mod:`clothwild.data.pw3d` says why), so the
-person-frames are not the same list.
+**The person-frames.** The release takes every 25th annotation of its own preprocessed
+list (``3DPW_test.json``, with its boxes and camera-frame SMPL parameters) and its
+Pose2Pose bodies for them (``3DPW_test_Pose2Pose.json``). Neither file is part of 3DPW:
+by default clothwild takes every 25th frame of each sequence from the official pickles
+(:mod:`clothwild.data.pw3d`), boxes from the 2D joints, and its own BodyNet, so the
+person-frames are not the paper's list. A user who has the release's files gives them
+(``release_list``, ``pose2pose``; :class:`clothwild.data.pw3d.PW3DReleaseList`) and
+measures the paper's person-frames with the paper's bodies.
 """
 
 from __future__ import annotations
@@ -195,9 +199,10 @@ def check_pw3d_methods(methods: Sequence[str]) -> tuple[str, ...]:
 
 
 def _score_sample(index: int, sample: Any, pipe: Any, bodies: Any,
-                  methods: tuple[str, ...]) -> dict[str, Any]:
+                  methods: tuple[str, ...], body: dict | None = None) -> dict[str, Any]:
     """One person-frame's record, in :func:`clothwild.eval.reconstruct.summarise_records`'
-    shape (no BCC: 3DPW has no DensePose points)."""
+    shape (no BCC: 3DPW has no DensePose points); ``body``: the release's Pose2Pose result
+    for the person, standing in for BodyNet."""
     from clothwild.cloth.config import garment_config
     from clothwild.data.crop import CROP_HW, invert_affine
     from clothwild.eval.keypoints import pa_mpjpe_mm
@@ -213,7 +218,7 @@ def _score_sample(index: int, sample: Any, pipe: Any, bodies: Any,
     gt_cam = intrinsics_camera(sample.crop_intrinsics, width, height)
     t0 = time.perf_counter()
     try:
-        r = pipe.reconstruct(m["image_path"], bbox=m["bbox_raw"])
+        r = pipe.reconstruct(m["image_path"], bbox=m["bbox_raw"], pose2pose=body)
     except ValueError:  # no person found in the box (NoPersonError), a box outside
         return rec
     t_full = time.perf_counter() - t0 - r.timings.get("models", 0.0)
@@ -252,13 +257,15 @@ def _score_sample(index: int, sample: Any, pipe: Any, bodies: Any,
     return rec
 
 
-def _records_config(split: str, methods: tuple[str, ...], dataset: Any, pipe: Any
-                    ) -> dict[str, Any]:
+def _records_config(split: str, methods: tuple[str, ...], dataset: Any, pipe: Any,
+                    release_list: Path | None, pose2pose: Path | None) -> dict[str, Any]:
     """What a 3DPW records file must agree on to be reused: the split's sequences (names
-    and sizes, wherever the folder lies), the frame stride, the methods, the pipeline's
-    settings (its ClothNet named by the weights' SHA-256, not by where the file lies)."""
+    and sizes, wherever the folder lies), the frame stride, the release's list and
+    Pose2Pose bodies (their SHA-256), the methods, the pipeline's settings (its ClothNet
+    named by the weights' SHA-256, not by where the file lies)."""
     from dataclasses import asdict, is_dataclass, replace
 
+    from clothwild.cloth.trained import sha256_file
     from clothwild.net.shipped import clothnet_sha256
 
     config = getattr(pipe, "config", None)
@@ -269,6 +276,8 @@ def _records_config(split: str, methods: tuple[str, ...], dataset: Any, pipe: An
             "sequences": sorted([s.name, s.num_frames, s.num_people]
                                 for s in dataset.sequences),
             "frame_stride": int(dataset.frame_stride), "methods": list(methods),
+            "release_list": None if release_list is None else sha256_file(release_list),
+            "pose2pose": None if pose2pose is None else sha256_file(pose2pose),
             "pipeline": (json.loads(json.dumps(asdict(config), default=str))
                          if is_dataclass(config) else None),
             "clothnet_sha256": clothnet_sha256(weights)}
@@ -298,7 +307,8 @@ def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any
 def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = None,
                   pipeline: Any = None, smpl_dir: str | Path | None = None,
                   methods: Sequence[str] = PW3D_METHODS, records: str | Path | None = None,
-                  progress: bool = False) -> dict[str, Any]:
+                  progress: bool = False, release_list: str | Path | None = None,
+                  pose2pose: str | Path | None = None) -> dict[str, Any]:
     """Aligned CD of the methods on 3DPW (see the module docstring).
 
     Args:
@@ -313,6 +323,14 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
             after each); a rerun with the same settings resumes, a larger ``limit`` only
             evaluates the person-frames past the earlier run's (else ``ValueError``).
         progress: Show a progress bar.
+        release_list: The release's list of the split (``3DPW_test.json``,
+            :class:`clothwild.data.pw3d.PW3DReleaseList`): its person-frames, boxes and
+            camera-frame parameters instead of clothwild's own list from the pickles, so
+            that the person-frames are the paper's.
+        pose2pose: The release's Pose2Pose bodies of that list
+            (``3DPW_test_Pose2Pose.json``: annotation id -> ``smpl_param``,
+            ``cam_param``), standing in for BodyNet as in the release; needs
+            ``release_list`` and a pipeline with the SMPL body model.
 
     Returns:
         :func:`clothwild.eval.reconstruct.summarise_records`' result (``methods`` with
@@ -327,19 +345,36 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
     """
     from clothwild.body.smpl import SMPLBodies
     from clothwild.data import load_dataset
+    from clothwild.data.files import read_json
+    from clothwild.data.pw3d import PW3DReleaseList
     from clothwild.eval.reconstruct import summarise_records
     from clothwild.io.atomic import atomic_write_text
     from clothwild.photo import Pipeline
 
     methods = check_pw3d_methods(methods)
-    dataset = load_dataset("pw3d", root, split, augment=False)
+    if pose2pose is not None and release_list is None:
+        raise ValueError("pose2pose: the release's Pose2Pose bodies are keyed by the "
+                         "annotations of its list; give release_list (3DPW_test.json) too")
+    dataset = (load_dataset("pw3d", root, split, augment=False) if release_list is None
+               else PW3DReleaseList(root, release_list, split))
     bodies = SMPLBodies(smpl_dir)
     for gender in ("neutral", "male", "female"):  # every file, before hours of work
         bodies.get(gender)
     pipe = pipeline or Pipeline()
+    bodies_p2p = None
+    if pose2pose is not None:
+        if pipe.body_model.name != "smpl":
+            raise ValueError(f"pose2pose {pose2pose}: the release's Pose2Pose bodies are "
+                             "SMPL's; the pipeline needs the SMPL body model "
+                             "(--body-model smpl)")
+        bodies_p2p = read_json(pose2pose, "the release's Pose2Pose results of 3DPW")
+        if not isinstance(bodies_p2p, dict):
+            raise ValueError(f"{pose2pose}: expected annotation id -> Pose2Pose result")
     n = len(dataset) if limit is None else min(int(limit), len(dataset))
     records_path = None if records is None else Path(records)
-    config = None if records_path is None else _records_config(split, methods, dataset, pipe)
+    config = None if records_path is None else _records_config(
+        split, methods, dataset, pipe, None if release_list is None else Path(release_list),
+        None if pose2pose is None else Path(pose2pose))
     done = {} if records_path is None else _read_records(records_path, config)
     bar = None
     if progress:
@@ -350,7 +385,14 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
     for i in range(n):
         rec = done.get(i)
         if rec is None:
-            rec = done[i] = _score_sample(i, dataset[i], pipe, bodies, methods)
+            sample = dataset[i]
+            body = None
+            if bodies_p2p is not None:
+                body = bodies_p2p.get(str(sample.meta["ann_id"]))
+                if body is None:
+                    raise ValueError(f"{pose2pose}: no Pose2Pose result for annotation "
+                                     f"{sample.meta['ann_id']} of {release_list}")
+            rec = done[i] = _score_sample(i, sample, pipe, bodies, methods, body)
             if records_path is not None:
                 atomic_write_text(records_path, json.dumps(
                     {"format": PW3D_RECORDS_FORMAT, "config": config,
@@ -366,4 +408,6 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
         for key in ("bcc", "bcc_stderr", "bcc_per_category", "bcc_people"):
             entry.pop(key, None)
     out["methods"].get("clothwild", {}).pop("bcc_paired_stderr", None)
-    return {"dataset": "pw3d", "split": split, **out}
+    return {"dataset": "pw3d", "split": split,
+            "release_list": None if release_list is None else str(release_list),
+            "pose2pose": None if pose2pose is None else str(pose2pose), **out}

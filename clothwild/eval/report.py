@@ -570,9 +570,11 @@ def pw3d_lines(pw3d: dict[str, Any]) -> list[str]:
         "## On 3DPW: aligned Chamfer distance (the paper's Table 2 benchmark)",
         "",
         f"{pw3d.get('people')} person-frames of 3DPW's {pw3d.get('split', 'test')} split "
-        f"({pw3d.get('failures')} without a result): every 25th frame of each sequence, "
-        "each person valid there (clothwild's list: the release takes every 25th entry of "
-        "its own preprocessed file, so the person-frames differ). The ground truth is the "
+        f"({pw3d.get('failures')} without a result; "
+        + ("the release's list, `--pw3d-list`" if pw3d.get("release_list") else
+           "every 25th frame of each sequence, each person valid there: clothwild's list, "
+           "where the release takes every 25th entry of its own preprocessed file, so the "
+           "person-frames differ") + "). The ground truth is the "
         "release's: each actor's registered clothed template posed with the frame's true "
         "SMPL pose, recentred on the neutral SMPL body (`clothwild/eval/pw3d.py`). The CD "
         "is the paper's, so the paper's column is the same measurement.",
