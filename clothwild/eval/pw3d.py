@@ -203,10 +203,9 @@ def _score_sample(index: int, sample: Any, pipe: Any, bodies: Any,
     """One person-frame's record, in :func:`clothwild.eval.reconstruct.summarise_records`'
     shape (no BCC: 3DPW has no DensePose points); ``body``: the release's Pose2Pose result
     for the person, standing in for BodyNet."""
-    from clothwild.cloth.config import garment_config
     from clothwild.data.crop import CROP_HW, invert_affine
     from clothwild.eval.keypoints import pa_mpjpe_mm
-    from clothwild.eval.reconstruct import _decode_around_fit
+    from clothwild.eval.reconstruct import MESH_STAGES, decode_around_fit, mean_garment_codes
 
     m = sample.meta
     rec: dict[str, Any] = {"index": index, "person": f"{m['sequence']}/{m['person']}",
@@ -236,12 +235,10 @@ def _score_sample(index: int, sample: Any, pipe: Any, bodies: Any,
     base = t_full - r.timings.get("decoding", 0.0)
     cost = {"clothwild": t_full, "body_only": base}
     t_net = r.timings.get("clothnet", 0.0)
-    mesh_stages = ("decoding", "marching_cubes", "smoothing", "posing")
-    model_cost = {"clothwild": t_net + sum(r.timings.get(k, 0.0) for k in mesh_stages)}
+    model_cost = {"clothwild": t_net + sum(r.timings.get(k, 0.0) for k in MESH_STAGES)}
     if "mean_garments" in methods:
-        zero = {g: (torch.zeros(garment_config(g).n_z_cut),
-                    torch.zeros(garment_config(g).n_z_style)) for g in r.params["garments"]}
-        preds["mean_garments"], t_mean, _ = _decode_around_fit(pipe, r, zero, body)
+        preds["mean_garments"], t_mean, _ = decode_around_fit(
+            pipe, r, mean_garment_codes(r.params["garments"]), body)
         cost["mean_garments"] = base + t_mean
         model_cost["mean_garments"] = t_net + t_mean
     for name in methods:

@@ -80,10 +80,11 @@ import torch
 from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.render.raster import merge_meshes
 
-__all__ = ["CODE_FREE_METHODS", "DIAGNOSTICS", "METHODS", "POOR_BODY_FIT_MM", "RECORDS_FORMAT",
-           "bcc_breakdown", "cd_breakdown", "check_methods", "evaluate_reconstruction",
-           "first_photos", "summarise_records", "synthetic_ground_truth", "true_garment_codes",
-           "worn_garments"]
+__all__ = ["CODE_FREE_METHODS", "DIAGNOSTICS", "MESH_STAGES", "METHODS", "POOR_BODY_FIT_MM",
+           "RECORDS_FORMAT", "bcc_breakdown", "cd_breakdown", "check_methods",
+           "decode_around_fit", "evaluate_reconstruction", "first_photos",
+           "mean_garment_codes", "summarise_records", "synthetic_ground_truth",
+           "true_garment_codes", "worn_garments"]
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 #: Methods that may be asked for by name but are not run by default (module docstring).
@@ -143,7 +144,7 @@ def synthetic_ground_truth(root: Path, split: str, index: int, model: Any,
 #: ``format`` of a records file (:func:`evaluate_reconstruction`'s ``records``).
 RECORDS_FORMAT = "clothwild.eval.reconstruct.records/1"
 #: The photo pipeline's stages from the codes to the posed meshes (its ``timings`` keys).
-_MESH_STAGES = ("decoding", "marching_cubes", "smoothing", "posing")
+MESH_STAGES = ("decoding", "marching_cubes", "smoothing", "posing")
 
 
 def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, charts: Any,
@@ -158,7 +159,6 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
         "bcc"}}}``; a method's CD entries are ``None`` when its meshes share too few
         pixels with the ground truth, its ``bcc`` counts ``None`` without DensePose points.
     """
-    from clothwild.cloth.config import garment_config
     from clothwild.eval.clothnet import canonical_bcc_counts, decoded_bcc_counts
     from clothwild.eval.keypoints import fit_keypoint_errors
     from clothwild.photo import fit_raster_camera
@@ -198,15 +198,13 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     # the paper's protocol (its Table 5 and supplementary): from the codes' network to the
     # posed meshes, without the pre-processing (detection, body fit, segmentation)
     t_net = r.timings.get("clothnet", 0.0)
-    model_cost = {"clothwild": t_net + sum(r.timings.get(k, 0.0) for k in _MESH_STAGES)}
+    model_cost = {"clothwild": t_net + sum(r.timings.get(k, 0.0) for k in MESH_STAGES)}
     # canonical meshes to score with BCC: the baselines' from their reconstructions;
     # the photo result keeps only posed meshes, so ClothNet's codes are decoded again
     canonical: dict[str, dict] = {"body_only": {}}
     if "mean_garments" in methods:
-        zero = {g: (torch.zeros(garment_config(g).n_z_cut),
-                    torch.zeros(garment_config(g).n_z_style)) for g in r.params["garments"]}
-        preds["mean_garments"], t_mean, canonical["mean_garments"] = _decode_around_fit(
-            pipe, r, zero, body)
+        preds["mean_garments"], t_mean, canonical["mean_garments"] = decode_around_fit(
+            pipe, r, mean_garment_codes(r.params["garments"]), body)
         cost["mean_garments"] = base + t_mean
         model_cost["mean_garments"] = t_net + t_mean
     shown = None  # the garments the true parsing shows, read once for those that use it
@@ -221,13 +219,13 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
             raise ValueError("clothwild_true_garments needs ClothNet's codes for every "
                              "garment (PhotoReconstruction.codes); this result has none")
         (preds["clothwild_true_garments"], t_true,
-         canonical["clothwild_true_garments"]) = _decode_around_fit(
+         canonical["clothwild_true_garments"]) = decode_around_fit(
             pipe, r, {g: r.codes[g] for g in shown}, body)
         cost["clothwild_true_garments"] = base + t_true
         code_cost["clothwild_true_garments"] = r.timings.get("clothnet")
         model_cost["clothwild_true_garments"] = t_net + t_true
     if "true_codes" in methods:
-        preds["true_codes"], t_known, canonical["true_codes"] = _decode_around_fit(
+        preds["true_codes"], t_known, canonical["true_codes"] = decode_around_fit(
             pipe, r, true_garment_codes(root, split, index, person, pipe.cloth_assets), body)
         cost["true_codes"] = base + t_known
         model_cost["true_codes"] = t_known
@@ -238,7 +236,7 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
         posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
         codes, t_fit = fit_garment_codes(model, pipe.cloth_assets, r.fit, posed,
                                          shown, fits or FitsConfig())
-        preds["smplicit_fits"], t_mesh, canonical["smplicit_fits"] = _decode_around_fit(
+        preds["smplicit_fits"], t_mesh, canonical["smplicit_fits"] = decode_around_fit(
             pipe, r, codes, body)
         cost["smplicit_fits"] = base + t_fit + t_mesh
         code_cost["smplicit_fits"] = t_fit
@@ -270,7 +268,15 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     return rec
 
 
-def _decode_around_fit(pipe: Any, r: Any, codes: dict[str, tuple[torch.Tensor, torch.Tensor]],
+def mean_garment_codes(garments: Sequence[str]) -> dict[str, tuple[torch.Tensor, torch.Tensor]]:
+    """``z = 0`` (the mean garment of each type) for ``garments`` (``mean_garments``)."""
+    from clothwild.cloth.config import garment_config
+
+    return {g: (torch.zeros(garment_config(g).n_z_cut), torch.zeros(garment_config(g).n_z_style))
+            for g in garments}
+
+
+def decode_around_fit(pipe: Any, r: Any, codes: dict[str, tuple[torch.Tensor, torch.Tensor]],
                        body: tuple[np.ndarray, np.ndarray]
                        ) -> tuple[tuple[np.ndarray, np.ndarray], float, dict[str, np.ndarray]]:
     """A method's garment codes decoded around a photo result's fitted body.
