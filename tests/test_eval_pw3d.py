@@ -428,6 +428,12 @@ def test_the_releases_list_gives_its_person_frames(pw3d_release, smpl_dir: Path)
                                    clothed_ground_truth(same, bodies)[0], atol=1e-6)
         to_crop = np.vstack([invert_affine(s.crop_to_image), [0, 0, 1]])
         np.testing.assert_allclose(s.crop_intrinsics, to_crop @ s.cam_intrinsics)
+    outside = json.loads(listing.read_text())
+    outside["annotations"][25]["bbox"] = [1000.0, 1000.0, 10.0, 10.0]
+    off = listing.with_name("outside.json")
+    off.write_text(json.dumps(outside))
+    skipping = PW3DReleaseList(root, off)  # as the release: after the stride, not before
+    assert [e[0]["id"] for e in skipping.entries] == [1000] and skipping.skipped == 1
     bad = json.loads(listing.read_text())
     del bad["annotations"][25]["smpl_param"]
     broken = listing.with_name("broken.json")

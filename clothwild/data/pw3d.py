@@ -571,6 +571,8 @@ class PW3DReleaseList:
         root: The 3DPW folder.
         list_path: The release's list.
         entries: ``(annotation, image)`` of every person-frame taken.
+        skipped: Annotations the stride took whose box lies outside their image (the
+            release skips them too).
         sequences: Sequence name -> :class:`PW3DSequence` (read on first use).
         frame_stride: Every ``frame_stride``-th annotation is taken (25).
     """
@@ -602,6 +604,7 @@ class PW3DReleaseList:
                             "annotations (the release's 3DPW_test.json)")
         images = {img.get("id"): img for img in doc["images"] if isinstance(img, dict)}
         self.entries: list[tuple[dict, dict]] = []
+        self.skipped = 0
         for i, ann in enumerate(doc["annotations"]):
             if i % frame_stride:
                 continue
@@ -614,9 +617,14 @@ class PW3DReleaseList:
             for key in ("sequence", "file_name", "width", "height", "cam_param"):
                 if key not in img:
                     raise DataError(f"{name}: image {img.get('id')} has no {key!r}")
+            raw = _release_number(ann["bbox"], (4,), f"annotation {ann['id']}: bbox", name)
+            wh = (int(img["width"]), int(img["height"]))
+            if process_box(raw, wh) is None:  # the release skips these (after the stride)
+                self.skipped += 1
+                continue
             self.entries.append((ann, img))
         if not self.entries:
-            raise DataError(f"{name}: no annotations")
+            raise DataError(f"{name}: no annotations with a box in their image")
         self._sequences: dict[str, PW3DSequence] = {}
 
     @property
@@ -658,12 +666,12 @@ class PW3DReleaseList:
         if not 0 <= person < seq.num_people:
             raise DataError(f"{name}: annotation {ann['id']}: person {person} of "
                             f"{seq.num_people} in {seq.path}")
-        path = self.root / "imageFiles" / str(img["sequence"]) / str(img["file_name"])
+        folder = Path(format_template(self.layout.image, sequence=str(img["sequence"]),
+                                      frame=0)).parent
+        path = self.root / folder / str(img["file_name"])
         image = read_rgb(path, "3DPW image")
         raw = _release_number(ann["bbox"], (4,), "bbox", name)
-        box = process_box(raw, (image.shape[1], image.shape[0]))
-        if box is None:
-            raise DataError(f"{path}: person box {raw.tolist()} is outside the image")
+        box = process_box(raw, (int(img["width"]), int(img["height"])))  # as the release
         crop = crop_person(image, box)
         cam = img["cam_param"]
         f = _release_number(cam.get("focal"), (2,), "cam_param.focal", name)
