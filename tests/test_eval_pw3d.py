@@ -285,13 +285,50 @@ def _pw3d_from_synthetic(synth: Path, out: Path, smpl_dir: Path) -> Path:
     return out
 
 
-def test_the_photo_pipeline_runs_on_3dpw(make_synth, smpl_dir: Path, tmp_path: Path) -> None:
+@pytest.fixture(scope="module")
+def synth_photo(make_synth) -> Path:
+    """One synthetic photo (256x192, its ground truth) for the real pipeline."""
+    return make_synth("pw3d_photo", 1, seed=11, split="test", group_size=1)
+
+
+def test_the_crop_cameras_measure_what_the_photo_cameras_do(synth_photo: Path) -> None:
+    """The real pipeline's fit on a synthetic photo, scored against the photo's true mesh
+    twice: rasterised in the photo (the synthetic evaluation) and in the person's crop
+    through the two cameras of this module (the 3DPW evaluation). Both pair the same
+    surfaces, so the CDs agree to the pixel sampling."""
+    from clothwild.data.crop import box_to_crop_affine, process_box
+    from clothwild.eval.reconstruct import synthetic_ground_truth
+    from clothwild.photo import Pipeline, fit_raster_camera
+    from clothwild.render.raster import merge_meshes
+
+    pipe = Pipeline()
+    try:
+        doc, gt, gt_cam = synthetic_ground_truth(synth_photo, "test", 0, pipe.body_model)
+        box = doc["people"][0]["box"]
+        r = pipe.reconstruct(synth_photo / "images" / "test" / "00000000.jpg", bbox=box)
+    finally:
+        pipe.close()
+    pred = merge_meshes([(np.asarray(r.body.vertices), np.asarray(r.body.faces))]
+                        + [(np.asarray(g.vertices), np.asarray(g.faces))
+                           for g in r.garments.values()])[:2]
+    photo = aligned_chamfer(pred, fit_raster_camera(r.fit, gt_cam.width, gt_cam.height), gt,
+                            gt_cam)
+    A = box_to_crop_affine(process_box(np.asarray(box, float), (gt_cam.width, gt_cam.height)),
+                           (256, 192))
+    crop = aligned_chamfer(pred, fit_crop_camera(r.fit, float(r.params.get("image_scale", 1.0)),
+                                                 A, 192, 256),
+                           gt, camera_through_affine(gt_cam, A, 192, 256))
+    assert photo is not None and crop is not None
+    assert crop.cd_mm == pytest.approx(photo.cd_mm, rel=0.03, abs=0.5)
+
+
+def test_the_photo_pipeline_runs_on_3dpw(synth_photo: Path, smpl_dir: Path,
+                                         tmp_path: Path) -> None:
     """The real pipeline (Anny, the shipped models) from a 3DPW-layout folder: every method
     gets a CD against the SMPL ground truth, the body fit a PA-MPJPE."""
     from clothwild.photo import Pipeline
 
-    synth = make_synth("pw3d_photo", 1, seed=11, split="test", group_size=1)
-    root = _pw3d_from_synthetic(synth, tmp_path / "pw3d", smpl_dir)
+    root = _pw3d_from_synthetic(synth_photo, tmp_path / "pw3d", smpl_dir)
     pipe = Pipeline()
     try:
         out = evaluate_pw3d(root, "test", None, pipe, smpl_dir=smpl_dir)
