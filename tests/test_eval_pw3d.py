@@ -506,6 +506,11 @@ def test_the_releases_pose2pose_bodies_stand_in_for_bodynet(pw3d_release, smpl_d
             methods=("clothwild",), release_list=listing, pose2pose=path)
     with pytest.raises(ValueError, match="give release_list"):
         evaluate_pw3d(root, "test", 1, pipe, smpl_dir=smpl_dir, pose2pose=path)
+    del p2p["1025"]["smpl_param"]["pose"]
+    path.write_text(json.dumps(p2p))
+    with pytest.raises(ValueError, match=r"annotation 1025.*smpl_param\.pose"):
+        evaluate_pw3d(root, "test", None, pipe, smpl_dir=smpl_dir, methods=("clothwild",),
+                      release_list=listing, pose2pose=path)
     del p2p["1025"]
     path.write_text(json.dumps(p2p))
     with pytest.raises(ValueError, match="no Pose2Pose result for annotation 1025"):

@@ -199,10 +199,10 @@ def check_pw3d_methods(methods: Sequence[str]) -> tuple[str, ...]:
 
 
 def _score_sample(index: int, sample: Any, pipe: Any, bodies: Any,
-                  methods: tuple[str, ...], body: dict | None = None) -> dict[str, Any]:
+                  methods: tuple[str, ...], pose2pose: dict | None = None) -> dict[str, Any]:
     """One person-frame's record, in :func:`clothwild.eval.reconstruct.summarise_records`'
-    shape (no BCC: 3DPW has no DensePose points); ``body``: the release's Pose2Pose result
-    for the person, standing in for BodyNet."""
+    shape (no BCC: 3DPW has no DensePose points); ``pose2pose``: the release's Pose2Pose
+    result for the person, standing in for BodyNet."""
     from clothwild.data.crop import CROP_HW, invert_affine
     from clothwild.eval.keypoints import pa_mpjpe_mm
     from clothwild.eval.reconstruct import MESH_STAGES, decode_around_fit, mean_garment_codes
@@ -217,7 +217,7 @@ def _score_sample(index: int, sample: Any, pipe: Any, bodies: Any,
     gt_cam = intrinsics_camera(sample.crop_intrinsics, width, height)
     t0 = time.perf_counter()
     try:
-        r = pipe.reconstruct(m["image_path"], bbox=m["bbox_raw"], pose2pose=body)
+        r = pipe.reconstruct(m["image_path"], bbox=m["bbox_raw"], pose2pose=pose2pose)
     except ValueError:  # no person found in the box (NoPersonError), a box outside
         return rec
     t_full = time.perf_counter() - t0 - r.timings.get("models", 0.0)
@@ -346,6 +346,7 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
     from clothwild.data.pw3d import PW3DReleaseList
     from clothwild.eval.reconstruct import summarise_records
     from clothwild.io.atomic import atomic_write_text
+    from clothwild.io.params import parse_pose2pose
     from clothwild.photo import Pipeline
 
     methods = check_pw3d_methods(methods)
@@ -385,10 +386,13 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
             sample = dataset[i]
             body = None
             if bodies_p2p is not None:
-                body = bodies_p2p.get(str(sample.meta["ann_id"]))
-                if body is None:
+                ann = sample.meta["ann_id"]
+                body = bodies_p2p.get(str(ann))
+                if not isinstance(body, dict):
                     raise ValueError(f"{pose2pose}: no Pose2Pose result for annotation "
-                                     f"{sample.meta['ann_id']} of {release_list}")
+                                     f"{ann} of {release_list}")
+                # malformed here is the file's fault, not a person-frame without a result
+                parse_pose2pose(body, f"{pose2pose}: annotation {ann}")
             rec = done[i] = _score_sample(i, sample, pipe, bodies, methods, body)
             if records_path is not None:
                 atomic_write_text(records_path, json.dumps(
