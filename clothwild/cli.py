@@ -228,7 +228,7 @@ def _build_parser() -> argparse.ArgumentParser:
                         "photo pipeline and its baselines (synthetic data, or 3DPW with "
                         "--data pw3d:DIR:test and the SMPL files); report: both, "
                         "written as RESULTS.md + results.json + cd.png into -o; bodynet: "
-                        "the body fit alone, its keypoint errors (synthetic data)")
+                        "the body fit alone, its keypoint errors (synthetic data or 3DPW)")
     e.add_argument("--data", required=True, metavar="[NAME:]DIR[:SPLIT]",
                    help="data set (default name synthetic, split test)")
     e.add_argument("--weights", default=None,
@@ -287,7 +287,8 @@ def _build_parser() -> argparse.ArgumentParser:
     e.add_argument("--pw3d-records", default=None, metavar="FILE",
                    help="report: --records for the 3DPW part")
     e.add_argument("--pw3d-list", default=None, metavar="3DPW_test.json",
-                   help="reconstruct, report (3DPW): the release's list of person-frames "
+                   help="reconstruct, report, bodynet (3DPW): the release's list of "
+                        "person-frames "
                         "(its preprocessed COCO-style file: boxes, camera-frame SMPL "
                         "parameters, every 25th annotation), so that they are the paper's "
                         "(default: clothwild's, every 25th frame of each sequence)")
@@ -692,8 +693,11 @@ def _run_eval_bodynet(args: argparse.Namespace) -> int:
 
     config = fit_config_overrides(args.fit)
     name, root, split = _eval_source(args.data)
+    if name == "pw3d":
+        return _run_eval_bodynet_pw3d(args, root, split, config)
     if name != "synthetic":
-        raise ValueError("eval bodynet needs 3D ground truth: a synthetic data folder")
+        raise ValueError("eval bodynet needs 3D ground truth: a synthetic data folder or "
+                         "3DPW (pw3d:DIR)")
     pipe = Pipeline(fit=config)
     try:
         r = evaluate_bodynet(root, split, args.limit, pipe, config, progress=True)
@@ -712,6 +716,28 @@ def _run_eval_bodynet(args: argparse.Namespace) -> int:
     print(line("all", r))
     print(line("cut by the frame", r["truncated"]))
     print(line("the others", r["not_truncated"]))
+    print(json.dumps(r))
+    return 0
+
+
+def _run_eval_bodynet_pw3d(args: argparse.Namespace, root: str, split: str,
+                           config: Any) -> int:
+    """``eval bodynet`` on 3DPW: the fit's PA-MPJPE on the 24 SMPL joints."""
+    from clothwild.eval.pw3d import evaluate_pw3d_bodynet
+    from clothwild.photo import Pipeline
+
+    pipe = Pipeline(fit=config, body_model=args.body_model, smpl_dir=args.smpl_dir)
+    try:
+        r = evaluate_pw3d_bodynet(root, split, args.limit, pipe, config,
+                                  smpl_dir=args.smpl_dir, release_list=args.pw3d_list,
+                                  progress=True)
+    finally:
+        pipe.close()
+    fit = ("no fits" if not r["people"] else
+           f"PA-MPJPE {r['pa_mpjpe_mm']:.1f} mm (median {r['pa_mpjpe_median_mm']:.1f}, "
+           f"{100 * r['share_over_100mm']:.0f}% >= 100 mm) on the 24 SMPL joints")
+    print(f"BodyNet fit, 3DPW {split}, true gender: {r['people']} person-frames, "
+          f"{r['failures']} without a fit ({r['seconds_per_fit'] or 0:.2f} s per fit): {fit}")
     print(json.dumps(r))
     return 0
 

@@ -25,6 +25,7 @@ from clothwild.eval.pw3d import (
     check_pw3d_methods,
     clothed_ground_truth,
     evaluate_pw3d,
+    evaluate_pw3d_bodynet,
     fit_crop_camera,
     intrinsics_camera,
     true_smpl_joints,
@@ -332,8 +333,12 @@ def test_the_photo_pipeline_runs_on_3dpw(synth_photo: Path, smpl_dir: Path,
     pipe = Pipeline()
     try:
         out = evaluate_pw3d(root, "test", None, pipe, smpl_dir=smpl_dir)
+        fits = evaluate_pw3d_bodynet(root, "test", None, pipe, smpl_dir=smpl_dir)
     finally:
         pipe.close()
+    # the body fit alone (true gender, no decoding): the same kind of figure
+    assert fits["people"] == 1 and fits["failures"] == 0 and fits["seconds_per_fit"] > 0
+    assert 0 < fits["pa_mpjpe_mm"] < 1000 and fits["pa_mpjpe_median_mm"] == fits["pa_mpjpe_mm"]
     assert out["people"] == 1 and out["failures"] == 0
     for m in ("clothwild", "mean_garments", "body_only"):
         r = out["methods"][m]

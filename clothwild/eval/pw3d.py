@@ -57,7 +57,8 @@ from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.render.raster import Camera, merge_meshes
 
 __all__ = ["PW3D_METHODS", "PW3D_RECORDS_FORMAT", "camera_through_affine",
-           "clothed_ground_truth", "evaluate_pw3d", "fit_crop_camera", "intrinsics_camera",
+           "check_pw3d_methods", "clothed_ground_truth", "evaluate_pw3d",
+           "evaluate_pw3d_bodynet", "fit_crop_camera", "intrinsics_camera",
            "true_smpl_joints"]
 
 #: The methods that run on 3DPW (no parsing, no synthetic ground truth there).
@@ -412,3 +413,89 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
     return {"dataset": "pw3d", "split": split,
             "release_list": None if release_list is None else str(release_list),
             "pose2pose": None if pose2pose is None else str(pose2pose), **out}
+
+
+def evaluate_pw3d_bodynet(root: str | Path, split: str = "test", limit: int | None = None,
+                          pipeline: Any = None, config: Any = None,
+                          smpl_dir: str | Path | None = None,
+                          release_list: str | Path | None = None,
+                          progress: bool = False) -> dict[str, Any]:
+    """The body fit alone on 3DPW (``clothwild eval bodynet --data pw3d:DIR``).
+
+    As :func:`clothwild.eval.bodynet.evaluate_bodynet` on the synthetic data: mediapipe's
+    landmarks in the person's box (:meth:`clothwild.photo.Pipeline.detect`), the body model
+    fitted with the actor's true gender, scored by the PA-MPJPE of its 24 SMPL-equivalent
+    joints against the true SMPL body's (:func:`true_smpl_joints`; not the literature's 14
+    Human3.6M-regressed joints, see the module docstring). About a second a person-frame,
+    against the reconstruction's several.
+
+    Args:
+        root, split, limit, smpl_dir, release_list, progress: As :func:`evaluate_pw3d`.
+        pipeline: The photo pipeline whose detector and body model are used.
+        config: The fit's :class:`~clothwild.bodynet.fit.FitConfig` (default: the
+            pipeline's defaults).
+
+    Returns:
+        ``{"people", "failures" (no person found, too few landmarks), "pa_mpjpe_mm"
+        (mean), "pa_mpjpe_median_mm", "share_over_100mm", "seconds_per_fit" (median),
+        "config"}``.
+
+    Raises:
+        FileNotFoundError, AssetError: If an SMPL file is missing.
+        clothwild.data.DataError: For a malformed 3DPW folder or list.
+    """
+    from clothwild.body.model import BodyShape
+    from clothwild.body.smpl import SMPLBodies
+    from clothwild.bodynet.fit import FitConfig, fit_body, fitted_shape
+    from clothwild.data import load_dataset
+    from clothwild.data.pw3d import PW3DReleaseList
+    from clothwild.eval.keypoints import pa_mpjpe_mm
+    from clothwild.photo import Pipeline
+
+    config = config or FitConfig()
+    dataset = (load_dataset("pw3d", root, split, augment=False) if release_list is None
+               else PW3DReleaseList(root, release_list, split))
+    bodies = SMPLBodies(smpl_dir)
+    for gender in ("neutral", "male", "female"):
+        bodies.get(gender)
+    pipe = pipeline or Pipeline()
+    model = pipe.body_model
+    n = len(dataset) if limit is None else min(int(limit), len(dataset))
+    errors: list[float] = []
+    seconds: list[float] = []
+    failures = 0
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=n, unit="person", desc="eval bodynet (3DPW)")
+    for i in range(n):
+        sample = dataset[i]
+        lm = pipe.detect(sample.meta["image_path"], bbox=sample.meta["bbox_raw"])
+        fit = None
+        if lm is not None:
+            t0 = time.perf_counter()
+            try:
+                shape = fitted_shape(model, lm, BodyShape(_gender(sample.gender)), config)
+                fit = fit_body(model, lm, shape, config)
+            except ValueError:  # too few landmarks
+                fit = None
+            t = time.perf_counter() - t0
+        if fit is None:
+            failures += 1
+        else:
+            out = model.forward(model.rest(fit.shape), fit.rotations, fit.translation)
+            joints = model.smpl_joints(out.joints[0]).detach().double().numpy()
+            errors.append(float(pa_mpjpe_mm(joints, true_smpl_joints(sample, bodies))))
+            seconds.append(t)
+        if bar is not None:
+            bar.update(1)
+    if bar is not None:
+        bar.close()
+    mm = np.asarray(errors)
+    return {"dataset": "pw3d", "split": split, "people": len(mm), "failures": failures,
+            "pa_mpjpe_mm": float(mm.mean()) if len(mm) else None,
+            "pa_mpjpe_median_mm": float(np.median(mm)) if len(mm) else None,
+            "share_over_100mm": float((mm >= 100.0).mean()) if len(mm) else None,
+            "seconds_per_fit": float(np.median(seconds)) if seconds else None,
+            "config": json.loads(json.dumps(config.__dict__))}
