@@ -521,3 +521,51 @@ def test_the_releases_pose2pose_bodies_stand_in_for_bodynet(pw3d_release, smpl_d
     with pytest.raises(ValueError, match="no Pose2Pose result for annotation 1025"):
         evaluate_pw3d(root, "test", None, pipe, smpl_dir=smpl_dir, methods=("clothwild",),
                       release_list=listing, pose2pose=path)
+
+
+def test_the_report_runs_its_3dpw_part(tiny_synth, pw3d_root: Path, smpl_dir: Path,
+                                       tmp_path: Path, monkeypatch, capsys) -> None:
+    """``eval report --pw3d``: the synthetic parts read from earlier runs (stubbed here),
+    the 3DPW part evaluated through the stand-in pipeline, its section and its command in
+    the report."""
+    from clothwild import cli
+    from clothwild.eval.reconstruct import summarise_records
+    from clothwild.net.shipped import clothnet_sha256
+
+    earlier = tmp_path / "eval.txt"
+    earlier.write_text(json.dumps({"existence_acc": 0.95, "bcc": 0.8, "gender_acc": 0.95,
+                                   "people": 2, "weights_sha256": clothnet_sha256()}))
+    ablations = tmp_path / "results.json"
+    ablations.write_text(json.dumps({"ablation_densepose": {"bcc": 0.8, "people": 2}}))
+    record = {"index": 0, "person": "p0", "result": True, "bcc_key": None, "kp_px": 3.0,
+              "kp_mm": 50.0, "methods": {"clothwild": {
+                  "cd_mm": 40.0, "surface_cd_mm": 39.0, "seconds": 1.0, "code_seconds": 0.1,
+                  "bcc": None}}}
+    monkeypatch.setattr(cli, "_reconstruction_scores", lambda *a, **k: (
+        "val", summarise_records([record], ("clothwild",))))
+    monkeypatch.setattr("clothwild.eval.garment_fidelity.garment_fidelity",
+                        lambda *a, **k: pytest.fail("the fidelity was measured again"))
+    bodies = SMPLBodies(smpl_dir)
+    stand_in = _GroundTruthPipeline(bodies, PW3DDataset(pw3d_root))
+    seen = {}
+
+    def pw3d_scores(args, root, split, methods, limit, records):  # noqa: ANN001, ANN202
+        seen.update(root=root, split=split, methods=methods, limit=limit, records=records)
+        return evaluate_pw3d(root, split, limit, stand_in, smpl_dir=args.smpl_dir,
+                             methods=("clothwild", "body_only"), records=records)
+
+    monkeypatch.setattr(cli, "_pw3d_scores", pw3d_scores)
+    out, records = tmp_path / "report", tmp_path / "pw3d_records.json"
+    assert cli.main(["eval", "report", "--data", f"{tiny_synth}:val", "--recon-limit", "2",
+                     "--clothnet-results", str(earlier), "--ablation-results", str(ablations),
+                     "--pw3d", str(pw3d_root), "--smpl-dir", str(smpl_dir),
+                     "--pw3d-records", str(records), "-o", str(out)]) == 0
+    assert seen == {"root": str(pw3d_root), "split": "test", "limit": 2,
+                    "records": str(records), "methods": ("clothwild", "mean_garments",
+                                                         "body_only")}
+    text = (out / "RESULTS.md").read_text()
+    assert "## On 3DPW" in text and "2 person-frames of 3DPW's test split" in text
+    assert (f"clothwild eval reconstruct --data pw3d:{pw3d_root}:test --limit 2 --smpl-dir "
+            f"{smpl_dir} --records {records}") in text
+    assert json.loads((out / "results.json").read_text())["pw3d"]["person_frames"] == 2
+    assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["pw3d"]["people"] == 2
