@@ -157,6 +157,15 @@ def test_a_vertical_focal_moves_rows_only() -> None:
     assert replace(plain, focal=50.0).vertical_focal == 50.0  # follows the focal
     with pytest.raises(ValueError, match="focal_y"):
         Camera("pinhole", 10, 10, focal=100.0, focal_y=-1.0)
+    # the rasterizer projects through the same: a square 1 m away covers twice the rows
+    from clothwild.render.raster import rasterize
+
+    square = (np.array([[-0.1, -0.1, 1.0], [0.1, -0.1, 1.0], [0.1, 0.1, 1.0], [-0.1, 0.1, 1.0]]),
+              np.array([[0, 1, 2], [0, 2, 3]]))
+    for fy, rows in ((50.0, 10), (100.0, 20)):
+        cam = Camera("pinhole", 40, 40, focal=50.0, focal_y=fy, principal=(20.0, 20.0))
+        hit = rasterize(*square, cam).face >= 0
+        assert hit.any(axis=1).sum() == rows and hit.any(axis=0).sum() == 10
 
 
 def test_the_fits_and_diagnostics_are_refused_on_3dpw() -> None:
