@@ -229,8 +229,10 @@ def _build_parser() -> argparse.ArgumentParser:
                         "--data pw3d:DIR:test and the SMPL files); report: both, "
                         "written as RESULTS.md + results.json + cd.png into -o; bodynet: "
                         "the body fit alone, its keypoint errors (synthetic data or 3DPW)")
-    e.add_argument("--data", required=True, metavar="[NAME:]DIR[:SPLIT]",
-                   help="data set (default name synthetic, split test)")
+    e.add_argument("--data", "--benchmark", dest="data", required=True,
+                   metavar="[NAME:]DIR[:SPLIT]",
+                   help="data set (default name synthetic, split test); --benchmark is the "
+                        "same")
     e.add_argument("--weights", default=None,
                    help="a clothnet.pt or release snapshot (default: the shipped weights)")
     e.add_argument("--limit", type=int, default=None, help="evaluate the first N people")

@@ -105,6 +105,9 @@ def test_eval_report_checks_its_ablations_first(tmp_path, capsys):
            out, capsys, "give one of them")
     _fails(base + ["--notes", str(tmp_path / "notes.md")], out, capsys, "notes.md")
     _fails(base + ["--methods", "clothwild,nope"], out, capsys, "nope")
+    # --benchmark DIR names the same data set as --data DIR
+    _fails(["eval", "report", "--benchmark", str(tmp_path), "-o", str(out), "--notes",
+            str(tmp_path / "notes.md")], out, capsys, "notes.md")
     _fails(["eval", "reconstruct", "--data", str(tmp_path), "--garment-fidelity"], out, capsys,
            "--garment-fidelity applies to 'eval clothnet'")
     _fails(base + ["--clothnet-results", str(earlier)], out, capsys, "results.json",
