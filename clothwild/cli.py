@@ -616,21 +616,13 @@ def _pw3d_source(text: str, smpl_dir: str | None, list_path: str | None = None
                  ) -> tuple[str, str]:
     """``--pw3d DIR[:SPLIT]`` as ``(DIR, SPLIT)``, the folder and the SMPL files the ground
     truth needs checked (before the report's hours of synthetic work)."""
-    from clothwild.body.smpl import SMPLBodies
-    from clothwild.data import load_dataset
-    from clothwild.data.pw3d import PW3DReleaseList
+    from clothwild.eval.pw3d import open_pw3d
 
     root, _, split = text.partition(":")
     if not root or ":" in split:
         raise ValueError(f"--pw3d {text!r}: expected DIR[:SPLIT]")
     split = split or "test"
-    if list_path is None:
-        load_dataset("pw3d", root, split, augment=False)
-    else:
-        _ = PW3DReleaseList(root, list_path, split).sequences  # read and checked
-    bodies = SMPLBodies(smpl_dir)
-    for gender in ("neutral", "male", "female"):
-        bodies.get(gender)
+    open_pw3d(root, split, smpl_dir, list_path)
     return root, split
 
 

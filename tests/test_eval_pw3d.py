@@ -50,24 +50,35 @@ def pw3d_root(tmp_path_factory: pytest.TempPathFactory, smpl_dir: Path) -> Path:
     the fake SMPL's vertex count (person 0: the template shifted by 5 cm; person 1:
     scaled by 1.1 about its centre), and a camera rotated about the vertical axis."""
     root = tmp_path_factory.mktemp("pw3d_eval")
-    seq = write_pw3d_fixture(root)["sequence"]
-    template = SMPLBodies(smpl_dir).get("male").v_template.double().numpy()
-    rng = np.random.default_rng(3)
-    frames = len(seq["img_frame_ids"])
-    seq["poses"] = [rng.normal(0, 0.1, (frames, 72)) for _ in range(2)]
-    for p in range(2):
-        seq["poses"][p][:, :3] = [np.pi, 0.0, 0.0]  # upright in the camera (y down)
-    seq["v_template_clothed"] = [template + [0.0, 0.05, 0.0],
-                                 (template - template.mean(0)) * 1.1 + template.mean(0)]
-    seq["trans"] = [np.tile([0.0, 0.0, 0.0], (frames, 1)) for _ in range(2)]
     a = 0.3
     cam = np.eye(4)
     cam[:3, :3] = [[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]]
     cam[:3, 3] = [0.0, 0.3, 4.0]
-    seq["cam_poses"] = np.tile(cam, (frames, 1, 1))
+    _fitting_sequence(root, smpl_dir, 3, lambda t: [
+        t + [0.0, 0.05, 0.0], (t - t.mean(0)) * 1.1 + t.mean(0)], cam)
+    return root
+
+
+def _fitting_sequence(root: Path, smpl_dir: Path, seed: int, templates, cam=None) -> dict:  # noqa: ANN001
+    """The loader's fake sequence under ``root``, rewritten for the fake SMPL models: small
+    random poses (upright in the camera, y down), the two people's clothed templates
+    ``templates(male SMPL template)``, and with ``cam`` (4x4) the camera of every frame
+    with the translations at the origin (else the fixture's identity camera and
+    translations). Returns the sequence."""
+    seq = write_pw3d_fixture(root)["sequence"]
+    template = SMPLBodies(smpl_dir).get("male").v_template.double().numpy()
+    rng = np.random.default_rng(seed)
+    frames = len(seq["img_frame_ids"])
+    seq["poses"] = [rng.normal(0, 0.1, (frames, 72)) for _ in range(2)]
+    for p in range(2):
+        seq["poses"][p][:, :3] = [np.pi, 0.0, 0.0]
+    seq["v_template_clothed"] = templates(template)
+    if cam is not None:
+        seq["trans"] = [np.zeros((frames, 3)) for _ in range(2)]
+        seq["cam_poses"] = np.tile(cam, (frames, 1, 1))
     with open(root / "sequenceFiles" / "test" / "seqA.pkl", "wb") as fh:
         pickle.dump(seq, fh, protocol=2)
-    return root
+    return seq
 
 
 def _posed_camera(model, betas, pose, trans, cam_pose) -> np.ndarray:
@@ -431,16 +442,7 @@ def pw3d_release(tmp_path_factory: pytest.TempPathFactory, smpl_dir: Path
     it: 26 annotations (frames 0, 25, 50 in turn, person 0), of which the release takes
     the 1st and the 26th."""
     root = tmp_path_factory.mktemp("pw3d_release")
-    seq = write_pw3d_fixture(root)["sequence"]
-    template = SMPLBodies(smpl_dir).get("male").v_template.double().numpy()
-    rng = np.random.default_rng(5)
-    frames = len(seq["img_frame_ids"])
-    seq["poses"] = [rng.normal(0, 0.1, (frames, 72)) for _ in range(2)]
-    for p in range(2):
-        seq["poses"][p][:, :3] = [np.pi, 0.0, 0.0]
-    seq["v_template_clothed"] = [template + [0.0, 0.03, 0.0], template * 1.05]
-    with open(root / "sequenceFiles" / "test" / "seqA.pkl", "wb") as fh:
-        pickle.dump(seq, fh, protocol=2)
+    seq = _fitting_sequence(root, smpl_dir, 5, lambda t: [t + [0.0, 0.03, 0.0], t * 1.05])
     K = seq["cam_intrinsics"]
     images = [{"id": i, "file_name": f"image_{f + 7:05d}.jpg", "sequence": "seqA",
                "width": 160, "height": 120,

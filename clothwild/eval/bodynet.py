@@ -32,7 +32,7 @@ import numpy as np
 
 from clothwild.bodynet.fit import FitConfig
 
-__all__ = ["evaluate_bodynet", "fit_config_overrides"]
+__all__ = ["evaluate_bodynet", "fit_config_overrides", "fit_with_gender"]
 
 
 @dataclass
@@ -86,6 +86,32 @@ def _summary(photos: list[_Photo]) -> dict[str, Any]:
             "keypoint_mean_px": float(px.mean()) if len(px) else None}
 
 
+def fit_with_gender(pipe: Any, image: Any, bbox: Any, gender: str, config: FitConfig
+                    ) -> tuple[Any, float]:
+    """The body fit the evaluations score: mediapipe's landmarks in ``bbox``
+    (:meth:`clothwild.photo.Pipeline.detect`) and the pipeline's body model fitted to them
+    with a given (the true) ``gender`` and ``config``.
+
+    Returns:
+        ``(BodyFit, seconds of the fit)``, or ``(None, ...)`` when the detector finds nobody
+        in the box or too few landmarks for a fit.
+    """
+    from clothwild.body.model import BodyShape
+    from clothwild.bodynet.fit import fit_body, fitted_shape
+
+    lm = pipe.detect(image, bbox=bbox)
+    if lm is None:
+        return None, 0.0
+    model = pipe.body_model
+    t0 = time.perf_counter()
+    try:
+        shape = fitted_shape(model, lm, BodyShape(gender), config)
+        fit = fit_body(model, lm, shape, config)
+    except ValueError:  # too few landmarks
+        fit = None
+    return fit, time.perf_counter() - t0
+
+
 def evaluate_bodynet(root: str | Path, split: str = "val", limit: int | None = None,
                      pipeline: Any = None, config: FitConfig = FitConfig(),
                      progress: bool = False) -> dict[str, Any]:
@@ -110,8 +136,6 @@ def evaluate_bodynet(root: str | Path, split: str = "val", limit: int | None = N
         FileNotFoundError: If the split has no photos.
         ValueError: If the data are not Anny bodies (the true keypoints need its charts).
     """
-    from clothwild.body.model import BodyShape
-    from clothwild.bodynet.fit import fit_body, fitted_shape
     from clothwild.eval.keypoints import fit_keypoint_errors
     from clothwild.eval.reconstruct import first_photos
     from clothwild.photo import Pipeline
@@ -134,16 +158,8 @@ def evaluate_bodynet(root: str | Path, split: str = "val", limit: int | None = N
         bar = tqdm(total=len(todo), unit="person", desc="eval bodynet")
     for path, doc in todo:
         person = doc["people"][0]
-        lm = None if person["box"] is None else pipe.detect(path, bbox=person["box"])
-        fit = None
-        if lm is not None:
-            t0 = time.perf_counter()
-            try:
-                shape = fitted_shape(model, lm, BodyShape(person["gender"]), config)
-                fit = fit_body(model, lm, shape, config)
-            except ValueError:  # too few landmarks
-                fit = None
-            seconds = time.perf_counter() - t0
+        fit, seconds = (None, 0.0) if person["box"] is None else fit_with_gender(
+            pipe, path, person["box"], person["gender"], config)
         if fit is None:
             failures += 1
         else:

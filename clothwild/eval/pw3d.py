@@ -53,12 +53,11 @@ from typing import Any
 import numpy as np
 import torch
 
-from clothwild.eval.chamfer import aligned_chamfer
-from clothwild.render.raster import Camera, merge_meshes
+from clothwild.render.raster import Camera
 
 __all__ = ["PW3D_METHODS", "PW3D_RECORDS_FORMAT", "camera_through_affine",
            "check_pw3d_methods", "clothed_ground_truth", "evaluate_pw3d",
-           "evaluate_pw3d_bodynet", "fit_crop_camera", "intrinsics_camera",
+           "evaluate_pw3d_bodynet", "fit_crop_camera", "intrinsics_camera", "open_pw3d",
            "true_smpl_joints"]
 
 #: The methods that run on 3DPW (no parsing, no synthetic ground truth there).
@@ -206,7 +205,7 @@ def _score_sample(index: int, sample: Any, pipe: Any, bodies: Any,
     result for the person, standing in for BodyNet."""
     from clothwild.data.crop import CROP_HW, invert_affine
     from clothwild.eval.keypoints import pa_mpjpe_mm
-    from clothwild.eval.reconstruct import MESH_STAGES, decode_around_fit, mean_garment_codes
+    from clothwild.eval.reconstruct import PhotoMethods
 
     m = sample.meta
     rec: dict[str, Any] = {"index": index, "person": f"{m['sequence']}/{m['person']}",
@@ -230,28 +229,7 @@ def _score_sample(index: int, sample: Any, pipe: Any, bodies: Any,
                                          true_smpl_joints(sample, bodies)))
     cam = fit_crop_camera(r.fit, float(r.params.get("image_scale", 1.0)),
                           invert_affine(sample.crop_to_image), width, height)
-    body = (np.asarray(r.body.vertices), np.asarray(r.body.faces))
-    garments = [(np.asarray(g.vertices), np.asarray(g.faces)) for g in r.garments.values()]
-    preds = {"clothwild": merge_meshes([body, *garments])[:2], "body_only": body}
-    base = t_full - r.timings.get("decoding", 0.0)
-    cost = {"clothwild": t_full, "body_only": base}
-    t_net = r.timings.get("clothnet", 0.0)
-    model_cost = {"clothwild": t_net + sum(r.timings.get(k, 0.0) for k in MESH_STAGES)}
-    if "mean_garments" in methods:
-        preds["mean_garments"], t_mean, _ = decode_around_fit(
-            pipe, r, mean_garment_codes(r.params["garments"]), body)
-        cost["mean_garments"] = base + t_mean
-        model_cost["mean_garments"] = t_net + t_mean
-    for name in methods:
-        res = aligned_chamfer(preds[name], cam, gt, gt_cam)
-        rec["methods"][name] = {
-            "cd_mm": None if res is None else float(res.cd_mm),
-            "surface_cd_mm": None if res is None else float(res.surface_cd_mm),
-            "seconds": float(cost[name]),
-            "code_seconds": (float(r.timings.get("clothnet", 0.0)) if name == "clothwild"
-                             else None),
-            "model_seconds": None if name not in model_cost else float(model_cost[name]),
-            "bcc": None}
+    rec["methods"] = PhotoMethods.of(pipe, r, t_full, methods).scores(methods, cam, gt, gt_cam)
     return rec
 
 
@@ -283,23 +261,45 @@ def _records_config(split: str, methods: tuple[str, ...], dataset: Any, pipe: An
 
 def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any]]:
     """The records of an earlier run with the same ``config`` (none if no file)."""
+    from clothwild.eval.reconstruct import _differences, _load_records
+
     if not path.exists():
         return {}
-    try:
-        doc = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise ValueError(f"{path}: not a 3DPW records file of clothwild eval reconstruct "
-                         f"({exc})") from exc
-    if not isinstance(doc, dict) or doc.get("format") != PW3D_RECORDS_FORMAT or \
-            not isinstance(doc.get("samples"), list):
-        raise ValueError(f"{path}: expected a 3DPW records file (format "
-                         f"{PW3D_RECORDS_FORMAT!r})")
-    theirs = doc.get("config", {})
-    differ = sorted(k for k in set(config) | set(theirs) if config.get(k) != theirs.get(k))
+    doc = _load_records(path, PW3D_RECORDS_FORMAT, "samples")
+    differ = _differences(config, doc.get("config", {}))
     if differ:
         raise ValueError(f"{path}: written by a run with other settings ({', '.join(differ)}"
                          "); give another records file to start afresh")
     return {int(r["index"]): r for r in doc["samples"]}
+
+
+def open_pw3d(root: str | Path, split: str = "test", smpl_dir: str | Path | None = None,
+              release_list: str | Path | None = None) -> tuple[Any, Any]:
+    """The person-frames of a 3DPW split and the SMPL models their ground truth needs,
+    every file read and checked (before hours of work).
+
+    Returns:
+        ``(data set, SMPLBodies)``: :class:`clothwild.data.PW3DDataset`, or the release's
+        list (:class:`clothwild.data.pw3d.PW3DReleaseList`, its sequences read) with
+        ``release_list``; the neutral, male and female models loaded.
+
+    Raises:
+        FileNotFoundError, AssetError: If an SMPL file is missing or broken.
+        clothwild.data.DataError: For a malformed 3DPW folder or list.
+    """
+    from clothwild.body.smpl import SMPLBodies
+    from clothwild.data import load_dataset
+    from clothwild.data.pw3d import PW3DReleaseList
+
+    if release_list is None:
+        dataset = load_dataset("pw3d", root, split, augment=False)
+    else:
+        dataset = PW3DReleaseList(root, release_list, split)
+        _ = dataset.sequences  # read and checked now
+    bodies = SMPLBodies(smpl_dir)
+    for gender in ("neutral", "male", "female"):
+        bodies.get(gender)
+    return dataset, bodies
 
 
 def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = None,
@@ -341,12 +341,8 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
         FileNotFoundError, AssetError: If an SMPL file the ground truth needs is missing.
         clothwild.data.DataError: For a malformed 3DPW folder.
     """
-    from clothwild.body.smpl import SMPLBodies
-    from clothwild.data import load_dataset
     from clothwild.data.files import read_json
-    from clothwild.data.pw3d import PW3DReleaseList
-    from clothwild.eval.reconstruct import summarise_records
-    from clothwild.io.atomic import atomic_write_text
+    from clothwild.eval.reconstruct import _write_records, summarise_records
     from clothwild.io.params import parse_pose2pose
     from clothwild.photo import Pipeline
 
@@ -354,11 +350,7 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
     if pose2pose is not None and release_list is None:
         raise ValueError("pose2pose: the release's Pose2Pose bodies are keyed by the "
                          "annotations of its list; give release_list (3DPW_test.json) too")
-    dataset = (load_dataset("pw3d", root, split, augment=False) if release_list is None
-               else PW3DReleaseList(root, release_list, split))
-    bodies = SMPLBodies(smpl_dir)
-    for gender in ("neutral", "male", "female"):  # every file, before hours of work
-        bodies.get(gender)
+    dataset, bodies = open_pw3d(root, split, smpl_dir, release_list)
     pipe = pipeline or Pipeline()
     bodies_p2p = None
     if pose2pose is not None:
@@ -396,9 +388,7 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
                 parse_pose2pose(body, f"{pose2pose}: annotation {ann}")
             rec = done[i] = _score_sample(i, sample, pipe, bodies, methods, body)
             if records_path is not None:
-                atomic_write_text(records_path, json.dumps(
-                    {"format": PW3D_RECORDS_FORMAT, "config": config,
-                     "samples": [done[k] for k in sorted(done)]}))
+                _write_records(records_path, config, done, PW3D_RECORDS_FORMAT, "samples")
         scored.append(rec)
         if bar is not None:
             bar.update(1)
@@ -444,20 +434,13 @@ def evaluate_pw3d_bodynet(root: str | Path, split: str = "test", limit: int | No
         FileNotFoundError, AssetError: If an SMPL file is missing.
         clothwild.data.DataError: For a malformed 3DPW folder or list.
     """
-    from clothwild.body.model import BodyShape
-    from clothwild.body.smpl import SMPLBodies
-    from clothwild.bodynet.fit import FitConfig, fit_body, fitted_shape
-    from clothwild.data import load_dataset
-    from clothwild.data.pw3d import PW3DReleaseList
+    from clothwild.bodynet.fit import FitConfig
+    from clothwild.eval.bodynet import fit_with_gender
     from clothwild.eval.keypoints import pa_mpjpe_mm
     from clothwild.photo import Pipeline
 
     config = config or FitConfig()
-    dataset = (load_dataset("pw3d", root, split, augment=False) if release_list is None
-               else PW3DReleaseList(root, release_list, split))
-    bodies = SMPLBodies(smpl_dir)
-    for gender in ("neutral", "male", "female"):
-        bodies.get(gender)
+    dataset, bodies = open_pw3d(root, split, smpl_dir, release_list)
     pipe = pipeline or Pipeline()
     model = pipe.body_model
     n = len(dataset) if limit is None else min(int(limit), len(dataset))
@@ -471,16 +454,8 @@ def evaluate_pw3d_bodynet(root: str | Path, split: str = "test", limit: int | No
         bar = tqdm(total=n, unit="person", desc="eval bodynet (3DPW)")
     for i in range(n):
         sample = dataset[i]
-        lm = pipe.detect(sample.meta["image_path"], bbox=sample.meta["bbox_raw"])
-        fit = None
-        if lm is not None:
-            t0 = time.perf_counter()
-            try:
-                shape = fitted_shape(model, lm, BodyShape(_gender(sample.gender)), config)
-                fit = fit_body(model, lm, shape, config)
-            except ValueError:  # too few landmarks
-                fit = None
-            t = time.perf_counter() - t0
+        fit, t = fit_with_gender(pipe, sample.meta["image_path"], sample.meta["bbox_raw"],
+                                 _gender(sample.gender), config)
         if fit is None:
             failures += 1
         else:

@@ -71,6 +71,7 @@ from __future__ import annotations
 import json
 import time
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -81,7 +82,7 @@ from clothwild.eval.chamfer import aligned_chamfer
 from clothwild.render.raster import merge_meshes
 
 __all__ = ["CODE_FREE_METHODS", "DIAGNOSTICS", "MESH_STAGES", "METHODS", "POOR_BODY_FIT_MM",
-           "RECORDS_FORMAT", "bcc_breakdown", "cd_breakdown", "check_methods",
+           "RECORDS_FORMAT", "PhotoMethods", "bcc_breakdown", "cd_breakdown", "check_methods",
            "decode_around_fit", "evaluate_reconstruction", "first_photos",
            "mean_garment_codes", "summarise_records", "synthetic_ground_truth",
            "true_garment_codes", "worn_garments"]
@@ -189,24 +190,10 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
         rec["kp_px"] = None if px is None else float(px)
         rec["kp_mm"] = None if mm is None else float(mm)
     cam = fit_raster_camera(r.fit, gt_cam.width, gt_cam.height)
-    body = (np.asarray(r.body.vertices), np.asarray(r.body.faces))
-    garments = [(np.asarray(m.vertices), np.asarray(m.faces)) for m in r.garments.values()]
-    preds = {"clothwild": merge_meshes([body, *garments])[:2], "body_only": body}
-    base = t_full - r.timings.get("decoding", 0)
-    cost = {"clothwild": t_full, "body_only": base}
-    code_cost = {"clothwild": r.timings.get("clothnet")}
-    # the paper's protocol (its Table 5 and supplementary): from the codes' network to the
-    # posed meshes, without the pre-processing (detection, body fit, segmentation)
-    t_net = r.timings.get("clothnet", 0.0)
-    model_cost = {"clothwild": t_net + sum(r.timings.get(k, 0.0) for k in MESH_STAGES)}
-    # canonical meshes to score with BCC: the baselines' from their reconstructions;
-    # the photo result keeps only posed meshes, so ClothNet's codes are decoded again
-    canonical: dict[str, dict] = {"body_only": {}}
-    if "mean_garments" in methods:
-        preds["mean_garments"], t_mean, canonical["mean_garments"] = decode_around_fit(
-            pipe, r, mean_garment_codes(r.params["garments"]), body)
-        cost["mean_garments"] = base + t_mean
-        model_cost["mean_garments"] = t_net + t_mean
+    p = PhotoMethods.of(pipe, r, t_full, methods)
+    body, base, t_net = p.body, p.base, p.t_net
+    preds, cost, code_cost, model_cost, canonical = (p.preds, p.cost, p.code_cost,
+                                                     p.model_cost, p.canonical)
     shown = None  # the garments the true parsing shows, read once for those that use it
     if "smplicit_fits" in methods or "clothwild_true_garments" in methods:
         from clothwild.data.parsing import read_parsing
@@ -256,16 +243,77 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
             if m in methods:
                 bcc[m] = canonical_bcc_counts(pipe.body_model, r.fit.shape, meshes,
                                               sample.dp_vertex, sample.cloth_label)
-    for m in methods:
-        res = aligned_chamfer(preds[m], cam, gt, gt_cam)
-        rec["methods"][m] = {
-            "cd_mm": None if res is None else float(res.cd_mm),
-            "surface_cd_mm": None if res is None else float(res.surface_cd_mm),
-            "seconds": float(cost[m]),
-            "code_seconds": None if code_cost.get(m) is None else float(code_cost[m]),
-            "model_seconds": None if model_cost.get(m) is None else float(model_cost[m]),
-            "bcc": None if m not in bcc else bcc[m].to_doc()}
+    rec["methods"] = p.scores(methods, cam, gt, gt_cam, bcc)
     return rec
+
+
+@dataclass
+class PhotoMethods:
+    """What every benchmark scores from one photo result: the meshes and seconds of
+    ``clothwild``, ``body_only`` and (when asked for) ``mean_garments``; the synthetic
+    evaluation adds its other methods to the same dicts.
+
+    Attributes:
+        body: The posed body mesh ``(verts, faces)``.
+        base: The seconds of the photo pipeline without decoding (body only's).
+        t_net: ClothNet's seconds.
+        preds: Method -> its posed meshes merged ``(verts, faces)``.
+        cost: Method -> seconds end to end.
+        code_cost: Method -> seconds spent finding the codes.
+        model_cost: Method -> seconds as the paper times them (its Table 5 and
+            supplementary: from the codes' network to the posed meshes, without the
+            pre-processing: detection, body fit, segmentation).
+        canonical: Method -> garment -> canonical mesh vertices, for BCC (the photo result
+            keeps only posed meshes, so a baseline's codes are decoded again).
+    """
+
+    body: tuple[np.ndarray, np.ndarray]
+    base: float
+    t_net: float
+    preds: dict[str, tuple[np.ndarray, np.ndarray]]
+    cost: dict[str, float]
+    code_cost: dict[str, float | None]
+    model_cost: dict[str, float]
+    canonical: dict[str, dict]
+
+    @classmethod
+    def of(cls, pipe: Any, r: Any, t_full: float, methods: Sequence[str]) -> PhotoMethods:
+        """From a photo result ``r`` that took ``t_full`` seconds (models' loading apart)."""
+        body = (np.asarray(r.body.vertices), np.asarray(r.body.faces))
+        garments = [(np.asarray(m.vertices), np.asarray(m.faces)) for m in r.garments.values()]
+        base = t_full - r.timings.get("decoding", 0)
+        t_net = r.timings.get("clothnet", 0.0)
+        out = cls(body, base, t_net,
+                  preds={"clothwild": merge_meshes([body, *garments])[:2], "body_only": body},
+                  cost={"clothwild": t_full, "body_only": base},
+                  code_cost={"clothwild": r.timings.get("clothnet")},
+                  model_cost={"clothwild": t_net + sum(r.timings.get(k, 0.0)
+                                                       for k in MESH_STAGES)},
+                  canonical={"body_only": {}})
+        if "mean_garments" in methods:
+            (out.preds["mean_garments"], t_mean,
+             out.canonical["mean_garments"]) = decode_around_fit(
+                pipe, r, mean_garment_codes(r.params["garments"]), body)
+            out.cost["mean_garments"] = base + t_mean
+            out.model_cost["mean_garments"] = t_net + t_mean
+        return out
+
+    def scores(self, methods: Sequence[str], cam: Any, gt: tuple[np.ndarray, np.ndarray],
+               gt_cam: Any, bcc: dict[str, Any] | None = None) -> dict[str, dict[str, Any]]:
+        """Each method's record entry: its aligned CD against ``gt`` (``None`` when the
+        meshes share too few pixels), seconds and BCC counts (``bcc``: method -> counts)."""
+        bcc = bcc or {}
+        out = {}
+        for m in methods:
+            res = aligned_chamfer(self.preds[m], cam, gt, gt_cam)
+            code, model = self.code_cost.get(m), self.model_cost.get(m)
+            out[m] = {"cd_mm": None if res is None else float(res.cd_mm),
+                      "surface_cd_mm": None if res is None else float(res.surface_cd_mm),
+                      "seconds": float(self.cost[m]),
+                      "code_seconds": None if code is None else float(code),
+                      "model_seconds": None if model is None else float(model),
+                      "bcc": None if m not in bcc else bcc[m].to_doc()}
+        return out
 
 
 def mean_garment_codes(garments: Sequence[str]) -> dict[str, tuple[torch.Tensor, torch.Tensor]]:
@@ -597,17 +645,27 @@ _EXCEPT_CODES = "clothnet_sha256_except_codes"
 CODE_FREE_METHODS = ("mean_garments", "body_only", "smplicit_fits", "true_codes")
 
 
-def _load_records(path: Path) -> dict[str, Any]:
-    """A records file's document (format checked)."""
+def _load_records(path: Path, fmt: str = RECORDS_FORMAT, key: str = "photos"
+                  ) -> dict[str, Any]:
+    """A records file's document (``format`` ``fmt``, its records a list under ``key``)."""
     try:
         doc = json.loads(path.read_text())
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise ValueError(f"{path}: not a records file of clothwild eval reconstruct "
                          f"({exc})") from exc
-    if not isinstance(doc, dict) or doc.get("format") != RECORDS_FORMAT or not isinstance(
-            doc.get("photos"), list) or not isinstance(doc.get("config", {}), dict):
-        raise ValueError(f"{path}: expected a records file (format {RECORDS_FORMAT!r})")
+    if not isinstance(doc, dict) or doc.get("format") != fmt or not isinstance(
+            doc.get(key), list) or not isinstance(doc.get("config", {}), dict):
+        raise ValueError(f"{path}: expected a records file (format {fmt!r})")
     return doc
+
+
+def _write_records(path: Path, config: dict[str, Any], done: dict[int, dict[str, Any]],
+                   fmt: str = RECORDS_FORMAT, key: str = "photos") -> None:
+    """Rewrite a records file (atomically) with every record of ``done``, in order."""
+    from clothwild.io.atomic import atomic_write_text
+
+    atomic_write_text(path, json.dumps({"format": fmt, "config": config,
+                                        key: [done[i] for i in sorted(done)]}))
 
 
 def _differences(config: dict[str, Any], theirs: dict[str, Any],
@@ -770,7 +828,6 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         and its categories). :func:`summarise_records` makes it from the records.
     """
     from clothwild.data import load_dataset
-    from clothwild.io.atomic import atomic_write_text
     from clothwild.photo import Pipeline
     from clothwild.synth.charts import build_body_charts
 
@@ -815,9 +872,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                                    people_dp, dp_index)
             done[index] = rec
             if records_path is not None:
-                atomic_write_text(records_path, json.dumps(
-                    {"format": RECORDS_FORMAT, "config": config,
-                     "photos": [done[i] for i in sorted(done)]}))
+                _write_records(records_path, config, done)
         scored.append(rec)
         if bar is not None:
             bar.update(1)
