@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 
+import torch
+
 from clothwild.bench.decode import BENCH_GARMENTS, DecodeBenchConfig, run_decode_bench
 
 
@@ -19,6 +21,10 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
     assert 0 < bound["s"] <= r["ours_s"] and bound["ratio"] >= r["ratio"]
     # only the network's share of the decode stage is saved, whatever the machine's load
     assert bound["s"] >= r["ours_s"] - r["stages"]["decode"] - 1e-4
+    # garments side by side (one per thread) give the meshes of one garment at a time
+    assert r["workers"] == min(torch.get_num_threads(), len(BENCH_GARMENTS))
+    assert r["one_worker"]["same_meshes"] is True and r["one_worker"]["s"] > 0
+    assert set(r["one_worker"]["stages"]) == set(r["stages"])
     for g in BENCH_GARMENTS:
         m = r["narrow_band_equals_dense"][g]
         # the shoes' region loses none of the surface the whole box holds

@@ -15,6 +15,7 @@ from clothwild.body.smpl import SMPLBody
 from clothwild.cloth.assets import SMPLicitAssets
 from clothwild.recon.pipeline import ReconConfig, decode_garment
 from clothwild.recon.reference import reference_garment
+from clothwild.threads import torch_threads
 
 
 @pytest.fixture(scope="module")
@@ -246,3 +247,71 @@ def test_the_pipeline_starts_the_narrow_band_again_on_violations(assets_dirs, mo
     assert seen[1][0] == 3 and 1 <= seen[1][1] <= 4
     assert seen[1][2] == 0.5 * 2 ** (seen[1][1] - 1)
     assert ReconConfig().lipschitz_retries == 2
+
+
+def test_garments_side_by_side_give_the_meshes_of_one_at_a_time(assets_dirs, tmp_path):
+    """``ReconConfig.workers``: four garments decoded and posed two at a time, each on one
+    torch thread, give bit for bit the meshes, correspondences and counts of one garment
+    after the other on both threads, in the same order."""
+    smpl_dir, smplicit_dir = assets_dirs
+    params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(3))
+    kw = dict(garments=["uppercloth", "coat", "pants", "shoes"], smpl_dir=smpl_dir,
+              smplicit_dir=smplicit_dir)
+    with torch_threads(2):
+        one = clothwild.reconstruct_from_params(
+            params, config=ReconConfig(resolution=24, lipschitz=1.0, workers=1), **kw)
+        two = clothwild.reconstruct_from_params(
+            params, config=ReconConfig(resolution=24, lipschitz=1.0, workers=2), **kw)
+        assert torch.get_num_threads() == 2  # the workers' thread count is restored
+    assert list(one.garments) == list(two.garments) == ["uppercloth", "coat", "pants", "shoes"]
+    assert sum(len(r.posed[1]) > 0 for r in one.garments.values()) >= 3
+    for g, a in one.garments.items():
+        b = two.garments[g]
+        for x, y in zip((*a.canonical, *a.posed, a.body_vertex),
+                        (*b.canonical, *b.posed, b.body_vertex), strict=True):
+            assert np.array_equal(x, y), g
+        assert (a.evaluated, a.grid_points) == (b.evaluated, b.grid_points)
+    assert np.array_equal(one.body[0], two.body[0])
+    # every stage is timed; ``total`` is the wall clock, the stages are summed over workers
+    assert set(two.timings) >= {"body", "decode", "marching_cubes", "smoothing", "posing"}
+    assert 0 < two.timings["total"]
+
+
+def test_garment_workers_shares_out_the_torch_threads():
+    from clothwild.recon.pipeline import garment_workers
+
+    with torch_threads(2):
+        assert garment_workers(ReconConfig(), 4) == (2, 1)
+        assert garment_workers(ReconConfig(), 1) == (1, 2)  # one garment: both threads
+        assert garment_workers(ReconConfig(workers=1), 4) == (1, 2)
+        assert garment_workers(ReconConfig(workers=8), 3) == (3, 1)
+    with torch_threads(1):
+        assert garment_workers(ReconConfig(), 4) == (1, 1)  # the caller's one thread
+    with torch_threads(4):
+        assert garment_workers(ReconConfig(workers=2), 5) == (2, 2)
+    for bad in (0, -1, 1.5, True):
+        with pytest.raises(ValueError, match="workers"):
+            garment_workers(ReconConfig(workers=bad), 4)  # type: ignore[arg-type]
+
+
+def test_a_failing_garment_stops_the_reconstruction_with_its_error(assets_dirs, tmp_path,
+                                                                   monkeypatch):
+    import clothwild.recon.pipeline as P
+
+    real = P.decode_garment
+
+    def failing(assets, garment, *args, **kwargs):
+        if garment == "pants":
+            raise RuntimeError("pants decoder broke")
+        return real(assets, garment, *args, **kwargs)
+
+    monkeypatch.setattr(P, "decode_garment", failing)
+    smpl_dir, smplicit_dir = assets_dirs
+    params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(4))
+    out = tmp_path / "out"
+    with torch_threads(2), pytest.raises(RuntimeError, match="pants decoder broke"):
+        clothwild.reconstruct_from_params(
+            params, out, garments=["uppercloth", "pants", "shoes"], smpl_dir=smpl_dir,
+            smplicit_dir=smplicit_dir, config=ReconConfig(resolution=20, lipschitz=1.0,
+                                                          workers=2))
+    assert not out.exists() or not any(out.iterdir())

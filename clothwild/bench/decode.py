@@ -11,9 +11,13 @@ cached), the stand-in used before the trained model existed. In the same run it 
 * the reference: the release's dense algorithm (full grid, full ``3K``-wide offsets,
   10k-point chunks, trimesh smoothing, brute-force nearest-vertex posing), once;
 * ours: :func:`clothwild.recon.pipeline.reconstruct` (folded decoder, narrow band,
-  KD-tree posing), best of ``repeats`` runs, the body model's shape cache cleared each
-  time so the body is rebuilt too; and ours in the bf16 fast mode, where the CPU has
-  bfloat16 matrix kernels (``"bf16_supported"`` in the JSON says);
+  KD-tree posing, one garment per torch thread at a time: ``ReconConfig.workers``), best
+  of ``repeats`` runs, the body model's shape cache cleared each time so the body is
+  rebuilt too (its stages' seconds are summed over the workers, so with two they add up
+  to more than the wall-clock ``ours_s``); the same one garment at a time
+  (``"one_worker"``: every stage on both threads, as before workers existed), whose
+  meshes must be identical; and ours in the bf16 fast mode, where the CPU has bfloat16
+  matrix kernels (``"bf16_supported"`` in the JSON says);
 
 checks that the narrow band gives the dense mesh (same faces, vertices within 1e-5 of
 the grid spacing; the dense grid is the whole box, so a region must not lose any of the
@@ -33,7 +37,7 @@ from __future__ import annotations
 import platform
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import torch
@@ -154,14 +158,35 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         best, out = min(runs, key=lambda r: r[0])
         return best, out, runs
 
-    ours_s, recon, runs = best_of(ReconConfig(resolution=config.resolution))
+    from clothwild.recon.pipeline import garment_workers
+
+    ours_cfg = ReconConfig(resolution=config.resolution)
+    workers, _ = garment_workers(ours_cfg, len(BENCH_GARMENTS))
+    ours_s, recon, runs = best_of(ours_cfg)
     stages = {k: round(v, 4) for k, v in recon.timings.items() if k != "total"}
     evaluated = {g: r.evaluated for g, r in recon.garments.items()}
     grid_pts = {g: r.grid_points for g, r in recon.garments.items()}
     report(f"ours: {ours_s:.3f} s (best of {len(runs)}: "
-           + ", ".join(f"{t:.3f}" for t, _ in runs) + ")")
+           + ", ".join(f"{t:.3f}" for t, _ in runs) + f"), {workers} garments at a time; "
+           + ("seconds per stage summed over the workers:" if workers > 1
+              else "seconds per stage:"))
     for k, v in stages.items():
         report(f"  {k:15s} {v * 1000:8.1f} ms")
+    # the same pipeline one garment after the other (every stage on the caller's threads):
+    # the same meshes, and what running the garments side by side gains
+    one_s, one, one_runs = ours_s, recon, runs
+    if workers > 1:
+        one_s, one, one_runs = best_of(replace(ours_cfg, workers=1))
+    one_stages = {k: round(v, 4) for k, v in one.timings.items() if k != "total"}
+    same_as_one = all(
+        np.array_equal(a, b) for g in BENCH_GARMENTS
+        for a, b in zip((*recon.garments[g].canonical, *recon.garments[g].posed),
+                        (*one.garments[g].canonical, *one.garments[g].posed), strict=True))
+    if workers > 1:
+        report(f"ours, one garment at a time: {one_s:.3f} s (best of {len(one_runs)}: "
+               + ", ".join(f"{t:.3f}" for t, _ in one_runs) + "): "
+               + ", ".join(f"{k} {v * 1000:.1f}" for k, v in one_stages.items())
+               + f" ms; meshes {'identical' if same_as_one else 'DIFFER'}")
     for g in BENCH_GARMENTS:
         report(f"  {g:11s} evaluated {evaluated[g]:8d} of {grid_pts[g]} grid points "
                f"({100 * evaluated[g] / grid_pts[g]:.2f}%), "
@@ -193,7 +218,10 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     result: dict[str, object] = {
         "bench": "decode", "resolution": config.resolution, "garments": list(BENCH_GARMENTS),
         "decoders": decoders, "ours_s": round(ours_s, 4),
-        "stages": stages, "evaluated_fraction": {
+        "stages": stages, "workers": workers,
+        "one_worker": {"s": round(one_s, 4), "stages": one_stages,
+                       "same_meshes": same_as_one},
+        "evaluated_fraction": {
             g: round(evaluated[g] / grid_pts[g], 5) for g in BENCH_GARMENTS},
         "threads": config.threads, "machine": platform.processor() or platform.machine(),
         "matmul_gflops": round(gflops, 1),
@@ -271,7 +299,10 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     # closure band alone and every other stage as it is; the saving is the timed decode
     # stage times the share of the check's narrow-band time that the network spent outside
     # the closure band (a ratio of seconds of the same calls, so the load cancels)
-    band_s = ours_s - stages["decode"] * nb_saving_s / max(nb_total_s, 1e-12)
+    # (with several workers the stages' seconds are summed over them: a second saved in a
+    # stage saves the run's wall-clock over its thread-seconds)
+    overlap = max(1.0, sum(stages.values()) / ours_s)
+    band_s = ours_s - stages["decode"] * nb_saving_s / max(nb_total_s, 1e-12) / overlap
     result.update({
         "reference_s": round(reference_s, 2),
         "reference_stages": {k: round(v, 3) for k, v in ref_t.items()},

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import logging
 import math
+import threading
 import warnings
 import weakref
 from collections.abc import Sequence
@@ -558,6 +559,8 @@ _OPERATORS: list[tuple[weakref.ref, SmoothingOperator]] = []
 #: twice: the left shoe after meshing, the pair after posing), so that the smoothing after
 #: posing finds the one the smoothing after meshing built.
 _OPERATORS_KEPT = 6
+#: The pipeline smooths garments in several threads at once (``ReconConfig.workers``).
+_OPERATORS_LOCK = threading.Lock()
 
 
 def smoothing_operator(n_verts: int, faces: np.ndarray, lamb: float = 0.5) -> SmoothingOperator:
@@ -567,13 +570,15 @@ def smoothing_operator(n_verts: int, faces: np.ndarray, lamb: float = 0.5) -> Sm
     """
     lamb = float(lamb)
     if isinstance(faces, np.ndarray):
-        for ref, op in _OPERATORS:
-            if ref() is faces and op.matches(n_verts, faces, lamb):
-                return op
+        with _OPERATORS_LOCK:
+            for ref, op in _OPERATORS:
+                if ref() is faces and op.matches(n_verts, faces, lamb):
+                    return op
     op = SmoothingOperator(n_verts, faces, lamb)
     if isinstance(faces, np.ndarray):
-        _OPERATORS[:] = [e for e in _OPERATORS if e[0]() is not None][-(_OPERATORS_KEPT - 1):]
-        _OPERATORS.append((weakref.ref(faces), op))
+        with _OPERATORS_LOCK:
+            kept = [e for e in _OPERATORS if e[0]() is not None][-(_OPERATORS_KEPT - 1):]
+            _OPERATORS[:] = [*kept, (weakref.ref(faces), op)]
     return op
 
 

@@ -12,7 +12,8 @@ from __future__ import annotations
 import logging
 import time
 from collections import defaultdict
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Literal
@@ -34,6 +35,7 @@ from clothwild.recon.grid import (
 )
 from clothwild.recon.mesh import extract_mesh, laplacian_smooth, with_mirror_x
 from clothwild.recon.pose import nearest_body_vertices, pose_garment
+from clothwild.threads import torch_threads
 
 logger = logging.getLogger(__name__)
 
@@ -61,6 +63,13 @@ class ReconConfig:
         lipschitz_retries: when the narrow band finds the bound too small for a field, it
             starts again with the bound doubled, at most this many times
             (:func:`clothwild.recon.grid.narrow_band_field`'s ``retries``).
+        workers: garments decoded (and posed) at the same time, each on its own share of
+            torch's threads; ``None`` takes one per torch thread
+            (:func:`garment_workers`). A garment's stages other than the network (the
+            narrow band's bookkeeping, marching cubes, smoothing) run on one core, so
+            decoding the garments side by side keeps both cores of a 2-core CPU busy
+            where one after the other, each with both threads, left one idle for a third
+            of the time. The meshes are the same either way (tested).
     """
 
     field: Literal["narrow_band", "dense"] = "narrow_band"
@@ -69,6 +78,46 @@ class ReconConfig:
     smooth: bool = True
     precision: Literal["fp32", "bf16"] = "fp32"
     lipschitz_retries: int = 2
+    workers: int | None = None
+
+
+def garment_workers(config: ReconConfig, n_garments: int) -> tuple[int, int]:
+    """How many garments run at once and with how many torch threads each.
+
+    ``config.workers`` (``None``: torch's thread count), at most one per garment; the
+    torch threads are shared out among them (at least one each). One worker means the
+    caller's thread with the caller's thread count: the pipeline as it ran before workers.
+
+    Returns:
+        ``(workers, torch threads per worker)``.
+    """
+    threads = torch.get_num_threads()
+    wanted = config.workers if config.workers is not None else threads
+    if isinstance(wanted, bool) or not isinstance(wanted, int) or wanted < 1:
+        raise ValueError(f"ReconConfig.workers: expected a positive integer or None, "
+                         f"got {config.workers!r}")
+    workers = max(1, min(wanted, n_garments))
+    return workers, (threads if workers == 1 else max(1, threads // workers))
+
+
+#: The order garments are handed to the workers: the costliest first (longest-processing-
+#: time scheduling; measured on ``bench decode``: pants and skirts evaluate the most grid
+#: points, then the coat), so the last garment to start is a short one.
+_COST_ORDER: tuple[Garment, ...] = ("pants", "skirts", "coat", "shoes", "uppercloth")
+
+
+def _map_garments(items: list[Garment], work: Callable[[Garment], object], config: ReconConfig
+                  ) -> dict[Garment, object]:
+    """``{g: work(g)}`` for every garment, on :func:`garment_workers`' workers (costliest
+    first), the results in the order of ``items``. Exceptions propagate (the first one
+    raised, after every worker has stopped)."""
+    workers, threads = garment_workers(config, len(items))
+    if workers == 1:
+        return {g: work(g) for g in items}
+    order = sorted(items, key=lambda g: _COST_ORDER.index(g) if g in _COST_ORDER else -1)
+    with torch_threads(threads), ThreadPoolExecutor(workers, thread_name_prefix="garment") as pool:
+        done = dict(zip(order, pool.map(work, order), strict=True))
+    return {g: done[g] for g in items}
 
 
 @dataclass
@@ -116,7 +165,9 @@ class Reconstruction:
         body: posed body mesh ``(verts (V, 3), faces (F, 3))``.
         garments: garment type -> :class:`GarmentResult`.
         timings: seconds per stage (``body``, ``decode``, ``marching_cubes``,
-            ``smoothing``, ``posing``).
+            ``smoothing``, ``posing``), summed over the garments (with several workers,
+            :attr:`ReconConfig.workers`, the garments' stages overlap), and ``total``:
+            the wall-clock seconds of the whole reconstruction.
     """
 
     body: Mesh
@@ -282,13 +333,16 @@ class CanonicalGarments:
         shape: the identity.
         canon: canonical pose kind -> the shaped body in it.
         meshes: garment -> ``((verts, faces) canonical mesh, evaluated points, grid points)``.
-        timings: seconds per stage so far.
+        timings: seconds per stage so far, summed over the garments (with several
+            workers the garments' stages overlap, so they add up to more than ``wall``).
+        wall: seconds :func:`decode_canonical` took.
     """
 
     shape: BodyShape
     canon: dict[str, CanonicalBody]
     meshes: dict[Garment, tuple[Mesh, int, int]]
     timings: dict[str, float] = field(default_factory=dict)
+    wall: float = 0.0
 
 
 def decode_canonical(
@@ -305,19 +359,34 @@ def decode_canonical(
     Returns:
         :class:`CanonicalGarments`, for :func:`pose_garments`.
     """
+    start = time.perf_counter()
     timer = _Timer()
     canon: dict[str, CanonicalBody] = {}
-    meshes: dict[Garment, tuple[Mesh, int, int]] = {}
-    for g in GARMENTS:
-        if g not in garments:
-            continue
-        kind = garment_config(g).canonical_pose
-        with timer("body"):
+    present = [g for g in GARMENTS if g in garments]
+    with timer("body"):
+        for g in present:
+            kind = garment_config(g).canonical_pose
             if kind not in canon:
                 canon[kind] = body_model.canonical(shape, kind)
-        z_cut, z_style = garments[g]
-        meshes[g] = decode_garment(assets, g, canon[kind], z_cut, z_style, config, timer)
-    return CanonicalGarments(shape, canon, meshes, dict(timer.t))
+    for g in present:  # loaded (or fitted) here, so the workers only read the cloth model
+        assets.decoder(g)
+    timers = {g: _Timer() for g in present}
+
+    def work(g: Garment) -> tuple[Mesh, int, int]:
+        body = canon[garment_config(g).canonical_pose]
+        return decode_garment(assets, g, body, *garments[g], config, timers[g])
+
+    meshes = _map_garments(present, work, config)
+    _merge(timer, timers.values())
+    return CanonicalGarments(shape, canon, meshes, dict(timer.t),  # type: ignore[arg-type]
+                             time.perf_counter() - start)
+
+
+def _merge(timer: _Timer, others: Iterable[_Timer]) -> None:
+    """Add the stages' seconds of ``others`` (the workers') to ``timer``."""
+    for t in others:
+        for k, v in t.t.items():
+            timer.t[k] += v
 
 
 def _nearest_by_canonical_pose(decoded: CanonicalGarments) -> dict[Garment, np.ndarray]:
@@ -357,30 +426,35 @@ def pose_garments(
     Returns:
         :class:`Reconstruction` (timings of both halves).
     """
+    start = time.perf_counter()
     timer = _Timer()
     timer.t.update(decoded.timings)
     with timer("body"):
         rest = body_model.rest(decoded.shape)
         target: BodyOutput = body_model.forward(rest, rotations, translation)
-    results: dict[Garment, GarmentResult] = {}
     with timer("posing"):
         corrs = _nearest_by_canonical_pose(decoded)
-    for g, ((cv, cf), evaluated, total) in decoded.meshes.items():
+    timers = {g: _Timer() for g in decoded.meshes}
+
+    def work(g: Garment) -> GarmentResult:
+        (cv, cf), evaluated, total = decoded.meshes[g]
         body = decoded.canon[garment_config(g).canonical_pose]
-        corr = corrs[g]
-        with timer("posing"):
-            pv = pose_garment(cv, body, target, corr)
+        with timers[g]("posing"):
+            pv = pose_garment(cv, body, target, corrs[g])
         if config.smooth and len(cf):
-            with timer("smoothing"):
+            with timers[g]("smoothing"):
                 pv = laplacian_smooth(pv, cf, lamb=0.5, nan_fallback=True)
-        results[g] = GarmentResult((cv, cf), (pv, cf), evaluated, total, corr)
+        return GarmentResult((cv, cf), (pv, cf), evaluated, total, corrs[g])
+
+    results = _map_garments(list(decoded.meshes), work, config)
+    _merge(timer, timers.values())
     body_mesh = (target.verts[0].detach().double().numpy(), body_model.faces)
     timings = dict(timer.t)
-    timings["total"] = sum(timings.values())
+    timings["total"] = decoded.wall + time.perf_counter() - start
     world = (target.transforms[0].double() @ rest.frames.double()).detach().numpy()
     rig = Rig(tuple(body_model.joint_names), np.asarray(body_model.parents), world,
               body_model.weights.detach().double().numpy())
-    return Reconstruction(body_mesh, results, timings, rig)
+    return Reconstruction(body_mesh, results, timings, rig)  # type: ignore[arg-type]
 
 
 def reconstruct(
