@@ -249,10 +249,30 @@ def test_the_pipeline_starts_the_narrow_band_again_on_violations(assets_dirs, mo
     assert ReconConfig().lipschitz_retries == 2
 
 
-def test_garments_side_by_side_give_the_meshes_of_one_at_a_time(assets_dirs, tmp_path):
+def test_garments_side_by_side_give_the_meshes_of_one_at_a_time(assets_dirs, tmp_path,
+                                                                monkeypatch):
     """``ReconConfig.workers``: four garments decoded and posed two at a time, each on one
-    torch thread, give bit for bit the meshes, correspondences and counts of one garment
-    after the other on both threads, in the same order."""
+    torch thread, their field calls split with an idle worker (here all but the smallest),
+    give bit for bit the meshes, correspondences and counts of one garment after
+    the other on both threads, in the same order."""
+    import clothwild.recon.pipeline as P
+
+    # every field call of 128 points or more split with a (pretended) idle worker
+    split = []
+    real_fn = P.SpareCores.spread
+
+    def spread(self, fn):
+        shared = real_fn(self, fn)
+
+        def counted(points):
+            split.append(points.shape[0] >= self.MIN_SPLIT)
+            return shared(points)
+
+        return counted
+
+    monkeypatch.setattr(P.SpareCores, "MIN_SPLIT", 128)
+    monkeypatch.setattr(P.SpareCores, "idle", lambda self: 1)
+    monkeypatch.setattr(P.SpareCores, "spread", spread)
     smpl_dir, smplicit_dir = assets_dirs
     params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(3))
     kw = dict(garments=["uppercloth", "coat", "pants", "shoes"], smpl_dir=smpl_dir,
@@ -272,6 +292,7 @@ def test_garments_side_by_side_give_the_meshes_of_one_at_a_time(assets_dirs, tmp
             assert np.array_equal(x, y), g
         assert (a.evaluated, a.grid_points) == (b.evaluated, b.grid_points)
     assert np.array_equal(one.body[0], two.body[0])
+    assert any(split) and not all(split)  # some calls were split, not all
     # every stage is timed; ``total`` is the wall clock, the stages are summed over workers
     assert set(two.timings) >= {"body", "decode", "marching_cubes", "smoothing", "posing"}
     assert 0 < two.timings["total"]
@@ -315,3 +336,43 @@ def test_a_failing_garment_stops_the_reconstruction_with_its_error(assets_dirs, 
             smplicit_dir=smplicit_dir, config=ReconConfig(resolution=20, lipschitz=1.0,
                                                           workers=2))
     assert not out.exists() or not any(out.iterdir())
+
+
+def test_spare_cores_split_a_field_call_only_when_workers_are_idle():
+    """:class:`SpareCores`: while a garment waits for a worker nothing is split; once every
+    garment has started, the idle workers take whole row blocks of a batch and the values
+    are the whole batch's, bit for bit."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from clothwild.cloth.decoder import ROW_BLOCK, ClothDecoder, fold_decoder
+    from clothwild.recon.pipeline import SpareCores
+
+    torch.manual_seed(5)
+    folded = fold_decoder(ClothDecoder(6, 12, 500), torch.randn(6), torch.randn(12),
+                          torch.randn(500, 3) * 0.3)
+    pts = torch.randn(3 * SpareCores.MIN_SPLIT + 17, 3) * 0.3
+    full = folded(pts)
+    sizes: list[int] = []
+
+    def counting(p: torch.Tensor) -> torch.Tensor:
+        sizes.append(p.shape[0])
+        return folded(p)
+
+    with ThreadPoolExecutor(2) as pool:
+        cores = SpareCores(workers=3, tasks=2, pool=pool)
+        spread = cores.spread(counting)
+        with cores.task():  # one garment running, one still waiting: no split
+            assert cores.idle() == 0
+            assert torch.equal(spread(pts), full) and sizes == [len(pts)]
+            with cores.task():  # both running, one worker idle: two parts
+                assert cores.idle() == 1
+                sizes.clear()
+                assert torch.equal(spread(pts), full)
+                assert len(sizes) == 2 and sum(sizes) == len(pts)
+                assert sum(n % ROW_BLOCK == 0 for n in sizes) >= 1  # all but the last part
+                small = pts[: SpareCores.MIN_SPLIT - 1]  # too small to be worth a hand-over
+                sizes.clear()
+                assert torch.equal(spread(small), full[: len(small)]) and len(sizes) == 1
+            assert cores.idle() == 2  # the other garment is done: three parts
+            sizes.clear()
+            assert torch.equal(spread(pts), full) and len(sizes) == 3

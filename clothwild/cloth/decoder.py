@@ -490,6 +490,9 @@ def encode_offsets(points: Tensor, anchors: Tensor) -> Tensor:
 
 #: Calls are padded to a multiple of this many rows (see :meth:`FoldedDecoder.forward`).
 _ROW_BLOCK = 64
+#: Rows a :class:`FoldedDecoder` call is padded to a multiple of: a point's value is the same
+#: in any batch, and a batch split at multiples of it gives the values of the whole batch.
+ROW_BLOCK = _ROW_BLOCK
 
 
 class FoldedDecoder(nn.Module):

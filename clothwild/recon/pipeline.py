@@ -10,13 +10,14 @@ vertex, and smoothing again. The body is posed by linear blend skinning.
 from __future__ import annotations
 
 import logging
+import threading
 import time
 from collections import defaultdict
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 import torch
@@ -27,6 +28,7 @@ from clothwild.cloth.config import anchor_points, garment_box, garment_config
 from clothwild.cloth.decoder import bf16_matmul_supported, fold_decoder
 from clothwild.names import GARMENTS, Garment
 from clothwild.recon.grid import (
+    FieldFn,
     GridRegion,
     GridSpec,
     dense_field,
@@ -106,17 +108,90 @@ def garment_workers(config: ReconConfig, n_garments: int) -> tuple[int, int]:
 _COST_ORDER: tuple[Garment, ...] = ("pants", "skirts", "coat", "shoes", "uppercloth")
 
 
-def _map_garments(items: list[Garment], work: Callable[[Garment], object], config: ReconConfig
-                  ) -> dict[Garment, object]:
-    """``{g: work(g)}`` for every garment, on :func:`garment_workers`' workers (costliest
-    first), the results in the order of ``items``. Exceptions propagate (the first one
-    raised, after every worker has stopped)."""
+class SpareCores:
+    """Lends the cores of idle garment workers to the network of the garments still running.
+
+    Two workers and four garments of unequal cost: the last garment ran alone for about a
+    tenth of the reconstruction while the other core waited. Once no garment is left to
+    start, a field call (:data:`~clothwild.recon.grid.FieldFn`, a batch of points) of a
+    garment still running is split between its worker and the idle ones, at multiples of
+    the folded decoder's row block (:data:`clothwild.cloth.decoder.ROW_BLOCK`), so every
+    point gets the value it gets in the whole batch. Used by :func:`_map_garments`.
+    """
+
+    #: the smallest batch worth splitting (a thread hand-over costs tens of microseconds)
+    MIN_SPLIT = 4096
+
+    def __init__(self, workers: int, tasks: int, pool: ThreadPoolExecutor) -> None:
+        self.workers = workers
+        self._waiting = tasks
+        self._busy = 0
+        self._lock = threading.Lock()
+        self._pool = pool
+
+    @contextmanager
+    def task(self) -> Iterator[None]:
+        """A garment running on a worker."""
+        with self._lock:
+            self._waiting -= 1
+            self._busy += 1
+        try:
+            yield
+        finally:
+            with self._lock:
+                self._busy -= 1
+
+    def idle(self) -> int:
+        """Workers with nothing left to do (0 while a garment waits for a worker)."""
+        with self._lock:
+            return 0 if self._waiting > 0 else self.workers - self._busy
+
+    def spread(self, fn: FieldFn) -> FieldFn:
+        """``fn``, its calls split across the idle workers' cores when there are any."""
+        from clothwild.cloth.decoder import ROW_BLOCK
+
+        def shared(points: torch.Tensor) -> torch.Tensor:
+            idle = self.idle()
+            n = points.shape[0]
+            if idle == 0 or n < self.MIN_SPLIT:
+                return fn(points)
+            step = -(-n // (idle + 1) // ROW_BLOCK) * ROW_BLOCK
+            parts = list(torch.split(points, step))
+            pending = [self._pool.submit(fn, part) for part in parts[1:]]
+            first = fn(parts[0])
+            return torch.cat([first, *(f.result() for f in pending)])
+
+        return shared
+
+
+def _map_garments(items: list[Garment], work: Callable[..., Any], config: ReconConfig,
+                  beside: Callable[[], None] | None = None) -> dict[Garment, Any]:
+    """``{g: work(g, spread)}`` for every garment, on :func:`garment_workers`' workers
+    (costliest first), the results in the order of ``items``; ``spread`` is
+    :meth:`SpareCores.spread` (``None`` with one worker). ``beside()`` runs on the caller's
+    thread meanwhile (alone: first). Exceptions propagate (the first one raised, after
+    every worker has stopped)."""
     workers, threads = garment_workers(config, len(items))
     if workers == 1:
-        return {g: work(g) for g in items}
+        if beside is not None:
+            beside()
+        return {g: work(g, None) for g in items}
     order = sorted(items, key=lambda g: _COST_ORDER.index(g) if g in _COST_ORDER else -1)
-    with torch_threads(threads), ThreadPoolExecutor(workers, thread_name_prefix="garment") as pool:
-        done = dict(zip(order, pool.map(work, order), strict=True))
+    with torch_threads(threads), \
+            ThreadPoolExecutor(workers, thread_name_prefix="garment") as pool, \
+            ThreadPoolExecutor(workers - 1, thread_name_prefix="garment-spare") as spare:
+        cores = SpareCores(workers, len(order), spare)
+
+        def run(g: Garment) -> Any:
+            with cores.task():
+                return work(g, cores.spread)
+
+        pending = [pool.submit(run, g) for g in order]
+        try:
+            if beside is not None:
+                beside()
+        finally:
+            done = {g: f.result() for g, f in zip(order, pending, strict=True)}
     return {g: done[g] for g in items}
 
 
@@ -283,8 +358,12 @@ def decode_garment(
     z_style: torch.Tensor,
     config: ReconConfig = ReconConfig(),
     timer: _Timer | None = None,
+    spread: Callable[[FieldFn], FieldFn] | None = None,
 ) -> tuple[Mesh, int, int]:
     """Decode one garment to a canonical mesh.
+
+    ``spread`` wraps the folded decoder (the pipeline's workers lend it idle cores:
+    :meth:`SpareCores.spread`); it must not change a value.
 
     Returns:
         ``((verts, faces), evaluated points, grid points)``; an empty mesh if the field
@@ -301,12 +380,13 @@ def decode_garment(
                               precision=decode_precision(config.precision,
                                                          decoder.fc0.bias.device))
         grid, region, mask = garment_grid(assets, garment, body, res)
+        field = folded if spread is None else spread(folded)
         if config.field == "dense":
-            volume = region_field(dense_field(folded, grid), grid, region, cfg.iso, mask)
+            volume = region_field(dense_field(field, grid), grid, region, cfg.iso, mask)
             evaluated = res**3
         else:
             lip = config.lipschitz if config.lipschitz is not None else assets.lipschitz(garment)
-            nb = narrow_band_field(folded, grid, cfg.iso, lipschitz=lip, region=region,
+            nb = narrow_band_field(field, grid, cfg.iso, lipschitz=lip, region=region,
                                    retries=config.lipschitz_retries, mask=mask)
             volume, evaluated = nb.volume, nb.evaluated
         if garment == "pants" and assets.crotch_gap:
@@ -336,6 +416,9 @@ class CanonicalGarments:
         timings: seconds per stage so far, summed over the garments (with several
             workers the garments' stages overlap, so they add up to more than ``wall``).
         wall: seconds :func:`decode_canonical` took.
+        nearest: garment -> ``(V_g,)`` the canonical body vertex nearest to each garment
+            vertex (the skinning it takes when posed), or absent (then
+            :func:`pose_garments` searches).
     """
 
     shape: BodyShape
@@ -343,6 +426,58 @@ class CanonicalGarments:
     meshes: dict[Garment, tuple[Mesh, int, int]]
     timings: dict[str, float] = field(default_factory=dict)
     wall: float = 0.0
+    nearest: dict[Garment, np.ndarray] = field(default_factory=dict)
+
+
+class _Garments:
+    """One reconstruction's garments, each decoded, matched to the body and posed by the
+    functions below on the workers of :func:`_map_garments`, each with its own timer."""
+
+    def __init__(self, body_model: BodyModel, shape: BodyShape,
+                 garments: dict[Garment, tuple[torch.Tensor, torch.Tensor]],
+                 assets: ClothAssets, config: ReconConfig) -> None:
+        self.start = time.perf_counter()
+        self.timer = _Timer()
+        self.present = [g for g in GARMENTS if g in garments]
+        self.garments, self.assets, self.config = garments, assets, config
+        self.canon: dict[str, CanonicalBody] = {}
+        with self.timer("body"):
+            for g in self.present:
+                kind = garment_config(g).canonical_pose
+                if kind not in self.canon:
+                    self.canon[kind] = body_model.canonical(shape, kind)
+        for g in self.present:  # loaded (or fitted) here: the workers only read the model
+            assets.decoder(g)
+        self.timers = {g: _Timer() for g in self.present}
+
+    def body(self, g: Garment) -> CanonicalBody:
+        return self.canon[garment_config(g).canonical_pose]
+
+    def decode(self, g: Garment, spread: Callable[[FieldFn], FieldFn] | None = None
+               ) -> tuple[tuple[Mesh, int, int], np.ndarray]:
+        """The canonical mesh (:func:`decode_garment`) and its nearest body vertices."""
+        decoded = decode_garment(self.assets, g, self.body(g), *self.garments[g],
+                                 self.config, self.timers[g], spread)
+        with self.timers[g]("posing"):
+            nearest = nearest_body_vertices(decoded[0][0], self.body(g))
+        return decoded, nearest
+
+    def timings(self) -> dict[str, float]:
+        _merge(self.timer, self.timers.values())
+        return dict(self.timer.t)
+
+
+def _pose_one(g: Garment, decoded: tuple[Mesh, int, int], nearest: np.ndarray,
+              body: CanonicalBody, target: BodyOutput, config: ReconConfig, timer: _Timer
+              ) -> GarmentResult:
+    """One canonical garment posed with the body (:func:`pose_garment`), then smoothed."""
+    (cv, cf), evaluated, total = decoded
+    with timer("posing"):
+        pv = pose_garment(cv, body, target, nearest)
+    if config.smooth and len(cf):
+        with timer("smoothing"):
+            pv = laplacian_smooth(pv, cf, lamb=0.5, nan_fallback=True)
+    return GarmentResult((cv, cf), (pv, cf), evaluated, total, nearest)
 
 
 def decode_canonical(
@@ -352,34 +487,19 @@ def decode_canonical(
     assets: ClothAssets,
     config: ReconConfig = ReconConfig(),
 ) -> CanonicalGarments:
-    """Decode every present garment on its canonical body (:func:`decode_garment`).
+    """Decode every present garment on its canonical body (:func:`decode_garment`) and
+    find the body vertex each garment vertex follows.
 
     Args: as :func:`reconstruct`.
 
     Returns:
         :class:`CanonicalGarments`, for :func:`pose_garments`.
     """
-    start = time.perf_counter()
-    timer = _Timer()
-    canon: dict[str, CanonicalBody] = {}
-    present = [g for g in GARMENTS if g in garments]
-    with timer("body"):
-        for g in present:
-            kind = garment_config(g).canonical_pose
-            if kind not in canon:
-                canon[kind] = body_model.canonical(shape, kind)
-    for g in present:  # loaded (or fitted) here, so the workers only read the cloth model
-        assets.decoder(g)
-    timers = {g: _Timer() for g in present}
-
-    def work(g: Garment) -> tuple[Mesh, int, int]:
-        body = canon[garment_config(g).canonical_pose]
-        return decode_garment(assets, g, body, *garments[g], config, timers[g])
-
-    meshes = _map_garments(present, work, config)
-    _merge(timer, timers.values())
-    return CanonicalGarments(shape, canon, meshes, dict(timer.t),  # type: ignore[arg-type]
-                             time.perf_counter() - start)
+    job = _Garments(body_model, shape, garments, assets, config)
+    done = _map_garments(job.present, job.decode, config)
+    return CanonicalGarments(shape, job.canon, {g: d[0] for g, d in done.items()},
+                             job.timings(), time.perf_counter() - job.start,
+                             {g: d[1] for g, d in done.items()})
 
 
 def _merge(timer: _Timer, others: Iterable[_Timer]) -> None:
@@ -406,6 +526,26 @@ def _nearest_by_canonical_pose(decoded: CanonicalGarments) -> dict[Garment, np.n
     return out
 
 
+def _target_body(body_model: BodyModel, shape: BodyShape, rotations: torch.Tensor,
+                 translation: torch.Tensor | None) -> tuple[Any, BodyOutput]:
+    """The rest body of ``shape`` and the body posed with ``rotations``."""
+    rest = body_model.rest(shape)
+    return rest, body_model.forward(rest, rotations, translation)
+
+
+def _assemble(body_model: BodyModel, rest: Any, target: BodyOutput,
+              results: dict[Garment, GarmentResult], timings: dict[str, float],
+              wall: float) -> Reconstruction:
+    """The :class:`Reconstruction` of posed garments and body (``total``: ``wall``)."""
+    body_mesh = (target.verts[0].detach().double().numpy(), body_model.faces)
+    timings = dict(timings)
+    timings["total"] = wall
+    world = (target.transforms[0].double() @ rest.frames.double()).detach().numpy()
+    rig = Rig(tuple(body_model.joint_names), np.asarray(body_model.parents), world,
+              body_model.weights.detach().double().numpy())
+    return Reconstruction(body_mesh, results, timings, rig)
+
+
 def pose_garments(
     body_model: BodyModel,
     decoded: CanonicalGarments,
@@ -430,31 +570,21 @@ def pose_garments(
     timer = _Timer()
     timer.t.update(decoded.timings)
     with timer("body"):
-        rest = body_model.rest(decoded.shape)
-        target: BodyOutput = body_model.forward(rest, rotations, translation)
-    with timer("posing"):
-        corrs = _nearest_by_canonical_pose(decoded)
+        rest, target = _target_body(body_model, decoded.shape, rotations, translation)
+    nearest = decoded.nearest
+    if set(nearest) != set(decoded.meshes):
+        with timer("posing"):
+            nearest = _nearest_by_canonical_pose(decoded)
     timers = {g: _Timer() for g in decoded.meshes}
 
-    def work(g: Garment) -> GarmentResult:
-        (cv, cf), evaluated, total = decoded.meshes[g]
+    def work(g: Garment, _: object) -> GarmentResult:
         body = decoded.canon[garment_config(g).canonical_pose]
-        with timers[g]("posing"):
-            pv = pose_garment(cv, body, target, corrs[g])
-        if config.smooth and len(cf):
-            with timers[g]("smoothing"):
-                pv = laplacian_smooth(pv, cf, lamb=0.5, nan_fallback=True)
-        return GarmentResult((cv, cf), (pv, cf), evaluated, total, corrs[g])
+        return _pose_one(g, decoded.meshes[g], nearest[g], body, target, config, timers[g])
 
     results = _map_garments(list(decoded.meshes), work, config)
     _merge(timer, timers.values())
-    body_mesh = (target.verts[0].detach().double().numpy(), body_model.faces)
-    timings = dict(timer.t)
-    timings["total"] = decoded.wall + time.perf_counter() - start
-    world = (target.transforms[0].double() @ rest.frames.double()).detach().numpy()
-    rig = Rig(tuple(body_model.joint_names), np.asarray(body_model.parents), world,
-              body_model.weights.detach().double().numpy())
-    return Reconstruction(body_mesh, results, timings, rig)  # type: ignore[arg-type]
+    return _assemble(body_model, rest, target, results, dict(timer.t),
+                     decoded.wall + time.perf_counter() - start)
 
 
 def reconstruct(
@@ -466,8 +596,10 @@ def reconstruct(
     translation: torch.Tensor | None = None,
     config: ReconConfig = ReconConfig(),
 ) -> Reconstruction:
-    """Reconstruct a posed clothed body: :func:`decode_canonical`, then
-    :func:`pose_garments`.
+    """Reconstruct a posed clothed body: what :func:`decode_canonical` then
+    :func:`pose_garments` give, each garment posed as soon as it is decoded (with
+    several workers, a worker that has finished its garments does not wait for the
+    others' before posing).
 
     Args:
         body_model: SMPL or Anny backend.
@@ -481,5 +613,23 @@ def reconstruct(
     Returns:
         :class:`Reconstruction`.
     """
-    decoded = decode_canonical(body_model, shape, garments, assets, config)
-    return pose_garments(body_model, decoded, rotations, translation, config)
+    job = _Garments(body_model, shape, garments, assets, config)
+    posed: Future[tuple[Any, BodyOutput]] = Future()
+
+    def work(g: Garment, spread: Callable[[FieldFn], FieldFn] | None) -> GarmentResult:
+        decoded, nearest = job.decode(g, spread)
+        _, target = posed.result()
+        return _pose_one(g, decoded, nearest, job.body(g), target, config, job.timers[g])
+
+    def pose_body() -> None:
+        try:
+            with job.timer("body"):
+                posed.set_result(_target_body(body_model, shape, rotations, translation))
+        except BaseException as err:  # the workers waiting for it raise it too
+            posed.set_exception(err)
+            raise
+
+    results = _map_garments(job.present, work, config, beside=pose_body)
+    rest, target = posed.result()
+    return _assemble(body_model, rest, target, results, job.timings(),
+                     time.perf_counter() - job.start)
