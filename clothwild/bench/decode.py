@@ -109,7 +109,13 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     from clothwild.cloth.sheets import FitConfig
     from clothwild.recon.grid import closure_band, mc_inside, narrow_band_field
     from clothwild.recon.mesh import extract_mesh
-    from clothwild.recon.pipeline import ReconConfig, Reconstruction, garment_grid, reconstruct
+    from clothwild.recon.pipeline import (
+        ReconConfig,
+        Reconstruction,
+        garment_grid,
+        garment_workers,
+        reconstruct,
+    )
     from clothwild.recon.reference import reference_garment
 
     torch.set_num_threads(config.threads)
@@ -146,23 +152,27 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
 
     Run = tuple[float, Reconstruction]
 
-    def best_of(rc: ReconConfig) -> tuple[float, Reconstruction, list[Run]]:
-        """Best of N runs, the body's shape cache cleared so the body is rebuilt each time."""
-        runs = []
+    def best_of(*rcs: ReconConfig) -> list[tuple[float, Reconstruction, list[Run]]]:
+        """Best of N runs of each config, the configs taking turns (so a machine whose speed
+        drifts slows them alike); the body's shape cache cleared so the body is rebuilt
+        every run."""
+        runs: list[list[Run]] = [[] for _ in rcs]
         for _ in range(max(1, config.repeats)):
-            if hasattr(model, "_cache"):
-                model._cache.clear()
-            s = time.perf_counter()
-            out = reconstruct(model, shape, rotations, codes, assets, config=rc)
-            runs.append((time.perf_counter() - s, out))
-        best, out = min(runs, key=lambda r: r[0])
-        return best, out, runs
-
-    from clothwild.recon.pipeline import garment_workers
+            for rc, mine in zip(rcs, runs, strict=True):
+                if hasattr(model, "_cache"):
+                    model._cache.clear()
+                s = time.perf_counter()
+                out = reconstruct(model, shape, rotations, codes, assets, config=rc)
+                mine.append((time.perf_counter() - s, out))
+        return [(*min(mine, key=lambda r: r[0]), mine) for mine in runs]
 
     ours_cfg = ReconConfig(resolution=config.resolution)
     workers, _ = garment_workers(ours_cfg, len(BENCH_GARMENTS))
-    ours_s, recon, runs = best_of(ours_cfg)
+    # the same pipeline one garment after the other (every stage on the caller's threads):
+    # the same meshes, and what running the garments side by side gains
+    timed = best_of(ours_cfg, replace(ours_cfg, workers=1)) if workers > 1 \
+        else best_of(ours_cfg) * 2
+    (ours_s, recon, runs), (one_s, one, one_runs) = timed
     stages = {k: round(v, 4) for k, v in recon.timings.items() if k != "total"}
     evaluated = {g: r.evaluated for g, r in recon.garments.items()}
     grid_pts = {g: r.grid_points for g, r in recon.garments.items()}
@@ -172,11 +182,6 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
               else "seconds per stage:"))
     for k, v in stages.items():
         report(f"  {k:15s} {v * 1000:8.1f} ms")
-    # the same pipeline one garment after the other (every stage on the caller's threads):
-    # the same meshes, and what running the garments side by side gains
-    one_s, one, one_runs = ours_s, recon, runs
-    if workers > 1:
-        one_s, one, one_runs = best_of(replace(ours_cfg, workers=1))
     one_stages = {k: round(v, 4) for k, v in one.timings.items() if k != "total"}
     same_as_one = all(
         np.array_equal(a, b) for g in BENCH_GARMENTS
@@ -202,7 +207,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     fast_s: float | None = None
     dev_mm: dict[str, dict[str, float]] = {}
     if bf16:
-        fast_s, fast, _ = best_of(ReconConfig(resolution=config.resolution, precision="bf16"))
+        ((fast_s, fast, _),) = best_of(replace(ours_cfg, precision="bf16"))
         for g in BENCH_GARMENTS:
             a, b = recon.garments[g].posed[0], fast.garments[g].posed[0]
             if len(a) and len(b):

@@ -67,11 +67,12 @@ class ReconConfig:
             (:func:`clothwild.recon.grid.narrow_band_field`'s ``retries``).
         workers: garments decoded (and posed) at the same time, each on its own share of
             torch's threads; ``None`` takes one per torch thread
-            (:func:`garment_workers`). A garment's stages other than the network (the
-            narrow band's bookkeeping, marching cubes, smoothing) run on one core, so
-            decoding the garments side by side keeps both cores of a 2-core CPU busy
-            where one after the other, each with both threads, left one idle for a third
-            of the time. The meshes are the same either way (tested).
+            (:func:`garment_workers`). The narrow band's bookkeeping and marching cubes
+            run on one core (about a third of a one-garment-at-a-time run on the 2-core
+            CPU, the other core idle meanwhile); side by side, both cores stay busy
+            (``bench decode``: 16% less time). The meshes are the same either way
+            (tested). ``1``: one garment after the other, each on all of the caller's
+            threads.
     """
 
     field: Literal["narrow_band", "dense"] = "narrow_band"
