@@ -34,7 +34,7 @@ import logging
 import os
 import time
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -47,7 +47,6 @@ from clothwild.bodynet.landmarks import FOOT_LANDMARKS, NoPersonError, PoseConfi
 from clothwild.names import GARMENTS, Garment
 from clothwild.net.tta import GenderTTA, predict_with_gender_tta, tta_views
 from clothwild.recon.pipeline import ReconConfig, _Timer, decode_canonical, pose_garments
-from clothwild.threads import torch_threads
 
 __all__ = ["PhotoReconstruction", "Pipeline", "PipelineConfig", "demo_image_path",
            "fit_raster_camera", "parse_bbox"]
@@ -394,8 +393,6 @@ class Pipeline:
             **overrides: Fields of :class:`PipelineConfig` to replace
                 (``Pipeline(body_model="smpl", smpl_dir=...)``).
         """
-        from dataclasses import replace
-
         self.config = replace(config, **overrides) if overrides else config
         self._body = self._assets = self._net = self._pose = None
 
@@ -560,22 +557,25 @@ class Pipeline:
     def _fit_beside_decoding(self, lm: PoseLandmarks, shape: BodyShape,
                              present: dict[Garment, tuple[torch.Tensor, torch.Tensor]],
                              timer: _Timer) -> tuple[BodyFit, Any]:
-        """BodyNet's fit (small autograd steps) in a thread while the garments are decoded on
-        the canonical body of ``shape``, each on one core (two torch threads for the decoding
-        would fight the fit for the cores). Each computes what it would alone; the stages'
-        seconds overlap."""
+        """BodyNet's fit (small autograd steps) on one of the mesh pipeline's workers while
+        the garments are decoded on the canonical body of ``shape`` on the others, each on
+        one core (``decode_canonical``'s ``alongside``: two torch threads for the decoding
+        would fight the fit for the cores); whichever finishes first lends its core to the
+        garments left. Each computes what it would alone; the stages' seconds overlap."""
         model, assets = self.body_model, self.cloth_assets
         model.rest(shape)  # built here, so the fit thread only reads the model's caches
+        fitted: dict[str, Any] = {}
 
-        def fit_pose() -> tuple[BodyFit, float]:
+        def fit_pose() -> None:
             t = time.perf_counter()
-            return fit_body(model, lm, shape, self.config.fit), time.perf_counter() - t
+            fitted["fit"] = fit_body(model, lm, shape, self.config.fit)
+            timer.t["bodynet"] = time.perf_counter() - t
 
-        with torch_threads(1), ThreadPoolExecutor(1, thread_name_prefix="bodynet") as pool:
-            pending = pool.submit(fit_pose)
-            decoded = decode_canonical(model, shape, present, assets, self.config.recon)
-            fit, timer.t["bodynet"] = pending.result()
-        return fit, decoded
+        recon = self.config.recon
+        if recon.workers is None:  # the fit counts as one of the jobs sharing the threads
+            recon = replace(recon, workers=max(2, torch.get_num_threads()))
+        decoded = decode_canonical(model, shape, present, assets, recon, alongside=fit_pose)
+        return fitted["fit"], decoded
 
     def _person(self, rgb: np.ndarray, box: np.ndarray | None, timer: _Timer,
                 body_source: Any = None) -> PhotoReconstruction:

@@ -376,3 +376,44 @@ def test_spare_cores_split_a_field_call_only_when_workers_are_idle():
             assert cores.idle() == 2  # the other garment is done: three parts
             sizes.clear()
             assert torch.equal(spread(pts), full) and len(sizes) == 3
+
+
+def test_a_job_alongside_the_garments_runs_on_a_worker_of_its_own(assets_dirs):
+    """``decode_canonical(alongside=...)`` (the photo pipeline's body fit): run once on a
+    garment worker while the garments decode, the meshes those of a run without it; its
+    error propagates; with one worker it runs first, on the caller's thread."""
+    import threading
+    from dataclasses import replace
+
+    from clothwild.body.model import BodyShape
+    from clothwild.cloth.config import garment_config
+    from clothwild.recon.pipeline import decode_canonical
+
+    smpl_dir, smplicit_dir = assets_dirs
+    body = SMPLBody.from_folder(smpl_dir)
+    assets = SMPLicitAssets(smplicit_dir, num_vertices=body.num_verts)
+    codes = {g: (torch.zeros(garment_config(g).n_z_cut), torch.zeros(garment_config(g).n_z_style))
+             for g in ("uppercloth", "pants")}
+    cfg = ReconConfig(resolution=20, lipschitz=1.0)
+    shape = BodyShape("neutral")
+    ran: list[str] = []
+
+    def job() -> None:
+        ran.append(threading.current_thread().name)
+
+    with torch_threads(2):
+        plain = decode_canonical(body, shape, codes, assets, cfg)
+        beside = decode_canonical(body, shape, codes, assets, cfg, alongside=job)
+        assert len(ran) == 1 and ran[0].startswith("garment")
+        for g in codes:
+            for a, b in zip(plain.meshes[g][0], beside.meshes[g][0], strict=True):
+                assert np.array_equal(a, b)
+
+        def broken() -> None:
+            raise RuntimeError("the fit failed")
+
+        with pytest.raises(RuntimeError, match="the fit failed"):
+            decode_canonical(body, shape, codes, assets, cfg, alongside=broken)
+    ran.clear()
+    decode_canonical(body, shape, codes, assets, replace(cfg, workers=1), alongside=job)
+    assert ran == [threading.current_thread().name]

@@ -166,32 +166,42 @@ class SpareCores:
 
 
 def _map_garments(items: list[Garment], work: Callable[..., Any], config: ReconConfig,
-                  beside: Callable[[], None] | None = None) -> dict[Garment, Any]:
+                  beside: Callable[[], None] | None = None,
+                  alongside: Callable[[], None] | None = None) -> dict[Garment, Any]:
     """``{g: work(g, spread)}`` for every garment, on :func:`garment_workers`' workers
     (costliest first), the results in the order of ``items``; ``spread`` is
     :meth:`SpareCores.spread` (``None`` with one worker). ``beside()`` runs on the caller's
-    thread meanwhile (alone: first). Exceptions propagate (the first one raised, after
-    every worker has stopped)."""
-    workers, threads = garment_workers(config, len(items))
+    thread meanwhile (a short job); ``alongside()`` on a worker of its own, started before
+    the garments (a job as long as several garments: the photo pipeline's body fit). With
+    one worker: ``alongside()``, ``beside()``, then the garments. Exceptions propagate
+    (the first one raised, after every worker has stopped)."""
+    jobs = len(items) + (alongside is not None)
+    workers, threads = garment_workers(config, jobs)
     if workers == 1:
-        if beside is not None:
-            beside()
+        for job in (alongside, beside):
+            if job is not None:
+                job()
         return {g: work(g, None) for g in items}
     order = sorted(items, key=lambda g: _COST_ORDER.index(g) if g in _COST_ORDER else -1)
     with torch_threads(threads), \
             ThreadPoolExecutor(workers, thread_name_prefix="garment") as pool, \
             ThreadPoolExecutor(workers - 1, thread_name_prefix="garment-spare") as spare:
-        cores = SpareCores(workers, len(order), spare)
+        cores = SpareCores(workers, jobs, spare)
 
-        def run(g: Garment) -> Any:
+        def run(g: Garment | None) -> Any:
             with cores.task():
+                if g is None:
+                    return alongside()  # type: ignore[misc]
                 return work(g, cores.spread)
 
+        first = None if alongside is None else pool.submit(run, None)
         pending = [pool.submit(run, g) for g in order]
         try:
             if beside is not None:
                 beside()
         finally:
+            if first is not None:
+                first.result()
             done = {g: f.result() for g, f in zip(order, pending, strict=True)}
     return {g: done[g] for g in items}
 
@@ -487,17 +497,22 @@ def decode_canonical(
     garments: dict[Garment, tuple[torch.Tensor, torch.Tensor]],
     assets: ClothAssets,
     config: ReconConfig = ReconConfig(),
+    alongside: Callable[[], None] | None = None,
 ) -> CanonicalGarments:
     """Decode every present garment on its canonical body (:func:`decode_garment`) and
     find the body vertex each garment vertex follows.
 
-    Args: as :func:`reconstruct`.
+    Args: as :func:`reconstruct`, and
+        alongside: a job run on one of the workers while the garments are decoded on the
+            others (the photo pipeline fits the body pose; it keeps its own result). Once
+            it is done its worker decodes garments too, or lends its core to the running
+            ones (:class:`SpareCores`). With one worker it runs first.
 
     Returns:
         :class:`CanonicalGarments`, for :func:`pose_garments`.
     """
     job = _Garments(body_model, shape, garments, assets, config)
-    done = _map_garments(job.present, job.decode, config)
+    done = _map_garments(job.present, job.decode, config, alongside=alongside)
     return CanonicalGarments(shape, job.canon, {g: d[0] for g, d in done.items()},
                              job.timings(), time.perf_counter() - job.start,
                              {g: d[1] for g, d in done.items()})
