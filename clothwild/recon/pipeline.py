@@ -441,8 +441,9 @@ class CanonicalGarments:
 
 
 class _Garments:
-    """One reconstruction's garments, each decoded, matched to the body and posed by the
-    functions below on the workers of :func:`_map_garments`, each with its own timer."""
+    """One reconstruction's garments: the canonical bodies and the cloth model loaded on
+    the caller's thread, then each garment decoded and matched to its body (:meth:`decode`)
+    on the workers of :func:`_map_garments`, each garment with its own timer."""
 
     def __init__(self, body_model: BodyModel, shape: BodyShape,
                  garments: dict[Garment, tuple[torch.Tensor, torch.Tensor]],
