@@ -141,3 +141,27 @@ def test_posed_keypoints_equal_the_general_skinning(backend, anny_body, smpl_bod
         got = fast(rest.verts[vi].float(), root, lbs.axis_angle_to_matrix(theta))
         assert torch.allclose(got, want, atol=2e-6), (got - want).abs().max()
     assert fast.n < model.num_joints or backend == "smpl"
+
+
+@pytest.mark.parametrize("backend", ["anny", "smpl"])
+def test_posed_keypoints_of_a_batch_are_each_poses_own(backend, anny_body, smpl_body):
+    """The fit's two starts run their first steps as one batch: every row must be, bit for
+    bit, what the pose gives alone (so the fit is the one of two separate starts)."""
+    from clothwild.body.model import SMPL_JOINT_NAMES
+
+    model = anny_body if backend == "anny" else smpl_body
+    keys = keypoint_model(model)
+    bones = ANNY_FIT_BONES if backend == "anny" else SMPL_FIT_BONES
+    names = list(model.joint_names) if backend == "anny" else list(SMPL_JOINT_NAMES)
+    idx = torch.as_tensor([names.index(b) for b in bones])
+    rest = model.rest(BodyShape("female") if backend == "anny" else BodyShape("neutral"))
+    rest_v = rest.verts[torch.as_tensor(keys.vertex_index)].float()
+    fast = PosedKeypoints(model, rest.frames.float(), keys, idx)
+    gen = torch.Generator().manual_seed(7)
+    theta = 0.4 * torch.randn(2, len(bones), 3, generator=gen)
+    root = lbs.axis_angle_to_matrix(torch.randn(2, 3, generator=gen))
+    both = fast(rest_v, root, lbs.axis_angle_to_matrix(theta))
+    assert both.shape == (2, len(keys.mp_index), 3)
+    for b in range(2):
+        alone = fast(rest_v, root[b], lbs.axis_angle_to_matrix(theta[b]))
+        assert torch.equal(both[b], alone)

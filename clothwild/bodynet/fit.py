@@ -239,33 +239,39 @@ class PosedKeypoints:
         self.n = len(order)
 
     def __call__(self, rest_v: Tensor, root: Tensor, rot: Tensor) -> Tensor:
-        """Keypoints ``(K, 3)`` (no translation).
+        """Keypoints ``(K, 3)`` (no translation), or ``(B, K, 3)`` for a batch of poses.
 
         Args:
             rest_v: ``(S, 3)`` rest positions of the keypoint vertices.
-            root: ``(3, 3)`` the root joint's local rotation.
-            rot: ``(Q, 3, 3)`` the fitted bones' local rotations.
+            root: ``(3, 3)`` or ``(B, 3, 3)`` the root joint's local rotation.
+            rot: ``(Q, 3, 3)`` or ``(B, Q, 3, 3)`` the fitted bones' local rotations.
         """
         n = self.n
-        R = torch.eye(3).expand(n, 3, 3).index_put((self.bone_slot,), rot)
-        R = torch.cat([R[: self.root], (root @ R[self.root])[None], R[self.root + 1:]])
+        lead = rot.shape[:-3]
+        eye = torch.eye(3).expand(*lead, n, 3, 3)
+        R = eye.index_put((self.bone_slot,), rot) if not lead else \
+            eye.clone().index_put_((torch.arange(lead[0])[:, None], self.bone_slot[None]), rot)
+        r = self.root
+        R = torch.cat([R[..., :r, :, :], (root @ R[..., r, :, :])[..., None, :, :],
+                       R[..., r + 1:, :, :]], dim=-3)
         Rl = self.rel_R @ R  # local frame: rest transform from the parent, then rotation
         Rw: list[Tensor] = []
         tw: list[Tensor] = []
         for lv, par in self.levels:
             if par is None:
-                Rw.append(Rl[lv])
-                tw.append(self.rel_t[lv])
+                Rw.append(Rl[..., lv, :, :])
+                tw.append(self.rel_t[lv].expand(*lead, len(lv), 3))
                 continue
-            Rp, tp = Rw[-1][par], tw[-1][par]
-            Rw.append(Rp @ Rl[lv])
+            Rp, tp = Rw[-1][..., par, :, :], tw[-1][..., par, :]
+            Rw.append(Rp @ Rl[..., lv, :, :])
             tw.append((Rp @ self.rel_t[lv][..., None])[..., 0] + tp)
-        Rw_all = torch.cat(Rw)[self.unsort]
-        tw_all = torch.cat(tw)[self.unsort]
+        Rw_all = torch.cat(Rw, dim=-3)[..., self.unsort, :, :]
+        tw_all = torch.cat(tw, dim=-2)[..., self.unsort, :]
         RT = Rw_all @ self.inv_R  # skinning transforms, rest -> posed
         tT = (Rw_all @ self.inv_t[..., None])[..., 0] + tw_all
-        blend = self.weights @ torch.cat([RT.reshape(n, 9), tT], dim=1)  # (S, 12)
-        v = (blend[:, :9].reshape(-1, 3, 3) @ rest_v[..., None])[..., 0] + blend[:, 9:]
+        blend = self.weights @ torch.cat([RT.reshape(*lead, n, 9), tT], dim=-1)  # (.., S, 12)
+        v = (blend[..., :9].reshape(*lead, -1, 3, 3) @ rest_v[..., None])[..., 0] \
+            + blend[..., 9:]
         return self.vertex_weights @ v + self.joint_weights @ tw_all
 
 
@@ -487,47 +493,58 @@ def _fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
     depth = f * max(span, 0.05) / max(float(np.ptp(seen_xy, axis=0).max()), 16.0)
     centre = torch.as_tensor(vis_pts.mean(0), dtype=torch.float32)
     def energy_of(root: Tensor, theta: Tensor, trans: Tensor) -> Tensor:
-        k = keypoints(root, theta, trans)
-        e2 = (c * ((project(k, focal, principal) - uv) / scale).square().sum(-1)).sum()
-        d = k[lb] - k[la]
+        """The energy of one pose (scalar) or of a batch of poses (``(B,)``)."""
+        k = keypoints(root, theta, trans[..., None, :])
+        e2 = (c * ((project(k, focal, principal) - uv) / scale).square().sum(-1)).sum(-1)
+        d = k[..., lb, :] - k[..., la, :]
         d = d / d.norm(dim=-1, keepdim=True).clamp_min(1e-6)
-        e3 = (lc * (1.0 - (d * wd).sum(-1))).sum()
-        ep = (lam[:, None] * theta.square()).sum()
+        e3 = (lc * (1.0 - (d * wd).sum(-1))).sum(-1)
+        ep = (lam[:, None] * theta.square()).sum((-2, -1))
         return config.weight_2d * e2 + config.weight_3d * e3 + config.weight_prior * ep
 
     Q = len(bones)
 
     def unpack(x: Tensor) -> tuple[Tensor, Tensor, Tensor]:
-        # one parameter vector (root axis-angle, bone axis-angles, translation): Adam is
-        # elementwise, so this is the same optimisation in a third of the update kernels
-        return x[:3], x[3:3 + 3 * Q].view(Q, 3), x[3 + 3 * Q:]
+        # one parameter vector per start (root axis-angle, bone axis-angles, translation):
+        # Adam is elementwise, so this is the same optimisation in a third of the update
+        # kernels; ``x`` is ``(P,)`` or ``(B, P)`` (both starts at once)
+        return x[..., :3], x[..., 3:3 + 3 * Q].unflatten(-1, (Q, 3)), x[..., 3 + 3 * Q:]
 
-    def run(state: dict, first: int, last: int) -> float:
+    def run(state: dict, first: int, last: int) -> Tensor:
         for it in range(first, last):
             for g in state["opt"].param_groups:
                 g["lr"] = config.lr * (0.1 ** (it / config.iterations))
             state["opt"].zero_grad()
             r, theta, trans = unpack(state["x"])
-            root = _lbs.axis_angle_to_matrix(r[None])[0] @ state["base"]
+            root = _lbs.axis_angle_to_matrix(r.reshape(-1, 3)).reshape(*r.shape[:-1], 3, 3) \
+                @ state["base"]
             energy = energy_of(root, theta, trans)
-            energy.backward()
+            energy.sum().backward()  # a batch: each start's gradient is its own energy's
             state["opt"].step()
-        return float(energy.detach())
+        return energy.detach()
 
-    # both starts for a few steps, then the better one to the end
-    starts = []
+    # both starts for a few steps (as one batch: each row is the optimisation it would be
+    # alone), then the better one to the end, its Adam state carried over
+    x0 = []
+    bases = []
     for yaw in (0.0, np.pi):
         base = _yaw(yaw) @ FACING_CAMERA
         k0 = (base @ rest_k.T).T
         xy0 = (centre - torch.tensor(principal)) * depth / f - k0[:, :2].mean(0)
         x = torch.zeros(3 + 3 * Q + 3)
         x[-3:] = torch.tensor([float(xy0[0]), float(xy0[1]), depth])
-        state = {"base": base, "x": x.requires_grad_(True)}
-        state["opt"] = torch.optim.Adam([state["x"]], lr=config.lr)
-        probe = max(1, config.iterations // 5)
-        starts.append((run(state, 0, probe), state))
-    _, state = min(starts, key=lambda p: p[0])
-    e = run(state, max(1, config.iterations // 5), config.iterations)
+        x0.append(x)
+        bases.append(base)
+    both = {"base": torch.stack(bases), "x": torch.stack(x0).requires_grad_(True)}
+    both["opt"] = torch.optim.Adam([both["x"]], lr=config.lr)
+    probe = max(1, config.iterations // 5)
+    b = int(torch.argmin(run(both, 0, probe)))  # the first start on a tie, as before
+    x = both["x"].detach()[b].clone().requires_grad_(True)
+    opt = torch.optim.Adam([x], lr=config.lr)
+    opt.state[x] = {k: (v[b].clone() if v.ndim else v.clone())
+                    for k, v in both["opt"].state[both["x"]].items()}
+    state = {"base": bases[b], "x": x, "opt": opt}
+    e = float(run(state, probe, config.iterations))
     r, theta, trans = (t.detach().clone() for t in unpack(state["x"]))
     root = _lbs.axis_angle_to_matrix(r[None])[0] @ state["base"]
     best = (e, root, theta, trans)
