@@ -538,7 +538,8 @@ def _fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
     both = {"base": torch.stack(bases), "x": torch.stack(x0).requires_grad_(True)}
     both["opt"] = torch.optim.Adam([both["x"]], lr=config.lr)
     probe = max(1, config.iterations // 5)
-    b = int(torch.argmin(run(both, 0, probe)))  # the first start on a tie, as before
+    probed = run(both, 0, probe)
+    b = 1 if bool(probed[1] < probed[0]) else 0  # the first start unless the second is lower
     x = both["x"].detach()[b].clone().requires_grad_(True)
     opt = torch.optim.Adam([x], lr=config.lr)
     opt.state[x] = {k: (v[b].clone() if v.ndim else v.clone())
