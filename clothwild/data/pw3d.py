@@ -604,6 +604,7 @@ class PW3DReleaseList:
                             "annotations (the release's 3DPW_test.json)")
         images = {img.get("id"): img for img in doc["images"] if isinstance(img, dict)}
         self.entries: list[tuple[dict, dict]] = []
+        self._boxes: list[tuple[np.ndarray, np.ndarray]] = []  # (the file's, processed)
         self.skipped = 0
         for i, ann in enumerate(doc["annotations"]):
             if i % frame_stride:
@@ -618,11 +619,12 @@ class PW3DReleaseList:
                 if key not in img:
                     raise DataError(f"{name}: image {img.get('id')} has no {key!r}")
             raw = _release_number(ann["bbox"], (4,), f"annotation {ann['id']}: bbox", name)
-            wh = (int(img["width"]), int(img["height"]))
-            if process_box(raw, wh) is None:  # the release skips these (after the stride)
+            box = process_box(raw, (int(img["width"]), int(img["height"])))  # as the release
+            if box is None:  # the release skips these (after the stride)
                 self.skipped += 1
                 continue
             self.entries.append((ann, img))
+            self._boxes.append((raw, box))
         if not self.entries:
             raise DataError(f"{name}: no annotations with a box in their image")
         self._sequences: dict[str, PW3DSequence] = {}
@@ -655,7 +657,8 @@ class PW3DReleaseList:
 
         Raises:
             IndexError: If ``index`` is out of range.
-            DataError: For malformed parameters or a box outside the image.
+            DataError: For malformed parameters (boxes outside their image were left out
+                when the list was read).
         """
         if not -len(self) <= index < len(self):
             raise IndexError(f"index {index} out of range for {len(self)} samples")
@@ -670,8 +673,7 @@ class PW3DReleaseList:
                                       frame=0)).parent
         path = self.root / folder / str(img["file_name"])
         image = read_rgb(path, "3DPW image")
-        raw = _release_number(ann["bbox"], (4,), "bbox", name)
-        box = process_box(raw, (int(img["width"]), int(img["height"])))  # as the release
+        raw, box = self._boxes[index]
         crop = crop_person(image, box)
         cam = img["cam_param"]
         f = _release_number(cam.get("focal"), (2,), "cam_param.focal", name)

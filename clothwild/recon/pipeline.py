@@ -166,21 +166,18 @@ class SpareCores:
 
 
 def _map_garments(items: list[Garment], work: Callable[..., Any], config: ReconConfig,
-                  beside: Callable[[], None] | None = None,
                   alongside: Callable[[], None] | None = None) -> dict[Garment, Any]:
     """``{g: work(g, spread)}`` for every garment, on :func:`garment_workers`' workers
     (costliest first), the results in the order of ``items``; ``spread`` is
-    :meth:`SpareCores.spread` (``None`` with one worker). ``beside()`` runs on the caller's
-    thread meanwhile (a short job); ``alongside()`` on a worker of its own, started before
-    the garments (a job as long as several garments: the photo pipeline's body fit). With
-    one worker: ``alongside()``, ``beside()``, then the garments. Exceptions propagate
-    (the first one raised, after every worker has stopped)."""
+    :meth:`SpareCores.spread` (``None`` with one worker). ``alongside()`` is one more job,
+    started before the garments on a worker of its own (the photo pipeline's body fit,
+    :func:`reconstruct`'s posing of the body); with one worker it runs first. Exceptions
+    propagate (``alongside``'s first, after every worker has stopped)."""
     jobs = len(items) + (alongside is not None)
     workers, threads = garment_workers(config, jobs)
     if workers == 1:
-        for job in (alongside, beside):
-            if job is not None:
-                job()
+        if alongside is not None:
+            alongside()
         return {g: work(g, None) for g in items}
     order = sorted(items, key=lambda g: _COST_ORDER.index(g) if g in _COST_ORDER else -1)
     with torch_threads(threads), \
@@ -196,13 +193,9 @@ def _map_garments(items: list[Garment], work: Callable[..., Any], config: ReconC
 
         first = None if alongside is None else pool.submit(run, None)
         pending = [pool.submit(run, g) for g in order]
-        try:
-            if beside is not None:
-                beside()
-        finally:
-            if first is not None:
-                first.result()
-            done = {g: f.result() for g, f in zip(order, pending, strict=True)}
+        if first is not None:
+            first.result()
+        done = {g: f.result() for g, f in zip(order, pending, strict=True)}
     return {g: done[g] for g in items}
 
 
@@ -638,7 +631,7 @@ def reconstruct(
         _, target = posed.result()
         return _pose_one(g, decoded, nearest, job.body(g), target, config, job.timers[g])
 
-    def pose_body() -> None:
+    def pose_body() -> None:  # a job of its own: the garments wait for it only to pose
         try:
             with job.timer("body"):
                 posed.set_result(_target_body(body_model, shape, rotations, translation))
@@ -646,7 +639,7 @@ def reconstruct(
             posed.set_exception(err)
             raise
 
-    results = _map_garments(job.present, work, config, beside=pose_body)
+    results = _map_garments(job.present, work, config, alongside=pose_body)
     rest, target = posed.result()
     return _assemble(body_model, rest, target, results, job.timings(),
                      time.perf_counter() - job.start)
