@@ -12,6 +12,7 @@ from clothwild.body.smpl import SMPLBody
 from clothwild.recon.pose import (
     nearest_body_vertices,
     nearest_body_vertices_naive,
+    nearest_body_vertices_release,
     pose_garment,
     repose_points,
 )
@@ -68,6 +69,19 @@ def test_nearest_matches_naive_on_smpl(smpl_body: SMPLBody) -> None:
     # and the naive search really is nearest
     d = np.linalg.norm(pts[:, None] - can.verts.double().numpy()[None], axis=-1)
     np.testing.assert_array_equal(nearest_body_vertices_naive(pts, can), d.argmin(1))
+
+
+def test_release_search_finds_the_nearest_vertices(anny_body: AnnyBody) -> None:
+    """The reference's float32 brute force (the release's) picks the float64 nearest vertex
+    wherever no two vertices are within float32 rounding of equidistant, chunked or not."""
+    can = anny_body.canonical(BodyShape("female"), "astar")
+    pts = _points_around(can.verts.numpy(), 2300, 4)
+    naive = nearest_body_vertices_naive(pts, can)
+    release = nearest_body_vertices_release(pts, can)
+    assert release.dtype == np.int64 and release.shape == (2300,)
+    np.testing.assert_array_equal(release, naive)
+    np.testing.assert_array_equal(nearest_body_vertices_release(pts, can, chunk=7), naive)
+    assert nearest_body_vertices_release(np.zeros((0, 3)), can).shape == (0,)
 
 
 def test_garment_on_anny_body_moves_with_it(anny_body: AnnyBody) -> None:

@@ -31,7 +31,13 @@ from torch import Tensor
 
 from clothwild.body.model import BodyOutput, CanonicalBody
 
-__all__ = ["nearest_body_vertices", "nearest_body_vertices_naive", "repose_points", "pose_garment"]
+__all__ = [
+    "nearest_body_vertices",
+    "nearest_body_vertices_naive",
+    "nearest_body_vertices_release",
+    "repose_points",
+    "pose_garment",
+]
 
 _TREES: dict[tuple[int, bool], tuple[CanonicalBody, KDTree | cKDTree]] = {}
 #: The process that ran the first pykdtree query (its OpenMP pool); None before that.
@@ -86,13 +92,45 @@ def nearest_body_vertices(points: np.ndarray, body: CanonicalBody, workers: int 
 
 
 def nearest_body_vertices_naive(points: np.ndarray, body: CanonicalBody) -> np.ndarray:
-    """Brute-force twin of :func:`nearest_body_vertices` (the release's algorithm)."""
+    """Brute-force twin of :func:`nearest_body_vertices` in float64 (the tests' oracle)."""
     verts = body.verts.detach().double().cpu().numpy()[body.surface_index]
     out = np.empty(len(points), dtype=np.int64)
     for s in range(0, len(points), 1000):
         d = ((points[s:s + 1000, None, :] - verts[None]) ** 2).sum(-1)
         out[s:s + 1000] = d.argmin(1)
     return body.surface_index[out]
+
+
+def nearest_body_vertices_release(points: np.ndarray, body: CanonicalBody,
+                                  chunk: int = 1000) -> np.ndarray:
+    """The release's nearest-vertex search as it runs it (``clothwild bench decode``'s reference).
+
+    SMPLicit's ``deform_clothed_smpl`` and ``unpose_and_deform_cloth`` take the garment
+    vertices ``chunk`` (1000) at a time as a float32 torch tensor and compute
+    ``((v_body[:, None] - v_cloth[:, :, None]) ** 2).sum(-1)`` against every body vertex,
+    then ``torch.min`` over the body vertices: this function does the same on the body's
+    surface vertices, on the CPU with torch's threads. In float32 a point almost equidistant
+    from two vertices may get the other one than :func:`nearest_body_vertices_naive`'s
+    float64 search gives it (as in the release). Only the search is the release's: the
+    release also recomputes the whole body's skinning transforms for every chunk, which the
+    reference does once (:func:`pose_garment`), a small saving in the reference's favour.
+
+    Args:
+        points: ``(N, 3)`` canonical-space points.
+        body: the canonical body the points were made around.
+        chunk: garment vertices per distance matrix (release: 1000).
+
+    Returns:
+        ``(N,)`` int64 indices into the body's full vertex array.
+    """
+    verts = body.verts.detach().float().cpu()[torch.from_numpy(body.surface_index)]
+    pts = torch.as_tensor(np.asarray(points), dtype=torch.float32)
+    out = torch.empty(len(pts), dtype=torch.int64)
+    with torch.inference_mode():
+        for s in range(0, len(pts), chunk):
+            d = ((verts[None] - pts[s:s + chunk, None]) ** 2).sum(-1)
+            out[s:s + chunk] = torch.min(d, 1).indices
+    return body.surface_index[out.numpy()]
 
 
 def repose_points(

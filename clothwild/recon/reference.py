@@ -3,8 +3,9 @@
 What ClothWild's released code does per garment (REFERENCE.md §3): evaluate the decoder
 on the full dense grid in chunks of 10,000 points, building the full ``3K``-wide offset
 tensor for every chunk; marching cubes; trimesh's Laplacian smoothing; brute-force
-nearest-vertex search over all body vertices in chunks of 1000 for the posing; smoothing
-again. Used by ``clothwild bench decode`` and by tests to check the fast path.
+nearest-vertex search over all body vertices in chunks of 1000 for the posing (in float32
+torch, as the release; :func:`~clothwild.recon.pose.nearest_body_vertices_release`);
+smoothing again. Used by ``clothwild bench decode`` and by tests to check the fast path.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from clothwild.cloth.config import anchor_points, garment_box, garment_config
 from clothwild.cloth.decoder import ClothDecoder, encode_offsets
 from clothwild.recon.grid import GridSpec
 from clothwild.recon.mesh import extract_mesh, with_mirror_x
-from clothwild.recon.pose import nearest_body_vertices_naive, pose_garment
+from clothwild.recon.pose import nearest_body_vertices_release, pose_garment
 
 
 def dense_reference_field(
@@ -98,7 +99,7 @@ def reference_garment(
     if garment == "shoes" and len(faces):
         verts, faces = with_mirror_x(verts, faces)
     s = time.perf_counter()
-    corr = nearest_body_vertices_naive(verts, canonical)
+    corr = nearest_body_vertices_release(verts, canonical)
     posed = pose_garment(verts, canonical, target, corr)
     t["posing"] = t.get("posing", 0.0) + time.perf_counter() - s
     s = time.perf_counter()
