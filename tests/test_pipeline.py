@@ -417,3 +417,82 @@ def test_a_job_alongside_the_garments_runs_on_a_worker_of_its_own(assets_dirs):
     ran.clear()
     decode_canonical(body, shape, codes, assets, replace(cfg, workers=1), alongside=job)
     assert ran == [threading.current_thread().name]
+
+
+def test_garments_start_while_the_next_canonical_body_is_built(assets_dirs, monkeypatch):
+    """The caller's thread builds the canonical bodies costliest garment first and hands
+    each garment over as soon as its body is there: the pants (A* body) are decoding while
+    the T-pose body is built (that build waits for them to start; before the overlap
+    existed it would time out)."""
+    import threading
+
+    import clothwild.recon.pipeline as P
+    from clothwild.body.model import BodyShape
+    from clothwild.cloth.config import garment_config
+
+    smpl_dir, smplicit_dir = assets_dirs
+    body = SMPLBody.from_folder(smpl_dir)
+    assets = SMPLicitAssets(smplicit_dir, num_vertices=body.num_verts)
+    codes = {g: (torch.zeros(garment_config(g).n_z_cut), torch.zeros(garment_config(g).n_z_style))
+             for g in ("uppercloth", "pants")}
+    pants_started = threading.Event()
+    built: list[tuple[str, bool]] = []
+    real_canonical = body.canonical
+    real_decode = P.decode_garment
+
+    def canonical(shape, kind):
+        if kind == "tpose":
+            built.append((kind, pants_started.wait(timeout=10)))
+        else:
+            built.append((kind, pants_started.is_set()))
+        return real_canonical(shape, kind)
+
+    def decode(assets_, garment, *args, **kwargs):
+        if garment == "pants":
+            pants_started.set()
+        return real_decode(assets_, garment, *args, **kwargs)
+
+    monkeypatch.setattr(body, "canonical", canonical)
+    monkeypatch.setattr(P, "decode_garment", decode)
+    cfg = ReconConfig(resolution=20, lipschitz=1.0, workers=2)
+    with torch_threads(2):
+        out = P.reconstruct(body, BodyShape("neutral"), body.identity_rotations(), codes,
+                            assets, config=cfg)
+    assert built == [("astar", False), ("tpose", True)]
+    assert set(out.garments) == {"uppercloth", "pants"}
+
+
+def test_a_failing_canonical_body_stops_everything_with_its_error(assets_dirs, monkeypatch):
+    """An error while the caller builds a body reaches the caller; the garments waiting
+    for it and the job alongside do not hang, and the job alongside does not run."""
+    from dataclasses import replace
+
+    from clothwild.body.model import BodyShape
+    from clothwild.cloth.config import garment_config
+    from clothwild.recon.pipeline import decode_canonical, reconstruct
+
+    smpl_dir, smplicit_dir = assets_dirs
+    body = SMPLBody.from_folder(smpl_dir)
+    assets = SMPLicitAssets(smplicit_dir, num_vertices=body.num_verts)
+    codes = {g: (torch.zeros(garment_config(g).n_z_cut), torch.zeros(garment_config(g).n_z_style))
+             for g in ("uppercloth", "coat", "pants")}
+    real_canonical = body.canonical
+
+    def canonical(shape, kind):
+        if kind == "tpose":
+            raise RuntimeError("no T pose today")
+        return real_canonical(shape, kind)
+
+    monkeypatch.setattr(body, "canonical", canonical)
+    ran: list[int] = []
+    cfg = ReconConfig(resolution=20, lipschitz=1.0, workers=2)
+    shape = BodyShape("neutral")
+    with torch_threads(2):
+        with pytest.raises(RuntimeError, match="no T pose today"):
+            reconstruct(body, shape, body.identity_rotations(), codes, assets, config=cfg)
+        with pytest.raises(RuntimeError, match="no T pose today"):
+            decode_canonical(body, shape, codes, assets, cfg, alongside=lambda: ran.append(1))
+        with pytest.raises(RuntimeError, match="no T pose today"):
+            decode_canonical(body, shape, codes, assets, replace(cfg, workers=1),
+                             alongside=lambda: ran.append(1))
+    assert ran == []

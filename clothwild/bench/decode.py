@@ -8,8 +8,10 @@ region of it), or ``sheets``: decoders of the official widths fitted briefly to 
 garment sheets around the Anny body (:mod:`clothwild.cloth.sheets`; fitted once and
 cached), the stand-in used before the trained model existed. In the same run it times
 
-* the reference: the release's dense algorithm (full grid, full ``3K``-wide offsets,
-  10k-point chunks, trimesh smoothing, brute-force nearest-vertex posing), once;
+* the reference: the release's dense algorithm as its code runs on this CPU (full grid,
+  full ``3K``-wide offsets, 10k-point chunks, SMPLicit's kernel-1 ``Conv1d`` layers over
+  channels-first tensors, trimesh smoothing, brute-force nearest-vertex posing in float32
+  torch, 1000 vertices a chunk; :mod:`clothwild.recon.reference`), once;
 * ours: :func:`clothwild.recon.pipeline.reconstruct` (folded decoder, narrow band,
   KD-tree posing, one garment per torch thread at a time: ``ReconConfig.workers``), best
   of ``repeats`` runs, the body model's shape cache cleared each time so the body is

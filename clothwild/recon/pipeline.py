@@ -165,21 +165,37 @@ class SpareCores:
         return shared
 
 
+def _cost_sorted(items: Iterable[Garment]) -> list[Garment]:
+    """``items`` in the order the workers take them: the costliest first (:data:`_COST_ORDER`)."""
+    return sorted(items, key=lambda g: _COST_ORDER.index(g) if g in _COST_ORDER else -1)
+
+
 def _map_garments(items: list[Garment], work: Callable[..., Any], config: ReconConfig,
-                  alongside: Callable[[], None] | None = None) -> dict[Garment, Any]:
+                  alongside: Callable[[], None] | None = None,
+                  caller: Callable[[], None] | None = None) -> dict[Garment, Any]:
     """``{g: work(g, spread)}`` for every garment, on :func:`garment_workers`' workers
     (costliest first), the results in the order of ``items``; ``spread`` is
-    :meth:`SpareCores.spread` (``None`` with one worker). ``alongside()`` is one more job,
-    started before the garments on a worker of its own (the photo pipeline's body fit,
-    :func:`reconstruct`'s posing of the body); with one worker it runs first. Exceptions
-    propagate (``alongside``'s first, after every worker has stopped)."""
+    :meth:`SpareCores.spread` (``None`` with one worker).
+
+    ``caller()`` runs on the caller's thread once the garments are handed to the workers
+    (the canonical bodies, :meth:`_Garments.build_bodies`: each garment waits for its own,
+    so the first starts while the next body is built). ``alongside()`` is one more job, on
+    a worker of its own, started after ``caller`` returns (the photo pipeline's body fit:
+    both use the body model, which one thread at a time uses); if ``caller`` raises it does
+    not run. With one worker: ``caller``, ``alongside``, then the garments, in turn.
+    Exceptions propagate (``caller``'s first, then ``alongside``'s, after every worker has
+    stopped)."""
     jobs = len(items) + (alongside is not None)
     workers, threads = garment_workers(config, jobs)
     if workers == 1:
+        if caller is not None:
+            caller()
         if alongside is not None:
             alongside()
         return {g: work(g, None) for g in items}
-    order = sorted(items, key=lambda g: _COST_ORDER.index(g) if g in _COST_ORDER else -1)
+    order = _cost_sorted(items)
+    ready = threading.Event()
+    failed = False
     with torch_threads(threads), \
             ThreadPoolExecutor(workers, thread_name_prefix="garment") as pool, \
             ThreadPoolExecutor(workers - 1, thread_name_prefix="garment-spare") as spare:
@@ -187,12 +203,21 @@ def _map_garments(items: list[Garment], work: Callable[..., Any], config: ReconC
 
         def run(g: Garment | None) -> Any:
             with cores.task():
-                if g is None:
-                    return alongside()  # type: ignore[misc]
-                return work(g, cores.spread)
+                if g is not None:
+                    return work(g, cores.spread)
+                ready.wait()
+                return None if failed else alongside()  # type: ignore[misc]
 
         first = None if alongside is None else pool.submit(run, None)
         pending = [pool.submit(run, g) for g in order]
+        try:
+            if caller is not None:
+                caller()
+        except BaseException:
+            failed = True
+            raise
+        finally:
+            ready.set()
         if first is not None:
             first.result()
         done = {g: f.result() for g, f in zip(order, pending, strict=True)}
@@ -434,8 +459,9 @@ class CanonicalGarments:
 
 
 class _Garments:
-    """One reconstruction's garments: the canonical bodies and the cloth model loaded on
-    the caller's thread, then each garment decoded and matched to its body (:meth:`decode`)
+    """One reconstruction's garments: the cloth model loaded on the caller's thread, the
+    canonical bodies built there too (:meth:`build_bodies`, while the first garments are
+    already decoding), then each garment decoded and matched to its body (:meth:`decode`)
     on the workers of :func:`_map_garments`, each garment with its own timer."""
 
     def __init__(self, body_model: BodyModel, shape: BodyShape,
@@ -445,26 +471,44 @@ class _Garments:
         self.timer = _Timer()
         self.present = [g for g in GARMENTS if g in garments]
         self.garments, self.assets, self.config = garments, assets, config
-        self.canon: dict[str, CanonicalBody] = {}
-        with self.timer("body"):
-            for g in self.present:
-                kind = garment_config(g).canonical_pose
-                if kind not in self.canon:
-                    self.canon[kind] = body_model.canonical(shape, kind)
+        self.body_model, self.shape = body_model, shape
+        # the canonical poses in the order the workers need them (costliest garment first)
+        kinds = dict.fromkeys(garment_config(g).canonical_pose
+                              for g in _cost_sorted(self.present))
+        self._bodies: dict[str, Future[CanonicalBody]] = {k: Future() for k in kinds}
         for g in self.present:  # loaded (or fitted) here: the workers only read the model
             assets.decoder(g)
         self.timers = {g: _Timer() for g in self.present}
 
+    def build_bodies(self) -> None:
+        """Build the canonical bodies, the first-needed first (each garment waits for its
+        own); on an error every body not built yet carries it."""
+        try:
+            for kind, body in self._bodies.items():
+                with self.timer("body"):
+                    body.set_result(self.body_model.canonical(self.shape, kind))
+        except BaseException as err:
+            for body in self._bodies.values():
+                if not body.done():
+                    body.set_exception(err)
+            raise
+
+    @property
+    def canon(self) -> dict[str, CanonicalBody]:
+        """The canonical bodies (once :meth:`build_bodies` has run)."""
+        return {k: f.result() for k, f in self._bodies.items()}
+
     def body(self, g: Garment) -> CanonicalBody:
-        return self.canon[garment_config(g).canonical_pose]
+        return self._bodies[garment_config(g).canonical_pose].result()
 
     def decode(self, g: Garment, spread: Callable[[FieldFn], FieldFn] | None = None
                ) -> tuple[tuple[Mesh, int, int], np.ndarray]:
         """The canonical mesh (:func:`decode_garment`) and its nearest body vertices."""
-        decoded = decode_garment(self.assets, g, self.body(g), *self.garments[g],
+        body = self.body(g)
+        decoded = decode_garment(self.assets, g, body, *self.garments[g],
                                  self.config, self.timers[g], spread)
         with self.timers[g]("posing"):
-            nearest = nearest_body_vertices(decoded[0][0], self.body(g))
+            nearest = nearest_body_vertices(decoded[0][0], body)
         return decoded, nearest
 
     def timings(self) -> dict[str, float]:
@@ -500,13 +544,15 @@ def decode_canonical(
         alongside: a job run on one of the workers while the garments are decoded on the
             others (the photo pipeline fits the body pose; it keeps its own result). Once
             it is done its worker decodes garments too, or lends its core to the running
-            ones (:class:`SpareCores`). With one worker it runs first.
+            ones (:class:`SpareCores`). It starts once the canonical bodies are built
+            (the fit and they use the body model). With one worker it runs first.
 
     Returns:
         :class:`CanonicalGarments`, for :func:`pose_garments`.
     """
     job = _Garments(body_model, shape, garments, assets, config)
-    done = _map_garments(job.present, job.decode, config, alongside=alongside)
+    done = _map_garments(job.present, job.decode, config, alongside=alongside,
+                         caller=job.build_bodies)
     return CanonicalGarments(shape, job.canon, {g: d[0] for g, d in done.items()},
                              job.timings(), time.perf_counter() - job.start,
                              {g: d[1] for g, d in done.items()})
@@ -631,15 +677,16 @@ def reconstruct(
         _, target = posed.result()
         return _pose_one(g, decoded, nearest, job.body(g), target, config, job.timers[g])
 
-    def pose_body() -> None:  # a job of its own: the garments wait for it only to pose
+    def bodies() -> None:  # on the caller's thread while the garments decode
         try:
+            job.build_bodies()
             with job.timer("body"):
                 posed.set_result(_target_body(body_model, shape, rotations, translation))
         except BaseException as err:  # the workers waiting for it raise it too
             posed.set_exception(err)
             raise
 
-    results = _map_garments(job.present, work, config, alongside=pose_body)
+    results = _map_garments(job.present, work, config, caller=bodies)
     rest, target = posed.result()
     return _assemble(body_model, rest, target, results, job.timings(),
                      time.perf_counter() - job.start)
