@@ -25,6 +25,7 @@ from clothwild.cloth.smplicit import (
     load_smplicit_decoder,
 )
 from clothwild.errors import AssetError, UnsafePickleError
+from clothwild.recon.reference import release_network
 
 
 # (name, kind, in, out) of the official network, for n_cut=6, n_style=12, K=500.
@@ -170,33 +171,11 @@ def test_forward_matches_torch_weight_norm_reference(n_cut: int, n_style: int, k
     with torch.no_grad():
         out = dec(z_cut, z_style, offsets)
         expected = ref(z_cut, z_style, offsets)
-    assert out.shape == (2, 50)
+        # the benchmark's reference: the same layers channels-first, as SMPLicit runs them
+        release = release_network(dec, z_cut, z_style, offsets)
+    assert out.shape == release.shape == (2, 50)
     torch.testing.assert_close(out, expected, atol=1e-6, rtol=1e-5)
-
-
-@pytest.mark.parametrize(("n_cut", "n_style", "k"), [(6, 12, 500), (0, 4, 100)])
-def test_release_layout_network_matches_torch_weight_norm_reference(
-    n_cut: int, n_style: int, k: int
-) -> None:
-    """The benchmark's reference runs the layers channels-first, as SMPLicit does."""
-    from clothwild.recon.reference import release_network
-
-    sd = official_state_dict(n_cut, n_style, k, seed=3)
-    dec = ClothDecoder(n_cut, n_style, k)
-    dec.load_state_dict_checked(sd)
-    ref = TorchReference(n_cut, n_style, k)
-    ref.load_official(sd)
-    gen = torch.Generator().manual_seed(4)
-    z_cut = torch.randn(2, n_cut, generator=gen)
-    z_style = torch.randn(2, n_style, generator=gen)
-    offsets = torch.randn(2, 70, 3 * k, generator=gen) * 0.3
-    with torch.no_grad():
-        out = release_network(dec, z_cut, z_style, offsets)
-        expected = ref(z_cut, z_style, offsets)
-        plain = dec(z_cut, z_style, offsets)
-    assert out.shape == (2, 70)
-    torch.testing.assert_close(out, expected, atol=1e-6, rtol=1e-5)
-    torch.testing.assert_close(out, plain, atol=1e-6, rtol=1e-5)
+    torch.testing.assert_close(release, expected, atol=1e-6, rtol=1e-5)
 
 
 def test_forward_rejects_wrong_shapes() -> None:
