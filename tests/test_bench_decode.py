@@ -17,6 +17,8 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
     assert r["decoders"].startswith("clothwild trained")
     assert set(r["stages"]) >= {"decode", "marching_cubes", "smoothing", "posing"}
     assert r["ours_s"] > 0 and r["reference_s"] > r["ours_s"] and r["ratio"] > 1
+    assert r["reference_code"] == {"network": "conv1d-channels-first",
+                                   "nearest_vertex": "torch-float32"}
     bound = r["closure_band_bound"]
     assert 0 < bound["s"] <= r["ours_s"] and bound["ratio"] >= r["ratio"]
     # only the network's share of the decode stage is saved, whatever the machine's load

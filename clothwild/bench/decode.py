@@ -118,7 +118,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         garment_workers,
         reconstruct,
     )
-    from clothwild.recon.reference import reference_garment
+    from clothwild.recon.reference import REFERENCE_CODE, reference_garment
 
     torch.set_num_threads(config.threads)
     gflops = matmul_gflops(config.threads)
@@ -313,6 +313,10 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     result.update({
         "reference_s": round(reference_s, 2),
         "reference_stages": {k: round(v, 3) for k, v in ref_t.items()},
+        # how the reference runs the release's code (runs before 2026-12-24 have no such
+        # field: theirs ran the network channels-last and the search in float64 numpy,
+        # about 1.3x faster in all)
+        "reference_code": dict(REFERENCE_CODE),
         "ratio": round(reference_s / ours_s, 1),
         "narrow_band_equals_dense": matches,
         "closure_band_bound": {"s": round(band_s, 4), "ratio": round(reference_s / band_s, 1)},

@@ -22,6 +22,11 @@ from clothwild.recon.grid import GridSpec
 from clothwild.recon.mesh import extract_mesh, with_mirror_x
 from clothwild.recon.pose import nearest_body_vertices_release, pose_garment
 
+#: How this module runs the release's code, reported by ``clothwild bench decode``
+#: (``reference_code``) so that runs against an earlier reference can be told apart
+#: (before 2026-12-24: the network channels-last, the search in float64 numpy).
+REFERENCE_CODE = {"network": "conv1d-channels-first", "nearest_vertex": "torch-float32"}
+
 
 def _release_weight(layer: torch.nn.Module) -> torch.Tensor:
     """``g * v / ||v||`` in the checkpoint's shape, as ``torch.nn.utils.weight_norm``'s
