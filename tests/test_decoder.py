@@ -18,6 +18,7 @@ from clothwild.cloth.decoder import (
     flush_denormals,
     fold_decoder,
     infer_decoder_sizes,
+    release_network,
 )
 from clothwild.cloth.smplicit import (
     SMPLICIT_FILES,
@@ -25,7 +26,6 @@ from clothwild.cloth.smplicit import (
     load_smplicit_decoder,
 )
 from clothwild.errors import AssetError, UnsafePickleError
-from clothwild.recon.reference import release_network
 
 
 # (name, kind, in, out) of the official network, for n_cut=6, n_style=12, K=500.

@@ -3,21 +3,21 @@
 What ClothWild's released code does per garment (REFERENCE.md §3): evaluate the decoder
 on the full dense grid in chunks of 10,000 points, building the full ``3K``-wide offset
 tensor for every chunk and running SMPLicit's layers as it runs them
-(:func:`release_network`); marching cubes; trimesh's Laplacian smoothing; brute-force
-nearest-vertex search over all body vertices in chunks of 1000 for the posing (in float32
-torch, as the release; :func:`~clothwild.recon.pose.nearest_body_vertices_release`);
-smoothing again. Used by ``clothwild bench decode`` and by tests to check the fast path.
+(:func:`~clothwild.cloth.decoder.release_network`); marching cubes; trimesh's Laplacian
+smoothing; brute-force nearest-vertex search over all body vertices in chunks of 1000 for
+the posing (in float32 torch, as the release:
+:func:`~clothwild.recon.pose.nearest_body_vertices_release`); smoothing again. Used by
+``clothwild bench decode`` and by tests to check the fast path.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import torch
-import torch.nn.functional as F
 
 from clothwild.body.model import BodyOutput, CanonicalBody
 from clothwild.cloth.config import anchor_points, garment_box, garment_config
-from clothwild.cloth.decoder import ClothDecoder, encode_offsets
+from clothwild.cloth.decoder import ClothDecoder, encode_offsets, release_network
 from clothwild.recon.grid import GridSpec
 from clothwild.recon.mesh import extract_mesh, with_mirror_x
 from clothwild.recon.pose import nearest_body_vertices_release, pose_garment
@@ -26,50 +26,6 @@ from clothwild.recon.pose import nearest_body_vertices_release, pose_garment
 #: (``reference_code``) so that runs against an earlier reference can be told apart
 #: (before 2026-12-24: the network channels-last, the search in float64 numpy).
 REFERENCE_CODE = {"network": "conv1d-channels-first", "nearest_vertex": "torch-float32"}
-
-
-def _release_weight(layer: torch.nn.Module) -> torch.Tensor:
-    """``g * v / ||v||`` in the checkpoint's shape, as ``torch.nn.utils.weight_norm``'s
-    hook recomputes it before every call (the norm over every dim but the first)."""
-    v, g = layer.weight_v, layer.weight_g
-    norm = torch.linalg.vector_norm(v.reshape(len(v), -1), dim=1)
-    return v * (g / norm.reshape(g.shape))
-
-
-def release_network(decoder: ClothDecoder, z_cut: torch.Tensor, z_style: torch.Tensor,
-                    offsets: torch.Tensor) -> torch.Tensor:
-    """:class:`~clothwild.cloth.decoder.ClothDecoder`'s function computed as SMPLicit's
-    ``Network.forward`` computes it: the query and trunk layers as kernel-1 ``Conv1d`` over
-    channels-first ``(B, C, N)`` tensors, the style vector and ``z_cut`` repeated over the
-    points and concatenated along the channels, every weight norm recomputed per call.
-
-    The same values as ``decoder(z_cut, z_style, offsets)`` up to float32 rounding (the
-    decoder applies those layers channels-last as linear maps). On the project's 2-core AMD
-    EPYC with torch 2.13 a 10,000-point chunk takes 189 ms this way against 72 ms
-    channels-last at clothwild's trained widths, 282 against 154 ms at the official widths:
-    that is the release's cost on this CPU, so the reference pays it.
-
-    Args:
-        decoder: the network's parameters.
-        z_cut: ``(B, n_z_cut)``; z_style: ``(B, n_z_style)``.
-        offsets: ``(B, N, 3K)`` (:func:`~clothwild.cloth.decoder.encode_offsets`).
-
-    Returns:
-        ``(B, N)`` distances.
-    """
-    b, n, _ = offsets.shape
-    x_cloth = torch.relu(F.linear(z_style, _release_weight(decoder.fc0_cloth),
-                                  decoder.fc0_cloth.bias))
-    x_cloth = torch.relu(F.linear(x_cloth, _release_weight(decoder.fc1_cloth),
-                                  decoder.fc1_cloth.bias))
-    x = offsets.permute(0, 2, 1)
-    for layer in (decoder.fc0_query, decoder.fc1_query):
-        x = torch.relu(F.conv1d(x, _release_weight(layer), layer.bias))
-    x = torch.cat((x_cloth.unsqueeze(-1).repeat(1, 1, n), x,
-                   z_cut.to(x.dtype).unsqueeze(-1).repeat(1, 1, n)), 1)
-    for layer in (decoder.fc0, decoder.fc1, decoder.fc2, decoder.fc3):
-        x = torch.relu(F.conv1d(x, _release_weight(layer), layer.bias))
-    return F.conv1d(x, _release_weight(decoder.fc4), decoder.fc4.bias)[:, 0]
 
 
 def dense_reference_field(
@@ -82,7 +38,7 @@ def dense_reference_field(
 ) -> np.ndarray:
     """The network on every grid point, the release's way (``(R, R, R)`` float32 distances):
     chunks of ``chunk`` points, the full ``3K``-wide offsets built for each, the release's
-    layers (:func:`release_network`)."""
+    layers (:func:`~clothwild.cloth.decoder.release_network`)."""
     pts = torch.from_numpy(grid.points())
     out = torch.empty(len(pts))
     with torch.inference_mode():

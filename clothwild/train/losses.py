@@ -85,7 +85,7 @@ from torch import Tensor
 
 from clothwild.body.model import SMPL_JOINT_NAMES, BodyModel, BodyShape, CanonicalBody
 from clothwild.cloth.config import garment_config
-from clothwild.cloth.decoder import ClothDecoder, encode_offsets
+from clothwild.cloth.decoder import ClothDecoder, encode_offsets, release_network
 from clothwild.cloth.train import batched_forward
 from clothwild.names import GARMENTS, Garment, check_garment
 from clothwild.net.clothnet import ClothNetOutput
@@ -804,10 +804,12 @@ def _decode_dense(
     collapsed: bool, chunk: int = 2048,
 ) -> Tensor:
     """Decoder values at every point ``(B, M)``: the release's network on ``p - v_k``
-    offsets in chunks (``collapsed=False``) or :func:`batched_forward`."""
+    offsets in chunks, its layers as the release runs them (``collapsed=False``:
+    :func:`~clothwild.cloth.decoder.release_network`), or :func:`batched_forward`."""
     if collapsed:
         return batched_forward(decoder, points, anchors, z_cut, z_style)
-    parts = [decoder(z_cut, z_style, encode_offsets(points[:, s:s + chunk], anchors))
+    parts = [release_network(decoder, z_cut, z_style,
+                             encode_offsets(points[:, s:s + chunk], anchors))
              for s in range(0, points.shape[1], chunk)]
     return torch.cat(parts, dim=1)
 
