@@ -490,11 +490,9 @@ def encode_offsets(points: Tensor, anchors: Tensor) -> Tensor:
 
 
 def _release_weight(layer: _WeightNormAffine) -> Tensor:
-    """``g * v / ||v||`` in the checkpoint's shape, as ``torch.nn.utils.weight_norm``'s
-    hook recomputes it before every call (the norm over every dim but the first)."""
-    v, g = layer.weight_v, layer.weight_g
-    norm = torch.linalg.vector_norm(v.reshape(len(v), -1), dim=1)
-    return v * (g / norm.reshape(g.shape))
+    """The layer's weight in the checkpoint's shape, recomputed per call as
+    ``torch.nn.utils.weight_norm``'s hook does (:meth:`~_WeightNormAffine.effective_weight`)."""
+    return layer.effective_weight().reshape(layer.weight_v.shape)
 
 
 def release_network(decoder: ClothDecoder, z_cut: Tensor, z_style: Tensor,

@@ -25,7 +25,7 @@ import torch
 from clothwild.body.model import BodyModel, BodyOutput, BodyShape, CanonicalBody
 from clothwild.cloth.assets import ClothAssets
 from clothwild.cloth.config import anchor_points, garment_box, garment_config
-from clothwild.cloth.decoder import bf16_matmul_supported, fold_decoder
+from clothwild.cloth.decoder import ROW_BLOCK, bf16_matmul_supported, fold_decoder
 from clothwild.names import GARMENTS, Garment
 from clothwild.recon.grid import (
     FieldFn,
@@ -149,7 +149,6 @@ class SpareCores:
 
     def spread(self, fn: FieldFn) -> FieldFn:
         """``fn``, its calls split across the idle workers' cores when there are any."""
-        from clothwild.cloth.decoder import ROW_BLOCK
 
         def shared(points: torch.Tensor) -> torch.Tensor:
             idle = self.idle()
