@@ -18,7 +18,10 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
     assert set(r["stages"]) >= {"decode", "marching_cubes", "smoothing", "posing"}
     assert r["ours_s"] > 0 and r["reference_s"] > r["ours_s"] and r["ratio"] > 1
     assert r["reference_code"] == {"network": "conv1d-channels-first",
-                                   "nearest_vertex": "torch-float32"}
+                                   "nearest_vertex": "torch-float32",
+                                   "meshing": "skimage-full-volume+trimesh",
+                                   "posing": "per-chunk-skinning"}
+    assert r["reference_stages"]["marching_cubes"] > 0 and r["reference_stages"]["posing"] > 0
     bound = r["closure_band_bound"]
     assert 0 < bound["s"] <= r["ours_s"] and bound["ratio"] >= r["ratio"]
     # only the network's share of the decode stage is saved, whatever the machine's load

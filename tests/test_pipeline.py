@@ -89,6 +89,36 @@ def test_narrow_band_pipeline_equals_release_algorithm(assets_dirs, garment):
         assert (vol[R * 63 // 128 : R * 66 // 128, : R * 47 // 64] > cfg.iso).all()
 
 
+@pytest.mark.parametrize("kind", ["tpose", "astar"])
+def test_release_posing_per_chunk_equals_the_one_step_posing(assets_dirs, kind):
+    """The reference's posing as the release runs it (the whole body's skinning rebuilt and
+    the nearest vertex searched for every chunk of vertices, float32) moves the vertices
+    where the pipeline's one-step float64 posing does, to float32 rounding."""
+    from clothwild.body.model import BodyShape
+    from clothwild.recon.pose import nearest_body_vertices_release, pose_garment
+    from clothwild.recon.reference import ReleaseRig, release_pose
+
+    body = SMPLBody.from_folder(assets_dirs[0])
+    s = BodyShape("neutral")
+    canon = body.canonical(s, kind)
+    rng = np.random.default_rng(4)
+    aa = torch.tensor(rng.normal(size=(body.num_joints, 3)) * 0.3, dtype=torch.float32)
+    from clothwild.body.lbs import axis_angle_to_matrix
+
+    target = body.forward(body.rest(s), axis_angle_to_matrix(aa)[None])
+    verts = canon.verts.double().numpy()[rng.integers(0, body.num_verts, 2500)]
+    verts = verts + rng.normal(scale=0.01, size=verts.shape)
+    rig = ReleaseRig.of(body, s, kind)
+    assert rig.canonical_is_rest is (kind == "tpose")  # SMPL's T-pose is its rest pose
+    mesh = trimesh.Trimesh(verts.copy(), np.zeros((0, 3), dtype=np.int64), process=False)
+    corr = release_pose(mesh, canon, target, rig, chunk=1000)  # three chunks, the last short
+    np.testing.assert_allclose(np.asarray(mesh.vertices),
+                               pose_garment(verts, canon, target, corr), rtol=0, atol=1e-5)
+    # the body it searches is posed in float32 for every chunk: a near tie may go the other
+    # way than against the canonical body's own vertices
+    assert np.mean(corr == nearest_body_vertices_release(verts, canon)) > 0.99
+
+
 def test_dense_and_narrow_band_configs_agree(assets_dirs, tmp_path):
     smpl_dir, smplicit_dir = assets_dirs
     params = _pose2pose(tmp_path / "p2p.json", np.random.default_rng(1))

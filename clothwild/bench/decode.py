@@ -10,8 +10,10 @@ cached), the stand-in used before the trained model existed. In the same run it 
 
 * the reference: the release's dense algorithm as its code runs on this CPU (full grid,
   full ``3K``-wide offsets, 10k-point chunks, SMPLicit's kernel-1 ``Conv1d`` layers over
-  channels-first tensors, trimesh smoothing, brute-force nearest-vertex posing in float32
-  torch, 1000 vertices a chunk; :mod:`clothwild.recon.reference`), once;
+  channels-first tensors, scikit-image's marching cubes on the whole volume and trimesh's
+  mesh processing and smoothing, the posing 1000 vertices a chunk in float32 torch with
+  the whole body's skinning and a brute-force nearest-vertex search for every chunk;
+  :mod:`clothwild.recon.reference`), once;
 * ours: :func:`clothwild.recon.pipeline.reconstruct` (folded decoder, narrow band,
   KD-tree posing, one garment per torch thread at a time: ``ReconConfig.workers``), best
   of ``repeats`` runs, the body model's shape cache cleared each time so the body is
@@ -118,7 +120,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         garment_workers,
         reconstruct,
     )
-    from clothwild.recon.reference import REFERENCE_CODE, reference_garment
+    from clothwild.recon.reference import REFERENCE_CODE, ReleaseRig, reference_garment
 
     torch.set_num_threads(config.threads)
     gflops = matmul_gflops(config.threads)
@@ -244,6 +246,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     rest = model.rest(shape)
     target = model.forward(rest, rotations)
     canon = {k: model.canonical(shape, k) for k in ("tpose", "astar")}
+    rigs = {k: ReleaseRig.of(model, shape, k) for k in canon}
     ref_t["body"] = time.perf_counter() - s
     matches = {}
     # the check's narrow-band seconds: all of it, and the network's outside the closure band
@@ -254,7 +257,8 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
         grid, region, mask = garment_grid(assets, g, body, config.resolution)
         out = reference_garment(assets.decoder(g), g, assets.anchor_index(g), body, target,
                                 *codes[g], resolution=config.resolution, timings=ref_t,
-                                box=(np.asarray(grid.b_min), np.asarray(grid.b_max)))
+                                box=(np.asarray(grid.b_min), np.asarray(grid.b_max)),
+                                rig=rigs[cfg.canonical_pose])
         # (1) the narrow band against the dense grid of the same (folded) network: the
         # narrow band must not change the answer; (2) the folded network's mesh against
         # the release's (plain network, 3K-wide offsets): float32 rounding only
