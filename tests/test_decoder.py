@@ -435,3 +435,22 @@ def test_folded_values_do_not_depend_on_batching():
     full = folded(pts)
     for start, size in [(0, 1), (5, 7), (11, 67), (100, 101), (0, 4097), (1234, 4321)]:
         assert torch.equal(folded(pts[start : start + size]), full[start : start + size])
+
+
+@pytest.mark.parametrize("precision", ["fp32", "bf16"])
+def test_compiled_decoder_loop_equals_the_python_loop(monkeypatch, precision):
+    """The folded decoder's layers run as a TorchScript function (it does not hold Python's
+    lock between layers: see ``_compiled_layer_loop``); the Python loop it falls back to
+    gives the same values bit for bit."""
+    import clothwild.cloth.decoder as D
+
+    compiled = D._compiled_layer_loop()
+    assert isinstance(compiled, torch.jit.ScriptFunction)  # torch 2.13 compiles it
+    torch.manual_seed(4)
+    dec = ClothDecoder(6, 12, 500)
+    folded = fold_decoder(dec, torch.randn(6), torch.randn(12), torch.randn(500, 3) * 0.3,
+                          chunk_size=1024, precision=precision)
+    pts = torch.randn(5000, 3) * 0.3  # five chunks, the last one short
+    got = folded(pts)
+    monkeypatch.setattr(D, "_compiled_layer_loop", lambda: D._layer_loop)
+    assert torch.equal(got, folded(pts))

@@ -539,6 +539,59 @@ _ROW_BLOCK = 64
 ROW_BLOCK = _ROW_BLOCK
 
 
+def _layer_loop(pts: Tensor, weights: list[Tensor], biases: list[Tensor], w_out: Tensor,
+                b_out: Tensor, chunk: int, out: Tensor, first: Tensor, flat: Tensor) -> Tensor:
+    """:meth:`FoldedDecoder.forward`'s work: the layers on ``chunk`` rows of ``pts`` at a time.
+
+    ``weights[0]`` ``(3, q)`` and ``biases[0]`` run in float32 into ``first`` ``(chunk, q)``;
+    the others, each ``(in, out)``, alternate between the two rows of ``flat`` ``(2, chunk *
+    width)`` (in its dtype); ``w_out`` ``(in,)`` and ``b_out`` ``(1,)`` write ``out`` ``(N,)``.
+    One ``addmm`` per layer (the bias in the product: 4-5% faster than ``mm`` then ``add_``
+    on the 2-core CPU, the same values there), ReLU in place. Written for TorchScript
+    (:func:`_compiled_layer_loop`) and run as plain Python where that is unavailable: the
+    same operations, the same values.
+    """
+    n = pts.shape[0]
+    for start in range(0, n, chunk):
+        x = pts[start:start + chunk]
+        m = x.shape[0]
+        y0 = first[:m]
+        torch.addmm(biases[0], x, weights[0], out=y0)
+        x = y0.relu_().to(flat.dtype)
+        for i in range(1, len(weights)):
+            w = weights[i]
+            y = flat[i % 2, : m * w.shape[1]].view(m, w.shape[1])
+            torch.addmm(biases[i], x, w, out=y)
+            x = y.relu_()
+        torch.addmv(b_out, x, w_out, out=out[start:start + m])
+    return out
+
+
+@functools.cache
+def _compiled_layer_loop():  # noqa: ANN202 (a TorchScript function, or the Python one)
+    """:func:`_layer_loop` compiled by TorchScript, once per process.
+
+    Why: a TorchScript call runs without Python's global interpreter lock, the eager loop
+    takes it back between every two layers. The pipeline decodes one garment per core in
+    threads (``ReconConfig.workers``), and scikit-image's marching cubes holds the lock for
+    the whole of its call (25 ms on the pants): an eager decoder on the other core then
+    finished one product per marching-cubes call, measured 7x slower while one ran beside
+    it, a TorchScript one at its own speed. Falls back to the Python loop (the same values)
+    where TorchScript cannot compile it; ``torch.jit.script``'s deprecation warning (torch
+    2.13 still runs it, and the project pins torch) is silenced here.
+    """
+    import warnings
+
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DeprecationWarning)
+            return torch.jit.script(_layer_loop)
+    except Exception as err:  # noqa: BLE001 (any compiler failure: run the Python loop)
+        logger.warning("TorchScript could not compile the decoder loop (%s); decoding with "
+                       "the Python loop", err)
+        return _layer_loop
+
+
 class FoldedDecoder(nn.Module):
     """One garment's decoder folded for one body: canonical points -> distances.
 
@@ -626,22 +679,9 @@ class FoldedDecoder(nn.Module):
             flat = torch.empty(2, rows * width, dtype=dtype, device=w_last.device)
             first = torch.empty(rows, w_first.shape[1], dtype=torch.float32,
                                 device=w_last.device)
-            w_out = w_last[:, 0]
-            for start in range(0, n, self.chunk_size):
-                x = pts[start : start + self.chunk_size]
-                m = x.shape[0]
-                y0 = first[:m]
-                # addmm: the bias in the product (4-5% faster than mm, then add_, on the
-                # 2-core CPU, and the same values there)
-                torch.addmm(b_first, x, w_first, out=y0)
-                x = y0.relu_()
-                if dtype != torch.float32:
-                    x = x.to(dtype)
-                for i, (w, b) in enumerate(hidden):
-                    y = flat[i % 2, : m * w.shape[1]].view(m, w.shape[1])
-                    torch.addmm(b, x, w, out=y)
-                    x = y.relu_()
-                torch.addmv(b_last, x, w_out, out=out[start : start + m])
+            _compiled_layer_loop()(pts, [w_first] + [w for w, _ in hidden],
+                                   [b_first] + [b for _, b in hidden], w_last[:, 0], b_last,
+                                   self.chunk_size, out, first, flat)
         return out if dtype == torch.float32 else out.float()
 
 
