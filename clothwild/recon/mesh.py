@@ -616,8 +616,10 @@ def laplacian_smooth(
         lamb: diffusion speed (release: 0.5).
         iterations: passes (trimesh's default 10).
         volume_constraint: rescale to the initial volume (trimesh's default True).
-        nan_fallback: return the input unchanged when the result holds NaN (what the release
-            does after meshing: ``if not np.isnan(smooth.vertices).any()``).
+        nan_fallback: return the input unchanged when the result holds NaN: what the release's
+            check after meshing (``if not np.isnan(smooth.vertices).any()``) means to do. A
+            deviation in effect: ``trimesh.smoothing.filter_laplacian`` writes into the mesh
+            it smooths, so the release keeps the NaN mesh all the same.
         operator: the :class:`SmoothingOperator` of ``(len(verts), faces, lamb)``, if the
             caller has it (not checked against ``faces`` beyond its size).
 
@@ -659,7 +661,7 @@ def laplacian_smooth(
                 v = (v - center) * scale + center
     if nan_fallback and np.isnan(v).any():
         logger.warning("laplacian smoothing produced NaN (volume ratio <= 0); keeping the "
-                       "unsmoothed mesh, as the release does")
+                       "unsmoothed mesh, as the release's check means to")
         return v0.copy()
     return v
 
