@@ -41,6 +41,36 @@ def test_nearest_matches_naive_on_anny(anny_body: AnnyBody) -> None:
     assert nearest_body_vertices(np.zeros((0, 3)), can).shape == (0,)
 
 
+def test_pykdtree_runs_as_many_threads_as_torch_on_the_calling_thread(smpl_body: SMPLBody
+                                                                     ) -> None:
+    """pykdtree's bundled OpenMP runtime is told torch's thread count of the calling thread
+    (the pipeline's workers run one each), and the answer does not depend on it."""
+    import ctypes
+    from concurrent.futures import ThreadPoolExecutor
+
+    from clothwild.recon import pose
+    from clothwild.threads import torch_threads
+
+    lib = pose._pykdtree_openmp()
+    assert lib is not None  # the wheel this project pins bundles libgomp
+    get = lib.omp_get_max_threads
+    get.restype = ctypes.c_int
+    can = smpl_body.canonical(_smpl_shape(), "tpose")
+    pts = _points_around(can.verts.numpy(), 3000, 5)
+
+    def query(n: int) -> tuple[np.ndarray, int]:
+        with torch_threads(n):
+            out = nearest_body_vertices(pts, can)
+            return out, get()
+
+    with ThreadPoolExecutor(1) as ex:
+        one, one_threads = ex.submit(query, 1).result()
+        two, two_threads = ex.submit(query, 2).result()
+    assert (one_threads, two_threads) == (1, 2)
+    np.testing.assert_array_equal(one, two)
+    np.testing.assert_array_equal(one, nearest_body_vertices_naive(pts, can))
+
+
 def _nearest_in_child(args: tuple) -> np.ndarray:
     pts, can = args
     return nearest_body_vertices(pts, can)

@@ -3,10 +3,13 @@
 Every garment vertex takes the skinning of its nearest canonical body vertex
 (SMPLicit's rule). The release searches all 6890 vertices by brute force in chunks of
 1000; we use a KD-tree over the body's surface vertices: ``pykdtree``'s OpenMP tree, about
-1.6x faster than scipy's for these queries. Scipy's ``cKDTree`` serves a caller that fixes
-the number of threads (pykdtree takes its count only from ``OMP_NUM_THREADS``) and a
-process forked from one that has run a pykdtree query (the OpenMP thread pool does not
-survive the fork; a query there would hang).
+1.6x faster than scipy's for these queries, run with as many OpenMP threads as torch runs
+on the calling thread (set in pykdtree's own bundled OpenMP runtime, which reads only
+``OMP_NUM_THREADS`` otherwise: the pipeline's garment workers, one torch thread each, no
+longer start two OpenMP threads each beside the other worker's network). Scipy's
+``cKDTree`` serves a caller that fixes the number of threads and a process forked from one
+that has run a pykdtree query (the OpenMP thread pool does not survive the fork; a query
+there would hang).
 
 With ``T_c``/``o_c`` the canonical pose's per-vertex transform and pose offset of that
 body vertex and ``T_t``/``o_t`` the target pose's, a garment point ``x`` moves to::
@@ -21,7 +24,11 @@ coincides with a body vertex therefore moves exactly with it.
 
 from __future__ import annotations
 
+import ctypes
+import functools
+import glob
 import os
+from collections.abc import Callable
 
 import numpy as np
 import torch
@@ -53,6 +60,30 @@ def _openmp_safe() -> bool:
     return _OPENMP_PID == os.getpid()
 
 
+@functools.cache
+def _pykdtree_openmp() -> ctypes.CDLL | None:
+    """The OpenMP runtime pykdtree's wheel bundles (its ``pykdtree.libs`` folder; loading it
+    again gives the loaded library's handle), or None where there is no single such library
+    (another build: pykdtree then keeps its own default)."""
+    import pykdtree
+
+    libs = glob.glob(os.path.join(os.path.dirname(pykdtree.__file__) + ".libs", "libgomp*.so*"))
+    if len(libs) != 1:
+        return None
+    try:
+        lib = ctypes.CDLL(libs[0])
+        lib.omp_set_num_threads.argtypes, lib.omp_set_num_threads.restype = [ctypes.c_int], None
+    except (OSError, AttributeError):
+        return None
+    return lib
+
+
+def _pykdtree_set_threads() -> Callable[[int], None] | None:
+    """pykdtree's ``omp_set_num_threads`` (per calling thread), or None."""
+    lib = _pykdtree_openmp()
+    return None if lib is None else lib.omp_set_num_threads
+
+
 def _tree(body: CanonicalBody, openmp: bool) -> KDTree | cKDTree:
     key = (id(body), openmp)
     hit = _TREES.get(key)
@@ -74,9 +105,10 @@ def nearest_body_vertices(points: np.ndarray, body: CanonicalBody, workers: int 
     Args:
         points: ``(N, 3)`` canonical-space points.
         body: the canonical body the points were made around.
-        workers: ``-1`` for every core (pykdtree's OpenMP queries; scipy's tree, on every
-            core, in a process forked after one), or a fixed number of threads (scipy's
-            tree; the training loader's processes ask for one).
+        workers: ``-1``: pykdtree's OpenMP queries, with as many threads as torch's
+            intra-op threads on the calling thread (scipy's tree, on every core, in a process
+            forked after one), or a fixed number of threads (scipy's tree; the training
+            loader's processes ask for one).
 
     Returns:
         ``(N,)`` int64 indices into the body's full vertex array.
@@ -85,6 +117,9 @@ def nearest_body_vertices(points: np.ndarray, body: CanonicalBody, workers: int 
         return np.zeros(0, dtype=np.int64)
     q = np.ascontiguousarray(points, dtype=np.float64)
     if workers == -1 and _openmp_safe():
+        set_threads = _pykdtree_set_threads()
+        if set_threads is not None:
+            set_threads(torch.get_num_threads())
         _, i = _tree(body, True).query(q, k=1)
     else:
         _, i = _tree(body, False).query(q, k=1, workers=workers)
