@@ -147,8 +147,9 @@ def nearest_body_vertices_release(points: np.ndarray, body: CanonicalBody,
     surface vertices, on the CPU with torch's threads. In float32 a point almost equidistant
     from two vertices may get the other one than :func:`nearest_body_vertices_naive`'s
     float64 search gives it (as in the release). Only the search is the release's: the
-    release also recomputes the whole body's skinning transforms for every chunk, which the
-    reference does once (:func:`pose_garment`), a small saving in the reference's favour.
+    release also recomputes the whole body's skinning transforms for every chunk, which
+    :func:`clothwild.recon.reference.release_pose` (the benchmark's reference) does around
+    the same search.
 
     Args:
         points: ``(N, 3)`` canonical-space points.
