@@ -578,7 +578,10 @@ def _compiled_layer_loop():  # noqa: ANN202 (a TorchScript function, or the Pyth
     finished one product per marching-cubes call, measured 7x slower while one ran beside
     it, a TorchScript one at its own speed. Falls back to the Python loop (the same values)
     where TorchScript cannot compile it; ``torch.jit.script``'s deprecation warning (torch
-    2.13 still runs it, and the project pins torch) is silenced here.
+    2.13 still runs it, and the project pins torch) is silenced here. Compiling takes 9 ms
+    once per process; the calls run it unoptimised (``torch.jit.optimized_execution(False)``,
+    a per-thread setting), as fast as the profiling executor's plan and without its 45 ms
+    of profiling on the first calls.
     """
     import warnings
 
@@ -679,9 +682,13 @@ class FoldedDecoder(nn.Module):
             flat = torch.empty(2, rows * width, dtype=dtype, device=w_last.device)
             first = torch.empty(rows, w_first.shape[1], dtype=torch.float32,
                                 device=w_last.device)
-            _compiled_layer_loop()(pts, [w_first] + [w for w, _ in hidden],
-                                   [b_first] + [b for _, b in hidden], w_last[:, 0], b_last,
-                                   self.chunk_size, out, first, flat)
+            # the graph run as compiled: the profiling executor would re-optimise it on the
+            # first calls (45 ms in a fresh process) for no gain on these plain products;
+            # the setting is the calling thread's own
+            with torch.jit.optimized_execution(False):
+                _compiled_layer_loop()(pts, [w_first] + [w for w, _ in hidden],
+                                       [b_first] + [b for _, b in hidden], w_last[:, 0],
+                                       b_last, self.chunk_size, out, first, flat)
         return out if dtype == torch.float32 else out.float()
 
 
