@@ -22,6 +22,7 @@ from __future__ import annotations
 import functools
 import logging
 import platform
+import threading
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -567,9 +568,12 @@ def _layer_loop(pts: Tensor, weights: list[Tensor], biases: list[Tensor], w_out:
     return out
 
 
-@functools.cache
+_COMPILED: list = []  # the compiled loop, once made
+_COMPILE_LOCK = threading.Lock()  # the garment workers' first calls come at the same time
+
+
 def _compiled_layer_loop():  # noqa: ANN202 (a TorchScript function, or the Python one)
-    """:func:`_layer_loop` compiled by TorchScript, once per process.
+    """:func:`_layer_loop` compiled by TorchScript, once per process (under a lock).
 
     Why: a TorchScript call runs without Python's global interpreter lock, the eager loop
     takes it back between every two layers. The pipeline decodes one garment per core in
@@ -583,6 +587,14 @@ def _compiled_layer_loop():  # noqa: ANN202 (a TorchScript function, or the Pyth
     a per-thread setting), as fast as the profiling executor's plan and without its 45 ms
     of profiling on the first calls.
     """
+    if not _COMPILED:
+        with _COMPILE_LOCK:
+            if not _COMPILED:
+                _COMPILED.append(_compile_layer_loop())
+    return _COMPILED[0]
+
+
+def _compile_layer_loop():  # noqa: ANN202
     import warnings
 
     try:
