@@ -102,6 +102,14 @@ def test_the_shoe_region_and_mask_lose_none_of_the_surface(anny_body, shipped):
     outside = np.ones(grid.shape, bool)
     outside[tuple(slice(a, b) for a, b in zip(*region, strict=True))] = False
     assert not mask[outside].any() and mask.sum() < 0.7 * size.prod()
+    # every grid point within the margin of a foot or ankle vertex is in the mask
+    from scipy.spatial import cKDTree
+
+    idx = np.argwhere(~outside)
+    d, _ = cKDTree(shipped._shoe_vertices(g, body)).query(grid.index_to_world(idx))
+    within = np.zeros(grid.shape, bool)
+    within[tuple(idx[d <= shipped.SHOE_REGION_MARGIN].T)] = True
+    assert mask[within].all() and within.sum() > 0.5 * mask.sum()
     for z in codes:
         fn = fold_decoder(shipped.decoder(g), torch.zeros(0), z, anchors)
         full = narrow_band_field(fn, grid, cfg.iso, lipschitz=shipped.lipschitz(g))

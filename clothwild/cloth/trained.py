@@ -231,9 +231,11 @@ class TrainedClothAssets:
         of a foot or ankle vertex, not just their box. The box is mostly air in front of
         the shin and above the toes, where the saturated shoe field defeats the pruning
         (the region's points nearly all reached the network). The mask is built from
-        blocks of :data:`SHOE_MASK_BLOCK`^3 points: a block is kept when its centre lies
-        within the margin plus the block's half-diagonal of a vertex, so every point
-        within the margin is kept (one KD-tree query per block: a few milliseconds).
+        blocks of :data:`SHOE_MASK_BLOCK`^3 points, one KD-tree query per block (a few
+        milliseconds): a point ``p`` of a block with centre ``c`` is kept when ``d(c) -
+        |p - c|`` is within the margin, ``d(c)`` the centre's distance to the nearest vertex
+        (by the triangle inequality every point within the margin is kept; keeping whole
+        blocks instead kept 8% more points, and the shoes took 6% more evaluations).
         """
         from scipy.spatial import cKDTree
 
@@ -247,9 +249,13 @@ class TrainedClothAssets:
         centres = grid.index_to_world(lo_ + blocks.reshape(-1, 3) * b + (b - 1) / 2)
         reach = self.SHOE_REGION_MARGIN + 0.5 * (b - 1) * float(np.linalg.norm(grid.spacing))
         d, _ = cKDTree(sel).query(centres, distance_upper_bound=reach * (1 + 1e-9))
-        keep = np.isfinite(d).reshape(*n)
-        for a in range(3):
-            keep = np.repeat(keep, b, axis=a)
+        # a point p of a block with centre c is within the margin of a vertex only if
+        # d(c) - |p - c| <= margin (the triangle inequality; inf: no vertex within reach)
+        local = np.stack(np.meshgrid(*([np.arange(b) - (b - 1) / 2] * 3), indexing="ij"), -1)
+        off = np.linalg.norm(local.reshape(-1, 3) * np.asarray(grid.spacing), axis=1)
+        near = d[:, None] - off[None, :] <= self.SHOE_REGION_MARGIN * (1 + 1e-9)
+        keep = near.reshape(*n, b, b, b).transpose(0, 3, 1, 4, 2, 5).reshape(
+            n[0] * b, n[1] * b, n[2] * b)
         mask = np.zeros(grid.shape, dtype=bool)
         size = np.asarray(hi) - lo_
         mask[lo[0]:hi[0], lo[1]:hi[1], lo[2]:hi[2]] = keep[:size[0], :size[1], :size[2]]
