@@ -137,7 +137,7 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
         "boxes above; shoes at 128^3 rather than the release's 64^3 (at 64^3 even the exact "
         "field meshes with holes), restricted to the grid points within 3 cm of the left "
         "foot and ankle (`TrainedClothAssets.grid_region`, their box, and `grid_mask`, the "
-        "points themselves): the same mesh as the whole shoe box, with about 11x fewer "
+        "points themselves): the same mesh as the whole shoe box, with about 12x fewer "
         "network evaluations (6x for the box alone).",
         "",
         "## Limitations",
