@@ -196,7 +196,8 @@ def release_smooth(mesh: object, keep_if_nan: bool = False) -> object:
     import trimesh
 
     saved = np.array(mesh.vertices) if keep_if_nan else None
-    smooth = trimesh.smoothing.filter_laplacian(mesh, lamb=0.5)
+    with np.errstate(divide="ignore", invalid="ignore"):  # an open mesh's volume: NaN
+        smooth = trimesh.smoothing.filter_laplacian(mesh, lamb=0.5)
     if saved is not None and np.isnan(smooth.vertices).any():
         smooth.vertices = saved
     return smooth
