@@ -14,7 +14,7 @@ import clothwild
 from clothwild.body.smpl import SMPLBody
 from clothwild.cloth.assets import SMPLicitAssets
 from clothwild.recon.pipeline import ReconConfig, decode_garment
-from clothwild.recon.reference import reference_garment
+from clothwild.recon.reference import ReleaseRig, reference_garment
 from clothwild.threads import torch_threads
 
 
@@ -74,7 +74,7 @@ def test_narrow_band_pipeline_equals_release_algorithm(assets_dirs, garment):
     )
     ref = reference_garment(assets.decoder(garment), garment, assets.anchor_index(garment),
                             canon, target, z_cut, z_style, resolution=24,
-                            crotch_gap=True)
+                            crotch_gap=True, rig=ReleaseRig.of(body, s, cfg.canonical_pose))
     rv, rf = ref["canonical"]
     if garment == "shoes":  # decode_garment appends the mirrored right shoe
         v, f = v[: len(rv)], f[: len(rf)]

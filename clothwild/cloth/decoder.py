@@ -568,7 +568,6 @@ def _layer_loop(pts: Tensor, weights: list[Tensor], biases: list[Tensor], w_out:
     return out
 
 
-_COMPILED: list = []  # the compiled loop, once made
 _COMPILE_LOCK = threading.Lock()  # the garment workers' first calls come at the same time
 
 
@@ -587,13 +586,11 @@ def _compiled_layer_loop():  # noqa: ANN202 (a TorchScript function, or the Pyth
     a per-thread setting), as fast as the profiling executor's plan and without its 45 ms
     of profiling on the first calls.
     """
-    if not _COMPILED:
-        with _COMPILE_LOCK:
-            if not _COMPILED:
-                _COMPILED.append(_compile_layer_loop())
-    return _COMPILED[0]
+    with _COMPILE_LOCK:
+        return _compile_layer_loop()
 
 
+@functools.cache
 def _compile_layer_loop():  # noqa: ANN202
     import warnings
 
@@ -670,8 +667,7 @@ class FoldedDecoder(nn.Module):
         if points.ndim != 2 or points.shape[1] != 3:
             raise ValueError(f"points must be (N, 3), got {tuple(points.shape)}")
         layers = self._layers()
-        (w_first, b_first), w_last, b_last = layers[0], *layers[-1]
-        hidden = layers[1:-1]
+        w_first, (w_last, b_last) = layers[0][0], layers[-1]
         n = points.shape[0]
         # the first (3 -> 128) layer always runs in float32: coordinates would lose
         # millimetres in bfloat16
@@ -685,7 +681,7 @@ class FoldedDecoder(nn.Module):
             pad[:n] = pts
             return self.forward(pad)[:n].clone()
         rows = max(1, min(n, self.chunk_size))
-        width = max(w.shape[1] for w, _ in hidden)
+        width = max(w.shape[1] for w, _ in layers[1:-1])
         dtype = w_last.dtype
         with torch.inference_mode():
             out = torch.empty(n, dtype=dtype, device=w_last.device)
@@ -698,9 +694,9 @@ class FoldedDecoder(nn.Module):
             # first calls (45 ms in a fresh process) for no gain on these plain products;
             # the setting is the calling thread's own
             with torch.jit.optimized_execution(False):
-                _compiled_layer_loop()(pts, [w_first] + [w for w, _ in hidden],
-                                       [b_first] + [b for _, b in hidden], w_last[:, 0],
-                                       b_last, self.chunk_size, out, first, flat)
+                _compiled_layer_loop()(pts, [w for w, _ in layers[:-1]],
+                                       [b for _, b in layers[:-1]], w_last[:, 0], b_last,
+                                       self.chunk_size, out, first, flat)
         return out if dtype == torch.float32 else out.float()
 
 

@@ -28,7 +28,6 @@ import ctypes
 import functools
 import glob
 import os
-from collections.abc import Callable
 
 import numpy as np
 import torch
@@ -42,6 +41,7 @@ __all__ = [
     "nearest_body_vertices",
     "nearest_body_vertices_naive",
     "nearest_body_vertices_release",
+    "release_nearest",
     "repose_points",
     "pose_garment",
 ]
@@ -78,12 +78,6 @@ def _pykdtree_openmp() -> ctypes.CDLL | None:
     return lib
 
 
-def _pykdtree_set_threads() -> Callable[[int], None] | None:
-    """pykdtree's ``omp_set_num_threads`` (per calling thread), or None."""
-    lib = _pykdtree_openmp()
-    return None if lib is None else lib.omp_set_num_threads
-
-
 def _tree(body: CanonicalBody, openmp: bool) -> KDTree | cKDTree:
     key = (id(body), openmp)
     hit = _TREES.get(key)
@@ -117,9 +111,9 @@ def nearest_body_vertices(points: np.ndarray, body: CanonicalBody, workers: int 
         return np.zeros(0, dtype=np.int64)
     q = np.ascontiguousarray(points, dtype=np.float64)
     if workers == -1 and _openmp_safe():
-        set_threads = _pykdtree_set_threads()
-        if set_threads is not None:
-            set_threads(torch.get_num_threads())
+        openmp = _pykdtree_openmp()
+        if openmp is not None:  # per calling thread
+            openmp.omp_set_num_threads(torch.get_num_threads())
         _, i = _tree(body, True).query(q, k=1)
     else:
         _, i = _tree(body, False).query(q, k=1, workers=workers)
@@ -164,9 +158,22 @@ def nearest_body_vertices_release(points: np.ndarray, body: CanonicalBody,
     out = torch.empty(len(pts), dtype=torch.int64)
     with torch.inference_mode():
         for s in range(0, len(pts), chunk):
-            d = ((verts[None] - pts[s:s + chunk, None]) ** 2).sum(-1)
-            out[s:s + chunk] = torch.min(d, 1).indices
+            out[s:s + chunk] = release_nearest(verts, pts[s:s + chunk])
     return body.surface_index[out.numpy()]
+
+
+def release_nearest(body_verts: Tensor, points: Tensor) -> Tensor:
+    """The release's search for one chunk of garment vertices: squared distances to every
+    body vertex (``((v_body - v_cloth) ** 2).sum(-1)``) and ``torch.min`` over them.
+
+    Args:
+        body_verts: ``(V, 3)`` float32 body vertices.
+        points: ``(n, 3)`` float32 garment vertices.
+
+    Returns:
+        ``(n,)`` int64 indices into ``body_verts``.
+    """
+    return torch.min(((body_verts[None] - points[:, None]) ** 2).sum(-1), 1).indices
 
 
 def repose_points(

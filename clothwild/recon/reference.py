@@ -21,11 +21,12 @@ import numpy as np
 import torch
 from torch import Tensor
 
+from clothwild.body.lbs import blend_transforms
 from clothwild.body.model import BodyModel, BodyOutput, BodyShape, CanonicalBody
 from clothwild.cloth.config import anchor_points, garment_box, garment_config
 from clothwild.cloth.decoder import ClothDecoder, encode_offsets, release_network
 from clothwild.recon.grid import GridSpec, mc_level
-from clothwild.recon.pose import nearest_body_vertices_release, pose_garment
+from clothwild.recon.pose import release_nearest
 
 #: How this module runs the release's code, reported by ``clothwild bench decode``
 #: (``reference_code``) so that runs against an earlier reference can be told apart
@@ -117,9 +118,8 @@ def release_pose(mesh: object, canonical: CanonicalBody, target: BodyOutput, rig
         ``(N,)`` int64 the body vertex each garment vertex took its skinning from.
     """
     W = rig.weights.detach().float().cpu()
-    n_joints = W.shape[1]
-    a_from = rig.canonical_joints.detach().float().cpu().reshape(n_joints, 16)
-    a_to = target.transforms[0].detach().float().cpu().reshape(n_joints, 16)
+    a_from = rig.canonical_joints.detach().float().cpu()[None]
+    a_to = target.transforms[:1].detach().float().cpu()
     rest_h = _homogeneous(rig.rest_verts.detach().float().cpu())
     surface = torch.from_numpy(canonical.surface_index)
     o_from = None if canonical.pose_offsets is None else canonical.pose_offsets.float()
@@ -132,10 +132,9 @@ def release_pose(mesh: object, canonical: CanonicalBody, target: BodyOutput, rig
             if rig.canonical_is_rest:
                 v_body = rest_h[:, :3, 0]
             else:
-                t_from = (W @ a_from).view(-1, 4, 4)
+                t_from = blend_transforms(W, a_from)[0]
                 v_body = torch.matmul(t_from, rest_h)[:, :3, 0]
-            d = ((v_body[surface][None] - v_cloth[:, None]) ** 2).sum(-1)
-            corr = surface[torch.min(d, 1).indices]
+            corr = surface[release_nearest(v_body[surface], v_cloth)]
             found[s:s + chunk] = corr.numpy()
             if not rig.canonical_is_rest:
                 v_cloth = torch.matmul(torch.inverse(t_from[corr]), _homogeneous(v_cloth))
@@ -144,7 +143,7 @@ def release_pose(mesh: object, canonical: CanonicalBody, target: BodyOutput, rig
                     v_cloth = v_cloth - o_from[corr]
             if o_to is not None:
                 v_cloth = v_cloth + o_to[corr]
-            t_to = (W @ a_to).view(-1, 4, 4)
+            t_to = blend_transforms(W, a_to)[0]
             torch.matmul(t_to, rest_h)  # the posed body, computed and dropped as the release
             out = torch.matmul(t_to[corr], _homogeneous(v_cloth))[:, :3, 0]
             verts[s:s + chunk] = out.numpy()
@@ -227,7 +226,8 @@ def reference_garment(
     timings: dict[str, float] | None = None,
     crotch_gap: bool = False,
     box: tuple[np.ndarray, np.ndarray] | None = None,
-    rig: ReleaseRig | None = None,
+    *,
+    rig: ReleaseRig,
 ) -> dict[str, object]:
     """One garment through the release's algorithm.
 
@@ -235,12 +235,8 @@ def reference_garment(
         crotch_gap: apply the release's pants heuristic (SMPLicit decoders).
         box: the grid box (default: the release's, :func:`garment_box`); a cloth model
             with its own boxes passes them, so both algorithms scan the same grid.
-        rig: the body's :class:`ReleaseRig` for this garment's canonical pose: the posing
-            then runs as the release's (:func:`release_pose`). Without one it takes the
-            nearest vertices once (:func:`~clothwild.recon.pose.
-            nearest_body_vertices_release`) and poses in one step
-            (:func:`~clothwild.recon.pose.pose_garment`): the same mesh to float32
-            rounding, without the release's per-chunk recomputation.
+        rig: the body's :class:`ReleaseRig` for this garment's canonical pose, for the
+            release's posing (:func:`release_pose`).
 
     Returns:
         dict with ``volume`` (distances, the pants' slab in it when ``crotch_gap``),
@@ -278,12 +274,7 @@ def reference_garment(
         mesh = release_right_shoe(mesh)
         t["marching_cubes"] += time.perf_counter() - s
     s = time.perf_counter()
-    if rig is not None:
-        release_pose(mesh, canonical, target, rig)
-    else:
-        verts = np.asarray(mesh.vertices)
-        mesh.vertices = pose_garment(verts, canonical, target,
-                                     nearest_body_vertices_release(verts, canonical))
+    release_pose(mesh, canonical, target, rig)
     t["posing"] += time.perf_counter() - s
     s = time.perf_counter()
     mesh = release_smooth(mesh)
