@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import os
+import stat
 from pathlib import Path
 
 import numpy as np
@@ -142,3 +143,54 @@ def test_atomic_write_failure_keeps_the_old_file(tmp_path: Path,
         atomic_write_bytes(target, b"new")
     assert target.read_bytes() == b"old"
     assert os.listdir(tmp_path) == ["mesh.obj"]
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX permission bits")
+@pytest.mark.parametrize("umask", [0o022, 0o077, 0o002])
+def test_atomic_write_gives_a_new_file_the_umask_mode(tmp_path: Path, umask: int) -> None:
+    """Not mkstemp's owner-only 0o600: what ``open(path, "wb")`` gives a new file."""
+    old = os.umask(umask)
+    try:
+        atomic_write_bytes(tmp_path / "new.obj", b"x")
+        with open(tmp_path / "plain.obj", "wb") as f:
+            f.write(b"x")
+    finally:
+        os.umask(old)
+    got = stat.S_IMODE(os.stat(tmp_path / "new.obj").st_mode)
+    assert got == 0o666 & ~umask
+    assert got == stat.S_IMODE(os.stat(tmp_path / "plain.obj").st_mode)
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX permission bits")
+def test_atomic_write_keeps_the_replaced_file_mode(tmp_path: Path) -> None:
+    target = tmp_path / "scene.glb"
+    target.write_bytes(b"old")
+    os.chmod(target, 0o640)
+    atomic_write_bytes(target, b"new")
+    assert target.read_bytes() == b"new"
+    assert stat.S_IMODE(os.stat(target).st_mode) == 0o640
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX permission bits")
+def test_umask_read_without_proc_leaves_it_unchanged(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Where ``/proc/self/status`` cannot be read, the umask is read by setting it back."""
+    import builtins
+
+    from clothwild.io import atomic
+
+    real_open = builtins.open
+
+    def no_proc(file: object, *args: object, **kwargs: object) -> object:
+        if str(file).startswith("/proc/"):
+            raise FileNotFoundError(file)
+        return real_open(file, *args, **kwargs)
+
+    old = os.umask(0o027)
+    try:
+        direct = atomic._umask()
+        monkeypatch.setattr(builtins, "open", no_proc)
+        fallback = atomic._umask()
+        after = os.umask(0o027)
+    finally:
+        os.umask(old)
+    assert direct == fallback == after == 0o027

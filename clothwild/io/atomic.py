@@ -3,23 +3,69 @@
 from __future__ import annotations
 
 import os
+import stat
 import tempfile
+import threading
 from pathlib import Path
 
 __all__ = ["atomic_write_bytes", "atomic_write_text"]
+
+_UMASK_LOCK = threading.Lock()
+
+
+def _umask() -> int:
+    """The process's file-creation mask, read without changing it where the OS allows.
+
+    Linux reports it in ``/proc/self/status`` (kernel 4.7 and later); elsewhere it is read by
+    setting and restoring it (``os.umask`` has no read-only form), under a lock.
+    """
+    try:
+        with open("/proc/self/status", encoding="ascii", errors="replace") as f:
+            for line in f:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    with _UMASK_LOCK:
+        mask = os.umask(0o077)
+        os.umask(mask)
+    return mask
+
+
+def _final_mode(path: Path) -> int:
+    """The permission bits the written file gets: an existing file's own, else those a plain
+    ``open(path, "wb")`` would give a new file (``0o666`` less the umask).
+
+    ``tempfile.mkstemp`` creates its file readable by the owner alone (``0o600``), which
+    after the rename would leave every output unreadable to others, unlike any other tool.
+    """
+    try:
+        st = os.stat(path)
+    except OSError:
+        return 0o666 & ~_umask()
+    if stat.S_ISREG(st.st_mode):
+        return stat.S_IMODE(st.st_mode)
+    return 0o666 & ~_umask()
 
 
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     """Write ``data`` to ``path`` so that readers see either the old file or the whole new one.
 
-    The parent folder is created if needed. On any error the temporary file is removed
-    and nothing is left at ``path``'s name that was not there before.
+    The parent folder is created if needed. The file gets the permission bits of the file
+    it replaces, or those of a newly created file (``0o666`` less the umask). On any error
+    the temporary file is removed and nothing is left at ``path``'s name that was not there
+    before.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    mode = _final_mode(path)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as f:
+            if hasattr(os, "fchmod"):
+                os.fchmod(f.fileno(), mode)
+            else:  # Windows (Python < 3.13): only the read-only bit means anything there
+                os.chmod(tmp, mode)
             f.write(data)
             f.flush()
             os.fsync(f.fileno())
