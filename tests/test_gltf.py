@@ -153,3 +153,25 @@ def test_skinned_meshes_give_the_same_file_as_dense_weights():
     with pytest.raises(ValueError, match="sparse skin"):
         rigged_glb_bytes({"body": (verts, faces, (np.zeros((2, 4)), np.zeros((2, 4))))},
                          world, [-1, 0], ["a", "b"])
+
+
+def test_joints_of_zero_weight_are_written_as_0():
+    """glTF 2.0 asks unused joints (weight 0) to be 0, dense and sparse skins alike."""
+    world = np.stack([np.eye(4)] * 5)
+    for j in range(1, 5):
+        world[j, 0, 3] = float(j)
+    verts = np.array([[0.0, 0, 0], [1.0, 0, 0], [2.0, 0, 0]])
+    faces = np.array([[0, 1, 2]])
+    dense = np.array([[0, 0, 0, 1.0, 0], [0, 0.5, 0, 0, 0.5], [0.2, 0.2, 0.2, 0.2, 0.2]])
+    sparse = (np.array([[3, 4], [1, 2], [2, 1]]), np.array([[1.0, 0.0], [0.5, 0.5], [1, 0]]))
+    parents = [-1, 0, 1, 2, 3]
+    names = ["a", "b", "c", "d", "e"]
+    for skin in (dense, sparse):
+        doc, acc = _read(rigged_glb_bytes({"m": (verts, faces, skin)}, world, parents, names))
+        attrs = doc["meshes"][0]["primitives"][0]["attributes"]
+        joints, weights = acc(attrs["JOINTS_0"]), acc(attrs["WEIGHTS_0"])
+        assert np.all(joints[weights == 0] == 0)
+        assert np.allclose(weights.sum(1), 1)
+        # the weighted joints themselves are kept
+        assert joints[0, 0] == 3 and weights[0, 0] == 1
+    assert sorted(joints[1][weights[1] > 0].tolist()) == [1, 2]

@@ -201,6 +201,9 @@ def rigged_glb_bytes(
             pad = 4 - joints.shape[1]
             joints = np.pad(joints, ((0, 0), (0, pad)))
             weights = np.pad(weights, ((0, 0), (0, pad)))
+        # glTF 2.0, skinned mesh attributes: a joint of zero weight SHOULD be 0 (Khronos'
+        # validator warns ACCESSOR_JOINTS_USED_ZERO_WEIGHT for any other index)
+        joints = np.where(weights > 0, joints, 0).astype(np.uint16)
         prim = {"attributes": {
             "POSITION": buf.add(pos, _FLOAT, "VEC3", _ARRAY, bounds=True),
             "JOINTS_0": buf.add(joints, _USHORT, "VEC4", _ARRAY),
