@@ -1,5 +1,5 @@
 """``python -m clothwild`` runs the command line."""
 
-from clothwild.cli import main
+from clothwild.cli import run
 
-raise SystemExit(main())
+run()

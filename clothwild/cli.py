@@ -1311,13 +1311,46 @@ def _run_bench(args: argparse.Namespace) -> int:
     raise ValueError(f"unknown benchmark {args.name!r}")
 
 
+class _Terminated(KeyboardInterrupt):
+    """A SIGTERM, unwound like Ctrl-C."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(f"signal {signum}")
+        self.signum = signum
+
+
 def _terminate(signum: int, frame: object) -> None:
     """SIGTERM handler: unwind like Ctrl-C so atomic writes remove their temporary files."""
-    raise KeyboardInterrupt(f"signal {signum}")
+    raise _Terminated(signum)
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``clothwild`` command."""
+def _end_by_signal(signum: int) -> None:
+    """End the process by ``signum`` with its default action, as Python itself ends on an
+    uncaught KeyboardInterrupt: the caller (a shell, a script's ``wait``) sees the process
+    was interrupted, so a loop around it stops. Where the signal does not end it (not
+    POSIX), it returns and the caller exits with ``128 + signum``."""
+    import os
+    import signal
+
+    if os.name != "posix":
+        return
+    sys.stdout.flush()
+    sys.stderr.flush()
+    signal.signal(signum, signal.SIG_DFL)
+    os.kill(os.getpid(), signum)
+
+
+def run() -> None:
+    """The ``clothwild`` program: :func:`main` on ``sys.argv``, then exit with its status;
+    interrupted (Ctrl-C, SIGTERM), it ends by that signal once the interrupted work has
+    unwound (temporary files removed, workers stopped)."""
+    raise SystemExit(main(end_by_signal=True))
+
+
+def main(argv: Sequence[str] | None = None, *, end_by_signal: bool = False) -> int:
+    """Entry point of the ``clothwild`` command: the exit status (0 done, 2 bad input,
+    ``128 + signal`` interrupted: 130 for Ctrl-C, 143 for SIGTERM). ``end_by_signal``
+    (:func:`run`): interrupted, end the process by the signal instead of returning."""
     import signal
     import threading
 
@@ -1355,6 +1388,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (FileNotFoundError, ClothwildError, ValueError, ImportError) as err:
         print(f"clothwild: error: {err}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as err:
         print("clothwild: interrupted", file=sys.stderr)
-        return 130
+        signum = err.signum if isinstance(err, _Terminated) else int(signal.SIGINT)
+        if end_by_signal:
+            _end_by_signal(signum)
+        return 128 + signum

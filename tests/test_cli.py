@@ -87,7 +87,25 @@ def test_missing_params_file(dirs, tmp_path, capsys):
     _fails(argv, out, capsys, "nope.json")
 
 
-def test_eval_report_checks_its_ablations_first(tmp_path, capsys):
+@pytest.mark.parametrize("signum", [None, 15])
+def test_an_interrupted_command_returns_128_plus_the_signal(dirs, tmp_path, capsys,
+                                                           monkeypatch, signum):
+    """Ctrl-C (KeyboardInterrupt) returns 130 and SIGTERM (the CLI's handler) 143, each
+    after one line naming the interruption; the process-level ending by the signal is
+    ``tests/test_robustness.py``'s."""
+    from clothwild import cli
+
+    def interrupted(args):
+        if signum is None:
+            raise KeyboardInterrupt
+        cli._terminate(signum, None)
+
+    monkeypatch.setattr(cli, "_run_reconstruct", interrupted)
+    code = main(["reconstruct-params", str(dirs / "p2p.json"), "-o", str(tmp_path / "o")])
+    assert code == (130 if signum is None else 128 + signum)
+    assert capsys.readouterr().err.strip() == "clothwild: interrupted"
+
+
     out = tmp_path / "reports"
     weights = tmp_path / "clothnet.pt"
     weights.write_bytes(b"not read")

@@ -368,6 +368,43 @@ def test_a_failing_garment_stops_the_reconstruction_with_its_error(assets_dirs, 
     assert not out.exists() or not any(out.iterdir())
 
 
+@pytest.mark.parametrize("failing", ["caller", "garment"])
+def test_a_failure_or_interrupt_stops_the_garments_still_running(failing):
+    """``_map_garments``: once the caller is interrupted (Ctrl-C while the canonical bodies
+    are built) or a garment fails, the garments still running stop at their next field
+    call instead of decoding to the end before the error reaches the user."""
+    import threading
+
+    from clothwild.recon.pipeline import _map_garments
+
+    calls = {"pants": 0, "coat": 0}
+    started = threading.Barrier(3 if failing == "caller" else 2, timeout=30)
+    limit = 3000  # field calls a garment makes when nothing stops it (~1 ms each)
+
+    def work(g, spread):
+        field = spread(lambda p: p[:, 0])
+        for i in range(limit):
+            field(torch.zeros(8, 3))
+            calls[g] += 1
+            if i == 0:
+                started.wait()  # both running before the failure
+            if failing == "garment" and g == "coat" and i == 5:
+                raise RuntimeError("coat decoder broke")
+            threading.Event().wait(0.001)
+        return g
+
+    def caller():
+        if failing == "caller":
+            started.wait()
+            raise KeyboardInterrupt
+
+    expected = KeyboardInterrupt if failing == "caller" else RuntimeError
+    with torch_threads(2), pytest.raises(expected):
+        _map_garments(["pants", "coat"], work, ReconConfig(workers=2), caller=caller)
+    # every worker has stopped when it returns, long before its last call
+    assert 0 < calls["pants"] < limit // 2 and 0 < calls["coat"] < limit // 2, calls
+
+
 def test_spare_cores_split_a_field_call_only_when_workers_are_idle():
     """:class:`SpareCores`: while a garment waits for a worker nothing is split; once every
     garment has started, the idle workers take whole row blocks of a batch and the values

@@ -49,8 +49,10 @@ def test_interrupted_run_leaves_no_partial_file(dirs, tmp_path, sig):
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     time.sleep(5.0)
     proc.send_signal(sig)
-    _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err.decode()
+    # the garments still decoding stop at their next field call (well under a second),
+    # not at the end of the grid (minutes); the process then ends by the signal itself
+    _, err = proc.communicate(timeout=30)
+    assert proc.returncode == -sig, err.decode()
     assert b"interrupted" in err
     leftovers = [p.name for p in out.glob(".*.tmp")] if out.exists() else []
     assert leftovers == []

@@ -14,7 +14,7 @@ import threading
 import time
 from collections import defaultdict
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import FIRST_EXCEPTION, Future, ThreadPoolExecutor, wait
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any, Literal
@@ -109,6 +109,10 @@ def garment_workers(config: ReconConfig, n_garments: int) -> tuple[int, int]:
 _COST_ORDER: tuple[Garment, ...] = ("pants", "skirts", "coat", "shoes", "uppercloth")
 
 
+class _Stopped(Exception):
+    """Raised on a garment worker once :meth:`SpareCores.stop` was called."""
+
+
 class SpareCores:
     """Lends the cores of idle garment workers to the network of the garments still running.
 
@@ -129,10 +133,21 @@ class SpareCores:
         self._busy = 0
         self._lock = threading.Lock()
         self._pool = pool
+        self._stopped = threading.Event()
+
+    def stop(self) -> None:
+        """Make every later field call (and garment start) raise :class:`_Stopped`: the
+        caller has failed or was interrupted, and the workers' results will not be used."""
+        self._stopped.set()
+
+    def _check(self) -> None:
+        if self._stopped.is_set():
+            raise _Stopped
 
     @contextmanager
     def task(self) -> Iterator[None]:
         """A garment running on a worker."""
+        self._check()
         with self._lock:
             self._waiting -= 1
             self._busy += 1
@@ -151,6 +166,7 @@ class SpareCores:
         """``fn``, its calls split across the idle workers' cores when there are any."""
 
         def shared(points: torch.Tensor) -> torch.Tensor:
+            self._check()
             idle = self.idle()
             n = points.shape[0]
             if idle == 0 or n < self.MIN_SPLIT:
@@ -183,7 +199,9 @@ def _map_garments(items: list[Garment], work: Callable[..., Any], config: ReconC
     both use the body model, which one thread at a time uses); if ``caller`` raises it does
     not run. With one worker: ``caller``, ``alongside``, then the garments, in turn.
     Exceptions propagate (``caller``'s first, then ``alongside``'s, after every worker has
-    stopped)."""
+    stopped); on one (a Ctrl-C included) the garments still running stop at their next
+    field call (:meth:`SpareCores.stop`), so it propagates within a field call's time, not
+    a whole garment's."""
     jobs = len(items) + (alongside is not None)
     workers, threads = garment_workers(config, jobs)
     if workers == 1:
@@ -210,16 +228,28 @@ def _map_garments(items: list[Garment], work: Callable[..., Any], config: ReconC
         first = None if alongside is None else pool.submit(run, None)
         pending = [pool.submit(run, g) for g in order]
         try:
-            if caller is not None:
-                caller()
+            try:
+                if caller is not None:
+                    caller()
+            except BaseException:
+                failed = True
+                raise
+            finally:
+                ready.set()
+            futures = pending if first is None else [first, *pending]
+            wait(futures, return_when=FIRST_EXCEPTION)
+            if any(f.done() and f.exception() is not None for f in futures):
+                cores.stop()
+                wait(futures)
+                for f in futures:  # the first in order that failed of itself
+                    if not isinstance(f.exception(), _Stopped | None):
+                        f.result()
+            done = {g: f.result() for g, f in zip(order, pending, strict=True)}
         except BaseException:
-            failed = True
+            # a failure or Ctrl-C: the running garments stop at their next field call
+            # instead of decoding to the end before the pools' exits let this propagate
+            cores.stop()
             raise
-        finally:
-            ready.set()
-        if first is not None:
-            first.result()
-        done = {g: f.result() for g, f in zip(order, pending, strict=True)}
     return {g: done[g] for g in items}
 
 
