@@ -68,7 +68,7 @@ def load_cloth_assets(name: ClothModelName, body: BodyModel,
         return SMPLicitAssets(smplicit_dir, num_vertices=body.num_verts)
     if name == "sheets":
         return SheetAssets(body)
-    raise ValueError(f"unknown cloth model {name!r}; expected auto, smplicit or sheets")
+    raise ValueError(f"unknown cloth model {name!r}; expected auto, clothwild, smplicit or sheets")
 
 
 def reconstruct_from_params(

@@ -145,9 +145,10 @@ def _build_parser() -> argparse.ArgumentParser:
     b.add_argument("--workers", type=int, default=2, help="synth: worker processes")
     b.add_argument("--group-size", type=int, default=None,
                    help="synth: samples sharing a person (default: the data default)")
-    b.add_argument("--data", default=None,
-                   help="train-step / reconstruct: a synthetic data folder (default: render "
-                        "a few samples)")
+    b.add_argument("--data", default=None, metavar="DIR[:SPLIT]",
+                   help="a synthetic data folder (default: render a few samples); "
+                        "reconstruct / batch: the photos of its SPLIT (test); train-step: "
+                        "its val split, else train")
     b.add_argument("--batch", type=int, default=8, help="train-step: batch")
     b.add_argument("--steps", type=int, default=3, help="train-step: timed steps of ours")
     b.add_argument("--threads", type=int, default=None, help="train-step: CPU threads")
@@ -490,6 +491,16 @@ def _eval_source(text: str) -> tuple[str, str, str]:
     if not parts or len(parts) > 2 or not all(parts):
         raise ValueError(f"--data {text!r}: expected [NAME:]DIR[:SPLIT]")
     return name, parts[0], parts[1] if len(parts) == 2 else "test"
+
+
+def _bench_source(text: str | None) -> tuple[str | None, str]:
+    """``bench --data DIR[:SPLIT]`` -> ``(DIR, SPLIT)`` (``None``: render; split test)."""
+    if text is None:
+        return None, "test"
+    root, _, split = text.partition(":")
+    if not root or ":" in split or (_ and not split):
+        raise ValueError(f"--data {text!r}: expected DIR[:SPLIT]")
+    return root, split or "test"
 
 
 def _gender_tta(args: argparse.Namespace) -> Any:
@@ -1260,7 +1271,8 @@ def _run_bench(args: argparse.Namespace) -> int:
     if args.name == "batch":
         from clothwild.bench.batch import bench_batch
 
-        result = bench_batch(args.data, n=args.n or 200)
+        data, split = _bench_source(args.data)
+        result = bench_batch(data, n=args.n or 200, split=split)
         print(f"batch of {result['images']} photos ({result['bad']} broken): "
               f"{result['done']} reconstructed, {result['failed']} reported in "
               f"{result['seconds']:.0f} s; peak RSS {result['peak_rss_single_mb']:.0f} MB "
@@ -1277,8 +1289,8 @@ def _run_bench(args: argparse.Namespace) -> int:
     if args.name == "reconstruct":
         from clothwild.bench.reconstruct import bench_reconstruct
 
-        result = bench_reconstruct(args.data, n=args.n or 8,
-                                   threads=args.threads)
+        data, split = _bench_source(args.data)
+        result = bench_reconstruct(data, n=args.n or 8, threads=args.threads, split=split)
         print(f"photo pipeline, {result['people']} people, {result['threads']} thread(s): "
               f"median {result['median_s_per_person']:.2f} s per person "
               f"({result['median_s_without_export']:.2f} s without writing outputs)")

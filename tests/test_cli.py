@@ -211,3 +211,21 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
     assert f"These numbers are read from `{earlier}`" in text
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert doc["garment_fidelity"] == fidelity and doc["clothnet"]["bcc"] == 0.8
+
+
+def test_bench_data_takes_a_split(tmp_path, capsys):
+    """``bench reconstruct / batch --data DIR[:SPLIT]`` read that split's photos (test by
+    default); a folder without them is named with the split it lacks."""
+    from clothwild.cli import _bench_source
+
+    assert _bench_source(None) == (None, "test")
+    assert _bench_source("data/synth") == ("data/synth", "test")
+    assert _bench_source("data/synth:val") == ("data/synth", "val")
+    for bad in ("data:", ":val", "a:b:c"):
+        with pytest.raises(ValueError, match="DIR\\[:SPLIT\\]"):
+            _bench_source(bad)
+    (tmp_path / "images" / "val").mkdir(parents=True)
+    for name in ("reconstruct", "batch"):
+        assert main(["bench", name, "--data", f"{tmp_path}:val", "--n", "1"]) == 2
+        err = capsys.readouterr().err
+        assert f"{tmp_path / 'images' / 'val'}: " in err and "'val' split" in err, err

@@ -154,3 +154,10 @@ def test_params_file_with_controls_reconstructs(tmp_path):
     for name in ("body.obj", "uppercloth.obj", "skirts.obj", "shoes.obj", "scene.glb"):
         assert (tmp_path / "out" / name).stat().st_size > 0
     assert all(len(r.posed[1]) for r in recon.garments.values())
+
+
+def test_an_unknown_cloth_model_names_every_choice(anny_body):
+    from clothwild.api import load_cloth_assets
+
+    with pytest.raises(ValueError, match="'bogus'; expected auto, clothwild, smplicit or sheets"):
+        load_cloth_assets("bogus", anny_body)  # type: ignore[arg-type]

@@ -29,8 +29,10 @@ def _peak_mb() -> float:
 
 
 def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
-                pipeline_options: dict[str, Any] | None = None) -> dict[str, Any]:
-    """Run the batch benchmark (see the module docstring); returns the JSON fields."""
+                pipeline_options: dict[str, Any] | None = None,
+                split: str = "test") -> dict[str, Any]:
+    """Run the batch benchmark (see the module docstring) on the photos of ``data``'s
+    ``split`` (``None``: ``n`` test photos rendered first); returns the JSON fields."""
     from clothwild.batch import reconstruct_batch
     from clothwild.photo import Pipeline
 
@@ -42,10 +44,11 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
             from clothwild.synth.engine import generate
 
             generate(Path(tmp) / "data", n, seed=0, split="test", workers=1)
-            data = str(Path(tmp) / "data")
-        photos = sorted((Path(data) / "images" / "test").glob("*.jpg"))
+            data, split = str(Path(tmp) / "data"), "test"
+        photos = sorted((Path(data) / "images" / split).glob("*.jpg"))
         if not photos:
-            raise FileNotFoundError(f"{data}/images/test: no photos")
+            raise FileNotFoundError(f"{Path(data) / 'images' / split}: no photos (expected "
+                                    f"a synthetic data folder with a {split!r} split)")
         bad = 0
         bad_names: set[str] = set()
         for i in range(n):

@@ -24,8 +24,9 @@ __all__ = ["bench_reconstruct"]
 
 def bench_reconstruct(data: str | None = None, n: int = 8, threads: int | None = None,
                       pipeline_options: dict[str, Any] | None = None,
-                      report: Any = print) -> dict[str, Any]:
-    """Time the photo pipeline (see the module docstring); returns the JSON fields."""
+                      report: Any = print, split: str = "test") -> dict[str, Any]:
+    """Time the photo pipeline (see the module docstring) on the photos of ``data``'s
+    ``split`` (``None``: ``n + 1`` test photos rendered first); returns the JSON fields."""
     import torch
 
     from clothwild.photo import Pipeline
@@ -39,10 +40,11 @@ def bench_reconstruct(data: str | None = None, n: int = 8, threads: int | None =
             generate(Path(tmp), n + 1, seed=0, split="test", workers=1)
             folder = Path(tmp) / "images" / "test"
         else:
-            folder = Path(data) / "images" / "test"
+            folder = Path(data) / "images" / split
         photos = sorted(folder.glob("*.jpg")) + sorted(folder.glob("*.png"))
         if len(photos) < 2:
-            raise FileNotFoundError(f"{folder}: fewer than 2 test photos")
+            raise FileNotFoundError(f"{folder}: fewer than 2 photos (expected a synthetic "
+                                    f"data folder with a {split!r} split of 2 or more)")
         photos = photos[: n + 1]
         pipe = Pipeline(**(pipeline_options or {}))
         rows, failures = [], 0

@@ -11,8 +11,10 @@ Two measurements at the configured size (default 256x192, every target written):
    atomic writes, on a helper thread that overlaps the next render);
 2. **engine**: :func:`clothwild.synth.engine.generate` of ``n`` samples with ``workers``
    processes into a temporary folder. ``samples_per_s`` is the steady rate, from the
-   first finished person group to the end (worker start-up, about the time of loading
-   the body model, excluded); ``samples_per_s_total`` includes start-up and the final
+   end of the workers' first round of person groups to the end (each worker's start-up,
+   about the time of loading the body model, excluded); with too few samples for a
+   group after that round (``steady_rate_measured`` false) it is the overall rate.
+   ``samples_per_s_total`` includes start-up and the final
    JSON assembly. ``worker_cpu_ms_per_sample`` is the workers' CPU time (both threads)
    per sample, start-up excluded (``..._with_startup``: included), and
    ``cpu_bound_samples_per_s`` the rate it allows on ``min(workers, cores)`` otherwise
@@ -92,9 +94,9 @@ def run_synth_bench(config: SynthBenchConfig = SynthBenchConfig(),
                            config.workers, config.synth, progress=progress)
         total = time.perf_counter() - t0
         cpu = _children_cpu() - cpu0  # the workers' CPU time (they have exited)
-    first_t, first_n = _first_group(marks, config.synth.scene.group_size)
-    steady = ((config.n - first_n) / (marks[-1][0] - first_t)
-              if config.n > first_n and marks[-1][0] > first_t else config.n / total)
+    start = _steady_start(marks, config.synth.scene.group_size, config.workers)
+    steady = (config.n / total if start is None
+              else (marks[-1][1] - start[1]) / (marks[-1][0] - start[0]))
     per = {k: round(1000 * v / config.n, 2) for k, v in summary.stage_seconds.items()
            if k != "cpu"}
     cpu_ms = 1000 * summary.stage_seconds.get("cpu", 0.0) / config.n
@@ -103,12 +105,14 @@ def run_synth_bench(config: SynthBenchConfig = SynthBenchConfig(),
     result.update({"worker_cpu_ms_per_sample": round(cpu_ms, 2),
                    "worker_cpu_ms_per_sample_with_startup": round(startup_ms, 2),
                    "cpu_bound_samples_per_s": round(1000 * cores / cpu_ms, 2) if cpu_ms else None})
-    result.update({"samples_per_s": round(steady, 2),
+    result.update({"samples_per_s": round(steady, 2), "steady_rate_measured": start is not None,
                    "samples_per_s_total": round(config.n / total, 2),
                    "engine_seconds": round(total, 2),
                    "engine_worker_ms_per_sample": per})
     report(f"engine: {config.n} samples, {config.workers} workers: {total:.1f} s in all "
-           f"({config.n / total:.1f} samples/s), steady {steady:.1f} samples/s")
+           f"({config.n / total:.1f} samples/s), "
+           + (f"steady {steady:.1f} samples/s" if start is not None else
+              "too few samples after the workers' first groups for a steady rate"))
     report("  worker time per sample: " + ", ".join(f"{k} {v:.1f} ms" for k, v in per.items()))
     if cpu_ms:
         report(f"  worker CPU time {cpu_ms:.1f} ms/sample ({startup_ms:.1f} with start-up): "
@@ -124,11 +128,17 @@ def _children_cpu() -> float:
     return r.ru_utime + r.ru_stime
 
 
-def _first_group(marks: list[tuple[float, int]], group: int) -> tuple[float, int]:
+def _steady_start(marks: list[tuple[float, int]], group: int, workers: int
+                  ) -> tuple[float, int] | None:
+    """The ``(time, samples done)`` mark once every worker has finished its first person
+    group (each worker's start-up is in that group's time), or ``None`` when less than
+    one more group finishes after it: the pool hands results back a group at a time, so
+    the samples of one round arrive together and no rate can be read from them."""
     for t, k in marks:
-        if k >= group:
-            return t, k
-    return marks[-1]
+        if k >= group * workers:
+            last_t, last_k = marks[-1]
+            return (t, k) if last_k - k >= group and last_t > t else None
+    return None
 
 
 def _profile(config: SynthBenchConfig, root: str, report: Callable[[str], None]
