@@ -1331,6 +1331,14 @@ class _Terminated(KeyboardInterrupt):
         self.signum = signum
 
 
+def _os_error(err: OSError) -> str:
+    """``PATH: reason`` for an error of the operating system (its message otherwise)."""
+    if err.filename is None or not err.strerror:
+        return str(err)
+    other = f" -> {err.filename2}" if err.filename2 is not None else ""
+    return f"{err.filename}{other}: {err.strerror}"
+
+
 def _terminate(signum: int, frame: object) -> None:
     """SIGTERM handler: unwind like Ctrl-C so atomic writes remove their temporary files."""
     raise _Terminated(signum)
@@ -1399,6 +1407,9 @@ def main(argv: Sequence[str] | None = None, *, end_by_signal: bool = False) -> i
         return _run_bench(args)
     except (FileNotFoundError, ClothwildError, ValueError, ImportError) as err:
         print(f"clothwild: error: {err}", file=sys.stderr)
+        return 2
+    except OSError as err:  # an output under a regular file, no permission, disk full...
+        print(f"clothwild: error: {_os_error(err)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt as err:
         print("clothwild: interrupted", file=sys.stderr)

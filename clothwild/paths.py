@@ -55,6 +55,9 @@ def configure_anny_cache() -> Path:
 
     Called right before an Anny model is built, never at import time.
     """
+    from clothwild.ops.warp_init import init_warp
+
+    init_warp()  # before Anny's import starts Warp, so it starts quietly
     from anny import paths as anny_paths
 
     path = Path(os.environ["ANNY_CACHE_DIR"]) if "ANNY_CACHE_DIR" in os.environ else (

@@ -38,6 +38,19 @@ def _fails(argv, out, capsys, *needles):
     assert not out.exists()
 
 
+@pytest.mark.parametrize("where", ["under", "is"])
+def test_an_output_folder_the_system_refuses_is_named(dirs, tmp_path, capsys, where):
+    """``-o`` under a regular file, or a regular file itself: the path and the system's
+    reason, exit 2, no traceback (it was an uncaught NotADirectoryError)."""
+    blocker = tmp_path / "regular"
+    blocker.write_text("x")
+    out = blocker / "sub" if where == "under" else blocker
+    assert main(_args(dirs, out)) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("clothwild: error: ") and str(out) in err, err
+    assert "Traceback" not in err and blocker.read_text() == "x"
+
+
 def test_malformed_params(dirs, tmp_path, capsys):
     bad = tmp_path / "bad.json"
     bad.write_text("{not json")

@@ -96,11 +96,11 @@ class AnnyBody(BodyModel):
     shape_names = ANNY_SHAPE_NAMES
 
     def __init__(self, cache_size: int = 8) -> None:
-        import anny
-
         from clothwild.paths import configure_anny_cache
 
-        configure_anny_cache()
+        configure_anny_cache()  # starts Warp quietly before ``import anny`` would
+        import anny
+
         model = anny.Anny().to(torch.float32)
         self._anny = model
         self.joint_names = tuple(model.bone_labels)

@@ -55,7 +55,9 @@ def _closest_kernel():
     if _kernel is None:
         import warp as wp
 
-        wp.init()  # once per process (Anny has usually done it already)
+        from clothwild.ops.warp_init import init_warp
+
+        init_warp()  # once per process (Anny has usually done it already)
 
         @wp.kernel
         def closest_distance(mesh: wp.uint64, points: wp.array(dtype=wp.vec3),
