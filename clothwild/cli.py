@@ -1333,10 +1333,15 @@ class _Terminated(KeyboardInterrupt):
 
 def _os_error(err: OSError) -> str:
     """``PATH: reason`` for an error of the operating system (its message otherwise)."""
+    import errno
+
     if err.filename is None or not err.strerror:
         return str(err)
     other = f" -> {err.filename2}" if err.filename2 is not None else ""
-    return f"{err.filename}{other}: {err.strerror}"
+    hint = {errno.ENOTDIR: " (a file is in the way of a folder)",
+            errno.EEXIST: " (expected a folder, found a file)",
+            errno.EISDIR: " (expected a file, found a folder)"}.get(err.errno, "")
+    return f"{err.filename}{other}: {err.strerror}{hint}"
 
 
 def _terminate(signum: int, frame: object) -> None:

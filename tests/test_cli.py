@@ -48,6 +48,7 @@ def test_an_output_folder_the_system_refuses_is_named(dirs, tmp_path, capsys, wh
     assert main(_args(dirs, out)) == 2
     err = capsys.readouterr().err
     assert err.startswith("clothwild: error: ") and str(out) in err, err
+    assert ("in the way of a folder" if where == "under" else "expected a folder") in err
     assert "Traceback" not in err and blocker.read_text() == "x"
 
 
