@@ -17,6 +17,41 @@ from typing import Any
 logger = logging.getLogger("clothwild")
 
 
+def _positive_int(text: str) -> int:
+    """argparse type: an integer >= 1 (0 and negatives were read as "the default")."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text}")
+    return value
+
+
+def _non_negative_int(text: str) -> int:
+    """argparse type: an integer >= 0."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {text}")
+    return value
+
+
+def _finite_float(text: str) -> float:
+    """argparse type: a finite number (nan and inf refused)."""
+    import math
+
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text}")
+    return value
+
+
 def _build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="clothwild", description=__doc__.splitlines()[0])
     p.add_argument("-v", "--verbose", action="store_true", help="log progress")
@@ -41,10 +76,11 @@ def _build_parser() -> argparse.ArgumentParser:
                     default="auto")
     ph.add_argument("--smpl-dir", default=None)
     ph.add_argument("--smplicit-dir", default=None)
-    ph.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
+    ph.add_argument("--resolution", type=_positive_int, default=None,
+                    help="decoding grid resolution")
     ph.add_argument("--fast", action="store_true",
                     help="bfloat16 decoder (on CPUs with bf16 kernels; fp32 elsewhere)")
-    ph.add_argument("--existence-threshold", type=float, default=0.5,
+    ph.add_argument("--existence-threshold", type=_finite_float, default=0.5,
                     help="existence score above which a garment is reconstructed (default "
                          "0.5, the release's; lower it to dress parts the photo does not "
                          "show, e.g. the legs of a portrait, with --keep-unseen-shoes)")
@@ -77,7 +113,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     default="auto")
     ed.add_argument("--smpl-dir", default=None)
     ed.add_argument("--smplicit-dir", default=None)
-    ed.add_argument("--resolution", type=int, default=None)
+    ed.add_argument("--resolution", type=_positive_int, default=None)
 
     an = sub.add_parser("animate", help="pose a reconstruction through a motion: an animated "
                         "rigged motion.glb")
@@ -90,7 +126,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     default="auto")
     an.add_argument("--smpl-dir", default=None)
     an.add_argument("--smplicit-dir", default=None)
-    an.add_argument("--resolution", type=int, default=None)
+    an.add_argument("--resolution", type=_positive_int, default=None)
 
     d = sub.add_parser("demo", help="reconstruct the bundled example photo (scikit-image's "
                        "public-domain astronaut) into a folder")
@@ -112,7 +148,8 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="auto: SMPLicit with the SMPL body, clothwild's own model with Anny")
     r.add_argument("--dense", action="store_true",
                    help="use the release's dense grid algorithm (slow reference)")
-    r.add_argument("--resolution", type=int, default=None, help="grid resolution override")
+    r.add_argument("--resolution", type=_positive_int, default=None,
+                   help="grid resolution override")
     r.add_argument("--fast", action="store_true",
                    help="bfloat16 decoder (about 2x faster on CPUs with bf16 kernels, "
                         "fp32 elsewhere; meshes move by a few mm)")
@@ -120,18 +157,20 @@ def _build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
     b.add_argument("name", choices=["decode", "cloth-model", "synth", "train-step",
                                     "reconstruct", "batch"])
-    b.add_argument("--resolution", type=int, default=128)
+    b.add_argument("--resolution", type=_positive_int, default=128)
     b.add_argument("--skip-reference", action="store_true",
                    help="time only ours (the dense reference takes minutes)")
-    b.add_argument("--fit-steps", type=int, default=None, help="sheet decoder fitting steps")
-    b.add_argument("--repeats", type=int, default=3)
+    b.add_argument("--fit-steps", type=_positive_int, default=None,
+                   help="sheet decoder fitting steps")
+    b.add_argument("--repeats", type=_positive_int, default=3)
     b.add_argument("--cloth-model", choices=["sheets", "clothwild"], default="clothwild",
                    help="decode: clothwild's trained decoders (default) or the sheet-fitted "
                         "decoders of the official widths")
     b.add_argument("--model", default=None,
                    help="cloth-model: a model folder (default: the shipped one)")
-    b.add_argument("--heldout", type=int, default=24, help="cloth-model: garments per type")
-    b.add_argument("--fit-prior", type=float, default=None,
+    b.add_argument("--heldout", type=_positive_int, default=24,
+                   help="cloth-model: garments per type")
+    b.add_argument("--fit-prior", type=_finite_float, default=None,
                    help="cloth-model: weight of the code prior in the fits (default 1e-5)")
     b.add_argument("--garments", default=None,
                    help="cloth-model: comma-separated types (default: every trained one)")
@@ -139,19 +178,19 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="cloth-model: instead, measure narrow vs official decoder widths")
     b.add_argument("--write-card", action="store_true",
                    help="cloth-model: write the figures into the model folder's MODEL_CARD.md")
-    b.add_argument("--n", type=int, default=None,
+    b.add_argument("--n", type=_positive_int, default=None,
                    help="synth: samples of the engine run (200); reconstruct: photos (8); "
                         "batch: photos (200)")
-    b.add_argument("--workers", type=int, default=2, help="synth: worker processes")
-    b.add_argument("--group-size", type=int, default=None,
+    b.add_argument("--workers", type=_positive_int, default=2, help="synth: worker processes")
+    b.add_argument("--group-size", type=_positive_int, default=None,
                    help="synth: samples sharing a person (default: the data default)")
     b.add_argument("--data", default=None, metavar="DIR[:SPLIT]",
                    help="a synthetic data folder (default: render a few samples); "
                         "reconstruct / batch: the photos of its SPLIT (test); train-step: "
                         "its val split, else train")
-    b.add_argument("--batch", type=int, default=8, help="train-step: batch")
-    b.add_argument("--steps", type=int, default=3, help="train-step: timed steps of ours")
-    b.add_argument("--threads", type=int, default=None, help="train-step: CPU threads")
+    b.add_argument("--batch", type=_positive_int, default=8, help="train-step: batch")
+    b.add_argument("--steps", type=_positive_int, default=3, help="train-step: timed steps of ours")
+    b.add_argument("--threads", type=_positive_int, default=None, help="train-step: CPU threads")
 
     t = sub.add_parser("train", help="train a model (cloth-model: the garment decoders; "
                        "clothnet: the image regressor, also under torchrun; gender-head: "
@@ -164,33 +203,34 @@ def _build_parser() -> argparse.ArgumentParser:
     t.add_argument("--garments", default=",".join(_GARMENTS),
                    help="comma-separated (cloth-model: the decoders to train; code-heads: "
                         "the heads to refit)")
-    t.add_argument("--seed", type=int, default=None, help="seed (default 0)")
-    t.add_argument("--steps", type=int, default=None,
+    t.add_argument("--seed", type=_non_negative_int, default=None, help="seed (default 0)")
+    t.add_argument("--steps", type=_positive_int, default=None,
                    help="override the training steps (clothnet: stop after this many)")
     t.add_argument("--config", default=None, help="clothnet: a .toml or .json settings file")
     t.add_argument("--data", action="append", default=None, metavar="NAME:DIR[:SPLIT]",
                    help="clothnet: a training set (synthetic, coco, deepfashion2); "
                         "repeatable; replaces the config's")
     t.add_argument("--backbone", choices=["efficientnet_lite0", "resnet50"], default=None)
-    t.add_argument("--epochs", type=int, default=None)
-    t.add_argument("--batch-size", type=int, default=None, help="global batch")
-    t.add_argument("--lr", type=float, default=None)
+    t.add_argument("--epochs", type=_positive_int, default=None)
+    t.add_argument("--batch-size", type=_positive_int, default=None, help="global batch")
+    t.add_argument("--lr", type=_finite_float, default=None)
     t.add_argument("--precision", choices=["fp32", "bf16", "amp"], default=None)
     t.add_argument("--device", choices=["auto", "cpu", "cuda"], default=None)
-    t.add_argument("--workers", type=int, default=None, help="clothnet: data-loader workers")
-    t.add_argument("--threads", type=int, default=None, help="clothnet: CPU threads")
+    t.add_argument("--workers", type=_non_negative_int, default=None,
+                   help="clothnet: data-loader workers (0: in the training process)")
+    t.add_argument("--threads", type=_positive_int, default=None, help="clothnet: CPU threads")
     t.add_argument("--init", default=None,
                    help="clothnet: weights to start from; gender-head, code-heads: the "
                         "trained weights")
     t.add_argument("--val", default=None, metavar="[NAME:]DIR[:SPLIT]",
                    help="gender-head: held-out people for the accuracy before and after; "
                         "code-heads: held-out people that choose l2 and score the codes")
-    t.add_argument("--limit", type=int, default=None,
+    t.add_argument("--limit", type=_positive_int, default=None,
                    help="gender-head, code-heads: use the first N samples of --data")
-    t.add_argument("--l2", type=float, action="append", default=None,
+    t.add_argument("--l2", type=_finite_float, action="append", default=None,
                    help="code-heads: a candidate ridge penalty (repeatable; default "
                         "1e-3 .. 10)")
-    t.add_argument("--blend", type=float, default=None,
+    t.add_argument("--blend", type=_finite_float, default=None,
                    help="code-heads: weight of the ridge head against the trained one "
                         "(default 1)")
     t.add_argument("--body-model", choices=["anny", "smpl"], default=None)
@@ -199,27 +239,28 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="clothnet: the frozen cloth model of the loss")
     t.add_argument("--smpl-dir", default=None)
     t.add_argument("--smplicit-dir", default=None)
-    t.add_argument("--n-garments", type=int, default=None,
+    t.add_argument("--n-garments", type=_positive_int, default=None,
                    help="override the number of training garments per type")
     t.add_argument("--no-extension", action="store_true",
                    help="cloth-model: skip the extension stage (the coat's short sleeves)")
     t.add_argument("--widths", choices=["narrow", "official"], default="narrow")
-    t.add_argument("--lambda-z", type=float, default=None,
+    t.add_argument("--lambda-z", type=_finite_float, default=None,
                    help="override the Gaussian prior weight on the codes")
 
     s = sub.add_parser("synth", help="generate synthetic training data (the synthetic "
                        "loader's COCO-style files plus 3D ground truth); resumes")
-    s.add_argument("--n", type=int, required=True, help="number of samples (indices 0..n-1)")
+    s.add_argument("--n", type=_positive_int, required=True,
+                   help="number of samples (indices 0..n-1)")
     s.add_argument("-o", "--out", required=True, help="data set folder")
-    s.add_argument("--seed", type=int, default=0, help="data set seed (>= 0)")
+    s.add_argument("--seed", type=_non_negative_int, default=0, help="data set seed (>= 0)")
     s.add_argument("--split", choices=["train", "val", "test"], default="train")
-    s.add_argument("--workers", type=int, default=1,
+    s.add_argument("--workers", type=_positive_int, default=1,
                    help="worker processes (1: this process)")
     s.add_argument("--preview", default=None,
                    help="also write a PNG sheet of the first samples with their overlays")
-    s.add_argument("--height", type=int, default=256)
-    s.add_argument("--width", type=int, default=192)
-    s.add_argument("--group-size", type=int, default=None,
+    s.add_argument("--height", type=_positive_int, default=256)
+    s.add_argument("--width", type=_positive_int, default=192)
+    s.add_argument("--group-size", type=_positive_int, default=None,
                    help="samples sharing one person (default 4)")
 
     e = sub.add_parser("eval", help="evaluate a model (prints figures, ends with one JSON "
@@ -236,9 +277,10 @@ def _build_parser() -> argparse.ArgumentParser:
                         "same")
     e.add_argument("--weights", default=None,
                    help="a clothnet.pt or release snapshot (default: the shipped weights)")
-    e.add_argument("--limit", type=int, default=None, help="evaluate the first N people")
-    e.add_argument("--resolution", type=int, default=None, help="decoding grid resolution")
-    e.add_argument("--batch-size", type=int, default=8)
+    e.add_argument("--limit", type=_positive_int, default=None, help="evaluate the first N people")
+    e.add_argument("--resolution", type=_positive_int, default=None,
+                   help="decoding grid resolution")
+    e.add_argument("--batch-size", type=_positive_int, default=8)
     e.add_argument("--methods", default=None,
                    help="reconstruct, report: comma-separated methods (default "
                         "clothwild,mean_garments,body_only,smplicit_fits; on 3DPW, which has "
@@ -246,7 +288,7 @@ def _build_parser() -> argparse.ArgumentParser:
                         "clothwild_true_garments: ClothNet's codes for the garments the "
                         "true parsing shows; true_codes: the true garments with their true "
                         "codes, the ceiling given the body fit (synthetic data)")
-    e.add_argument("--recon-limit", type=int, default=None,
+    e.add_argument("--recon-limit", type=_positive_int, default=None,
                    help="report: photos for the reconstruction part (default --limit)")
     e.add_argument("--every-photo", action="store_true",
                    help="reconstruct, report: evaluate every photo (default: the first photo "
@@ -269,7 +311,7 @@ def _build_parser() -> argparse.ArgumentParser:
     e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
                    help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "
                         "densepose+silhouette, densepose, without_regulariser); repeatable")
-    e.add_argument("--ablation-limit", type=int, default=None,
+    e.add_argument("--ablation-limit", type=_positive_int, default=None,
                    help="report: people for each ablation variant (default --limit)")
     e.add_argument("--ablation-results", default=None, metavar="RESULTS_JSON",
                    help="report: take the ablation variants' scores from an earlier report's "
@@ -301,11 +343,11 @@ def _build_parser() -> argparse.ArgumentParser:
                         "--body-model smpl)")
     e.add_argument("--notes", default=None, metavar="FILE",
                    help="report: Markdown appended to the report under Notes")
-    e.add_argument("--threads", type=int, default=None,
+    e.add_argument("--threads", type=_positive_int, default=None,
                    help="CPU threads of the network and decoding (default: torch's, one per "
                         "core; give 1 when another job shares the cores: two jobs that each "
                         "use every core slow each other several times over)")
-    e.add_argument("--label-fit", type=int, default=None, metavar="STEPS",
+    e.add_argument("--label-fit", type=_positive_int, default=None, metavar="STEPS",
                    help="clothnet only: also fit the codes to each person's own labels with the "
                         "training loss for STEPS Adam steps and report that BCC, the "
                         "ceiling of a regressor of the loss (a diagnostic: it reads the "
@@ -336,9 +378,10 @@ def _build_parser() -> argparse.ArgumentParser:
     v.add_argument("what", choices=["garments"])
     v.add_argument("-o", "--out", required=True, help="PNG file")
     v.add_argument("--model", default=None, help="cloth model folder (default: shipped)")
-    v.add_argument("--resolution", type=int, default=96, help="decoding grid resolution")
-    v.add_argument("--samples", type=int, default=3, help="random latent samples per type")
-    v.add_argument("--seed", type=int, default=0)
+    v.add_argument("--resolution", type=_positive_int, default=96, help="decoding grid resolution")
+    v.add_argument("--samples", type=_positive_int, default=3,
+                   help="random latent samples per type")
+    v.add_argument("--seed", type=_non_negative_int, default=0)
     return p
 
 
@@ -1382,7 +1425,10 @@ def main(argv: Sequence[str] | None = None, *, end_by_signal: bool = False) -> i
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _terminate)
     parser = _build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as done:  # --help, or a usage error argparse has printed
+        return done.code if isinstance(done.code, int) else 2
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
                         format="%(levelname)s %(name)s: %(message)s")
     from clothwild.errors import ClothwildError

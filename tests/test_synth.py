@@ -344,11 +344,9 @@ def test_cli_synth_with_preview(tmp_path, capsys):
 def test_cli_bad_arguments(tmp_path, capsys):
     out = tmp_path / "bad"
     assert main(["synth", "--n", "-3", "--out", str(out)]) == 2
-    assert "--n must be a positive" in capsys.readouterr().err
+    assert "--n: expected a positive integer, got -3" in capsys.readouterr().err
     assert not out.exists()
-    with pytest.raises(SystemExit) as exc:
-        main(["synth", "--n", "2", "--out", str(out), "--split", "dev"])
-    assert exc.value.code == 2
+    assert main(["synth", "--n", "2", "--out", str(out), "--split", "dev"]) == 2
     assert "invalid choice: 'dev'" in capsys.readouterr().err
     assert not out.exists()
     with pytest.raises(ValueError, match="positive number"):

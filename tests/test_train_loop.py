@@ -288,7 +288,7 @@ def test_cli_train_bad_input(tiny_synth, tmp_path, capsys):
     assert "threads: expected a positive integer, got 0" in capsys.readouterr().err
     assert main(["eval", "clothnet", "--data", str(tiny_synth) + ":val", "--limit", "1",
                  "--label-fit", "-1"]) == 2
-    assert "steps=-1" in capsys.readouterr().err
+    assert "--label-fit: expected a positive integer, got -1" in capsys.readouterr().err
     assert main(["eval", "report", "--data", str(tiny_synth) + ":val", "--label-fit", "5",
                  "-o", str(tmp_path / "report")]) == 2
     assert "--label-fit applies to 'eval clothnet'" in capsys.readouterr().err
