@@ -1061,7 +1061,18 @@ def _run_photo(args: argparse.Namespace) -> int:
         if not isinstance(doc, list) or not all(isinstance(d, dict) and "bbox" in d
                                                 for d in doc):
             raise ValueError(f"{args.detections}: expected a list of objects with 'bbox'")
-        boxes += [parse_bbox(",".join(str(v) for v in d["bbox"])) for d in doc]
+        for i, d in enumerate(doc):
+            box = d["bbox"]
+            if (not isinstance(box, list) or len(box) != 4
+                    or not all(isinstance(v, int | float) and not isinstance(v, bool)
+                               for v in box)):
+                raise ValueError(f"{args.detections}: [{i}].bbox: expected [x, y, w, h] "
+                                 f"(4 numbers, pixels), got {box!r}")
+            try:
+                boxes.append(parse_bbox(",".join(str(v) for v in box)))
+            except ValueError:
+                raise ValueError(f"{args.detections}: [{i}].bbox: expected [x, y, w, h] with "
+                                 f"finite values and positive w and h, got {box!r}") from None
     config = PipelineConfig(
         body_model=args.body_model, cloth_model=args.cloth_model, clothnet=args.clothnet,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
@@ -1086,8 +1097,14 @@ def _run_photo(args: argparse.Namespace) -> int:
     try:
         if args.pose2pose and len(boxes) != 1:
             raise ValueError("--pose2pose needs exactly one --bbox (the box it was made for)")
-        results = ([pipe.reconstruct(image)] if not boxes
-                   else [pipe.reconstruct(image, b, pose2pose=args.pose2pose) for b in boxes])
+        from clothwild.bodynet.landmarks import NoPersonError
+
+        try:
+            results = ([pipe.reconstruct(image)] if not boxes
+                       else [pipe.reconstruct(image, b, pose2pose=args.pose2pose)
+                             for b in boxes])
+        except NoPersonError as err:  # name the photo
+            raise NoPersonError(f"{args.image}: {err}") from None
         from clothwild.io.export import write_outputs
 
         out = Path(args.out)
@@ -1120,10 +1137,15 @@ def _pairs(items: list[str], flag: str) -> list[tuple[str, str]]:
 
 
 def _number(text: str, flag: str) -> float:
+    import math
+
     try:
-        return float(text)
+        value = float(text)
     except ValueError as err:
         raise ValueError(f"{flag}: {text!r} is not a number") from err
+    if not math.isfinite(value):
+        raise ValueError(f"{flag}: {text!r}: expected a finite number")
+    return value
 
 
 def _run_edit(args: argparse.Namespace) -> int:

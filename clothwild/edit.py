@@ -118,6 +118,9 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
             j = names.index(bone)
             pose[3 * j:3 * j + 3] = [float(x) for x in aa]
         body = replace(body, pose=tuple(pose))
+    for what, values in (("shape", body.betas), ("pose", body.pose or ())):
+        if not np.isfinite(np.asarray(values, dtype=np.float64)).all():
+            raise ValueError(f"edit: the body's {what} would not be finite (nan or inf given)")
     garments: dict[str, GarmentParams] = dict(params.garments)
     for g in edit.remove:
         garments.pop(check_garment(g), None)
@@ -182,14 +185,18 @@ def load_motion(path: str | os.PathLike[str], params: ReconParams, model: Any) -
     doc = read_json(path, "motion JSON ({'fps': ..., 'frames': [...]})")
     if not isinstance(doc, dict) or not isinstance(doc.get("frames"), list) or not doc["frames"]:
         raise ValueError(f"{path}: expected an object with a non-empty 'frames' list")
-    fps = float(doc.get("fps", 30.0))
-    if not fps > 0:
-        raise ValueError(f"{path}: fps must be > 0, got {fps}")
+    fps = doc.get("fps", 30.0)
+    if isinstance(fps, bool) or not isinstance(fps, int | float) or not 0 < fps < float("inf"):
+        raise ValueError(f"{path}: fps: expected a finite number > 0, got {fps!r}")
+    fps = float(fps)
     base = list(params.body.pose) if params.body.pose is not None else [0.0] * model.pose_size
     names = list(model.joint_names)
     frames = []
     for i, fr in enumerate(doc["frames"]):
         if isinstance(fr, dict) and isinstance(fr.get("bones"), dict):
+            if set(fr) != {"bones"}:
+                raise ValueError(f"{path}: frames[{i}]: unknown keys "
+                                 f"{sorted(set(fr) - {'bones'})}; expected only 'bones'")
             pose = list(base)
             for bone, aa in fr["bones"].items():
                 if bone not in names or not isinstance(aa, list) or len(aa) != 3:

@@ -172,3 +172,18 @@ def test_missing_image_and_bad_gender(coco_root: tuple[Path, dict], tmp_path: Pa
         CocoDataset(root, COCO_SPLIT, layout=CocoLayout(gender=str(bad)))
     no_gender = CocoDataset(root, COCO_SPLIT, layout=CocoLayout(gender=None))
     assert {r.gender for r in no_gender.records} == {-1}
+
+
+@pytest.mark.parametrize("data, needle", [(b"[" * 100_000, "nested too deeply"),
+                                          (b"{oops", "malformed JSON at line 1"),
+                                          (b"\xff\xfe", "cannot read")])
+def test_read_json_names_the_file_and_what_it_should_hold(tmp_path: Path, data: bytes,
+                                                          needle: str) -> None:
+    """Every JSON the data readers open fails as a :class:`DataError` naming the file
+    (a 100,000-deep array was a RecursionError)."""
+    from clothwild.data.files import DataError, read_json
+
+    path = tmp_path / "ann.json"
+    path.write_bytes(data)
+    with pytest.raises(DataError, match=f"ann.json: .*{needle}.*expected the annotations"):
+        read_json(path, "annotations")

@@ -30,6 +30,11 @@ def test_edit_fields(anny_body):
         edit_params(p, Edit(shape={"girth": 1.0}))
     with pytest.raises(ValueError, match="unknown bone"):
         edit_params(p, Edit(bones={"tail": [0, 0, 0]}), anny_body)
+    for bad in (float("nan"), float("inf")):  # wrote NaN meshes and exit 0
+        with pytest.raises(ValueError, match="pose would not be finite"):
+            edit_params(p, Edit(bones={"lowerarm01.L": [bad, 0.0, 0.0]}), anny_body)
+        with pytest.raises(ValueError, match="shape would not be finite"):
+            edit_params(p, Edit(shape={"height": bad}))
 
 
 def test_partial_controls_keep_the_rest_of_the_garment():
@@ -115,4 +120,10 @@ def test_motion_file_errors(tmp_path, anny_body):
     assert m.frames[0][3 * j + 2] == 0.5 and m.fps == 30.0
     bad.write_text("[]")
     with pytest.raises(ValueError, match="frames"):
+        load_motion(bad, p, anny_body)
+    bad.write_text(json.dumps({"fps": "x", "frames": [[0.0] * anny_body.pose_size]}))
+    with pytest.raises(ValueError, match="m.json: fps: expected a finite number > 0"):
+        load_motion(bad, p, anny_body)
+    bad.write_text(json.dumps({"frames": [{"bones": {}, "foo": 1}]}))
+    with pytest.raises(ValueError, match=r"frames\[0\]: unknown keys \['foo'\]"):
         load_motion(bad, p, anny_body)

@@ -189,7 +189,8 @@ def test_load_params_missing_file(tmp_path: Path) -> None:
         load_params(tmp_path)  # a folder is not a parameter file
 
 
-@pytest.mark.parametrize("data", [b"\x89PNG\r\n\x1a\n\x00\xff\xfe", b"{not json", b""])
+@pytest.mark.parametrize("data", [b"\x89PNG\r\n\x1a\n\x00\xff\xfe", b"{not json", b"",
+                                  b"[" * 100_000])  # the last was a RecursionError
 def test_load_params_not_json(tmp_path: Path, data: bytes) -> None:
     path = tmp_path / "bad.json"
     path.write_bytes(data)

@@ -169,7 +169,18 @@ def test_bad_input(pipeline, tmp_path, capsys):
     Image.fromarray(np.full((80, 60, 3), 128, np.uint8)).save(blank)
     assert main(["reconstruct", str(blank), "-o", str(out), "--clothnet",
                  str(pipeline.config.clothnet)]) == 2
-    assert "no person" in capsys.readouterr().err and not out.exists()
+    err = capsys.readouterr().err
+    assert f"{blank}: no person" in err and not out.exists(), err
+    det = tmp_path / "det.json"
+    for boxes, needle in (([{"bbox": 5}], "[0].bbox: expected [x, y, w, h] (4 numbers"),
+                          ([{"bbox": [1, 2]}], "[0].bbox: expected [x, y, w, h] (4 numbers"),
+                          ([{"bbox": [0, 0, 10, 10]}, {"bbox": [1, 2, -3, 4]}],
+                           "[1].bbox: expected [x, y, w, h] with finite values")):
+        det.write_text(json.dumps(boxes))  # the first was a TypeError's traceback
+        assert main(["reconstruct", str(blank), "-o", str(out), "--detections",
+                     str(det)]) == 2
+        err = capsys.readouterr().err
+        assert f"{det}: {needle}" in err and "Traceback" not in err, err
     assert main(["reconstruct", str(blank), "-o", str(out), "--bbox", "1,2,3"]) == 2
     assert "x,y,w,h" in capsys.readouterr().err
     assert main(["reconstruct", str(blank), "-o", str(out), "--existence-threshold",

@@ -77,6 +77,8 @@ def read_json(path: str | os.PathLike[str], what: str) -> Any:
         ) from exc
     except (UnicodeDecodeError, OSError) as exc:
         raise DataError(f"{p}: cannot read ({exc}); expected the {what}") from exc
+    except RecursionError:
+        raise DataError(f"{p}: JSON nested too deeply; expected the {what}") from None
 
 
 def read_rgb(path: str | os.PathLike[str], what: str = "image") -> np.ndarray:

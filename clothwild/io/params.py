@@ -259,4 +259,6 @@ def load_params(path: str | os.PathLike[str]) -> ReconParams:
         data = json.loads(p.read_text(encoding="utf-8"))
     except (UnicodeDecodeError, json.JSONDecodeError) as err:
         raise ParamsError(f"{p}: not a valid JSON file ({err})") from None
+    except RecursionError:
+        raise ParamsError(f"{p}: not a parameter file (JSON nested too deeply)") from None
     return parse_params(data, str(p))
