@@ -370,8 +370,11 @@ def test_load_smplicit_decoder_refuses_code(tmp_path: Path) -> None:
     with pytest.raises(AssetError, match="shoes.pth"):
         load_smplicit_decoder(tmp_path, "shoes")
     torch.save({"w": _Evil(marker)}, tmp_path / "shoes.pth", _use_new_zipfile_serialization=False)
-    with pytest.raises(AssetError, match="shoes.pth"):
+    with pytest.raises(AssetError, match="shoes.pth") as err:
         load_smplicit_decoder(tmp_path, "shoes")
+    # the unpickler's reason, without torch's advice to load it with code execution
+    assert "refused by the weights-only reader: Trying to load unsupported GLOBAL" in str(err.value)
+    assert "weights_only" not in str(err.value) and "False" not in str(err.value)
     assert not marker.exists()
 
 

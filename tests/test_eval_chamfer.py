@@ -91,6 +91,39 @@ def test_synthetic_ground_truth_projects_onto_the_person(tiny_synth, anny_body):
     assert inter / union > 0.8, inter / union
 
 
+def test_a_damaged_ground_truth_names_its_file(tiny_synth, anny_body, tmp_path):
+    """A gt JSON that is not JSON, a mesh archive without the garment's arrays, and one
+    of pickled objects: a DataError naming the file (they were a bare codec error, a
+    KeyError's traceback and numpy's advice to load it unsafely)."""
+    import json
+    import shutil
+
+    import numpy as np
+
+    from clothwild.data.sample import DataError
+    from clothwild.eval.reconstruct import synthetic_ground_truth
+
+    root = tmp_path / "synth"
+    shutil.copytree(tiny_synth / "gt", root / "gt")
+    doc_path = root / "gt" / "val" / "00000000.json"
+    doc = json.loads(doc_path.read_text())
+    npz = root / doc["meshes"]
+    if not doc["people"][0]["garments"]:
+        pytest.skip("the fixture's first person wears nothing")
+    np.savez(npz, other=np.zeros(3))
+    with pytest.raises(DataError, match=f"{npz.name}: no array .*_verts"):
+        synthetic_ground_truth(root, "val", 0, anny_body)
+    np.savez(npz, **{f"{k}_{p}": np.array([object()], dtype=object)
+                     for g in doc["people"][0]["garments"] for k in g["meshes"]
+                     for p in ("verts", "faces")})
+    with pytest.raises(DataError, match="pickled objects, which are never read") as err:
+        synthetic_ground_truth(root, "val", 0, anny_body)
+    assert "allow_pickle" not in str(err.value)
+    doc_path.write_bytes(b"\x8c\xff")
+    with pytest.raises(DataError, match="00000000.json: cannot read"):
+        synthetic_ground_truth(root, "val", 0, anny_body)
+
+
 def test_report_files(tmp_path):
     import json
 

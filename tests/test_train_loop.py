@@ -62,6 +62,12 @@ def test_config_file_round_trip_and_errors(tmp_path):
         ClothNetTrainConfig(precision="fp8")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="dp_points=0"):
         ClothNetTrainConfig(dp_points=0)
+    (tmp_path / "inf.json").write_text('{"epochs": 1e400}')  # was an OverflowError
+    with pytest.raises(ValueError, match=r"inf\.json: epochs=inf; expected an integer >= 1"):
+        load_train_config(tmp_path / "inf.json")
+    (tmp_path / "binary.toml").write_bytes(b"\x8c\xff\x00")  # was a bare codec error
+    with pytest.raises(ValueError, match=r"binary\.toml: not a TOML text file"):
+        load_train_config(tmp_path / "binary.toml")
 
 
 def test_sampler_is_a_function_of_seed_and_epoch_and_splits_batches():

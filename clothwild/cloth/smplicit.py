@@ -131,10 +131,11 @@ def load_smplicit_decoder(folder: str | os.PathLike[str], garment: str) -> Cloth
     except (FileNotFoundError, PermissionError, IsADirectoryError):
         raise
     except Exception as exc:  # any failure to parse means "not a weights-only checkpoint"
-        reason = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else ""
+        from clothwild.io.safe_torch import load_error_reason
+
         raise AssetError(
             f"{path}: not a readable SMPLicit checkpoint (expected a torch.save state dict "
-            f"of tensors; {type(exc).__name__}: {reason})"
+            f"of tensors; {type(exc).__name__}: {load_error_reason(exc)})"
         ) from exc
     sizes = SMPLICIT_SIZES[name]
     decoder = ClothDecoder(sizes.n_z_cut, sizes.n_z_style, sizes.num_anchors)

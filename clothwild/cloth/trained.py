@@ -147,7 +147,10 @@ class TrainedClothAssets:
         try:
             doc = torch.load(path, map_location="cpu", weights_only=True)
         except Exception as err:
-            raise AssetError(f"{path}: not a clothwild cloth model file ({err})") from err
+            from clothwild.io.safe_torch import load_error_reason
+
+            raise AssetError(f"{path}: not a clothwild cloth model file "
+                             f"({load_error_reason(err)})") from err
         if not isinstance(doc, dict) or doc.get("format") != FORMAT or doc.get("garment") != g:
             raise AssetError(f"{path}: expected format {FORMAT!r} for garment {g!r}")
         self._docs[g] = doc

@@ -109,7 +109,30 @@ def check_methods(methods: Sequence[str], what: str = "methods") -> tuple[str, .
 
 def _gt_doc(root: Path, split: str, index: int) -> dict:
     """The per-sample ground-truth JSON of a synthetic split."""
-    return json.loads((root / "gt" / split / f"{index:08d}.json").read_text())
+    from clothwild.data.files import read_json
+
+    return read_json(root / "gt" / split / f"{index:08d}.json", "ground truth of a "
+                     "synthetic sample (clothwild synth's gt/SPLIT/NNNNNNNN.json)")
+
+
+def _gt_meshes(path: Path, keys: list[str]) -> dict[str, np.ndarray]:
+    """``{key_verts, key_faces}`` arrays of a sample's ground-truth mesh archive."""
+    from clothwild.data.sample import DataError
+
+    what = "a synthetic sample's ground-truth mesh archive (.npz)"
+    try:
+        with np.load(path, allow_pickle=False) as archive:
+            return {f"{k}_{part}": archive[f"{k}_{part}"] for k in keys
+                    for part in ("verts", "faces")}
+    except KeyError as err:
+        raise DataError(f"{path}: no array {err.args[0].split()[0]!r}; expected "
+                        f"{what}") from None
+    except ValueError as err:  # pickled objects (never read) or not an archive
+        reason = "it holds pickled objects, which are never read" if "pickle" in str(err) \
+            else str(err).splitlines()[0][:120]
+        raise DataError(f"{path}: {reason}; expected {what}") from None
+    except (OSError, EOFError) as err:
+        raise DataError(f"{path}: cannot read ({err}); expected {what}") from None
 
 
 def synthetic_ground_truth(root: Path, split: str, index: int, model: Any,
@@ -131,10 +154,9 @@ def synthetic_ground_truth(root: Path, split: str, index: int, model: Any,
     out = model.forward(rest, model.rotations_from_pose(pose),
                         torch.tensor([person["translation"]], dtype=torch.float32))
     parts = [(out.verts[0].detach().double().numpy(), model.faces)]
-    meshes = np.load(root / doc["meshes"])
-    for g in person["garments"]:
-        for key in g["meshes"]:
-            parts.append((meshes[f"{key}_verts"], meshes[f"{key}_faces"]))
+    keys = [key for g in person["garments"] for key in g["meshes"]]
+    meshes = _gt_meshes(root / doc["meshes"], keys)
+    parts += [(meshes[f"{key}_verts"], meshes[f"{key}_faces"]) for key in keys]
     c = doc["camera"]
     cam = Camera("pinhole", int(c["width"]), int(c["height"]), R=np.asarray(c["R"]),
                  t=np.asarray(c["t"]), focal=float(c["focal"]),

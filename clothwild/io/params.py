@@ -193,6 +193,8 @@ def _camera(r: _Reader, cam: Any, where: str) -> Camera:
     if "focal" not in c or "princpt" not in c:
         raise r.fail(where, "an object with 'focal' and 'princpt'", sorted(c))
     f = r.numbers(c["focal"], f"{where}.focal", 2)
+    if min(f) <= 0:
+        raise r.fail(f"{where}.focal", "2 focal lengths > 0 (pixels)", list(f))
     p = r.numbers(c["princpt"], f"{where}.princpt", 2)
     return Camera((f[0], f[1]), (p[0], p[1]))
 

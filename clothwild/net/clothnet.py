@@ -349,7 +349,10 @@ def read_release_snapshot(path: str | os.PathLike[str]) -> ReleaseSnapshot:
     try:
         doc = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as err:
-        raise AssetError(f"{path}: not a readable ClothNet snapshot ({err})") from err
+        from clothwild.io.safe_torch import load_error_reason
+
+        raise AssetError(f"{path}: not a readable ClothNet snapshot "
+                         f"({load_error_reason(err)})") from err
     if not isinstance(doc, Mapping) or "network" not in doc:
         keys = sorted(doc) if isinstance(doc, Mapping) else type(doc).__name__
         raise AssetError(

@@ -214,8 +214,9 @@ class ClothNetTrainConfig:
         if self.device not in ("auto", "cpu", "cuda"):
             raise ValueError(f"device={self.device!r}; expected auto, cpu or cuda")
         for name in ("epochs", "batch_size", "log_every", "checkpoint_every", "dp_points"):
-            if int(getattr(self, name)) < 1:
-                raise ValueError(f"{name}={getattr(self, name)}; expected >= 1")
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise ValueError(f"{name}={value!r}; expected an integer >= 1")
         if self.max_steps is not None and self.max_steps < 0:
             raise ValueError(f"max_steps={self.max_steps}; expected >= 0 or None")
         if not self.lr > 0:
@@ -273,9 +274,12 @@ def load_train_config(path: str | os.PathLike[str]) -> ClothNetTrainConfig:
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such training config")
-    text = path.read_text()
     try:
+        text = path.read_text(encoding="utf-8")
         doc = tomllib.loads(text) if path.suffix == ".toml" else json.loads(text)
+    except (UnicodeDecodeError, RecursionError) as err:
+        raise ValueError(f"{path}: not a {path.suffix[1:].upper() or 'JSON'} text file "
+                         f"({type(err).__name__})") from err
     except (tomllib.TOMLDecodeError, json.JSONDecodeError) as err:
         raise ValueError(f"{path}: not valid {path.suffix[1:].upper() or 'JSON'} ({err})"
                          ) from err
