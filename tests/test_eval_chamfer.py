@@ -139,6 +139,11 @@ def test_report_files(tmp_path):
         "smplicit_fits": {"cd_mm": 35.0, "surface_cd_mm": 33.0, "s_per_image": 40.0,
                           "people": 4, "bcc": 0.75, "code_s_per_image": 36.5,
                           "model_s_per_image": 37.8, "model_s_people": 2}}}
+    blocked = tmp_path / "blocked"
+    (blocked / "cd.png").mkdir(parents=True)  # the three files or none of them
+    with pytest.raises(IsADirectoryError):
+        write_report(blocked, scores, recon, ["clothwild eval report ..."])
+    assert [p.name for p in blocked.iterdir()] == ["cd.png"]
     path = write_report(tmp_path, scores, recon, ["clothwild eval report ..."])
     text = path.read_text()
     assert ("| clothwild | 30.0 | 29.0 | 28.0 | 0.810 +- 0.020 | 4.00 | 0.050 | 1.50 | 40.34 "

@@ -194,3 +194,38 @@ def test_umask_read_without_proc_leaves_it_unchanged(monkeypatch: pytest.MonkeyP
     finally:
         os.umask(old)
     assert direct == fallback == after == 0o027
+
+
+def test_a_set_of_files_is_written_all_or_none(tmp_path, monkeypatch):
+    """``atomic_write_files``: a folder where one of the files should go fails before any
+    is written (``reconstruct-params`` left body.obj and uppercloth.obj behind when
+    skirts.obj was a folder); a failure while writing leaves no file and no temporary."""
+    from clothwild.io import atomic
+    from clothwild.io.atomic import atomic_write_files
+
+    out = tmp_path / "out"
+    files = {"a.obj": b"a", "frames/0000.png": b"p", "b.glb": b"b"}
+    assert [p.name for p in atomic_write_files(out, files)] == ["a.obj", "0000.png", "b.glb"]
+    assert (out / "frames" / "0000.png").read_bytes() == b"p"
+
+    blocked = tmp_path / "blocked"
+    (blocked / "b.glb").mkdir(parents=True)
+    with pytest.raises(IsADirectoryError) as err:
+        atomic_write_files(blocked, files)
+    assert err.value.filename == str(blocked / "b.glb")
+    assert sorted(p.name for p in blocked.rglob("*")) == ["b.glb", "frames"]  # nothing new
+
+    real = atomic._write_temp
+    calls = []
+
+    def failing(path, data):
+        calls.append(path.name)
+        if len(calls) == 3:
+            raise OSError(28, "No space left on device", str(path))
+        return real(path, data)
+
+    monkeypatch.setattr(atomic, "_write_temp", failing)
+    fresh = tmp_path / "fresh"
+    with pytest.raises(OSError, match="No space"):
+        atomic_write_files(fresh, files)
+    assert [p for p in fresh.rglob("*") if p.is_file()] == []  # no file, no .tmp

@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from clothwild.eval.bcc import BCC_CATEGORIES
-from clothwild.io.atomic import atomic_write_text
+from clothwild.io.atomic import atomic_write_files
 from clothwild.io.markdown import gender_rows
 from clothwild.io.markdown import number as _f
 from clothwild.io.markdown import plus_minus as _pm
@@ -637,10 +637,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     Returns:
         The ``RESULTS.md`` path.
     """
-    from clothwild.render.raster import save_png
+    from clothwild.render.raster import png_bytes
 
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     methods = recon["methods"]
     # every method's BCC on the same photos (its own codes, the shared body fit); the
     # ClothNet evaluation (more people, the true bodies) under its own key
@@ -668,10 +667,10 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                for m, r in pw3d["methods"].items()},
             "bodynet": pw3d.get("bodynet"), "person_frames": pw3d.get("people"),
             "failures": pw3d.get("failures")}
-    atomic_write_text(out / "results.json", json.dumps(results, indent=2) + "\n")
-    save_png(out / "cd.png", bar_chart({m: r.get("cd_mm") for m, r in methods.items()},
-                                       "mean aligned CD on the synthetic test split "
-                                       "(lower is better)", "mm"))
+    files = {"results.json": (json.dumps(results, indent=2) + "\n").encode(),
+             "cd.png": png_bytes(bar_chart({m: r.get("cd_mm") for m, r in methods.items()},
+                                           "mean aligned CD on the synthetic test split "
+                                           "(lower is better)", "mm"))}
     p = PAPER
     bcc = clothnet_scores.get("bcc_per_category", {})
     lines = [
@@ -820,6 +819,6 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     lines += ["", "## Commands", "", "```sh", *commands, "```"]
     if notes:
         lines += ["", "## Notes", "", notes]
-    path = out / "RESULTS.md"
-    atomic_write_text(path, "\n".join(lines) + "\n")
-    return path
+    files["RESULTS.md"] = ("\n".join(lines) + "\n").encode()
+    atomic_write_files(out, files)  # the three or none
+    return out / "RESULTS.md"

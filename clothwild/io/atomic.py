@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import errno
 import os
 import stat
 import tempfile
 import threading
 from pathlib import Path
 
-__all__ = ["atomic_write_bytes", "atomic_write_text"]
+__all__ = ["atomic_write_bytes", "atomic_write_files", "atomic_write_text"]
 
 _UMASK_LOCK = threading.Lock()
 
@@ -58,6 +59,45 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = _write_temp(path, data)
+    try:
+        os.replace(tmp, path)
+    except BaseException:
+        _remove(tmp)
+        raise
+    return path
+
+
+def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes]) -> list[Path]:
+    """Write every ``name -> bytes`` into ``folder`` (names may hold subfolders), all or
+    none as far as the file system allows: every name is checked first (a folder where a
+    file should go is an error before anything is written), every file is written to a
+    temporary file beside it, and only once all are written are they renamed into place.
+    On an error before the renames, every temporary file is removed and nothing has
+    changed but the folders made.
+    """
+    out = Path(folder)
+    paths = [out / name for name in files]
+    for path in paths:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if path.is_dir():
+            raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), str(path))
+    temps: list[str] = []
+    try:
+        for path, data in zip(paths, files.values(), strict=True):
+            temps.append(_write_temp(path, data))
+        for path, tmp in zip(paths, temps, strict=True):
+            os.replace(tmp, path)
+    except BaseException:
+        for tmp in temps:
+            _remove(tmp)
+        raise
+    return paths
+
+
+def _write_temp(path: Path, data: bytes) -> str:
+    """``data`` in a new temporary file beside ``path`` with ``path``'s final mode, synced
+    to disk; its name (removed again on an error)."""
     mode = _final_mode(path)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
@@ -69,14 +109,17 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
             f.write(data)
             f.flush()
             os.fsync(f.fileno())
-        os.replace(tmp, path)
     except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
+        _remove(tmp)
         raise
-    return path
+    return tmp
+
+
+def _remove(tmp: str) -> None:
+    try:
+        os.unlink(tmp)
+    except FileNotFoundError:
+        pass
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from clothwild.io.atomic import atomic_write_bytes
+from clothwild.io.atomic import atomic_write_files
 
 #: RGBA colour per mesh name in the GLB scene.
 MESH_COLORS: dict[str, tuple[int, int, int, int]] = {
@@ -180,6 +180,6 @@ def glb_bytes(meshes: dict[str, tuple[np.ndarray, np.ndarray]],
 
 
 def write_outputs(folder: str | os.PathLike[str], files: dict[str, bytes]) -> list[Path]:
-    """Write every ``name -> bytes`` into ``folder``, each file atomically."""
-    out = Path(folder)
-    return [atomic_write_bytes(out / name, data) for name, data in files.items()]
+    """Write every ``name -> bytes`` into ``folder``, all or none
+    (:func:`~clothwild.io.atomic.atomic_write_files`)."""
+    return atomic_write_files(folder, files)

@@ -1005,6 +1005,11 @@ def save_png(path: str | os.PathLike[str], image: ArrayLike) -> Path:
     Returns:
         The path written.
     """
+    return atomic_write_bytes(path, png_bytes(image))
+
+
+def png_bytes(image: ArrayLike) -> bytes:
+    """A picture encoded as PNG (the image as :func:`save_png` takes it)."""
     from PIL import Image
 
     a = np.asarray(image)
@@ -1014,4 +1019,4 @@ def save_png(path: str | os.PathLike[str], image: ArrayLike) -> Path:
         raise ValueError(f"image: expected shape (H, W), (H, W, 3) or (H, W, 4), got {a.shape}")
     buf = io.BytesIO()
     Image.fromarray(np.ascontiguousarray(a)).save(buf, format="PNG")
-    return atomic_write_bytes(path, buf.getvalue())
+    return buf.getvalue()
