@@ -43,17 +43,25 @@ def list_images(source: str | os.PathLike[str]) -> tuple[Path, list[Path]]:
 
     Raises:
         FileNotFoundError: If ``source`` does not exist.
-        ValueError: If a list file names a missing file.
+        ValueError: If a list file names a missing file or is not text, or there is no
+            image at all.
     """
     src = Path(source)
+    kinds = ", ".join(sorted(IMAGE_SUFFIXES))
     if src.is_dir():
         files = sorted(p for p in src.rglob("*")
                        if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
+        if not files:
+            raise ValueError(f"{src}: no images in this folder or below (expected {kinds})")
         return src, files
     if not src.is_file():
         raise FileNotFoundError(f"{src}: no such folder or list file")
+    try:
+        text = src.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise ValueError(f"{src}: not a text list of image paths (one per line)") from None
     out = []
-    for n, line in enumerate(src.read_text().splitlines(), start=1):
+    for n, line in enumerate(text.splitlines(), start=1):
         line = line.split("#", 1)[0].strip()
         if not line:
             continue
@@ -62,6 +70,8 @@ def list_images(source: str | os.PathLike[str]) -> tuple[Path, list[Path]]:
         if not p.is_file():
             raise ValueError(f"{src}:{n}: {line!r} is not a file")
         out.append(p)
+    if not out:
+        raise ValueError(f"{src}: lists no image (expected one path per line; # comments)")
     return src.parent, out
 
 

@@ -39,6 +39,13 @@ def _non_negative_int(text: str) -> int:
     return value
 
 
+def _out_path(text: str) -> str:
+    """argparse type: an output path (the empty string wrote into the current folder)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("expected a path, got an empty one")
+    return text
+
+
 def _finite_float(text: str) -> float:
     """argparse type: a finite number (nan and inf refused)."""
     import math
@@ -60,7 +67,7 @@ def _build_parser() -> argparse.ArgumentParser:
     ph = sub.add_parser("reconstruct", help="reconstruct the clothed people of a photo")
     ph.add_argument("image", help="a photo (JPEG, PNG, ...), or a folder of photos / a .txt "
                                   "list of paths (batch mode: resumes, writes summary.json)")
-    ph.add_argument("-o", "--out", required=True,
+    ph.add_argument("-o", "--out", type=_out_path, required=True,
                     help="output folder (one sub-folder per person when there are several)")
     ph.add_argument("--bbox", action="append", default=None, metavar="X,Y,W,H",
                     help="person box in pixels (repeatable; default: the main person)")
@@ -94,7 +101,7 @@ def _build_parser() -> argparse.ArgumentParser:
 
     ed = sub.add_parser("edit", help="edit a reconstruction's params.json and rebuild it")
     ed.add_argument("params", help="a params.json (clothwild.params/1)")
-    ed.add_argument("-o", "--out", required=True, help="output folder")
+    ed.add_argument("-o", "--out", type=_out_path, required=True, help="output folder")
     ed.add_argument("--gender", choices=["male", "female", "neutral"], default=None)
     ed.add_argument("--shape", action="append", default=[], metavar="NAME=VALUE",
                     help="a shape value (Anny: age, muscle, weight, height, proportions)")
@@ -120,7 +127,7 @@ def _build_parser() -> argparse.ArgumentParser:
     an.add_argument("params", help="a params.json")
     an.add_argument("--motion", required=True,
                     help="motion JSON: {'fps': 30, 'frames': [pose vector | {'bones': ...}]}")
-    an.add_argument("-o", "--out", required=True, help="output folder")
+    an.add_argument("-o", "--out", type=_out_path, required=True, help="output folder")
     an.add_argument("--frames", action="store_true", help="also write OBJs per frame")
     an.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit", "sheets"],
                     default="auto")
@@ -130,12 +137,12 @@ def _build_parser() -> argparse.ArgumentParser:
 
     d = sub.add_parser("demo", help="reconstruct the bundled example photo (scikit-image's "
                        "public-domain astronaut) into a folder")
-    d.add_argument("-o", "--out", default="out/demo", help="output folder")
+    d.add_argument("-o", "--out", type=_out_path, default="out/demo", help="output folder")
 
     r = sub.add_parser("reconstruct-params",
                        help="rebuild a clothed body from a params.json or Pose2Pose JSON")
     r.add_argument("params", help="clothwild.params/1 JSON or the release's Pose2Pose JSON")
-    r.add_argument("-o", "--out", required=True, help="output folder")
+    r.add_argument("-o", "--out", type=_out_path, required=True, help="output folder")
     r.add_argument("--garments", default=None,
                    help="comma-separated garments to add with mean codes where the file "
                         "does not describe them (e.g. uppercloth,pants,shoes)")
@@ -198,7 +205,7 @@ def _build_parser() -> argparse.ArgumentParser:
                        "code-heads: refit its code heads on synthetic true codes, not in "
                        "the paper)")
     t.add_argument("what", choices=["cloth-model", "clothnet", "gender-head", "code-heads"])
-    t.add_argument("-o", "--out", required=True,
+    t.add_argument("-o", "--out", type=_out_path, required=True,
                    help="model / run folder (resumes what is there)")
     t.add_argument("--garments", default=",".join(_GARMENTS),
                    help="comma-separated (cloth-model: the decoders to train; code-heads: "
@@ -251,7 +258,7 @@ def _build_parser() -> argparse.ArgumentParser:
                        "loader's COCO-style files plus 3D ground truth); resumes")
     s.add_argument("--n", type=_positive_int, required=True,
                    help="number of samples (indices 0..n-1)")
-    s.add_argument("-o", "--out", required=True, help="data set folder")
+    s.add_argument("-o", "--out", type=_out_path, required=True, help="data set folder")
     s.add_argument("--seed", type=_non_negative_int, default=0, help="data set seed (>= 0)")
     s.add_argument("--split", choices=["train", "val", "test"], default="train")
     s.add_argument("--workers", type=_positive_int, default=1,
@@ -307,7 +314,7 @@ def _build_parser() -> argparse.ArgumentParser:
                         "from an earlier run's records whose ClothNet differs only in its code "
                         "heads (each photo's body fit is checked against them); only the "
                         "other methods are run")
-    e.add_argument("-o", "--out", default="reports", help="report: output folder")
+    e.add_argument("-o", "--out", type=_out_path, default="reports", help="report: output folder")
     e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
                    help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "
                         "densepose+silhouette, densepose, without_regulariser); repeatable")
@@ -376,7 +383,7 @@ def _build_parser() -> argparse.ArgumentParser:
 
     v = sub.add_parser("render", help="render pictures")
     v.add_argument("what", choices=["garments"])
-    v.add_argument("-o", "--out", required=True, help="PNG file")
+    v.add_argument("-o", "--out", type=_out_path, required=True, help="PNG file")
     v.add_argument("--model", default=None, help="cloth model folder (default: shipped)")
     v.add_argument("--resolution", type=_positive_int, default=96, help="decoding grid resolution")
     v.add_argument("--samples", type=_positive_int, default=3,
@@ -388,10 +395,19 @@ def _build_parser() -> argparse.ArgumentParser:
 _GARMENTS = ("uppercloth", "coat", "pants", "skirts", "shoes")
 
 
-def _garment_list(text: str) -> tuple[str, ...]:
+def _name_list(text: str, flag: str) -> list[str]:
+    """A comma-separated ``flag`` value as its names; none at all is an error (``,`` and
+    the empty string were read as "all")."""
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    if not names:
+        raise ValueError(f"{flag} {text!r}: expected a comma-separated list of names")
+    return names
+
+
+def _garment_list(text: str, flag: str = "--garments") -> tuple[str, ...]:
     from clothwild.names import check_garment
 
-    return tuple(check_garment(g.strip()) for g in text.split(",") if g.strip())
+    return tuple(check_garment(g) for g in _name_list(text, flag))
 
 
 def _data_source(text: str):
@@ -502,7 +518,7 @@ def _run_train_code_heads(args: argparse.Namespace) -> int:
     defaults = CodeHeadConfig()
     config = CodeHeadConfig(l2=tuple(args.l2) if args.l2 else defaults.l2,
                             blend=defaults.blend if args.blend is None else args.blend,
-                            garments=tuple(g for g in args.garments.split(",") if g),
+                            garments=tuple(_name_list(args.garments, "--garments")),
                             limit=args.limit,
                             workers=1 if args.workers is None else args.workers)
     if args.val is None and len(config.l2) > 1:
@@ -618,7 +634,7 @@ def _method_list(args: argparse.Namespace) -> list[str] | None:
     """``--methods`` as a list, or ``None`` when not given."""
     if args.methods is None:
         return None
-    return [m.strip() for m in args.methods.split(",") if m.strip()]
+    return _name_list(args.methods, "--methods")
 
 
 def _run_eval_pw3d(args: argparse.Namespace, root: str, split: str) -> dict:
@@ -1238,6 +1254,8 @@ def _run_train(args: argparse.Namespace) -> int:
 def _run_render(args: argparse.Namespace) -> int:
     from clothwild.cloth.preview import render_garment_grid
 
+    if Path(args.out).suffix.lower() != ".png" or Path(args.out).is_dir():
+        raise ValueError(f"-o {args.out}: expected the path of a .png file to write")
     render_garment_grid(args.out, folder=args.model, resolution=args.resolution,
                         samples=args.samples, seed=args.seed)
     print(f"wrote {args.out}")
@@ -1249,8 +1267,8 @@ def _run_reconstruct(args: argparse.Namespace) -> int:
     from clothwild.recon.pipeline import ReconConfig
 
     garments = None
-    if args.garments:
-        garments = [g.strip() for g in args.garments.split(",") if g.strip()]
+    if args.garments is not None:
+        garments = _name_list(args.garments, "--garments")
     if args.resolution is not None and args.resolution < 8:
         raise ValueError(f"--resolution must be at least 8, got {args.resolution}")
     config = ReconConfig(field="dense" if args.dense else "narrow_band",

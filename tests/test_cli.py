@@ -243,3 +243,18 @@ def test_bench_data_takes_a_split(tmp_path, capsys):
         assert main(["bench", name, "--data", f"{tmp_path}:val", "--n", "1"]) == 2
         err = capsys.readouterr().err
         assert f"{tmp_path / 'images' / 'val'}: " in err and "'val' split" in err, err
+
+
+def test_empty_lists_and_paths_are_refused(dirs, tmp_path, capsys):
+    """``--garments ,`` / ``--methods ,`` were read as "all", ``-o ''`` wrote into the
+    current folder, ``render garments -o x.xyz`` wrote a PNG under another name."""
+    out = tmp_path / "o"
+    assert main(_args(dirs, out, "--garments", ",")) == 2
+    assert "--garments ',': expected a comma-separated list of names" in capsys.readouterr().err
+    assert main(["eval", "reconstruct", "--data", str(tmp_path), "--methods", ","]) == 2
+    assert "--methods ','" in capsys.readouterr().err
+    assert main(["demo", "-o", ""]) == 2
+    assert "expected a path, got an empty one" in capsys.readouterr().err
+    assert main(["render", "garments", "-o", str(tmp_path / "g.xyz")]) == 2
+    assert "expected the path of a .png file" in capsys.readouterr().err
+    assert not out.exists() and not (tmp_path / "g.xyz").exists()

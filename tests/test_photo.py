@@ -318,6 +318,16 @@ def test_batch_mode_reports_failures_and_resumes(pipeline, tmp_path, capsys):
     listing.write_text("missing.png\n")
     with pytest.raises(ValueError, match="list.txt:1"):
         list_images(listing)
+    # nothing to do is an error, not "0 reconstructed" with exit 0
+    listing.write_text("# nothing\n\n")
+    with pytest.raises(ValueError, match="list.txt: lists no image"):
+        list_images(listing)
+    listing.write_bytes(b"\x8c\xff\x00")
+    with pytest.raises(ValueError, match="list.txt: not a text list of image paths"):
+        list_images(listing)
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(ValueError, match="empty: no images in this folder or below"):
+        list_images(tmp_path / "empty")
 
 
 def test_bench_reconstruct_times_every_stage(fixed_clothnet):
