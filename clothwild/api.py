@@ -118,8 +118,9 @@ def reconstruct_from_params(
         rotations = model.identity_rotations()
     else:
         if len(body_p.pose) != model.pose_size:
+            where = "" if isinstance(params, ReconParams) else f"{params}: "
             raise ValueError(
-                f"body.pose has {len(body_p.pose)} values; the {model.name} backend "
+                f"{where}body.pose has {len(body_p.pose)} values; the {model.name} backend "
                 f"expects {model.pose_size}"
             )
         rotations = model.rotations_from_pose(torch.tensor([body_p.pose], dtype=torch.float32))

@@ -258,3 +258,15 @@ def test_empty_lists_and_paths_are_refused(dirs, tmp_path, capsys):
     assert main(["render", "garments", "-o", str(tmp_path / "g.xyz")]) == 2
     assert "expected the path of a .png file" in capsys.readouterr().err
     assert not out.exists() and not (tmp_path / "g.xyz").exists()
+
+
+def test_a_folder_where_a_file_is_expected_is_named_so(dirs, tmp_path, capsys):
+    folder = tmp_path / "params.json"
+    folder.mkdir()
+    assert main(["reconstruct-params", str(folder), "-o", str(tmp_path / "o")]) == 2
+    assert f"{folder}: a folder; expected a parameter file" in capsys.readouterr().err
+    empty = tmp_path / "model"
+    empty.mkdir()
+    assert main(["render", "garments", "-o", str(tmp_path / "g.png"), "--model",
+                 str(empty)]) == 2
+    assert f"{empty}: no garment decoders" in capsys.readouterr().err

@@ -33,6 +33,12 @@ def render_garment_grid(
 
     model = load_body_model("anny")
     assets = TrainedClothAssets(folder)
+    if not assets.available():
+        from clothwild.errors import AssetError
+
+        raise AssetError(f"{assets.folder}: no garment decoders (expected a cloth model "
+                         "folder with uppercloth.pt, pants.pt, ...: `clothwild train "
+                         "cloth-model`)")
     gen = torch.Generator().manual_seed(seed)
     shape = BodyShape("female", (0.8, 0.5, 0.5, 0.4, 0.5))
     h, w = tile

@@ -36,7 +36,8 @@ def require_file(path: str | os.PathLike[str], what: str) -> Path:
     """
     p = Path(path)
     if not p.is_file():
-        raise DataFileNotFoundError(f"{p}: no such file; expected the {what}")
+        found = "a folder" if p.is_dir() else "no such file"
+        raise DataFileNotFoundError(f"{p}: {found}; expected the {what}")
     return p
 
 

@@ -255,6 +255,9 @@ def load_params(path: str | os.PathLike[str]) -> ReconParams:
         ParamsError: not JSON, or not a valid parameter document.
     """
     p = Path(path)
+    if p.is_dir():
+        raise FileNotFoundError(f"{p}: a folder; expected a parameter file (params.json or "
+                                "a Pose2Pose JSON)")
     if not p.is_file():
         raise FileNotFoundError(f"parameter file not found: {p}")
     try:
