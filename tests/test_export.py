@@ -213,7 +213,7 @@ def test_a_set_of_files_is_written_all_or_none(tmp_path, monkeypatch):
     with pytest.raises(IsADirectoryError) as err:
         atomic_write_files(blocked, files)
     assert err.value.filename == str(blocked / "b.glb")
-    assert sorted(p.name for p in blocked.rglob("*")) == ["b.glb", "frames"]  # nothing new
+    assert [p.name for p in blocked.rglob("*")] == ["b.glb"]  # nothing new, not even frames/
 
     real = atomic._write_temp
     calls = []

@@ -74,14 +74,15 @@ def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes]) 
     file should go is an error before anything is written), every file is written to a
     temporary file beside it, and only once all are written are they renamed into place.
     On an error before the renames, every temporary file is removed and nothing has
-    changed but the folders made.
+    changed but the folders made (none when a name is the folder's).
     """
     out = Path(folder)
     paths = [out / name for name in files]
     for path in paths:
-        path.parent.mkdir(parents=True, exist_ok=True)
         if path.is_dir():
             raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), str(path))
+    for path in paths:
+        path.parent.mkdir(parents=True, exist_ok=True)
     temps: list[str] = []
     try:
         for path, data in zip(paths, files.values(), strict=True):
