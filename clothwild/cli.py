@@ -17,26 +17,25 @@ from typing import Any
 logger = logging.getLogger("clothwild")
 
 
-def _positive_int(text: str) -> int:
-    """argparse type: an integer >= 1 (0 and negatives were read as "the default")."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text}")
-    return value
+def _int_at_least(low: int, expected: str) -> Any:
+    """An argparse type: an integer >= ``low`` (``expected`` names it in the message)."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            value = low - 1
+        if value < low:
+            raise argparse.ArgumentTypeError(f"expected {expected}, got {text}")
+        return value
+
+    return parse
 
 
-def _non_negative_int(text: str) -> int:
-    """argparse type: an integer >= 0."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer, got {text}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {text}")
-    return value
+#: counts, sizes, steps, threads (0 and negatives were read as "the default")
+_positive_int = _int_at_least(1, "a positive integer")
+#: seeds and data-loader workers
+_non_negative_int = _int_at_least(0, "an integer >= 0")
 
 
 def _out_path(text: str) -> str:
