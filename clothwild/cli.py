@@ -555,8 +555,8 @@ def _bench_source(text: str | None) -> tuple[str | None, str]:
     """``bench --data DIR[:SPLIT]`` -> ``(DIR, SPLIT)`` (``None``: render; split test)."""
     if text is None:
         return None, "test"
-    root, _, split = text.partition(":")
-    if not root or ":" in split or (_ and not split):
+    root, sep, split = text.partition(":")
+    if not root or ":" in split or (sep and not split):
         raise ValueError(f"--data {text!r}: expected DIR[:SPLIT]")
     return root, split or "test"
 
@@ -1467,7 +1467,7 @@ def main(argv: Sequence[str] | None = None, *, end_by_signal: bool = False) -> i
     try:
         args = parser.parse_args(argv)
     except SystemExit as done:  # --help, or a usage error argparse has printed
-        return done.code if isinstance(done.code, int) else 2
+        return 0 if done.code is None else done.code if isinstance(done.code, int) else 2
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
                         format="%(levelname)s %(name)s: %(message)s")
     from clothwild.errors import ClothwildError
