@@ -403,10 +403,10 @@ def _name_list(text: str, flag: str) -> list[str]:
     return names
 
 
-def _garment_list(text: str, flag: str = "--garments") -> tuple[str, ...]:
+def _garment_list(text: str) -> tuple[str, ...]:
     from clothwild.names import check_garment
 
-    return tuple(check_garment(g) for g in _name_list(text, flag))
+    return tuple(check_garment(g) for g in _name_list(text, "--garments"))
 
 
 def _data_source(text: str):
@@ -552,13 +552,14 @@ def _eval_source(text: str) -> tuple[str, str, str]:
 
 
 def _bench_source(text: str | None) -> tuple[str | None, str]:
-    """``bench --data DIR[:SPLIT]`` -> ``(DIR, SPLIT)`` (``None``: render; split test)."""
+    """``bench --data DIR[:SPLIT]`` -> ``(DIR, SPLIT)`` (``None``: render; split test), read
+    as :func:`_eval_source` reads it; the benchmarks take synthetic data only."""
     if text is None:
         return None, "test"
-    root, sep, split = text.partition(":")
-    if not root or ":" in split or (sep and not split):
-        raise ValueError(f"--data {text!r}: expected DIR[:SPLIT]")
-    return root, split or "test"
+    name, root, split = _eval_source(text)
+    if name != "synthetic":
+        raise ValueError(f"--data {text!r}: the benchmarks read a synthetic data folder")
+    return root, split
 
 
 def _gender_tta(args: argparse.Namespace) -> Any:
@@ -1152,15 +1153,11 @@ def _pairs(items: list[str], flag: str) -> list[tuple[str, str]]:
 
 
 def _number(text: str, flag: str) -> float:
-    import math
-
+    """A finite number of a ``NAME=VALUE`` flag (:func:`_finite_float`'s rule)."""
     try:
-        value = float(text)
-    except ValueError as err:
-        raise ValueError(f"{flag}: {text!r} is not a number") from err
-    if not math.isfinite(value):
-        raise ValueError(f"{flag}: {text!r}: expected a finite number")
-    return value
+        return _finite_float(text)
+    except argparse.ArgumentTypeError as err:
+        raise ValueError(f"{flag}: {err}") from None
 
 
 def _run_edit(args: argparse.Namespace) -> int:
