@@ -476,9 +476,13 @@ class Pipeline:
             bbox: Optional ``x, y, w, h`` in pixels (a sequence or ``"x,y,w,h"``).
             pose2pose: Optional body source replacing BodyNet: the release's Pose2Pose
                 result (a JSON path or the parsed document) for this person, SMPL
-                backend; its camera is the release's crop camera (focal 5000, principal
-                point (96, 128) in the 192x256 crop of the person box), mapped to the
-                photo through the crop. Needs ``bbox`` (the box Pose2Pose ran on).
+                backend. Needs ``bbox`` (the box Pose2Pose ran on). The camera is the
+                release's: its crop camera (focal 5000, principal point (96, 128) in the
+                192x256 crop of the box) mapped to the photo through the crop, as the
+                release's demo renders and its 3DPW evaluation projects. The file's
+                ``cam_param`` is not read here: the release reads it nowhere either, and
+                its demo file holds it in the photo's pixels (focal 13779 for a
+                559-pixel-high box), not the crop's.
 
         Returns:
             :class:`PhotoReconstruction`.
@@ -677,22 +681,26 @@ def _downscale(rgb: np.ndarray, max_side: int) -> tuple[np.ndarray, float]:
     return out, size[0] / w
 
 
+#: The release's crop camera (``cfg.focal``, ``cfg.princpt`` of its 192x256 input crop).
+RELEASE_CROP_FOCAL = (5000.0, 5000.0)
+RELEASE_CROP_PRINCIPAL = (96.0, 128.0)
+
+
 def _pose2pose_fit(model: Any, body: Any, crop_to_image: np.ndarray) -> BodyFit:
-    """A :class:`BodyFit` from a Pose2Pose body (crop camera mapped to the photo)."""
-    if body.camera is None:
-        raise ValueError("the Pose2Pose result has no cam_param")
+    """A :class:`BodyFit` from a Pose2Pose body, with the release's crop camera mapped
+    to the photo through the crop (``crop_to_image``; see :meth:`Pipeline.reconstruct`)."""
     if len(body.pose) != model.pose_size:
         raise ValueError(f"the Pose2Pose pose has {len(body.pose)} values; the {model.name} "
                          f"body expects {model.pose_size}")
     a = np.asarray(crop_to_image, np.float64)
     s = float(np.sqrt(abs(np.linalg.det(a[:, :2]))))  # the crop is a similarity of the box
-    fx, fy = (float(f) * s for f in body.camera.focal)
-    cx, cy = (a @ np.array([*body.camera.princpt, 1.0])).tolist()
+    fx, fy = (f * s for f in RELEASE_CROP_FOCAL)
+    cx, cy = (a @ np.array([*RELEASE_CROP_PRINCIPAL, 1.0])).tolist()
     shape = BodyShape(body.gender, tuple(body.betas))
     rot = model.rotations_from_pose(torch.tensor([body.pose], dtype=torch.float32))
     trans = torch.tensor([body.translation], dtype=torch.float32)
-    return BodyFit(shape, rot, trans, (fx, fy), (cx, cy), np.full((33, 2), np.nan),
-                   float("nan"), 0.0)
+    return BodyFit(shape, rot, trans, (float(fx), float(fy)), (float(cx), float(cy)),
+                   np.full((33, 2), np.nan), float("nan"), 0.0)
 
 
 def _photo_colors(rgb: np.ndarray, merged: tuple[np.ndarray, np.ndarray, np.ndarray],

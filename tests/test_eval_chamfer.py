@@ -65,6 +65,57 @@ def test_a_wider_prediction_costs_its_offset():
     assert 0.5 < r.surface_cd_mm < 20.0 and r.cd_mm > r.surface_cd_mm
 
 
+def test_similarity_fit_stays_a_rotation_for_a_mirrored_target():
+    # a nearly flat cloud and its mirror image across its plane: the best proper
+    # similarity is about the identity; the reflection itself is not a rotation
+    rng = np.random.default_rng(1)
+    src = np.c_[rng.normal(size=(60, 2)), 0.01 * rng.normal(size=60)]
+    dst = src * [1.0, 1.0, -1.0]
+    s, R, t = similarity_fit(src, dst)
+    assert np.linalg.det(R) == pytest.approx(1.0)
+    assert np.allclose(R, np.eye(3), atol=1e-2) and s == pytest.approx(1.0, abs=1e-3)
+    assert np.abs(dst - (s * src @ R.T + t)).max() < 0.1  # the z noise, doubled
+
+
+def _hidden_patch(mesh: tuple[np.ndarray, np.ndarray], depth: float):
+    """``mesh`` with a tiny triangle ``depth`` metres out from its farthest vertex from
+    the camera (+z): hidden behind it, so the rasterised pairs (and the alignment) are
+    those of ``mesh`` alone; returns the mesh and the triangle's three vertices."""
+    v, f = mesh
+    back = v[np.argmax(v[:, 2])]
+    tip = back * (1 + depth / np.linalg.norm(back))
+    tri = tip + np.array([[0.0, 0, 0], [1e-4, 0, 0], [0, 1e-4, 0]])
+    return (np.vstack([v, tri]), np.vstack([f, len(v) + np.arange(3)[None]])), tri
+
+
+def test_chamfer_of_a_known_extra_patch_in_either_mesh():
+    ball = trimesh.creation.icosphere(2, 0.3)
+    gt = (np.asarray(ball.vertices), np.asarray(ball.faces))
+    cam = Camera("pinhole", 96, 128, focal=200.0, t=np.array([0.0, 0.0, 3.0]))
+    pred, tri = _hidden_patch(gt, 0.1)
+    # the slow answer: the patch's three vertices are the only ones off the other mesh
+    near = np.sqrt(((tri[:, None] - gt[0][None]) ** 2).sum(-1)).min(1)
+    expected = 1000.0 * 0.5 * near.sum() / len(pred[0])
+    assert expected == pytest.approx(1000 * 0.5 * 0.3 / 165, rel=1e-3)  # ~0.909 mm
+    for a, b in ((pred, gt), (gt, pred)):  # both directed terms, halved
+        r = aligned_chamfer(a, cam, b, cam)
+        assert r.scale == pytest.approx(1.0, abs=1e-9)
+        assert r.cd_mm == pytest.approx(expected, rel=1e-6)
+        # point to surface: the patch lies out along the sphere's own vertex direction,
+        # so its nearest surface point is that vertex (float32 BVH)
+        assert r.surface_cd_mm == pytest.approx(expected, abs=1e-3)
+
+
+def test_surface_chamfer_of_two_parallel_squares():
+    from clothwild.eval.chamfer import surface_chamfer_mm
+
+    v = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    f = np.array([[0, 1, 2], [0, 2, 3]])
+    lifted = v + [0.0, 0.0, 0.01]  # 1 cm above, the same extent: every sample 10 mm away
+    assert surface_chamfer_mm((v, f), (lifted, f)) == pytest.approx(10.0, abs=1e-3)
+    assert surface_chamfer_mm((v, f), (v, f)) == pytest.approx(0.0, abs=1e-4)
+
+
 def test_too_few_shared_pixels():
     gt = _person()
     cam = Camera("pinhole", 96, 128, focal=200.0, t=np.array([0.0, 0.0, 3.0]))
@@ -135,7 +186,9 @@ def test_report_files(tmp_path):
         "clothwild": {"cd_mm": 30.0, "cd_median_mm": 29.0, "surface_cd_mm": 28.0,
                       "s_per_image": 4.0, "people": 4,
                       "bcc": 0.81, "bcc_stderr": 0.02, "code_s_per_image": 0.05,
-                      "model_s_per_image": 1.5, "model_s_people": 2},
+                      "model_s_per_image": 1.5, "model_s_people": 2,
+                      "bcc_per_photo": 0.84, "bcc_per_photo_stderr": 0.01,
+                      "bcc_per_photo_paired_stderr": {"smplicit_fits": 0.05}},
         "smplicit_fits": {"cd_mm": 35.0, "surface_cd_mm": 33.0, "s_per_image": 40.0,
                           "people": 4, "bcc": 0.75, "code_s_per_image": 36.5,
                           "model_s_per_image": 37.8, "model_s_people": 2}}}
@@ -146,15 +199,26 @@ def test_report_files(tmp_path):
     assert [p.name for p in blocked.iterdir()] == ["cd.png"]
     path = write_report(tmp_path, scores, recon, ["clothwild eval report ..."])
     text = path.read_text()
-    assert ("| clothwild | 30.0 | 29.0 | 28.0 | 0.810 +- 0.020 | 4.00 | 0.050 | 1.50 | 40.34 "
-            "| 0.846 | 10.21 |" in text)
-    # a summary without medians (an older one) leaves their column empty
-    assert ("| smplicit_fits | 35.0 | n/a | 33.0 | 0.750 | 40.00 | 36.500 | 37.80 | 45.66 "
+    assert ("| clothwild | 30.0 | 29.0 | 28.0 | 0.840 +- 0.010 | 0.810 +- 0.020 | 4.00 | 0.050 "
+            "| 1.50 | 40.34 | 0.846 | 10.21 |" in text)
+    # a summary without medians and per-photo BCC (an older one) leaves their columns empty
+    assert ("| smplicit_fits | 35.0 | n/a | 33.0 | n/a | 0.750 | 40.00 | 36.500 | 37.80 | 45.66 "
             "| 0.700 | 105.43 |" in text)
     assert "| BCC | 0.870 | 0.846 |" in text and "Not run for this report" in text
     assert "- lower CD than the fits: **holds** (mean 30.0 vs 35.0 mm)" in text
     assert "on the medians" not in text  # the fits have none here
+    # the fits of an older summary have no per-photo BCC: the pooled one makes the claim
     assert "- higher BCC than the fits: **holds** (0.810 vs 0.750, difference +0.060)" in text
+    both = json.loads(json.dumps(recon))
+    both["methods"]["smplicit_fits"]["bcc_per_photo"] = 0.80
+    text2 = write_report(tmp_path / "per_photo", scores, both, []).read_text()
+    assert ("- higher BCC than the fits, each photo's accuracies averaged as the release's "
+            "evaluation does: **within the noise** (0.840 vs 0.800, difference +0.040 +- "
+            "0.050 (paired SE, same people))") in text2
+    assert ("  - pooled over all points, where people with many labelled points weigh more: "
+            "**holds** (0.810 vs 0.750, difference +0.060)") in text2
+    assert json.loads((tmp_path / "per_photo" / "results.json").read_text())[
+        "smplicit_fits"]["bcc_per_photo"] == 0.80
     assert "- at least 50x faster per image: **does not hold** (10.0x; the paper's" in text
     # the codes alone, and the bound the shared stages (3.95 s) put on the whole
     assert "codes alone (ClothNet's forward pass against the fits' optimisation): 730x" in text

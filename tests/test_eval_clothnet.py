@@ -48,6 +48,104 @@ def test_bcc_categories_on_a_hand_made_case():
         bcc_counts(np.array([0, 1]), np.array([1]), {})
 
 
+def test_bcc_per_photo_averages_as_the_release():
+    from clothwild.eval.bcc import per_photo_bcc
+
+    a = BCCCounts({"upper": 1, "lower": 1, "non_cloth": 1},
+                  {"upper": 1, "lower": 2, "non_cloth": 1})
+    b = BCCCounts({"upper": 0, "lower": 0, "non_cloth": 2},
+                  {"upper": 3, "lower": 0, "non_cloth": 4})  # no lower points: not counted
+    bcc, per = per_photo_bcc([a, b])
+    assert per == {"upper": 0.5, "lower": 0.5, "non_cloth": 0.75}
+    assert bcc == pytest.approx(1.75 / 3)
+    pooled = BCCCounts()
+    pooled += a
+    pooled += b
+    assert pooled.accuracy() == {"upper": 0.25, "lower": 0.5, "non_cloth": 0.6}
+    assert per_photo_bcc([]) == (None, {"upper": None, "lower": None, "non_cloth": None})
+    empty = BCCCounts()
+    assert per_photo_bcc([empty]) == (None, {"upper": None, "lower": None, "non_cloth": None})
+    assert per_photo_bcc([a, empty]) == per_photo_bcc([a])
+
+
+def _slow_per_photo_units(photos, keys):
+    """The obvious per-person sums of the photos' accuracies and photo counts."""
+    units: dict = {}
+    for p, k in zip(photos, keys, strict=True):
+        acc, n = units.setdefault(k, (np.zeros(3), np.zeros(3)))
+        for j, c in enumerate(("upper", "lower", "non_cloth")):
+            if p.total[c]:
+                acc[j] += p.correct[c] / p.total[c]
+                n[j] += 1
+    return (np.array([u[0] for u in units.values()]),
+            np.array([u[1] for u in units.values()]))
+
+
+def _slow_bcc(acc, n):
+    with np.errstate(invalid="ignore"):
+        return np.nanmean(np.where(n > 0, acc / np.where(n > 0, n, 1), np.nan))
+
+
+def test_per_photo_bcc_errors_against_a_slow_bootstrap():
+    from clothwild.eval.bcc import (
+        per_photo_bcc,
+        per_photo_bcc_difference_stderr,
+        per_photo_bcc_stderr,
+    )
+
+    rng = np.random.default_rng(3)
+
+    def photo() -> BCCCounts:
+        total = {k: int(rng.integers(0, 30)) for k in ("upper", "lower", "non_cloth")}
+        return BCCCounts({k: int(rng.integers(0, t + 1)) for k, t in total.items()}, total)
+
+    a = [photo() for _ in range(24)]
+    b = [photo() for _ in range(24)]
+    for x, y in zip(a, b, strict=True):  # the same points: the same totals
+        y.total = dict(x.total)
+        y.correct = {k: min(v, x.total[k]) for k, v in y.correct.items()}
+    keys = [i // 3 for i in range(24)]
+    acc_a, n = _slow_per_photo_units(a, keys)
+    acc_b, _ = _slow_per_photo_units(b, keys)
+    assert per_photo_bcc(a)[0] == pytest.approx(_slow_bcc(acc_a.sum(0), n.sum(0)), rel=1e-12)
+    draws = np.random.default_rng(0).integers(0, len(n), (1000, len(n)))
+    slow = np.std([_slow_bcc(acc_a[d].sum(0), n[d].sum(0)) for d in draws])
+    assert per_photo_bcc_stderr(a, keys) == pytest.approx(slow, rel=1e-9)
+    slow_diff = np.std([_slow_bcc(acc_a[d].sum(0), n[d].sum(0))
+                        - _slow_bcc(acc_b[d].sum(0), n[d].sum(0)) for d in draws])
+    assert per_photo_bcc_difference_stderr(a, b, keys) == pytest.approx(slow_diff, rel=1e-9)
+    assert per_photo_bcc_difference_stderr(a, a, keys) == 0.0
+    assert per_photo_bcc_stderr(a[:1]) is None
+    with pytest.raises(ValueError, match="same photos"):
+        per_photo_bcc_difference_stderr(a, b[:-1])
+    with pytest.raises(ValueError, match="person keys"):
+        per_photo_bcc_stderr(a, keys[:-1])
+
+
+def test_bcc_vertex_stride_keeps_every_nth_vertex_of_each_group():
+    body = np.array([[0.0, 0, 0], [1.0, 0, 0], [2.0, 0, 0]])
+    up = np.array([[0.0, 0.01, 0], [5.0, 0, 0], [5.0, 0, 0]])  # vertex 0 covers body 0
+    coat = np.array([[5.0, 0, 0], [1.0, 0.01, 0], [2.0, 0.01, 0]])  # 4th (body 1), 5th
+    garments = {"uppercloth": (body, up), "coat": (body, coat)}
+    vertex, label = np.array([0, 1, 2]), np.array([1, 2, 2])
+    assert bcc_counts(vertex, label, garments).correct["upper"] == 3
+    # every 3rd of the concatenation [up, coat]: up[0] and coat[0], which covers nothing
+    three = bcc_counts(vertex, label, garments, vertex_stride=3)
+    assert three.correct["upper"] == 1
+    # every 2nd: up[0], up[2], coat[1] -> bodies 0 and 1
+    assert bcc_counts(vertex, label, garments, vertex_stride=2).correct["upper"] == 2
+    rng = np.random.default_rng(4)
+    big = rng.uniform(-0.5, 0.5, (150, 3))
+    meshes = {g: (big, big[rng.random(150) < 0.6] + [0.025, 0, 0])
+              for g in ("uppercloth", "coat", "pants", "skirts")}
+    v, lab = rng.integers(0, 150, 200), rng.integers(-1, 5, 200)
+    for stride in (1, 3, 8):
+        assert bcc_counts(v, lab, meshes, vertex_stride=stride) == bcc_counts_reference(
+            v, lab, meshes, vertex_stride=stride)
+    with pytest.raises(ValueError, match="vertex_stride"):
+        bcc_counts(v, lab, meshes, vertex_stride=0)
+
+
 def test_evaluate_clothnet_on_a_tiny_set(tiny_synth, anny_body):
     from clothwild.cloth.trained import TrainedClothAssets
     from clothwild.data import load_dataset

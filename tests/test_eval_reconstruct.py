@@ -580,3 +580,34 @@ def test_the_true_codes_diagnostic_decodes_the_ground_truths_codes(make_synth, t
 
     with pytest.raises(ValueError, match="clothwild's own cloth model.*'smplicit'"):
         rc.true_garment_codes(root, "test", 1, person, Other())
+
+
+def test_summary_gives_bcc_pooled_and_per_photo():
+    """The summary's ``bcc`` pools every point; ``bcc_per_photo`` averages each photo's
+    accuracies as the release's evaluation does (a photo with few points weighs as much
+    as one with many), each with its bootstrap and paired errors."""
+    from clothwild.eval.reconstruct import summarise_records
+
+    def rec(i, cw, fits, total):
+        return {"index": i, "person": f"p{i}", "result": True, "bcc_key": f"p{i}",
+                "kp_px": 3.0, "kp_mm": 50.0,
+                "methods": {m: {"cd_mm": 40.0, "surface_cd_mm": 40.0, "seconds": 1.0,
+                                "code_seconds": None,
+                                "bcc": {"correct": dict(zip(("upper", "lower", "non_cloth"),
+                                                            c, strict=True)),
+                                        "total": dict(zip(("upper", "lower", "non_cloth"),
+                                                          total, strict=True))}}
+                            for m, c in (("clothwild", cw), ("smplicit_fits", fits))}}
+
+    # photo 0: 100 points a category, photo 1: 10 (and no lower ones)
+    records = [rec(0, (90, 50, 80), (90, 40, 80), (100, 100, 100)),
+               rec(1, (2, 0, 10), (2, 0, 5), (10, 0, 10))]
+    s = summarise_records(records, ("clothwild", "smplicit_fits"))["methods"]
+    cw, fits = s["clothwild"], s["smplicit_fits"]
+    assert cw["bcc"] == pytest.approx((92 / 110 + 50 / 100 + 90 / 110) / 3)
+    assert cw["bcc_per_photo_per_category"] == pytest.approx(
+        {"upper": (0.9 + 0.2) / 2, "lower": 0.5, "non_cloth": (0.8 + 1.0) / 2})
+    assert cw["bcc_per_photo"] == pytest.approx((0.55 + 0.5 + 0.9) / 3)
+    assert fits["bcc_per_photo"] == pytest.approx((0.55 + 0.4 + 0.65) / 3)
+    assert cw["bcc_per_photo_stderr"] > 0
+    assert cw["bcc_per_photo_paired_stderr"]["smplicit_fits"] > 0

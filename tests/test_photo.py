@@ -362,6 +362,15 @@ def test_pose2pose_body_source(fixed_clothnet, release_dirs, tmp_path):
     x, y, w, h = process_box(np.asarray(box), (512, 512))  # the release's box: ~375x500
     assert r.fit.focal[0] == pytest.approx(5000 * h / 256)
     assert r.fit.principal == pytest.approx((x + w / 2, y + h / 2), abs=1.0)
+    # the file's cam_param is not read (the release's demo file holds the photo's camera,
+    # which mapped through the crop again would be 2.7 times too long), nor needed
+    from fakes import POSE2POSE_DOC
+
+    photo_cam = {"focal": [5000 * h / 256] * 2, "princpt": [x + w / 2, y + h / 2]}
+    for doc in ({**POSE2POSE_DOC, "cam_param": photo_cam},
+                {"smpl_param": POSE2POSE_DOC["smpl_param"]}):
+        again = pipe.reconstruct(data.astronaut(), bbox=box, pose2pose=doc)
+        assert again.fit.focal == r.fit.focal and again.fit.principal == r.fit.principal
     with pytest.raises(ValueError, match="bbox"):
         pipe.reconstruct(data.astronaut(), pose2pose=release_dirs / "p2p.json")
     anny = Pipeline(clothnet=str(fixed_clothnet))

@@ -12,10 +12,25 @@ coat), **lower** (pants, skirt) and **non-cloth**; shoes are left out. A point i
 * lower: a lower garment (pants or skirt) covers it;
 * non-cloth: neither an upper nor a lower garment covers it.
 
-Accuracy is the fraction of correct points per category, pooled over the data set, and
-BCC is the mean of the three (paper, ClothWild on MSCOCO: upper 0.830, lower 0.820,
-non-cloth 0.887, BCC 0.846). :class:`BCCCounts` accumulates the counts;
-:func:`bcc_counts_reference` is a brute-force twin for tests.
+Accuracy is the fraction of correct points per category and BCC the mean of the three
+(paper, ClothWild on MSCOCO: upper 0.830, lower 0.820, non-cloth 0.887, BCC 0.846). The
+paper says only that the proportions are averaged; two averages are offered:
+
+* **pooled** (:meth:`BCCCounts.bcc` of the summed counts): every point of the data set
+  weighs the same, so people with many labelled points weigh more;
+* **per photo**, as the release's evaluation averages it (:func:`per_photo_bcc`): each
+  photo's accuracy per category, the mean over the photos that have points of that
+  category, then the mean of the three. The paper's figures are these.
+
+:class:`BCCCounts` accumulates the counts; :func:`bcc_counts_reference` is a brute-force
+twin for tests.
+
+Deviations from the release's evaluation, kept because they only remove noise: every
+labelled DensePose point counts (the release draws 196 with replacement, and counts a body
+vertex that several points share once), and every garment vertex is a candidate (the
+release keeps every 8th vertex of the upper and of the lower garments to save GPU memory,
+which leaves about 3 cm between kept vertices on a 128^3 mesh: ``vertex_stride=8`` of
+:func:`bcc_counts` does the same).
 """
 
 from __future__ import annotations
@@ -30,7 +45,8 @@ from clothwild.eval.bootstrap import bootstrap_draws, unit_index
 
 __all__ = ["BCC_CATEGORIES", "BCC_THRESHOLD", "BCCCounts", "accuracy_difference_stderr",
            "accuracy_stderr", "bcc_counts", "bcc_counts_reference", "bcc_difference_stderr",
-           "bcc_stderr", "pool_by_person"]
+           "bcc_stderr", "per_photo_bcc", "per_photo_bcc_difference_stderr",
+           "per_photo_bcc_stderr", "pool_by_person"]
 
 #: Category -> the cloth labels (``clothwild.data.sample``: 1 upper cloth, 2 coat,
 #: 3 pants, 4 skirt; 0 non-cloth) it gathers.
@@ -251,6 +267,91 @@ def bcc_difference_stderr(a: Sequence[BCCCounts], b: Sequence[BCCCounts],
     return float(np.nanstd(_bootstrap_bcc(a, draws) - _bootstrap_bcc(b, draws)))
 
 
+def _photo_units(photos: Sequence[BCCCounts], keys: Sequence[Hashable] | None
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """``(U, 3)`` sums of the photos' per-category accuracies and ``(U, 3)`` counts of the
+    photos with points of the category, per person (``keys``; ``None``: a unit a photo)."""
+    cats = list(BCC_CATEGORIES)
+    correct = np.array([[p.correct[k] for k in cats] for p in photos], dtype=np.float64)
+    total = np.array([[p.total[k] for k in cats] for p in photos], dtype=np.float64)
+    has = total > 0
+    acc = np.where(has, correct / np.where(has, total, 1.0), 0.0).reshape(-1, len(cats))
+    has = has.astype(np.float64).reshape(-1, len(cats))
+    if keys is not None:
+        if len(keys) != len(photos):
+            raise ValueError(f"{len(photos)} counts but {len(keys)} person keys")
+        unit, units = unit_index(keys)
+        acc = np.stack([np.bincount(unit, acc[:, j], units) for j in range(len(cats))], 1)
+        has = np.stack([np.bincount(unit, has[:, j], units) for j in range(len(cats))], 1)
+    return acc, has
+
+
+def _per_photo_mean(acc: np.ndarray, has: np.ndarray) -> np.ndarray:
+    """``(..., 3)`` accuracy sums and photo counts summed over units -> ``(...,)`` BCC:
+    the mean over the categories that have photos."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = np.where(has > 0, acc / has, np.nan)
+    return np.nanmean(mean, axis=-1)
+
+
+def per_photo_bcc(photos: Sequence[BCCCounts]
+                  ) -> tuple[float | None, dict[str, float | None]]:
+    """BCC averaged as the release's evaluation averages it (see the module docstring).
+
+    Args:
+        photos: Each photo's counts (:func:`bcc_counts`).
+
+    Returns:
+        ``(bcc, {category: accuracy})``: per category the mean of the photos'
+        accuracies over the photos with points of it (``None`` without any), and BCC the
+        mean over the categories that have some (``None`` without any).
+    """
+    if not len(photos):
+        return None, dict.fromkeys(BCC_CATEGORIES)
+    acc, has = _photo_units(photos, None)
+    a, n = acc.sum(0), has.sum(0)
+    per = {k: (float(a[j] / n[j]) if n[j] else None) for j, k in enumerate(BCC_CATEGORIES)}
+    have = [v for v in per.values() if v is not None]
+    return (float(np.mean(have)) if have else None), per
+
+
+def per_photo_bcc_stderr(photos: Sequence[BCCCounts], keys: Sequence[Hashable] | None = None,
+                         resamples: int = 1000, seed: int = 0) -> float | None:
+    """Bootstrap standard error of :func:`per_photo_bcc` over people (the photos of one
+    person, ``keys``, resampled together, as :func:`bcc_stderr`).
+
+    Returns:
+        The standard deviation of the resampled BCCs, or ``None`` for fewer than two
+        people.
+    """
+    acc, has = _photo_units(photos, keys)
+    if len(acc) < 2:
+        return None
+    draws = bootstrap_draws(len(acc), resamples, seed)
+    return float(np.nanstd(_per_photo_mean(acc[draws].sum(1), has[draws].sum(1))))
+
+
+def per_photo_bcc_difference_stderr(a: Sequence[BCCCounts], b: Sequence[BCCCounts],
+                                    keys: Sequence[Hashable] | None = None,
+                                    resamples: int = 1000, seed: int = 0) -> float | None:
+    """Paired bootstrap standard error of ``per_photo_bcc(a) - per_photo_bcc(b)``, two
+    methods scored on the same photos (``a[i]`` and ``b[i]`` are one photo), as
+    :func:`bcc_difference_stderr`.
+
+    Raises:
+        ValueError: if ``a``, ``b`` (and ``keys``) have different lengths.
+    """
+    if len(a) != len(b):
+        raise ValueError(f"paired BCC needs the same photos: {len(a)} vs {len(b)}")
+    acc_a, has_a = _photo_units(a, keys)
+    acc_b, has_b = _photo_units(b, keys)
+    if len(acc_a) < 2:
+        return None
+    draws = bootstrap_draws(len(acc_a), resamples, seed)
+    return float(np.nanstd(_per_photo_mean(acc_a[draws].sum(1), has_a[draws].sum(1))
+                           - _per_photo_mean(acc_b[draws].sum(1), has_b[draws].sum(1))))
+
+
 def _check(vertex: np.ndarray, label: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     vertex, label = np.asarray(vertex).reshape(-1), np.asarray(label).reshape(-1)
     if vertex.shape != label.shape:
@@ -270,9 +371,28 @@ def _score(points_label: np.ndarray, covered: Mapping[str, np.ndarray]) -> BCCCo
     return out
 
 
+def _strided(garments: Mapping[str, tuple[np.ndarray, np.ndarray]], names: Sequence[str],
+             stride: int) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """The group's garments with every ``stride``-th vertex of their meshes concatenated
+    in ``names``' order (the release's ``torch.cat([...])[::8]``), split back per garment."""
+    if stride < 1:
+        raise ValueError(f"vertex_stride: expected an integer >= 1, got {stride!r}")
+    if stride == 1:
+        return {n: garments[n] for n in names if n in garments}
+    out, start = {}, 0
+    for n in names:
+        if n not in garments:
+            continue
+        body, mesh = garments[n]
+        mesh = np.asarray(mesh).reshape(-1, 3)
+        out[n] = (body, mesh[(-start) % stride::stride])
+        start += len(mesh)
+    return out
+
+
 def bcc_counts(vertex: np.ndarray, label: np.ndarray,
                garments: Mapping[str, tuple[np.ndarray, np.ndarray]],
-               threshold: float = BCC_THRESHOLD) -> BCCCounts:
+               threshold: float = BCC_THRESHOLD, vertex_stride: int = 1) -> BCCCounts:
     """BCC counts of one person.
 
     Args:
@@ -282,6 +402,9 @@ def bcc_counts(vertex: np.ndarray, label: np.ndarray,
             body in the garment's canonical pose and the garment's canonical mesh,
             metres (predicted present garments only).
         threshold: Coverage distance (3 cm).
+        vertex_stride: Keep every ``vertex_stride``-th vertex of each group's meshes
+            (upper cloth then coat; pants then skirts), as the release does with 8
+            (module docstring); 1: every vertex.
 
     Returns:
         :class:`BCCCounts`.
@@ -290,10 +413,11 @@ def bcc_counts(vertex: np.ndarray, label: np.ndarray,
     covered = {}
     for group, names in _GROUPS.items():
         hit = np.zeros(len(vertex), dtype=bool)
+        kept = _strided(garments, names, vertex_stride)
         for name in names:
-            if name not in garments or len(vertex) == 0:
+            if name not in kept or len(vertex) == 0:
                 continue
-            body, mesh = garments[name]
+            body, mesh = kept[name]
             if len(mesh) == 0:
                 continue
             pts = np.asarray(body, np.float64)[vertex]
@@ -306,16 +430,23 @@ def bcc_counts(vertex: np.ndarray, label: np.ndarray,
 
 def bcc_counts_reference(vertex: np.ndarray, label: np.ndarray,
                          garments: Mapping[str, tuple[np.ndarray, np.ndarray]],
-                         threshold: float = BCC_THRESHOLD) -> BCCCounts:
-    """Brute-force twin of :func:`bcc_counts` (all point-vertex distances)."""
+                         threshold: float = BCC_THRESHOLD, vertex_stride: int = 1
+                         ) -> BCCCounts:
+    """Brute-force twin of :func:`bcc_counts` (all point-vertex distances; the strided
+    vertices picked one by one from the concatenated meshes)."""
     vertex, lab = _check(vertex, label)
     covered = {}
     for group, names in _GROUPS.items():
         hit = np.zeros(len(vertex), dtype=bool)
-        for name in names:
-            if name not in garments:
-                continue
-            body, mesh = (np.asarray(a, np.float64) for a in garments[name])
+        present = [n for n in names if n in garments]
+        owner = [n for n in present for _ in range(len(np.asarray(garments[n][1])))]
+        stacked = [np.asarray(v, np.float64) for n in present
+                   for v in np.asarray(garments[n][1]).reshape(-1, 3)]
+        kept = {n: [v for i, v in enumerate(stacked) if owner[i] == n and i % vertex_stride == 0]
+                for n in present}
+        for name in present:
+            body = np.asarray(garments[name][0], np.float64)
+            mesh = np.asarray(kept[name], np.float64).reshape(-1, 3)
             for i, v in enumerate(vertex):
                 if len(mesh) and np.sqrt(((mesh - body[v]) ** 2).sum(1)).min() < threshold:
                     hit[i] = True

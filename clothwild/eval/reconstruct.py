@@ -532,7 +532,15 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
                       worn: dict[int, Sequence[str]] | None = None) -> dict[str, Any]:
     """:func:`evaluate_reconstruction`'s result from its per-photo records, in order
     (``worn``: each photo's garments, for :func:`cd_breakdown`'s groups by garment)."""
-    from clothwild.eval.bcc import BCCCounts, bcc_difference_stderr, bcc_stderr, pool_by_person
+    from clothwild.eval.bcc import (
+        BCCCounts,
+        bcc_difference_stderr,
+        bcc_stderr,
+        per_photo_bcc,
+        per_photo_bcc_difference_stderr,
+        per_photo_bcc_stderr,
+        pool_by_person,
+    )
     from clothwild.eval.chamfer import mean_difference_stderr, median_difference_stderr
 
     person_of = {r["index"]: r["person"] for r in records}
@@ -581,13 +589,23 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
         pooled = BCCCounts()
         for c in bcc_people[m]:
             pooled += c
+        photo_bcc, photo_cats = per_photo_bcc(bcc_people[m])
         summary[m].update({"bcc": pooled.bcc(), "bcc_stderr": bcc_stderr(by_person[m]),
                            "bcc_per_category": pooled.accuracy(),
-                           "bcc_people": len(bcc_people[m])})
+                           "bcc_people": len(bcc_people[m]),
+                           # the release's average: each photo's accuracy, then the mean
+                           "bcc_per_photo": photo_bcc,
+                           "bcc_per_photo_stderr": per_photo_bcc_stderr(bcc_people[m],
+                                                                        bcc_keys),
+                           "bcc_per_photo_per_category": photo_cats})
     if "clothwild" in summary:
         # every method is scored on the same people, in the same order
         summary["clothwild"]["bcc_paired_stderr"] = {
             m: bcc_difference_stderr(by_person["clothwild"], by_person[m])
+            for m in methods if m != "clothwild"}
+        summary["clothwild"]["bcc_per_photo_paired_stderr"] = {
+            m: per_photo_bcc_difference_stderr(bcc_people["clothwild"], bcc_people[m],
+                                               bcc_keys)
             for m in methods if m != "clothwild"}
         # the same for the mean and the median CD, on the photos both methods have a
         # result for (the photos of one person drawn together, as for BCC)
@@ -831,7 +849,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     Returns:
         ``{"methods": {name: {"cd_mm", "cd_median_mm", "surface_cd_mm",
         "surface_cd_median_mm", "people", "s_per_image", "code_s_per_image", "bcc",
-        "bcc_stderr", "bcc_per_category"}}, "failures": int, "people": int (photos
+        "bcc_stderr", "bcc_per_category", "bcc_per_photo", "bcc_per_photo_stderr",
+        "bcc_per_photo_per_category"}}, "failures": int, "people": int (photos
         evaluated), "photos_skipped": int (photos of a person already evaluated),
         "bodynet": {"keypoint_px", "pa_mpjpe_mm", "pa_mpjpe_mean_mm",
         "share_over_100mm", "people"}, "breakdown": [...], "bcc_breakdown": [...]}``
@@ -840,7 +859,10 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
         ``*_median_mm``: medians; times and keypoint errors: medians; ``clothwild`` also
         carries ``cd_paired_difference_mm`` (its mean CD minus each other method's, on the
         photos both have), ``cd_paired_stderr`` and ``cd_median_paired_stderr``, the paired
-        errors of its differences from each other method; a person whose meshes share fewer
+        errors of its differences from each other method, and ``bcc_paired_stderr`` /
+        ``bcc_per_photo_paired_stderr`` those of its BCC's; ``bcc``: pooled over the
+        points, ``bcc_per_photo``: each photo's accuracies averaged, as the release's
+        evaluation averages them (:mod:`clothwild.eval.bcc`); a person whose meshes share fewer
         than 32 pixels counts as a failure of that method, as the release skips such photos;
         ``bodynet``: the fit's COCO-17 keypoint errors, :mod:`clothwild.eval.keypoints`;
         ``code_s_per_image``: the seconds spent finding the garment codes, ClothNet's

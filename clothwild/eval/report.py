@@ -391,16 +391,29 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
         if median is not None:
             out.append(f"  - on the medians, which the few photos with a failed body fit "
                        f"sway less: {median}")
-    if a.get("bcc") is not None and b.get("bcc") is not None:
-        d = a["bcc"] - b["bcc"]
-        paired = (a.get("bcc_paired_stderr") or {}).get("smplicit_fits")
-        se = paired if paired is not None else _combined_se(a.get("bcc_stderr"),
-                                                            b.get("bcc_stderr"))
+    def bcc_claim(key: str) -> str | None:
+        if a.get(key) is None or b.get(key) is None:
+            return None
+        d = a[key] - b[key]
+        paired = (a.get(f"{key}_paired_stderr") or {}).get("smplicit_fits")
+        se = paired if paired is not None else _combined_se(a.get(f"{key}_stderr"),
+                                                            b.get(f"{key}_stderr"))
         verdict = ("within the noise" if _within_noise(d, se)
                    else "holds" if d > 0 else "does not hold")
         how = " (paired SE, same people)" if paired is not None else ""
-        out.append(f"- higher BCC than the fits: **{verdict}** ({a['bcc']:.3f} vs "
-                   f"{b['bcc']:.3f}, difference {d:+.3f}{_pm(se)}{how})")
+        return (f"**{verdict}** ({a[key]:.3f} vs {b[key]:.3f}, difference "
+                f"{d:+.3f}{_pm(se)}{how})")
+
+    # the release's evaluation averages each photo's accuracies: the claim is read on it
+    photo, pooled = bcc_claim("bcc_per_photo"), bcc_claim("bcc")
+    if photo is not None:
+        out.append(f"- higher BCC than the fits, each photo's accuracies averaged as the "
+                   f"release's evaluation does: {photo}")
+        if pooled is not None:
+            out.append(f"  - pooled over all points, where people with many labelled "
+                       f"points weigh more: {pooled}")
+    elif pooled is not None:
+        out.append(f"- higher BCC than the fits: {pooled}")
     if a.get("s_per_image") and b.get("s_per_image"):
         r = b["s_per_image"] / a["s_per_image"]
         paper = PAPER["s_per_image"]
@@ -649,7 +662,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                    "s_per_image": r.get("s_per_image"),
                    "code_s_per_image": r.get("code_s_per_image"),
                    "model_s_per_image": r.get("model_s_per_image"), "people": r.get("people"),
-                   "bcc": r.get("bcc"), "bcc_stderr": r.get("bcc_stderr")}
+                   "bcc": r.get("bcc"), "bcc_stderr": r.get("bcc_stderr"),
+                   "bcc_per_photo": r.get("bcc_per_photo"),
+                   "bcc_per_photo_stderr": r.get("bcc_per_photo_stderr")}
                for m, r in methods.items()}
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in CLOTHNET_KEYS}
     if recon.get("breakdown"):
@@ -692,17 +707,20 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "median CD beside it is less swayed by the few photos whose body fit fails.",
         "",
         "BCC: each method's garment codes decoded around the fitted body's canonical pose",
-        "and scored on the same people's DensePose points (+- bootstrap standard error).",
+        "and scored on the same people's DensePose points (+- bootstrap standard error);",
+        "per photo: each photo's accuracy per category averaged over the photos, as the",
+        "release's evaluation averages it (the paper's figures); pooled: over all points.",
         "",
-        "| method | CD (mm) | median CD (mm) | surface CD (mm) | BCC "
+        "| method | CD (mm) | median CD (mm) | surface CD (mm) | BCC per photo | BCC pooled "
         "| s / image (this CPU, median) | of it, finding the codes | without pre-processing "
         "| paper CD on 3DPW (mm) | paper BCC (MSCOCO) "
         "| paper s / image (GPU, without pre-processing) |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for m, r in methods.items():
         lines.append(f"| {m} | {_f(r.get('cd_mm'), 1)} | {_f(r.get('cd_median_mm'), 1)} | "
                      f"{_f(r.get('surface_cd_mm'), 1)} | "
+                     f"{_f(r.get('bcc_per_photo'))}{_pm(r.get('bcc_per_photo_stderr'))} | "
                      f"{_f(r.get('bcc'))}{_pm(r.get('bcc_stderr'))} | "
                      f"{_f(r.get('s_per_image'), 2)} | {_f(r.get('code_s_per_image'), 3)} | "
                      f"{_f(r.get('model_s_per_image'), 2)} | {_f(p['cd_mm'].get(m), 2)} | "

@@ -232,8 +232,12 @@ def _garment(r: _Reader, name: str, gp: Any) -> GarmentParams:
 def parse_pose2pose(doc: dict[str, Any], source: str, gender: str = "neutral") -> BodyParams:
     """The body of a Pose2Pose result JSON, for the SMPL backend.
 
-    The release's ``trans`` is in the crop camera's frame; we keep it as the body's
-    translation and the ``cam_param`` as its camera.
+    ``trans`` is the body's translation in the camera's frame, and ``cam_param`` (kept as
+    the body's camera) that camera in the photo's pixels, as Pose2Pose writes it: its crop
+    camera (focal 5000, principal point (96, 128) in the 192x256 crop) mapped through its
+    person box (the release's demo file: focal 13779 for a 559-pixel-high box). The photo
+    pipeline uses the release's crop camera through the box instead
+    (:meth:`clothwild.photo.Pipeline.reconstruct`), as the release does.
     """
     r = _Reader(source)
     sp = r.obj(doc.get("smpl_param"), "smpl_param")
