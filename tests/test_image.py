@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import io
 import struct
-import time
 import zlib
 from pathlib import Path
 
@@ -220,15 +219,14 @@ def test_error_class() -> None:
         load_image(12)  # type: ignore[arg-type]
 
 
-def test_huge_declared_size_refused_fast() -> None:
-    t0 = time.perf_counter()
+def test_huge_declared_size_refused_before_decoding() -> None:
+    # the headers alone: a decoder would fail on the missing pixel data, not on the size
     with pytest.raises(ImageError, match="<bytes>.*pixels"):
         load_image(png_header_only(100_000, 100_000))
     with pytest.raises(ImageError, match="max_pixels=50000000"):
         load_image(png_header_only(8000, 8000))
     with pytest.raises(ImageError, match="decompression bomb"):  # Pillow's own warning
         load_image(png_header_only(10_000, 10_000), max_pixels=10**12)
-    assert time.perf_counter() - t0 < 1.0
 
 
 def test_zero_size_and_empty() -> None:

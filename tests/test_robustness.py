@@ -6,6 +6,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -39,19 +40,34 @@ def test_same_input_gives_byte_identical_files(dirs, tmp_path):
 def test_interrupted_run_leaves_no_partial_file(dirs, tmp_path, sig):
     out = tmp_path / "out"
     env = dict(os.environ, PYTHONUNBUFFERED="1")
-    # the dense reference grid at 160^3 takes far longer (>30 s) than the 5 s before the
-    # signal, which leave time for the interpreter and torch to start on a slow machine
-    argv = [*_argv(dirs, out, 160), "--dense"]
+    # the dense reference grid at 160^3 takes far longer (>30 s on any machine of this
+    # kind) than the moment its decoding starts, when the signal is sent
+    argv = ["-v", *_argv(dirs, out, 160), "--dense"]
     # a shell's background job inherits SIGINT ignored, and Python then keeps ignoring it:
     # give the child the default disposition, as a terminal would
     proc = subprocess.Popen([sys.executable, "-m", "clothwild", *argv],
                             env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    time.sleep(5.0)
+    seen: list[bytes] = []
+    started = threading.Event()
+
+    def read_stderr() -> None:
+        for line in proc.stderr:
+            seen.append(line)
+            if b"decoding" in line and b"dense" in line:
+                started.set()
+
+    reader = threading.Thread(target=read_stderr, daemon=True)
+    reader.start()
+    assert started.wait(120), b"".join(seen).decode()
+    time.sleep(0.5)  # inside the grid's evaluation
+    assert proc.poll() is None, "the run ended before the signal"
     proc.send_signal(sig)
     # the garments still decoding stop at their next field call (well under a second),
     # not at the end of the grid (minutes); the process then ends by the signal itself
-    _, err = proc.communicate(timeout=30)
+    proc.wait(timeout=30)
+    reader.join(timeout=10)
+    err = b"".join(seen)
     assert proc.returncode == -sig, err.decode()
     assert b"interrupted" in err
     leftovers = [p.name for p in out.glob(".*.tmp")] if out.exists() else []

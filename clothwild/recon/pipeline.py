@@ -439,6 +439,8 @@ def decode_garment(
                                                          decoder.fc0.bias.device))
         grid, region, mask = garment_grid(assets, garment, body, res)
         field = folded if spread is None else spread(folded)
+        logger.info("decoding %s on its %d^3 grid (%s)", garment, res,
+                    "dense" if config.field == "dense" else "narrow band")
         if config.field == "dense":
             volume = region_field(dense_field(field, grid), grid, region, cfg.iso, mask)
             evaluated = res**3
