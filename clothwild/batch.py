@@ -7,7 +7,12 @@ file (one path per line, ``#`` comments), one result folder per image
 several boxes are given). Per image:
 
 * all of its files are made before any is written, then each file is written atomically,
-  and a ``done.json`` marker last; a re-run skips images whose marker exists;
+  and a ``done.json`` marker last, holding the image's SHA-256 and the run's settings
+  (the pipeline's configuration and the boxes); a re-run skips an image whose marker
+  matches, and reconstructs it again when the image or the settings changed (markers of
+  an earlier clothwild without them are trusted);
+* two images whose result folders would coincide (``a.jpg`` and ``a.png`` side by side)
+  each get their suffix in the folder's name (``a_jpg/``, ``a_png/``);
 * a failure (unreadable image, no person found, ...) is reported with its reason and the
   batch goes on; nothing of a failed image is written.
 
@@ -30,7 +35,8 @@ from typing import Any
 from clothwild.errors import ClothwildError
 from clothwild.io.atomic import atomic_write_text
 
-__all__ = ["IMAGE_SUFFIXES", "BatchSummary", "list_images", "reconstruct_batch"]
+__all__ = ["IMAGE_SUFFIXES", "BatchSummary", "list_images", "reconstruct_batch",
+           "result_dirs"]
 
 logger = logging.getLogger(__name__)
 
@@ -75,12 +81,55 @@ def list_images(source: str | os.PathLike[str]) -> tuple[Path, list[Path]]:
     return src.parent, out
 
 
-def _result_dir(out: Path, base: Path, image: Path) -> Path:
+def _relative(base: Path, image: Path) -> Path:
     try:
-        rel = image.resolve().relative_to(base.resolve())
+        return image.resolve().relative_to(base.resolve())
     except ValueError:
-        rel = Path(image.name)
-    return out / rel.with_suffix("")
+        return Path(image.name)
+
+
+def result_dirs(out: Path, base: Path, images: list[Path]) -> list[Path]:
+    """Each image's result folder: ``out/<relative path without suffix>``, or with the
+    suffix as ``_ext`` for images whose folders would otherwise coincide.
+
+    Raises:
+        ValueError: If two images still share a folder (the same file listed twice).
+    """
+    plain = [out / _relative(base, im).with_suffix("") for im in images]
+    taken: dict[Path, int] = {}
+    for d in plain:
+        taken[d] = taken.get(d, 0) + 1
+    dirs = [d if taken[d] == 1 else d.with_name(d.name + "_" + im.suffix.lstrip(".").lower())
+            for d, im in zip(plain, images, strict=True)]
+    seen: dict[Path, Path] = {}
+    for d, im in zip(dirs, images, strict=True):
+        if d in seen:
+            raise ValueError(f"{im} and {seen[d]} would share the result folder {d} "
+                             "(the same image listed twice?)")
+        seen[d] = im
+    return dirs
+
+
+def _sha256(path: Path) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _marker_matches(marker: Path, image_sha: str, settings: str) -> bool:
+    """Whether an existing ``done.json`` is this image's under these settings."""
+    try:
+        doc = json.loads(marker.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return False  # a damaged marker: reconstruct again
+    if not isinstance(doc, dict):
+        return False
+    return (doc.get("image_sha256", image_sha) == image_sha
+            and doc.get("settings", settings) == settings)
 
 
 @dataclass
@@ -128,13 +177,22 @@ def reconstruct_batch(
 
         bar = tqdm(total=len(images), unit="image", desc="reconstruct", dynamic_ncols=True)
     say = report or (lambda line: logger.warning("%s", line))
-    for image in images:
-        folder = _result_dir(out, base, image)
+    settings = json.dumps({"pipeline": repr(getattr(pipeline, "config", None)),
+                           "boxes": [repr(b) for b in boxes]})
+    for image, folder in zip(images, result_dirs(out, base, images), strict=True):
         t0 = time.perf_counter()
         item: dict[str, Any] = {"image": str(image), "out": str(folder)}
-        if (folder / DONE).is_file():
+        try:
+            image_sha = _sha256(image)
+        except OSError:
+            image_sha = ""  # unreadable: the reconstruction below reports why
+        marker = folder / DONE
+        if marker.is_file() and image_sha and _marker_matches(marker, image_sha, settings):
             item["status"] = "skipped"
         else:
+            if marker.is_file():
+                logger.info("%s: the image or the settings changed since %s; "
+                            "reconstructing it again", image, marker)
             try:
                 results = ([pipeline.reconstruct(image)] if not boxes
                            else [pipeline.reconstruct(image, b) for b in boxes])
@@ -145,13 +203,17 @@ def reconstruct_batch(
                 if not isinstance(err, ClothwildError | ValueError | OSError):
                     logger.exception("unexpected error on %s", image)
             else:
-                from clothwild.io.export import write_outputs
+                from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
 
+                marker.unlink(missing_ok=True)  # until the new files are all in place
                 for k, f in enumerate(files):
-                    write_outputs(folder if len(files) == 1 else folder / f"person{k}", f)
+                    write_outputs(folder if len(files) == 1 else folder / f"person{k}", f,
+                                  replaces=RECONSTRUCTION_FILES)
                 people = [{"gender": r.gender, "garments": sorted(r.garments),
                            "existence": r.existence} for r in results]
-                atomic_write_text(folder / DONE, json.dumps({"people": people}) + "\n")
+                atomic_write_text(marker, json.dumps({"people": people,
+                                                      "image_sha256": image_sha,
+                                                      "settings": settings}) + "\n")
                 item.update(status="done", people=len(results))
         item["seconds"] = round(time.perf_counter() - t0, 3)
         summary.items.append(item)

@@ -1121,7 +1121,7 @@ def _run_photo(args: argparse.Namespace) -> int:
                              for b in boxes])
         except NoPersonError as err:  # name the photo
             raise NoPersonError(f"{args.image}: {err}") from None
-        from clothwild.io.export import write_outputs
+        from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
 
         out = Path(args.out)
         files = []
@@ -1132,7 +1132,7 @@ def _run_photo(args: argparse.Namespace) -> int:
             r.timings["total"] = r.timings.get("total", 0.0) + r.timings["export"]
         for i, (r, f) in enumerate(zip(results, files, strict=True)):
             folder = out if len(results) == 1 else out / f"person{i}"
-            write_outputs(folder, f)
+            write_outputs(folder, f, replaces=RECONSTRUCTION_FILES)
             present = ", ".join(f"{g} {s:.2f}" for g, s in r.existence.items())
             print(f"person {i}: {r.gender}; existence {present}")
             print(f"  garments: {', '.join(r.garments) or 'none'}; files in {folder}")
@@ -1163,7 +1163,7 @@ def _number(text: str, flag: str) -> float:
 def _run_edit(args: argparse.Namespace) -> int:
     from clothwild.api import reconstruct_from_params
     from clothwild.edit import Edit, edit_params
-    from clothwild.io.export import write_outputs
+    from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
     from clothwild.io.params import load_params
     from clothwild.recon.pipeline import ReconConfig
 
@@ -1190,7 +1190,7 @@ def _run_edit(args: argparse.Namespace) -> int:
                                     config=ReconConfig(resolution=args.resolution))
     files = recon.files()
     files["params.json"] = (json.dumps(new.to_json(), indent=2) + "\n").encode()
-    write_outputs(args.out, files)
+    write_outputs(args.out, files, replaces=RECONSTRUCTION_FILES)
     print(f"edited reconstruction ({', '.join(recon.garments) or 'no garments'}) in "
           f"{args.out}")
     return 0

@@ -286,11 +286,11 @@ class PhotoReconstruction:
     def save(self, folder: str | os.PathLike[str]) -> list[Path]:
         """Write :meth:`files` into ``folder`` (each file atomically; all files are
         computed before the first is written)."""
-        from clothwild.io.export import write_outputs
+        from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
 
         t0 = time.perf_counter()
         files = self.files()
-        paths = write_outputs(folder, files)
+        paths = write_outputs(folder, files, replaces=RECONSTRUCTION_FILES)
         self.timings["export"] = time.perf_counter() - t0
         return paths
 

@@ -104,6 +104,42 @@ def test_write_outputs(tmp_path: Path) -> None:
     assert sorted(os.listdir(tmp_path / "out")) == ["a.obj", "b.glb"]
 
 
+def test_write_outputs_removes_what_an_earlier_reconstruction_left(tmp_path: Path) -> None:
+    from clothwild.io.export import RECONSTRUCTION_FILES
+
+    out = tmp_path / "out"
+    write_outputs(out, {"body.obj": b"1", "pants.obj": b"2", "preview.png": b"3"})
+    (out / "notes.txt").write_text("mine")
+    # the new reconstruction wears a skirt and has no preview (an edit)
+    write_outputs(out, {"body.obj": b"4", "skirts.obj": b"5"}, replaces=RECONSTRUCTION_FILES)
+    assert sorted(os.listdir(out)) == ["body.obj", "notes.txt", "skirts.obj"]
+    assert {"body.obj", "pants.obj", "scene.glb", "params.json", "preview.png",
+            "viewer.html"} <= set(RECONSTRUCTION_FILES)
+    write_outputs(out, {"motion.glb": b"6"})  # another kind of output replaces nothing
+    assert sorted(os.listdir(out)) == ["body.obj", "motion.glb", "notes.txt", "skirts.obj"]
+
+
+def test_a_signal_during_the_renames_waits_for_the_last_one(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import signal
+
+    from clothwild.io.atomic import atomic_write_files
+
+    real = os.replace
+    calls: list[str] = []
+
+    def replace_then_interrupt(src: str, dst: object) -> None:
+        calls.append(src)
+        if len(calls) == 1:
+            os.kill(os.getpid(), signal.SIGINT)  # Ctrl-C after the first file
+        real(src, dst)
+
+    monkeypatch.setattr(os, "replace", replace_then_interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        atomic_write_files(tmp_path, {"a.obj": b"1", "b.obj": b"2", "c.obj": b"3"})
+    assert sorted(os.listdir(tmp_path)) == ["a.obj", "b.obj", "c.obj"]  # all, then stop
+
+
 def test_atomic_write_leaves_no_temp_file(tmp_path: Path) -> None:
     target = tmp_path / "sub" / "mesh.obj"
     assert atomic_write_bytes(target, b"hello") == target

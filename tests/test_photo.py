@@ -287,6 +287,17 @@ def test_the_gender_is_averaged_over_the_views(pipeline, fixed_clothnet, tmp_pat
     assert doc["clothnet"]["gender"] == "male"
 
 
+def test_batch_result_folders_keep_same_named_photos_apart(tmp_path):
+    from clothwild.batch import result_dirs
+
+    base, out = tmp_path / "in", tmp_path / "out"
+    images = [base / "q.jpg", base / "q.png", base / "r.jpg", base / "sub" / "q.jpg"]
+    assert result_dirs(out, base, images) == [out / "q_jpg", out / "q_png", out / "r",
+                                              out / "sub" / "q"]
+    with pytest.raises(ValueError, match="share the result folder"):
+        result_dirs(out, base, [base / "r.jpg", base / "r.jpg"])
+
+
 def test_batch_mode_reports_failures_and_resumes(pipeline, tmp_path, capsys):
     from clothwild.batch import reconstruct_batch
 
@@ -310,6 +321,22 @@ def test_batch_mode_reports_failures_and_resumes(pipeline, tmp_path, capsys):
     assert doc["counts"]["failed"] == 2
     again = reconstruct_batch(pipeline, src, out, progress=False, report=lines.append)
     assert again.counts == {"done": 0, "skipped": 1, "failed": 2}
+    # another photo under the same name is reconstructed again, not skipped
+    marker = json.loads((out / "a" / "done.json").read_text())
+    assert len(marker["image_sha256"]) == 64 and "PipelineConfig(" in marker["settings"]
+    before = (out / "a" / "params.json").read_bytes()
+    Image.fromarray(data.astronaut()[:, ::-1].copy()).save(src / "a.png")
+    changed = reconstruct_batch(pipeline, src, out, progress=False, report=lines.append)
+    assert changed.counts == {"done": 1, "skipped": 0, "failed": 2}
+    assert (out / "a" / "params.json").read_bytes() != before
+    # so are other settings (here: the marker of a run with another configuration), while
+    # a marker of an earlier clothwild, without either field, is trusted
+    (out / "a" / "done.json").write_text(json.dumps({**marker, "settings": "other"}))
+    redone = reconstruct_batch(pipeline, src, out, progress=False, report=lines.append)
+    assert redone.counts["done"] == 1
+    (out / "a" / "done.json").write_text(json.dumps({"people": marker["people"]}))
+    trusted = reconstruct_batch(pipeline, src, out, progress=False, report=lines.append)
+    assert trusted.counts["skipped"] == 1
     listing = tmp_path / "list.txt"
     listing.write_text(f"# one photo\n{src / 'a.png'}\n")
     from clothwild.batch import list_images

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import errno
 import os
+import signal
 import stat
 import tempfile
 import threading
+from collections.abc import Iterator
 from pathlib import Path
 
 __all__ = ["atomic_write_bytes", "atomic_write_files", "atomic_write_text"]
@@ -87,13 +90,42 @@ def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes]) 
     try:
         for path, data in zip(paths, files.values(), strict=True):
             temps.append(_write_temp(path, data))
-        for path, tmp in zip(paths, temps, strict=True):
-            os.replace(tmp, path)
+        # Ctrl-C or SIGTERM during the renames would leave some new files beside old
+        # ones: the signals wait until every file is in place
+        with _signals_held():
+            for path, tmp in zip(paths, temps, strict=True):
+                os.replace(tmp, path)
     except BaseException:
         for tmp in temps:
             _remove(tmp)
         raise
     return paths
+
+
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
+    """Hold SIGINT and SIGTERM back while the block runs: they are raised again, to
+    their own handlers, right after it.
+
+    Python runs signal handlers in the main thread only, so only the main thread's block
+    can be interrupted by them; elsewhere this does nothing. (Blocking the signals with
+    ``pthread_sigmask`` would not do: the process's other threads, torch's and OpenMP's,
+    still take them and the main thread raises ``KeyboardInterrupt`` all the same.)
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    held = [s for s in (signal.SIGINT, signal.SIGTERM)
+            if signal.getsignal(s) not in (signal.SIG_IGN, None)]
+    before = {s: signal.signal(s, lambda signum, frame: caught.append(signum)) for s in held}
+    try:
+        yield
+    finally:
+        for s, handler in before.items():
+            signal.signal(s, handler)
+        for s in dict.fromkeys(caught):
+            signal.raise_signal(s)
 
 
 def _write_temp(path: Path, data: bytes) -> str:

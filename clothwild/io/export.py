@@ -7,11 +7,13 @@ Functions return bytes; :func:`write_outputs` writes them atomically. Only this 
 from __future__ import annotations
 
 import os
+from collections.abc import Iterable
 from pathlib import Path
 
 import numpy as np
 
 from clothwild.io.atomic import atomic_write_files
+from clothwild.names import GARMENTS
 
 #: RGBA colour per mesh name in the GLB scene.
 MESH_COLORS: dict[str, tuple[int, int, int, int]] = {
@@ -179,7 +181,27 @@ def glb_bytes(meshes: dict[str, tuple[np.ndarray, np.ndarray]],
     return scene.export(file_type="glb")
 
 
-def write_outputs(folder: str | os.PathLike[str], files: dict[str, bytes]) -> list[Path]:
+#: The files of one reconstruction (a photo's, a parameter file's, an edit's). Writing a
+#: reconstruction into a folder removes those of an earlier one that it does not write
+#: itself (a garment no longer present, a preview of the garments before an edit), so
+#: that the folder describes one reconstruction.
+RECONSTRUCTION_FILES: tuple[str, ...] = (
+    "body.obj", *(f"{g}.obj" for g in GARMENTS), "scene.glb", "viewer.html", "params.json",
+    "preview.png")
+
+
+def write_outputs(folder: str | os.PathLike[str], files: dict[str, bytes],
+                  replaces: Iterable[str] = ()) -> list[Path]:
     """Write every ``name -> bytes`` into ``folder``, all or none
-    (:func:`~clothwild.io.atomic.atomic_write_files`)."""
-    return atomic_write_files(folder, files)
+    (:func:`~clothwild.io.atomic.atomic_write_files`), then remove the files named in
+    ``replaces`` that ``files`` does not hold (e.g. :data:`RECONSTRUCTION_FILES`).
+
+    Returns:
+        The written paths.
+    """
+    paths = atomic_write_files(folder, files)
+    for name in replaces:
+        old = Path(folder) / name
+        if name not in files and old.is_file():
+            old.unlink()
+    return paths

@@ -335,10 +335,13 @@ class Reconstruction:
         return out
 
     def save(self, folder: str) -> list[str]:
-        """Write :meth:`files` into ``folder`` (each file atomically)."""
-        from clothwild.io.export import write_outputs
+        """Write :meth:`files` into ``folder`` (all or none), removing the files of an
+        earlier reconstruction there that these do not replace
+        (:data:`clothwild.io.export.RECONSTRUCTION_FILES`)."""
+        from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
 
-        return [str(p) for p in write_outputs(folder, self.files())]
+        return [str(p) for p in write_outputs(folder, self.files(),
+                                              replaces=RECONSTRUCTION_FILES)]
 
 
 class _Timer:
