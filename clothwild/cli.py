@@ -34,6 +34,8 @@ def _int_at_least(low: int, expected: str) -> Any:
 
 #: counts, sizes, steps, threads (0 and negatives were read as "the default")
 _positive_int = _int_at_least(1, "a positive integer")
+#: decoding grids (clothwild.recon.pipeline.MIN_RESOLUTION, not imported here: torch)
+_resolution = _int_at_least(8, "a grid resolution of at least 8")
 #: seeds and data-loader workers
 _non_negative_int = _int_at_least(0, "an integer >= 0")
 
@@ -82,7 +84,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     default="auto")
     ph.add_argument("--smpl-dir", default=None)
     ph.add_argument("--smplicit-dir", default=None)
-    ph.add_argument("--resolution", type=_positive_int, default=None,
+    ph.add_argument("--resolution", type=_resolution, default=None,
                     help="decoding grid resolution")
     ph.add_argument("--fast", action="store_true",
                     help="bfloat16 decoder (on CPUs with bf16 kernels; fp32 elsewhere)")
@@ -119,7 +121,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     default="auto")
     ed.add_argument("--smpl-dir", default=None)
     ed.add_argument("--smplicit-dir", default=None)
-    ed.add_argument("--resolution", type=_positive_int, default=None)
+    ed.add_argument("--resolution", type=_resolution, default=None)
 
     an = sub.add_parser("animate", help="pose a reconstruction through a motion: an animated "
                         "rigged motion.glb")
@@ -132,7 +134,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     default="auto")
     an.add_argument("--smpl-dir", default=None)
     an.add_argument("--smplicit-dir", default=None)
-    an.add_argument("--resolution", type=_positive_int, default=None)
+    an.add_argument("--resolution", type=_resolution, default=None)
 
     d = sub.add_parser("demo", help="reconstruct the bundled example photo (scikit-image's "
                        "public-domain astronaut) into a folder")
@@ -154,7 +156,7 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="auto: SMPLicit with the SMPL body, clothwild's own model with Anny")
     r.add_argument("--dense", action="store_true",
                    help="use the release's dense grid algorithm (slow reference)")
-    r.add_argument("--resolution", type=_positive_int, default=None,
+    r.add_argument("--resolution", type=_resolution, default=None,
                    help="grid resolution override")
     r.add_argument("--fast", action="store_true",
                    help="bfloat16 decoder (about 2x faster on CPUs with bf16 kernels, "
@@ -163,7 +165,7 @@ def _build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
     b.add_argument("name", choices=["decode", "cloth-model", "synth", "train-step",
                                     "reconstruct", "batch"])
-    b.add_argument("--resolution", type=_positive_int, default=128)
+    b.add_argument("--resolution", type=_resolution, default=128)
     b.add_argument("--skip-reference", action="store_true",
                    help="time only ours (the dense reference takes minutes)")
     b.add_argument("--fit-steps", type=_positive_int, default=None,
@@ -284,7 +286,7 @@ def _build_parser() -> argparse.ArgumentParser:
     e.add_argument("--weights", default=None,
                    help="a clothnet.pt or release snapshot (default: the shipped weights)")
     e.add_argument("--limit", type=_positive_int, default=None, help="evaluate the first N people")
-    e.add_argument("--resolution", type=_positive_int, default=None,
+    e.add_argument("--resolution", type=_resolution, default=None,
                    help="decoding grid resolution")
     e.add_argument("--batch-size", type=_positive_int, default=8)
     e.add_argument("--methods", default=None,
@@ -384,7 +386,7 @@ def _build_parser() -> argparse.ArgumentParser:
     v.add_argument("what", choices=["garments"])
     v.add_argument("-o", "--out", type=_out_path, required=True, help="PNG file")
     v.add_argument("--model", default=None, help="cloth model folder (default: shipped)")
-    v.add_argument("--resolution", type=_positive_int, default=96, help="decoding grid resolution")
+    v.add_argument("--resolution", type=_resolution, default=96, help="decoding grid resolution")
     v.add_argument("--samples", type=_positive_int, default=3,
                    help="random latent samples per type")
     v.add_argument("--seed", type=_non_negative_int, default=0)
@@ -1071,7 +1073,7 @@ def _run_photo(args: argparse.Namespace) -> int:
 
     batch = Path(args.image).is_dir() or Path(args.image).suffix.lower() == ".txt"
     image = None if batch else load_image(args.image)  # bad images fail before any model
-    boxes = [parse_bbox(b) for b in args.bbox or []]
+    boxes = [parse_bbox(b, "--bbox") for b in args.bbox or []]
     if args.detections:
         doc = read_json(args.detections, "detections JSON (a list of objects with 'bbox')")
         if not isinstance(doc, list) or not all(isinstance(d, dict) and "bbox" in d
@@ -1115,11 +1117,11 @@ def _run_photo(args: argparse.Namespace) -> int:
             raise ValueError("--pose2pose needs exactly one --bbox (the box it was made for)")
         from clothwild.bodynet.landmarks import NoPersonError
 
-        try:
+        try:  # the photo is loaded already: name it here
             results = ([pipe.reconstruct(image)] if not boxes
                        else [pipe.reconstruct(image, b, pose2pose=args.pose2pose)
                              for b in boxes])
-        except NoPersonError as err:  # name the photo
+        except NoPersonError as err:
             raise NoPersonError(f"{args.image}: {err}") from None
         from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
 
@@ -1265,8 +1267,6 @@ def _run_reconstruct(args: argparse.Namespace) -> int:
     garments = None
     if args.garments is not None:
         garments = _name_list(args.garments, "--garments")
-    if args.resolution is not None and args.resolution < 8:
-        raise ValueError(f"--resolution must be at least 8, got {args.resolution}")
     config = ReconConfig(field="dense" if args.dense else "narrow_band",
                          resolution=args.resolution, precision="bf16" if args.fast else "fp32")
     recon = reconstruct_from_params(

@@ -2,9 +2,11 @@
 
 * :func:`edit_params` changes a :class:`~clothwild.io.params.ReconParams`: gender, shape
   values (Anny phenotypes by name), the whole pose or single bones, a garment's codes or
-  semantic controls (a partial change keeps the rest of the garment: its code is mapped
-  back to parameters, the given ones replaced, and mapped forward again), garments
-  swapped in from another reconstruction, added (mean garment) or removed.
+  semantic controls (a partial change keeps the rest of the garment: a garment given by
+  its code moves by the change of the controls' code, ``z + code(p') - code(p)`` with
+  ``p`` the code's own parameters read back and ``p'`` those with the given ones
+  replaced, so that a control set to its own value changes nothing), garments swapped in
+  from another reconstruction, added (mean garment) or removed.
   ``clothwild edit params.json -o OUT/ ...`` writes the edited reconstruction and its
   ``params.json``.
 * :func:`animate` poses one reconstruction through a motion: the garments are decoded
@@ -19,6 +21,7 @@
 from __future__ import annotations
 
 import json
+import logging
 import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -30,6 +33,8 @@ import torch
 
 from clothwild.io.params import GarmentParams, ReconParams, load_params, zero_garment
 from clothwild.names import check_garment
+
+logger = logging.getLogger(__name__)
 
 __all__ = ["Edit", "Motion", "animate", "edit_params", "load_motion"]
 
@@ -60,6 +65,18 @@ class Edit:
     swap: Mapping[str, ReconParams] = field(default_factory=dict)
     add: tuple[str, ...] = ()
     remove: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        for name in ("add", "remove"):
+            if isinstance(getattr(self, name), str):  # "coat" read as 'c', 'o', 'a', 't'
+                raise ValueError(f"Edit.{name}: expected a sequence of garment names, got "
+                                 f"the string {getattr(self, name)!r}")
+        if self.gender is not None and self.gender not in ("neutral", "male", "female"):
+            raise ValueError(f"Edit.gender: expected 'neutral', 'male' or 'female', got "
+                             f"{self.gender!r}")
+        for g, (z_cut, z_style) in self.codes.items():
+            if not np.isfinite(np.asarray([*z_cut, *z_style], dtype=np.float64)).all():
+                raise ValueError(f"Edit.codes[{g!r}]: expected finite numbers")
 
 
 def _shape_names(backend: str) -> tuple[str, ...]:
@@ -142,16 +159,26 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
             g = check_garment(g)
             controls = assets.controls(g)
             current = garments.get(g)
+            asked = {k: float(v) for k, v in values.items()}
+            if current is not None and current.controls is None:
+                # a code: move it by what the changed controls change, so that what the
+                # controls do not describe stays (the code's own parameters, read back,
+                # would redraw the whole garment: a top set to its own sleeve length
+                # moved by 2.9 mm on average)
+                code = torch.tensor([*current.z_cut, *current.z_style], dtype=torch.float64)
+                base = {k: min(max(v, 0.0), 1.0)
+                        for k, v in controls.params(code.float()).items()}
+                step = controls.code({**base, **asked}) - controls.code(base)
+                moved = code + step.double()  # 0 where nothing changes, bit for bit
+                garments[g] = GarmentParams(True, tuple(map(float, moved[:controls.n_cut])),
+                                            tuple(map(float, moved[controls.n_cut:])))
+                continue
             if current is None:
-                base: dict[str, float] = {}
-            elif current.controls is not None:
-                base = dict(current.controls)
-            else:  # a code: back to parameters, then the requested ones replaced
-                code = torch.tensor([*current.z_cut, *current.z_style], dtype=torch.float32)
-                base = {k: min(max(v, 0.0), 1.0) for k, v in controls.params(code).items()}
+                logger.info("edit: %s added (the reconstruction had none), from its controls", g)
+            base = {} if current is None else dict(current.controls or {})
             garments[g] = GarmentParams(True, (0.0,) * controls.n_cut,
                                         (0.0,) * (len(controls.mu) - controls.n_cut),
-                                        {**base, **{k: float(v) for k, v in values.items()}})
+                                        {**base, **asked})
             controls.code(garments[g].controls)  # validates names and ranges now
     return ReconParams(body, garments)
 
@@ -170,6 +197,11 @@ class Motion:
 
     fps: float
     frames: list[list[float]]
+
+    def __post_init__(self) -> None:
+        f = self.fps
+        if isinstance(f, bool) or not isinstance(f, int | float) or not 0 < f < float("inf"):
+            raise ValueError(f"Motion.fps: expected a finite number > 0, got {f!r}")
 
 
 def load_motion(path: str | os.PathLike[str], params: ReconParams, model: Any) -> Motion:

@@ -29,14 +29,17 @@ renders) and ``viewer.html`` (self-contained, offline; :mod:`clothwild.viewer`).
 
 from __future__ import annotations
 
+import functools
 import json
 import logging
 import os
+import threading
 import time
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 import torch
@@ -48,8 +51,16 @@ from clothwild.names import GARMENTS, Garment
 from clothwild.net.tta import GenderTTA, predict_with_gender_tta, tta_views
 from clothwild.recon.pipeline import ReconConfig, _Timer, decode_canonical, pose_garments
 
+if TYPE_CHECKING:
+    from clothwild.body.model import BodyModel
+    from clothwild.bodynet.landmarks import MediapipePose
+    from clothwild.cloth.assets import ClothAssets
+    from clothwild.net.clothnet import ClothNet
+
+_T = TypeVar("_T")
+
 __all__ = ["PhotoReconstruction", "Pipeline", "PipelineConfig", "demo_image_path",
-           "fit_raster_camera", "parse_bbox"]
+           "check_bbox", "fit_raster_camera", "parse_bbox"]
 
 logger = logging.getLogger(__name__)
 
@@ -120,6 +131,17 @@ class PipelineConfig:
         t = self.existence_threshold
         if isinstance(t, bool) or not isinstance(t, int | float) or not 0.0 <= t <= 1.0:
             raise ValueError(f"existence_threshold: expected a number in [0, 1], got {t!r}")
+        if self.body_model not in ("anny", "smpl"):
+            raise ValueError(f"body_model: expected 'anny' or 'smpl', got {self.body_model!r}")
+        if self.cloth_model not in ("auto", "clothwild", "smplicit", "sheets"):
+            raise ValueError("cloth_model: expected 'auto', 'clothwild', 'smplicit' or "
+                             f"'sheets', got {self.cloth_model!r}")
+        for name, low in (("max_side", 64), ("preview_size", 16)):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < low:
+                raise ValueError(f"{name}: expected an integer >= {low}, got {v!r}")
+        if not isinstance(self.recon, ReconConfig):
+            raise ValueError(f"recon: expected a ReconConfig, got {self.recon!r}")
 
 
 def demo_image_path() -> Path:
@@ -132,15 +154,27 @@ def demo_image_path() -> Path:
     return path
 
 
-def parse_bbox(text: str) -> np.ndarray:
-    """``"x,y,w,h"`` -> ``(4,)`` float64 (``ValueError`` with the expected form)."""
+def parse_bbox(text: str, name: str = "bbox") -> np.ndarray:
+    """``"x,y,w,h"`` -> ``(4,)`` float64 (``ValueError`` with the expected form, naming
+    ``name``: the CLI's ``--bbox``)."""
     try:
         box = np.array([float(v) for v in text.split(",")], dtype=np.float64)
     except ValueError as err:
-        raise ValueError(f"--bbox {text!r}: expected x,y,w,h in pixels") from err
-    if box.shape != (4,) or not np.isfinite(box).all() or box[2] <= 0 or box[3] <= 0:
-        raise ValueError(f"--bbox {text!r}: expected x,y,w,h with positive w and h")
-    return box
+        raise ValueError(f"{name} {text!r}: expected x,y,w,h in pixels") from err
+    return check_bbox(box, f"{name} {text!r}")
+
+
+def check_bbox(box: Any, name: str = "bbox") -> np.ndarray:
+    """A person box ``x, y, w, h`` (pixels) as ``(4,)`` float64: four finite numbers with
+    ``w, h > 0`` (else ``ValueError`` naming ``name``)."""
+    try:
+        arr = np.asarray(box, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: expected x, y, w, h in pixels, got {box!r}") from None
+    if arr.shape != (4,) or not np.isfinite(arr).all() or arr[2] <= 0 or arr[3] <= 0:
+        raise ValueError(f"{name}: expected four finite numbers x, y, w, h with w, h > 0, "
+                         f"got {box!r}")
+    return arr
 
 
 @dataclass
@@ -381,10 +415,26 @@ def _rgb(colors: dict[str, tuple[int, int, int, int]], name: str) -> np.ndarray:
     return np.asarray(PREVIEW_COLORS.get(name, (0.7, 0.7, 0.7)))
 
 
+def _one_call_at_a_time(method: Callable[..., _T]) -> Callable[..., _T]:
+    """Run ``method`` under its pipeline's lock (:class:`Pipeline`'s threads note)."""
+
+    @functools.wraps(method)
+    def locked(self: Pipeline, *args: Any, **kwargs: Any) -> _T:
+        with self._lock:
+            return method(self, *args, **kwargs)
+
+    return locked
+
+
 class Pipeline:
     """Photo -> clothed 3D people, on embedded defaults (see the module docstring).
 
     Models load lazily on first use and are reused across calls.
+
+    Threads: one pipeline runs one call at a time; calls from several threads wait for
+    each other (mediapipe's graphs keep state between frames and break when two photos
+    run through them at once: wrong landmarks, errors, a crash). For photos in parallel,
+    give each thread its own pipeline; each already uses every core torch is given.
     """
 
     def __init__(self, config: PipelineConfig = PipelineConfig(), **overrides: Any) -> None:
@@ -395,10 +445,12 @@ class Pipeline:
         """
         self.config = replace(config, **overrides) if overrides else config
         self._body = self._assets = self._net = self._pose = None
+        self._lock = threading.RLock()
 
     # ------------------------------------------------------------------ models
     @property
-    def body_model(self):
+    @_one_call_at_a_time
+    def body_model(self) -> BodyModel:
         """The body model (loaded on first use)."""
         if self._body is None:
             from clothwild.api import load_body_model
@@ -407,7 +459,8 @@ class Pipeline:
         return self._body
 
     @property
-    def cloth_assets(self):
+    @_one_call_at_a_time
+    def cloth_assets(self) -> ClothAssets:
         """The cloth model (loaded on first use)."""
         if self._assets is None:
             from clothwild.api import load_cloth_assets
@@ -417,7 +470,8 @@ class Pipeline:
         return self._assets
 
     @property
-    def clothnet(self):
+    @_one_call_at_a_time
+    def clothnet(self) -> ClothNet:
         """ClothNet (loaded on first use)."""
         if self._net is None:
             if self.config.clothnet:
@@ -431,7 +485,8 @@ class Pipeline:
         return self._net
 
     @property
-    def pose_estimator(self):
+    @_one_call_at_a_time
+    def pose_estimator(self) -> MediapipePose:
         """mediapipe Pose (created on first use)."""
         if self._pose is None:
             from clothwild.bodynet.landmarks import MediapipePose
@@ -439,6 +494,7 @@ class Pipeline:
             self._pose = MediapipePose(self.config.pose)
         return self._pose
 
+    @_one_call_at_a_time
     def load(self, detector: bool = True) -> Pipeline:
         """Load every model the photo path needs now; returns the pipeline.
 
@@ -454,6 +510,7 @@ class Pipeline:
             _ = self.pose_estimator
         return self
 
+    @_one_call_at_a_time
     def close(self) -> None:
         """Release mediapipe."""
         if self._pose is not None:
@@ -465,6 +522,7 @@ class Pipeline:
         return getattr(assets, "name", "") == "clothwild" if choice is None else bool(choice)
 
     # ------------------------------------------------------------------ running
+    @_one_call_at_a_time
     def reconstruct(self, image: ImageSource, bbox: Any = None,
                     pose2pose: str | os.PathLike[str] | dict | None = None
                     ) -> PhotoReconstruction:
@@ -523,12 +581,18 @@ class Pipeline:
             body_source = parse_pose2pose(doc, src)
         with timer("models"):  # loading on first use, apart from the stages
             self.load(detector=body_source is None)
-        result = self._person(rgb, box, timer, body_source)
+        try:
+            result = self._person(rgb, box, timer, body_source)
+        except NoPersonError as err:
+            if isinstance(image, str | os.PathLike):  # name the photo
+                raise NoPersonError(f"{os.fspath(image)}: {err}") from None
+            raise
         if scale != 1.0:
             result.params["image_scale"] = scale
         result.timings["total"] = time.perf_counter() - t0
         return result
 
+    @_one_call_at_a_time
     def detect(self, image: ImageSource, bbox: Any = None) -> PoseLandmarks | None:
         """The landmarks of the person :meth:`reconstruct` would take (in the processed
         photo's pixels), or None where the detector finds nobody.
@@ -548,15 +612,20 @@ class Pipeline:
         rgb, scale = _downscale(load_image(image), self.config.max_side)
         if bbox is None:
             return rgb, scale, None
-        box = parse_bbox(bbox) if isinstance(bbox, str) else np.asarray(bbox, dtype=np.float64)
+        box = parse_bbox(bbox) if isinstance(bbox, str) else check_bbox(bbox)
         return rgb, scale, box * scale if scale != 1.0 else box
 
+    @_one_call_at_a_time
     def reconstruct_all(self, image: ImageSource, boxes: Any) -> list[PhotoReconstruction]:
         """Reconstruct one person per box (``(N, 4)`` ``xywh``, or a COCO detections list
         of dicts with ``bbox``)."""
         if isinstance(boxes, list | tuple) and boxes and isinstance(boxes[0], dict):
+            missing = [i for i, d in enumerate(boxes) if not isinstance(d, dict) or "bbox" not in d]
+            if missing:
+                raise ValueError(f"detection {missing[0]}: expected an object with a bbox")
             boxes = [d["bbox"] for d in boxes]
-        return [self.reconstruct(image, b) for b in np.asarray(boxes, dtype=np.float64)]
+        checked = [check_bbox(b, f"box {i}") for i, b in enumerate(boxes)]
+        return [self.reconstruct(image, b) for b in checked]
 
     def _fit_beside_decoding(self, lm: PoseLandmarks, shape: BodyShape,
                              present: dict[Garment, tuple[torch.Tensor, torch.Tensor]],

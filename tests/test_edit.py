@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import torch
 
 from clothwild.edit import Edit, Motion, animate, edit_params, load_motion
 from clothwild.io.params import load_params
@@ -49,11 +50,36 @@ def test_partial_controls_keep_the_rest_of_the_garment():
     p = ReconParams(p.body, {"uppercloth": GarmentParams(
         True, tuple(code[:n].tolist()), tuple(code[n:].tolist()))})
     e = edit_params(p, Edit(controls={"uppercloth": {"sleeve_length": 0.9}}))
-    got = e.garments["uppercloth"].controls
-    assert got["sleeve_length"] == 0.9
-    assert got["hem"] == pytest.approx(0.8, abs=0.15)  # read back from the code
+    g = e.garments["uppercloth"]
+    moved = np.array([*g.z_cut, *g.z_style])
+    got = controls.params(torch.tensor(moved, dtype=torch.float32))
+    assert got["sleeve_length"] == pytest.approx(0.9, abs=0.1)
+    assert got["hem"] == pytest.approx(0.8, abs=0.15)  # the rest of the garment stays
+    # the code moved by exactly what the changed control changes
+    base = {k: min(max(v, 0.0), 1.0) for k, v in controls.params(code).items()}
+    step = controls.code({**base, "sleeve_length": 0.9}) - controls.code(base)
+    assert np.allclose(moved, (code + step).numpy(), atol=1e-6)
+    # a control set to its own value changes nothing (the code read back and encoded
+    # again moved a top by 2.9 mm on average)
+    same = edit_params(p, Edit(controls={"uppercloth": {"sleeve_length":
+                                                        base["sleeve_length"]}}))
+    assert same.garments["uppercloth"] == p.garments["uppercloth"]
     with pytest.raises(ValueError):
         edit_params(p, Edit(controls={"uppercloth": {"sleeve_length": 1.5}}))
+
+
+def test_edit_and_motion_refuse_bad_values():
+    with pytest.raises(ValueError, match="Edit.add: expected a sequence"):
+        Edit(add="coat")  # was read as the garments 'c', 'o', 'a', 't'
+    with pytest.raises(ValueError, match="Edit.remove"):
+        Edit(remove="shoes")
+    with pytest.raises(ValueError, match="Edit.gender"):
+        Edit(gender="robot")
+    with pytest.raises(ValueError, match="Edit.codes"):
+        Edit(codes={"coat": ([float("nan")] * 6, [0.0] * 12)})
+    for fps in (0, -1.0, float("inf"), float("nan"), True):
+        with pytest.raises(ValueError, match="Motion.fps"):
+            Motion(fps, [[0.0]])
 
 
 def test_cli_edit_and_swap(tmp_path, capsys):

@@ -456,3 +456,48 @@ def test_batch_survives_an_unexpected_error(tmp_path):
     assert s.counts == {"done": 2, "skipped": 0, "failed": 1}
     assert "RuntimeError: mediapipe graph error" in s.items[1]["reason"]
     assert (tmp_path / "out" / "c" / "body.obj").is_file()
+
+
+def test_one_pipeline_called_from_two_threads_gives_the_sequential_results(pipeline):
+    """Calls wait for each other (mediapipe's graphs broke when two photos ran through
+    them at once: wrong bodies, errors, a crash)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    photos = [data.astronaut(), np.ascontiguousarray(data.astronaut()[:, ::-1])]
+    alone = [pipeline.reconstruct(p) for p in photos]
+    with ThreadPoolExecutor(2) as pool:
+        together = list(pool.map(pipeline.reconstruct, photos))
+    for a, b in zip(alone, together, strict=True):
+        assert np.array_equal(a.body.vertices, b.body.vertices)
+        assert sorted(a.garments) == sorted(b.garments)
+        for g in a.garments:
+            assert np.array_equal(a.garments[g].vertices, b.garments[g].vertices), g
+
+
+def test_pipeline_refuses_bad_settings_and_boxes_where_they_are_given(pipeline, tmp_path):
+    from clothwild.photo import PipelineConfig, check_bbox
+
+    for bad, match in (({"max_side": 0}, "max_side"), ({"preview_size": 0}, "preview_size"),
+                       ({"body_model": "foo"}, "body_model"),
+                       ({"cloth_model": "foo"}, "cloth_model"),
+                       ({"recon": None}, "recon")):
+        with pytest.raises(ValueError, match=match):
+            PipelineConfig(**bad)
+    for box in ((float("nan"), 0, 10, 10), (0, 0, float("inf"), 10), ("a", 1, 2, 3),
+                (0, 0, 10), (0, 0, 0, 10)):
+        with pytest.raises(ValueError, match="box 1: expected"):
+            check_bbox(box, "box 1")
+    photo = data.astronaut()
+    with pytest.raises(ValueError, match="bbox: expected four finite numbers"):
+        pipeline.reconstruct(photo, bbox=(float("nan"), 0, 100, 100))
+    with pytest.raises(ValueError, match="box 1: expected"):
+        pipeline.reconstruct_all(photo, [(10, 10, 100, 200), (0, 0, float("inf"), 1)])
+    with pytest.raises(ValueError, match="detection 1: expected an object with a bbox"):
+        pipeline.reconstruct_all(photo, [{"bbox": [10, 10, 100, 200]}, {"box": [1, 2, 3, 4]}])
+    # a photo without anybody: the error names the file when the photo came as a path
+    from PIL import Image
+
+    blank = tmp_path / "blank.png"
+    Image.fromarray(np.full((64, 48, 3), 90, np.uint8)).save(blank)
+    with pytest.raises(NoPersonError, match="blank.png: no person found"):
+        pipeline.reconstruct(blank)

@@ -327,3 +327,26 @@ def test_tree_settings_find_the_same_vertices(anny_body: AnnyBody) -> None:
     np.testing.assert_array_equal(nearest_body_vertices(pts, can), can.surface_index[i])
     np.testing.assert_array_equal(nearest_body_vertices(pts, can, workers=1),
                                   can.surface_index[i])
+
+
+def test_recon_config_refuses_what_it_cannot_run():
+    """Each bad setting fails where it is made, naming the field (``resolution=0`` ran at
+    the default 128, ``field="bogus"`` as the narrow band, the others deep in a run)."""
+    from clothwild import cli
+    from clothwild.recon.pipeline import MIN_RESOLUTION, ReconConfig
+
+    for bad in ({"resolution": 0}, {"resolution": 2}, {"resolution": 32.0},
+                {"field": "bogus"}, {"precision": "fp16"}, {"lipschitz": float("nan")},
+                {"lipschitz": 0.0}, {"lipschitz_retries": -3}, {"workers": 0},
+                {"smooth": "yes"}):
+        name = next(iter(bad))
+        with pytest.raises(ValueError, match=f"ReconConfig.{name}: expected"):
+            ReconConfig(**bad)
+    ReconConfig(resolution=MIN_RESOLUTION, lipschitz=0.5, workers=1, lipschitz_retries=0)
+    # the CLI's --resolution type holds the same bound
+    with pytest.raises(SystemExit):
+        cli._build_parser().parse_args(["reconstruct-params", "p.json", "-o", "o",
+                                       "--resolution", str(MIN_RESOLUTION - 1)])
+    args = cli._build_parser().parse_args(["reconstruct-params", "p.json", "-o", "o",
+                                          "--resolution", str(MIN_RESOLUTION)])
+    assert args.resolution == MIN_RESOLUTION

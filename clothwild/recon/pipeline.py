@@ -10,6 +10,7 @@ vertex, and smoothing again. The body is posed by linear blend skinning.
 from __future__ import annotations
 
 import logging
+import math
 import threading
 import time
 from collections import defaultdict
@@ -82,6 +83,37 @@ class ReconConfig:
     precision: Literal["fp32", "bf16"] = "fp32"
     lipschitz_retries: int = 2
     workers: int | None = None
+
+    def __post_init__(self) -> None:
+        def bad(name: str, expected: str) -> ValueError:
+            return ValueError(f"ReconConfig.{name}: expected {expected}, got "
+                              f"{getattr(self, name)!r}")
+
+        def integer(value: object) -> bool:
+            return isinstance(value, int | np.integer) and not isinstance(value, bool)
+
+        if self.field not in ("narrow_band", "dense"):
+            raise bad("field", "'narrow_band' or 'dense'")
+        if self.precision not in ("fp32", "bf16"):
+            raise bad("precision", "'fp32' or 'bf16'")
+        if self.resolution is not None and not (integer(self.resolution)
+                                                and self.resolution >= MIN_RESOLUTION):
+            raise bad("resolution", f"an integer >= {MIN_RESOLUTION} or None")
+        if self.lipschitz is not None and not (
+                isinstance(self.lipschitz, int | float | np.floating)
+                and not isinstance(self.lipschitz, bool)
+                and math.isfinite(self.lipschitz) and self.lipschitz > 0):
+            raise bad("lipschitz", "a finite number > 0 or None")
+        if not (integer(self.lipschitz_retries) and self.lipschitz_retries >= 0):
+            raise bad("lipschitz_retries", "an integer >= 0")
+        if self.workers is not None and not (integer(self.workers) and self.workers >= 1):
+            raise bad("workers", "an integer >= 1 or None")
+        if not isinstance(self.smooth, bool | np.bool_):
+            raise bad("smooth", "True or False")
+
+
+#: The coarsest grid a garment is decoded on (marching cubes finds nothing useful below).
+MIN_RESOLUTION = 8
 
 
 def garment_workers(config: ReconConfig, n_garments: int) -> tuple[int, int]:
