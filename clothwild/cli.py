@@ -219,6 +219,11 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="clothnet: a training set (synthetic, coco, deepfashion2); "
                         "repeatable; replaces the config's")
     t.add_argument("--backbone", choices=["efficientnet_lite0", "resnet50"], default=None)
+    t.add_argument("--backbone-weights", default=None, metavar="PTH",
+                   help="clothnet: torchvision's ImageNet resnet50 weights, the release's "
+                        "start for --backbone resnet50 (nothing downloads them)")
+    t.add_argument("--no-pretrained", action="store_true",
+                   help="clothnet: start the backbone from random weights")
     t.add_argument("--epochs", type=_positive_int, default=None)
     t.add_argument("--batch-size", type=_positive_int, default=None, help="global batch")
     t.add_argument("--lr", type=_finite_float, default=None)
@@ -431,7 +436,9 @@ def _run_train_clothnet(args: argparse.Namespace) -> int:
              "num_workers": args.workers, "threads": args.threads, "init": args.init,
              "body_model": args.body_model, "cloth_model": args.cloth_model,
              "smpl_dir": args.smpl_dir, "smplicit_dir": args.smplicit_dir,
-             "seed": args.seed, "max_steps": args.steps}
+             "seed": args.seed, "max_steps": args.steps,
+             "backbone_weights": args.backbone_weights,
+             "pretrained": False if args.no_pretrained else None}
     if args.data:
         flags["data"] = tuple(_data_source(d) for d in args.data)
     config = replace(config, **{k: v for k, v in flags.items() if v is not None})

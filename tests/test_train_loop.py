@@ -329,8 +329,36 @@ def test_shipped_config_files_parse(name):
     cfg = load_train_config(Path(__file__).parent.parent / "configs" / name)
     assert cfg.data and cfg.batch_size == 8
     if "release" in name:
-        assert (cfg.backbone, cfg.lr, cfg.epochs, cfg.lr_decay_epochs) == (
-            "resnet50", 1e-4, 8, (5.0,))
+        assert (cfg.backbone, cfg.lr, cfg.epochs, cfg.lr_decay_epochs, cfg.lr_decay,
+                cfg.pretrained) == ("resnet50", 1e-4, 8, (5.0,), 0.1, True)
+        assert cfg.backbone_weights.endswith("resnet50-19c8e357.pth")
+
+
+def test_pretrained_resnet50_starts_from_the_users_imagenet_file(tmp_path):
+    """The release starts ResNet-50 from torchvision's ImageNet weights; nothing downloads
+    them, so the config names the user's file (tested on a file of that layout)."""
+    from clothwild.errors import AssetError
+    from clothwild.net.backbones import ResNet50
+    from clothwild.train.loop import load_resnet50_imagenet
+
+    torch.manual_seed(1)
+    src = ResNet50()
+    state = {**src.state_dict(), "fc.weight": torch.zeros(1000, 2048),
+             "fc.bias": torch.zeros(1000)}
+    path = tmp_path / "resnet50-19c8e357.pth"
+    torch.save(state, path)
+    dst = ResNet50()
+    load_resnet50_imagenet(dst, str(path))
+    assert all(torch.equal(a, b) for a, b in zip(src.state_dict().values(),
+                                                 dst.state_dict().values(), strict=True))
+    with pytest.raises(ValueError, match="backbone_weights must name"):
+        load_resnet50_imagenet(dst, None)
+    torch.save({"conv1.weight": torch.zeros(3)}, path)
+    with pytest.raises(AssetError, match="resnet50-19c8e357.pth"):
+        load_resnet50_imagenet(dst, str(path))
+    torch.save([1, 2], path)
+    with pytest.raises(AssetError, match="state dict"):
+        load_resnet50_imagenet(dst, str(path))
 
 
 def test_ablation_configs_differ_only_in_the_loss():
