@@ -1,23 +1,52 @@
 """clothwild: ClothWild (ECCV 2022) 3D clothed human reconstruction, fast and offline.
 
-The top-level names are imported lazily so that ``import clothwild`` stays cheap.
+The top-level names are imported lazily so that ``import clothwild`` stays cheap::
+
+    import clothwild
+
+    pipe = clothwild.Pipeline()                      # photo -> clothed people
+    r = pipe.reconstruct("photo.jpg")
+    clothwild.reconstruct_from_params(r.params, out="out/again")
 """
 
 from __future__ import annotations
 
+import importlib
 from typing import Any
 
 __version__ = "0.1.0"
-__all__ = ["reconstruct_from_params", "ReconConfig", "Reconstruction", "__version__"]
+
+#: Top-level name -> the module that defines it.
+_LAZY: dict[str, str] = {
+    "Pipeline": "clothwild.photo",
+    "PipelineConfig": "clothwild.photo",
+    "PhotoReconstruction": "clothwild.photo",
+    "reconstruct_from_params": "clothwild.api",
+    "ReconConfig": "clothwild.recon.pipeline",
+    "Reconstruction": "clothwild.recon.pipeline",
+    "reconstruct_batch": "clothwild.batch",
+    "load_params": "clothwild.io.params",
+    "parse_params": "clothwild.io.params",
+    "ReconParams": "clothwild.io.params",
+    "Edit": "clothwild.edit",
+    "edit_params": "clothwild.edit",
+    "animate": "clothwild.edit",
+    "ClothwildError": "clothwild.errors",
+    "AssetError": "clothwild.errors",
+    "ImageError": "clothwild.errors",
+    "ParamsError": "clothwild.errors",
+    "NoPersonError": "clothwild.bodynet.landmarks",
+}
+
+__all__ = [*_LAZY, "__version__"]
 
 
 def __getattr__(name: str) -> Any:
-    if name == "reconstruct_from_params":
-        from clothwild.api import reconstruct_from_params
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'clothwild' has no attribute {name!r}")
+    return getattr(importlib.import_module(module), name)
 
-        return reconstruct_from_params
-    if name in ("ReconConfig", "Reconstruction"):
-        from clothwild.recon import pipeline
 
-        return getattr(pipeline, name)
-    raise AttributeError(f"module 'clothwild' has no attribute {name!r}")
+def __dir__() -> list[str]:
+    return sorted(__all__)

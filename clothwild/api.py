@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import logging
 import os
+from collections.abc import Mapping
 from functools import lru_cache
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import torch
 
@@ -72,7 +73,7 @@ def load_cloth_assets(name: ClothModelName, body: BodyModel,
 
 
 def reconstruct_from_params(
-    params: ReconParams | PathLike,
+    params: ReconParams | Mapping[str, Any] | PathLike,
     out: PathLike | None = None,
     *,
     garments: list[str] | None = None,
@@ -85,8 +86,9 @@ def reconstruct_from_params(
     """Rebuild a clothed body from a parameter file and optionally write it.
 
     Args:
-        params: a :class:`ReconParams` or the path of a ``clothwild.params/1`` or
-            Pose2Pose JSON file.
+        params: a :class:`ReconParams`, a parsed ``clothwild.params/1`` or Pose2Pose
+            document (e.g. a photo reconstruction's ``params``), or the path of such a
+            JSON file.
         out: folder to write ``body.obj``, one OBJ per garment and ``scene.glb`` into.
         garments: garment names to add with zero codes (the mean garments) where the file
             does not describe them (a Pose2Pose JSON describes none).
@@ -99,7 +101,14 @@ def reconstruct_from_params(
     Returns:
         The :class:`Reconstruction` (also written to ``out`` when given).
     """
-    p = params if isinstance(params, ReconParams) else load_params(params)
+    if isinstance(params, ReconParams):
+        p = params
+    elif isinstance(params, Mapping):
+        from clothwild.io.params import parse_params
+
+        p = parse_params(params)
+    else:
+        p = load_params(params)
     body_p = p.body
     if gender is not None:
         from dataclasses import replace
@@ -118,7 +127,7 @@ def reconstruct_from_params(
         rotations = model.identity_rotations()
     else:
         if len(body_p.pose) != model.pose_size:
-            where = "" if isinstance(params, ReconParams) else f"{params}: "
+            where = "" if isinstance(params, ReconParams | Mapping) else f"{params}: "
             raise ValueError(
                 f"{where}body.pose has {len(body_p.pose)} values; the {model.name} backend "
                 f"expects {model.pose_size}"

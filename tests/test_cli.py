@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 from fakes import POSE2POSE_DOC, write_fake_smplicit_folder
@@ -270,3 +271,29 @@ def test_a_folder_where_a_file_is_expected_is_named_so(dirs, tmp_path, capsys):
     assert main(["render", "garments", "-o", str(tmp_path / "g.png"), "--model",
                  str(empty)]) == 2
     assert f"{empty}: no garment decoders" in capsys.readouterr().err
+
+
+def test_the_top_level_names_resolve_and_nothing_else_leaks():
+    import clothwild
+
+    assert dir(clothwild) == sorted(clothwild.__all__)
+    for name in clothwild.__all__:
+        assert getattr(clothwild, name) is not None, name
+    assert issubclass(clothwild.NoPersonError, clothwild.ClothwildError)
+    with pytest.raises(AttributeError, match="no attribute 'torch'"):
+        clothwild.torch  # noqa: B018
+
+
+def test_reconstruct_from_params_takes_a_parsed_document(tmp_path):
+    import clothwild
+
+    doc = json.loads((Path(__file__).parent.parent / "examples" / "demo_params.json")
+                     .read_text())
+    cfg = clothwild.ReconConfig(resolution=24)
+    a = clothwild.reconstruct_from_params(doc, config=cfg)
+    b = clothwild.reconstruct_from_params(
+        Path(__file__).parent.parent / "examples" / "demo_params.json", config=cfg)
+    assert sorted(a.garments) == sorted(b.garments)
+    assert (a.body[0] == b.body[0]).all()
+    with pytest.raises(clothwild.ParamsError):
+        clothwild.reconstruct_from_params({"format": "nonsense"})

@@ -34,6 +34,7 @@ import numpy as np
 import torch
 
 from clothwild.body.model import BodyShape
+from clothwild.errors import AssetError
 from clothwild.eval.chamfer import surface_chamfer_mm as chamfer_mm
 from clothwild.names import GARMENTS, Garment
 
@@ -179,7 +180,8 @@ def run_cloth_model_bench(
     assets = TrainedClothAssets(folder)
     todo = tuple(garments) if garments else assets.available()
     if not todo:
-        raise SystemExit(f"no trained decoders in {assets.folder}")
+        raise AssetError(f"{assets.folder}: no trained decoders (expected {{garment}}.pt "
+                         "files and checksums.json from `clothwild train cloth-model`)")
     median_cd: dict[str, float] = {}
     cd_spread: dict[str, dict] = {}
     control_error: dict[str, float] = {}

@@ -6,6 +6,11 @@ resolution, canonical pose, and the reconstruction box from body joints
 (:func:`garment_box`, the release's ``get_bbox``; the paper's supplementary gives the
 same formulas for the query boxes of the loss, except that the released code uses a
 depth factor of 2 instead of 1.5 for skirts: we follow the code).
+
+The iso levels are ClothWild's (``-100 d`` against upper -0.03, coat -0.08, pants -0.02,
+skirts -0.05, shoes -0.36). SMPLicit's own release used others (upper -0.055, pants -0.08,
+skirts -0.05, shoes -0.04: thicker shells); they are not used here, since the paper's
+results are ClothWild's.
 """
 
 from __future__ import annotations

@@ -114,6 +114,9 @@ class ReconConfig:
 
 #: The coarsest grid a garment is decoded on (marching cubes finds nothing useful below).
 MIN_RESOLUTION = 8
+#: The release's Laplacian smoothing step (``trimesh.smoothing.filter_laplacian``'s
+#: ``lamb``), once after meshing and once after posing (REFERENCE.md §3).
+SMOOTH_LAMBDA = 0.5
 
 
 def garment_workers(config: ReconConfig, n_garments: int) -> tuple[int, int]:
@@ -490,7 +493,7 @@ def decode_garment(
         verts, faces = extract_mesh(volume, grid, cfg.iso)
     if config.smooth and len(faces):
         with timer("smoothing"):
-            verts = laplacian_smooth(verts, faces, lamb=0.5, nan_fallback=True)
+            verts = laplacian_smooth(verts, faces, lamb=SMOOTH_LAMBDA, nan_fallback=True)
     if garment == "shoes" and len(faces):
         verts, faces = with_mirror_x(verts, faces)
     return (verts, faces), evaluated, res**3
@@ -591,7 +594,7 @@ def _pose_one(g: Garment, decoded: tuple[Mesh, int, int], nearest: np.ndarray,
         pv = pose_garment(cv, body, target, nearest)
     if config.smooth and len(cf):
         with timer("smoothing"):
-            pv = laplacian_smooth(pv, cf, lamb=0.5, nan_fallback=True)
+            pv = laplacian_smooth(pv, cf, lamb=SMOOTH_LAMBDA, nan_fallback=True)
     return GarmentResult((cv, cf), (pv, cf), evaluated, total, nearest)
 
 
