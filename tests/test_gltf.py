@@ -175,3 +175,28 @@ def test_joints_of_zero_weight_are_written_as_0():
         # the weighted joints themselves are kept
         assert joints[0, 0] == 3 and weights[0, 0] == 1
     assert sorted(joints[1][weights[1] > 0].tolist()) == [1, 2]
+
+
+def test_normals_are_written_smooth_unit_and_along_the_winding():
+    """Each vertex's normal is its faces' area-weighted normal in the file's frame (without
+    NORMAL a glTF viewer must shade flat), of unit length even for a lone vertex."""
+    import trimesh
+
+    from clothwild.io.gltf import vertex_normals
+
+    ball = trimesh.creation.icosphere(2, 0.5)
+    v = np.vstack([ball.vertices, [[5.0, 5.0, 5.0]]])  # a vertex of no face
+    n = vertex_normals(v, ball.faces)
+    assert np.allclose(np.linalg.norm(n, axis=1), 1.0, atol=1e-6)
+    # a sphere's vertex normals point out of it along the radius (outward winding)
+    radial = ball.vertices / np.linalg.norm(ball.vertices, axis=1, keepdims=True)
+    assert (n[:-1] * radial).sum(1).min() > 0.999
+    assert np.allclose(vertex_normals(v, ball.faces[:, ::-1])[:-1], -n[:-1], atol=1e-6)
+    assert np.allclose(n[-1], (0, 1, 0))
+    world, verts, faces, weights = _chain()
+    verts = np.array([[0.0, 0, 0], [1.0, 0, 0], [0.0, 1.0, 0]])  # a triangle in z = 0
+    for up, expected in (("y-up", (0, 0, 1)), ("y-down", (0, 0, -1))):
+        doc, acc = _read(rigged_glb_bytes({"m": (verts, faces, weights)}, world, [-1, 0],
+                                          ["a", "b"], up=up))
+        normal = acc(doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"])
+        assert np.allclose(normal, expected), up

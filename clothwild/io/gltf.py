@@ -20,7 +20,8 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["matrix_to_quaternion", "rigged_glb_bytes", "skinned_meshes", "top_weights"]
+__all__ = ["matrix_to_quaternion", "rigged_glb_bytes", "skinned_meshes", "top_weights",
+           "vertex_normals"]
 
 _FLOAT, _UINT, _USHORT = 5126, 5125, 5123
 _ARRAY, _ELEMENTS = 34962, 34963
@@ -101,6 +102,21 @@ class _Buffer:
             acc["max"] = np.asarray(array).reshape(len(array), -1).max(0).astype(float).tolist()
         self.accessors.append(acc)
         return len(self.accessors) - 1
+
+
+def vertex_normals(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """``(V, 3)`` float32 unit vertex normals: the sum of the adjacent faces' area-weighted
+    normals (the faces' winding), ``(0, 1, 0)`` for a vertex without any area around it
+    (glTF wants unit length everywhere)."""
+    v = np.asarray(verts, np.float64)
+    f = np.asarray(faces, np.int64).reshape(-1, 3)
+    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    n = np.stack([sum(np.bincount(f[:, k], fn[:, c], len(v)) for k in range(3))
+                  for c in range(3)], axis=1) if len(f) else np.zeros_like(v)
+    length = np.linalg.norm(n, axis=1)
+    bad = ~(length > 1e-30)
+    n[bad], length[bad] = (0.0, 1.0, 0.0), 1.0
+    return (n / length[:, None]).astype(np.float32)
 
 
 def matrix_to_quaternion(R: np.ndarray) -> np.ndarray:
@@ -206,6 +222,8 @@ def rigged_glb_bytes(
         joints = np.where(weights > 0, joints, 0).astype(np.uint16)
         prim = {"attributes": {
             "POSITION": buf.add(pos, _FLOAT, "VEC3", _ARRAY, bounds=True),
+            # without normals a viewer must shade flat (glTF 2.0, meshes): smooth ones
+            "NORMAL": buf.add(vertex_normals(pos, f), _FLOAT, "VEC3", _ARRAY),
             "JOINTS_0": buf.add(joints, _USHORT, "VEC4", _ARRAY),
             "WEIGHTS_0": buf.add(weights, _FLOAT, "VEC4", _ARRAY)},
             "indices": buf.add(f.astype(np.uint32).reshape(-1), _UINT, "SCALAR", _ELEMENTS),
