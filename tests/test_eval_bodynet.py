@@ -73,7 +73,7 @@ def test_fit_keypoint_errors_are_zero_for_the_true_body_and_pa_ignores_similarit
 @pytest.fixture(scope="module")
 def bodynet_synth(make_synth):
     """Four synthetic photos at the benchmark's 256x192: two people, two photos each."""
-    pytest.importorskip("mediapipe")
+    import mediapipe  # noqa: F401  (a dependency: fails, not skips, when broken)
     return make_synth("bodynet_synth", 4, seed=5, split="val", group_size=2)
 
 

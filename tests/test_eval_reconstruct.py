@@ -5,11 +5,10 @@ from __future__ import annotations
 import json
 import shutil
 
+import mediapipe  # noqa: F401  (a dependency: a broken install fails here, not skips)
 import numpy as np
 import pytest
 import torch
-
-pytest.importorskip("mediapipe")
 
 
 @pytest.fixture(scope="module")

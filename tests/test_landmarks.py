@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
+import mediapipe  # noqa: F401  (a dependency: a broken install fails here, not skips)
 import numpy as np
 import pytest
 from skimage import data
 
 from clothwild.bodynet.landmarks import MediapipePose, PoseConfig
-
-pytest.importorskip("mediapipe")
 
 
 @pytest.fixture(scope="module")

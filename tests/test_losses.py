@@ -720,3 +720,14 @@ def test_canonical_batch_from_a_body_model(smpl_body, garment):
     lo, hi = garment_box(garment, body)
     np.testing.assert_allclose(b_min[0].numpy(), lo, atol=1e-6)
     np.testing.assert_allclose(b_max[0].numpy(), hi, atol=1e-6)
+
+
+def test_project_points_is_the_crop_pinhole():
+    from clothwild.train.losses import project_points
+
+    pts = torch.tensor([[[0.1, -0.2, 2.0], [0.0, 0.0, 4.0]]])
+    # the release's crop camera: focal 5000, principal point (96, 128) = (x, y)
+    expected = torch.tensor([[[0.1 / 2 * 5000 + 96, -0.2 / 2 * 5000 + 128], [96.0, 128.0]]])
+    assert torch.allclose(project_points(pts), expected)
+    got = project_points(pts, focal=(10.0, 20.0), princpt=(1.0, 2.0))
+    assert torch.allclose(got[0, 0], torch.tensor([0.1 / 2 * 10 + 1, -0.2 / 2 * 20 + 2]))

@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import json
 
+import mediapipe  # noqa: F401  (a dependency: a broken install fails here, not skips)
 import numpy as np
 import pytest
 import torch
 from skimage import data
 
 from clothwild.bodynet.landmarks import NoPersonError
-
-pytest.importorskip("mediapipe")
 
 
 @pytest.fixture(scope="module")
