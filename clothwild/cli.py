@@ -728,6 +728,11 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
         sc = "n/a" if r["surface_cd_mm"] is None else f"{r['surface_cd_mm']:.1f} mm"
         sp = "n/a" if r["s_per_image"] is None else f"{r['s_per_image']:.2f} s"
         print(f"  {m:<23} CD {cd:>9} (median {md:>9})   surface CD {sc:>9}   {sp}/image")
+    for m, r in result["methods"].items():
+        if r.get("bcc_per_photo") is not None:
+            print(f"  {m:<23} BCC {r['bcc_per_photo']:.3f} per photo, as the release averages "
+                  f"it{plus_minus(r.get('bcc_per_photo_stderr'))} (pooled over the points "
+                  f"{r['bcc']:.3f}{plus_minus(r.get('bcc_stderr'))})")
     cw = result["methods"].get("clothwild", {})
     for m, d in cw.get("cd_paired_difference_mm", {}).items():
         se = cw["cd_paired_stderr"].get(m)
@@ -1034,6 +1039,10 @@ def _run_eval_what(args: argparse.Namespace) -> int:
              f"{fmt(scores.gender_tta_gain_stderr)})"))
     print(f"  BCC                {fmt(scores.bcc)} +- {fmt(scores.bcc_stderr)}  ("
           + ", ".join(f"{k} {fmt(v)}" for k, v in scores.bcc_per_category.items()) + ")")
+    if scores.bcc_per_sample is not None:
+        print(f"  BCC per sample     {fmt(scores.bcc_per_sample)} +- "
+              f"{fmt(scores.bcc_per_sample_stderr)}  (each sample's accuracies averaged, as "
+              "the release's evaluation; the line above pools the points)")
     if "bcc_ground_truth_garments" in doc:
         print(f"  BCC of the true garments (for reference) "
               f"{fmt(doc['bcc_ground_truth_garments'])}")

@@ -52,6 +52,8 @@ from clothwild.eval.bcc import (
     bcc_counts,
     bcc_difference_stderr,
     bcc_stderr,
+    per_photo_bcc,
+    per_photo_bcc_stderr,
 )
 from clothwild.eval.label_fit import LabelFitConfig, fit_codes_to_labels
 from clothwild.names import GARMENTS
@@ -108,6 +110,9 @@ class ClothNetScores:
         gender_stderr: Bootstrap standard error of ``gender_acc``, resampled the same way.
         distinct_people: Distinct people among the samples (``people`` when the data set
             does not say who is who).
+        bcc_per_sample: BCC averaged as the release's evaluation averages it (each
+            sample's accuracies, then the mean; :func:`clothwild.eval.bcc.per_photo_bcc`):
+            ``bcc`` pools the points. Its categories and bootstrap error beside it.
         code_rms: Root mean square of the latent codes (``z_cut`` and ``z_style``) of the
             garments predicted present (shoes aside): how far the network moves from the
             mean garment (``z = 0``).
@@ -138,6 +143,9 @@ class ClothNetScores:
     code_rms: float | None = None
     gender_stderr: float | None = None
     distinct_people: int | None = None
+    bcc_per_sample: float | None = None
+    bcc_per_sample_stderr: float | None = None
+    bcc_per_sample_per_category: dict[str, float | None] | None = None
     bcc_true_existence: float | None = None
     bcc_label_fit: float | None = None
     bcc_label_fit_per_category: dict[str, float | None] | None = None
@@ -154,6 +162,9 @@ class ClothNetScores:
                "gender_stderr": self.gender_stderr,
                "bcc": self.bcc, "bcc_stderr": self.bcc_stderr, "code_rms": self.code_rms,
                "bcc_per_category": self.bcc_per_category,
+               "bcc_per_sample": self.bcc_per_sample,
+               "bcc_per_sample_stderr": self.bcc_per_sample_stderr,
+               "bcc_per_sample_per_category": self.bcc_per_sample_per_category,
                "existence_per_garment": self.existence_per_garment,
                "people": self.people, "distinct_people": self.distinct_people,
                "seconds": round(self.seconds, 2)}
@@ -365,6 +376,7 @@ def evaluate_clothnet(
                    gender_acc_plain=_ratio(sum(plain_right), sum(gender_known)),
                    gender_tta_gain_stderr=accuracy_difference_stderr(
                        gender_right, plain_right, gender_known, keys))
+    per_sample = per_photo_bcc(people)  # the release's average over the samples
     return ClothNetScores(
         existence_acc=_ratio(exist_right.sum(), exist_total.sum()),
         existence_per_garment=per,
@@ -374,6 +386,8 @@ def evaluate_clothnet(
         code_rms=float(np.sqrt(code_sq / code_n)) if code_n else None,
         gender_stderr=accuracy_stderr(gender_right, gender_known, keys),
         distinct_people=len(set(keys)),
+        bcc_per_sample=per_sample[0], bcc_per_sample_per_category=per_sample[1],
+        bcc_per_sample_stderr=per_photo_bcc_stderr(people, keys),
         per_person=PersonRecords(keys, people, gender_right, gender_known), **tta,
         **({} if label_fit is None else dict(
             bcc_true_existence=true_exist.bcc(), bcc_label_fit=fit_counts.bcc(),
