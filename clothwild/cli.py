@@ -88,9 +88,9 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="decoding grid resolution")
     ph.add_argument("--fast", action="store_true",
                     help="bfloat16 decoder (on CPUs with bf16 kernels; fp32 elsewhere)")
-    ph.add_argument("--existence-threshold", type=_finite_float, default=0.5,
+    ph.add_argument("--existence-threshold", type=_finite_float, default=0.25,
                     help="existence score above which a garment is reconstructed (default "
-                         "0.5, the release's; lower it to dress parts the photo does not "
+                         "0.25, the release's; lower it to dress parts the photo does not "
                          "show, e.g. the legs of a portrait, with --keep-unseen-shoes)")
     ph.add_argument("--keep-unseen-shoes", action="store_true",
                     help="reconstruct the shoes ClothNet scores present even when no foot "

@@ -59,7 +59,8 @@ if TYPE_CHECKING:
 
 _T = TypeVar("_T")
 
-__all__ = ["PhotoReconstruction", "Pipeline", "PipelineConfig", "demo_image_path",
+__all__ = ["EXISTENCE_THRESHOLD", "PhotoReconstruction", "Pipeline", "PipelineConfig",
+           "demo_image_path",
            "check_bbox", "fit_raster_camera", "parse_bbox"]
 
 logger = logging.getLogger(__name__)
@@ -69,6 +70,11 @@ ImageSource = str | os.PathLike[str] | bytes | np.ndarray
 
 #: Default longer side of the preview's photo panel and of the raster the colours come from.
 PREVIEW_SIZE = 480
+
+
+#: The existence score above which a garment is reconstructed: the release's
+#: ``cls_threshold`` (``valid_clothes = pred_scores > cfg.cls_threshold``; paper Sec. 3.3).
+EXISTENCE_THRESHOLD = 0.25
 
 
 @dataclass(frozen=True)
@@ -82,7 +88,11 @@ class PipelineConfig:
         clothnet: A ``clothnet.pt`` / release snapshot, or ``None`` for the shipped one.
         smpl_dir: Folder of the SMPL files.
         smplicit_dir: Folder of the SMPLicit files.
-        existence_threshold: Existence score above which a garment is reconstructed.
+        existence_threshold: Existence score above which a garment is reconstructed
+            (:data:`EXISTENCE_THRESHOLD`, the release's and the paper's 0.25; until
+            2026-12-24 clothwild used 0.5, which on the synthetic validation split's
+            first 150 people gave the aligned CD 0.61 +- 0.24 mm worse and BCC 0.003 +-
+            0.002 lower).
         shoes_need_seen_feet: Reconstruct the shoes only when mediapipe sees a foot (an
             ankle, heel or foot tip landmark visible inside the photo); always with a
             Pose2Pose body (no landmarks). A clothwild deviation from the paper, which
@@ -117,7 +127,7 @@ class PipelineConfig:
     clothnet: str | None = None
     smpl_dir: str | None = None
     smplicit_dir: str | None = None
-    existence_threshold: float = 0.5
+    existence_threshold: float = EXISTENCE_THRESHOLD
     shoes_need_seen_feet: bool = True
     gender_tta: GenderTTA | None = GenderTTA()
     recon: ReconConfig = ReconConfig()

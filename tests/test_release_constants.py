@@ -3,8 +3,6 @@ change to any of them in the code fails a test (the other tests read them from t
 
 from __future__ import annotations
 
-import pytest
-
 
 def test_densepose_loss_settings_per_garment():
     from clothwild.train.losses import RELEASE_GARMENT_LOSS
@@ -36,7 +34,12 @@ def test_existence_threshold_and_smoothing():
     from clothwild.recon.pipeline import SMOOTH_LAMBDA
 
     assert SMOOTH_LAMBDA == 0.5
-    assert PipelineConfig().existence_threshold == pytest.approx(EXISTENCE_DEFAULT)
+    assert PipelineConfig().existence_threshold == 0.25  # cls_threshold; paper Sec. 3.3
+    # the CLI's default is the library's
+    from clothwild import cli
+
+    args = cli._build_parser().parse_args(["reconstruct", "photo.jpg", "-o", "out"])
+    assert args.existence_threshold == PipelineConfig().existence_threshold
 
 
 def test_mediapipe_to_coco17():
@@ -62,6 +65,3 @@ def test_training_schedule_and_crop_camera():
         1e-4, 0.1, (5.0,), 8, 8)
     assert RELEASE_CROP_FOCAL == (5000.0, 5000.0) and RELEASE_CROP_PRINCIPAL == (96.0, 128.0)
 
-
-#: The photo pipeline's default existence threshold (see the note in photo.py).
-EXISTENCE_DEFAULT = 0.5

@@ -69,6 +69,7 @@ three categories, on all photos and on the same groups.
 from __future__ import annotations
 
 import json
+import re
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -683,6 +684,19 @@ _EXCEPT_CODES = "clothnet_sha256_except_codes"
 #: existence decisions, the true parsing and the ground truth's codes only): an earlier
 #: run's scores of them serve a run whose ClothNet differs only in its code heads.
 CODE_FREE_METHODS = ("mean_garments", "body_only", "smplicit_fits", "true_codes")
+#: Of those, the methods that do not read ClothNet's existence scores either (the fits and
+#: the true codes take the true parsing's garments; body only has none): an earlier run at
+#: another existence threshold still scores them the same.
+EXISTENCE_FREE_METHODS = ("body_only", "smplicit_fits", "true_codes")
+
+_THRESHOLD = re.compile(r"existence_threshold=[^,)]*")
+
+
+def _without_threshold(config: dict[str, Any]) -> dict[str, Any]:
+    """``config`` with the pipeline's existence threshold blanked out."""
+    pipe = config.get("pipeline")
+    return {**config, "pipeline": _THRESHOLD.sub("existence_threshold=*", pipe)
+            if isinstance(pipe, str) else pipe}
 
 
 def _load_records(path: Path, fmt: str = RECORDS_FORMAT, key: str = "photos"
@@ -739,7 +753,8 @@ def _read_baselines(path: Path, config: dict[str, Any], methods: tuple[str, ...]
 
     Raises:
         ValueError: If the file is no records file, its run differs in anything but its
-            methods and ClothNet's code heads, or it holds none of the methods.
+            methods, ClothNet's code heads and the existence threshold (then only
+            :data:`EXISTENCE_FREE_METHODS` are taken), or it holds none of the methods.
     """
     if not path.is_file():
         raise ValueError(f"{path}: no such records file (baselines)")
@@ -750,11 +765,17 @@ def _read_baselines(path: Path, config: dict[str, Any], methods: tuple[str, ...]
                          f"than the code heads ({_EXCEPT_CODES}; written by an older clothwild), "
                          "so its baselines cannot be shown to fit these weights")
     differ = _differences(config, theirs, {"methods", "clothnet_sha256"})
+    usable = CODE_FREE_METHODS
+    if differ == ["pipeline"] and not _differences(_without_threshold(config),
+                                                   _without_threshold(theirs),
+                                                   {"methods", "clothnet_sha256"}):
+        usable = EXISTENCE_FREE_METHODS  # another threshold: mean garments run again
+        differ = []
     if differ:
         raise ValueError(f"{path}: its run differs in more than the ClothNet's code heads "
                          f"({', '.join(differ)}); its baselines do not apply")
     taken = tuple(m for m in methods
-                  if m in CODE_FREE_METHODS and m in theirs.get("methods", ()))
+                  if m in usable and m in theirs.get("methods", ()))
     if not taken:
         wanted = [m for m in methods if m in CODE_FREE_METHODS]
         raise ValueError(f"{path}: scores none of {wanted} (it has {theirs.get('methods')})")
