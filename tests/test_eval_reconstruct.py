@@ -610,3 +610,35 @@ def test_summary_gives_bcc_pooled_and_per_photo():
     assert fits["bcc_per_photo"] == pytest.approx((0.55 + 0.4 + 0.65) / 3)
     assert cw["bcc_per_photo_stderr"] > 0
     assert cw["bcc_per_photo_paired_stderr"]["smplicit_fits"] > 0
+
+
+def test_baselines_of_another_existence_threshold_give_only_what_ignores_it(tmp_path):
+    """A run at another existence threshold still scores body only, the fits and the
+    true codes the same (they never read the existence scores), not the mean garments;
+    anything else that differs refuses the file. Settings that change no result
+    (``workers``, absent from older records) are not compared."""
+    from clothwild.eval.reconstruct import _read_baselines, _write_records
+
+    def config(pipeline: str) -> dict:
+        return {"data": "d", "split": "test", "methods": ["clothwild", "mean_garments",
+                                                          "body_only", "smplicit_fits"],
+                "fits": {}, "one_per_person": True, "pipeline": pipeline,
+                "clothnet_sha256": "a", "clothnet_sha256_except_codes": "b"}
+
+    ours = config("PipelineConfig(existence_threshold=0.25, recon=ReconConfig(precision="
+                  "'fp32', lipschitz_retries=2, workers=None), fit=1)")
+    methods = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
+    path = tmp_path / "earlier.json"
+    _write_records(path, {**config("PipelineConfig(existence_threshold=0.5, recon=ReconConfig("
+                                   "precision='fp32', lipschitz_retries=2), fit=1)"),
+                          "clothnet_sha256": "other heads"}, {})
+    _, taken = _read_baselines(path, ours, methods)
+    assert taken == ("body_only", "smplicit_fits")
+    _write_records(path, config("PipelineConfig(existence_threshold=0.25, recon=ReconConfig("
+                                "precision='fp32', lipschitz_retries=2), fit=1)"), {})
+    assert _read_baselines(path, ours, methods)[1] == ("mean_garments", "body_only",
+                                                       "smplicit_fits")
+    _write_records(path, config("PipelineConfig(existence_threshold=0.5, recon=ReconConfig("
+                                "precision='fp32', lipschitz_retries=2), fit=2)"), {})
+    with pytest.raises(ValueError, match="differs in more than"):
+        _read_baselines(path, ours, methods)

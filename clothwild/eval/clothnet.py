@@ -3,7 +3,9 @@
 On any data set of :func:`clothwild.data.load_dataset` (the synthetic held-out split,
 MSCOCO + LIP + DensePose, DeepFashion2), without augmentation:
 
-* **existence accuracy**: ``sigmoid(logit) > 0.5`` against the targets of the loss
+* **existence accuracy**: ``sigmoid(logit) > t`` (``existence_threshold``: the photo
+  pipeline's, the release's 0.25; 0.5 in clothwild's runs before 2026-12-24) against the
+  targets of the loss
   (a garment exists when one of the person's DensePose points carries its label), over
   the (person, garment) pairs whose body region is visible in DensePose (the entries the
   existence loss supervises, :func:`clothwild.train.labels.existence_valid`);
@@ -11,7 +13,8 @@ MSCOCO + LIP + DensePose, DeepFashion2), without augmentation:
   default averaged over the views of :mod:`clothwild.net.tta` as the photo pipeline does
   (``gender_tta``; the plain crop's accuracy is reported beside it, with the paired
   error of the difference);
-* **BCC** (:mod:`clothwild.eval.bcc`): every garment predicted present (shoes aside) is
+* **BCC** (:mod:`clothwild.eval.bcc`): every garment predicted present (above the same
+  threshold; shoes aside) is
   decoded to its canonical mesh with the mesh pipeline, around the person's canonical
   body (synthetic: the true body; real data: the mean body of the labelled gender, as in
   training, :func:`clothwild.train.loop.sample_body_shape`), and all the person's
@@ -59,6 +62,7 @@ from clothwild.eval.label_fit import LabelFitConfig, fit_codes_to_labels
 from clothwild.names import GARMENTS
 from clothwild.net.clothnet import ClothNet
 from clothwild.net.tta import GenderTTA, gender_over_views, tta_views
+from clothwild.photo import EXISTENCE_THRESHOLD
 from clothwild.recon.pipeline import ReconConfig, decode_garment
 from clothwild.train.labels import VertexLabels, existence_targets, existence_valid
 from clothwild.train.loop import sample_body_shape
@@ -110,6 +114,7 @@ class ClothNetScores:
         gender_stderr: Bootstrap standard error of ``gender_acc``, resampled the same way.
         distinct_people: Distinct people among the samples (``people`` when the data set
             does not say who is who).
+        existence_threshold: The threshold of the existence decisions.
         bcc_per_sample: BCC averaged as the release's evaluation averages it (each
             sample's accuracies, then the mean; :func:`clothwild.eval.bcc.per_photo_bcc`):
             ``bcc`` pools the points. Its categories and bootstrap error beside it.
@@ -146,6 +151,7 @@ class ClothNetScores:
     bcc_per_sample: float | None = None
     bcc_per_sample_stderr: float | None = None
     bcc_per_sample_per_category: dict[str, float | None] | None = None
+    existence_threshold: float | None = None
     bcc_true_existence: float | None = None
     bcc_label_fit: float | None = None
     bcc_label_fit_per_category: dict[str, float | None] | None = None
@@ -165,6 +171,7 @@ class ClothNetScores:
                "bcc_per_sample": self.bcc_per_sample,
                "bcc_per_sample_stderr": self.bcc_per_sample_stderr,
                "bcc_per_sample_per_category": self.bcc_per_sample_per_category,
+               "existence_threshold": self.existence_threshold,
                "existence_per_garment": self.existence_per_garment,
                "people": self.people, "distinct_people": self.distinct_people,
                "seconds": round(self.seconds, 2)}
@@ -259,6 +266,7 @@ def evaluate_clothnet(
     progress: bool = False, label_fit: LabelFitConfig | None = None,
     gender_tta: GenderTTA | None = GenderTTA(),
     one_per_person: bool = False,
+    existence_threshold: float = EXISTENCE_THRESHOLD,
 ) -> ClothNetScores:
     """Score ``net`` on ``dataset`` (see the module docstring).
 
@@ -273,6 +281,8 @@ def evaluate_clothnet(
         progress: Show a progress bar.
         label_fit: Also score the codes fitted to each person's labels (module
             docstring; 1.5-2 s per person for 60 steps on 2 CPU cores).
+        existence_threshold: Existence score above which a garment counts as present
+            (the accuracy and BCC's garments; default the photo pipeline's).
         gender_tta: Average the gender over these views (:mod:`clothwild.net.tta`; the
             samples' source images are read again for them), or ``None`` for the plain
             crop only.
@@ -324,7 +334,7 @@ def evaluate_clothnet(
         labels = VertexLabels.from_batch(batch, body.num_verts, True)
         target = existence_targets(labels.cloth).bool()
         valid = existence_valid(labels.part).bool()
-        pred = torch.sigmoid(out.existence_logits) > 0.5
+        pred = torch.sigmoid(out.existence_logits) > existence_threshold
         exist_right += ((pred == target) & valid).sum(0).numpy()
         exist_total += valid.sum(0).numpy()
         known = batch["gender"] >= 0
@@ -388,6 +398,7 @@ def evaluate_clothnet(
         distinct_people=len(set(keys)),
         bcc_per_sample=per_sample[0], bcc_per_sample_per_category=per_sample[1],
         bcc_per_sample_stderr=per_photo_bcc_stderr(people, keys),
+        existence_threshold=float(existence_threshold),
         per_person=PersonRecords(keys, people, gender_right, gender_known), **tta,
         **({} if label_fit is None else dict(
             bcc_true_existence=true_exist.bcc(), bcc_label_fit=fit_counts.bcc(),

@@ -690,13 +690,20 @@ CODE_FREE_METHODS = ("mean_garments", "body_only", "smplicit_fits", "true_codes"
 EXISTENCE_FREE_METHODS = ("body_only", "smplicit_fits", "true_codes")
 
 _THRESHOLD = re.compile(r"existence_threshold=[^,)]*")
+#: Pipeline settings that change no result (``ReconConfig.workers``: the same meshes on any
+#: number of workers, tested), absent from the settings of older records.
+_RESULT_FREE = re.compile(r", workers=[^,)]*")
 
 
-def _without_threshold(config: dict[str, Any]) -> dict[str, Any]:
-    """``config`` with the pipeline's existence threshold blanked out."""
+def _comparable(config: dict[str, Any], threshold: bool = True) -> dict[str, Any]:
+    """``config`` without the pipeline settings that change no result
+    (:data:`_RESULT_FREE`), and without its existence threshold unless ``threshold``."""
     pipe = config.get("pipeline")
-    return {**config, "pipeline": _THRESHOLD.sub("existence_threshold=*", pipe)
-            if isinstance(pipe, str) else pipe}
+    if isinstance(pipe, str):
+        pipe = _RESULT_FREE.sub("", pipe)
+        if not threshold:
+            pipe = _THRESHOLD.sub("existence_threshold=*", pipe)
+    return {**config, "pipeline": pipe}
 
 
 def _load_records(path: Path, fmt: str = RECORDS_FORMAT, key: str = "photos"
@@ -764,11 +771,11 @@ def _read_baselines(path: Path, config: dict[str, Any], methods: tuple[str, ...]
         raise ValueError(f"{path}: its records do not name the ClothNet's tensors other "
                          f"than the code heads ({_EXCEPT_CODES}; written by an older clothwild), "
                          "so its baselines cannot be shown to fit these weights")
-    differ = _differences(config, theirs, {"methods", "clothnet_sha256"})
+    ignore = {"methods", "clothnet_sha256"}
+    differ = _differences(_comparable(config), _comparable(theirs), ignore)
     usable = CODE_FREE_METHODS
-    if differ == ["pipeline"] and not _differences(_without_threshold(config),
-                                                   _without_threshold(theirs),
-                                                   {"methods", "clothnet_sha256"}):
+    if differ == ["pipeline"] and not _differences(_comparable(config, False),
+                                                   _comparable(theirs, False), ignore):
         usable = EXISTENCE_FREE_METHODS  # another threshold: mean garments run again
         differ = []
     if differ:
@@ -786,14 +793,17 @@ def _merge_baselines(rec: dict[str, Any], base: dict[str, Any], taken: tuple[str
                      source: Path) -> dict[str, Any]:
     """``rec`` with ``base``'s scores of the methods ``taken``, after checking that both
     runs saw the same photo: the same outcome, DensePose key and body fit (its keypoint
-    errors; the fit is deterministic, so a different one means another body)."""
+    errors, to 1%: the fit's float sums follow the torch threads it runs on, which depend
+    on how many garments are decoded beside it, so a run that dresses the person
+    otherwise (another existence threshold) moves the fit by up to a few parts in 10^3
+    after its 120 steps; another body differs by far more)."""
     for key in ("result", "bcc_key"):
         if rec[key] != base[key]:
             raise ValueError(f"{source}: photo {rec['index']}: {key} {base[key]!r} there, "
                              f"{rec[key]!r} here; its baselines are of another run")
     for key in ("kp_px", "kp_mm"):
         a, b = rec[key], base[key]
-        if (a is None) != (b is None) or (a is not None and not np.isclose(a, b, rtol=1e-6,
+        if (a is None) != (b is None) or (a is not None and not np.isclose(a, b, rtol=1e-2,
                                                                             atol=1e-6)):
             raise ValueError(f"{source}: photo {rec['index']}: the body fit differs ({key} "
                              f"{b} there, {a} here); its baselines are of another body fit")
