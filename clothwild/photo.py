@@ -60,8 +60,7 @@ if TYPE_CHECKING:
 _T = TypeVar("_T")
 
 __all__ = ["EXISTENCE_THRESHOLD", "PhotoReconstruction", "Pipeline", "PipelineConfig",
-           "demo_image_path",
-           "check_bbox", "fit_raster_camera", "parse_bbox"]
+           "check_bbox", "demo_image_path", "fit_raster_camera", "parse_bbox"]
 
 logger = logging.getLogger(__name__)
 
