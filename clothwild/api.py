@@ -156,6 +156,8 @@ def reconstruct_from_params(
     recon = reconstruct(model, shape, rotations, codes, assets, trans, config)
     if body_p.camera is not None:  # a camera's frame (Pose2Pose, photos): y down
         recon.frame = "y-down"
+    # the photo's colours, for the meshes this reconstruction has
+    recon.colors = {k: c for k, c in p.colors.items() if k == "body" or k in recon.garments}
     if out is not None:
         recon.save(str(Path(out)))
     return recon

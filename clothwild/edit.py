@@ -139,8 +139,10 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
         if not np.isfinite(np.asarray(values, dtype=np.float64)).all():
             raise ValueError(f"edit: the body's {what} would not be finite (nan or inf given)")
     garments: dict[str, GarmentParams] = dict(params.garments)
+    colors = dict(params.colors)
     for g in edit.remove:
         garments.pop(check_garment(g), None)
+        colors.pop(g, None)
     for g in edit.add:
         garments.setdefault(check_garment(g), zero_garment(g))
     for g, other in edit.swap.items():
@@ -148,6 +150,8 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
         if g not in other.garments:
             raise ValueError(f"the other reconstruction has no {g}")
         garments[g] = other.garments[g]
+        if g in other.colors:  # the garment keeps the colour it had
+            colors[g] = other.colors[g]
     for g, (z_cut, z_style) in edit.codes.items():
         g = check_garment(g)
         garments[g] = GarmentParams(True, tuple(map(float, z_cut)), tuple(map(float, z_style)))
@@ -180,7 +184,7 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
                                         (0.0,) * (len(controls.mu) - controls.n_cut),
                                         {**base, **asked})
             controls.code(garments[g].controls)  # validates names and ranges now
-    return ReconParams(body, garments)
+    return ReconParams(body, garments, colors)
 
 
 # ----------------------------------------------------------------------------- motion
@@ -283,7 +287,7 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
                                          for g, r in recon.garments.items() if len(r.posed[1])},
                             rig.weights)
     files = {"motion.glb": rigged_glb_bytes(
-        meshes, rig.world, rig.parents, rig.joint_names, MESH_COLORS,
+        meshes, rig.world, rig.parents, rig.joint_names, {**MESH_COLORS, **recon.colors},
         up="y-down" if p.body.camera is not None else "y-up",
         animation=(np.arange(len(m.frames)) / m.fps, world))}
     if frames_obj:

@@ -288,7 +288,10 @@ class PhotoReconstruction:
                 out[f"{g}.obj"] = obj_bytes(m.vertices, m.faces)
             colors.result()
             out.update(self._scene_files())
-            out["params.json"] = (json.dumps(self.params, indent=2) + "\n").encode()
+            # the photo's colours: a rebuilt or edited reconstruction keeps them
+            colored = {**self.params, "colors": {k: list(v)
+                                                 for k, v in self.mesh_colors().items()}}
+            out["params.json"] = (json.dumps(colored, indent=2) + "\n").encode()
             if tiles is not None:
                 tiles.result()
                 out["preview.png"] = self._preview_png()

@@ -207,3 +207,44 @@ def test_load_params_invalid_content_names_the_file(tmp_path: Path) -> None:
     path.write_text(json.dumps({"body": {"gender": "x"}}), encoding="utf-8")
     with pytest.raises(ParamsError, match=r"wrong\.json.*body\.gender"):
         load_params(path)
+
+
+def test_colors_round_trip_and_are_checked() -> None:
+    doc = {**full_doc(), "colors": {"body": [200, 180, 160], "uppercloth": [10, 20, 30, 255]}}
+    p = parse_params(doc)
+    assert p.colors == {"body": (200, 180, 160, 255), "uppercloth": (10, 20, 30, 255)}
+    assert parse_params(p.to_json()) == p
+    assert "colors" not in parse_params(full_doc()).to_json()  # none: none written
+    for bad, where in (({"hat": [1, 2, 3]}, "colors.hat"), ({"body": [1, 2]}, "colors.body"),
+                       ({"body": [1, 2, 300]}, "colors.body"),
+                       ({"body": [1.5, 2, 3]}, "colors.body"), ([1, 2, 3], "colors")):
+        with pytest.raises(ParamsError, match=f"field '{where}'"):
+            parse_params({**full_doc(), "colors": bad})
+
+
+def test_a_rebuilt_scene_keeps_the_photo_colours(tmp_path: Path) -> None:
+    """params.json carries the photo's colours, so reconstruct-params and edits show them
+    (they fell back to the default colour per garment type)."""
+    import clothwild
+    from clothwild.edit import Edit, edit_params
+    from clothwild.io.export import MESH_COLORS
+
+    demo = json.loads((Path(__file__).parent.parent / "examples" / "demo_params.json")
+                      .read_text())
+    doc = {**demo, "colors": {"body": [1, 2, 3, 255], "uppercloth": [40, 50, 60, 255]}}
+    recon = clothwild.reconstruct_from_params(doc, config=clothwild.ReconConfig(resolution=24))
+    assert recon.colors == {"body": (1, 2, 3, 255), "uppercloth": (40, 50, 60, 255)}
+    glb = json.loads(_glb_json(recon.files()["scene.glb"]))
+    factors = {m["name"]: m["pbrMetallicRoughness"]["baseColorFactor"]
+               for m in glb["materials"]}
+    assert factors["uppercloth"][:3] == pytest.approx([40 / 255, 50 / 255, 60 / 255])
+    assert factors["pants"][:3] == pytest.approx([c / 255 for c in MESH_COLORS["pants"][:3]])
+    edited = edit_params(parse_params(doc), Edit(remove=("uppercloth",)))
+    assert edited.colors == {"body": (1, 2, 3, 255)}
+
+
+def _glb_json(glb: bytes) -> bytes:
+    import struct
+
+    n = struct.unpack("<I", glb[12:16])[0]
+    return glb[20:20 + n]

@@ -78,6 +78,9 @@ class ReconParams:
 
     body: BodyParams = field(default_factory=BodyParams)
     garments: dict[Garment, GarmentParams] = field(default_factory=dict)
+    #: RGBA (0-255) per mesh (``body`` or a garment): the photo's colours, kept so that a
+    #: rebuilt or edited reconstruction's scene shows them (absent: the default colours)
+    colors: dict[str, tuple[int, int, int, int]] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
         """JSON-serialisable form (the ``clothwild.params/1`` format)."""
@@ -98,6 +101,8 @@ class ReconParams:
                 else {"exists": p.exists, "z_cut": list(p.z_cut), "z_style": list(p.z_style)}
                 for g, p in self.garments.items()
             },
+            **({"colors": {k: list(v) for k, v in self.colors.items()}} if self.colors
+               else {}),
         }
 
 
@@ -161,7 +166,8 @@ def parse_params(data: Any, source: str = "<params>") -> ReconParams:
     # "clothnet" (scores), "box" (the person box) and "image_scale" are what the photo
     # pipeline saw:
     # informational, not needed to rebuild
-    r.unknown(doc, {"format", "body", "garments", "clothnet", "box", "image_scale"}, "")
+    r.unknown(doc, {"format", "body", "garments", "clothnet", "box", "image_scale",
+                    "colors"}, "")
     body_doc = r.obj(doc.get("body", {}), "body")
     r.unknown(body_doc, {"backend", "gender", "betas", "pose", "translation", "camera"}, "body")
     backend = body_doc.get("backend", "anny")
@@ -184,7 +190,23 @@ def parse_params(data: Any, source: str = "<params>") -> ReconParams:
         if name not in GARMENTS:
             raise r.fail(f"garments.{name}", "a garment name in " + ", ".join(GARMENTS), name)
         garments[name] = _garment(r, name, gp)
-    return ReconParams(BodyParams(backend, gender, betas, pose_t, trans, camera), garments)
+    colors = _colors(r, doc.get("colors", {}))
+    return ReconParams(BodyParams(backend, gender, betas, pose_t, trans, camera), garments,
+                       colors)
+
+
+def _colors(r: _Reader, value: Any) -> dict[str, tuple[int, int, int, int]]:
+    out = {}
+    for name, c in r.obj(value, "colors").items():
+        where = f"colors.{name}"
+        if name != "body" and name not in GARMENTS:
+            raise r.fail(where, "'body' or a garment name", name)
+        if (not isinstance(c, list) or len(c) not in (3, 4)
+                or not all(isinstance(v, int) and not isinstance(v, bool) and 0 <= v <= 255
+                           for v in c)):
+            raise r.fail(where, "3 or 4 integers in 0..255 (RGB[A])", c)
+        out[name] = (c[0], c[1], c[2], c[3] if len(c) == 4 else 255)
+    return out
 
 
 def _camera(r: _Reader, cam: Any, where: str) -> Camera:

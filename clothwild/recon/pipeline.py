@@ -345,6 +345,8 @@ class Reconstruction:
     #: the meshes' frame: ``y-up`` (the body model's) or ``y-down`` (a camera's, as
     #: Pose2Pose and photo parameters are); ``scene.glb`` is always written y up
     frame: Literal["y-up", "y-down"] = "y-up"
+    #: RGBA per mesh name in ``scene.glb``, over :data:`clothwild.io.export.MESH_COLORS`
+    colors: dict[str, tuple[int, int, int, int]] = field(default_factory=dict)
 
     def files(self) -> dict[str, bytes]:
         """``body.obj``, one OBJ per garment (the meshes' frame) and ``scene.glb`` (rigged
@@ -362,11 +364,12 @@ class Reconstruction:
                                                  for g, r in self.garments.items()},
                                      self.rig.weights)
             out["scene.glb"] = rigged_glb_bytes(skinned, self.rig.world, self.rig.parents,
-                                                self.rig.joint_names, MESH_COLORS, self.frame)
+                                                self.rig.joint_names,
+                                                {**MESH_COLORS, **self.colors}, self.frame)
         else:
             meshes = {"body": self.body}
             meshes.update({g: r.posed for g, r in self.garments.items()})
-            out["scene.glb"] = glb_bytes(meshes)
+            out["scene.glb"] = glb_bytes(meshes, self.colors or None)
         return out
 
     def save(self, folder: str) -> list[str]:
