@@ -219,6 +219,14 @@ def test_report_files(tmp_path):
             "**holds** (0.810 vs 0.750, difference +0.060)") in text2
     assert json.loads((tmp_path / "per_photo" / "results.json").read_text())[
         "smplicit_fits"]["bcc_per_photo"] == 0.80
+    assert "BCC per sample" not in text2 and "existence threshold" not in text2
+    per_sample = dict(scores, bcc_per_sample=0.88, bcc_per_sample_stderr=0.01,
+                      existence_threshold=0.25)
+    text3 = write_report(tmp_path / "per_sample", per_sample, recon, []).read_text()
+    assert "| BCC per sample, as the release averages it | 0.880 +- 0.010 | 0.846 |" in text3
+    assert "| existence threshold of these decisions | 0.25 | 0.25 |" in text3
+    doc3 = json.loads((tmp_path / "per_sample" / "results.json").read_text())
+    assert doc3["clothnet_eval"]["bcc_per_sample"] == 0.88
     assert "- at least 50x faster per image: **does not hold** (10.0x; the paper's" in text
     # the codes alone, and the bound the shared stages (3.95 s) put on the whole
     assert "codes alone (ClothNet's forward pass against the fits' optimisation): 730x" in text

@@ -111,7 +111,8 @@ def read_ablation_results(path: str | Path) -> dict[str, dict[str, Any]]:
 
 #: The ClothNet evaluation's fields ``results.json`` keeps (``clothnet_eval``): all the
 #: report shows, so that a later report can reuse them (:func:`read_clothnet_results`).
-CLOTHNET_KEYS = ("bcc", "bcc_stderr", "existence_acc", "gender_acc", "gender_stderr",
+CLOTHNET_KEYS = ("bcc", "bcc_stderr", "bcc_per_sample", "bcc_per_sample_stderr",
+                 "existence_threshold", "existence_acc", "gender_acc", "gender_stderr",
                  "people", "distinct_people", "gender_tta_views", "gender_acc_plain",
                  "gender_tta_gain_stderr", "bcc_per_category", "existence_per_garment",
                  "code_rms", "bcc_ground_truth_garments", "bcc_ground_truth_per_category",
@@ -776,8 +777,16 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         f"| BCC upper | {_f(bcc.get('upper'))} | {p['bcc_per_category']['upper']} |",
         f"| BCC lower | {_f(bcc.get('lower'))} | {p['bcc_per_category']['lower']} |",
         f"| BCC non-cloth | {_f(bcc.get('non_cloth'))} | {p['bcc_per_category']['non_cloth']} |",
-        "",
     ]
+    if clothnet_scores.get("bcc_per_sample") is not None:  # the release's average
+        lines.append(f"| BCC per sample, as the release averages it | "
+                     f"{_f(clothnet_scores['bcc_per_sample'])}"
+                     f"{_pm(clothnet_scores.get('bcc_per_sample_stderr'))} | "
+                     f"{p['bcc']['clothwild']} |")
+    if clothnet_scores.get("existence_threshold") is not None:
+        lines.append(f"| existence threshold of these decisions | "
+                     f"{clothnet_scores['existence_threshold']:g} | 0.25 |")
+    lines.append("")
     if clothnet_scores.get("bcc_ground_truth_garments") is not None:
         gt = clothnet_scores.get("bcc_ground_truth_per_category", {})
         lines += [
