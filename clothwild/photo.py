@@ -170,19 +170,23 @@ def parse_bbox(text: str, name: str = "bbox") -> np.ndarray:
         box = np.array([float(v) for v in text.split(",")], dtype=np.float64)
     except ValueError as err:
         raise ValueError(f"{name} {text!r}: expected x,y,w,h in pixels") from err
-    return check_bbox(box, f"{name} {text!r}")
+    return check_bbox(box, f"{name} {text!r}", shown=False)
 
 
-def check_bbox(box: Any, name: str = "bbox") -> np.ndarray:
+def check_bbox(box: Any, name: str = "bbox", shown: bool = True) -> np.ndarray:
     """A person box ``x, y, w, h`` (pixels) as ``(4,)`` float64: four finite numbers with
-    ``w, h > 0`` (else ``ValueError`` naming ``name``)."""
+    ``w, h > 0`` (else ``ValueError`` naming ``name``, and the box unless ``shown`` is
+    False: ``name`` shows it already)."""
+    got = ""
+    if shown:
+        value = box.tolist() if isinstance(box, np.ndarray) else box
+        got = f", got {value!r}"
     try:
         arr = np.asarray(box, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ValueError(f"{name}: expected x, y, w, h in pixels, got {box!r}") from None
+        raise ValueError(f"{name}: expected x,y,w,h in pixels{got}") from None
     if arr.shape != (4,) or not np.isfinite(arr).all() or arr[2] <= 0 or arr[3] <= 0:
-        raise ValueError(f"{name}: expected four finite numbers x, y, w, h with w, h > 0, "
-                         f"got {box!r}")
+        raise ValueError(f"{name}: expected x,y,w,h: four finite numbers with w, h > 0{got}")
     return arr
 
 

@@ -487,7 +487,7 @@ def test_pipeline_refuses_bad_settings_and_boxes_where_they_are_given(pipeline, 
         with pytest.raises(ValueError, match="box 1: expected"):
             check_bbox(box, "box 1")
     photo = data.astronaut()
-    with pytest.raises(ValueError, match="bbox: expected four finite numbers"):
+    with pytest.raises(ValueError, match="bbox: expected x,y,w,h: four finite numbers"):
         pipeline.reconstruct(photo, bbox=(float("nan"), 0, 100, 100))
     with pytest.raises(ValueError, match="box 1: expected"):
         pipeline.reconstruct_all(photo, [(10, 10, 100, 200), (0, 0, float("inf"), 1)])
