@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from clothwild.cloth.trained import sha256_file
 from clothwild.errors import ClothwildError
 from clothwild.io.atomic import atomic_write_text
 
@@ -110,16 +111,6 @@ def result_dirs(out: Path, base: Path, images: list[Path]) -> list[Path]:
     return dirs
 
 
-def _sha256(path: Path) -> str:
-    import hashlib
-
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
 def _marker_matches(marker: Path, image_sha: str, settings: str) -> bool:
     """Whether an existing ``done.json`` is this image's under these settings."""
     try:
@@ -183,7 +174,7 @@ def reconstruct_batch(
         t0 = time.perf_counter()
         item: dict[str, Any] = {"image": str(image), "out": str(folder)}
         try:
-            image_sha = _sha256(image)
+            image_sha = sha256_file(image)
         except OSError:
             image_sha = ""  # unreadable: the reconstruction below reports why
         marker = folder / DONE
