@@ -301,6 +301,10 @@ def _build_parser() -> argparse.ArgumentParser:
                         "clothwild_true_garments: ClothNet's codes for the garments the "
                         "true parsing shows; true_codes: the true garments with their true "
                         "codes, the ceiling given the body fit (synthetic data)")
+    e.add_argument("--existence-threshold", type=_finite_float, default=0.25,
+                   help="existence score above which ClothNet's garments count as present "
+                        "(reconstructed, scored; default 0.25, the release's; the reports "
+                        "before 2026-12-24 used 0.5)")
     e.add_argument("--recon-limit", type=_positive_int, default=None,
                    help="report: photos for the reconstruction part (default --limit)")
     e.add_argument("--every-photo", action="store_true",
@@ -606,7 +610,8 @@ def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
     scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
                                resolution=args.resolution, limit=limit, progress=True,
                                label_fit=fit, gender_tta=_gender_tta(args),
-                               one_per_person=one_per_person)
+                               one_per_person=one_per_person,
+                               existence_threshold=args.existence_threshold)
     doc = scores.as_dict()
     doc["weights_sha256"] = _weights_sha256(weights or args.weights)
     if ceiling and name == "synthetic" and body.name == "anny":
@@ -628,7 +633,8 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
     if name != "synthetic":
         raise ValueError(f"eval {what} needs 3D ground truth: a synthetic data folder")
     pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution),
-                    gender_tta=_gender_tta(args))
+                    gender_tta=_gender_tta(args),
+                    existence_threshold=args.existence_threshold)
     try:
         return split, evaluate_reconstruction(root, split, limit, pipe, progress=True,
                                               methods=methods or METHODS,
@@ -682,7 +688,8 @@ def _pw3d_scores(args: argparse.Namespace, root: str, split: str, methods: tuple
     pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution),
                     gender_tta=_gender_tta(args), body_model=args.body_model,
                     cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
-                    smplicit_dir=args.smplicit_dir)
+                    smplicit_dir=args.smplicit_dir,
+                    existence_threshold=args.existence_threshold)
     try:
         return evaluate_pw3d(root, split, limit, pipe, smpl_dir=args.smpl_dir,
                              methods=methods, records=records, progress=True,
@@ -922,6 +929,8 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                  + (" --garment-fidelity" if fidelity_source else ""),
                  f"clothwild eval reconstruct --data {args.data}"
                  + (f" --limit {rlim}" if rlim else "") + weights
+                 + (f" --existence-threshold {args.existence_threshold:g}"
+                    if args.existence_threshold != 0.25 else "")
                  + (f" --methods {','.join(methods)}" if args.methods else "")
                  + (f" --records {args.records}" if args.records else "")
                  + (f" --baselines-from {args.baselines_from}" if args.baselines_from

@@ -642,3 +642,31 @@ def test_baselines_of_another_existence_threshold_give_only_what_ignores_it(tmp_
                                 "precision='fp32', lipschitz_retries=2), fit=2)"), {})
     with pytest.raises(ValueError, match="differs in more than"):
         _read_baselines(path, ours, methods)
+
+
+def test_records_without_the_settings_that_change_no_result_resume():
+    """Records of a clothwild before ``ReconConfig.workers`` still resume a run; any other
+    difference (here the existence threshold) refuses them."""
+    import tempfile
+    from pathlib import Path
+
+    from clothwild.eval.reconstruct import _read_records, _write_records
+
+    ours = {"data": "d", "pipeline": "PipelineConfig(existence_threshold=0.25, recon="
+                                     "ReconConfig(lipschitz_retries=2, workers=None))"}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "r.json"
+        rec = {"index": 0, "person": "p0", "result": False}
+        _write_records(path, {**ours, "pipeline": "PipelineConfig(existence_threshold=0.25, "
+                                                  "recon=ReconConfig(lipschitz_retries=2))"},
+                       {0: rec})
+        assert _read_records(path, ours) == {0: rec}
+        _write_records(path, {**ours, "pipeline": "PipelineConfig(existence_threshold=0.5, "
+                                                  "recon=ReconConfig(lipschitz_retries=2))"},
+                       {0: rec})
+        with pytest.raises(ValueError, match="other settings"):
+            _read_records(path, ours)
+    from clothwild import cli
+
+    args = cli._build_parser().parse_args(["eval", "reconstruct", "--data", "d"])
+    assert args.existence_threshold == 0.25

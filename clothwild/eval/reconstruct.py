@@ -742,8 +742,10 @@ def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any
         return {}
     doc = _load_records(path)
     theirs = doc.get("config", {})
-    # records of before the except-codes hash: their full hash pins those tensors as well
-    differ = _differences(config, theirs, {_EXCEPT_CODES} - set(theirs))
+    # records of before the except-codes hash: their full hash pins those tensors as well;
+    # settings that change no result (absent from older records) are not compared
+    differ = _differences(_comparable(config), _comparable(theirs),
+                          {_EXCEPT_CODES} - set(theirs))
     if differ:
         raise ValueError(f"{path}: written by a run with other settings ({', '.join(differ)}"
                          "); give another records file to start afresh")
