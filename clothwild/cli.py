@@ -14,6 +14,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from clothwild.names import EXISTENCE_THRESHOLD
+
 logger = logging.getLogger("clothwild")
 
 
@@ -88,7 +90,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="decoding grid resolution")
     ph.add_argument("--fast", action="store_true",
                     help="bfloat16 decoder (on CPUs with bf16 kernels; fp32 elsewhere)")
-    ph.add_argument("--existence-threshold", type=_finite_float, default=0.25,
+    ph.add_argument("--existence-threshold", type=_finite_float, default=EXISTENCE_THRESHOLD,
                     help="existence score above which a garment is reconstructed (default "
                          "0.25, the release's; lower it to dress parts the photo does not "
                          "show, e.g. the legs of a portrait, with --keep-unseen-shoes)")
@@ -301,7 +303,7 @@ def _build_parser() -> argparse.ArgumentParser:
                         "clothwild_true_garments: ClothNet's codes for the garments the "
                         "true parsing shows; true_codes: the true garments with their true "
                         "codes, the ceiling given the body fit (synthetic data)")
-    e.add_argument("--existence-threshold", type=_finite_float, default=0.25,
+    e.add_argument("--existence-threshold", type=_finite_float, default=EXISTENCE_THRESHOLD,
                    help="existence score above which ClothNet's garments count as present "
                         "(reconstructed, scored; default 0.25, the release's; the reports "
                         "before 2026-12-24 used 0.5)")
@@ -930,7 +932,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                  f"clothwild eval reconstruct --data {args.data}"
                  + (f" --limit {rlim}" if rlim else "") + weights
                  + (f" --existence-threshold {args.existence_threshold:g}"
-                    if args.existence_threshold != 0.25 else "")
+                    if args.existence_threshold != EXISTENCE_THRESHOLD else "")
                  + (f" --methods {','.join(methods)}" if args.methods else "")
                  + (f" --records {args.records}" if args.records else "")
                  + (f" --baselines-from {args.baselines_from}" if args.baselines_from

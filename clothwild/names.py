@@ -20,6 +20,10 @@ BodyPart = Literal[
 ]
 BODY_PARTS: tuple[BodyPart, ...] = get_args(BodyPart)
 
+#: The existence score above which a garment is reconstructed: the release's
+#: ``cls_threshold`` (``valid_clothes = pred_scores > cfg.cls_threshold``; paper Sec. 3.3).
+EXISTENCE_THRESHOLD = 0.25
+
 
 def check_garment(name: str) -> Garment:
     """Return ``name`` as a :data:`Garment`, or raise ``ValueError`` listing the valid names."""

@@ -47,7 +47,7 @@ import torch
 from clothwild.body.model import BodyShape
 from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body, fitted_shape
 from clothwild.bodynet.landmarks import FOOT_LANDMARKS, NoPersonError, PoseConfig, PoseLandmarks
-from clothwild.names import GARMENTS, Garment
+from clothwild.names import EXISTENCE_THRESHOLD, GARMENTS, Garment
 from clothwild.net.tta import GenderTTA, predict_with_gender_tta, tta_views
 from clothwild.recon.pipeline import ReconConfig, _Timer, decode_canonical, pose_garments
 
@@ -69,11 +69,6 @@ ImageSource = str | os.PathLike[str] | bytes | np.ndarray
 
 #: Default longer side of the preview's photo panel and of the raster the colours come from.
 PREVIEW_SIZE = 480
-
-
-#: The existence score above which a garment is reconstructed: the release's
-#: ``cls_threshold`` (``valid_clothes = pred_scores > cfg.cls_threshold``; paper Sec. 3.3).
-EXISTENCE_THRESHOLD = 0.25
 
 
 @dataclass(frozen=True)
@@ -572,8 +567,6 @@ class Pipeline:
             rgb, scale, box = self._load(image, bbox)
         if box is not None:
             h, w = rgb.shape[:2]
-            if box.shape != (4,) or box[2] <= 0 or box[3] <= 0:
-                raise ValueError(f"bbox {box.tolist()}: expected x, y, w, h with w, h > 0")
             if box[0] >= w or box[1] >= h or box[0] + box[2] <= 0 or box[1] + box[3] <= 0:
                 raise ValueError(f"bbox {box.tolist()} lies outside the {w}x{h} image")
         body_source = None

@@ -59,10 +59,9 @@ from clothwild.eval.bcc import (
     per_photo_bcc_stderr,
 )
 from clothwild.eval.label_fit import LabelFitConfig, fit_codes_to_labels
-from clothwild.names import GARMENTS
+from clothwild.names import EXISTENCE_THRESHOLD, GARMENTS
 from clothwild.net.clothnet import ClothNet
 from clothwild.net.tta import GenderTTA, gender_over_views, tta_views
-from clothwild.photo import EXISTENCE_THRESHOLD
 from clothwild.recon.pipeline import ReconConfig, decode_garment
 from clothwild.train.labels import VertexLabels, existence_targets, existence_valid
 from clothwild.train.loop import sample_body_shape
