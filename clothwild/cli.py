@@ -326,6 +326,10 @@ def _build_parser() -> argparse.ArgumentParser:
                         "from an earlier run's records whose ClothNet differs only in its code "
                         "heads (each photo's body fit is checked against them); only the "
                         "other methods are run")
+    e.add_argument("--seconds-from", default=None, metavar="FILE",
+                   help="reconstruct, report: the seconds per image of the methods this "
+                        "records file scores are its medians (a timing run with the same "
+                        "settings, on fewer photos of an idle machine), not this run's")
     e.add_argument("-o", "--out", type=_out_path, default="reports", help="report: output folder")
     e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
                    help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "
@@ -642,7 +646,8 @@ def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | Non
                                               methods=methods or METHODS,
                                               one_per_person=not args.every_photo,
                                               records=args.records,
-                                              baselines=args.baselines_from)
+                                              baselines=args.baselines_from,
+                                              seconds=args.seconds_from)
     finally:
         pipe.close()
 
@@ -662,6 +667,8 @@ def _run_eval_pw3d(args: argparse.Namespace, root: str, split: str) -> dict:
     if args.baselines_from is not None:
         raise ValueError("--baselines-from applies to synthetic data (its baselines include "
                          "the fits, which 3DPW cannot run)")
+    if args.seconds_from is not None:
+        raise ValueError("--seconds-from applies to synthetic data")
     if args.every_photo:
         raise ValueError("--every-photo applies to synthetic data (3DPW's person-frames are "
                          "every 25th frame of each sequence)")
@@ -737,6 +744,10 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
         sc = "n/a" if r["surface_cd_mm"] is None else f"{r['surface_cd_mm']:.1f} mm"
         sp = "n/a" if r["s_per_image"] is None else f"{r['s_per_image']:.2f} s"
         print(f"  {m:<23} CD {cd:>9} (median {md:>9})   surface CD {sc:>9}   {sp}/image")
+    timing = result.get("seconds_source")
+    if timing is not None:
+        print(f"  seconds of {', '.join(timing['methods'])}: medians of {timing['records']} "
+              f"({timing['people']} photos with a result), not this run's")
     for m, r in result["methods"].items():
         if r.get("bcc_per_photo") is not None:
             print(f"  {m:<23} BCC {r['bcc_per_photo']:.3f} per photo, as the release averages "
@@ -936,9 +947,18 @@ def _run_eval_report(args: argparse.Namespace) -> int:
                  + (f" --methods {','.join(methods)}" if args.methods else "")
                  + (f" --records {args.records}" if args.records else "")
                  + (f" --baselines-from {args.baselines_from}" if args.baselines_from
-                    else ""),
+                    else "")
+                 + (f" --seconds-from {args.seconds_from}" if args.seconds_from else ""),
                 "# the synthetic benchmark: clothwild synth --n 2000 -o DIR --seed 0 "
                 "--split test"]
+    timing = recon.get("seconds_source")
+    if timing is not None:  # the run that made the seconds' records
+        commands.insert(-1, f"# the seconds: clothwild eval reconstruct --data {args.data} "
+                            f"--limit {timing['photos']}{weights}"
+                            + (f" --existence-threshold {args.existence_threshold:g}"
+                               if args.existence_threshold != EXISTENCE_THRESHOLD else "")
+                            + f" --methods {','.join(timing['run_methods'])}"
+                            f" --records {timing['records']}")
     if pw3d_src is not None:
         commands.append(f"clothwild eval reconstruct --data pw3d:{pw3d_src[0]}:{pw3d_src[1]}"
                         + (f" --limit {rlim}" if rlim else "") + weights

@@ -203,25 +203,34 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
 
     def scores(args, what, limit, methods=None):
         seen.update(what=what, limit=limit, records=args.records,
-                    baselines=args.baselines_from, methods=methods)
-        return "val", summarise_records([record], ("clothwild",))
+                    baselines=args.baselines_from, methods=methods,
+                    seconds=args.seconds_from)
+        return "val", dict(summarise_records([record], ("clothwild",)), seconds_source={
+            "records": args.seconds_from, "methods": ["clothwild"], "photos": 3, "people": 2,
+            "run_methods": ["clothwild", "smplicit_fits"], "seconds": {}})
 
     monkeypatch.setattr(cli, "_reconstruction_scores", scores)
     monkeypatch.setattr("clothwild.eval.garment_fidelity.garment_fidelity",
                         lambda *a, **k: pytest.fail("the fidelity was measured again"))
     out = tmp_path / "report"
     records, fits = tmp_path / "records.json", tmp_path / "fits_records.json"
+    timing = tmp_path / "timing.json"
     assert cli.main(["eval", "report", "--data", f"{tiny_synth}:val", "--recon-limit", "1",
                      "--clothnet-results", str(earlier), "--ablation-results", str(ablations),
                      "--records", str(records), "--baselines-from", str(fits),
-                     "--methods", "clothwild", "-o", str(out)]) == 0
+                     "--seconds-from", str(timing), "--methods", "clothwild",
+                     "-o", str(out)]) == 0
     assert seen == {"what": "report", "limit": 1, "records": str(records),
-                    "baselines": str(fits), "methods": ("clothwild",)}
+                    "baselines": str(fits), "methods": ("clothwild",),
+                    "seconds": str(timing)}
     text = (out / "RESULTS.md").read_text()
     assert (f"clothwild eval clothnet --data {tiny_synth}:val --one-per-person "
             "--garment-fidelity") in text
     assert (f"clothwild eval reconstruct --data {tiny_synth}:val --limit 1 --methods clothwild"
-            f" --records {records} --baselines-from {fits}") in text
+            f" --records {records} --baselines-from {fits} --seconds-from {timing}") in text
+    # and how the seconds' records were made: their run's photos and methods
+    assert (f"# the seconds: clothwild eval reconstruct --data {tiny_synth}:val --limit 3 "
+            f"--methods clothwild,smplicit_fits --records {timing}") in text
     assert "| pants | 2 | 8.0 | 15.0 | -7.0 +- 0.5 | 100% | 0.60 | 0.60 |" in text
     assert f"These numbers are read from `{earlier}`" in text
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])

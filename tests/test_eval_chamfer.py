@@ -235,7 +235,21 @@ def test_report_files(tmp_path):
     assert ("as the paper measures it (pre-processing excluded: the codes' network, decoding, "
             "meshing, posing): 25.2x (1.50 vs 37.80 s, over the 2 people whose records hold "
             "it)") in text
+    assert "Seconds per image" not in text
+    # seconds from a timing run of their own: said under the table, kept in results.json
+    timed = dict(recon, seconds_source={"records": "timing.json", "photos": 3, "people": 2,
+                                        "methods": ["clothwild", "smplicit_fits"],
+                                        "run_methods": ["clothwild", "smplicit_fits"],
+                                        "seconds": {}})
+    text4 = write_report(tmp_path / "timed", scores, timed, []).read_text()
+    assert ("Seconds per image (the three s / image columns and the speed claims below) of "
+            "clothwild, smplicit_fits: the medians of a run of their own on 2 of these photos "
+            "(`timing.json`, its command below)") in text4
+    assert json.loads((tmp_path / "timed" / "results.json").read_text())[
+        "seconds_source"] == {"records": "timing.json", "photos": 3, "people": 2,
+                              "methods": ["clothwild", "smplicit_fits"]}
     doc = json.loads((tmp_path / "results.json").read_text())
+    assert "seconds_source" not in doc
     # each method's BCC on the reconstruction's photos; the ClothNet evaluation apart
     assert doc["clothwild"]["cd_mm"] == 30.0 and doc["clothwild"]["bcc"] == 0.81
     assert doc["clothwild"]["cd_median_mm"] == 29.0 and doc["smplicit_fits"]["cd_median_mm"] is None

@@ -379,6 +379,7 @@ def test_the_cli_refuses_what_3dpw_cannot_score(pw3d_root: Path, tmp_path: Path,
     records = tmp_path / "records.json"
     for extra, needle in ((["--methods", "clothwild,smplicit_fits"], "no cloth parsing"),
                           (["--baselines-from", str(tmp_path / "b.json")], "synthetic data"),
+                          (["--seconds-from", str(tmp_path / "s.json")], "synthetic data"),
                           (["--every-photo"], "every 25th frame")):
         assert main([*base, *extra, "--records", str(records)]) == 2
         assert needle in capsys.readouterr().err

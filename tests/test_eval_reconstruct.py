@@ -186,6 +186,30 @@ def test_records_resume_and_extend_a_run(photo_synth, tmp_path, monkeypatch):
         worn = {i: rc.worn_garments(rc._gt_doc(photo_synth, "test", i)) for i in range(3)}
         assert more == rc.summarise_records(json.loads(records.read_text())["photos"],
                                             ("body_only",), worn=worn)
+        # seconds from a timing run of the same settings (here its first two photos, at
+        # 9 s each): its medians replace this run's, and the result says where they are from
+        timing_doc = json.loads(records.read_text())
+        timing_doc["photos"] = timing_doc["photos"][:2]
+        for r in timing_doc["photos"]:
+            for e in r["methods"].values():
+                e["seconds"] = 9.0
+        timing = tmp_path / "timing.json"
+        timing.write_text(json.dumps(timing_doc))
+        timed = rc.evaluate_reconstruction(photo_synth, "test", limit=3, pipeline=pipe,
+                                           methods=("body_only",), records=records,
+                                           seconds=timing)
+        assert calls == [0, 1, 2]
+        got = timed.pop("seconds_source")
+        assert got["records"] == str(timing) and got["methods"] == ["body_only"]
+        assert got["photos"] == 2 and got["people"] == sum(
+            r["result"] for r in timing_doc["photos"])
+        if got["people"]:
+            assert timed["methods"]["body_only"]["s_per_image"] == 9.0
+        timed["methods"]["body_only"].update(
+            {k: more["methods"]["body_only"][k] for k in ("s_per_image", "code_s_per_image",
+                                                          "model_s_per_image",
+                                                          "model_s_people")})
+        assert timed == more  # nothing else changes
         # the same data elsewhere (a moved checkout): the records are reused
         moved = tmp_path / "moved"
         shutil.copytree(photo_synth, moved)
@@ -642,6 +666,45 @@ def test_baselines_of_another_existence_threshold_give_only_what_ignores_it(tmp_
                                 "precision='fp32', lipschitz_retries=2), fit=2)"), {})
     with pytest.raises(ValueError, match="differs in more than"):
         _read_baselines(path, ours, methods)
+
+
+def test_seconds_come_from_a_run_of_the_same_settings_but_its_methods(tmp_path):
+    """``seconds``: a timing run's records give the seconds per image of the methods it
+    scores when it differs from this run in nothing but its methods (and its photos);
+    any other setting, a missing file or no shared method is refused."""
+    from clothwild.eval.reconstruct import _read_seconds, _write_records
+
+    ours = {"data": "d", "split": "test", "methods": ["clothwild", "mean_garments"],
+            "pipeline": "PipelineConfig(existence_threshold=0.25)", "clothnet_sha256": "a",
+            "clothnet_sha256_except_codes": "b"}
+
+    def rec(i, seconds, result=True):
+        entry = {"cd_mm": 40.0, "surface_cd_mm": 39.0, "seconds": seconds,
+                 "code_seconds": seconds / 10, "model_seconds": seconds / 2, "bcc": None}
+        return {"index": i, "person": f"p{i}", "result": result, "bcc_key": None,
+                "kp_px": None, "kp_mm": None,
+                "methods": {} if not result else {"clothwild": entry,
+                                                  "smplicit_fits": dict(entry, seconds=10 *
+                                                                        seconds)}}
+
+    path = tmp_path / "timing.json"
+    _write_records(path, {**ours, "methods": ["clothwild", "smplicit_fits"]},
+                   {0: rec(0, 1.0), 1: rec(1, 2.0), 2: rec(2, 0.0, result=False),
+                    3: rec(3, 4.0)})
+    got = _read_seconds(path, ours, ("clothwild", "mean_garments"))
+    assert got["methods"] == ["clothwild"] and got["run_methods"] == ["clothwild",
+                                                                      "smplicit_fits"]
+    assert got["photos"] == 4 and got["people"] == 3
+    assert got["seconds"] == {"clothwild": {"s_per_image": 2.0, "code_s_per_image": 0.2,
+                                            "model_s_per_image": 1.0, "model_s_people": 3}}
+    with pytest.raises(ValueError, match="timing.json: times none of"):
+        _read_seconds(path, ours, ("mean_garments",))
+    with pytest.raises(ValueError, match=r"timing.json: written by a run with other settings "
+                                         r"\(pipeline\)"):
+        _read_seconds(path, {**ours, "pipeline": "PipelineConfig(existence_threshold=0.5)"},
+                      ("clothwild",))
+    with pytest.raises(ValueError, match="missing.json: no such records file"):
+        _read_seconds(tmp_path / "missing.json", ours, ("clothwild",))
 
 
 def test_records_without_the_settings_that_change_no_result_resume():

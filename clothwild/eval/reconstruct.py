@@ -528,6 +528,34 @@ def bcc_breakdown(records: list[dict[str, Any]], worn: dict[int, Sequence[str]] 
     return out
 
 
+def median_seconds(records: list[dict[str, Any]], method: str) -> dict[str, Any]:
+    """``method``'s median seconds per image over the ``records`` that scored it:
+    ``{"s_per_image", "code_s_per_image", "model_s_per_image", "model_s_people"}``.
+
+    ``s_per_image``: end to end; ``code_s_per_image``: the part spent finding the garment
+    codes (ClothNet's forward pass, the fits' optimisation; the rest, detection, body fit
+    and meshing, is shared; ``None`` for the methods that find none);
+    ``model_s_per_image``: the paper's protocol, without pre-processing (absent from
+    records of before stop 23; ``model_s_people`` counts the records that have it).
+    """
+    seconds, code, model = [], [], []
+    for r in records:
+        e = r["methods"].get(method) if r["result"] else None
+        if e is None or e["cd_mm"] is None:
+            continue
+        seconds.append(e["seconds"])
+        if e["code_seconds"] is not None:
+            code.append(e["code_seconds"])
+        if e.get("model_seconds") is not None:
+            model.append(e["model_seconds"])
+
+    def median(v: list[float]) -> float | None:
+        return float(np.median(v)) if v else None
+
+    return {"s_per_image": median(seconds), "code_s_per_image": median(code),
+            "model_s_per_image": median(model), "model_s_people": len(model)}
+
+
 def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = METHODS,
                       photos_skipped: int = 0,
                       worn: dict[int, Sequence[str]] | None = None) -> dict[str, Any]:
@@ -550,12 +578,6 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
                       if r["result"] and r["bcc_key"] is not None] for m in methods}
     rows: dict[str, list[tuple[float, float]]] = {m: [] for m in methods}
     cd_by_photo: dict[str, dict[int, float]] = {m: {} for m in methods}
-    seconds: dict[str, list[float]] = {m: [] for m in methods}
-    # the part of each method's time spent finding the garment codes (ClothNet's forward
-    # pass, the fits' optimisation); the rest (detection, body fit, meshing) is shared
-    code_seconds: dict[str, list[float]] = {m: [] for m in methods}
-    # the paper's protocol, without pre-processing (absent from records of before stop 23)
-    model_seconds: dict[str, list[float]] = {m: [] for m in methods}
     for r in records:
         if not r["result"]:
             continue
@@ -565,11 +587,6 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
                 continue
             rows[m].append((e["cd_mm"], e["surface_cd_mm"]))
             cd_by_photo[m][r["index"]] = e["cd_mm"]
-            seconds[m].append(e["seconds"])
-            if e["code_seconds"] is not None:
-                code_seconds[m].append(e["code_seconds"])
-            if e.get("model_seconds") is not None:
-                model_seconds[m].append(e["model_seconds"])
     summary = {}
     # one entry per person (a photo each by default), the units the bootstraps resample
     by_person = {m: pool_by_person(bcc_people[m], bcc_keys) for m in methods}
@@ -580,13 +597,7 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
                       "cd_median_mm": float(np.median(v[:, 0])) if len(v) else None,
                       "surface_cd_mm": float(np.mean(v[:, 1])) if len(v) else None,
                       "surface_cd_median_mm": float(np.median(v[:, 1])) if len(v) else None,
-                      "people": len(v),
-                      "s_per_image": float(np.median(seconds[m])) if seconds[m] else None,
-                      "code_s_per_image": (float(np.median(code_seconds[m]))
-                                           if code_seconds[m] else None),
-                      "model_s_per_image": (float(np.median(model_seconds[m]))
-                                            if model_seconds[m] else None),
-                      "model_s_people": len(model_seconds[m])}
+                      "people": len(v), **median_seconds(records, m)}
         pooled = BCCCounts()
         for c in bcc_people[m]:
             pooled += c
@@ -791,6 +802,38 @@ def _read_baselines(path: Path, config: dict[str, Any], methods: tuple[str, ...]
     return {int(r["index"]): r for r in doc["photos"]}, taken
 
 
+def _read_seconds(path: Path, config: dict[str, Any], methods: tuple[str, ...]
+                  ) -> dict[str, Any]:
+    """The seconds per image of ``methods`` in the records of ``path``, a run with the same
+    settings as ``config`` but for its methods and its number of photos (a timing run on
+    an idle machine), as ``seconds_source``: ``{"records", "methods" (those taken), "run_methods"
+    (that run's), "photos", "people" (those with a result), "seconds": {method:
+    median_seconds(...)}}``.
+
+    Raises:
+        ValueError: If the file is no records file, its run differs in anything else, or
+            it scores none of ``methods``.
+    """
+    if not path.is_file():
+        raise ValueError(f"{path}: no such records file (seconds)")
+    doc = _load_records(path)
+    theirs = doc.get("config", {})
+    differ = _differences(_comparable(config), _comparable(theirs),
+                          {"methods"} | ({_EXCEPT_CODES} - set(theirs)))
+    if differ:
+        raise ValueError(f"{path}: written by a run with other settings ({', '.join(differ)}"
+                         "); its seconds are not those of this run's methods")
+    taken = tuple(m for m in methods if m in theirs.get("methods", ()))
+    if not taken:
+        raise ValueError(f"{path}: times none of {list(methods)} (it has "
+                         f"{theirs.get('methods')})")
+    photos = doc["photos"]
+    return {"records": str(path), "methods": list(taken),
+            "run_methods": list(theirs.get("methods", ())), "photos": len(photos),
+            "people": sum(1 for r in photos if r["result"]),
+            "seconds": {m: median_seconds(photos, m) for m in taken}}
+
+
 def _merge_baselines(rec: dict[str, Any], base: dict[str, Any], taken: tuple[str, ...],
                      source: Path) -> dict[str, Any]:
     """``rec`` with ``base``'s scores of the methods ``taken``, after checking that both
@@ -858,7 +901,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                             methods: tuple[str, ...] = METHODS, fits: Any = None,
                             one_per_person: bool = True,
                             records: str | Path | None = None,
-                            baselines: str | Path | None = None) -> dict[str, Any]:
+                            baselines: str | Path | None = None,
+                            seconds: str | Path | None = None) -> dict[str, Any]:
     """Aligned CD of the methods on a synthetic split (see the module docstring).
 
     Args:
@@ -878,6 +922,11 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             run there. A code-head variant is scored against the SMPLicit fits at the cost
             of clothwild alone (the fits' ~14 s a person are not spent again). The seconds
             of the taken methods are the earlier run's.
+        seconds: A records file of a run with the same settings but for its methods and
+            its photos (a timing run, for instance of clothwild and the fits on the first
+            100 photos of an idle machine, where ``records`` came from a long run beside
+            other jobs): the seconds per image of the methods it scores are its medians
+            instead of this run's, and ``seconds_source`` (:func:`_read_seconds`) says so.
 
     Returns:
         ``{"methods": {name: {"cd_mm", "cd_median_mm", "surface_cd_mm",
@@ -914,8 +963,9 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     pipe = pipeline or Pipeline()
     records_path = None if records is None else Path(records)
     # hashing the data and the weights is only needed to match records
-    config = (None if records is None and baselines is None
+    config = (None if records is None and baselines is None and seconds is None
               else _records_config(root, split, methods, fits, one_per_person, pipe))
+    timing = None if seconds is None else _read_seconds(Path(seconds), config, methods)
     done = {} if records_path is None else _read_records(records_path, config)
     base: dict[int, dict[str, Any]] = {}
     taken: tuple[str, ...] = ()
@@ -956,4 +1006,9 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     if bar is not None:
         bar.close()
     worn = {int(path.stem): worn_garments(doc) for path, doc in photos}
-    return summarise_records(scored, methods, skipped, worn)
+    result = summarise_records(scored, methods, skipped, worn)
+    if timing is not None:
+        for m, t in timing["seconds"].items():
+            result["methods"][m].update(t)
+        result["seconds_source"] = timing
+    return result

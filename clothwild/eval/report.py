@@ -668,6 +668,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                    "bcc_per_photo_stderr": r.get("bcc_per_photo_stderr")}
                for m, r in methods.items()}
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in CLOTHNET_KEYS}
+    if recon.get("seconds_source"):  # the seconds per image of a timing run of their own
+        results["seconds_source"] = {k: recon["seconds_source"].get(k)
+                                     for k in ("records", "methods", "photos", "people")}
     if recon.get("breakdown"):
         results["cd_breakdown"] = recon["breakdown"]
     if recon.get("bcc_breakdown"):
@@ -726,6 +729,12 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                      f"{_f(r.get('s_per_image'), 2)} | {_f(r.get('code_s_per_image'), 3)} | "
                      f"{_f(r.get('model_s_per_image'), 2)} | {_f(p['cd_mm'].get(m), 2)} | "
                      f"{_f(p['bcc'].get(m))} | {_f(p['s_per_image'].get(m), 2)} |")
+    timing = recon.get("seconds_source")
+    if timing is not None:
+        lines += ["", f"Seconds per image (the three s / image columns and the speed claims "
+                  f"below) of {', '.join(timing['methods'])}: the medians of a run of their "
+                  f"own on {timing['people']} of these photos (`{timing['records']}`, its "
+                  "command below), measured apart from the run that scored them."]
     claims = fits_claims(methods)
     if claims:
         lines += ["", "ClothWild against the SMPLicit fits (the paper's claim):", "", *claims]
