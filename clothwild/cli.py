@@ -870,6 +870,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
         read_ablation_results,
         read_clothnet_results,
         read_garment_fidelity,
+        threshold_option,
         write_report,
     )
     from clothwild.net.shipped import load_default_clothnet
@@ -916,7 +917,8 @@ def _run_eval_report(args: argparse.Namespace) -> int:
         ablations = evaluate_ablations(
             {v: load_clothnet_weights(p) for v, p in variants.items()}, dataset, body,
             assets, limit=alim, one_per_person=distinct, batch_size=args.batch_size,
-            resolution=args.resolution, gender_tta=_gender_tta(args), progress=True)
+            resolution=args.resolution, gender_tta=_gender_tta(args), progress=True,
+            existence_threshold=args.existence_threshold)
         for v, p in variants.items():
             ablations[v].update(weights=str(p), trained=training_summary(p))
     else:
@@ -939,7 +941,8 @@ def _run_eval_report(args: argparse.Namespace) -> int:
               and doc.get("people") == doc.get("distinct_people"))
     commands += [f"clothwild eval clothnet --data {args.data}{lim}{weights}"
                  + (" --one-per-person" if single else "")
-                 + (" --garment-fidelity" if fidelity_source else ""),
+                 + (" --garment-fidelity" if fidelity_source else "")
+                 + threshold_option(doc),
                  f"clothwild eval reconstruct --data {args.data}"
                  + (f" --limit {rlim}" if rlim else "") + weights
                  + (f" --existence-threshold {args.existence_threshold:g}"

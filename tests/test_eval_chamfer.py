@@ -219,7 +219,10 @@ def test_report_files(tmp_path):
             "**holds** (0.810 vs 0.750, difference +0.060)") in text2
     assert json.loads((tmp_path / "per_photo" / "results.json").read_text())[
         "smplicit_fits"]["bcc_per_photo"] == 0.80
-    assert "BCC per sample" not in text2 and "existence threshold" not in text2
+    assert "BCC per sample" not in text2
+    # scores that do not record their threshold are of before 2026-12-24, at 0.5
+    assert ("| existence threshold of these decisions | 0.5 (not recorded: the default "
+            "before 2026-12-24) | 0.25 |") in text2
     per_sample = dict(scores, bcc_per_sample=0.88, bcc_per_sample_stderr=0.01,
                       existence_threshold=0.25)
     text3 = write_report(tmp_path / "per_sample", per_sample, recon, []).read_text()
@@ -233,7 +236,8 @@ def test_report_files(tmp_path):
     assert "(0.050 vs 36.50 s)" in text and "end-to-end ratio at 10.1x" in text
     # without pre-processing, as the paper times it; only 2 of the 4 records hold it
     assert ("as the paper measures it (pre-processing excluded: the codes' network, decoding, "
-            "meshing, posing): 25.2x (1.50 vs 37.80 s, over the 2 people whose records hold "
+            "meshing, posing; the stages' seconds added up, both decoding workers' counted): "
+            "25.2x (1.50 vs 37.80 s, over the 2 people whose records hold "
             "it)") in text
     assert "Seconds per image" not in text
     # seconds from a timing run of their own: said under the table, kept in results.json
@@ -465,7 +469,8 @@ def test_report_with_ablations(tmp_path):
             and "600 steps each" in text)
     doc = json.loads((tmp_path / "results.json").read_text())
     assert doc["ablation_silhouette"] == {"bcc": 0.72, "bcc_stderr": None, "code_rms": 0.5,
-                                          "existence_acc": 0.9, "gender_acc": 0.8,
+                                          "existence_acc": 0.9, "existence_threshold": None,
+                                          "gender_acc": 0.8,
                                           "people": None, "distinct_people": None,
                                           "bcc_paired_stderr": None, "weights": None,
                                           "trained": None}
@@ -483,6 +488,7 @@ def test_ablation_results_read_back_from_a_report(tmp_path):
     recon = {"people": 1, "failures": 0, "methods": {}}
     ablations = {"densepose": {"bcc": 0.70, "bcc_stderr": 0.01, "existence_acc": 0.9,
                                "gender_acc": 0.8, "code_rms": 0.4, "people": 4,
+                               "existence_threshold": 0.25,
                                "distinct_people": 4, "bcc_paired_stderr": {"silhouette": 0.003},
                                "weights": "runs/dp/clothnet.pt", "trained": "900 steps"},
                  "silhouette": {"bcc": 0.65, "bcc_paired_stderr": {"densepose": 0.003}},
@@ -616,19 +622,28 @@ def test_eval_report_says_where_reused_ablation_scores_come_from():
     abl = {"densepose": {"bcc": 0.8, "people": 400, "distinct_people": 400,
                          "weights": "runs/dp/clothnet.pt", "trained": "900 steps"},
            "mean_garments": {"bcc": 0.7, "people": 400, "distinct_people": 400}}
+    # scores that do not record their existence threshold are of before 2026-12-24: 0.5,
+    # which the commands that reproduce them must give
     fresh = ablation_notes(abl, None)
     assert fresh == ("Each variant was evaluated on the first 400 test people, one sample "
-                     "of each; trained as:\n\n- densepose (`runs/dp/clothnet.pt`): 900 steps")
+                     "of each, its garments present above an existence score of 0.5; "
+                     "trained as:\n\n- densepose (`runs/dp/clothnet.pt`): 900 steps")
     reused = ablation_notes(abl, "old/results.json")
     assert reused.startswith("The variants' scores are read from `old/results.json`")
     assert reused.endswith(fresh)
     assert ablation_commands("d:test", abl, None) == [
         "clothwild eval clothnet --data d:test --limit 400 --one-per-person "
-        "--weights runs/dp/clothnet.pt"]
+        "--weights runs/dp/clothnet.pt --existence-threshold 0.5"]
     again = ablation_commands("d:test", abl, "old/results.json")
     assert again[0].startswith("# the ablation variants' scores: read from old/results.json")
     assert again[1:] == ablation_commands("d:test", abl, None)
     assert ablation_notes({"mean_garments": abl["mean_garments"]}, None) == ""
+    # scores at the default (the release's 0.25) need no option
+    now = {v: dict(a, existence_threshold=0.25) for v, a in abl.items()}
+    assert ablation_commands("d:test", now, None) == [
+        "clothwild eval clothnet --data d:test --limit 400 --one-per-person "
+        "--weights runs/dp/clothnet.pt"]
+    assert "above an existence score of 0.25;" in ablation_notes(now, None)
 
 
 def test_control_reading_names_the_variants_the_mean_garments_match():

@@ -490,6 +490,12 @@ def test_evaluate_ablations_pairs_the_variants_and_adds_the_control(tiny_synth, 
     assert docs["densepose"]["bcc"] == a.bcc
     assert docs["densepose"]["bcc_paired_stderr"]["silhouette"] == \
         compare_clothnet(a, b)["bcc_diff_stderr"]
+    # the existence decisions at the release's threshold, or at the one given
+    assert all(d["existence_threshold"] == 0.25 for d in docs.values())
+    other = evaluate_ablations({"silhouette": nets["silhouette"]}, ds, anny_body, assets,
+                               limit=1, resolution=32, gender_tta=None,
+                               existence_threshold=0.999)
+    assert other["silhouette"]["existence_threshold"] == 0.999
 
 
 def test_densepose_points_of_another_body_model_are_refused(anny_body) -> None:

@@ -32,6 +32,7 @@ from clothwild.eval.clothnet import (
     first_sample_per_person,
     with_mean_garments,
 )
+from clothwild.names import EXISTENCE_THRESHOLD
 from clothwild.net.clothnet import ClothNet
 from clothwild.net.tta import GenderTTA
 
@@ -46,6 +47,7 @@ def evaluate_ablations(
     assets: ClothAssets, *, limit: int | None = None, one_per_person: bool = True,
     batch_size: int = 8, resolution: int | None = None,
     gender_tta: GenderTTA | None = GenderTTA(), progress: bool = False,
+    existence_threshold: float = EXISTENCE_THRESHOLD,
 ) -> dict[str, dict[str, Any]]:
     """Score the Table 4 variants (and the mean-garment control) on the same people.
 
@@ -61,6 +63,8 @@ def evaluate_ablations(
         resolution: Decoding grid resolution (``None``: the cloth model's own).
         gender_tta: The gender views (``None``: the plain crop).
         progress: Progress bars.
+        existence_threshold: Existence score above which a garment counts as present
+            (each variant's existence decisions, and the garments its BCC decodes).
 
     Returns:
         Name -> :meth:`~clothwild.eval.clothnet.ClothNetScores.as_dict` plus
@@ -76,7 +80,8 @@ def evaluate_ablations(
         limit = None
     runs = {name: evaluate_clothnet(net, dataset, body, assets, batch_size=batch_size,
                                     resolution=resolution, limit=limit, progress=progress,
-                                    gender_tta=gender_tta)
+                                    gender_tta=gender_tta,
+                                    existence_threshold=existence_threshold)
             for name, net in nets.items()}
     docs = {}
     for a, run in runs.items():

@@ -36,8 +36,11 @@ the shared part), and as the paper measures them (``model_s_per_image``; its Tab
 the supplementary's component table "exclude pre-processing stages, such as 3D body pose
 estimation, human segmentation, and cloth segmentations"): the network that finds the
 codes (ClothNet, or the fits' optimisation) plus decoding, marching cubes, smoothing and
-posing. ``mean_garments`` counts ClothNet, which chooses its garments; ``body_only`` has
-no such time.
+posing, each stage's seconds added up: the garments decode two at a time, one per core, and
+both workers' seconds count, so this is closer to CPU time than to wall clock (on a
+machine whose two workers slow each other down it can exceed ``s_per_image``).
+``mean_garments`` counts ClothNet, which chooses its garments; ``body_only`` has no such
+time.
 
 It also scores the shared body fit (BodyNet) on the true COCO-17 keypoints: the 2D error
 in pixels and the PA-MPJPE in mm (:mod:`clothwild.eval.keypoints`).

@@ -67,8 +67,9 @@ CONTROLS = {"mean_garments": "the densepose variant with its codes zeroed (mean 
 
 
 #: The keys an ablation entry of ``results.json`` holds (``ablation_<name>``).
-ABLATION_KEYS = ("bcc", "bcc_stderr", "code_rms", "existence_acc", "gender_acc", "people",
-                 "distinct_people", "bcc_paired_stderr", "weights", "trained")
+ABLATION_KEYS = ("bcc", "bcc_stderr", "code_rms", "existence_acc", "existence_threshold",
+                 "gender_acc", "people", "distinct_people", "bcc_paired_stderr", "weights",
+                 "trained")
 
 
 def read_ablation_results(path: str | Path) -> dict[str, dict[str, Any]]:
@@ -216,6 +217,22 @@ def _people_of(entry: dict[str, Any]) -> str:
     return f"{n} test samples" + (f" ({distinct} distinct people)" if distinct else "")
 
 
+#: The existence threshold of clothwild's evaluations before 2026-12-24, whose scores do
+#: not record one (the default has been the release's 0.25 since).
+LEGACY_EXISTENCE_THRESHOLD = 0.5
+
+
+def threshold_option(scores: dict[str, Any]) -> str:
+    """The ``--existence-threshold`` option that reproduces ``scores`` (an ``eval
+    clothnet`` result; those without the field were made at
+    :data:`LEGACY_EXISTENCE_THRESHOLD`), ``""`` at the default."""
+    from clothwild.names import EXISTENCE_THRESHOLD
+
+    t = scores.get("existence_threshold")
+    t = LEGACY_EXISTENCE_THRESHOLD if t is None else t
+    return "" if t == EXISTENCE_THRESHOLD else f" --existence-threshold {t:g}"
+
+
 def ablation_commands(data: str, ablations: dict[str, dict[str, Any]],
                       source: str | None = None) -> list[str]:
     """The ``eval clothnet`` commands that score each variant alone (of the entries with
@@ -229,7 +246,7 @@ def ablation_commands(data: str, ablations: dict[str, dict[str, Any]],
         n, distinct = a.get("people"), a.get("distinct_people")
         lines.append(f"clothwild eval clothnet --data {data}" + (f" --limit {n}" if n else "")
                      + (" --one-per-person" if n and n == distinct else "")
-                     + f" --weights {a['weights']}")
+                     + f" --weights {a['weights']}" + threshold_option(a))
     return lines
 
 
@@ -242,7 +259,10 @@ def ablation_notes(ablations: dict[str, dict[str, Any]],
     if not trained:
         return ""
     first = next(iter(ablations.values()))
-    text = f"Each variant was evaluated on {_people_of(first)}; trained as:\n\n"
+    t = first.get("existence_threshold")
+    t = LEGACY_EXISTENCE_THRESHOLD if t is None else t
+    text = (f"Each variant was evaluated on {_people_of(first)}, its garments present above "
+            f"an existence score of {t:g}; trained as:\n\n")
     text += "\n".join(trained)
     if source:
         text = (f"The variants' scores are read from `{source}`, an earlier report's "
@@ -435,7 +455,8 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
         if ma and mb:
             n = min(a.get("model_s_people") or 0, b.get("model_s_people") or 0)
             out.append(f"  - as the paper measures it (pre-processing excluded: the codes' "
-                       f"network, decoding, meshing, posing): {mb / ma:.1f}x ({ma:.2f} vs "
+                       f"network, decoding, meshing, posing; the stages' seconds added up, "
+                       f"both decoding workers' counted): {mb / ma:.1f}x ({ma:.2f} vs "
                        f"{mb:.2f} s" + (f", over the {n} people whose records hold it"
                                         if n and n < (a.get("people") or 0) else "") + ")")
     return out
@@ -795,6 +816,10 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     if clothnet_scores.get("existence_threshold") is not None:
         lines.append(f"| existence threshold of these decisions | "
                      f"{clothnet_scores['existence_threshold']:g} | 0.25 |")
+    elif clothnet_scores.get("existence_acc") is not None:  # scores of before 2026-12-24
+        lines.append(f"| existence threshold of these decisions | "
+                     f"{LEGACY_EXISTENCE_THRESHOLD:g} (not recorded: the default before "
+                     "2026-12-24) | 0.25 |")
     lines.append("")
     if clothnet_scores.get("bcc_ground_truth_garments") is not None:
         gt = clothnet_scores.get("bcc_ground_truth_per_category", {})
