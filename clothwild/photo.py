@@ -211,6 +211,9 @@ class PhotoReconstruction:
             (``params`` with ``exists`` set, :func:`clothwild.reconstruct_from_params`), and
             the evaluation's ``clothwild_true_garments`` decodes those the true parsing
             shows. Empty for a result without ClothNet.
+        canonical: Garment -> ``(V_g, 3)`` its canonical mesh's vertices, as decoded
+            around ``fit.shape``'s canonical body in the garment's canonical pose (before
+            posing; the evaluation's BCC scores them without decoding the codes again).
     """
 
     existence: dict[str, float]
@@ -227,6 +230,7 @@ class PhotoReconstruction:
     rig: Any = None
     body_vertex: dict[str, np.ndarray] = field(default_factory=dict)
     codes: dict[str, tuple[torch.Tensor, torch.Tensor]] = field(default_factory=dict)
+    canonical: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
     #: ``(size, meshes key, photo, fragments)``: the fitted camera's raster of the meshes,
     #: made when the colours were sampled; the preview's overlay reuses it at the same size
     #: while the meshes are the same objects (:meth:`_meshes_key`)
@@ -740,7 +744,8 @@ class Pipeline:
                                      np.asarray(person_box, dtype=np.float64), fit, None,
                                      rgb, lm, recon.rig, body_vertex,
                                      {g: (out.z_cut[g][0], out.z_style[g][0])
-                                      for g in GARMENTS})
+                                      for g in GARMENTS},
+                                     {g: r.canonical[0] for g, r in recon.garments.items()})
         result._preview_size = self.config.preview_size
         return result
 

@@ -77,6 +77,38 @@ def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synt
             assert fit[0]["cd_mm"][m] == pytest.approx(result["methods"][m]["cd_mm"]), m
 
 
+def test_the_pipelines_canonical_meshes_are_what_decoding_its_codes_again_gives(photo_synth):
+    """BCC of ``clothwild`` scores the photo result's own canonical meshes
+    (``PhotoReconstruction.canonical``): the same vertices, so the same counts, as
+    decoding its codes again around the fitted body's canonical poses."""
+    from clothwild.cloth.config import garment_config
+    from clothwild.eval.clothnet import canonical_bcc_counts, decoded_bcc_counts
+    from clothwild.photo import Pipeline, PipelineConfig
+    from clothwild.recon.pipeline import ReconConfig, decode_garment
+
+    pipe = Pipeline(PipelineConfig(existence_threshold=0.0), recon=ReconConfig(resolution=32))
+    try:
+        r = pipe.reconstruct(sorted((photo_synth / "images" / "test").glob("*"))[0])
+        codes = {g: (torch.tensor(v["z_cut"]), torch.tensor(v["z_style"]))
+                 for g, v in r.params["garments"].items()}
+        assert set(r.canonical) == set(codes) and len(codes) >= 2
+        model = pipe.body_model
+        for g, (z_cut, z_style) in codes.items():
+            can = model.canonical(r.fit.shape, garment_config(g).canonical_pose)
+            (verts, _), _, _ = decode_garment(pipe.cloth_assets, g, can, z_cut, z_style,
+                                              pipe.config.recon)
+            assert np.array_equal(r.canonical[g], verts), g
+        rng = np.random.default_rng(0)
+        vertex = rng.integers(0, model.num_verts, 400)
+        label = rng.integers(0, 5, 400)
+        again = decoded_bcc_counts(model, r.fit.shape, codes, pipe.cloth_assets, vertex,
+                                   label, pipe.config.recon)
+        own = canonical_bcc_counts(model, r.fit.shape, r.canonical, vertex, label)
+        assert own.to_doc() == again.to_doc() and own.bcc() is not None
+    finally:
+        pipe.close()
+
+
 def test_one_photo_per_person(photo_synth, tmp_path):
     """Photos of a person already evaluated are skipped, and ``limit`` counts people."""
     from clothwild.eval.reconstruct import evaluate_reconstruction

@@ -32,6 +32,7 @@ from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import torch
 from scipy.spatial import cKDTree
 
 from clothwild.eval.bootstrap import person_weights, weighted_means, weighted_medians
@@ -131,8 +132,10 @@ def aligned_chamfer(pred: Mesh, pred_camera: Camera, gt: Mesh, gt_camera: Camera
         return None
     s, R, t = similarity_fit(pc[both], gc[both])
     pv = s * pred[0] @ R.T + t
-    d1, _ = cKDTree(gt[0]).query(pv)
-    d2, _ = cKDTree(pv).query(gt[0])
+    # the queries on torch's threads (the same answers on any number of them)
+    workers = max(1, torch.get_num_threads())
+    d1, _ = cKDTree(gt[0]).query(pv, workers=workers)
+    d2, _ = cKDTree(pv).query(gt[0], workers=workers)
     cd = 1000.0 * 0.5 * (float(d1.mean()) + float(d2.mean()))
     surf = 1000.0 * 0.5 * (_surface_mean(pv, gt) + _surface_mean(gt[0], (pv, pred[1])))
     return ChamferResult(cd, surf, n, s)

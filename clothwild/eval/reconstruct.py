@@ -259,7 +259,13 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     if dp_i is not None:
         sample = people_dp[dp_i]
         rec["bcc_key"] = rec["person"]
-        if "clothwild" in methods:
+        if "clothwild" in methods and set(r.params["garments"]) <= set(r.canonical):
+            # the pipeline's own canonical meshes: what decoding its codes again gives
+            bcc["clothwild"] = canonical_bcc_counts(
+                pipe.body_model, r.fit.shape,
+                {g: r.canonical[g] for g in r.params["garments"]},
+                sample.dp_vertex, sample.cloth_label)
+        elif "clothwild" in methods:
             codes_cw = {g: (torch.tensor(v["z_cut"]), torch.tensor(v["z_style"]))
                         for g, v in r.params["garments"].items()}
             bcc["clothwild"] = decoded_bcc_counts(
