@@ -21,6 +21,7 @@ _LAZY: dict[str, str] = {
     "Pipeline": "clothwild.photo",
     "PipelineConfig": "clothwild.photo",
     "PhotoReconstruction": "clothwild.photo",
+    "read_detections": "clothwild.photo",
     "reconstruct_from_params": "clothwild.api",
     "ReconConfig": "clothwild.recon.pipeline",
     "Reconstruction": "clothwild.recon.pipeline",

@@ -75,7 +75,9 @@ def _build_parser() -> argparse.ArgumentParser:
     ph.add_argument("--bbox", action="append", default=None, metavar="X,Y,W,H",
                     help="person box in pixels (repeatable; default: the main person)")
     ph.add_argument("--detections", default=None,
-                    help="a COCO-style detections JSON (a list of objects with 'bbox')")
+                    help="a COCO-style detections JSON (a list of objects with 'bbox' "
+                         "[x, y, w, h]; those with a category_id other than 1, a person, "
+                         "are left out)")
     ph.add_argument("--pose2pose", default=None,
                     help="the release's Pose2Pose result JSON as the body (SMPL backend; "
                          "needs --bbox, the box it was made for)")
@@ -1116,31 +1118,15 @@ def _timing_table(timings: dict[str, float]) -> str:
 def _run_photo(args: argparse.Namespace) -> int:
     import time
 
-    from clothwild.data.files import read_json
     from clothwild.io.image import load_image
-    from clothwild.photo import Pipeline, PipelineConfig, parse_bbox
+    from clothwild.photo import Pipeline, PipelineConfig, parse_bbox, read_detections
     from clothwild.recon.pipeline import ReconConfig
 
     batch = Path(args.image).is_dir() or Path(args.image).suffix.lower() == ".txt"
     image = None if batch else load_image(args.image)  # bad images fail before any model
     boxes = [parse_bbox(b, "--bbox") for b in args.bbox or []]
     if args.detections:
-        doc = read_json(args.detections, "detections JSON (a list of objects with 'bbox')")
-        if not isinstance(doc, list) or not all(isinstance(d, dict) and "bbox" in d
-                                                for d in doc):
-            raise ValueError(f"{args.detections}: expected a list of objects with 'bbox'")
-        for i, d in enumerate(doc):
-            box = d["bbox"]
-            if (not isinstance(box, list) or len(box) != 4
-                    or not all(isinstance(v, int | float) and not isinstance(v, bool)
-                               for v in box)):
-                raise ValueError(f"{args.detections}: [{i}].bbox: expected [x, y, w, h] "
-                                 f"(4 numbers, pixels), got {box!r}")
-            try:
-                boxes.append(parse_bbox(",".join(str(v) for v in box)))
-            except ValueError:
-                raise ValueError(f"{args.detections}: [{i}].bbox: expected [x, y, w, h] with "
-                                 f"finite values and positive w and h, got {box!r}") from None
+        boxes += read_detections(args.detections)
     config = PipelineConfig(
         body_model=args.body_model, cloth_model=args.cloth_model, clothnet=args.clothnet,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,

@@ -185,6 +185,51 @@ def check_bbox(box: Any, name: str = "bbox", shown: bool = True) -> np.ndarray:
     return arr
 
 
+#: COCO's category id of a person (``category_id`` of a detection).
+COCO_PERSON = 1
+
+
+def read_detections(path: str | os.PathLike[str]) -> list[np.ndarray]:
+    """The person boxes of a COCO-style detections JSON: a list of objects with ``bbox``
+    ``[x, y, w, h]`` (pixels), as a detector's COCO results file writes them; those with a
+    ``category_id`` other than a person's (:data:`COCO_PERSON`) are left out, the rest
+    kept in the file's order (``score`` and ``image_id`` are not read: give the file of
+    one photo).
+
+    Returns:
+        ``(4,)`` float64 boxes, for :meth:`Pipeline.reconstruct_all`.
+
+    Raises:
+        ValueError: If the file is no such list, a box is not four finite numbers with
+            ``w, h > 0`` (naming the file and the entry), or no box is a person's.
+    """
+    from clothwild.data.files import read_json
+
+    doc = read_json(path, "detections JSON (a list of objects with 'bbox')")
+    if not isinstance(doc, list) or not all(isinstance(d, dict) and "bbox" in d
+                                            for d in doc):
+        raise ValueError(f"{path}: expected a list of objects with 'bbox'")
+    boxes = []
+    for i, d in enumerate(doc):
+        box = d["bbox"]
+        if (not isinstance(box, list) or len(box) != 4
+                or not all(isinstance(v, int | float) and not isinstance(v, bool)
+                           for v in box)):
+            raise ValueError(f"{path}: [{i}].bbox: expected [x, y, w, h] (4 numbers, "
+                             f"pixels), got {box!r}")
+        try:
+            checked = check_bbox(box, shown=False)
+        except ValueError:
+            raise ValueError(f"{path}: [{i}].bbox: expected [x, y, w, h] with finite values "
+                             f"and positive w and h, got {box!r}") from None
+        if d.get("category_id", COCO_PERSON) == COCO_PERSON:
+            boxes.append(checked)
+    if not boxes:
+        raise ValueError(f"{path}: no person box among its {len(doc)} detections (entries "
+                         f"without a category_id, or category_id {COCO_PERSON})")
+    return boxes
+
+
 @dataclass
 class PhotoReconstruction:
     """One person reconstructed from a photo.

@@ -180,11 +180,34 @@ def test_bad_input(pipeline, tmp_path, capsys):
                      str(det)]) == 2
         err = capsys.readouterr().err
         assert f"{det}: {needle}" in err and "Traceback" not in err, err
+    # no person among the detections: said, nothing written
+    det.write_text(json.dumps([{"bbox": [0, 0, 10, 10], "category_id": 3}]))
+    assert main(["reconstruct", str(blank), "-o", str(out), "--detections", str(det)]) == 2
+    assert f"{det}: no person box among its 1 detections" in capsys.readouterr().err
+    assert not out.exists()
     assert main(["reconstruct", str(blank), "-o", str(out), "--bbox", "1,2,3"]) == 2
     assert "x,y,w,h" in capsys.readouterr().err
     assert main(["reconstruct", str(blank), "-o", str(out), "--existence-threshold",
                  "1.5"]) == 2
     assert "existence_threshold" in capsys.readouterr().err and not out.exists()
+
+
+def test_read_detections_keeps_the_person_boxes_of_a_coco_results_file(tmp_path):
+    """A detector's COCO results (``image_id``, ``category_id``, ``bbox``, ``score``): the
+    person boxes (category 1, or no category) in the file's order, as float64 arrays."""
+    from clothwild.photo import read_detections
+
+    det = tmp_path / "det.json"
+    det.write_text(json.dumps([
+        {"image_id": 1, "category_id": 1, "bbox": [10, 20, 30.5, 40], "score": 0.9},
+        {"image_id": 1, "category_id": 18, "bbox": [0, 0, 5, 5], "score": 0.8},
+        {"bbox": [1, 2, 3, 4]}]))
+    boxes = read_detections(det)
+    assert len(boxes) == 2 and all(b.dtype == np.float64 for b in boxes)
+    assert boxes[0].tolist() == [10, 20, 30.5, 40] and boxes[1].tolist() == [1, 2, 3, 4]
+    det.write_text("{}")
+    with pytest.raises(ValueError, match="det.json: expected a list of objects with 'bbox'"):
+        read_detections(det)
 
 
 def test_the_existence_threshold_chooses_the_garments(pipeline):
