@@ -131,7 +131,11 @@ def test_a_signal_during_the_renames_waits_for_the_last_one(
     def replace_then_interrupt(src: str, dst: object) -> None:
         calls.append(src)
         if len(calls) == 1:
-            os.kill(os.getpid(), signal.SIGINT)  # Ctrl-C after the first file
+            # Ctrl-C after the first file, sent to this (the main) thread: a signal sent to
+            # the process may reach one of torch's threads, whose handler then runs only
+            # when that thread is next scheduled (on a loaded machine: after the renames,
+            # which the test then saw end without an interrupt)
+            signal.raise_signal(signal.SIGINT)
         real(src, dst)
 
     monkeypatch.setattr(os, "replace", replace_then_interrupt)
