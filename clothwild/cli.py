@@ -241,7 +241,8 @@ def _build_parser() -> argparse.ArgumentParser:
                         "trained weights")
     t.add_argument("--val", default=None, metavar="[NAME:]DIR[:SPLIT]",
                    help="gender-head: held-out people for the accuracy before and after; "
-                        "code-heads: held-out people that choose l2 and score the codes")
+                        "code-heads: held-out people that choose l2 and score the codes "
+                        "(split default: val)")
     t.add_argument("--limit", type=_positive_int, default=None,
                    help="gender-head, code-heads: use the first N samples of --data")
     t.add_argument("--l2", type=_finite_float, action="append", default=None,
@@ -485,8 +486,8 @@ def _head_refit_inputs(args: argparse.Namespace, source: Any) -> tuple[Any, Any,
     train = load_dataset(source.name, source.root, source.split or "train", augment=False,
                          **source.options)
     val = None
-    if args.val:
-        name, root, split = _eval_source(args.val)
+    if args.val:  # held-out people that choose settings: the val split, never test's
+        name, root, split = _eval_source(args.val, "val", "--val")
         val = load_dataset(name, root, split, augment=False)
     if args.threads:
         torch.set_num_threads(args.threads)
@@ -562,14 +563,16 @@ def _run_train_code_heads(args: argparse.Namespace) -> int:
     return 0
 
 
-def _eval_source(text: str) -> tuple[str, str, str]:
+def _eval_source(text: str, default_split: str = "test", option: str = "--data"
+                 ) -> tuple[str, str, str]:
+    """``[NAME:]DIR[:SPLIT]`` as ``(NAME, DIR, SPLIT)`` (synthetic, ``default_split``)."""
     from clothwild.data import DATASETS
 
     parts = text.split(":")
     name = parts.pop(0) if len(parts) > 1 and parts[0] in DATASETS else "synthetic"
     if not parts or len(parts) > 2 or not all(parts):
-        raise ValueError(f"--data {text!r}: expected [NAME:]DIR[:SPLIT]")
-    return name, parts[0], parts[1] if len(parts) == 2 else "test"
+        raise ValueError(f"{option} {text!r}: expected [NAME:]DIR[:SPLIT]")
+    return name, parts[0], parts[1] if len(parts) == 2 else default_split
 
 
 def _bench_source(text: str | None) -> tuple[str | None, str]:

@@ -237,6 +237,18 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
     assert doc["garment_fidelity"] == fidelity and doc["clothnet"]["bcc"] == 0.8
 
 
+def test_held_out_people_default_to_the_val_split():
+    """``train gender-head / code-heads --val DIR`` chooses settings on held-out people:
+    without a split it reads ``val``, never the test split the reports score."""
+    from clothwild.cli import _eval_source
+
+    assert _eval_source("data/synth", "val", "--val") == ("synthetic", "data/synth", "val")
+    assert _eval_source("data/synth:test", "val", "--val")[2] == "test"  # asked for
+    assert _eval_source("data/synth") == ("synthetic", "data/synth", "test")
+    with pytest.raises(ValueError, match="--val 'a:b:c': expected"):
+        _eval_source("a:b:c", "val", "--val")
+
+
 def test_bench_data_takes_a_split(tmp_path, capsys):
     """``bench reconstruct / batch --data DIR[:SPLIT]`` read that split's photos (test by
     default); a folder without them is named with the split it lacks."""

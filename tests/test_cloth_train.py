@@ -327,3 +327,46 @@ def test_a_new_run_uses_the_shipped_anchors(anny_body):
     # the shipped coat's anchors are not what the current picker chooses
     assert not np.array_equal(default_anchor_index(anny_body, "coat"),
                               anny_anchor_indices(anny_body, "coat"))
+
+
+def test_training_settings_are_checked():
+    """One garment has no code spread to whiten by (its model was all NaN); a step count,
+    rate or weight out of range is named."""
+    for bad, needle in (({"n_garments": 1}, "n_garments: expected at least 2"),
+                        ({"steps": 0}, "steps: expected a positive integer"),
+                        ({"garments_per_step": 2.5}, "garments_per_step: expected a positive"),
+                        ({"lr": float("nan")}, "lr: expected a finite number > 0"),
+                        ({"lr_latent": -1.0}, "lr_latent: expected a finite number > 0"),
+                        ({"lambda_z": -1e-3}, "lambda_z: expected a finite number >= 0"),
+                        ({"garment": "hat"}, "unknown garment 'hat'")):
+        with pytest.raises(ValueError, match=needle):
+            TrainConfig(**{"garment": "pants", **bad})
+    TrainConfig(garment="pants", n_garments=2, lambda_z=0.0, lambda_param=0.0)
+
+
+def test_a_model_with_nan_values_is_not_written():
+    """A diverged training (NaN in a weight or a control) is refused before any bytes."""
+    from clothwild.cloth.trained import garment_file_bytes
+
+    torch.manual_seed(0)
+    params = torch.rand(16, 3)
+    enc = param_encoder(3, 18)
+    with torch.no_grad():
+        codes = enc(params)
+    mu, sigma = codes.mean(0), codes.std(0)
+    ctl = SemanticControls("pants", enc, fit_inverse((codes - mu) / sigma, params, steps=5),
+                           mu, sigma, 6)
+    dec = ClothDecoder(6, 12, 10, TINY)
+    anchors = np.arange(10)
+    assert garment_file_bytes("pants", dec, anchors, 1.0, 0.01, ctl, {}, {})  # finite: fine
+    with pytest.raises(ValueError, match="pants: the trained model holds NaN or inf values "
+                                         r"\(its Lipschitz bound\)"):
+        garment_file_bytes("pants", dec, anchors, float("nan"), 0.01, ctl, {}, {})
+    with torch.no_grad():
+        next(iter(dec.parameters())).fill_(float("nan"))
+    with pytest.raises(ValueError, match="pants: the trained model holds NaN"):
+        garment_file_bytes("pants", dec, anchors, 1.0, 0.01, ctl, {}, {})
+    bad_ctl = SemanticControls("pants", enc, ctl.inverse, mu * float("nan"), sigma, 6)
+    with pytest.raises(ValueError, match=r"controls\.mu"):
+        garment_file_bytes("pants", ClothDecoder(6, 12, 10, TINY), anchors, 1.0, 0.01,
+                           bad_ctl, {}, {})

@@ -385,6 +385,26 @@ class TrainConfig:
     seed: int = 0
     extension: ExtensionConfig | None = None
 
+    def __post_init__(self) -> None:
+        check_garment(self.garment)
+        for name in ("n_garments", "samples_per_garment", "steps", "garments_per_step",
+                     "points_per_garment"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+                raise ValueError(f"TrainConfig.{name}: expected a positive integer, got {v!r}")
+        if self.n_garments < 2:  # the codes' spread (normalise_codes) needs two
+            raise ValueError(f"TrainConfig.n_garments: expected at least 2 garments, got "
+                             f"{self.n_garments}")
+        for name in ("lr", "lr_latent"):
+            v = getattr(self, name)
+            if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
+                raise ValueError(f"TrainConfig.{name}: expected a finite number > 0, got {v!r}")
+        for name in ("lambda_z", "lambda_param"):
+            v = getattr(self, name)
+            if not (isinstance(v, int | float) and math.isfinite(v) and v >= 0):
+                raise ValueError(f"TrainConfig.{name}: expected a finite number >= 0, "
+                                 f"got {v!r}")
+
     def to_dict(self) -> dict:
         """JSON-ready settings; ``extension`` only when there is one (so the files of
         single-stage runs read as before)."""

@@ -19,8 +19,10 @@ from __future__ import annotations
 import hashlib
 import io
 import json
+import math
 import os
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -81,7 +83,19 @@ def garment_file_bytes(
     shell_half_thickness: float, controls: SemanticControls, train_config: dict,
     metrics: dict,
 ) -> bytes:
-    """Serialise one garment of the cloth model (module docstring for the keys)."""
+    """Serialise one garment of the cloth model (module docstring for the keys).
+
+    Raises:
+        ValueError: If a tensor of the decoder or the controls, or the Lipschitz bound, is
+            not finite (a diverged training): such a file would decode nothing.
+    """
+    bad = [k for k, v in _tensors(decoder.state_dict()) if not torch.isfinite(v).all()]
+    bad += [f"controls.{k}" for k, v in _tensors(controls.state())
+            if not torch.isfinite(v).all()]
+    if bad or not math.isfinite(lipschitz):
+        raise ValueError(f"{garment}: the trained model holds NaN or inf values "
+                         f"({', '.join(bad[:4]) or 'its Lipschitz bound'}"
+                         f"{', ...' if len(bad) > 4 else ''}); not written")
     w = decoder.widths
     doc = {
         "format": FORMAT,
@@ -98,6 +112,18 @@ def garment_file_bytes(
     buf = io.BytesIO()
     torch.save(doc, buf)
     return buf.getvalue()
+
+
+def _tensors(tree: Any, prefix: str = "") -> list[tuple[str, torch.Tensor]]:
+    """The floating-point tensors of a nested dict / list, with their dotted keys."""
+    if isinstance(tree, torch.Tensor):
+        return [(prefix, tree)] if tree.is_floating_point() else []
+    if isinstance(tree, dict):
+        return [t for k, v in tree.items()
+                for t in _tensors(v, f"{prefix}.{k}" if prefix else str(k))]
+    if isinstance(tree, list | tuple):
+        return [t for i, v in enumerate(tree) for t in _tensors(v, f"{prefix}.{i}")]
+    return []
 
 
 class TrainedClothAssets:
