@@ -1531,7 +1531,8 @@ def main(argv: Sequence[str] | None = None, *, end_by_signal: bool = False) -> i
         if args.command == "synth":
             return _run_synth(args)
         return _run_bench(args)
-    except (FileNotFoundError, ClothwildError, ValueError, ImportError) as err:
+    except (FileNotFoundError, ClothwildError, ValueError, ImportError,
+            FloatingPointError) as err:  # the last: a training whose loss became NaN
         print(f"clothwild: error: {err}", file=sys.stderr)
         return 2
     except OSError as err:  # an output under a regular file, no permission, disk full...

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import socket
 from dataclasses import replace
 from pathlib import Path
@@ -65,6 +66,28 @@ def test_config_file_round_trip_and_errors(tmp_path):
     (tmp_path / "inf.json").write_text('{"epochs": 1e400}')  # was an OverflowError
     with pytest.raises(ValueError, match=r"inf\.json: epochs=inf; expected an integer >= 1"):
         load_train_config(tmp_path / "inf.json")
+    # values the training took and ran wrongly with (lr_decay -10: gradient ascent; the
+    # string "false" as pretrained: true) or crashed on with a traceback
+    for text, needle in (("lr_decay = -10.0", "lr_decay=-10.0; expected a number in (0, 1]"),
+                         ("lr_decay_epochs = [-3, 1]", "lr_decay_epochs=[-3.0, 1.0]; expected"),
+                         ('pretrained = "false"', "pretrained='false'; expected true or false"),
+                         ("threads = -2", "threads=-2; expected an integer >= 1 or none"),
+                         ("num_workers = 1.5", "num_workers=1.5; expected an integer >= 0"),
+                         ('seed = "abc"', "seed='abc'; expected an integer >= 0"),
+                         ("lr = inf", "lr=inf; expected a finite number > 0"),
+                         ("drop_connect_rate = 1.0", "drop_connect_rate=1.0; expected"),
+                         ("[loss_weights]\nweight_dp = -1.0",
+                          "loss_weights.weight_dp=-1.0; expected a finite number >= 0"),
+                         ('[loss_weights]\nweight_dp = "one"',
+                          "loss_weights.weight_dp='one'; expected a finite number"),
+                         ('[data]\nname = "synthetic"\nroot = "/d"',
+                          r"data: expected a list of tables \(\[\[data\]\] entries")):
+        (tmp_path / "v.toml").write_text(text + "\n")
+        with pytest.raises(ValueError, match=r"v\.toml: " + (needle if needle.startswith(
+                "data:") else re.escape(needle))):
+            load_train_config(tmp_path / "v.toml")
+    # a decay past the run's last epoch never comes: a short run keeps the default 5
+    assert ClothNetTrainConfig(epochs=2).lr_decay_epochs == (5.0,)
     (tmp_path / "binary.toml").write_bytes(b"\x8c\xff\x00")  # was a bare codec error
     with pytest.raises(ValueError, match=r"binary\.toml: not a TOML text file"):
         load_train_config(tmp_path / "binary.toml")

@@ -222,17 +222,37 @@ class ClothNetTrainConfig:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
                 raise ValueError(f"{name}={value!r}; expected an integer >= 1")
-        if self.max_steps is not None and self.max_steps < 0:
-            raise ValueError(f"max_steps={self.max_steps}; expected >= 0 or None")
-        if not self.lr > 0:
-            raise ValueError(f"lr={self.lr}; expected > 0")
-        if self.num_workers < 0:
-            raise ValueError(f"num_workers={self.num_workers}; expected >= 0")
+        for name, low in (("max_steps", 0), ("threads", 1), ("num_workers", 0),
+                          ("seed", 0)):
+            value = getattr(self, name)
+            if value is None and name in ("max_steps", "threads"):
+                continue
+            if isinstance(value, bool) or not isinstance(value, int) or value < low:
+                raise ValueError(f"{name}={value!r}; expected an integer >= {low}"
+                                 + (" or none" if name in ("max_steps", "threads") else ""))
+        for name in ("pretrained", "silhouette", "grid_jitter"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"{name}={getattr(self, name)!r}; expected true or false")
+        if not (_real(self.lr) and self.lr > 0):
+            raise ValueError(f"lr={self.lr!r}; expected a finite number > 0")
+        if not (_real(self.lr_decay) and 0 < self.lr_decay <= 1):
+            raise ValueError(f"lr_decay={self.lr_decay!r}; expected a number in (0, 1]")
+        # a decay past the last epoch never comes (the default 5 in a short run): allowed
+        if not all(_real(e) and e >= 0 for e in self.lr_decay_epochs):
+            raise ValueError(f"lr_decay_epochs={list(self.lr_decay_epochs)}; expected "
+                             "epochs >= 0")
+        if not (_real(self.drop_connect_rate) and 0 <= self.drop_connect_rate < 1):
+            raise ValueError(f"drop_connect_rate={self.drop_connect_rate!r}; expected a "
+                             "number in [0, 1)")
         bad = set(self.loss_weights) - {f.name for f in fields(LossConfig)
                                         if f.name.startswith("weight_")}
         if bad:
             raise ValueError(f"loss_weights: unknown {sorted(bad)}; expected weight_* fields "
                              "of LossConfig")
+        for name, value in self.loss_weights.items():
+            if not (_real(value) and value >= 0):
+                raise ValueError(f"loss_weights.{name}={value!r}; expected a finite number "
+                                 ">= 0")
         ClothNetConfig(backbone=self.backbone)  # type: ignore[arg-type]
 
     def to_dict(self) -> dict[str, Any]:
@@ -259,14 +279,23 @@ class ClothNetTrainConfig:
         values = dict(doc)
         try:
             if "data" in values:
-                values["data"] = tuple(
-                    DataSource(**d) if isinstance(d, Mapping) else DataSource(*d)
-                    for d in values["data"])
+                entries = values["data"]
+                if isinstance(entries, Mapping | str) or not all(
+                        isinstance(d, Mapping) for d in entries):
+                    raise ValueError("data: expected a list of tables ([[data]] entries "
+                                     "with name, root, split)")
+                values["data"] = tuple(DataSource(**d) for d in entries)
             if "lr_decay_epochs" in values:
                 values["lr_decay_epochs"] = tuple(float(e) for e in values["lr_decay_epochs"])
             return cls(**values)
         except (TypeError, ValueError) as err:
             raise ValueError(f"{source}: {err}") from err
+
+
+def _real(value: Any) -> bool:
+    """A finite int or float (not a bool)."""
+    return (isinstance(value, int | float) and not isinstance(value, bool)
+            and math.isfinite(value))
 
 
 def load_resnet50_imagenet(backbone: nn.Module, path: str | None) -> None:
