@@ -370,3 +370,26 @@ def test_a_model_with_nan_values_is_not_written():
     with pytest.raises(ValueError, match=r"controls\.mu"):
         garment_file_bytes("pants", ClothDecoder(6, 12, 10, TINY), anchors, 1.0, 0.01,
                            bad_ctl, {}, {})
+
+
+def test_damaged_training_files_are_named(tiny_set, tmp_path):
+    """A truncated garment data file or checkpoint is an AssetError naming it (it was
+    torch's traceback), and one of another layout too."""
+    data = tmp_path / "data-pants.pt"
+    tiny_set.save(data)
+    assert GarmentSet.load(data).garment == "pants"
+    data.write_bytes(data.read_bytes()[:100])
+    with pytest.raises(AssetError, match="data-pants.pt: not a readable garment data file"):
+        GarmentSet.load(data)
+    torch.save({"garment": "pants"}, data)
+    with pytest.raises(AssetError, match="data-pants.pt: not a garment data file.*KeyError"):
+        GarmentSet.load(data)
+    cfg = TrainConfig(garment="pants", widths=TINY, n_garments=4, samples_per_garment=1024,
+                      steps=2, garments_per_step=2, points_per_garment=64)
+    ckpt = tmp_path / "ckpt-pants.pt"
+    torch.save({"config": cfg.to_dict()}, ckpt)
+    with pytest.raises(AssetError, match="ckpt-pants.pt: not a cloth-model training checkpoint"):
+        train_decoder(tiny_set, cfg, checkpoint=ckpt)
+    ckpt.write_bytes(b"PK\x03\x04 truncated")
+    with pytest.raises(AssetError, match="ckpt-pants.pt: not a readable cloth-model training"):
+        train_decoder(tiny_set, cfg, checkpoint=ckpt)

@@ -56,6 +56,7 @@ from clothwild.cloth.garments import (
     make_garment,
     sample_params,
 )
+from clothwild.errors import AssetError
 from clothwild.names import Garment, check_garment
 
 logger = logging.getLogger(__name__)
@@ -146,11 +147,20 @@ class GarmentSet:
 
     @classmethod
     def load(cls, path: Path) -> GarmentSet:
-        doc = torch.load(path, map_location="cpu", weights_only=True)
-        index = doc.get("anchor_index")
-        return cls(doc["garment"], doc["points"], doc["targets"], doc["anchors"],
-                   doc["params"].numpy(), [BodyShape(g, tuple(b)) for g, b in doc["shapes"]],
-                   None if index is None else index.numpy())
+        """A set :meth:`save` wrote (``AssetError`` naming the file if it is not one)."""
+        from clothwild.io.safe_torch import load_tensor_file
+
+        doc = load_tensor_file(path, "garment data file (clothwild train cloth-model)")
+        try:
+            index = doc.get("anchor_index")
+            return cls(doc["garment"], doc["points"], doc["targets"], doc["anchors"],
+                       doc["params"].numpy(),
+                       [BodyShape(g, tuple(b)) for g, b in doc["shapes"]],
+                       None if index is None else index.numpy())
+        except (AttributeError, KeyError, TypeError, ValueError) as err:
+            raise AssetError(f"{path}: not a garment data file of clothwild train "
+                             f"cloth-model ({type(err).__name__}: {err}); remove it to "
+                             "make it again") from err
 
 
 def garment_samples(
@@ -510,7 +520,13 @@ def train_decoder(
     n_frozen = 0 if init is None else len(init.codes)
     opt_state = None
     if checkpoint is not None and checkpoint.exists():
-        doc = torch.load(checkpoint, map_location="cpu", weights_only=True)
+        from clothwild.io.safe_torch import load_tensor_file
+
+        doc = load_tensor_file(checkpoint, "cloth-model training checkpoint")
+        keys = ("config", "decoder", "codes", "encoder", "step", "history", "optimizer")
+        if not isinstance(doc, dict) or any(k not in doc for k in keys):
+            raise AssetError(f"{checkpoint}: not a cloth-model training checkpoint (expected "
+                             f"the keys {', '.join(keys)}); remove it to start afresh")
         if doc["config"] != json.loads(json.dumps(config.to_dict())):
             raise ValueError(f"{checkpoint} was written by a different training config")
         state.decoder.load_state_dict_checked(doc["decoder"], source=str(checkpoint))
