@@ -127,20 +127,31 @@ def test_a_signal_during_the_renames_waits_for_the_last_one(
 
     real = os.replace
     calls: list[str] = []
+    seen: list[object] = []
 
     def replace_then_interrupt(src: str, dst: object) -> None:
         calls.append(src)
         if len(calls) == 1:
-            # Ctrl-C after the first file, sent to this (the main) thread: a signal sent to
-            # the process may reach one of torch's threads, whose handler then runs only
-            # when that thread is next scheduled (on a loaded machine: after the renames,
-            # which the test then saw end without an interrupt)
+            seen.append(signal.getsignal(signal.SIGINT))  # the block's handler
+            # Ctrl-C after the first file, raised in this (the main) thread: its handler
+            # runs before raise_signal returns
             signal.raise_signal(signal.SIGINT)
         real(src, dst)
 
     monkeypatch.setattr(os, "replace", replace_then_interrupt)
-    with pytest.raises(KeyboardInterrupt):
-        atomic_write_files(tmp_path, {"a.obj": b"1", "b.obj": b"2", "c.obj": b"3"})
+    # under Python's own Ctrl-C handler, whatever an earlier test or library left: two
+    # full clean-clone runs saw the block end without the interrupt here, which no run
+    # of the tests before it alone reproduced
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            atomic_write_files(tmp_path, {"a.obj": b"1", "b.obj": b"2", "c.obj": b"3"})
+    except pytest.fail.Exception:
+        pytest.fail(f"no KeyboardInterrupt: SIGINT's handler was {before!r} before the "
+                    f"test, {seen!r} in the block")
+    finally:
+        if before is not None:
+            signal.signal(signal.SIGINT, before)
     assert sorted(os.listdir(tmp_path)) == ["a.obj", "b.obj", "c.obj"]  # all, then stop
 
 
