@@ -150,15 +150,20 @@ def test_fit_code_recovers_a_training_garment(tiny_set):
     assert err(z) < err(torch.zeros(18))
 
 
-def test_semantic_controls_round_trip_and_errors():
+def _pants_controls(garments: int, steps: int) -> SemanticControls:
+    """Semantic controls of the pants fitted to ``garments`` random parameter sets."""
     torch.manual_seed(0)
-    params = torch.rand(64, 3)
+    params = torch.rand(garments, 3)
     enc = param_encoder(3, 18)
     with torch.no_grad():
         codes = enc(params)
     mu, sigma = codes.mean(0), codes.std(0)
-    inv = fit_inverse((codes - mu) / sigma, params, steps=800)
-    ctl = SemanticControls("pants", enc, inv, mu, sigma, 6)
+    inv = fit_inverse((codes - mu) / sigma, params, steps=steps)
+    return SemanticControls("pants", enc, inv, mu, sigma, 6)
+
+
+def test_semantic_controls_round_trip_and_errors():
+    ctl = _pants_controls(64, 800)
     code = ctl.code(length=0.8, flare=0.2)
     assert code.shape == (18,)
     back = ctl.params(code)
@@ -348,14 +353,7 @@ def test_a_model_with_nan_values_is_not_written():
     """A diverged training (NaN in a weight or a control) is refused before any bytes."""
     from clothwild.cloth.trained import garment_file_bytes
 
-    torch.manual_seed(0)
-    params = torch.rand(16, 3)
-    enc = param_encoder(3, 18)
-    with torch.no_grad():
-        codes = enc(params)
-    mu, sigma = codes.mean(0), codes.std(0)
-    ctl = SemanticControls("pants", enc, fit_inverse((codes - mu) / sigma, params, steps=5),
-                           mu, sigma, 6)
+    ctl = _pants_controls(16, 5)
     dec = ClothDecoder(6, 12, 10, TINY)
     anchors = np.arange(10)
     assert garment_file_bytes("pants", dec, anchors, 1.0, 0.01, ctl, {}, {})  # finite: fine
@@ -366,7 +364,8 @@ def test_a_model_with_nan_values_is_not_written():
         next(iter(dec.parameters())).fill_(float("nan"))
     with pytest.raises(ValueError, match="pants: the trained model holds NaN"):
         garment_file_bytes("pants", dec, anchors, 1.0, 0.01, ctl, {}, {})
-    bad_ctl = SemanticControls("pants", enc, ctl.inverse, mu * float("nan"), sigma, 6)
+    bad_ctl = SemanticControls("pants", ctl.encoder, ctl.inverse, ctl.mu * float("nan"),
+                               ctl.sigma, 6)
     with pytest.raises(ValueError, match=r"controls\.mu"):
         garment_file_bytes("pants", ClothDecoder(6, 12, 10, TINY), anchors, 1.0, 0.01,
                            bad_ctl, {}, {})
