@@ -944,14 +944,14 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     # a run read back says which people it scored (one sample each) and what it measured
     single = (args.clothnet_results is not None and doc.get("people") is not None
               and doc.get("people") == doc.get("distinct_people"))
+    chosen_threshold = threshold_option({"existence_threshold": args.existence_threshold})
     commands += [f"clothwild eval clothnet --data {args.data}{lim}{weights}"
                  + (" --one-per-person" if single else "")
                  + (" --garment-fidelity" if fidelity_source else "")
                  + threshold_option(doc),
                  f"clothwild eval reconstruct --data {args.data}"
                  + (f" --limit {rlim}" if rlim else "") + weights
-                 + (f" --existence-threshold {args.existence_threshold:g}"
-                    if args.existence_threshold != EXISTENCE_THRESHOLD else "")
+                 + chosen_threshold
                  + (f" --methods {','.join(methods)}" if args.methods else "")
                  + (f" --records {args.records}" if args.records else "")
                  + (f" --baselines-from {args.baselines_from}" if args.baselines_from
@@ -963,8 +963,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
     if timing is not None:  # the run that made the seconds' records
         commands.insert(-1, f"# the seconds: clothwild eval reconstruct --data {args.data} "
                             f"--limit {timing['photos']}{weights}"
-                            + (f" --existence-threshold {args.existence_threshold:g}"
-                               if args.existence_threshold != EXISTENCE_THRESHOLD else "")
+                            + chosen_threshold
                             + f" --methods {','.join(timing['run_methods'])}"
                             f" --records {timing['records']}")
     if pw3d_src is not None:

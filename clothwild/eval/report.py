@@ -222,14 +222,19 @@ def _people_of(entry: dict[str, Any]) -> str:
 LEGACY_EXISTENCE_THRESHOLD = 0.5
 
 
+def scored_threshold(scores: dict[str, Any]) -> float:
+    """The existence threshold ``scores`` (an ``eval clothnet`` result) were made at; those
+    without the field: :data:`LEGACY_EXISTENCE_THRESHOLD`."""
+    t = scores.get("existence_threshold")
+    return LEGACY_EXISTENCE_THRESHOLD if t is None else t
+
+
 def threshold_option(scores: dict[str, Any]) -> str:
-    """The ``--existence-threshold`` option that reproduces ``scores`` (an ``eval
-    clothnet`` result; those without the field were made at
-    :data:`LEGACY_EXISTENCE_THRESHOLD`), ``""`` at the default."""
+    """The ``--existence-threshold`` option that reproduces ``scores``
+    (:func:`scored_threshold`), ``""`` at the default."""
     from clothwild.names import EXISTENCE_THRESHOLD
 
-    t = scores.get("existence_threshold")
-    t = LEGACY_EXISTENCE_THRESHOLD if t is None else t
+    t = scored_threshold(scores)
     return "" if t == EXISTENCE_THRESHOLD else f" --existence-threshold {t:g}"
 
 
@@ -259,10 +264,8 @@ def ablation_notes(ablations: dict[str, dict[str, Any]],
     if not trained:
         return ""
     first = next(iter(ablations.values()))
-    t = first.get("existence_threshold")
-    t = LEGACY_EXISTENCE_THRESHOLD if t is None else t
     text = (f"Each variant was evaluated on {_people_of(first)}, its garments present above "
-            f"an existence score of {t:g}; trained as:\n\n")
+            f"an existence score of {scored_threshold(first):g}; trained as:\n\n")
     text += "\n".join(trained)
     if source:
         text = (f"The variants' scores are read from `{source}`, an earlier report's "
