@@ -217,7 +217,8 @@ def _build_parser() -> argparse.ArgumentParser:
                         "the heads to refit)")
     t.add_argument("--seed", type=_non_negative_int, default=None, help="seed (default 0)")
     t.add_argument("--steps", type=_positive_int, default=None,
-                   help="override the training steps (clothnet: stop after this many)")
+                   help="override the training steps (cloth-model: the coat's extension "
+                        "stage in proportion; clothnet: stop after this many)")
     t.add_argument("--config", default=None, help="clothnet: a .toml or .json settings file")
     t.add_argument("--data", action="append", default=None, metavar="NAME:DIR[:SPLIT]",
                    help="clothnet: a training set (synthetic, coco, deepfashion2); "
@@ -258,7 +259,8 @@ def _build_parser() -> argparse.ArgumentParser:
     t.add_argument("--smpl-dir", default=None)
     t.add_argument("--smplicit-dir", default=None)
     t.add_argument("--n-garments", type=_positive_int, default=None,
-                   help="override the number of training garments per type")
+                   help="cloth-model: override the number of training garments per type "
+                        "(the coat's extension stage in proportion)")
     t.add_argument("--no-extension", action="store_true",
                    help="cloth-model: skip the extension stage (the coat's short sleeves)")
     t.add_argument("--widths", choices=["narrow", "official"], default="narrow")
@@ -294,7 +296,8 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="data set (default name synthetic, split test); --benchmark is the "
                         "same")
     e.add_argument("--weights", default=None,
-                   help="a clothnet.pt or release snapshot (default: the shipped weights)")
+                   help="a clothnet.pt, a training run's checkpoints/last.pt or a release "
+                        "snapshot (default: the shipped weights)")
     e.add_argument("--limit", type=_positive_int, default=None, help="evaluate the first N people")
     e.add_argument("--resolution", type=_resolution, default=None,
                    help="decoding grid resolution")
@@ -566,13 +569,9 @@ def _run_train_code_heads(args: argparse.Namespace) -> int:
 def _eval_source(text: str, default_split: str = "test", option: str = "--data"
                  ) -> tuple[str, str, str]:
     """``[NAME:]DIR[:SPLIT]`` as ``(NAME, DIR, SPLIT)`` (synthetic, ``default_split``)."""
-    from clothwild.data import DATASETS
+    from clothwild.eval.runs import parse_data_source
 
-    parts = text.split(":")
-    name = parts.pop(0) if len(parts) > 1 and parts[0] in DATASETS else "synthetic"
-    if not parts or len(parts) > 2 or not all(parts):
-        raise ValueError(f"{option} {text!r}: expected [NAME:]DIR[:SPLIT]")
-    return name, parts[0], parts[1] if len(parts) == 2 else default_split
+    return parse_data_source(text, default_split, option)
 
 
 def _bench_source(text: str | None) -> tuple[str | None, str]:
@@ -593,68 +592,16 @@ def _gender_tta(args: argparse.Namespace) -> Any:
     return None if args.no_gender_tta else GenderTTA()
 
 
-def _weights_sha256(weights: str | None) -> str:
-    """The SHA-256 of ``--weights`` (default: the shipped ClothNet's file)."""
-    from clothwild.net.shipped import SHIPPED_CLOTHNET_DIR, WEIGHTS_FILE, clothnet_sha256
+def _eval_settings(args: argparse.Namespace) -> Any:
+    """The ``eval`` options as :class:`clothwild.eval.runs.EvalSettings`."""
+    from clothwild.eval.runs import EvalSettings
 
-    try:
-        return clothnet_sha256(weights)
-    except OSError as e:
-        path = Path(weights) if weights else SHIPPED_CLOTHNET_DIR / WEIGHTS_FILE
-        raise FileNotFoundError(f"--weights: {path}: expected a readable weights file "
-                                f"({e})") from e
-
-
-def _clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
-                     args: argparse.Namespace, limit: int | None, ceiling: bool = True,
-                     label_fit_steps: int | None = None, one_per_person: bool = False,
-                     weights: str | None = None) -> tuple[Any, dict[str, Any]]:
-    """``evaluate_clothnet`` on the first ``limit`` people of a data set, and its JSON
-    fields with, on synthetic Anny data (and ``ceiling``), the BCC of the true garments
-    (for reference); ``label_fit_steps``: also the BCC of codes fitted to the labels;
-    ``one_per_person``: each person's first sample only; ``weights``: the file ``net``
-    came from, whose SHA-256 the scores record (default ``--weights``)."""
-    from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
-    from clothwild.eval.label_fit import LabelFitConfig
-
-    fit = None if label_fit_steps is None else LabelFitConfig(label_fit_steps)
-    scores = evaluate_clothnet(net, dataset, body, assets, batch_size=args.batch_size,
-                               resolution=args.resolution, limit=limit, progress=True,
-                               label_fit=fit, gender_tta=_gender_tta(args),
-                               one_per_person=one_per_person,
-                               existence_threshold=args.existence_threshold)
-    doc = scores.as_dict()
-    doc["weights_sha256"] = _weights_sha256(weights or args.weights)
-    if ceiling and name == "synthetic" and body.name == "anny":
-        counts = ground_truth_bcc(dataset, body, limit, one_per_person)
-        doc["bcc_ground_truth_garments"] = counts.bcc()
-        doc["bcc_ground_truth_per_category"] = counts.accuracy()
-    return scores, doc
-
-
-def _reconstruction_scores(args: argparse.Namespace, what: str, limit: int | None,
-                           methods: tuple[str, ...] | None = None) -> tuple[str, dict]:
-    """``evaluate_reconstruction`` of the photo pipeline on a synthetic data folder; returns
-    the split and the result."""
-    from clothwild.eval.reconstruct import METHODS, evaluate_reconstruction
-    from clothwild.photo import Pipeline
-    from clothwild.recon.pipeline import ReconConfig
-
-    name, root, split = _eval_source(args.data)
-    if name != "synthetic":
-        raise ValueError(f"eval {what} needs 3D ground truth: a synthetic data folder")
-    pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution),
-                    gender_tta=_gender_tta(args),
-                    existence_threshold=args.existence_threshold)
-    try:
-        return split, evaluate_reconstruction(root, split, limit, pipe, progress=True,
-                                              methods=methods or METHODS,
-                                              one_per_person=not args.every_photo,
-                                              records=args.records,
-                                              baselines=args.baselines_from,
-                                              seconds=args.seconds_from)
-    finally:
-        pipe.close()
+    return EvalSettings(weights=args.weights, resolution=args.resolution,
+                        batch_size=args.batch_size,
+                        existence_threshold=args.existence_threshold,
+                        gender_tta=not args.no_gender_tta, body_model=args.body_model,
+                        cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
+                        smplicit_dir=args.smplicit_dir)
 
 
 def _method_list(args: argparse.Namespace) -> list[str] | None:
@@ -668,6 +615,7 @@ def _run_eval_pw3d(args: argparse.Namespace, root: str, split: str) -> dict:
     """``eval reconstruct`` on 3DPW: the paper's CD against the registered clothed
     templates (:mod:`clothwild.eval.pw3d`)."""
     from clothwild.eval.pw3d import PW3D_METHODS, check_pw3d_methods
+    from clothwild.eval.runs import check_pw3d_bodies, pw3d_scores
 
     if args.baselines_from is not None:
         raise ValueError("--baselines-from applies to synthetic data (its baselines include "
@@ -678,56 +626,15 @@ def _run_eval_pw3d(args: argparse.Namespace, root: str, split: str) -> dict:
         raise ValueError("--every-photo applies to synthetic data (3DPW's person-frames are "
                          "every 25th frame of each sequence)")
     methods = check_pw3d_methods(_method_list(args) or PW3D_METHODS)
-    _check_pw3d_bodies(args)
-    return _pw3d_scores(args, root, split, methods, args.limit, args.records)
-
-
-def _check_pw3d_bodies(args: argparse.Namespace) -> None:
-    """``--pw3d-pose2pose`` needs the release's list and the SMPL body model."""
-    if args.pw3d_pose2pose is not None and args.pw3d_list is None:
-        raise ValueError("--pw3d-pose2pose: the release's Pose2Pose bodies are keyed by the "
-                         "annotations of its list; give --pw3d-list too")
-    if args.pw3d_pose2pose is not None and args.body_model != "smpl":
-        raise ValueError("--pw3d-pose2pose: the release's Pose2Pose bodies are SMPL's; give "
-                         "--body-model smpl")
-
-
-def _pw3d_scores(args: argparse.Namespace, root: str, split: str, methods: tuple[str, ...],
-                 limit: int | None, records: str | None) -> dict:
-    """:func:`clothwild.eval.pw3d.evaluate_pw3d` with the photo pipeline of ``args``."""
-    from clothwild.eval.pw3d import evaluate_pw3d
-    from clothwild.photo import Pipeline
-    from clothwild.recon.pipeline import ReconConfig
-
-    pipe = Pipeline(clothnet=args.weights, recon=ReconConfig(resolution=args.resolution),
-                    gender_tta=_gender_tta(args), body_model=args.body_model,
-                    cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
-                    smplicit_dir=args.smplicit_dir,
-                    existence_threshold=args.existence_threshold)
-    try:
-        return evaluate_pw3d(root, split, limit, pipe, smpl_dir=args.smpl_dir,
-                             methods=methods, records=records, progress=True,
-                             release_list=args.pw3d_list, pose2pose=args.pw3d_pose2pose)
-    finally:
-        pipe.close()
-
-
-def _pw3d_source(text: str, smpl_dir: str | None, list_path: str | None = None
-                 ) -> tuple[str, str]:
-    """``--pw3d DIR[:SPLIT]`` as ``(DIR, SPLIT)``, the folder and the SMPL files the ground
-    truth needs checked (before the report's hours of synthetic work)."""
-    from clothwild.eval.pw3d import open_pw3d
-
-    root, _, split = text.partition(":")
-    if not root or ":" in split:
-        raise ValueError(f"--pw3d {text!r}: expected DIR[:SPLIT]")
-    split = split or "test"
-    open_pw3d(root, split, smpl_dir, list_path)
-    return root, split
+    settings = _eval_settings(args)
+    check_pw3d_bodies(settings, args.pw3d_list, args.pw3d_pose2pose)
+    return pw3d_scores(root, split, settings, methods, args.limit, args.records,
+                       pw3d_list=args.pw3d_list, pw3d_pose2pose=args.pw3d_pose2pose)
 
 
 def _run_eval_reconstruct(args: argparse.Namespace) -> int:
     from clothwild.eval.reconstruct import METHODS, check_methods
+    from clothwild.eval.runs import reconstruction_scores
     from clothwild.io.markdown import plus_minus
 
     name, root, split = _eval_source(args.data)
@@ -738,7 +645,10 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
         if args.pw3d_list or args.pw3d_pose2pose:
             raise ValueError("--pw3d-list and --pw3d-pose2pose apply to --data pw3d:DIR")
         methods = check_methods(_method_list(args) or METHODS, "--methods")
-        split, result = _reconstruction_scores(args, "reconstruct", args.limit, methods)
+        split, result = reconstruction_scores(
+            args.data, _eval_settings(args), args.limit, methods,
+            every_photo=args.every_photo, records=args.records,
+            baselines_from=args.baselines_from, seconds_from=args.seconds_from)
         what = (f"synthetic {split} split, {result['people']} photos ({result['failures']} "
                 f"failed; {result['photos_skipped']} photos of people already evaluated "
                 "skipped)")
@@ -845,148 +755,36 @@ def _run_eval_bodynet_pw3d(args: argparse.Namespace, root: str, split: str,
     return 0
 
 
-def _ablation_weights(items: list[str]) -> dict[str, Path]:
-    """``--ablation NAME=WEIGHTS`` values -> ``{name: path}`` (checked)."""
-    from clothwild.eval.report import ABLATIONS
-
-    out: dict[str, Path] = {}
+def _ablation_weights(items: list[str]) -> dict[str, str]:
+    """``--ablation NAME=WEIGHTS`` values -> ``{name: path}`` (each name once; the names
+    and files are checked by :func:`clothwild.eval.runs.make_report`)."""
+    out: dict[str, str] = {}
     for item in items:
         name, sep, path = item.partition("=")
-        if not sep or not path or name not in ABLATIONS:
-            raise ValueError(f"--ablation {item!r}: expected NAME=WEIGHTS with NAME one of "
-                             f"{', '.join(ABLATIONS)}")
+        if not sep or not name or not path:
+            raise ValueError(f"--ablation {item!r}: expected NAME=WEIGHTS")
         if name in out:
             raise ValueError(f"--ablation: {name} given twice")
-        if not Path(path).is_file():
-            raise FileNotFoundError(f"--ablation {name}: {path}: no such weights file")
-        out[name] = Path(path)
+        out[name] = path
     return out
 
 
 def _run_eval_report(args: argparse.Namespace) -> int:
-    from clothwild.api import load_body_model, load_cloth_assets
-    from clothwild.data import load_dataset
-    from clothwild.eval.ablation import evaluate_ablations, training_summary
-    from clothwild.eval.garment_fidelity import garment_fidelity, has_true_codes
-    from clothwild.eval.reconstruct import METHODS, check_methods
-    from clothwild.eval.report import (
-        ablation_commands,
-        ablation_notes,
-        read_ablation_results,
-        read_clothnet_results,
-        read_garment_fidelity,
-        threshold_option,
-        write_report,
-    )
-    from clothwild.net.shipped import load_default_clothnet
-    from clothwild.train.loop import load_clothnet_weights
+    from clothwild.eval.runs import ReportConfig, make_report
 
-    name, root, split = _eval_source(args.data)
-    if name != "synthetic":
-        raise ValueError("eval report needs 3D ground truth: a synthetic data folder "
-                         "(3DPW's CD joins it through --pw3d DIR)")
-    if args.pw3d_records is not None and args.pw3d is None:
-        raise ValueError("--pw3d-records applies with --pw3d")
-    methods = check_methods(_method_list(args) or METHODS, "--methods")
-    if args.pw3d is None and (args.pw3d_list or args.pw3d_pose2pose):
-        raise ValueError("--pw3d-list and --pw3d-pose2pose apply with --pw3d")
-    _check_pw3d_bodies(args)
-    pw3d_src = (None if args.pw3d is None
-                else _pw3d_source(args.pw3d, args.smpl_dir, args.pw3d_list))
-    variants = _ablation_weights(args.ablation)
-    if variants and args.ablation_results:
-        raise ValueError("--ablation and --ablation-results: give one of them")
-    reused = read_ablation_results(args.ablation_results) if args.ablation_results else None
-    doc = fidelity = None
-    if args.clothnet_results is not None:  # and its garment fidelity, where it has one
-        sha = _weights_sha256(args.weights)
-        doc = read_clothnet_results(args.clothnet_results, sha)
-        fidelity = read_garment_fidelity(args.clothnet_results, sha)
-    fidelity_source = None if fidelity is None else args.clothnet_results
-    notes = _read_notes(args.notes)
-    body = load_body_model("anny")
-    assets = load_cloth_assets("auto", body)
-    dataset = load_dataset(name, root, split, augment=False)
-    net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
-    if doc is None:
-        _, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit)
-    if fidelity is None and has_true_codes(dataset):  # else: that run's, or none
-        fidelity = garment_fidelity(net, dataset, body, assets, limit=args.limit,
-                                    progress=True)
-    elif fidelity is None:
-        print(f"{root}: written without the garments' codes: no garment fidelity table",
-              file=sys.stderr)
-    alim = args.ablation_limit or args.limit
-    distinct = not args.every_photo  # the variants' people: one sample each
-    if reused is None:
-        ablations = evaluate_ablations(
-            {v: load_clothnet_weights(p) for v, p in variants.items()}, dataset, body,
-            assets, limit=alim, one_per_person=distinct, batch_size=args.batch_size,
-            resolution=args.resolution, gender_tta=_gender_tta(args), progress=True,
-            existence_threshold=args.existence_threshold)
-        for v, p in variants.items():
-            ablations[v].update(weights=str(p), trained=training_summary(p))
-    else:
-        ablations = reused
-    _, recon = _reconstruction_scores(args, "report", args.recon_limit or args.limit,
-                                      methods)
-    pw3d = None
-    if pw3d_src is not None:
-        from clothwild.eval.pw3d import PW3D_METHODS
-
-        pw3d = _pw3d_scores(args, *pw3d_src, PW3D_METHODS, args.recon_limit or args.limit,
-                            args.pw3d_records)
-    lim = f" --limit {args.limit}" if args.limit else ""
-    rlim = args.recon_limit or args.limit
-    weights = f" --weights {args.weights}" if args.weights else ""
-    commands = ([f"# the ClothNet scores: read from {args.clothnet_results} "
-                 "(--clothnet-results); measured there by"] if args.clothnet_results else [])
-    # a run read back says which people it scored (one sample each) and what it measured
-    single = (args.clothnet_results is not None and doc.get("people") is not None
-              and doc.get("people") == doc.get("distinct_people"))
-    chosen_threshold = threshold_option({"existence_threshold": args.existence_threshold})
-    commands += [f"clothwild eval clothnet --data {args.data}{lim}{weights}"
-                 + (" --one-per-person" if single else "")
-                 + (" --garment-fidelity" if fidelity_source else "")
-                 + threshold_option(doc),
-                 f"clothwild eval reconstruct --data {args.data}"
-                 + (f" --limit {rlim}" if rlim else "") + weights
-                 + chosen_threshold
-                 + (f" --methods {','.join(methods)}" if args.methods else "")
-                 + (f" --records {args.records}" if args.records else "")
-                 + (f" --baselines-from {args.baselines_from}" if args.baselines_from
-                    else "")
-                 + (f" --seconds-from {args.seconds_from}" if args.seconds_from else ""),
-                "# the synthetic benchmark: clothwild synth --n 2000 -o DIR --seed 0 "
-                "--split test"]
-    timing = recon.get("seconds_source")
-    if timing is not None:  # the run that made the seconds' records
-        commands.insert(-1, f"# the seconds: clothwild eval reconstruct --data {args.data} "
-                            f"--limit {timing['photos']}{weights}"
-                            + chosen_threshold
-                            + f" --methods {','.join(timing['run_methods'])}"
-                            f" --records {timing['records']}")
-    if pw3d_src is not None:
-        commands.append(f"clothwild eval reconstruct --data pw3d:{pw3d_src[0]}:{pw3d_src[1]}"
-                        + (f" --limit {rlim}" if rlim else "") + weights
-                        + (f" --smpl-dir {args.smpl_dir}" if args.smpl_dir else "")
-                        + (f" --body-model {args.body_model}" if args.body_model != "anny"
-                           else "")
-                        + (f" --cloth-model {args.cloth_model}" if args.cloth_model != "auto"
-                           else "")
-                        + (f" --pw3d-list {args.pw3d_list}" if args.pw3d_list else "")
-                        + (f" --pw3d-pose2pose {args.pw3d_pose2pose}" if args.pw3d_pose2pose
-                           else "")
-                        + (f" --records {args.pw3d_records}" if args.pw3d_records else ""))
-    commands += ablation_commands(args.data, ablations, args.ablation_results)
-    path = write_report(args.out, doc, recon, commands, ablations=ablations or None,
-                        notes=notes, ablation_notes=ablation_notes(ablations,
-                                                                   args.ablation_results),
-                        clothnet_source=args.clothnet_results, fidelity=fidelity,
-                        fidelity_source=fidelity_source, pw3d=pw3d)
-    print(f"report in {path}")
-    print(json.dumps({"clothnet": doc, "reconstruct": recon, "ablations": ablations,
-                      "garment_fidelity": fidelity, "pw3d": pw3d}))
+    methods = _method_list(args)
+    config = ReportConfig(
+        data=args.data, out=args.out, limit=args.limit, recon_limit=args.recon_limit,
+        ablation_limit=args.ablation_limit,
+        methods=None if methods is None else tuple(methods), every_photo=args.every_photo,
+        records=args.records, baselines_from=args.baselines_from,
+        seconds_from=args.seconds_from, ablations=_ablation_weights(args.ablation),
+        ablation_results=args.ablation_results, clothnet_results=args.clothnet_results,
+        notes=_read_notes(args.notes), pw3d=args.pw3d, pw3d_records=args.pw3d_records,
+        pw3d_list=args.pw3d_list, pw3d_pose2pose=args.pw3d_pose2pose)
+    run = make_report(config, _eval_settings(args))
+    print(f"report in {run.path}")
+    print(json.dumps(run.doc))
     return 0
 
 
@@ -1028,21 +826,22 @@ def _run_eval_what(args: argparse.Namespace) -> int:
     if args.what == "bodynet":
         return _run_eval_bodynet(args)
     from clothwild.api import load_body_model, load_cloth_assets
+    from clothwild.eval.runs import clothnet_scores
     from clothwild.io.markdown import plus_minus
-    from clothwild.net.shipped import load_default_clothnet
     from clothwild.train.loop import load_clothnet_weights
 
     name, root, split = _eval_source(args.data)
     body = load_body_model(args.body_model, smpl_dir=args.smpl_dir)
     assets = load_cloth_assets(args.cloth_model, body, smplicit_dir=args.smplicit_dir)
-    net = load_clothnet_weights(args.weights) if args.weights else load_default_clothnet()
+    net = _eval_settings(args).clothnet()
     base_net = None if args.baseline is None else load_clothnet_weights(args.baseline)
     from clothwild.data import load_dataset
 
     dataset = load_dataset(name, root, split, augment=False)
-    scores, doc = _clothnet_scores(net, dataset, name, body, assets, args, args.limit,
-                                   label_fit_steps=args.label_fit,
-                                   one_per_person=args.one_per_person)
+    settings = _eval_settings(args)
+    scores, doc = clothnet_scores(net, dataset, name, body, assets, settings, args.limit,
+                                  label_fit_steps=args.label_fit,
+                                  one_per_person=args.one_per_person)
     if args.garment_fidelity:
         if name != "synthetic":
             raise ValueError("--garment-fidelity needs the true codes: a synthetic data set")
@@ -1054,10 +853,10 @@ def _run_eval_what(args: argparse.Namespace) -> int:
     if base_net is not None:
         from clothwild.eval.clothnet import compare_clothnet
 
-        base, doc["baseline"] = _clothnet_scores(base_net, dataset, name, body, assets, args,
-                                                 args.limit, ceiling=False,
-                                                 one_per_person=args.one_per_person,
-                                                 weights=args.baseline)
+        base, doc["baseline"] = clothnet_scores(base_net, dataset, name, body, assets,
+                                                settings, args.limit, ceiling=False,
+                                                one_per_person=args.one_per_person,
+                                                weights=args.baseline)
         doc["baseline"]["weights"] = str(args.baseline)
         paired = doc["paired"] = compare_clothnet(scores, base)
 
@@ -1272,15 +1071,17 @@ def _run_train(args: argparse.Namespace) -> int:
         c = default_train_config(g, widths=widths, seed=args.seed or 0)
         if args.no_extension:
             c = c.first_stage()
-        if args.steps is not None:
-            c = replace(c, steps=args.steps)
-        if args.n_garments is not None:
-            c = replace(c, n_garments=args.n_garments)
+        c = c.with_budget(args.steps, args.n_garments)  # the coat's extension in proportion
         if args.lambda_z is not None:
             c = replace(c, lambda_z=args.lambda_z)
         configs[g] = c
     summary = train_cloth_model(load_body_model("anny"), Path(args.out), garments, configs)
-    for g, m in summary.items():
+    for g in garments:
+        m = summary.get(g)
+        if m is None:
+            print(f"{g}: {Path(args.out) / f'{g}.pt'} exists, kept (remove it to train {g} "
+                  "again)")
+            continue
         print(f"{g}: train L1 {m['train_l1_mm']:.2f} mm, Lipschitz {m['lipschitz']:.2f}, "
               f"{m['train_seconds']:.0f} s")
     print(f"model in {args.out}")

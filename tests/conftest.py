@@ -71,6 +71,12 @@ def tiny_synth(make_synth):
 
 
 @pytest.fixture(scope="session")
+def photo_synth(make_synth):
+    """Three synthetic test photos at the benchmark's 256x192, one person each."""
+    return make_synth("photo_synth", 3, seed=11, split="test", group_size=1)
+
+
+@pytest.fixture(scope="session")
 def coded_synth(make_synth):
     """Four synthetic people at 64x48 whose garments carry their cloth-model codes."""
     return make_synth("coded_synth", 4, seed=21, split="val", group_size=1, size=(64, 48),

@@ -201,15 +201,15 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
                   "bcc": None}}}
     seen = {}
 
-    def scores(args, what, limit, methods=None):
-        seen.update(what=what, limit=limit, records=args.records,
-                    baselines=args.baselines_from, methods=methods,
-                    seconds=args.seconds_from)
+    def scores(data, settings, limit, methods=None, *, what, records, baselines_from,
+               seconds_from, **_):
+        seen.update(what=what, limit=limit, records=records, baselines=baselines_from,
+                    methods=methods, seconds=seconds_from)
         return "val", dict(summarise_records([record], ("clothwild",)), seconds_source={
-            "records": args.seconds_from, "methods": ["clothwild"], "photos": 3, "people": 2,
+            "records": seconds_from, "methods": ["clothwild"], "photos": 3, "people": 2,
             "run_methods": ["clothwild", "smplicit_fits"], "seconds": {}})
 
-    monkeypatch.setattr(cli, "_reconstruction_scores", scores)
+    monkeypatch.setattr("clothwild.eval.runs.reconstruction_scores", scores)
     monkeypatch.setattr("clothwild.eval.garment_fidelity.garment_fidelity",
                         lambda *a, **k: pytest.fail("the fidelity was measured again"))
     out = tmp_path / "report"

@@ -29,6 +29,8 @@ def test_train_writes_a_model_and_resumes(tiny_model, capsys):
     assert main(["train", "cloth-model", "-o", str(tiny_model), "--garments", "shoes",
                  "--steps", "3", "--n-garments", "2"]) == 0  # finished garments are kept
     assert json.loads((tiny_model / "checksums.json").read_text()) == sums
+    assert (f"shoes: {tiny_model / 'shoes.pt'} exists, kept (remove it to train shoes again)"
+            in capsys.readouterr().out)
 
 
 def test_train_rejects_unknown_garments(tmp_path, capsys):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import replace
 
 import numpy as np
@@ -264,6 +265,60 @@ def test_default_configs_extend_the_coat_only():
     assert d["extension"]["ranges"] == [["sleeve_length", 0.0, 0.4]]
     assert "extension" not in coat.first_stage().to_dict()
     assert json.loads(json.dumps(d)) == d
+
+
+def test_a_budget_scales_the_extension_stage_too():
+    """``--steps`` / ``--n-garments`` made the coat's first stage short and small and left
+    its extension at 2500 steps on 96 garments."""
+    coat = default_train_config("coat")  # 5000 steps, 256 garments; extension 2500, 96
+    small = coat.with_budget(steps=100, n_garments=16)
+    assert (small.steps, small.n_garments) == (100, 16)
+    assert (small.extension.steps, small.extension.n_garments) == (50, 6)
+    assert small.extension.ranges == coat.extension.ranges
+    tiny = coat.with_budget(steps=1, n_garments=2)
+    assert (tiny.extension.steps, tiny.extension.n_garments) == (1, 1)
+    assert coat.with_budget() == coat
+    assert default_train_config("pants").with_budget(steps=9).extension is None
+
+
+def test_cached_data_of_other_settings_is_refused(anny_body, tmp_path):
+    """``data-{g}.pt`` was reused whatever it was made with (another ``--n-garments``
+    trained on the old garments); now its settings are stored and checked, and an older
+    file without them by what its arrays show."""
+    cfg = TrainConfig(garment="shoes", widths=TINY, n_garments=2, samples_per_garment=256,
+                      steps=2, garments_per_step=2, points_per_garment=64)
+    anchors = anny_anchor_indices(anny_body, "shoes")
+    data = build_garment_set(anny_body, "shoes", 2, 256, seed=0, anchor_index=anchors)
+    assert data.settings == {"n_garments": 2, "samples_per_garment": 256, "seed": 0,
+                             "ranges": None}
+    out = tmp_path / "m"
+    out.mkdir()
+    data.save(out / "data-shoes.pt")
+    assert GarmentSet.load(out / "data-shoes.pt").settings == data.settings
+    for other, needle in ((replace(cfg, n_garments=3), "n_garments 2 (asked for 3)"),
+                          (replace(cfg, seed=4), "seed 0 (asked for 4)"),
+                          (replace(cfg, samples_per_garment=128),
+                           "samples_per_garment 256 (asked for 128)")):
+        with pytest.raises(ValueError, match=re.escape(f"{out / 'data-shoes.pt'}: training "
+                                                       "data made with other settings: ")
+                           + f".*{re.escape(needle)}.*remove it"):
+            train_cloth_model(anny_body, out, ("shoes",), {"shoes": other}, progress=False)
+    assert not (out / "shoes.pt").exists()
+    data.settings = None  # as written before the settings were stored
+    data.save(out / "data-shoes.pt")
+    with pytest.raises(ValueError, match=re.escape("n_garments 2 (asked for 3)")):
+        train_cloth_model(anny_body, out, ("shoes",), {"shoes": replace(cfg, n_garments=3)},
+                          progress=False)
+    train_cloth_model(anny_body, out, ("shoes",), {"shoes": cfg}, progress=False)  # same
+    assert (out / "shoes.pt").exists()
+    ext = ExtensionConfig(ranges=(("height", 0.0, 0.1),), n_garments=1, steps=1)
+    extra = build_garment_set(anny_body, "shoes", 1, 256, seed=5, anchor_index=anchors,
+                              ranges=ext.range_map())
+    assert extra.settings["ranges"] == [["height", 0.0, 0.1]]
+    with pytest.raises(ValueError, match="garment 'shoes' \\(asked for 'pants'\\)"):
+        extra.check_made_with(out / "x.pt", "pants", 1, 256, 5, ext.range_map())
+    with pytest.raises(ValueError, match="ranges"):
+        extra.check_made_with(out / "x.pt", "shoes", 1, 256, 5, None)
 
 
 def test_train_cloth_model_runs_the_extension_stage(anny_body, tmp_path):

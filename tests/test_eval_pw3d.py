@@ -553,7 +553,7 @@ def test_the_report_runs_its_3dpw_part(tiny_synth, pw3d_root: Path, smpl_dir: Pa
               "kp_mm": 50.0, "methods": {"clothwild": {
                   "cd_mm": 40.0, "surface_cd_mm": 39.0, "seconds": 1.0, "code_seconds": 0.1,
                   "bcc": None}}}
-    monkeypatch.setattr(cli, "_reconstruction_scores", lambda *a, **k: (
+    monkeypatch.setattr("clothwild.eval.runs.reconstruction_scores", lambda *a, **k: (
         "val", summarise_records([record], ("clothwild",))))
     monkeypatch.setattr("clothwild.eval.garment_fidelity.garment_fidelity",
                         lambda *a, **k: pytest.fail("the fidelity was measured again"))
@@ -561,12 +561,12 @@ def test_the_report_runs_its_3dpw_part(tiny_synth, pw3d_root: Path, smpl_dir: Pa
     stand_in = _GroundTruthPipeline(bodies, PW3DDataset(pw3d_root))
     seen = {}
 
-    def pw3d_scores(args, root, split, methods, limit, records):  # noqa: ANN001, ANN202
+    def pw3d_scores(root, split, settings, methods, limit, records, **_):  # noqa: ANN001, ANN202
         seen.update(root=root, split=split, methods=methods, limit=limit, records=records)
-        return evaluate_pw3d(root, split, limit, stand_in, smpl_dir=args.smpl_dir,
+        return evaluate_pw3d(root, split, limit, stand_in, smpl_dir=settings.smpl_dir,
                              methods=("clothwild", "body_only"), records=records)
 
-    monkeypatch.setattr(cli, "_pw3d_scores", pw3d_scores)
+    monkeypatch.setattr("clothwild.eval.runs.pw3d_scores", pw3d_scores)
     out, records = tmp_path / "report", tmp_path / "pw3d_records.json"
     assert cli.main(["eval", "report", "--data", f"{tiny_synth}:val", "--recon-limit", "2",
                      "--clothnet-results", str(earlier), "--ablation-results", str(ablations),

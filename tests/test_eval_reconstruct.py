@@ -11,12 +11,6 @@ import pytest
 import torch
 
 
-@pytest.fixture(scope="module")
-def photo_synth(make_synth):
-    """Three synthetic test photos at the benchmark's 256x192, one person each."""
-    return make_synth("photo_synth", 3, seed=11, split="test", group_size=1)
-
-
 def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synth):
     from clothwild.eval.fits import FitsConfig
     from clothwild.eval.reconstruct import METHODS, evaluate_reconstruction
@@ -434,7 +428,8 @@ def test_bcc_breakdown_pools_each_groups_counts_and_pairs_the_differences(tmp_pa
     assert bcc_breakdown_lines([]) == []
 
     result = summarise_records(records, methods, worn=worn)
-    monkeypatch.setattr(cli, "_reconstruction_scores", lambda *a, **k: ("test", result))
+    monkeypatch.setattr("clothwild.eval.runs.reconstruction_scores",
+                        lambda *a, **k: ("test", result))
     assert cli.main(["eval", "reconstruct", "--data", str(tmp_path),
                      "--methods", "clothwild,smplicit_fits"]) == 0
     out = capsys.readouterr().out
@@ -458,7 +453,8 @@ def test_eval_reconstruct_prints_the_groups(tmp_path, capsys, monkeypatch):
     methods = ("clothwild", "smplicit_fits")
     result = summarise_records([rec(0, 50.0, 30.0, 32.0), rec(1, 150.0, 90.0, 80.0)], methods,
                                worn={0: ("pants",), 1: ("skirts",)})
-    monkeypatch.setattr(cli, "_reconstruction_scores", lambda *a, **k: ("test", result))
+    monkeypatch.setattr("clothwild.eval.runs.reconstruction_scores",
+                        lambda *a, **k: ("test", result))
     assert cli.main(["eval", "reconstruct", "--data", str(tmp_path),
                      "--methods", "clothwild,smplicit_fits"]) == 0
     out = capsys.readouterr().out

@@ -154,6 +154,85 @@ def test_resume_reproduces_the_uninterrupted_run(tiny_synth, tmp_path):
     assert json.loads((tmp_path / "cut" / "config.json").read_text())["max_steps"] == 4
 
 
+def test_a_ctrl_c_inside_the_update_checkpoints_a_whole_step(tiny_synth, tmp_path):
+    """Ctrl-C that arrives after the optimiser has updated the weights of step 3 but before
+    the step is counted waits for the count: the checkpoint holds 3 whole steps (it held
+    the weights of 3 under the count of 2, and a resume ran step 3 twice), and the resumed
+    run ends with the uninterrupted run's weights bit for bit."""
+    import signal
+
+    train_clothnet(_config(tiny_synth), tmp_path / "full", progress=False)
+    ref = _state(load_clothnet_weights(tmp_path / "full" / "clothnet.pt"))
+    trainer = Trainer(_config(tiny_synth), tmp_path / "cut", info=DistInfo())
+    update, calls = trainer.optimizer.step, []
+
+    def update_then_interrupt(*args, **kwargs):
+        out = update(*args, **kwargs)
+        calls.append(1)
+        if len(calls) == 3:
+            signal.raise_signal(signal.SIGINT)  # its handler runs before this returns
+        return out
+
+    trainer.optimizer.step = update_then_interrupt
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)  # Python's own
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            trainer.run(progress=False)
+    finally:
+        signal.signal(signal.SIGINT, before)
+    assert trainer.step == 3
+    saved = torch.load(trainer.checkpoint_path, weights_only=True)
+    assert saved["step"] == 3 and "cuda_rng" not in saved  # a CPU run
+    again = train_clothnet(_config(tiny_synth), tmp_path / "cut", progress=False)
+    assert again.resumed_from == 3
+    got = _state(load_clothnet_weights(tmp_path / "cut" / "clothnet.pt"))
+    for k in ref:
+        assert torch.equal(ref[k], got[k]), k
+
+
+def test_a_run_that_fails_before_its_first_step_leaves_nothing(tiny_synth, tmp_path,
+                                                               monkeypatch):
+    """No config.json or log.csv of a run that never trained (they were written before
+    its first step), and no output folder when the run made it; a folder the user made
+    stays, empty."""
+    def nan_step(self, batch):
+        raise FloatingPointError("step 0: the loss is nan")
+
+    monkeypatch.setattr(Trainer, "train_step", nan_step)
+    with pytest.raises(FloatingPointError):
+        train_clothnet(_config(tiny_synth), tmp_path / "new", progress=False)
+    assert not (tmp_path / "new").exists()
+    (tmp_path / "mine").mkdir()
+    with pytest.raises(FloatingPointError):
+        train_clothnet(_config(tiny_synth), tmp_path / "mine", progress=False)
+    assert list((tmp_path / "mine").iterdir()) == []
+    # an interrupt before the first step likewise, and it writes no checkpoint
+    monkeypatch.setattr(Trainer, "train_step", lambda self, batch: (_ for _ in ()).throw(
+        KeyboardInterrupt()))
+    with pytest.raises(KeyboardInterrupt):
+        train_clothnet(_config(tiny_synth), tmp_path / "new", progress=False)
+    assert not (tmp_path / "new").exists()
+
+
+def test_a_training_checkpoint_loads_as_weights(tiny_synth, tmp_path):
+    """``--weights run/checkpoints/last.pt`` (a run still training) gives the network of
+    its last saved step: the same as the ``clothnet.pt`` written at that step."""
+    train_clothnet(_config(tiny_synth, max_steps=1), tmp_path / "r", progress=False)
+    ckpt = tmp_path / "r" / "checkpoints" / "last.pt"
+    got = _state(load_clothnet_weights(ckpt))
+    want = _state(load_clothnet_weights(tmp_path / "r" / "clothnet.pt"))
+    assert got.keys() == want.keys() and all(torch.equal(got[k], want[k]) for k in want)
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+
+    with pytest.raises(AssetError, match="a checkpoint of a efficientnet_lite0 ClothNet"):
+        load_clothnet_weights(ckpt, ClothNet(ClothNetConfig(backbone="resnet50")))
+    state = torch.load(ckpt, weights_only=True)
+    del state["config"]
+    torch.save(state, tmp_path / "bad.pt")
+    with pytest.raises(AssetError, match="bad.pt: a damaged"):
+        load_clothnet_weights(tmp_path / "bad.pt")
+
+
 def test_resume_refuses_other_settings(tiny_synth, tmp_path):
     train_clothnet(_config(tiny_synth, max_steps=1), tmp_path / "r", progress=False)
     with pytest.raises(AssetError, match="other settings.*lr"):

@@ -41,6 +41,7 @@ import time
 from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -114,6 +115,7 @@ class GarmentSet:
     params: np.ndarray
     shapes: list[BodyShape]
     anchor_index: np.ndarray | None = None
+    settings: dict[str, Any] | None = None
 
     def __len__(self) -> int:
         return self.points.shape[0]
@@ -127,6 +129,8 @@ class GarmentSet:
                "shapes": [[s.gender, list(s.betas)] for s in self.shapes]}
         if self.anchor_index is not None:
             doc["anchor_index"] = torch.from_numpy(np.asarray(self.anchor_index, np.int64))
+        if self.settings is not None:
+            doc["settings"] = json.dumps(self.settings, sort_keys=True)
         torch.save(doc, buf)
         atomic_write_bytes(path, buf.getvalue())
 
@@ -145,6 +149,25 @@ class GarmentSet:
                    np.concatenate([first.params, second.params]),
                    [*first.shapes, *second.shapes], a if a is not None else b)
 
+    def check_made_with(self, path: Path, garment: str, n_garments: int,
+                        samples_per_garment: int, seed: int,
+                        ranges: Mapping[str, tuple[float, float]] | None = None) -> None:
+        """Raise ``ValueError`` naming ``path`` unless this set is what
+        :func:`build_garment_set` makes of these settings (a file written before the
+        settings were stored: its garment type, count and samples per garment)."""
+        want = data_settings(n_garments, samples_per_garment, seed, ranges)
+        have = self.settings
+        if have is None:  # older files: what their arrays show
+            have = {**want, "n_garments": len(self),
+                    "samples_per_garment": int(self.points.shape[1])}
+        diff = [f"{k} {have.get(k)!r} (asked for {want[k]!r})" for k in want
+                if have.get(k) != want[k]]
+        if self.garment != garment:
+            diff.insert(0, f"garment {self.garment!r} (asked for {garment!r})")
+        if diff:
+            raise ValueError(f"{path}: training data made with other settings: "
+                             f"{'; '.join(diff)}; remove it to make it again")
+
     @classmethod
     def load(cls, path: Path) -> GarmentSet:
         """A set :meth:`save` wrote (``AssetError`` naming the file if it is not one)."""
@@ -152,11 +175,12 @@ class GarmentSet:
 
         doc = load_tensor_file(path, "garment data file (clothwild train cloth-model)")
         try:
-            index = doc.get("anchor_index")
+            index, settings = doc.get("anchor_index"), doc.get("settings")
             return cls(doc["garment"], doc["points"], doc["targets"], doc["anchors"],
                        doc["params"].numpy(),
                        [BodyShape(g, tuple(b)) for g, b in doc["shapes"]],
-                       None if index is None else index.numpy())
+                       None if index is None else index.numpy(),
+                       None if settings is None else dict(json.loads(settings)))
         except (AttributeError, KeyError, TypeError, ValueError) as err:
             raise AssetError(f"{path}: not a garment data file of clothwild train "
                              f"cloth-model ({type(err).__name__}: {err}); remove it to "
@@ -232,7 +256,17 @@ def build_garment_set(
         if progress is not None:
             progress(i + 1)
     return GarmentSet(g, torch.stack(pts), torch.stack(tgt), torch.stack(anc),
-                      np.stack(params), shapes, np.asarray(anchor_index, np.int64).copy())
+                      np.stack(params), shapes, np.asarray(anchor_index, np.int64).copy(),
+                      data_settings(n_garments, samples_per_garment, seed, ranges))
+
+
+def data_settings(n_garments: int, samples_per_garment: int, seed: int,
+                  ranges: Mapping[str, tuple[float, float]] | None = None) -> dict[str, Any]:
+    """The settings a :class:`GarmentSet` is made of (stored with it, JSON-ready)."""
+    return {"n_garments": int(n_garments), "samples_per_garment": int(samples_per_garment),
+            "seed": int(seed),
+            "ranges": None if not ranges else [[k, float(lo), float(hi)]
+                                               for k, (lo, hi) in sorted(ranges.items())]}
 
 
 # ----------------------------------------------------------------------------- network
@@ -426,6 +460,19 @@ class TrainConfig:
         else:
             d["extension"]["ranges"] = [list(r) for r in self.extension.ranges]
         return d
+
+    def with_budget(self, steps: int | None = None, n_garments: int | None = None
+                    ) -> TrainConfig:
+        """These settings with ``steps`` optimisation steps and ``n_garments`` training
+        garments (``None``: unchanged); an extension stage is scaled in the same
+        proportion (at least one step and one garment), so that a shorter or smaller run
+        is so in both stages (``clothwild train cloth-model --steps / --n-garments``)."""
+        steps, n = steps or self.steps, n_garments or self.n_garments
+        ext = self.extension
+        if ext is not None:
+            ext = replace(ext, steps=max(1, round(ext.steps * steps / self.steps)),
+                          n_garments=max(1, round(ext.n_garments * n / self.n_garments)))
+        return replace(self, steps=steps, n_garments=n, extension=ext)
 
     def first_stage(self) -> TrainConfig:
         return replace(self, extension=None)
@@ -732,9 +779,12 @@ def train_cloth_model(
     inverse controls, measure the Lipschitz bound, and write ``{g}.pt`` and
     ``checksums.json`` (:mod:`clothwild.cloth.trained`). A garment whose ``{g}.pt`` is
     already there is skipped. A log of every run goes to ``train.log`` (JSON lines).
+    Cached data made with other settings than ``configs`` asks for is refused
+    (``ValueError`` naming the file), as is a checkpoint of another config.
 
     Returns:
-        garment -> summary (final L1, steps, seconds).
+        garment -> summary (final L1, steps, seconds) of the garments trained (not of those
+        skipped).
     """
     from clothwild.cloth.controls import SemanticControls, fit_inverse
     from clothwild.cloth.trained import garment_file_bytes, write_checksums
@@ -755,6 +805,8 @@ def train_cloth_model(
         data_path = out_dir / f"data-{g}.pt"
         if data_path.exists():
             data = GarmentSet.load(data_path)
+            data.check_made_with(data_path, g, config.n_garments, config.samples_per_garment,
+                                 config.seed)
             # the decoder is decoded with the anchors its data was made with
             anchors = (data.anchor_index if data.anchor_index is not None
                        else _check_anchors(model, data, default_anchor_index(model, g),
@@ -837,7 +889,9 @@ def _cached_garment_set(path: Path, model: BodyModel, garment: str, n: int,
     from tqdm import tqdm
 
     if path.exists():
-        return GarmentSet.load(path)
+        data = GarmentSet.load(path)
+        data.check_made_with(path, garment, n, config.samples_per_garment, seed, ranges)
+        return data
     bar = tqdm(total=n, desc=desc, disable=not progress)
     data = build_garment_set(model, garment, n, config.samples_per_garment, seed, anchors,
                              progress=lambda i: bar.update(1), ranges=ranges)

@@ -12,7 +12,7 @@ import threading
 from collections.abc import Iterator
 from pathlib import Path
 
-__all__ = ["atomic_write_bytes", "atomic_write_files", "atomic_write_text"]
+__all__ = ["atomic_write_bytes", "atomic_write_files", "atomic_write_text", "signals_held"]
 
 _UMASK_LOCK = threading.Lock()
 
@@ -92,7 +92,7 @@ def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes]) 
             temps.append(_write_temp(path, data))
         # Ctrl-C or SIGTERM during the renames would leave some new files beside old
         # ones: the signals wait until every file is in place
-        with _signals_held():
+        with signals_held():
             for path, tmp in zip(paths, temps, strict=True):
                 os.replace(tmp, path)
     except BaseException:
@@ -103,7 +103,7 @@ def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes]) 
 
 
 @contextlib.contextmanager
-def _signals_held() -> Iterator[None]:
+def signals_held() -> Iterator[None]:
     """Hold SIGINT and SIGTERM back while the block runs: they are raised again, to
     their own handlers, right after it.
 

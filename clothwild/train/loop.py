@@ -21,8 +21,10 @@ project every garment's query points into the crop (:mod:`clothwild.train.silhou
 and the step adds SMPLicit's silhouette loss against the crop's parsing.
 
 **Exact resume.** The checkpoint (``checkpoints/last.pt``, written atomically every
-``checkpoint_every`` steps and at the end) holds the network, the optimiser, the step and
-the torch random state. The data order is a function of ``(seed, epoch)``, an item's
+``checkpoint_every`` steps, at the end and on Ctrl-C / SIGTERM) holds the network, the
+optimiser, the step and the torch random states (CPU, and the device's on CUDA); an
+interrupt waits for the optimiser update under way and its step count, so that the
+checkpoint is always a whole step. The data order is a function of ``(seed, epoch)``, an item's
 augmentation and DensePose point draws of ``(seed, epoch, index)``, so a resumed run
 replays exactly the batches an uninterrupted run would have seen, whatever the number of
 loader workers or processes.
@@ -38,10 +40,11 @@ CPU processes on gloo).
 bfloat16 (the loss stays fp32); ``amp`` is float16 autocast with a gradient scaler
 (CUDA only).
 
-Outputs in ``out_dir``: ``config.json`` (the resolved settings), ``log.csv`` (one row per
-logged step), ``tensorboard/`` (when the ``tensorboard`` package is installed),
-``checkpoints/last.pt`` and ``clothnet.pt`` (the final weights, for
-:func:`load_clothnet_weights`).
+Outputs in ``out_dir``: ``config.json`` (the resolved settings, with the first
+checkpoint), ``log.csv`` (one row per logged step, from the first; a run that fails
+before its first step leaves nothing), ``tensorboard/`` (when the ``tensorboard``
+package is installed), ``checkpoints/last.pt`` and ``clothnet.pt`` (the final weights,
+for :func:`load_clothnet_weights`).
 """
 
 from __future__ import annotations
@@ -68,7 +71,7 @@ from clothwild.body.model import BodyModel, BodyShape
 from clothwild.cloth.config import garment_config
 from clothwild.data.sample import DP_POINTS, DataError, Sample, collate
 from clothwild.errors import AssetError
-from clothwild.io.atomic import atomic_write_bytes, atomic_write_text
+from clothwild.io.atomic import atomic_write_bytes, atomic_write_text, signals_held
 from clothwild.names import GARMENTS
 from clothwild.net.clothnet import ClothNet, ClothNetConfig
 from clothwild.train.distributed import DistInfo, all_reduce_sum, convert_batchnorm
@@ -594,6 +597,7 @@ class Trainer:
         self.items = _EpochItems(_open_data(config), config.seed)
         self.sampler = EpochBatchSampler(len(self.items), config.batch_size, config.seed, info)
         self.step = 0
+        self._config_written = False  # config.json, with the first checkpoint
         #: compute ``L_dp`` the release's way (benchmarks only; same values, slow)
         self.dense_reference = False
 
@@ -630,8 +634,14 @@ class Trainer:
                  "config": json.dumps(self.config.to_dict(), sort_keys=True),
                  "model": self.net.state_dict(), "optimizer": self.optimizer.state_dict(),
                  "scaler": self.scaler.state_dict(), "torch_rng": torch.get_rng_state()}
+        if self.device.type == "cuda":  # the device's own generator (dropout there)
+            state["cuda_rng"] = torch.cuda.get_rng_state(self.device)
         buf = io.BytesIO()
         torch.save(state, buf)
+        if not self._config_written:  # with the run's first checkpoint, not before
+            atomic_write_text(self.out_dir / "config.json",
+                              json.dumps(self.config.to_dict(), indent=2) + "\n")
+            self._config_written = True
         atomic_write_bytes(self.checkpoint_path, buf.getvalue())
 
     def load_checkpoint(self) -> bool:
@@ -666,6 +676,8 @@ class Trainer:
         self.optimizer.load_state_dict(state["optimizer"])
         self.scaler.load_state_dict(state["scaler"])
         torch.set_rng_state(state["torch_rng"])
+        if self.device.type == "cuda" and state.get("cuda_rng") is not None:
+            torch.cuda.set_rng_state(state["cuda_rng"], self.device)
         self.step = int(state["step"])
         return True
 
@@ -721,9 +733,12 @@ class Trainer:
             raise FloatingPointError(f"step {self.step}: the loss is {float(terms.total)}")
         self.optimizer.zero_grad(set_to_none=True)
         self.scaler.scale(terms.total).backward()
-        self.scaler.step(self.optimizer)
-        self.scaler.update()
-        self.step += 1
+        # the update and the step count go together: a Ctrl-C or SIGTERM waits for both,
+        # so that the checkpoint the interrupt saves is a whole step (an exact resume)
+        with signals_held():
+            self.scaler.step(self.optimizer)
+            self.scaler.update()
+            self.step += 1
         return terms.as_floats()
 
     # ------------------------------------------------------------------ loop
@@ -740,15 +755,20 @@ class Trainer:
             persistent_workers=False)
 
     def run(self, progress: bool = True) -> TrainResult:
-        """Train until ``total_steps`` (resuming from the checkpoint if there is one)."""
+        """Train until ``total_steps`` (resuming from the checkpoint if there is one).
+
+        ``config.json`` is written with the first checkpoint and ``log.csv`` with its first
+        row, so that a run that fails before its first step leaves nothing behind (not its
+        output folder either, when it made it)."""
+        made = self.info.main and not self.out_dir.exists()
         self.out_dir.mkdir(parents=True, exist_ok=True)
         resumed = self.load_checkpoint()
         first = self.step
-        if self.info.main:
-            atomic_write_text(self.out_dir / "config.json",
+        if resumed and self.info.main:
+            atomic_write_text(self.out_dir / "config.json",  # the free settings may differ
                               json.dumps(self.config.to_dict(), indent=2) + "\n")
-            if resumed:
-                logger.info("resuming %s at step %d", self.checkpoint_path, self.step)
+            self._config_written = True
+            logger.info("resuming %s at step %d", self.checkpoint_path, self.step)
         total = self.total_steps
         log = _Log(self.out_dir, enabled=self.info.main, silhouette=self.config.silhouette)
         bar = None
@@ -776,14 +796,17 @@ class Trainer:
                         break
         except KeyboardInterrupt:
             # keep what was done: resuming later continues from here exactly
-            self.save_checkpoint()
-            logger.warning("interrupted at step %d; checkpoint in %s", self.step,
-                           self.checkpoint_path)
+            if self.step > first:
+                self.save_checkpoint()
+                logger.warning("interrupted at step %d; checkpoint in %s", self.step,
+                               self.checkpoint_path)
             raise
         finally:
             if bar is not None:
                 bar.close()
             log.close()
+            if made and self.step == first and not any(self.out_dir.iterdir()):
+                self.out_dir.rmdir()
         seconds = time.perf_counter() - t0
         if self.info.main:
             save_clothnet_weights(self.out_dir / "clothnet.pt", self.net, self.config,
@@ -800,10 +823,11 @@ class _Log:
 
     def __init__(self, out_dir: Path, enabled: bool, silhouette: bool = False) -> None:
         self.terms = self.TERMS + (("silhouette",) if silhouette else ())
-        self.enabled, self.writer, self.file = enabled, None, None
-        if not enabled:
-            return
-        path = out_dir / "log.csv"
+        self.out_dir, self.enabled, self.writer, self.file = out_dir, enabled, None, None
+
+    def _open(self) -> None:
+        """Open ``log.csv`` (its header when new) and TensorBoard, on the first row."""
+        path = self.out_dir / "log.csv"
         new = not path.exists()
         self.file = path.open("a", newline="")
         self.csv = csv.writer(self.file)
@@ -814,12 +838,14 @@ class _Log:
         except ImportError:
             logger.info("tensorboard is not installed: logging to %s only", path)
         else:
-            self.writer = SummaryWriter(str(out_dir / "tensorboard"))
+            self.writer = SummaryWriter(str(self.out_dir / "tensorboard"))
 
     def write(self, step: int, epoch: int, lr: float, terms: Mapping[str, float],
               rate: float) -> None:
         if not self.enabled:
             return
+        if self.file is None:
+            self._open()
         row = [step, epoch, f"{lr:.3g}"] + [f"{terms.get(k, math.nan):.6g}"
                                             for k in self.terms]
         self.csv.writerow(row + [f"{rate:.3f}"])
@@ -852,7 +878,9 @@ def save_clothnet_weights(path: str | os.PathLike[str], net: ClothNet,
 
 def load_clothnet_weights(path: str | os.PathLike[str], net: ClothNet | None = None
                           ) -> ClothNet:
-    """Load a ``clothnet.pt`` (or a release snapshot) into ``net`` (built if ``None``).
+    """Load a ``clothnet.pt``, a release snapshot or a training run's checkpoint
+    (``checkpoints/last.pt``: the network at its last saved step, e.g. of a run still
+    training) into ``net`` (built if ``None``).
 
     Read with ``torch.load(weights_only=True)`` and loaded strictly.
 
@@ -873,12 +901,26 @@ def load_clothnet_weights(path: str | os.PathLike[str], net: ClothNet | None = N
                              f"{net.config.backbone}")
         net.load_state_dict_checked(doc["model"], source=str(path))
         return net
+    if isinstance(doc, dict) and doc.get("format") == CHECKPOINT_FORMAT:
+        try:
+            backbone = str(json.loads(doc["config"])["backbone"])
+            state = doc["model"]
+        except (KeyError, TypeError, ValueError) as err:
+            raise AssetError(f"{path}: a damaged {CHECKPOINT_FORMAT} checkpoint "
+                             f"({type(err).__name__}: {err})") from err
+        net = net or ClothNet(ClothNetConfig(backbone=backbone))  # type: ignore[arg-type]
+        if net.config.backbone != backbone:
+            raise AssetError(f"{path}: a checkpoint of a {backbone} ClothNet, the network is "
+                             f"a {net.config.backbone}")
+        net.load_state_dict_checked(state, source=str(path))
+        return net
     if isinstance(doc, dict) and "network" in doc:
         snap = read_release_snapshot(path)
         net = net or ClothNet(ClothNetConfig(backbone="resnet50"))
         net.load_state_dict_checked(snap.network, source=str(path))
         return net
-    raise AssetError(f"{path}: neither a {WEIGHTS_FORMAT} file nor a release snapshot")
+    raise AssetError(f"{path}: neither a {WEIGHTS_FORMAT} file, a {CHECKPOINT_FORMAT} "
+                     "checkpoint nor a release snapshot")
 
 
 def train_clothnet(config: ClothNetTrainConfig, out_dir: str | os.PathLike[str],

@@ -1,0 +1,475 @@
+"""The evaluation runs behind ``clothwild eval``, the report's among them, as a Python API.
+
+The CLI parses its options into these settings and calls these functions; a Python user
+does the same without it::
+
+    from clothwild.eval.runs import EvalSettings, ReportConfig, make_report
+
+    run = make_report(ReportConfig(data="data/synth:test", out="reports",
+                                   recon_limit=500), EvalSettings())
+    run.path      # reports/RESULTS.md (results.json and cd.png beside it)
+
+* :class:`EvalSettings`: how the evaluated photos are reconstructed and scored (ClothNet's
+  weights, grid resolution, existence threshold, gender views, body and cloth model);
+* :func:`clothnet_scores`, :func:`reconstruction_scores`, :func:`pw3d_scores`: the
+  ClothNet part (existence, gender, BCC), the photo pipeline's aligned CD and BCC against
+  its baselines on synthetic data, and the paper's CD on 3DPW (paper Sec. 5, Tables 2-3);
+* :class:`ReportConfig` and :func:`make_report`: all of them (and the Table 4 variants),
+  written as one report by :func:`clothwild.eval.report.write_report`, with the commands
+  that reproduce every number. Every input is checked before the first photo is scored
+  (the whole report takes hours), and a report is written whole or not at all.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from clothwild.names import EXISTENCE_THRESHOLD
+
+__all__ = ["EvalSettings", "ReportConfig", "ReportRun", "check_pw3d_bodies",
+           "clothnet_scores", "make_report", "parse_data_source", "pw3d_scores",
+           "pw3d_source", "reconstruction_scores"]
+
+PathLike = str | os.PathLike[str]
+
+
+def parse_data_source(text: str, default_split: str = "test", option: str = "--data"
+                      ) -> tuple[str, str, str]:
+    """``[NAME:]DIR[:SPLIT]`` as ``(NAME, DIR, SPLIT)`` (name ``synthetic`` and split
+    ``default_split`` when left out); ``option`` names the input in the error."""
+    from clothwild.data import DATASETS
+
+    parts = text.split(":")
+    name = parts.pop(0) if len(parts) > 1 and parts[0] in DATASETS else "synthetic"
+    if not parts or len(parts) > 2 or not all(parts):
+        raise ValueError(f"{option} {text!r}: expected [NAME:]DIR[:SPLIT]")
+    return name, parts[0], parts[1] if len(parts) == 2 else default_split
+
+
+@dataclass(frozen=True)
+class EvalSettings:
+    """How an evaluation reconstructs and scores its photos (the ``eval`` options).
+
+    Attributes:
+        weights: A ``clothnet.pt`` or release snapshot (``None``: the shipped weights).
+        resolution: Decoding grid resolution (``None``: the cloth model's own).
+        batch_size: People per ClothNet call (the ClothNet part).
+        existence_threshold: Existence score above which ClothNet's garments count as
+            present (default the release's 0.25, paper Sec. 3.3).
+        gender_tta: Read the gender over several views of the crop
+            (:class:`clothwild.net.tta.GenderTTA`); ``False``: the plain crop.
+        body_model, cloth_model, smpl_dir, smplicit_dir: The body and cloth models of the
+            photo pipeline on 3DPW and of the ClothNet part (synthetic data is Anny's).
+    """
+
+    weights: str | None = None
+    resolution: int | None = None
+    batch_size: int = 8
+    existence_threshold: float = EXISTENCE_THRESHOLD
+    gender_tta: bool = True
+    body_model: str = "anny"
+    cloth_model: str = "auto"
+    smpl_dir: str | None = None
+    smplicit_dir: str | None = None
+
+    def views(self) -> Any:
+        """The :class:`~clothwild.net.tta.GenderTTA` views (``None``: the plain crop)."""
+        from clothwild.net.tta import GenderTTA
+
+        return GenderTTA() if self.gender_tta else None
+
+    def weights_sha256(self, weights: str | None = None) -> str:
+        """The SHA-256 of ``weights`` (default :attr:`weights`, else the shipped file)."""
+        from clothwild.net.shipped import SHIPPED_CLOTHNET_DIR, WEIGHTS_FILE, clothnet_sha256
+
+        weights = weights or self.weights
+        try:
+            return clothnet_sha256(weights)
+        except OSError as e:
+            path = Path(weights) if weights else SHIPPED_CLOTHNET_DIR / WEIGHTS_FILE
+            raise FileNotFoundError(f"--weights: {path}: expected a readable weights file "
+                                    f"({e})") from e
+
+    def clothnet(self) -> Any:
+        """The ClothNet of :attr:`weights`."""
+        from clothwild.net.shipped import load_default_clothnet
+        from clothwild.train.loop import load_clothnet_weights
+
+        return load_clothnet_weights(self.weights) if self.weights else load_default_clothnet()
+
+    def pipeline(self, pw3d: bool = False) -> Any:
+        """The photo pipeline these settings evaluate (``pw3d``: with their body and cloth
+        models; synthetic data: Anny's defaults)."""
+        from clothwild.photo import Pipeline
+        from clothwild.recon.pipeline import ReconConfig
+
+        models = (dict(body_model=self.body_model, cloth_model=self.cloth_model,
+                       smpl_dir=self.smpl_dir, smplicit_dir=self.smplicit_dir)
+                  if pw3d else {})
+        return Pipeline(clothnet=self.weights, recon=ReconConfig(resolution=self.resolution),
+                        gender_tta=self.views(),
+                        existence_threshold=self.existence_threshold, **models)
+
+
+def clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
+                    settings: EvalSettings, limit: int | None, *, ceiling: bool = True,
+                    label_fit_steps: int | None = None, one_per_person: bool = False,
+                    weights: str | None = None, progress: bool = True
+                    ) -> tuple[Any, dict[str, Any]]:
+    """:func:`~clothwild.eval.clothnet.evaluate_clothnet` on the first ``limit`` people.
+
+    Args:
+        net, dataset, name, body, assets: The network, the people (of data set ``name``),
+            the body model of their DensePose indices, the cloth model that decodes.
+        settings: Batch, resolution, gender views, existence threshold.
+        limit: People (samples, without ``one_per_person``).
+        ceiling: On synthetic Anny data, also the BCC of the true garments (for reference).
+        label_fit_steps: Also the BCC of codes fitted to the labels in that many steps.
+        one_per_person: Each person's first sample only.
+        weights: The file ``net`` came from, whose SHA-256 the scores record (default
+            ``settings.weights``).
+        progress: Progress bars.
+
+    Returns:
+        The :class:`~clothwild.eval.clothnet.ClothNetScores` and their JSON fields.
+    """
+    from clothwild.eval.clothnet import evaluate_clothnet, ground_truth_bcc
+    from clothwild.eval.label_fit import LabelFitConfig
+
+    fit = None if label_fit_steps is None else LabelFitConfig(label_fit_steps)
+    scores = evaluate_clothnet(net, dataset, body, assets, batch_size=settings.batch_size,
+                               resolution=settings.resolution, limit=limit,
+                               progress=progress, label_fit=fit,
+                               gender_tta=settings.views(), one_per_person=one_per_person,
+                               existence_threshold=settings.existence_threshold)
+    doc = scores.as_dict()
+    doc["weights_sha256"] = settings.weights_sha256(weights)
+    if ceiling and name == "synthetic" and body.name == "anny":
+        counts = ground_truth_bcc(dataset, body, limit, one_per_person)
+        doc["bcc_ground_truth_garments"] = counts.bcc()
+        doc["bcc_ground_truth_per_category"] = counts.accuracy()
+    return scores, doc
+
+
+def reconstruction_scores(data: str, settings: EvalSettings, limit: int | None,
+                          methods: Sequence[str] | None = None, *, every_photo: bool = False,
+                          records: PathLike | None = None,
+                          baselines_from: PathLike | None = None,
+                          seconds_from: PathLike | None = None, what: str = "reconstruct",
+                          progress: bool = True) -> tuple[str, dict[str, Any]]:
+    """:func:`~clothwild.eval.reconstruct.evaluate_reconstruction` of the photo pipeline
+    on a synthetic data folder ``data`` (``DIR[:SPLIT]``).
+
+    Args:
+        data: The folder and split (default test).
+        settings: The pipeline's settings.
+        limit: Photos (people, one photo each, without ``every_photo``).
+        methods: Methods to score (default
+            :data:`~clothwild.eval.reconstruct.METHODS`).
+        every_photo: Every photo instead of each person's first.
+        records, baselines_from, seconds_from: Records to keep and resume; earlier records
+            of the code-free methods; a timing run's records for the seconds.
+        what: The command named in the error for data without 3D ground truth.
+        progress: A progress bar.
+
+    Returns:
+        The split and the result.
+    """
+    from clothwild.eval.reconstruct import METHODS, evaluate_reconstruction
+
+    name, root, split = parse_data_source(data)
+    if name != "synthetic":
+        raise ValueError(f"eval {what} needs 3D ground truth: a synthetic data folder")
+    pipe = settings.pipeline()
+    try:
+        return split, evaluate_reconstruction(root, split, limit, pipe, progress=progress,
+                                              methods=tuple(methods or METHODS),
+                                              one_per_person=not every_photo,
+                                              records=records, baselines=baselines_from,
+                                              seconds=seconds_from)
+    finally:
+        pipe.close()
+
+
+def check_pw3d_bodies(settings: EvalSettings, pw3d_list: PathLike | None,
+                      pw3d_pose2pose: PathLike | None) -> None:
+    """The release's Pose2Pose bodies need its list and the SMPL body model."""
+    if pw3d_pose2pose is not None and pw3d_list is None:
+        raise ValueError("--pw3d-pose2pose: the release's Pose2Pose bodies are keyed by the "
+                         "annotations of its list; give --pw3d-list too")
+    if pw3d_pose2pose is not None and settings.body_model != "smpl":
+        raise ValueError("--pw3d-pose2pose: the release's Pose2Pose bodies are SMPL's; give "
+                         "--body-model smpl")
+
+
+def pw3d_source(text: str, smpl_dir: PathLike | None, list_path: PathLike | None = None
+                ) -> tuple[str, str]:
+    """``DIR[:SPLIT]`` of 3DPW as ``(DIR, SPLIT)``, the folder and the SMPL files its
+    ground truth needs checked (before a report's hours of synthetic work)."""
+    from clothwild.eval.pw3d import open_pw3d
+
+    root, _, split = text.partition(":")
+    if not root or ":" in split:
+        raise ValueError(f"--pw3d {text!r}: expected DIR[:SPLIT]")
+    split = split or "test"
+    open_pw3d(root, split, smpl_dir, list_path)
+    return root, split
+
+
+def pw3d_scores(root: PathLike, split: str, settings: EvalSettings, methods: Sequence[str],
+                limit: int | None, records: PathLike | None = None, *,
+                pw3d_list: PathLike | None = None, pw3d_pose2pose: PathLike | None = None,
+                progress: bool = True) -> dict[str, Any]:
+    """:func:`clothwild.eval.pw3d.evaluate_pw3d` (the paper's CD against 3DPW's clothed
+    templates) with the photo pipeline of ``settings`` and its body and cloth models."""
+    from clothwild.eval.pw3d import evaluate_pw3d
+
+    pipe = settings.pipeline(pw3d=True)
+    try:
+        return evaluate_pw3d(root, split, limit, pipe, smpl_dir=settings.smpl_dir,
+                             methods=tuple(methods), records=records, progress=progress,
+                             release_list=pw3d_list, pose2pose=pw3d_pose2pose)
+    finally:
+        pipe.close()
+
+
+@dataclass(frozen=True)
+class ReportConfig:
+    """What :func:`make_report` evaluates and where it writes (the ``eval report`` options).
+
+    Attributes:
+        data: The synthetic benchmark, ``DIR[:SPLIT]`` (default split test).
+        out: Output folder (``RESULTS.md``, ``results.json``, ``cd.png``).
+        limit: People of the ClothNet part (``None``: all).
+        recon_limit: Photos of the reconstruction part (default ``limit``).
+        ablation_limit: People of each ablation variant (default ``limit``).
+        methods: Reconstruction methods (default
+            :data:`~clothwild.eval.reconstruct.METHODS`).
+        every_photo: Every photo instead of each person's first (also for the variants).
+        records, baselines_from, seconds_from: As :func:`reconstruction_scores`.
+        ablations: Table 4 variant (:data:`~clothwild.eval.report.ABLATIONS` names) -> its
+            ``clothnet.pt``, scored on the same people.
+        ablation_results: An earlier report's ``results.json`` to read the variants'
+            scores from instead (their trainings take hours).
+        clothnet_results: An earlier ``eval clothnet`` output or report of the same
+            weights to read the ClothNet part (and its garment fidelity) from.
+        notes: Markdown appended under Notes.
+        pw3d: 3DPW's ``DIR[:SPLIT]``: also the paper's CD there, a section of its own.
+        pw3d_records, pw3d_list, pw3d_pose2pose: The 3DPW part's records, the release's
+            list of person-frames, the release's Pose2Pose bodies.
+    """
+
+    data: str
+    out: PathLike = "reports"
+    limit: int | None = None
+    recon_limit: int | None = None
+    ablation_limit: int | None = None
+    methods: tuple[str, ...] | None = None
+    every_photo: bool = False
+    records: str | None = None
+    baselines_from: str | None = None
+    seconds_from: str | None = None
+    ablations: Mapping[str, PathLike] = field(default_factory=dict)
+    ablation_results: str | None = None
+    clothnet_results: str | None = None
+    notes: str = ""
+    pw3d: str | None = None
+    pw3d_records: str | None = None
+    pw3d_list: str | None = None
+    pw3d_pose2pose: str | None = None
+
+
+@dataclass(frozen=True)
+class ReportRun:
+    """A written report: its ``RESULTS.md`` and the numbers in it.
+
+    Attributes:
+        path: ``RESULTS.md``.
+        doc: ``{"clothnet", "reconstruct", "ablations", "garment_fidelity", "pw3d"}``: the
+            ClothNet scores, the reconstruction result, the variants' scores, the garment
+            fidelity table and the 3DPW result (``None`` where not run).
+    """
+
+    path: Path
+    doc: dict[str, Any]
+
+
+def _check_ablations(ablations: Mapping[str, PathLike]) -> dict[str, Path]:
+    """The variants' weights, each name one of Table 4's and each file there."""
+    from clothwild.eval.report import ABLATIONS
+
+    out: dict[str, Path] = {}
+    for name, path in ablations.items():
+        if name not in ABLATIONS:
+            raise ValueError(f"--ablation {name!r}: expected one of {', '.join(ABLATIONS)}")
+        if not Path(path).is_file():
+            raise FileNotFoundError(f"--ablation {name}: {path}: no such weights file")
+        out[name] = Path(path)
+    return out
+
+
+def _commands(config: ReportConfig, settings: EvalSettings, clothnet_doc: dict[str, Any],
+              recon: dict[str, Any], methods: tuple[str, ...], fidelity_read: bool,
+              pw3d_src: tuple[str, str] | None, ablations: dict[str, dict[str, Any]]
+              ) -> list[str]:
+    """The commands that reproduce each number of the report, in the order it was made."""
+    from clothwild.eval.report import ablation_commands, threshold_option
+
+    lim = f" --limit {config.limit}" if config.limit else ""
+    rlim = config.recon_limit or config.limit
+    weights = f" --weights {settings.weights}" if settings.weights else ""
+    commands = ([f"# the ClothNet scores: read from {config.clothnet_results} "
+                 "(--clothnet-results); measured there by"] if config.clothnet_results
+                else [])
+    # a run read back says which people it scored (one sample each) and what it measured
+    single = (config.clothnet_results is not None and clothnet_doc.get("people") is not None
+              and clothnet_doc.get("people") == clothnet_doc.get("distinct_people"))
+    chosen = threshold_option({"existence_threshold": settings.existence_threshold})
+    commands += [f"clothwild eval clothnet --data {config.data}{lim}{weights}"
+                 + (" --one-per-person" if single else "")
+                 + (" --garment-fidelity" if fidelity_read else "")
+                 + threshold_option(clothnet_doc),
+                 f"clothwild eval reconstruct --data {config.data}"
+                 + (f" --limit {rlim}" if rlim else "") + weights + chosen
+                 + (f" --methods {','.join(methods)}" if config.methods else "")
+                 + (f" --records {config.records}" if config.records else "")
+                 + (f" --baselines-from {config.baselines_from}" if config.baselines_from
+                    else "")
+                 + (f" --seconds-from {config.seconds_from}" if config.seconds_from else ""),
+                 "# the synthetic benchmark: clothwild synth --n 2000 -o DIR --seed 0 "
+                 "--split test"]
+    timing = recon.get("seconds_source")
+    if timing is not None:  # the run that made the seconds' records
+        commands.insert(-1, f"# the seconds: clothwild eval reconstruct --data {config.data} "
+                            f"--limit {timing['photos']}{weights}{chosen}"
+                            f" --methods {','.join(timing['run_methods'])}"
+                            f" --records {timing['records']}")
+    if pw3d_src is not None:
+        options = (("--smpl-dir", settings.smpl_dir),
+                   ("--body-model", None if settings.body_model == "anny"
+                    else settings.body_model),
+                   ("--cloth-model", None if settings.cloth_model == "auto"
+                    else settings.cloth_model),
+                   ("--pw3d-list", config.pw3d_list), ("--pw3d-pose2pose",
+                                                        config.pw3d_pose2pose),
+                   ("--records", config.pw3d_records))
+        commands.append(f"clothwild eval reconstruct --data pw3d:{pw3d_src[0]}:{pw3d_src[1]}"
+                        + (f" --limit {rlim}" if rlim else "") + weights
+                        + "".join(f" {flag} {value}" for flag, value in options if value))
+    return commands + ablation_commands(config.data, ablations, config.ablation_results)
+
+
+def make_report(config: ReportConfig, settings: EvalSettings | None = None, *,
+                progress: bool = True, warn: Any = None) -> ReportRun:
+    """Evaluate (or read back) every part of the report and write it (``eval report``).
+
+    The ClothNet part (existence, gender, BCC; :func:`clothnet_scores`) and its garment
+    fidelity table, the Table 4 variants (:func:`~clothwild.eval.ablation.evaluate_ablations`),
+    the photo pipeline against its baselines (:func:`reconstruction_scores`) and, given
+    ``config.pw3d``, the paper's CD on 3DPW; then
+    :func:`~clothwild.eval.report.write_report` with the commands that reproduce them.
+
+    Args:
+        config: What to evaluate and where to write.
+        settings: How (default :class:`EvalSettings`).
+        progress: Progress bars.
+        warn: Called with a line when a part cannot be made (default: standard error).
+
+    Returns:
+        The :class:`ReportRun`.
+
+    Raises:
+        ValueError, FileNotFoundError, AssetError: for bad inputs, all before the first
+            photo is evaluated; nothing is written then.
+    """
+    import sys
+
+    from clothwild.api import load_body_model, load_cloth_assets
+    from clothwild.data import load_dataset
+    from clothwild.eval.ablation import evaluate_ablations, training_summary
+    from clothwild.eval.garment_fidelity import garment_fidelity, has_true_codes
+    from clothwild.eval.reconstruct import METHODS, check_methods
+    from clothwild.eval.report import (
+        ablation_notes,
+        read_ablation_results,
+        read_clothnet_results,
+        read_garment_fidelity,
+        write_report,
+    )
+    from clothwild.train.loop import load_clothnet_weights
+
+    settings = settings or EvalSettings()
+    warn = warn or (lambda line: print(line, file=sys.stderr))
+    name, root, split = parse_data_source(config.data)
+    if name != "synthetic":
+        raise ValueError("eval report needs 3D ground truth: a synthetic data folder "
+                         "(3DPW's CD joins it through --pw3d DIR)")
+    if config.pw3d_records is not None and config.pw3d is None:
+        raise ValueError("--pw3d-records applies with --pw3d")
+    methods = check_methods(config.methods or METHODS, "--methods")
+    if config.pw3d is None and (config.pw3d_list or config.pw3d_pose2pose):
+        raise ValueError("--pw3d-list and --pw3d-pose2pose apply with --pw3d")
+    check_pw3d_bodies(settings, config.pw3d_list, config.pw3d_pose2pose)
+    pw3d_src = (None if config.pw3d is None
+                else pw3d_source(config.pw3d, settings.smpl_dir, config.pw3d_list))
+    variants = _check_ablations(config.ablations)
+    if variants and config.ablation_results:
+        raise ValueError("--ablation and --ablation-results: give one of them")
+    reused = (read_ablation_results(config.ablation_results) if config.ablation_results
+              else None)
+    doc = fidelity = None
+    if config.clothnet_results is not None:  # and its garment fidelity, where it has one
+        sha = settings.weights_sha256()
+        doc = read_clothnet_results(config.clothnet_results, sha)
+        fidelity = read_garment_fidelity(config.clothnet_results, sha)
+    fidelity_read = fidelity is not None
+    body = load_body_model("anny")
+    assets = load_cloth_assets("auto", body)
+    dataset = load_dataset(name, root, split, augment=False)
+    net = settings.clothnet()
+    if doc is None:
+        _, doc = clothnet_scores(net, dataset, name, body, assets, settings, config.limit,
+                                 progress=progress)
+    if fidelity is None and has_true_codes(dataset):  # else: that run's, or none
+        fidelity = garment_fidelity(net, dataset, body, assets, limit=config.limit,
+                                    progress=progress)
+    elif fidelity is None:
+        warn(f"{root}: written without the garments' codes: no garment fidelity table")
+    if reused is None:
+        ablations = evaluate_ablations(
+            {v: load_clothnet_weights(p) for v, p in variants.items()}, dataset, body,
+            assets, limit=config.ablation_limit or config.limit,
+            one_per_person=not config.every_photo, batch_size=settings.batch_size,
+            resolution=settings.resolution, gender_tta=settings.views(), progress=progress,
+            existence_threshold=settings.existence_threshold)
+        for v, p in variants.items():
+            ablations[v].update(weights=str(p), trained=training_summary(p))
+    else:
+        ablations = reused
+    rlim = config.recon_limit or config.limit
+    _, recon = reconstruction_scores(config.data, settings, rlim, methods,
+                                     every_photo=config.every_photo, records=config.records,
+                                     baselines_from=config.baselines_from,
+                                     seconds_from=config.seconds_from, what="report",
+                                     progress=progress)
+    pw3d = None
+    if pw3d_src is not None:
+        from clothwild.eval.pw3d import PW3D_METHODS
+
+        pw3d = pw3d_scores(*pw3d_src, settings, PW3D_METHODS, rlim, config.pw3d_records,
+                           pw3d_list=config.pw3d_list, pw3d_pose2pose=config.pw3d_pose2pose,
+                           progress=progress)
+    commands = _commands(config, settings, doc, recon, methods, fidelity_read, pw3d_src,
+                         ablations)
+    path = write_report(config.out, doc, recon, commands, ablations=ablations or None,
+                        notes=config.notes,
+                        ablation_notes=ablation_notes(ablations, config.ablation_results),
+                        clothnet_source=config.clothnet_results, fidelity=fidelity,
+                        fidelity_source=config.clothnet_results if fidelity_read else None,
+                        pw3d=pw3d)
+    return ReportRun(path, {"clothnet": doc, "reconstruct": recon, "ablations": ablations,
+                            "garment_fidelity": fidelity, "pw3d": pw3d})

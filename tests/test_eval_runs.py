@@ -1,0 +1,99 @@
+"""The evaluation runs as a Python API (``clothwild.eval.runs``): what ``eval report`` does,
+without the CLI."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from clothwild.eval.runs import (
+    EvalSettings,
+    ReportConfig,
+    make_report,
+    parse_data_source,
+)
+
+
+def test_data_sources_parse():
+    assert parse_data_source("data/synth") == ("synthetic", "data/synth", "test")
+    assert parse_data_source("data/synth:val") == ("synthetic", "data/synth", "val")
+    assert parse_data_source("pw3d:/d/3dpw:test") == ("pw3d", "/d/3dpw", "test")
+    assert parse_data_source("d", "val") == ("synthetic", "d", "val")
+    for bad in ("a:b:c", "d:", ":val"):
+        with pytest.raises(ValueError, match="expected \\[NAME:\\]DIR\\[:SPLIT\\]"):
+            parse_data_source(bad)
+
+
+def test_make_report_evaluates_every_part_and_writes_the_report(photo_synth, tmp_path):
+    """The whole report from Python: the ClothNet part and the photo pipeline against body
+    only evaluated on two photos (nothing read back), its three files, the numbers of both
+    parts in them, the commands with the settings that made them, and a warning for the
+    garment fidelity this data set cannot have (its garments carry no codes)."""
+    from clothwild.net.shipped import clothnet_sha256
+
+    warnings: list[str] = []
+    out = tmp_path / "report"
+    settings = EvalSettings(resolution=32, existence_threshold=0.4, gender_tta=False)
+    run = make_report(ReportConfig(data=f"{photo_synth}:test", out=out, limit=2,
+                                   methods=("clothwild", "body_only"),
+                                   notes="A note of the user's."),
+                      settings, progress=False, warn=warnings.append)
+    assert run.path == out / "RESULTS.md"
+    assert sorted(p.name for p in out.iterdir()) == ["RESULTS.md", "cd.png", "results.json"]
+    clothnet, recon = run.doc["clothnet"], run.doc["reconstruct"]
+    assert clothnet["people"] == 2 and 0 <= clothnet["bcc"] <= 1
+    assert clothnet["existence_threshold"] == 0.4
+    assert clothnet["weights_sha256"] == clothnet_sha256()
+    assert recon["people"] == 2 and set(recon["methods"]) == {"clothwild", "body_only"}
+    assert 0 < recon["methods"]["clothwild"]["cd_mm"] < 500
+    assert run.doc["ablations"] == {} and run.doc["pw3d"] is None
+    assert run.doc["garment_fidelity"] is None
+    assert warnings == [f"{photo_synth}: written without the garments' codes: no garment "
+                        "fidelity table"]
+    results = json.loads((out / "results.json").read_text())
+    assert results["clothwild"]["cd_mm"] == recon["methods"]["clothwild"]["cd_mm"]
+    assert results["clothnet_eval"]["bcc"] == clothnet["bcc"]
+    text = (out / "RESULTS.md").read_text()
+    assert (f"clothwild eval clothnet --data {photo_synth}:test --limit 2 "
+            "--existence-threshold 0.4") in text
+    assert (f"clothwild eval reconstruct --data {photo_synth}:test --limit 2 "
+            "--existence-threshold 0.4 --methods clothwild,body_only") in text
+    assert "A note of the user's." in text
+
+
+def test_make_report_checks_its_inputs_before_evaluating(photo_synth, tmp_path, monkeypatch):
+    """Every refusal comes before the first photo is scored and leaves nothing behind."""
+    monkeypatch.setattr("clothwild.eval.runs.clothnet_scores",
+                        lambda *a, **k: pytest.fail("evaluated before the inputs were checked"))
+    out = tmp_path / "report"
+    weights = tmp_path / "clothnet.pt"
+    weights.write_bytes(b"not read")
+    earlier = tmp_path / "results.json"
+    earlier.write_text(json.dumps({"ablation_densepose": {"bcc": 0.8, "people": 2}}))
+    data = f"{photo_synth}:test"
+    cases = [
+        (dict(data=f"pw3d:{tmp_path}"), "needs 3D ground truth"),
+        (dict(data=data, methods=("clothwild", "nope")), "nope"),
+        (dict(data=data, pw3d_records="r.json"), "--pw3d-records applies with --pw3d"),
+        (dict(data=data, pw3d_list="l.json"), "apply with --pw3d"),
+        (dict(data=data, ablations={"dense": weights}), "expected one of silhouette"),
+        (dict(data=data, ablations={"densepose": tmp_path / "none.pt"}), "none.pt"),
+        (dict(data=data, ablations={"densepose": weights}, ablation_results=str(earlier)),
+         "give one of them"),
+        (dict(data=data, clothnet_results=str(earlier)), "numeric bcc"),
+        (dict(data=data, pw3d=str(tmp_path / "no3dpw")), "no3dpw"),
+    ]
+    for fields, needle in cases:
+        with pytest.raises((ValueError, FileNotFoundError), match=needle):
+            make_report(ReportConfig(out=out, **fields), progress=False)
+    with pytest.raises(ValueError, match="give --pw3d-list too"):
+        make_report(ReportConfig(data=data, out=out, pw3d_pose2pose="p.json",
+                                 pw3d=str(tmp_path)), progress=False)
+    with pytest.raises(ValueError, match="--body-model smpl"):
+        make_report(ReportConfig(data=data, out=out, pw3d_pose2pose="p.json",
+                                 pw3d_list="l.json", pw3d=str(tmp_path)), progress=False)
+    with pytest.raises(FileNotFoundError, match="none.pt"):
+        make_report(ReportConfig(data=data, out=out),
+                    EvalSettings(weights=str(tmp_path / "none.pt")), progress=False)
+    assert not out.exists()
