@@ -96,4 +96,10 @@ def test_make_report_checks_its_inputs_before_evaluating(photo_synth, tmp_path, 
     with pytest.raises(FileNotFoundError, match="none.pt"):
         make_report(ReportConfig(data=data, out=out),
                     EvalSettings(weights=str(tmp_path / "none.pt")), progress=False)
+    for fields, needle in ((dict(out=""), "expected a folder"),
+                           (dict(limit=0), "limit: expected a positive integer"),
+                           (dict(recon_limit=True), "recon_limit"),
+                           (dict(methods="clothwild"), "a tuple of names")):
+        with pytest.raises(ValueError, match=needle):
+            ReportConfig(**{"data": data, "out": out, **fields})
     assert not out.exists()

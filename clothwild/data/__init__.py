@@ -87,7 +87,7 @@ def _augment_config(augment: AugmentConfig | bool | None, split: str) -> Augment
 def load_dataset(
     name: str,
     root: str | os.PathLike[str],
-    split: str = "train",
+    split: str | None = None,
     augment: AugmentConfig | bool | None = None,
     **options: Any,
 ) -> torch.utils.data.Dataset:
@@ -98,7 +98,8 @@ def load_dataset(
         root: The data set folder.
         split: ``train`` / ``val`` / ``test`` (``train`` -> ``train2017``, ``val`` ->
             ``val2017`` for COCO, ``val`` -> ``validation`` for DeepFashion2 and 3DPW) or
-            the data set's own split name.
+            the data set's own split name; ``None``: ``test`` for ``pw3d`` (evaluation
+            only), ``train`` for the others.
         augment: Augmentation; ``None`` trains on ``train*`` splits only. Must not
             train for ``pw3d`` (evaluation only).
         **options: Passed to the loader class (``layout``, ``stride``, ``seed``,
@@ -115,6 +116,8 @@ def load_dataset(
     if name not in DATASETS:
         raise ValueError(f"unknown data set {name!r}; expected one of {', '.join(DATASETS)}")
     root_path = require_dir(Path(root), f"{name} data set folder")
+    if split is None:
+        split = "test" if name == "pw3d" else "train"
     split_name = _SPLIT_ALIASES[name].get(split, split)
     if name == "pw3d":
         if augment not in (None, False) and not (

@@ -46,7 +46,7 @@ from typing import Any
 
 import numpy as np
 
-from clothwild.data.crop import AugmentConfig, process_box
+from clothwild.data.crop import AugmentConfig, check_box_in_image, process_box
 from clothwild.data.densepose import DensePoseConvention
 from clothwild.data.files import read_json, require_dir
 from clothwild.data.parsing import ParsingFrame, check_parsing_frame
@@ -190,8 +190,21 @@ def _load_coco(path: Path) -> tuple[dict[Any, dict[str, Any]], list[dict[str, An
     for img in doc["images"]:
         for key in ("id", "file_name", "width", "height"):
             _field(img, key, source, "image")
+        _identifier(img["id"], source, "image id")
+        for key in ("width", "height"):
+            v = img[key]
+            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+                raise DataError(f"{source}: image {img['id']!r} {key} {v!r}; expected a "
+                                "positive integer (pixels)")
         images[img["id"]] = img
     return images, doc["annotations"]
+
+
+def _identifier(value: Any, source: str, what: str) -> Any:
+    """A COCO id (an integer or a string), or a DataError naming the file."""
+    if isinstance(value, bool) or not isinstance(value, int | str):
+        raise DataError(f"{source}: {what} {value!r}; expected an integer or a string")
+    return value
 
 
 class CocoDataset(PersonDataset):
@@ -285,8 +298,10 @@ class CocoDataset(PersonDataset):
     ) -> tuple[str, PersonRecord | None]:
         """One annotation's record, or the reason it is skipped."""
         source = str(ann_path)
-        ann_id = _field(ann, "id", source, "annotation")
-        image_id = _field(ann, "image_id", source, "annotation")
+        ann_id = _identifier(_field(ann, "id", source, "annotation"), source,
+                             "annotation id")
+        image_id = _identifier(_field(ann, "image_id", source, "annotation"), source,
+                               f"annotation {ann_id!r} image_id")
         if image_id not in images:
             raise DataError(f"{source}: annotation {ann_id!r} refers to unknown image {image_id!r}")
         img = images[image_id]
@@ -296,6 +311,7 @@ class CocoDataset(PersonDataset):
             return "category", None
         box = _box(_field(ann, "bbox", source, "annotation"), source, ann_id)
         image_wh = (int(img["width"]), int(img["height"]))
+        check_box_in_image(box, image_wh, f"{source}: annotation {ann_id!r}")
         if min(box[2], box[3]) < self.filters.min_box_side or process_box(box, image_wh) is None:
             return "box", None
         keypoints = _keypoints(ann.get("keypoints"), source, ann_id)

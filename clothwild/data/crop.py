@@ -41,6 +41,7 @@ __all__ = [
     "Crop",
     "apply_affine",
     "box_to_crop_affine",
+    "check_box_in_image",
     "crop_person",
     "crop_with_affine",
     "invert_affine",
@@ -103,6 +104,22 @@ def pad_box(box: np.ndarray, aspect: float = BOX_ASPECT, scale: float = BOX_SCAL
         w = h * aspect
     w, h = w * scale, h * scale
     return np.array([cx - w / 2.0, cy - h / 2.0, w, h], dtype=np.float64)
+
+
+def check_box_in_image(box: np.ndarray, image_wh: tuple[int, int], where: str,
+                       tolerance: float = 0.02) -> None:
+    """Raise ``DataError`` (``where`` names the file and entry) unless the ``xywh`` box
+    lies in the image, give or take ``tolerance`` of its size plus 2 pixels: a box of
+    another convention (``[x1, y1, x2, y2]``) or of another image would crop the wrong
+    pixels and map the parsing and DensePose points wrongly without a word."""
+    from clothwild.data.sample import DataError
+
+    x, y, w, h = (float(v) for v in np.asarray(box, np.float64).reshape(4))
+    W, H = image_wh
+    mx, my = tolerance * W + 2.0, tolerance * H + 2.0
+    if x < -mx or y < -my or x + w > W + mx or y + h > H + my:
+        raise DataError(f"{where}: box [x, y, w, h] = {[x, y, w, h]} reaches beyond the "
+                        f"{W}x{H} image; expected a box inside it (is it [x1, y1, x2, y2]?)")
 
 
 def process_box(box: np.ndarray, image_wh: tuple[int, int]) -> np.ndarray | None:

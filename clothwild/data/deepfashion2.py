@@ -259,18 +259,23 @@ class DeepFashion2Dataset(PersonDataset):
             seed: Base seed of the per-item augmentation generators.
 
         Raises:
-            ValueError: If ``stride < 1``.
+            ValueError: If ``stride < 1`` or a source is not ``user`` / ``shop``.
             DataFileNotFoundError: If the root, the annos folder or the gender JSON is
                 missing.
             DataError: If an annotation is malformed or no image is usable.
         """
         if isinstance(stride, bool) or not isinstance(stride, int) or stride < 1:
             raise ValueError(f"stride={stride!r}; expected a positive int")
+        if isinstance(sources, str):  # one source, not the characters of its name
+            sources = (sources,)
+        if sources is not None and not set(sources) <= {"user", "shop"}:
+            raise ValueError(f"sources {tuple(sources)!r}: expected values of 'user' and "
+                             "'shop' (DeepFashion2's image sources)")
         self.root = require_dir(root, "DeepFashion2 folder")
         self.split = split
         self.layout = layout
         self.stride = stride
-        self.sources = sources
+        self.sources = None if sources is None else tuple(sources)
         self.min_box_side = float(min_box_side)
         records, skipped = self._index()
         super().__init__(

@@ -43,6 +43,9 @@ DensePoseFrame = Literal["box", "image"]
 DP_NUM_PARTS = 24
 
 _REQUIRED = ("dp_x", "dp_y", "dp_I", "smpl_v_idx")
+#: Share of a file's points outside its frame (the box's 0..255, or the person box in
+#: image pixels) above which the file is refused as written in another frame.
+_MAX_STRAY_SHARE = 0.5
 _OPTIONAL = ("dp_U", "dp_V")
 
 
@@ -114,10 +117,16 @@ def load_densepose(
     Raises:
         DataFileNotFoundError: If the file is missing.
         DataError: For missing keys, mismatched lengths, non-finite coordinates, parts
-            outside ``0..24`` or vertex indices out of range.
+            outside ``0..24``, vertex indices out of range, or coordinates that are not in
+            ``convention``'s frame (more than half of them beyond ``0..box_scale`` for
+            ``"box"``, or outside the box grown by a quarter for ``"image"``).
     """
     name = str(path)
     arrays = load_npz(path, _REQUIRED, _OPTIONAL, what="DensePose npz (dp_x, dp_y, dp_I, ...)")
+    for key, value in arrays.items():  # one value per point ((N,), or (1, N) / (N, 1))
+        if sum(d > 1 for d in np.shape(value)) > 1:
+            raise DataError(f"{name}: key {key!r} has shape {tuple(np.shape(value))}; "
+                            "expected one value per point, (N,)")
     flat = {k: np.asarray(v).reshape(-1) for k, v in arrays.items()}
     lengths = {k: v.shape[0] for k, v in flat.items()}
     if len(set(lengths.values())) != 1:
@@ -137,9 +146,30 @@ def load_densepose(
             "(the body model's vertex count)"
         )
     xy = np.stack([flat["dp_x"], flat["dp_y"]], axis=1).astype(np.float64)
+    x, y, w, h = (float(v) for v in np.asarray(box, dtype=np.float64).reshape(4))
     if convention.frame == "box":
-        x, y, w, h = (float(v) for v in np.asarray(box, dtype=np.float64).reshape(4))
+        # the box frame spans 0..box_scale: points mostly beyond it are in another frame
+        # (the release's preprocessed files hold image pixels), and mapping them through
+        # the box would drop or misplace them without a word (a stray point beyond is
+        # dropped later, as off the crop)
+        out = ((xy < -1.0) | (xy > convention.box_scale + 1.0)).any(1)
+        if len(xy) and out.mean() > _MAX_STRAY_SHARE:
+            raise DataError(f"{name}: {int(out.sum())} of {len(xy)} points have dp_x / dp_y "
+                            f"outside the box frame 0..{convention.box_scale:g} (up to "
+                            f"{float(xy.max()):g}); if they are image pixels, read them with "
+                            "DensePoseConvention(frame='image')")
         xy = xy / convention.box_scale * np.array([w, h]) + np.array([x, y])
+    elif len(xy) and w > 0 and h > 0:
+        # image pixels: a body's points lie in its box (with a margin for the box's own
+        # slack); most of them elsewhere means another frame
+        mx, my = 0.25 * w + 2.0, 0.25 * h + 2.0
+        inside = ((xy[:, 0] >= x - mx) & (xy[:, 0] <= x + w + mx)
+                  & (xy[:, 1] >= y - my) & (xy[:, 1] <= y + h + my))
+        if 1.0 - inside.mean() > _MAX_STRAY_SHARE:
+            raise DataError(f"{name}: {int((~inside).sum())} of {len(xy)} DensePose points "
+                            f"lie outside the person box {[x, y, w, h]} in image pixels; if "
+                            "they are in COCO-DensePose's box frame (0..255), read them with "
+                            "DensePoseConvention(frame='box')")
     uv = None
     if "dp_U" in flat and "dp_V" in flat:
         uv = np.stack([flat["dp_U"], flat["dp_V"]], axis=1).astype(np.float32)

@@ -80,6 +80,9 @@ def read_json(path: str | os.PathLike[str], what: str) -> Any:
         raise DataError(f"{p}: cannot read ({exc}); expected the {what}") from exc
     except RecursionError:
         raise DataError(f"{p}: JSON nested too deeply; expected the {what}") from None
+    except (ValueError, MemoryError) as exc:  # e.g. a 5000-digit integer
+        raise DataError(f"{p}: unreadable JSON ({type(exc).__name__}: {exc}); expected the "
+                        f"{what}") from exc
 
 
 def read_rgb(path: str | os.PathLike[str], what: str = "image") -> np.ndarray:
@@ -118,7 +121,18 @@ def load_npz(
     """
     p = require_file(path, what)
     try:
-        archive = np.load(p, allow_pickle=False)
+        fh = open(p, "rb")  # noqa: SIM115 (closed below, also when numpy fails to read it)
+    except OSError as exc:
+        raise DataError(f"{p}: cannot read ({exc}); expected the {what}") from exc
+    with fh:
+        return _read_npz(fh, p, required, optional, what)
+
+
+def _read_npz(fh: Any, p: Path, required: Iterable[str], optional: Iterable[str],
+              what: str) -> dict[str, np.ndarray]:
+    """:func:`load_npz` on an open file."""
+    try:
+        archive = np.load(fh, allow_pickle=False)
     except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
         raise DataError(f"{p}: not a readable .npz archive ({exc}); expected the {what}") from exc
     if not isinstance(archive, np.lib.npyio.NpzFile):
@@ -135,7 +149,10 @@ def load_npz(
         for key in [*required, *(k for k in optional if k in names)]:
             try:
                 out[key] = np.asarray(archive[key])
-            except (ValueError, OSError, zipfile.BadZipFile) as exc:
+            except MemoryError as exc:  # a header declaring an array larger than memory
+                raise DataError(f"{p}: key {key!r} declares an array too large to read "
+                                f"({exc}); expected the {what}") from exc
+            except (ValueError, OSError, EOFError, zipfile.BadZipFile) as exc:
                 raise DataError(
                     f"{p}: key {key!r} is unreadable or a pickled object array ({exc}); "
                     "expected a numeric array"

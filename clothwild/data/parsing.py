@@ -10,6 +10,10 @@ Reading (:func:`read_parsing`), always through the guarded image loader
 * **RGB** colour-coded parsing: decoded with the PASCAL-VOC / SCHP / LIP colour map
   (:func:`lip_palette`); any other colour is an error.
 
+A PNG's colour type says which (a colour PNG whose pixels are all grey is colours); other
+lossless formats are read by their pixels; JPEGs, PNGs with transparent pixels and grey
+parsings with more than a trace of ids beyond LIP's 0..19 are refused.
+
 Frames (:data:`ParsingFrame`):
 
 * ``"image"``: the PNG has the image's size; pixel ``(x, y)`` is image pixel ``(x, y)``.
@@ -30,6 +34,7 @@ from typing import Literal
 import numpy as np
 
 from clothwild.data.files import require_file
+from clothwild.data.labels import LIP_NUM_CLASSES
 from clothwild.data.sample import DataError
 from clothwild.errors import ImageError
 from clothwild.io.image import load_image
@@ -53,6 +58,9 @@ def check_parsing_frame(frame: str) -> None:
 
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 _MAX_BYTES = 100_000_000
+#: Share of a grey parsing's pixels with ids beyond LIP's above which the file is refused
+#: (a trace is kept as unknown ``-1``: PASCAL-style 255 "ignore" borders).
+_MAX_UNKNOWN_SHARE = 0.05
 
 
 def lip_palette(num: int = 256) -> np.ndarray:
@@ -187,16 +195,44 @@ def read_parsing(path: str | os.PathLike[str]) -> np.ndarray:
         data = p.read_bytes()
     except OSError as exc:
         raise DataError(f"{name}: cannot read ({exc}); expected a parsing PNG") from exc
+    if data.startswith(b"\xff\xd8"):
+        raise DataError(f"{name}: a JPEG; expected a lossless parsing image (PNG): JPEG "
+                        "alters the ids at every label edge")
     data, colour_type, bit_depth = _grey_ramp_palette(data, name)
     if colour_type in (0, 4) and bit_depth != 8:
         raise DataError(f"{name}: {bit_depth}-bit grey PNG; expected 8-bit ids (or an indexed PNG)")
+    if colour_type in (4, 6) and _has_transparency(data):
+        raise DataError(f"{name}: a PNG with transparent pixels; expected an opaque parsing "
+                        "PNG (the loader would blend the ids or colours with white)")
     try:
         rgb = load_image(data, max_bytes=_MAX_BYTES)
     except ImageError as exc:
         raise DataError(f"{name}: {exc}") from exc
-    if (rgb[..., 0] == rgb[..., 1]).all() and (rgb[..., 1] == rgb[..., 2]).all():
-        return rgb[..., 0].astype(np.int64)
+    grey = (rgb[..., 0] == rgb[..., 1]).all() and (rgb[..., 1] == rgb[..., 2]).all()
+    # a PNG says what it holds: grey (and indexed, through the grey ramp) ids, or colours
+    # (an all-grey colour parsing, e.g. background and coat (128, 128, 128) only, is
+    # colours); other formats by their pixels
+    if colour_type in (0, 3, 4) or (colour_type == -1 and grey):
+        ids = rgb[..., 0].astype(np.int64)
+        unknown = ids >= LIP_NUM_CLASSES
+        if unknown.mean() > _MAX_UNKNOWN_SHARE:
+            raise DataError(f"{name}: {100 * unknown.mean():.0f}% of the pixels hold ids "
+                            f"{LIP_NUM_CLASSES}-{int(ids.max())}; expected LIP ids "
+                            f"0..{LIP_NUM_CLASSES - 1} (is it a visualisation with scaled "
+                            "grey values?)")
+        return ids
     return _decode_colours(rgb, name)
+
+
+def _has_transparency(data: bytes) -> bool:
+    """Whether a PNG with an alpha channel has any pixel that is not opaque."""
+    import io
+
+    from PIL import Image
+
+    with Image.open(io.BytesIO(data)) as im:
+        alpha = np.asarray(im.getchannel("A"))
+    return bool((alpha < 255).any())
 
 
 def lookup_parsing(

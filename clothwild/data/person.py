@@ -21,7 +21,7 @@ i))``, so a sample depends only on ``(seed, epoch, index)``, not on worker sched
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -394,7 +394,8 @@ class PersonDataset(torch.utils.data.Dataset):
         return np.random.default_rng((self.seed, self.epoch, int(index)))
 
     def get(self, index: int, rng: np.random.Generator | None = None) -> Sample:
-        """Item ``index`` with an explicit random source (``None``: no augmentation draws).
+        """Item ``index`` with an explicit random source (``None``: the item without its
+        augmentation draws, as an evaluation reads it).
 
         Raises:
             IndexError: If ``index`` is out of range.
@@ -402,9 +403,13 @@ class PersonDataset(torch.utils.data.Dataset):
         if not -len(self) <= index < len(self):
             raise IndexError(f"index {index} out of range for {len(self)} samples")
         record = self.records[index]
-        return build_sample(record, self.augment, rng, self.convention, self.num_vertices)
+        augment = self.augment if rng is not None or not self.augment.train else \
+            replace(self.augment, train=False)
+        return build_sample(record, augment, rng, self.convention, self.num_vertices)
 
     def __getitem__(self, index: int) -> Sample:
+        if -len(self) <= index < 0:  # the same item, and draws, as its positive index
+            index += len(self)
         rng = self.rng_for(index) if self.augment.train else None
         return self.get(index, rng)
 

@@ -146,12 +146,35 @@ def _array(value: Any, shape: tuple[int | None, ...], key: str, name: str) -> np
         raise DataError(
             f"{name}: {key} has shape {arr.shape} dtype {arr.dtype}; expected numbers {want}"
         )
+    if arr.dtype.kind == "f" and not np.isfinite(arr).all():
+        raise DataError(f"{name}: {key} holds NaN or infinite values; expected finite numbers")
     return arr
+
+
+def _is_id(value: Any) -> bool:
+    """A COCO-style id: an integer or a string."""
+    return isinstance(value, int | str) and not isinstance(value, bool)
+
+
+def _positive_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value > 0
+
+
+def _intrinsics(value: Any, name: str) -> np.ndarray:
+    """``cam_intrinsics``: a ``(3, 3)`` pinhole with positive focal lengths."""
+    K = _array(value, (3, 3), "cam_intrinsics", name).astype(np.float64)
+    if not (K[0, 0] > 0 and K[1, 1] > 0):
+        raise DataError(f"{name}: cam_intrinsics has focal lengths {K[0, 0]:g}, {K[1, 1]:g}; "
+                        "expected a pinhole camera matrix with positive focal lengths")
+    return K
 
 
 def _people(doc: dict[str, Any], key: str, count: int, name: str) -> list[Any]:
     """The per-person list under ``key`` (length ``count``)."""
     value = doc[key]
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        raise DataError(f"{name}: {key} is a single value; expected one entry per person "
+                        f"({count})")
     if isinstance(value, np.ndarray) and value.dtype.kind != "O":
         value = list(value)
     if not isinstance(value, list | tuple | np.ndarray) or len(value) != count:
@@ -206,9 +229,15 @@ def read_pw3d_sequence(
     missing = [k for k in required if k not in doc]
     if missing:
         raise DataError(f"{name}: missing key(s) {', '.join(missing)}; expected a 3DPW sequence")
-    frames = _array(doc["img_frame_ids"], (None,), "img_frame_ids", name).astype(np.int64)
+    frames = _array(doc["img_frame_ids"], (None,), "img_frame_ids", name)
+    if frames.dtype.kind == "f" and (frames != np.round(frames)).any():
+        raise DataError(f"{name}: img_frame_ids holds fractional values; expected frame "
+                        "numbers")
+    frames = frames.astype(np.int64)
     n_frames = frames.shape[0]
-    count = len(doc["poses"]) if isinstance(doc["poses"], list | tuple | np.ndarray) else -1
+    poses = doc["poses"]
+    count = (len(poses) if isinstance(poses, list | tuple)
+             or (isinstance(poses, np.ndarray) and poses.ndim >= 1) else -1)
     if count < 1:
         raise DataError(f"{name}: poses is not a non-empty per-person list")
 
@@ -247,9 +276,7 @@ def read_pw3d_sequence(
         betas_clothed=clothed,
         trans=[a.astype(np.float32) for a in per_person("trans", (n_frames, 3))],
         cam_poses=_array(doc["cam_poses"], (n_frames, 4, 4), "cam_poses", name).astype(np.float64),
-        cam_intrinsics=_array(doc["cam_intrinsics"], (3, 3), "cam_intrinsics", name).astype(
-            np.float64
-        ),
+        cam_intrinsics=_intrinsics(doc["cam_intrinsics"], name),
         genders=genders,
         img_frame_ids=frames,
         campose_valid=[a.astype(bool) for a in per_person("campose_valid", (n_frames,))],
@@ -602,14 +629,16 @@ class PW3DReleaseList:
                 not isinstance(doc.get("annotations"), list):
             raise DataError(f"{name}: expected a COCO-style document with images and "
                             "annotations (the release's 3DPW_test.json)")
-        images = {img.get("id"): img for img in doc["images"] if isinstance(img, dict)}
+        images = {img.get("id"): img for img in doc["images"]
+                  if isinstance(img, dict) and _is_id(img.get("id"))}
         self.entries: list[tuple[dict, dict]] = []
         self._boxes: list[tuple[np.ndarray, np.ndarray]] = []  # (the file's, processed)
         self.skipped = 0
         for i, ann in enumerate(doc["annotations"]):
             if i % frame_stride:
                 continue
-            img = images.get(ann.get("image_id")) if isinstance(ann, dict) else None
+            img = (images.get(ann.get("image_id"))
+                   if isinstance(ann, dict) and _is_id(ann.get("image_id")) else None)
             if img is None:
                 raise DataError(f"{name}: annotation {i} names no image of the file")
             for key in ("id", "person_id", "bbox", "smpl_param"):
@@ -618,6 +647,17 @@ class PW3DReleaseList:
             for key in ("sequence", "file_name", "width", "height", "cam_param"):
                 if key not in img:
                     raise DataError(f"{name}: image {img.get('id')} has no {key!r}")
+            for key in ("width", "height"):
+                if not _positive_int(img[key]):
+                    raise DataError(f"{name}: image {img.get('id')} {key} {img[key]!r}; "
+                                    "expected a positive integer (pixels)")
+            if isinstance(ann["person_id"], bool) or not isinstance(ann["person_id"], int):
+                raise DataError(f"{name}: annotation {ann['id']} person_id "
+                                f"{ann['person_id']!r}; expected an integer")
+            for where, key in ((img, "cam_param"), (ann, "smpl_param")):
+                if not isinstance(where[key], dict):
+                    raise DataError(f"{name}: {key} of annotation {ann['id']} is a "
+                                    f"{type(where[key]).__name__}; expected an object")
             raw = _release_number(ann["bbox"], (4,), f"annotation {ann['id']}: bbox", name)
             box = process_box(raw, (int(img["width"]), int(img["height"])))  # as the release
             if box is None:  # the release skips these (after the stride)

@@ -91,8 +91,8 @@ class EvalSettings:
             return clothnet_sha256(weights)
         except OSError as e:
             path = Path(weights) if weights else SHIPPED_CLOTHNET_DIR / WEIGHTS_FILE
-            raise FileNotFoundError(f"--weights: {path}: expected a readable weights file "
-                                    f"({e})") from e
+            raise FileNotFoundError(f"{path}: expected a readable ClothNet weights file "
+                                    f"(--weights; {e})") from e
 
     def clothnet(self) -> Any:
         """The ClothNet of :attr:`weights`."""
@@ -281,6 +281,18 @@ class ReportConfig:
     pw3d_records: str | None = None
     pw3d_list: str | None = None
     pw3d_pose2pose: str | None = None
+
+    def __post_init__(self) -> None:
+        if not str(self.out):
+            raise ValueError("ReportConfig.out: expected a folder, got an empty path")
+        for name in ("limit", "recon_limit", "ablation_limit"):
+            v = getattr(self, name)
+            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
+                raise ValueError(f"ReportConfig.{name}: expected a positive integer or None, "
+                                 f"got {v!r}")
+        if isinstance(self.methods, str):
+            raise ValueError(f"ReportConfig.methods: expected a tuple of names, got the "
+                             f"string {self.methods!r}")
 
 
 @dataclass(frozen=True)
