@@ -89,7 +89,10 @@ def reconstruct_from_params(
         params: a :class:`ReconParams`, a parsed ``clothwild.params/1`` or Pose2Pose
             document (e.g. a photo reconstruction's ``params``), or the path of such a
             JSON file.
-        out: folder to write ``body.obj``, one OBJ per garment and ``scene.glb`` into.
+        out: folder to write ``body.obj``, one OBJ per garment, ``scene.glb`` and
+            ``params.json`` (the parameters of this reconstruction, in the
+            ``clothwild.params/1`` format: a folder rebuilt in place keeps its parameter
+            file) into.
         garments: garment names to add with zero codes (the mean garments) where the file
             does not describe them (a Pose2Pose JSON describes none).
         gender: overrides the file's gender.
@@ -114,12 +117,15 @@ def reconstruct_from_params(
         from dataclasses import replace
 
         body_p = replace(body_p, gender=gender)
+    if isinstance(garments, str):
+        raise ValueError(f"garments={garments!r}: expected a list of garment names")
     wanted: dict[Garment, GarmentParams] = {
         g: gp for g, gp in p.garments.items() if gp.exists
     }
+    added: dict[Garment, GarmentParams] = {}
     for g in garments or []:  # mean garments for names the file does not describe
         if check_garment(g) not in p.garments:
-            wanted[g] = zero_garment(g)
+            wanted[g] = added[g] = zero_garment(g)
     model = load_body_model(body_p.backend, body_p.gender, smpl_dir)
     shape = BodyShape(body_p.gender, body_p.betas)
     model.rest(shape)  # validates the shape before any work
@@ -159,5 +165,12 @@ def reconstruct_from_params(
     # the photo's colours, for the meshes this reconstruction has
     recon.colors = {k: c for k, c in p.colors.items() if k == "body" or k in recon.garments}
     if out is not None:
-        recon.save(str(Path(out)))
+        import json
+
+        from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
+
+        used = ReconParams(body_p, {**p.garments, **added}, p.colors)
+        files = recon.files()
+        files["params.json"] = (json.dumps(used.to_json(), indent=2) + "\n").encode()
+        write_outputs(Path(out), files, replaces=RECONSTRUCTION_FILES)
     return recon

@@ -1002,8 +1002,8 @@ def _number(text: str, flag: str) -> float:
 def _run_edit(args: argparse.Namespace) -> int:
     from clothwild.api import reconstruct_from_params
     from clothwild.edit import Edit, edit_params
-    from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
     from clothwild.io.params import load_params
+    from clothwild.names import check_garment
     from clothwild.recon.pipeline import ReconConfig
 
     params = load_params(args.params)
@@ -1016,20 +1016,33 @@ def _run_edit(args: argparse.Namespace) -> int:
     bones = {}
     for name, value in _pairs(args.bone, "--bone"):
         bones[name] = [_number(v, "--bone") for v in value.split(",")]
+    pose = None
+    if args.pose_from is not None:
+        source = load_params(args.pose_from).body
+        if source.backend != params.body.backend:
+            raise ValueError(f"--pose-from {args.pose_from}: a pose of the {source.backend} "
+                             f"body; {args.params} holds a {params.body.backend} body")
+        pose = source.pose
+        if pose is None:  # the source stands in the rest pose: so shall this body
+            from clothwild.api import load_body_model
+
+            pose = (0.0,) * load_body_model(source.backend).pose_size
+    swap = {}
+    for g, path in _pairs(args.swap, "--swap"):
+        g = check_garment(g)
+        swap[g] = load_params(path)
+        have = swap[g].garments.get(g)
+        if have is None or not have.exists:
+            raise ValueError(f"--swap {g}={path}: that reconstruction has no {g}")
     edit = Edit(
         gender=args.gender,
         shape={k: _number(v, "--shape") for k, v in _pairs(args.shape, "--shape")},
-        pose=None if args.pose_from is None else load_params(args.pose_from).body.pose,
-        bones=bones, controls=controls,
-        swap={g: load_params(p) for g, p in _pairs(args.swap, "--swap")},
+        pose=pose, bones=bones, controls=controls, swap=swap,
         add=tuple(args.add), remove=tuple(args.remove))
     new = edit_params(params, edit)
-    recon = reconstruct_from_params(new, cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
-                                    smplicit_dir=args.smplicit_dir,
+    recon = reconstruct_from_params(new, args.out, cloth_model=args.cloth_model,
+                                    smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
                                     config=ReconConfig(resolution=args.resolution))
-    files = recon.files()
-    files["params.json"] = (json.dumps(new.to_json(), indent=2) + "\n").encode()
-    write_outputs(args.out, files, replaces=RECONSTRUCTION_FILES)
     print(f"edited reconstruction ({', '.join(recon.garments) or 'no garments'}) in "
           f"{args.out}")
     return 0

@@ -143,11 +143,13 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
     for g in edit.remove:
         garments.pop(check_garment(g), None)
         colors.pop(g, None)
-    for g in edit.add:
-        garments.setdefault(check_garment(g), zero_garment(g))
+    for g in edit.add:  # a garment the file has switched off counts as absent
+        g = check_garment(g)
+        if g not in garments or not garments[g].exists:
+            garments[g] = zero_garment(g)
     for g, other in edit.swap.items():
         g = check_garment(g)
-        if g not in other.garments:
+        if g not in other.garments or not other.garments[g].exists:
             raise ValueError(f"the other reconstruction has no {g}")
         garments[g] = other.garments[g]
         if g in other.colors:  # the garment keeps the colour it had
@@ -203,9 +205,16 @@ class Motion:
     frames: list[list[float]]
 
     def __post_init__(self) -> None:
+        from clothwild.io.params import MAX_MAGNITUDE
+
         f = self.fps
         if isinstance(f, bool) or not isinstance(f, int | float) or not 0 < f < float("inf"):
             raise ValueError(f"Motion.fps: expected a finite number > 0, got {f!r}")
+        for i, frame in enumerate(self.frames):
+            values = np.asarray(frame, dtype=np.float64)
+            if not (np.isfinite(values).all() and (np.abs(values) <= MAX_MAGNITUDE).all()):
+                raise ValueError(f"Motion.frames[{i}]: expected finite angles of magnitude at "
+                                 f"most {MAX_MAGNITUDE:g}")
 
 
 def load_motion(path: str | os.PathLike[str], params: ReconParams, model: Any) -> Motion:
@@ -221,6 +230,17 @@ def load_motion(path: str | os.PathLike[str], params: ReconParams, model: Any) -
     doc = read_json(path, "motion JSON ({'fps': ..., 'frames': [...]})")
     if not isinstance(doc, dict) or not isinstance(doc.get("frames"), list) or not doc["frames"]:
         raise ValueError(f"{path}: expected an object with a non-empty 'frames' list")
+    extra = sorted(set(doc) - {"fps", "frames"})
+    if extra:
+        raise ValueError(f"{path}: unknown keys {extra}; expected only 'fps' and 'frames'")
+
+    def number(value: Any, where: str) -> float:  # the parameter files' rule
+        from clothwild.io.params import _Reader
+
+        try:
+            return _Reader(str(path)).number(value, where)
+        except ValueError as err:
+            raise ValueError(str(err)) from None
     fps = doc.get("fps", 30.0)
     if isinstance(fps, bool) or not isinstance(fps, int | float) or not 0 < fps < float("inf"):
         raise ValueError(f"{path}: fps: expected a finite number > 0, got {fps!r}")
@@ -239,9 +259,10 @@ def load_motion(path: str | os.PathLike[str], params: ReconParams, model: Any) -
                     raise ValueError(f"{path}: frames[{i}].bones.{bone}: expected a bone of "
                                      f"the {model.name} body and 3 numbers")
                 j = names.index(bone)
-                pose[3 * j:3 * j + 3] = [float(x) for x in aa]
+                pose[3 * j:3 * j + 3] = [number(x, f"frames[{i}].bones.{bone}[{k}]")
+                                         for k, x in enumerate(aa)]
         elif isinstance(fr, list) and len(fr) == model.pose_size:
-            pose = [float(x) for x in fr]
+            pose = [number(x, f"frames[{i}][{k}]") for k, x in enumerate(fr)]
         else:
             raise ValueError(f"{path}: frames[{i}]: expected {model.pose_size} numbers or "
                              "{'bones': {...}}")
@@ -308,6 +329,23 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
                 files[f"frames/{i:04d}/{g}.obj"] = obj_bytes(v, r.posed[1])
     files["motion.json"] = (json.dumps({"fps": m.fps, "frames": len(m.frames)}) + "\n"
                             ).encode()
-    if out is not None:
-        write_outputs(Path(out), files)
+    if out is not None:  # an earlier motion's files that these do not replace go
+        folder = Path(out)
+        earlier = _motion_files(folder)
+        write_outputs(folder, files, replaces=earlier)
+        for d in sorted({(folder / name).parent for name in earlier} | {folder / "frames"},
+                        reverse=True):  # the frame folders left empty, then frames/
+            if d.is_dir() and not any(d.iterdir()):
+                d.rmdir()
     return files
+
+
+def _motion_files(folder: Path) -> list[str]:
+    """The files of an earlier :func:`animate` in ``folder``: ``motion.glb``,
+    ``motion.json`` and its ``frames/NNNN/{body,garment}.obj``."""
+    from clothwild.names import GARMENTS
+
+    names = {"body.obj", *(f"{g}.obj" for g in GARMENTS)}
+    frames = [f"frames/{p.parent.name}/{p.name}"
+              for p in folder.glob("frames/[0-9][0-9][0-9][0-9]/*.obj") if p.name in names]
+    return ["motion.glb", "motion.json", *sorted(frames)]

@@ -27,8 +27,14 @@ def test_success_writes_outputs(dirs, tmp_path, capsys):
     out = tmp_path / "out"
     assert main(_args(dirs, out, "--garments", "uppercloth,shoes")) == 0
     assert sorted(p.name for p in out.iterdir()) == [
-        "body.obj", "scene.glb", "shoes.obj", "uppercloth.obj"]
+        "body.obj", "params.json", "scene.glb", "shoes.obj", "uppercloth.obj"]
     assert "wrote" in capsys.readouterr().out
+    # the Pose2Pose body and the garments added, as a clothwild parameter file
+    from clothwild.io.params import load_params
+
+    written = load_params(out / "params.json")
+    assert written.body.backend == "smpl" and written.body.camera is not None
+    assert sorted(written.garments) == ["shoes", "uppercloth"]
 
 
 def _fails(argv, out, capsys, *needles):

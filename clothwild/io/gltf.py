@@ -260,7 +260,11 @@ def rigged_glb_bytes(
                                  "target": {"node": j, "path": path}})
         doc["animations"] = [{"name": "motion", "samplers": samplers, "channels": channels}]
         doc["buffers"] = [{"byteLength": len(buf.data)}]
-    text = json.dumps(doc, separators=(",", ":")).encode()
+    try:  # glTF is JSON: NaN and Infinity are not numbers there
+        text = json.dumps(doc, separators=(",", ":"), allow_nan=False).encode()
+    except ValueError as err:
+        raise ValueError(f"glTF: non-finite values in the meshes, skeleton or animation "
+                         f"({err})") from None
     text += b" " * (-len(text) % 4)
     data = bytes(buf.data) + b"\0" * (-len(buf.data) % 4)
     total = 12 + 8 + len(text) + 8 + len(data)

@@ -112,6 +112,12 @@ def zero_garment(name: str) -> GarmentParams:
     return GarmentParams(True, (0.0,) * cfg.n_z_cut, (0.0,) * cfg.n_z_style)
 
 
+#: Largest magnitude of any number in a parameter file: codes, angles (radians), metres
+#: and pixels are all far below it, and the meshes are posed in float32, where values of
+#: 1e30 made every vertex NaN.
+MAX_MAGNITUDE = 1e6
+
+
 class _Reader:
     def __init__(self, source: str) -> None:
         self.source = source
@@ -130,9 +136,15 @@ class _Reader:
     def number(self, value: Any, where: str) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.fail(where, "a number", value)
-        if not math.isfinite(value):
+        try:
+            v = float(value)
+        except OverflowError:  # an integer of hundreds of digits
+            raise self.fail(where, "a finite number", value) from None
+        if not math.isfinite(v):
             raise self.fail(where, "a finite number", value)
-        return float(value)
+        if abs(v) > MAX_MAGNITUDE:  # finite, but beyond what float32 posing survives
+            raise self.fail(where, f"a number of magnitude at most {MAX_MAGNITUDE:g}", value)
+        return v
 
     def numbers(self, value: Any, where: str, length: int | None = None) -> tuple[float, ...]:
         if not isinstance(value, list):
@@ -159,6 +171,11 @@ def parse_params(data: Any, source: str = "<params>") -> ReconParams:
     r = _Reader(source)
     doc = r.obj(data, "")
     if "smpl_param" in doc:
+        mixed = sorted({"format", "body", "garments", "colors"} & set(doc))
+        if mixed:  # a Pose2Pose key in a clothwild file: which one was meant?
+            raise ParamsError(f"{source}: both a Pose2Pose result (smpl_param) and "
+                              f"clothwild parameters ({', '.join(mixed)}); expected one "
+                              "of the two formats")
         return ReconParams(body=parse_pose2pose(doc, source))
     fmt = doc.get("format", PARAMS_FORMAT)
     if fmt != PARAMS_FORMAT:
@@ -292,4 +309,6 @@ def load_params(path: str | os.PathLike[str]) -> ReconParams:
         raise ParamsError(f"{p}: not a valid JSON file ({err})") from None
     except RecursionError:
         raise ParamsError(f"{p}: not a parameter file (JSON nested too deeply)") from None
+    except ValueError as err:  # e.g. an integer beyond Python's 4300-digit limit
+        raise ParamsError(f"{p}: not a valid JSON file ({err})") from None
     return parse_params(data, str(p))

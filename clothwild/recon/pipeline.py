@@ -666,6 +666,13 @@ def _assemble(body_model: BodyModel, rest: Any, target: BodyOutput,
               wall: float) -> Reconstruction:
     """The :class:`Reconstruction` of posed garments and body (``total``: ``wall``)."""
     body_mesh = (target.verts[0].detach().double().numpy(), body_model.faces)
+    bad = [name for name, verts in (("body", body_mesh[0]),
+                                    *((g, r.posed[0]) for g, r in results.items()))
+           if not np.isfinite(verts).all()]
+    if bad:  # no file of NaN vertices (and no glTF that strict JSON readers refuse)
+        raise ValueError(f"the posed {', '.join(bad)} hold non-finite coordinates: the "
+                         "pose, translation, shape or codes are out of the range the body "
+                         "and cloth models work in")
     timings = dict(timings)
     timings["total"] = wall
     world = (target.transforms[0].double() @ rest.frames.double()).detach().numpy()

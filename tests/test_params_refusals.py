@@ -1,0 +1,158 @@
+"""Parameter, edit and motion inputs that lost data, wrote NaN meshes or crashed, and the
+folders a rebuild or an animation leaves."""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from clothwild.cli import main
+from clothwild.edit import Edit, Motion, animate, edit_params, load_motion
+from clothwild.errors import ParamsError
+from clothwild.io.params import load_params, parse_params
+from clothwild.recon.pipeline import ReconConfig
+
+DEMO = Path(__file__).parent.parent / "examples" / "demo_params.json"
+FAST = ReconConfig(resolution=32)
+
+
+def _demo() -> dict:
+    return json.loads(DEMO.read_text())
+
+
+def test_rebuilding_a_folder_in_place_keeps_its_parameter_file(tmp_path):
+    """``reconstruct-params folder/params.json -o folder`` deleted the file it had read
+    (params.json is one of a reconstruction's files, and the rebuild did not write one)."""
+    folder = tmp_path / "photo"
+    folder.mkdir()
+    shutil.copy(DEMO, folder / "params.json")
+    (folder / "coat.obj").write_text("stale")  # a garment of an earlier reconstruction
+    assert main(["reconstruct-params", str(folder / "params.json"), "-o", str(folder),
+                 "--resolution", "32"]) == 0
+    assert not (folder / "coat.obj").exists()
+    again = load_params(folder / "params.json")
+    assert again == load_params(DEMO)
+    # the Python API writes it too, with the garments it added and the gender it was given
+    from clothwild.api import reconstruct_from_params
+
+    reconstruct_from_params(DEMO, tmp_path / "api", garments=["coat"], gender="male",
+                            config=FAST)
+    written = load_params(tmp_path / "api" / "params.json")
+    assert written.body.gender == "male" and written.garments["coat"].exists
+    with pytest.raises(ValueError, match="expected a list of garment names"):
+        reconstruct_from_params(DEMO, garments="coat", config=FAST)
+
+
+@pytest.mark.parametrize("edit, needle", [
+    (lambda d: d["body"].update(pose=[1e30] * len(d["body"]["pose"])), "body.pose[0]"),
+    (lambda d: d["body"].update(translation=[1e300, 0, 0]), "body.translation[0]"),
+    (lambda d: d["garments"]["pants"].update(z_cut=[1e30] * 6), "garments.pants.z_cut[0]"),
+    (lambda d: d["body"].update(betas=[10 ** 400] * len(d["body"]["betas"])), "body.betas[0]"),
+])
+def test_numbers_beyond_what_the_models_work_in_are_refused(edit, needle):
+    """Finite but huge values wrote NaN vertices (and glTF with NaN, which is not JSON) and
+    exited 0; a 400-digit integer was an OverflowError traceback."""
+    doc = _demo()
+    edit(doc)
+    with pytest.raises(ParamsError, match=re.escape(f"p.json: field '{needle}': expected a ")):
+        parse_params(doc, "p.json")
+
+
+def test_json_beyond_pythons_integer_limit_names_the_file(tmp_path):
+    path = tmp_path / "p.json"
+    path.write_text('{"body": {"betas": [' + "9" * 5001 + "]}}")
+    with pytest.raises(ParamsError, match=f"{path}: not a valid JSON file"):
+        load_params(path)
+
+
+def test_a_pose2pose_key_in_a_clothwild_file_is_refused():
+    """A stray ``smpl_param`` read the file as Pose2Pose and dropped its garments."""
+    doc = {**_demo(), "smpl_param": {"pose": [0.0] * 72, "shape": [0.0] * 10,
+                                     "trans": [0.0] * 3}}
+    with pytest.raises(ParamsError, match="both a Pose2Pose result .*body, format, garments"):
+        parse_params(doc, "p.json")
+
+
+def test_non_finite_meshes_and_gltf_are_refused(anny_body):
+    """The posing's own guard, and glTF's: NaN never reaches a file."""
+    import torch
+
+    from clothwild.body.model import BodyShape
+    from clothwild.io.gltf import rigged_glb_bytes, skinned_meshes
+    from clothwild.recon.pipeline import reconstruct
+
+    shape = BodyShape("female")
+    with pytest.raises(ValueError, match="the posed body hold non-finite coordinates"):
+        reconstruct(anny_body, shape, anny_body.identity_rotations(), {}, None,
+                    torch.tensor([[float("nan"), 0.0, 0.0]]))
+    with pytest.raises(ValueError, match=r"Motion.frames\[1\]: expected finite angles"):
+        Motion(30.0, [[0.0] * anny_body.pose_size, [1e30] * anny_body.pose_size])
+    recon = reconstruct(anny_body, shape, anny_body.identity_rotations(), {}, None)
+    meshes = skinned_meshes(recon.body, {}, recon.rig.weights)
+    world = recon.rig.world.copy()
+    world[0, 0, 3] = np.nan
+    with pytest.raises(ValueError, match="glTF: non-finite values"):
+        rigged_glb_bytes(meshes, world, recon.rig.parents, recon.rig.joint_names, {})
+
+
+def test_edits_that_did_nothing(tmp_path, anny_body, capsys):
+    p = load_params(DEMO)
+    # --add of a garment the file has switched off kept it off
+    doc = _demo()
+    doc["garments"]["pants"]["exists"] = False
+    off = parse_params(doc, "off.json")
+    assert edit_params(off, Edit(add=("pants",))).garments["pants"].exists
+    with pytest.raises(ValueError, match="the other reconstruction has no pants"):
+        edit_params(p, Edit(swap={"pants": off}))
+    # --pose-from a file in the rest pose left the old pose
+    tpose = tmp_path / "tpose.json"
+    rest = _demo()
+    rest["body"]["pose"] = None
+    tpose.write_text(json.dumps(rest))
+    out = tmp_path / "edited"
+    assert main(["edit", str(DEMO), "-o", str(out), "--pose-from", str(tpose),
+                 "--resolution", "32"]) == 0
+    assert set(load_params(out / "params.json").body.pose) == {0.0}
+    # errors of --pose-from and --swap name their file
+    smpl = tmp_path / "p2p.json"
+    smpl.write_text(json.dumps({"smpl_param": {"pose": [0.0] * 72, "shape": [0.0] * 10,
+                                               "trans": [0.0] * 3}}))
+    for flags, needle in ((["--pose-from", str(smpl)], f"--pose-from {smpl}: a pose of the "
+                           "smpl body"),
+                          (["--swap", f"pants={tpose.parent / 'off.json'}"], "off.json"),
+                          (["--swap", f"coat={tpose}"], f"--swap coat={tpose}: that "
+                           "reconstruction has no coat")):
+        (tmp_path / "off.json").write_text(json.dumps(doc))
+        assert main(["edit", str(DEMO), "-o", str(tmp_path / "e2"), *flags]) == 2
+        assert needle in capsys.readouterr().err
+    assert not (tmp_path / "e2").exists()
+
+
+def test_motion_values_are_checked_and_an_earlier_motion_goes(tmp_path, anny_body, capsys):
+    p = load_params(DEMO)
+    path = tmp_path / "m.json"
+    n = anny_body.pose_size
+    for frames, needle in (([[None] * n], r"frames\[0\]\[0\]': expected a number"),
+                           ([{"bones": {"upperarm01.L": [10 ** 400, 0, 0]}}],
+                            r"frames\[0\]\.bones\.upperarm01\.L\[0\]': expected a finite"),
+                           ([{"bones": {"upperarm01.L": ["1", 0, 0]}}], "expected a number"),
+                           ([{"bones": {"upperarm01.L": [True, 0, 0]}}], "expected a number")):
+        path.write_text(json.dumps({"fps": 30, "frames": frames}))
+        with pytest.raises(ValueError, match=str(path) + ".*" + needle):
+            load_motion(path, p, anny_body)
+    path.write_text(json.dumps({"fps": 30, "loop": True, "frames": [[0.0] * n]}))
+    with pytest.raises(ValueError, match=r"unknown keys \['loop'\]"):
+        load_motion(path, p, anny_body)
+    out = tmp_path / "anim"
+    animate(p, Motion(10.0, [[0.0] * n] * 3), out, frames_obj=True, config=FAST)
+    assert sorted(d.name for d in (out / "frames").iterdir()) == ["0000", "0001", "0002"]
+    animate(p, Motion(10.0, [[0.0] * n]), out, frames_obj=True, config=FAST)
+    assert sorted(d.name for d in (out / "frames").iterdir()) == ["0000"]
+    assert json.loads((out / "motion.json").read_text())["frames"] == 1
+    animate(p, Motion(10.0, [[0.0] * n]), out, config=FAST)  # no frames asked: none left
+    assert not (out / "frames").exists() and (out / "motion.glb").exists()
