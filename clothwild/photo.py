@@ -11,7 +11,8 @@ One straight line per person (DESIGN.md "Data flow"):
    and rescaled views of the crop (:mod:`clothwild.net.tta`, a clothwild addition;
    :attr:`PipelineConfig.gender_tta`);
 4. **BodyNet**: the body model fitted to the landmarks, with ClothNet's gender
-   (:mod:`clothwild.bodynet.fit`);
+   (:mod:`clothwild.bodynet.fit`; SMPL: the gender's own file, as the release, or the
+   neutral one with a warning when the folder holds only that);
 5. **cloth decoding and posing** (Sec. 3.3): every garment whose existence score passes
    :attr:`PipelineConfig.existence_threshold` is decoded on the canonical body, meshed
    and posed with the fitted body (:func:`clothwild.recon.pipeline.reconstruct`).
@@ -505,6 +506,7 @@ class Pipeline:
         """
         self.config = replace(config, **overrides) if overrides else config
         self._body = self._assets = self._net = self._pose = None
+        self._warned_genders: set[str] = set()
         self._lock = threading.RLock()
 
     # ------------------------------------------------------------------ models
@@ -685,7 +687,24 @@ class Pipeline:
         checked = [check_bbox(b, f"box {i}") for i, b in enumerate(boxes)]
         return [self.reconstruct(image, b) for b in checked]
 
-    def _fit_beside_decoding(self, lm: PoseLandmarks, shape: BodyShape,
+    def _gendered_body(self, gender: str) -> tuple[BodyModel, str]:
+        """The body model and body gender for ClothNet's ``gender``: Anny's (gender is a
+        phenotype); for SMPL the gender's own file, as the release decodes and poses around
+        ``smpl_layer[gender]``, or the neutral model (with a warning) when the SMPL folder
+        holds only that one."""
+        model = self.body_model
+        if model.name != "smpl":
+            return model, gender
+        try:
+            return model.for_shape(BodyShape(gender)), gender
+        except FileNotFoundError as err:
+            if gender not in self._warned_genders:
+                self._warned_genders.add(gender)
+                logger.warning("%s The %s person is reconstructed on the neutral SMPL body.",
+                               err, gender)
+            return model, "neutral"
+
+    def _fit_beside_decoding(self, model: BodyModel, lm: PoseLandmarks, shape: BodyShape,
                              present: dict[Garment, tuple[torch.Tensor, torch.Tensor]],
                              timer: _Timer) -> tuple[BodyFit, Any]:
         """BodyNet's fit (small autograd steps) on one of the mesh pipeline's workers while
@@ -693,7 +712,7 @@ class Pipeline:
         one core (``decode_canonical``'s ``alongside``: two torch threads for the decoding
         would fight the fit for the cores); whichever finishes first lends its core to the
         garments left. Each computes what it would alone; the stages' seconds overlap."""
-        model, assets = self.body_model, self.cloth_assets
+        assets = self.cloth_assets
         model.rest(shape)  # built here, so the fit thread only reads the model's caches
         fitted: dict[str, Any] = {}
 
@@ -737,7 +756,7 @@ class Pipeline:
         scores = torch.sigmoid(out.existence_logits[0]).tolist()
         existence = dict(zip(GARMENTS, (float(s) for s in scores), strict=True))
         gender = ("male", "female")[int(out.gender_logits[0].argmax())]
-        model = self.body_model
+        model, body_gender = self._gendered_body(gender)
         present: dict[Garment, tuple[torch.Tensor, torch.Tensor]] = {
             g: (out.z_cut[g][0], out.z_style[g][0]) for g in GARMENTS
             if existence[g] > self.config.existence_threshold}
@@ -749,15 +768,15 @@ class Pipeline:
                         "reconstructed (PipelineConfig.shoes_need_seen_feet)",
                         existence["shoes"])
         assets = self.cloth_assets
-        if body_source is not None:
-            fit = _pose2pose_fit(model, body_source, crop.crop_to_image)
+        if body_source is not None:  # the release shapes it with the predicted gender
+            fit = _pose2pose_fit(model, replace(body_source, gender=body_gender),
+                                 crop.crop_to_image)
             decoded = decode_canonical(model, fit.shape, present, assets, self.config.recon)
         else:
             # the identity is known from the landmarks before any pose is fitted
-            shape = fitted_shape(model, lm, BodyShape(gender if model.name == "anny"
-                                                      else "neutral"), self.config.fit)
+            shape = fitted_shape(model, lm, BodyShape(body_gender), self.config.fit)
             if self._bodynet_beside_decoding(assets):
-                fit, decoded = self._fit_beside_decoding(lm, shape, present, timer)
+                fit, decoded = self._fit_beside_decoding(model, lm, shape, present, timer)
             else:
                 with timer("bodynet"):
                     fit = fit_body(model, lm, shape, self.config.fit)

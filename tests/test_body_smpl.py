@@ -318,3 +318,35 @@ def test_bad_pose_inputs(fake: tuple[SMPLBody, dict]) -> None:
         body.rotations_from_pose(torch.zeros(1, 69))
     with pytest.raises(ValueError):
         body.canonical(BodyShape(), "apose")  # type: ignore[arg-type]
+
+
+def test_a_shape_of_another_gender_gets_its_own_file(tmp_path, caplog):
+    """Training with SMPL crashed on every gendered sample (the neutral model refused male
+    shapes), and the photo pipeline shaped everyone neutral where the release uses the
+    predicted gender's model; ``for_shape`` finds the gender's file beside the model's."""
+    from clothwild.body.model import BodyShape
+    from clothwild.photo import Pipeline
+    from clothwild.train.losses import canonical_batch
+
+    for gender, seed in (("neutral", 0), ("male", 1)):
+        write_fake_smpl_pkl(tmp_path / f"SMPL_{gender.upper()}.pkl", gender=gender,
+                            num_verts=300, seed=seed)
+    neutral = SMPLBody.from_folder(tmp_path, "neutral")
+    male = BodyShape("male")
+    assert neutral.for_shape(BodyShape("neutral")) is neutral
+    assert neutral.for_shape(male).gender == "male"
+    assert neutral.for_shape(male) is neutral.for_shape(male)  # loaded once
+    with pytest.raises(FileNotFoundError, match="SMPL female model not found"):
+        neutral.for_shape(BodyShape("female"))
+    batch = canonical_batch(neutral, [BodyShape("neutral"), male], "pants",
+                            np.arange(5))
+    assert not torch.allclose(batch.verts[0], batch.verts[1])  # each its gender's template
+    torch.testing.assert_close(batch.verts[1], neutral.for_shape(male).canonical(
+        male, "astar").verts.float())
+    pipe = Pipeline(body_model="smpl", smpl_dir=str(tmp_path))
+    model, gender = pipe._gendered_body("male")
+    assert (model.gender, gender) == ("male", "male")
+    with caplog.at_level("WARNING", logger="clothwild.photo"):
+        model, gender = pipe._gendered_body("female")
+    assert (model.gender, gender) == ("neutral", "neutral")
+    assert "reconstructed on the neutral SMPL body" in caplog.text

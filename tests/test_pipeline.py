@@ -44,7 +44,8 @@ def test_reconstruct_from_params_writes_every_mesh(assets_dirs, tmp_path):
         assert len(r.posed[1]) > 0, g
         assert np.isfinite(r.posed[0]).all()
     names = sorted(p.name for p in out.iterdir())
-    assert names == ["body.obj", "pants.obj", "scene.glb", "shoes.obj", "uppercloth.obj"]
+    assert names == ["body.obj", "pants.obj", "params.json", "scene.glb", "shoes.obj",
+                     "uppercloth.obj"]
     scene = trimesh.load(out / "scene.glb")
     assert set(scene.geometry) == {"body", "uppercloth", "pants", "shoes"}
     body = trimesh.load(out / "body.obj", process=False)

@@ -525,3 +525,29 @@ def test_grid_offsets_are_per_sample_draws_and_jitter_trains(tiny_synth, tmp_pat
                             tmp_path / "jit", progress=False)
     assert result.steps == 1
     assert json.loads((tmp_path / "jit" / "config.json").read_text())["grid_jitter"] is True
+
+
+def test_a_batch_of_gendered_people_on_the_smpl_body(tiny_synth, tmp_path):
+    """With ``body_model = "smpl"`` every batch with a male or female person crashed: the
+    neutral model refused their shapes. Each is now shaped by its gender's file."""
+    from fakes import write_fake_smpl_pkl
+
+    from clothwild.data import load_dataset
+    from clothwild.train.loop import _body_model, _Collate
+
+    for seed, gender in enumerate(("neutral", "male", "female")):
+        write_fake_smpl_pkl(tmp_path / f"SMPL_{gender.upper()}.pkl", gender=gender,
+                            num_verts=300, seed=seed)
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    items = [((0, 0, i), ds[i]) for i in range(len(ds))]
+    batch = _Collate(0, "smpl", str(tmp_path))(items)
+    genders = batch["gender"].tolist()
+    assert genders and set(genders) <= {0, 1}  # gendered people only
+    verts, _ = batch["canonical"]["tpose"]
+    model = _body_model("smpl", str(tmp_path))
+    for i, g in enumerate(genders):
+        from clothwild.body.model import BodyShape
+
+        shape = BodyShape(("male", "female")[g])
+        want = model.for_shape(shape).canonical(shape, "tpose").verts
+        torch.testing.assert_close(verts[i], want.float())

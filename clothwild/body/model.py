@@ -227,6 +227,11 @@ class BodyModel(abc.ABC):
             kind, out.verts[0], named, out.vertex_transforms[0], offs, self.surface_mask
         )
 
+    def for_shape(self, shape: BodyShape) -> BodyModel:
+        """The model that shapes ``shape``: this one, unless the backend keeps one model
+        per gender (SMPL: the file of ``shape.gender`` from the same folder)."""
+        return self
+
     def identity_rotations(self, batch: int = 1, dtype: torch.dtype = torch.float32) -> Tensor:
         """``(B, J, 3, 3)`` identity rotations (the rest pose)."""
         eye = torch.eye(3, dtype=dtype)

@@ -762,6 +762,22 @@ class SMPLBody(BodyModel):
         betas[: len(shape.betas)] = torch.tensor(shape.betas, dtype=torch.float32)
         return betas
 
+    def for_shape(self, shape: BodyShape) -> SMPLBody:
+        """This model for shapes of its gender, else the file of ``shape.gender`` beside
+        this one's (loaded once per folder and gender, :func:`load_smpl_for`): the
+        release shapes, poses and decodes around the gender's own SMPL model.
+
+        Raises:
+            FileNotFoundError: If that gender's file is not in the folder.
+            ValueError: If this model was not read from a file.
+        """
+        if shape.gender == self.gender:
+            return self
+        if not Path(self.source).is_file():
+            raise ValueError(f"this SMPL model ({self.source}) was not read from a file; the "
+                             f"{shape.gender} model beside it is not known")
+        return load_smpl_for(shape, Path(self.source).parent)
+
     def rest(self, shape: BodyShape) -> RestBody:
         """Zero-pose shaped body: ``v = v_template + shapedirs . betas``, ``J = J_regressor v``,
         rest frames ``(24, 4, 4)`` pure translations to ``J`` (float32)."""

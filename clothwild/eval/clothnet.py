@@ -216,7 +216,8 @@ def canonical_bcc_counts(
             continue
         kind = garment_config(g).canonical_pose
         if kind not in canon:
-            canon[kind] = body.canonical(shape, kind).verts.detach().double().numpy()
+            canon[kind] = body.for_shape(shape).canonical(shape, kind).verts.detach() \
+                .double().numpy()
         scored[g] = (canon[kind], verts)
     return bcc_counts(dp_vertex, cloth_label, scored)
 
@@ -242,7 +243,7 @@ def decoded_bcc_counts(
     for g, (z_cut, z_style) in codes.items():
         if g not in _BCC_GARMENTS:
             continue
-        can = body.canonical(shape, garment_config(g).canonical_pose)
+        can = body.for_shape(shape).canonical(shape, garment_config(g).canonical_pose)
         (verts, _), _, _ = decode_garment(assets, g, can, z_cut, z_style, recon)
         meshes[g] = verts
     return canonical_bcc_counts(body, shape, meshes, dp_vertex, cloth_label)

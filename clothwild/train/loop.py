@@ -450,7 +450,10 @@ class _Collate:
         shapes = [sample_body_shape(m, int(g), model)
                   for m, g in zip(batch["meta"], batch["gender"].tolist(), strict=True)]
         kinds = sorted({garment_config(g).canonical_pose for g in GARMENTS})
-        bodies = {kind: [model.canonical(s, kind) for s in shapes] for kind in kinds}
+        # each around its gender's body (SMPL keeps one model per gender; Anny shapes
+        # gender as a phenotype)
+        bodies = {kind: [model.for_shape(s).canonical(s, kind) for s in shapes]
+                  for kind in kinds}
         batch["canonical"] = {kind: stack_canonical(bodies[kind]) for kind in kinds}
         if self.silhouette is not None:
             if "cloth_map" not in batch:

@@ -309,7 +309,12 @@ def canonical_batch(
 
     Args:
         model: The body model the batch's DensePose vertex indices refer to.
-        shapes: ``B`` body identities (the release uses the neutral body for labels).
+        shapes: ``B`` body identities, each shaped by its gender's model
+            (:meth:`~clothwild.body.model.BodyModel.for_shape`: SMPL's gender files, around
+            which the release's SMPLicit layer decodes). Deviation: the release places
+            the DensePose labels on the neutral SMPL body of the same betas, clothwild on
+            this same gendered body (one body per sample for both; the two differ by the
+            templates' few centimetres).
         garment: Garment type (its canonical pose: T-pose, or A* for pants and skirts).
         anchor_index: ``(K,)`` the decoder's anchor vertex indices.
 
@@ -317,7 +322,8 @@ def canonical_batch(
         :class:`CanonicalBatch` in float32.
     """
     cfg = garment_config(garment)
-    verts, joints = stack_canonical([model.canonical(s, cfg.canonical_pose) for s in shapes])
+    verts, joints = stack_canonical([model.for_shape(s).canonical(s, cfg.canonical_pose)
+                                     for s in shapes])
     idx = torch.as_tensor(np.asarray(anchor_index), dtype=torch.long)
     mask = torch.as_tensor(np.asarray(model.surface_mask, dtype=bool))
     return CanonicalBatch(verts, joints, verts[:, idx], mask)

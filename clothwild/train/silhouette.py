@@ -47,6 +47,7 @@ def posed_body(model: BodyModel, shape: BodyShape, body_pose: Mapping[str, Any])
     """The person's posed body from ``Sample.meta["body_pose"]`` (batch of one)."""
     pose = torch.as_tensor(np.asarray(body_pose["axis_angle"]), dtype=torch.float32)
     transl = torch.as_tensor(np.asarray(body_pose["translation"]), dtype=torch.float32)
+    model = model.for_shape(shape)
     with torch.no_grad():
         return model.forward(model.rest(shape), model.rotations_from_pose(pose.reshape(1, -1)),
                              transl.reshape(1, 3))
