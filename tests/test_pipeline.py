@@ -115,9 +115,11 @@ def test_release_posing_per_chunk_equals_the_one_step_posing(assets_dirs, kind):
     corr = release_pose(mesh, canon, target, rig, chunk=1000)  # three chunks, the last short
     np.testing.assert_allclose(np.asarray(mesh.vertices),
                                pose_garment(verts, canon, target, corr), rtol=0, atol=1e-5)
-    # the body it searches is posed in float32 for every chunk: a near tie may go the other
-    # way than against the canonical body's own vertices
-    assert np.mean(corr == nearest_body_vertices_release(verts, canon)) > 0.99
+    # the body it searches is posed in float32 for every chunk, with the canonical pose's
+    # blendshapes as the release's: the canonical body's own nearest vertices (a near tie
+    # may go the other way; without the blendshapes, 0.2% of the A* vertices did)
+    agree = np.mean(corr == nearest_body_vertices_release(verts, canon))
+    assert agree >= 0.999, agree
 
 
 def test_dense_and_narrow_band_configs_agree(assets_dirs, tmp_path):

@@ -30,7 +30,15 @@ labelled DensePose point counts (the release draws 196 with replacement, and cou
 vertex that several points share once), and every garment vertex is a candidate (the
 release keeps every 8th vertex of the upper and of the lower garments to save GPU memory,
 which leaves about 3 cm between kept vertices on a 128^3 mesh: ``vertex_stride=8`` of
-:func:`bcc_counts` does the same).
+:func:`bcc_counts` does the same). And the meshes: the release reconstructs each
+person in SMPL's zero pose with zero betas ("For BCC calculation, T-posed mesh is used":
+the pants and skirts re-posed from their A* pose, smoothed a second time) and measures
+against that body; clothwild measures each garment's canonical mesh (pants and skirts in
+A*, smoothed once) against the canonical body it was decoded on, of the person's own
+shape (:func:`clothwild.eval.clothnet.canonical_bcc_counts`): no re-posing step between
+the decoder and the score, and the body whose vertices the DensePose labels name. The A*
+pose moves the hips by 0.04 rad, a centimetre or so at the knees, against the 3 cm
+coverage radius.
 """
 
 from __future__ import annotations

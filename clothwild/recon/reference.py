@@ -101,8 +101,9 @@ def release_pose(mesh: object, canonical: CanonicalBody, target: BodyOutput, rig
 
     For every ``chunk`` garment vertices, in float32 torch as the release: the vertices
     (``mesh.vertices[chunk]``) as a tensor; the whole body's skinning transforms
-    ``T = W A`` of the canonical pose and every body vertex posed with them (or, when the
-    canonical pose is the rest pose, the rest body itself); the nearest body vertex of every
+    ``T = W A`` of the canonical pose and every body vertex, with the canonical pose's
+    blendshapes, posed with them (or, when the canonical pose is the rest pose, the rest
+    body itself); the nearest body vertex of every
     garment vertex by brute force (squared distances to every surface vertex, ``torch.min``);
     unless the canonical pose is the rest pose, the garment vertices un-posed with the
     inverse of their vertex's transform and its pose blendshape removed; the target pose's
@@ -124,6 +125,8 @@ def release_pose(mesh: object, canonical: CanonicalBody, target: BodyOutput, rig
     surface = torch.from_numpy(canonical.surface_index)
     o_from = None if canonical.pose_offsets is None else canonical.pose_offsets.float()
     o_to = None if target.pose_offsets is None else target.pose_offsets[0].float()
+    posed_h = rest_h if o_from is None else _homogeneous(
+        rig.rest_verts.detach().float().cpu() + o_from)
     verts = mesh.vertices
     found = np.empty(len(verts), dtype=np.int64)
     with torch.inference_mode():
@@ -131,9 +134,9 @@ def release_pose(mesh: object, canonical: CanonicalBody, target: BodyOutput, rig
             v_cloth = torch.tensor(np.asarray(verts[s:s + chunk]), dtype=torch.float32)
             if rig.canonical_is_rest:
                 v_body = rest_h[:, :3, 0]
-            else:
+            else:  # the body as the release poses it: shaped, plus the pose blendshapes
                 t_from = blend_transforms(W, a_from)[0]
-                v_body = torch.matmul(t_from, rest_h)[:, :3, 0]
+                v_body = torch.matmul(t_from, posed_h)[:, :3, 0]
             corr = surface[release_nearest(v_body[surface], v_cloth)]
             found[s:s + chunk] = corr.numpy()
             if not rig.canonical_is_rest:
