@@ -37,7 +37,7 @@ against that body; clothwild measures each garment's canonical mesh (pants and s
 A*, smoothed once) against the canonical body it was decoded on, of the person's own
 shape (:func:`clothwild.eval.clothnet.canonical_bcc_counts`): no re-posing step between
 the decoder and the score, and the body whose vertices the DensePose labels name. The A*
-pose moves the hips by 0.04 rad, a centimetre or so at the knees, against the 3 cm
+pose turns the hips by 0.04 rad, about 2 cm at the knees, against the 3 cm
 coverage radius.
 """
 
