@@ -205,10 +205,16 @@ def test_report_files(tmp_path):
     assert ("| smplicit_fits | 35.0 | n/a | 33.0 | n/a | 0.750 | 40.00 | 36.500 | 37.80 | 45.66 "
             "| 0.700 | 105.43 |" in text)
     assert "| BCC | 0.870 | 0.846 |" in text and "Not run for this report" in text
-    assert "- lower CD than the fits: **holds** (mean 30.0 vs 35.0 mm)" in text
+    # results.json says the claims as the report does, to be read without it
+    saved = json.loads((tmp_path / "results.json").read_text())
+    assert saved["claims"][0] in text and saved["claims"][0].startswith("- lower CD")
+    # without an error a difference is not read (it was "holds")
+    assert ("- lower CD than the fits: **unresolved (no error)** (mean 30.0 vs 35.0 mm, "
+            "difference -5.0 mm)") in text
     assert "on the medians" not in text  # the fits have none here
     # the fits of an older summary have no per-photo BCC: the pooled one makes the claim
-    assert "- higher BCC than the fits: **holds** (0.810 vs 0.750, difference +0.060)" in text
+    assert ("- higher BCC than the fits: **unresolved (no error)** (0.810 vs 0.750, "
+            "difference +0.060)") in text
     both = json.loads(json.dumps(recon))
     both["methods"]["smplicit_fits"]["bcc_per_photo"] = 0.80
     text2 = write_report(tmp_path / "per_photo", scores, both, []).read_text()
@@ -216,7 +222,7 @@ def test_report_files(tmp_path):
             "evaluation does: **within the noise** (0.840 vs 0.800, difference +0.040 +- "
             "0.050 (paired SE, same people))") in text2
     assert ("  - pooled over all points, where people with many labelled points weigh more: "
-            "**holds** (0.810 vs 0.750, difference +0.060)") in text2
+            "**unresolved (no error)** (0.810 vs 0.750, difference +0.060)") in text2
     assert json.loads((tmp_path / "per_photo" / "results.json").read_text())[
         "smplicit_fits"]["bcc_per_photo"] == 0.80
     assert "BCC per sample" not in text2
@@ -315,7 +321,7 @@ def test_fits_claims_read_the_noise():
     a = {"cd_mm": 50.0, "bcc": 0.80, "bcc_stderr": 0.02, "s_per_image": 1.0}
     b = {"cd_mm": 46.0, "bcc": 0.78, "bcc_stderr": 0.02, "s_per_image": 60.0}
     cd, bcc, speed = fits_claims({"clothwild": a, "smplicit_fits": b})  # no code times
-    assert "**does not hold** (mean 50.0 vs 46.0 mm)" in cd
+    assert "**unresolved (no error)** (mean 50.0 vs 46.0 mm, difference +4.0 mm)" in cd
     assert "**within the noise**" in bcc and "+0.020 +- 0.028" in bcc
     assert "**holds** (60.0x; the paper's own figures: 10.3x)" in speed
     assert fits_claims({"clothwild": a}) == []
@@ -342,6 +348,35 @@ def test_fits_claims_read_the_noise():
     assert median == ("  - on the medians, which the few photos with a failed body fit sway "
                       "less: **within the noise** (median 41.5 vs 41.8 mm, difference -0.3 "
                       "+- 0.6 mm (paired SE of the medians, same people))")
+
+
+def test_the_cd_claim_is_read_on_the_photos_both_methods_have():
+    """A method without a CD on the hardest photos had the lower mean and the claim "held"
+    by 15 mm, where it was 1 mm worse on every photo both had."""
+    from clothwild.eval.reconstruct import summarise_records
+    from clothwild.eval.report import fits_claims
+
+    def rec(i):
+        hard = i >= 90
+        fits = 200.0 if hard else 40.0 + i % 7
+        return {"index": i, "person": f"p{i}", "result": True, "bcc_key": None,
+                "kp_px": 3.0, "kp_mm": 50.0,
+                "methods": {"clothwild": {"cd_mm": None if hard else fits + 1.0,
+                                          "surface_cd_mm": None if hard else fits + 1.0,
+                                          "seconds": 1.0, "code_seconds": 0.1, "bcc": None},
+                            "smplicit_fits": {"cd_mm": fits, "surface_cd_mm": fits,
+                                              "seconds": 40.0, "code_seconds": 39.0,
+                                              "bcc": None}}}
+
+    summary = summarise_records([rec(i) for i in range(100)],
+                                ("clothwild", "smplicit_fits"))["methods"]
+    cw = summary["clothwild"]
+    assert cw["cd_paired_photos"] == {"smplicit_fits": 90}
+    assert cw["cd_paired_difference_mm"]["smplicit_fits"] == pytest.approx(1.0)
+    assert cw["cd_median_paired_difference_mm"]["smplicit_fits"] == pytest.approx(1.0)
+    cd = fits_claims(summary)[0]
+    assert cd.startswith("- lower CD than the fits: **does not hold** (mean ")
+    assert "difference on the 90 photos both have +1.0 +- 0.0 mm" in cd
 
 
 def test_mean_difference_stderr_is_the_paired_bootstrap_of_the_means():

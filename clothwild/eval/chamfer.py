@@ -21,7 +21,10 @@ whose body fit fails).
 
 :func:`aligned_chamfer` also reports the same with point-to-*surface* distances
 (``surface_cd_mm``: each mesh's vertices to the other's triangles), which does not depend
-on how finely each mesh is tessellated. They are found by a float32 BVH
+on how finely the *other* mesh is tessellated (the nearest-vertex CD grows with its
+vertex spacing); the mean over each mesh's own vertices still weighs its finely
+tessellated regions more (:func:`surface_chamfer_mm`, area
+sampled, does not). They are found by a float32 BVH
 (:class:`clothwild.ops.bvh_distance.BVHMeshDistance`, 10-15x faster than the exact float64
 search on these meshes, within micrometres of it).
 """

@@ -634,6 +634,8 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
         cd_paired: dict[str, float | None] = {}
         cd_median_paired: dict[str, float | None] = {}
         cd_difference: dict[str, float | None] = {}
+        cd_median_difference: dict[str, float | None] = {}
+        cd_photos: dict[str, int] = {}
         for m in methods:
             if m != "clothwild":
                 common = sorted(set(mine) & set(cd_by_photo[m]))
@@ -643,9 +645,16 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
                 cd_paired[m] = mean_difference_stderr(*pair, keys=keys)
                 cd_median_paired[m] = median_difference_stderr(*pair, keys=keys)
                 cd_difference[m] = float((pair[0] - pair[1]).mean()) if common else None
+                cd_median_difference[m] = (float(np.median(pair[0]) - np.median(pair[1]))
+                                           if common else None)
+                cd_photos[m] = len(common)
+        # the differences and their errors on the photos both methods have a CD for: the
+        # claims are read on these (each method's own mean may cover other photos)
         summary["clothwild"]["cd_paired_difference_mm"] = cd_difference
         summary["clothwild"]["cd_paired_stderr"] = cd_paired
+        summary["clothwild"]["cd_median_paired_difference_mm"] = cd_median_difference
         summary["clothwild"]["cd_median_paired_stderr"] = cd_median_paired
+        summary["clothwild"]["cd_paired_photos"] = cd_photos
     kp_px = [r["kp_px"] for r in records if r["kp_px"] is not None]
     kp_mm = [r["kp_mm"] for r in records if r["kp_mm"] is not None]
     bodynet = {"keypoint_px": float(np.median(kp_px)) if kp_px else None,

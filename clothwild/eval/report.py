@@ -34,7 +34,7 @@ from clothwild.io.markdown import gender_rows
 from clothwild.io.markdown import number as _f
 from clothwild.io.markdown import plus_minus as _pm
 
-__all__ = ["ABLATIONS", "ABLATION_KEYS", "CLOTHNET_KEYS", "CONTROLS", "PAPER",
+__all__ = ["ABLATIONS", "ABLATION_KEYS", "CLOTHNET_KEYS", "CONTROLS", "PAIRED_KEYS", "PAPER",
            "ablation_commands", "ablation_notes", "ablation_order", "bar_chart",
            "bcc_breakdown_lines", "breakdown_lines", "fidelity_lines", "pw3d_lines",
            "read_ablation_results", "read_clothnet_results", "read_garment_fidelity",
@@ -274,6 +274,13 @@ def ablation_notes(ablations: dict[str, dict[str, Any]],
     return text
 
 
+#: clothwild's paired comparisons with each other method on the same photos, kept in
+#: ``results.json`` beside its own scores (``{method: value}`` each).
+PAIRED_KEYS = ("cd_paired_difference_mm", "cd_paired_stderr",
+               "cd_median_paired_difference_mm", "cd_median_paired_stderr",
+               "cd_paired_photos", "bcc_paired_stderr", "bcc_per_photo_paired_stderr")
+
+
 def _combined_se(a: float | None, b: float | None) -> float | None:
     """Standard error of the difference of two independent estimates (``None`` if either
     is unknown); a difference beyond twice it is called resolved."""
@@ -283,6 +290,17 @@ def _combined_se(a: float | None, b: float | None) -> float | None:
 def _within_noise(difference: float, se: float | None) -> bool:
     """Whether a difference lies within twice its standard error (``se`` unknown: no)."""
     return se is not None and abs(difference) <= 2 * se
+
+
+def _verdict(difference: float, se: float | None, better: bool) -> str:
+    """A claim's reading: "holds" / "does not hold" beyond twice the standard error,
+    "within the noise" inside it, "unresolved (no error)" without one (fewer than two
+    people)."""
+    if se is None:
+        return "unresolved (no error)"
+    if _within_noise(difference, se):
+        return "within the noise"
+    return "holds" if better else "does not hold"
 
 
 def _paired(pairs: dict[str, Any], a: str, b: str) -> float | None:
@@ -386,9 +404,10 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
 def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
     """The paper's claims against the SMPLicit fits (Table 2; the evaluation issue's
     targets), each read off the reconstruction figures: lower CD (the mean over the photos,
-    as the release prints it; the medians' reading beside it) and higher BCC (each
-    beyond twice the paired standard error of the difference on the same people, where the
-    evaluation has it, else "within the noise"; BCC without it: the combined error),
+    as the release prints it; the medians' reading beside it) and higher BCC, each read on
+    the photos both methods have a score for and held when beyond twice the paired
+    standard error of the difference (BCC without it: the combined error; no error at
+    all: "unresolved"), else "within the noise",
     >= 50x faster (with what finding the codes alone takes, and the bound the shared
     stages put on the ratio)."""
     a, b = methods.get("clothwild"), methods.get("smplicit_fits")
@@ -396,22 +415,29 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
         return []
     out = []
 
-    def cd_claim(key: str, se_key: str, what: str) -> str | None:
+    def cd_claim(key: str, diff_key: str, se_key: str, what: str) -> str | None:
         if a.get(key) is None or b.get(key) is None:
             return None
-        d = a[key] - b[key]
+        # read on the photos both have a CD for (each method's own mean may cover others:
+        # a method that fails on the hard photos must not look better for it)
+        d = (a.get(diff_key) or {}).get("smplicit_fits")
         se = (a.get(se_key) or {}).get("smplicit_fits")
-        verdict = ("within the noise" if _within_noise(d, se)
-                   else "holds" if d < 0 else "does not hold")
-        how = (f", difference {d:+.1f} +- {se:.1f} mm (paired SE of the {what}s, same "
-               "people)") if se is not None else ""
+        n = (a.get("cd_paired_photos") or {}).get("smplicit_fits")
+        if d is None:  # records of before the paired differences: the same photos
+            d = a[key] - b[key]
+        verdict = _verdict(d, se, better=d < 0)
+        on = (f" on the {n} photos both have" if n is not None
+              and n < max(a.get("people") or 0, b.get("people") or 0) else "")
+        how = (f", difference{on} {d:+.1f} +- {se:.1f} mm (paired SE of the {what}s, same "
+               "people)") if se is not None else f", difference{on} {d:+.1f} mm"
         return f"**{verdict}** ({what} {a[key]:.1f} vs {b[key]:.1f} mm{how})"
 
     # the release's CD is the mean over the photos: the claim is read on it
-    mean = cd_claim("cd_mm", "cd_paired_stderr", "mean")
+    mean = cd_claim("cd_mm", "cd_paired_difference_mm", "cd_paired_stderr", "mean")
     if mean is not None:
         out.append(f"- lower CD than the fits: {mean}")
-        median = cd_claim("cd_median_mm", "cd_median_paired_stderr", "median")
+        median = cd_claim("cd_median_mm", "cd_median_paired_difference_mm",
+                          "cd_median_paired_stderr", "median")
         if median is not None:
             out.append(f"  - on the medians, which the few photos with a failed body fit "
                        f"sway less: {median}")
@@ -422,8 +448,7 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
         paired = (a.get(f"{key}_paired_stderr") or {}).get("smplicit_fits")
         se = paired if paired is not None else _combined_se(a.get(f"{key}_stderr"),
                                                             b.get(f"{key}_stderr"))
-        verdict = ("within the noise" if _within_noise(d, se)
-                   else "holds" if d > 0 else "does not hold")
+        verdict = _verdict(d, se, better=d > 0)
         how = " (paired SE, same people)" if paired is not None else ""
         return (f"**{verdict}** ({a[key]:.3f} vs {b[key]:.3f}, difference "
                 f"{d:+.3f}{_pm(se)}{how})")
@@ -691,6 +716,12 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                    "bcc_per_photo": r.get("bcc_per_photo"),
                    "bcc_per_photo_stderr": r.get("bcc_per_photo_stderr")}
                for m, r in methods.items()}
+    # the paired differences the claims are read on, and the claims as the report says
+    # them, so that results.json alone can reproduce the verdicts
+    for key in PAIRED_KEYS:
+        if key in methods.get("clothwild", {}):
+            results["clothwild"][key] = methods["clothwild"][key]
+    results["claims"] = fits_claims(methods)
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in CLOTHNET_KEYS}
     if recon.get("seconds_source"):  # the seconds per image of a timing run of their own
         results["seconds_source"] = {k: recon["seconds_source"].get(k)
