@@ -12,13 +12,18 @@ several boxes are given). Per image:
   matches, and reconstructs it again when the image or the settings changed (markers of
   an earlier clothwild without them are trusted);
 * two images whose result folders would coincide (``a.jpg`` and ``a.png`` side by side)
-  each get their suffix in the folder's name (``a_jpg/``, ``a_png/``);
-* a failure (unreadable image, no person found, ...) is reported with its reason and the
-  batch goes on; nothing of a failed image is written.
+  each get their suffix in the folder's name (``a_jpg/``, ``a_png/``), and a number after
+  it where that is not enough (``a_jpg_2/``);
+* the images under the output folder (when it lies inside the source folder: its
+  previews) are not inputs;
+* a failure (unreadable image, no person found, a file that cannot be written, ...) is
+  reported with its reason and the batch goes on; nothing of a failed image is written
+  (an earlier run's files of one person or of several are replaced as a whole,
+  :func:`clothwild.io.export.write_people`).
 
-At the end ``OUT/summary.json`` (atomically) lists every image with its status
-(``done``, ``skipped``, ``failed``), reason and seconds, plus the counts; the command exits
-non-zero only if something failed.
+At the end (also when interrupted) ``OUT/summary.json`` (atomically) lists every image
+with its status (``done``, ``skipped``, ``failed``), reason and seconds, plus the counts;
+the command exits non-zero only if something failed.
 """
 
 from __future__ import annotations
@@ -45,8 +50,10 @@ IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp", ".gif", ".tif", ".tiff", ".we
 DONE = "done.json"
 
 
-def list_images(source: str | os.PathLike[str]) -> tuple[Path, list[Path]]:
-    """``(base folder, image paths)`` of a folder (recursive) or a list file.
+def list_images(source: str | os.PathLike[str], exclude: str | os.PathLike[str] | None = None
+                ) -> tuple[Path, list[Path]]:
+    """``(base folder, image paths)`` of a folder (recursive) or a list file; images under
+    ``exclude`` (a batch's output folder inside its source: its previews) are left out.
 
     Raises:
         FileNotFoundError: If ``source`` does not exist.
@@ -55,9 +62,14 @@ def list_images(source: str | os.PathLike[str]) -> tuple[Path, list[Path]]:
     """
     src = Path(source)
     kinds = ", ".join(sorted(IMAGE_SUFFIXES))
+    skip = None if exclude is None else Path(exclude).resolve()
+
+    def outside(p: Path) -> bool:
+        return skip is None or not p.resolve().is_relative_to(skip)
+
     if src.is_dir():
         files = sorted(p for p in src.rglob("*")
-                       if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
+                       if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES and outside(p))
         if not files:
             raise ValueError(f"{src}: no images in this folder or below (expected {kinds})")
         return src, files
@@ -91,10 +103,12 @@ def _relative(base: Path, image: Path) -> Path:
 
 def result_dirs(out: Path, base: Path, images: list[Path]) -> list[Path]:
     """Each image's result folder: ``out/<relative path without suffix>``, or with the
-    suffix as ``_ext`` for images whose folders would otherwise coincide.
+    suffix as ``_ext`` for images whose folders would otherwise coincide, and ``_2``,
+    ``_3``, ... after it where they still do (``a.jpg`` beside ``a.JPG``, or images of
+    one name from folders outside the list's).
 
     Raises:
-        ValueError: If two images still share a folder (the same file listed twice).
+        ValueError: If the same file is listed twice.
     """
     plain = [out / _relative(base, im).with_suffix("") for im in images]
     taken: dict[Path, int] = {}
@@ -103,12 +117,18 @@ def result_dirs(out: Path, base: Path, images: list[Path]) -> list[Path]:
     dirs = [d if taken[d] == 1 else d.with_name(d.name + "_" + im.suffix.lstrip(".").lower())
             for d, im in zip(plain, images, strict=True)]
     seen: dict[Path, Path] = {}
+    out_dirs = []
     for d, im in zip(dirs, images, strict=True):
         if d in seen:
-            raise ValueError(f"{im} and {seen[d]} would share the result folder {d} "
-                             "(the same image listed twice?)")
+            if seen[d].resolve() == im.resolve():
+                raise ValueError(f"{im} is listed twice (also as {seen[d]})")
+            k = 2
+            while d.with_name(f"{d.name}_{k}") in seen:
+                k += 1
+            d = d.with_name(f"{d.name}_{k}")
         seen[d] = im
-    return dirs
+        out_dirs.append(d)
+    return out_dirs
 
 
 def _marker_matches(marker: Path, image_sha: str, settings: str) -> bool:
@@ -158,8 +178,9 @@ def reconstruct_batch(
     Returns:
         :class:`BatchSummary` (also written to ``out/summary.json``).
     """
-    base, images = list_images(source)
+
     out = Path(out)
+    base, images = list_images(source, exclude=out)
     summary = BatchSummary()
     boxes = list(boxes or [])
     bar = None
@@ -170,7 +191,23 @@ def reconstruct_batch(
     say = report or (lambda line: logger.warning("%s", line))
     settings = json.dumps({"pipeline": repr(getattr(pipeline, "config", None)),
                            "boxes": [repr(b) for b in boxes]})
-    for image, folder in zip(images, result_dirs(out, base, images), strict=True):
+    try:
+        _run(pipeline, images, result_dirs(out, base, images), boxes, settings, summary,
+             say, bar)
+    finally:  # also when interrupted: what was done so far
+        if bar is not None:
+            bar.close()
+        atomic_write_text(out / "summary.json",
+                          json.dumps(summary.to_json(), indent=2) + "\n")
+    return summary
+
+
+def _run(pipeline: Any, images: list[Path], folders: list[Path], boxes: list[Any],
+         settings: str, summary: BatchSummary, say: Callable[[str], None], bar: Any) -> None:
+    """The per-image loop of :func:`reconstruct_batch`."""
+    from clothwild.io.export import write_people
+
+    for image, folder in zip(images, folders, strict=True):
         t0 = time.perf_counter()
         item: dict[str, Any] = {"image": str(image), "out": str(folder)}
         try:
@@ -188,29 +225,24 @@ def reconstruct_batch(
                 results = ([pipeline.reconstruct(image)] if not boxes
                            else [pipeline.reconstruct(image, b) for b in boxes])
                 files = [r.files() for r in results]
-            except Exception as err:  # noqa: BLE001 - one bad photo must not end a batch
-                item.update(status="failed", reason=f"{type(err).__name__}: {err}")
-                say(f"failed: {image}: {err}")
-                if not isinstance(err, ClothwildError | ValueError | OSError):
-                    logger.exception("unexpected error on %s", image)
-            else:
-                from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
-
+                # the writes too: a full disk or a file in the way fails this image only
                 marker.unlink(missing_ok=True)  # until the new files are all in place
-                for k, f in enumerate(files):
-                    write_outputs(folder if len(files) == 1 else folder / f"person{k}", f,
-                                  replaces=RECONSTRUCTION_FILES)
+                write_people(folder, files)
                 people = [{"gender": r.gender, "garments": sorted(r.garments),
                            "existence": r.existence} for r in results]
                 atomic_write_text(marker, json.dumps({"people": people,
                                                       "image_sha256": image_sha,
                                                       "settings": settings}) + "\n")
+            except Exception as err:  # noqa: BLE001 - one bad photo must not end a batch
+                item.update(status="failed", reason=f"{type(err).__name__}: {err}")
+                text = str(err)  # most errors name the image already
+                say(f"failed: {text}" if text.startswith(str(image))
+                    else f"failed: {image}: {text}")
+                if not isinstance(err, ClothwildError | ValueError | OSError):
+                    logger.exception("unexpected error on %s", image)
+            else:
                 item.update(status="done", people=len(results))
         item["seconds"] = round(time.perf_counter() - t0, 3)
         summary.items.append(item)
         if bar is not None:
             bar.update(1)
-    if bar is not None:
-        bar.close()
-    atomic_write_text(out / "summary.json", json.dumps(summary.to_json(), indent=2) + "\n")
-    return summary

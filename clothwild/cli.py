@@ -920,14 +920,29 @@ def _run_photo(args: argparse.Namespace) -> int:
     import time
 
     from clothwild.io.image import load_image
-    from clothwild.photo import Pipeline, PipelineConfig, parse_bbox, read_detections
+    from clothwild.photo import (
+        Pipeline,
+        PipelineConfig,
+        check_box_in_image,
+        parse_bbox,
+        read_detections,
+    )
     from clothwild.recon.pipeline import ReconConfig
 
     batch = Path(args.image).is_dir() or Path(args.image).suffix.lower() == ".txt"
     image = None if batch else load_image(args.image)  # bad images fail before any model
-    boxes = [parse_bbox(b, "--bbox") for b in args.bbox or []]
+    if Path(args.out).exists() and not Path(args.out).is_dir():
+        raise NotADirectoryError(f"{args.out}: a file; expected the output folder")
+    if batch and (args.detections or args.pose2pose):  # one photo's boxes or body
+        raise ValueError(f"{'--detections' if args.detections else '--pose2pose'} applies "
+                         "to one photo (its boxes or body), not to a folder or list of them")
+    boxes = [(parse_bbox(b, "--bbox"), f"--bbox {b!r}") for b in args.bbox or []]
     if args.detections:
-        boxes += read_detections(args.detections)
+        boxes += [(b, f"{args.detections}: person box {i}")
+                  for i, b in enumerate(read_detections(args.detections))]
+    for box, where in boxes if image is not None else ():  # all before the first person
+        check_box_in_image(box, image.shape[1], image.shape[0], f"{args.image}: {where}:")
+    boxes = [b for b, _ in boxes]
     config = PipelineConfig(
         body_model=args.body_model, cloth_model=args.cloth_model, clothnet=args.clothnet,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
@@ -960,7 +975,7 @@ def _run_photo(args: argparse.Namespace) -> int:
                              for b in boxes])
         except NoPersonError as err:
             raise NoPersonError(f"{args.image}: {err}") from None
-        from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
+        from clothwild.io.export import write_people
 
         out = Path(args.out)
         files = []
@@ -969,9 +984,9 @@ def _run_photo(args: argparse.Namespace) -> int:
             files.append(r.files())
             r.timings["export"] = time.perf_counter() - t0
             r.timings["total"] = r.timings.get("total", 0.0) + r.timings["export"]
-        for i, (r, f) in enumerate(zip(results, files, strict=True)):
+        write_people(out, files)
+        for i, r in enumerate(results):
             folder = out if len(results) == 1 else out / f"person{i}"
-            write_outputs(folder, f, replaces=RECONSTRUCTION_FILES)
             present = ", ".join(f"{g} {s:.2f}" for g, s in r.existence.items())
             print(f"person {i}: {r.gender}; existence {present}")
             print(f"  garments: {', '.join(r.garments) or 'none'}; files in {folder}")

@@ -61,6 +61,7 @@ if TYPE_CHECKING:
 _T = TypeVar("_T")
 
 __all__ = ["EXISTENCE_THRESHOLD", "PhotoReconstruction", "Pipeline", "PipelineConfig",
+           "check_box_in_image", "person_boxes",
            "check_bbox", "demo_image_path", "fit_raster_camera", "parse_bbox"]
 
 logger = logging.getLogger(__name__)
@@ -194,8 +195,8 @@ def read_detections(path: str | os.PathLike[str]) -> list[np.ndarray]:
     """The person boxes of a COCO-style detections JSON: a list of objects with ``bbox``
     ``[x, y, w, h]`` (pixels), as a detector's COCO results file writes them; those with a
     ``category_id`` other than a person's (:data:`COCO_PERSON`) are left out, the rest
-    kept in the file's order (``score`` and ``image_id`` are not read: give the file of
-    one photo).
+    kept in the file's order (``score`` is not read; a file of several images'
+    ``image_id`` is refused: give the file of one photo).
 
     Returns:
         ``(4,)`` float64 boxes, for :meth:`Pipeline.reconstruct_all`.
@@ -207,9 +208,21 @@ def read_detections(path: str | os.PathLike[str]) -> list[np.ndarray]:
     from clothwild.data.files import read_json
 
     doc = read_json(path, "detections JSON (a list of objects with 'bbox')")
+    return person_boxes(doc, str(path))
+
+
+def person_boxes(doc: Any, source: str = "detections") -> list[np.ndarray]:
+    """The person boxes of a parsed COCO detections list (:func:`read_detections`'s rules;
+    ``source`` names it in errors)."""
+    path = source
     if not isinstance(doc, list) or not all(isinstance(d, dict) and "bbox" in d
                                             for d in doc):
         raise ValueError(f"{path}: expected a list of objects with 'bbox'")
+    images = {repr(d["image_id"]) for d in doc if "image_id" in d}
+    if len(images) > 1:  # every box would be taken as this photo's
+        raise ValueError(f"{path}: detections of {len(images)} images (image_id "
+                         f"{', '.join(sorted(images)[:3])}{', ...' if len(images) > 3 else ''}"
+                         "); expected those of the one photo reconstructed")
     boxes = []
     for i, d in enumerate(doc):
         box = d["bbox"]
@@ -229,6 +242,15 @@ def read_detections(path: str | os.PathLike[str]) -> list[np.ndarray]:
         raise ValueError(f"{path}: no person box among its {len(doc)} detections (entries "
                          f"without a category_id, or category_id {COCO_PERSON})")
     return boxes
+
+
+def check_box_in_image(box: Any, width: float, height: float, what: str = "bbox") -> None:
+    """Raise ``ValueError`` if an ``xywh`` box lies wholly outside a ``width x height``
+    photo (``what`` names the box)."""
+    x, y, w, h = (float(v) for v in np.asarray(box, dtype=np.float64).reshape(4))
+    if x >= width or y >= height or x + w <= 0 or y + h <= 0:
+        raise ValueError(f"{what} {[round(v, 2) for v in (x, y, w, h)]} lies outside the "
+                         f"{round(width)}x{round(height)} image")
 
 
 @dataclass
@@ -616,10 +638,9 @@ class Pipeline:
         t0 = time.perf_counter()
         with timer("load"):
             rgb, scale, box = self._load(image, bbox)
-        if box is not None:
+        if box is not None:  # named as given, in the photo's own pixels
             h, w = rgb.shape[:2]
-            if box[0] >= w or box[1] >= h or box[0] + box[2] <= 0 or box[1] + box[3] <= 0:
-                raise ValueError(f"bbox {box.tolist()} lies outside the {w}x{h} image")
+            check_box_in_image(box / scale, w / scale, h / scale, "bbox")
         body_source = None
         if pose2pose is not None:
             from clothwild.io.params import parse_pose2pose
@@ -679,12 +700,16 @@ class Pipeline:
     def reconstruct_all(self, image: ImageSource, boxes: Any) -> list[PhotoReconstruction]:
         """Reconstruct one person per box (``(N, 4)`` ``xywh``, or a COCO detections list
         of dicts with ``bbox``)."""
-        if isinstance(boxes, list | tuple) and boxes and isinstance(boxes[0], dict):
-            missing = [i for i, d in enumerate(boxes) if not isinstance(d, dict) or "bbox" not in d]
-            if missing:
-                raise ValueError(f"detection {missing[0]}: expected an object with a bbox")
-            boxes = [d["bbox"] for d in boxes]
-        checked = [check_bbox(b, f"box {i}") for i, b in enumerate(boxes)]
+        if boxes is None or isinstance(boxes, str | bytes) or not len(boxes):
+            raise ValueError(f"boxes: expected one or more boxes (or COCO detections), got "
+                             f"{boxes!r}")
+        if isinstance(boxes, list | tuple) and isinstance(boxes[0], dict):
+            checked = person_boxes(list(boxes))  # as read_detections: person boxes only
+        else:
+            checked = [check_bbox(b, f"box {i}") for i, b in enumerate(boxes)]
+        rgb, scale, _ = self._load(image, None)
+        for i, b in enumerate(checked):  # every box checked before any is reconstructed
+            check_box_in_image(b, rgb.shape[1] / scale, rgb.shape[0] / scale, f"box {i}")
         return [self.reconstruct(image, b) for b in checked]
 
     def _gendered_body(self, gender: str) -> tuple[BodyModel, str]:

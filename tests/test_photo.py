@@ -208,6 +208,33 @@ def test_read_detections_keeps_the_person_boxes_of_a_coco_results_file(tmp_path)
     det.write_text("{}")
     with pytest.raises(ValueError, match="det.json: expected a list of objects with 'bbox'"):
         read_detections(det)
+    # a results file of several images: each photo would have taken every image's boxes
+    det.write_text(json.dumps([{"image_id": 1, "bbox": [0, 0, 5, 5]},
+                               {"image_id": 2, "bbox": [1, 1, 5, 5]}]))
+    with pytest.raises(ValueError, match="det.json: detections of 2 images"):
+        read_detections(det)
+
+
+def test_reconstruct_all_takes_the_person_boxes_and_checks_them_first(tmp_path):
+    """The API used every detection (a car's box too) where the CLI kept the people's, and
+    one box outside the photo failed after the others were reconstructed."""
+    from clothwild.photo import Pipeline
+
+    pipe = Pipeline()
+    calls = []
+    pipe.reconstruct = lambda image, b: calls.append(b) or b  # noqa: ARG005
+    img = np.zeros((100, 80, 3), np.uint8)
+    got = pipe.reconstruct_all(img, [{"bbox": [10, 10, 20, 40], "category_id": 1},
+                                     {"bbox": [0, 0, 5, 5], "category_id": 3}])
+    assert [b.tolist() for b in got] == [[10, 10, 20, 40]]
+    calls.clear()
+    with pytest.raises(ValueError, match=r"box 1 \[500.0, 10.0, 20.0, 40.0\] lies outside the "
+                                         "80x100 image"):
+        pipe.reconstruct_all(img, [[10, 10, 20, 40], [500, 10, 20, 40]])
+    assert calls == []  # nothing reconstructed
+    for empty in (None, []):
+        with pytest.raises(ValueError, match="expected one or more boxes"):
+            pipe.reconstruct_all(img, empty)
 
 
 def test_the_existence_threshold_chooses_the_garments(pipeline):
@@ -316,8 +343,71 @@ def test_batch_result_folders_keep_same_named_photos_apart(tmp_path):
     images = [base / "q.jpg", base / "q.png", base / "r.jpg", base / "sub" / "q.jpg"]
     assert result_dirs(out, base, images) == [out / "q_jpg", out / "q_png", out / "r",
                                               out / "sub" / "q"]
-    with pytest.raises(ValueError, match="share the result folder"):
+    with pytest.raises(ValueError, match="r.jpg is listed twice"):
         result_dirs(out, base, [base / "r.jpg", base / "r.jpg"])
+    # a.jpg beside a.JPG, and photos of one name from folders outside the list's, aborted
+    # the batch ("the same image listed twice?")
+    assert result_dirs(out, base, [base / "a.jpg", base / "a.JPG"]) == [
+        out / "a_jpg", out / "a_jpg_2"]
+    assert result_dirs(out, base, [tmp_path / "x" / "a.jpg", tmp_path / "y" / "a.jpg"]) == [
+        out / "a_jpg", out / "a_jpg_2"]
+
+
+class _Result:
+    gender, garments, existence = "male", {}, {}
+
+    def files(self):
+        return {"body.obj": b"# clothwild\n"}
+
+
+class _Fake:
+    """A stand-in pipeline: every photo gives one person with a body."""
+
+    def reconstruct(self, image, bbox=None):
+        return _Result()
+
+
+def test_a_batch_outlives_a_file_it_cannot_write_and_its_own_outputs(tmp_path):
+    """A file where one image's result folder goes ended the whole batch without a
+    summary; an output folder inside the source folder had its previews read back as
+    photos on the next run."""
+    from clothwild.batch import reconstruct_batch
+
+    src = tmp_path / "in"
+    src.mkdir()
+    for name in ("a.png", "b.png", "c.png"):
+        (src / name).write_bytes(b"x")
+    out = src / "out"
+    out.mkdir()
+    (out / "b").write_text("in the way")
+    lines = []
+    s = reconstruct_batch(_Fake(), src, out, progress=False, report=lines.append)
+    assert s.counts == {"done": 2, "skipped": 0, "failed": 1}
+    assert "b.png" in s.items[1]["image"] and s.items[1]["status"] == "failed"
+    assert (out / "c" / "body.obj").is_file()
+    assert json.loads((out / "summary.json").read_text())["counts"]["done"] == 2
+    (out / "a" / "preview.png").write_bytes(b"x")  # an output that is an image
+    again = reconstruct_batch(_Fake(), src, out, progress=False, report=lines.append)
+    assert [it["image"] for it in again.items] == [str(src / n) for n in
+                                                   ("a.png", "b.png", "c.png")]
+
+
+def test_one_or_several_people_replace_each_other_whole(tmp_path):
+    """Two boxes into a folder of one person's files left the old files beside
+    person0/ and person1/; one person after two left their folders."""
+    from clothwild.io.export import write_people
+
+    one, two = {"body.obj": b"1", "pants.obj": b"1"}, {"body.obj": b"2"}
+    write_people(tmp_path, [one])
+    write_people(tmp_path, [two, two])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["person0", "person1"]
+    write_people(tmp_path, [two, two, two])
+    write_people(tmp_path, [two, two])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["person0", "person1"]
+    (tmp_path / "person1" / "notes.txt").write_text("mine")  # not ours: kept
+    write_people(tmp_path, [one])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["body.obj", "pants.obj", "person1"]
+    assert sorted(p.name for p in (tmp_path / "person1").iterdir()) == ["notes.txt"]
 
 
 def test_batch_mode_reports_failures_and_resumes(pipeline, tmp_path, capsys):
@@ -523,3 +613,32 @@ def test_pipeline_refuses_bad_settings_and_boxes_where_they_are_given(pipeline, 
     Image.fromarray(np.full((64, 48, 3), 90, np.uint8)).save(blank)
     with pytest.raises(NoPersonError, match="blank.png: no person found"):
         pipeline.reconstruct(blank)
+
+
+def test_the_photo_command_checks_boxes_and_folders_before_any_model(tmp_path, capsys):
+    """A box outside the photo failed after the other boxes were reconstructed (naming
+    neither the flag nor the file), ``-o FILE`` after the whole reconstruction, and a
+    batch took ``--detections`` / ``--pose2pose`` as every photo's, or ignored them."""
+    from PIL import Image
+
+    from clothwild.cli import main
+
+    photo = tmp_path / "p.png"
+    Image.fromarray(np.zeros((100, 80, 3), np.uint8)).save(photo)
+    det = tmp_path / "det.json"
+    det.write_text(json.dumps([{"bbox": [10, 10, 20, 40]}, {"bbox": [500, 10, 20, 40]}]))
+    (tmp_path / "afile").write_text("x")
+    for argv, needle in (
+            ([str(photo), "--bbox", "10,10,20,40", "--bbox", "90,10,20,40"],
+             f"{photo}: --bbox '90,10,20,40': [90.0, 10.0, 20.0, 40.0] lies outside the "
+             "80x100 image"),
+            ([str(photo), "--detections", str(det)],
+             f"{photo}: {det}: person box 1: [500.0, 10.0, 20.0, 40.0] lies outside"),
+            ([str(photo), "-o", str(tmp_path / "afile")], "afile: a file; expected the output"),
+            ([str(tmp_path), "--detections", str(det)], "--detections applies to one photo"),
+            ([str(tmp_path), "--pose2pose", str(det)], "--pose2pose applies to one photo")):
+        if "-o" not in argv:
+            argv += ["-o", str(tmp_path / "out")]
+        assert main(["reconstruct", *argv]) == 2
+        assert needle in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()

@@ -229,7 +229,9 @@ class MediapipePose:
             x1 = min(w, int(np.ceil(bx + bw + m * bw)))
             y1 = min(h, int(np.ceil(by + bh + m * bh)))
             if x1 - x0 < 8 or y1 - y0 < 8:
-                raise ValueError(f"box {list(box)} lies outside the {w}x{h} image")
+                raise ValueError(f"box {[round(v, 2) for v in (bx, by, bw, bh)]}: its crop in "
+                                 f"the {w}x{h} image is under 8 pixels wide or high; expected "
+                                 "a person's box")
             crop = np.ascontiguousarray(image[y0:y1, x0:x1])
         ch, cw = crop.shape[:2]
         for confidence, view in self._attempts(crop):

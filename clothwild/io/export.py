@@ -190,6 +190,38 @@ RECONSTRUCTION_FILES: tuple[str, ...] = (
     "preview.png")
 
 
+def write_people(folder: str | os.PathLike[str], people: list[dict[str, bytes]]
+                 ) -> list[Path]:
+    """Write a photo's reconstructions into ``folder``: one person's files in it, several
+    people's into ``person0/``, ``person1/``, ... (:func:`write_outputs` each), then remove
+    what an earlier reconstruction of another number of people left: the top-level files
+    when there are several now, the ``personK/`` folders beyond them (or all, for one),
+    so that the folder describes this reconstruction alone.
+
+    Returns:
+        The written paths.
+    """
+    import re
+
+    folder = Path(folder)
+    written = []
+    if len(people) == 1:
+        written += write_outputs(folder, people[0], replaces=RECONSTRUCTION_FILES)
+    else:
+        for k, files in enumerate(people):
+            written += write_outputs(folder / f"person{k}", files,
+                                     replaces=RECONSTRUCTION_FILES)
+        write_outputs(folder, {}, replaces=RECONSTRUCTION_FILES)
+    keep = len(people) if len(people) > 1 else 0
+    for old in sorted(folder.glob("person*")):
+        m = re.fullmatch(r"person(\d+)", old.name)
+        if m and old.is_dir() and int(m.group(1)) >= keep:
+            write_outputs(old, {}, replaces=RECONSTRUCTION_FILES)
+            if not any(old.iterdir()):
+                old.rmdir()
+    return written
+
+
 def write_outputs(folder: str | os.PathLike[str], files: dict[str, bytes],
                   replaces: Iterable[str] = ()) -> list[Path]:
     """Write every ``name -> bytes`` into ``folder``, all or none
