@@ -548,17 +548,11 @@ def test_bench_batch_reports_memory_and_failures(fixed_clothnet):
 def test_batch_survives_an_unexpected_error(tmp_path):
     from clothwild.batch import reconstruct_batch
 
-    class Result:
-        gender, garments, existence = "male", {}, {}
-
-        def files(self):
-            return {"body.obj": b"# clothwild\n"}
-
     class Flaky:
         def reconstruct(self, image, bbox=None):
             if "b" in image.name:
                 raise RuntimeError("mediapipe graph error")
-            return Result()
+            return _Result()
 
     src = tmp_path / "in"
     src.mkdir()
