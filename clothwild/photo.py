@@ -215,9 +215,12 @@ def person_boxes(doc: Any, source: str = "detections") -> list[np.ndarray]:
     """The person boxes of a parsed COCO detections list (:func:`read_detections`'s rules;
     ``source`` names it in errors)."""
     path = source
-    if not isinstance(doc, list) or not all(isinstance(d, dict) and "bbox" in d
-                                            for d in doc):
+    if not isinstance(doc, list):
         raise ValueError(f"{path}: expected a list of objects with 'bbox'")
+    for i, d in enumerate(doc):
+        if not isinstance(d, dict) or "bbox" not in d:
+            raise ValueError(f"{path}: [{i}]: expected an object with 'bbox' (a list of "
+                             "detections)")
     images = {repr(d["image_id"]) for d in doc if "image_id" in d}
     if len(images) > 1:  # every box would be taken as this photo's
         raise ValueError(f"{path}: detections of {len(images)} images (image_id "

@@ -598,7 +598,7 @@ def test_pipeline_refuses_bad_settings_and_boxes_where_they_are_given(pipeline, 
         pipeline.reconstruct(photo, bbox=(float("nan"), 0, 100, 100))
     with pytest.raises(ValueError, match="box 1: expected"):
         pipeline.reconstruct_all(photo, [(10, 10, 100, 200), (0, 0, float("inf"), 1)])
-    with pytest.raises(ValueError, match="detection 1: expected an object with a bbox"):
+    with pytest.raises(ValueError, match=r"detections: \[1\]: expected an object with 'bbox'"):
         pipeline.reconstruct_all(photo, [{"bbox": [10, 10, 100, 200]}, {"box": [1, 2, 3, 4]}])
     # a photo without anybody: the error names the file when the photo came as a path
     from PIL import Image
