@@ -178,7 +178,6 @@ def reconstruct_batch(
     Returns:
         :class:`BatchSummary` (also written to ``out/summary.json``).
     """
-
     out = Path(out)
     base, images = list_images(source, exclude=out)
     summary = BatchSummary()
