@@ -160,6 +160,10 @@ def reconstruct_from_params(
         assets.anchor_index(g)
     trans = torch.tensor([body_p.translation], dtype=torch.float32)
     recon = reconstruct(model, shape, rotations, codes, assets, trans, config)
+    empty = [g for g, r in recon.garments.items() if not len(r.posed[1])]
+    if empty:  # codes far from any garment the decoder knows: no surface at the iso level
+        logger.warning("%s: the codes decode to no surface (an empty mesh)",
+                       ", ".join(empty))
     if body_p.camera is not None:  # a camera's frame (Pose2Pose, photos): y down
         recon.frame = "y-down"
     # the photo's colours, for the meshes this reconstruction has

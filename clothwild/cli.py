@@ -1141,7 +1141,8 @@ def _run_reconstruct(args: argparse.Namespace) -> int:
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
         cloth_model=args.cloth_model, config=config,
     )
-    names = ", ".join(recon.garments) or "no garments"
+    names = ", ".join(g + ("" if len(r.posed[1]) else " (empty)")
+                      for g, r in recon.garments.items()) or "no garments"
     print(f"wrote {args.out}: body + {names} "
           f"({recon.timings['total']:.2f} s: "
           + ", ".join(f"{k} {v:.3f}" for k, v in recon.timings.items() if k != "total") + ")")

@@ -70,6 +70,10 @@ def test_parsing_formats_are_read_by_what_the_file_says(tmp_path):
     coloured = _png(tmp_path / "c.png", lip_palette()[ids].astype(np.uint8), "RGB")
     np.testing.assert_array_equal(read_parsing(coloured), ids)
     np.testing.assert_array_equal(read_parsing(_png(tmp_path / "g.png", ids, "L")), ids)
+    # ids written into three grey channels (a colour PNG) are still ids
+    np.testing.assert_array_equal(
+        read_parsing(_png(tmp_path / "g3.png", np.repeat(bands[..., None], 3, 2), "RGB")),
+        bands)
     opaque = np.stack([ids, np.full_like(ids, 255)], -1)
     np.testing.assert_array_equal(read_parsing(_png(tmp_path / "o.png", opaque, "LA")), ids)
     refused = (

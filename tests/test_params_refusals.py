@@ -156,3 +156,18 @@ def test_motion_values_are_checked_and_an_earlier_motion_goes(tmp_path, anny_bod
     assert json.loads((out / "motion.json").read_text())["frames"] == 1
     animate(p, Motion(10.0, [[0.0] * n]), out, config=FAST)  # no frames asked: none left
     assert not (out / "frames").exists() and (out / "motion.glb").exists()
+
+
+def test_codes_far_from_any_garment_are_reported_as_empty(tmp_path, capsys, caplog):
+    """Codes far out (here 1e5) decoded to no surface and the garment was listed as
+    written like the others."""
+    doc = _demo()
+    doc["garments"]["pants"]["z_cut"] = [1e5] * 6
+    path = tmp_path / "far.json"
+    path.write_text(json.dumps(doc))
+    with caplog.at_level("WARNING", logger="clothwild.api"):
+        assert main(["reconstruct-params", str(path), "-o", str(tmp_path / "o"),
+                     "--resolution", "32"]) == 0
+    out = capsys.readouterr().out
+    assert "body + uppercloth, pants (empty), shoes" in out
+    assert "pants: the codes decode to no surface" in caplog.text

@@ -10,9 +10,9 @@ Reading (:func:`read_parsing`), always through the guarded image loader
 * **RGB** colour-coded parsing: decoded with the PASCAL-VOC / SCHP / LIP colour map
   (:func:`lip_palette`); any other colour is an error.
 
-A PNG's colour type says which (a colour PNG whose pixels are all grey is colours); other
-lossless formats are read by their pixels; JPEGs, PNGs with transparent pixels and grey
-parsings with more than a trace of ids beyond LIP's 0..19 are refused.
+A colour image whose pixels are all grey holds ids in its three channels, unless they
+are only LIP's two grey colours (background and coat). JPEGs, PNGs with transparent
+pixels and grey parsings with more than a trace of ids beyond LIP's 0..19 are refused.
 
 Frames (:data:`ParsingFrame`):
 
@@ -209,10 +209,12 @@ def read_parsing(path: str | os.PathLike[str]) -> np.ndarray:
     except ImageError as exc:
         raise DataError(f"{name}: {exc}") from exc
     grey = (rgb[..., 0] == rgb[..., 1]).all() and (rgb[..., 1] == rgb[..., 2]).all()
-    # a PNG says what it holds: grey (and indexed, through the grey ramp) ids, or colours
-    # (an all-grey colour parsing, e.g. background and coat (128, 128, 128) only, is
-    # colours); other formats by their pixels
-    if colour_type in (0, 3, 4) or (colour_type == -1 and grey):
+    # grey and indexed PNGs (through the grey ramp) hold ids; a colour image whose pixels
+    # are all grey holds ids in three channels, unless its greys are only LIP's two grey
+    # colours, background (0, 0, 0) and coat (128, 128, 128), which as ids would be
+    # background and the unknown 128
+    lip_greys = grey and bool(np.isin(rgb[..., 0], (0, 128)).all())
+    if colour_type in (0, 3, 4) or (grey and not lip_greys):
         ids = rgb[..., 0].astype(np.int64)
         unknown = ids >= LIP_NUM_CLASSES
         if unknown.mean() > _MAX_UNKNOWN_SHARE:
