@@ -171,10 +171,7 @@ def reconstruct_from_params(
     if out is not None:
         import json
 
-        from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
-
         used = ReconParams(body_p, {**p.garments, **added}, p.colors)
-        files = recon.files()
-        files["params.json"] = (json.dumps(used.to_json(), indent=2) + "\n").encode()
-        write_outputs(Path(out), files, replaces=RECONSTRUCTION_FILES)
+        recon.save(str(Path(out)), extra={
+            "params.json": (json.dumps(used.to_json(), indent=2) + "\n").encode()})
     return recon

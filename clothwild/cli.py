@@ -923,7 +923,7 @@ def _run_photo(args: argparse.Namespace) -> int:
     from clothwild.photo import (
         Pipeline,
         PipelineConfig,
-        check_box_in_image,
+        check_box_overlaps_image,
         parse_bbox,
         read_detections,
     )
@@ -941,7 +941,7 @@ def _run_photo(args: argparse.Namespace) -> int:
         boxes += [(b, f"{args.detections}: person box {i}")
                   for i, b in enumerate(read_detections(args.detections))]
     for box, where in boxes if image is not None else ():  # all before the first person
-        check_box_in_image(box, image.shape[1], image.shape[0], f"{args.image}: {where}:")
+        check_box_overlaps_image(box, image.shape[1], image.shape[0], f"{args.image}: {where}:")
     boxes = [b for b, _ in boxes]
     config = PipelineConfig(
         body_model=args.body_model, cloth_model=args.cloth_model, clothnet=args.clothnet,

@@ -235,12 +235,9 @@ def load_motion(path: str | os.PathLike[str], params: ReconParams, model: Any) -
         raise ValueError(f"{path}: unknown keys {extra}; expected only 'fps' and 'frames'")
 
     def number(value: Any, where: str) -> float:  # the parameter files' rule
-        from clothwild.io.params import _Reader
+        from clothwild.io.params import parse_number
 
-        try:
-            return _Reader(str(path)).number(value, where)
-        except ValueError as err:
-            raise ValueError(str(err)) from None
+        return parse_number(value, where, str(path))
     fps = doc.get("fps", 30.0)
     if isinstance(fps, bool) or not isinstance(fps, int | float) or not 0 < fps < float("inf"):
         raise ValueError(f"{path}: fps: expected a finite number > 0, got {fps!r}")

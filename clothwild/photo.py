@@ -61,7 +61,7 @@ if TYPE_CHECKING:
 _T = TypeVar("_T")
 
 __all__ = ["EXISTENCE_THRESHOLD", "PhotoReconstruction", "Pipeline", "PipelineConfig",
-           "check_box_in_image", "person_boxes",
+           "check_box_overlaps_image", "person_boxes",
            "check_bbox", "demo_image_path", "fit_raster_camera", "parse_bbox"]
 
 logger = logging.getLogger(__name__)
@@ -247,7 +247,7 @@ def person_boxes(doc: Any, source: str = "detections") -> list[np.ndarray]:
     return boxes
 
 
-def check_box_in_image(box: Any, width: float, height: float, what: str = "bbox") -> None:
+def check_box_overlaps_image(box: Any, width: float, height: float, what: str = "bbox") -> None:
     """Raise ``ValueError`` if an ``xywh`` box lies wholly outside a ``width x height``
     photo (``what`` names the box)."""
     x, y, w, h = (float(v) for v in np.asarray(box, dtype=np.float64).reshape(4))
@@ -643,7 +643,7 @@ class Pipeline:
             rgb, scale, box = self._load(image, bbox)
         if box is not None:  # named as given, in the photo's own pixels
             h, w = rgb.shape[:2]
-            check_box_in_image(box / scale, w / scale, h / scale, "bbox")
+            check_box_overlaps_image(box / scale, w / scale, h / scale, "bbox")
         body_source = None
         if pose2pose is not None:
             from clothwild.io.params import parse_pose2pose
@@ -712,7 +712,7 @@ class Pipeline:
             checked = [check_bbox(b, f"box {i}") for i, b in enumerate(boxes)]
         rgb, scale, _ = self._load(image, None)
         for i, b in enumerate(checked):  # every box checked before any is reconstructed
-            check_box_in_image(b, rgb.shape[1] / scale, rgb.shape[0] / scale, f"box {i}")
+            check_box_overlaps_image(b, rgb.shape[1] / scale, rgb.shape[0] / scale, f"box {i}")
         return [self.reconstruct(image, b) for b in checked]
 
     def _gendered_body(self, gender: str) -> tuple[BodyModel, str]:

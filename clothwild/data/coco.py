@@ -48,7 +48,7 @@ import numpy as np
 
 from clothwild.data.crop import AugmentConfig, check_box_in_image, process_box
 from clothwild.data.densepose import DensePoseConvention
-from clothwild.data.files import read_json, require_dir
+from clothwild.data.files import is_coco_id, is_positive_int, read_json, require_dir
 from clothwild.data.parsing import ParsingFrame, check_parsing_frame
 from clothwild.data.person import (
     PersonDataset,
@@ -193,7 +193,7 @@ def _load_coco(path: Path) -> tuple[dict[Any, dict[str, Any]], list[dict[str, An
         _identifier(img["id"], source, "image id")
         for key in ("width", "height"):
             v = img[key]
-            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+            if not is_positive_int(v):
                 raise DataError(f"{source}: image {img['id']!r} {key} {v!r}; expected a "
                                 "positive integer (pixels)")
         images[img["id"]] = img
@@ -202,7 +202,7 @@ def _load_coco(path: Path) -> tuple[dict[Any, dict[str, Any]], list[dict[str, An
 
 def _identifier(value: Any, source: str, what: str) -> Any:
     """A COCO id (an integer or a string), or a DataError naming the file."""
-    if isinstance(value, bool) or not isinstance(value, int | str):
+    if not is_coco_id(value):
         raise DataError(f"{source}: {what} {value!r}; expected an integer or a string")
     return value
 

@@ -85,6 +85,16 @@ def read_json(path: str | os.PathLike[str], what: str) -> Any:
                         f"{what}") from exc
 
 
+def is_coco_id(value: Any) -> bool:
+    """Whether a JSON value can be a COCO-style id: an integer or a string."""
+    return isinstance(value, int | str) and not isinstance(value, bool)
+
+
+def is_positive_int(value: Any) -> bool:
+    """Whether a JSON value is an integer above 0 (not a bool)."""
+    return isinstance(value, int) and not isinstance(value, bool) and value > 0
+
+
 def read_rgb(path: str | os.PathLike[str], what: str = "image") -> np.ndarray:
     """Load an image file as ``(H, W, 3)`` uint8 through the guarded loader.
 

@@ -44,7 +44,7 @@ import torch
 
 from clothwild.data.coco import format_template
 from clothwild.data.crop import apply_affine, crop_person, points_in_crop, process_box
-from clothwild.data.files import read_rgb, require_dir
+from clothwild.data.files import is_coco_id, is_positive_int, read_rgb, require_dir
 from clothwild.data.labels import parse_gender
 from clothwild.data.sample import DataError
 from clothwild.errors import AssetError, UnsafePickleError
@@ -149,15 +149,6 @@ def _array(value: Any, shape: tuple[int | None, ...], key: str, name: str) -> np
     if arr.dtype.kind == "f" and not np.isfinite(arr).all():
         raise DataError(f"{name}: {key} holds NaN or infinite values; expected finite numbers")
     return arr
-
-
-def _is_id(value: Any) -> bool:
-    """A COCO-style id: an integer or a string."""
-    return isinstance(value, int | str) and not isinstance(value, bool)
-
-
-def _positive_int(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool) and value > 0
 
 
 def _intrinsics(value: Any, name: str) -> np.ndarray:
@@ -630,7 +621,7 @@ class PW3DReleaseList:
             raise DataError(f"{name}: expected a COCO-style document with images and "
                             "annotations (the release's 3DPW_test.json)")
         images = {img.get("id"): img for img in doc["images"]
-                  if isinstance(img, dict) and _is_id(img.get("id"))}
+                  if isinstance(img, dict) and is_coco_id(img.get("id"))}
         self.entries: list[tuple[dict, dict]] = []
         self._boxes: list[tuple[np.ndarray, np.ndarray]] = []  # (the file's, processed)
         self.skipped = 0
@@ -638,7 +629,7 @@ class PW3DReleaseList:
             if i % frame_stride:
                 continue
             img = (images.get(ann.get("image_id"))
-                   if isinstance(ann, dict) and _is_id(ann.get("image_id")) else None)
+                   if isinstance(ann, dict) and is_coco_id(ann.get("image_id")) else None)
             if img is None:
                 raise DataError(f"{name}: annotation {i} names no image of the file")
             for key in ("id", "person_id", "bbox", "smpl_param"):
@@ -648,7 +639,7 @@ class PW3DReleaseList:
                 if key not in img:
                     raise DataError(f"{name}: image {img.get('id')} has no {key!r}")
             for key in ("width", "height"):
-                if not _positive_int(img[key]):
+                if not is_positive_int(img[key]):
                     raise DataError(f"{name}: image {img.get('id')} {key} {img[key]!r}; "
                                     "expected a positive integer (pixels)")
             if isinstance(ann["person_id"], bool) or not isinstance(ann["person_id"], int):

@@ -146,6 +146,7 @@ class _Reader:
             raise self.fail(where, f"a number of magnitude at most {MAX_MAGNITUDE:g}", value)
         return v
 
+
     def numbers(self, value: Any, where: str, length: int | None = None) -> tuple[float, ...]:
         if not isinstance(value, list):
             raise self.fail(where, "a list of numbers", value)
@@ -160,6 +161,13 @@ class _Reader:
                 f"{self.source}: unknown field(s) {extra} in {where or 'top level'}; "
                 f"expected only {sorted(allowed)}"
             )
+
+
+def parse_number(value: Any, where: str, source: str) -> float:
+    """A JSON value as a parameter file's number (finite, not a bool, of magnitude at most
+    :data:`MAX_MAGNITUDE`), or a :class:`~clothwild.errors.ParamsError` naming ``source``
+    and the field ``where`` (the motion files follow the same rule)."""
+    return _Reader(source).number(value, where)
 
 
 def parse_params(data: Any, source: str = "<params>") -> ReconParams:

@@ -372,13 +372,13 @@ class Reconstruction:
             out["scene.glb"] = glb_bytes(meshes, self.colors or None)
         return out
 
-    def save(self, folder: str) -> list[str]:
-        """Write :meth:`files` into ``folder`` (all or none), removing the files of an
-        earlier reconstruction there that these do not replace
-        (:data:`clothwild.io.export.RECONSTRUCTION_FILES`)."""
+    def save(self, folder: str, extra: dict[str, bytes] | None = None) -> list[str]:
+        """Write :meth:`files` (and ``extra`` files, e.g. ``params.json``) into ``folder``
+        (all or none), removing the files of an earlier reconstruction there that these do
+        not replace (:data:`clothwild.io.export.RECONSTRUCTION_FILES`)."""
         from clothwild.io.export import RECONSTRUCTION_FILES, write_outputs
 
-        return [str(p) for p in write_outputs(folder, self.files(),
+        return [str(p) for p in write_outputs(folder, {**self.files(), **(extra or {})},
                                               replaces=RECONSTRUCTION_FILES)]
 
 
