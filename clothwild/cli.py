@@ -78,6 +78,10 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="a COCO-style detections JSON (a list of objects with 'bbox' "
                          "[x, y, w, h]; those with a category_id other than 1, a person, "
                          "are left out)")
+    ph.add_argument("--min-score", type=_finite_float, default=None, metavar="S",
+                    help="with --detections: keep the boxes whose 'score' is S or more "
+                         "(a detector's results file holds its weak boxes too; 0.5 is a "
+                         "common choice; default: every person box)")
     ph.add_argument("--pose2pose", default=None,
                     help="the release's Pose2Pose result JSON as the body (SMPL backend; "
                          "needs --bbox, the box it was made for)")
@@ -936,10 +940,12 @@ def _run_photo(args: argparse.Namespace) -> int:
     if batch and (args.detections or args.pose2pose):  # one photo's boxes or body
         raise ValueError(f"{'--detections' if args.detections else '--pose2pose'} applies "
                          "to one photo (its boxes or body), not to a folder or list of them")
+    if args.min_score is not None and not args.detections:
+        raise ValueError("--min-score applies to the boxes of --detections")
     boxes = [(parse_bbox(b, "--bbox"), f"--bbox {b!r}") for b in args.bbox or []]
     if args.detections:
         boxes += [(b, f"{args.detections}: person box {i}")
-                  for i, b in enumerate(read_detections(args.detections))]
+                  for i, b in enumerate(read_detections(args.detections, args.min_score))]
     for box, where in boxes if image is not None else ():  # all before the first person
         check_box_overlaps_image(box, image.shape[1], image.shape[0], f"{args.image}: {where}:")
     boxes = [b for b, _ in boxes]

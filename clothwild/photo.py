@@ -33,6 +33,7 @@ from __future__ import annotations
 import functools
 import json
 import logging
+import math
 import os
 import threading
 import time
@@ -191,30 +192,44 @@ def check_bbox(box: Any, name: str = "bbox", shown: bool = True) -> np.ndarray:
 COCO_PERSON = 1
 
 
-def read_detections(path: str | os.PathLike[str]) -> list[np.ndarray]:
+def read_detections(path: str | os.PathLike[str], min_score: float | None = None
+                    ) -> list[np.ndarray]:
     """The person boxes of a COCO-style detections JSON: a list of objects with ``bbox``
     ``[x, y, w, h]`` (pixels), as a detector's COCO results file writes them; those with a
     ``category_id`` other than a person's (:data:`COCO_PERSON`) are left out, the rest
-    kept in the file's order (``score`` is not read; a file of several images'
-    ``image_id`` is refused: give the file of one photo).
+    kept in the file's order (a file of several images' ``image_id`` is refused: give the
+    file of one photo).
+
+    Args:
+        path: The JSON file.
+        min_score: Keep only the boxes whose ``score`` is at least this (a detector's
+            results file holds every box above its own, often low, threshold; 0.5 is a
+            common choice). None keeps every person box; given, every person entry must
+            have a ``score``.
 
     Returns:
         ``(4,)`` float64 boxes, for :meth:`Pipeline.reconstruct_all`.
 
     Raises:
         ValueError: If the file is no such list, a box is not four finite numbers with
-            ``w, h > 0`` (naming the file and the entry), or no box is a person's.
+            ``w, h > 0`` or a ``score`` not a finite number (naming the file and the
+            entry), or no person box is left.
     """
     from clothwild.data.files import read_json
 
     doc = read_json(path, "detections JSON (a list of objects with 'bbox')")
-    return person_boxes(doc, str(path))
+    return person_boxes(doc, str(path), min_score)
 
 
-def person_boxes(doc: Any, source: str = "detections") -> list[np.ndarray]:
+def person_boxes(doc: Any, source: str = "detections", min_score: float | None = None
+                 ) -> list[np.ndarray]:
     """The person boxes of a parsed COCO detections list (:func:`read_detections`'s rules;
     ``source`` names it in errors)."""
     path = source
+    if min_score is not None and (isinstance(min_score, bool)
+                                  or not isinstance(min_score, int | float)
+                                  or not math.isfinite(min_score)):
+        raise ValueError(f"min_score: expected a finite number or None, got {min_score!r}")
     if not isinstance(doc, list):
         raise ValueError(f"{path}: expected a list of objects with 'bbox'")
     for i, d in enumerate(doc):
@@ -227,6 +242,7 @@ def person_boxes(doc: Any, source: str = "detections") -> list[np.ndarray]:
                          f"{', '.join(sorted(images)[:3])}{', ...' if len(images) > 3 else ''}"
                          "); expected those of the one photo reconstructed")
     boxes = []
+    scores = []
     for i, d in enumerate(doc):
         box = d["bbox"]
         if (not isinstance(box, list) or len(box) != 4
@@ -239,11 +255,24 @@ def person_boxes(doc: Any, source: str = "detections") -> list[np.ndarray]:
         except ValueError:
             raise ValueError(f"{path}: [{i}].bbox: expected [x, y, w, h] with finite values "
                              f"and positive w and h, got {box!r}") from None
-        if d.get("category_id", COCO_PERSON) == COCO_PERSON:
+        score = d.get("score")
+        if score is not None and (isinstance(score, bool) or not isinstance(score, int | float)
+                                  or not math.isfinite(score)):
+            raise ValueError(f"{path}: [{i}].score: expected a finite number, got {score!r}")
+        if d.get("category_id", COCO_PERSON) != COCO_PERSON:
+            continue
+        if min_score is not None and score is None:
+            raise ValueError(f"{path}: [{i}]: no 'score' to compare with min_score "
+                             f"{min_score:g} (every person box needs one)")
+        scores.append(score)
+        if min_score is None or score >= min_score:
             boxes.append(checked)
-    if not boxes:
+    if not scores:
         raise ValueError(f"{path}: no person box among its {len(doc)} detections (entries "
                          f"without a category_id, or category_id {COCO_PERSON})")
+    if not boxes:
+        raise ValueError(f"{path}: no person box scores {min_score:g} or more (its "
+                         f"{len(scores)} person boxes score at most {max(scores):g})")
     return boxes
 
 
@@ -644,6 +673,13 @@ class Pipeline:
         if box is not None:  # named as given, in the photo's own pixels
             h, w = rgb.shape[:2]
             check_box_overlaps_image(box / scale, w / scale, h / scale, "bbox")
+        return self._reconstruct_loaded(image, rgb, scale, box, pose2pose, timer, t0)
+
+    def _reconstruct_loaded(self, image: ImageSource, rgb: np.ndarray, scale: float,
+                            box: np.ndarray | None, pose2pose: Any, timer: _Timer, t0: float
+                            ) -> PhotoReconstruction:
+        """:meth:`reconstruct` on the processed photo (:meth:`_load`): ``box`` in its
+        pixels, checked already; ``image`` names the photo in errors."""
         body_source = None
         if pose2pose is not None:
             from clothwild.io.params import parse_pose2pose
@@ -700,20 +736,33 @@ class Pipeline:
         return rgb, scale, box * scale if scale != 1.0 else box
 
     @_one_call_at_a_time
-    def reconstruct_all(self, image: ImageSource, boxes: Any) -> list[PhotoReconstruction]:
+    def reconstruct_all(self, image: ImageSource, boxes: Any, min_score: float | None = None
+                        ) -> list[PhotoReconstruction]:
         """Reconstruct one person per box (``(N, 4)`` ``xywh``, or a COCO detections list
-        of dicts with ``bbox``)."""
+        of dicts with ``bbox``; of those, the person boxes scoring ``min_score`` or more
+        when it is given, as :func:`read_detections`)."""
         if boxes is None or isinstance(boxes, str | bytes) or not len(boxes):
             raise ValueError(f"boxes: expected one or more boxes (or COCO detections), got "
                              f"{boxes!r}")
         if isinstance(boxes, list | tuple) and isinstance(boxes[0], dict):
-            checked = person_boxes(list(boxes))  # as read_detections: person boxes only
+            checked = person_boxes(list(boxes), min_score=min_score)  # as read_detections
+        elif min_score is not None:
+            raise ValueError("min_score: applies to COCO detections (dicts with 'bbox' and "
+                             "'score'), not to plain boxes")
         else:
             checked = [check_bbox(b, f"box {i}") for i, b in enumerate(boxes)]
-        rgb, scale, _ = self._load(image, None)
+        t0 = time.perf_counter()
+        timer = _Timer()
+        with timer("load"):  # the photo is read once, its time the first person's
+            rgb, scale, _ = self._load(image, None)
         for i, b in enumerate(checked):  # every box checked before any is reconstructed
             check_box_overlaps_image(b, rgb.shape[1] / scale, rgb.shape[0] / scale, f"box {i}")
-        return [self.reconstruct(image, b) for b in checked]
+        results = []
+        for b in checked:
+            results.append(self._reconstruct_loaded(image, rgb, scale, b * scale, None,
+                                                    timer, t0))
+            timer, t0 = _Timer(), time.perf_counter()
+        return results
 
     def _gendered_body(self, gender: str) -> tuple[BodyModel, str]:
         """The body model and body gender for ClothNet's ``gender``: Anny's (gender is a

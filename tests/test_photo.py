@@ -215,6 +215,61 @@ def test_read_detections_keeps_the_person_boxes_of_a_coco_results_file(tmp_path)
         read_detections(det)
 
 
+def test_read_detections_min_score_keeps_the_confident_person_boxes(tmp_path):
+    """A detector's results file holds its weak boxes too: ``min_score`` keeps the person
+    boxes scoring at least it; a score that is no number, a person box without a score, or
+    nothing left is a clear error naming the file and the entry."""
+    from clothwild.photo import read_detections
+
+    det = tmp_path / "det.json"
+    det.write_text(json.dumps([
+        {"image_id": 1, "category_id": 1, "bbox": [10, 20, 30, 40], "score": 0.9},
+        {"image_id": 1, "category_id": 1, "bbox": [50, 20, 30, 40], "score": 0.2},
+        {"image_id": 1, "category_id": 3, "bbox": [0, 0, 5, 5], "score": 0.95},
+        {"image_id": 1, "category_id": 1, "bbox": [1, 2, 3, 4], "score": 0.5}]))
+    assert len(read_detections(det)) == 3  # no threshold: every person box
+    assert [b.tolist() for b in read_detections(det, min_score=0.5)] == [
+        [10, 20, 30, 40], [1, 2, 3, 4]]  # 0.5 itself is kept, the car is not a person
+    with pytest.raises(ValueError, match=r"det.json: no person box scores 0.95 or more \(its "
+                                         r"3 person boxes score at most 0.9\)"):
+        read_detections(det, min_score=0.95)
+    with pytest.raises(ValueError, match="min_score: expected a finite number"):
+        read_detections(det, min_score=float("nan"))
+    det.write_text(json.dumps([{"bbox": [1, 2, 3, 4], "score": 0.9}, {"bbox": [1, 2, 3, 4]}]))
+    assert len(read_detections(det)) == 2
+    with pytest.raises(ValueError, match=r"det.json: \[1\]: no 'score' to compare with "
+                                         "min_score 0.5"):
+        read_detections(det, min_score=0.5)
+    det.write_text(json.dumps([{"bbox": [1, 2, 3, 4], "score": "high"}]))
+    with pytest.raises(ValueError, match=r"det.json: \[0\].score: expected a finite number, "
+                                         "got 'high'"):
+        read_detections(det)
+
+
+def test_cli_min_score_filters_the_detections_before_any_model(tmp_path, capsys):
+    """``--min-score`` with ``--detections``: the detections are filtered before any box is
+    checked or any model loaded (none left is an error, as is the option alone); without
+    it every person box is checked against the photo; nothing is written."""
+    from PIL import Image
+
+    from clothwild.cli import main
+
+    img = tmp_path / "p.png"
+    Image.fromarray(np.zeros((60, 40, 3), np.uint8)).save(img)
+    det = tmp_path / "det.json"
+    det.write_text(json.dumps([{"bbox": [500, 20, 30, 40], "score": 0.1},
+                               {"bbox": [1, 2, 30, 40], "score": 0.2}]))
+    out = tmp_path / "out"
+    assert main(["reconstruct", str(img), "-o", str(out), "--min-score", "0.5"]) == 2
+    assert "--min-score applies to the boxes of --detections" in capsys.readouterr().err
+    assert main(["reconstruct", str(img), "-o", str(out), "--detections", str(det),
+                 "--min-score", "0.5"]) == 2
+    assert "no person box scores 0.5 or more" in capsys.readouterr().err
+    assert main(["reconstruct", str(img), "-o", str(out), "--detections", str(det)]) == 2
+    assert "person box 0" in capsys.readouterr().err  # the weak box outside the photo
+    assert not out.exists()
+
+
 def test_reconstruct_all_takes_the_person_boxes_and_checks_them_first(tmp_path):
     """The API used every detection (a car's box too) where the CLI kept the people's, and
     one box outside the photo failed after the others were reconstructed."""
@@ -222,7 +277,7 @@ def test_reconstruct_all_takes_the_person_boxes_and_checks_them_first(tmp_path):
 
     pipe = Pipeline()
     calls = []
-    pipe.reconstruct = lambda image, b: calls.append(b) or b  # noqa: ARG005
+    pipe._reconstruct_loaded = lambda image, rgb, scale, b, *_: calls.append(b) or b  # noqa: ARG005
     img = np.zeros((100, 80, 3), np.uint8)
     got = pipe.reconstruct_all(img, [{"bbox": [10, 10, 20, 40], "category_id": 1},
                                      {"bbox": [0, 0, 5, 5], "category_id": 3}])
@@ -235,6 +290,37 @@ def test_reconstruct_all_takes_the_person_boxes_and_checks_them_first(tmp_path):
     for empty in (None, []):
         with pytest.raises(ValueError, match="expected one or more boxes"):
             pipe.reconstruct_all(img, empty)
+    got = pipe.reconstruct_all(img, [{"bbox": [10, 10, 20, 40], "score": 0.3},
+                                     {"bbox": [30, 10, 20, 40], "score": 0.8}], min_score=0.5)
+    assert [b.tolist() for b in got] == [[30, 10, 20, 40]]
+    with pytest.raises(ValueError, match="min_score: applies to COCO detections"):
+        pipe.reconstruct_all(img, [[10, 10, 20, 40]], min_score=0.5)
+
+
+def test_reconstruct_all_reads_the_photo_once_and_scales_the_boxes_with_it(tmp_path):
+    """Each person of a group photo read and downscaled the photo again; now it is read
+    once, and every box follows the processed photo's scale (the first person's timings
+    hold the load)."""
+    from PIL import Image
+
+    from clothwild.photo import Pipeline
+
+    photo = tmp_path / "group.png"
+    Image.fromarray(np.zeros((400, 200, 3), np.uint8)).save(photo)
+    pipe = Pipeline(max_side=100)
+    loads, seen = [], []
+    real_load = pipe._load
+    pipe._load = lambda image, bbox: loads.append(image) or real_load(image, bbox)
+
+    def person(image, rgb, scale, box, pose2pose, timer, t0):  # noqa: ARG001
+        seen.append((rgb.shape, scale, box.tolist(), dict(timer.t)))
+
+    pipe._reconstruct_loaded = person
+    pipe.reconstruct_all(photo, [(20, 40, 80, 200), (100, 0, 100, 400)])
+    assert loads == [photo]
+    assert [(s[0], s[1], s[2]) for s in seen] == [
+        ((100, 50, 3), 0.25, [5, 10, 20, 50]), ((100, 50, 3), 0.25, [25, 0, 25, 100])]
+    assert "load" in seen[0][3] and "load" not in seen[1][3]
 
 
 def test_the_existence_threshold_chooses_the_garments(pipeline):

@@ -642,10 +642,14 @@ class Trainer:
         buf = io.BytesIO()
         torch.save(state, buf)
         if not self._config_written:  # with the run's first checkpoint, not before
-            atomic_write_text(self.out_dir / "config.json",
-                              json.dumps(self.config.to_dict(), indent=2) + "\n")
-            self._config_written = True
+            self._write_config()
         atomic_write_bytes(self.checkpoint_path, buf.getvalue())
+
+    def _write_config(self) -> None:
+        """``config.json``: the run's resolved settings."""
+        atomic_write_text(self.out_dir / "config.json",
+                          json.dumps(self.config.to_dict(), indent=2) + "\n")
+        self._config_written = True
 
     def load_checkpoint(self) -> bool:
         """Resume from ``checkpoints/last.pt`` if it exists.
@@ -768,9 +772,7 @@ class Trainer:
         resumed = self.load_checkpoint()
         first = self.step
         if resumed and self.info.main:
-            atomic_write_text(self.out_dir / "config.json",  # the free settings may differ
-                              json.dumps(self.config.to_dict(), indent=2) + "\n")
-            self._config_written = True
+            self._write_config()  # the free settings may differ from the first run's
             logger.info("resuming %s at step %d", self.checkpoint_path, self.step)
         total = self.total_steps
         log = _Log(self.out_dir, enabled=self.info.main, silhouette=self.config.silhouette)
