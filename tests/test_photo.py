@@ -568,6 +568,27 @@ def test_bench_reconstruct_times_every_stage(fixed_clothnet):
     assert all(r["stages"][k] > 0 for k in ("bodynet", "clothnet", "decoding", "export"))
 
 
+def test_bench_reconstruct_names_the_photos_it_could_not_reconstruct(fixed_clothnet, tmp_path):
+    """A photo without a person was counted as a failure but never named."""
+    from PIL import Image
+
+    from clothwild.bench.reconstruct import bench_reconstruct
+    from clothwild.recon.pipeline import ReconConfig
+
+    folder = tmp_path / "images" / "test"
+    folder.mkdir(parents=True)
+    Image.fromarray(data.astronaut()).save(folder / "a.png")
+    Image.fromarray(np.zeros((64, 64, 3), np.uint8)).save(folder / "b.png")
+    Image.fromarray(data.astronaut()).save(folder / "c.png")
+    lines = []
+    r = bench_reconstruct(str(tmp_path), n=2, pipeline_options={
+        "clothnet": str(fixed_clothnet), "recon": ReconConfig(resolution=32)},
+        report=lines.append)
+    assert (r["people"], r["failures"]) == (1, 1)
+    assert lines[0].startswith("b.png: not reconstructed (") and "no person" in lines[0]
+    assert lines[1].startswith("c.png: ")
+
+
 def test_pose2pose_body_source(fixed_clothnet, release_dirs, tmp_path):
     from clothwild.photo import Pipeline
     from clothwild.recon.pipeline import ReconConfig

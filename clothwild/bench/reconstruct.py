@@ -53,8 +53,9 @@ def bench_reconstruct(data: str | None = None, n: int = 8, threads: int | None =
                 t0 = time.perf_counter()
                 try:
                     r = pipe.reconstruct(photo)
-                except ValueError:
+                except ValueError as err:  # no person found, or a box the fit refuses
                     failures += 1
+                    report(f"{photo.name}: not reconstructed ({err})")
                     continue
                 t1 = time.perf_counter()
                 r.files()
