@@ -819,8 +819,6 @@ def _run_eval_what(args: argparse.Namespace) -> int:
     if args.garment_fidelity and args.what != "clothnet":
         raise ValueError(f"--garment-fidelity applies to 'eval clothnet', not "
                          f"'eval {args.what}' (eval report measures it anyway)")
-    if args.baseline is not None and not Path(args.baseline).is_file():
-        raise FileNotFoundError(f"--baseline: {args.baseline}: no such weights file")
     if args.fit and args.what != "bodynet":
         raise ValueError(f"--fit applies to 'eval bodynet', not 'eval {args.what}'")
     if args.what == "reconstruct":
@@ -829,86 +827,13 @@ def _run_eval_what(args: argparse.Namespace) -> int:
         return _run_eval_report(args)
     if args.what == "bodynet":
         return _run_eval_bodynet(args)
-    from clothwild.api import load_body_model, load_cloth_assets
-    from clothwild.eval.runs import clothnet_scores
-    from clothwild.io.markdown import plus_minus
-    from clothwild.train.loop import load_clothnet_weights
+    from clothwild.eval.runs import clothnet_run
 
-    name, root, split = _eval_source(args.data)
-    body = load_body_model(args.body_model, smpl_dir=args.smpl_dir)
-    assets = load_cloth_assets(args.cloth_model, body, smplicit_dir=args.smplicit_dir)
-    net = _eval_settings(args).clothnet()
-    base_net = None if args.baseline is None else load_clothnet_weights(args.baseline)
-    from clothwild.data import load_dataset
-
-    dataset = load_dataset(name, root, split, augment=False)
-    settings = _eval_settings(args)
-    scores, doc = clothnet_scores(net, dataset, name, body, assets, settings, args.limit,
-                                  label_fit_steps=args.label_fit,
-                                  one_per_person=args.one_per_person)
-    if args.garment_fidelity:
-        if name != "synthetic":
-            raise ValueError("--garment-fidelity needs the true codes: a synthetic data set")
-        from clothwild.eval.garment_fidelity import garment_fidelity
-
-        doc["garment_fidelity"] = garment_fidelity(net, dataset, body, assets,
-                                                   limit=args.limit, progress=True)
-    paired = None
-    if base_net is not None:
-        from clothwild.eval.clothnet import compare_clothnet
-
-        base, doc["baseline"] = clothnet_scores(base_net, dataset, name, body, assets,
-                                                settings, args.limit, ceiling=False,
-                                                one_per_person=args.one_per_person,
-                                                weights=args.baseline)
-        doc["baseline"]["weights"] = str(args.baseline)
-        paired = doc["paired"] = compare_clothnet(scores, base)
-
-    def fmt(v: float | None) -> str:
-        return "n/a" if v is None else f"{v:.3f}"
-
-    print(f"{name} {split} at {root}: {scores.people} people ({scores.distinct_people} "
-          f"distinct) in {scores.seconds:.1f} s")
-    print(f"  existence accuracy {fmt(scores.existence_acc)}  ("
-          + ", ".join(f"{g} {fmt(v)}" for g, v in scores.existence_per_garment.items()) + ")")
-    print(f"  gender accuracy    {fmt(scores.gender_acc)} +- {fmt(scores.gender_stderr)}"
-          + ("" if scores.gender_tta_views is None or scores.gender_acc is None
-                  or scores.gender_acc_plain is None else
-             f"  (averaged over {scores.gender_tta_views} views; the plain crop "
-             f"{fmt(scores.gender_acc_plain)}, paired gain "
-             f"{scores.gender_acc - scores.gender_acc_plain:+.3f} +- "
-             f"{fmt(scores.gender_tta_gain_stderr)})"))
-    print(f"  BCC                {fmt(scores.bcc)} +- {fmt(scores.bcc_stderr)}  ("
-          + ", ".join(f"{k} {fmt(v)}" for k, v in scores.bcc_per_category.items()) + ")")
-    if scores.bcc_per_sample is not None:
-        print(f"  BCC per sample     {fmt(scores.bcc_per_sample)} +- "
-              f"{fmt(scores.bcc_per_sample_stderr)}  (each sample's accuracies averaged, as "
-              "the release's evaluation; the line above pools the points)")
-    if "bcc_ground_truth_garments" in doc:
-        print(f"  BCC of the true garments (for reference) "
-              f"{fmt(doc['bcc_ground_truth_garments'])}")
-    if scores.label_fit_steps is not None:
-        print(f"  BCC with the true existence {fmt(scores.bcc_true_existence)}; codes fitted "
-              f"to the labels ({scores.label_fit_steps} steps) {fmt(scores.bcc_label_fit)} "
-              f"+- {fmt(scores.bcc_label_fit_stderr)}")
-    for g, r in doc.get("garment_fidelity", {}).get("garments", {}).items():
-        print(f"  {g:<10} garment fidelity ({r['people']} people): ClothNet "
-              f"{r['clothnet_mm']:.1f} mm from the true garment, the mean garment "
-              f"{r['mean_garment_mm']:.1f} ({r['difference_mm']:+.1f}"
-              f"{plus_minus(r['stderr'], 1)}); code spread {fmt(r['code_spread'])}, "
-              f"correlation {fmt(r['code_correlation'])}")
-    if paired is not None:
-        def signed(v: float | None) -> str:
-            return "n/a" if v is None else f"{v:+.3f}"
-
-        b = doc["baseline"]
-        print(f"  baseline {args.baseline}: existence {fmt(b['existence_acc'])}, gender "
-              f"{fmt(b['gender_acc'])}, BCC {fmt(b['bcc'])}")
-        print(f"  minus the baseline (paired, same people): BCC {signed(paired['bcc_diff'])} "
-              f"+- {fmt(paired['bcc_diff_stderr'])}, gender {signed(paired['gender_diff'])} "
-              f"+- {fmt(paired['gender_diff_stderr'])}, existence "
-              f"{signed(paired['existence_diff'])}")
-    print(json.dumps(doc))
+    run = clothnet_run(args.data, _eval_settings(args), args.limit,
+                       label_fit_steps=args.label_fit, one_per_person=args.one_per_person,
+                       garment_fidelity=args.garment_fidelity, baseline=args.baseline)
+    print(run.summary())
+    print(json.dumps(run.doc))
     return 0
 
 

@@ -103,3 +103,27 @@ def test_make_report_checks_its_inputs_before_evaluating(photo_synth, tmp_path, 
         with pytest.raises(ValueError, match=needle):
             ReportConfig(**{"data": data, "out": out, **fields})
     assert not out.exists()
+
+
+def test_clothnet_run_is_eval_clothnet_without_the_cli(tiny_synth, tmp_path):
+    """``eval clothnet`` as one call: the scores, their JSON fields and the printed summary
+    (a baseline of the same weights differs by nothing); a missing baseline and garment
+    fidelity without the true codes' data set are refused before anything is scored."""
+    from clothwild.eval.runs import clothnet_run
+    from clothwild.net.shipped import SHIPPED_CLOTHNET_DIR, WEIGHTS_FILE
+
+    settings = EvalSettings(resolution=32, gender_tta=False)
+    shipped = SHIPPED_CLOTHNET_DIR / WEIGHTS_FILE
+    run = clothnet_run(f"{tiny_synth}:val", settings, 2, baseline=shipped, progress=False)
+    assert (run.name, run.split, run.root) == ("synthetic", "val", str(tiny_synth))
+    assert run.doc["people"] == 2 == run.scores.people
+    assert run.doc["paired"]["bcc_diff"] == 0.0 and run.doc["baseline"]["weights"] == str(shipped)
+    json.dumps(run.doc)  # the command's last line
+    lines = run.summary().splitlines()
+    assert lines[0].startswith(f"synthetic val at {tiny_synth}: 2 people")
+    assert any(line.startswith("  minus the baseline (paired, same people): BCC +0.000")
+               for line in lines)
+    with pytest.raises(FileNotFoundError, match=r"--baseline: .*nothing\.pt: no such weights"):
+        clothnet_run(f"{tiny_synth}:val", settings, 2, baseline=tmp_path / "nothing.pt")
+    with pytest.raises(ValueError, match="--garment-fidelity needs the true codes"):
+        clothnet_run(f"pw3d:{tmp_path}:test", settings, 2, garment_fidelity=True)

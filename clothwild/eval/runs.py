@@ -12,8 +12,10 @@ does the same without it::
 * :class:`EvalSettings`: how the evaluated photos are reconstructed and scored (ClothNet's
   weights, grid resolution, existence threshold, gender views, body and cloth model);
 * :func:`clothnet_scores`, :func:`reconstruction_scores`, :func:`pw3d_scores`: the
-  ClothNet part (existence, gender, BCC), the photo pipeline's aligned CD and BCC against
-  its baselines on synthetic data, and the paper's CD on 3DPW (paper Sec. 5, Tables 2-3);
+  ClothNet part (existence, gender, BCC; :func:`clothnet_run` with the options of ``eval
+  clothnet``: a data source, garment fidelity, a baseline), the photo pipeline's aligned
+  CD and BCC against its baselines on synthetic data, and the paper's CD on 3DPW (paper
+  Sec. 5, Tables 2-3);
 * :class:`ReportConfig` and :func:`make_report`: all of them (and the Table 4 variants),
   written as one report by :func:`clothwild.eval.report.write_report`, with the commands
   that reproduce every number. Every input is checked before the first photo is scored
@@ -30,8 +32,8 @@ from typing import Any
 
 from clothwild.names import EXISTENCE_THRESHOLD
 
-__all__ = ["EvalSettings", "ReportConfig", "ReportRun", "check_pw3d_bodies",
-           "clothnet_scores", "make_report", "parse_data_source", "pw3d_scores",
+__all__ = ["ClothNetRun", "EvalSettings", "ReportConfig", "ReportRun", "check_pw3d_bodies",
+           "clothnet_run", "clothnet_scores", "make_report", "parse_data_source", "pw3d_scores",
            "pw3d_source", "reconstruction_scores"]
 
 PathLike = str | os.PathLike[str]
@@ -153,6 +155,142 @@ def clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
         doc["bcc_ground_truth_garments"] = counts.bcc()
         doc["bcc_ground_truth_per_category"] = counts.accuracy()
     return scores, doc
+
+
+@dataclass
+class ClothNetRun:
+    """What :func:`clothnet_run` measured (``clothwild eval clothnet``).
+
+    Attributes:
+        name, root, split: The data set, its folder and split.
+        scores: The :class:`~clothwild.eval.clothnet.ClothNetScores`.
+        doc: Their JSON fields, with ``garment_fidelity``, ``baseline`` and ``paired``
+            where asked for (what the command prints as its last line).
+        baseline: The baseline weights compared against, if any.
+    """
+
+    name: str
+    root: str
+    split: str
+    scores: Any
+    doc: dict[str, Any]
+    baseline: str | None = None
+
+    def summary(self) -> str:
+        """The figures as ``clothwild eval clothnet`` prints them (without the JSON line)."""
+        from clothwild.io.markdown import plus_minus
+
+        sc, doc = self.scores, self.doc
+
+        def fmt(v: float | None) -> str:
+            return "n/a" if v is None else f"{v:.3f}"
+
+        def signed(v: float | None) -> str:
+            return "n/a" if v is None else f"{v:+.3f}"
+
+        lines = [f"{self.name} {self.split} at {self.root}: {sc.people} people "
+                 f"({sc.distinct_people} distinct) in {sc.seconds:.1f} s",
+                 f"  existence accuracy {fmt(sc.existence_acc)}  ("
+                 + ", ".join(f"{g} {fmt(v)}" for g, v in sc.existence_per_garment.items())
+                 + ")"]
+        gender = f"  gender accuracy    {fmt(sc.gender_acc)} +- {fmt(sc.gender_stderr)}"
+        if not (sc.gender_tta_views is None or sc.gender_acc is None
+                or sc.gender_acc_plain is None):
+            gender += (f"  (averaged over {sc.gender_tta_views} views; the plain crop "
+                       f"{fmt(sc.gender_acc_plain)}, paired gain "
+                       f"{sc.gender_acc - sc.gender_acc_plain:+.3f} +- "
+                       f"{fmt(sc.gender_tta_gain_stderr)})")
+        lines.append(gender)
+        lines.append(f"  BCC                {fmt(sc.bcc)} +- {fmt(sc.bcc_stderr)}  ("
+                     + ", ".join(f"{k} {fmt(v)}" for k, v in sc.bcc_per_category.items())
+                     + ")")
+        if sc.bcc_per_sample is not None:
+            lines.append(f"  BCC per sample     {fmt(sc.bcc_per_sample)} +- "
+                         f"{fmt(sc.bcc_per_sample_stderr)}  (each sample's accuracies "
+                         "averaged, as the release's evaluation; the line above pools the "
+                         "points)")
+        if "bcc_ground_truth_garments" in doc:
+            lines.append(f"  BCC of the true garments (for reference) "
+                         f"{fmt(doc['bcc_ground_truth_garments'])}")
+        if sc.label_fit_steps is not None:
+            lines.append(f"  BCC with the true existence {fmt(sc.bcc_true_existence)}; codes "
+                         f"fitted to the labels ({sc.label_fit_steps} steps) "
+                         f"{fmt(sc.bcc_label_fit)} +- {fmt(sc.bcc_label_fit_stderr)}")
+        for g, r in doc.get("garment_fidelity", {}).get("garments", {}).items():
+            lines.append(f"  {g:<10} garment fidelity ({r['people']} people): ClothNet "
+                         f"{r['clothnet_mm']:.1f} mm from the true garment, the mean garment "
+                         f"{r['mean_garment_mm']:.1f} ({r['difference_mm']:+.1f}"
+                         f"{plus_minus(r['stderr'], 1)}); code spread "
+                         f"{fmt(r['code_spread'])}, correlation {fmt(r['code_correlation'])}")
+        if "paired" in doc:
+            b, paired = doc["baseline"], doc["paired"]
+            lines.append(f"  baseline {self.baseline}: existence {fmt(b['existence_acc'])}, "
+                         f"gender {fmt(b['gender_acc'])}, BCC {fmt(b['bcc'])}")
+            lines.append(f"  minus the baseline (paired, same people): BCC "
+                         f"{signed(paired['bcc_diff'])} +- {fmt(paired['bcc_diff_stderr'])}, "
+                         f"gender {signed(paired['gender_diff'])} +- "
+                         f"{fmt(paired['gender_diff_stderr'])}, existence "
+                         f"{signed(paired['existence_diff'])}")
+        return "\n".join(lines)
+
+
+def clothnet_run(data: str, settings: EvalSettings, limit: int | None = None, *,
+                 label_fit_steps: int | None = None, one_per_person: bool = False,
+                 garment_fidelity: bool = False, baseline: PathLike | None = None,
+                 progress: bool = True) -> ClothNetRun:
+    """``clothwild eval clothnet``: ClothNet's existence, gender and BCC on a data set
+    (:func:`clothnet_scores`), with the options of the command.
+
+    Args:
+        data: ``[NAME:]DIR[:SPLIT]`` (:func:`parse_data_source`; default split test).
+        settings: The weights, batch, resolution, gender views, threshold, body and cloth
+            models (SMPL's folder for the real data sets' DensePose indices).
+        limit: People (samples, without ``one_per_person``).
+        label_fit_steps: Also the BCC of codes fitted to the labels in that many steps.
+        one_per_person: Each person's first sample only.
+        garment_fidelity: Also how far ClothNet's garments lie from the true ones and from
+            the mean garment (synthetic data: it needs the true codes).
+        baseline: Other ClothNet weights scored on the same people, and the paired
+            differences (``doc["baseline"]``, ``doc["paired"]``).
+        progress: Progress bars.
+
+    Raises:
+        FileNotFoundError: If ``baseline`` is no file (checked before anything runs).
+        ValueError: If ``garment_fidelity`` is asked for on data without the true codes.
+    """
+    from clothwild.api import load_body_model, load_cloth_assets
+    from clothwild.data import load_dataset
+    from clothwild.train.loop import load_clothnet_weights
+
+    name, root, split = parse_data_source(data)
+    if baseline is not None and not Path(baseline).is_file():
+        raise FileNotFoundError(f"--baseline: {baseline}: no such weights file")
+    if garment_fidelity and name != "synthetic":
+        raise ValueError("--garment-fidelity needs the true codes: a synthetic data set")
+    body = load_body_model(settings.body_model, smpl_dir=settings.smpl_dir)
+    assets = load_cloth_assets(settings.cloth_model, body, smplicit_dir=settings.smplicit_dir)
+    net = settings.clothnet()
+    base_net = None if baseline is None else load_clothnet_weights(baseline)
+    dataset = load_dataset(name, root, split, augment=False)
+    scores, doc = clothnet_scores(net, dataset, name, body, assets, settings, limit,
+                                  label_fit_steps=label_fit_steps,
+                                  one_per_person=one_per_person, progress=progress)
+    if garment_fidelity:
+        from clothwild.eval.garment_fidelity import garment_fidelity as fidelity
+
+        doc["garment_fidelity"] = fidelity(net, dataset, body, assets, limit=limit,
+                                           progress=progress)
+    if base_net is not None:
+        from clothwild.eval.clothnet import compare_clothnet
+
+        base, doc["baseline"] = clothnet_scores(base_net, dataset, name, body, assets,
+                                                settings, limit, ceiling=False,
+                                                one_per_person=one_per_person,
+                                                weights=str(baseline), progress=progress)
+        doc["baseline"]["weights"] = str(baseline)
+        doc["paired"] = compare_clothnet(scores, base)
+    return ClothNetRun(name, root, split, scores, doc,
+                       None if baseline is None else str(baseline))
 
 
 def reconstruction_scores(data: str, settings: EvalSettings, limit: int | None,
