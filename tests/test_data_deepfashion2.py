@@ -76,3 +76,21 @@ def test_malformed_annotation_is_named(tmp_path: Path) -> None:
     path.write_text("[1, 2")
     with pytest.raises(DataError, match="malformed JSON"):
         read_df2_annotation(path)
+
+
+def test_a_box_beyond_the_image_is_refused_on_load(tmp_path: Path) -> None:
+    """DeepFashion2's annotations hold no image size, so its union box was never checked
+    against the image: a box of another image (or convention) cropped the wrong pixels
+    without a word. It is checked once the image is read, naming the file."""
+    root = tmp_path / "df2"
+    write_df2_fixture(root)
+    anno = root / "train" / "annos" / "000004.json"
+    doc = json.loads(anno.read_text())
+    doc["item1"]["bounding_box"] = [10, 10, 400, 60]  # the fixture's images are 96x128
+    anno.write_text(json.dumps(doc))
+    ds = DeepFashion2Dataset(root, "train")
+    with pytest.raises(DataError, match=r"000004\.jpg: person box: box \[x, y, w, h\] = "
+                                        r"\[10\.0, 10\.0, 390\.0, 110\.0\] reaches beyond the "
+                                        r"96x128 image"):
+        ds.get(0)
+    assert ds.get(1).meta["image_id"] == "000008"  # the others load as before

@@ -20,7 +20,8 @@ order of their stems (numerically when all stems are numbers) and only every
 release subsamples its annotations (``stride=4``). Images are then skipped (counted in
 ``dataset.skipped``) when their ``source`` is not in ``sources``, they have no item, the
 union box has a side below ``min_box_side``, or the DensePose or parsing file is
-missing.
+missing. The annotations hold no image size: a union box reaching beyond its image is
+refused when the sample is loaded (``DataError``, as COCO's are when indexed).
 
 Garment types (:data:`DF2_TO_GARMENT`) for existence labels, ``meta["garments"]``:
 short / long sleeve top, vest and sling (sleeveless tops) -> ``uppercloth``; short /

@@ -32,6 +32,7 @@ from clothwild.data.crop import (
     CROP_HW,
     AugmentConfig,
     apply_affine,
+    check_box_in_image,
     crop_person,
     points_in_crop,
     process_box,
@@ -74,7 +75,8 @@ class PersonRecord:
         parsing_frame: ``"image"`` or ``"box"`` (see :mod:`clothwild.data.parsing`).
         gender: ``-1`` unknown, ``0`` male, ``1`` female.
         keypoints: ``(17, 3)`` COCO keypoints in image pixels, or ``None``.
-        image_wh: ``(width, height)`` the annotation claims, checked on load; or ``None``.
+        image_wh: ``(width, height)`` the annotation claims, checked on load; or ``None``
+            (the box is then checked against the image read).
         body_path: A JSON with the person's body parameters (see
             :func:`read_body_params`), or ``None``.
         meta: Entries copied into :attr:`Sample.meta`.
@@ -268,6 +270,8 @@ def build_sample(
             f"{record.image_path}: image is {width}x{height}, the annotation says "
             f"{record.image_wh[0]}x{record.image_wh[1]}"
         )
+    if record.image_wh is None:  # an index without the image sizes (DeepFashion2's)
+        check_box_in_image(record.box_raw, (width, height), f"{record.image_path}: person box")
     box = process_box(record.box_raw, (width, height))
     if box is None:
         raise DataError(f"{record.image_path}: person box {record.box_raw.tolist()} is empty")
