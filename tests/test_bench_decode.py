@@ -12,8 +12,15 @@ from clothwild.bench.decode import BENCH_GARMENTS, DecodeBenchConfig, run_decode
 
 def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
     lines: list[str] = []
-    r = run_decode_bench(DecodeBenchConfig(resolution=32, repeats=1, cloth_model="clothwild"),
-                         report=lines.append)
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)  # the bench runs on its own count and gives the caller's back
+    try:
+        r = run_decode_bench(DecodeBenchConfig(resolution=32, repeats=1,
+                                               cloth_model="clothwild"), report=lines.append)
+        assert torch.get_num_threads() == 1
+    finally:
+        torch.set_num_threads(before)
+    assert r["threads"] == DecodeBenchConfig().threads == 2
     json.dumps(r)  # the final line is JSON
     assert r["decoders"].startswith("clothwild trained")
     assert set(r["stages"]) >= {"decode", "marching_cubes", "smoothing", "posing"}
@@ -30,7 +37,7 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
     # only the network's share of the decode stage is saved, whatever the machine's load
     assert bound["s"] >= r["ours_s"] - r["stages"]["decode"] - 1e-4
     # garments side by side (one per thread) give the meshes of one garment at a time
-    assert r["workers"] == min(torch.get_num_threads(), len(BENCH_GARMENTS))
+    assert r["workers"] == min(r["threads"], len(BENCH_GARMENTS))
     assert r["one_worker"]["same_meshes"] is True and r["one_worker"]["s"] > 0
     assert set(r["one_worker"]["stages"]) == set(r["stages"])
     for g in BENCH_GARMENTS:

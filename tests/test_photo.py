@@ -560,9 +560,11 @@ def test_bench_reconstruct_times_every_stage(fixed_clothnet):
     from clothwild.recon.pipeline import ReconConfig
 
     lines = []
-    r = bench_reconstruct(None, n=1, pipeline_options={
+    before = torch.get_num_threads()
+    r = bench_reconstruct(None, n=1, threads=1, pipeline_options={
         "clothnet": str(fixed_clothnet), "recon": ReconConfig(resolution=32)},
         report=lines.append)
+    assert r["threads"] == 1 and torch.get_num_threads() == before  # the caller's, restored
     assert (r["people"], r["failures"]) == (1, 0) and len(lines) == 1
     assert r["median_s_per_person"] >= r["median_s_without_export"] > 0
     assert all(r["stages"][k] > 0 for k in ("bodynet", "clothnet", "decoding", "export"))

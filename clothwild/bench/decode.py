@@ -107,7 +107,16 @@ def _mesh_match(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarra
 
 def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
                      report: Callable[[str], None] = print) -> dict[str, object]:
-    """Run the benchmark; returns the JSON-serialisable result."""
+    """Run the benchmark on ``config.threads`` torch threads (the caller's count restored
+    after it); returns the JSON-serialisable result."""
+    from clothwild.threads import torch_threads
+
+    with torch_threads(config.threads):
+        return _run_decode_bench(config, report)
+
+
+def _run_decode_bench(config: DecodeBenchConfig, report: Callable[[str], None]
+                      ) -> dict[str, object]:
     from clothwild.api import load_body_model
     from clothwild.bench.machine import matmul_gflops
     from clothwild.cloth.sheets import FitConfig
@@ -122,7 +131,6 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
     )
     from clothwild.recon.reference import REFERENCE_CODE, ReleaseRig, reference_garment
 
-    torch.set_num_threads(config.threads)
     gflops = matmul_gflops(config.threads)
     report(f"machine: {platform.processor() or platform.machine()}, {config.threads} threads, "
            f"{gflops:.0f} GFLOP/s float32 (128-wide matmul; compare runs on this figure)")

@@ -26,13 +26,22 @@ def bench_reconstruct(data: str | None = None, n: int = 8, threads: int | None =
                       pipeline_options: dict[str, Any] | None = None,
                       report: Any = print, split: str = "test") -> dict[str, Any]:
     """Time the photo pipeline (see the module docstring) on the photos of ``data``'s
-    ``split`` (``None``: ``n + 1`` test photos rendered first); returns the JSON fields."""
+    ``split`` (``None``: ``n + 1`` test photos rendered first), on ``threads`` torch threads
+    (``None``: the caller's; restored after it); returns the JSON fields."""
+    from contextlib import nullcontext
+
+    from clothwild.threads import torch_threads
+
+    with torch_threads(threads) if threads else nullcontext():
+        return _bench_reconstruct(data, n, pipeline_options, report, split)
+
+
+def _bench_reconstruct(data: str | None, n: int, pipeline_options: dict[str, Any] | None,
+                       report: Any, split: str) -> dict[str, Any]:
     import torch
 
     from clothwild.photo import Pipeline
 
-    if threads:
-        torch.set_num_threads(threads)
     with tempfile.TemporaryDirectory(prefix="clothwild-bench-") as tmp:
         if data is None:
             from clothwild.synth.engine import generate

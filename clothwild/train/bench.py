@@ -161,12 +161,23 @@ def bench_train_step(data: str | None = None, batch: int = 8, steps: int = 3,
         batch: Training batch.
         steps: Timed steps of ours (after one warm-up step).
         reference_steps: Timed steps of the reference (after one warm-up step).
-        threads: CPU threads (``None``: torch's default).
+        threads: CPU threads (``None``: the caller's; restored after the benchmark).
         backbone: ClothNet backbone.
 
     Returns:
         The figures (the JSON line's fields).
     """
+    from contextlib import nullcontext
+
+    from clothwild.threads import torch_threads
+
+    with torch_threads(threads) if threads else nullcontext():
+        return _bench_train_step(data, batch, steps, reference_steps, threads, backbone,
+                                 decoders)
+
+
+def _bench_train_step(data: str | None, batch: int, steps: int, reference_steps: int,
+                      threads: int | None, backbone: str, decoders: str) -> dict[str, object]:
     import tempfile
     from pathlib import Path
 
@@ -174,8 +185,6 @@ def bench_train_step(data: str | None = None, batch: int = 8, steps: int = 3,
     from clothwild.train.loop import ClothNetTrainConfig, DataSource, Trainer
     from clothwild.train.losses import clothwild_loss
 
-    if threads:
-        torch.set_num_threads(threads)
     with tempfile.TemporaryDirectory(prefix="clothwild-bench-") as tmp:
         if data is None:
             from clothwild.synth.engine import generate

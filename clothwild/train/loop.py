@@ -159,7 +159,8 @@ class ClothNetTrainConfig:
         max_steps: Stop after this many optimiser steps in all (``None``: all epochs).
         precision: ``fp32``, ``bf16`` or ``amp``.
         device: ``auto`` (CUDA when available), ``cpu`` or ``cuda``.
-        threads: CPU threads (``None``: torch's default).
+        threads: CPU threads :meth:`Trainer.run` trains on (``None``: the caller's; the
+            caller's count is restored after the run).
         num_workers: Data-loader worker processes.
         seed: Seed of the initial heads, the data order, the augmentation and the draws.
         drop_connect_rate: EfficientNet stochastic depth (its reference 0.2).
@@ -538,8 +539,6 @@ class Trainer:
 
         self.config = config
         self.out_dir = Path(out_dir)
-        if config.threads:
-            torch.set_num_threads(int(config.threads))
         want = config.device
         self.device = torch.device(
             "cuda" if want == "cuda" or (want == "auto" and torch.cuda.is_available())
@@ -766,7 +765,17 @@ class Trainer:
 
         ``config.json`` is written with the first checkpoint and ``log.csv`` with its first
         row, so that a run that fails before its first step leaves nothing behind (not its
-        output folder either, when it made it)."""
+        output folder either, when it made it). Runs on ``config.threads`` torch threads
+        (then restores the caller's)."""
+        from contextlib import nullcontext
+
+        from clothwild.threads import torch_threads
+
+        threads = self.config.threads
+        with torch_threads(int(threads)) if threads else nullcontext():
+            return self._run(progress)
+
+    def _run(self, progress: bool) -> TrainResult:
         made = self.info.main and not self.out_dir.exists()
         self.out_dir.mkdir(parents=True, exist_ok=True)
         resumed = self.load_checkpoint()
