@@ -110,7 +110,7 @@ def test_astar_is_a_valid_canonical_pose(anny_body: AnnyBody) -> None:
     assert a.kind == "astar"
     left, right = a.named_joints["left_ankle"], a.named_joints["right_ankle"]
     assert float(left[0] - right[0]) > 0.2  # legs apart
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="canonical pose must be 'tpose' or 'astar', got 'apose'"):
         anny_body.canonical(NEUTRAL, "apose")  # type: ignore[arg-type]
 
 
@@ -142,7 +142,7 @@ def test_phenotype_validation(anny_body: AnnyBody) -> None:
         anny_body.rest(BodyShape("neutral", (1.5,)))
     with pytest.raises(ValueError, match="height"):
         anny_body.rest(BodyShape("neutral", (0.5, 0.5, 0.5, -0.1)))
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"at most 5 shape values .*got 6"):
         anny_body.rest(BodyShape("neutral", (0.5,) * (len(ANNY_SHAPE_NAMES) + 1)))
 
 
@@ -192,9 +192,9 @@ def test_identity_pose_is_the_rest_pose(anny_body: AnnyBody) -> None:
 def test_wrong_pose_length_raises(anny_body: AnnyBody) -> None:
     with pytest.raises(ValueError, match="pose"):
         anny_body.pose(NEUTRAL, torch.zeros(1, 72))
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"Anny pose must be \(B, 312\), got \(312,\)"):
         anny_body.rotations_from_pose(torch.zeros(anny_body.pose_size))
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"rotations must be \(B, 104, 3, 3\), got \(1, 24,"):
         anny_body.forward(anny_body.rest(NEUTRAL), torch.eye(3).expand(1, 24, 3, 3))
 
 
@@ -219,7 +219,7 @@ def test_torch_threads_restores_the_count() -> None:
     from clothwild.threads import torch_threads
 
     before = torch.get_num_threads()
-    with pytest.raises(RuntimeError), torch_threads(1):
+    with pytest.raises(RuntimeError, match="inside"), torch_threads(1):
         assert torch.get_num_threads() == 1
         raise RuntimeError("inside")
     assert torch.get_num_threads() == before

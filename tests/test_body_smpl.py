@@ -143,7 +143,7 @@ def test_folder_lookup_fallback_names_and_cache(tmp_path: Path) -> None:
 
 
 def test_missing_file_names_the_path(tmp_path: Path) -> None:
-    with pytest.raises(FileNotFoundError) as e:
+    with pytest.raises(FileNotFoundError, match="SMPL neutral model not found") as e:
         SMPLBody.from_folder(tmp_path, "neutral")
     assert str(tmp_path / "SMPL_NEUTRAL.pkl") in str(e.value)
     assert "smpl.is.tue.mpg.de" in str(e.value) and "licensed" in str(e.value)
@@ -312,11 +312,11 @@ def test_part_labels(fake: tuple[SMPLBody, dict]) -> None:
 
 def test_bad_pose_inputs(fake: tuple[SMPLBody, dict]) -> None:
     body, _ = fake
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"SMPL pose must be \(B, 72\), got \(72,\)"):
         body.rotations_from_pose(torch.zeros(72))
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"SMPL pose must be \(B, 72\), got \(1, 69\)"):
         body.rotations_from_pose(torch.zeros(1, 69))
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="canonical pose must be 'tpose' or 'astar', got 'apose'"):
         body.canonical(BodyShape(), "apose")  # type: ignore[arg-type]
 
 

@@ -115,7 +115,7 @@ def test_training_lowers_the_loss(tiny_set, tmp_path):
 
 def _stop_at(step: int, n: int) -> None:
     if step == n:
-        raise KeyboardInterrupt
+        raise KeyboardInterrupt(f"stopped at step {n}")
 
 
 def test_interrupted_training_resumes_to_the_same_weights(tiny_set, tmp_path):
@@ -123,7 +123,7 @@ def test_interrupted_training_resumes_to_the_same_weights(tiny_set, tmp_path):
                       steps=30, garments_per_step=2, points_per_garment=128)
     straight = train_decoder(tiny_set, cfg)
     ckpt = tmp_path / "c.pt"
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt, match="stopped at step 15"):
         train_decoder(tiny_set, cfg, checkpoint=ckpt, checkpoint_every=10,
                       on_step=lambda s, _loss: _stop_at(s, 15))
     assert torch.load(ckpt, weights_only=True)["step"] == 10
@@ -229,7 +229,7 @@ def test_extension_stage_keeps_the_first_stage_and_its_whitening(anny_body, tiny
     stage = cfg.extension_stage()
     assert stage.extension is None and stage.steps == 30 and stage.n_garments == 6
     ckpt = tmp_path / "ext.pt"
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt, match="stopped at step 15"):
         train_decoder(joined, stage, checkpoint=ckpt, checkpoint_every=10, init=first,
                       on_step=lambda s, _loss: _stop_at(s, 15))
     out = train_decoder(joined, stage, checkpoint=ckpt, checkpoint_every=10, init=first)

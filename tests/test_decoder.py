@@ -137,7 +137,7 @@ def test_state_dict_keys_and_shapes_are_official() -> None:
 
 
 def test_widths_validation_and_narrow_variant() -> None:
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"4 trunk widths, .*trunk=\(64, 64, 64\)"):
         DecoderWidths(trunk=(64, 64, 64))  # type: ignore[arg-type]
     narrow = DecoderWidths(cloth=32, query=(32, 64), trunk=(96, 96, 64, 32))
     dec = ClothDecoder(6, 12, 500, narrow)
@@ -189,7 +189,7 @@ def test_forward_rejects_wrong_shapes() -> None:
 def test_checked_load_wrong_shape_names_key_and_both_shapes() -> None:
     sd = official_state_dict()
     sd["fc1.weight_v"] = torch.zeros(312, 300, 1)
-    with pytest.raises(AssetError) as info:
+    with pytest.raises(AssetError, match=r"key 'fc1\.weight_v' has shape \(312, 300, 1\)") as info:
         ClothDecoder(6, 12, 500).load_state_dict_checked(sd, source="my.pth")
     msg = str(info.value)
     assert "fc1.weight_v" in msg and "(312, 300, 1)" in msg and "(312, 312, 1)" in msg
@@ -325,13 +325,13 @@ def test_coat_uses_upperclothes_checkpoint(tmp_path: Path) -> None:
 def test_load_smplicit_decoder_wrong_shape(tmp_path: Path) -> None:
     sd = official_state_dict(0, 4, 100)
     write_checkpoint(tmp_path / "pants.pth", sd)  # shoes-sized weights under pants' name
-    with pytest.raises(AssetError) as info:
+    with pytest.raises(AssetError, match=r"key 'fc0_cloth\.weight_v' has shape \(128, 4\)") as info:
         load_smplicit_decoder(tmp_path, "pants")
     assert "pants.pth" in str(info.value) and "(128, 4)" in str(info.value)
 
 
 def test_load_smplicit_decoder_missing_file(tmp_path: Path) -> None:
-    with pytest.raises(FileNotFoundError) as info:
+    with pytest.raises(FileNotFoundError, match=r"skirts\.pth: .* SMPLicit release") as info:
         load_smplicit_decoder(tmp_path, "skirts")
     msg = str(info.value)
     assert str(tmp_path / "skirts.pth") in msg and "download" in msg

@@ -64,7 +64,7 @@ def test_partial_controls_keep_the_rest_of_the_garment():
     same = edit_params(p, Edit(controls={"uppercloth": {"sleeve_length":
                                                         base["sleeve_length"]}}))
     assert same.garments["uppercloth"] == p.garments["uppercloth"]
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"sleeve_length=1\.5 is outside \[0, 1\]"):
         edit_params(p, Edit(controls={"uppercloth": {"sleeve_length": 1.5}}))
 
 

@@ -194,7 +194,7 @@ def test_report_files(tmp_path):
                           "model_s_per_image": 37.8, "model_s_people": 2}}}
     blocked = tmp_path / "blocked"
     (blocked / "cd.png").mkdir(parents=True)  # the three files or none of them
-    with pytest.raises(IsADirectoryError):
+    with pytest.raises(IsADirectoryError, match=r"Is a directory: .*cd\.png"):
         write_report(blocked, scores, recon, ["clothwild eval report ..."])
     assert [p.name for p in blocked.iterdir()] == ["cd.png"]
     path = write_report(tmp_path, scores, recon, ["clothwild eval report ..."])

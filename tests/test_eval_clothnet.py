@@ -429,7 +429,7 @@ def test_one_sample_per_person(tiny_synth, anny_body):
     # the key is read from the body JSON, without the pixels, and equals the sample's
     keys = [ds.person_key(i) for i in range(len(ds))]
     assert keys == [ds[i].meta["person"] for i in range(len(ds))]
-    with pytest.raises(IndexError):
+    with pytest.raises(IndexError, match=rf"index {len(ds)} out of range for {len(ds)} samples"):
         ds.person_key(len(ds))
     first = first_sample_per_person(ds)
     assert first == [0, 2, 4, 6]  # group_size 2: each person in two consecutive samples

@@ -187,10 +187,10 @@ def test_atomic_write_failure_keeps_the_old_file(tmp_path: Path,
     target.write_bytes(b"old")
 
     def broken_replace(src: str, dst: object) -> None:
-        raise KeyboardInterrupt
+        raise KeyboardInterrupt("in os.replace")
 
     monkeypatch.setattr(os, "replace", broken_replace)
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt, match=r"in os\.replace"):
         atomic_write_bytes(target, b"new")
     assert target.read_bytes() == b"old"
     assert os.listdir(tmp_path) == ["mesh.obj"]
@@ -261,7 +261,7 @@ def test_a_set_of_files_is_written_all_or_none(tmp_path, monkeypatch):
 
     blocked = tmp_path / "blocked"
     (blocked / "b.glb").mkdir(parents=True)
-    with pytest.raises(IsADirectoryError) as err:
+    with pytest.raises(IsADirectoryError, match=r"Is a directory: .*b\.glb") as err:
         atomic_write_files(blocked, files)
     assert err.value.filename == str(blocked / "b.glb")
     assert [p.name for p in blocked.rglob("*")] == ["b.glb"]  # nothing new, not even frames/

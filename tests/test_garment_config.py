@@ -41,7 +41,7 @@ def test_garment_order_and_unknown_name() -> None:
     assert tuple(GARMENT_CONFIGS) == ("uppercloth", "coat", "pants", "skirts", "shoes")
     with pytest.raises(ValueError, match="hat"):
         garment_config("hat")
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="unknown garment 'hat'"):
         garment_box("hat", None)  # type: ignore[arg-type]
 
 
@@ -163,5 +163,5 @@ def test_farthest_point_sampling() -> None:
     everything = farthest_point_sampling(pts[:10], 10)
     assert sorted(everything.tolist()) == list(range(10))
     for k in (0, 11):
-        with pytest.raises(ValueError):
+        with pytest.raises(ValueError, match=f"cannot pick {k} of 10 points"):
             farthest_point_sampling(pts[:10], k)

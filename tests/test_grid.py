@@ -131,17 +131,20 @@ def test_grid_points_follow_the_release_convention():
 
 
 @pytest.mark.parametrize(
-    "kwargs",
+    ("kwargs", "msg"),
     [
-        dict(b_min=(0, 0, 0), b_max=(1, 0, 1), resolution=4),
-        dict(b_min=(0, 0), b_max=(1, 1, 1), resolution=4),
-        dict(b_min=(0, 0, 0), b_max=(1, 1, 1), resolution=1),
-        dict(b_min=(0, 0, 0), b_max=(1, 1, 1), resolution=4.0),
-        dict(b_min=(0, 0, np.nan), b_max=(1, 1, 1), resolution=4),
+        (dict(b_min=(0, 0, 0), b_max=(1, 0, 1), resolution=4), "b_max must exceed b_min"),
+        (dict(b_min=(0, 0), b_max=(1, 1, 1), resolution=4), r"b_min: expected 3 floats"),
+        (dict(b_min=(0, 0, 0), b_max=(1, 1, 1), resolution=1),
+         "resolution: expected an int >= 2, got 1$"),
+        (dict(b_min=(0, 0, 0), b_max=(1, 1, 1), resolution=4.0),
+         r"resolution: expected an int >= 2, got 4\.0"),
+        (dict(b_min=(0, 0, np.nan), b_max=(1, 1, 1), resolution=4),
+         r"b_min: expected finite values"),
     ],
 )
-def test_grid_rejects_bad_input(kwargs):
-    with pytest.raises(ValueError):
+def test_grid_rejects_bad_input(kwargs, msg):
+    with pytest.raises(ValueError, match=msg):
         GridSpec(**kwargs)
 
 
@@ -393,9 +396,9 @@ def test_narrow_band_rejects_bad_arguments():
     fn = shell()
     for kwargs in (dict(lipschitz=0.0), dict(lipschitz=np.inf), dict(coarse_stride=12),
                    dict(coarse_stride=0), dict(margin=-1.0), dict(chunk=0)):
-        with pytest.raises(ValueError):
+        with pytest.raises(ValueError, match=f"{next(iter(kwargs))}: expected"):
             narrow_band_field(fn, g, 0.003, **kwargs)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="iso: expected a finite float, got nan"):
         narrow_band_field(fn, g, float("nan"))
     with pytest.raises(ValueError, match="finite"):
         narrow_band_field(lambda p: torch.full((len(p),), float("nan")), g, 0.003)

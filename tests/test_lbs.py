@@ -77,7 +77,7 @@ def test_axis_angle_to_matrix_batches_and_float32() -> None:
     assert batched.shape == (4, 10, 3, 3) and batched.dtype == torch.float32
     for v, Ri in zip(vecs, batched.reshape(-1, 3, 3).double().numpy(), strict=True):
         np.testing.assert_allclose(Ri, naive_rodrigues(v), atol=2e-6)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"axis_angle must end in 3, got shape \(4, 2\)"):
         axis_angle_to_matrix(torch.zeros(4, 2))
 
 
@@ -92,7 +92,7 @@ def test_matrix_to_axis_angle_round_trip() -> None:
     r = matrix_to_axis_angle(R)
     assert (np.linalg.norm(r.numpy(), axis=1) <= math.pi + 1e-12).all()
     np.testing.assert_allclose(axis_angle_to_matrix(r).numpy(), R.numpy(), atol=1e-9)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"R must end in \(3, 3\), got shape \(2, 3, 4\)"):
         matrix_to_axis_angle(torch.zeros(2, 3, 4))
 
 
@@ -183,9 +183,9 @@ def test_identity_rotations_reproduce_rest() -> None:
 def test_kinematic_levels() -> None:
     levels = kinematic_levels(PARENTS)
     assert [lv.tolist() for lv in levels] == [[0], [1, 4], [2, 3, 5], [6, 7]]
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="parent of joint 1 is 2: parents must precede children"):
         kinematic_levels(np.array([-1, 2, 0]))
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"rest_frames must be \(J, 4, 4\) with J=3"):
         forward_kinematics(torch.eye(3).expand(1, 3, 3, 3), torch.eye(4).expand(4, 4, 4),
                            np.array([-1, 0, 1]))
 
@@ -221,5 +221,5 @@ def test_lbs_matches_looped_per_vertex_sum() -> None:
         Tn[:, None, 2], VT[:, ::3].shape), atol=1e-12)
     np.testing.assert_allclose(apply_transforms(VT, vt.expand(B, V, 3)).numpy(), want_plain,
                                atol=1e-10)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="weights have 7 joints, transforms 8"):
         blend_transforms(wt[:, :-1], T)

@@ -130,7 +130,7 @@ def test_extract_mesh_checks_input():
     g = GridSpec(*ANISO, 16)
     with pytest.raises(ValueError, match=r"\(16, 16, 16\)"):
         extract_mesh(np.zeros((16, 16, 15)), g, 0.003)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="iso: expected a finite float, got nan"):
         extract_mesh(np.zeros(g.shape), g, float("nan"))
 
 
@@ -168,7 +168,7 @@ def test_mesh_input_is_checked():
         mirror_x(np.zeros((4, 2)), np.zeros((1, 3), int))
     with pytest.raises(ValueError, match=r"\[0, 4\)"):
         laplacian_smooth(np.zeros((4, 3)), np.array([[0, 1, 4]]))
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="iterations: expected an int >= 0, got -1"):
         laplacian_smooth(np.zeros((4, 3)), np.array([[0, 1, 2]]), iterations=-1)
 
 

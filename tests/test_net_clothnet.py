@@ -114,7 +114,7 @@ def test_wrong_shape_names_the_key_and_both_shapes(snapshot):
     _, network = snapshot
     bad = dict(network)
     bad["module.cloth_net.z_cut_coat.0.weight"] = torch.zeros(7, 2048)
-    with pytest.raises(AssetError) as info:
+    with pytest.raises(AssetError, match=r"z_cut_coat\.0\.weight' has shape \(7, 2048\)") as info:
         ClothNet().load_state_dict_checked(bad, source="snap.pth.tar")
     msg = str(info.value)
     assert "module.cloth_net.z_cut_coat.0.weight" in msg

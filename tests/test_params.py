@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 import json
 import math
+import re
 from pathlib import Path
 from typing import Any
 
@@ -120,7 +121,7 @@ BAD: list[tuple[dict[str, Any], str]] = [
 
 @pytest.mark.parametrize(("doc", "field"), BAD, ids=[f for _, f in BAD])
 def test_malformed_documents_name_the_field(doc: dict[str, Any], field: str) -> None:
-    with pytest.raises(ParamsError) as info:
+    with pytest.raises(ParamsError, match=rf"^my\.json: .*{re.escape(field)}") as info:
         parse_params(doc, source="my.json")
     msg = str(info.value)
     assert field in msg and "my.json" in msg
@@ -189,7 +190,7 @@ def test_load_params(tmp_path: Path) -> None:
 def test_load_params_missing_file(tmp_path: Path) -> None:
     with pytest.raises(FileNotFoundError, match="nope.json"):
         load_params(tmp_path / "nope.json")
-    with pytest.raises(FileNotFoundError):
+    with pytest.raises(FileNotFoundError, match="a folder; expected a parameter file"):
         load_params(tmp_path)  # a folder is not a parameter file
 
 
@@ -248,3 +249,13 @@ def _glb_json(glb: bytes) -> bytes:
 
     n = struct.unpack("<I", glb[12:16])[0]
     return glb[20:20 + n]
+
+
+def test_a_wrong_count_is_said_in_words() -> None:
+    """The count of a list of the wrong length read "got '2 values'" (quoted as a string)."""
+    with pytest.raises(ParamsError, match=r"field 'body\.translation': expected a list of 3 "
+                                          r"numbers, got 2 values$"):
+        parse_params(_with(("body", "translation"), [0.0, 0.0]), source="my.json")
+    with pytest.raises(ParamsError, match=r"field 'body\.pose': expected 72 SMPL axis-angle "
+                                          r"values, got 71 values$"):
+        parse_params(_with(("body", "pose"), [0.0] * 71), source="my.json")

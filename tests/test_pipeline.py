@@ -399,10 +399,11 @@ def test_a_failure_or_interrupt_stops_the_garments_still_running(failing):
     def caller():
         if failing == "caller":
             started.wait()
-            raise KeyboardInterrupt
+            raise KeyboardInterrupt("caller interrupted")
 
-    expected = KeyboardInterrupt if failing == "caller" else RuntimeError
-    with torch_threads(2), pytest.raises(expected):
+    expected, match = ((KeyboardInterrupt, "caller interrupted") if failing == "caller"
+                       else (RuntimeError, "coat decoder broke"))
+    with torch_threads(2), pytest.raises(expected, match=match):
         _map_garments(["pants", "coat"], work, ReconConfig(workers=2), caller=caller)
     # every worker has stopped when it returns, long before its last call
     assert 0 < calls["pants"] < limit // 2 and 0 < calls["coat"] < limit // 2, calls

@@ -173,9 +173,12 @@ def test_one_sort_step_declines_repeated_edges():
     op, stochastic = M.umbrella_operator(5, faces, 0.5)
     _same_csr(op, M._umbrella_general(5, faces, 0.5)[0])
     assert not stochastic
-    for bad in ([[0, 1, 70_000]], [[0, -1, 2]]):  # out of range: no wrapped keys, an error
+    # out of range: no wrapped keys, an error naming the range (it was scipy's or numpy's)
+    for bad, msg in (([[0, 1, 70_000]], r"faces: expected indices in \[0, 65535\), got "
+                                        r"\[0, 70000\]"),
+                     ([[0, -1, 2]], r"faces: expected indices in \[0, 65535\), got \[-1, 2\]")):
         assert M._step_without_repeats(65_535, np.array(bad), 0.5) is None
-        with pytest.raises(ValueError):
+        with pytest.raises(ValueError, match=msg):
             M.umbrella_operator(65_535, np.array(bad), 0.5)
 
 
@@ -329,7 +332,7 @@ def test_tree_settings_find_the_same_vertices(anny_body: AnnyBody) -> None:
                                   can.surface_index[i])
 
 
-def test_recon_config_refuses_what_it_cannot_run():
+def test_recon_config_refuses_what_it_cannot_run(capsys):
     """Each bad setting fails where it is made, naming the field (``resolution=0`` ran at
     the default 128, ``field="bogus"`` as the narrow band, the others deep in a run)."""
     from clothwild import cli
@@ -344,9 +347,10 @@ def test_recon_config_refuses_what_it_cannot_run():
             ReconConfig(**bad)
     ReconConfig(resolution=MIN_RESOLUTION, lipschitz=0.5, workers=1, lipschitz_retries=0)
     # the CLI's --resolution type holds the same bound
-    with pytest.raises(SystemExit):
+    with pytest.raises(SystemExit, match="^2$"):  # argparse's usage error
         cli._build_parser().parse_args(["reconstruct-params", "p.json", "-o", "o",
                                        "--resolution", str(MIN_RESOLUTION - 1)])
+    assert "argument --resolution: expected a grid resolution" in capsys.readouterr().err
     args = cli._build_parser().parse_args(["reconstruct-params", "p.json", "-o", "o",
                                           "--resolution", str(MIN_RESOLUTION)])
     assert args.resolution == MIN_RESOLUTION

@@ -350,11 +350,11 @@ def test_project_pinhole_formula_and_behind():
     behind = -R.T @ cam.t - 0.5 * R[2]  # half a metre behind the camera centre
     uv, d = cam.project(behind[None])
     assert d[0] < 0 and np.isnan(uv).all()
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="R: expected a rotation"):
         Camera("pinhole", 8, 8, R=np.diag([1.0, 1.0, -1.0]))
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="kind: expected 'ortho' or 'pinhole', got 'fisheye'"):
         Camera("fisheye", 8, 8)  # type: ignore[arg-type]
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="width: expected a positive int, got 0"):
         Camera("ortho", 0, 8)
 
 
@@ -373,7 +373,7 @@ def test_shade():
     # grazing light: ambient only; reversed winding (the back side) is lit the same
     img = shade(frags, v, f[:, ::-1], color, light_dir=(1.0, 0, 0), ambient=0.5)
     assert (img[~bg] == [102, 51, 26]).all() and (img[bg] == 255).all()
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"face_colors: expected shape \(1, 3\), got \(2, 3\)"):
         shade(frags, v, f, np.ones((2, 3)))
 
 
@@ -431,9 +431,9 @@ def test_image_grid_layout():
     grid = image_grid([tiles[0], small], cols=2, pad=0)
     assert grid.shape == (10, 40, 3)
     assert (grid[3:7, 27:33] == 0).all() and (grid[:3, 20:] == 255).all()
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="images: expected at least one picture"):
         image_grid([], cols=2)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="labels: expected 3 strings, got 1"):
         image_grid(tiles, cols=2, labels=["a"])
 
 
@@ -448,5 +448,5 @@ def test_save_png_round_trip(tmp_path):
             assert im.format == "PNG"
             np.testing.assert_array_equal(np.asarray(im), img)
     assert sorted(p.name for p in (tmp_path / "sub").iterdir()) == ["grey.png", "rgb.png"]
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="image: expected dtype uint8, got float64"):
         save_png(tmp_path / "bad.png", np.zeros((4, 4, 3)))

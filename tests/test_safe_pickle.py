@@ -87,7 +87,7 @@ def test_codecs_encode_only_latin1() -> None:
 def test_malicious_reduce_is_refused(tmp_path: Path) -> None:
     marker = tmp_path / "marker"
     blob = pickle.dumps(_Evil(marker))
-    with pytest.raises(UnsafePickleError) as info:
+    with pytest.raises(UnsafePickleError, match=r"refusing to unpickle global \w+\.system") as info:
         restricted_load(blob, NUMPY_ARRAY_GLOBALS, source="evil.pkl")
     assert "evil.pkl" in str(info.value) and "system" in str(info.value)
     # The classic hand-written form names os.system explicitly.
@@ -97,7 +97,7 @@ def test_malicious_reduce_is_refused(tmp_path: Path) -> None:
     assert "classic.pkl" in str(info.value)
     # Hidden inside an otherwise harmless structure.
     nested = pickle.dumps({"ok": np.arange(3), "bad": [_Evil(marker)]}, protocol=4)
-    with pytest.raises(UnsafePickleError):
+    with pytest.raises(UnsafePickleError, match=r"^nested\.pkl: refusing .* \w+\.system"):
         restricted_load(nested, NUMPY_ARRAY_GLOBALS, source="nested.pkl")
     assert not marker.exists()
     assert isinstance(UnsafePickleError("x"), AssetError)
@@ -106,7 +106,7 @@ def test_malicious_reduce_is_refused(tmp_path: Path) -> None:
 def test_other_builtins_refused() -> None:
     for obj in (eval, getattr, __import__, set):
         blob = pickle.dumps(obj, protocol=2)
-        with pytest.raises(UnsafePickleError):
+        with pytest.raises(UnsafePickleError, match=rf"unpickle global \w+\.{obj.__name__};"):
             restricted_load(blob, NUMPY_ARRAY_GLOBALS, source="b.pkl")
 
 
@@ -161,7 +161,7 @@ def test_malicious_object_npy_is_refused(tmp_path: Path) -> None:
     arr = np.empty(2, dtype=object)
     arr[:] = [np.arange(3), _Evil(marker)]
     np.save(path, arr, allow_pickle=True)
-    with pytest.raises(UnsafePickleError) as info:
+    with pytest.raises(UnsafePickleError, match=r"refusing to unpickle global \w+\.system") as info:
         load_npy_object_array(path)
     assert str(path) in str(info.value) and "system" in str(info.value)
     assert not marker.exists()

@@ -198,8 +198,11 @@ def test_refit_code_heads_bad_input_writes_nothing(coded_synth, tmp_path, capsys
                  "--data", f"synthetic:{coded_synth}:val", "--l2", "1"]) == 2
     assert "w.pt" in capsys.readouterr().err
     assert not out.exists()
-    for bad in ({"l2": ()}, {"l2": (-1.0,)}, {"blend": 1.5}, {"garments": ("hat",)}):
-        with pytest.raises(ValueError):
+    for bad, msg in (({"l2": ()}, "l2: expected one or more strengths to choose from"),
+                     ({"l2": (-1.0,)}, r"l2: expected finite values >= 0, got \(-1\.0,\)"),
+                     ({"blend": 1.5}, r"blend: expected a value in \[0, 1\], got 1\.5"),
+                     ({"garments": ("hat",)}, "unknown garment 'hat'")):
+        with pytest.raises(ValueError, match=msg):
             CodeHeadConfig(**bad)
 
 

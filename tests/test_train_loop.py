@@ -199,17 +199,17 @@ def test_a_run_that_fails_before_its_first_step_leaves_nothing(tiny_synth, tmp_p
         raise FloatingPointError("step 0: the loss is nan")
 
     monkeypatch.setattr(Trainer, "train_step", nan_step)
-    with pytest.raises(FloatingPointError):
+    with pytest.raises(FloatingPointError, match="step 0: the loss is nan"):
         train_clothnet(_config(tiny_synth), tmp_path / "new", progress=False)
     assert not (tmp_path / "new").exists()
     (tmp_path / "mine").mkdir()
-    with pytest.raises(FloatingPointError):
+    with pytest.raises(FloatingPointError, match="step 0: the loss is nan"):
         train_clothnet(_config(tiny_synth), tmp_path / "mine", progress=False)
     assert list((tmp_path / "mine").iterdir()) == []
     # an interrupt before the first step likewise, and it writes no checkpoint
     monkeypatch.setattr(Trainer, "train_step", lambda self, batch: (_ for _ in ()).throw(
-        KeyboardInterrupt()))
-    with pytest.raises(KeyboardInterrupt):
+        KeyboardInterrupt("before the first step")))
+    with pytest.raises(KeyboardInterrupt, match="before the first step"):
         train_clothnet(_config(tiny_synth), tmp_path / "new", progress=False)
     assert not (tmp_path / "new").exists()
 
@@ -301,7 +301,9 @@ def test_two_process_ddp_equals_one_process(tiny_synth, tmp_path):
     single = Trainer(_config(tiny_synth, batch_size=4, max_steps=2, drop_connect_rate=0.0),
                      tmp_path / "single", info=DistInfo())
     start = _state(single.net)
-    single.run(progress=False)
+    threads = torch.get_num_threads()
+    single.run(progress=False)  # on the config's one thread, the caller's count given back
+    assert torch.get_num_threads() == threads
     ref = _state(single.net)
     moved = max(float((ref[k].float() - start[k].float()).abs().max()) for k in ref)
     assert moved > 1e-5

@@ -122,8 +122,9 @@ class _Reader:
     def __init__(self, source: str) -> None:
         self.source = source
 
-    def fail(self, where: str, expected: str, got: Any) -> ParamsError:
-        shown = repr(got)
+    def fail(self, where: str, expected: str, got: Any, said: bool = False) -> ParamsError:
+        """The error for field ``where`` (``got`` shown as its repr; ``said``: as words)."""
+        shown = str(got) if said else repr(got)
         if len(shown) > 80:
             shown = shown[:77] + "..."
         return ParamsError(f"{self.source}: field {where!r}: expected {expected}, got {shown}")
@@ -151,7 +152,8 @@ class _Reader:
         if not isinstance(value, list):
             raise self.fail(where, "a list of numbers", value)
         if length is not None and len(value) != length:
-            raise self.fail(where, f"a list of {length} numbers", f"{len(value)} values")
+            raise self.fail(where, f"a list of {length} numbers", f"{len(value)} values",
+                            said=True)
         return tuple(self.number(v, f"{where}[{i}]") for i, v in enumerate(value))
 
     def unknown(self, obj: dict[str, Any], allowed: set[str], where: str) -> None:
@@ -205,7 +207,8 @@ def parse_params(data: Any, source: str = "<params>") -> ReconParams:
     pose = body_doc.get("pose")
     pose_t = None if pose is None else r.numbers(pose, "body.pose")
     if backend == "smpl" and pose_t is not None and len(pose_t) != 72:
-        raise r.fail("body.pose", "72 SMPL axis-angle values", f"{len(pose_t)} values")
+        raise r.fail("body.pose", "72 SMPL axis-angle values", f"{len(pose_t)} values",
+                     said=True)
     trans = r.numbers(body_doc.get("translation", [0.0, 0.0, 0.0]), "body.translation", 3)
     cam = body_doc.get("camera")
     camera = None if cam is None else _camera(r, cam, "body.camera")

@@ -421,9 +421,16 @@ def umbrella_operator(
 
     Returns:
         ``(L or step (V, V) csr float64, rows of L sum to one)``.
+
+    Raises:
+        ValueError: If a face index lies outside ``[0, V)``.
     """
+    f = np.asarray(faces)
+    if f.size and (f.min() < 0 or f.max() >= n_verts):
+        raise ValueError(f"faces: expected indices in [0, {n_verts}), got "
+                         f"[{f.min()}, {f.max()}]")
     if lamb is not None and n_verts < 2**31:
-        fast = _step_without_repeats(n_verts, np.asarray(faces), float(lamb))
+        fast = _step_without_repeats(n_verts, f, float(lamb))
         if fast is not None:
             return fast
     return _umbrella_general(n_verts, faces, lamb)

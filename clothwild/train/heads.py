@@ -249,7 +249,9 @@ class CodeHeadConfig:
     limit: int | None = None
 
     def __post_init__(self) -> None:
-        if not self.l2 or not all(x >= 0 and np.isfinite(x) for x in self.l2):
+        if not self.l2:
+            raise ValueError("l2: expected one or more strengths to choose from, got none")
+        if not all(x >= 0 and np.isfinite(x) for x in self.l2):
             raise ValueError(f"l2: expected finite values >= 0, got {self.l2!r}")
         if not 0.0 <= self.blend <= 1.0:
             raise ValueError(f"blend: expected a value in [0, 1], got {self.blend!r}")
