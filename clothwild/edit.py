@@ -74,9 +74,49 @@ class Edit:
         if self.gender is not None and self.gender not in ("neutral", "male", "female"):
             raise ValueError(f"Edit.gender: expected 'neutral', 'male' or 'female', got "
                              f"{self.gender!r}")
-        for g, (z_cut, z_style) in self.codes.items():
+        for k, v in _mapping(self.shape, "Edit.shape", "shape names to numbers").items():
+            _numbers([v], f"Edit.shape[{k!r}]")
+        if self.pose is not None:
+            _numbers(self.pose, "Edit.pose")
+        for b, aa in _mapping(self.bones, "Edit.bones", "bone names to axis-angles").items():
+            _numbers(aa, f"Edit.bones[{b!r}]")
+        for g, values in _mapping(self.controls, "Edit.controls",
+                                  "garments to {control: value}").items():
+            for k, v in _mapping(values, f"Edit.controls[{g!r}]", "controls to numbers").items():
+                _numbers([v], f"Edit.controls[{g!r}][{k!r}]")
+        for g, pair in _mapping(self.codes, "Edit.codes", "garments to (z_cut, z_style)").items():
+            if isinstance(pair, str | bytes) or not isinstance(pair, Sequence) or len(pair) != 2:
+                raise ValueError(f"Edit.codes[{g!r}]: expected a pair (z_cut, z_style), got "
+                                 f"{pair!r:.60}")
+            z_cut, z_style = (_numbers(z, f"Edit.codes[{g!r}][{i}]") for i, z in enumerate(pair))
             if not np.isfinite(np.asarray([*z_cut, *z_style], dtype=np.float64)).all():
                 raise ValueError(f"Edit.codes[{g!r}]: expected finite numbers")
+        for g, other in _mapping(self.swap, "Edit.swap", "garments to parameters").items():
+            if not isinstance(other, ReconParams):
+                raise ValueError(f"Edit.swap[{g!r}]: expected the other reconstruction's "
+                                 f"parameters (a ReconParams, e.g. load_params(path)), got "
+                                 f"{other!r:.60}")
+
+
+def _numbers(values: Any, where: str, length: int | None = None) -> list[Any]:
+    """``values`` as a list after checking it is a sequence (or array) of real numbers
+    (finiteness is checked where the values are used, with the message of that use)."""
+    if hasattr(values, "tolist") and not isinstance(values, list | tuple):
+        values = values.tolist()  # a numpy array or torch tensor
+    if isinstance(values, str | bytes) or not isinstance(values, Sequence):
+        raise ValueError(f"{where}: expected a sequence of numbers, got {values!r:.60}")
+    for i, v in enumerate(values):
+        if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
+            raise ValueError(f"{where}[{i}]: expected a number, got {v!r:.40}")
+    if length is not None and len(values) != length:
+        raise ValueError(f"{where}: expected {length} numbers, got {len(values)}")
+    return list(values)
+
+
+def _mapping(value: Any, where: str, what: str) -> Mapping[Any, Any]:
+    if not isinstance(value, Mapping):
+        raise ValueError(f"{where}: expected a mapping of {what}, got {value!r:.60}")
+    return value
 
 
 def _shape_names(backend: str) -> tuple[str, ...]:
@@ -99,9 +139,16 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
         New parameters.
 
     Raises:
-        ValueError: For unknown names, wrong lengths or controls without clothwild's
+        ValueError: For unknown names, wrong lengths, values a parameter file could not
+            hold (:func:`clothwild.io.params.parse_params`' rules: the result is checked by
+            them, so that its ``params.json`` reads back) or controls without clothwild's
             cloth model.
     """
+    if not isinstance(params, ReconParams):
+        raise ValueError(f"params: expected a ReconParams (load_params(path)), got "
+                         f"{params!r:.60}")
+    if not isinstance(edit, Edit):
+        raise ValueError(f"edit: expected an Edit, got {edit!r:.60}")
     body = params.body
     if edit.gender is not None:
         body = replace(body, gender=edit.gender)
@@ -186,7 +233,15 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
                                         (0.0,) * (len(controls.mu) - controls.n_cut),
                                         {**base, **asked})
             controls.code(garments[g].controls)  # validates names and ranges now
-    return ReconParams(body, garments, colors)
+    if edit.pose is not None and body_model is not None and \
+            len(body.pose or ()) != body_model.pose_size:
+        raise ValueError(f"Edit.pose: expected {body_model.pose_size} numbers for the "
+                         f"{body_model.name} body, got {len(body.pose or ())}")
+    out = ReconParams(body, garments, colors)
+    from clothwild.io.params import parse_params
+
+    parse_params(out.to_json(), "the edited parameters")  # lengths, magnitudes: it reads back
+    return out
 
 
 # ----------------------------------------------------------------------------- motion
@@ -210,8 +265,15 @@ class Motion:
         f = self.fps
         if isinstance(f, bool) or not isinstance(f, int | float) or not 0 < f < float("inf"):
             raise ValueError(f"Motion.fps: expected a finite number > 0, got {f!r}")
-        for i, frame in enumerate(self.frames):
-            values = np.asarray(frame, dtype=np.float64)
+        if hasattr(self.frames, "tolist") and not isinstance(self.frames, list):
+            self.frames = self.frames.tolist()  # a numpy array or torch tensor of poses
+        frames = self.frames
+        if isinstance(frames, str | bytes) or not isinstance(frames, Sequence) or not frames:
+            raise ValueError(f"Motion.frames: expected a non-empty list of pose vectors, got "
+                             f"{frames!r:.60}")
+        for i, frame in enumerate(frames):
+            values = np.asarray(_numbers(frame, f"Motion.frames[{i}]", len(_numbers(
+                frames[0], "Motion.frames[0]"))), dtype=np.float64)
             if not (np.isfinite(values).all() and (np.abs(values) <= MAX_MAGNITUDE).all()):
                 raise ValueError(f"Motion.frames[{i}]: expected finite angles of magnitude at "
                                  f"most {MAX_MAGNITUDE:g}")

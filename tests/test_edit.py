@@ -31,6 +31,9 @@ def test_edit_fields(anny_body):
         edit_params(p, Edit(shape={"girth": 1.0}))
     with pytest.raises(ValueError, match="unknown bone"):
         edit_params(p, Edit(bones={"tail": [0, 0, 0]}), anny_body)
+    with pytest.raises(ValueError, match=rf"Edit.pose: expected {anny_body.pose_size} numbers "
+                                         "for the anny body, got 3"):
+        edit_params(p, Edit(pose=[0.0] * 3), anny_body)
     for bad in (float("nan"), float("inf")):  # wrote NaN meshes and exit 0
         with pytest.raises(ValueError, match="pose would not be finite"):
             edit_params(p, Edit(bones={"lowerarm01.L": [bad, 0.0, 0.0]}), anny_body)
@@ -153,3 +156,45 @@ def test_motion_file_errors(tmp_path, anny_body):
     bad.write_text(json.dumps({"frames": [{"bones": {}, "foo": 1}]}))
     with pytest.raises(ValueError, match=r"frames\[0\]: unknown keys \['foo'\]"):
         load_motion(bad, p, anny_body)
+
+
+def test_an_edit_names_what_is_wrong_and_writes_only_what_reads_back():
+    """Wrong types gave bare AttributeErrors and TypeErrors from deep inside; an edit could
+    hold values a parameter file cannot (codes of 1e30: its params.json did not read back);
+    a motion's frames of different lengths failed in torch."""
+    from clothwild.io.params import ParamsError
+
+    p = load_params(DEMO)
+    cases = [
+        (lambda: edit_params(None, Edit()), "params: expected a ReconParams"),
+        (lambda: edit_params(p, {"gender": "male"}), "edit: expected an Edit"),
+        (lambda: Edit(bones=[("root", [0, 0, 0])]), "Edit.bones: expected a mapping"),
+        (lambda: Edit(controls={"pants": 0.5}), r"Edit.controls\['pants'\]: expected a mapping"),
+        (lambda: Edit(swap={"pants": "other.json"}),
+         r"Edit.swap\['pants'\]: expected the other reconstruction's parameters"),
+        (lambda: Edit(shape={"age": None}), r"Edit.shape\['age'\]\[0\]: expected a number"),
+        (lambda: Edit(pose="abc"), "Edit.pose: expected a sequence of numbers"),
+        (lambda: Edit(pose=5), "Edit.pose: expected a sequence of numbers"),
+        (lambda: Edit(bones={"root": 5}), r"Edit.bones\['root'\]: expected a sequence"),
+        (lambda: Edit(codes={"pants": 5}), r"Edit.codes\['pants'\]: expected a pair"),
+        (lambda: Edit(codes={"pants": (["a"] * 6, [0.0] * 12)}),
+         r"Edit.codes\['pants'\]\[0\]\[0\]: expected a number, got 'a'"),
+        (lambda: Edit(controls={"pants": {"length": "long"}}),
+         r"Edit.controls\['pants'\]\['length'\]\[0\]: expected a number"),
+        (lambda: Motion(30, 5), "Motion.frames: expected a non-empty list"),
+        (lambda: Motion(30, [["a"]]), r"Motion.frames\[0\]\[0\]: expected a number"),
+        (lambda: Motion(30, [[0.0] * 6, [0.0] * 3]), r"Motion.frames\[1\]: expected 6 numbers, "
+                                                     "got 3"),
+    ]
+    for make, msg in cases:
+        with pytest.raises(ValueError, match=msg):
+            make()
+    with pytest.raises(ParamsError, match=r"the edited parameters: field 'garments\.pants\."
+                                          r"z_cut\[0\]': expected a number of magnitude at most"):
+        edit_params(p, Edit(codes={"pants": ([1e30] * 6, [0.0] * 12)}))
+    with pytest.raises(ParamsError, match=r"field 'garments\.pants\.z_cut': expected a list of 6"):
+        edit_params(p, Edit(codes={"pants": ([0.0] * 3, [0.0] * 12)}))
+    # arrays are sequences of numbers too
+    e = edit_params(p, Edit(codes={"pants": (np.zeros(6), torch.zeros(12))}))
+    assert e.garments["pants"].z_cut == (0.0,) * 6
+    assert Motion(30, np.zeros((2, 6))).frames == [[0.0] * 6] * 2
