@@ -147,8 +147,21 @@ class PipelineConfig:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < low:
                 raise ValueError(f"{name}: expected an integer >= {low}, got {v!r}")
-        if not isinstance(self.recon, ReconConfig):
-            raise ValueError(f"recon: expected a ReconConfig, got {self.recon!r}")
+        for name, kind, none in (("recon", ReconConfig, False), ("fit", FitConfig, False),
+                                 ("pose", PoseConfig, False), ("gender_tta", GenderTTA, True)):
+            v = getattr(self, name)
+            if not (isinstance(v, kind) or (none and v is None)):
+                raise ValueError(f"{name}: expected a {kind.__name__}"
+                                 + (" or None" if none else "") + f", got {v!r:.60}")
+        for name, none in (("shoes_need_seen_feet", False), ("bodynet_beside_decoding", True)):
+            v = getattr(self, name)
+            if not (isinstance(v, bool) or (none and v is None)):
+                raise ValueError(f"{name}: expected True or False" + (" or None" if none else "")
+                                 + f", got {v!r:.60}")
+        for name in ("clothnet", "smpl_dir", "smplicit_dir"):
+            v = getattr(self, name)
+            if v is not None and not isinstance(v, str | os.PathLike):
+                raise ValueError(f"{name}: expected a path or None, got {v!r:.60}")
 
 
 def demo_image_path() -> Path:
@@ -558,6 +571,8 @@ class Pipeline:
             **overrides: Fields of :class:`PipelineConfig` to replace
                 (``Pipeline(body_model="smpl", smpl_dir=...)``).
         """
+        if not isinstance(config, PipelineConfig):
+            raise ValueError(f"config: expected a PipelineConfig, got {config!r:.60}")
         self.config = replace(config, **overrides) if overrides else config
         self._body = self._assets = self._net = self._pose = None
         self._warned_genders: set[str] = set()

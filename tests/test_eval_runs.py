@@ -23,6 +23,33 @@ def test_data_sources_parse():
     for bad in ("a:b:c", "d:", ":val"):
         with pytest.raises(ValueError, match="expected \\[NAME:\\]DIR\\[:SPLIT\\]"):
             parse_data_source(bad)
+    from pathlib import Path
+
+    assert parse_data_source(Path("data/synth")) == ("synthetic", "data/synth", "test")
+    with pytest.raises(ValueError, match="--data: expected .* \\(a string\\), got None"):
+        parse_data_source(None)
+
+
+def test_eval_settings_and_limits_are_checked_where_they_are_given(tiny_synth):
+    """EvalSettings took any value (a threshold of 5 was scored with; a batch of 0 failed in
+    range()), and a limit of -1 scored all but the last person."""
+    from clothwild.eval.runs import clothnet_run, reconstruction_scores
+
+    for bad, msg in (({"resolution": "x"}, "resolution"),
+                     ({"batch_size": 0}, "batch_size: expected a positive integer, got 0"),
+                     ({"existence_threshold": 5}, r"existence_threshold: expected a number in "
+                                                  r"\[0, 1\], got 5"),
+                     ({"gender_tta": "no"}, "gender_tta: expected True or False"),
+                     ({"body_model": "x"}, "body_model: expected 'anny' or 'smpl'"),
+                     ({"cloth_model": "x"}, "cloth_model: expected 'auto'"),
+                     ({"weights": 3}, "weights: expected a path or None, got 3")):
+        with pytest.raises(ValueError, match=msg):
+            EvalSettings(**bad)
+    for limit in (-1, 0, "2", True):
+        with pytest.raises(ValueError, match="limit: expected a positive integer or None"):
+            clothnet_run(f"{tiny_synth}:val", EvalSettings(), limit)
+        with pytest.raises(ValueError, match="limit: expected a positive integer or None"):
+            reconstruction_scores(f"{tiny_synth}:val", EvalSettings(), limit)
 
 
 def test_make_report_evaluates_every_part_and_writes_the_report(photo_synth, tmp_path):

@@ -695,9 +695,24 @@ def test_pipeline_refuses_bad_settings_and_boxes_where_they_are_given(pipeline, 
     for bad, match in (({"max_side": 0}, "max_side"), ({"preview_size": 0}, "preview_size"),
                        ({"body_model": "foo"}, "body_model"),
                        ({"cloth_model": "foo"}, "cloth_model"),
-                       ({"recon": None}, "recon")):
+                       ({"recon": None}, "recon: expected a ReconConfig, got None"),
+                       # these failed mid-run with an AttributeError (gender_tta=True after
+                       # ClothNet had run) or were read as True ("no")
+                       ({"gender_tta": True}, "gender_tta: expected a GenderTTA or None"),
+                       ({"fit": "fast"}, "fit: expected a FitConfig, got 'fast'"),
+                       ({"pose": None}, "pose: expected a PoseConfig, got None"),
+                       ({"bodynet_beside_decoding": "no"},
+                        "bodynet_beside_decoding: expected True or False or None"),
+                       ({"shoes_need_seen_feet": 1}, "shoes_need_seen_feet: expected True or "
+                                                     "False, got 1"),
+                       ({"clothnet": 5}, "clothnet: expected a path or None, got 5")):
         with pytest.raises(ValueError, match=match):
             PipelineConfig(**bad)
+    from clothwild.photo import Pipeline
+
+    with pytest.raises(ValueError, match="config: expected a PipelineConfig, got 'fast'"):
+        Pipeline("fast")
+    assert PipelineConfig(gender_tta=None, clothnet=tmp_path / "w.pt").gender_tta is None
     for box in ((float("nan"), 0, 10, 10), (0, 0, float("inf"), 10), ("a", 1, 2, 3),
                 (0, 0, 10), (0, 0, 0, 10)):
         with pytest.raises(ValueError, match="box 1: expected"):

@@ -45,6 +45,10 @@ def parse_data_source(text: str, default_split: str = "test", option: str = "--d
     ``default_split`` when left out); ``option`` names the input in the error."""
     from clothwild.data import DATASETS
 
+    if isinstance(text, os.PathLike):  # a folder of the default name and split
+        text = os.fspath(text)
+    if not isinstance(text, str):
+        raise ValueError(f"{option}: expected [NAME:]DIR[:SPLIT] (a string), got {text!r:.60}")
     parts = text.split(":")
     name = parts.pop(0) if len(parts) > 1 and parts[0] in DATASETS else "synthetic"
     if not parts or len(parts) > 2 or not all(parts):
@@ -77,6 +81,28 @@ class EvalSettings:
     cloth_model: str = "auto"
     smpl_dir: str | None = None
     smplicit_dir: str | None = None
+
+    def __post_init__(self) -> None:
+        from clothwild.recon.pipeline import ReconConfig
+
+        ReconConfig(resolution=self.resolution)  # an integer >= its minimum, or None
+        b = self.batch_size
+        if isinstance(b, bool) or not isinstance(b, int) or b < 1:
+            raise ValueError(f"batch_size: expected a positive integer, got {b!r}")
+        t = self.existence_threshold
+        if isinstance(t, bool) or not isinstance(t, int | float) or not 0.0 <= t <= 1.0:
+            raise ValueError(f"existence_threshold: expected a number in [0, 1], got {t!r}")
+        if not isinstance(self.gender_tta, bool):
+            raise ValueError(f"gender_tta: expected True or False, got {self.gender_tta!r}")
+        if self.body_model not in ("anny", "smpl"):
+            raise ValueError(f"body_model: expected 'anny' or 'smpl', got {self.body_model!r}")
+        if self.cloth_model not in ("auto", "clothwild", "smplicit", "sheets"):
+            raise ValueError("cloth_model: expected 'auto', 'clothwild', 'smplicit' or "
+                             f"'sheets', got {self.cloth_model!r}")
+        for name in ("weights", "smpl_dir", "smplicit_dir"):
+            v = getattr(self, name)
+            if v is not None and not isinstance(v, str | os.PathLike):
+                raise ValueError(f"{name}: expected a path or None, got {v!r:.60}")
 
     def views(self) -> Any:
         """The :class:`~clothwild.net.tta.GenderTTA` views (``None``: the plain crop)."""
@@ -155,6 +181,14 @@ def clothnet_scores(net: Any, dataset: Any, name: str, body: Any, assets: Any,
         doc["bcc_ground_truth_garments"] = counts.bcc()
         doc["bcc_ground_truth_per_category"] = counts.accuracy()
     return scores, doc
+
+
+def check_limit(limit: Any, name: str = "limit") -> None:
+    """``limit`` is None (everyone) or a positive integer (a negative one sliced off the
+    last people, 0 scored nobody)."""
+    if limit is not None and (isinstance(limit, bool) or not isinstance(limit, int)
+                              or limit < 1):
+        raise ValueError(f"{name}: expected a positive integer or None, got {limit!r}")
 
 
 @dataclass
@@ -263,6 +297,7 @@ def clothnet_run(data: str, settings: EvalSettings, limit: int | None = None, *,
     from clothwild.train.loop import load_clothnet_weights
 
     name, root, split = parse_data_source(data)
+    check_limit(limit)
     if baseline is not None and not Path(baseline).is_file():
         raise FileNotFoundError(f"--baseline: {baseline}: no such weights file")
     if garment_fidelity and name != "synthetic":
@@ -320,6 +355,7 @@ def reconstruction_scores(data: str, settings: EvalSettings, limit: int | None,
     from clothwild.eval.reconstruct import METHODS, evaluate_reconstruction
 
     name, root, split = parse_data_source(data)
+    check_limit(limit)
     if name != "synthetic":
         raise ValueError(f"eval {what} needs 3D ground truth: a synthetic data folder")
     pipe = settings.pipeline()
