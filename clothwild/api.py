@@ -14,7 +14,7 @@ import torch
 from clothwild.body.model import BodyModel, BodyShape
 from clothwild.cloth.assets import ClothAssets, SheetAssets, SMPLicitAssets
 from clothwild.cloth.config import garment_config
-from clothwild.io.params import GarmentParams, ReconParams, load_params, zero_garment
+from clothwild.io.params import GarmentParams, ReconParams, as_params, zero_garment
 from clothwild.names import Garment, check_garment
 from clothwild.recon.pipeline import ReconConfig, Reconstruction, reconstruct
 
@@ -33,7 +33,12 @@ def _anny() -> BodyModel:
 
 def load_body_model(backend: str, gender: str = "neutral", smpl_dir: PathLike | None = None
                     ) -> BodyModel:
-    """The body model of a backend (``anny`` or ``smpl``; SMPL needs the user's files)."""
+    """The body model of a backend (``anny`` or ``smpl``; SMPL needs the user's files).
+
+    ``gender`` picks SMPL's file (``neutral``, ``male``, ``female``); Anny is one model
+    for every gender (a phenotype of the shape), so it only has to be one of those."""
+    if gender not in ("neutral", "male", "female"):
+        raise ValueError(f"gender: expected 'neutral', 'male' or 'female', got {gender!r}")
     if backend == "anny":
         return _anny()
     if backend == "smpl":
@@ -49,6 +54,8 @@ def load_cloth_assets(name: ClothModelName, body: BodyModel,
     (official files, SMPL body), ``sheets`` (decoders fitted to analytic sheets), or
     ``auto`` (SMPLicit for the SMPL body; for Anny our own model if it is installed,
     else sheets)."""
+    if not isinstance(body, BodyModel):
+        raise ValueError(f"body: expected a body model (load_body_model(...)), got {body!r:.60}")
     if name == "auto":
         if body.name == "smpl":
             name = "smplicit"
@@ -104,14 +111,9 @@ def reconstruct_from_params(
     Returns:
         The :class:`Reconstruction` (also written to ``out`` when given).
     """
-    if isinstance(params, ReconParams):
-        p = params
-    elif isinstance(params, Mapping):
-        from clothwild.io.params import parse_params
-
-        p = parse_params(params)
-    else:
-        p = load_params(params)
+    if not isinstance(config, ReconConfig):
+        raise ValueError(f"config: expected a ReconConfig, got {config!r:.60}")
+    p = as_params(params)
     body_p = p.body
     if gender is not None:
         from dataclasses import replace

@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from clothwild.io.params import GarmentParams, ReconParams, load_params, zero_garment
+from clothwild.io.params import GarmentParams, ReconParams, as_params, zero_garment
 from clothwild.names import check_garment
 
 logger = logging.getLogger(__name__)
@@ -337,7 +337,8 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
     """Animate a reconstruction through a motion (see the module docstring).
 
     Args:
-        params: The reconstruction's parameters (or its ``params.json``).
+        params: The reconstruction's parameters (a parsed document, or its
+            ``params.json``).
         motion: A :class:`Motion` or a motion JSON path.
         out: Folder to write ``motion.glb`` (and ``frames/NNNN/*.obj``) into.
         frames_obj: Also make one OBJ set per frame.
@@ -351,8 +352,10 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
     from clothwild.body.model import BodyShape
     from clothwild.io.export import MESH_COLORS, obj_bytes, write_outputs
     from clothwild.io.gltf import rigged_glb_bytes, skinned_meshes
-
-    p = params if isinstance(params, ReconParams) else load_params(params)
+    p = as_params(params)
+    if not isinstance(motion, Motion | str | os.PathLike):
+        raise ValueError(f"motion: expected a Motion or the path of a motion JSON, got "
+                         f"{motion!r:.60}")
     model = load_body_model(p.body.backend, p.body.gender, options.get("smpl_dir"))
     m = motion if isinstance(motion, Motion) else load_motion(motion, p, model)
     recon = reconstruct_from_params(p, **options)

@@ -171,3 +171,31 @@ def test_codes_far_from_any_garment_are_reported_as_empty(tmp_path, capsys, capl
     out = capsys.readouterr().out
     assert "body + uppercloth, pants (empty), shoes" in out
     assert "pants: the codes decode to no surface" in caplog.text
+
+
+def test_the_rebuilding_calls_name_a_wrong_argument(tmp_path, anny_body):
+    """A number or None as the parameters, a string as the config, a dict as a motion, a
+    gender that is none and a body model that is none gave pathlib's TypeError or an
+    AttributeError from deep inside (or were taken silently); a parsed document now serves
+    animate as it serves reconstruct_from_params."""
+    from clothwild.api import load_body_model, load_cloth_assets, reconstruct_from_params
+
+    for bad in (None, 123, []):
+        with pytest.raises(ValueError, match="params: expected ReconParams, a parsed parameter "
+                                             "document or the path"):
+            reconstruct_from_params(bad)
+    for bad in (None, 123, b"params.json", ""):
+        with pytest.raises(ValueError, match="expected the path of a parameter file"):
+            load_params(bad)
+    with pytest.raises(ValueError, match="config: expected a ReconConfig, got 'fast'"):
+        reconstruct_from_params(_demo(), config="fast")
+    with pytest.raises(ValueError, match="motion: expected a Motion or the path"):
+        animate(_demo(), {"fps": 30, "frames": [[0.0]]})
+    with pytest.raises(ValueError, match="gender: expected 'neutral', 'male' or 'female', "
+                                         "got 'bogus'"):
+        load_body_model("anny", gender="bogus")
+    for body in (None, "anny"):
+        with pytest.raises(ValueError, match="body: expected a body model"):
+            load_cloth_assets("sheets", body)
+    files = animate(_demo(), Motion(10, [[0.0] * anny_body.pose_size] * 2), config=FAST)
+    assert "motion.glb" in files

@@ -307,7 +307,10 @@ def load_params(path: str | os.PathLike[str]) -> ReconParams:
     Raises:
         FileNotFoundError: the file does not exist.
         ParamsError: not JSON, or not a valid parameter document.
+        ValueError: ``path`` is no path (or is empty).
     """
+    if not isinstance(path, str | os.PathLike) or not os.fspath(path):
+        raise ValueError(f"expected the path of a parameter file, got {path!r:.60}")
     p = Path(path)
     if p.is_dir():
         raise FileNotFoundError(f"{p}: a folder; expected a parameter file (params.json or "
@@ -323,3 +326,23 @@ def load_params(path: str | os.PathLike[str]) -> ReconParams:
     except ValueError as err:  # e.g. an integer beyond Python's 4300-digit limit
         raise ParamsError(f"{p}: not a valid JSON file ({err})") from None
     return parse_params(data, str(p))
+
+
+def as_params(params: Any) -> ReconParams:
+    """``params`` as :class:`ReconParams`: itself, a parsed document of either format (a
+    photo reconstruction's ``params``), or the path of a parameter file.
+
+    Raises:
+        ValueError: For anything else (naming what was given); the errors of
+            :func:`parse_params` and :func:`load_params`.
+    """
+    from collections.abc import Mapping
+
+    if isinstance(params, ReconParams):
+        return params
+    if isinstance(params, Mapping):
+        return parse_params(params)
+    if isinstance(params, str | os.PathLike):
+        return load_params(params)
+    raise ValueError(f"params: expected ReconParams, a parsed parameter document or the path "
+                     f"of a parameter file, got {params!r:.60}")
