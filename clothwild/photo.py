@@ -177,6 +177,8 @@ def demo_image_path() -> Path:
 def parse_bbox(text: str, name: str = "bbox") -> np.ndarray:
     """``"x,y,w,h"`` -> ``(4,)`` float64 (``ValueError`` with the expected form, naming
     ``name``: the CLI's ``--bbox``)."""
+    if not isinstance(text, str):
+        raise ValueError(f"{name}: expected the text x,y,w,h, got {text!r:.60}")
     try:
         box = np.array([float(v) for v in text.split(",")], dtype=np.float64)
     except ValueError as err:
@@ -230,6 +232,8 @@ def read_detections(path: str | os.PathLike[str], min_score: float | None = None
     """
     from clothwild.data.files import read_json
 
+    if not isinstance(path, str | os.PathLike):
+        raise ValueError(f"expected the path of a detections JSON, got {path!r:.60}")
     doc = read_json(path, "detections JSON (a list of objects with 'bbox')")
     return person_boxes(doc, str(path), min_score)
 
@@ -465,6 +469,8 @@ class PhotoReconstruction:
         """
         if size is None:
             size = self._preview_size
+        if isinstance(size, bool) or not isinstance(size, int) or size < 16:
+            raise ValueError(f"size: expected an integer >= 16 (pixels), got {size!r}")
         from clothwild.render.raster import (
             camera_light,
             face_normals,
@@ -756,9 +762,13 @@ class Pipeline:
         """Reconstruct one person per box (``(N, 4)`` ``xywh``, or a COCO detections list
         of dicts with ``bbox``; of those, the person boxes scoring ``min_score`` or more
         when it is given, as :func:`read_detections`)."""
-        if boxes is None or isinstance(boxes, str | bytes) or not len(boxes):
+        if not isinstance(boxes, str | bytes | dict) and hasattr(boxes, "__iter__") and \
+                not hasattr(boxes, "__len__"):
+            boxes = list(boxes)  # a generator of boxes
+        if boxes is None or isinstance(boxes, str | bytes | dict) or \
+                not hasattr(boxes, "__len__") or not len(boxes):
             raise ValueError(f"boxes: expected one or more boxes (or COCO detections), got "
-                             f"{boxes!r}")
+                             f"{boxes!r:.60}")
         if isinstance(boxes, list | tuple) and isinstance(boxes[0], dict):
             checked = person_boxes(list(boxes), min_score=min_score)  # as read_detections
         elif min_score is not None:

@@ -146,6 +146,9 @@ def test_the_preview_follows_changed_meshes(pipeline):
     r.garments = {**r.garments, "uppercloth": trimesh.creation.icosphere(1, 0.01)}
     after = r.preview()
     assert after.shape == before.shape and not np.array_equal(after, before)
+    for bad in (0, -5, "big"):  # said 'focal: expected a finite positive number'
+        with pytest.raises(ValueError, match=r"size: expected an integer >= 16 \(pixels\)"):
+            r.preview(bad)
 
 
 def test_bad_input(pipeline, tmp_path, capsys):
@@ -295,6 +298,18 @@ def test_reconstruct_all_takes_the_person_boxes_and_checks_them_first(tmp_path):
     assert [b.tolist() for b in got] == [[30, 10, 20, 40]]
     with pytest.raises(ValueError, match="min_score: applies to COCO detections"):
         pipe.reconstruct_all(img, [[10, 10, 20, 40]], min_score=0.5)
+    # a generator of boxes is read; a number, a dict or no text are named
+    got = pipe.reconstruct_all(img, (b for b in [[10, 10, 20, 40]]))
+    assert [b.tolist() for b in got] == [[10, 10, 20, 40]]
+    for bad in (5, {"bbox": [1, 2, 3, 4]}):
+        with pytest.raises(ValueError, match="boxes: expected one or more boxes"):
+            pipe.reconstruct_all(img, bad)
+    from clothwild.photo import parse_bbox, read_detections
+
+    with pytest.raises(ValueError, match="bbox: expected the text x,y,w,h, got None"):
+        parse_bbox(None)
+    with pytest.raises(ValueError, match="expected the path of a detections JSON, got None"):
+        read_detections(None)
 
 
 def test_reconstruct_all_reads_the_photo_once_and_scales_the_boxes_with_it(tmp_path):
