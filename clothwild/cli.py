@@ -95,7 +95,9 @@ def _build_parser() -> argparse.ArgumentParser:
     ph.add_argument("--resolution", type=_resolution, default=None,
                     help="decoding grid resolution")
     ph.add_argument("--fast", action="store_true",
-                    help="bfloat16 decoder (on CPUs with bf16 kernels; fp32 elsewhere)")
+                    help="bfloat16 decoder (on CPUs with bf16 kernels; fp32 elsewhere); "
+                         "measured at the default 128^3 grid, its meshes drift much further "
+                         "on coarse grids (--resolution 64: up to 5 cm)")
     ph.add_argument("--existence-threshold", type=_finite_float, default=EXISTENCE_THRESHOLD,
                     help="existence score above which a garment is reconstructed (default "
                          "0.25, the release's; lower it to dress parts the photo does not "
@@ -168,7 +170,8 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="grid resolution override")
     r.add_argument("--fast", action="store_true",
                    help="bfloat16 decoder (about 2x faster on CPUs with bf16 kernels, "
-                        "fp32 elsewhere; meshes move by a few mm)")
+                        "fp32 elsewhere; meshes move by a few mm at the default 128^3 grid, "
+                        "much more on coarse ones: up to 5 cm at --resolution 64)")
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
     b.add_argument("name", choices=["decode", "cloth-model", "synth", "train-step",
@@ -463,6 +466,8 @@ def _run_train_clothnet(args: argparse.Namespace) -> int:
         flags["data"] = tuple(_data_source(d) for d in args.data)
     config = replace(config, **{k: v for k, v in flags.items() if v is not None})
     result = train_clothnet(config, args.out, progress=True)
+    if not result.main:  # under torchrun the main process reports (and wrote the weights)
+        return 0
     terms = ", ".join(f"{k} {v:.4g}" for k, v in result.last.items())
     print(f"trained {result.steps} steps ({result.steps - result.resumed_from} now, "
           f"{result.images_per_s:.2f} images/s); last loss: {terms or 'n/a'}")
@@ -1114,6 +1119,8 @@ def _run_synth(args: argparse.Namespace) -> int:
 
 
 def _run_bench(args: argparse.Namespace) -> int:
+    from clothwild.bench import json_line
+
     if args.name == "decode":
         from clothwild.bench.decode import DecodeBenchConfig, run_decode_bench
 
@@ -1121,7 +1128,7 @@ def _run_bench(args: argparse.Namespace) -> int:
                                 repeats=args.repeats, fit_steps=args.fit_steps,
                                 cloth_model=args.cloth_model)
         result = run_decode_bench(cfg, report=print)
-        print(json.dumps(result, sort_keys=True))
+        print(json_line(result, sort_keys=True))
         return 0
     if args.name == "cloth-model":
         from clothwild.bench.cloth_model import run_cloth_model_bench, run_width_comparison
@@ -1144,7 +1151,7 @@ def _run_bench(args: argparse.Namespace) -> int:
         cfg = SynthBenchConfig(n=args.n or 200, workers=args.workers,
                                synth=_synth_config(256, 192, args.group_size))
         result = run_synth_bench(cfg, report=print)
-        print(json.dumps(result, sort_keys=True))
+        print(json_line(result, sort_keys=True))
         return 0
     if args.name == "batch":
         from clothwild.bench.batch import bench_batch
@@ -1162,7 +1169,7 @@ def _run_bench(args: argparse.Namespace) -> int:
               f"{result['all_bad_reported']}")
         for line in result["unexpected_failures"]:
             print(f"  unexpected failure: {line}")
-        print(json.dumps(result, sort_keys=True))
+        print(json_line(result, sort_keys=True))
         return 0
     if args.name == "reconstruct":
         from clothwild.bench.reconstruct import bench_reconstruct
@@ -1174,7 +1181,7 @@ def _run_bench(args: argparse.Namespace) -> int:
               f"({result['median_s_without_export']:.2f} s without writing outputs)")
         print(_timing_table(result["stages"]))
         print("  (BodyNet's fit runs beside the decoding: those two stages overlap)")
-        print(json.dumps(result, sort_keys=True))
+        print(json_line(result, sort_keys=True))
         return 0
     if args.name == "train-step":
         from clothwild.train.bench import bench_train_step
@@ -1196,7 +1203,7 @@ def _run_bench(args: argparse.Namespace) -> int:
         result = dict(runs["official"])
         result["shipped_model"] = {k: runs["shipped"][k] for k in
                                    ("ours_img_s", "reference_img_s", "ratio")}
-        print(json.dumps(result, sort_keys=True))
+        print(json_line(result, sort_keys=True))
         return 0
     raise ValueError(f"unknown benchmark {args.name!r}")
 

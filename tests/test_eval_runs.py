@@ -82,10 +82,12 @@ def test_make_report_evaluates_every_part_and_writes_the_report(photo_synth, tmp
     assert results["clothwild"]["cd_mm"] == recon["methods"]["clothwild"]["cd_mm"]
     assert results["clothnet_eval"]["bcc"] == clothnet["bcc"]
     text = (out / "RESULTS.md").read_text()
-    assert (f"clothwild eval clothnet --data {photo_synth}:test --limit 2 "
-            "--existence-threshold 0.4") in text
-    assert (f"clothwild eval reconstruct --data {photo_synth}:test --limit 2 "
-            "--existence-threshold 0.4 --methods clothwild,body_only") in text
+    # the commands carry every setting the numbers were made with (they left out the
+    # resolution and the plain-crop gender)
+    assert (f"clothwild eval clothnet --data {photo_synth}:test --limit 2 --resolution 32 "
+            "--no-gender-tta --existence-threshold 0.4") in text
+    assert (f"clothwild eval reconstruct --data {photo_synth}:test --limit 2 --resolution 32 "
+            "--no-gender-tta --existence-threshold 0.4 --methods clothwild,body_only") in text
     assert "A note of the user's." in text
 
 

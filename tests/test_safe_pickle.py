@@ -191,3 +191,21 @@ def test_bad_npy_files(tmp_path: Path) -> None:
         pickle.dump(np.empty(2, dtype=object), f, protocol=3)
     with pytest.raises(AssetError, match=r"\(2,\)"):
         load_npy_object_array(short)
+
+
+def test_bytes_of_another_kind_are_said_to_be_no_torch_file(tmp_path: Path) -> None:
+    """torch's legacy reader on a junk file raised KeyError('174812789') (the number it
+    read for its magic number), which the messages showed as '(174812789)'."""
+    import torch
+
+    from clothwild.io.safe_torch import load_error_reason
+    from clothwild.train.loop import load_clothnet_weights
+
+    junk = tmp_path / "fake.pth.tar"
+    junk.write_bytes(b"junk\n")
+    with pytest.raises(KeyError) as info:
+        torch.load(junk, weights_only=True)
+    assert load_error_reason(info.value).startswith("not a torch file")
+    with pytest.raises(Exception, match=r"fake\.pth\.tar: .*not a torch file") as info:
+        load_clothnet_weights(junk)
+    assert isinstance(info.value, ValueError | OSError)

@@ -463,6 +463,11 @@ def test_pretrained_resnet50_starts_from_the_users_imagenet_file(tmp_path):
     torch.save([1, 2], path)
     with pytest.raises(AssetError, match="state dict"):
         load_resnet50_imagenet(dst, str(path))
+    # the file was ignored without a word with the default EfficientNet backbone
+    with pytest.raises(ValueError, match="torchvision's resnet50 weights start the 'resnet50' "
+                                         "backbone, not 'efficientnet_lite0'"):
+        ClothNetTrainConfig(backbone_weights=str(path))
+    assert ClothNetTrainConfig(backbone="resnet50", backbone_weights=str(path)).backbone_weights
 
 
 def test_ablation_configs_differ_only_in_the_loss():

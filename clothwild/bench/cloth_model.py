@@ -26,13 +26,13 @@ The last line is one JSON object.
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
 import numpy as np
 import torch
 
+from clothwild.bench import json_line
 from clothwild.body.model import BodyShape
 from clothwild.errors import AssetError
 from clothwild.eval.chamfer import surface_chamfer_mm as chamfer_mm
@@ -245,7 +245,7 @@ def run_cloth_model_bench(
               "fit_steps": fit_steps, "fit_prior": fit_prior,
               "model": str(Path(assets.folder)),
               "seconds": round(time.perf_counter() - t_start, 1)}
-    print(json.dumps(result))
+    print(json_line(result))
     return {**result, "details": details}
 
 
@@ -295,5 +295,5 @@ def run_width_comparison(garment: str = "uppercloth", n_garments: int = 64, step
                      "heldout_l1_mm": round(float(np.mean(errs)), 3),
                      "heldout_near_l1_mm": round(float(np.mean(near)), 3)}
         print(f"{name:8s} {out[name]}", flush=True)
-    print(json.dumps({"garment": garment, "steps": steps, "n_garments": n_garments, **out}))
+    print(json_line({"garment": garment, "steps": steps, "n_garments": n_garments, **out}))
     return out

@@ -507,7 +507,12 @@ def _commands(config: ReportConfig, settings: EvalSettings, clothnet_doc: dict[s
 
     lim = f" --limit {config.limit}" if config.limit else ""
     rlim = config.recon_limit or config.limit
-    weights = f" --weights {settings.weights}" if settings.weights else ""
+    # the settings every command ran with (a run read back keeps its own command)
+    weights = (f" --weights {settings.weights}" if settings.weights else "") \
+        + (f" --resolution {settings.resolution}" if settings.resolution else "") \
+        + ("" if settings.gender_tta else " --no-gender-tta")
+    batch = (f" --batch-size {settings.batch_size}"
+             if settings.batch_size != EvalSettings.batch_size else "")
     commands = ([f"# the ClothNet scores: read from {config.clothnet_results} "
                  "(--clothnet-results); measured there by"] if config.clothnet_results
                 else [])
@@ -515,19 +520,20 @@ def _commands(config: ReportConfig, settings: EvalSettings, clothnet_doc: dict[s
     single = (config.clothnet_results is not None and clothnet_doc.get("people") is not None
               and clothnet_doc.get("people") == clothnet_doc.get("distinct_people"))
     chosen = threshold_option({"existence_threshold": settings.existence_threshold})
-    commands += [f"clothwild eval clothnet --data {config.data}{lim}{weights}"
+    commands += [f"clothwild eval clothnet --data {config.data}{lim}{weights}{batch}"
                  + (" --one-per-person" if single else "")
                  + (" --garment-fidelity" if fidelity_read else "")
                  + threshold_option(clothnet_doc),
                  f"clothwild eval reconstruct --data {config.data}"
                  + (f" --limit {rlim}" if rlim else "") + weights + chosen
                  + (f" --methods {','.join(methods)}" if config.methods else "")
+                 + (" --every-photo" if config.every_photo else "")
                  + (f" --records {config.records}" if config.records else "")
                  + (f" --baselines-from {config.baselines_from}" if config.baselines_from
                     else "")
                  + (f" --seconds-from {config.seconds_from}" if config.seconds_from else ""),
-                 "# the synthetic benchmark: clothwild synth --n 2000 -o DIR --seed 0 "
-                 "--split test"]
+                 "# clothwild's synthetic test split (docs/results) was made by: clothwild "
+                 "synth --n 2000 -o DIR --seed 0 --split test"]
     timing = recon.get("seconds_source")
     if timing is not None:  # the run that made the seconds' records
         commands.insert(-1, f"# the seconds: clothwild eval reconstruct --data {config.data} "

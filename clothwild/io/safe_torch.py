@@ -43,6 +43,11 @@ def load_error_reason(err: BaseException) -> str:
     run the file's code) or to file an issue; otherwise the first line of the error. At
     most 200 characters."""
     text = str(err).strip()
+    if isinstance(err, KeyError | EOFError) or text.strip("'").isdigit():
+        # torch's legacy reader on bytes of another kind: a KeyError of the number it read
+        # where its magic number should be, or the end of the file
+        return ("not a torch file (neither torch.save's zip format nor its legacy format; "
+                f"{type(err).__name__} {text[:40]})")
     if not text.startswith("Weights only load failed"):
         return text.splitlines()[0][:200] if text else type(err).__name__
     advice = ("Weights only load failed", "Please file an issue", "Check the documentation",

@@ -237,6 +237,11 @@ class ClothNetTrainConfig:
         for name in ("pretrained", "silhouette", "grid_jitter"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"{name}={getattr(self, name)!r}; expected true or false")
+        if self.backbone_weights is not None and self.backbone != "resnet50":
+            raise ValueError(f"backbone_weights={self.backbone_weights!r}: torchvision's "
+                             f"resnet50 weights start the 'resnet50' backbone, not "
+                             f"{self.backbone!r} (which starts from its own shipped ImageNet "
+                             "weights)")
         if not (_real(self.lr) and self.lr > 0):
             raise ValueError(f"lr={self.lr!r}; expected a finite number > 0")
         if not (_real(self.lr_decay) and 0 < self.lr_decay <= 1):
@@ -513,6 +518,8 @@ class TrainResult:
         seconds: Wall time of this run.
         last: The last step's loss terms.
         images_per_s: Training images per second in this run (all processes).
+        main: Whether this is the main process (the one that writes; under ``torchrun``
+            the others' ``last`` are their own shards' losses).
     """
 
     out_dir: Path
@@ -521,6 +528,7 @@ class TrainResult:
     seconds: float
     last: dict[str, float]
     images_per_s: float
+    main: bool = True
 
 
 class Trainer:
@@ -826,7 +834,8 @@ class Trainer:
             save_clothnet_weights(self.out_dir / "clothnet.pt", self.net, self.config,
                                   self.step)
         return TrainResult(self.out_dir, self.step, first, seconds, last,
-                           (self.step - first) * self.config.batch_size / max(seconds, 1e-9))
+                           (self.step - first) * self.config.batch_size / max(seconds, 1e-9),
+                           self.info.main)
 
 
 class _Log:
