@@ -37,3 +37,23 @@ def check_gender(name: str) -> Gender:
     if name not in GENDERS:
         raise ValueError(f"unknown gender {name!r}; expected one of {', '.join(GENDERS)}")
     return name  # type: ignore[return-value]
+
+
+#: The body model backends and the cloth models a run can choose.
+BODY_MODELS = ("anny", "smpl")
+CLOTH_MODELS = ("auto", "clothwild", "smplicit", "sheets")
+
+
+def check_model_choice(existence_threshold: object, body_model: object, cloth_model: object
+                       ) -> None:
+    """The settings a photo run and an evaluation share, checked with one wording: an
+    existence threshold in ``[0, 1]`` and known body and cloth model names (``ValueError``
+    naming the field)."""
+    t = existence_threshold
+    if isinstance(t, bool) or not isinstance(t, int | float) or not 0.0 <= t <= 1.0:
+        raise ValueError(f"existence_threshold: expected a number in [0, 1], got {t!r}")
+    if body_model not in BODY_MODELS:
+        raise ValueError(f"body_model: expected 'anny' or 'smpl', got {body_model!r}")
+    if cloth_model not in CLOTH_MODELS:
+        raise ValueError("cloth_model: expected 'auto', 'clothwild', 'smplicit' or "
+                         f"'sheets', got {cloth_model!r}")

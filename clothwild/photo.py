@@ -49,7 +49,7 @@ import torch
 from clothwild.body.model import BodyShape
 from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body, fitted_shape
 from clothwild.bodynet.landmarks import FOOT_LANDMARKS, NoPersonError, PoseConfig, PoseLandmarks
-from clothwild.names import EXISTENCE_THRESHOLD, GARMENTS, Garment
+from clothwild.names import EXISTENCE_THRESHOLD, GARMENTS, Garment, check_model_choice
 from clothwild.net.tta import GenderTTA, predict_with_gender_tta, tta_views
 from clothwild.recon.pipeline import ReconConfig, _Timer, decode_canonical, pose_garments
 
@@ -135,14 +135,7 @@ class PipelineConfig:
     max_side: int = 2048
 
     def __post_init__(self) -> None:
-        t = self.existence_threshold
-        if isinstance(t, bool) or not isinstance(t, int | float) or not 0.0 <= t <= 1.0:
-            raise ValueError(f"existence_threshold: expected a number in [0, 1], got {t!r}")
-        if self.body_model not in ("anny", "smpl"):
-            raise ValueError(f"body_model: expected 'anny' or 'smpl', got {self.body_model!r}")
-        if self.cloth_model not in ("auto", "clothwild", "smplicit", "sheets"):
-            raise ValueError("cloth_model: expected 'auto', 'clothwild', 'smplicit' or "
-                             f"'sheets', got {self.cloth_model!r}")
+        check_model_choice(self.existence_threshold, self.body_model, self.cloth_model)
         for name, low in (("max_side", 64), ("preview_size", 16)):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < low:

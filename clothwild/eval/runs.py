@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from clothwild.names import EXISTENCE_THRESHOLD
+from clothwild.names import EXISTENCE_THRESHOLD, check_model_choice
 
 __all__ = ["ClothNetRun", "EvalSettings", "ReportConfig", "ReportRun", "check_pw3d_bodies",
            "clothnet_run", "clothnet_scores", "make_report", "parse_data_source", "pw3d_scores",
@@ -89,16 +89,9 @@ class EvalSettings:
         b = self.batch_size
         if isinstance(b, bool) or not isinstance(b, int) or b < 1:
             raise ValueError(f"batch_size: expected a positive integer, got {b!r}")
-        t = self.existence_threshold
-        if isinstance(t, bool) or not isinstance(t, int | float) or not 0.0 <= t <= 1.0:
-            raise ValueError(f"existence_threshold: expected a number in [0, 1], got {t!r}")
+        check_model_choice(self.existence_threshold, self.body_model, self.cloth_model)
         if not isinstance(self.gender_tta, bool):
             raise ValueError(f"gender_tta: expected True or False, got {self.gender_tta!r}")
-        if self.body_model not in ("anny", "smpl"):
-            raise ValueError(f"body_model: expected 'anny' or 'smpl', got {self.body_model!r}")
-        if self.cloth_model not in ("auto", "clothwild", "smplicit", "sheets"):
-            raise ValueError("cloth_model: expected 'auto', 'clothwild', 'smplicit' or "
-                             f"'sheets', got {self.cloth_model!r}")
         for name in ("weights", "smpl_dir", "smplicit_dir"):
             v = getattr(self, name)
             if v is not None and not isinstance(v, str | os.PathLike):
