@@ -31,7 +31,13 @@ from typing import Any
 import numpy as np
 import torch
 
-from clothwild.io.params import GarmentParams, ReconParams, as_params, zero_garment
+from clothwild.io.params import (
+    GarmentParams,
+    ReconParams,
+    as_params,
+    parse_params,
+    zero_garment,
+)
 from clothwild.names import check_garment
 
 logger = logging.getLogger(__name__)
@@ -238,8 +244,6 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
         raise ValueError(f"Edit.pose: expected {body_model.pose_size} numbers for the "
                          f"{body_model.name} body, got {len(body.pose or ())}")
     out = ReconParams(body, garments, colors)
-    from clothwild.io.params import parse_params
-
     parse_params(out.to_json(), "the edited parameters")  # lengths, magnitudes: it reads back
     return out
 
@@ -271,9 +275,9 @@ class Motion:
         if isinstance(frames, str | bytes) or not isinstance(frames, Sequence) or not frames:
             raise ValueError(f"Motion.frames: expected a non-empty list of pose vectors, got "
                              f"{frames!r:.60}")
+        size = len(_numbers(frames[0], "Motion.frames[0]"))  # every frame as long
         for i, frame in enumerate(frames):
-            values = np.asarray(_numbers(frame, f"Motion.frames[{i}]", len(_numbers(
-                frames[0], "Motion.frames[0]"))), dtype=np.float64)
+            values = np.asarray(_numbers(frame, f"Motion.frames[{i}]", size), dtype=np.float64)
             if not (np.isfinite(values).all() and (np.abs(values) <= MAX_MAGNITUDE).all()):
                 raise ValueError(f"Motion.frames[{i}]: expected finite angles of magnitude at "
                                  f"most {MAX_MAGNITUDE:g}")
@@ -352,6 +356,7 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
     from clothwild.body.model import BodyShape
     from clothwild.io.export import MESH_COLORS, obj_bytes, write_outputs
     from clothwild.io.gltf import rigged_glb_bytes, skinned_meshes
+
     p = as_params(params)
     if not isinstance(motion, Motion | str | os.PathLike):
         raise ValueError(f"motion: expected a Motion or the path of a motion JSON, got "
