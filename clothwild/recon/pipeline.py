@@ -56,7 +56,10 @@ class ReconConfig:
         resolution: grid resolution for every garment, or ``None`` for each garment's own
             (the release's 128, shoes 64, unless the cloth model sets its own; clothwild's
             model decodes shoes at 128).
-        smooth: Laplacian smoothing after meshing and after posing (release: on).
+        smooth: Laplacian smoothing after meshing and after posing (release: on). Its
+            volume constraint (the release's: the mesh rescaled about its centre to keep the
+            open surface's volume) inflates thin garments on grids coarser than 128^3: the
+            mean coat spans 1.13 m at 64^3 and 2.86 m at 32^3 against 1.02 m at 128^3.
         precision: ``fp32`` (exact, default) or ``bf16``, an opt-in fast mode for the
             decoder's hidden layers (~2.4x faster decoding on CPUs with bfloat16 matrix
             kernels; vertices move by up to a few millimetres at the default 128^3 grid,
