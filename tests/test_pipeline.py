@@ -567,3 +567,28 @@ def test_a_failing_canonical_body_stops_everything_with_its_error(assets_dirs, m
             decode_canonical(body, shape, codes, assets, replace(cfg, workers=1),
                              alongside=lambda: ran.append(1))
     assert ran == []
+
+
+def test_smoothing_without_the_volume_constraint_keeps_coarse_garments_their_size(anny_body):
+    """The release's smoothing keeps an open garment's "volume" by rescaling the mesh; on a
+    coarse grid that volume shrinks much more under smoothing, and the mean coat came out
+    2.8x its size at 32^3. ``smooth_volume=False`` smooths without the rescale."""
+    from clothwild.body.model import BodyShape
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.recon.pipeline import reconstruct
+
+    assets = TrainedClothAssets()
+    shape = BodyShape("female")
+    rot = anny_body.identity_rotations()
+    codes = {"coat": (torch.zeros(6), torch.zeros(12))}
+
+    def extent(**kw) -> float:
+        r = reconstruct(anny_body, shape, rot, codes, assets,
+                        config=ReconConfig(resolution=32, **kw))
+        return float(np.ptp(r.garments["coat"].canonical[0], axis=0).max())
+
+    raw, release, plain = extent(smooth=False), extent(), extent(smooth_volume=False)
+    assert release > 1.5 * raw  # the release's rescale, faithfully reproduced
+    assert 0.9 * raw < plain <= raw  # smoothing alone only shrinks a little
+    with pytest.raises(ValueError, match="ReconConfig.smooth_volume: expected True or False"):
+        ReconConfig(smooth_volume="no")

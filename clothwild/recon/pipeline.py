@@ -60,6 +60,9 @@ class ReconConfig:
             volume constraint (the release's: the mesh rescaled about its centre to keep the
             open surface's volume) inflates thin garments on grids coarser than 128^3: the
             mean coat spans 1.13 m at 64^3 and 2.86 m at 32^3 against 1.02 m at 128^3.
+        smooth_volume: keep that volume constraint (the release's, default). ``False``
+            smooths without it, a deviation from the release for coarse grids, where the
+            constraint inflates thin garments (see ``smooth``).
         precision: ``fp32`` (exact, default) or ``bf16``, an opt-in fast mode for the
             decoder's hidden layers (~2.4x faster decoding on CPUs with bfloat16 matrix
             kernels; vertices move by up to a few millimetres at the default 128^3 grid,
@@ -84,6 +87,7 @@ class ReconConfig:
     lipschitz: float | None = None
     resolution: int | None = None
     smooth: bool = True
+    smooth_volume: bool = True
     precision: Literal["fp32", "bf16"] = "fp32"
     lipschitz_retries: int = 2
     workers: int | None = None
@@ -112,8 +116,9 @@ class ReconConfig:
             raise bad("lipschitz_retries", "an integer >= 0")
         if self.workers is not None and not (integer(self.workers) and self.workers >= 1):
             raise bad("workers", "an integer >= 1 or None")
-        if not isinstance(self.smooth, bool | np.bool_):
-            raise bad("smooth", "True or False")
+        for name in ("smooth", "smooth_volume"):
+            if not isinstance(getattr(self, name), bool | np.bool_):
+                raise bad(name, "True or False")
 
 
 #: The coarsest grid a garment is decoded on (marching cubes finds nothing useful below).
@@ -500,7 +505,8 @@ def decode_garment(
         verts, faces = extract_mesh(volume, grid, cfg.iso)
     if config.smooth and len(faces):
         with timer("smoothing"):
-            verts = laplacian_smooth(verts, faces, lamb=SMOOTH_LAMBDA, nan_fallback=True)
+            verts = laplacian_smooth(verts, faces, lamb=SMOOTH_LAMBDA, nan_fallback=True,
+                                     volume_constraint=config.smooth_volume)
     if garment == "shoes" and len(faces):
         verts, faces = with_mirror_x(verts, faces)
     return (verts, faces), evaluated, res**3
@@ -601,7 +607,8 @@ def _pose_one(g: Garment, decoded: tuple[Mesh, int, int], nearest: np.ndarray,
         pv = pose_garment(cv, body, target, nearest)
     if config.smooth and len(cf):
         with timer("smoothing"):
-            pv = laplacian_smooth(pv, cf, lamb=SMOOTH_LAMBDA, nan_fallback=True)
+            pv = laplacian_smooth(pv, cf, lamb=SMOOTH_LAMBDA, nan_fallback=True,
+                                  volume_constraint=config.smooth_volume)
     return GarmentResult((cv, cf), (pv, cf), evaluated, total, nearest)
 
 
