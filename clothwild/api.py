@@ -15,7 +15,7 @@ from clothwild.body.model import BodyModel, BodyShape
 from clothwild.cloth.assets import ClothAssets, SheetAssets, SMPLicitAssets
 from clothwild.cloth.config import garment_config
 from clothwild.io.params import GarmentParams, ReconParams, as_params, zero_garment
-from clothwild.names import Garment, check_garment
+from clothwild.names import GENDERS, Garment, check_garment
 from clothwild.recon.pipeline import ReconConfig, Reconstruction, reconstruct
 
 logger = logging.getLogger(__name__)
@@ -37,7 +37,7 @@ def load_body_model(backend: str, gender: str = "neutral", smpl_dir: PathLike | 
 
     ``gender`` picks SMPL's file (``neutral``, ``male``, ``female``); Anny is one model
     for every gender (a phenotype of the shape), so it only has to be one of those."""
-    if gender not in ("neutral", "male", "female"):
+    if gender not in GENDERS:
         raise ValueError(f"gender: expected 'neutral', 'male' or 'female', got {gender!r}")
     if backend == "anny":
         return _anny()

@@ -38,7 +38,7 @@ from clothwild.io.params import (
     parse_params,
     zero_garment,
 )
-from clothwild.names import check_garment
+from clothwild.names import GENDERS, check_garment
 
 logger = logging.getLogger(__name__)
 
@@ -77,7 +77,7 @@ class Edit:
             if isinstance(getattr(self, name), str):  # "coat" read as 'c', 'o', 'a', 't'
                 raise ValueError(f"Edit.{name}: expected a sequence of garment names, got "
                                  f"the string {getattr(self, name)!r}")
-        if self.gender is not None and self.gender not in ("neutral", "male", "female"):
+        if self.gender is not None and self.gender not in GENDERS:
             raise ValueError(f"Edit.gender: expected 'neutral', 'male' or 'female', got "
                              f"{self.gender!r}")
         for k, v in _mapping(self.shape, "Edit.shape", "shape names to numbers").items():

@@ -37,7 +37,7 @@ import math
 import os
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Sized
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -231,14 +231,18 @@ def read_detections(path: str | os.PathLike[str], min_score: float | None = None
     return person_boxes(doc, str(path), min_score)
 
 
+def _finite_number(value: Any) -> bool:
+    """A JSON value that is a finite number (not a bool)."""
+    return isinstance(value, int | float) and not isinstance(value, bool) and \
+        math.isfinite(value)
+
+
 def person_boxes(doc: Any, source: str = "detections", min_score: float | None = None
                  ) -> list[np.ndarray]:
     """The person boxes of a parsed COCO detections list (:func:`read_detections`'s rules;
     ``source`` names it in errors)."""
     path = source
-    if min_score is not None and (isinstance(min_score, bool)
-                                  or not isinstance(min_score, int | float)
-                                  or not math.isfinite(min_score)):
+    if min_score is not None and not _finite_number(min_score):
         raise ValueError(f"min_score: expected a finite number or None, got {min_score!r}")
     if not isinstance(doc, list):
         raise ValueError(f"{path}: expected a list of objects with 'bbox'")
@@ -266,8 +270,7 @@ def person_boxes(doc: Any, source: str = "detections", min_score: float | None =
             raise ValueError(f"{path}: [{i}].bbox: expected [x, y, w, h] with finite values "
                              f"and positive w and h, got {box!r}") from None
         score = d.get("score")
-        if score is not None and (isinstance(score, bool) or not isinstance(score, int | float)
-                                  or not math.isfinite(score)):
+        if score is not None and not _finite_number(score):
             raise ValueError(f"{path}: [{i}].score: expected a finite number, got {score!r}")
         if d.get("category_id", COCO_PERSON) != COCO_PERSON:
             continue
@@ -755,11 +758,10 @@ class Pipeline:
         """Reconstruct one person per box (``(N, 4)`` ``xywh``, or a COCO detections list
         of dicts with ``bbox``; of those, the person boxes scoring ``min_score`` or more
         when it is given, as :func:`read_detections`)."""
-        if not isinstance(boxes, str | bytes | dict) and hasattr(boxes, "__iter__") and \
-                not hasattr(boxes, "__len__"):
+        if isinstance(boxes, Iterable) and not isinstance(boxes, str | bytes | dict | Sized):
             boxes = list(boxes)  # a generator of boxes
-        if boxes is None or isinstance(boxes, str | bytes | dict) or \
-                not hasattr(boxes, "__len__") or not len(boxes):
+        if not isinstance(boxes, Sized) or isinstance(boxes, str | bytes | dict) or \
+                not len(boxes):
             raise ValueError(f"boxes: expected one or more boxes (or COCO detections), got "
                              f"{boxes!r:.60}")
         if isinstance(boxes, list | tuple) and isinstance(boxes[0], dict):

@@ -18,8 +18,12 @@ __all__ = ["torch_threads"]
 
 
 @contextmanager
-def torch_threads(n: int = 1) -> Iterator[None]:
-    """Run the block with ``n`` torch intra-op threads, then restore the previous count."""
+def torch_threads(n: int | None = 1) -> Iterator[None]:
+    """Run the block with ``n`` torch intra-op threads, then restore the previous count
+    (``None``: the block runs on the caller's count, unchanged)."""
+    if n is None:
+        yield
+        return
     if isinstance(n, bool) or not isinstance(n, int) or n < 1:
         raise ValueError(f"threads: expected a positive integer, got {n!r}")
     saved = torch.get_num_threads()

@@ -28,11 +28,9 @@ def bench_reconstruct(data: str | None = None, n: int = 8, threads: int | None =
     """Time the photo pipeline (see the module docstring) on the photos of ``data``'s
     ``split`` (``None``: ``n + 1`` test photos rendered first), on ``threads`` torch threads
     (``None``: the caller's; restored after it); returns the JSON fields."""
-    from contextlib import nullcontext
-
     from clothwild.threads import torch_threads
 
-    with torch_threads(threads) if threads else nullcontext():
+    with torch_threads(threads):
         return _bench_reconstruct(data, n, pipeline_options, report, split)
 
 

@@ -453,10 +453,7 @@ class ReportConfig:
         if not str(self.out):
             raise ValueError("ReportConfig.out: expected a folder, got an empty path")
         for name in ("limit", "recon_limit", "ablation_limit"):
-            v = getattr(self, name)
-            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
-                raise ValueError(f"ReportConfig.{name}: expected a positive integer or None, "
-                                 f"got {v!r}")
+            check_limit(getattr(self, name), f"ReportConfig.{name}")
         if isinstance(self.methods, str):
             raise ValueError(f"ReportConfig.methods: expected a tuple of names, got the "
                              f"string {self.methods!r}")

@@ -31,6 +31,7 @@ from __future__ import annotations
 import json
 import math
 import os
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -336,8 +337,6 @@ def as_params(params: Any) -> ReconParams:
         ValueError: For anything else (naming what was given); the errors of
             :func:`parse_params` and :func:`load_params`.
     """
-    from collections.abc import Mapping
-
     if isinstance(params, ReconParams):
         return params
     if isinstance(params, Mapping):

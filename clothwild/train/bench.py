@@ -167,11 +167,9 @@ def bench_train_step(data: str | None = None, batch: int = 8, steps: int = 3,
     Returns:
         The figures (the JSON line's fields).
     """
-    from contextlib import nullcontext
-
     from clothwild.threads import torch_threads
 
-    with torch_threads(threads) if threads else nullcontext():
+    with torch_threads(threads):
         return _bench_train_step(data, batch, steps, reference_steps, threads, backbone,
                                  decoders)
 

@@ -775,12 +775,9 @@ class Trainer:
         row, so that a run that fails before its first step leaves nothing behind (not its
         output folder either, when it made it). Runs on ``config.threads`` torch threads
         (then restores the caller's)."""
-        from contextlib import nullcontext
-
         from clothwild.threads import torch_threads
 
-        threads = self.config.threads
-        with torch_threads(int(threads)) if threads else nullcontext():
+        with torch_threads(self.config.threads):  # checked an integer >= 1 or None
             return self._run(progress)
 
     def _run(self, progress: bool) -> TrainResult:
