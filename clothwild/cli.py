@@ -62,8 +62,19 @@ def _finite_float(text: str) -> float:
     return value
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse's parser without abbreviated options, for every (sub)command: where
+    subcommands take different options, an abbreviation can name another option than the
+    one meant (``eval reconstruct --baseline W``, ``eval clothnet``'s option, was read as
+    ``--baselines-from W``)."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
+
+
 def _build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="clothwild", description=__doc__.splitlines()[0])
+    p = _Parser(prog="clothwild", description=__doc__.splitlines()[0])
     p.add_argument("-v", "--verbose", action="store_true", help="log progress")
     sub = p.add_subparsers(dest="command", required=True)
 
@@ -174,105 +185,136 @@ def _build_parser() -> argparse.ArgumentParser:
                         "much more on coarse ones: up to 5 cm at --resolution 64)")
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
-    b.add_argument("name", choices=["decode", "cloth-model", "synth", "train-step",
-                                    "reconstruct", "batch"])
-    b.add_argument("--resolution", type=_resolution, default=128)
-    b.add_argument("--skip-reference", action="store_true",
-                   help="time only ours (the dense reference takes minutes)")
-    b.add_argument("--fit-steps", type=_positive_int, default=None,
-                   help="sheet decoder fitting steps")
-    b.add_argument("--repeats", type=_positive_int, default=3)
-    b.add_argument("--cloth-model", choices=["sheets", "clothwild"], default="clothwild",
-                   help="decode: clothwild's trained decoders (default) or the sheet-fitted "
-                        "decoders of the official widths")
-    b.add_argument("--model", default=None,
-                   help="cloth-model: a model folder (default: the shipped one)")
-    b.add_argument("--heldout", type=_positive_int, default=24,
-                   help="cloth-model: garments per type")
-    b.add_argument("--fit-prior", type=_finite_float, default=None,
-                   help="cloth-model: weight of the code prior in the fits (default 1e-5)")
-    b.add_argument("--garments", default=None,
-                   help="cloth-model: comma-separated types (default: every trained one)")
-    b.add_argument("--compare-widths", action="store_true",
-                   help="cloth-model: instead, measure narrow vs official decoder widths")
-    b.add_argument("--write-card", action="store_true",
-                   help="cloth-model: write the figures into the model folder's MODEL_CARD.md")
-    b.add_argument("--n", type=_positive_int, default=None,
-                   help="synth: samples of the engine run (200); reconstruct: photos (8); "
-                        "batch: photos (200)")
-    b.add_argument("--workers", type=_positive_int, default=2, help="synth: worker processes")
-    b.add_argument("--group-size", type=_positive_int, default=None,
-                   help="synth: samples sharing a person (default: the data default)")
-    b.add_argument("--data", default=None, metavar="DIR[:SPLIT]",
-                   help="a synthetic data folder (default: render a few samples); "
-                        "reconstruct / batch: the photos of its SPLIT (test); train-step: "
-                        "its val split, else train")
-    b.add_argument("--batch", type=_positive_int, default=8, help="train-step: batch")
-    b.add_argument("--steps", type=_positive_int, default=3, help="train-step: timed steps of ours")
-    b.add_argument("--threads", type=_positive_int, default=None, help="train-step: CPU threads")
+    # one subcommand each, with only the options it reads (an option of another benchmark
+    # is refused by argparse instead of ignored)
+    bsub = b.add_subparsers(dest="name", required=True, metavar="NAME")
+    bd = bsub.add_parser("decode", help="4 garments + body at 128^3, ours against the "
+                         "release's dense algorithm on the same decoders")
+    bd.add_argument("--resolution", type=_resolution, default=128)
+    bd.add_argument("--skip-reference", action="store_true",
+                    help="time only ours (the dense reference takes minutes)")
+    bd.add_argument("--fit-steps", type=_positive_int, default=None,
+                    help="sheet decoder fitting steps")
+    bd.add_argument("--repeats", type=_positive_int, default=3)
+    bd.add_argument("--cloth-model", choices=["sheets", "clothwild"], default="clothwild",
+                    help="clothwild's trained decoders (default) or the sheet-fitted decoders "
+                         "of the official widths")
+    bc = bsub.add_parser("cloth-model", help="how well a cloth model represents held-out "
+                         "garments (codes fitted, decoded, Chamfer distance)")
+    bc.add_argument("--model", default=None,
+                    help="a model folder (default: the shipped one)")
+    bc.add_argument("--heldout", type=_positive_int, default=24, help="garments per type")
+    bc.add_argument("--fit-prior", type=_finite_float, default=None,
+                    help="weight of the code prior in the fits (default 1e-5)")
+    bc.add_argument("--garments", default=None,
+                    help="comma-separated types (default: every trained one)")
+    bc.add_argument("--compare-widths", action="store_true",
+                    help="instead, measure narrow vs official decoder widths")
+    bc.add_argument("--write-card", action="store_true",
+                    help="write the figures into the model folder's MODEL_CARD.md")
+    bs = bsub.add_parser("synth", help="the synthetic data engine's throughput")
+    bs.add_argument("--n", type=_positive_int, default=None,
+                    help="samples of the engine run (default 200)")
+    bs.add_argument("--workers", type=_positive_int, default=2, help="worker processes")
+    bs.add_argument("--group-size", type=_positive_int, default=None,
+                    help="samples sharing a person (default: the data default)")
+    bt = bsub.add_parser("train-step", help="a ClothNet training step against the release's "
+                         "dense loss")
+    br = bsub.add_parser("reconstruct", help="the photo pipeline, seconds per person")
+    bb = bsub.add_parser("batch", help="a batch of photos with broken ones among them: "
+                         "failures reported, memory flat")
+    for q, what in ((bt, "its val split, else train"), (br, "the photos of its SPLIT (test)"),
+                    (bb, "the photos of its SPLIT (test)")):
+        q.add_argument("--data", default=None, metavar="DIR[:SPLIT]",
+                       help=f"a synthetic data folder (default: render a few samples); {what}")
+    br.add_argument("--n", type=_positive_int, default=None, help="photos (default 8)")
+    bb.add_argument("--n", type=_positive_int, default=None, help="photos (default 200)")
+    bt.add_argument("--batch", type=_positive_int, default=8, help="batch")
+    bt.add_argument("--steps", type=_positive_int, default=3, help="timed steps of ours")
+    for q in (bt, br):
+        q.add_argument("--threads", type=_positive_int, default=None, help="CPU threads")
 
     t = sub.add_parser("train", help="train a model (cloth-model: the garment decoders; "
                        "clothnet: the image regressor, also under torchrun; gender-head: "
                        "refit a trained ClothNet's gender head on frozen features; "
                        "code-heads: refit its code heads on synthetic true codes, not in "
                        "the paper)")
-    t.add_argument("what", choices=["cloth-model", "clothnet", "gender-head", "code-heads"])
-    t.add_argument("-o", "--out", type=_out_path, required=True,
-                   help="model / run folder (resumes what is there)")
-    t.add_argument("--garments", default=",".join(_GARMENTS),
-                   help="comma-separated (cloth-model: the decoders to train; code-heads: "
-                        "the heads to refit)")
-    t.add_argument("--seed", type=_non_negative_int, default=None, help="seed (default 0)")
-    t.add_argument("--steps", type=_positive_int, default=None,
-                   help="override the training steps (cloth-model: the coat's extension "
-                        "stage in proportion; clothnet: stop after this many)")
-    t.add_argument("--config", default=None, help="clothnet: a .toml or .json settings file")
-    t.add_argument("--data", action="append", default=None, metavar="NAME:DIR[:SPLIT]",
-                   help="clothnet: a training set (synthetic, coco, deepfashion2); "
-                        "repeatable; replaces the config's")
-    t.add_argument("--backbone", choices=["efficientnet_lite0", "resnet50"], default=None)
-    t.add_argument("--backbone-weights", default=None, metavar="PTH",
-                   help="clothnet: torchvision's ImageNet resnet50 weights, the release's "
-                        "start for --backbone resnet50 (nothing downloads them)")
-    t.add_argument("--no-pretrained", action="store_true",
-                   help="clothnet: start the backbone from random weights")
-    t.add_argument("--epochs", type=_positive_int, default=None)
-    t.add_argument("--batch-size", type=_positive_int, default=None, help="global batch")
-    t.add_argument("--lr", type=_finite_float, default=None)
-    t.add_argument("--precision", choices=["fp32", "bf16", "amp"], default=None)
-    t.add_argument("--device", choices=["auto", "cpu", "cuda"], default=None)
-    t.add_argument("--workers", type=_non_negative_int, default=None,
-                   help="clothnet: data-loader workers (0: in the training process)")
-    t.add_argument("--threads", type=_positive_int, default=None, help="clothnet: CPU threads")
-    t.add_argument("--init", default=None,
-                   help="clothnet: weights to start from; gender-head, code-heads: the "
-                        "trained weights")
-    t.add_argument("--val", default=None, metavar="[NAME:]DIR[:SPLIT]",
-                   help="gender-head: held-out people for the accuracy before and after; "
-                        "code-heads: held-out people that choose l2 and score the codes "
-                        "(split default: val)")
-    t.add_argument("--limit", type=_positive_int, default=None,
-                   help="gender-head, code-heads: use the first N samples of --data")
-    t.add_argument("--l2", type=_finite_float, action="append", default=None,
-                   help="code-heads: a candidate ridge penalty (repeatable; default "
-                        "1e-3 .. 10)")
-    t.add_argument("--blend", type=_finite_float, default=None,
-                   help="code-heads: weight of the ridge head against the trained one "
-                        "(default 1)")
-    t.add_argument("--body-model", choices=["anny", "smpl"], default=None)
-    t.add_argument("--cloth-model-name", dest="cloth_model",
-                   choices=["auto", "clothwild", "smplicit"], default=None,
-                   help="clothnet: the frozen cloth model of the loss")
-    t.add_argument("--smpl-dir", default=None)
-    t.add_argument("--smplicit-dir", default=None)
-    t.add_argument("--n-garments", type=_positive_int, default=None,
-                   help="cloth-model: override the number of training garments per type "
-                        "(the coat's extension stage in proportion)")
-    t.add_argument("--no-extension", action="store_true",
-                   help="cloth-model: skip the extension stage (the coat's short sleeves)")
-    t.add_argument("--widths", choices=["narrow", "official"], default="narrow")
-    t.add_argument("--lambda-z", type=_finite_float, default=None,
-                   help="override the Gaussian prior weight on the codes")
+    # one subcommand each, with only the options it reads: an option of another (say
+    # `train cloth-model --lr`) is refused by argparse instead of ignored without a word
+    tsub = t.add_subparsers(dest="what", required=True, metavar="WHAT")
+    tc = tsub.add_parser("cloth-model", help="train the garment decoders on Anny")
+    tn = tsub.add_parser("clothnet", help="train the image regressor (also under torchrun)")
+    tg = tsub.add_parser("gender-head", help="refit a trained ClothNet's gender head on "
+                         "frozen features")
+    th = tsub.add_parser("code-heads", help="refit a trained ClothNet's code heads on "
+                         "synthetic true codes (not in the paper)")
+    for q in (tc, tn, tg, th):
+        q.add_argument("-o", "--out", type=_out_path, required=True,
+                       help="model / run folder (resumes what is there)")
+    for q in (tc, tn):
+        q.add_argument("--seed", type=_non_negative_int, default=None, help="seed (default 0)")
+    tc.add_argument("--garments", default=",".join(_GARMENTS),
+                    help="comma-separated: the decoders to train")
+    tc.add_argument("--steps", type=_positive_int, default=None,
+                    help="override the training steps (the coat's extension stage in "
+                         "proportion)")
+    tc.add_argument("--n-garments", type=_positive_int, default=None,
+                    help="override the number of training garments per type (the coat's "
+                         "extension stage in proportion)")
+    tc.add_argument("--no-extension", action="store_true",
+                    help="skip the extension stage (the coat's short sleeves)")
+    tc.add_argument("--widths", choices=["narrow", "official"], default="narrow")
+    tc.add_argument("--lambda-z", type=_finite_float, default=None,
+                    help="override the Gaussian prior weight on the codes")
+    tn.add_argument("--steps", type=_positive_int, default=None,
+                    help="stop after this many steps")
+    tn.add_argument("--config", default=None, help="a .toml or .json settings file")
+    tn.add_argument("--data", action="append", default=None, metavar="NAME:DIR[:SPLIT]",
+                    help="a training set (synthetic, coco, deepfashion2); repeatable; "
+                         "replaces the config's")
+    tn.add_argument("--backbone", choices=["efficientnet_lite0", "resnet50"], default=None)
+    tn.add_argument("--backbone-weights", default=None, metavar="PTH",
+                    help="torchvision's ImageNet resnet50 weights, the release's start for "
+                         "--backbone resnet50 (nothing downloads them)")
+    tn.add_argument("--no-pretrained", action="store_true",
+                    help="start the backbone from random weights")
+    tn.add_argument("--epochs", type=_positive_int, default=None)
+    tn.add_argument("--batch-size", type=_positive_int, default=None, help="global batch")
+    tn.add_argument("--lr", type=_finite_float, default=None)
+    tn.add_argument("--precision", choices=["fp32", "bf16", "amp"], default=None)
+    tn.add_argument("--device", choices=["auto", "cpu", "cuda"], default=None)
+    tn.add_argument("--init", default=None, help="weights to start from")
+    tn.add_argument("--body-model", choices=["anny", "smpl"], default=None)
+    tn.add_argument("--cloth-model-name", dest="cloth_model",
+                    choices=["auto", "clothwild", "smplicit"], default=None,
+                    help="the frozen cloth model of the loss")
+    tn.add_argument("--smpl-dir", default=None)
+    tn.add_argument("--smplicit-dir", default=None)
+    tn.add_argument("--workers", type=_non_negative_int, default=None,
+                    help="data-loader workers (0: in the training process)")
+    for q in (tg, th):
+        q.add_argument("--init", default=None, help="the trained ClothNet weights")
+        q.add_argument("--data", action="append", default=None, metavar="NAME:DIR[:SPLIT]",
+                       help="the people to fit on" + (" (synthetic: the true codes)"
+                                                      if q is th else ""))
+        q.add_argument("--limit", type=_positive_int, default=None,
+                       help="use the first N samples of --data")
+        q.add_argument("--workers", type=_non_negative_int, default=None,
+                       help="data-loader workers for the features (default 1)")
+    tg.add_argument("--val", default=None, metavar="[NAME:]DIR[:SPLIT]",
+                    help="held-out people for the accuracy before and after (split "
+                         "default: val)")
+    th.add_argument("--val", default=None, metavar="[NAME:]DIR[:SPLIT]",
+                    help="held-out people that choose l2 and score the codes (split "
+                         "default: val)")
+    th.add_argument("--garments", default=",".join(_GARMENTS),
+                    help="comma-separated: the heads to refit")
+    th.add_argument("--l2", type=_finite_float, action="append", default=None,
+                    help="a candidate ridge penalty (repeatable; default 1e-3 .. 10)")
+    th.add_argument("--blend", type=_finite_float, default=None,
+                    help="weight of the ridge head against the trained one (default 1)")
+    for q in (tn, tg, th):
+        q.add_argument("--threads", type=_positive_int, default=None, help="CPU threads")
 
     s = sub.add_parser("synth", help="generate synthetic training data (the synthetic "
                        "loader's COCO-style files plus 3D ground truth); resumes")
@@ -292,123 +334,134 @@ def _build_parser() -> argparse.ArgumentParser:
 
     e = sub.add_parser("eval", help="evaluate a model (prints figures, ends with one JSON "
                        "line)")
-    e.add_argument("what", choices=["clothnet", "reconstruct", "report", "bodynet"],
-                   help="clothnet: existence, gender, BCC; reconstruct: aligned CD of the "
-                        "photo pipeline and its baselines (synthetic data, or 3DPW with "
-                        "--data pw3d:DIR:test and the SMPL files); report: both, "
-                        "written as RESULTS.md + results.json + cd.png into -o; bodynet: "
-                        "the body fit alone, its keypoint errors (synthetic data or 3DPW)")
-    e.add_argument("--data", "--benchmark", dest="data", required=True,
-                   metavar="[NAME:]DIR[:SPLIT]",
-                   help="data set (default name synthetic, split test); --benchmark is the "
-                        "same")
-    e.add_argument("--weights", default=None,
-                   help="a clothnet.pt, a training run's checkpoints/last.pt or a release "
-                        "snapshot (default: the shipped weights)")
-    e.add_argument("--limit", type=_positive_int, default=None, help="evaluate the first N people")
-    e.add_argument("--resolution", type=_resolution, default=None,
-                   help="decoding grid resolution")
-    e.add_argument("--batch-size", type=_positive_int, default=8)
-    e.add_argument("--methods", default=None,
-                   help="reconstruct, report: comma-separated methods (default "
-                        "clothwild,mean_garments,body_only,smplicit_fits; on 3DPW, which has "
-                        "no parsing for the fits, the first three); also the diagnostics "
-                        "clothwild_true_garments: ClothNet's codes for the garments the "
-                        "true parsing shows; true_codes: the true garments with their true "
-                        "codes, the ceiling given the body fit (synthetic data)")
-    e.add_argument("--existence-threshold", type=_finite_float, default=EXISTENCE_THRESHOLD,
-                   help="existence score above which ClothNet's garments count as present "
-                        "(reconstructed, scored; default 0.25, the release's; the reports "
-                        "before 2026-12-24 used 0.5)")
-    e.add_argument("--recon-limit", type=_positive_int, default=None,
-                   help="report: photos for the reconstruction part (default --limit)")
-    e.add_argument("--every-photo", action="store_true",
-                   help="reconstruct, report: evaluate every photo (default: the first photo "
-                        "of each synthetic person, so that the photos are independent "
-                        "people; in the report also for the ablation variants)")
-    e.add_argument("--one-per-person", action="store_true",
-                   help="clothnet: score only the first sample of each synthetic person, so "
-                        "that --limit counts distinct people (default: every sample)")
-    e.add_argument("--records", default=None, metavar="FILE",
-                   help="reconstruct, report: keep each evaluated photo's scores in this JSON "
-                        "file and reuse those it holds (resume a run, or extend it to a larger "
-                        "--limit; the settings must match)")
-    e.add_argument("--baselines-from", default=None, metavar="FILE",
-                   help="reconstruct, report: take the scores of the methods that read no "
-                        "ClothNet codes (mean_garments, body_only, smplicit_fits, true_codes) "
-                        "from an earlier run's records whose ClothNet differs only in its code "
-                        "heads (each photo's body fit is checked against them); only the "
-                        "other methods are run")
-    e.add_argument("--seconds-from", default=None, metavar="FILE",
-                   help="reconstruct, report: the seconds per image of the methods this "
-                        "records file scores are its medians (a timing run with the same "
-                        "settings, on fewer photos of an idle machine), not this run's")
-    e.add_argument("-o", "--out", type=_out_path, default="reports", help="report: output folder")
-    e.add_argument("--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
-                   help="report: a Table 4 variant's clothnet.pt (NAME: silhouette, "
-                        "densepose+silhouette, densepose, without_regulariser); repeatable")
-    e.add_argument("--ablation-limit", type=_positive_int, default=None,
-                   help="report: people for each ablation variant (default --limit)")
-    e.add_argument("--ablation-results", default=None, metavar="RESULTS_JSON",
-                   help="report: take the ablation variants' scores from an earlier report's "
-                        "results.json instead of evaluating --ablation weights (their "
-                        "trainings take hours); the report says where they come from")
-    e.add_argument("--clothnet-results", default=None, metavar="FILE",
-                   help="report: take the ClothNet part's scores from an earlier `eval "
-                        "clothnet` (its output) or report (its output or results.json) of "
-                        "the same weights instead of evaluating them again (half an hour on "
-                        "the whole test split), and its garment fidelity table where it has "
-                        "one; the report says where they come from")
-    e.add_argument("--pw3d", default=None, metavar="DIR[:SPLIT]",
-                   help="report: also the paper's CD on 3DPW (the SMPL files through "
-                        "--smpl-dir), a section of its own, with the same ClothNet and "
-                        "--body-model / --cloth-model as the photo pipeline (the release's "
-                        "SMPL + SMPLicit setup with its snapshot: run eval reconstruct "
-                        "--data pw3d:DIR on its own)")
-    e.add_argument("--pw3d-records", default=None, metavar="FILE",
-                   help="report: --records for the 3DPW part")
-    e.add_argument("--pw3d-list", default=None, metavar="3DPW_test.json",
-                   help="reconstruct, report, bodynet (3DPW): the release's list of "
-                        "person-frames "
-                        "(its preprocessed COCO-style file: boxes, camera-frame SMPL "
-                        "parameters, every 25th annotation), so that they are the paper's "
-                        "(default: clothwild's, every 25th frame of each sequence)")
-    e.add_argument("--pw3d-pose2pose", default=None, metavar="3DPW_test_Pose2Pose.json",
-                   help="reconstruct, report (3DPW): the release's Pose2Pose bodies of that "
-                        "list instead of BodyNet, as the release (needs --pw3d-list and "
-                        "--body-model smpl)")
-    e.add_argument("--notes", default=None, metavar="FILE",
-                   help="report: Markdown appended to the report under Notes")
-    e.add_argument("--threads", type=_positive_int, default=None,
-                   help="CPU threads of the network and decoding (default: torch's, one per "
-                        "core; give 1 when another job shares the cores: two jobs that each "
-                        "use every core slow each other several times over)")
-    e.add_argument("--label-fit", type=_positive_int, default=None, metavar="STEPS",
-                   help="clothnet only: also fit the codes to each person's own labels with the "
-                        "training loss for STEPS Adam steps and report that BCC, the "
-                        "ceiling of a regressor of the loss (a diagnostic: it reads the "
-                        "test labels; 1.5-2 s per person for 60 steps)")
-    e.add_argument("--garment-fidelity", action="store_true",
-                   help="clothnet only (synthetic data): also decode ClothNet's codes, the "
-                        "true ones and the mean garment's for every garment each person "
-                        "wears and report how far ClothNet's garments lie from the true ones "
-                        "against the mean garment, one sample per person (a diagnostic; "
-                        "about 1.5 s a person)")
-    e.add_argument("--baseline", default=None, metavar="WEIGHTS",
-                   help="clothnet only: also score these weights (a clothnet.pt or release "
-                        "snapshot) on the same people and report the differences with "
-                        "their paired bootstrap errors (doubles the time)")
-    e.add_argument("--no-gender-tta", action="store_true",
-                   help="clothnet, report: score the gender of the plain crop only, as the "
-                        "paper (default: averaged over the photo pipeline's 6 views, with "
-                        "the plain crop's accuracy beside it)")
-    e.add_argument("--fit", action="append", default=[], metavar="KEY=VALUE",
-                   help="bodynet only: a body fit setting (a FitConfig field, e.g. lr=0.04); "
-                        "repeatable")
-    e.add_argument("--body-model", choices=["anny", "smpl"], default="anny")
-    e.add_argument("--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
-    e.add_argument("--smpl-dir", default=None)
-    e.add_argument("--smplicit-dir", default=None)
+    # one subcommand each, with only the options it reads (an option of another is refused
+    # by argparse instead of ignored)
+    esub = e.add_subparsers(dest="what", required=True, metavar="WHAT")
+    evals = {what: esub.add_parser(what, help=text) for what, text in (
+        ("clothnet", "existence, gender, BCC"),
+        ("reconstruct", "aligned CD of the photo pipeline and its baselines (synthetic "
+                        "data, or 3DPW with --data pw3d:DIR:test and the SMPL files)"),
+        ("report", "both, written as RESULTS.md + results.json + cd.png into -o"),
+        ("bodynet", "the body fit alone, its keypoint errors (synthetic data or 3DPW)"))}
+
+    def eopt(whats: str, *names: str, **options: Any) -> None:
+        for what in whats.split():
+            evals[what].add_argument(*names, **options)
+
+    every, nets, runs = "clothnet reconstruct report bodynet", "clothnet reconstruct report", \
+        "reconstruct report"  # all; those that read ClothNet; those that reconstruct photos
+
+    eopt(every, "--data", "--benchmark", dest="data", required=True,
+         metavar="[NAME:]DIR[:SPLIT]",
+         help="data set (default name synthetic, split test); --benchmark is the "
+              "same")
+    eopt(nets, "--weights", default=None,
+         help="a clothnet.pt, a training run's checkpoints/last.pt or a release "
+              "snapshot (default: the shipped weights)")
+    eopt(every, "--limit", type=_positive_int, default=None, help="evaluate the first N people")
+    eopt(nets, "--resolution", type=_resolution, default=None,
+         help="decoding grid resolution")
+    eopt("clothnet report", "--batch-size", type=_positive_int, default=8)
+    eopt(runs, "--methods", default=None,
+         help="comma-separated methods (default "
+              "clothwild,mean_garments,body_only,smplicit_fits; on 3DPW, which has "
+              "no parsing for the fits, the first three); also the diagnostics "
+              "clothwild_true_garments: ClothNet's codes for the garments the "
+              "true parsing shows; true_codes: the true garments with their true "
+              "codes, the ceiling given the body fit (synthetic data)")
+    eopt(nets, "--existence-threshold", type=_finite_float, default=EXISTENCE_THRESHOLD,
+         help="existence score above which ClothNet's garments count as present "
+              "(reconstructed, scored; default 0.25, the release's; the reports "
+              "before 2026-12-24 used 0.5)")
+    eopt("report", "--recon-limit", type=_positive_int, default=None,
+         help="photos for the reconstruction part (default --limit)")
+    eopt(runs, "--every-photo", action="store_true",
+         help="evaluate every photo (default: the first photo "
+              "of each synthetic person, so that the photos are independent "
+              "people; in the report also for the ablation variants)")
+    eopt("clothnet", "--one-per-person", action="store_true",
+         help="score only the first sample of each synthetic person, so "
+              "that --limit counts distinct people (default: every sample)")
+    eopt(runs, "--records", default=None, metavar="FILE",
+         help="keep each evaluated photo's scores in this JSON "
+              "file and reuse those it holds (resume a run, or extend it to a larger "
+              "--limit; the settings must match)")
+    eopt(runs, "--baselines-from", default=None, metavar="FILE",
+         help="take the scores of the methods that read no "
+              "ClothNet codes (mean_garments, body_only, smplicit_fits, true_codes) "
+              "from an earlier run's records whose ClothNet differs only in its code "
+              "heads (each photo's body fit is checked against them); only the "
+              "other methods are run")
+    eopt(runs, "--seconds-from", default=None, metavar="FILE",
+         help="the seconds per image of the methods this "
+              "records file scores are its medians (a timing run with the same "
+              "settings, on fewer photos of an idle machine), not this run's")
+    eopt("report", "-o", "--out", type=_out_path, default="reports", help="output folder")
+    eopt("report", "--ablation", action="append", default=[], metavar="NAME=WEIGHTS",
+         help="a Table 4 variant's clothnet.pt (NAME: silhouette, "
+              "densepose+silhouette, densepose, without_regulariser); repeatable")
+    eopt("report", "--ablation-limit", type=_positive_int, default=None,
+         help="people for each ablation variant (default --limit)")
+    eopt("report", "--ablation-results", default=None, metavar="RESULTS_JSON",
+         help="take the ablation variants' scores from an earlier report's "
+              "results.json instead of evaluating --ablation weights (their "
+              "trainings take hours); the report says where they come from")
+    eopt("report", "--clothnet-results", default=None, metavar="FILE",
+         help="take the ClothNet part's scores from an earlier `eval "
+              "clothnet` (its output) or report (its output or results.json) of "
+              "the same weights instead of evaluating them again (half an hour on "
+              "the whole test split), and its garment fidelity table where it has "
+              "one; the report says where they come from")
+    eopt("report", "--pw3d", default=None, metavar="DIR[:SPLIT]",
+         help="also the paper's CD on 3DPW (the SMPL files through "
+              "--smpl-dir), a section of its own, with the same ClothNet and "
+              "--body-model / --cloth-model as the photo pipeline (the release's "
+              "SMPL + SMPLicit setup with its snapshot: run eval reconstruct "
+              "--data pw3d:DIR on its own)")
+    eopt("report", "--pw3d-records", default=None, metavar="FILE",
+         help="--records for the 3DPW part")
+    eopt("reconstruct report bodynet", "--pw3d-list", default=None, metavar="3DPW_test.json",
+         help="3DPW: the release's list of "
+              "person-frames "
+              "(its preprocessed COCO-style file: boxes, camera-frame SMPL "
+              "parameters, every 25th annotation), so that they are the paper's "
+              "(default: clothwild's, every 25th frame of each sequence)")
+    eopt(runs, "--pw3d-pose2pose", default=None, metavar="3DPW_test_Pose2Pose.json",
+         help="3DPW: the release's Pose2Pose bodies of that "
+              "list instead of BodyNet, as the release (needs --pw3d-list and "
+              "--body-model smpl)")
+    eopt("report", "--notes", default=None, metavar="FILE",
+         help="Markdown appended to the report under Notes")
+    eopt(every, "--threads", type=_positive_int, default=None,
+         help="CPU threads of the network and decoding (default: torch's, one per "
+              "core; give 1 when another job shares the cores: two jobs that each "
+              "use every core slow each other several times over)")
+    eopt("clothnet", "--label-fit", type=_positive_int, default=None, metavar="STEPS",
+         help="also fit the codes to each person's own labels with the "
+              "training loss for STEPS Adam steps and report that BCC, the "
+              "ceiling of a regressor of the loss (a diagnostic: it reads the "
+              "test labels; 1.5-2 s per person for 60 steps)")
+    eopt("clothnet", "--garment-fidelity", action="store_true",
+         help="synthetic data: also decode ClothNet's codes, the "
+              "true ones and the mean garment's for every garment each person "
+              "wears and report how far ClothNet's garments lie from the true ones "
+              "against the mean garment, one sample per person (a diagnostic; "
+              "about 1.5 s a person)")
+    eopt("clothnet", "--baseline", default=None, metavar="WEIGHTS",
+         help="also score these weights (a clothnet.pt or release "
+              "snapshot) on the same people and report the differences with "
+              "their paired bootstrap errors (doubles the time)")
+    eopt(nets, "--no-gender-tta", action="store_true",
+         help="score the gender of the plain crop only, as the "
+              "paper (default: averaged over the photo pipeline's 6 views, with "
+              "the plain crop's accuracy beside it)")
+    eopt("bodynet", "--fit", action="append", default=[], metavar="KEY=VALUE",
+         help="a body fit setting (a FitConfig field, e.g. lr=0.04); "
+              "repeatable")
+    eopt(every, "--body-model", choices=["anny", "smpl"], default="anny")
+    eopt(nets, "--cloth-model", choices=["auto", "clothwild", "smplicit"], default="auto")
+    eopt(every, "--smpl-dir", default=None)
+    eopt(nets, "--smplicit-dir", default=None)
 
     v = sub.add_parser("render", help="render pictures")
     v.add_argument("what", choices=["garments"])
@@ -605,8 +658,9 @@ def _eval_settings(args: argparse.Namespace) -> Any:
     """The ``eval`` options as :class:`clothwild.eval.runs.EvalSettings`."""
     from clothwild.eval.runs import EvalSettings
 
+    # eval reconstruct has no --batch-size: only the ClothNet part batches people
     return EvalSettings(weights=args.weights, resolution=args.resolution,
-                        batch_size=args.batch_size,
+                        batch_size=getattr(args, "batch_size", EvalSettings.batch_size),
                         existence_threshold=args.existence_threshold,
                         gender_tta=not args.no_gender_tta, body_model=args.body_model,
                         cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
@@ -817,15 +871,6 @@ def _run_eval(args: argparse.Namespace) -> int:
 
 
 def _run_eval_what(args: argparse.Namespace) -> int:
-    if args.label_fit is not None and args.what != "clothnet":
-        raise ValueError(f"--label-fit applies to 'eval clothnet', not 'eval {args.what}'")
-    if args.baseline is not None and args.what != "clothnet":
-        raise ValueError(f"--baseline applies to 'eval clothnet', not 'eval {args.what}'")
-    if args.garment_fidelity and args.what != "clothnet":
-        raise ValueError(f"--garment-fidelity applies to 'eval clothnet', not "
-                         f"'eval {args.what}' (eval report measures it anyway)")
-    if args.fit and args.what != "bodynet":
-        raise ValueError(f"--fit applies to 'eval bodynet', not 'eval {args.what}'")
     if args.what == "reconstruct":
         return _run_eval_reconstruct(args)
     if args.what == "report":

@@ -148,7 +148,7 @@ def test_an_interrupted_command_returns_128_plus_the_signal(dirs, tmp_path, caps
     _fails(["eval", "report", "--benchmark", str(tmp_path), "-o", str(out), "--notes",
             str(tmp_path / "notes.md")], out, capsys, "notes.md")
     _fails(["eval", "reconstruct", "--data", str(tmp_path), "--garment-fidelity"], out, capsys,
-           "--garment-fidelity applies to 'eval clothnet'")
+           "unrecognized arguments: --garment-fidelity")
     _fails(base + ["--clothnet-results", str(earlier)], out, capsys, "results.json",
            "numeric bcc")
     # scores of other weights than --weights are refused before anything is evaluated
@@ -271,6 +271,31 @@ def test_bench_data_takes_a_split(tmp_path, capsys):
         assert main(["bench", name, "--data", f"{tmp_path}:val", "--n", "1"]) == 2
         err = capsys.readouterr().err
         assert f"{tmp_path / 'images' / 'val'}: " in err and "'val' split" in err, err
+
+
+def test_abbreviated_options_are_refused(tmp_path, capsys):
+    # argparse reads a unique prefix as the whole option; across subcommands with different
+    # options that named other options than meant (eval reconstruct's --baselines-from for
+    # eval clothnet's --baseline)
+    out = tmp_path / "out"
+    assert main(["reconstruct-params", "params.json", "-o", str(out), "--res", "32"]) == 2
+    assert "unrecognized arguments: --res 32" in capsys.readouterr().err
+    assert main(["eval", "reconstruct", "--data", str(tmp_path), "--baseline", "w.pt"]) == 2
+    assert "unrecognized arguments: --baseline w.pt" in capsys.readouterr().err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("argv", [
+    ["bench", "decode", "--n", "3"],  # reconstruct's / batch's photo count
+    ["bench", "reconstruct", "--repeats", "5"],  # decode's
+    ["bench", "synth", "--data", "data/synth"],  # the photo benchmarks'
+    ["bench", "cloth-model", "--threads", "1"],  # train-step's / reconstruct's
+])
+def test_bench_refuses_another_benchmarks_option(argv, capsys):
+    # each benchmark takes only the options it reads (they were all accepted, and those of
+    # another benchmark ignored: `bench decode --n 3` ran the whole decode benchmark)
+    assert main(argv) == 2
+    assert f"unrecognized arguments: {' '.join(argv[2:])}" in capsys.readouterr().err
 
 
 def test_empty_lists_and_paths_are_refused(dirs, tmp_path, capsys):

@@ -39,6 +39,27 @@ def test_train_rejects_unknown_garments(tmp_path, capsys):
     assert not (tmp_path / "m").exists()
 
 
+@pytest.mark.parametrize("what, option", [
+    ("cloth-model", ["--lr", "0.1"]),  # a clothnet option
+    ("clothnet", ["--lambda-z", "1"]),  # a cloth-model option
+    ("gender-head", ["--blend", "0.5"]),  # a code-heads option
+    ("code-heads", ["--seed", "3"]),
+])
+def test_train_refuses_another_subcommands_option(tmp_path, capsys, what, option):
+    # each training job takes only the options it reads (they were all accepted, and an
+    # option of another job ignored without a word)
+    assert main(["train", what, "-o", str(tmp_path / "m"), *option]) == 2
+    assert f"unrecognized arguments: {' '.join(option)}" in capsys.readouterr().err
+    assert not (tmp_path / "m").exists()
+
+
+def test_train_help_lists_only_its_own_options(capsys):
+    assert main(["train", "gender-head", "--help"]) == 0
+    text = capsys.readouterr().out
+    assert "--init" in text and "--val" in text
+    assert "--lr" not in text and "--blend" not in text and "--widths" not in text
+
+
 def test_render_garments_writes_a_png(tiny_model, tmp_path):
     out = tmp_path / "grid.png"
     assert main(["render", "garments", "-o", str(out), "--model", str(tiny_model),

@@ -114,4 +114,4 @@ def test_cli_eval_bodynet_prints_its_figures_and_rejects_bad_settings(bodynet_sy
     assert "unknown setting 'nope'" in capsys.readouterr().err
     assert main(["eval", "reconstruct", "--data", f"{bodynet_synth}:val", "--fit",
                  "lr=0.1"]) == 2
-    assert "--fit applies to 'eval bodynet'" in capsys.readouterr().err
+    assert "unrecognized arguments: --fit lr=0.1" in capsys.readouterr().err

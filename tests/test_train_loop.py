@@ -401,13 +401,13 @@ def test_cli_train_bad_input(tiny_synth, tmp_path, capsys):
     assert "--label-fit: expected a positive integer, got -1" in capsys.readouterr().err
     assert main(["eval", "report", "--data", str(tiny_synth) + ":val", "--label-fit", "5",
                  "-o", str(tmp_path / "report")]) == 2
-    assert "--label-fit applies to 'eval clothnet'" in capsys.readouterr().err
+    assert "unrecognized arguments: --label-fit 5" in capsys.readouterr().err
     assert main(["eval", "clothnet", "--data", str(tiny_synth) + ":val", "--baseline",
                  str(tmp_path / "nothing.pt")]) == 2
     assert "--baseline: " in capsys.readouterr().err
     assert main(["eval", "reconstruct", "--data", str(tiny_synth) + ":val", "--baseline",
                  str(tmp_path / "nothing.pt")]) == 2
-    assert "--baseline applies to 'eval clothnet'" in capsys.readouterr().err
+    assert "unrecognized arguments: --baseline" in capsys.readouterr().err
     assert not (tmp_path / "report").exists()
 
 
