@@ -62,6 +62,15 @@ def _finite_float(text: str) -> float:
     return value
 
 
+def _add_smooth_volume(parser: argparse.ArgumentParser) -> None:
+    """``--no-smooth-volume`` (``ReconConfig.smooth_volume=False``) on a command that
+    decodes garments."""
+    parser.add_argument("--no-smooth-volume", action="store_true",
+                        help="smooth without the release's volume constraint, which inflates "
+                             "thin garments on grids coarser than 128^3 (the mean coat 1.1x "
+                             "its size at --resolution 64, 2.8x at 32)")
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse's parser without abbreviated options, for every (sub)command: where
     subcommands take different options, an abbreviation can name another option than the
@@ -105,6 +114,7 @@ def _build_parser() -> argparse.ArgumentParser:
     ph.add_argument("--smplicit-dir", default=None)
     ph.add_argument("--resolution", type=_resolution, default=None,
                     help="decoding grid resolution")
+    _add_smooth_volume(ph)
     ph.add_argument("--fast", action="store_true",
                     help="bfloat16 decoder (on CPUs with bf16 kernels; fp32 elsewhere); "
                          "measured at the default 128^3 grid, its meshes drift much further "
@@ -143,6 +153,7 @@ def _build_parser() -> argparse.ArgumentParser:
     ed.add_argument("--smpl-dir", default=None)
     ed.add_argument("--smplicit-dir", default=None)
     ed.add_argument("--resolution", type=_resolution, default=None)
+    _add_smooth_volume(ed)
 
     an = sub.add_parser("animate", help="pose a reconstruction through a motion: an animated "
                         "rigged motion.glb")
@@ -156,6 +167,7 @@ def _build_parser() -> argparse.ArgumentParser:
     an.add_argument("--smpl-dir", default=None)
     an.add_argument("--smplicit-dir", default=None)
     an.add_argument("--resolution", type=_resolution, default=None)
+    _add_smooth_volume(an)
 
     d = sub.add_parser("demo", help="reconstruct the bundled example photo (scikit-image's "
                        "public-domain astronaut) into a folder")
@@ -179,6 +191,7 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="use the release's dense grid algorithm (slow reference)")
     r.add_argument("--resolution", type=_resolution, default=None,
                    help="grid resolution override")
+    _add_smooth_volume(r)
     r.add_argument("--fast", action="store_true",
                    help="bfloat16 decoder (about 2x faster on CPUs with bf16 kernels, "
                         "fp32 elsewhere; meshes move by a few mm at the default 128^3 grid, "
@@ -707,6 +720,10 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
     else:
         if args.pw3d_list or args.pw3d_pose2pose:
             raise ValueError("--pw3d-list and --pw3d-pose2pose apply to --data pw3d:DIR")
+        if args.body_model != "anny" or args.cloth_model not in ("auto", "clothwild"):
+            raise ValueError("--body-model / --cloth-model apply to --data pw3d:DIR: the "
+                             "synthetic photos are reconstructed with Anny and clothwild's "
+                             "cloth model (their 3D ground truth is Anny's)")
         methods = check_methods(_method_list(args) or METHODS, "--methods")
         split, result = reconstruction_scores(
             args.data, _eval_settings(args), args.limit, methods,
@@ -931,7 +948,8 @@ def _run_photo(args: argparse.Namespace) -> int:
         shoes_need_seen_feet=not args.keep_unseen_shoes,
         gender_tta=_gender_tta(args),
         recon=ReconConfig(resolution=args.resolution,
-                          precision="bf16" if args.fast else "fp32"))
+                          precision="bf16" if args.fast else "fp32",
+                          smooth_volume=not args.no_smooth_volume))
     pipe = Pipeline(config)
     if batch:
         from clothwild.batch import reconstruct_batch
@@ -1038,7 +1056,8 @@ def _run_edit(args: argparse.Namespace) -> int:
     new = edit_params(params, edit)
     recon = reconstruct_from_params(new, args.out, cloth_model=args.cloth_model,
                                     smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
-                                    config=ReconConfig(resolution=args.resolution))
+                                    config=ReconConfig(resolution=args.resolution,
+                                                       smooth_volume=not args.no_smooth_volume))
     print(f"edited reconstruction ({', '.join(recon.garments) or 'no garments'}) in "
           f"{args.out}")
     return 0
@@ -1051,7 +1070,8 @@ def _run_animate(args: argparse.Namespace) -> int:
     files = animate(args.params, args.motion, args.out, frames_obj=args.frames,
                     cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
                     smplicit_dir=args.smplicit_dir,
-                    config=ReconConfig(resolution=args.resolution))
+                    config=ReconConfig(resolution=args.resolution,
+                                       smooth_volume=not args.no_smooth_volume))
     doc = json.loads(files["motion.json"])
     print(f"animated {doc['frames']} frames at {doc['fps']:g} fps: "
           f"{Path(args.out) / 'motion.glb'}")
@@ -1116,7 +1136,8 @@ def _run_reconstruct(args: argparse.Namespace) -> int:
     if args.garments is not None:
         garments = _name_list(args.garments, "--garments")
     config = ReconConfig(field="dense" if args.dense else "narrow_band",
-                         resolution=args.resolution, precision="bf16" if args.fast else "fp32")
+                         resolution=args.resolution, precision="bf16" if args.fast else "fp32",
+                         smooth_volume=not args.no_smooth_volume)
     recon = reconstruct_from_params(
         args.params, args.out, garments=garments, gender=args.gender,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,

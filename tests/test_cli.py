@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 from fakes import POSE2POSE_DOC, write_fake_smplicit_folder
 
@@ -285,6 +286,14 @@ def test_abbreviated_options_are_refused(tmp_path, capsys):
     assert not out.exists()
 
 
+@pytest.mark.parametrize("option", [["--body-model", "smpl"], ["--cloth-model", "smplicit"]])
+def test_eval_reconstruct_refuses_other_models_on_synthetic_data(tmp_path, capsys, option):
+    # the synthetic photos are reconstructed with Anny and clothwild's cloth model: these
+    # options were ignored there without a word (they choose 3DPW's models)
+    assert main(["eval", "reconstruct", "--data", str(tmp_path), *option]) == 2
+    assert "--body-model / --cloth-model apply to --data pw3d:DIR" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize("argv", [
     ["bench", "decode", "--n", "3"],  # reconstruct's / batch's photo count
     ["bench", "reconstruct", "--repeats", "5"],  # decode's
@@ -349,3 +358,22 @@ def test_reconstruct_from_params_takes_a_parsed_document(tmp_path):
     assert (a.body[0] == b.body[0]).all()
     with pytest.raises(clothwild.ParamsError):
         clothwild.reconstruct_from_params({"format": "nonsense"})
+
+
+def test_no_smooth_volume_keeps_a_coarse_garment_its_size(tmp_path):
+    """``--no-smooth-volume`` (ReconConfig.smooth_volume=False) reaches the decoding: at 32^3
+    the release's volume-keeping smoothing inflates the upper cloth (1.39 m wide against
+    0.49 m measured on the example), without it the garment keeps its size."""
+    params = Path(__file__).parent.parent / "examples" / "demo_params.json"
+
+    def width(*flags: str) -> float:
+        out = tmp_path / f"out{len(flags)}"
+        assert main(["reconstruct-params", str(params), "-o", str(out), "--resolution", "32",
+                     *flags]) == 0
+        verts = [line.split()[1:4] for line in (out / "uppercloth.obj").read_text()
+                 .splitlines() if line.startswith("v ")]
+        return float(np.ptp(np.asarray(verts, dtype=float)[:, 0]))
+
+    release, plain = width(), width("--no-smooth-volume")
+    assert release > 1.5 * plain
+    assert 0.3 < plain < 0.8  # a torso's width, not a blown-up shell
