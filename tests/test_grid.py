@@ -194,6 +194,21 @@ def test_field_output_shape_is_checked():
         narrow_band_field(lambda p: p[:-1, 0], g, 0.003)
 
 
+@pytest.mark.parametrize("bad", [float("nan"), float("inf")])
+def test_field_output_must_be_finite_dense_and_narrow_band(bad):
+    # the dense grid passed them into its volume (the narrow band refused them)
+    g = GridSpec(*CUBE, 8)
+
+    def field(p):
+        d = p.norm(dim=1)
+        d[0] = bad
+        return d
+
+    for run in (lambda: dense_field(field, g), lambda: narrow_band_field(field, g, 0.003)):
+        with pytest.raises(ValueError, match="field output: expected finite values, got 1"):
+            run()
+
+
 # --------------------------------------------------------------------------------------------
 # narrow band == dense
 

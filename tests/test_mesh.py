@@ -132,6 +132,12 @@ def test_extract_mesh_checks_input():
         extract_mesh(np.zeros((16, 16, 15)), g, 0.003)
     with pytest.raises(ValueError, match="iso: expected a finite float, got nan"):
         extract_mesh(np.zeros(g.shape), g, float("nan"))
+    holed = np.ones(g.shape)
+    holed[4:8, 4:8, 4:8] = 0.0  # an inside block: a closed surface around it
+    assert len(extract_mesh(holed, g, 0.003)[1])
+    holed[6, 6, 6] = np.nan  # marching cubes meshed around a NaN without a word
+    with pytest.raises(ValueError, match="volume: expected distances, got 1 NaN"):
+        extract_mesh(holed, g, 0.003)
 
 
 # --------------------------------------------------------------------------------------------

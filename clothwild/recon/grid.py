@@ -336,6 +336,9 @@ def _call_field(fn: FieldFn, pts: np.ndarray, chunk: int) -> np.ndarray:
                     f"field output: expected shape ({len(q)},), got {tuple(d.shape)}"
                 )
             out[s:s + len(q)] = d.detach().to(device="cpu", dtype=torch.float32).numpy()
+    bad = int(n - np.count_nonzero(np.isfinite(out)))
+    if bad:  # dense or narrow band: a volume holding them would be meshed around them
+        raise ValueError(f"field output: expected finite values, got {bad} NaN/inf")
     return out
 
 
@@ -735,11 +738,7 @@ class _Evaluator:
         self.seconds_fn += time.perf_counter() - t0
         self.count += len(key)
         self.calls += 1
-        vmax = float(np.abs(vals).max())
-        if not math.isfinite(vmax):
-            bad = int(np.count_nonzero(~np.isfinite(vals)))
-            raise ValueError(f"field output: expected finite values, got {bad} NaN/inf")
-        self.vmax = max(self.vmax, vmax)
+        self.vmax = max(self.vmax, float(np.abs(vals).max()))  # finite (_call_field)
         if not all_in:
             ijk, gv = np.compress(ing, ijk, axis=1), vals[ing]
         else:

@@ -105,6 +105,9 @@ def extract_mesh(
     if not math.isfinite(iso):
         raise ValueError(f"iso: expected a finite float, got {iso!r}")
     v32 = np.ascontiguousarray(vol, dtype=np.float32)
+    if np.isnan(v32).any():  # marching cubes meshed around them without a word
+        raise ValueError(f"volume: expected distances, got {int(np.isnan(v32).sum())} NaN "
+                         "(the field is undefined there)")
     inside = v32 < np.float32(outside_value(iso))  # == mc_inside(v32, iso)
     n_in = int(np.count_nonzero(inside))
     if n_in == 0 or n_in == v32.size:
