@@ -1316,6 +1316,23 @@ def _end_by_signal(signum: int) -> None:
     os.kill(os.getpid(), signum)
 
 
+def _error_text(err: BaseException) -> str:
+    """An error's message for the user: a data-loader worker's error carries the worker's
+    whole traceback in its message (torch re-raises it so); only the original message is
+    kept."""
+    text = str(err)
+    marker = "\nOriginal Traceback (most recent call last):"
+    if marker not in text:
+        return text
+    lines = text.split(marker, 1)[1].splitlines()
+    cls = type(err)
+    for i in range(len(lines) - 1, -1, -1):  # the traceback's last "[module.]Name: message"
+        for head in (f"{cls.__module__}.{cls.__qualname__}: ", f"{cls.__name__}: "):
+            if lines[i].startswith(head):
+                return "\n".join([lines[i][len(head):], *lines[i + 1:]]).strip()
+    return lines[-1].strip() if lines else text
+
+
 def run() -> None:
     """The ``clothwild`` program: :func:`main` on ``sys.argv``, then exit with its status;
     interrupted (Ctrl-C, SIGTERM), it ends by that signal once the interrupted work has
@@ -1366,7 +1383,7 @@ def main(argv: Sequence[str] | None = None, *, end_by_signal: bool = False) -> i
         return _run_bench(args)
     except (FileNotFoundError, ClothwildError, ValueError, ImportError,
             FloatingPointError) as err:  # the last: a training whose loss became NaN
-        print(f"clothwild: error: {err}", file=sys.stderr)
+        print(f"clothwild: error: {_error_text(err)}", file=sys.stderr)
         return 2
     except OSError as err:  # an output under a regular file, no permission, disk full...
         print(f"clothwild: error: {_os_error(err)}", file=sys.stderr)

@@ -377,3 +377,24 @@ def test_no_smooth_volume_keeps_a_coarse_garment_its_size(tmp_path):
     release, plain = width(), width("--no-smooth-volume")
     assert release > 1.5 * plain
     assert 0.3 < plain < 0.8  # a torso's width, not a blown-up shell
+
+
+def test_a_data_loader_workers_error_reads_as_its_own_message():
+    """torch re-raises a worker's error with the worker's traceback in its message; the
+    command line prints the original message only (it printed ~40 traceback lines)."""
+    from torch.utils.data import DataLoader, Dataset
+
+    from clothwild.cli import _error_text
+    from clothwild.errors import ImageError
+
+    class Broken(Dataset):
+        def __len__(self) -> int:
+            return 1
+
+        def __getitem__(self, i: int):
+            raise ImageError("/data/00000.jpg: not an image (truncated JPEG)")
+
+    with pytest.raises(ImageError, match="Original Traceback") as caught:
+        list(DataLoader(Broken(), num_workers=1))
+    assert _error_text(caught.value) == "/data/00000.jpg: not an image (truncated JPEG)"
+    assert _error_text(ValueError("plain: message")) == "plain: message"

@@ -601,7 +601,16 @@ def test_clothnet_results_read_back_from_an_evaluation_or_a_report(tmp_path):
                          (json.dumps({"bcc": 0.8}), "numeric existence_acc"),
                          (json.dumps({"bcc": True, "existence_acc": 0.9}), "numeric bcc"),
                          (json.dumps({"clothnet_eval": {"bcc": None, "existence_acc": 0.9}}),
-                          "numeric bcc")):
+                          "numeric bcc"),
+                         # each field of its kind (read unchecked before)
+                         (json.dumps({**scores, "bcc_per_category": "high"}),
+                          "bcc_per_category: expected an object of finite numbers, got 'high'"),
+                         (json.dumps({**scores, "gender_acc": "0.9"}),
+                          "gender_acc: expected a finite number, got '0.9'"),
+                         (json.dumps({**scores, "bcc": float("nan")}),
+                          "bcc: expected a finite number, got nan"),
+                         (json.dumps({**scores, "people": 2.5}),
+                          "people: expected an integer >= 0, got 2.5")):
         evaluated.write_text(body)
         with pytest.raises(ValueError, match=re.escape(needle)) as e:
             read_clothnet_results(evaluated)

@@ -233,6 +233,30 @@ def test_ground_truth_bcc_scores_the_true_garments(tiny_synth, anny_body):
     assert sum(c.total.values()) > 0
 
 
+@pytest.mark.parametrize("damage", ["empty", "other_arrays", "missing"])
+def test_ground_truth_bcc_names_a_broken_mesh_archive(tiny_synth, anny_body, tmp_path, damage):
+    # a bare np.load: EOFError / KeyError tracebacks, or numpy's "pickled data" message
+    import shutil
+
+    from clothwild.data import load_dataset
+    from clothwild.data.sample import DataError
+    from clothwild.eval.clothnet import ground_truth_bcc
+
+    root = tmp_path / "synth"
+    shutil.copytree(tiny_synth, root)
+    for archive in (root / "gt" / "val").glob("*_meshes.npz"):
+        if damage == "empty":
+            archive.write_bytes(b"")
+        elif damage == "other_arrays":
+            np.savez(archive, something=np.zeros(3))
+        else:
+            archive.unlink()
+    ds = load_dataset("synthetic", root, "val", augment=False)
+    with pytest.raises(DataError, match=r"_meshes\.npz: .*expected a synthetic sample's "
+                                        "ground-truth mesh archive"):
+        ground_truth_bcc(ds, anny_body, limit=1)
+
+
 def test_with_mean_garments_zeroes_only_the_codes():
     from clothwild.eval.clothnet import with_mean_garments
     from clothwild.net.clothnet import ClothNet, ClothNetConfig

@@ -747,7 +747,7 @@ def test_records_without_the_settings_that_change_no_result_resume():
                                      "ReconConfig(lipschitz_retries=2, workers=None))"}
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "r.json"
-        rec = {"index": 0, "person": "p0", "result": False}
+        rec = {"index": 0, "person": "p0", "result": False, "methods": {}}  # a failed photo
         _write_records(path, {**ours, "pipeline": "PipelineConfig(existence_threshold=0.25, "
                                                   "recon=ReconConfig(lipschitz_retries=2))"},
                        {0: rec})
@@ -761,3 +761,46 @@ def test_records_without_the_settings_that_change_no_result_resume():
 
     args = cli._build_parser().parse_args(["eval", "reconstruct", "--data", "d"])
     assert args.existence_threshold == 0.25
+
+
+_RECORD = {"index": 0, "person": "test/0/0", "result": True, "bcc_key": "test/0/0",
+           "kp_px": 3.5, "kp_mm": 52.8,
+           "methods": {"clothwild": {"cd_mm": 30.4, "surface_cd_mm": 28.0, "seconds": 4.7,
+                                     "bcc": {"correct": {"upper": 252}, "total": {"upper": 331}}},
+                       "body_only": {"cd_mm": None, "surface_cd_mm": None, "seconds": 0.7}}}
+
+
+def _mutated(change):
+    import copy
+
+    record = copy.deepcopy(_RECORD)
+    change(record)
+    return record
+
+
+@pytest.mark.parametrize("record, message", [
+    (_mutated(lambda r: r["methods"]["clothwild"].pop("cd_mm")),
+     r"photos\[0\]\.methods\.clothwild: no 'cd_mm'"),
+    (_mutated(lambda r: r["methods"].update(clothwild=[1, 2])),
+     r"photos\[0\]\.methods\.clothwild: expected an object of scores"),
+    (7, r"photos\[0\]: expected a record"),
+    (_mutated(lambda r: r["methods"]["clothwild"].update(bcc="many")),
+     r"photos\[0\]\.methods\.clothwild\.bcc: expected"),
+    (_mutated(lambda r: r["methods"]["clothwild"].update(cd_mm="30")),
+     r"photos\[0\]\.methods\.clothwild\.cd_mm: expected a finite number or null, got '30'"),
+    (_mutated(lambda r: r["methods"]["clothwild"].update(cd_mm=float("nan"))),
+     r"photos\[0\]\.methods\.clothwild\.cd_mm: expected a finite number or null, got nan"),
+    (_mutated(lambda r: r.update(index="zero")), r"photos\[0\]\.index: expected an integer"),
+    (_mutated(lambda r: r.pop("result")), r"photos\[0\]: no 'result'"),
+])
+def test_a_records_files_fields_are_checked(tmp_path, record, message):
+    """Only a records file's format and settings were checked; a record's fields were read
+    as they were (KeyError / TypeError tracebacks, a NaN into the result's JSON)."""
+    from clothwild.eval.reconstruct import RECORDS_FORMAT, _load_records
+
+    path = tmp_path / "records.json"
+    path.write_text(json.dumps({"format": RECORDS_FORMAT, "config": {}, "photos": [_RECORD]}))
+    assert _load_records(path)["photos"] == [_RECORD]
+    path.write_text(json.dumps({"format": RECORDS_FORMAT, "config": {}, "photos": [record]}))
+    with pytest.raises(ValueError, match=f"records.json: {message}"):
+        _load_records(path)

@@ -521,10 +521,11 @@ def true_person(root: Path, split: str, sample: Sample) -> tuple[dict[str, Any],
     Raises:
         ValueError: The file names no person with the sample's ``ann_id``.
     """
-    import json
+    from clothwild.data.files import read_json
 
     path = Path(root) / "gt" / split / f"{int(sample.meta['image_id']) - 1:08d}.json"
-    doc = json.loads(path.read_text())
+    doc = read_json(path, "ground truth of a synthetic sample (clothwild synth's "
+                    "gt/SPLIT/NNNNNNNN.json)")
     person = next((p for p in doc["people"] if str(p["ann_id"]) == str(sample.meta["ann_id"])),
                   None)
     if person is None:
@@ -552,6 +553,7 @@ def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None,
         :class:`BCCCounts`.
     """
     from clothwild.body.model import BodyShape
+    from clothwild.eval.reconstruct import read_gt_meshes
 
     root, split = Path(dataset.root), dataset.split
     counts = BCCCounts()
@@ -565,11 +567,10 @@ def ground_truth_bcc(dataset: Any, body: BodyModel, limit: int | None = None,
                            body.rotations_from_pose(pose),
                            torch.tensor([person["translation"]], dtype=torch.float32))
         verts = out.verts[0].detach().double().numpy()
-        meshes = np.load(root / doc["meshes"])
-        garments = {}
-        for g in person["garments"]:
-            if g["type"] in _BCC_GARMENTS and g["meshes"]:
-                garments[g["type"]] = (verts, np.concatenate(
-                    [meshes[f"{k}_verts"] for k in g["meshes"]]))
+        worn = [g for g in person["garments"] if g["type"] in _BCC_GARMENTS and g["meshes"]]
+        meshes = read_gt_meshes(root / doc["meshes"], [k for g in worn for k in g["meshes"]])
+        garments = {g["type"]: (verts, np.concatenate([meshes[f"{k}_verts"]
+                                                       for k in g["meshes"]]))
+                    for g in worn}
         counts += bcc_counts(s.dp_vertex, s.cloth_label, garments)
     return counts

@@ -119,8 +119,10 @@ def _gt_doc(root: Path, split: str, index: int) -> dict:
                      "synthetic sample (clothwild synth's gt/SPLIT/NNNNNNNN.json)")
 
 
-def _gt_meshes(path: Path, keys: list[str]) -> dict[str, np.ndarray]:
-    """``{key_verts, key_faces}`` arrays of a sample's ground-truth mesh archive."""
+def read_gt_meshes(path: Path, keys: list[str]) -> dict[str, np.ndarray]:
+    """``{key_verts, key_faces}`` arrays of a synthetic sample's ground-truth mesh archive
+    (``gt/SPLIT/NNNNNNNN_meshes.npz``), or a :class:`~clothwild.data.sample.DataError`
+    naming the file."""
     from clothwild.data.sample import DataError
 
     what = "a synthetic sample's ground-truth mesh archive (.npz)"
@@ -159,7 +161,7 @@ def synthetic_ground_truth(root: Path, split: str, index: int, model: Any,
                         torch.tensor([person["translation"]], dtype=torch.float32))
     parts = [(out.verts[0].detach().double().numpy(), model.faces)]
     keys = [key for g in person["garments"] for key in g["meshes"]]
-    meshes = _gt_meshes(root / doc["meshes"], keys)
+    meshes = read_gt_meshes(root / doc["meshes"], keys)
     parts += [(meshes[f"{key}_verts"], meshes[f"{key}_faces"]) for key in keys]
     c = doc["camera"]
     cam = Camera("pinhole", int(c["width"]), int(c["height"]), R=np.asarray(c["R"]),
@@ -746,7 +748,60 @@ def _load_records(path: Path, fmt: str = RECORDS_FORMAT, key: str = "photos"
     if not isinstance(doc, dict) or doc.get("format") != fmt or not isinstance(
             doc.get(key), list) or not isinstance(doc.get("config", {}), dict):
         raise ValueError(f"{path}: expected a records file (format {fmt!r})")
+    for i, record in enumerate(doc[key]):
+        _check_record(record, f"{path}: {key}[{i}]")
     return doc
+
+
+def _check_record(record: Any, where: str) -> None:
+    """``ValueError`` naming ``where`` and the field unless ``record`` is a per-photo record
+    of :func:`evaluate_reconstruction` (or of the 3DPW evaluation): the fields every
+    reader takes, of their types, every figure finite (a record's fields were read
+    unchecked: a missing one was a KeyError, a NaN reached the result's JSON)."""
+    import math
+
+    def bad(field: str, expected: str, got: Any) -> ValueError:
+        return ValueError(f"{where}.{field}: expected {expected}, got {got!r:.60}")
+
+    def figure(value: Any, field: str) -> None:
+        if value is not None and not (isinstance(value, int | float)
+                                      and not isinstance(value, bool) and math.isfinite(value)):
+            raise bad(field, "a finite number or null", value)
+
+    if not isinstance(record, dict):
+        raise ValueError(f"{where}: expected a record (a JSON object), got {record!r:.60}")
+    for field, kinds, expected in (("index", int, "an integer >= 0"),
+                                   ("person", str, "a string"),
+                                   ("result", bool, "true or false"),
+                                   ("methods", dict, "an object of the methods' scores")):
+        if field not in record:
+            raise ValueError(f"{where}: no {field!r}")
+        value = record[field]
+        if not isinstance(value, kinds) or (field == "index" and (isinstance(value, bool)
+                                                                  or value < 0)):
+            raise bad(field, expected, value)
+    if not (record.get("bcc_key") is None or isinstance(record["bcc_key"], str)):
+        raise bad("bcc_key", "a string or null", record["bcc_key"])
+    for field in ("kp_px", "kp_mm"):
+        figure(record.get(field), field)
+    for method, scores in record["methods"].items():
+        at = f"methods.{method}"
+        if not isinstance(scores, dict):
+            raise bad(at, "an object of scores", scores)
+        if "cd_mm" not in scores:
+            raise ValueError(f"{where}.{at}: no 'cd_mm'")
+        for field, value in scores.items():
+            if field != "bcc":
+                figure(value, f"{at}.{field}")
+        counts = scores.get("bcc")
+        if counts is None:
+            continue
+        if not (isinstance(counts, dict) and all(
+                isinstance(counts.get(part), dict) and all(
+                    isinstance(n, int) and not isinstance(n, bool) and n >= 0
+                    for n in counts[part].values()) for part in ("correct", "total"))):
+            raise bad(f"{at}.bcc", "{'correct': {...}, 'total': {...}} of counts >= 0",
+                      counts)
 
 
 def _write_records(path: Path, config: dict[str, Any], done: dict[int, dict[str, Any]],

@@ -200,11 +200,48 @@ def _clothnet_doc(path: Path, weights_sha256: str | None
     for key in ("bcc", "existence_acc"):
         if not _numeric(doc.get(key)):
             raise ValueError(f"{path}: expected ClothNet scores with a numeric {key}")
+    _check_clothnet_fields(doc, path)
     recorded = doc.get("weights_sha256")
     if weights_sha256 is not None and recorded is not None and recorded != weights_sha256:
         raise ValueError(f"{path}: these scores are of other weights (sha256 {recorded}), "
                          f"not of the ones this report is about ({weights_sha256})")
     return doc, outer
+
+
+#: The kinds of :data:`CLOTHNET_KEYS`' values (each may also be null): counts, per-key
+#: figures, the weights' hash; the others are figures.
+_CLOTHNET_COUNTS = frozenset({"people", "distinct_people", "gender_tta_views"})
+_CLOTHNET_TABLES = frozenset({"bcc_per_category", "existence_per_garment",
+                              "bcc_ground_truth_per_category"})
+
+
+def _check_clothnet_fields(doc: dict[str, Any], path: Path) -> None:
+    """``ValueError`` naming the file and the field unless each of :data:`CLOTHNET_KEYS`
+    that ``doc`` holds is of its kind, every figure finite (they were read unchecked: a
+    string table was an AttributeError, a string figure failed in the report's
+    formatting, a NaN passed)."""
+    import math
+
+    def figure(value: Any) -> bool:
+        return _numeric(value) and math.isfinite(value)
+
+    for key in CLOTHNET_KEYS:
+        value = doc.get(key)
+        if value is None:
+            continue
+        if key == "weights_sha256":
+            ok, expected = isinstance(value, str), "a string"
+        elif key in _CLOTHNET_COUNTS:
+            ok = isinstance(value, int) and not isinstance(value, bool) and value >= 0
+            expected = "an integer >= 0"
+        elif key in _CLOTHNET_TABLES:
+            ok = isinstance(value, dict) and all(v is None or figure(v)
+                                                 for v in value.values())
+            expected = "an object of finite numbers"
+        else:
+            ok, expected = figure(value), "a finite number"
+        if not ok:
+            raise ValueError(f"{path}: {key}: expected {expected}, got {value!r:.60}")
 
 
 def _people_of(entry: dict[str, Any]) -> str:
