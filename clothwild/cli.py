@@ -19,15 +19,16 @@ from clothwild.names import EXISTENCE_THRESHOLD
 logger = logging.getLogger("clothwild")
 
 
-def _int_at_least(low: int, expected: str) -> Any:
-    """An argparse type: an integer >= ``low`` (``expected`` names it in the message)."""
+def _int_at_least(low: int, expected: str, high: int | None = None) -> Any:
+    """An argparse type: an integer >= ``low`` (and <= ``high``; ``expected`` names it in
+    the message)."""
 
     def parse(text: str) -> int:
         try:
             value = int(text)
         except ValueError:
             value = low - 1
-        if value < low:
+        if value < low or (high is not None and value > high):
             raise argparse.ArgumentTypeError(f"expected {expected}, got {text}")
         return value
 
@@ -36,8 +37,9 @@ def _int_at_least(low: int, expected: str) -> Any:
 
 #: counts, sizes, steps, threads (0 and negatives were read as "the default")
 _positive_int = _int_at_least(1, "a positive integer")
-#: decoding grids (clothwild.recon.pipeline.MIN_RESOLUTION, not imported here: torch)
-_resolution = _int_at_least(8, "a grid resolution of at least 8")
+#: decoding grids (clothwild.recon.pipeline.MIN_RESOLUTION and MAX_RESOLUTION, not imported
+#: here: torch)
+_resolution = _int_at_least(8, "a grid resolution from 8 to 512", 512)
 #: seeds and data-loader workers
 _non_negative_int = _int_at_least(0, "an integer >= 0")
 
@@ -1120,8 +1122,7 @@ def _run_train(args: argparse.Namespace) -> int:
 def _run_render(args: argparse.Namespace) -> int:
     from clothwild.cloth.preview import render_garment_grid
 
-    if Path(args.out).suffix.lower() != ".png" or Path(args.out).is_dir():
-        raise ValueError(f"-o {args.out}: expected the path of a .png file to write")
+    _check_output_file(args.out, "-o", ".png")
     render_garment_grid(args.out, folder=args.model, resolution=args.resolution,
                         samples=args.samples, seed=args.seed)
     print(f"wrote {args.out}")
@@ -1161,6 +1162,23 @@ def _synth_config(height: int, width: int, group_size: int | None):
     return SynthConfig(scene=scene, render=RenderConfig(height=height, width=width))
 
 
+def _check_output_file(text: str, option: str, suffix: str) -> None:
+    """``ValueError`` unless ``text`` can be written as a ``suffix`` file: checked before
+    a long job whose last step writes it (it failed after the job's other outputs were
+    written)."""
+    import os
+
+    path = Path(text)
+    if path.suffix.lower() != suffix or path.is_dir():
+        raise ValueError(f"{option} {text}: expected the path of a {suffix} file to write")
+    folder = path.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir() or not os.access(folder, os.W_OK | os.X_OK):
+        raise ValueError(f"{option} {text}: cannot be written ({folder} is not a writable "
+                         "folder)")
+
+
 def _run_synth(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
@@ -1171,6 +1189,8 @@ def _run_synth(args: argparse.Namespace) -> int:
     if args.workers < 1:
         raise ValueError(f"--workers must be at least 1, got {args.workers}")
     config = _synth_config(args.height, args.width, args.group_size)
+    if args.preview:
+        _check_output_file(args.preview, "--preview", ".png")
     with tqdm(total=args.n, unit="sample", desc=f"synth {args.split}") as bar:
         summary = generate(args.out, args.n, seed=args.seed, split=args.split,
                            workers=args.workers, config=config, progress=bar.update)
@@ -1202,6 +1222,14 @@ def _run_bench(args: argparse.Namespace) -> int:
         if args.compare_widths:
             run_width_comparison()
         else:
+            if args.write_card:  # before the benchmark's hour, not after it
+                from clothwild.cloth.trained import TrainedClothAssets
+
+                folder = Path(TrainedClothAssets(args.model).folder)
+                for name in ("bench.json", "MODEL_CARD.md"):
+                    if (folder / name).is_dir():
+                        raise ValueError(f"--write-card: {folder / name} is a folder; "
+                                         "expected the model card's file there")
             garments = None if args.garments is None else _garment_list(args.garments)
             extra = {} if args.fit_prior is None else {"fit_prior": args.fit_prior}
             result = run_cloth_model_bench(args.model, n_heldout=args.heldout,

@@ -60,6 +60,26 @@ def test_train_help_lists_only_its_own_options(capsys):
     assert "--lr" not in text and "--blend" not in text and "--widths" not in text
 
 
+def test_write_card_refuses_before_the_benchmark_and_writes_both_files_or_neither(
+        tiny_model, tmp_path, capsys):
+    """``bench cloth-model --write-card`` with a folder where the card goes ran the whole
+    benchmark, rewrote bench.json and then failed on the card."""
+    import shutil
+
+    from clothwild.cloth.model_card import write_model_card
+
+    model = tmp_path / "model"
+    shutil.copytree(tiny_model, model)
+    (model / "MODEL_CARD.md").mkdir()
+    assert main(["bench", "cloth-model", "--model", str(model), "--write-card",
+                 "--heldout", "1", "--garments", "shoes"]) == 2
+    assert f"{model / 'MODEL_CARD.md'} is a folder" in capsys.readouterr().err
+    assert not (model / "bench.json").exists()
+    with pytest.raises(IsADirectoryError):  # the library's write: both files or neither
+        write_model_card(model, {"garments": {}})
+    assert not (model / "bench.json").exists()
+
+
 def test_render_garments_writes_a_png(tiny_model, tmp_path):
     out = tmp_path / "grid.png"
     assert main(["render", "garments", "-o", str(out), "--model", str(tiny_model),

@@ -336,9 +336,10 @@ def test_recon_config_refuses_what_it_cannot_run(capsys):
     """Each bad setting fails where it is made, naming the field (``resolution=0`` ran at
     the default 128, ``field="bogus"`` as the narrow band, the others deep in a run)."""
     from clothwild import cli
-    from clothwild.recon.pipeline import MIN_RESOLUTION, ReconConfig
+    from clothwild.recon.pipeline import MAX_RESOLUTION, MIN_RESOLUTION, ReconConfig
 
     for bad in ({"resolution": 0}, {"resolution": 2}, {"resolution": 32.0},
+                {"resolution": MAX_RESOLUTION + 1}, {"resolution": 100_000},
                 {"field": "bogus"}, {"precision": "fp16"}, {"lipschitz": float("nan")},
                 {"lipschitz": 0.0}, {"lipschitz_retries": -3}, {"workers": 0},
                 {"smooth": "yes"}):
@@ -351,6 +352,10 @@ def test_recon_config_refuses_what_it_cannot_run(capsys):
         cli._build_parser().parse_args(["reconstruct-params", "p.json", "-o", "o",
                                        "--resolution", str(MIN_RESOLUTION - 1)])
     assert "argument --resolution: expected a grid resolution" in capsys.readouterr().err
+    with pytest.raises(SystemExit, match="^2$"):  # it allocated 7 PiB before failing
+        cli._build_parser().parse_args(["reconstruct-params", "p.json", "-o", "o",
+                                       "--resolution", str(MAX_RESOLUTION + 1)])
+    assert "expected a grid resolution from 8 to 512, got 513" in capsys.readouterr().err
     args = cli._build_parser().parse_args(["reconstruct-params", "p.json", "-o", "o",
                                           "--resolution", str(MIN_RESOLUTION)])
     assert args.resolution == MIN_RESOLUTION

@@ -349,5 +349,16 @@ def test_cli_bad_arguments(tmp_path, capsys):
     assert main(["synth", "--n", "2", "--out", str(out), "--split", "dev"]) == 2
     assert "invalid choice: 'dev'" in capsys.readouterr().err
     assert not out.exists()
+    # an image of 100000 rows failed in the PNG writer after the manifest was written
+    assert main(["synth", "--n", "2", "--out", str(out), "--height", "100000"]) == 2
+    assert "image size must be from 8x8 to 4096x4096, got 100000x192" in \
+        capsys.readouterr().err
+    assert not out.exists()
+    # a --preview that cannot be written was found after the data set was written
+    (tmp_path / "a_file").write_text("")
+    for preview in (tmp_path / "a_file" / "p.png", tmp_path, tmp_path / "p.jpg"):
+        assert main(["synth", "--n", "2", "--out", str(out), "--preview", str(preview)]) == 2
+        assert f"--preview {preview}: " in capsys.readouterr().err
+        assert not out.exists()
     with pytest.raises(ValueError, match="positive number"):
         generate(out, 0)

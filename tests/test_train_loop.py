@@ -239,6 +239,23 @@ def test_resume_refuses_other_settings(tiny_synth, tmp_path):
         train_clothnet(_config(tiny_synth, lr=1e-3), tmp_path / "r", progress=False)
 
 
+def test_resume_refuses_a_broken_checkpoint_before_training(tiny_synth, tmp_path):
+    """A folder where the checkpoint goes was taken for "no checkpoint": the run trained
+    from scratch, rewrote config.json and the log, then failed to save; a tagged
+    checkpoint without its fields was a KeyError traceback."""
+    from clothwild.train.loop import CHECKPOINT_FORMAT
+
+    out = tmp_path / "r"
+    (out / "checkpoints" / "last.pt").mkdir(parents=True)
+    with pytest.raises(AssetError, match=r"last\.pt: not a file; expected this run's"):
+        train_clothnet(_config(tiny_synth), out, progress=False)
+    assert sorted(p.name for p in out.iterdir()) == ["checkpoints"]  # nothing written
+    (out / "checkpoints" / "last.pt").rmdir()
+    torch.save({"format": CHECKPOINT_FORMAT, "step": "x"}, out / "checkpoints" / "last.pt")
+    with pytest.raises(AssetError, match=r"checkpoint without config, model, optimizer"):
+        train_clothnet(_config(tiny_synth), out, progress=False)
+
+
 def test_training_lowers_the_loss_on_a_fixed_batch(tiny_synth, tmp_path):
     trainer = Trainer(_config(tiny_synth, lr=1e-3, drop_connect_rate=0.0), tmp_path,
                       info=DistInfo())

@@ -220,16 +220,18 @@ def write_model_card(folder: str | Path | None = None, bench: dict | None = None
     (:func:`merge_bench`, so a run on some garment types keeps the others' figures), which
     is rewritten; without it the card uses the saved ``bench.json``.
     """
-    from clothwild.io.atomic import atomic_write_bytes
+    from clothwild.io.atomic import atomic_write_files
 
     assets = TrainedClothAssets(folder)
     saved = Path(assets.folder) / "bench.json"
     old = json.loads(saved.read_text()) if saved.exists() else None
+    files = {}
     if bench is not None:
         bench = merge_bench(old, bench)
-        atomic_write_bytes(saved, (json.dumps(bench, indent=1) + "\n").encode())
+        files["bench.json"] = (json.dumps(bench, indent=1) + "\n").encode()
     else:
         bench = old
-    path = Path(assets.folder) / "MODEL_CARD.md"
-    atomic_write_bytes(path, model_card(folder, bench, widths_measurement).encode())
-    return path
+    files["MODEL_CARD.md"] = model_card(folder, bench, widths_measurement).encode()
+    # both or neither (bench.json was rewritten before a card that could not be written)
+    atomic_write_files(assets.folder, files)
+    return Path(assets.folder) / "MODEL_CARD.md"

@@ -104,9 +104,11 @@ class ReconConfig:
             raise bad("field", "'narrow_band' or 'dense'")
         if self.precision not in ("fp32", "bf16"):
             raise bad("precision", "'fp32' or 'bf16'")
-        if self.resolution is not None and not (integer(self.resolution)
-                                                and self.resolution >= MIN_RESOLUTION):
-            raise bad("resolution", f"an integer >= {MIN_RESOLUTION} or None")
+        if self.resolution is not None and not (
+                integer(self.resolution)
+                and MIN_RESOLUTION <= self.resolution <= MAX_RESOLUTION):
+            raise bad("resolution", f"an integer from {MIN_RESOLUTION} to {MAX_RESOLUTION} "
+                                    "or None")
         if self.lipschitz is not None and not (
                 isinstance(self.lipschitz, int | float | np.floating)
                 and not isinstance(self.lipschitz, bool)
@@ -123,6 +125,9 @@ class ReconConfig:
 
 #: The coarsest grid a garment is decoded on (marching cubes finds nothing useful below).
 MIN_RESOLUTION = 8
+#: The finest: a 512^3 grid's volume and masks take about 1 GB per garment (a resolution of
+#: 100000 failed allocating 7 PiB); the release's is 128.
+MAX_RESOLUTION = 512
 #: The release's Laplacian smoothing step (``trimesh.smoothing.filter_laplacian``'s
 #: ``lamb``), once after meshing and once after posing (REFERENCE.md §3).
 SMOOTH_LAMBDA = 0.5

@@ -128,6 +128,10 @@ INSTANCE_BACKGROUND = -1
 INSTANCE_OCCLUDER = -2
 
 
+#: The largest image side the renderer draws (the release's crops are 256x192).
+MAX_IMAGE_SIDE = 4096
+
+
 @dataclass(frozen=True)
 class RenderConfig:
     """Renderer settings.
@@ -164,8 +168,11 @@ class RenderConfig:
     near: float = 0.05
 
     def __post_init__(self) -> None:
-        if self.height < 8 or self.width < 8:
-            raise ValueError(f"image size must be at least 8x8, got {self.height}x{self.width}")
+        if not (8 <= self.height <= MAX_IMAGE_SIDE and 8 <= self.width <= MAX_IMAGE_SIDE):
+            # an image of 100000 rows failed in the PNG writer, one of 20000^2 ran out of
+            # memory, each after the data set's manifest was written
+            raise ValueError(f"image size must be from 8x8 to {MAX_IMAGE_SIDE}x"
+                             f"{MAX_IMAGE_SIDE}, got {self.height}x{self.width}")
         if self.person_cache < 1:
             raise ValueError(f"person_cache must be >= 1, got {self.person_cache}")
 

@@ -671,12 +671,26 @@ class Trainer:
         from clothwild.io.safe_torch import load_tensor_file
 
         path = self.checkpoint_path
+        if path.exists() and not path.is_file():  # trained from scratch, then failed to save
+            raise AssetError(f"{path}: not a file; expected this run's checkpoint (or "
+                             "nothing, to start afresh)")
         if not path.is_file():
             return False
         state = load_tensor_file(path, "training checkpoint")
         if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
             raise AssetError(f"{path}: not a {CHECKPOINT_FORMAT} checkpoint")
-        theirs = json.loads(state["config"])
+        missing = [k for k in ("config", "model", "optimizer", "scaler", "torch_rng", "step")
+                   if k not in state]
+        if missing:  # KeyError tracebacks before
+            raise AssetError(f"{path}: a {CHECKPOINT_FORMAT} checkpoint without "
+                             f"{', '.join(missing)}")
+        try:
+            theirs = json.loads(state["config"])
+            step = int(state["step"])
+        except (TypeError, ValueError) as err:
+            raise AssetError(f"{path}: its config or step is unreadable ({err})") from None
+        if not isinstance(theirs, dict) or step < 0:
+            raise AssetError(f"{path}: expected a settings object and a step >= 0")
         ours = self.config.to_dict()
         free = {"max_steps", "epochs", "log_every", "checkpoint_every", "num_workers",
                 "threads", "device"}
@@ -692,7 +706,7 @@ class Trainer:
         torch.set_rng_state(state["torch_rng"])
         if self.device.type == "cuda" and state.get("cuda_rng") is not None:
             torch.cuda.set_rng_state(state["cuda_rng"], self.device)
-        self.step = int(state["step"])
+        self.step = step
         return True
 
     # ------------------------------------------------------------------ one step
