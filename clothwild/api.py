@@ -130,12 +130,15 @@ def reconstruct_from_params(
             wanted[g] = added[g] = zero_garment(g)
     model = load_body_model(body_p.backend, body_p.gender, smpl_dir)
     shape = BodyShape(body_p.gender, body_p.betas)
-    model.rest(shape)  # validates the shape before any work
+    where = "" if isinstance(params, ReconParams | Mapping) else f"{params}: "
+    try:
+        model.rest(shape)  # validates the shape before any work
+    except ValueError as err:  # the body model's words, without the file's name
+        raise ValueError(f"{where}body.betas: {err}") from None
     if body_p.pose is None:
         rotations = model.identity_rotations()
     else:
         if len(body_p.pose) != model.pose_size:
-            where = "" if isinstance(params, ReconParams | Mapping) else f"{params}: "
             raise ValueError(
                 f"{where}body.pose has {len(body_p.pose)} values; the {model.name} backend "
                 f"expects {model.pose_size}"

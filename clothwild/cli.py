@@ -1039,10 +1039,14 @@ def _run_edit(args: argparse.Namespace) -> int:
             raise ValueError(f"--pose-from {args.pose_from}: a pose of the {source.backend} "
                              f"body; {args.params} holds a {params.body.backend} body")
         pose = source.pose
-        if pose is None:  # the source stands in the rest pose: so shall this body
-            from clothwild.api import load_body_model
+        from clothwild.api import load_body_model
 
-            pose = (0.0,) * load_body_model(source.backend).pose_size
+        size = load_body_model(source.backend).pose_size
+        if pose is None:  # the source stands in the rest pose: so shall this body
+            pose = (0.0,) * size
+        elif len(pose) != size:  # edit_params said so, naming no file
+            raise ValueError(f"--pose-from {args.pose_from}: body.pose has {len(pose)} "
+                             f"values; the {source.backend} body expects {size}")
     swap = {}
     for g, path in _pairs(args.swap, "--swap"):
         g = check_garment(g)

@@ -251,12 +251,24 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
 # ----------------------------------------------------------------------------- motion
 
 
+#: The frame rates a motion may have: a glTF animation's key times are float32 and must
+#: increase (at 1e300 fps every key was at 0.0, at 1e-300 they overflowed).
+MIN_FPS, MAX_FPS = 1e-3, 1e3
+FPS_RANGE = f"a number from {MIN_FPS:g} to {MAX_FPS:g}"
+
+
+def _frame_rate(fps: object) -> bool:
+    """Whether ``fps`` is a frame rate :class:`Motion` takes."""
+    return (isinstance(fps, int | float) and not isinstance(fps, bool)
+            and MIN_FPS <= fps <= MAX_FPS)
+
+
 @dataclass
 class Motion:
     """A pose sequence.
 
     Attributes:
-        fps: Frames per second.
+        fps: Frames per second, from :data:`MIN_FPS` to :data:`MAX_FPS`.
         frames: ``F`` full pose vectors (the backend's axis-angle, ``3 J`` values).
     """
 
@@ -267,8 +279,8 @@ class Motion:
         from clothwild.io.params import MAX_MAGNITUDE
 
         f = self.fps
-        if isinstance(f, bool) or not isinstance(f, int | float) or not 0 < f < float("inf"):
-            raise ValueError(f"Motion.fps: expected a finite number > 0, got {f!r}")
+        if not _frame_rate(f):
+            raise ValueError(f"Motion.fps: expected {FPS_RANGE}, got {f!r}")
         if hasattr(self.frames, "tolist") and not isinstance(self.frames, list):
             self.frames = self.frames.tolist()  # a numpy array or torch tensor of poses
         frames = self.frames
@@ -305,8 +317,8 @@ def load_motion(path: str | os.PathLike[str], params: ReconParams, model: Any) -
 
         return parse_number(value, where, str(path))
     fps = doc.get("fps", 30.0)
-    if isinstance(fps, bool) or not isinstance(fps, int | float) or not 0 < fps < float("inf"):
-        raise ValueError(f"{path}: fps: expected a finite number > 0, got {fps!r}")
+    if not _frame_rate(fps):
+        raise ValueError(f"{path}: fps: expected {FPS_RANGE}, got {fps!r}")
     fps = float(fps)
     base = list(params.body.pose) if params.body.pose is not None else [0.0] * model.pose_size
     names = list(model.joint_names)

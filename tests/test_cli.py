@@ -80,6 +80,26 @@ def test_wrong_field_named(dirs, tmp_path, capsys):
     _fails(argv, out, capsys, "smpl_param.pose", "72")
 
 
+def test_out_of_range_betas_and_another_files_pose_name_the_file(tmp_path, capsys):
+    # the body model's "phenotype age must lie in [0, 1]" and edit_params' pose length
+    # named no file
+    doc = json.loads((Path(__file__).parent.parent / "examples" / "demo_params.json")
+                     .read_text())
+    doc["body"]["betas"][1] = 5.0  # a phenotype of Anny's, in [0, 1]
+    p = tmp_path / "old.json"
+    p.write_text(json.dumps(doc))
+    out = tmp_path / "out"
+    _fails(["reconstruct-params", str(p), "-o", str(out)], out, capsys,
+           f"{p}: body.betas: ", "must lie in [0, 1], got 5.0")
+    short = json.loads(json.dumps(doc))
+    short["body"]["pose"] = [0.0] * 5
+    q = tmp_path / "short.json"
+    q.write_text(json.dumps(short))
+    _fails(["edit", str(Path(__file__).parent.parent / "examples" / "demo_params.json"),
+            "--pose-from", str(q), "-o", str(out)], out, capsys,
+           f"--pose-from {q}: body.pose has 5 values")
+
+
 def test_unknown_garment(dirs, tmp_path, capsys):
     out = tmp_path / "out"
     _fails(_args(dirs, out, "--garments", "uppercloth,hat"), out, capsys, "hat", "uppercloth")

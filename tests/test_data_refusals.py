@@ -107,6 +107,12 @@ def test_npz_and_json_that_crashed_are_named(tmp_path):
         warnings.simplefilter("error", ResourceWarning)  # the file was left open
         with pytest.raises(DataError, match="broken.npz: not a readable .npz"):
             load_npz(broken, ("dp_x",))
+    text = tmp_path / "text.npz"  # numpy: "contains pickled (object) data ... unsafely"
+    text.write_text("dp_x = 1, 2, 3\n")
+    with pytest.raises(DataError, match="text.npz: not a readable .npz archive \\(neither a "
+                                        "zip archive of arrays") as err:
+        load_npz(text, ("dp_x",))
+    assert "allow_pickle" not in str(err.value) and "unsafely" not in str(err.value)
     digits = tmp_path / "digits.json"
     digits.write_text('{"width": ' + "9" * 5000 + "}")
     with pytest.raises(DataError, match="digits.json: unreadable JSON"):

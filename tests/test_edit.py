@@ -80,7 +80,7 @@ def test_edit_and_motion_refuse_bad_values():
         Edit(gender="robot")
     with pytest.raises(ValueError, match="Edit.codes"):
         Edit(codes={"coat": ([float("nan")] * 6, [0.0] * 12)})
-    for fps in (0, -1.0, float("inf"), float("nan"), True):
+    for fps in (0, -1.0, float("inf"), float("nan"), True, 1e300, 1e-300):
         with pytest.raises(ValueError, match="Motion.fps"):
             Motion(fps, [[0.0]])
 
@@ -151,7 +151,7 @@ def test_motion_file_errors(tmp_path, anny_body):
     with pytest.raises(ValueError, match="frames"):
         load_motion(bad, p, anny_body)
     bad.write_text(json.dumps({"fps": "x", "frames": [[0.0] * anny_body.pose_size]}))
-    with pytest.raises(ValueError, match="m.json: fps: expected a finite number > 0"):
+    with pytest.raises(ValueError, match="m.json: fps: expected a number from 0.001 to 1000"):
         load_motion(bad, p, anny_body)
     bad.write_text(json.dumps({"frames": [{"bones": {}, "foo": 1}]}))
     with pytest.raises(ValueError, match=r"frames\[0\]: unknown keys \['foo'\]"):

@@ -28,8 +28,11 @@ def test_fit_config_overrides_parse_settings_and_name_what_is_wrong():
     # the settings themselves are checked
     with pytest.raises(ValueError, match="iterations: expected an integer >= 2"):
         fit_config_overrides(["iterations=1"])
-    with pytest.raises(ValueError, match="lr: expected > 0"):
+    with pytest.raises(ValueError, match="lr: expected a number > 0 and <= 1e30"):
         FitConfig(lr=0.0)
+    for bad in (["lr=1e300"], ["lr=inf"], ["weight_prior=nan"]):  # float32 overflow, NaN
+        with pytest.raises(ValueError, match="expected a number"):
+            fit_config_overrides(bad)
     with pytest.raises(ValueError, match="min_visibility"):
         FitConfig(min_visibility=1.5)
 

@@ -209,3 +209,29 @@ def test_bytes_of_another_kind_are_said_to_be_no_torch_file(tmp_path: Path) -> N
     with pytest.raises(Exception, match=r"fake\.pth\.tar: .*not a torch file") as info:
         load_clothnet_weights(junk)
     assert isinstance(info.value, ValueError | OSError)
+
+
+def test_a_folder_where_a_file_goes_is_named_a_folder(tmp_path):
+    """A folder given for a weights, array or release file read "no such file" / "missing",
+    and a file given for a data folder "no such folder"."""
+    from clothwild.cloth.smplicit import _release_file
+    from clothwild.data.files import require_dir
+    from clothwild.io.safe_pickle import load_npy_object_array
+    from clothwild.io.safe_torch import load_tensor_file
+
+    (tmp_path / "w.pt").mkdir()
+    with pytest.raises(FileNotFoundError, match=r"w\.pt: a folder, not a file; expected the "
+                                                "ClothNet weights file"):
+        load_tensor_file(tmp_path / "w.pt", "ClothNet weights file")
+    with pytest.raises(FileNotFoundError, match=r"nope\.pt: no such file; expected the"):
+        load_tensor_file(tmp_path / "nope.pt", "ClothNet weights file")
+    (tmp_path / "a.npy").mkdir()
+    with pytest.raises(FileNotFoundError, match=r"a\.npy: a folder, not a file"):
+        load_npy_object_array(tmp_path / "a.npy")
+    (tmp_path / "upperclothes.pth").mkdir()
+    with pytest.raises(FileNotFoundError, match=r"upperclothes\.pth: a folder, not the "
+                                                "release's file"):
+        _release_file(tmp_path, "upperclothes.pth")
+    (tmp_path / "data").write_text("")
+    with pytest.raises(FileNotFoundError, match=r"data: a file, not a folder; expected the"):
+        require_dir(tmp_path / "data", "synthetic data set")

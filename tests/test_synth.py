@@ -267,8 +267,12 @@ def test_generate_resumes_only_what_is_missing(anny_body, dataset, tmp_path):
 
 def test_generate_refuses_other_settings(anny_body, dataset):
     root, _ = dataset
-    with pytest.raises(ValueError, match="other settings"):
+    with pytest.raises(ValueError, match=r"other settings \(seed: 2 there, 3 now\)"):
         generate(root, 5, seed=3, split="val", workers=1, config=TINY, model=anny_body)
+    # the setting that differs is named (the seed was quoted, whatever differed)
+    taller = replace(TINY, render=replace(TINY.render, height=64))
+    with pytest.raises(ValueError, match=r"\(config\.render\.height: 48 there, 64 now\)"):
+        generate(root, 5, seed=2, split="val", workers=1, config=taller, model=anny_body)
 
 
 def test_loader_reads_the_output(anny_body, dataset):

@@ -54,6 +54,9 @@ def test_config_file_round_trip_and_errors(tmp_path):
     (tmp_path / "bad.toml").write_text("batchsize = 4\n")
     with pytest.raises(ValueError, match=r"bad\.toml.*unknown settings.*batchsize"):
         load_train_config(tmp_path / "bad.toml")
+    (tmp_path / "c.yaml").write_text("batch_size: 4\n")
+    with pytest.raises(ValueError, match=r"c\.yaml: expected a \.toml or \.json settings file"):
+        load_train_config(tmp_path / "c.yaml")
     (tmp_path / "broken.json").write_text("{")
     with pytest.raises(ValueError, match="broken.json: not valid JSON"):
         load_train_config(tmp_path / "broken.json")
@@ -237,6 +240,14 @@ def test_resume_refuses_other_settings(tiny_synth, tmp_path):
     train_clothnet(_config(tiny_synth, max_steps=1), tmp_path / "r", progress=False)
     with pytest.raises(AssetError, match="other settings.*lr"):
         train_clothnet(_config(tiny_synth, lr=1e-3), tmp_path / "r", progress=False)
+
+
+def test_cuda_where_torch_has_none_is_refused(tiny_synth, tmp_path):
+    if torch.cuda.is_available():
+        pytest.skip("this machine has a CUDA device")
+    with pytest.raises(ValueError, match="device 'cuda': torch finds no CUDA device"):
+        Trainer(_config(tiny_synth, device="cuda"), tmp_path / "r", info=DistInfo())
+    assert not (tmp_path / "r").exists()
 
 
 def test_resume_refuses_a_broken_checkpoint_before_training(tiny_synth, tmp_path):

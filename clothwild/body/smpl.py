@@ -311,8 +311,11 @@ def _read_npz(path: Path) -> dict[str, object]:
     try:
         with np.load(path, allow_pickle=False) as z:
             return {k: z[k] for k in z.files}
-    except (ValueError, OSError) as exc:
-        raise AssetError(f"{path}: not a plain-numpy .npz SMPL file ({exc})") from exc
+    except (ValueError, OSError, EOFError) as exc:
+        from clothwild.data.files import npz_error_reason
+
+        raise AssetError(f"{path}: not a plain-numpy .npz SMPL file "
+                         f"({npz_error_reason(exc)})") from exc
 
 
 # ---------------------------------------------------------------------------- to arrays

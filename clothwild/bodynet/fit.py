@@ -143,12 +143,15 @@ class FitConfig:
                 self.iterations < 2:
             raise ValueError(f"FitConfig.iterations: expected an integer >= 2 (a probe step "
                              f"per start, then the rest), got {self.iterations!r}")
+        # the fit runs in float32: inf passed these checks, 1e300 overflowed in torch
         for name in ("lr", "focal_factor"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"FitConfig.{name}: expected > 0, got {getattr(self, name)!r}")
+            if not 0 < getattr(self, name) <= 1e30:
+                raise ValueError(f"FitConfig.{name}: expected a number > 0 and <= 1e30, got "
+                                 f"{getattr(self, name)!r}")
         for name in ("weight_2d", "weight_3d", "weight_prior"):
-            if not getattr(self, name) >= 0:
-                raise ValueError(f"FitConfig.{name}: expected >= 0, got {getattr(self, name)!r}")
+            if not 0 <= getattr(self, name) <= 1e30:
+                raise ValueError(f"FitConfig.{name}: expected a number >= 0 and <= 1e30, got "
+                                 f"{getattr(self, name)!r}")
         if not 0.0 <= self.min_visibility <= 1.0:
             raise ValueError(f"FitConfig.min_visibility: expected a number in [0, 1], got "
                              f"{self.min_visibility!r}")

@@ -100,7 +100,8 @@ def _release_file(folder: str | os.PathLike[str], name: str) -> Path:
         )
     path = base / name
     if not path.is_file():
-        raise FileNotFoundError(f"missing {path}: {_LICENCE_NOTE}")
+        found = "a folder, not the release's file" if path.is_dir() else "missing"
+        raise FileNotFoundError(f"{path}: {found}; {_LICENCE_NOTE}")
     return path
 
 

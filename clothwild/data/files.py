@@ -49,7 +49,8 @@ def require_dir(path: str | os.PathLike[str], what: str) -> Path:
     """
     p = Path(path)
     if not p.is_dir():
-        raise DataFileNotFoundError(f"{p}: no such folder; expected the {what}")
+        found = "a file, not a folder" if p.exists() else "no such folder"
+        raise DataFileNotFoundError(f"{p}: {found}; expected the {what}")
     return p
 
 
@@ -138,13 +139,28 @@ def load_npz(
         return _read_npz(fh, p, required, optional, what)
 
 
+def npz_error_reason(exc: BaseException) -> str:
+    """Why ``np.load(allow_pickle=False)`` refused a file, in clothwild's words: numpy
+    takes whatever is neither a zip archive nor an ``.npy`` header for a pickle and says
+    the file "contains pickled (object) data" (a text file too), advising to load it
+    unsafely; clothwild never reads pickled data there."""
+    text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+    if "Object arrays" in text:  # an archive of arrays of Python objects
+        return "it holds pickled objects, which are never read"
+    if "pickle" in text:  # numpy's guess for any file that is no archive
+        return ("neither a zip archive of arrays nor an .npy array (pickled data, if that "
+                "is what it holds, is never read)")
+    return text[:160]
+
+
 def _read_npz(fh: Any, p: Path, required: Iterable[str], optional: Iterable[str],
               what: str) -> dict[str, np.ndarray]:
     """:func:`load_npz` on an open file."""
     try:
         archive = np.load(fh, allow_pickle=False)
     except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
-        raise DataError(f"{p}: not a readable .npz archive ({exc}); expected the {what}") from exc
+        raise DataError(f"{p}: not a readable .npz archive ({npz_error_reason(exc)}); "
+                        f"expected the {what}") from exc
     if not isinstance(archive, np.lib.npyio.NpzFile):
         raise DataError(f"{p}: a single .npy array, not an .npz archive; expected the {what}")
     with archive:

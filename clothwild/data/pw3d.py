@@ -614,7 +614,7 @@ class PW3DReleaseList:
         self.split = split
         self.layout = layout
         self.frame_stride = frame_stride
-        doc = read_json(self.list_path, "the release's 3DPW list (3DPW_test.json)")
+        doc = read_json(self.list_path, "release's 3DPW list (3DPW_test.json)")
         name = str(self.list_path)
         if not isinstance(doc, dict) or not isinstance(doc.get("images"), list) or \
                 not isinstance(doc.get("annotations"), list):

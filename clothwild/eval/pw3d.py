@@ -358,7 +358,7 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
             raise ValueError(f"pose2pose {pose2pose}: the release's Pose2Pose bodies are "
                              "SMPL's; the pipeline needs the SMPL body model "
                              "(--body-model smpl)")
-        bodies_p2p = read_json(pose2pose, "the release's Pose2Pose results of 3DPW")
+        bodies_p2p = read_json(pose2pose, "release's Pose2Pose results of 3DPW")
         if not isinstance(bodies_p2p, dict):
             raise ValueError(f"{pose2pose}: expected annotation id -> Pose2Pose result")
     n = len(dataset) if limit is None else min(int(limit), len(dataset))

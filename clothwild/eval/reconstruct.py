@@ -133,10 +133,10 @@ def read_gt_meshes(path: Path, keys: list[str]) -> dict[str, np.ndarray]:
     except KeyError as err:
         raise DataError(f"{path}: no array {err.args[0].split()[0]!r}; expected "
                         f"{what}") from None
-    except ValueError as err:  # pickled objects (never read) or not an archive
-        reason = "it holds pickled objects, which are never read" if "pickle" in str(err) \
-            else str(err).splitlines()[0][:120]
-        raise DataError(f"{path}: {reason}; expected {what}") from None
+    except ValueError as err:  # not an archive (numpy: "pickled data"), or a bad array
+        from clothwild.data.files import npz_error_reason
+
+        raise DataError(f"{path}: {npz_error_reason(err)}; expected {what}") from None
     except (OSError, EOFError) as err:
         raise DataError(f"{path}: cannot read ({err}); expected {what}") from None
 

@@ -264,7 +264,8 @@ def load_npy_object_array(path: str | os.PathLike[str]) -> np.ndarray:
     """
     path_str = os.fspath(path)
     if not os.path.isfile(path_str):
-        raise FileNotFoundError(f"{path_str}: no such file (expected a .npy array file)")
+        found = "a folder, not a file" if os.path.isdir(path_str) else "no such file"
+        raise FileNotFoundError(f"{path_str}: {found} (expected a .npy array file)")
     with open(path_str, "rb") as stream:
         shape, _fortran, dtype = _read_npy_header(stream, path_str)
         if not dtype.hasobject:

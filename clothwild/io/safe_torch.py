@@ -29,7 +29,8 @@ def load_tensor_file(path: str | os.PathLike[str], what: str) -> Any:
     """
     path = Path(path)
     if not path.is_file():
-        raise FileNotFoundError(f"{path}: no such {what}")
+        found = "a folder, not a file" if path.is_dir() else "no such file"
+        raise FileNotFoundError(f"{path}: {found}; expected the {what}")
     try:
         return torch.load(path, map_location="cpu", weights_only=True)
     except Exception as err:

@@ -191,6 +191,17 @@ def _run_group(indices: Sequence[int]) -> list[tuple[int, dict[str, float]]]:
 # ----------------------------------------------------------------------------- driver
 
 
+def _first_difference(have: Any, want: Any, where: str = "") -> str:
+    """``"config.render.height: 64 there, 48 now"``: the first setting (in key order) in
+    which a manifest differs from this run's (the message quoted the seed, whatever
+    differed)."""
+    if isinstance(have, dict) and isinstance(want, dict):
+        for key in sorted(set(have) | set(want)):
+            if have.get(key) != want.get(key):
+                return _first_difference(have.get(key), want.get(key), f"{where}{key}.")
+    return f"{where.rstrip('.')}: {have!r} there, {want!r} now"
+
+
 def _check_manifest(root: Path, split: str, seed: int, config: SynthConfig,
                     codes: tuple[str, ...]) -> None:
     """Write the manifest, or refuse a folder generated with other settings (the garment
@@ -205,11 +216,10 @@ def _check_manifest(root: Path, split: str, seed: int, config: SynthConfig,
         except ValueError as err:
             raise ValueError(f"{path}: unreadable synthetic data manifest ({err})") from err
         if have != want:
-            diff = sorted(k for k in want if have.get(k) != want[k])
             raise ValueError(
                 f"{path}: this folder's {split} split was generated with other settings "
-                f"({', '.join(diff)} differ: e.g. seed {have.get('seed')} vs {seed}); use "
-                "another folder or the same settings to resume")
+                f"({_first_difference(have, want)}); use another folder or the same "
+                "settings to resume")
         return
     atomic_write_text(path, json.dumps(want, sort_keys=True, indent=1))
 

@@ -339,9 +339,11 @@ def load_train_config(path: str | os.PathLike[str]) -> ClothNetTrainConfig:
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such training config")
+    if path.suffix.lower() not in (".toml", ".json"):  # a .yaml was "not valid YAML"
+        raise ValueError(f"{path}: expected a .toml or .json settings file")
     try:
         text = path.read_text(encoding="utf-8")
-        doc = tomllib.loads(text) if path.suffix == ".toml" else json.loads(text)
+        doc = tomllib.loads(text) if path.suffix.lower() == ".toml" else json.loads(text)
     except (UnicodeDecodeError, RecursionError) as err:
         raise ValueError(f"{path}: not a {path.suffix[1:].upper() or 'JSON'} text file "
                          f"({type(err).__name__})") from err
@@ -548,6 +550,9 @@ class Trainer:
         self.config = config
         self.out_dir = Path(out_dir)
         want = config.device
+        if want == "cuda" and not torch.cuda.is_available():  # torch's AttributeError before
+            raise ValueError("device 'cuda': torch finds no CUDA device here (a CPU build of "
+                             "torch, or no GPU); use 'cpu' or 'auto'")
         self.device = torch.device(
             "cuda" if want == "cuda" or (want == "auto" and torch.cuda.is_available())
             else "cpu")
