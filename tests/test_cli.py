@@ -418,3 +418,14 @@ def test_a_data_loader_workers_error_reads_as_its_own_message():
         list(DataLoader(Broken(), num_workers=1))
     assert _error_text(caught.value) == "/data/00000.jpg: not an image (truncated JPEG)"
     assert _error_text(ValueError("plain: message")) == "plain: message"
+
+
+def test_bench_batch_names_a_broken_photo_of_the_data_by_its_own_path(tmp_path, capsys):
+    # the benchmark copies the photos; the error named the temporary copy
+    photo = tmp_path / "images" / "test" / "00000.jpg"
+    photo.parent.mkdir(parents=True)
+    photo.write_bytes(b"\xff\xd8\xff not a whole JPEG")
+    assert main(["bench", "batch", "--data", f"{tmp_path}:test", "--n", "1"]) == 2
+    err = capsys.readouterr().err
+    assert str(photo) in err and "not a recognised image" in err, err
+    assert "clothwild-batch-" not in err

@@ -28,6 +28,17 @@ def _peak_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
+def _detect(pipe: Any, copy: str, photo: Path) -> Any:
+    """``pipe.detect`` on the benchmark's copy of ``photo``; a photo of the data that is
+    itself broken is named by its own path (the error named the temporary copy)."""
+    from clothwild.errors import ImageError
+
+    try:
+        return pipe.detect(copy)
+    except ImageError as err:
+        raise ImageError(str(err).replace(copy, str(photo))) from None
+
+
 def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
                 pipeline_options: dict[str, Any] | None = None,
                 split: str = "test") -> dict[str, Any]:
@@ -51,6 +62,7 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
                                     f"a synthetic data folder with a {split!r} split)")
         bad = 0
         bad_names: set[str] = set()
+        source: dict[str, Path] = {}  # each good copy's photo of --data
         for i in range(n):
             dst = src / f"{i:05d}.jpg"
             if bad_every and i % bad_every == bad_every - 1:
@@ -61,10 +73,11 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
                 bad_names.add(str(dst))
             else:
                 shutil.copyfile(photos[i % len(photos)], dst)
+                source[str(dst)] = photos[i % len(photos)]
         pipe = Pipeline(**(pipeline_options or {}))
         try:
             good = sorted(str(p) for p in src.iterdir() if str(p) not in bad_names)
-            findable = {p for p in good if pipe.detect(p) is not None}
+            findable = {p for p in good if _detect(pipe, p, source[p]) is not None}
             first = src / "00000.jpg"
             one = Path(tmp) / "one"
             (one / "in").mkdir(parents=True)
