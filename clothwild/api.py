@@ -14,7 +14,7 @@ import torch
 from clothwild.body.model import BodyModel, BodyShape
 from clothwild.cloth.assets import ClothAssets, SheetAssets, SMPLicitAssets
 from clothwild.cloth.config import garment_config
-from clothwild.io.params import GarmentParams, ReconParams, as_params, zero_garment
+from clothwild.io.params import GarmentParams, MeshSettings, ReconParams, as_params, zero_garment
 from clothwild.names import GENDERS, Garment, check_garment
 from clothwild.recon.pipeline import ReconConfig, Reconstruction, reconstruct
 
@@ -79,6 +79,18 @@ def load_cloth_assets(name: ClothModelName, body: BodyModel,
     raise ValueError(f"unknown cloth model {name!r}; expected auto, clothwild, smplicit or sheets")
 
 
+def mesh_config(params: ReconParams, *, resolution: int | None = None,
+                fast: bool = False, smooth_volume: bool | None = None) -> ReconConfig:
+    """The mesh pipeline settings that rebuild ``params`` as it was made (its recorded
+    :class:`~clothwild.io.params.MeshSettings`), with those given here instead: a
+    ``resolution``, the bf16 fast mode, the volume-keeping smoothing on or off."""
+    m = params.mesh
+    return ReconConfig(resolution=m.resolution if resolution is None else resolution,
+                       precision="bf16" if fast else m.precision,
+                       smooth_volume=m.smooth_volume if smooth_volume is None
+                       else smooth_volume)
+
+
 def reconstruct_from_params(
     params: ReconParams | Mapping[str, Any] | PathLike,
     out: PathLike | None = None,
@@ -88,7 +100,7 @@ def reconstruct_from_params(
     smpl_dir: PathLike | None = None,
     smplicit_dir: PathLike | None = None,
     cloth_model: ClothModelName = "auto",
-    config: ReconConfig = ReconConfig(),
+    config: ReconConfig | None = None,
 ) -> Reconstruction:
     """Rebuild a clothed body from a parameter file and optionally write it.
 
@@ -106,14 +118,18 @@ def reconstruct_from_params(
         smpl_dir: folder of the SMPL ``.pkl`` files (SMPL backend).
         smplicit_dir: folder of the SMPLicit checkpoints and cluster files.
         cloth_model: ``auto``, ``clothwild``, ``smplicit`` or ``sheets``.
-        config: mesh pipeline settings.
+        config: mesh pipeline settings; ``None``: those the file records (its ``mesh``
+            entry: the resolution, precision and smoothing it was made with), else the
+            defaults. The written ``params.json`` records the ones used.
 
     Returns:
         The :class:`Reconstruction` (also written to ``out`` when given).
     """
-    if not isinstance(config, ReconConfig):
+    if config is not None and not isinstance(config, ReconConfig):
         raise ValueError(f"config: expected a ReconConfig, got {config!r:.60}")
     p = as_params(params)
+    if config is None:
+        config = mesh_config(p)
     body_p = p.body
     if gender is not None:
         from dataclasses import replace
@@ -176,7 +192,7 @@ def reconstruct_from_params(
     if out is not None:
         import json
 
-        used = ReconParams(body_p, {**p.garments, **added}, p.colors)
+        used = ReconParams(body_p, {**p.garments, **added}, p.colors, MeshSettings.of(config))
         recon.save(str(Path(out)), extra={
             "params.json": (json.dumps(used.to_json(), indent=2) + "\n").encode()})
     return recon

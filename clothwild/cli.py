@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from clothwild.names import EXISTENCE_THRESHOLD
+from clothwild.names import EXISTENCE_THRESHOLD, MAX_RESOLUTION, MIN_RESOLUTION
 
 logger = logging.getLogger("clothwild")
 
@@ -37,9 +37,9 @@ def _int_at_least(low: int, expected: str, high: int | None = None) -> Any:
 
 #: counts, sizes, steps, threads (0 and negatives were read as "the default")
 _positive_int = _int_at_least(1, "a positive integer")
-#: decoding grids (clothwild.recon.pipeline.MIN_RESOLUTION and MAX_RESOLUTION, not imported
-#: here: torch)
-_resolution = _int_at_least(8, "a grid resolution from 8 to 512", 512)
+#: decoding grids
+_resolution = _int_at_least(MIN_RESOLUTION, f"a grid resolution from {MIN_RESOLUTION} to "
+                            f"{MAX_RESOLUTION}", MAX_RESOLUTION)
 #: seeds and data-loader workers
 _non_negative_int = _int_at_least(0, "an integer >= 0")
 
@@ -238,7 +238,8 @@ def _build_parser() -> argparse.ArgumentParser:
     br = bsub.add_parser("reconstruct", help="the photo pipeline, seconds per person")
     bb = bsub.add_parser("batch", help="a batch of photos with broken ones among them: "
                          "failures reported, memory flat")
-    for q, what in ((bt, "its val split, else train"), (br, "the photos of its SPLIT (test)"),
+    for q, what in ((bt, "its SPLIT (default: val, else train)"),
+                    (br, "the photos of its SPLIT (test)"),
                     (bb, "the photos of its SPLIT (test)")):
         q.add_argument("--data", default=None, metavar="DIR[:SPLIT]",
                        help=f"a synthetic data folder (default: render a few samples); {what}")
@@ -651,12 +652,13 @@ def _eval_source(text: str, default_split: str = "test", option: str = "--data"
     return parse_data_source(text, default_split, option)
 
 
-def _bench_source(text: str | None) -> tuple[str | None, str]:
-    """``bench --data DIR[:SPLIT]`` -> ``(DIR, SPLIT)`` (``None``: render; split test), read
-    as :func:`_eval_source` reads it; the benchmarks take synthetic data only."""
+def _bench_source(text: str | None, default_split: str = "test") -> tuple[str | None, str]:
+    """``bench reconstruct|batch|train-step --data DIR[:SPLIT]`` -> ``(DIR, SPLIT)``
+    (``None``: render; split ``default_split``), read as :func:`_eval_source` reads it; the
+    benchmarks take synthetic data only."""
     if text is None:
-        return None, "test"
-    name, root, split = _eval_source(text)
+        return None, default_split
+    name, root, split = _eval_source(text, default_split)
     if name != "synthetic":
         raise ValueError(f"--data {text!r}: the benchmarks read a synthetic data folder")
     return root, split
@@ -790,6 +792,9 @@ def _run_eval_bodynet(args: argparse.Namespace) -> int:
     name, root, split = _eval_source(args.data)
     if name == "pw3d":
         return _run_eval_bodynet_pw3d(args, root, split, config)
+    if args.body_model != "anny":  # the synthetic people are Anny's: it was ignored there
+        raise ValueError("--body-model applies to --data pw3d:DIR (the synthetic people are "
+                         "Anny's)")
     if name != "synthetic":
         raise ValueError("eval bodynet needs 3D ground truth: a synthetic data folder or "
                          "3DPW (pw3d:DIR)")
@@ -1020,7 +1025,6 @@ def _run_edit(args: argparse.Namespace) -> int:
     from clothwild.edit import Edit, edit_params
     from clothwild.io.params import load_params
     from clothwild.names import check_garment
-    from clothwild.recon.pipeline import ReconConfig
 
     params = load_params(args.params)
     controls: dict[str, dict[str, float]] = {}
@@ -1062,8 +1066,7 @@ def _run_edit(args: argparse.Namespace) -> int:
     new = edit_params(params, edit)
     recon = reconstruct_from_params(new, args.out, cloth_model=args.cloth_model,
                                     smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
-                                    config=ReconConfig(resolution=args.resolution,
-                                                       smooth_volume=not args.no_smooth_volume))
+                                    config=_mesh_options(args, new))
     print(f"edited reconstruction ({', '.join(recon.garments) or 'no garments'}) in "
           f"{args.out}")
     return 0
@@ -1071,13 +1074,12 @@ def _run_edit(args: argparse.Namespace) -> int:
 
 def _run_animate(args: argparse.Namespace) -> int:
     from clothwild.edit import animate
-    from clothwild.recon.pipeline import ReconConfig
+    from clothwild.io.params import load_params
 
     files = animate(args.params, args.motion, args.out, frames_obj=args.frames,
                     cloth_model=args.cloth_model, smpl_dir=args.smpl_dir,
                     smplicit_dir=args.smplicit_dir,
-                    config=ReconConfig(resolution=args.resolution,
-                                       smooth_volume=not args.no_smooth_volume))
+                    config=_mesh_options(args, load_params(args.params)))
     doc = json.loads(files["motion.json"])
     print(f"animated {doc['frames']} frames at {doc['fps']:g} fps: "
           f"{Path(args.out) / 'motion.glb'}")
@@ -1133,16 +1135,27 @@ def _run_render(args: argparse.Namespace) -> int:
     return 0
 
 
+def _mesh_options(args: argparse.Namespace, params: Any) -> Any:
+    """The mesh settings ``params`` records (``clothwild.api.mesh_config``), with those the
+    command line gives instead (``--resolution``, ``--fast``, ``--no-smooth-volume``)."""
+    from clothwild.api import mesh_config
+
+    return mesh_config(params, resolution=args.resolution, fast=getattr(args, "fast", False),
+                       smooth_volume=False if args.no_smooth_volume else None)
+
+
 def _run_reconstruct(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
     from clothwild.api import reconstruct_from_params
-    from clothwild.recon.pipeline import ReconConfig
 
     garments = None
     if args.garments is not None:
         garments = _name_list(args.garments, "--garments")
-    config = ReconConfig(field="dense" if args.dense else "narrow_band",
-                         resolution=args.resolution, precision="bf16" if args.fast else "fp32",
-                         smooth_volume=not args.no_smooth_volume)
+    from clothwild.io.params import load_params
+
+    config = replace(_mesh_options(args, load_params(args.params)),
+                     field="dense" if args.dense else "narrow_band")
     recon = reconstruct_from_params(
         args.params, args.out, garments=garments, gender=args.gender,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,
@@ -1284,10 +1297,11 @@ def _run_bench(args: argparse.Namespace) -> int:
     if args.name == "train-step":
         from clothwild.train.bench import bench_train_step
 
+        data, split = _bench_source(args.data, "")  # no split: its val split, else train
         runs = {}
         for kind in ("official", "shipped"):
-            r = bench_train_step(args.data, batch=args.batch, steps=args.steps,
-                                 threads=args.threads, decoders=kind)
+            r = bench_train_step(data, batch=args.batch, steps=args.steps,
+                                 threads=args.threads, decoders=kind, split=split or None)
             runs[kind] = r
             what = ("decoders of SMPLicit's widths (the release's loss network)"
                     if kind == "official" else "clothwild's shipped cloth model")

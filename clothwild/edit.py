@@ -243,7 +243,7 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
             len(body.pose or ()) != body_model.pose_size:
         raise ValueError(f"Edit.pose: expected {body_model.pose_size} numbers for the "
                          f"{body_model.name} body, got {len(body.pose or ())}")
-    out = ReconParams(body, garments, colors)
+    out = ReconParams(body, garments, colors, params.mesh)  # rebuilt as it was made
     parse_params(out.to_json(), "the edited parameters")  # lengths, magnitudes: it reads back
     return out
 

@@ -24,6 +24,12 @@ BODY_PARTS: tuple[BodyPart, ...] = get_args(BodyPart)
 #: ``cls_threshold`` (``valid_clothes = pred_scores > cfg.cls_threshold``; paper Sec. 3.3).
 EXISTENCE_THRESHOLD = 0.25
 
+#: The coarsest grid a garment is decoded on (marching cubes finds nothing useful below).
+MIN_RESOLUTION = 8
+#: The finest: a 512^3 grid's volume and masks take about 1 GB per garment (a resolution of
+#: 100000 failed allocating 7 PiB); the release's is 128.
+MAX_RESOLUTION = 512
+
 
 def check_garment(name: str) -> Garment:
     """Return ``name`` as a :data:`Garment`, or raise ``ValueError`` listing the valid names."""

@@ -49,6 +49,7 @@ import torch
 from clothwild.body.model import BodyShape
 from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body, fitted_shape
 from clothwild.bodynet.landmarks import FOOT_LANDMARKS, NoPersonError, PoseConfig, PoseLandmarks
+from clothwild.io.params import MeshSettings
 from clothwild.names import EXISTENCE_THRESHOLD, GARMENTS, Garment, check_model_choice
 from clothwild.net.tta import GenderTTA, predict_with_gender_tta, tta_views
 from clothwild.recon.pipeline import ReconConfig, _Timer, decode_canonical, pose_garments
@@ -900,6 +901,9 @@ class Pipeline:
             "clothnet": {"existence": existence, "gender": gender, "feet_seen": feet_seen},
             "box": [float(v) for v in person_box],
         }
+        mesh = MeshSettings.of(self.config.recon)
+        if mesh != MeshSettings():  # what rebuilds it as made (edit, animate)
+            params["mesh"] = mesh.to_json()
         body_vertex = {g: r.body_vertex for g, r in recon.garments.items() if g in garments}
         result = PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
                                      np.asarray(person_box, dtype=np.float64), fit, None,

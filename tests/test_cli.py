@@ -284,6 +284,9 @@ def test_bench_data_takes_a_split(tmp_path, capsys):
     assert _bench_source(None) == (None, "test")
     assert _bench_source("data/synth") == ("data/synth", "test")
     assert _bench_source("data/synth:val") == ("data/synth", "val")
+    # bench train-step: a split when given (it was read as part of the folder's name)
+    assert _bench_source("data/synth:test", "") == ("data/synth", "test")
+    assert _bench_source("data/synth", "") == ("data/synth", "")
     for bad in ("data:", ":val", "a:b:c"):
         with pytest.raises(ValueError, match="DIR\\[:SPLIT\\]"):
             _bench_source(bad)
@@ -312,6 +315,14 @@ def test_eval_reconstruct_refuses_other_models_on_synthetic_data(tmp_path, capsy
     # options were ignored there without a word (they choose 3DPW's models)
     assert main(["eval", "reconstruct", "--data", str(tmp_path), *option]) == 2
     assert "--body-model / --cloth-model apply to --data pw3d:DIR" in capsys.readouterr().err
+    # eval report (without --pw3d) and eval bodynet likewise ran to the end ignoring them
+    out = tmp_path / "report"
+    assert main(["eval", "report", "--data", str(tmp_path), "-o", str(out), *option]) == 2
+    assert "choose the 3DPW part's models" in capsys.readouterr().err
+    assert not out.exists()
+    if option[0] == "--body-model":
+        assert main(["eval", "bodynet", "--data", str(tmp_path), *option]) == 2
+        assert "--body-model applies to --data pw3d:DIR" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("argv", [

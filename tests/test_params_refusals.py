@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import re
 import shutil
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -14,7 +15,7 @@ import pytest
 from clothwild.cli import main
 from clothwild.edit import Edit, Motion, animate, edit_params, load_motion
 from clothwild.errors import ParamsError
-from clothwild.io.params import load_params, parse_params
+from clothwild.io.params import MeshSettings, load_params, parse_params
 from clothwild.recon.pipeline import ReconConfig
 
 DEMO = Path(__file__).parent.parent / "examples" / "demo_params.json"
@@ -36,7 +37,8 @@ def test_rebuilding_a_folder_in_place_keeps_its_parameter_file(tmp_path):
                  "--resolution", "32"]) == 0
     assert not (folder / "coat.obj").exists()
     again = load_params(folder / "params.json")
-    assert again == load_params(DEMO)
+    # the same parameters, and the resolution it was rebuilt at
+    assert again == replace(load_params(DEMO), mesh=MeshSettings(resolution=32))
     # the Python API writes it too, with the garments it added and the gender it was given
     from clothwild.api import reconstruct_from_params
 
@@ -199,3 +201,50 @@ def test_the_rebuilding_calls_name_a_wrong_argument(tmp_path, anny_body):
             load_cloth_assets("sheets", body)
     files = animate(_demo(), Motion(10, [[0.0] * anny_body.pose_size] * 2), config=FAST)
     assert "motion.glb" in files
+
+
+def test_a_reconstruction_is_rebuilt_edited_and_animated_with_the_mesh_settings_it_was_made_with(
+        tmp_path):
+    """params.json records the mesh settings that are not the defaults (resolution,
+    precision, smoothing): an edit or animation without the options made the meshes at the
+    default 128^3 grid, whatever the reconstruction had been made at."""
+    made = tmp_path / "made"
+    assert main(["reconstruct-params", str(DEMO), "-o", str(made), "--resolution", "24",
+                 "--no-smooth-volume"]) == 0
+    doc = json.loads((made / "params.json").read_text())
+    assert doc["mesh"] == {"resolution": 24, "precision": "fp32", "smooth_volume": False}
+    # default settings are not written: older readers take those files as they were
+    assert "mesh" not in load_params(DEMO).to_json()
+    first = (made / "uppercloth.obj").read_text()
+    # rebuilt, and edited without touching the garments: the same meshes, the same record
+    again = tmp_path / "again"
+    assert main(["reconstruct-params", str(made / "params.json"), "-o", str(again)]) == 0
+    assert (again / "uppercloth.obj").read_text() == first
+    edited = tmp_path / "edited"
+    assert main(["edit", str(made / "params.json"), "--remove", "shoes", "-o",
+                 str(edited)]) == 0
+    assert (edited / "uppercloth.obj").read_text() == first
+    assert json.loads((edited / "params.json").read_text())["mesh"] == doc["mesh"]
+    # an option given on the command line wins over the record
+    finer = tmp_path / "finer"
+    assert main(["reconstruct-params", str(made / "params.json"), "-o", str(finer),
+                 "--resolution", "32"]) == 0
+    assert json.loads((finer / "params.json").read_text())["mesh"]["resolution"] == 32
+    from clothwild import mesh_config
+
+    assert mesh_config(load_params(made / "params.json")) == ReconConfig(
+        resolution=24, smooth_volume=False)
+    assert mesh_config(load_params(DEMO), fast=True).precision == "bf16"
+
+
+@pytest.mark.parametrize("mesh, message", [
+    ({"resolution": 4}, "'mesh.resolution': expected null or an integer from 8 to 512"),
+    ({"resolution": 64.0}, "'mesh.resolution': expected null or an integer"),
+    ({"precision": "fp16"}, "'mesh.precision': expected 'fp32' or 'bf16'"),
+    ({"smooth_volume": "no"}, "'mesh.smooth_volume': expected true or false"),
+    ({"lipschitz": 0.5}, r"unknown field\(s\) \['lipschitz'\] in mesh"),
+    ([64], "'mesh': expected an object"),
+])
+def test_a_parameter_files_mesh_settings_are_checked(mesh, message):
+    with pytest.raises(ParamsError, match=message):
+        parse_params({**_demo(), "mesh": mesh}, "p.json")

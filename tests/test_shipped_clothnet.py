@@ -119,9 +119,22 @@ def test_ship_refit_code_heads_lists_them_on_the_card(shipped, tmp_path):
                         code_heads=[tmp_path / "code_heads.json"],
                         eval_command="clothwild eval clothnet --one-per-person")
     card = (out / "MODEL_CARD.md").read_text()
-    assert "`clothwild eval clothnet --one-per-person`, 4 people" in card
+    # these scores record no threshold (made before 2026-12-24, at 0.5): the card's
+    # command says so, or it would give other figures at today's default
+    assert "`clothwild eval clothnet --one-per-person --existence-threshold 0.5`, 4 people" \
+        in card
     assert "some code heads refit on the synthetic garments' true codes" in card
     assert "| skirts | 0.50 | 0.1 | 2048 | 486 | 1.800 -> 0.856 | 0.08 -> 0.67 |" in card
     assert json.loads((out / "code_heads.json").read_text()) == [refit]
     plain = (shipped / "MODEL_CARD.md").read_text()
     assert "refit" not in plain and not (shipped / "code_heads.json").exists()
+
+
+def test_the_cards_command_names_the_threshold_its_scores_were_made_at():
+    from clothwild.net.model_card import _threshold_option
+
+    cmd = "clothwild eval clothnet --data data/synth:test"
+    assert _threshold_option(cmd, {"existence_threshold": 0.25}) == ""  # the default
+    assert _threshold_option(cmd, {}) == " --existence-threshold 0.5"  # before 2026-12-24
+    assert _threshold_option(cmd, {"existence_threshold": 0.4}) == " --existence-threshold 0.4"
+    assert _threshold_option(cmd + " --existence-threshold 0.4", {}) == ""  # already said

@@ -595,6 +595,11 @@ def make_report(config: ReportConfig, settings: EvalSettings | None = None, *,
     methods = check_methods(config.methods or METHODS, "--methods")
     if config.pw3d is None and (config.pw3d_list or config.pw3d_pose2pose):
         raise ValueError("--pw3d-list and --pw3d-pose2pose apply with --pw3d")
+    if config.pw3d is None and (settings.body_model != "anny"
+                                or settings.cloth_model not in ("auto", "clothwild")):
+        # the synthetic parts run Anny and clothwild's cloth model: they were ignored there
+        raise ValueError("--body-model / --cloth-model choose the 3DPW part's models "
+                         "(--pw3d DIR): the synthetic parts are Anny's")
     check_pw3d_bodies(settings, config.pw3d_list, config.pw3d_pose2pose)
     pw3d_src = (None if config.pw3d is None
                 else pw3d_source(config.pw3d, settings.smpl_dir, config.pw3d_list))

@@ -38,7 +38,7 @@ from typing import Any
 
 from clothwild.cloth.config import garment_config
 from clothwild.errors import ParamsError
-from clothwild.names import GARMENTS, GENDERS, Garment
+from clothwild.names import GARMENTS, GENDERS, MAX_RESOLUTION, MIN_RESOLUTION, Garment
 
 PARAMS_FORMAT = "clothwild.params/1"
 
@@ -74,6 +74,34 @@ class GarmentParams:
 
 
 @dataclass(frozen=True)
+class MeshSettings:
+    """The mesh pipeline's settings a reconstruction was made with, beyond its parameters
+    (the ``mesh`` entry of a parameter file; :class:`clothwild.recon.pipeline.ReconConfig`'s
+    fields of the same names), so that rebuilding, editing or animating it makes the same
+    meshes without the options repeated. Written only where they are not the defaults.
+
+    Attributes:
+        resolution: Decoding grid resolution (``None``: the cloth model's own).
+        precision: ``fp32`` or ``bf16`` (the fast mode).
+        smooth_volume: The release's volume-keeping smoothing (``False``: without it).
+    """
+
+    resolution: int | None = None
+    precision: str = "fp32"
+    smooth_volume: bool = True
+
+    def to_json(self) -> dict[str, Any]:
+        """The ``mesh`` entry's JSON form."""
+        return {"resolution": self.resolution, "precision": self.precision,
+                "smooth_volume": self.smooth_volume}
+
+    @classmethod
+    def of(cls, config: Any) -> MeshSettings:
+        """The settings of a :class:`~clothwild.recon.pipeline.ReconConfig`."""
+        return cls(config.resolution, config.precision, config.smooth_volume)
+
+
+@dataclass(frozen=True)
 class ReconParams:
     """Everything needed to rebuild a reconstruction."""
 
@@ -82,6 +110,8 @@ class ReconParams:
     #: RGBA (0-255) per mesh (``body`` or a garment): the photo's colours, kept so that a
     #: rebuilt or edited reconstruction's scene shows them (absent: the default colours)
     colors: dict[str, tuple[int, int, int, int]] = field(default_factory=dict)
+    #: the mesh settings it was made with (absent from the file: the defaults)
+    mesh: MeshSettings = field(default_factory=MeshSettings)
 
     def to_json(self) -> dict[str, Any]:
         """JSON-serialisable form (the ``clothwild.params/1`` format)."""
@@ -104,6 +134,7 @@ class ReconParams:
             },
             **({"colors": {k: list(v) for k, v in self.colors.items()}} if self.colors
                else {}),
+            **({"mesh": self.mesh.to_json()} if self.mesh != MeshSettings() else {}),
         }
 
 
@@ -195,7 +226,7 @@ def parse_params(data: Any, source: str = "<params>") -> ReconParams:
     # pipeline saw:
     # informational, not needed to rebuild
     r.unknown(doc, {"format", "body", "garments", "clothnet", "box", "image_scale",
-                    "colors"}, "")
+                    "colors", "mesh"}, "")
     body_doc = r.obj(doc.get("body", {}), "body")
     r.unknown(body_doc, {"backend", "gender", "betas", "pose", "translation", "camera"}, "body")
     backend = body_doc.get("backend", "anny")
@@ -221,7 +252,24 @@ def parse_params(data: Any, source: str = "<params>") -> ReconParams:
         garments[name] = _garment(r, name, gp)
     colors = _colors(r, doc.get("colors", {}))
     return ReconParams(BodyParams(backend, gender, betas, pose_t, trans, camera), garments,
-                       colors)
+                       colors, _mesh(r, doc.get("mesh", {})))
+
+
+def _mesh(r: _Reader, value: Any) -> MeshSettings:
+    doc = r.obj(value, "mesh")
+    r.unknown(doc, {"resolution", "precision", "smooth_volume"}, "mesh")
+    res = doc.get("resolution")
+    if res is not None and not (isinstance(res, int) and not isinstance(res, bool)
+                                and MIN_RESOLUTION <= res <= MAX_RESOLUTION):
+        raise r.fail("mesh.resolution", f"null or an integer from {MIN_RESOLUTION} to "
+                     f"{MAX_RESOLUTION}", res)
+    precision = doc.get("precision", "fp32")
+    if precision not in ("fp32", "bf16"):
+        raise r.fail("mesh.precision", "'fp32' or 'bf16'", precision)
+    smooth_volume = doc.get("smooth_volume", True)
+    if not isinstance(smooth_volume, bool):
+        raise r.fail("mesh.smooth_volume", "true or false", smooth_volume)
+    return MeshSettings(res, precision, smooth_volume)
 
 
 def _colors(r: _Reader, value: Any) -> dict[str, tuple[int, int, int, int]]:

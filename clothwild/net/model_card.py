@@ -50,6 +50,15 @@ def _code_heads_lines(refits: list[dict[str, Any]]) -> list[str]:
     return lines
 
 
+def _threshold_option(command: str, scores: dict[str, Any]) -> str:
+    """The ``--existence-threshold`` option that reproduces ``scores`` with ``command``
+    (scores of before 2026-12-24 were made at 0.5, and the default is now the release's
+    0.25: the card's command gave other figures)."""
+    from clothwild.eval.report import threshold_option
+
+    return "" if "--existence-threshold" in command else threshold_option(scores)
+
+
 def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
                         scores: dict[str, Any], notes: str = "",
                         reproduce: str | None = None,
@@ -115,7 +124,8 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
         "",
         "## Evaluation (held-out synthetic test split: bodies and garments never trained on)",
         "",
-        f"`{eval_command}`, {scores.get('people')} people"
+        f"`{eval_command}{_threshold_option(eval_command, scores)}`, "
+        f"{scores.get('people')} people"
         + (f" ({scores['distinct_people']} distinct; the standard errors resample people)"
            if scores.get("distinct_people") not in (None, scores.get("people")) else "")
         + ":",

@@ -90,7 +90,8 @@ def load_default_clothnet(folder: str | os.PathLike[str] | None = None) -> Cloth
     path = folder / WEIGHTS_FILE
     if not path.is_file():
         raise AssetError(f"{path}: no ClothNet weights; train some with `clothwild train "
-                         "clothnet` and pass --weights, or reinstall clothwild")
+                         "clothnet` and pass them (reconstruct --clothnet W, eval --weights "
+                         "W), or reinstall clothwild")
     sums = read_checksums(folder)
     if sums.get(WEIGHTS_FILE) != sha256_file(path):
         raise AssetError(f"{path}: checksum mismatch (the file was modified or damaged); "

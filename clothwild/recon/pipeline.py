@@ -27,7 +27,7 @@ from clothwild.body.model import BodyModel, BodyOutput, BodyShape, CanonicalBody
 from clothwild.cloth.assets import ClothAssets
 from clothwild.cloth.config import anchor_points, garment_box, garment_config
 from clothwild.cloth.decoder import ROW_BLOCK, bf16_matmul_supported, fold_decoder
-from clothwild.names import GARMENTS, Garment
+from clothwild.names import GARMENTS, MAX_RESOLUTION, MIN_RESOLUTION, Garment
 from clothwild.recon.grid import (
     FieldFn,
     GridRegion,
@@ -123,11 +123,6 @@ class ReconConfig:
                 raise bad(name, "True or False")
 
 
-#: The coarsest grid a garment is decoded on (marching cubes finds nothing useful below).
-MIN_RESOLUTION = 8
-#: The finest: a 512^3 grid's volume and masks take about 1 GB per garment (a resolution of
-#: 100000 failed allocating 7 PiB); the release's is 128.
-MAX_RESOLUTION = 512
 #: The release's Laplacian smoothing step (``trimesh.smoothing.filter_laplacian``'s
 #: ``lamb``), once after meshing and once after posing (REFERENCE.md §3).
 SMOOTH_LAMBDA = 0.5

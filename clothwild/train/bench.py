@@ -147,7 +147,8 @@ def bench_loss(
 def bench_train_step(data: str | None = None, batch: int = 8, steps: int = 3,
                      reference_steps: int = 2, threads: int | None = None,
                      backbone: str = "efficientnet_lite0",
-                     decoders: str = "official") -> dict[str, object]:
+                     decoders: str = "official", split: str | None = None
+                     ) -> dict[str, object]:
     """Training images per second, ours vs the release's dense loss (see the module doc).
 
     ``decoders``: ``official`` runs both losses through decoders of SMPLicit's
@@ -156,8 +157,9 @@ def bench_train_step(data: str | None = None, batch: int = 8, steps: int = 3,
     cloth model, the one the shipped ClothNet was trained with.
 
     Args:
-        data: A synthetic data set folder (its ``val`` split, else ``train``); ``None``
-            renders ``2 * batch`` samples into a temporary folder first.
+        data: A synthetic data set folder (its ``split``; without one its ``val`` split,
+            else ``train``); ``None`` renders ``2 * batch`` samples into a temporary folder
+            first.
         batch: Training batch.
         steps: Timed steps of ours (after one warm-up step).
         reference_steps: Timed steps of the reference (after one warm-up step).
@@ -171,11 +173,12 @@ def bench_train_step(data: str | None = None, batch: int = 8, steps: int = 3,
 
     with torch_threads(threads):
         return _bench_train_step(data, batch, steps, reference_steps, threads, backbone,
-                                 decoders)
+                                 decoders, split)
 
 
 def _bench_train_step(data: str | None, batch: int, steps: int, reference_steps: int,
-                      threads: int | None, backbone: str, decoders: str) -> dict[str, object]:
+                      threads: int | None, backbone: str, decoders: str, split: str | None
+                      ) -> dict[str, object]:
     import tempfile
     from pathlib import Path
 
@@ -191,8 +194,9 @@ def _bench_train_step(data: str | None, batch: int, steps: int, reference_steps:
             root, split = Path(tmp) / "data", "val"
         else:
             root = Path(data)
-            split = "val" if (root / "annotations" / "person_keypoints_val.json").is_file() \
-                else "train"
+            if split is None:
+                split = "val" if (root / "annotations" / "person_keypoints_val.json").is_file() \
+                    else "train"
         n = max(steps, reference_steps) + 1
         config = ClothNetTrainConfig(data=(DataSource("synthetic", str(root), split),),
                                      batch_size=batch, backbone=backbone, threads=threads)
