@@ -76,10 +76,13 @@ def test_reconstruct_a_photo(pipeline, tmp_path, anny_body):
     scene = trimesh.load(tmp_path / "scene.glb")
     assert len(scene.geometry) == 3
     params = json.loads((tmp_path / "params.json").read_text())
-    again = reconstruct_from_params(tmp_path / "params.json",
-                                    config=ReconConfig(resolution=40))
+    # the grid it was made on is recorded, and a rebuild without a config takes it
+    assert params["mesh"] == {"resolution": 40, "precision": "fp32", "smooth_volume": True}
+    again = reconstruct_from_params(tmp_path / "params.json")
     assert np.allclose(again.body[0], r.body.vertices, atol=1e-4)
     assert set(again.garments) == set(params["garments"])
+    for g, mesh in r.garments.items():
+        assert np.allclose(again.garments[g].posed[0], mesh.vertices, atol=1e-4), g
     from PIL import Image
 
     preview = np.asarray(Image.open(tmp_path / "preview.png"))
