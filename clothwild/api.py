@@ -80,13 +80,15 @@ def load_cloth_assets(name: ClothModelName, body: BodyModel,
 
 
 def mesh_config(params: ReconParams, *, resolution: int | None = None,
-                fast: bool = False, smooth_volume: bool | None = None) -> ReconConfig:
+                fast: bool | None = None, smooth_volume: bool | None = None) -> ReconConfig:
     """The mesh pipeline settings that rebuild ``params`` as it was made (its recorded
-    :class:`~clothwild.io.params.MeshSettings`), with those given here instead: a
-    ``resolution``, the bf16 fast mode, the volume-keeping smoothing on or off."""
+    :class:`~clothwild.io.params.MeshSettings`), with those given here instead (``None``:
+    as recorded): a ``resolution``, the bf16 fast mode on or off, the volume-keeping
+    smoothing on or off."""
     m = params.mesh
+    precision = m.precision if fast is None else "bf16" if fast else "fp32"
     return ReconConfig(resolution=m.resolution if resolution is None else resolution,
-                       precision="bf16" if fast else m.precision,
+                       precision=precision,
                        smooth_volume=m.smooth_volume if smooth_volume is None
                        else smooth_volume)
 

@@ -65,12 +65,15 @@ def _finite_float(text: str) -> float:
 
 
 def _add_smooth_volume(parser: argparse.ArgumentParser) -> None:
-    """``--no-smooth-volume`` (``ReconConfig.smooth_volume=False``) on a command that
-    decodes garments."""
-    parser.add_argument("--no-smooth-volume", action="store_true",
-                        help="smooth without the release's volume constraint, which inflates "
-                             "thin garments on grids coarser than 128^3 (the mean coat 1.1x "
-                             "its size at --resolution 64, 2.8x at 32)")
+    """``--[no-]smooth-volume`` (``ReconConfig.smooth_volume``) on a command that decodes
+    garments; not given (``None``): the default, or what the parameter file records."""
+    parser.add_argument("--smooth-volume", action=argparse.BooleanOptionalAction,
+                        default=None,
+                        help="--no-smooth-volume: smooth without the release's volume "
+                             "constraint, which inflates thin garments on grids coarser than "
+                             "128^3 (the mean coat 1.1x its size at --resolution 64, 2.8x at "
+                             "32); default: with it (a rebuild, edit or animation: as the "
+                             "parameter file records)")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -194,10 +197,11 @@ def _build_parser() -> argparse.ArgumentParser:
     r.add_argument("--resolution", type=_resolution, default=None,
                    help="grid resolution override")
     _add_smooth_volume(r)
-    r.add_argument("--fast", action="store_true",
+    r.add_argument("--fast", action=argparse.BooleanOptionalAction, default=None,
                    help="bfloat16 decoder (about 2x faster on CPUs with bf16 kernels, "
                         "fp32 elsewhere; meshes move by a few mm at the default 128^3 grid, "
-                        "much more on coarse ones: up to 5 cm at --resolution 64)")
+                        "much more on coarse ones: up to 5 cm at --resolution 64); --no-fast: "
+                        "float32; default: as the parameter file records (else float32)")
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
     # one subcommand each, with only the options it reads (an option of another benchmark
@@ -956,7 +960,7 @@ def _run_photo(args: argparse.Namespace) -> int:
         gender_tta=_gender_tta(args),
         recon=ReconConfig(resolution=args.resolution,
                           precision="bf16" if args.fast else "fp32",
-                          smooth_volume=not args.no_smooth_volume))
+                          smooth_volume=args.smooth_volume is not False))
     pipe = Pipeline(config)
     if batch:
         from clothwild.batch import reconstruct_batch
@@ -1137,11 +1141,11 @@ def _run_render(args: argparse.Namespace) -> int:
 
 def _mesh_options(args: argparse.Namespace, params: Any) -> Any:
     """The mesh settings ``params`` records (``clothwild.api.mesh_config``), with those the
-    command line gives instead (``--resolution``, ``--fast``, ``--no-smooth-volume``)."""
+    command line gives instead (``--resolution``, ``--[no-]fast``, ``--[no-]smooth-volume``)."""
     from clothwild.api import mesh_config
 
-    return mesh_config(params, resolution=args.resolution, fast=getattr(args, "fast", False),
-                       smooth_volume=False if args.no_smooth_volume else None)
+    return mesh_config(params, resolution=args.resolution, fast=getattr(args, "fast", None),
+                       smooth_volume=args.smooth_volume)
 
 
 def _run_reconstruct(args: argparse.Namespace) -> int:

@@ -230,11 +230,20 @@ def test_a_reconstruction_is_rebuilt_edited_and_animated_with_the_mesh_settings_
     assert main(["reconstruct-params", str(made / "params.json"), "-o", str(finer),
                  "--resolution", "32"]) == 0
     assert json.loads((finer / "params.json").read_text())["mesh"]["resolution"] == 32
+    # and a recorded setting can be switched back (--smooth-volume, --no-fast)
+    back = tmp_path / "back"
+    assert main(["reconstruct-params", str(made / "params.json"), "-o", str(back),
+                 "--smooth-volume", "--no-fast"]) == 0
+    assert json.loads((back / "params.json").read_text())["mesh"] == {
+        "resolution": 24, "precision": "fp32", "smooth_volume": True}
     from clothwild import mesh_config
 
     assert mesh_config(load_params(made / "params.json")) == ReconConfig(
         resolution=24, smooth_volume=False)
     assert mesh_config(load_params(DEMO), fast=True).precision == "bf16"
+    bf16 = replace(load_params(DEMO), mesh=MeshSettings(precision="bf16"))
+    assert mesh_config(bf16).precision == "bf16"
+    assert mesh_config(bf16, fast=False).precision == "fp32"
 
 
 @pytest.mark.parametrize("mesh, message", [

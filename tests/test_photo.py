@@ -53,7 +53,6 @@ def test_mediapipe_finds_the_astronaut(pipeline):
 
 def test_reconstruct_a_photo(pipeline, tmp_path, anny_body):
     from clothwild.api import reconstruct_from_params
-    from clothwild.recon.pipeline import ReconConfig
 
     r = pipeline.reconstruct(data.astronaut())
     assert r.gender == "female" and set(r.garments) == {"uppercloth", "pants"}
