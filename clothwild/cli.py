@@ -76,6 +76,17 @@ def _add_smooth_volume(parser: argparse.ArgumentParser) -> None:
                              "parameter file records)")
 
 
+def _add_fast(parser: argparse.ArgumentParser) -> None:
+    """``--[no-]fast`` (``ReconConfig.precision``) on a command that rebuilds a parameter
+    file; not given (``None``): as the file records (else float32)."""
+    parser.add_argument("--fast", action=argparse.BooleanOptionalAction, default=None,
+                        help="bfloat16 decoder (about 2x faster on CPUs with bf16 kernels, "
+                             "fp32 elsewhere; meshes move by a few mm at the default 128^3 "
+                             "grid, much more on coarse ones: up to 5 cm at --resolution 64); "
+                             "--no-fast: float32; default: as the parameter file records "
+                             "(else float32)")
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse's parser without abbreviated options, for every (sub)command: where
     subcommands take different options, an abbreviation can name another option than the
@@ -159,6 +170,7 @@ def _build_parser() -> argparse.ArgumentParser:
     ed.add_argument("--smplicit-dir", default=None)
     ed.add_argument("--resolution", type=_resolution, default=None)
     _add_smooth_volume(ed)
+    _add_fast(ed)
 
     an = sub.add_parser("animate", help="pose a reconstruction through a motion: an animated "
                         "rigged motion.glb")
@@ -173,6 +185,7 @@ def _build_parser() -> argparse.ArgumentParser:
     an.add_argument("--smplicit-dir", default=None)
     an.add_argument("--resolution", type=_resolution, default=None)
     _add_smooth_volume(an)
+    _add_fast(an)
 
     d = sub.add_parser("demo", help="reconstruct the bundled example photo (scikit-image's "
                        "public-domain astronaut) into a folder")
@@ -197,11 +210,7 @@ def _build_parser() -> argparse.ArgumentParser:
     r.add_argument("--resolution", type=_resolution, default=None,
                    help="grid resolution override")
     _add_smooth_volume(r)
-    r.add_argument("--fast", action=argparse.BooleanOptionalAction, default=None,
-                   help="bfloat16 decoder (about 2x faster on CPUs with bf16 kernels, "
-                        "fp32 elsewhere; meshes move by a few mm at the default 128^3 grid, "
-                        "much more on coarse ones: up to 5 cm at --resolution 64); --no-fast: "
-                        "float32; default: as the parameter file records (else float32)")
+    _add_fast(r)
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
     # one subcommand each, with only the options it reads (an option of another benchmark

@@ -225,6 +225,10 @@ def test_a_reconstruction_is_rebuilt_edited_and_animated_with_the_mesh_settings_
                  str(edited)]) == 0
     assert (edited / "uppercloth.obj").read_text() == first
     assert json.loads((edited / "params.json").read_text())["mesh"] == doc["mesh"]
+    # edit (and animate) take the same switches: the fast mode recorded in the edit
+    fast = tmp_path / "fast"
+    assert main(["edit", str(made / "params.json"), "--fast", "-o", str(fast)]) == 0
+    assert json.loads((fast / "params.json").read_text())["mesh"]["precision"] == "bf16"
     # an option given on the command line wins over the record
     finer = tmp_path / "finer"
     assert main(["reconstruct-params", str(made / "params.json"), "-o", str(finer),
