@@ -76,9 +76,15 @@ def _add_smooth_volume(parser: argparse.ArgumentParser) -> None:
                              "parameter file records)")
 
 
-def _add_fast(parser: argparse.ArgumentParser) -> None:
-    """``--[no-]fast`` (``ReconConfig.precision``) on a command that rebuilds a parameter
-    file; not given (``None``): as the file records (else float32)."""
+def _add_rebuild_options(parser: argparse.ArgumentParser) -> None:
+    """The mesh options of a command that rebuilds a parameter file (reconstruct-params,
+    edit, animate): ``--resolution``, ``--[no-]smooth-volume`` and ``--[no-]fast``
+    (:func:`_mesh_options`); not given (``None``): as the file records (else the
+    defaults)."""
+    parser.add_argument("--resolution", type=_resolution, default=None,
+                        help="decoding grid resolution (default: as the parameter file "
+                             "records, else the cloth model's own)")
+    _add_smooth_volume(parser)
     parser.add_argument("--fast", action=argparse.BooleanOptionalAction, default=None,
                         help="bfloat16 decoder (about 2x faster on CPUs with bf16 kernels, "
                              "fp32 elsewhere; meshes move by a few mm at the default 128^3 "
@@ -168,9 +174,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     default="auto")
     ed.add_argument("--smpl-dir", default=None)
     ed.add_argument("--smplicit-dir", default=None)
-    ed.add_argument("--resolution", type=_resolution, default=None)
-    _add_smooth_volume(ed)
-    _add_fast(ed)
+    _add_rebuild_options(ed)
 
     an = sub.add_parser("animate", help="pose a reconstruction through a motion: an animated "
                         "rigged motion.glb")
@@ -183,9 +187,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     default="auto")
     an.add_argument("--smpl-dir", default=None)
     an.add_argument("--smplicit-dir", default=None)
-    an.add_argument("--resolution", type=_resolution, default=None)
-    _add_smooth_volume(an)
-    _add_fast(an)
+    _add_rebuild_options(an)
 
     d = sub.add_parser("demo", help="reconstruct the bundled example photo (scikit-image's "
                        "public-domain astronaut) into a folder")
@@ -207,10 +209,7 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="auto: SMPLicit with the SMPL body, clothwild's own model with Anny")
     r.add_argument("--dense", action="store_true",
                    help="use the release's dense grid algorithm (slow reference)")
-    r.add_argument("--resolution", type=_resolution, default=None,
-                   help="grid resolution override")
-    _add_smooth_volume(r)
-    _add_fast(r)
+    _add_rebuild_options(r)
 
     b = sub.add_parser("bench", help="run a benchmark (prints figures, ends with one JSON line)")
     # one subcommand each, with only the options it reads (an option of another benchmark
@@ -665,16 +664,18 @@ def _eval_source(text: str, default_split: str = "test", option: str = "--data"
     return parse_data_source(text, default_split, option)
 
 
-def _bench_source(text: str | None, default_split: str = "test") -> tuple[str | None, str]:
+def _bench_source(text: str | None, default_split: str | None = "test"
+                  ) -> tuple[str | None, str | None]:
     """``bench reconstruct|batch|train-step --data DIR[:SPLIT]`` -> ``(DIR, SPLIT)``
-    (``None``: render; split ``default_split``), read as :func:`_eval_source` reads it; the
-    benchmarks take synthetic data only."""
+    (``None``: render; split ``default_split``, which may be ``None``: the benchmark's
+    choice), read as :func:`_eval_source` reads it; the benchmarks take synthetic data
+    only."""
     if text is None:
         return None, default_split
-    name, root, split = _eval_source(text, default_split)
+    name, root, split = _eval_source(text, default_split or "")
     if name != "synthetic":
         raise ValueError(f"--data {text!r}: the benchmarks read a synthetic data folder")
-    return root, split
+    return root, split or default_split
 
 
 def _gender_tta(args: argparse.Namespace) -> Any:
@@ -737,10 +738,6 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
     else:
         if args.pw3d_list or args.pw3d_pose2pose:
             raise ValueError("--pw3d-list and --pw3d-pose2pose apply to --data pw3d:DIR")
-        if args.body_model != "anny" or args.cloth_model not in ("auto", "clothwild"):
-            raise ValueError("--body-model / --cloth-model apply to --data pw3d:DIR: the "
-                             "synthetic photos are reconstructed with Anny and clothwild's "
-                             "cloth model (their 3D ground truth is Anny's)")
         methods = check_methods(_method_list(args) or METHODS, "--methods")
         split, result = reconstruction_scores(
             args.data, _eval_settings(args), args.limit, methods,
@@ -1310,11 +1307,11 @@ def _run_bench(args: argparse.Namespace) -> int:
     if args.name == "train-step":
         from clothwild.train.bench import bench_train_step
 
-        data, split = _bench_source(args.data, "")  # no split: its val split, else train
+        data, split = _bench_source(args.data, None)  # no split: its val split, else train
         runs = {}
         for kind in ("official", "shipped"):
             r = bench_train_step(data, batch=args.batch, steps=args.steps,
-                                 threads=args.threads, decoders=kind, split=split or None)
+                                 threads=args.threads, decoders=kind, split=split)
             runs[kind] = r
             what = ("decoders of SMPLicit's widths (the release's loss network)"
                     if kind == "official" else "clothwild's shipped cloth model")

@@ -33,7 +33,6 @@ from __future__ import annotations
 import functools
 import json
 import logging
-import math
 import os
 import threading
 import time
@@ -49,6 +48,7 @@ import torch
 from clothwild.body.model import BodyShape
 from clothwild.bodynet.fit import BodyFit, FitConfig, fit_body, fitted_shape
 from clothwild.bodynet.landmarks import FOOT_LANDMARKS, NoPersonError, PoseConfig, PoseLandmarks
+from clothwild.data.files import finite_number
 from clothwild.io.params import MeshSettings
 from clothwild.names import EXISTENCE_THRESHOLD, GARMENTS, Garment, check_model_choice
 from clothwild.net.tta import GenderTTA, predict_with_gender_tta, tta_views
@@ -232,18 +232,12 @@ def read_detections(path: str | os.PathLike[str], min_score: float | None = None
     return person_boxes(doc, str(path), min_score)
 
 
-def _finite_number(value: Any) -> bool:
-    """A JSON value that is a finite number (not a bool)."""
-    return isinstance(value, int | float) and not isinstance(value, bool) and \
-        math.isfinite(value)
-
-
 def person_boxes(doc: Any, source: str = "detections", min_score: float | None = None
                  ) -> list[np.ndarray]:
     """The person boxes of a parsed COCO detections list (:func:`read_detections`'s rules;
     ``source`` names it in errors)."""
     path = source
-    if min_score is not None and not _finite_number(min_score):
+    if min_score is not None and not finite_number(min_score):
         raise ValueError(f"min_score: expected a finite number or None, got {min_score!r}")
     if not isinstance(doc, list):
         raise ValueError(f"{path}: expected a list of objects with 'bbox'")
@@ -271,7 +265,7 @@ def person_boxes(doc: Any, source: str = "detections", min_score: float | None =
             raise ValueError(f"{path}: [{i}].bbox: expected [x, y, w, h] with finite values "
                              f"and positive w and h, got {box!r}") from None
         score = d.get("score")
-        if score is not None and not _finite_number(score):
+        if score is not None and not finite_number(score):
             raise ValueError(f"{path}: [{i}].score: expected a finite number, got {score!r}")
         if d.get("category_id", COCO_PERSON) != COCO_PERSON:
             continue
@@ -900,10 +894,8 @@ class Pipeline:
                              "z_style": present[g][1].tolist()} for g in present},
             "clothnet": {"existence": existence, "gender": gender, "feet_seen": feet_seen},
             "box": [float(v) for v in person_box],
+            **MeshSettings.of(self.config.recon).entry(),  # rebuilt as made (edit, animate)
         }
-        mesh = MeshSettings.of(self.config.recon)
-        if mesh != MeshSettings():  # what rebuilds it as made (edit, animate)
-            params["mesh"] = mesh.to_json()
         body_vertex = {g: r.body_vertex for g, r in recon.garments.items() if g in garments}
         result = PhotoReconstruction(existence, gender, body, garments, params, dict(timer.t),
                                      np.asarray(person_box, dtype=np.float64), fit, None,

@@ -10,6 +10,7 @@ unpickled); JSON through :mod:`json` with the position of a syntax error in the 
 from __future__ import annotations
 
 import json
+import math
 import os
 import zipfile
 from collections.abc import Iterable
@@ -21,7 +22,8 @@ import numpy as np
 from clothwild.data.sample import DataError, DataFileNotFoundError
 from clothwild.io.image import load_image
 
-__all__ = ["load_npz", "read_json", "read_rgb", "require_dir", "require_file"]
+__all__ = ["finite_number", "load_npz", "read_json", "read_rgb", "require_dir",
+           "require_file"]
 
 
 def require_file(path: str | os.PathLike[str], what: str) -> Path:
@@ -52,6 +54,13 @@ def require_dir(path: str | os.PathLike[str], what: str) -> Path:
         found = "a file, not a folder" if p.exists() else "no such folder"
         raise DataFileNotFoundError(f"{p}: {found}; expected the {what}")
     return p
+
+
+def finite_number(value: Any) -> bool:
+    """Whether a (JSON) value is a finite number: an int or float, not a bool, not NaN or
+    infinite (what the readers of clothwild's own files take as a figure)."""
+    return isinstance(value, int | float) and not isinstance(value, bool) and \
+        math.isfinite(value)
 
 
 def read_json(path: str | os.PathLike[str], what: str) -> Any:

@@ -758,14 +758,13 @@ def _check_record(record: Any, where: str) -> None:
     of :func:`evaluate_reconstruction` (or of the 3DPW evaluation): the fields every
     reader takes, of their types, every figure finite (a record's fields were read
     unchecked: a missing one was a KeyError, a NaN reached the result's JSON)."""
-    import math
+    from clothwild.data.files import finite_number
 
     def bad(field: str, expected: str, got: Any) -> ValueError:
         return ValueError(f"{where}.{field}: expected {expected}, got {got!r:.60}")
 
     def figure(value: Any, field: str) -> None:
-        if value is not None and not (isinstance(value, int | float)
-                                      and not isinstance(value, bool) and math.isfinite(value)):
+        if value is not None and not finite_number(value):
             raise bad(field, "a finite number or null", value)
 
     if not isinstance(record, dict):

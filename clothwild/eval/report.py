@@ -220,10 +220,7 @@ def _check_clothnet_fields(doc: dict[str, Any], path: Path) -> None:
     that ``doc`` holds is of its kind, every figure finite (they were read unchecked: a
     string table was an AttributeError, a string figure failed in the report's
     formatting, a NaN passed)."""
-    import math
-
-    def figure(value: Any) -> bool:
-        return _numeric(value) and math.isfinite(value)
+    from clothwild.data.files import finite_number as figure
 
     for key in CLOTHNET_KEYS:
         value = doc.get(key)

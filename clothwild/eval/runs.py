@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -351,6 +351,11 @@ def reconstruction_scores(data: str, settings: EvalSettings, limit: int | None,
     check_limit(limit)
     if name != "synthetic":
         raise ValueError(f"eval {what} needs 3D ground truth: a synthetic data folder")
+    if settings.body_model != "anny" or settings.cloth_model not in ("auto", "clothwild"):
+        # the pipeline here is Anny's (settings.pipeline()): they were ignored
+        raise ValueError("--body-model / --cloth-model apply to --data pw3d:DIR: the "
+                         "synthetic photos are reconstructed with Anny and clothwild's "
+                         "cloth model (their 3D ground truth is Anny's)")
     pipe = settings.pipeline()
     try:
         return split, evaluate_reconstruction(root, split, limit, pipe, progress=progress,
@@ -638,7 +643,9 @@ def make_report(config: ReportConfig, settings: EvalSettings | None = None, *,
     else:
         ablations = reused
     rlim = config.recon_limit or config.limit
-    _, recon = reconstruction_scores(config.data, settings, rlim, methods,
+    # the synthetic part on Anny's models (the settings' own choose the 3DPW part's)
+    synthetic = replace(settings, body_model="anny", cloth_model="auto")
+    _, recon = reconstruction_scores(config.data, synthetic, rlim, methods,
                                      every_photo=config.every_photo, records=config.records,
                                      baselines_from=config.baselines_from,
                                      seconds_from=config.seconds_from, what="report",

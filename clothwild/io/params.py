@@ -95,6 +95,10 @@ class MeshSettings:
         return {"resolution": self.resolution, "precision": self.precision,
                 "smooth_volume": self.smooth_volume}
 
+    def entry(self) -> dict[str, Any]:
+        """``{"mesh": ...}`` for a parameter file, ``{}`` at the defaults (not written)."""
+        return {} if self == MeshSettings() else {"mesh": self.to_json()}
+
     @classmethod
     def of(cls, config: Any) -> MeshSettings:
         """The settings of a :class:`~clothwild.recon.pipeline.ReconConfig`."""
@@ -134,7 +138,7 @@ class ReconParams:
             },
             **({"colors": {k: list(v) for k, v in self.colors.items()}} if self.colors
                else {}),
-            **({"mesh": self.mesh.to_json()} if self.mesh != MeshSettings() else {}),
+            **self.mesh.entry(),
         }
 
 
