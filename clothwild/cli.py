@@ -791,6 +791,21 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
         n = e["people"]
         print(f"  BCC {e['group']} ({n} {'person' if n == 1 else 'people'}): {scores}{diffs}")
     print(json.dumps(result))
+    # people counts the photos (3DPW: person-frames) that failed too
+    return _no_result_status(result["people"] - result["failures"], result["failures"],
+                             args.data)
+
+
+def _no_result_status(scored: int, failed: int, data: str) -> int:
+    """Exit status 1, and why on stderr, where every photo of an evaluation failed
+    (``failed`` of them, ``scored`` with a result): its scores are all ``n/a``, nothing was
+    measured, and a script must not read it as a run that was; 0 otherwise. A records
+    file keeps what was tried, as for any run."""
+    if failed and not scored:
+        print(f"clothwild: error: {data}: none of the {failed} photo"
+              f"{'' if failed == 1 else 's'} gave a result (no person box, no person "
+              "the detector finds, or too few landmarks to fit): nothing was scored", file=sys.stderr)
+        return 1
     return 0
 
 
@@ -827,7 +842,7 @@ def _run_eval_bodynet(args: argparse.Namespace) -> int:
     print(line("cut by the frame", r["truncated"]))
     print(line("the others", r["not_truncated"]))
     print(json.dumps(r))
-    return 0
+    return _no_result_status(r["people"], r["failures"], args.data)  # people: the fits
 
 
 def _run_eval_bodynet_pw3d(args: argparse.Namespace, root: str, split: str,
@@ -849,7 +864,7 @@ def _run_eval_bodynet_pw3d(args: argparse.Namespace, root: str, split: str,
     print(f"BodyNet fit, 3DPW {split}, true gender: {r['people']} person-frames, "
           f"{r['failures']} without a fit ({r['seconds_per_fit'] or 0:.2f} s per fit): {fit}")
     print(json.dumps(r))
-    return 0
+    return _no_result_status(r["people"], r["failures"], args.data)  # people: the fits
 
 
 def _ablation_weights(items: list[str]) -> dict[str, str]:

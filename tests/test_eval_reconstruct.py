@@ -804,3 +804,29 @@ def test_a_records_files_fields_are_checked(tmp_path, record, message):
     path.write_text(json.dumps({"format": RECORDS_FORMAT, "config": {}, "photos": [record]}))
     with pytest.raises(ValueError, match=f"records.json: {message}"):
         _load_records(path)
+
+
+def test_eval_reconstruct_where_every_photo_failed_exits_1(tmp_path, capsys, monkeypatch):
+    """No photo with a result: the summary is printed (all n/a) and the exit status is 1,
+    with why on stderr; one photo with a result is a run (status 0)."""
+    from clothwild import cli
+    from clothwild.eval.reconstruct import summarise_records
+
+    failed = [{"index": i, "person": f"p{i}", "result": False, "bcc_key": None,
+               "kp_px": None, "kp_mm": None, "methods": {}} for i in range(3)]
+    methods = ("clothwild",)
+    result = summarise_records(failed, methods, worn={})
+    monkeypatch.setattr("clothwild.eval.runs.reconstruction_scores",
+                        lambda *a, **k: ("test", result))
+    argv = ["eval", "reconstruct", "--data", str(tmp_path), "--methods", "clothwild"]
+    assert cli.main(argv) == 1
+    out, err = capsys.readouterr()
+    assert json.loads(out.strip().splitlines()[-1])["failures"] == 3
+    assert f"{tmp_path}: none of the 3 photos gave a result" in err
+    ok = {"index": 3, "person": "p3", "result": True, "bcc_key": None, "kp_px": 3.0,
+          "kp_mm": 50.0, "methods": {"clothwild": {"cd_mm": 30.0, "surface_cd_mm": 30.0,
+                                                   "seconds": 1.0, "code_seconds": None,
+                                                   "bcc": None}}}
+    result = summarise_records([*failed, ok], methods, worn={3: ()})
+    assert cli.main(argv) == 0
+    assert "none of" not in capsys.readouterr().err
