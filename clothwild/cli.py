@@ -105,7 +105,16 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="clothwild", description=__doc__.splitlines()[0])
+    from clothwild import __version__
+
+    p = _Parser(prog="clothwild",
+                description="3D clothed people from one photo (ClothWild, ECCV 2022): a body "
+                            "mesh and a mesh per garment, animatable and editable; offline, "
+                            "on the CPU.",
+                epilog="Exit status: 0 on success, 2 on bad input (missing or malformed "
+                       "files, unknown names; nothing is written), 1 on any other failure. "
+                       "'clothwild COMMAND --help' for a command's options.")
+    p.add_argument("--version", action="version", version=f"clothwild {__version__}")
     p.add_argument("-v", "--verbose", action="store_true", help="log progress")
     sub = p.add_subparsers(dest="command", required=True)
 
@@ -804,7 +813,8 @@ def _no_result_status(scored: int, failed: int, data: str) -> int:
     if failed and not scored:
         print(f"clothwild: error: {data}: none of the {failed} photo"
               f"{'' if failed == 1 else 's'} gave a result (no person box, no person "
-              "the detector finds, or too few landmarks to fit): nothing was scored", file=sys.stderr)
+              "the detector finds, or too few landmarks to fit): nothing was scored",
+              file=sys.stderr)
         return 1
     return 0
 

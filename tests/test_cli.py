@@ -440,3 +440,19 @@ def test_bench_batch_names_a_broken_photo_of_the_data_by_its_own_path(tmp_path, 
     err = capsys.readouterr().err
     assert str(photo) in err and "not a recognised image" in err, err
     assert "clothwild-batch-" not in err
+
+
+def test_version_is_the_packages_and_help_says_what_the_tool_is(capsys):
+    import tomllib
+
+    import clothwild
+
+    root = Path(__file__).resolve().parents[1]
+    declared = tomllib.loads((root / "pyproject.toml").read_text())["project"]["version"]
+    assert clothwild.__version__ == declared
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out == f"clothwild {declared}\n"
+    assert main(["--help"]) == 0
+    out = capsys.readouterr().out
+    assert "3D clothed people from one photo (ClothWild, ECCV 2022)" in out
+    assert "2 on bad input" in out

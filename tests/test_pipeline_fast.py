@@ -114,8 +114,11 @@ def test_merge_close_vertices_near_test_unchanged():
     base = rng.integers(0, 5, (300, 3)).astype(np.float64)
     offs = rng.choice([0.0, 1e-9, -1e-9, 5e-7, 2e-6, 0.3], (300, 3))
     v = base + offs
-    v[::7] = np.nan
     f = rng.integers(0, len(v), (200, 3))
+    bad = v.copy()
+    bad[::7] = np.nan  # (NaN fails the near test either way; it is refused since)
+    with pytest.raises(ValueError, match="verts: expected finite coordinates"):
+        M.merge_close_vertices(bad, f)
     near_ref = np.abs(v - np.round(v)).max(axis=1) <= 1e-6
     keep_ref = np.zeros(len(v), bool)
     keep_ref[f.reshape(-1)] = True

@@ -32,10 +32,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from clothwild.ops.checks import check_mesh
 from clothwild.ops.mesh_distance import (
     _DEGENERATE_SIN2,
     MeshDistance,
-    _check_mesh,
     _check_points,
     closest_point_on_triangles,
 )
@@ -92,7 +92,7 @@ class BVHMeshDistance:
     def __init__(self, verts: np.ndarray, faces: np.ndarray) -> None:
         import warp as wp
 
-        v, f = _check_mesh(verts, faces)
+        v, f = check_mesh(verts, faces, min_faces=1)
         self.verts, self.faces = v, f
         self.centre = 0.5 * (v.min(axis=0) + v.max(axis=0))
         a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]

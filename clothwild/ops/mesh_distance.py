@@ -47,6 +47,8 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
+from clothwild.ops.checks import check_mesh
+
 __all__ = ["MeshDistance", "MeshQuery", "closest_point_on_triangles", "sample_surface"]
 
 # A triangle whose squared double area |ab x ac|^2 is at most this fraction of |ab|^2 |ac|^2
@@ -269,27 +271,6 @@ class MeshQuery:
     closest: np.ndarray
 
 
-def _check_mesh(verts: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    v = np.asarray(verts)
-    f = np.asarray(faces)
-    if v.ndim != 2 or v.shape[1] != 3:
-        raise ValueError(f"verts: expected shape (V, 3), got {v.shape}")
-    if f.ndim != 2 or f.shape[1] != 3:
-        raise ValueError(f"faces: expected shape (F, 3), got {f.shape}")
-    if len(f) == 0:
-        raise ValueError("faces: expected at least one face, got none")
-    if not np.issubdtype(f.dtype, np.integer):
-        raise ValueError(f"faces: expected integer indices, got dtype {f.dtype}")
-    if f.min() < 0 or f.max() >= len(v):
-        raise ValueError(f"faces: expected indices in [0, {len(v)}), got [{f.min()}, {f.max()}]")
-    if not np.issubdtype(v.dtype, np.number) or np.iscomplexobj(v):
-        raise ValueError(f"verts: expected real numbers, got dtype {v.dtype}")
-    v = v.astype(np.float64, copy=False)
-    if not np.isfinite(v).all():
-        raise ValueError("verts: expected finite coordinates, got NaN or inf")
-    return v, f.astype(np.int64, copy=False)
-
-
 def _check_points(points: np.ndarray) -> np.ndarray:
     x = np.asarray(points)
     if x.ndim != 2 or x.shape[1] != 3:
@@ -356,7 +337,7 @@ class MeshDistance:
     """
 
     def __init__(self, verts: np.ndarray, faces: np.ndarray, k: int = 8) -> None:
-        v, f = _check_mesh(verts, faces)
+        v, f = check_mesh(verts, faces, min_faces=1)
         if isinstance(k, bool) or int(k) != k or k < 1:
             raise ValueError(f"k: expected an integer >= 1, got {k!r}")
         self.verts = v
@@ -651,7 +632,7 @@ def sample_surface(
         ValueError: on a malformed mesh (as :class:`MeshDistance`), ``n < 0`` or a mesh of
             zero total area.
     """
-    v, f = _check_mesh(verts, faces)
+    v, f = check_mesh(verts, faces, min_faces=1)
     if int(n) != n or n < 0:
         raise ValueError(f"n: expected an integer >= 0, got {n!r}")
     n = int(n)

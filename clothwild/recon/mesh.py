@@ -30,6 +30,7 @@ import scipy.sparse as sp
 import torch
 from skimage.measure import marching_cubes
 
+from clothwild.ops.checks import check_mesh
 from clothwild.recon.grid import GridSpec, mc_level, outside_value
 
 logger = logging.getLogger(__name__)
@@ -37,22 +38,6 @@ logger = logging.getLogger(__name__)
 
 def _empty_mesh() -> tuple[np.ndarray, np.ndarray]:
     return np.zeros((0, 3), dtype=np.float64), np.zeros((0, 3), dtype=np.int64)
-
-
-def _check_mesh(verts: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    v = np.asarray(verts)
-    f = np.asarray(faces)
-    if v.ndim != 2 or v.shape[1] != 3:
-        raise ValueError(f"verts: expected shape (V, 3), got {v.shape}")
-    if f.ndim != 2 or f.shape[1] != 3:
-        raise ValueError(f"faces: expected shape (F, 3), got {f.shape}")
-    if f.size and not np.issubdtype(f.dtype, np.integer):
-        raise ValueError(f"faces: expected integer indices, got dtype {f.dtype}")
-    if f.size and (f.min() < 0 or f.max() >= len(v)):
-        raise ValueError(
-            f"faces: expected indices in [0, {len(v)}), got [{f.min()}, {f.max()}]"
-        )
-    return v.astype(np.float64, copy=False), f.astype(np.int64, copy=False)
 
 
 # --------------------------------------------------------------------------------------------
@@ -207,7 +192,7 @@ def drop_repeated_vertex_faces(verts: np.ndarray, faces: np.ndarray
         ``verts (V', 3)`` and ``faces (F', 3)``, order kept (the input itself when no face
         repeats a vertex).
     """
-    v, f = _check_mesh(verts, faces)
+    v, f = check_mesh(verts, faces)
     bad = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
     if not bad.any():
         return v, f
@@ -238,7 +223,7 @@ def merge_close_vertices(
     Returns:
         ``verts (V', 3)`` and ``faces (F, 3)`` int64.
     """
-    v, f = _check_mesh(verts, faces)
+    v, f = check_mesh(verts, faces)
     referenced = np.zeros(len(v), dtype=bool)
     referenced[f.reshape(-1)] = True
     off = v - np.round(v)  # distance to the nearest grid point, per axis
@@ -638,7 +623,7 @@ def laplacian_smooth(
         is negative, zero or infinite, e.g. an open or flat mesh). A mesh without faces is
         returned unchanged.
     """
-    v0, f = _check_mesh(verts, faces)
+    v0, f = check_mesh(verts, faces)
     lamb = float(lamb)
     if not math.isfinite(lamb):
         raise ValueError(f"lamb: expected a finite float, got {lamb!r}")
@@ -687,7 +672,7 @@ def laplacian_smooth_naive(
     """
     import trimesh
 
-    v, f = _check_mesh(verts, faces)
+    v, f = check_mesh(verts, faces)
     mesh = trimesh.Trimesh(v.copy(), f, process=False)
     with np.errstate(divide="ignore", invalid="ignore"):
         out = trimesh.smoothing.filter_laplacian(
@@ -715,7 +700,7 @@ def mirror_x(verts: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarr
         ``verts (V, 3)`` float64 with ``x`` negated and ``faces (F, 3)`` int64, indexing the
         new vertices (offset them to concatenate, or use :func:`concat_meshes`).
     """
-    v, f = _check_mesh(verts, faces)
+    v, f = check_mesh(verts, faces)
     out = v.copy()
     out[:, 0] = -out[:, 0]
     return out, np.ascontiguousarray(f[:, ::-1])
@@ -743,7 +728,7 @@ def concat_meshes(
     for i, mesh in enumerate(meshes):
         if not (isinstance(mesh, tuple | list) and len(mesh) == 2):
             raise ValueError(f"meshes[{i}]: expected a (verts, faces) pair, got {type(mesh)}")
-        v, f = _check_mesh(*mesh)
+        v, f = check_mesh(*mesh)
         vs.append(v)
         fs.append(f + offset)
         offset += len(v)

@@ -54,6 +54,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from clothwild.io.atomic import atomic_write_bytes
+from clothwild.ops.checks import check_mesh
 
 __all__ = [
     "Camera",
@@ -79,30 +80,6 @@ _BATCH_ELEMENTS = 1 << 17
 _DEGENERATE_RTOL = 1e-12
 
 
-# --------------------------------------------------------------------------------------------
-# Validation helpers
-# --------------------------------------------------------------------------------------------
-
-
-def _check_mesh(verts: ArrayLike, faces: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-    v = np.asarray(verts)
-    f = np.asarray(faces)
-    if v.size == 0 and v.ndim < 2:
-        v = v.reshape(0, 3)
-    if f.size == 0 and f.ndim < 2:
-        f = f.reshape(0, 3)
-    if v.ndim != 2 or v.shape[1] != 3:
-        raise ValueError(f"verts: expected shape (V, 3), got {v.shape}")
-    if f.ndim != 2 or f.shape[1] != 3:
-        raise ValueError(f"faces: expected shape (F, 3), got {f.shape}")
-    if f.size and not np.issubdtype(f.dtype, np.integer):
-        raise ValueError(f"faces: expected integer indices, got dtype {f.dtype}")
-    if f.size and (f.min() < 0 or f.max() >= len(v)):
-        raise ValueError(f"faces: expected indices in [0, {len(v)}), got [{f.min()}, {f.max()}]")
-    return v.astype(np.float64, copy=False), f.astype(np.int64, copy=False)
-
-
-
 def merge_meshes(
     meshes: Sequence[tuple[ArrayLike, ArrayLike]],
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -126,7 +103,7 @@ def merge_meshes(
     offset = 0
     for i, mesh in enumerate(meshes):
         try:
-            v, f = _check_mesh(mesh[0], mesh[1])
+            v, f = check_mesh(mesh[0], mesh[1])
         except ValueError as err:
             raise ValueError(f"meshes[{i}]: {err}") from None
         verts.append(v)
@@ -592,7 +569,7 @@ def rasterize(verts: ArrayLike, faces: ArrayLike, camera: Camera) -> Fragments:
     """
     if not isinstance(camera, Camera):
         raise ValueError(f"camera: expected a Camera, got {type(camera).__name__}")
-    v, f = _check_mesh(verts, faces)
+    v, f = check_mesh(verts, faces)
     width, height = camera.width, camera.height
     npix = width * height
     face_buf = np.full((height, width), -1, dtype=np.int64)
@@ -734,7 +711,7 @@ def rasterize(verts: ArrayLike, faces: ArrayLike, camera: Camera) -> Fragments:
 
 def face_normals(verts: ArrayLike, faces: ArrayLike) -> np.ndarray:
     """Unit face normals ``(F, 3)`` (right-hand rule on the winding; zero for degenerate faces)."""
-    v, f = _check_mesh(verts, faces)
+    v, f = check_mesh(verts, faces)
     p0 = v[f[:, 0]]
     a = v[f[:, 1]] - p0
     b = v[f[:, 2]] - p0
