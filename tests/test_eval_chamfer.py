@@ -703,3 +703,28 @@ def test_control_reading_names_the_variants_the_mean_garments_match():
     text = " ".join(_control_reading(abl))
     assert "It differs from densepose, without_regulariser." in text
     assert _control_reading({"densepose": {"bcc": 0.7}}) == []
+
+
+def test_regulariser_reading_says_why_the_claim_fails_from_the_code_rms(tmp_path):
+    from clothwild.eval.report import regulariser_reading, write_report
+
+    moved = {"densepose": {"bcc": 0.808, "code_rms": 0.42},
+             "without_regulariser": {"bcc": 0.815, "code_rms": 4.49}}
+    text = " ".join(regulariser_reading(moved, holds=False))
+    assert "codes grow to RMS 4.49, 10.7x densepose's 0.42" in text
+    assert "yet BCC does not fall" in text
+    assert regulariser_reading(moved, holds=True) == []  # nothing to explain
+    stayed = {"densepose": {"bcc": 0.808, "code_rms": 0.42},
+              "without_regulariser": {"bcc": 0.815, "code_rms": 0.5}}
+    text = " ".join(regulariser_reading(stayed, holds=False))
+    assert "codes stay near the others' (RMS 0.50 against densepose's 0.42)" in text
+    assert regulariser_reading({"without_regulariser": {"code_rms": 4.0}}, False) == []
+    # the report carries it under the claims, where the claim fails
+    scores = {"existence_acc": 0.91, "gender_acc": 0.96, "bcc": 0.87, "people": 10}
+    recon = {"people": 1, "failures": 0, "methods": {}, "bodynet": {"people": 0}}
+    report = write_report(tmp_path, scores, recon, [], ablations=moved).read_text()
+    assert "- without the regulariser clearly worst (by >= 0.02): **does not hold**" in report
+    assert "Why the regulariser's claim does not hold here" in report
+    moved["without_regulariser"]["bcc"] = 0.70
+    report = write_report(tmp_path / "b", scores, recon, [], ablations=moved).read_text()
+    assert "**holds**" in report and "Why the regulariser's claim" not in report

@@ -38,7 +38,7 @@ __all__ = ["ABLATIONS", "ABLATION_KEYS", "CLOTHNET_KEYS", "CONTROLS", "PAIRED_KE
            "ablation_commands", "ablation_notes", "ablation_order", "bar_chart",
            "bcc_breakdown_lines", "breakdown_lines", "fidelity_lines", "pw3d_lines",
            "read_ablation_results", "read_clothnet_results", "read_garment_fidelity",
-           "write_report"]
+           "regulariser_reading", "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
 PAPER = {
@@ -372,6 +372,34 @@ def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
     if other:
         out.append(f"It differs from {', '.join(other)}.")
     return out
+
+
+def regulariser_reading(ablations: dict[str, dict[str, Any]], holds: bool) -> list[str]:
+    """Why "without the regulariser clearly worst" fails, read off the variants' own
+    figures (the issue asks the report to say so plainly, and why): where the codes
+    trained without the regulariser moved far from the prior (code RMS over twice the
+    DensePose variant's) and BCC did not fall, the regulariser's harm is not one BCC sees
+    on this cloth model; where they did not move, the variant did not test it. Nothing
+    when the claim holds or the figures are missing."""
+    free = ablations.get("without_regulariser") or {}
+    ref = next((k for k in ("densepose", "densepose+silhouette", "silhouette")
+                if (ablations.get(k) or {}).get("code_rms") is not None), None)
+    if holds or ref is None or free.get("code_rms") is None:
+        return []
+    r_free, r_ref = float(free["code_rms"]), float(ablations[ref]["code_rms"])
+    if r_free > 2 * r_ref:
+        return ["", f"Why the regulariser's claim does not hold here: without it the "
+                f"predicted codes grow to RMS {r_free:.2f}, {r_free / max(r_ref, 1e-12):.1f}x "
+                f"{ref}'s {r_ref:.2f}, far from the cloth model's prior at 0, yet BCC does "
+                "not fall. In the paper the regulariser keeps the codes where SMPLicit's "
+                "decoder still makes garments (its BCC 0.381 without it); clothwild's cloth "
+                "model, trained on whitened codes, decodes garments at these codes that "
+                "cover the body as well by BCC's measure. What BCC does not measure is "
+                "whether they are plausible in 3D (the garment fidelity above is of the "
+                "shipped ClothNet, not of this variant)."]
+    return ["", f"Why the regulariser's claim does not hold here: without it the codes stay "
+            f"near the others' (RMS {r_free:.2f} against {ref}'s {r_ref:.2f}), so in these "
+            "steps the variant did not reach what the regulariser prevents."]
 
 
 def ablation_order(bcc: dict[str, float], margin: float = 0.02,
@@ -937,6 +965,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         lines += [f"- {c}: **{'holds' if ok else 'does not hold'}** ({d})"
                   for c, ok, d in claims]
         lines += _control_reading(ablations)
+        lines += regulariser_reading(ablations, all(
+            ok for c, ok, _ in claims if c.startswith("without the regulariser")))
         if ablation_notes:
             lines += ["", ablation_notes]
     else:
