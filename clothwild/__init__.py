@@ -6,7 +6,8 @@ The top-level names are imported lazily so that ``import clothwild`` stays cheap
 
     pipe = clothwild.Pipeline()                      # photo -> clothed people
     r = pipe.reconstruct("photo.jpg")
-    clothwild.reconstruct_from_params(r.params, out="out/again")
+    r.save("out/photo")                              # or clothwild.save_people([...])
+    clothwild.reconstruct_from_params(r.params_document(), out="out/again")
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ _LAZY: dict[str, str] = {
     "PipelineConfig": "clothwild.photo",
     "PhotoReconstruction": "clothwild.photo",
     "read_detections": "clothwild.photo",
+    "save_people": "clothwild.photo",
     "reconstruct_from_params": "clothwild.api",
     "mesh_config": "clothwild.api",
     "ReconConfig": "clothwild.recon.pipeline",

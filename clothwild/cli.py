@@ -948,15 +948,15 @@ def _run_eval_what(args: argparse.Namespace) -> int:
 
 def _timing_table(timings: dict[str, float]) -> str:
     order = ("load", "models", "detection", "clothnet", "bodynet", "decoding", "marching_cubes",
-             "smoothing", "posing", "export", "total")
+             "smoothing", "posing", "total", "export")
     rows = [(k, timings[k]) for k in order if k in timings]
     rows += [(k, v) for k, v in timings.items() if k not in order]
+    if "total" in timings and "export" in timings:  # the reconstruction, then its files
+        rows.append(("end to end", timings["total"] + timings["export"]))
     return "\n".join(f"  {k:<15} {v:7.3f} s" for k, v in rows)
 
 
 def _run_photo(args: argparse.Namespace) -> int:
-    import time
-
     from clothwild.io.image import load_image
     from clothwild.photo import (
         Pipeline,
@@ -1016,16 +1016,10 @@ def _run_photo(args: argparse.Namespace) -> int:
                              for b in boxes])
         except NoPersonError as err:
             raise NoPersonError(f"{args.image}: {err}") from None
-        from clothwild.io.export import write_people
+        from clothwild.photo import save_people
 
         out = Path(args.out)
-        files = []
-        for r in results:  # every file of every person is made before any is written
-            t0 = time.perf_counter()
-            files.append(r.files())
-            r.timings["export"] = time.perf_counter() - t0
-            r.timings["total"] = r.timings.get("total", 0.0) + r.timings["export"]
-        write_people(out, files)
+        save_people(results, out)
         for i, r in enumerate(results):
             folder = out if len(results) == 1 else out / f"person{i}"
             present = ", ".join(f"{g} {s:.2f}" for g, s in r.existence.items())

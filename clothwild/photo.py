@@ -36,7 +36,7 @@ import logging
 import os
 import threading
 import time
-from collections.abc import Callable, Iterable, Sized
+from collections.abc import Callable, Iterable, Sequence, Sized
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -63,7 +63,7 @@ if TYPE_CHECKING:
 _T = TypeVar("_T")
 
 __all__ = ["EXISTENCE_THRESHOLD", "PhotoReconstruction", "Pipeline", "PipelineConfig",
-           "check_box_overlaps_image", "person_boxes",
+           "check_box_overlaps_image", "person_boxes", "read_detections", "save_people",
            "check_bbox", "demo_image_path", "fit_raster_camera", "parse_bbox"]
 
 logger = logging.getLogger(__name__)
@@ -304,8 +304,8 @@ class PhotoReconstruction:
         garments: Garment -> posed mesh, for the garments reconstructed.
         params: The ``clothwild.params/1`` document that rebuilds it.
         timings: Seconds per stage (``detection``, ``bodynet``, ``clothnet``,
-            ``decoding``, ``marching_cubes``, ``posing``, ``smoothing``, ``export`` once
-            saved, ``total``).
+            ``decoding``, ``marching_cubes``, ``posing``, ``smoothing``, ``total``: the
+            reconstruction's; ``export`` once saved, the files' apart from it).
         box: ``(4,)`` the person box, image pixels.
         fit: The fitted body.
         colors: Mesh name -> RGBA; ``None`` (the pipeline's results): sampled from the
@@ -399,14 +399,20 @@ class PhotoReconstruction:
                 out[f"{g}.obj"] = obj_bytes(m.vertices, m.faces)
             colors.result()
             out.update(self._scene_files())
-            # the photo's colours: a rebuilt or edited reconstruction keeps them
-            colored = {**self.params, "colors": {k: list(v)
-                                                 for k, v in self.mesh_colors().items()}}
-            out["params.json"] = (json.dumps(colored, indent=2) + "\n").encode()
+            out["params.json"] = (json.dumps(self.params_document(), indent=2)
+                                  + "\n").encode()
             if tiles is not None:
                 tiles.result()
                 out["preview.png"] = self._preview_png()
         return out
+
+    def params_document(self) -> dict[str, Any]:
+        """The ``params.json`` :meth:`files` writes: :attr:`params` with the meshes'
+        colours sampled from the photo (:meth:`mesh_colors`), so that a reconstruction
+        rebuilt or edited from it (:func:`clothwild.reconstruct_from_params`,
+        :func:`clothwild.edit_params`) keeps them; :attr:`params` alone rebuilds it in the
+        default colours."""
+        return {**self.params, "colors": {k: list(v) for k, v in self.mesh_colors().items()}}
 
     def _scene_files(self) -> dict[str, bytes]:
         """``scene.glb`` and ``viewer.html``."""
@@ -521,6 +527,34 @@ class PhotoReconstruction:
         result = (up, cameras, [rasterize(up, faces, c) for c in cameras])
         self._tiles = (*key, result)
         return result
+
+
+def save_people(results: Sequence[PhotoReconstruction], folder: str | os.PathLike[str]
+                ) -> list[Path]:
+    """Write a photo's reconstructions (:meth:`Pipeline.reconstruct_all`, or one
+    :meth:`Pipeline.reconstruct` in a list) into ``folder`` as ``clothwild reconstruct``
+    does: one person's files in it, several people's in ``person0/``, ``person1/``, ...;
+    every file of every person is made before the first is written, and what an earlier
+    reconstruction of another number of people left there is removed
+    (:func:`clothwild.io.export.write_people`). Each result's ``timings["export"]`` is the
+    time its files took.
+
+    Returns:
+        The written paths.
+
+    Raises:
+        ValueError: If ``results`` is empty.
+    """
+    from clothwild.io.export import write_people
+
+    if not results:
+        raise ValueError(f"{os.fspath(folder)}: no reconstructions to save")
+    files = []
+    for r in results:
+        t0 = time.perf_counter()
+        files.append(r.files())
+        r.timings["export"] = time.perf_counter() - t0
+    return write_people(folder, files)
 
 
 def fit_raster_camera(fit: BodyFit, width: int, height: int, k: float = 1.0) -> Any:

@@ -88,6 +88,31 @@ def test_reconstruct_a_photo(pipeline, tmp_path, anny_body):
     assert preview.shape[1] > 4 * preview.shape[0] // 2  # photo, overlay and 3 views
 
 
+def test_save_people_writes_what_the_command_writes_and_params_document_is_params_json(
+        pipeline, tmp_path):
+    """``save_people``: one person's files in the folder, several people's in personK/
+    (made before any is written, stale ones removed); ``params_document()`` is the
+    params.json written, the photo's colours with it (``params`` has none)."""
+    from clothwild.io.export import RECONSTRUCTION_FILES
+    from clothwild.photo import save_people
+
+    r = pipeline.reconstruct(data.astronaut())
+    doc = r.params_document()
+    assert "colors" not in r.params and set(doc["colors"]) == set(r.garments)
+    assert {k: v for k, v in doc.items() if k != "colors"} == r.params
+    save_people([r, r], tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["person0", "person1"]
+    written = json.loads((tmp_path / "person1" / "params.json").read_text())
+    assert written == json.loads(json.dumps(doc))
+    assert r.timings["export"] > 0 and r.timings["total"] > 0
+    paths = save_people([r], tmp_path)  # one person now: the two folders go
+    assert {p.parent for p in paths} == {tmp_path}
+    assert {p.name for p in tmp_path.iterdir()} <= set(RECONSTRUCTION_FILES)
+    with pytest.raises(ValueError, match="no reconstructions to save"):
+        save_people([], tmp_path / "none")
+    assert not (tmp_path / "none").exists()
+
+
 def test_model_loading_is_timed_apart_from_the_stages(fixed_clothnet):
     """A fresh pipeline's first photo puts the loading of its models in the ``models``
     stage, not in detection or decoding."""
