@@ -1065,21 +1065,6 @@ def _run_edit(args: argparse.Namespace) -> int:
     bones = {}
     for name, value in _pairs(args.bone, "--bone"):
         bones[name] = [_number(v, "--bone") for v in value.split(",")]
-    pose = None
-    if args.pose_from is not None:
-        source = load_params(args.pose_from).body
-        if source.backend != params.body.backend:
-            raise ValueError(f"--pose-from {args.pose_from}: a pose of the {source.backend} "
-                             f"body; {args.params} holds a {params.body.backend} body")
-        pose = source.pose
-        from clothwild.api import load_body_model
-
-        size = load_body_model(source.backend).pose_size
-        if pose is None:  # the source stands in the rest pose: so shall this body
-            pose = (0.0,) * size
-        elif len(pose) != size:  # edit_params said so, naming no file
-            raise ValueError(f"--pose-from {args.pose_from}: body.pose has {len(pose)} "
-                             f"values; the {source.backend} body expects {size}")
     swap = {}
     for g, path in _pairs(args.swap, "--swap"):
         g = check_garment(g)
@@ -1090,7 +1075,7 @@ def _run_edit(args: argparse.Namespace) -> int:
     edit = Edit(
         gender=args.gender,
         shape={k: _number(v, "--shape") for k, v in _pairs(args.shape, "--shape")},
-        pose=pose, bones=bones, controls=controls, swap=swap,
+        pose_from=args.pose_from, bones=bones, controls=controls, swap=swap,
         add=tuple(args.add), remove=tuple(args.remove))
     new = edit_params(params, edit)
     recon = reconstruct_from_params(new, args.out, cloth_model=args.cloth_model,

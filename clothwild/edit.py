@@ -35,6 +35,7 @@ from clothwild.io.params import (
     GarmentParams,
     ReconParams,
     as_params,
+    load_params,
     parse_params,
     zero_garment,
 )
@@ -54,6 +55,9 @@ class Edit:
         shape: Shape values by name (Anny: ``age``, ``muscle``, ``weight``, ``height``,
             ``proportions``; SMPL: ``beta0`` .. ``beta9``).
         pose: A full pose vector.
+        pose_from: Another reconstruction whose pose this body takes (its parameters, or
+            the path of its ``params.json``; the same body backend; a rest pose stays a
+            rest pose). Not with ``pose``.
         bones: Bone name -> local axis-angle ``(3,)`` replacing that bone's rotation.
         controls: Garment -> semantic control values (clothwild's cloth model).
         codes: Garment -> ``(z_cut, z_style)``.
@@ -65,6 +69,7 @@ class Edit:
     gender: str | None = None
     shape: Mapping[str, float] = field(default_factory=dict)
     pose: Sequence[float] | None = None
+    pose_from: ReconParams | str | os.PathLike[str] | None = None
     bones: Mapping[str, Sequence[float]] = field(default_factory=dict)
     controls: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
     codes: Mapping[str, tuple[Sequence[float], Sequence[float]]] = field(default_factory=dict)
@@ -84,6 +89,13 @@ class Edit:
             _numbers([v], f"Edit.shape[{k!r}]")
         if self.pose is not None:
             _numbers(self.pose, "Edit.pose")
+        if self.pose_from is not None:
+            if self.pose is not None:
+                raise ValueError("Edit: pose and pose_from both given; expected one")
+            if not isinstance(self.pose_from, ReconParams | str | os.PathLike):
+                raise ValueError(f"Edit.pose_from: expected another reconstruction's "
+                                 f"parameters (a ReconParams) or its params.json's path, got "
+                                 f"{self.pose_from!r:.60}")
         for b, aa in _mapping(self.bones, "Edit.bones", "bone names to axis-angles").items():
             _numbers(aa, f"Edit.bones[{b!r}]")
         for g, values in _mapping(self.controls, "Edit.controls",
@@ -174,6 +186,8 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
         body = replace(body, betas=tuple(values))
     if edit.pose is not None:
         body = replace(body, pose=tuple(float(v) for v in edit.pose))
+    if edit.pose_from is not None:
+        body = replace(body, pose=_pose_of(edit.pose_from, body.backend, body_model))
     if edit.bones:
         from clothwild.api import load_body_model
 
@@ -246,6 +260,30 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
     out = ReconParams(body, garments, colors, params.mesh)  # rebuilt as it was made
     parse_params(out.to_json(), "the edited parameters")  # lengths, magnitudes: it reads back
     return out
+
+
+def _pose_of(source: ReconParams | str | os.PathLike[str], backend: str,
+             body_model: Any = None) -> tuple[float, ...]:
+    """The pose :attr:`Edit.pose_from` gives a ``backend`` body: the source's, checked
+    for its backend and length (errors name the source's file where it is one); a source
+    in the rest pose gives the rest pose's zeros."""
+    if isinstance(source, ReconParams):
+        params, name = source, "Edit.pose_from"
+    else:
+        params, name = load_params(source), os.fspath(source)
+    if params.body.backend != backend:
+        raise ValueError(f"{name}: a pose of the {params.body.backend} body; the edited "
+                         f"reconstruction's body is {backend}'s")
+    from clothwild.api import load_body_model
+
+    size = (body_model or load_body_model(backend)).pose_size
+    pose = params.body.pose
+    if pose is None:  # the source stands in the rest pose: so shall this body
+        return (0.0,) * size
+    if len(pose) != size:
+        raise ValueError(f"{name}: body.pose has {len(pose)} values; the {backend} body "
+                         f"expects {size}")
+    return tuple(float(v) for v in pose)
 
 
 # ----------------------------------------------------------------------------- motion

@@ -97,7 +97,7 @@ def test_out_of_range_betas_and_another_files_pose_name_the_file(tmp_path, capsy
     q.write_text(json.dumps(short))
     _fails(["edit", str(Path(__file__).parent.parent / "examples" / "demo_params.json"),
             "--pose-from", str(q), "-o", str(out)], out, capsys,
-           f"--pose-from {q}: body.pose has 5 values")
+           f"{q}: body.pose has 5 values; the anny body expects ")
 
 
 def test_unknown_garment(dirs, tmp_path, capsys):

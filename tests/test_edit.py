@@ -198,3 +198,37 @@ def test_an_edit_names_what_is_wrong_and_writes_only_what_reads_back():
     e = edit_params(p, Edit(codes={"pants": (np.zeros(6), torch.zeros(12))}))
     assert e.garments["pants"].z_cut == (0.0,) * 6
     assert Motion(30, np.zeros((2, 6))).frames == [[0.0] * 6] * 2
+
+
+def test_pose_from_another_reconstruction_its_file_or_its_parameters(tmp_path):
+    """Edit.pose_from takes the other reconstruction's pose (a rest pose as zeros), from
+    its parameters or its file (named in errors), and refuses another backend's pose,
+    a wrong length, and pose given beside it."""
+    import json
+
+    from clothwild.edit import Edit, edit_params
+    from clothwild.io.params import load_params, parse_params
+
+    demo = Path(__file__).resolve().parents[1] / "examples" / "demo_params.json"
+    p = load_params(demo)
+    doc = json.loads(demo.read_text())
+    size = len(p.body.pose)
+    doc["body"]["pose"] = [0.1] * size
+    other = parse_params(doc, "other")
+    assert edit_params(p, Edit(pose_from=other)).body.pose == (0.1,) * size
+    path = tmp_path / "other.json"
+    path.write_text(json.dumps(doc))
+    assert edit_params(p, Edit(pose_from=path)).body.pose == (0.1,) * size
+    assert edit_params(p, Edit(pose_from=str(path))).body.pose == (0.1,) * size
+    doc["body"]["pose"] = None  # the rest pose: so shall this body be
+    assert edit_params(p, Edit(pose_from=parse_params(doc, "rest"))).body.pose == \
+        (0.0,) * size
+    doc["body"]["pose"] = [0.0] * 5
+    path.write_text(json.dumps(doc))
+    with pytest.raises(ValueError, match=f"{path}: body.pose has 5 values; the anny body "
+                                         f"expects {size}"):
+        edit_params(p, Edit(pose_from=path))
+    with pytest.raises(ValueError, match="Edit: pose and pose_from both given"):
+        Edit(pose=[0.0] * size, pose_from=other)
+    with pytest.raises(ValueError, match="Edit.pose_from: expected another reconstruction"):
+        Edit(pose_from=3)

@@ -124,8 +124,8 @@ def test_edits_that_did_nothing(tmp_path, anny_body, capsys):
     smpl = tmp_path / "p2p.json"
     smpl.write_text(json.dumps({"smpl_param": {"pose": [0.0] * 72, "shape": [0.0] * 10,
                                                "trans": [0.0] * 3}}))
-    for flags, needle in ((["--pose-from", str(smpl)], f"--pose-from {smpl}: a pose of the "
-                           "smpl body"),
+    for flags, needle in ((["--pose-from", str(smpl)], f"{smpl}: a pose of the smpl body; "
+                           "the edited reconstruction's body is anny's"),
                           (["--swap", f"pants={tpose.parent / 'off.json'}"], "off.json"),
                           (["--swap", f"coat={tpose}"], f"--swap coat={tpose}: that "
                            "reconstruction has no coat")):
