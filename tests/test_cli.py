@@ -148,6 +148,7 @@ def test_an_interrupted_command_returns_128_plus_the_signal(dirs, tmp_path, caps
     assert capsys.readouterr().err.strip() == "clothwild: interrupted"
 
 
+def test_eval_report_checks_its_ablations_first(tmp_path, capsys):
     out = tmp_path / "reports"
     weights = tmp_path / "clothnet.pt"
     weights.write_bytes(b"not read")

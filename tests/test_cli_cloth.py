@@ -85,8 +85,49 @@ def test_render_garments_writes_a_png(tiny_model, tmp_path):
     assert main(["render", "garments", "-o", str(out), "--model", str(tiny_model),
                  "--resolution", "24", "--samples", "1"]) == 0
     img = np.asarray(Image.open(out))
-    assert img.ndim == 3 and img.shape[1] > img.shape[0]
-    assert (img < 250).any()  # something was drawn
+    # one row of 5 tiles of 200x150 (the mean, one sample, three control values), labelled
+    from clothwild.render.raster import label_height
+
+    band = label_height(["shoes: sample 1"])  # its descender sets the band
+    assert img.shape == (band + 200 + 2 * 4, 5 * 150 + 6 * 4, 3)
+
+
+def test_render_garment_grid_draws_each_codes_garment_over_the_body(tiny_model, tmp_path,
+                                                                     monkeypatch):
+    """Each tile is the body with its code's garment: the mean (z = 0), the prior's samples,
+    then the control's three values; a tile whose garment decodes empty shows the body
+    alone (measured against the same grid with every garment empty)."""
+    import torch
+
+    from clothwild.cloth.preview import render_garment_grid
+    from clothwild.render.raster import label_height
+
+    codes = []
+
+    def decode(assets, g, body, z_cut, z_style, config, empty=False):
+        codes.append(torch.cat([z_cut, z_style]))
+        if empty:
+            return (np.zeros((0, 3)), np.zeros((0, 3), np.int64)), None, None
+        a = np.asarray(body.named_joints["left_ankle"], np.float64)
+        k = np.asarray(body.named_joints["left_knee"], np.float64)
+        tri = np.stack([a + [0, 0, 0.3], k + [0, 0, 0.3], a + [0.2, 0, 0.3]])
+        return (tri, np.array([[0, 1, 2]])), None, None
+
+    monkeypatch.setattr("clothwild.recon.pipeline.decode_garment", decode)
+    drawn = render_garment_grid(tmp_path / "a.png", str(tiny_model), resolution=24,
+                                samples=2)
+    assert len(codes) == 6 and not codes[0].any() and codes[1].any()
+    monkeypatch.setattr("clothwild.recon.pipeline.decode_garment",
+                        lambda *a: decode(*a, empty=True))
+    bare = render_garment_grid(tmp_path / "b.png", str(tiny_model), resolution=24,
+                               samples=2)
+    assert torch.equal(codes[1], codes[7])  # the same seed draws the same samples
+    band, pad = label_height(["shoes: sample 1"]), 4
+    for k in range(6):
+        x = pad + k * (150 + pad)
+        a, b = drawn[pad + band:pad + band + 200, x:x + 150], bare[pad + band:, x:x + 150]
+        assert (a != b[:200]).any(axis=-1).sum() > 50, k  # the garment's pixels
+    assert np.array_equal(np.asarray(Image.open(tmp_path / "a.png")), drawn)
 
 
 def test_params_accept_named_controls():

@@ -100,6 +100,18 @@ def test_cli_edit_and_swap(tmp_path, capsys):
     new = json.loads((out / "params.json").read_text())
     assert "pants" not in new["garments"] and new["garments"]["skirts"]["controls"] == {
         "length": 0.6}
+    # the shape and the control took effect too
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.edit import _shape_names
+
+    assert new["body"]["betas"][_shape_names("anny").index("weight")] == 0.7
+    top = new["garments"]["uppercloth"]
+    controls = TrainedClothAssets().controls("uppercloth")
+    code = torch.tensor([*top["z_cut"], *top["z_style"]], dtype=torch.float32)
+    before = load_params(DEMO).garments["uppercloth"]
+    old = torch.tensor([*before.z_cut, *before.z_style], dtype=torch.float32)
+    assert abs(controls.params(code)["sleeve_length"] - 0.8) < 0.1
+    assert abs(controls.params(old)["sleeve_length"] - 0.8) > 0.1  # it did change
     assert (out / "skirts.obj").is_file() and not (out / "pants.obj").exists()
     assert main(["edit", str(DEMO), "-o", str(tmp_path / "bad"), "--shape", "weight"]) == 2
     assert "KEY=VALUE" in capsys.readouterr().err and not (tmp_path / "bad").exists()
@@ -122,10 +134,13 @@ def test_animate_moves_body_and_garments_together(tmp_path, anny_body):
 
     b0, b1 = load("frames/0000/body.obj"), load("frames/0001/body.obj")
     u0, u1 = load("frames/0000/uppercloth.obj"), load("frames/0001/uppercloth.obj")
-    # frame 0 is the reconstruction's own pose; in frame 1 the left arm moved, so did
-    # the sleeve, while the right side stayed
-    recon_body = load("frames/0000/body.obj")
-    assert np.allclose(b0, recon_body)
+    # frame 0 is the reconstruction's own pose (a rebuild of its parameters, made apart);
+    # in frame 1 the left arm moved, so did the sleeve, while the right side stayed
+    from clothwild.api import reconstruct_from_params
+
+    recon = reconstruct_from_params(p, config=FAST)
+    np.testing.assert_allclose(b0, recon.body[0], atol=1e-5)
+    np.testing.assert_allclose(u0, recon.garments["uppercloth"].posed[0], atol=1e-5)
     moved_b = np.linalg.norm(b1 - b0, axis=1)
     moved_u = np.linalg.norm(u1 - u0, axis=1)
     assert moved_b.max() > 0.1 and moved_u.max() > 0.1

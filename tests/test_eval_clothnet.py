@@ -229,8 +229,11 @@ def test_ground_truth_bcc_scores_the_true_garments(tiny_synth, anny_body):
 
     ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
     c = ground_truth_bcc(ds, anny_body)
-    assert c.bcc() is not None and 0.5 < c.bcc() <= 1.0
     assert sum(c.total.values()) > 0
+    # the true garments cover every point the parsing labels cloth (they are what it
+    # was rendered from); the skin beside loose hems is where they score less
+    acc = c.accuracy()
+    assert acc["upper"] == acc["lower"] == 1.0 and c.bcc() > 0.9
 
 
 @pytest.mark.parametrize("damage", ["empty", "other_arrays", "missing"])

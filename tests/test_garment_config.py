@@ -112,9 +112,11 @@ def test_boxes_hold_their_body_regions_on_anny(anny_body: AnnyBody) -> None:
     lo, hi = garment_box("uppercloth", tpose)
     for name in ("spine3", "left_shoulder", "right_elbow", "neck"):
         assert (lo <= J[name]).all() and (J[name] <= hi).all(), name
-    lo, hi = garment_box("pants", anny_body.canonical(BodyShape("neutral"), "astar"))
+    astar = anny_body.canonical(BodyShape("neutral"), "astar")
+    lo, hi = garment_box("pants", astar)
+    Ja = _joints(astar)  # the pants' box is built on the A* body: its joints must lie in it
     for name in ("pelvis", "left_knee", "right_knee", "left_ankle", "right_ankle"):
-        assert (lo <= J[name]).all() and (J[name] <= hi).all(), name
+        assert (lo <= Ja[name]).all() and (Ja[name] <= hi).all(), name
     lo, hi = garment_box("shoes", tpose)
     for name in ("left_ankle", "left_foot"):
         assert (lo <= J[name]).all() and (J[name] <= hi).all(), name

@@ -149,9 +149,12 @@ def test_bf16_fast_mode_stays_close(assets_dirs, tmp_path, monkeypatch):
         params, config=ReconConfig(resolution=24, lipschitz=1.0), **kw)
     b = clothwild.reconstruct_from_params(
         params, config=ReconConfig(resolution=24, lipschitz=1.0, precision="bf16"), **kw)
-    va, vb = a.garments["pants"].posed[0], b.garments["pants"].posed[0]
+    (va, fa), (vb, fb) = a.garments["pants"].posed, b.garments["pants"].posed
     assert len(vb) > 0
-    assert cKDTree(va).query(vb)[0].max() < 0.005  # within 5 mm of the exact mesh
+    # within 5 mm of the exact mesh both ways (not a fragment of it), about as many faces
+    assert cKDTree(va).query(vb)[0].max() < 0.005
+    assert cKDTree(vb).query(va)[0].max() < 0.005
+    assert abs(len(fb) - len(fa)) <= 0.1 * len(fa)
 
 
 def test_bf16_runs_fp32_where_the_cpu_has_no_bf16_kernels(assets_dirs, tmp_path, monkeypatch,
@@ -221,10 +224,13 @@ def test_bf16_matmul_supported_needs_native_bf16_instructions():
     info = Path("/proc/cpuinfo")
     if platform.machine() != "x86_64" or not info.exists():
         pytest.skip("reads the CPU flags of an x86-64 Linux machine")
+    import torch
+
     flags = set(info.read_text().split())
-    assert isinstance(bf16_matmul_supported(), bool)
-    if not flags & {"avx512_bf16", "amx_bf16", "amx_tile"}:
-        assert bf16_matmul_supported() is False
+    native = bool(flags & {"avx512_bf16", "amx_bf16", "amx_tile"})
+    # with the instructions, oneDNN's own answer decides (both ways on such a machine)
+    assert bf16_matmul_supported() is (
+        native and bool(torch.ops.mkldnn._is_mkldnn_bf16_supported()))
 
 
 def test_bf16_matmul_supported_on_x86_follows_the_native_instructions(monkeypatch):
@@ -265,7 +271,7 @@ def test_the_pipeline_starts_the_narrow_band_again_on_violations(assets_dirs, mo
 
     def spy(*args, **kwargs):
         nb = narrow_band(*args, **kwargs)
-        seen.append((kwargs["retries"], nb.attempts, nb.lipschitz))
+        seen.append((kwargs["retries"], nb.attempts, nb.lipschitz, nb.bound_violations))
         return nb
 
     narrow_band = P.narrow_band_field
@@ -276,8 +282,10 @@ def test_the_pipeline_starts_the_narrow_band_again_on_violations(assets_dirs, mo
     for retries in (0, 3):
         decode_garment(assets, "uppercloth", canon, *z,
                        ReconConfig(resolution=24, lipschitz=0.5, lipschitz_retries=retries))
-    assert seen[0] == (0, 1, 0.5)
-    assert seen[1][0] == 3 and 1 <= seen[1][1] <= 4
+    # a bound of 0.5 is violated; without retries the band keeps it, with three it
+    # doubles the bound until none is left
+    assert seen[0][:3] == (0, 1, 0.5) and seen[0][3] > 0
+    assert seen[1][0] == 3 and 2 <= seen[1][1] <= 4 and seen[1][3] == 0
     assert seen[1][2] == 0.5 * 2 ** (seen[1][1] - 1)
     assert ReconConfig().lipschitz_retries == 2
 
