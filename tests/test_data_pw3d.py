@@ -71,6 +71,18 @@ def test_projected_joints_box_option(pw3d_root: tuple[Path, dict]) -> None:
     ds = PW3DDataset(root, box_from="joints")
     assert len(ds) == 5
     assert ds[0].image.shape == (256, 192, 3)
+    # each box is the release's box of the projected true joints, not of poses2d
+    from clothwild.data.pw3d import joints_box, project_points
+
+    by_2d = PW3DDataset(root)
+    differ = 0
+    for e, f in zip(ds.entries, by_2d.entries, strict=True):
+        seq = ds.sequences[e.sequence]
+        xy, front = project_points(seq.joints3d[e.person][e.frame], seq.cam_poses[e.frame],
+                                   seq.cam_intrinsics)
+        np.testing.assert_allclose(e.box_raw, joints_box(xy, front, extend=ds.box_extend))
+        differ += not np.allclose(e.box_raw, f.box_raw)
+    assert differ == len(ds.entries)
 
 
 def test_pickle_that_carries_code_is_refused(tmp_path: Path) -> None:

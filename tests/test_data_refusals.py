@@ -145,9 +145,8 @@ def test_coco_entries_of_the_wrong_type_or_outside_their_image(tmp_path):
 
 
 def test_pw3d_reads_its_test_split_by_default_and_refuses_bad_sequences(tmp_path):
-    info = write_pw3d_fixture(tmp_path, name="seqA", frames=30)
+    write_pw3d_fixture(tmp_path, name="seqA", frames=30)
     assert load_dataset("pw3d", tmp_path).split == "test"  # was train
-    assert info is not None
     seq = tmp_path / "sequenceFiles" / "test" / "seqA.pkl"
     good = pickle.loads(seq.read_bytes())
     for edit, needle in (

@@ -54,7 +54,7 @@ def test_evaluate_reconstruction_scores_every_method_and_the_body_fit(photo_synt
     for key in ("bcc_paired_stderr", "cd_paired_stderr"):
         paired = result["methods"]["clothwild"][key]
         assert set(paired) == set(METHODS) - {"clothwild"}, key
-        assert all(v is None or v >= 0 for v in paired.values()), key
+        assert all(v is not None and v > 0 for v in paired.values()), (key, paired)
     body = result["bodynet"]
     assert body["people"] == done
     # a fitted body lands on its person: a few pixels in 256x192, a few centimetres in 3D
@@ -128,10 +128,10 @@ def test_one_photo_per_person(photo_synth, tmp_path):
     assert every["people"] == 2 and every["photos_skipped"] == 0  # photos 0 and 1
     assert one["bodynet"]["people"] + one["failures"] == 2
     # every photo: photos 0 and 1 are one person, so its bootstrap has a single unit
-    if every["failures"] == 0 and one["failures"] == 0:
-        assert every["methods"]["body_only"]["bcc_people"] == 2
-        assert every["methods"]["body_only"]["bcc_stderr"] is None
-        assert one["methods"]["body_only"]["bcc_stderr"] == pytest.approx(0.0, abs=1e-12)
+    assert every["failures"] == 0 and one["failures"] == 0
+    assert every["methods"]["body_only"]["bcc_people"] == 2
+    assert every["methods"]["body_only"]["bcc_stderr"] is None
+    assert one["methods"]["body_only"]["bcc_stderr"] == pytest.approx(0.0, abs=1e-12)
 
 
 def test_the_true_garments_diagnostic_decodes_clothnets_codes_for_the_parsings_garments(
@@ -229,8 +229,8 @@ def test_records_resume_and_extend_a_run(photo_synth, tmp_path, monkeypatch):
         assert got["records"] == str(timing) and got["methods"] == ["body_only"]
         assert got["photos"] == 2 and got["people"] == sum(
             r["result"] for r in timing_doc["photos"])
-        if got["people"]:
-            assert timed["methods"]["body_only"]["s_per_image"] == 9.0
+        assert got["people"] > 0
+        assert timed["methods"]["body_only"]["s_per_image"] == 9.0
         timed["methods"]["body_only"].update(
             {k: more["methods"]["body_only"][k] for k in ("s_per_image", "code_s_per_image",
                                                           "model_s_per_image",

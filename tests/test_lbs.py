@@ -113,8 +113,13 @@ def test_matrix_to_axis_angle_small_angles_in_float32() -> None:
     for t in (1e-6, 1e-4, 1e-3, 1e-2):
         v = torch.from_numpy(axes * t).float()
         back = matrix_to_axis_angle(axis_angle_to_matrix(v))
-        # a float32 rotation matrix carries its small angle to ~1e-7 absolute
+        # a float32 rotation matrix carries its small angle to ~1e-7 absolute: the
+        # direction and size come back (an all-zero answer would pass an atol of 1e-6)
         np.testing.assert_allclose(back.numpy(), v.numpy(), atol=1e-6, rtol=1e-3)
+        norm = np.linalg.norm(back.numpy(), axis=1)
+        np.testing.assert_allclose(norm, t, rtol=0.2 if t < 1e-5 else 1e-3)
+        cos = (back.numpy() * axes).sum(1) / norm
+        assert cos.min() > (0.9 if t < 1e-5 else 0.9999)
 
 
 def naive_world_frames(L: np.ndarray, rest: np.ndarray, parents: np.ndarray) -> np.ndarray:

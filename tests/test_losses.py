@@ -646,6 +646,17 @@ def test_total_loss_combines_the_terms_with_the_release_weights(setup):
     # presence gates the regulariser: a garment absent from every sample gets no pull
     present = {g: bool(garment_present(labels.cloth, g).any()) for g in GARMENTS}
     assert present["uppercloth"] and present["shoes"]
+    cloth = labels.cloth.clone()
+    for i in range(len(cloth)):  # take the upper cloth off every sample
+        cloth[i][torch.isin(cloth[i], torch.as_tensor(sorted(TARGET_LABELS["uppercloth"])))] = 0
+    gone = {g: bool(garment_present(cloth, g).any()) for g in GARMENTS}
+    assert not gone["uppercloth"] and any(gone.values())
+    cut = {g: v.detach().clone().requires_grad_(True) for g, v in out.z_cut.items()}
+    style = {g: v.detach().clone().requires_grad_(True) for g, v in out.z_style.items()}
+    regulariser_loss(cut, style, cloth).backward()
+    for g in GARMENTS:
+        pulled = style[g].grad is not None and bool(style[g].grad.abs().sum() > 0)
+        assert pulled == gone[g], g
     # grid_jitter takes L_dp on the grid shifted by the batch's offsets, and needs them
     jitter = LossConfig(grid_jitter=True)
     offset = torch.rand(3, 3, generator=torch.Generator().manual_seed(3))

@@ -107,7 +107,17 @@ def test_state_dict_loads_without_prefix_and_tolerates_missing_bn_counters(snaps
     torch.testing.assert_close(net.backbone.layer4[2].bn3.running_var,
                                plain["backbone.layer4.2.bn3.running_var"])
     old = {k: v for k, v in plain.items() if not k.endswith("num_batches_tracked")}
-    ClothNet().load_state_dict_checked(old)
+    assert len(old) < len(plain)  # the snapshot has counters to leave out
+    fresh = ClothNet()
+    counters = {k: v.clone() for k, v in fresh.state_dict().items()
+                if k.endswith("num_batches_tracked")}
+    fresh.load_state_dict_checked(old)
+    got = fresh.state_dict()
+    for k, v in old.items():  # every weight loaded; the counters keep their defaults
+        if not k.startswith("smplicit_layer."):  # the release's cloth model: not ClothNet's
+            assert torch.equal(got[k], v), k
+    for k, v in counters.items():
+        assert torch.equal(got[k], v), k
 
 
 def test_wrong_shape_names_the_key_and_both_shapes(snapshot):

@@ -37,8 +37,12 @@ def test_same_input_gives_byte_identical_files(dirs, tmp_path):
 
 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
-def test_interrupted_run_leaves_no_partial_file(dirs, tmp_path, sig):
+def test_interrupted_run_leaves_the_earlier_output_whole(dirs, tmp_path, sig):
+    """A run interrupted while it decodes ends by the signal and leaves the folder as the
+    earlier run wrote it: the same files, byte for byte, and no temporary file."""
     out = tmp_path / "out"
+    assert main(_argv(dirs, out, 20)) == 0  # the earlier run's output
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
     env = dict(os.environ, PYTHONUNBUFFERED="1")
     # the dense reference grid at 160^3 takes far longer (>30 s on any machine of this
     # kind) than the moment its decoding starts, when the signal is sent
@@ -70,7 +74,4 @@ def test_interrupted_run_leaves_no_partial_file(dirs, tmp_path, sig):
     err = b"".join(seen)
     assert proc.returncode == -sig, err.decode()
     assert b"interrupted" in err
-    leftovers = [p.name for p in out.glob(".*.tmp")] if out.exists() else []
-    assert leftovers == []
-    for f in out.glob("*.obj") if out.exists() else []:
-        assert f.read_bytes().startswith(b"# clothwild\n")
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before  # no .tmp either

@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from clothwild.synth.bench import _steady_start
+from clothwild.synth.bench import _steady_rate, _steady_start
 
 
 def test_the_steady_rate_starts_after_every_workers_first_group():
@@ -16,10 +16,10 @@ def test_the_steady_rate_starts_after_every_workers_first_group():
     marks = [(10.0, k) for k in range(1, 9)] + [(10.5, k) for k in range(9, 13)] \
         + [(11.0, k) for k in range(13, 17)]
     assert _steady_start(marks, group=4, workers=2) == (10.0, 8)
-    rate = (marks[-1][1] - 8) / (marks[-1][0] - 10.0)
-    assert rate == 8.0
+    assert _steady_rate(marks, group=4, workers=2) == 8.0  # 8 samples in the last 1 s
     # 8 samples: only the first round, which arrives at one instant: no steady rate
     assert _steady_start(marks[:8], group=4, workers=2) is None
+    assert _steady_rate(marks[:8], group=4, workers=2) is None
     # fewer than a group after the first round: none either
     assert _steady_start(marks[:10], group=4, workers=2) is None
     assert _steady_start(marks, group=4, workers=1) == (10.0, 4)

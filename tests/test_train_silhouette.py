@@ -131,7 +131,20 @@ def test_a_silhouette_training_step(tiny_synth, anny_body, tmp_path):
     n = upper.pixels.shape[1]
     full = silhouette_loss(torch.full((2, n), 0.1), upper.pixels, upper.mask, 0.1)
     zero = silhouette_loss(torch.zeros(2, n), upper.pixels, upper.mask, 0.1)
-    assert (full >= 0).all() and (zero >= 0).all() and float((full + zero).sum()) > 0
+    # at d_max every garment pixel hit costs d_max, at 0 every other pixel hit does, each
+    # pixel once however many points hit it (per H W, and only where the mask has it)
+    h, w = upper.mask.shape[1:]
+    for i in range(2):
+        xy = upper.pixels[i]
+        ok = ~xy.isnan().any(1)
+        x, y = xy[ok, 0].long(), xy[ok, 1].long()
+        inside = (x >= 0) & (x < w) & (y >= 0) & (y < h)
+        hit = torch.unique(y[inside] * w + x[inside])
+        labels = upper.mask[i].reshape(-1)[hit]
+        has = bool((upper.mask[i] == 1).any())
+        assert float(full[i]) == pytest.approx(has * 0.1 * int((labels == 1).sum()) / (h * w))
+        assert float(zero[i]) == pytest.approx(has * 0.1 * int((labels == 0).sum()) / (h * w))
+    assert float((full + zero).sum()) > 0
 
     bad = [((0, 0, 0), replace(ds[0], meta={k: v for k, v in ds[0].meta.items()
                                             if k != "body_pose"}))]

@@ -57,7 +57,8 @@ def test_a_tampered_copy_is_refused(tmp_path):
     (folder / "pants.pt").write_bytes(bytes(data))
     with pytest.raises(AssetError, match="pants.pt: checksum mismatch"):
         TrainedClothAssets(folder).decoder("pants")
-    assert TrainedClothAssets(folder).decoder("shoes") is not None  # the others still load
+    shoes = TrainedClothAssets(folder).decoder("shoes")  # the others still load
+    assert shoes.num_anchors == 100
 
 
 @pytest.mark.parametrize("garment", GARMENTS)

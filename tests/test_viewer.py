@@ -11,8 +11,8 @@ import pytest
 from clothwild.viewer import viewer_html
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="needs Debian's chromium "
-                                "(make test installs it where apt-get is available)")
+needs_chromium = pytest.mark.skipif(CHROMIUM is None, reason="needs Debian's chromium "
+                                    "(make test installs it where apt-get is available)")
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader",
          "--enable-unsafe-swiftshader", "--window-size=640,480",
          "--virtual-time-budget=8000"]
@@ -35,11 +35,20 @@ def page(tmp_path_factory):
 
 
 def test_viewer_is_self_contained(page):
+    """Nothing the page loads comes from the network: no URL but the XHTML namespace,
+    every src/href a data: URI or a fragment, no dynamic import."""
+    import re
+
     text = page.read_text()
-    assert "http://" not in text.split("<script>")[0] and "cdn" not in text.lower()
+    urls = set(re.findall(r"https?://[^\s\"'<>)]*", text))
+    assert urls <= {"http://www.w3.org/1999/xhtml"}, urls
+    refs = re.findall(r"""\b(?:src|href)\s*=\s*["']([^"']*)""", text)
+    assert all(r.startswith(("data:", "#", "blob:")) for r in refs), refs
+    assert not re.search(r"""\bimport\s*\(\s*["'`]|\bfrom\s*["']https?:""", text)
     assert "test &lt;scene&gt;" in text
 
 
+@needs_chromium
 def test_viewer_loads_in_chromium(page, tmp_path):
     dom = subprocess.run([CHROMIUM, *FLAGS, "--dump-dom", page.as_uri()],
                          capture_output=True, text=True, timeout=120)

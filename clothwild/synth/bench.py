@@ -94,9 +94,8 @@ def run_synth_bench(config: SynthBenchConfig = SynthBenchConfig(),
                            config.workers, config.synth, progress=progress)
         total = time.perf_counter() - t0
         cpu = _children_cpu() - cpu0  # the workers' CPU time (they have exited)
-    start = _steady_start(marks, config.synth.scene.group_size, config.workers)
-    steady = (config.n / total if start is None
-              else (marks[-1][1] - start[1]) / (marks[-1][0] - start[0]))
+    rate = _steady_rate(marks, config.synth.scene.group_size, config.workers)
+    steady = config.n / total if rate is None else rate
     per = {k: round(1000 * v / config.n, 2) for k, v in summary.stage_seconds.items()
            if k != "cpu"}
     cpu_ms = 1000 * summary.stage_seconds.get("cpu", 0.0) / config.n
@@ -105,13 +104,13 @@ def run_synth_bench(config: SynthBenchConfig = SynthBenchConfig(),
     result.update({"worker_cpu_ms_per_sample": round(cpu_ms, 2),
                    "worker_cpu_ms_per_sample_with_startup": round(startup_ms, 2),
                    "cpu_bound_samples_per_s": round(1000 * cores / cpu_ms, 2) if cpu_ms else None})
-    result.update({"samples_per_s": round(steady, 2), "steady_rate_measured": start is not None,
+    result.update({"samples_per_s": round(steady, 2), "steady_rate_measured": rate is not None,
                    "samples_per_s_total": round(config.n / total, 2),
                    "engine_seconds": round(total, 2),
                    "engine_worker_ms_per_sample": per})
     report(f"engine: {config.n} samples, {config.workers} workers: {total:.1f} s in all "
            f"({config.n / total:.1f} samples/s), "
-           + (f"steady {steady:.1f} samples/s" if start is not None else
+           + (f"steady {steady:.1f} samples/s" if rate is not None else
               "too few samples after the workers' first groups for a steady rate"))
     report("  worker time per sample: " + ", ".join(f"{k} {v:.1f} ms" for k, v in per.items()))
     if cpu_ms:
@@ -126,6 +125,16 @@ def _children_cpu() -> float:
 
     r = resource.getrusage(resource.RUSAGE_CHILDREN)
     return r.ru_utime + r.ru_stime
+
+
+def _steady_rate(marks: list[tuple[float, int]], group: int, workers: int) -> float | None:
+    """Samples per second from the :func:`_steady_start` mark to the last, or ``None``
+    where there is no steady part to read."""
+    start = _steady_start(marks, group, workers)
+    if start is None:
+        return None
+    (t0, k0), (t1, k1) = start, marks[-1]
+    return (k1 - k0) / (t1 - t0)
 
 
 def _steady_start(marks: list[tuple[float, int]], group: int, workers: int
