@@ -79,15 +79,19 @@ def load_cloth_assets(name: ClothModelName, body: BodyModel,
     raise ValueError(f"unknown cloth model {name!r}; expected auto, clothwild, smplicit or sheets")
 
 
-def mesh_config(params: ReconParams, *, resolution: int | None = None,
-                fast: bool | None = None, smooth_volume: bool | None = None) -> ReconConfig:
+def mesh_config(params: ReconParams | Mapping[str, Any] | PathLike, *,
+                resolution: int | None = None, fast: bool | None = None,
+                smooth_volume: bool | None = None, dense: bool = False) -> ReconConfig:
     """The mesh pipeline settings that rebuild ``params`` as it was made (its recorded
     :class:`~clothwild.io.params.MeshSettings`), with those given here instead (``None``:
     as recorded): a ``resolution``, the bf16 fast mode on or off, the volume-keeping
-    smoothing on or off."""
-    m = params.mesh
+    smoothing on or off; ``dense``: the release's dense grid instead of the narrow band
+    (the slow reference, the same meshes). ``params`` as :func:`reconstruct_from_params`
+    takes it (parameters, a parsed document or a file's path)."""
+    m = as_params(params).mesh
     precision = m.precision if fast is None else "bf16" if fast else "fp32"
-    return ReconConfig(resolution=m.resolution if resolution is None else resolution,
+    return ReconConfig(field="dense" if dense else "narrow_band",
+                       resolution=m.resolution if resolution is None else resolution,
                        precision=precision,
                        smooth_volume=m.smooth_volume if smooth_volume is None
                        else smooth_volume)

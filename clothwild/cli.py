@@ -1151,25 +1151,21 @@ def _run_render(args: argparse.Namespace) -> int:
 
 def _mesh_options(args: argparse.Namespace, params: Any) -> Any:
     """The mesh settings ``params`` records (``clothwild.api.mesh_config``), with those the
-    command line gives instead (``--resolution``, ``--[no-]fast``, ``--[no-]smooth-volume``)."""
+    command line gives instead (``--resolution``, ``--[no-]fast``, ``--[no-]smooth-volume``,
+    ``--dense``)."""
     from clothwild.api import mesh_config
 
     return mesh_config(params, resolution=args.resolution, fast=getattr(args, "fast", None),
-                       smooth_volume=args.smooth_volume)
+                       smooth_volume=args.smooth_volume, dense=getattr(args, "dense", False))
 
 
 def _run_reconstruct(args: argparse.Namespace) -> int:
-    from dataclasses import replace
-
     from clothwild.api import reconstruct_from_params
 
     garments = None
     if args.garments is not None:
         garments = _name_list(args.garments, "--garments")
-    from clothwild.io.params import load_params
-
-    config = replace(_mesh_options(args, load_params(args.params)),
-                     field="dense" if args.dense else "narrow_band")
+    config = _mesh_options(args, args.params)  # the file is named in its errors
     recon = reconstruct_from_params(
         args.params, args.out, garments=garments, gender=args.gender,
         smpl_dir=args.smpl_dir, smplicit_dir=args.smplicit_dir,

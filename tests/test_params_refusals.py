@@ -248,6 +248,12 @@ def test_a_reconstruction_is_rebuilt_edited_and_animated_with_the_mesh_settings_
     bf16 = replace(load_params(DEMO), mesh=MeshSettings(precision="bf16"))
     assert mesh_config(bf16).precision == "bf16"
     assert mesh_config(bf16, fast=False).precision == "fp32"
+    # what reconstruct_from_params takes: the file's path, its parsed document; and dense
+    assert mesh_config(made / "params.json") == mesh_config(
+        json.loads((made / "params.json").read_text())) == ReconConfig(
+        resolution=24, smooth_volume=False)
+    assert mesh_config(made / "params.json", dense=True) == ReconConfig(
+        field="dense", resolution=24, smooth_volume=False)
 
 
 @pytest.mark.parametrize("mesh, message", [
