@@ -1142,7 +1142,6 @@ def _run_train(args: argparse.Namespace) -> int:
 def _run_render(args: argparse.Namespace) -> int:
     from clothwild.cloth.preview import render_garment_grid
 
-    _check_output_file(args.out, "-o", ".png")
     render_garment_grid(args.out, folder=args.model, resolution=args.resolution,
                         samples=args.samples, seed=args.seed)
     print(f"wrote {args.out}")
@@ -1189,23 +1188,6 @@ def _synth_config(height: int, width: int, group_size: int | None):
     return SynthConfig(scene=scene, render=RenderConfig(height=height, width=width))
 
 
-def _check_output_file(text: str, option: str, suffix: str) -> None:
-    """``ValueError`` unless ``text`` can be written as a ``suffix`` file: checked before
-    a long job whose last step writes it (it failed after the job's other outputs were
-    written)."""
-    import os
-
-    path = Path(text)
-    if path.suffix.lower() != suffix or path.is_dir():
-        raise ValueError(f"{option} {text}: expected the path of a {suffix} file to write")
-    folder = path.parent
-    while not folder.exists() and folder != folder.parent:
-        folder = folder.parent
-    if not folder.is_dir() or not os.access(folder, os.W_OK | os.X_OK):
-        raise ValueError(f"{option} {text}: cannot be written ({folder} is not a writable "
-                         "folder)")
-
-
 def _run_synth(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
@@ -1216,17 +1198,13 @@ def _run_synth(args: argparse.Namespace) -> int:
     if args.workers < 1:
         raise ValueError(f"--workers must be at least 1, got {args.workers}")
     config = _synth_config(args.height, args.width, args.group_size)
-    if args.preview:
-        _check_output_file(args.preview, "--preview", ".png")
     with tqdm(total=args.n, unit="sample", desc=f"synth {args.split}") as bar:
         summary = generate(args.out, args.n, seed=args.seed, split=args.split,
-                           workers=args.workers, config=config, progress=bar.update)
+                           workers=args.workers, config=config, progress=bar.update,
+                           preview=args.preview)
     print(f"wrote {summary.generated} samples ({summary.skipped} already there) to "
           f"{args.out} in {summary.seconds:.1f} s; annotations {summary.annotations}")
     if args.preview:
-        from clothwild.synth.preview import render_preview
-
-        render_preview(args.preview, args.seed, args.split, config, count=min(args.n, 8))
         print(f"wrote {args.preview}")
     return 0
 

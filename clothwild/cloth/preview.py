@@ -23,7 +23,14 @@ def render_garment_grid(
     """Render a grid PNG: one row per garment type; columns: the mean garment (z = 0),
     ``samples`` random codes from the prior N(0, I), and three values of the type's
     control (sleeve length, length, height). Returns the image ``(H, W, 3)`` uint8.
+
+    Raises:
+        ValueError: If ``out`` cannot be written as a PNG (checked before any rendering).
+        AssetError: Without garment decoders in ``folder``.
     """
+    from clothwild.io.atomic import check_writable_file
+
+    check_writable_file(out, ".png")
     from clothwild.api import load_body_model
     from clothwild.bench.cloth_model import CONTROL_PARAM
     from clothwild.cloth.config import garment_config

@@ -12,7 +12,8 @@ import threading
 from collections.abc import Iterator
 from pathlib import Path
 
-__all__ = ["atomic_write_bytes", "atomic_write_files", "atomic_write_text", "signals_held"]
+__all__ = ["atomic_write_bytes", "atomic_write_files", "atomic_write_text",
+           "check_writable_file", "signals_held"]
 
 _UMASK_LOCK = threading.Lock()
 
@@ -158,3 +159,29 @@ def _remove(tmp: str) -> None:
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:
     """UTF-8 text version of :func:`atomic_write_bytes`."""
     return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def check_writable_file(path: str | os.PathLike[str], suffix: str, name: str = "") -> Path:
+    """``path`` as a :class:`~pathlib.Path` once it can be written as a ``suffix`` file:
+    checked before a long job whose last step writes it, so that the job does not end in
+    the error (and leaves no other output behind it).
+
+    Args:
+        path: The file to write (its folder may not exist yet).
+        suffix: Its extension (``".png"``), compared without case.
+        name: What gives it (an option's name), put before the path in messages.
+
+    Raises:
+        ValueError: If it has another suffix, is a folder, or no writable folder would
+            hold it.
+    """
+    where = f"{name} {os.fspath(path)}" if name else os.fspath(path)
+    p = Path(path)
+    if p.suffix.lower() != suffix or p.is_dir():
+        raise ValueError(f"{where}: expected the path of a {suffix} file to write")
+    folder = p.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir() or not os.access(folder, os.W_OK | os.X_OK):
+        raise ValueError(f"{where}: cannot be written ({folder} is not a writable folder)")
+    return p

@@ -242,8 +242,10 @@ def generate(
     config: SynthConfig = SynthConfig(),
     progress: Callable[[int], None] | None = None,
     model: Any = None,
+    preview: str | os.PathLike[str] | None = None,
 ) -> SynthSummary:
-    """Generate (or complete) samples ``0 .. n-1`` of a split, then assemble the JSONs.
+    """Generate (or complete) samples ``0 .. n-1`` of a split, then assemble the JSONs
+    (and, given ``preview``, a PNG sheet of the first samples with their overlays).
 
     Args:
         root: the data set folder (created if needed).
@@ -255,12 +257,16 @@ def generate(
         progress: called with the number of samples finished since the last call
             (skipped ones first, in one call).
         model: body model for the in-process mode (default: Anny, loaded once).
+        preview: a PNG file for the sheet of the first ``min(n, 8)`` samples
+            (:func:`clothwild.synth.preview.render_preview`), checked before any sample is
+            made.
 
     Returns:
         The :class:`SynthSummary`.
 
     Raises:
-        ValueError: for a bad argument or a folder made with other settings.
+        ValueError: for a bad argument (a preview path that cannot be written) or a folder
+            made with other settings.
     """
     if isinstance(n, bool) or not isinstance(n, int) or n < 1:
         raise ValueError(f"n must be a positive number of samples, got {n!r}")
@@ -269,6 +275,10 @@ def generate(
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 0:
         raise ValueError(f"workers must be a non-negative integer, got {workers!r}")
     split = check_split(split)
+    if preview is not None:
+        from clothwild.io.atomic import check_writable_file
+
+        check_writable_file(preview, ".png")
     root = Path(root)
     root.mkdir(parents=True, exist_ok=True)
     codes = CodeProvider(config.writer.codes).enabled  # fails early if codes are required
@@ -288,6 +298,10 @@ def generate(
     seconds = time.perf_counter() - t0
     logger.info("synthetic %s: %d generated, %d skipped in %.1f s", split, len(todo), skipped,
                 seconds)
+    if preview is not None:
+        from clothwild.synth.preview import render_preview
+
+        render_preview(preview, seed, split, config, count=min(n, 8), model=model)
     return SynthSummary(root, split, n, len(todo), skipped, seconds, stages.seconds, ann, codes)
 
 

@@ -17,7 +17,7 @@ import numpy as np
 from clothwild.render.raster import image_grid, save_png
 from clothwild.synth.render import RenderedSample
 
-__all__ = ["preview_tiles", "write_preview"]
+__all__ = ["preview_tiles", "render_preview", "write_preview"]
 
 
 def _part_colors() -> np.ndarray:
@@ -94,12 +94,18 @@ def render_preview(path: str | os.PathLike[str], seed: int, split: str, config=N
 
     Returns:
         The path written.
+
+    Raises:
+        ValueError: If ``count`` is below 1 or ``path`` cannot be written as a PNG (both
+            checked before any rendering).
     """
+    from clothwild.io.atomic import check_writable_file
     from clothwild.synth.engine import SampleGenerator, SynthConfig
     from clothwild.threads import torch_threads
 
     if count < 1:
         raise ValueError(f"preview count must be >= 1, got {count}")
+    check_writable_file(path, ".png")
     config = SynthConfig() if config is None else config
     with torch_threads(1):
         gen = SampleGenerator(Path(path).parent, seed, split, config, model)
