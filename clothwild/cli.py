@@ -1225,24 +1225,22 @@ def _run_bench(args: argparse.Namespace) -> int:
         from clothwild.bench.cloth_model import run_cloth_model_bench, run_width_comparison
 
         if args.compare_widths:
+            given = [o for o, v in (("--model", args.model), ("--garments", args.garments),
+                                    ("--fit-prior", args.fit_prior),
+                                    ("--write-card", args.write_card or None),
+                                    ("--heldout", None if args.heldout == 24 else 1))
+                     if v is not None]
+            if given:  # the comparison trains its own two networks: they were ignored
+                raise ValueError(f"--compare-widths takes none of {', '.join(given)}")
             run_width_comparison()
         else:
-            if args.write_card:  # before the benchmark's hour, not after it
-                from clothwild.cloth.trained import TrainedClothAssets
-
-                folder = Path(TrainedClothAssets(args.model).folder)
-                for name in ("bench.json", "MODEL_CARD.md"):
-                    if (folder / name).is_dir():
-                        raise ValueError(f"--write-card: {folder / name} is a folder; "
-                                         "expected the model card's file there")
             garments = None if args.garments is None else _garment_list(args.garments)
             extra = {} if args.fit_prior is None else {"fit_prior": args.fit_prior}
             result = run_cloth_model_bench(args.model, n_heldout=args.heldout,
-                                           garments=garments, **extra)
+                                           garments=garments, write_card=args.write_card,
+                                           **extra)
             if args.write_card:
-                from clothwild.cloth.model_card import write_model_card
-
-                print(f"wrote {write_model_card(args.model, result)}")
+                print(f"wrote {result['model_card']}")
         return 0
     if args.name == "synth":
         from clothwild.synth.bench import SynthBenchConfig, run_synth_bench

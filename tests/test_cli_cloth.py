@@ -78,6 +78,21 @@ def test_write_card_refuses_before_the_benchmark_and_writes_both_files_or_neithe
     with pytest.raises(IsADirectoryError):  # the library's write: both files or neither
         write_model_card(model, {"garments": {}})
     assert not (model / "bench.json").exists()
+    from clothwild.bench.cloth_model import run_cloth_model_bench
+
+    with pytest.raises(ValueError, match="MODEL_CARD.md is a folder"):  # before the hour
+        run_cloth_model_bench(str(model), n_heldout=1, garments=("shoes",), write_card=True)
+    (model / "MODEL_CARD.md").rmdir()
+    done = run_cloth_model_bench(str(model), n_heldout=1, garments=("shoes",), fit_steps=3,
+                                 fit_points=512, write_card=True)
+    assert done["model_card"] == str(model / "MODEL_CARD.md")
+    assert "shoes" in (model / "MODEL_CARD.md").read_text()
+    bench = json.loads((model / "bench.json").read_text())
+    assert bench["median_cd_mm"] == done["median_cd_mm"] and bench["fit_steps"] == 3
+    # the width comparison trains its own networks: the model's options are refused
+    assert main(["bench", "cloth-model", "--compare-widths", "--model", str(model),
+                 "--heldout", "3"]) == 2
+    assert "--compare-widths takes none of --model, --heldout" in capsys.readouterr().err
 
 
 def test_render_garments_writes_a_png(tiny_model, tmp_path):

@@ -168,16 +168,27 @@ def run_cloth_model_bench(
     folder: str | None = None, n_heldout: int = 24, fit_steps: int = 200,
     fit_prior: float = FIT_PRIOR,
     fit_points: int = 8192, seed: int = 10_000, garments: tuple[str, ...] | None = None,
+    write_card: bool = False,
 ) -> dict:
-    """Run the benchmark and return its summary (also printed)."""
+    """Run the benchmark and return its summary (also printed).
+
+    ``write_card``: also write the figures into the model folder's ``bench.json`` and
+    ``MODEL_CARD.md`` (:func:`clothwild.cloth.model_card.write_model_card`; the result's
+    ``model_card`` names the card), both files checked before the benchmark's hour.
+    """
     from clothwild.api import load_body_model
     from clothwild.cloth.config import garment_config
     from clothwild.cloth.garments import garment_extent, make_garment
     from clothwild.cloth.trained import TrainedClothAssets
     from clothwild.recon.pipeline import ReconConfig, decode_garment
 
-    model = load_body_model("anny")
     assets = TrainedClothAssets(folder)
+    if write_card:  # before the benchmark's hour, not after it
+        for name in ("bench.json", "MODEL_CARD.md"):
+            if (Path(assets.folder) / name).is_dir():
+                raise ValueError(f"{Path(assets.folder) / name} is a folder; expected the "
+                                 "model card's file there")
+    model = load_body_model("anny")
     todo = tuple(garments) if garments else assets.available()
     if not todo:
         raise AssetError(f"{assets.folder}: no trained decoders (expected {{garment}}.pt "
@@ -224,7 +235,8 @@ def run_cloth_model_bench(
             mesh, _, _ = decode_garment(assets, g, body, zc, zs, ReconConfig())
             got.append(garment_extent(g, mesh[0], body) if len(mesh[1]) else float("nan"))
         got_a = np.asarray(got)
-        control_error[g] = float(np.nanmax(np.abs(got_a - asked)) * seg)
+        err = np.abs(got_a - asked) * seg  # NaN where a control value decoded nothing
+        control_error[g] = float(np.nanmax(err)) if np.isfinite(err).any() else float("inf")
         monotonic[g] = bool(np.all(np.diff(got_a) > 0))
         details[g] = {"cd_mm": [round(c, 2) for c in cds], "from_extension": n_ext,
                       "control": name,
@@ -246,7 +258,12 @@ def run_cloth_model_bench(
               "model": str(Path(assets.folder)),
               "seconds": round(time.perf_counter() - t_start, 1)}
     print(json_line(result))
-    return {**result, "details": details}
+    out = {**result, "details": details}
+    if write_card:
+        from clothwild.cloth.model_card import write_model_card
+
+        out["model_card"] = str(write_model_card(folder, out))
+    return out
 
 
 def run_width_comparison(garment: str = "uppercloth", n_garments: int = 64, steps: int = 600,
