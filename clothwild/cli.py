@@ -239,7 +239,8 @@ def _build_parser() -> argparse.ArgumentParser:
                          "garments (codes fitted, decoded, Chamfer distance)")
     bc.add_argument("--model", default=None,
                     help="a model folder (default: the shipped one)")
-    bc.add_argument("--heldout", type=_positive_int, default=24, help="garments per type")
+    bc.add_argument("--heldout", type=_positive_int, default=None,
+                    help="garments per type (default 24)")
     bc.add_argument("--fit-prior", type=_finite_float, default=None,
                     help="weight of the code prior in the fits (default 1e-5)")
     bc.add_argument("--garments", default=None,
@@ -1228,7 +1229,7 @@ def _run_bench(args: argparse.Namespace) -> int:
             given = [o for o, v in (("--model", args.model), ("--garments", args.garments),
                                     ("--fit-prior", args.fit_prior),
                                     ("--write-card", args.write_card or None),
-                                    ("--heldout", None if args.heldout == 24 else 1))
+                                    ("--heldout", args.heldout))
                      if v is not None]
             if given:  # the comparison trains its own two networks: they were ignored
                 raise ValueError(f"--compare-widths takes none of {', '.join(given)}")
@@ -1236,7 +1237,8 @@ def _run_bench(args: argparse.Namespace) -> int:
         else:
             garments = None if args.garments is None else _garment_list(args.garments)
             extra = {} if args.fit_prior is None else {"fit_prior": args.fit_prior}
-            result = run_cloth_model_bench(args.model, n_heldout=args.heldout,
+            result = run_cloth_model_bench(args.model,
+                                           n_heldout=24 if args.heldout is None else args.heldout,
                                            garments=garments, write_card=args.write_card,
                                            **extra)
             if args.write_card:
