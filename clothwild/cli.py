@@ -1283,26 +1283,11 @@ def _run_bench(args: argparse.Namespace) -> int:
         print(json_line(result, sort_keys=True))
         return 0
     if args.name == "train-step":
-        from clothwild.train.bench import bench_train_step
+        from clothwild.train.bench import run_train_step_bench
 
         data, split = _bench_source(args.data, None)  # no split: its val split, else train
-        runs = {}
-        for kind in ("official", "shipped"):
-            r = bench_train_step(data, batch=args.batch, steps=args.steps,
-                                 threads=args.threads, decoders=kind, split=split)
-            runs[kind] = r
-            what = ("decoders of SMPLicit's widths (the release's loss network)"
-                    if kind == "official" else "clothwild's shipped cloth model")
-            print(f"ClothNet training step, batch {r['batch']}, {r['threads']} thread(s), "
-                  f"{r['backbone']}, {what}:")
-            print(f"  ours       {r['ours_step_s']:.2f} s/step  {r['ours_img_s']:.2f} images/s")
-            print(f"  reference  {r['reference_step_s']:.2f} s/step  "
-                  f"{r['reference_img_s']:.2f} images/s  (the release's dense L_dp)")
-            print(f"  ratio      {r['ratio']:.1f}x   (L_dp ours {r['dp_fast']:.6f}, "
-                  f"reference {r['dp_reference']:.6f})")
-        result = dict(runs["official"])
-        result["shipped_model"] = {k: runs["shipped"][k] for k in
-                                   ("ours_img_s", "reference_img_s", "ratio")}
+        result = run_train_step_bench(data, batch=args.batch, steps=args.steps,
+                                      threads=args.threads, split=split)
         print(json_line(result, sort_keys=True))
         return 0
     raise ValueError(f"unknown benchmark {args.name!r}")

@@ -586,3 +586,18 @@ def test_a_batch_of_gendered_people_on_the_smpl_body(tiny_synth, tmp_path):
         shape = BodyShape(("male", "female")[g])
         want = model.for_shape(shape).canonical(shape, "tpose").verts
         torch.testing.assert_close(verts[i], want.float())
+
+
+def test_bench_train_step_times_both_losses_and_both_cloth_models():
+    """``bench train-step``'s run: ours and the release's dense L_dp give the same loss
+    value, through decoders of SMPLicit's widths and through the shipped cloth model."""
+    from clothwild.train.bench import run_train_step_bench
+
+    lines: list[str] = []
+    r = run_train_step_bench(None, batch=1, steps=1, reference_steps=1, threads=2,
+                             report=lines.append)
+    assert r["decoders"] == "official" and r["batch"] == 1
+    assert r["dp_abs_diff"] < 1e-6 and r["dp_fast"] > 0
+    assert r["ratio"] == pytest.approx(r["ours_img_s"] / r["reference_img_s"])
+    assert set(r["shipped_model"]) == {"ours_img_s", "reference_img_s", "ratio"}
+    assert sum("ClothNet training step" in line for line in lines) == 2

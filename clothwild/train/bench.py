@@ -31,7 +31,7 @@ import torch
 
 from clothwild.names import BODY_PARTS, GARMENTS
 
-__all__ = ["bench_backbones", "bench_loss", "bench_train_step", "main"]
+__all__ = ["bench_backbones", "bench_loss", "bench_train_step", "main", "run_train_step_bench"]
 
 
 def _best_of(fn: Callable[[], object], repeats: int) -> float:
@@ -142,6 +142,34 @@ def bench_loss(
         "max_abs_diff": diff,
         "near_fraction": near / total,
     }
+
+
+def run_train_step_bench(data: str | None = None, batch: int = 8, steps: int = 3,
+                         threads: int | None = None, split: str | None = None,
+                         report: Callable[[str], None] = print, reference_steps: int = 2
+                         ) -> dict[str, object]:
+    """``clothwild bench train-step``: :func:`bench_train_step` through decoders of
+    SMPLicit's widths (the release's loss network), then through the shipped cloth model;
+    reports each and returns the first's figures with the second's images per second and
+    ratio under ``shipped_model`` (the JSON line's fields)."""
+    runs = {}
+    for kind in ("official", "shipped"):
+        r = bench_train_step(data, batch=batch, steps=steps, reference_steps=reference_steps,
+                             threads=threads, decoders=kind, split=split)
+        runs[kind] = r
+        what = ("decoders of SMPLicit's widths (the release's loss network)"
+                if kind == "official" else "clothwild's shipped cloth model")
+        report(f"ClothNet training step, batch {r['batch']}, {r['threads']} thread(s), "
+               f"{r['backbone']}, {what}:")
+        report(f"  ours       {r['ours_step_s']:.2f} s/step  {r['ours_img_s']:.2f} images/s")
+        report(f"  reference  {r['reference_step_s']:.2f} s/step  "
+               f"{r['reference_img_s']:.2f} images/s  (the release's dense L_dp)")
+        report(f"  ratio      {r['ratio']:.1f}x   (L_dp ours {r['dp_fast']:.6f}, "
+               f"reference {r['dp_reference']:.6f})")
+    result = dict(runs["official"])
+    result["shipped_model"] = {k: runs["shipped"][k] for k in
+                               ("ours_img_s", "reference_img_s", "ratio")}
+    return result
 
 
 def bench_train_step(data: str | None = None, batch: int = 8, steps: int = 3,
