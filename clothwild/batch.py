@@ -177,11 +177,20 @@ def reconstruct_batch(
 
     Returns:
         :class:`BatchSummary` (also written to ``out/summary.json``).
+
+    Raises:
+        NotADirectoryError: If ``out`` is a file.
+        ValueError: For a malformed box (each checked before the first image).
     """
+    from clothwild.photo import check_bbox, parse_bbox
+
     out = Path(out)
+    if out.exists() and not out.is_dir():  # before the images' reconstructions, not after
+        raise NotADirectoryError(f"{out}: a file; expected the output folder")
     base, images = list_images(source, exclude=out)
     summary = BatchSummary()
-    boxes = list(boxes or [])
+    boxes = [parse_bbox(b, f"boxes[{i}]") if isinstance(b, str) else check_bbox(b, f"boxes[{i}]")
+             for i, b in enumerate(boxes or [])]
     bar = None
     if progress:
         from tqdm import tqdm
@@ -189,7 +198,7 @@ def reconstruct_batch(
         bar = tqdm(total=len(images), unit="image", desc="reconstruct", dynamic_ncols=True)
     say = report or (lambda line: logger.warning("%s", line))
     settings = json.dumps({"pipeline": repr(getattr(pipeline, "config", None)),
-                           "boxes": [repr(b) for b in boxes]})
+                           "boxes": [[float(v) for v in b] for b in boxes]})
     try:
         _run(pipeline, images, result_dirs(out, base, images), boxes, settings, summary,
              say, bar)

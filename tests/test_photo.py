@@ -520,6 +520,39 @@ def test_a_batch_outlives_a_file_it_cannot_write_and_its_own_outputs(tmp_path):
                                                    ("a.png", "b.png", "c.png")]
 
 
+def test_a_batch_checks_its_folder_and_boxes_before_the_first_photo(tmp_path):
+    """A file for ``out`` and a malformed box were found photo by photo (every photo
+    reconstructed, then failed); a box given as a tuple or an array is the same setting,
+    so that a batch resumes whichever a caller passes."""
+    from clothwild.batch import reconstruct_batch
+
+    class Counting(_Fake):
+        calls = 0
+
+        def reconstruct(self, image, bbox=None):
+            Counting.calls += 1
+            return _Result()
+
+    src = tmp_path / "in"
+    src.mkdir()
+    for name in ("a.png", "b.png"):
+        (src / name).write_bytes(b"x")
+    (tmp_path / "file").write_text("")
+    with pytest.raises(NotADirectoryError, match="file: a file; expected the output folder"):
+        reconstruct_batch(Counting(), src, tmp_path / "file", progress=False)
+    with pytest.raises(ValueError, match=r"boxes\[1\]: expected x,y,w,h"):
+        reconstruct_batch(Counting(), src, tmp_path / "out", [(1, 2, 3, 4), (1, 2, 3)],
+                          progress=False)
+    assert Counting.calls == 0 and not (tmp_path / "out").exists()
+    out = tmp_path / "out"
+    first = reconstruct_batch(Counting(), src, out, [(10, 10, 20, 40)], progress=False)
+    again = reconstruct_batch(Counting(), src, out, [np.array([10.0, 10, 20, 40])],
+                              progress=False)
+    also = reconstruct_batch(Counting(), src, out, ["10,10,20,40"], progress=False)
+    assert first.counts["done"] == 2 and Counting.calls == 2
+    assert again.counts["skipped"] == also.counts["skipped"] == 2
+
+
 def test_one_or_several_people_replace_each_other_whole(tmp_path):
     """Two boxes into a folder of one person's files left the old files beside
     person0/ and person1/; one person after two left their folders."""
