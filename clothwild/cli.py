@@ -715,44 +715,19 @@ def _method_list(args: argparse.Namespace) -> list[str] | None:
     return _name_list(args.methods, "--methods")
 
 
-def _run_eval_pw3d(args: argparse.Namespace, root: str, split: str) -> dict:
-    """``eval reconstruct`` on 3DPW: the paper's CD against the registered clothed
-    templates (:mod:`clothwild.eval.pw3d`)."""
-    from clothwild.eval.pw3d import PW3D_METHODS, check_pw3d_methods
-    from clothwild.eval.runs import check_pw3d_bodies, pw3d_scores
-
-    if args.baselines_from is not None:
-        raise ValueError("--baselines-from applies to synthetic data (its baselines include "
-                         "the fits, which 3DPW cannot run)")
-    if args.seconds_from is not None:
-        raise ValueError("--seconds-from applies to synthetic data")
-    if args.every_photo:
-        raise ValueError("--every-photo applies to synthetic data (3DPW's person-frames are "
-                         "every 25th frame of each sequence)")
-    methods = check_pw3d_methods(_method_list(args) or PW3D_METHODS)
-    settings = _eval_settings(args)
-    check_pw3d_bodies(settings, args.pw3d_list, args.pw3d_pose2pose)
-    return pw3d_scores(root, split, settings, methods, args.limit, args.records,
-                       pw3d_list=args.pw3d_list, pw3d_pose2pose=args.pw3d_pose2pose)
-
-
 def _run_eval_reconstruct(args: argparse.Namespace) -> int:
-    from clothwild.eval.reconstruct import METHODS, check_methods
     from clothwild.eval.runs import reconstruction_scores
     from clothwild.io.markdown import plus_minus
 
-    name, root, split = _eval_source(args.data)
+    name, _, _ = _eval_source(args.data)
+    split, result = reconstruction_scores(
+        args.data, _eval_settings(args), args.limit, _method_list(args),
+        every_photo=args.every_photo, records=args.records,
+        baselines_from=args.baselines_from, seconds_from=args.seconds_from,
+        pw3d_list=args.pw3d_list, pw3d_pose2pose=args.pw3d_pose2pose)
     if name == "pw3d":
-        result = _run_eval_pw3d(args, root, split)
         what = f"3DPW {split}, {result['people']} person-frames ({result['failures']} failed)"
     else:
-        if args.pw3d_list or args.pw3d_pose2pose:
-            raise ValueError("--pw3d-list and --pw3d-pose2pose apply to --data pw3d:DIR")
-        methods = check_methods(_method_list(args) or METHODS, "--methods")
-        split, result = reconstruction_scores(
-            args.data, _eval_settings(args), args.limit, methods,
-            every_photo=args.every_photo, records=args.records,
-            baselines_from=args.baselines_from, seconds_from=args.seconds_from)
         what = (f"synthetic {split} split, {result['people']} photos ({result['failures']} "
                 f"failed; {result['photos_skipped']} photos of people already evaluated "
                 "skipped)")

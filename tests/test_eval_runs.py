@@ -156,3 +156,36 @@ def test_clothnet_run_is_eval_clothnet_without_the_cli(tiny_synth, tmp_path):
         clothnet_run(f"{tiny_synth}:val", settings, 2, baseline=tmp_path / "nothing.pt")
     with pytest.raises(ValueError, match="--garment-fidelity needs the true codes"):
         clothnet_run(f"pw3d:{tmp_path}:test", settings, 2, garment_fidelity=True)
+
+
+def test_reconstruction_scores_takes_3dpw_and_refuses_what_only_the_other_data_have(
+        tmp_path, monkeypatch):
+    """``pw3d:DIR`` goes to pw3d_scores (with 3DPW's default methods; it was refused as
+    "needs a synthetic data folder"), the synthetic-only options are refused there, and
+    the 3DPW-only ones on synthetic data."""
+    from clothwild.eval import runs
+    from clothwild.eval.pw3d import PW3D_METHODS
+    from clothwild.eval.runs import EvalSettings, reconstruction_scores
+
+    seen = {}
+
+    def fake(root, split, settings, methods=None, limit=None, records=None, **kw):
+        seen.update(root=root, split=split, methods=methods, limit=limit)
+        return {"people": 2, "failures": 0, "methods": {}}
+
+    monkeypatch.setattr(runs, "pw3d_scores", fake)
+    split, result = reconstruction_scores(f"pw3d:{tmp_path}", EvalSettings(), 3)
+    assert split == "test" and result["people"] == 2
+    assert seen == {"root": str(tmp_path), "split": "test", "methods": PW3D_METHODS,
+                    "limit": 3}
+    for kw, flag in (({"every_photo": True}, "--every-photo"),
+                     ({"baselines_from": "r.json"}, "--baselines-from"),
+                     ({"seconds_from": "r.json"}, "--seconds-from")):
+        with pytest.raises(ValueError, match=f"{flag} applies to synthetic data"):
+            reconstruction_scores(f"pw3d:{tmp_path}", EvalSettings(), None, **kw)
+    with pytest.raises(ValueError, match="not on 3DPW"):
+        reconstruction_scores(f"pw3d:{tmp_path}", EvalSettings(), None, ["smplicit_fits"])
+    with pytest.raises(ValueError, match="apply to --data pw3d:DIR"):
+        reconstruction_scores(str(tmp_path), EvalSettings(), None, pw3d_list="list.json")
+    with pytest.raises(ValueError, match="--methods: unknown"):
+        reconstruction_scores(str(tmp_path), EvalSettings(), None, ["nope"])

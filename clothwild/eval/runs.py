@@ -24,6 +24,7 @@ does the same without it::
 
 from __future__ import annotations
 
+import logging
 import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -31,6 +32,8 @@ from pathlib import Path
 from typing import Any
 
 from clothwild.names import EXISTENCE_THRESHOLD, check_model_choice
+
+logger = logging.getLogger(__name__)
 
 __all__ = ["ClothNetRun", "EvalSettings", "ReportConfig", "ReportRun", "check_pw3d_bodies",
            "clothnet_run", "clothnet_scores", "make_report", "parse_data_source", "pw3d_scores",
@@ -326,45 +329,85 @@ def reconstruction_scores(data: str, settings: EvalSettings, limit: int | None,
                           records: PathLike | None = None,
                           baselines_from: PathLike | None = None,
                           seconds_from: PathLike | None = None, what: str = "reconstruct",
-                          progress: bool = True) -> tuple[str, dict[str, Any]]:
-    """:func:`~clothwild.eval.reconstruct.evaluate_reconstruction` of the photo pipeline
-    on a synthetic data folder ``data`` (``DIR[:SPLIT]``).
+                          progress: bool = True, pw3d_list: PathLike | None = None,
+                          pw3d_pose2pose: PathLike | None = None
+                          ) -> tuple[str, dict[str, Any]]:
+    """The aligned CD (and BCC) of the photo pipeline and its baselines: on a synthetic
+    data folder ``data`` (``DIR[:SPLIT]``;
+    :func:`~clothwild.eval.reconstruct.evaluate_reconstruction`), or on 3DPW
+    (``pw3d:DIR[:SPLIT]``; :func:`pw3d_scores`, the paper's Table 2).
 
     Args:
         data: The folder and split (default test).
         settings: The pipeline's settings.
         limit: Photos (people, one photo each, without ``every_photo``).
         methods: Methods to score (default
-            :data:`~clothwild.eval.reconstruct.METHODS`).
-        every_photo: Every photo instead of each person's first.
+            :data:`~clothwild.eval.reconstruct.METHODS`; on 3DPW, which has no parsing
+            for the fits, :data:`~clothwild.eval.pw3d.PW3D_METHODS`).
+        every_photo: Every photo instead of each person's first (synthetic data).
         records, baselines_from, seconds_from: Records to keep and resume; earlier records
-            of the code-free methods; a timing run's records for the seconds.
+            of the code-free methods; a timing run's records for the seconds (the last two
+            synthetic data only).
         what: The command named in the error for data without 3D ground truth.
         progress: A progress bar.
+        pw3d_list, pw3d_pose2pose: 3DPW only: the release's person list and its Pose2Pose
+            bodies (:func:`pw3d_scores`).
 
     Returns:
-        The split and the result.
+        The split and the result (``failures`` counts the photos without a result; where
+        every photo failed the scores are all ``None`` and a warning is logged).
     """
-    from clothwild.eval.reconstruct import METHODS, evaluate_reconstruction
+    from clothwild.eval.reconstruct import METHODS, check_methods, evaluate_reconstruction
 
     name, root, split = parse_data_source(data)
     check_limit(limit)
+    if name == "pw3d":
+        from clothwild.eval.pw3d import PW3D_METHODS, check_pw3d_methods
+
+        for given, flag, why in ((baselines_from, "--baselines-from",
+                                  " (its baselines include the fits, which 3DPW cannot run)"),
+                                 (seconds_from, "--seconds-from", ""),
+                                 (every_photo or None, "--every-photo",
+                                  " (3DPW's person-frames are every 25th frame of each "
+                                  "sequence)")):
+            if given is not None:
+                raise ValueError(f"{flag} applies to synthetic data{why}")
+        chosen = check_pw3d_methods(tuple(methods or PW3D_METHODS))
+        check_pw3d_bodies(settings, pw3d_list, pw3d_pose2pose)
+        result = pw3d_scores(root, split, settings, chosen, limit, records,
+                             pw3d_list=pw3d_list, pw3d_pose2pose=pw3d_pose2pose,
+                             progress=progress)
+        return split, _warn_without_results(result, data)
+    if pw3d_list is not None or pw3d_pose2pose is not None:
+        raise ValueError("--pw3d-list and --pw3d-pose2pose apply to --data pw3d:DIR")
     if name != "synthetic":
-        raise ValueError(f"eval {what} needs 3D ground truth: a synthetic data folder")
+        raise ValueError(f"eval {what} needs 3D ground truth: a synthetic data folder or "
+                         "3DPW (pw3d:DIR)")
     if settings.body_model != "anny" or settings.cloth_model not in ("auto", "clothwild"):
         # the pipeline here is Anny's (settings.pipeline()): they were ignored
         raise ValueError("--body-model / --cloth-model apply to --data pw3d:DIR: the "
                          "synthetic photos are reconstructed with Anny and clothwild's "
                          "cloth model (their 3D ground truth is Anny's)")
+    chosen = check_methods(methods or METHODS, "--methods")
     pipe = settings.pipeline()
     try:
-        return split, evaluate_reconstruction(root, split, limit, pipe, progress=progress,
-                                              methods=tuple(methods or METHODS),
-                                              one_per_person=not every_photo,
-                                              records=records, baselines=baselines_from,
-                                              seconds=seconds_from)
+        result = evaluate_reconstruction(root, split, limit, pipe, progress=progress,
+                                         methods=tuple(chosen),
+                                         one_per_person=not every_photo,
+                                         records=records, baselines=baselines_from,
+                                         seconds=seconds_from)
     finally:
         pipe.close()
+    return split, _warn_without_results(result, data)
+
+
+def _warn_without_results(result: dict[str, Any], data: str) -> dict[str, Any]:
+    """``result``, after a warning where none of its photos gave a result."""
+    failed = int(result.get("failures", 0))
+    if failed and failed >= int(result.get("people", 0)):
+        logger.warning("%s: none of the %d photos gave a result; nothing was scored", data,
+                       failed)
+    return result
 
 
 def check_pw3d_bodies(settings: EvalSettings, pw3d_list: PathLike | None,
@@ -392,18 +435,21 @@ def pw3d_source(text: str, smpl_dir: PathLike | None, list_path: PathLike | None
     return root, split
 
 
-def pw3d_scores(root: PathLike, split: str, settings: EvalSettings, methods: Sequence[str],
-                limit: int | None, records: PathLike | None = None, *,
+def pw3d_scores(root: PathLike, split: str, settings: EvalSettings,
+                methods: Sequence[str] | None = None, limit: int | None = None,
+                records: PathLike | None = None, *,
                 pw3d_list: PathLike | None = None, pw3d_pose2pose: PathLike | None = None,
                 progress: bool = True) -> dict[str, Any]:
     """:func:`clothwild.eval.pw3d.evaluate_pw3d` (the paper's CD against 3DPW's clothed
-    templates) with the photo pipeline of ``settings`` and its body and cloth models."""
-    from clothwild.eval.pw3d import evaluate_pw3d
+    templates) with the photo pipeline of ``settings`` and its body and cloth models
+    (``methods`` default :data:`~clothwild.eval.pw3d.PW3D_METHODS`)."""
+    from clothwild.eval.pw3d import PW3D_METHODS, evaluate_pw3d
 
     pipe = settings.pipeline(pw3d=True)
     try:
         return evaluate_pw3d(root, split, limit, pipe, smpl_dir=settings.smpl_dir,
-                             methods=tuple(methods), records=records, progress=progress,
+                             methods=tuple(methods or PW3D_METHODS), records=records,
+                             progress=progress,
                              release_list=pw3d_list, pose2pose=pw3d_pose2pose)
     finally:
         pipe.close()
