@@ -796,59 +796,34 @@ def _no_result_status(scored: int, failed: int, data: str) -> int:
 
 
 def _run_eval_bodynet(args: argparse.Namespace) -> int:
-    from clothwild.eval.bodynet import evaluate_bodynet, fit_config_overrides
-    from clothwild.photo import Pipeline
+    from clothwild.eval.bodynet import fit_config_overrides
+    from clothwild.eval.runs import bodynet_scores
 
-    config = fit_config_overrides(args.fit)
-    name, root, split = _eval_source(args.data)
-    if name == "pw3d":
-        return _run_eval_bodynet_pw3d(args, root, split, config)
-    if args.body_model != "anny":  # the synthetic people are Anny's: it was ignored there
-        raise ValueError("--body-model applies to --data pw3d:DIR (the synthetic people are "
-                         "Anny's)")
-    if name != "synthetic":
-        raise ValueError("eval bodynet needs 3D ground truth: a synthetic data folder or "
-                         "3DPW (pw3d:DIR)")
-    pipe = Pipeline(fit=config)
-    try:
-        r = evaluate_bodynet(root, split, args.limit, pipe, config, progress=True)
-    finally:
-        pipe.close()
+    name, split, r = bodynet_scores(args.data, fit_config_overrides(args.fit), args.limit,
+                                    body_model=args.body_model, smpl_dir=args.smpl_dir,
+                                    pw3d_list=args.pw3d_list)
+    if name == "pw3d":  # the fit's PA-MPJPE on the 24 SMPL joints
+        fit = ("no fits" if not r["people"] else
+               f"PA-MPJPE {r['pa_mpjpe_mm']:.1f} mm (median {r['pa_mpjpe_median_mm']:.1f}, "
+               f"{100 * r['share_over_100mm']:.0f}% >= 100 mm) on the 24 SMPL joints")
+        print(f"BodyNet fit, 3DPW {split}, true gender: {r['people']} person-frames, "
+              f"{r['failures']} without a fit ({r['seconds_per_fit'] or 0:.2f} s per fit): "
+              f"{fit}")
+    else:
+        def line(what: str, s: dict) -> str:
+            if not s["people"]:
+                return f"  {what:<16} no people"
+            return (f"  {what:<16} {s['people']:>4} people  PA-MPJPE {s['pa_mpjpe_mm']:.1f} "
+                    f"mm (median {s['pa_mpjpe_median_mm']:.1f}, "
+                    f"{100 * s['share_over_100mm']:.0f}% >= 100 mm)  2D "
+                    f"{s['keypoint_px']:.2f} px (median)")
 
-    def line(what: str, s: dict) -> str:
-        if not s["people"]:
-            return f"  {what:<16} no people"
-        return (f"  {what:<16} {s['people']:>4} people  PA-MPJPE {s['pa_mpjpe_mm']:.1f} mm "
-                f"(median {s['pa_mpjpe_median_mm']:.1f}, {100 * s['share_over_100mm']:.0f}% "
-                f">= 100 mm)  2D {s['keypoint_px']:.2f} px (median)")
-
-    print(f"BodyNet fit, synthetic {split} split, first photo of each person, true gender "
-          f"({r['failures']} without a fit; {r['seconds_per_fit'] or 0:.2f} s per fit):")
-    print(line("all", r))
-    print(line("cut by the frame", r["truncated"]))
-    print(line("the others", r["not_truncated"]))
-    print(json.dumps(r))
-    return _no_result_status(r["people"], r["failures"], args.data)  # people: the fits
-
-
-def _run_eval_bodynet_pw3d(args: argparse.Namespace, root: str, split: str,
-                           config: Any) -> int:
-    """``eval bodynet`` on 3DPW: the fit's PA-MPJPE on the 24 SMPL joints."""
-    from clothwild.eval.pw3d import evaluate_pw3d_bodynet
-    from clothwild.photo import Pipeline
-
-    pipe = Pipeline(fit=config, body_model=args.body_model, smpl_dir=args.smpl_dir)
-    try:
-        r = evaluate_pw3d_bodynet(root, split, args.limit, pipe, config,
-                                  smpl_dir=args.smpl_dir, release_list=args.pw3d_list,
-                                  progress=True)
-    finally:
-        pipe.close()
-    fit = ("no fits" if not r["people"] else
-           f"PA-MPJPE {r['pa_mpjpe_mm']:.1f} mm (median {r['pa_mpjpe_median_mm']:.1f}, "
-           f"{100 * r['share_over_100mm']:.0f}% >= 100 mm) on the 24 SMPL joints")
-    print(f"BodyNet fit, 3DPW {split}, true gender: {r['people']} person-frames, "
-          f"{r['failures']} without a fit ({r['seconds_per_fit'] or 0:.2f} s per fit): {fit}")
+        print(f"BodyNet fit, synthetic {split} split, first photo of each person, true "
+              f"gender ({r['failures']} without a fit; {r['seconds_per_fit'] or 0:.2f} s per "
+              "fit):")
+        print(line("all", r))
+        print(line("cut by the frame", r["truncated"]))
+        print(line("the others", r["not_truncated"]))
     print(json.dumps(r))
     return _no_result_status(r["people"], r["failures"], args.data)  # people: the fits
 

@@ -674,10 +674,17 @@ class Pipeline:
 
     @_one_call_at_a_time
     def close(self) -> None:
-        """Release mediapipe."""
+        """Release mediapipe (a later call loads it again)."""
         if self._pose is not None:
             self._pose.close()
             self._pose = None
+
+    def __enter__(self) -> Pipeline:
+        """``with Pipeline(...) as pipe:`` closes it (:meth:`close`) at the block's end."""
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
     def _bodynet_beside_decoding(self, assets: Any) -> bool:
         choice = self.config.bodynet_beside_decoding

@@ -133,3 +133,29 @@ def test_cli_eval_bodynet_without_a_single_fit_exits_1(tmp_path, capsys, monkeyp
     assert "all              no people" in out
     assert json.loads(out.strip().splitlines()[-1])["failures"] == 2
     assert f"{tmp_path}: none of the 2 photos gave a result" in err
+
+
+def test_bodynet_scores_refuses_what_the_data_do_not_take_and_closes_its_pipelines(
+        tmp_path, monkeypatch):
+    """``clothwild.eval.runs.bodynet_scores`` is eval bodynet without the CLI: the
+    synthetic people are Anny's, only 3DPW has a release list, only 3D ground truth
+    scores; a pipeline made for a run is closed after it."""
+    from clothwild.eval.runs import bodynet_scores
+    from clothwild.photo import Pipeline
+
+    with pytest.raises(ValueError, match="--body-model applies to --data pw3d:DIR"):
+        bodynet_scores(str(tmp_path), body_model="smpl")
+    with pytest.raises(ValueError, match="--pw3d-list applies to --data pw3d:DIR"):
+        bodynet_scores(str(tmp_path), pw3d_list="list.json")
+    with pytest.raises(ValueError, match="needs 3D ground truth"):
+        bodynet_scores(f"coco:{tmp_path}")
+    closed = []
+    monkeypatch.setattr(Pipeline, "close", lambda self: closed.append(self))
+    monkeypatch.setattr("clothwild.eval.bodynet.evaluate_bodynet",
+                        lambda root, split, limit, pipe, config, progress: {"split": split})
+    assert bodynet_scores(str(tmp_path), progress=False) == ("synthetic", "test",
+                                                             {"split": "test"})
+    assert len(closed) == 1
+    with Pipeline() as pipe:
+        pass
+    assert closed[-1] is pipe

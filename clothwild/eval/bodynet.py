@@ -112,17 +112,17 @@ def fit_with_gender(pipe: Any, image: Any, bbox: Any, gender: str, config: FitCo
     return fit, time.perf_counter() - t0
 
 
-def evaluate_bodynet(root: str | Path, split: str = "val", limit: int | None = None,
+def evaluate_bodynet(root: str | Path, split: str = "test", limit: int | None = None,
                      pipeline: Any = None, config: FitConfig = FitConfig(),
                      progress: bool = False) -> dict[str, Any]:
     """Score the body fit on the first photo of each of the first ``limit`` people.
 
     Args:
         root: A synthetic data folder (``clothwild synth``).
-        split: Its split.
+        split: Its split (default test, as ``eval bodynet``).
         limit: People (default: all).
         pipeline: The :class:`~clothwild.photo.Pipeline` whose detector and body model
-            are used (default: a new one).
+            are used (default: a new one, closed afterwards).
         config: The fit's settings.
         progress: Show a progress bar.
 
@@ -141,8 +141,11 @@ def evaluate_bodynet(root: str | Path, split: str = "val", limit: int | None = N
     from clothwild.photo import Pipeline
     from clothwild.synth.charts import build_body_charts
 
+    if pipeline is None:
+        with Pipeline(fit=config) as own:
+            return evaluate_bodynet(root, split, limit, own, config, progress)
     root = Path(root)
-    pipe = pipeline or Pipeline()
+    pipe = pipeline
     model = pipe.body_model
     if model.name != "anny":
         raise ValueError("eval bodynet scores Anny fits against the synthetic data's Anny "

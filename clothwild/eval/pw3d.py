@@ -421,7 +421,8 @@ def evaluate_pw3d_bodynet(root: str | Path, split: str = "test", limit: int | No
 
     Args:
         root, split, limit, smpl_dir, release_list, progress: As :func:`evaluate_pw3d`.
-        pipeline: The photo pipeline whose detector and body model are used.
+        pipeline: The photo pipeline whose detector and body model are used (default: a
+            new one, Anny's, closed afterwards).
         config: The fit's :class:`~clothwild.bodynet.fit.FitConfig` (default: the
             pipeline's defaults).
 
@@ -440,8 +441,12 @@ def evaluate_pw3d_bodynet(root: str | Path, split: str = "test", limit: int | No
     from clothwild.photo import Pipeline
 
     config = config or FitConfig()
+    if pipeline is None:
+        with Pipeline(fit=config) as own:
+            return evaluate_pw3d_bodynet(root, split, limit, own, config, smpl_dir,
+                                         release_list, progress)
     dataset, bodies = open_pw3d(root, split, smpl_dir, release_list)
-    pipe = pipeline or Pipeline()
+    pipe = pipeline
     model = pipe.body_model
     n = len(dataset) if limit is None else min(int(limit), len(dataset))
     errors: list[float] = []

@@ -410,6 +410,60 @@ def _warn_without_results(result: dict[str, Any], data: str) -> dict[str, Any]:
     return result
 
 
+def bodynet_scores(data: str, fit: Any = None, limit: int | None = None, *,
+                   body_model: str = "anny", smpl_dir: PathLike | None = None,
+                   pw3d_list: PathLike | None = None, progress: bool = True
+                   ) -> tuple[str, str, dict[str, Any]]:
+    """``clothwild eval bodynet``: the body fit alone against 3D ground truth, on a
+    synthetic data folder (``DIR[:SPLIT]``, Anny's keypoints;
+    :func:`~clothwild.eval.bodynet.evaluate_bodynet`) or on 3DPW (``pw3d:DIR[:SPLIT]``,
+    the 24 SMPL joints; :func:`~clothwild.eval.pw3d.evaluate_pw3d_bodynet`), with a
+    pipeline of ``body_model`` made and closed here.
+
+    Args:
+        data: The data and split (default test).
+        fit: The fit's :class:`~clothwild.bodynet.fit.FitConfig` (default: the
+            pipeline's).
+        limit: People (default: all).
+        body_model, smpl_dir: The body model fitted (3DPW only: the synthetic people are
+            Anny's).
+        pw3d_list: 3DPW only: the release's person list.
+        progress: A progress bar.
+
+    Returns:
+        ``(data name, split, result)``.
+
+    Raises:
+        ValueError: For data without 3D ground truth, or an option the data do not take.
+    """
+    from clothwild.bodynet.fit import FitConfig
+    from clothwild.photo import Pipeline
+
+    config = fit or FitConfig()
+    name, root, split = parse_data_source(data)
+    check_limit(limit)
+    if name == "pw3d":
+        from clothwild.eval.pw3d import evaluate_pw3d_bodynet
+
+        with Pipeline(fit=config, body_model=body_model, smpl_dir=smpl_dir) as pipe:
+            return name, split, evaluate_pw3d_bodynet(
+                root, split, limit, pipe, config, smpl_dir=smpl_dir, release_list=pw3d_list,
+                progress=progress)
+    if body_model != "anny":  # the synthetic people are Anny's: it was ignored there
+        raise ValueError("--body-model applies to --data pw3d:DIR (the synthetic people are "
+                         "Anny's)")
+    if pw3d_list is not None:
+        raise ValueError("--pw3d-list applies to --data pw3d:DIR")
+    if name != "synthetic":
+        raise ValueError("eval bodynet needs 3D ground truth: a synthetic data folder or "
+                         "3DPW (pw3d:DIR)")
+    from clothwild.eval.bodynet import evaluate_bodynet
+
+    with Pipeline(fit=config) as pipe:
+        return name, split, evaluate_bodynet(root, split, limit, pipe, config,
+                                             progress=progress)
+
+
 def check_pw3d_bodies(settings: EvalSettings, pw3d_list: PathLike | None,
                       pw3d_pose2pose: PathLike | None) -> None:
     """The release's Pose2Pose bodies need its list and the SMPL body model."""
