@@ -533,10 +533,7 @@ def _garment_list(text: str) -> tuple[str, ...]:
 def _data_source(text: str):
     from clothwild.train.loop import DataSource
 
-    parts = text.split(":")
-    if len(parts) not in (2, 3) or not all(parts):
-        raise ValueError(f"--data {text!r}: expected NAME:DIR or NAME:DIR:SPLIT")
-    return DataSource(*parts)
+    return DataSource.parse(text)
 
 
 def _run_train_clothnet(args: argparse.Namespace) -> int:
@@ -566,94 +563,45 @@ def _run_train_clothnet(args: argparse.Namespace) -> int:
     return 0
 
 
-def _head_refit_source(args: argparse.Namespace, what: str, data_hint: str) -> Any:
-    """The one ``--data`` source of ``train gender-head`` / ``code-heads`` (``--init`` too
-    must be given), or ``ValueError`` naming what is missing."""
+def _head_refit_data(args: argparse.Namespace, what: str, data_hint: str) -> str:
+    """The one ``--data`` of ``train gender-head`` / ``code-heads`` (``--init`` too must be
+    given), or ``ValueError`` naming what is missing."""
     if not args.init:
         raise ValueError(f"train {what} needs --init (the trained ClothNet weights)")
     if not args.data or len(args.data) != 1:
         raise ValueError(f"train {what} needs one --data {data_hint}")
-    return _data_source(args.data[0])
-
-
-def _head_refit_inputs(args: argparse.Namespace, source: Any) -> tuple[Any, Any, Any]:
-    """``(net, train, val)`` of a head refit: the ``--init`` weights, the ``--data``
-    people and the ``--val`` people (or ``None``), all without augmentation; applies
-    ``--threads``."""
-    import torch
-
-    from clothwild.data import load_dataset
-    from clothwild.train.loop import load_clothnet_weights
-
-    net = load_clothnet_weights(args.init)
-    train = load_dataset(source.name, source.root, source.split or "train", augment=False,
-                         **source.options)
-    val = None
-    if args.val:  # held-out people that choose settings: the val split, never test's
-        name, root, split = _eval_source(args.val, "val", "--val")
-        val = load_dataset(name, root, split, augment=False)
-    if args.threads:
-        torch.set_num_threads(args.threads)
-    return net, train, val
-
-
-def _write_head_refit(args: argparse.Namespace, net: Any, name: str,
-                      doc: dict[str, Any]) -> Path:
-    """Write a head refit's ``clothnet.pt`` and its ``name`` JSON (``doc`` after the
-    command's ``init``, ``data`` and ``val``) into ``-o``; returns the weights' path."""
-    from clothwild.io.atomic import atomic_write_text
-    from clothwild.train.loop import save_clothnet_weights
-
-    out = Path(args.out)
-    weights = save_clothnet_weights(out / "clothnet.pt", net)
-    doc = {"init": str(args.init), "data": args.data[0], "val": args.val, **doc}
-    atomic_write_text(out / name, json.dumps(doc, indent=2) + "\n")
-    return Path(weights)
+    return args.data[0]
 
 
 def _run_train_gender_head(args: argparse.Namespace) -> int:
-    from clothwild.train.heads import GenderHeadConfig, refit_gender_head
+    from clothwild.train.heads import GenderHeadConfig, gender_head_run
 
-    source = _head_refit_source(args, "gender-head", "NAME:DIR[:SPLIT] (the people to fit "
-                                "on)")
-    net, train, val = _head_refit_inputs(args, source)
+    data = _head_refit_data(args, "gender-head", "NAME:DIR[:SPLIT] (the people to fit on)")
     config = GenderHeadConfig(limit=args.limit,
                               workers=1 if args.workers is None else args.workers)
-    summary = refit_gender_head(net, train, config, val=val, progress=True)
-    weights = _write_head_refit(args, net, "gender_head.json", {
-        "config": {"l2": config.l2, "max_iter": config.max_iter, "limit": config.limit},
-        **summary})
+    summary = gender_head_run(args.init, data, args.out, config, val=args.val,
+                              threads=args.threads)
     print(f"gender head refit on {summary['people']} people: train accuracy "
           f"{summary['train_acc_before']:.3f} -> {summary['train_acc_after']:.3f}"
-          + ("" if val is None else f"; held-out {summary['val_acc_before']:.3f} -> "
+          + ("" if args.val is None else f"; held-out {summary['val_acc_before']:.3f} -> "
              f"{summary['val_acc_after']:.3f} ({summary['val_people']} people)"))
-    print(f"weights in {weights}")
+    print(f"weights in {summary['weights']}")
     return 0
 
 
 def _run_train_code_heads(args: argparse.Namespace) -> int:
-    from clothwild.train.heads import CodeHeadConfig, refit_code_heads
+    from clothwild.train.heads import CodeHeadConfig, code_heads_run
 
-    source = _head_refit_source(args, "code-heads", "synthetic:DIR[:SPLIT] (the people to "
-                                "fit on, written with their garments' codes)")
-    if source.name != "synthetic":
-        raise ValueError(f"train code-heads: --data {args.data[0]}: the true codes exist "
-                         "only in clothwild's synthetic data (synthetic:DIR[:SPLIT])")
+    data = _head_refit_data(args, "code-heads", "synthetic:DIR[:SPLIT] (the people to fit "
+                            "on, written with their garments' codes)")
     defaults = CodeHeadConfig()
     config = CodeHeadConfig(l2=tuple(args.l2) if args.l2 else defaults.l2,
                             blend=defaults.blend if args.blend is None else args.blend,
                             garments=tuple(_name_list(args.garments, "--garments")),
                             limit=args.limit,
                             workers=1 if args.workers is None else args.workers)
-    if args.val is None and len(config.l2) > 1:
-        raise ValueError("train code-heads needs --val DIR[:SPLIT] (held-out synthetic "
-                         "people) to choose among several --l2, or exactly one --l2")
-    net, train, val = _head_refit_inputs(args, source)
-    summary = refit_code_heads(net, train, config, val=val, progress=True)
-    weights = _write_head_refit(args, net, "code_heads.json", {
-        "config": {"l2": list(config.l2), "blend": config.blend,
-                   "garments": list(config.garments), "limit": config.limit},
-        **summary})
+    summary = code_heads_run(args.init, data, args.out, config, val=args.val,
+                             threads=args.threads)
     for g, e in summary["garments"].items():
         line = f"{g}: {e['train_people']} people, l2 {e['l2']:g}"
         if e["before"] is not None:
@@ -662,7 +610,7 @@ def _run_train_code_heads(args: argparse.Namespace) -> int:
                      f"{a['mse']:.3f}, correlation {b['correlation']:.2f} -> "
                      f"{a['correlation']:.2f}, spread {b['spread']:.2f} -> {a['spread']:.2f}")
         print(line)
-    print(f"weights in {weights}")
+    print(f"weights in {summary['weights']}")
     return 0
 
 

@@ -233,3 +233,20 @@ def test_refit_code_heads_from_given_features_equals_extracting_them(coded_synth
                                0.5 * w0 + 0.5 * full.cloth_net.z_style_shoes[0].weight)
     with pytest.raises(ValueError, match="features"):
         refit_code_heads(copy.deepcopy(net), data, config, val=data, features=(f[:2], f))
+
+
+def test_the_head_refit_runs_refuse_before_loading_anything(tmp_path):
+    """``code_heads_run`` / ``gender_head_run`` are the train commands without the CLI:
+    their refusals come before the weights or the data are read."""
+    from clothwild.train.heads import CodeHeadConfig, code_heads_run, gender_head_run
+    from clothwild.train.loop import DataSource
+
+    nope = tmp_path / "no.pt"
+    with pytest.raises(ValueError, match="the true codes exist only in clothwild's synthetic"):
+        code_heads_run(nope, "coco:DIR:train2017", tmp_path / "o")
+    with pytest.raises(ValueError, match="needs --val"):
+        code_heads_run(nope, DataSource("synthetic", str(tmp_path)), tmp_path / "o",
+                       CodeHeadConfig(l2=(0.1, 1.0)))
+    with pytest.raises(ValueError, match="expected NAME:DIR or NAME:DIR:SPLIT"):
+        gender_head_run(nope, "just-a-folder", tmp_path / "o")
+    assert not (tmp_path / "o").exists()

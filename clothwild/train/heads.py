@@ -33,8 +33,11 @@ synthetic:DIR:train --val DIR:val -o OUT`` runs it.
 from __future__ import annotations
 
 import logging
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -43,8 +46,9 @@ from clothwild.data.sample import Sample
 from clothwild.names import GARMENTS, check_garment
 from clothwild.net.clothnet import ClothNet
 
-__all__ = ["CodeHeadConfig", "GenderHeadConfig", "backbone_features", "fit_code_head",
-           "fit_gender_head", "refit_code_heads", "refit_gender_head", "true_codes"]
+__all__ = ["CodeHeadConfig", "GenderHeadConfig", "backbone_features", "code_heads_run",
+           "fit_code_head", "fit_gender_head", "gender_head_run", "refit_code_heads",
+           "refit_gender_head", "true_codes"]
 
 logger = logging.getLogger(__name__)
 
@@ -454,3 +458,117 @@ def refit_code_heads(net: ClothNet, train: Sequence[Sample],
         out["garments"][g] = entry  # type: ignore[index]
     logger.info("code heads refit: %s", out)
     return out
+
+
+# ----------------------------------------------------------------------------- runs
+
+
+def _refit_inputs(init: str | os.PathLike[str], data: Any, val: str | None,
+                  threads: int | None) -> tuple[ClothNet, Any, Any, Any]:
+    """``(net, train people, held-out people or None, the data source)`` of a head refit:
+    the ``init`` weights, ``data`` (a :class:`~clothwild.train.loop.DataSource` or
+    ``NAME:DIR[:SPLIT]``, split default train) and ``val`` (``[NAME:]DIR[:SPLIT]``, split
+    default val: held-out people that choose settings, never the test split's), all
+    without augmentation; ``threads`` applied to the process (the refit's own run)."""
+    from clothwild.data import load_dataset
+    from clothwild.train.loop import DataSource, load_clothnet_weights
+
+    if isinstance(data, str):
+        data = DataSource.parse(data)
+    if not isinstance(data, DataSource):
+        raise ValueError(f"data: expected a DataSource or NAME:DIR[:SPLIT], got {data!r:.60}")
+    net = load_clothnet_weights(init)
+    train = load_dataset(data.name, data.root, data.split or "train", augment=False,
+                         **data.options)
+    held = None
+    if val:
+        from clothwild.eval.runs import parse_data_source
+
+        name, root, split = parse_data_source(val, "val", "--val")
+        held = load_dataset(name, root, split, augment=False)
+    if threads:
+        torch.set_num_threads(threads)
+    return net, train, held, data
+
+
+def _write_refit(out: str | os.PathLike[str], net: ClothNet, name: str,
+                 doc: dict[str, Any]) -> Path:
+    """Write a head refit's ``clothnet.pt`` and its ``name`` record into ``out``; returns
+    the weights' path."""
+    import json
+
+    from clothwild.io.atomic import atomic_write_text
+    from clothwild.train.loop import save_clothnet_weights
+
+    weights = save_clothnet_weights(Path(out) / "clothnet.pt", net)
+    atomic_write_text(Path(out) / name, json.dumps(doc, indent=2) + "\n")
+    return Path(weights)
+
+
+def _source_text(data: Any) -> str:
+    return data if isinstance(data, str) else ":".join((data.name, data.root, data.split))
+
+
+def gender_head_run(init: str | os.PathLike[str], data: Any, out: str | os.PathLike[str],
+                    config: GenderHeadConfig = GenderHeadConfig(), val: str | None = None,
+                    threads: int | None = None, progress: bool = True) -> dict[str, Any]:
+    """``clothwild train gender-head``: :func:`refit_gender_head` of the ``init`` weights
+    on ``data``'s people (scored on ``val``'s before and after), written into ``out`` as
+    ``clothnet.pt`` and ``gender_head.json``.
+
+    Args:
+        init: The trained ClothNet weights.
+        data: The people to fit on: a :class:`~clothwild.train.loop.DataSource` or
+            ``NAME:DIR[:SPLIT]``.
+        out: The output folder.
+        config: The refit's settings.
+        val: Held-out people, ``[NAME:]DIR[:SPLIT]`` (split default val).
+        threads: CPU threads.
+        progress: A progress bar.
+
+    Returns:
+        The record written (``gender_head.json``) with ``weights``, the weights' path.
+    """
+    net, train, held, _ = _refit_inputs(init, data, val, threads)
+    summary = refit_gender_head(net, train, config, val=held, progress=progress)
+    doc = {"init": str(init), "data": _source_text(data), "val": val,
+           "config": {"l2": config.l2, "max_iter": config.max_iter, "limit": config.limit},
+           **summary}
+    return {**doc, "weights": str(_write_refit(out, net, "gender_head.json", doc))}
+
+
+def code_heads_run(init: str | os.PathLike[str], data: Any, out: str | os.PathLike[str],
+                   config: CodeHeadConfig = CodeHeadConfig(), val: str | None = None,
+                   threads: int | None = None, progress: bool = True) -> dict[str, Any]:
+    """``clothwild train code-heads``: :func:`refit_code_heads` of the ``init`` weights on
+    the true codes of ``data``'s synthetic people (``l2`` chosen and the codes scored on
+    ``val``'s), written into ``out`` as ``clothnet.pt`` and ``code_heads.json``.
+
+    Args:
+        init, out, threads, progress: As :func:`gender_head_run`.
+        data: Synthetic people written with their garments' codes: a
+            :class:`~clothwild.train.loop.DataSource` or ``synthetic:DIR[:SPLIT]``.
+        config: The refit's settings.
+        val: Held-out synthetic people, ``[synthetic:]DIR[:SPLIT]`` (split default val);
+            needed to choose among several ``config.l2``.
+
+    Returns:
+        The record written (``code_heads.json``) with ``weights``, the weights' path.
+
+    Raises:
+        ValueError: For data other than synthetic, or several penalties without ``val``.
+    """
+    source = _source_text(data)
+    if not source.startswith("synthetic:"):
+        raise ValueError(f"train code-heads: --data {source}: the true codes exist only in "
+                         "clothwild's synthetic data (synthetic:DIR[:SPLIT])")
+    if val is None and len(config.l2) > 1:
+        raise ValueError("train code-heads needs --val DIR[:SPLIT] (held-out synthetic "
+                         "people) to choose among several --l2, or exactly one --l2")
+    net, train, held, _ = _refit_inputs(init, data, val, threads)
+    summary = refit_code_heads(net, train, config, val=held, progress=progress)
+    doc = {"init": str(init), "data": source, "val": val,
+           "config": {"l2": list(config.l2), "blend": config.blend,
+                      "garments": list(config.garments), "limit": config.limit},
+           **summary}
+    return {**doc, "weights": str(_write_refit(out, net, "code_heads.json", doc))}

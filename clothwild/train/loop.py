@@ -128,6 +128,14 @@ class DataSource:
     split: str = "train"
     options: Mapping[str, Any] = field(default_factory=dict)
 
+    @classmethod
+    def parse(cls, text: str, option: str = "--data") -> DataSource:
+        """``NAME:DIR`` or ``NAME:DIR:SPLIT`` (``ValueError`` naming ``option`` else)."""
+        parts = text.split(":") if isinstance(text, str) else []
+        if len(parts) not in (2, 3) or not all(parts):
+            raise ValueError(f"{option} {text!r}: expected NAME:DIR or NAME:DIR:SPLIT")
+        return cls(*parts)
+
 
 @dataclass(frozen=True)
 class ClothNetTrainConfig:
