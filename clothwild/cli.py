@@ -104,6 +104,18 @@ class _Parser(argparse.ArgumentParser):
         super().__init__(*args, **kwargs)
 
 
+def _innermost(parser: argparse.ArgumentParser, args: argparse.Namespace
+               ) -> argparse.ArgumentParser:
+    """The subcommand's parser ``args`` were parsed by (``bench decode``'s for ``clothwild
+    bench decode ...``), so that its errors print its own usage line."""
+    while True:
+        subs = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+        name = getattr(args, subs[0].dest, None) if subs else None
+        if name not in (subs[0].choices if subs else {}):
+            return parser
+        parser = subs[0].choices[name]
+
+
 def _build_parser() -> argparse.ArgumentParser:
     from clothwild import __version__
 
@@ -1268,7 +1280,9 @@ def main(argv: Sequence[str] | None = None, *, end_by_signal: bool = False) -> i
         signal.signal(signal.SIGTERM, _terminate)
     parser = _build_parser()
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        if extra:  # refused by the (sub)command they were given to, with its usage line
+            _innermost(parser, args).error(f"unrecognized arguments: {' '.join(extra)}")
     except SystemExit as done:  # --help, or a usage error argparse has printed
         return 0 if done.code is None else done.code if isinstance(done.code, int) else 2
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,

@@ -336,7 +336,11 @@ def test_bench_refuses_another_benchmarks_option(argv, capsys):
     # each benchmark takes only the options it reads (they were all accepted, and those of
     # another benchmark ignored: `bench decode --n 3` ran the whole decode benchmark)
     assert main(argv) == 2
-    assert f"unrecognized arguments: {' '.join(argv[2:])}" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert f"unrecognized arguments: {' '.join(argv[2:])}" in err
+    # with the usage line of the command it was given to, not the top level's
+    assert err.startswith(f"usage: clothwild {argv[0]} {argv[1]} ") and \
+        f"clothwild {argv[0]} {argv[1]}: error:" in err
 
 
 def test_empty_lists_and_paths_are_refused(dirs, tmp_path, capsys):
