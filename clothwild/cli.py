@@ -1012,8 +1012,6 @@ def _run_animate(args: argparse.Namespace) -> int:
 
 
 def _run_train(args: argparse.Namespace) -> int:
-    from dataclasses import replace
-    from pathlib import Path
 
     if args.what == "clothnet":
         return _run_train_clothnet(args)
@@ -1023,20 +1021,13 @@ def _run_train(args: argparse.Namespace) -> int:
         return _run_train_code_heads(args)
 
     from clothwild.api import load_body_model
-    from clothwild.cloth.decoder import DecoderWidths
-    from clothwild.cloth.train import NARROW_WIDTHS, default_train_config, train_cloth_model
+    from clothwild.cloth.train import cloth_train_config, train_cloth_model
 
     garments = _garment_list(args.garments)
-    widths = NARROW_WIDTHS if args.widths == "narrow" else DecoderWidths()
-    configs = {}
-    for g in garments:
-        c = default_train_config(g, widths=widths, seed=args.seed or 0)
-        if args.no_extension:
-            c = c.first_stage()
-        c = c.with_budget(args.steps, args.n_garments)  # the coat's extension in proportion
-        if args.lambda_z is not None:
-            c = replace(c, lambda_z=args.lambda_z)
-        configs[g] = c
+    configs = {g: cloth_train_config(g, widths=args.widths, seed=args.seed or 0,
+                                     steps=args.steps, n_garments=args.n_garments,
+                                     extension=not args.no_extension, lambda_z=args.lambda_z)
+               for g in garments}
     summary = train_cloth_model(load_body_model("anny"), Path(args.out), garments, configs)
     for g in garments:
         m = summary.get(g)

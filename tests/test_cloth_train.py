@@ -447,3 +447,21 @@ def test_damaged_training_files_are_named(tiny_set, tmp_path):
     ckpt.write_bytes(b"PK\x03\x04 truncated")
     with pytest.raises(AssetError, match="ckpt-pants.pt: not a readable cloth-model training"):
         train_decoder(tiny_set, cfg, checkpoint=ckpt)
+
+
+def test_cloth_train_config_is_the_commands_settings():
+    """``cloth_train_config``: the shipped settings at the asked widths, budget, stage and
+    prior; what ``train cloth-model`` trains with."""
+    from clothwild.cloth.decoder import DecoderWidths
+    from clothwild.cloth.train import NARROW_WIDTHS, cloth_train_config, default_train_config
+
+    assert cloth_train_config("coat") == default_train_config("coat", widths=NARROW_WIDTHS,
+                                                              seed=0)
+    c = cloth_train_config("coat", widths="official", seed=3, steps=10, n_garments=4,
+                           extension=False, lambda_z=0.5)
+    assert c.widths == DecoderWidths() and c.seed == 3 and c.lambda_z == 0.5
+    assert c.extension is None and c.steps == 10 and c.n_garments == 4
+    with_ext = cloth_train_config("coat", steps=10)
+    assert with_ext.extension is not None and with_ext.steps == 10
+    with pytest.raises(ValueError, match="widths: expected 'narrow' or 'official'"):
+        cloth_train_config("coat", widths="wide")

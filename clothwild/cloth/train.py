@@ -493,6 +493,24 @@ def default_train_config(garment: str, **overrides) -> TrainConfig:
     return replace(TrainConfig(garment=g, extension=DEFAULT_EXTENSIONS.get(g)), **overrides)
 
 
+def cloth_train_config(garment: str, *, widths: str = "narrow", seed: int = 0,
+                       steps: int | None = None, n_garments: int | None = None,
+                       extension: bool = True, lambda_z: float | None = None) -> TrainConfig:
+    """``clothwild train cloth-model``'s settings for one garment: the shipped decoder's
+    (:func:`default_train_config`) at ``widths`` (``narrow``, the shipped ones, or
+    ``official``, SMPLicit's), without the extension stage (the coat's short sleeves)
+    unless ``extension``, with ``steps`` / ``n_garments`` overriding the budget (the
+    extension stage's in proportion) and ``lambda_z`` the codes' prior weight."""
+    if widths not in ("narrow", "official"):
+        raise ValueError(f"widths: expected 'narrow' or 'official', got {widths!r}")
+    c = default_train_config(garment, widths=NARROW_WIDTHS if widths == "narrow"
+                             else DecoderWidths(), seed=seed)
+    if not extension:
+        c = c.first_stage()
+    c = c.with_budget(steps, n_garments)
+    return c if lambda_z is None else replace(c, lambda_z=lambda_z)
+
+
 def widths_from_dict(d: dict) -> DecoderWidths:
     return DecoderWidths(int(d["cloth"]), tuple(d["query"]), tuple(d["trunk"]))
 
