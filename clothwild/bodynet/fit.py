@@ -187,8 +187,13 @@ class PosedKeypoints:
     number of small autograd operations rather than arithmetic: only the joints the
     keypoints depend on (the fitted bones, the bones skinning the keypoint vertices, and
     their ancestors; 54 of Anny's 104) are posed; frames are rotation plus translation
-    instead of 4x4 matrices; the constant parent-to-child rest transforms and inverse rest
-    frames are computed once. Equal to the general path up to float32 rounding (tested).
+    instead of 4x4 matrices; and since only the fitted bones (and the root) rotate, every
+    chain of joints between two of them is one constant transform, composed once here: the
+    kinematic chain runs over the tree of the fitted bones (6 levels for Anny's 16, where
+    the posed joints have 15), and every other joint is its nearest fitted ancestor's frame
+    times its constant chain, all in one product. Equal to the general path up to float32
+    rounding (tested); about 2x faster, forward and backward, than posing each level of
+    the joints' own tree.
     """
 
     def __init__(self, model: BodyModel, rest_frames: Tensor, keys: KeypointModel,
@@ -214,32 +219,60 @@ class PosedKeypoints:
         pos = {j: i for i, j in enumerate(order)}
         sp = np.array([pos[int(parents[j])] if parents[j] >= 0 else -1 for j in order])
         frames = rest_frames.double()[torch.as_tensor(order)]
-        rel = frames.clone()
+        rel = frames.clone()  # parent-to-child rest transforms (the root's: its frame)
         child = torch.as_tensor(np.flatnonzero(sp >= 0))
         rel[child] = torch.linalg.inv(frames[torch.as_tensor(sp[child.numpy()])]) @ frames[child]
         inv = torch.linalg.inv(frames)
-        self.rel_R, self.rel_t = rel[:, :3, :3].float(), rel[:, :3, 3].float()
         self.inv_R, self.inv_t = inv[:, :3, :3].float(), inv[:, :3, 3].float()
         self.weights = w[:, torch.as_tensor(order)]
         self.vertex_weights = keys.vertex_weights.float()
         self.joint_weights = keys.joint_weights.float()[:, torch.as_tensor(order)]
-        # per kinematic level: its joints (positions in ``order``) and their parents' rows
-        # in the previous level (a joint's parent is one level up), then the reordering
-        levels = _lbs.kinematic_levels(sp)
-        done: list[int] = []
-        self.levels: list[tuple[Tensor, Tensor | None]] = []
-        for k, lv in enumerate(levels):
-            par = None
-            if k:
-                at = {int(j): i for i, j in enumerate(levels[k - 1])}
-                par = torch.as_tensor([at[int(p)] for p in sp[lv]])
-            self.levels.append((torch.as_tensor(lv), par))
-            done.extend(int(j) for j in lv)
-        self.unsort = torch.as_tensor(np.argsort(done))
-        # which fitted bone (row of theta) drives each posed joint; the root is separate
+        self.n = n = len(order)
         self.root = int(np.flatnonzero(sp < 0)[0])
-        self.bone_slot = torch.as_tensor([pos[int(b)] for b in bones])
-        self.n = len(order)
+        slot = {pos[int(b)]: q for q, b in enumerate(bones.tolist())}  # posed joint -> row
+        moving = set(slot) | {self.root}
+        # each joint's anchor (its nearest moving ancestor) and the constant transform of
+        # the chain from the anchor to it (float64, composed once)
+        relR, relt = rel[:, :3, :3], rel[:, :3, 3]
+        anchor = np.full(n, -1)
+        CR = relR.clone()
+        Ct = relt.clone()
+        for j in range(n):  # parents first
+            p = int(sp[j])
+            if p < 0:
+                continue
+            if p in moving:
+                anchor[j] = p
+            else:
+                anchor[j] = anchor[p]
+                CR[j] = CR[p] @ relR[j]
+                Ct[j] = CR[p] @ relt[j] + Ct[p]
+        depth: dict[int, int] = {}
+        for j in range(n):
+            if j in moving:
+                depth[j] = 0 if anchor[j] < 0 else depth[int(anchor[j])] + 1
+        levels = [[j for j in range(n) if j in moving and depth[j] == d]
+                  for d in range(max(depth.values()) + 1)]
+        tree = [j for lv in levels for j in lv]  # the moving joints, level by level
+        at = {j: i for i, j in enumerate(tree)}
+        self.levels: list[tuple[int, int, Tensor | None]] = []  # (start, size, anchors' rows)
+        start = 0
+        for d, lv in enumerate(levels):
+            par = None if d == 0 else torch.as_tensor([at[int(anchor[j])] for j in lv])
+            self.levels.append((start, len(lv), par))
+            start += len(lv)
+        self.tree_slot = torch.as_tensor([slot.get(j, -1) for j in tree])  # -1: identity
+        self.tree_root = at[self.root]
+        rows = torch.as_tensor(tree)
+        self.chain_R, self.chain_t = CR[rows].float(), Ct[rows].float()
+        # every posed joint from its anchor's world frame (a moving joint: its own, by I)
+        self.anchor_row = torch.as_tensor([at[j] if j in moving else at[int(anchor[j])]
+                                           for j in range(n)])
+        is_moving = torch.as_tensor([j in moving for j in range(n)])
+        self.rest_R = torch.where(is_moving[:, None, None], torch.eye(3, dtype=CR.dtype),
+                                  CR).float()
+        self.rest_t = torch.where(is_moving[:, None], torch.zeros(3, dtype=Ct.dtype),
+                                  Ct).float()
 
     def __call__(self, rest_v: Tensor, root: Tensor, rot: Tensor) -> Tensor:
         """Keypoints ``(K, 3)`` (no translation), or ``(B, K, 3)`` for a batch of poses.
@@ -249,29 +282,32 @@ class PosedKeypoints:
             root: ``(3, 3)`` or ``(B, 3, 3)`` the root joint's local rotation.
             rot: ``(Q, 3, 3)`` or ``(B, Q, 3, 3)`` the fitted bones' local rotations.
         """
-        n = self.n
         lead = rot.shape[:-3]
-        eye = torch.eye(3).expand(*lead, n, 3, 3)
-        R = eye.index_put((self.bone_slot,), rot) if not lead else \
-            eye.clone().index_put_((torch.arange(lead[0])[:, None], self.bone_slot[None]), rot)
-        r = self.root
+        eye = torch.eye(3).expand(*lead, 1, 3, 3)
+        R = torch.cat([rot, eye], dim=-3)[..., self.tree_slot, :, :]  # row -1: identity
+        r = self.tree_root
         R = torch.cat([R[..., :r, :, :], (root @ R[..., r, :, :])[..., None, :, :],
                        R[..., r + 1:, :, :]], dim=-3)
-        Rl = self.rel_R @ R  # local frame: rest transform from the parent, then rotation
+        Rl = self.chain_R @ R  # the constant chain from the anchor, then the rotation
         Rw: list[Tensor] = []
         tw: list[Tensor] = []
-        for lv, par in self.levels:
+        for start, size, par in self.levels:
+            here = slice(start, start + size)
             if par is None:
-                Rw.append(Rl[..., lv, :, :])
-                tw.append(self.rel_t[lv].expand(*lead, len(lv), 3))
+                Rw.append(Rl[..., here, :, :])
+                tw.append(self.chain_t[here].expand(*lead, size, 3))
                 continue
-            Rp, tp = Rw[-1][..., par, :, :], tw[-1][..., par, :]
-            Rw.append(Rp @ Rl[..., lv, :, :])
-            tw.append((Rp @ self.rel_t[lv][..., None])[..., 0] + tp)
-        Rw_all = torch.cat(Rw, dim=-3)[..., self.unsort, :, :]
-        tw_all = torch.cat(tw, dim=-2)[..., self.unsort, :]
+            Rp = torch.cat(Rw, dim=-3)[..., par, :, :]
+            tp = torch.cat(tw, dim=-2)[..., par, :]
+            Rw.append(Rp @ Rl[..., here, :, :])
+            tw.append((Rp @ self.chain_t[here][..., None])[..., 0] + tp)
+        Ra = torch.cat(Rw, dim=-3)[..., self.anchor_row, :, :]
+        ta = torch.cat(tw, dim=-2)[..., self.anchor_row, :]
+        Rw_all = Ra @ self.rest_R  # every posed joint's world frame
+        tw_all = (Ra @ self.rest_t[..., None])[..., 0] + ta
         RT = Rw_all @ self.inv_R  # skinning transforms, rest -> posed
         tT = (Rw_all @ self.inv_t[..., None])[..., 0] + tw_all
+        n = self.n
         blend = self.weights @ torch.cat([RT.reshape(*lead, n, 9), tT], dim=-1)  # (.., S, 12)
         v = (blend[..., :9].reshape(*lead, -1, 3, 3) @ rest_v[..., None])[..., 0] \
             + blend[..., 9:]
@@ -495,9 +531,11 @@ def _fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
     seen_xy = landmarks.xy[mp][seen.numpy()]
     depth = f * max(span, 0.05) / max(float(np.ptp(seen_xy, axis=0).max()), 16.0)
     centre = torch.as_tensor(vis_pts.mean(0), dtype=torch.float32)
-    def energy_of(root: Tensor, theta: Tensor, trans: Tensor) -> Tensor:
-        """The energy of one pose (scalar) or of a batch of poses (``(B,)``)."""
-        k = keypoints(root, theta, trans[..., None, :])
+    def energy_of(root: Tensor, rot: Tensor, theta: Tensor, trans: Tensor) -> Tensor:
+        """The energy of one pose (scalar) or of a batch of poses (``(B,)``): the root's
+        rotation, the bones' (``rot``, the matrices of their axis-angles ``theta``), the
+        translation."""
+        k = posed(rest_v, root, rot) + trans[..., None, :]
         e2 = (c * ((project(k, focal, principal) - uv) / scale).square().sum(-1)).sum(-1)
         d = k[..., lb, :] - k[..., la, :]
         d = d / d.norm(dim=-1, keepdim=True).clamp_min(1e-6)
@@ -519,9 +557,10 @@ def _fit_body(model: BodyModel, landmarks: PoseLandmarks, shape: BodyShape,
                 g["lr"] = config.lr * (0.1 ** (it / config.iterations))
             state["opt"].zero_grad()
             r, theta, trans = unpack(state["x"])
-            root = _lbs.axis_angle_to_matrix(r.reshape(-1, 3)).reshape(*r.shape[:-1], 3, 3) \
-                @ state["base"]
-            energy = energy_of(root, theta, trans)
+            # the root's and the bones' rotations in one call (the same values as two)
+            mats = _lbs.axis_angle_to_matrix(torch.cat([r[..., None, :], theta], dim=-2))
+            root = mats[..., 0, :, :] @ state["base"]
+            energy = energy_of(root, mats[..., 1:, :, :], theta, trans)
             energy.sum().backward()  # a batch: each start's gradient is its own energy's
             state["opt"].step()
         return energy.detach()
