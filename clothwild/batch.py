@@ -37,6 +37,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from clothwild.cloth.trained import sha256_file
 from clothwild.errors import ClothwildError
 from clothwild.io.atomic import atomic_write_text
@@ -179,18 +181,15 @@ def reconstruct_batch(
         :class:`BatchSummary` (also written to ``out/summary.json``).
 
     Raises:
-        NotADirectoryError: If ``out`` is a file.
-        ValueError: For a malformed box (each checked before the first image).
+        ValueError: For an output folder that cannot be written (a file, under a file) or
+            a malformed box (each checked before the first image).
     """
-    from clothwild.photo import check_bbox, parse_bbox
+    from clothwild.io.atomic import check_writable_folder
 
-    out = Path(out)
-    if out.exists() and not out.is_dir():  # before the images' reconstructions, not after
-        raise NotADirectoryError(f"{out}: a file; expected the output folder")
+    out = check_writable_folder(out)  # before the images' reconstructions, not after
     base, images = list_images(source, exclude=out)
     summary = BatchSummary()
-    boxes = [parse_bbox(b, f"boxes[{i}]") if isinstance(b, str) else check_bbox(b, f"boxes[{i}]")
-             for i, b in enumerate(boxes or [])]
+    boxes = _batch_boxes(boxes)
     bar = None
     if progress:
         from tqdm import tqdm
@@ -208,6 +207,27 @@ def reconstruct_batch(
         atomic_write_text(out / "summary.json",
                           json.dumps(summary.to_json(), indent=2) + "\n")
     return summary
+
+
+def _batch_boxes(boxes: Any) -> list[np.ndarray]:
+    """``reconstruct_batch``'s ``boxes``: ``None`` or a list of ``x, y, w, h`` boxes
+    (sequences, arrays or ``"x,y,w,h"``; an ``(N, 4)`` array), each checked."""
+    from clothwild.photo import check_bbox, parse_bbox
+
+    if boxes is None:
+        return []
+    what = "boxes: expected a list of x,y,w,h boxes"
+    if isinstance(boxes, np.ndarray):
+        if boxes.ndim != 2 or boxes.shape[1] != 4:
+            raise ValueError(f"{what} (an (N, 4) array), got an array of shape {boxes.shape}")
+        boxes = list(boxes)
+    if isinstance(boxes, str | bytes | dict) or not isinstance(boxes, Iterable):
+        raise ValueError(f"{what}, got {boxes!r:.60}")
+    boxes = list(boxes)
+    if boxes and isinstance(boxes[0], int | float | np.number):
+        raise ValueError(f"{what} (one box is [[x, y, w, h]]), got {boxes!r:.60}")
+    return [parse_bbox(b, f"boxes[{i}]") if isinstance(b, str) else check_bbox(b, f"boxes[{i}]")
+            for i, b in enumerate(boxes)]
 
 
 def _run(pipeline: Any, images: list[Path], folders: list[Path], boxes: list[Any],

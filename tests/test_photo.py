@@ -538,8 +538,15 @@ def test_a_batch_checks_its_folder_and_boxes_before_the_first_photo(tmp_path):
     for name in ("a.png", "b.png"):
         (src / name).write_bytes(b"x")
     (tmp_path / "file").write_text("")
-    with pytest.raises(NotADirectoryError, match="file: a file; expected the output folder"):
-        reconstruct_batch(Counting(), src, tmp_path / "file", progress=False)
+    for out, message in ((tmp_path / "file", "file: a file; expected a folder"),
+                         (tmp_path / "file" / "sub", "cannot be written")):
+        with pytest.raises(ValueError, match=message):
+            reconstruct_batch(Counting(), src, out, progress=False)
+    for boxes, message in ((np.zeros(4), "an array of shape"), ("1,2,3,4", "got '1,2,3,4'"),
+                           ((1, 2, 3, 4), "one box is"), (3, "got 3")):
+        with pytest.raises(ValueError, match=f"boxes: expected a list of x,y,w,h boxes.*"
+                                             f"{message}"):
+            reconstruct_batch(Counting(), src, tmp_path / "out", boxes, progress=False)
     with pytest.raises(ValueError, match=r"boxes\[1\]: expected x,y,w,h"):
         reconstruct_batch(Counting(), src, tmp_path / "out", [(1, 2, 3, 4), (1, 2, 3)],
                           progress=False)
@@ -551,6 +558,16 @@ def test_a_batch_checks_its_folder_and_boxes_before_the_first_photo(tmp_path):
     also = reconstruct_batch(Counting(), src, out, ["10,10,20,40"], progress=False)
     assert first.counts["done"] == 2 and Counting.calls == 2
     assert again.counts["skipped"] == also.counts["skipped"] == 2
+
+
+def test_several_peoples_files_are_written_all_or_none(tmp_path):
+    """A folder where person1's file goes: nothing of person0 is written either."""
+    from clothwild.io.export import write_people
+
+    (tmp_path / "person1" / "body.obj").mkdir(parents=True)
+    with pytest.raises(IsADirectoryError):
+        write_people(tmp_path, [{"body.obj": b"0"}, {"body.obj": b"1"}])
+    assert not (tmp_path / "person0" / "body.obj").exists()
 
 
 def test_one_or_several_people_replace_each_other_whole(tmp_path):

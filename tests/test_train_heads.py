@@ -250,3 +250,16 @@ def test_the_head_refit_runs_refuse_before_loading_anything(tmp_path):
     with pytest.raises(ValueError, match="expected NAME:DIR or NAME:DIR:SPLIT"):
         gender_head_run(nope, "just-a-folder", tmp_path / "o")
     assert not (tmp_path / "o").exists()
+    # the output folder before the weights and the data (it failed after the refit)
+    (tmp_path / "afile").write_text("")
+    for out, message in ((tmp_path / "afile", "a file; expected a folder"),
+                         (tmp_path / "afile" / "o", "cannot be written")):
+        with pytest.raises(ValueError, match=message):
+            gender_head_run(nope, "synthetic:DIR", out)
+        with pytest.raises(ValueError, match=message):
+            code_heads_run(nope, "synthetic:DIR", out, CodeHeadConfig(l2=(0.1,)))
+    (tmp_path / "o" / "gender_head.json").mkdir(parents=True)
+    with pytest.raises(ValueError, match="gender_head.json: a folder"):
+        gender_head_run(nope, "synthetic:DIR", tmp_path / "o")
+    with pytest.raises(ValueError, match="threads: expected a positive number"):
+        gender_head_run(tmp_path / "afile", "synthetic:DIR", tmp_path / "o2", threads=0)

@@ -13,7 +13,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 __all__ = ["atomic_write_bytes", "atomic_write_files", "atomic_write_text",
-           "check_writable_file", "signals_held"]
+           "check_writable_file", "check_writable_folder", "signals_held"]
 
 _UMASK_LOCK = threading.Lock()
 
@@ -161,6 +161,28 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:
     return atomic_write_bytes(path, text.encode("utf-8"))
 
 
+def check_writable_folder(path: str | os.PathLike[str], name: str = "") -> Path:
+    """``path`` as a :class:`~pathlib.Path` once it can be written as a folder (it is one,
+    or can be made under a writable one): checked before a long job that writes into it.
+
+    Raises:
+        ValueError: If it is not a path, is a file, or lies under a file or a folder that
+            cannot be written.
+    """
+    if not isinstance(path, str | os.PathLike) or not os.fspath(path):
+        raise ValueError(f"{name or 'folder'}: expected a folder's path, got {path!r}")
+    where = f"{name} {os.fspath(path)}" if name else os.fspath(path)
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise ValueError(f"{where}: a file; expected a folder")
+    above = p
+    while not above.exists() and above != above.parent:
+        above = above.parent
+    if not above.is_dir() or not os.access(above, os.W_OK | os.X_OK):
+        raise ValueError(f"{where}: cannot be written ({above} is not a writable folder)")
+    return p
+
+
 def check_writable_file(path: str | os.PathLike[str], suffix: str, name: str = "") -> Path:
     """``path`` as a :class:`~pathlib.Path` once it can be written as a ``suffix`` file:
     checked before a long job whose last step writes it, so that the job does not end in
@@ -168,20 +190,22 @@ def check_writable_file(path: str | os.PathLike[str], suffix: str, name: str = "
 
     Args:
         path: The file to write (its folder may not exist yet).
-        suffix: Its extension (``".png"``), compared without case.
+        suffix: Its extension (``".png"``); both compared without case.
         name: What gives it (an option's name), put before the path in messages.
 
     Raises:
-        ValueError: If it has another suffix, is a folder, or no writable folder would
-            hold it.
+        ValueError: If it is not a path, has another suffix, is a folder, or no writable
+            folder would hold it.
     """
+    if not isinstance(path, str | os.PathLike) or not os.fspath(path):
+        raise ValueError(f"{name or 'path'}: expected the path of a {suffix} file, got "
+                         f"{path!r}")
     where = f"{name} {os.fspath(path)}" if name else os.fspath(path)
     p = Path(path)
-    if p.suffix.lower() != suffix or p.is_dir():
+    if p.suffix.lower() != suffix.lower() or p.is_dir():
         raise ValueError(f"{where}: expected the path of a {suffix} file to write")
-    folder = p.parent
-    while not folder.exists() and folder != folder.parent:
-        folder = folder.parent
-    if not folder.is_dir() or not os.access(folder, os.W_OK | os.X_OK):
-        raise ValueError(f"{where}: cannot be written ({folder} is not a writable folder)")
+    try:
+        check_writable_folder(p.parent)
+    except ValueError as err:
+        raise ValueError(f"{where}: cannot be written ({err})") from None
     return p

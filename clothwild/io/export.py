@@ -204,13 +204,15 @@ def write_people(folder: str | os.PathLike[str], people: list[dict[str, bytes]]
     import re
 
     folder = Path(folder)
-    written = []
     if len(people) == 1:
-        written += write_outputs(folder, people[0], replaces=RECONSTRUCTION_FILES)
-    else:
+        written = write_outputs(folder, people[0], replaces=RECONSTRUCTION_FILES)
+    else:  # every person's files in one write: all or none
+        written = atomic_write_files(folder, {f"person{k}/{name}": data
+                                              for k, files in enumerate(people)
+                                              for name, data in files.items()})
         for k, files in enumerate(people):
-            written += write_outputs(folder / f"person{k}", files,
-                                     replaces=RECONSTRUCTION_FILES)
+            write_outputs(folder / f"person{k}", {},
+                          replaces=[n for n in RECONSTRUCTION_FILES if n not in files])
         write_outputs(folder, {}, replaces=RECONSTRUCTION_FILES)
     keep = len(people) if len(people) > 1 else 0
     for old in sorted(folder.glob("person*")):

@@ -471,12 +471,12 @@ def _refit_inputs(init: str | os.PathLike[str], data: Any, val: str | None,
     default val: held-out people that choose settings, never the test split's), all
     without augmentation; ``threads`` applied to the process (the refit's own run)."""
     from clothwild.data import load_dataset
-    from clothwild.train.loop import DataSource, load_clothnet_weights
+    from clothwild.train.loop import load_clothnet_weights
 
-    if isinstance(data, str):
-        data = DataSource.parse(data)
-    if not isinstance(data, DataSource):
-        raise ValueError(f"data: expected a DataSource or NAME:DIR[:SPLIT], got {data!r:.60}")
+    data = _source(data)
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)
+                                or threads < 1):
+        raise ValueError(f"threads: expected a positive number of threads, got {threads!r}")
     net = load_clothnet_weights(init)
     train = load_dataset(data.name, data.root, data.split or "train", augment=False,
                          **data.options)
@@ -491,22 +491,48 @@ def _refit_inputs(init: str | os.PathLike[str], data: Any, val: str | None,
     return net, train, held, data
 
 
+def _check_out(out: str | os.PathLike[str], name: str) -> None:
+    """``ValueError`` unless a refit can write ``clothnet.pt`` and ``name`` into ``out``
+    (checked before the weights and the data are read)."""
+    from clothwild.io.atomic import check_writable_folder
+
+    folder = check_writable_folder(out)
+    for f in ("clothnet.pt", name):
+        if (folder / f).is_dir():
+            raise ValueError(f"{folder / f}: a folder; expected the refit's file there")
+
+
 def _write_refit(out: str | os.PathLike[str], net: ClothNet, name: str,
                  doc: dict[str, Any]) -> Path:
-    """Write a head refit's ``clothnet.pt`` and its ``name`` record into ``out``; returns
-    the weights' path."""
+    """Write a head refit's ``clothnet.pt`` and its ``name`` record into ``out``, both or
+    neither; returns the weights' path."""
     import json
 
-    from clothwild.io.atomic import atomic_write_text
-    from clothwild.train.loop import save_clothnet_weights
+    from clothwild.io.atomic import atomic_write_files
+    from clothwild.train.loop import clothnet_weights_bytes
 
-    weights = save_clothnet_weights(Path(out) / "clothnet.pt", net)
-    atomic_write_text(Path(out) / name, json.dumps(doc, indent=2) + "\n")
-    return Path(weights)
+    paths = atomic_write_files(out, {"clothnet.pt": clothnet_weights_bytes(net),
+                                     name: (json.dumps(doc, indent=2) + "\n").encode()})
+    return paths[0]
+
+
+def _source(data: Any) -> Any:
+    """``data`` as a :class:`~clothwild.train.loop.DataSource` (``NAME:DIR[:SPLIT]``
+    parsed), or ``ValueError``."""
+    from clothwild.train.loop import DataSource
+
+    if isinstance(data, str):
+        return DataSource.parse(data)
+    if not isinstance(data, DataSource) or not all(
+            isinstance(v, str) and v for v in (data.name, data.root, data.split)):
+        raise ValueError(f"data: expected a DataSource or NAME:DIR[:SPLIT], got {data!r:.60}")
+    return data
 
 
 def _source_text(data: Any) -> str:
-    return data if isinstance(data, str) else ":".join((data.name, data.root, data.split))
+    """``data`` as given (a string), or its ``NAME:DIR:SPLIT``."""
+    d = _source(data)
+    return data if isinstance(data, str) else ":".join((d.name, d.root, d.split))
 
 
 def gender_head_run(init: str | os.PathLike[str], data: Any, out: str | os.PathLike[str],
@@ -529,9 +555,13 @@ def gender_head_run(init: str | os.PathLike[str], data: Any, out: str | os.PathL
     Returns:
         The record written (``gender_head.json``) with ``weights``, the weights' path.
     """
+    source = _source_text(data)
+    if not isinstance(config, GenderHeadConfig):
+        raise ValueError(f"config: expected a GenderHeadConfig, got {config!r:.60}")
+    _check_out(out, "gender_head.json")
     net, train, held, _ = _refit_inputs(init, data, val, threads)
     summary = refit_gender_head(net, train, config, val=held, progress=progress)
-    doc = {"init": str(init), "data": _source_text(data), "val": val,
+    doc = {"init": str(init), "data": source, "val": val,
            "config": {"l2": config.l2, "max_iter": config.max_iter, "limit": config.limit},
            **summary}
     return {**doc, "weights": str(_write_refit(out, net, "gender_head.json", doc))}
@@ -562,9 +592,12 @@ def code_heads_run(init: str | os.PathLike[str], data: Any, out: str | os.PathLi
     if not source.startswith("synthetic:"):
         raise ValueError(f"train code-heads: --data {source}: the true codes exist only in "
                          "clothwild's synthetic data (synthetic:DIR[:SPLIT])")
+    if not isinstance(config, CodeHeadConfig):
+        raise ValueError(f"config: expected a CodeHeadConfig, got {config!r:.60}")
     if val is None and len(config.l2) > 1:
         raise ValueError("train code-heads needs --val DIR[:SPLIT] (held-out synthetic "
                          "people) to choose among several --l2, or exactly one --l2")
+    _check_out(out, "code_heads.json")
     net, train, held, _ = _refit_inputs(init, data, val, threads)
     summary = refit_code_heads(net, train, config, val=held, progress=progress)
     doc = {"init": str(init), "data": source, "val": val,

@@ -912,15 +912,21 @@ class _Log:
 # ----------------------------------------------------------------------------- weights
 
 
-def save_clothnet_weights(path: str | os.PathLike[str], net: ClothNet,
-                          config: ClothNetTrainConfig | None = None, steps: int = 0) -> Path:
-    """Write ``{format, backbone, steps, config, model}`` atomically (a ``clothnet.pt``)."""
+def clothnet_weights_bytes(net: ClothNet, config: ClothNetTrainConfig | None = None,
+                           steps: int = 0) -> bytes:
+    """A ``clothnet.pt``'s bytes: ``{format, backbone, steps, config, model}``."""
     doc = {"format": WEIGHTS_FORMAT, "backbone": net.config.backbone, "steps": int(steps),
            "config": json.dumps(config.to_dict() if config else {}, sort_keys=True),
            "model": net.state_dict()}
     buf = io.BytesIO()
     torch.save(doc, buf)
-    return atomic_write_bytes(path, buf.getvalue())
+    return buf.getvalue()
+
+
+def save_clothnet_weights(path: str | os.PathLike[str], net: ClothNet,
+                          config: ClothNetTrainConfig | None = None, steps: int = 0) -> Path:
+    """Write :func:`clothnet_weights_bytes` atomically (a ``clothnet.pt``)."""
+    return atomic_write_bytes(path, clothnet_weights_bytes(net, config, steps))
 
 
 def load_clothnet_weights(path: str | os.PathLike[str], net: ClothNet | None = None
