@@ -88,6 +88,9 @@ def mesh_config(params: ReconParams | Mapping[str, Any] | PathLike, *,
     smoothing on or off; ``dense``: the release's dense grid instead of the narrow band
     (the slow reference, the same meshes). ``params`` as :func:`reconstruct_from_params`
     takes it (parameters, a parsed document or a file's path)."""
+    for name, flag in (("fast", fast), ("smooth_volume", smooth_volume), ("dense", dense)):
+        if flag is not None and not isinstance(flag, bool):  # "no" read as on
+            raise ValueError(f"{name}: expected True, False or None, got {flag!r}")
     m = as_params(params).mesh
     precision = m.precision if fast is None else "bf16" if fast else "fp32"
     return ReconConfig(field="dense" if dense else "narrow_band",

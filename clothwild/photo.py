@@ -412,7 +412,10 @@ class PhotoReconstruction:
         rebuilt or edited from it (:func:`clothwild.reconstruct_from_params`,
         :func:`clothwild.edit_params`) keeps them; :attr:`params` alone rebuilds it in the
         default colours."""
-        return {**self.params, "colors": {k: list(v) for k, v in self.mesh_colors().items()}}
+        import copy
+
+        return {**copy.deepcopy(self.params),  # the caller's to change: not the result's
+                "colors": {k: list(v) for k, v in self.mesh_colors().items()}}
 
     def _scene_files(self) -> dict[str, bytes]:
         """``scene.glb`` and ``viewer.html``."""

@@ -323,7 +323,7 @@ def test_eval_reconstruct_refuses_other_models_on_synthetic_data(tmp_path, capsy
     assert not out.exists()
     if option[0] == "--body-model":
         assert main(["eval", "bodynet", "--data", str(tmp_path), *option]) == 2
-        assert "--body-model applies to --data pw3d:DIR" in capsys.readouterr().err
+        assert "--body-model and --smpl-dir apply to --data pw3d:DIR" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("argv", [

@@ -83,6 +83,13 @@ def test_write_card_refuses_before_the_benchmark_and_writes_both_files_or_neithe
     with pytest.raises(ValueError, match="MODEL_CARD.md is a folder"):  # before the hour
         run_cloth_model_bench(str(model), n_heldout=1, garments=("shoes",), write_card=True)
     (model / "MODEL_CARD.md").rmdir()
+    # an earlier bench.json the new figures merge into, damaged: refused before the hour
+    for text in ("{oops", "[1, 2]", '{"median_cd_mm": [1]}'):
+        (model / "bench.json").write_text(text)
+        with pytest.raises(ValueError, match="bench.json"):
+            run_cloth_model_bench(str(model), n_heldout=1, garments=("shoes",),
+                                  write_card=True)
+    (model / "bench.json").unlink()
     done = run_cloth_model_bench(str(model), n_heldout=1, garments=("shoes",), fit_steps=3,
                                  fit_points=512, write_card=True)
     assert done["model_card"] == str(model / "MODEL_CARD.md")

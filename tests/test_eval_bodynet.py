@@ -143,7 +143,7 @@ def test_bodynet_scores_refuses_what_the_data_do_not_take_and_closes_its_pipelin
     from clothwild.eval.runs import bodynet_scores
     from clothwild.photo import Pipeline
 
-    with pytest.raises(ValueError, match="--body-model applies to --data pw3d:DIR"):
+    with pytest.raises(ValueError, match="--body-model and --smpl-dir apply to --data pw3d:DIR"):
         bodynet_scores(str(tmp_path), body_model="smpl")
     with pytest.raises(ValueError, match="--pw3d-list applies to --data pw3d:DIR"):
         bodynet_scores(str(tmp_path), pw3d_list="list.json")

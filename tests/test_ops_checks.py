@@ -60,3 +60,19 @@ def test_the_mesh_operations_refuse_non_finite_vertices():
                  lambda: face_normals(bad, TRI_F), lambda: merge_meshes([(bad, TRI_F)])):
         with pytest.raises(ValueError, match="verts: expected finite coordinates"):
             call()
+
+
+def test_merge_close_vertices_refuses_digits_and_sizes_it_cannot_round():
+    """digits=100 or coordinates near 1e300 overflowed the int64 rounding and merged every
+    vertex into one (numpy warned only)."""
+    from clothwild.recon.mesh import merge_close_vertices
+
+    v = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    f = np.array([[0, 1, 2], [0, 1, 3]])
+    got_v, got_f = merge_close_vertices(v, f)
+    assert len(got_v) == 4 and got_f.tolist() == f.tolist()
+    for digits in (100, -1, "x", None, True):
+        with pytest.raises(ValueError, match="digits: expected an integer from 0 to 12"):
+            merge_close_vertices(v, f, digits)
+    with pytest.raises(ValueError, match="cannot be rounded at 8 digits"):
+        merge_close_vertices(v * 1e300, f)

@@ -254,6 +254,9 @@ def test_a_reconstruction_is_rebuilt_edited_and_animated_with_the_mesh_settings_
         resolution=24, smooth_volume=False)
     assert mesh_config(made / "params.json", dense=True) == ReconConfig(
         field="dense", resolution=24, smooth_volume=False)
+    for flag in ("fast", "smooth_volume", "dense"):  # "no" was read as on
+        with pytest.raises(ValueError, match=f"{flag}: expected True, False or None"):
+            mesh_config(made / "params.json", **{flag: "no"})
 
 
 @pytest.mark.parametrize("mesh, message", [

@@ -100,6 +100,9 @@ def test_save_people_writes_what_the_command_writes_and_params_document_is_param
     doc = r.params_document()
     assert "colors" not in r.params and set(doc["colors"]) == set(r.garments)
     assert {k: v for k, v in doc.items() if k != "colors"} == r.params
+    doc["body"]["gender"] = "male" if r.params["body"]["gender"] == "female" else "female"
+    assert doc["body"]["gender"] != r.params["body"]["gender"]  # a copy: the result stays
+    doc = r.params_document()
     save_people([r, r], tmp_path)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["person0", "person1"]
     written = json.loads((tmp_path / "person1" / "params.json").read_text())

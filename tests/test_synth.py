@@ -369,3 +369,11 @@ def test_cli_bad_arguments(tmp_path, capsys):
         assert not out.exists()
     with pytest.raises(ValueError, match="positive number"):
         generate(out, 0)
+    # a config or progress of the wrong kind failed after the folder or a sample was made
+    with pytest.raises(ValueError, match="config: expected a SynthConfig"):
+        generate(out, 2, config="junk")
+    with pytest.raises(ValueError, match="progress: expected a callable"):
+        generate(out, 2, progress=3)
+    with pytest.raises(ValueError, match="root .*a file; expected a folder"):
+        generate(tmp_path / "a_file", 2)
+    assert not out.exists()

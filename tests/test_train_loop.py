@@ -601,3 +601,21 @@ def test_bench_train_step_times_both_losses_and_both_cloth_models():
     assert r["ratio"] == pytest.approx(r["ours_img_s"] / r["reference_img_s"])
     assert set(r["shipped_model"]) == {"ours_img_s", "reference_img_s", "ratio"}
     assert sum("ClothNet training step" in line for line in lines) == 2
+
+
+@pytest.mark.parametrize("kw, message", [
+    ({"steps": -1}, "steps: expected a positive integer, got -1"),
+    ({"steps": 0}, "steps: expected a positive integer"),
+    ({"reference_steps": 0}, "reference_steps: expected a positive integer"),
+    ({"batch": "8"}, "batch: expected a positive integer, got '8'"),
+    ({"data": 3}, "data: expected a synthetic data folder or None"),
+    ({"data": ""}, "data: expected a synthetic data folder or None"),
+    ({"decoders": "wide"}, "decoders: expected 'official' or 'shipped'"),
+])
+def test_bench_train_step_refuses_its_settings_before_any_work(kw, message):
+    """steps=-1 gave negative images per second and a ratio of -205340, 0 a division by
+    zero, after the data and the trainer were made."""
+    from clothwild.train.bench import bench_train_step
+
+    with pytest.raises(ValueError, match=message):
+        bench_train_step(**kw)

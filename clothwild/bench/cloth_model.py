@@ -184,10 +184,13 @@ def run_cloth_model_bench(
 
     assets = TrainedClothAssets(folder)
     if write_card:  # before the benchmark's hour, not after it
+        from clothwild.cloth.model_card import read_saved_bench
+
         for name in ("bench.json", "MODEL_CARD.md"):
             if (Path(assets.folder) / name).is_dir():
                 raise ValueError(f"{Path(assets.folder) / name} is a folder; expected the "
                                  "model card's file there")
+        read_saved_bench(folder)  # the earlier figures the new ones are merged into
     model = load_body_model("anny")
     todo = tuple(garments) if garments else assets.available()
     if not todo:

@@ -212,6 +212,23 @@ def merge_bench(old: dict | None, new: dict) -> dict:
     return out
 
 
+def read_saved_bench(folder: str | Path | None = None) -> dict | None:
+    """A model folder's ``bench.json`` (``None`` without one), checked: a JSON object whose
+    per-garment entries are objects (``ValueError`` naming the file otherwise)."""
+    saved = Path(TrainedClothAssets(folder).folder) / "bench.json"
+    if not saved.exists():
+        return None
+    from clothwild.data.files import read_json
+
+    doc = read_json(saved, "cloth model benchmark result")
+    bad = [k for k in PER_GARMENT_KEYS if not isinstance(doc, dict)
+           or not isinstance(doc.get(k, {}), dict)]
+    if bad:
+        raise ValueError(f"{saved}: expected a bench cloth-model result (a JSON object, "
+                         f"its {', '.join(bad)} objects by garment)")
+    return doc
+
+
 def write_model_card(folder: str | Path | None = None, bench: dict | None = None,
                      widths_measurement: dict | None = None) -> Path:
     """Write ``MODEL_CARD.md`` into the model folder (atomically) and return its path.
@@ -223,8 +240,7 @@ def write_model_card(folder: str | Path | None = None, bench: dict | None = None
     from clothwild.io.atomic import atomic_write_files
 
     assets = TrainedClothAssets(folder)
-    saved = Path(assets.folder) / "bench.json"
-    old = json.loads(saved.read_text()) if saved.exists() else None
+    old = read_saved_bench(folder)
     files = {}
     if bench is not None:
         bench = merge_bench(old, bench)

@@ -449,9 +449,9 @@ def bodynet_scores(data: str, fit: Any = None, limit: int | None = None, *,
             return name, split, evaluate_pw3d_bodynet(
                 root, split, limit, pipe, config, smpl_dir=smpl_dir, release_list=pw3d_list,
                 progress=progress)
-    if body_model != "anny":  # the synthetic people are Anny's: it was ignored there
-        raise ValueError("--body-model applies to --data pw3d:DIR (the synthetic people are "
-                         "Anny's)")
+    if body_model != "anny" or smpl_dir is not None:  # the synthetic people are Anny's:
+        raise ValueError("--body-model and --smpl-dir apply to --data pw3d:DIR (the "
+                         "synthetic people are Anny's)")  # they were ignored there
     if pw3d_list is not None:
         raise ValueError("--pw3d-list applies to --data pw3d:DIR")
     if name != "synthetic":

@@ -222,8 +222,17 @@ def merge_close_vertices(
 
     Returns:
         ``verts (V', 3)`` and ``faces (F, 3)`` int64.
+
+    Raises:
+        ValueError: For ``digits`` outside 0-12, or coordinates too large to round at
+            ``digits`` in 64-bit integers (every vertex would merge into one).
     """
+    if isinstance(digits, bool) or not isinstance(digits, int) or not 0 <= digits <= 12:
+        raise ValueError(f"digits: expected an integer from 0 to 12, got {digits!r}")
     v, f = check_mesh(verts, faces)
+    if len(v) and float(np.abs(v).max()) * 10.0 ** digits >= 2.0 ** 62:
+        raise ValueError(f"verts: coordinates up to {float(np.abs(v).max()):.3g} cannot be "
+                         f"rounded at {digits} digits in 64-bit integers")
     referenced = np.zeros(len(v), dtype=bool)
     referenced[f.reshape(-1)] = True
     off = v - np.round(v)  # distance to the nearest grid point, per axis

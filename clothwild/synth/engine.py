@@ -275,11 +275,15 @@ def generate(
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 0:
         raise ValueError(f"workers must be a non-negative integer, got {workers!r}")
     split = check_split(split)
-    if preview is not None:
-        from clothwild.io.atomic import check_writable_file
+    if not isinstance(config, SynthConfig):
+        raise ValueError(f"config: expected a SynthConfig, got {config!r:.60}")
+    if progress is not None and not callable(progress):
+        raise ValueError(f"progress: expected a callable or None, got {progress!r:.60}")
+    from clothwild.io.atomic import check_writable_file, check_writable_folder
 
-        check_writable_file(preview, ".png")
-    root = Path(root)
+    if preview is not None:
+        check_writable_file(preview, ".png", "preview")
+    root = check_writable_folder(root, "root")
     root.mkdir(parents=True, exist_ok=True)
     codes = CodeProvider(config.writer.codes).enabled  # fails early if codes are required
     _check_manifest(root, split, seed, config, codes)

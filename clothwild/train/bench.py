@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import time
 from collections.abc import Callable
 
@@ -199,6 +200,14 @@ def bench_train_step(data: str | None = None, batch: int = 8, steps: int = 3,
     """
     from clothwild.threads import torch_threads
 
+    for name, value in (("batch", batch), ("steps", steps),
+                        ("reference_steps", reference_steps)):
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ValueError(f"{name}: expected a positive integer, got {value!r}")
+    if data is not None and (not isinstance(data, str | os.PathLike) or not os.fspath(data)):
+        raise ValueError(f"data: expected a synthetic data folder or None, got {data!r}")
+    if decoders not in ("official", "shipped"):
+        raise ValueError(f"decoders: expected 'official' or 'shipped', got {decoders!r}")
     with torch_threads(threads):
         return _bench_train_step(data, batch, steps, reference_steps, threads, backbone,
                                  decoders, split)
