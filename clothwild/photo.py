@@ -548,10 +548,19 @@ def save_people(results: Sequence[PhotoReconstruction], folder: str | os.PathLik
     Raises:
         ValueError: If ``results`` is empty.
     """
+    from clothwild.io.atomic import check_writable_folder
     from clothwild.io.export import write_people
 
+    folder = check_writable_folder(folder, "folder")
+    if isinstance(results, PhotoReconstruction) or not isinstance(results, Sequence):
+        raise ValueError(f"results: expected a list of reconstructions (one person: [r]), got "
+                         f"{results!r:.60}")
     if not results:
         raise ValueError(f"{os.fspath(folder)}: no reconstructions to save")
+    bad = [i for i, r in enumerate(results) if not isinstance(r, PhotoReconstruction)]
+    if bad:
+        raise ValueError(f"results[{bad[0]}]: expected a PhotoReconstruction, got "
+                         f"{results[bad[0]]!r:.60}")
     files = []
     for r in results:
         t0 = time.perf_counter()

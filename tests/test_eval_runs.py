@@ -189,3 +189,9 @@ def test_reconstruction_scores_takes_3dpw_and_refuses_what_only_the_other_data_h
         reconstruction_scores(str(tmp_path), EvalSettings(), None, pw3d_list="list.json")
     with pytest.raises(ValueError, match="--methods: unknown"):
         reconstruction_scores(str(tmp_path), EvalSettings(), None, ["nope"])
+    with pytest.raises(ValueError, match="expected a sequence of method names, got the string"):
+        reconstruction_scores(str(tmp_path), EvalSettings(), None, "clothwild")
+    with pytest.raises(ValueError, match="expected a sequence of method names, got the string"):
+        reconstruction_scores(f"pw3d:{tmp_path}", EvalSettings(), None, "clothwild")
+    with pytest.raises(ValueError, match="settings: expected an EvalSettings"):
+        reconstruction_scores(str(tmp_path), None, None)

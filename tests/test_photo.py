@@ -113,6 +113,13 @@ def test_save_people_writes_what_the_command_writes_and_params_document_is_param
     assert {p.name for p in tmp_path.iterdir()} <= set(RECONSTRUCTION_FILES)
     with pytest.raises(ValueError, match="no reconstructions to save"):
         save_people([], tmp_path / "none")
+    for bad, message in ((r, "expected a list of reconstructions"),
+                         ([r, 1], r"results\[1\]: expected a PhotoReconstruction")):
+        with pytest.raises(ValueError, match=message):
+            save_people(bad, tmp_path / "none")
+    (tmp_path / "file").write_text("")
+    with pytest.raises(ValueError, match="a file; expected a folder"):
+        save_people([r], tmp_path / "file")
     assert not (tmp_path / "none").exists()
 
 

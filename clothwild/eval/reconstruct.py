@@ -103,6 +103,9 @@ POOR_BODY_FIT_MM = 100.0
 def check_methods(methods: Sequence[str], what: str = "methods") -> tuple[str, ...]:
     """``methods`` as a tuple, or ``ValueError`` naming ``what`` if one is unknown (or
     none is given); :data:`METHODS` and :data:`DIAGNOSTICS` are known."""
+    if isinstance(methods, str):  # "clothwild" read as 'c', 'l', 'o', ...
+        raise ValueError(f"{what}: expected a sequence of method names, got the string "
+                         f"{methods!r}")
     methods = tuple(methods)
     unknown = sorted(set(methods) - set(METHODS) - set(DIAGNOSTICS))
     if unknown or not methods:

@@ -24,7 +24,6 @@ does the same without it::
 
 from __future__ import annotations
 
-import logging
 import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -33,11 +32,9 @@ from typing import Any
 
 from clothwild.names import EXISTENCE_THRESHOLD, check_model_choice
 
-logger = logging.getLogger(__name__)
-
-__all__ = ["ClothNetRun", "EvalSettings", "ReportConfig", "ReportRun", "check_pw3d_bodies",
-           "clothnet_run", "clothnet_scores", "make_report", "parse_data_source", "pw3d_scores",
-           "pw3d_source", "reconstruction_scores"]
+__all__ = ["ClothNetRun", "EvalSettings", "ReportConfig", "ReportRun", "bodynet_scores",
+           "check_pw3d_bodies", "clothnet_run", "clothnet_scores", "make_report",
+           "parse_data_source", "pw3d_scores", "pw3d_source", "reconstruction_scores"]
 
 PathLike = str | os.PathLike[str]
 
@@ -355,10 +352,16 @@ def reconstruction_scores(data: str, settings: EvalSettings, limit: int | None,
 
     Returns:
         The split and the result (``failures`` counts the photos without a result; where
-        every photo failed the scores are all ``None`` and a warning is logged).
+        every photo failed, the scores are all ``None``).
+
+    Raises:
+        ValueError: For data without 3D ground truth, settings that are no
+            :class:`EvalSettings`, or an option the data do not take.
     """
     from clothwild.eval.reconstruct import METHODS, check_methods, evaluate_reconstruction
 
+    if not isinstance(settings, EvalSettings):
+        raise ValueError(f"settings: expected an EvalSettings, got {settings!r:.60}")
     name, root, split = parse_data_source(data)
     check_limit(limit)
     if name == "pw3d":
@@ -372,12 +375,12 @@ def reconstruction_scores(data: str, settings: EvalSettings, limit: int | None,
                                   "sequence)")):
             if given is not None:
                 raise ValueError(f"{flag} applies to synthetic data{why}")
-        chosen = check_pw3d_methods(tuple(methods or PW3D_METHODS))
+        chosen = check_pw3d_methods(methods or PW3D_METHODS)
         check_pw3d_bodies(settings, pw3d_list, pw3d_pose2pose)
         result = pw3d_scores(root, split, settings, chosen, limit, records,
                              pw3d_list=pw3d_list, pw3d_pose2pose=pw3d_pose2pose,
                              progress=progress)
-        return split, _warn_without_results(result, data)
+        return split, result
     if pw3d_list is not None or pw3d_pose2pose is not None:
         raise ValueError("--pw3d-list and --pw3d-pose2pose apply to --data pw3d:DIR")
     if name != "synthetic":
@@ -398,16 +401,7 @@ def reconstruction_scores(data: str, settings: EvalSettings, limit: int | None,
                                          seconds=seconds_from)
     finally:
         pipe.close()
-    return split, _warn_without_results(result, data)
-
-
-def _warn_without_results(result: dict[str, Any], data: str) -> dict[str, Any]:
-    """``result``, after a warning where none of its photos gave a result."""
-    failed = int(result.get("failures", 0))
-    if failed and failed >= int(result.get("people", 0)):
-        logger.warning("%s: none of the %d photos gave a result; nothing was scored", data,
-                       failed)
-    return result
+    return split, result
 
 
 def bodynet_scores(data: str, fit: Any = None, limit: int | None = None, *,
