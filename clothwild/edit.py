@@ -92,7 +92,9 @@ class Edit:
         if self.pose_from is not None:
             if self.pose is not None:
                 raise ValueError("Edit: pose and pose_from both given; expected one")
-            if not isinstance(self.pose_from, ReconParams | str | os.PathLike):
+            if not isinstance(self.pose_from, ReconParams | str | os.PathLike) or \
+                    (not isinstance(self.pose_from, ReconParams)
+                     and not os.fspath(self.pose_from)):
                 raise ValueError(f"Edit.pose_from: expected another reconstruction's "
                                  f"parameters (a ReconParams) or its params.json's path, got "
                                  f"{self.pose_from!r:.60}")
@@ -167,6 +169,9 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
                          f"{params!r:.60}")
     if not isinstance(edit, Edit):
         raise ValueError(f"edit: expected an Edit, got {edit!r:.60}")
+    if body_model is not None and not hasattr(body_model, "pose_size"):
+        raise ValueError(f"body_model: expected a body model (load_body_model(...)), got "
+                         f"{body_model!r:.60}")
     body = params.body
     if edit.gender is not None:
         body = replace(body, gender=edit.gender)

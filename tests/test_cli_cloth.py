@@ -80,6 +80,9 @@ def test_write_card_refuses_before_the_benchmark_and_writes_both_files_or_neithe
     assert not (model / "bench.json").exists()
     from clothwild.bench.cloth_model import run_cloth_model_bench
 
+    for kw in ({"n_heldout": 0}, {"fit_steps": 0}, {"fit_points": -1}):
+        with pytest.raises(ValueError, match=f"{next(iter(kw))}: expected a positive integer"):
+            run_cloth_model_bench(str(model), garments=("shoes",), **kw)
     with pytest.raises(ValueError, match="MODEL_CARD.md is a folder"):  # before the hour
         run_cloth_model_bench(str(model), n_heldout=1, garments=("shoes",), write_card=True)
     (model / "MODEL_CARD.md").rmdir()

@@ -245,5 +245,8 @@ def test_pose_from_another_reconstruction_its_file_or_its_parameters(tmp_path):
         edit_params(p, Edit(pose_from=path))
     with pytest.raises(ValueError, match="Edit: pose and pose_from both given"):
         Edit(pose=[0.0] * size, pose_from=other)
-    with pytest.raises(ValueError, match="Edit.pose_from: expected another reconstruction"):
-        Edit(pose_from=3)
+    for bad in (3, ""):
+        with pytest.raises(ValueError, match="Edit.pose_from: expected another reconstruction"):
+            Edit(pose_from=bad)
+    with pytest.raises(ValueError, match="body_model: expected a body model"):
+        edit_params(p, Edit(pose_from=other), body_model="anny")

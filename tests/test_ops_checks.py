@@ -76,3 +76,21 @@ def test_merge_close_vertices_refuses_digits_and_sizes_it_cannot_round():
             merge_close_vertices(v, f, digits)
     with pytest.raises(ValueError, match="cannot be rounded at 8 digits"):
         merge_close_vertices(v * 1e300, f)
+
+
+def test_mesh_lists_and_settings_of_the_wrong_kind_are_named():
+    """Ragged lists, items that are no (verts, faces) pair and a smoothing speed that is no
+    number gave numpy's or Python's own errors."""
+    from clothwild.recon.mesh import laplacian_smooth
+    from clothwild.render.raster import merge_meshes
+
+    with pytest.raises(ValueError, match="verts: expected an array .* rows of different"):
+        check_mesh([[0, 0, 0], [1, 0]], TRI_F)
+    for meshes, message in ((None, "meshes: expected a list"),
+                            ([(TRI_V,)], r"meshes\[0\]: expected \(verts, faces\)"),
+                            (["ab"], r"meshes\[0\]: expected"), ([3], r"meshes\[0\]")):
+        with pytest.raises(ValueError, match=message):
+            merge_meshes(meshes)
+    for lamb in ("x", None, [0.5], True, float("nan")):
+        with pytest.raises(ValueError, match="lamb: expected a finite number"):
+            laplacian_smooth(TRI_V, TRI_F, lamb=lamb)

@@ -376,4 +376,13 @@ def test_cli_bad_arguments(tmp_path, capsys):
         generate(out, 2, progress=3)
     with pytest.raises(ValueError, match="root .*a file; expected a folder"):
         generate(tmp_path / "a_file", 2)
+    from clothwild.synth.preview import render_preview
+
+    for kw, message in (({"count": "2"}, "count must be an integer"),
+                        ({"count": 1.5}, "count must be an integer"),
+                        ({"seed": "x"}, "seed must be a non-negative integer"),
+                        ({"config": "junk"}, "config: expected a SynthConfig")):
+        with pytest.raises(ValueError, match=message):
+            render_preview(tmp_path / "p.png", **{"seed": 0, "split": "val", **kw})
+    assert not (tmp_path / "p.png").exists()
     assert not out.exists()

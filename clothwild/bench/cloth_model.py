@@ -26,6 +26,7 @@ The last line is one JSON object.
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 
@@ -182,6 +183,12 @@ def run_cloth_model_bench(
     from clothwild.cloth.trained import TrainedClothAssets
     from clothwild.recon.pipeline import ReconConfig, decode_garment
 
+    for name, value in (("n_heldout", n_heldout), ("fit_steps", fit_steps),
+                        ("fit_points", fit_points)):
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ValueError(f"{name}: expected a positive integer, got {value!r}")
+    if folder is not None and not isinstance(folder, str | os.PathLike):
+        raise ValueError(f"folder: expected a cloth model folder or None, got {folder!r}")
     assets = TrainedClothAssets(folder)
     if write_card:  # before the benchmark's hour, not after it
         from clothwild.cloth.model_card import read_saved_bench

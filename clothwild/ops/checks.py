@@ -28,8 +28,16 @@ def check_mesh(verts: ArrayLike, faces: ArrayLike, *, min_faces: int = 0
         ValueError: On a wrong shape, fewer than ``min_faces`` faces, non-integer or
             out-of-range indices, or vertices that are not finite real numbers.
     """
-    v = np.asarray(verts)
-    f = np.asarray(faces)
+    arrays = []
+    for name, a in (("verts", verts), ("faces", faces)):
+        if hasattr(a, "detach"):  # a torch tensor, perhaps one that needs a gradient
+            a = a.detach().cpu().numpy()
+        try:
+            arrays.append(np.asarray(a))
+        except (ValueError, TypeError):  # ragged lists
+            raise ValueError(f"{name}: expected an array ({'V' if name == 'verts' else 'F'}, "
+                             f"3), got rows of different lengths") from None
+    v, f = arrays
     if v.size == 0 and v.ndim < 2:
         v = v.reshape(0, 3)
     if f.size == 0 and f.ndim < 2:

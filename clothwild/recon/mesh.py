@@ -633,9 +633,10 @@ def laplacian_smooth(
         returned unchanged.
     """
     v0, f = check_mesh(verts, faces)
+    if isinstance(lamb, bool) or not isinstance(lamb, int | float | np.number) or \
+            not math.isfinite(float(lamb)):
+        raise ValueError(f"lamb: expected a finite number, got {lamb!r}")
     lamb = float(lamb)
-    if not math.isfinite(lamb):
-        raise ValueError(f"lamb: expected a finite float, got {lamb!r}")
     if isinstance(iterations, bool) or not isinstance(iterations, int | np.integer) or \
             iterations < 0:
         raise ValueError(f"iterations: expected an int >= 0, got {iterations!r}")

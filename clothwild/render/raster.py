@@ -101,7 +101,12 @@ def merge_meshes(
     faces = [np.zeros((0, 3), dtype=np.int64)]
     owner = [np.zeros(0, dtype=np.int64)]
     offset = 0
+    if isinstance(meshes, str | bytes | dict) or not isinstance(meshes, Sequence):
+        raise ValueError(f"meshes: expected a list of (verts, faces), got {meshes!r:.60}")
     for i, mesh in enumerate(meshes):
+        if isinstance(mesh, str | bytes | dict) or not isinstance(mesh, Sequence | np.ndarray) \
+                or len(mesh) < 2:
+            raise ValueError(f"meshes[{i}]: expected (verts, faces), got {mesh!r:.60}")
         try:
             v, f = check_mesh(mesh[0], mesh[1])
         except ValueError as err:
@@ -111,6 +116,7 @@ def merge_meshes(
         owner.append(np.full(len(f), i, dtype=np.int64))
         offset += len(v)
     return np.concatenate(verts), np.concatenate(faces), np.concatenate(owner)
+
 
 def _vector(value: ArrayLike, n: int, name: str) -> np.ndarray:
     a = np.array(value, dtype=np.float64)

@@ -103,8 +103,12 @@ def render_preview(path: str | os.PathLike[str], seed: int, split: str, config=N
     from clothwild.synth.engine import SampleGenerator, SynthConfig
     from clothwild.threads import torch_threads
 
-    if count < 1:
-        raise ValueError(f"preview count must be >= 1, got {count}")
+    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+        raise ValueError(f"preview count must be an integer >= 1, got {count!r}")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    if config is not None and not isinstance(config, SynthConfig):
+        raise ValueError(f"config: expected a SynthConfig, got {config!r:.60}")
     check_writable_file(path, ".png")
     config = SynthConfig() if config is None else config
     with torch_threads(1):

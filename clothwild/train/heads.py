@@ -474,6 +474,8 @@ def _refit_inputs(init: str | os.PathLike[str], data: Any, val: str | None,
     from clothwild.train.loop import load_clothnet_weights
 
     data = _source(data)
+    if not isinstance(init, str | os.PathLike) or not os.fspath(init):
+        raise ValueError(f"init: expected the trained ClothNet weights' path, got {init!r}")
     if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)
                                 or threads < 1):
         raise ValueError(f"threads: expected a positive number of threads, got {threads!r}")
