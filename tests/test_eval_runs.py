@@ -195,3 +195,20 @@ def test_reconstruction_scores_takes_3dpw_and_refuses_what_only_the_other_data_h
         reconstruction_scores(f"pw3d:{tmp_path}", EvalSettings(), None, "clothwild")
     with pytest.raises(ValueError, match="settings: expected an EvalSettings"):
         reconstruction_scores(str(tmp_path), None, None)
+
+
+def test_a_records_file_that_cannot_be_written_is_refused_before_the_first_photo(tiny_synth,
+                                                                                  tmp_path):
+    """records under a file: the first photo was evaluated (a minute), then the write
+    failed."""
+    from clothwild.eval.reconstruct import evaluate_reconstruction
+
+    (tmp_path / "afile").write_text("")
+
+    class NoPhotos:  # the refusal comes before any photo is reconstructed
+        def reconstruct(self, *a, **k):
+            raise AssertionError("a photo was reconstructed")
+
+    with pytest.raises(ValueError, match="a file; expected a folder"):
+        evaluate_reconstruction(tiny_synth, "val", None, NoPhotos(),
+                                records=tmp_path / "afile" / "r.json")

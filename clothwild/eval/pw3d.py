@@ -353,8 +353,12 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
     if pose2pose is not None and release_list is None:
         raise ValueError("pose2pose: the release's Pose2Pose bodies are keyed by the "
                          "annotations of its list; give release_list (3DPW_test.json) too")
+    if pipeline is None:  # one made here is closed here
+        with Pipeline() as own:
+            return evaluate_pw3d(root, split, limit, own, smpl_dir, methods, records,
+                                 progress, release_list, pose2pose)
     dataset, bodies = open_pw3d(root, split, smpl_dir, release_list)
-    pipe = pipeline or Pipeline()
+    pipe = pipeline
     bodies_p2p = None
     if pose2pose is not None:
         if pipe.body_model.name != "smpl":
@@ -366,6 +370,10 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
             raise ValueError(f"{pose2pose}: expected annotation id -> Pose2Pose result")
     n = len(dataset) if limit is None else min(int(limit), len(dataset))
     records_path = None if records is None else Path(records)
+    if records_path is not None:  # before the first photo's minute, not after it
+        from clothwild.io.atomic import check_writable_folder
+
+        check_writable_folder(records_path.parent, f"records {records_path}:")
     config = None if records_path is None else _records_config(
         split, methods, dataset, pipe, None if release_list is None else Path(release_list),
         None if pose2pose is None else Path(pose2pose))

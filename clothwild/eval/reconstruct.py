@@ -1032,11 +1032,19 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     from clothwild.photo import Pipeline
     from clothwild.synth.charts import build_body_charts
 
+    if pipeline is None:  # one made here is closed here
+        with Pipeline() as own:
+            return evaluate_reconstruction(root, split, limit, own, progress, methods, fits,
+                                           one_per_person, records, baselines, seconds)
     root = Path(root)
     methods = check_methods(methods)
     photos, skipped = first_photos(root, split, limit, one_per_person)
-    pipe = pipeline or Pipeline()
+    pipe = pipeline
     records_path = None if records is None else Path(records)
+    if records_path is not None:  # before the first photo's minute, not after it
+        from clothwild.io.atomic import check_writable_folder
+
+        check_writable_folder(records_path.parent, f"records {records_path}:")
     # hashing the data and the weights is only needed to match records
     config = (None if records is None and baselines is None and seconds is None
               else _records_config(root, split, methods, fits, one_per_person, pipe))
