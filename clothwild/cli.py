@@ -1012,7 +1012,6 @@ def _run_animate(args: argparse.Namespace) -> int:
 
 
 def _run_train(args: argparse.Namespace) -> int:
-
     if args.what == "clothnet":
         return _run_train_clothnet(args)
     if args.what == "gender-head":

@@ -261,5 +261,5 @@ def test_the_head_refit_runs_refuse_before_loading_anything(tmp_path):
     (tmp_path / "o" / "gender_head.json").mkdir(parents=True)
     with pytest.raises(ValueError, match="gender_head.json: a folder"):
         gender_head_run(nope, "synthetic:DIR", tmp_path / "o")
-    with pytest.raises(ValueError, match="threads: expected a positive number"):
+    with pytest.raises(ValueError, match="threads: expected a positive integer"):
         gender_head_run(tmp_path / "afile", "synthetic:DIR", tmp_path / "o2", threads=0)

@@ -463,22 +463,19 @@ def refit_code_heads(net: ClothNet, train: Sequence[Sample],
 # ----------------------------------------------------------------------------- runs
 
 
-def _refit_inputs(init: str | os.PathLike[str], data: Any, val: str | None,
-                  threads: int | None) -> tuple[ClothNet, Any, Any, Any]:
-    """``(net, train people, held-out people or None, the data source)`` of a head refit:
-    the ``init`` weights, ``data`` (a :class:`~clothwild.train.loop.DataSource` or
+def _refit_inputs(init: str | os.PathLike[str], data: Any, val: str | None
+                  ) -> tuple[ClothNet, Any, Any]:
+    """``(net, train people, held-out people or None)`` of a head refit: the ``init``
+    weights, ``data`` (a :class:`~clothwild.train.loop.DataSource` or
     ``NAME:DIR[:SPLIT]``, split default train) and ``val`` (``[NAME:]DIR[:SPLIT]``, split
     default val: held-out people that choose settings, never the test split's), all
-    without augmentation; ``threads`` applied to the process (the refit's own run)."""
+    without augmentation."""
     from clothwild.data import load_dataset
     from clothwild.train.loop import load_clothnet_weights
 
     data = _source(data)
     if not isinstance(init, str | os.PathLike) or not os.fspath(init):
         raise ValueError(f"init: expected the trained ClothNet weights' path, got {init!r}")
-    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)
-                                or threads < 1):
-        raise ValueError(f"threads: expected a positive number of threads, got {threads!r}")
     net = load_clothnet_weights(init)
     train = load_dataset(data.name, data.root, data.split or "train", augment=False,
                          **data.options)
@@ -488,9 +485,7 @@ def _refit_inputs(init: str | os.PathLike[str], data: Any, val: str | None,
 
         name, root, split = parse_data_source(val, "val", "--val")
         held = load_dataset(name, root, split, augment=False)
-    if threads:
-        torch.set_num_threads(threads)
-    return net, train, held, data
+    return net, train, held
 
 
 def _check_out(out: str | os.PathLike[str], name: str) -> None:
@@ -561,8 +556,11 @@ def gender_head_run(init: str | os.PathLike[str], data: Any, out: str | os.PathL
     if not isinstance(config, GenderHeadConfig):
         raise ValueError(f"config: expected a GenderHeadConfig, got {config!r:.60}")
     _check_out(out, "gender_head.json")
-    net, train, held, _ = _refit_inputs(init, data, val, threads)
-    summary = refit_gender_head(net, train, config, val=held, progress=progress)
+    from clothwild.threads import torch_threads
+
+    with torch_threads(threads):  # for the run; the caller's count comes back after it
+        net, train, held = _refit_inputs(init, data, val)
+        summary = refit_gender_head(net, train, config, val=held, progress=progress)
     doc = {"init": str(init), "data": source, "val": val,
            "config": {"l2": config.l2, "max_iter": config.max_iter, "limit": config.limit},
            **summary}
@@ -600,8 +598,11 @@ def code_heads_run(init: str | os.PathLike[str], data: Any, out: str | os.PathLi
         raise ValueError("train code-heads needs --val DIR[:SPLIT] (held-out synthetic "
                          "people) to choose among several --l2, or exactly one --l2")
     _check_out(out, "code_heads.json")
-    net, train, held, _ = _refit_inputs(init, data, val, threads)
-    summary = refit_code_heads(net, train, config, val=held, progress=progress)
+    from clothwild.threads import torch_threads
+
+    with torch_threads(threads):  # for the run; the caller's count comes back after it
+        net, train, held = _refit_inputs(init, data, val)
+        summary = refit_code_heads(net, train, config, val=held, progress=progress)
     doc = {"init": str(init), "data": source, "val": val,
            "config": {"l2": list(config.l2), "blend": config.blend,
                       "garments": list(config.garments), "limit": config.limit},
