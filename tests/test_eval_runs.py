@@ -28,6 +28,17 @@ def test_data_sources_parse():
     assert parse_data_source(Path("data/synth")) == ("synthetic", "data/synth", "test")
     with pytest.raises(ValueError, match="--data: expected .* \\(a string\\), got None"):
         parse_data_source(None)
+    # a Windows drive stays with its folder (C:\\data was read as folder C, split \\data)
+    assert parse_data_source("C:\\data\\synth") == ("synthetic", "C:\\data\\synth", "test")
+    assert parse_data_source("C:/data/synth:val") == ("synthetic", "C:/data/synth", "val")
+    assert parse_data_source("pw3d:D:\\3dpw:test") == ("pw3d", "D:\\3dpw", "test")
+    from clothwild.eval.runs import pw3d_source
+    from clothwild.train.loop import DataSource
+
+    assert DataSource.parse("coco:E:\\coco:train2017") == DataSource("coco", "E:\\coco",
+                                                                      "train2017")
+    with pytest.raises(ValueError, match="expected DIR\\[:SPLIT\\]"):
+        pw3d_source("a:b:c", None)
 
 
 def test_eval_settings_and_limits_are_checked_where_they_are_given(tiny_synth):

@@ -23,7 +23,7 @@ from clothwild.data.sample import DataError, DataFileNotFoundError
 from clothwild.io.image import load_image
 
 __all__ = ["finite_number", "load_npz", "read_json", "read_rgb", "require_dir",
-           "require_file"]
+           "require_file", "split_spec"]
 
 
 def require_file(path: str | os.PathLike[str], what: str) -> Path:
@@ -192,4 +192,24 @@ def _read_npz(fh: Any, p: Path, required: Iterable[str], optional: Iterable[str]
                     f"{p}: key {key!r} is unreadable or a pickled object array ({exc}); "
                     "expected a numeric array"
                 ) from exc
+    return out
+
+
+def split_spec(text: str) -> list[str]:
+    """``NAME:DIR:SPLIT``-style text split at its colons, keeping a Windows drive with its
+    path (``synthetic:C:\\data\\synth:test`` -> ``["synthetic", "C:\\data\\synth",
+    "test"]``): a one-letter part followed by one that starts with a slash is a drive
+    (no data-set name or split is one letter, and no split starts with a slash)."""
+    parts = text.split(":")
+    out: list[str] = []
+    i = 0
+    while i < len(parts):
+        p = parts[i]
+        nxt = parts[i + 1] if i + 1 < len(parts) else ""
+        if len(p) == 1 and p.isalpha() and nxt and nxt[0] in "\\/":
+            out.append(f"{p}:{nxt}")
+            i += 2
+        else:
+            out.append(p)
+            i += 1
     return out

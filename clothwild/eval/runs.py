@@ -49,7 +49,9 @@ def parse_data_source(text: str, default_split: str = "test", option: str = "--d
         text = os.fspath(text)
     if not isinstance(text, str):
         raise ValueError(f"{option}: expected [NAME:]DIR[:SPLIT] (a string), got {text!r:.60}")
-    parts = text.split(":")
+    from clothwild.data.files import split_spec
+
+    parts = split_spec(text)  # a Windows drive stays with its folder
     name = parts.pop(0) if len(parts) > 1 and parts[0] in DATASETS else "synthetic"
     if not parts or len(parts) > 2 or not all(parts):
         raise ValueError(f"{option} {text!r}: expected [NAME:]DIR[:SPLIT]")
@@ -473,10 +475,12 @@ def pw3d_source(text: str, smpl_dir: PathLike | None, list_path: PathLike | None
                 ) -> tuple[str, str]:
     """``DIR[:SPLIT]`` of 3DPW as ``(DIR, SPLIT)``, the folder and the SMPL files its
     ground truth needs checked (before a report's hours of synthetic work)."""
+    from clothwild.data.files import split_spec
     from clothwild.eval.pw3d import open_pw3d
 
-    root, _, split = text.partition(":")
-    if not root or ":" in split:
+    parts = split_spec(text) if isinstance(text, str) else []
+    root, split = (parts + [""])[:2] if len(parts) in (1, 2) else ("", "")
+    if not root or (len(parts) == 2 and not split):
         raise ValueError(f"--pw3d {text!r}: expected DIR[:SPLIT]")
     split = split or "test"
     open_pw3d(root, split, smpl_dir, list_path)

@@ -131,7 +131,9 @@ class DataSource:
     @classmethod
     def parse(cls, text: str, option: str = "--data") -> DataSource:
         """``NAME:DIR`` or ``NAME:DIR:SPLIT`` (``ValueError`` naming ``option`` else)."""
-        parts = text.split(":") if isinstance(text, str) else []
+        from clothwild.data.files import split_spec
+
+        parts = split_spec(text) if isinstance(text, str) else []
         if len(parts) not in (2, 3) or not all(parts):
             raise ValueError(f"{option} {text!r}: expected NAME:DIR or NAME:DIR:SPLIT")
         return cls(*parts)
