@@ -12,8 +12,8 @@ as "no person found" and counted apart, since they measure the detector, not the
 
 from __future__ import annotations
 
-import resource
 import shutil
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -25,7 +25,15 @@ __all__ = ["bench_batch"]
 
 
 def _peak_mb() -> float:
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    """This process's peak resident memory so far, MB (``ru_maxrss``: kilobytes on Linux,
+    bytes on macOS; POSIX only)."""
+    try:
+        import resource
+    except ImportError:  # Windows: no getrusage
+        raise RuntimeError("bench batch reads the peak memory through the POSIX resource "
+                           "module, which this platform lacks") from None
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak / (1024.0 * 1024.0) if sys.platform == "darwin" else peak / 1024.0
 
 
 def _detect(pipe: Any, copy: str, photo: Path) -> Any:

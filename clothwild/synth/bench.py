@@ -120,9 +120,12 @@ def run_synth_bench(config: SynthBenchConfig = SynthBenchConfig(),
 
 
 def _children_cpu() -> float:
-    """User + system CPU seconds of this process's finished children."""
-    import resource
-
+    """User + system CPU seconds of this process's finished children (0 where the
+    platform has no ``getrusage``: the CPU figures then read as unmeasured)."""
+    try:
+        import resource
+    except ImportError:  # Windows
+        return 0.0
     r = resource.getrusage(resource.RUSAGE_CHILDREN)
     return r.ru_utime + r.ru_stime
 
