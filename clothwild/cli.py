@@ -260,7 +260,8 @@ def _build_parser() -> argparse.ArgumentParser:
     bc.add_argument("--compare-widths", action="store_true",
                     help="instead, measure narrow vs official decoder widths")
     bc.add_argument("--write-card", action="store_true",
-                    help="write the figures into the model folder's MODEL_CARD.md")
+                    help="write the figures into the model folder's MODEL_CARD.md (and "
+                         "bench.json)")
     bs = bsub.add_parser("synth", help="the synthetic data engine's throughput")
     bs.add_argument("--n", type=_positive_int, default=None,
                     help="samples of the engine run (default 200)")
@@ -298,9 +299,12 @@ def _build_parser() -> argparse.ArgumentParser:
                          "frozen features")
     th = tsub.add_parser("code-heads", help="refit a trained ClothNet's code heads on "
                          "synthetic true codes (not in the paper)")
-    for q in (tc, tn, tg, th):
+    for q in (tc, tn):
         q.add_argument("-o", "--out", type=_out_path, required=True,
                        help="model / run folder (resumes what is there)")
+    for q in (tg, th):
+        q.add_argument("-o", "--out", type=_out_path, required=True,
+                       help="output folder (its clothnet.pt and record are replaced)")
     for q in (tc, tn):
         q.add_argument("--seed", type=_non_negative_int, default=None, help="seed (default 0)")
     tc.add_argument("--garments", default=",".join(_GARMENTS),
@@ -880,8 +884,9 @@ def _run_photo(args: argparse.Namespace) -> int:
 
     batch = Path(args.image).is_dir() or Path(args.image).suffix.lower() == ".txt"
     image = None if batch else load_image(args.image)  # bad images fail before any model
-    if Path(args.out).exists() and not Path(args.out).is_dir():
-        raise NotADirectoryError(f"{args.out}: a file; expected the output folder")
+    from clothwild.io.atomic import check_writable_folder
+
+    check_writable_folder(args.out, "-o")  # a file, or under one: before any model
     if batch and (args.detections or args.pose2pose):  # one photo's boxes or body
         raise ValueError(f"{'--detections' if args.detections else '--pose2pose'} applies "
                          "to one photo (its boxes or body), not to a folder or list of them")

@@ -153,7 +153,8 @@ def edit_params(params: ReconParams, edit: Edit, body_model: Any = None) -> Reco
     Args:
         params: The reconstruction's parameters.
         edit: The changes.
-        body_model: The backend's model (needed for ``bones``; loaded if ``None``).
+        body_model: The backend's model (needed for ``bones`` and ``pose_from``; loaded if
+            ``None``).
 
     Returns:
         New parameters.

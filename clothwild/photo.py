@@ -546,7 +546,9 @@ def save_people(results: Sequence[PhotoReconstruction], folder: str | os.PathLik
         The written paths.
 
     Raises:
-        ValueError: If ``results`` is empty.
+        ValueError: If ``results`` is empty, not a list (a lone result: ``[r]``) or holds
+            something other than a :class:`PhotoReconstruction`, or ``folder`` cannot be
+            written (a file, under a file).
     """
     from clothwild.io.atomic import check_writable_folder
     from clothwild.io.export import write_people

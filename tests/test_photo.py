@@ -854,7 +854,8 @@ def test_the_photo_command_checks_boxes_and_folders_before_any_model(tmp_path, c
              "80x100 image"),
             ([str(photo), "--detections", str(det)],
              f"{photo}: {det}: person box 1: [500.0, 10.0, 20.0, 40.0] lies outside"),
-            ([str(photo), "-o", str(tmp_path / "afile")], "afile: a file; expected the output"),
+            ([str(photo), "-o", str(tmp_path / "afile")], "afile: a file; expected a folder"),
+            ([str(photo), "-o", str(tmp_path / "afile" / "sub")], "cannot be written"),
             ([str(tmp_path), "--detections", str(det)], "--detections applies to one photo"),
             ([str(tmp_path), "--pose2pose", str(det)], "--pose2pose applies to one photo")):
         if "-o" not in argv:

@@ -316,7 +316,8 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
         root: The 3DPW folder (:class:`clothwild.data.PW3DLayout`).
         split: Its split (``test``).
         limit: At most this many person-frames, in the data set's order.
-        pipeline: The photo pipeline (default: ``Pipeline()``, embedded defaults).
+        pipeline: The photo pipeline (default: ``Pipeline()``, embedded defaults, closed
+            afterwards).
         smpl_dir: The folder of the SMPL files the ground truth needs (default:
             ``CLOTHWILD_SMPL_DIR`` or the per-user asset folder).
         methods: Some of :data:`PW3D_METHODS`.
@@ -340,7 +341,8 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
         ``"dataset": "pw3d"`` and ``"split"``.
 
     Raises:
-        ValueError: For a method 3DPW cannot score or records of another run.
+        ValueError: For a method 3DPW cannot score, records of another run, or a records
+            file whose folder cannot be written (checked before the first photo).
         FileNotFoundError, AssetError: If an SMPL file the ground truth needs is missing.
         clothwild.data.DataError: For a malformed 3DPW folder.
     """

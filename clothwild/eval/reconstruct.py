@@ -986,7 +986,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
             so an interrupted run resumes and a larger ``limit`` only evaluates the photos
             past the earlier one's; it must come from a run with the same data (the split's
             manifest, wherever the folder lies), split, methods, fits, photo choice,
-            pipeline settings and ClothNet weights (their SHA-256) (else ``ValueError``).
+            pipeline settings and ClothNet weights (their SHA-256) (else ``ValueError``;
+            also for a file whose folder cannot be written, before the first photo).
             The seconds of reused records are those of the run that made them.
         baselines: An earlier run's records file whose run differs from this one at most
             in its methods and in ClothNet's code heads (the SHA-256 of the other tensors,

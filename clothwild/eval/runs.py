@@ -14,8 +14,10 @@ does the same without it::
 * :func:`clothnet_scores`, :func:`reconstruction_scores`, :func:`pw3d_scores`: the
   ClothNet part (existence, gender, BCC; :func:`clothnet_run` with the options of ``eval
   clothnet``: a data source, garment fidelity, a baseline), the photo pipeline's aligned
-  CD and BCC against its baselines on synthetic data, and the paper's CD on 3DPW (paper
-  Sec. 5, Tables 2-3);
+  CD and BCC against its baselines on synthetic data or, given ``pw3d:DIR``, the paper's
+  CD on 3DPW (through :func:`pw3d_scores`; paper Sec. 5, Tables 2-3);
+* :func:`bodynet_scores`: the body fit alone (``eval bodynet``), on synthetic data or
+  3DPW;
 * :class:`ReportConfig` and :func:`make_report`: all of them (and the Table 4 variants),
   written as one report by :func:`clothwild.eval.report.write_report`, with the commands
   that reproduce every number. Every input is checked before the first photo is scored

@@ -1,4 +1,8 @@
-"""Atomic file writes: write to a temporary file in the same folder, then rename."""
+"""Atomic file writes: write to a temporary file in the same folder, then rename.
+
+:func:`check_writable_folder` and :func:`check_writable_file` check an output before the
+long job that writes it, so that the job does not end in the error.
+"""
 
 from __future__ import annotations
 

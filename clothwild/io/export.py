@@ -193,7 +193,8 @@ RECONSTRUCTION_FILES: tuple[str, ...] = (
 def write_people(folder: str | os.PathLike[str], people: list[dict[str, bytes]]
                  ) -> list[Path]:
     """Write a photo's reconstructions into ``folder``: one person's files in it, several
-    people's into ``person0/``, ``person1/``, ... (:func:`write_outputs` each), then remove
+    people's into ``person0/``, ``person1/``, ... in one write (all or none,
+    :func:`~clothwild.io.atomic.atomic_write_files`), then remove
     what an earlier reconstruction of another number of people left: the top-level files
     when there are several now, the ``personK/`` folders beyond them (or all, for one),
     so that the folder describes this reconstruction alone.

@@ -20,8 +20,9 @@ def check_mesh(verts: ArrayLike, faces: ArrayLike, *, min_faces: int = 0
     """``(verts, faces)`` checked, as ``(V, 3)`` float64 and ``(F, 3)`` int64.
 
     Args:
-        verts: ``(V, 3)`` vertex positions (an empty array of any shape is ``(0, 3)``).
-        faces: ``(F, 3)`` vertex indices (likewise for an empty array).
+        verts: ``(V, 3)`` vertex positions (an empty 0-d or 1-d array such as ``[]`` is
+            ``(0, 3)``).
+        faces: ``(F, 3)`` vertex indices (likewise).
         min_faces: The fewest faces the caller can use (a distance query needs one).
 
     Raises:

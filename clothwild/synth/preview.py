@@ -96,8 +96,9 @@ def render_preview(path: str | os.PathLike[str], seed: int, split: str, config=N
         The path written.
 
     Raises:
-        ValueError: If ``count`` is below 1 or ``path`` cannot be written as a PNG (both
-            checked before any rendering).
+        ValueError: If ``count`` is no integer from 1, ``seed`` no integer from 0,
+            ``config`` no :class:`~clothwild.synth.engine.SynthConfig`, or ``path`` cannot
+            be written as a PNG (all checked before any rendering).
     """
     from clothwild.io.atomic import check_writable_file
     from clothwild.synth.engine import SampleGenerator, SynthConfig

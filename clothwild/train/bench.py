@@ -12,7 +12,9 @@ bench`` subcommand can wrap :func:`main`). Prints one JSON document:
   garments. Decoders: clothwild's trained cloth model if its files are there, else
   random decoders of its widths (the output says which).
 
-:func:`bench_train_step` (``clothwild bench train-step``) times whole ClothNet training
+:func:`run_train_step_bench` (``clothwild bench train-step``: :func:`bench_train_step`
+through decoders of SMPLicit's widths, then through the shipped cloth model) and
+:func:`bench_train_step` time whole ClothNet training
 steps (network forward and backward, loss, Adam) of :class:`clothwild.train.loop.Trainer`
 with our loss and with the release's dense computation of ``L_dp`` (every query point
 decoded with the full network, every query point against every labelled vertex), on the
@@ -194,9 +196,15 @@ def bench_train_step(data: str | None = None, batch: int = 8, steps: int = 3,
         reference_steps: Timed steps of the reference (after one warm-up step).
         threads: CPU threads (``None``: the caller's; restored after the benchmark).
         backbone: ClothNet backbone.
+        decoders: ``official`` or ``shipped`` (above).
+        split: The split of ``data`` (see ``data``).
 
     Returns:
         The figures (the JSON line's fields).
+
+    Raises:
+        ValueError: For ``batch``, ``steps`` or ``reference_steps`` below 1, a ``data`` that
+            is no folder's path, or other ``decoders`` (before any work).
     """
     from clothwild.threads import torch_threads
 

@@ -28,6 +28,9 @@ standardised coordinates, with ``l2`` chosen per garment among
 of the trained head (``blend * ridge + (1 - blend) * trained``, again a linear layer).
 Existence and gender are untouched. ``clothwild train code-heads --init W --data
 synthetic:DIR:train --val DIR:val -o OUT`` runs it.
+
+:func:`gender_head_run` and :func:`code_heads_run` are the two commands without the CLI:
+the weights, the people, the refit, and the weights and record written together.
 """
 
 from __future__ import annotations
@@ -551,6 +554,12 @@ def gender_head_run(init: str | os.PathLike[str], data: Any, out: str | os.PathL
 
     Returns:
         The record written (``gender_head.json``) with ``weights``, the weights' path.
+
+    Raises:
+        ValueError: For a ``data`` or ``init`` that is no source or path, a config of
+            another kind, a thread count below 1, or an output folder that cannot be
+            written (a file, under one; its ``clothnet.pt`` or record a folder), all before
+            the weights and the data are read.
     """
     source = _source_text(data)
     if not isinstance(config, GenderHeadConfig):
@@ -586,7 +595,9 @@ def code_heads_run(init: str | os.PathLike[str], data: Any, out: str | os.PathLi
         The record written (``code_heads.json``) with ``weights``, the weights' path.
 
     Raises:
-        ValueError: For data other than synthetic, or several penalties without ``val``.
+        ValueError: For data other than synthetic, several penalties without ``val``, or
+            what :func:`gender_head_run` refuses, all before the weights and the data are
+            read.
     """
     source = _source_text(data)
     if not source.startswith("synthetic:"):

@@ -92,8 +92,10 @@ __all__ = [
     "EpochBatchSampler",
     "TrainResult",
     "Trainer",
+    "clothnet_weights_bytes",
     "load_clothnet_weights",
     "load_train_config",
+    "save_clothnet_weights",
     "train_clothnet",
 ]
 
