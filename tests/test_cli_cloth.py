@@ -93,8 +93,10 @@ def test_write_card_refuses_before_the_benchmark_and_writes_both_files_or_neithe
             run_cloth_model_bench(str(model), n_heldout=1, garments=("shoes",),
                                   write_card=True)
     (model / "bench.json").unlink()
+    lines: list[str] = []
     done = run_cloth_model_bench(str(model), n_heldout=1, garments=("shoes",), fit_steps=3,
-                                 fit_points=512, write_card=True)
+                                 fit_points=512, write_card=True, report=lines.append)
+    assert lines[0].startswith("shoes       median CD") and lines[-1].startswith("{")
     assert done["model_card"] == str(model / "MODEL_CARD.md")
     assert "shoes" in (model / "MODEL_CARD.md").read_text()
     bench = json.loads((model / "bench.json").read_text())

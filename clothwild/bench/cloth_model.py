@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import os
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -165,18 +166,26 @@ def heldout_set(model, garment: str, n: int, n_points: int, seed: int, anchors: 
     return held, n_ext
 
 
+def _printed(line: str) -> None:
+    print(line, flush=True)
+
+
 def run_cloth_model_bench(
     folder: str | None = None, n_heldout: int = 24, fit_steps: int = 200,
     fit_prior: float = FIT_PRIOR,
     fit_points: int = 8192, seed: int = 10_000, garments: tuple[str, ...] | None = None,
-    write_card: bool = False,
+    write_card: bool = False, report: Callable[[str], None] | None = None,
 ) -> dict:
-    """Run the benchmark and return its summary (also printed).
+    """Run the benchmark and return its summary (also reported, a line a garment and the
+    JSON line last, through ``report``).
 
     ``write_card``: also write the figures into the model folder's ``bench.json`` and
     ``MODEL_CARD.md`` (:func:`clothwild.cloth.model_card.write_model_card`; the result's
     ``model_card`` names the card), both files checked before the benchmark's hour.
+    ``report``: where the lines go (default: printed, flushed, so that the hour shows its
+    progress).
     """
+    report = report or _printed
     from clothwild.api import load_body_model
     from clothwild.cloth.config import garment_config
     from clothwild.cloth.garments import garment_extent, make_garment
@@ -252,13 +261,13 @@ def run_cloth_model_bench(
                       "control": name,
                       "asked": asked.round(2).tolist(), "got": got_a.round(3).tolist()}
         sp = cd_spread[g]
-        print(f"{g:11s} median CD {median_cd[g]:6.2f} mm +- {sp['se']:.2f} (quartiles "
-              f"{sp['q25']:.2f}-{sp['q75']:.2f}; held-out: "
-              f"{', '.join(f'{c:.1f}' for c in cds)})"
-              + (f"; the last {n_ext} from the extension ranges" if n_ext else ""))
-        print(f"{'':11s} {name}: asked {asked.round(2).tolist()} got "
-              f"{got_a.round(2).tolist()}  max error {control_error[g]:.3f} of the segment"
-              f"{'' if monotonic[g] else '  NOT monotonic'}", flush=True)
+        report(f"{g:11s} median CD {median_cd[g]:6.2f} mm +- {sp['se']:.2f} (quartiles "
+               f"{sp['q25']:.2f}-{sp['q75']:.2f}; held-out: "
+               f"{', '.join(f'{c:.1f}' for c in cds)})"
+               + (f"; the last {n_ext} from the extension ranges" if n_ext else ""))
+        report(f"{'':11s} {name}: asked {asked.round(2).tolist()} got "
+               f"{got_a.round(2).tolist()}  max error {control_error[g]:.3f} of the segment"
+               f"{'' if monotonic[g] else '  NOT monotonic'}")
     result = {"median_cd_mm": median_cd,
               "cd_spread_mm": {g: {k: (round(v, 3) if isinstance(v, float) else v)
                                    for k, v in sp.items()} for g, sp in cd_spread.items()},
@@ -267,7 +276,7 @@ def run_cloth_model_bench(
               "fit_steps": fit_steps, "fit_prior": fit_prior,
               "model": str(Path(assets.folder)),
               "seconds": round(time.perf_counter() - t_start, 1)}
-    print(json_line(result))
+    report(json_line(result))
     out = {**result, "details": details}
     if write_card:
         from clothwild.cloth.model_card import write_model_card
@@ -277,11 +286,13 @@ def run_cloth_model_bench(
 
 
 def run_width_comparison(garment: str = "uppercloth", n_garments: int = 64, steps: int = 600,
-                         seed: int = 0) -> dict:
+                         seed: int = 0, report: Callable[[str], None] | None = None) -> dict:
     """The measurement behind the shipped decoders' widths: train the narrow and the
     official network on the same garments for the same steps and compare seconds per
     step and the held-out error (L1 of the field after fitting a code, over all samples
-    and near the surface, mm). Prints a line per variant and a final JSON line."""
+    and near the surface, mm). Reports a line per variant and a final JSON line
+    (``report``, default printed)."""
+    report = report or _printed
     from clothwild.api import load_body_model
     from clothwild.cloth.anchors import anny_anchor_indices
     from clothwild.cloth.decoder import DecoderWidths
@@ -321,6 +332,6 @@ def run_width_comparison(garment: str = "uppercloth", n_garments: int = 64, step
                      "parameters": sum(p.numel() for p in dec.parameters()),
                      "heldout_l1_mm": round(float(np.mean(errs)), 3),
                      "heldout_near_l1_mm": round(float(np.mean(near)), 3)}
-        print(f"{name:8s} {out[name]}", flush=True)
-    print(json_line({"garment": garment, "steps": steps, "n_garments": n_garments, **out}))
+        report(f"{name:8s} {out[name]}")
+    report(json_line({"garment": garment, "steps": steps, "n_garments": n_garments, **out}))
     return out
