@@ -1271,8 +1271,19 @@ def main(argv: Sequence[str] | None = None, *, end_by_signal: bool = False) -> i
     import signal
     import threading
 
-    if threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGTERM, _terminate)
+    if threading.current_thread() is not threading.main_thread():
+        return _main(argv, end_by_signal)
+    before = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        return _main(argv, end_by_signal)
+    finally:  # a caller of main() in its own process keeps its handler
+        signal.signal(signal.SIGTERM, before)
+
+
+def _main(argv: Sequence[str] | None, end_by_signal: bool) -> int:
+    """:func:`main` with its SIGTERM handler in place."""
+    import signal
+
     parser = _build_parser()
     try:
         args, extra = parser.parse_known_args(argv)

@@ -461,3 +461,19 @@ def test_version_is_the_packages_and_help_says_what_the_tool_is(capsys):
     out = capsys.readouterr().out
     assert "3D clothed people from one photo (ClothWild, ECCV 2022)" in out
     assert "2 on bad input" in out
+
+
+def test_main_gives_the_callers_sigterm_handler_back():
+    """main() installs its SIGTERM handler for its run only (a process calling it kept
+    clothwild's, which raised inside whatever ran later)."""
+    import signal
+
+    def mine(signum, frame):
+        pass
+
+    before = signal.signal(signal.SIGTERM, mine)
+    try:
+        assert main(["--version"]) == 0
+        assert signal.getsignal(signal.SIGTERM) is mine
+    finally:
+        signal.signal(signal.SIGTERM, before)

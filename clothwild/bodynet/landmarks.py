@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from clothwild.errors import ClothwildError
+from clothwild.io.atomic import signals_held
 
 __all__ = ["FOOT_LANDMARKS", "MP_TO_COCO17", "NUM_LANDMARKS", "MediapipePose", "NoPersonError",
            "PoseConfig", "PoseLandmarks"]
@@ -182,12 +183,13 @@ class MediapipePose:
     def _graph(self, confidence: float):
         """mediapipe's Pose graph at a detector threshold, built on first use."""
         if confidence not in self._graphs:
-            graph = self._mp_pose.Pose(
-                static_image_mode=True, model_complexity=self.config.model_complexity,
-                enable_segmentation=True, min_detection_confidence=confidence)
-            # mediapipe initialises its interpreters on the first image (~0.1 s): do it
-            # now, on a blank one, so that it is not counted as the first photo's detection
-            graph.process(np.zeros((64, 64, 3), np.uint8))
+            with signals_held():  # mediapipe's C++ swallows what a handler raises in it
+                graph = self._mp_pose.Pose(
+                    static_image_mode=True, model_complexity=self.config.model_complexity,
+                    enable_segmentation=True, min_detection_confidence=confidence)
+                # mediapipe initialises its interpreters on the first image (~0.1 s): do
+                # it now, on a blank one, so that it is not the first photo's detection
+                graph.process(np.zeros((64, 64, 3), np.uint8))
             self._graphs[confidence] = graph
         return self._graphs[confidence]
 
@@ -236,7 +238,9 @@ class MediapipePose:
         ch, cw = crop.shape[:2]
         for confidence, view in self._attempts(crop):
             side, (px, py), pixels = (None, (0, 0), crop) if view is None else view
-            result = self._graph(confidence).process(pixels)
+            graph = self._graph(confidence)
+            with signals_held():  # Ctrl-C / SIGTERM wait for the call (tens of ms)
+                result = graph.process(pixels)
             if self._accepts(result, confidence, side, (cw, ch)):
                 break
         else:
