@@ -223,3 +223,26 @@ def test_a_records_file_that_cannot_be_written_is_refused_before_the_first_photo
     with pytest.raises(ValueError, match="a file; expected a folder"):
         evaluate_reconstruction(tiny_synth, "val", None, NoPhotos(),
                                 records=tmp_path / "afile" / "r.json")
+
+
+def test_the_reports_commands_carry_the_variants_settings_and_the_datas_own_synth(
+        tiny_synth):
+    """The ablation variants' commands carry the settings they were scored with (without
+    --resolution the command scored another BCC), an earlier report's commands stay its
+    own; the synth line is the data's (it was always the 2000-photo test split's)."""
+    from clothwild.eval.report import ablation_commands
+    from clothwild.eval.runs import _synth_command
+
+    abl = {"silhouette": {"weights": "w.pt", "people": 2, "distinct_people": 2,
+                          "existence_threshold": 0.25}}
+    got = ablation_commands("d:test", abl, options=" --resolution 32 --no-gender-tta")
+    assert got == ["clothwild eval clothnet --data d:test --limit 2 --one-per-person "
+                   "--weights w.pt --resolution 32 --no-gender-tta"]
+    read = ablation_commands("d:test", abl, "old/results.json", options=" --resolution 32")
+    assert "--resolution" not in read[1]
+    line, = _synth_command(f"{tiny_synth}:val")
+    n = sum(1 for f in (tiny_synth / "images" / "val").iterdir())
+    assert line.startswith(f"# the synthetic val split ({tiny_synth}) was made by: "
+                           f"clothwild synth --n {n} -o DIR --seed ")
+    assert _synth_command("coco:/nowhere:val2017") == []
+    assert _synth_command("/nowhere:test") == []

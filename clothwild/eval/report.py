@@ -273,10 +273,13 @@ def threshold_option(scores: dict[str, Any]) -> str:
 
 
 def ablation_commands(data: str, ablations: dict[str, dict[str, Any]],
-                      source: str | None = None) -> list[str]:
+                      source: str | None = None, options: str = "") -> list[str]:
     """The ``eval clothnet`` commands that score each variant alone (of the entries with
     ``weights``), under a comment naming ``source`` when the scores were read from an
-    earlier report (:func:`read_ablation_results`)."""
+    earlier report (:func:`read_ablation_results`); ``options``: the settings this run
+    scored them with (``--resolution``, ``--no-gender-tta``, ``--batch-size``), for the
+    variants scored here (an earlier report's commands are its own)."""
+    options = "" if source else options
     lines = [f"# the ablation variants' scores: read from {source} (--ablation-results); "
              "measured there by"] if source and ablations else []
     for a in ablations.values():
@@ -285,7 +288,7 @@ def ablation_commands(data: str, ablations: dict[str, dict[str, Any]],
         n, distinct = a.get("people"), a.get("distinct_people")
         lines.append(f"clothwild eval clothnet --data {data}" + (f" --limit {n}" if n else "")
                      + (" --one-per-person" if n and n == distinct else "")
-                     + f" --weights {a['weights']}" + threshold_option(a))
+                     + f" --weights {a['weights']}" + options + threshold_option(a))
     return lines
 
 
@@ -954,14 +957,16 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                          f"{_f(v.get('existence_acc'))} | "
                          f"{_f(v.get('gender_acc'))} | {_f(v.get('code_rms'))} | "
                          f"{_f(p['ablation_bcc'].get(k))} |")
-        lines += ["", "BCC +- its bootstrap standard error over the people; code RMS: the root "
-                  "mean square of the predicted latent codes (0: the mean garment). The "
-                  "paper's claims on these numbers:", ""]
         claims = ablation_order({k: v["bcc"] for k, v in ablations.items()
                                  if v.get("bcc") is not None},
                                 stderr={k: v.get("bcc_stderr") for k, v in ablations.items()},
                                 paired={k: v.get("bcc_paired_stderr") or {}
                                         for k, v in ablations.items()})
+        lines += ["", "BCC +- its bootstrap standard error over the people; code RMS: the root "
+                  "mean square of the predicted latent codes (0: the mean garment). "
+                  + ("The paper's claims on these numbers:" if claims else
+                     "None of the paper's claims compares these variants alone (each "
+                     "needs two of them)."), ""]
         lines += [f"- {c}: **{'holds' if ok else 'does not hold'}** ({d})"
                   for c, ok, d in claims]
         lines += _control_reading(ablations)

@@ -627,8 +627,7 @@ def _commands(config: ReportConfig, settings: EvalSettings, clothnet_doc: dict[s
                  + (f" --baselines-from {config.baselines_from}" if config.baselines_from
                     else "")
                  + (f" --seconds-from {config.seconds_from}" if config.seconds_from else ""),
-                 "# clothwild's synthetic test split (docs/results) was made by: clothwild "
-                 "synth --n 2000 -o DIR --seed 0 --split test"]
+                 *_synth_command(config.data)]
     timing = recon.get("seconds_source")
     if timing is not None:  # the run that made the seconds' records
         commands.insert(-1, f"# the seconds: clothwild eval reconstruct --data {config.data} "
@@ -647,7 +646,29 @@ def _commands(config: ReportConfig, settings: EvalSettings, clothnet_doc: dict[s
         commands.append(f"clothwild eval reconstruct --data pw3d:{pw3d_src[0]}:{pw3d_src[1]}"
                         + (f" --limit {rlim}" if rlim else "") + weights
                         + "".join(f" {flag} {value}" for flag, value in options if value))
-    return commands + ablation_commands(config.data, ablations, config.ablation_results)
+    return commands + ablation_commands(config.data, ablations, config.ablation_results,
+                                        options=weights.replace(
+                                            f" --weights {settings.weights}", "") + batch)
+
+
+def _synth_command(data: str) -> list[str]:
+    """The comment that says how a synthetic split was made (its manifest's seed and
+    split, its photo count), or nothing for other data or a folder without a manifest."""
+    import json
+
+    name, root, split = parse_data_source(data)
+    manifest = Path(root) / f"synth_{split}.json"
+    if name != "synthetic" or not manifest.is_file():
+        return []
+    try:
+        doc = json.loads(manifest.read_text())
+        seed = int(doc["seed"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return []
+    n = sum(1 for f in (Path(root) / "images" / split).glob("*")
+            if f.suffix.lower() in (".jpg", ".png"))
+    return [f"# the synthetic {split} split ({root}) was made by: clothwild synth --n {n} "
+            f"-o DIR --seed {seed} --split {split} (render settings: its synth_{split}.json)"]
 
 
 def make_report(config: ReportConfig, settings: EvalSettings | None = None, *,
