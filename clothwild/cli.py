@@ -546,12 +546,6 @@ def _garment_list(text: str) -> tuple[str, ...]:
     return tuple(check_garment(g) for g in _name_list(text, "--garments"))
 
 
-def _data_source(text: str):
-    from clothwild.train.loop import DataSource
-
-    return DataSource.parse(text)
-
-
 def _run_train_clothnet(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
@@ -567,7 +561,9 @@ def _run_train_clothnet(args: argparse.Namespace) -> int:
              "backbone_weights": args.backbone_weights,
              "pretrained": False if args.no_pretrained else None}
     if args.data:
-        flags["data"] = tuple(_data_source(d) for d in args.data)
+        from clothwild.train.loop import DataSource
+
+        flags["data"] = tuple(DataSource.parse(d) for d in args.data)
     config = replace(config, **{k: v for k, v in flags.items() if v is not None})
     result = train_clothnet(config, args.out, progress=True)
     if not result.main:  # under torchrun the main process reports (and wrote the weights)
@@ -1099,10 +1095,6 @@ def _run_synth(args: argparse.Namespace) -> int:
 
     from clothwild.synth import generate
 
-    if args.n < 1:
-        raise ValueError(f"--n must be a positive number of samples, got {args.n}")
-    if args.workers < 1:
-        raise ValueError(f"--workers must be at least 1, got {args.workers}")
     config = _synth_config(args.height, args.width, args.group_size)
     with tqdm(total=args.n, unit="sample", desc=f"synth {args.split}") as bar:
         summary = generate(args.out, args.n, seed=args.seed, split=args.split,
@@ -1141,11 +1133,10 @@ def _run_bench(args: argparse.Namespace) -> int:
             run_width_comparison()
         else:
             garments = None if args.garments is None else _garment_list(args.garments)
-            extra = {} if args.fit_prior is None else {"fit_prior": args.fit_prior}
-            result = run_cloth_model_bench(args.model,
-                                           n_heldout=24 if args.heldout is None else args.heldout,
-                                           garments=garments, write_card=args.write_card,
-                                           **extra)
+            extra = {k: v for k, v in (("fit_prior", args.fit_prior),
+                                       ("n_heldout", args.heldout)) if v is not None}
+            result = run_cloth_model_bench(args.model, garments=garments,
+                                           write_card=args.write_card, **extra)
             if args.write_card:
                 print(f"wrote {result['model_card']}")
         return 0

@@ -347,7 +347,11 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
         clothwild.data.DataError: For a malformed 3DPW folder.
     """
     from clothwild.data.files import read_json
-    from clothwild.eval.reconstruct import _write_records, summarise_records
+    from clothwild.eval.reconstruct import (
+        _write_records,
+        check_records_file,
+        summarise_records,
+    )
     from clothwild.io.params import parse_pose2pose
     from clothwild.photo import Pipeline
 
@@ -372,10 +376,7 @@ def evaluate_pw3d(root: str | Path, split: str = "test", limit: int | None = Non
             raise ValueError(f"{pose2pose}: expected annotation id -> Pose2Pose result")
     n = len(dataset) if limit is None else min(int(limit), len(dataset))
     records_path = None if records is None else Path(records)
-    if records_path is not None:  # before the first photo's minute, not after it
-        from clothwild.io.atomic import check_writable_folder
-
-        check_writable_folder(records_path.parent, f"records {records_path}:")
+    check_records_file(records_path)
     config = None if records_path is None else _records_config(
         split, methods, dataset, pipe, None if release_list is None else Path(release_list),
         None if pose2pose is None else Path(pose2pose))

@@ -87,6 +87,7 @@ from clothwild.render.raster import merge_meshes
 
 __all__ = ["CODE_FREE_METHODS", "DIAGNOSTICS", "MESH_STAGES", "METHODS", "POOR_BODY_FIT_MM",
            "RECORDS_FORMAT", "PhotoMethods", "bcc_breakdown", "cd_breakdown", "check_methods",
+           "check_records_file",
            "decode_around_fit", "evaluate_reconstruction", "first_photos",
            "mean_garment_codes", "summarise_records", "synthetic_ground_truth",
            "true_garment_codes", "worn_garments"]
@@ -822,6 +823,15 @@ def _differences(config: dict[str, Any], theirs: dict[str, Any],
     return sorted(k for k in keys if config.get(k) != theirs.get(k))
 
 
+def check_records_file(path: Path | None) -> None:
+    """``ValueError`` unless a records file can be written at ``path`` (``None``: none is
+    kept): checked before the first photo's minute, not after it."""
+    if path is not None:
+        from clothwild.io.atomic import check_writable_folder
+
+        check_writable_folder(path.parent, f"records {path}:")
+
+
 def _read_records(path: Path, config: dict[str, Any]) -> dict[int, dict[str, Any]]:
     """The records of an earlier run with the same ``config`` (none if no file)."""
     if not path.exists():
@@ -1042,10 +1052,7 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     photos, skipped = first_photos(root, split, limit, one_per_person)
     pipe = pipeline
     records_path = None if records is None else Path(records)
-    if records_path is not None:  # before the first photo's minute, not after it
-        from clothwild.io.atomic import check_writable_folder
-
-        check_writable_folder(records_path.parent, f"records {records_path}:")
+    check_records_file(records_path)
     # hashing the data and the weights is only needed to match records
     config = (None if records is None and baselines is None and seconds is None
               else _records_config(root, split, methods, fits, one_per_person, pipe))
