@@ -18,7 +18,7 @@ from clothwild.data import load_dataset
 from clothwild.data.coco import CocoDataset
 from clothwild.data.crop import AugmentConfig
 from clothwild.data.densepose import DensePoseConvention, load_densepose
-from clothwild.data.files import load_npz, read_json
+from clothwild.data.files import load_npz, read_json, split_photos
 from clothwild.data.parsing import lip_palette, read_parsing
 from clothwild.data.sample import DataError
 from tests.data_fixtures import COCO_SPLIT, write_coco_fixture, write_pw3d_fixture
@@ -182,3 +182,24 @@ def test_deepfashion2_sources_take_one_name(tmp_path):
     write_df2_fixture(tmp_path)
     shop = DeepFashion2Dataset(tmp_path, "train", sources="shop")
     assert shop.sources == ("shop",) and len(shop) == 1
+
+
+def test_a_split_folder_that_is_missing_is_named(tmp_path):
+    """A missing data folder, a file, a wrong split: each said "images/SPLIT: no photos"."""
+    with pytest.raises(FileNotFoundError, match="nope: no such folder; expected a data fol"):
+        split_photos(tmp_path / "nope", "test")
+    (tmp_path / "f").write_text("x")
+    with pytest.raises(FileNotFoundError, match="f: a file; expected a data folder"):
+        split_photos(tmp_path / "f", "test")
+    with pytest.raises(FileNotFoundError, match="no 'test' split .*no images/ folder"):
+        split_photos(tmp_path, "test")
+    (tmp_path / "images" / "val").mkdir(parents=True)
+    (tmp_path / "images" / "train").mkdir()
+    with pytest.raises(FileNotFoundError, match="no 'tset' split .*its splits: train, val"):
+        split_photos(tmp_path, "tset")
+    with pytest.raises(FileNotFoundError, match="val: no photos"):
+        split_photos(tmp_path, "val")
+    for name in ("00001.png", "00002.jpg", "00000.jpg", "notes.txt"):
+        (tmp_path / "images" / "val" / name).write_bytes(b"")
+    assert [p.name for p in split_photos(tmp_path, "val")] == [
+        "00000.jpg", "00002.jpg", "00001.png"]

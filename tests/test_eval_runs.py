@@ -41,6 +41,17 @@ def test_data_sources_parse():
         pw3d_source("a:b:c", None)
 
 
+def test_an_unknown_data_set_name_is_not_read_as_a_folder(tmp_path):
+    """``nope:DIR`` read as folder ``nope``, split ``DIR`` (then "no photos" there)."""
+    with pytest.raises(ValueError, match="'nope' is no data-set name .*coco.* and no folder"):
+        parse_data_source(f"nope:{tmp_path}")
+    # a folder that exists under that name, or a split that is no folder, still parse
+    (tmp_path / "nope").mkdir()
+    assert parse_data_source(f"{tmp_path / 'nope'}:{tmp_path}") == (
+        "synthetic", str(tmp_path / "nope"), str(tmp_path))
+    assert parse_data_source("nope:val") == ("synthetic", "nope", "val")
+
+
 def test_eval_settings_and_limits_are_checked_where_they_are_given(tiny_synth):
     """EvalSettings took any value (a threshold of 5 was scored with; a batch of 0 failed in
     range()), and a limit of -1 scored all but the last person."""

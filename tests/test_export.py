@@ -280,3 +280,27 @@ def test_a_set_of_files_is_written_all_or_none(tmp_path, monkeypatch):
     with pytest.raises(OSError, match="No space"):
         atomic_write_files(fresh, files)
     assert [p for p in fresh.rglob("*") if p.is_file()] == []  # no file, no .tmp
+
+
+def test_writable_checks_refuse_what_cannot_be_written(tmp_path: Path) -> None:
+    """The checks a long job makes before its work (``check_writable_folder`` / ``_file``):
+    each refusal names the path; a NUL in a path was accepted (the write failed later)."""
+    from clothwild.io.atomic import check_writable_file, check_writable_folder
+
+    assert check_writable_folder(tmp_path / "new" / "deeper") == tmp_path / "new" / "deeper"
+    assert check_writable_file(tmp_path / "a" / "g.PNG", ".png") == tmp_path / "a" / "g.PNG"
+    (tmp_path / "f").write_text("x")
+    with pytest.raises(ValueError, match="-o .*f: a file; expected a folder"):
+        check_writable_folder(tmp_path / "f", "-o")
+    with pytest.raises(ValueError, match="not a writable folder"):
+        check_writable_folder(tmp_path / "f" / "under")
+    with pytest.raises(ValueError, match="--preview .*x.jpg: expected the path of a .png"):
+        check_writable_file(tmp_path / "x.jpg", ".png", "--preview")
+    with pytest.raises(ValueError, match="expected the path of a .png file to write"):
+        (tmp_path / "d.png").mkdir()
+        check_writable_file(tmp_path / "d.png", ".png")
+    for bad in ("", None, f"{tmp_path}/a\0b", 3):
+        with pytest.raises(ValueError, match="expected a folder's path"):
+            check_writable_folder(bad)
+        with pytest.raises(ValueError, match="expected the path of a .png file"):
+            check_writable_file(bad if bad != f"{tmp_path}/a\0b" else bad + ".png", ".png")

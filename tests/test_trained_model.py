@@ -61,6 +61,22 @@ def test_a_tampered_copy_is_refused(tmp_path):
     assert shoes.num_anchors == 100
 
 
+def test_a_missing_folder_is_named_as_one(tmp_path):
+    """A folder that is not there read as "no uppercloth decoder in the cloth model
+    folder" (or, in the cloth model's benchmark, "no trained decoders")."""
+    with pytest.raises(AssetError, match="nope: no such folder; expected a cloth model"):
+        TrainedClothAssets(tmp_path / "nope")
+    (tmp_path / "f.pt").write_bytes(b"x")
+    with pytest.raises(AssetError, match="f.pt: a file; expected a cloth model folder"):
+        TrainedClothAssets(tmp_path / "f.pt")
+    with pytest.raises(ValueError, match="folder: expected a cloth model folder or None"):
+        TrainedClothAssets(3)
+    from clothwild.bench.cloth_model import run_cloth_model_bench
+
+    with pytest.raises(AssetError, match="no such folder"):
+        run_cloth_model_bench(folder=tmp_path / "nope")
+
+
 @pytest.mark.parametrize("garment", GARMENTS)
 def test_mean_code_decodes_a_plausible_garment(anny_body, shipped, garment):
     cfg = garment_config(garment)

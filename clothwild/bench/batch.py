@@ -64,15 +64,14 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
 
             generate(Path(tmp) / "data", n, seed=0, split="test", workers=1)
             data, split = str(Path(tmp) / "data"), "test"
-        photos = sorted((Path(data) / "images" / split).glob("*.jpg"))
-        if not photos:
-            raise FileNotFoundError(f"{Path(data) / 'images' / split}: no photos (expected "
-                                    f"a synthetic data folder with a {split!r} split)")
+        from clothwild.data.files import split_photos
+
+        photos = split_photos(data, split)
         bad = 0
         bad_names: set[str] = set()
         source: dict[str, Path] = {}  # each good copy's photo of --data
         for i in range(n):
-            dst = src / f"{i:05d}.jpg"
+            dst = src / f"{i:05d}{photos[i % len(photos)].suffix}"
             if bad_every and i % bad_every == bad_every - 1:
                 kind = bad % 3
                 raw = photos[i % len(photos)].read_bytes()
@@ -86,7 +85,7 @@ def bench_batch(data: str | None = None, n: int = 200, bad_every: int = 10,
         try:
             good = sorted(str(p) for p in src.iterdir() if str(p) not in bad_names)
             findable = {p for p in good if _detect(pipe, p, source[p]) is not None}
-            first = src / "00000.jpg"
+            first = next(src.glob("00000.*"))
             one = Path(tmp) / "one"
             (one / "in").mkdir(parents=True)
             shutil.copyfile(first, one / "in" / first.name)

@@ -41,17 +41,18 @@ def _bench_reconstruct(data: str | None, n: int, pipeline_options: dict[str, Any
     from clothwild.photo import Pipeline
 
     with tempfile.TemporaryDirectory(prefix="clothwild-bench-") as tmp:
+        from clothwild.data.files import split_photos
+
         if data is None:
             from clothwild.synth.engine import generate
 
             generate(Path(tmp), n + 1, seed=0, split="test", workers=1)
-            folder = Path(tmp) / "images" / "test"
-        else:
-            folder = Path(data) / "images" / split
-        photos = sorted(folder.glob("*.jpg")) + sorted(folder.glob("*.png"))
+            data, split = tmp, "test"
+        photos = split_photos(data, split)
         if len(photos) < 2:
-            raise FileNotFoundError(f"{folder}: fewer than 2 photos (expected a synthetic "
-                                    f"data folder with a {split!r} split of 2 or more)")
+            raise FileNotFoundError(f"{Path(data) / 'images' / split}: {len(photos)} photo "
+                                    f"(expected a synthetic data folder with a {split!r} "
+                                    "split of 2 or more)")
         photos = photos[: n + 1]
         pipe = Pipeline(**(pipeline_options or {}))
         rows, failures = [], 0

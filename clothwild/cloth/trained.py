@@ -144,6 +144,15 @@ class TrainedClothAssets:
 
     def __init__(self, folder: str | os.PathLike[str] | None = None, verify: bool = True
                  ) -> None:
+        if folder is not None:
+            if not isinstance(folder, str | os.PathLike) or not os.fspath(folder):
+                raise ValueError(f"folder: expected a cloth model folder or None, got "
+                                 f"{folder!r:.60}")
+            if not Path(folder).is_dir():
+                what = "a file" if Path(folder).exists() else "no such folder"
+                raise AssetError(f"{folder}: {what}; expected a cloth model folder "
+                                 "({garment}.pt files and checksums.json from `clothwild "
+                                 "train cloth-model`)")
         self.folder = Path(folder) if folder is not None else CLOTH_MODEL_DIR
         self.verify = verify
         self._docs: dict[str, dict] = {}

@@ -213,3 +213,29 @@ def split_spec(text: str) -> list[str]:
             out.append(p)
             i += 1
     return out
+
+
+def split_photos(root: str | os.PathLike[str], split: str) -> list[Path]:
+    """A synthetic-layout data folder's photos of one split (``images/{split}/*.jpg`` and
+    ``*.png``), sorted (JPEGs first, as the writer's order), refusing by name a folder
+    that is missing, a file, or has no such split.
+
+    Raises:
+        FileNotFoundError: If ``root`` is no folder, has no ``images/{split}`` folder (the
+            message lists the splits it has), or that folder holds no photos.
+    """
+    root = Path(root)
+    if not root.is_dir():
+        what = "a file" if root.exists() else "no such folder"
+        raise FileNotFoundError(f"{root}: {what}; expected a data folder (images/{split}/, "
+                                "as `clothwild synth` writes)")
+    folder = root / "images" / split
+    if not folder.is_dir():
+        have = sorted(p.name for p in (root / "images").glob("*") if p.is_dir())
+        raise FileNotFoundError(
+            f"{root}: no {split!r} split (no images/{split}/ folder; "
+            + (f"its splits: {', '.join(have)})" if have else "no images/ folder)"))
+    photos = sorted(folder.glob("*.jpg")) + sorted(folder.glob("*.png"))
+    if not photos:
+        raise FileNotFoundError(f"{folder}: no photos (.jpg or .png)")
+    return photos

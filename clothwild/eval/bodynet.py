@@ -133,7 +133,7 @@ def evaluate_bodynet(root: str | Path, split: str = "test", limit: int | None = 
         over the photos the frame cuts}, "not_truncated": {...}, "config": the settings}``.
 
     Raises:
-        FileNotFoundError: If the split has no photos.
+        FileNotFoundError: If the folder or its split is missing or has no photos.
         ValueError: If the data are not Anny bodies (the true keypoints need its charts).
     """
     from clothwild.eval.keypoints import fit_keypoint_errors
@@ -142,6 +142,9 @@ def evaluate_bodynet(root: str | Path, split: str = "test", limit: int | None = 
     from clothwild.synth.charts import build_body_charts
 
     if pipeline is None:
+        from clothwild.data.files import split_photos
+
+        split_photos(root, split)  # before the models load
         with Pipeline(fit=config) as own:
             return evaluate_bodynet(root, split, limit, own, config, progress)
     root = Path(root)

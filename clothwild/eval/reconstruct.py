@@ -957,13 +957,12 @@ def first_photos(root: str | Path, split: str, limit: int | None = None,
         being the later photos of people already taken, before the ``limit``-th photo.
 
     Raises:
-        FileNotFoundError: If the split has no photos.
+        FileNotFoundError: If the folder or its split is missing or has no photos.
     """
+    from clothwild.data.files import split_photos
+
     root = Path(root)
-    images = sorted((root / "images" / split).glob("*.jpg"))
-    images += sorted((root / "images" / split).glob("*.png"))
-    if not images:
-        raise FileNotFoundError(f"{root / 'images' / split}: no photos")
+    images = split_photos(root, split)
     out: list[tuple[Path, dict]] = []
     seen: set[str] = set()
     skipped = 0

@@ -57,6 +57,10 @@ def parse_data_source(text: str, default_split: str = "test", option: str = "--d
     name = parts.pop(0) if len(parts) > 1 and parts[0] in DATASETS else "synthetic"
     if not parts or len(parts) > 2 or not all(parts):
         raise ValueError(f"{option} {text!r}: expected [NAME:]DIR[:SPLIT]")
+    if len(parts) == 2 and not os.path.exists(parts[0]) and os.path.isdir(parts[1]):
+        # "nope:DIR" reads as folder "nope", split "DIR": name what was likely meant
+        raise ValueError(f"{option} {text!r}: {parts[0]!r} is no data-set name (expected "
+                         f"one of {', '.join(DATASETS)}) and no folder")
     return name, parts[0], parts[1] if len(parts) == 2 else default_split
 
 
@@ -665,8 +669,12 @@ def _synth_command(data: str) -> list[str]:
         seed = int(doc["seed"])
     except (OSError, ValueError, KeyError, TypeError):
         return []
-    n = sum(1 for f in (Path(root) / "images" / split).glob("*")
-            if f.suffix.lower() in (".jpg", ".png"))
+    from clothwild.data.files import split_photos
+
+    try:
+        n = len(split_photos(root, split))
+    except FileNotFoundError:
+        return []
     return [f"# the synthetic {split} split ({root}) was made by: clothwild synth --n {n} "
             f"-o DIR --seed {seed} --split {split} (render settings: its synth_{split}.json)"]
 

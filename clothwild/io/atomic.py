@@ -173,7 +173,8 @@ def check_writable_folder(path: str | os.PathLike[str], name: str = "") -> Path:
         ValueError: If it is not a path, is a file, or lies under a file or a folder that
             cannot be written.
     """
-    if not isinstance(path, str | os.PathLike) or not os.fspath(path):
+    if (not isinstance(path, str | os.PathLike) or not os.fspath(path)
+            or "\0" in str(os.fspath(path))):
         raise ValueError(f"{name or 'folder'}: expected a folder's path, got {path!r}")
     where = f"{name} {os.fspath(path)}" if name else os.fspath(path)
     p = Path(path)
@@ -201,7 +202,8 @@ def check_writable_file(path: str | os.PathLike[str], suffix: str, name: str = "
         ValueError: If it is not a path, has another suffix, is a folder, or no writable
             folder would hold it.
     """
-    if not isinstance(path, str | os.PathLike) or not os.fspath(path):
+    if (not isinstance(path, str | os.PathLike) or not os.fspath(path)
+            or "\0" in str(os.fspath(path))):
         raise ValueError(f"{name or 'path'}: expected the path of a {suffix} file, got "
                          f"{path!r}")
     where = f"{name} {os.fspath(path)}" if name else os.fspath(path)
