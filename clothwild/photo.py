@@ -95,7 +95,8 @@ class PipelineConfig:
             ankle, heel or foot tip landmark visible inside the photo); always with a
             Pose2Pose body (no landmarks). A clothwild deviation from the paper, which
             dresses every garment ClothNet scores present: the existence loss only
-            supervises the shoes where DensePose sees the feet (Sec. 3.1;
+            supervises the shoes where DensePose sees the feet (the supplementary's
+            "Supervision on cloth existence";
             :func:`clothwild.train.labels.existence_valid`), so for feet out of view the
             score is a guess, and the shoes land on feet the body fit has guessed too.
             Chosen on the synthetic validation split (first 250 people): aligned CD 53.5
@@ -471,6 +472,9 @@ class PhotoReconstruction:
             size = self._preview_size
         if isinstance(size, bool) or not isinstance(size, int) or size < 16:
             raise ValueError(f"size: expected an integer >= 16 (pixels), got {size!r}")
+        if self.image is None:
+            raise ValueError("this reconstruction holds no photo (image=None), and the "
+                             "preview draws the meshes over it")
         from clothwild.render.raster import (
             camera_light,
             face_normals,

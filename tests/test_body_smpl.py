@@ -292,11 +292,34 @@ def test_astar_only_moves_the_legs(fake: tuple[SMPLBody, dict]) -> None:
     diff = (a.verts - t.verts).norm(dim=1)
     assert float(diff[~on_legs].max()) < 1e-6
     assert float(diff[on_legs].max()) > 1e-3
-    for name in ("pelvis", "spine3", "left_hand", "head"):
-        torch.testing.assert_close(a.named_joints[name], t.named_joints[name])
     for side, sign in (("left", 1.0), ("right", -1.0)):
         dx = a.named_joints[f"{side}_ankle"][0] - t.named_joints[f"{side}_ankle"][0]
         assert float(dx) * sign > 0.01  # hips apart: each ankle moves outwards
+
+
+def test_canonical_joints_are_regressed_from_the_posed_mesh(
+        fake: tuple[SMPLBody, dict]) -> None:
+    """The release's ``SMPL.forward`` gives the garment boxes ``J_regressor`` of the posed
+    mesh, not the forward kinematics' joints (they differ around the A* pose)."""
+    body, truth = fake
+    shape = _shape(seed=6)
+    jr = truth["J_regressor"]
+    for kind in ("tpose", "astar"):
+        can = body.canonical(shape, kind)
+        named = np.stack([can.named_joints[n].double().numpy() for n in SMPL_JOINT_NAMES])
+        np.testing.assert_allclose(named, jr @ can.verts.double().numpy(), atol=2e-5)
+    # in the zero pose the two agree; around A* they do not (the skinning is not rigid)
+    t_fk = body.rest(shape).joints.double().numpy()
+    t = body.canonical(shape, "tpose")
+    np.testing.assert_allclose(
+        np.stack([t.named_joints[n].double().numpy() for n in SMPL_JOINT_NAMES]), t_fk,
+        atol=2e-5)
+    rest = body.rest(shape)
+    fk = body.forward(rest, body.canonical_rotations("astar", rest)[None]).joints[0]
+    a = body.canonical(shape, "astar")
+    gap = max(float((a.named_joints[n] - fk[i]).norm()) for i, n in
+              enumerate(SMPL_JOINT_NAMES))
+    assert gap > 1e-5
 
 
 def test_part_labels(fake: tuple[SMPLBody, dict]) -> None:

@@ -148,6 +148,13 @@ def test_fit_code_recovers_a_training_garment(tiny_set):
         return float((p - tiny_set.targets[1:2]).abs().mean())
 
     assert err(z) <= err(st.codes[1]) * 1.05 + 1e-4
+    for bad in (0, -1, 2.5, True):  # steps=0 failed with an UnboundLocalError
+        with pytest.raises(ValueError, match="steps: expected a positive integer"):
+            fit_code(st.decoder, tiny_set.points[1], tiny_set.targets[1],
+                     tiny_set.anchors[1], steps=bad)
+    with pytest.raises(ValueError, match="n_starts: expected a positive integer"):
+        fit_code(st.decoder, tiny_set.points[1], tiny_set.targets[1], tiny_set.anchors[1],
+                 n_starts=0)
     assert err(z) < err(torch.zeros(18))
 
 

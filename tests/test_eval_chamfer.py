@@ -204,7 +204,9 @@ def test_report_files(tmp_path):
     # a summary without medians and per-photo BCC (an older one) leaves their columns empty
     assert ("| smplicit_fits | 35.0 | n/a | 33.0 | n/a | 0.750 | 40.00 | 36.500 | 37.80 | 45.66 "
             "| 0.700 | 105.43 |" in text)
-    assert "| BCC | 0.870 | 0.846 |" in text and "Not run for this report" in text
+    # ClothNet scores without the per-photo average: the pooled BCC, not beside the paper's
+    assert ("| BCC pooled over all points (the paper's 0.846 averages each photo's; not "
+            "recorded here) | 0.870 | |") in text and "Not run for this report" in text
     # results.json says the claims as the report does, to be read without it
     saved = json.loads((tmp_path / "results.json").read_text())
     assert saved["claims"][0] in text and saved["claims"][0].startswith("- lower CD")
@@ -225,14 +227,16 @@ def test_report_files(tmp_path):
             "**unresolved (no error)** (0.810 vs 0.750, difference +0.060)") in text2
     assert json.loads((tmp_path / "per_photo" / "results.json").read_text())[
         "smplicit_fits"]["bcc_per_photo"] == 0.80
-    assert "BCC per sample" not in text2
+    assert "BCC, each photo's" not in text2
     # scores that do not record their threshold are of before 2026-12-24, at 0.5
     assert ("| existence threshold of these decisions | 0.5 (not recorded: the default "
             "before 2026-12-24) | 0.25 |") in text2
     per_sample = dict(scores, bcc_per_sample=0.88, bcc_per_sample_stderr=0.01,
                       existence_threshold=0.25)
     text3 = write_report(tmp_path / "per_sample", per_sample, recon, []).read_text()
-    assert "| BCC per sample, as the release averages it | 0.880 +- 0.010 | 0.846 |" in text3
+    assert ("| BCC, each photo's accuracies averaged (as the paper) | 0.880 +- 0.010 | "
+            "0.846 |") in text3
+    assert "| BCC pooled over all points | 0.870 | |" in text3
     assert "| existence threshold of these decisions | 0.25 | 0.25 |" in text3
     doc3 = json.loads((tmp_path / "per_sample" / "results.json").read_text())
     assert doc3["clothnet_eval"]["bcc_per_sample"] == 0.88

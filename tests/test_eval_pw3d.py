@@ -426,7 +426,7 @@ def test_the_report_has_a_3dpw_section(pw3d_root: Path, smpl_dir: Path,
                         summarise_records([record], ("clothwild",)), ["clothwild eval ..."],
                         pw3d=pw3d)
     text = path.read_text()
-    assert "## On 3DPW: aligned Chamfer distance (the paper's Table 2 benchmark)" in text
+    assert "## On 3DPW: aligned Chamfer distance (the paper's Table 1 benchmark)" in text
     assert "2 person-frames of 3DPW's test split (0 without a result; every 25th frame" in text
     assert "| clothwild | 0.0 | 0.0 | 0.0 |" in text and "| 40.34 |" in text
     assert "- clothwild - body_only: +0.0" in text

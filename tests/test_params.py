@@ -161,6 +161,16 @@ def test_pose2pose_document_is_smpl() -> None:
     assert parse_params(no_cam).body.camera is None
 
 
+def test_a_pose2pose_shape_far_from_the_mean_is_the_mean_shape() -> None:
+    """The release's ``shape[(shape.abs() > 3).any(dim=1)] = 0`` on Pose2Pose's betas
+    (its demo and 3DPW test); they were passed through."""
+    doc = pose2pose_doc()
+    doc["smpl_param"]["shape"] = [0.5] * 9 + [-3.25]
+    assert parse_params(doc).body.betas == (0.0,) * 10
+    doc["smpl_param"]["shape"] = [3.0] + [-3.0] * 9  # at the bound: kept
+    assert parse_params(doc).body.betas == (3.0,) + (-3.0,) * 9
+
+
 @pytest.mark.parametrize(("key", "value", "field"), [
     ("pose", [0.0] * 69, "smpl_param.pose"),
     ("shape", [0.0] * 11, "smpl_param.shape"),

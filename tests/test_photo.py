@@ -175,9 +175,12 @@ def test_bodynet_beside_the_decoding_changes_nothing(pipeline, fixed_clothnet):
 
 
 def test_the_preview_follows_changed_meshes(pipeline):
+    import copy
+
     import trimesh
 
     r = pipeline.reconstruct(data.astronaut())
+    bare = copy.copy(r)
     before = r.preview()
     # a garment replaced after the reconstruction: the overlay is drawn afresh
     r.garments = {**r.garments, "uppercloth": trimesh.creation.icosphere(1, 0.01)}
@@ -186,6 +189,12 @@ def test_the_preview_follows_changed_meshes(pipeline):
     for bad in (0, -5, "big"):  # said 'focal: expected a finite positive number'
         with pytest.raises(ValueError, match=r"size: expected an integer >= 16 \(pixels\)"):
             r.preview(bad)
+    # a result without its photo (built by hand): files() leaves the preview out, and
+    # preview() says why (an AttributeError on None)
+    bare.image = None
+    assert "preview.png" not in bare.files()
+    with pytest.raises(ValueError, match="holds no photo"):
+        bare.preview()
 
 
 def test_bad_input(pipeline, tmp_path, capsys):

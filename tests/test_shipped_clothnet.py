@@ -31,11 +31,32 @@ def test_ship_writes_a_loadable_folder(shipped):
     assert names == {"clothnet.pt", "config.json", "train_log.csv", "eval.json",
                      "MODEL_CARD.md", "checksums.json"}
     card = (shipped / "MODEL_CARD.md").read_text()
-    assert "| BCC | 0.700 | 0.846 |" in card and "a test" in card
+    # scores without the per-photo average: the pooled figure, not beside the paper's
+    assert ("| BCC pooled over all points (the paper's 0.846 averages each photo's; not "
+            "recorded here) | 0.700 | |") in card and "a test" in card
+    assert "| BCC upper / lower / non-cloth, pooled | 0.700 / 0.600 / 0.800 | |" in card
     assert "| gender accuracy | 0.800 +- 0.050 | 0.918 |" in card
     assert "4 people (2 distinct; the standard errors resample people):" in card
     net = load_default_clothnet(shipped)
     assert net.config.backbone == "efficientnet_lite0" and not net.training
+
+
+def test_the_card_sets_the_per_photo_bcc_beside_the_papers():
+    """The paper's BCC averages each photo's accuracies; the card set the pooled one there."""
+    from clothwild.io.markdown import bcc_rows
+
+    rows = bcc_rows({"bcc": 0.7, "bcc_stderr": 0.01, "bcc_per_sample": 0.75,
+                     "bcc_per_sample_stderr": 0.02,
+                     "bcc_per_category": {"upper": 0.7, "lower": 0.6, "non_cloth": 0.8},
+                     "bcc_per_sample_per_category": {"upper": 0.71, "lower": 0.61,
+                                                     "non_cloth": 0.81}},
+                    0.846, (0.830, 0.820, 0.887))
+    assert rows == [
+        "| BCC, each photo's accuracies averaged (as the paper) | 0.750 +- 0.020 | 0.846 |",
+        "| BCC upper / lower / non-cloth, per photo | 0.710 / 0.610 / 0.810 | "
+        "0.830 / 0.820 / 0.887 |",
+        "| BCC pooled over all points | 0.700 +- 0.010 | |",
+        "| BCC upper / lower / non-cloth, pooled | 0.700 / 0.600 / 0.800 | |"]
 
 
 def test_tampered_weights_are_refused(shipped, tmp_path):

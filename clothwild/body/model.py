@@ -220,12 +220,18 @@ class BodyModel(abc.ABC):
             raise ValueError(f"canonical pose must be 'tpose' or 'astar', got {kind!r}")
         rest = self.rest(shape)
         out = self.forward(rest, self.canonical_rotations(kind, rest)[None])
-        sj = self.smpl_joints(out.joints[0])
+        sj = self.box_joints(out)
         named = {n: sj[i] for i, n in enumerate(SMPL_JOINT_NAMES)}
         offs = None if out.pose_offsets is None else out.pose_offsets[0]
         return CanonicalBody(
             kind, out.verts[0], named, out.vertex_transforms[0], offs, self.surface_mask
         )
+
+    def box_joints(self, out: BodyOutput) -> Tensor:
+        """``(24, 3)`` SMPL joints of a posed body (batch item 0) as the canonical bodies
+        name them for the garment boxes: the model's joints (forward kinematics) mapped
+        to SMPL's."""
+        return self.smpl_joints(out.joints[0])
 
     def for_shape(self, shape: BodyShape) -> BodyModel:
         """The model that shapes ``shape``: this one, unless the backend keeps one model

@@ -63,6 +63,7 @@ from clothwild.body import lbs as _lbs
 from clothwild.body.model import (
     SMPL_JOINT_NAMES,
     BodyModel,
+    BodyOutput,
     BodyShape,
     CanonicalPose,
     RestBody,
@@ -791,6 +792,13 @@ class SMPLBody(BodyModel):
             torch.eye(3, dtype=verts.dtype).expand(SMPL_NUM_JOINTS, 3, 3), joints
         )
         return RestBody(verts, frames, shape)
+
+    def box_joints(self, out: BodyOutput) -> Tensor:
+        """``J_regressor`` applied to the posed mesh, as the release's ``SMPL.forward``
+        returns the joints its garment boxes read (``get_bbox``). Equal to the forward
+        kinematics' joints in the zero pose; around the A* pose (pants, skirts) they
+        differ by the skinning's non-rigidity and the pose correctives (under a mm)."""
+        return self.j_regressor.to(out.verts.dtype) @ out.verts[0]
 
     def rotations_from_pose(self, pose: Tensor) -> Tensor:
         """``(B, 72)`` axis-angle -> ``(B, 24, 3, 3)`` local rotations."""

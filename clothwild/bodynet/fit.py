@@ -1,6 +1,6 @@
 """BodyNet by fitting: the body model's pose, size and camera from 33 landmarks.
 
-The paper's BodyNet (Sec. 3.1) is Pose2Pose, a regressor of SMPL pose and shape. Its
+The paper's BodyNet (Sec. 3.2) is Pose2Pose, a regressor of SMPL pose and shape. Its
 weights are licensed, so clothwild's default BodyNet fits the body model in use (Anny or
 SMPL) to mediapipe Pose's landmarks (:mod:`clothwild.bodynet.landmarks`) instead:
 

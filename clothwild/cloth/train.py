@@ -731,6 +731,9 @@ def fit_code(
     Returns:
         ``(n_cut + n_style,)`` code.
     """
+    for name, value in (("steps", steps), ("n_starts", n_starts)):
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ValueError(f"{name}: expected a positive integer, got {value!r}")
     n_cut = decoder.n_z_cut
     dim = n_cut + decoder.n_z_style
     gen = torch.Generator().manual_seed(seed)

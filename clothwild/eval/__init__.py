@@ -1,4 +1,4 @@
-"""Evaluation metrics (ClothWild, ECCV 2022, Sec. 5.1; REFERENCE.md §5) and runners."""
+"""Evaluation metrics (ClothWild, ECCV 2022, Sec. 6.2; REFERENCE.md §5) and runners."""
 
 from clothwild.eval.bcc import BCC_CATEGORIES, BCCCounts, bcc_counts, bcc_counts_reference
 

@@ -1,4 +1,4 @@
-"""Body-cloth correspondence, BCC (ClothWild, Sec. 5.1 "Evaluation metrics"; REFERENCE.md §5).
+"""Body-cloth correspondence, BCC (ClothWild, Sec. 6.2 "Evaluation metrics"; REFERENCE.md §5).
 
 The ground truth is the cloth-to-body mapping of Sec. 4.1: each DensePose point of a
 person puts its parsing label on a vertex of the canonical (T-posed) body. A point

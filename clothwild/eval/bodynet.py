@@ -1,6 +1,6 @@
 """``clothwild eval bodynet``: the body fit alone, on the synthetic benchmark.
 
-Every reconstruction stands on BodyNet's body (Sec. 3.1; clothwild's default BodyNet fits
+Every reconstruction stands on BodyNet's body (Sec. 3.2; clothwild's default BodyNet fits
 the body model to mediapipe's landmarks, :mod:`clothwild.bodynet.fit`), and on the
 synthetic benchmark a failed body fit is what moves the aligned CD most. ``clothwild eval
 reconstruct`` scores the fit beside the garments, at about 15 s a person (the fits'

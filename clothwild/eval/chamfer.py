@@ -1,4 +1,4 @@
-"""Chamfer distance with the paper's rasterisation-based alignment (Sec. 5.1; REFERENCE.md §5).
+"""Chamfer distance with the paper's rasterisation-based alignment (Sec. 6.2; REFERENCE.md §5).
 
 A reconstruction and its ground truth live in different frames (the prediction's body
 is estimated, the ground truth is a registered scan), so ClothWild aligns them through
@@ -44,7 +44,8 @@ from clothwild.render.raster import Camera, rasterize
 __all__ = ["MIN_PAIRS", "ChamferResult", "aligned_chamfer", "mean_difference_stderr",
            "median_difference_stderr", "similarity_fit", "surface_chamfer_mm"]
 
-#: Fewest pixel pairs for an alignment (the paper's threshold).
+#: Fewest pixel pairs for an alignment (the release's ``cd_inlier_threshold``, REFERENCE.md
+#: §5; the paper gives no number).
 MIN_PAIRS = 32
 
 Mesh = tuple[np.ndarray, np.ndarray]

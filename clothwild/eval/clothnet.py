@@ -16,9 +16,10 @@ MSCOCO + LIP + DensePose, DeepFashion2), without augmentation:
 * **BCC** (:mod:`clothwild.eval.bcc`): every garment predicted present (above the same
   threshold; shoes aside) is
   decoded to its canonical mesh with the mesh pipeline, around the person's canonical
-  body (synthetic: the true body; real data: the mean body of the labelled gender, as in
-  training, :func:`clothwild.train.loop.sample_body_shape`), and all the person's
-  DensePose points are scored.
+  body (synthetic: the true body; real data: the mean body of the gender ClothNet reads,
+  over the same views as the gender accuracy, as the release's BCC decodes with its
+  predicted gender; :func:`clothwild.train.loop.sample_body_shape`), and all the
+  person's DensePose points are scored.
 
 With ``label_fit`` (:mod:`clothwild.eval.label_fit`, a diagnostic), two more BCC figures:
 the network's codes for the garments the labels show (``bcc_true_existence``: the
@@ -340,12 +341,16 @@ def evaluate_clothnet(
         known = batch["gender"] >= 0
         plain_right += (((out.gender_logits.argmax(1) == batch["gender"]) & known)
                         .int().tolist())
+        gender_logits = out.gender_logits
         if views is not None:
             gender_logits = views.gender_logits(net, samples, out.gender_logits)
             gender_right += (((gender_logits.argmax(1) == batch["gender"]) & known)
                              .int().tolist())
         gender_known += known.int().tolist()
-        shapes = [sample_body_shape(s.meta, s.gender, body) for s in samples]
+        # real data's bodies: the mean body of the gender ClothNet reads, as the release's
+        # BCC decodes (synthetic samples carry their true body, which wins)
+        shapes = [sample_body_shape(s.meta, int(g), body)
+                  for s, g in zip(samples, gender_logits.argmax(1).tolist(), strict=True)]
         if label_fit is not None:
             bodies = {g: canonical_batch(body, shapes, g, assets.anchor_index(g))
                       for g in _BCC_GARMENTS}

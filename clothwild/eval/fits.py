@@ -1,8 +1,10 @@
-"""The "SMPLicit fits" baseline (ClothWild, Table 2-3): latent codes fitted per image.
+"""The "SMPLicit fits" baseline (ClothWild, Tables 1-3): latent codes fitted per image.
 
 Instead of regressing codes, SMPLicit fits them at test time to the person's cloth
-segmentation. Here, as in the paper's comparison, with the ground-truth parsing and the
-same body as the other methods:
+segmentation. The paper's comparison (Sec. 6.3) gave the fits cloth segmentations from
+SCHP, a parsing network; here, as the evaluation issue asks, they get the ground-truth
+parsing (no parsing network ships with clothwild; a perfect parsing is the fits' best
+case), and the same body as the other methods:
 
 * the garments are those the parsing shows (LIP ids, :mod:`clothwild.data.labels`);
 * per garment, its ``21^3`` query grid around the canonical body

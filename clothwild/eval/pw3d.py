@@ -1,4 +1,4 @@
-"""The paper's Chamfer distance on 3DPW (ClothWild Sec. 4.2, Table 2; REFERENCE.md §5).
+"""The paper's Chamfer distance on 3DPW (ClothWild Sec. 6.2, Table 1; REFERENCE.md §5).
 
 ``clothwild eval reconstruct --data pw3d:DIR:test --smpl-dir SMPL``. For every evaluated
 3DPW person-frame (:class:`clothwild.data.PW3DDataset`: every 25th frame of each test

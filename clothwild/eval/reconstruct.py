@@ -20,7 +20,7 @@ with both cameras, for methods that share the same body fit:
   given the same garments.
 
 Each method's garments are also scored with BCC (:mod:`clothwild.eval.bcc`, the paper's
-Table 2 compares it between ClothWild and the fits): their canonical meshes around the
+Table 2 compares it between ClothWild and the fits on MSCOCO): their canonical meshes around the
 fitted body's canonical pose, checked against the person's DensePose points
 (:func:`clothwild.eval.clothnet.canonical_bcc_counts`); ``body_only`` covers nothing.
 
@@ -32,7 +32,7 @@ than the median. (Reports before stop 26 gave the median alone, under the name C
 
 **Seconds per image** are measured twice: end to end (``s_per_image``: the photo
 pipeline from the box, detection and body fit included; each baseline adds its own work to
-the shared part), and as the paper measures them (``model_s_per_image``; its Table 5 and
+the shared part), and as the paper measures them (``model_s_per_image``; its Table 3 and
 the supplementary's component table "exclude pre-processing stages, such as 3D body pose
 estimation, human segmentation, and cloth segmentations"): the network that finds the
 codes (ClothNet, or the fits' optimisation) plus decoding, marching cubes, smoothing and
@@ -298,7 +298,7 @@ class PhotoMethods:
         preds: Method -> its posed meshes merged ``(verts, faces)``.
         cost: Method -> seconds end to end.
         code_cost: Method -> seconds spent finding the codes.
-        model_cost: Method -> seconds as the paper times them (its Table 5 and
+        model_cost: Method -> seconds as the paper times them (its Table 3 and
             supplementary: from the codes' network to the posed meshes, without the
             pre-processing: detection, body fit, segmentation).
         canonical: Method -> garment -> canonical mesh vertices, for BCC (the photo result

@@ -30,7 +30,7 @@ import numpy as np
 
 from clothwild.eval.bcc import BCC_CATEGORIES
 from clothwild.io.atomic import atomic_write_files
-from clothwild.io.markdown import gender_rows
+from clothwild.io.markdown import bcc_rows, gender_rows
 from clothwild.io.markdown import number as _f
 from clothwild.io.markdown import plus_minus as _pm
 
@@ -467,7 +467,7 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
 
 
 def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
-    """The paper's claims against the SMPLicit fits (Table 2; the evaluation issue's
+    """The paper's claims against the SMPLicit fits (Tables 1-3; the evaluation issue's
     targets), each read off the reconstruction figures: lower CD (the mean over the photos,
     as the release prints it; the medians' reading beside it) and higher BCC, each read on
     the photos both methods have a score for and held when beyond twice the paired
@@ -695,7 +695,7 @@ def pw3d_lines(pw3d: dict[str, Any]) -> list[str]:
     """The report's 3DPW section: the paper's own benchmark, its CD column beside ours."""
     methods = pw3d["methods"]
     lines = [
-        "## On 3DPW: aligned Chamfer distance (the paper's Table 2 benchmark)",
+        "## On 3DPW: aligned Chamfer distance (the paper's Table 1 benchmark)",
         "",
         f"{pw3d.get('people')} person-frames of 3DPW's {pw3d.get('split', 'test')} split "
         f"({pw3d.get('failures')} without a result; "
@@ -811,7 +811,6 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                                            "mean aligned CD on the synthetic test split "
                                            "(lower is better)", "mm"))}
     p = PAPER
-    bcc = clothnet_scores.get("bcc_per_category", {})
     lines = [
         "# clothwild results",
         "",
@@ -820,7 +819,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         "MSCOCO (BCC, existence, gender). They are different benchmarks: the columns sit",
         "side by side for orientation, not as a like-for-like comparison.",
         "",
-        "## Reconstruction: aligned Chamfer distance (Table 2 / 3 analogue)",
+        "## Reconstruction: aligned Chamfer distance (Tables 1-3 analogue)",
         "",
         f"{recon.get('people')} test photos ({recon.get('failures')} without a result"
         + (f"; one photo per person: {recon['photos_skipped']} photos of people already "
@@ -901,17 +900,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         f"| existence accuracy | {_f(clothnet_scores.get('existence_acc'))} | "
         f"{p['existence_acc']} |",
         *gender_rows(clothnet_scores, p["gender_acc"]),
-        f"| BCC | {_f(clothnet_scores.get('bcc'))}{_pm(clothnet_scores.get('bcc_stderr'))} | "
-        f"{p['bcc']['clothwild']} |",
-        f"| BCC upper | {_f(bcc.get('upper'))} | {p['bcc_per_category']['upper']} |",
-        f"| BCC lower | {_f(bcc.get('lower'))} | {p['bcc_per_category']['lower']} |",
-        f"| BCC non-cloth | {_f(bcc.get('non_cloth'))} | {p['bcc_per_category']['non_cloth']} |",
+        *bcc_rows(clothnet_scores, p["bcc"]["clothwild"],
+                  tuple(p["bcc_per_category"][c] for c in ("upper", "lower", "non_cloth"))),
     ]
-    if clothnet_scores.get("bcc_per_sample") is not None:  # the release's average
-        lines.append(f"| BCC per sample, as the release averages it | "
-                     f"{_f(clothnet_scores['bcc_per_sample'])}"
-                     f"{_pm(clothnet_scores.get('bcc_per_sample_stderr'))} | "
-                     f"{p['bcc']['clothwild']} |")
     if clothnet_scores.get("existence_threshold") is not None:
         lines.append(f"| existence threshold of these decisions | "
                      f"{clothnet_scores['existence_threshold']:g} | 0.25 |")

@@ -15,7 +15,7 @@ does the same without it::
   ClothNet part (existence, gender, BCC; :func:`clothnet_run` with the options of ``eval
   clothnet``: a data source, garment fidelity, a baseline), the photo pipeline's aligned
   CD and BCC against its baselines on synthetic data or, given ``pw3d:DIR``, the paper's
-  CD on 3DPW (through :func:`pw3d_scores`; paper Sec. 5, Tables 2-3);
+  CD on 3DPW (through :func:`pw3d_scores`; paper Sec. 6.3, Table 1);
 * :func:`bodynet_scores`: the body fit alone (``eval bodynet``), on synthetic data or
   3DPW;
 * :class:`ReportConfig` and :func:`make_report`: all of them (and the Table 4 variants),
@@ -340,7 +340,7 @@ def reconstruction_scores(data: str, settings: EvalSettings, limit: int | None,
     """The aligned CD (and BCC) of the photo pipeline and its baselines: on a synthetic
     data folder ``data`` (``DIR[:SPLIT]``;
     :func:`~clothwild.eval.reconstruct.evaluate_reconstruction`), or on 3DPW
-    (``pw3d:DIR[:SPLIT]``; :func:`pw3d_scores`, the paper's Table 2).
+    (``pw3d:DIR[:SPLIT]``; :func:`pw3d_scores`, the paper's Table 1).
 
     Args:
         data: The folder and split (default test).

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["gender_rows", "number", "plus_minus"]
+__all__ = ["bcc_rows", "gender_rows", "number", "plus_minus"]
 
 
 def number(v: Any, digits: int = 3) -> str:
@@ -30,3 +30,30 @@ def gender_rows(scores: dict[str, Any], paper: Any) -> list[str]:
         rows.append(f"| gender accuracy, the plain crop only (as the paper) | "
                     f"{number(scores.get('gender_acc_plain'))} | |")
     return rows
+
+
+def bcc_rows(scores: dict[str, Any], paper: Any, paper_categories: tuple[Any, Any, Any]
+             ) -> list[str]:
+    """BCC's rows of a ``| metric | ours | paper |`` table. The paper's figures (``paper``
+    and its upper / lower / non-cloth ``paper_categories``) average each photo's
+    accuracies, as the release's evaluation does, so they sit beside ours averaged the
+    same way (``bcc_per_sample``); the accuracy pooled over all points (``bcc``) follows
+    without them. Scores made before the per-photo average was recorded show the pooled
+    figures alone, saying so."""
+    def cats(c: dict[str, Any]) -> str:
+        return " / ".join(number(c.get(k)) for k in ("upper", "lower", "non_cloth"))
+
+    rows = []
+    if scores.get("bcc_per_sample") is not None:
+        rows += [f"| BCC, each photo's accuracies averaged (as the paper) | "
+                 f"{number(scores['bcc_per_sample'])}"
+                 f"{plus_minus(scores.get('bcc_per_sample_stderr'))} | {paper} |",
+                 f"| BCC upper / lower / non-cloth, per photo | "
+                 f"{cats(scores.get('bcc_per_sample_per_category') or {})} | "
+                 f"{' / '.join(number(v) for v in paper_categories)} |"]
+    note = "" if rows else f" (the paper's {paper} averages each photo's; not recorded here)"
+    return rows + [
+        f"| BCC pooled over all points{note} | {number(scores.get('bcc'))}"
+        f"{plus_minus(scores.get('bcc_stderr'))} | |",
+        f"| BCC upper / lower / non-cloth, pooled | "
+        f"{cats(scores.get('bcc_per_category') or {})} | |"]

@@ -332,6 +332,11 @@ def _garment(r: _Reader, name: str, gp: Any) -> GarmentParams:
     return GarmentParams(exists, z_cut, z_style)
 
 
+#: A Pose2Pose shape with a beta beyond this is read as the mean shape (the release's
+#: ``shape[(shape.abs() > 3).any(dim=1)] = 0``).
+POSE2POSE_MAX_BETA = 3.0
+
+
 def parse_pose2pose(doc: dict[str, Any], source: str, gender: str = "neutral") -> BodyParams:
     """The body of a Pose2Pose result JSON, for the SMPL backend.
 
@@ -341,6 +346,10 @@ def parse_pose2pose(doc: dict[str, Any], source: str, gender: str = "neutral") -
     person box (the release's demo file: focal 13779 for a 559-pixel-high box). The photo
     pipeline uses the release's crop camera through the box instead
     (:meth:`clothwild.photo.Pipeline.reconstruct`), as the release does.
+
+    A shape with any beta beyond +-3 is replaced by the mean shape (all zeros), as the
+    release's demo and 3DPW test do with Pose2Pose's output
+    (``process_human_model_output``: "change to mean shape if beta is too far").
     """
     r = _Reader(source)
     sp = r.obj(doc.get("smpl_param"), "smpl_param")
@@ -349,6 +358,8 @@ def parse_pose2pose(doc: dict[str, Any], source: str, gender: str = "neutral") -
             raise r.fail(f"smpl_param.{key}", "present", "missing")
     pose = r.numbers(sp["pose"], "smpl_param.pose", 72)
     shape = r.numbers(sp["shape"], "smpl_param.shape", 10)
+    if any(abs(b) > POSE2POSE_MAX_BETA for b in shape):
+        shape = (0.0,) * len(shape)
     trans = r.numbers(sp["trans"], "smpl_param.trans", 3)
     camera = _camera(r, doc["cam_param"], "cam_param") if "cam_param" in doc else None
     return BodyParams("smpl", gender, shape, pose, (trans[0], trans[1], trans[2]), camera)

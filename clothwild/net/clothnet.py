@@ -19,11 +19,13 @@ dict ``{epoch, network, optimizer}`` saved from a ``DataParallel`` model; it is 
 with ``torch.load(weights_only=True)`` (plain tensors, dicts and numbers: no global
 needs allowlisting, in both the zip and the legacy layout) and loaded strictly, with or
 without ``module.``. Two kinds of key are tolerated, both documented deviations from a
-plain ``strict=True``: the release's model also registers its frozen SMPLicit layer, so
-its state dict carries ``smplicit_layer.*`` buffers (``Astar_pose``), which are ignored;
-and BN ``num_batches_tracked`` counters (absent from snapshots of old PyTorch versions)
-may be missing. Everything else must match exactly; a wrong shape raises
-:class:`~clothwild.errors.AssetError` naming the key and both shapes.
+plain ``strict=True``: the release's model also registers its frozen SMPL and SMPLicit
+layers, whose ``smpl_layer.*`` / ``smplicit_layer.*`` entries (``Astar_pose``) its
+``save_model`` strips from the snapshots it writes; a snapshot that still holds them (as
+one saved otherwise would) has them ignored; and BN ``num_batches_tracked`` counters
+(absent from snapshots of old PyTorch versions) may be missing. Everything else must
+match exactly; a wrong shape raises :class:`~clothwild.errors.AssetError` naming the key
+and both shapes.
 """
 
 from __future__ import annotations

@@ -17,9 +17,8 @@ from typing import Any
 
 from clothwild.cloth.trained import sha256_file
 from clothwild.io.atomic import atomic_write_text
-from clothwild.io.markdown import gender_rows
+from clothwild.io.markdown import bcc_rows, gender_rows
 from clothwild.io.markdown import number as _fmt
-from clothwild.io.markdown import plus_minus as _pm
 
 __all__ = ["clothnet_model_card", "ship_clothnet"]
 
@@ -80,7 +79,6 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
     first = log_rows[0] if log_rows else {}
     last = log_rows[-1] if log_rows else {}
     per = scores.get("existence_per_garment", {})
-    bcc = scores.get("bcc_per_category", {})
     lines = [
         "# clothwild ClothNet (EfficientNet-Lite0, synthetic data), model card",
         "",
@@ -134,9 +132,7 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
         "|---|---:|---:|",
         f"| existence accuracy | {_fmt(scores.get('existence_acc'))} | 0.848 |",
         *gender_rows(scores, 0.918),
-        f"| BCC | {_fmt(scores.get('bcc'))}{_pm(scores.get('bcc_stderr'))} | 0.846 |",
-        f"| BCC upper / lower / non-cloth | {_fmt(bcc.get('upper'))} / "
-        f"{_fmt(bcc.get('lower'))} / {_fmt(bcc.get('non_cloth'))} | 0.830 / 0.820 / 0.887 |",
+        *bcc_rows(scores, 0.846, (0.830, 0.820, 0.887)),
         "",
         "Existence accuracy per garment: " + ", ".join(
             f"{g} {_fmt(v)}" for g, v in per.items()) + ".",

@@ -12,9 +12,9 @@ Everything is a field of :class:`ClothNetTrainConfig`, read from a TOML or JSON 
 
 **Bodies.** The loss decodes each garment around the sample's canonical body. Synthetic
 samples carry their true body (``Sample.meta["body"]``); samples without one (real data)
-use the backend's mean body of the sample's gender (neutral when unknown). The release
-takes the shape from its frozen BodyNet run on the training image instead; a user with
-such fits can put them in the layout's ``body`` files.
+use the backend's mean body of the sample's gender (neutral when unknown), as the
+release does (its MSCOCO and DeepFashion2 training loaders set the shape to zeros); a
+user with body fits of the training images can put them in the layout's ``body`` files.
 
 **Silhouette ablation** (``silhouette``, Sec. 6.4): the loader workers also pose and
 project every garment's query points into the crop (:mod:`clothwild.train.silhouette`),

@@ -10,11 +10,12 @@ should cover. Nothing of this depends on the network, so the loader workers comp
 projected pixels (:func:`silhouette_pixels`) beside the training step, and the step only
 decodes the points (:func:`silhouette_targets` pairs the pixels with the masks).
 
-Deviation from the release: the release poses the points with the Pose2Pose body fits
-stored beside its annotations; we use the body the data set itself carries
-(``Sample.meta["body_pose"]``: pose, translation and pinhole camera, the synthetic data's
-ground truth). Data sets without one (COCO, DeepFashion2 here) cannot train this variant,
-and say so.
+Not in the release: its code has the loss (``SdfParseLoss``) but never calls it, and
+its training samples carry no posed body (zero pose, shape and camera), so how the
+paper posed the points for this ablation is not published. We use the body the data set
+itself carries (``Sample.meta["body_pose"]``: pose, translation and pinhole camera, the
+synthetic data's ground truth). Data sets without one (COCO, DeepFashion2 here) cannot
+train this variant, and say so.
 """
 
 from __future__ import annotations
