@@ -261,7 +261,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="instead, measure narrow vs official decoder widths")
     bc.add_argument("--write-card", action="store_true",
                     help="write the figures into the model folder's MODEL_CARD.md (and "
-                         "bench.json)")
+                         "bench.json); needs --model")
     bs = bsub.add_parser("synth", help="the synthetic data engine's throughput")
     bs.add_argument("--n", type=_positive_int, default=None,
                     help="samples of the engine run (default 200)")

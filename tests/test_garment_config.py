@@ -87,10 +87,14 @@ def test_pants_box_formulas(smpl_body: SMPLBody) -> None:
     lo, hi = garment_box("pants", can)
     np.testing.assert_allclose(lo, want_lo, atol=1e-9)
     np.testing.assert_allclose(hi, want_hi, atol=1e-9)
-    # skirts: the same height, wider and deeper
+    # skirts: the same height, wider (x 3 the pelvis-ankle offset) and deeper (the
+    # release's get_bbox: depth * 2; the paper's formula gives the pants' 1.25 / 0.25)
     slo, shi = garment_box("skirts", can)
     np.testing.assert_allclose([slo[1], shi[1]], [lo[1], hi[1]], atol=1e-12)
-    assert slo[0] < lo[0] and shi[0] > hi[0] and slo[2] < lo[2] and shi[2] > hi[2]
+    np.testing.assert_allclose([slo[0], slo[2]], [3 * ra[0] - 2 * pel[0],
+                                                  1.5 * zmin - 0.5 * zmax], atol=1e-9)
+    np.testing.assert_allclose([shi[0], shi[2]], [4 * pel[0] - 3 * ra[0],
+                                                  1.5 * zmax - 0.5 * zmin], atol=1e-9)
 
 
 def test_shoes_box_formulas(smpl_body: SMPLBody) -> None:

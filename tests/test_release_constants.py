@@ -65,3 +65,12 @@ def test_training_schedule_and_crop_camera():
         1e-4, 0.1, (5.0,), 8, 8)
     assert RELEASE_CROP_FOCAL == (5000.0, 5000.0) and RELEASE_CROP_PRINCIPAL == (96.0, 128.0)
 
+
+
+def test_densepose_loss_target_labels():
+    """REFERENCE.md §4: upper cloth counts its own and the coat's label, the others their
+    own (the release's ``target_cloth_idx``; cloth labels 1-5 in garment order)."""
+    from clothwild.train.labels import TARGET_LABELS
+
+    assert TARGET_LABELS == {"uppercloth": (1, 2), "coat": (2,), "pants": (3,),
+                             "skirts": (4,), "shoes": (5,)}

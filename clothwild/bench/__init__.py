@@ -11,19 +11,20 @@ import json
 import math
 from typing import Any
 
-__all__ = ["json_line"]
+__all__ = ["finite", "json_line"]
 
 
-def _finite(value: Any) -> Any:
+def finite(value: Any) -> Any:
+    """``value`` (nested dicts, lists, numbers) with every non-finite float as ``None``."""
     if isinstance(value, float) and not math.isfinite(value):
         return None
     if isinstance(value, dict):
-        return {k: _finite(v) for k, v in value.items()}
+        return {k: finite(v) for k, v in value.items()}
     if isinstance(value, list | tuple):
-        return [_finite(v) for v in value]
+        return [finite(v) for v in value]
     return value
 
 
 def json_line(result: Any, sort_keys: bool = False) -> str:
     """``result`` as one line of strict JSON (non-finite numbers as ``null``)."""
-    return json.dumps(_finite(result), sort_keys=sort_keys, allow_nan=False)
+    return json.dumps(finite(result), sort_keys=sort_keys, allow_nan=False)

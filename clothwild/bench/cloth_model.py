@@ -198,14 +198,22 @@ def run_cloth_model_bench(
             raise ValueError(f"{name}: expected a positive integer, got {value!r}")
     if folder is not None and not isinstance(folder, str | os.PathLike):
         raise ValueError(f"folder: expected a cloth model folder or None, got {folder!r}")
+    if write_card and folder is None:  # an installed package's own files stay as shipped
+        raise ValueError("write_card: name the model folder to write the card into (folder=, "
+                         "--model DIR; in a source checkout the shipped one is "
+                         "clothwild/assets/cloth_anny)")
     assets = TrainedClothAssets(folder)
     if write_card:  # before the benchmark's hour, not after it
         from clothwild.cloth.model_card import read_saved_bench
+        from clothwild.io.atomic import check_writable_file
 
         for name in ("bench.json", "MODEL_CARD.md"):
-            if (Path(assets.folder) / name).is_dir():
-                raise ValueError(f"{Path(assets.folder) / name} is a folder; expected the "
-                                 "model card's file there")
+            path = Path(assets.folder) / name
+            if path.is_dir():
+                raise ValueError(f"{path} is a folder; expected the model card's file there")
+            check_writable_file(path, path.suffix)
+            if path.exists() and not os.access(path, os.W_OK):
+                raise ValueError(f"{path}: cannot be written (read-only)")
         read_saved_bench(folder)  # the earlier figures the new ones are merged into
     model = load_body_model("anny")
     todo = tuple(garments) if garments else assets.available()

@@ -7,10 +7,18 @@ figures come from each garment file's ``metrics`` and ``train_config``.
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
+from typing import Any
 
 from clothwild.cloth.garments import GARMENT_PARAMETERS
 from clothwild.cloth.trained import TrainedClothAssets
+
+
+def _figure(value: Any, digits: int) -> str:
+    """A saved figure: ``n/a`` where there is none or it was not finite (saved as null)."""
+    ok = isinstance(value, int | float) and math.isfinite(value)
+    return f"{value:.{digits}f}" if ok else "n/a"
 
 
 def model_card(folder: str | Path | None = None, bench: dict | None = None,
@@ -40,11 +48,13 @@ def model_card(folder: str | Path | None = None, bench: dict | None = None,
             if n_ext:
                 heldout_notes.append(f"{g}: {n_ext} of the {bench['heldout_per_type']} "
                                      "from the extension's ranges")
-        cd = "" if not bench else f"{bench['median_cd_mm'].get(g, float('nan')):.2f}"
+        cd = "" if not bench else _figure(bench["median_cd_mm"].get(g), 2)
         spread = (bench or {}).get("cd_spread_mm", {}).get(g)
         if spread:
-            cd += f" ± {spread['se']:.2f} ({spread['n']})"
-        ce = "" if not bench else f"{bench['control_error'].get(g, float('nan')):.3f}"
+            se = spread.get("se")
+            cd += (f" ± {se:.2f}" if isinstance(se, int | float) and math.isfinite(se) else "")
+            cd += f" ({spread['n']})"
+        ce = "" if not bench else _figure(bench["control_error"].get(g), 3)
         rows.append(f"| {g} | {m['parameters']:,} | {steps} | {train_s} | "
                     f"{m['train_l1_mm']:.2f} | {m['lipschitz']:.2f} | {cd} | {ce} |")
         params_rows.append(f"| {g} | " + "; ".join(
@@ -244,7 +254,11 @@ def write_model_card(folder: str | Path | None = None, bench: dict | None = None
     files = {}
     if bench is not None:
         bench = merge_bench(old, bench)
-        files["bench.json"] = (json.dumps(bench, indent=1) + "\n").encode()
+        from clothwild.bench import finite
+
+        # strict JSON: one garment's standard error is NaN, which strict readers refuse
+        files["bench.json"] = (json.dumps(finite(bench), indent=1, allow_nan=False)
+                               + "\n").encode()
     else:
         bench = old
     files["MODEL_CARD.md"] = model_card(folder, bench, widths_measurement).encode()

@@ -116,9 +116,9 @@ def clothnet_model_card(config: dict[str, Any], log_rows: list[dict[str, str]],
             "then",
             "  `clothwild train clothnet --config configs/clothnet_synthetic.toml -o "
             "runs/clothnet`",
-            "  and `python -m clothwild.net.model_card runs/clothnet eval.json` (copies the "
-            "weights",
-            "  here with this card and the checksums)."]),
+            "  and `python -m clothwild.net.model_card runs/clothnet eval.json "
+            "clothwild/assets/clothnet`",
+            "  (copies the weights there with this card and the checksums)."]),
         "",
         "## Evaluation (held-out synthetic test split: bodies and garments never trained on)",
         "",
@@ -201,4 +201,8 @@ def ship_clothnet(run: str | Path, eval_json: str | Path,
 if __name__ == "__main__":
     import sys
 
-    print(ship_clothnet(sys.argv[1], sys.argv[2], notes=" ".join(sys.argv[3:])))
+    if len(sys.argv) < 4:  # the folder is asked for: an installed package's stays as shipped
+        sys.exit("usage: python -m clothwild.net.model_card RUN EVAL_OUTPUT FOLDER [NOTES...]"
+                 "\n(FOLDER: where the weights, card and checksums go; in a source checkout "
+                 "the shipped one is clothwild/assets/clothnet)")
+    print(ship_clothnet(sys.argv[1], sys.argv[2], sys.argv[3], notes=" ".join(sys.argv[4:])))
