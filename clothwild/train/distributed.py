@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
+from typing import Any
 
 import torch
 import torch.distributed as dist
@@ -85,6 +86,25 @@ def all_reduce_sum(value: Tensor, info: DistInfo) -> Tensor:
     return out
 
 
+class _AllReduceSum(torch.autograd.Function):
+    """The group's sum of ``x``, differentiable: each process's output is the sum over
+    all processes, so its input's gradient is the group's sum of the output gradients.
+    (``torch.distributed.nn.functional.all_reduce`` does the same, deprecated, with a warning
+    every run.)"""
+
+    @staticmethod
+    def forward(ctx: Any, x: Tensor) -> Tensor:
+        out = x.clone()
+        dist.all_reduce(out)
+        return out
+
+    @staticmethod
+    def backward(ctx: Any, grad: Tensor) -> Tensor:
+        grad = grad.clone()
+        dist.all_reduce(grad)
+        return grad
+
+
 class GlobalBatchNorm2d(nn.BatchNorm2d):
     """``BatchNorm2d`` whose training statistics span all processes of the group.
 
@@ -97,12 +117,11 @@ class GlobalBatchNorm2d(nn.BatchNorm2d):
         if not (self.training and dist.is_available() and dist.is_initialized()
                 and dist.get_world_size() > 1):
             return super().forward(x)
-        from torch.distributed.nn.functional import all_reduce
-
         c = x.shape[1]
         xf = x.float()
         count = torch.full((1,), float(x.numel() // c), dtype=torch.float32, device=x.device)
-        stats = all_reduce(torch.cat([xf.sum((0, 2, 3)), xf.square().sum((0, 2, 3)), count]))
+        stats = _AllReduceSum.apply(
+            torch.cat([xf.sum((0, 2, 3)), xf.square().sum((0, 2, 3)), count]))
         n = stats[-1]
         mean = stats[:c] / n
         var = (stats[c:2 * c] / n - mean.square()).clamp_min(0.0)
