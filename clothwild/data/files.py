@@ -237,5 +237,5 @@ def split_photos(root: str | os.PathLike[str], split: str) -> list[Path]:
             + (f"its splits: {', '.join(have)})" if have else "no images/ folder)"))
     photos = sorted(folder.glob("*.jpg")) + sorted(folder.glob("*.png"))
     if not photos:
-        raise FileNotFoundError(f"{folder}: no photos (.jpg or .png)")
+        raise FileNotFoundError(f"{folder}: no photos (.jpg or .png) for the {split!r} split")
     return photos
