@@ -452,14 +452,10 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
                 files[f"frames/{i:04d}/{g}.obj"] = obj_bytes(v, r.posed[1])
     files["motion.json"] = (json.dumps({"fps": m.fps, "frames": len(m.frames)}) + "\n"
                             ).encode()
-    if out is not None:  # an earlier motion's files that these do not replace go
+    if out is not None:  # an earlier motion's files that these do not replace go (and
+        # the frame folders they leave empty), in the same write
         folder = Path(out)
-        earlier = _motion_files(folder)
-        write_outputs(folder, files, replaces=earlier)
-        for d in sorted({(folder / name).parent for name in earlier} | {folder / "frames"},
-                        reverse=True):  # the frame folders left empty, then frames/
-            if d.is_dir() and not any(d.iterdir()):
-                d.rmdir()
+        write_outputs(folder, files, replaces=_motion_files(folder))
     return files
 
 

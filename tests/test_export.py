@@ -138,6 +138,9 @@ def test_a_signal_during_the_renames_waits_for_the_last_one(
             signal.raise_signal(signal.SIGINT)
         real(src, dst)
 
+    (tmp_path / "old.obj").write_bytes(b"0")  # an earlier write's, replaced by this one
+    (tmp_path / "frames" / "0000").mkdir(parents=True)
+    (tmp_path / "frames" / "0000" / "x.obj").write_bytes(b"0")
     monkeypatch.setattr(os, "replace", replace_then_interrupt)
     # under Python's own Ctrl-C handler, whatever an earlier test or library left: two
     # full clean-clone runs saw the block end without the interrupt here, which no run
@@ -145,14 +148,17 @@ def test_a_signal_during_the_renames_waits_for_the_last_one(
     before = signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
         with pytest.raises(KeyboardInterrupt):
-            atomic_write_files(tmp_path, {"a.obj": b"1", "b.obj": b"2", "c.obj": b"3"})
+            atomic_write_files(tmp_path, {"a.obj": b"1", "b.obj": b"2", "c.obj": b"3"},
+                               remove=["old.obj", "frames/0000/x.obj"])
     except pytest.fail.Exception:
         pytest.fail(f"no KeyboardInterrupt: SIGINT's handler was {before!r} before the "
                     f"test, {seen!r} in the block")
     finally:
         if before is not None:
             signal.signal(signal.SIGINT, before)
-    assert sorted(os.listdir(tmp_path)) == ["a.obj", "b.obj", "c.obj"]  # all, then stop
+    # all, the earlier files removed (and the folders they leave empty), then stop: the
+    # removal ran after the interrupt's re-raise before, leaving old files beside new
+    assert sorted(os.listdir(tmp_path)) == ["a.obj", "b.obj", "c.obj"]
 
 
 def test_atomic_write_leaves_no_temp_file(tmp_path: Path) -> None:
@@ -304,3 +310,36 @@ def test_writable_checks_refuse_what_cannot_be_written(tmp_path: Path) -> None:
             check_writable_folder(bad)
         with pytest.raises(ValueError, match="expected the path of a .png file"):
             check_writable_file(bad if bad != f"{tmp_path}/a\0b" else bad + ".png", ".png")
+
+
+def test_a_failed_write_removes_the_folders_it_made(tmp_path: Path,
+                                                    monkeypatch: pytest.MonkeyPatch) -> None:
+    """An interrupted animate left 26 empty frame folders; a full disk an empty out/."""
+    from clothwild.io.atomic import atomic_write_files
+
+    def full(fd: int) -> None:
+        raise OSError(28, "No space left on device")  # as the OS says it: no file named
+
+    monkeypatch.setattr(os, "fsync", full)
+    (tmp_path / "kept").mkdir()
+    with pytest.raises(OSError, match=r"No space left on device: '.*out.*a\.obj'"):
+        atomic_write_files(tmp_path / "out", {"frames/0000/a.obj": b"1", "b.obj": b"2"})
+    with pytest.raises(OSError, match=r"\[Errno 28\] No space left on device: .*c\.obj"):
+        atomic_write_bytes(tmp_path / "kept" / "new" / "c.obj", b"3")
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["kept"]
+
+
+def test_stale_temporary_files_are_swept(tmp_path: Path) -> None:
+    """A worker the system killed between writing and renaming left ``.NAME.XXXXXXXX.tmp``
+    files that a resumed run never removed."""
+    from clothwild.io.atomic import remove_stale_temps
+
+    (tmp_path / "images").mkdir()
+    stale = [tmp_path / "images" / ".00000006.jpg.41ok3j__.tmp",
+             tmp_path / ".00000017.json.eato_fk9.tmp"]
+    keep = [tmp_path / "images" / "00000006.jpg", tmp_path / "notes.tmp",
+            tmp_path / ".hidden.tmp", tmp_path / ".a.b.toolong123.tmp"]
+    for p in stale + keep:
+        p.write_bytes(b"x")
+    assert remove_stale_temps(tmp_path) == 2
+    assert not any(p.exists() for p in stale) and all(p.exists() for p in keep)

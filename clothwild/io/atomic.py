@@ -9,15 +9,17 @@ from __future__ import annotations
 import contextlib
 import errno
 import os
+import re
 import signal
 import stat
 import tempfile
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 __all__ = ["atomic_write_bytes", "atomic_write_files", "atomic_write_text",
-           "check_writable_file", "check_writable_folder", "signals_held"]
+           "check_writable_file", "check_writable_folder", "remove_stale_temps",
+           "signals_held"]
 
 _UMASK_LOCK = threading.Lock()
 
@@ -60,51 +62,124 @@ def _final_mode(path: Path) -> int:
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     """Write ``data`` to ``path`` so that readers see either the old file or the whole new one.
 
-    The parent folder is created if needed. The file gets the permission bits of the file
-    it replaces, or those of a newly created file (``0o666`` less the umask). On any error
-    the temporary file is removed and nothing is left at ``path``'s name that was not there
-    before.
+    The parent folder is created if needed (and removed again, if this made it, when the
+    write fails). The file gets the permission bits of the file it replaces, or those of a
+    newly created file (``0o666`` less the umask). On any error the temporary file is
+    removed and nothing is left at ``path``'s name that was not there before.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = _write_temp(path, data)
+    made = _make_folders([path.parent])
     try:
-        os.replace(tmp, path)
+        tmp = _write_temp(path, data)
+        try:
+            os.replace(tmp, path)
+        except BaseException:
+            _remove(tmp)
+            raise
     except BaseException:
-        _remove(tmp)
+        _remove_folders(made)
         raise
     return path
 
 
-def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes]) -> list[Path]:
+def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes],
+                       remove: Iterable[str] = ()) -> list[Path]:
     """Write every ``name -> bytes`` into ``folder`` (names may hold subfolders), all or
     none as far as the file system allows: every name is checked first (a folder where a
     file should go is an error before anything is written), every file is written to a
     temporary file beside it, and only once all are written are they renamed into place.
-    On an error before the renames, every temporary file is removed and nothing has
-    changed but the folders made (none when a name is the folder's).
+    On an error before the renames, every temporary file and every folder this made are
+    removed, so nothing has changed.
+
+    ``remove`` names files of an earlier write (relative to ``folder``) that this one
+    replaces: those that ``files`` does not hold are deleted right after the renames, and
+    the folders that leaves empty with them, all with the renames under
+    :func:`signals_held`, so that an interrupt cannot leave old files beside new ones.
     """
     out = Path(folder)
     paths = [out / name for name in files]
     for path in paths:
         if path.is_dir():
             raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), str(path))
-    for path in paths:
-        path.parent.mkdir(parents=True, exist_ok=True)
+    gone = [out / name for name in dict.fromkeys(remove) if name not in files]
+    made = _make_folders([out, *(p.parent for p in paths)])
     temps: list[str] = []
+    renamed = False
     try:
         for path, data in zip(paths, files.values(), strict=True):
             temps.append(_write_temp(path, data))
         # Ctrl-C or SIGTERM during the renames would leave some new files beside old
-        # ones: the signals wait until every file is in place
+        # ones: the signals wait until every file is in place and the old ones are gone
         with signals_held():
             for path, tmp in zip(paths, temps, strict=True):
                 os.replace(tmp, path)
+            renamed = True
+            _remove_replaced(out, gone)
     except BaseException:
-        for tmp in temps:
+        for tmp in temps:  # those already renamed are gone by that name
             _remove(tmp)
+        if not renamed:  # the folders made for the new files go with them
+            _remove_folders(made)
         raise
     return paths
+
+
+def _make_folders(folders: Iterable[Path]) -> list[Path]:
+    """Make each missing folder (and its missing parents); the ones made, outermost
+    first."""
+    made: list[Path] = []
+    for folder in dict.fromkeys(folders):
+        missing = []
+        p = folder
+        while not p.exists() and p != p.parent:
+            missing.append(p)
+            p = p.parent
+        for m in reversed(missing):
+            try:
+                m.mkdir()
+            except FileExistsError:
+                continue
+            made.append(m)
+    return made
+
+
+def _remove_folders(made: list[Path]) -> None:
+    """Remove the folders :func:`_make_folders` made, innermost first, where empty."""
+    for folder in reversed(made):
+        try:
+            folder.rmdir()
+        except OSError:
+            pass
+
+
+def _remove_replaced(folder: Path, gone: list[Path]) -> None:
+    """Delete ``gone``'s files, then the folders under ``folder`` they leave empty."""
+    parents: set[Path] = set()
+    for path in gone:
+        if path.is_file() or path.is_symlink():
+            path.unlink()
+            parents.update(p for p in path.parents if folder in p.parents)
+    for p in sorted(parents, key=lambda q: len(q.parts), reverse=True):
+        if p.is_dir() and not any(p.iterdir()):
+            p.rmdir()
+
+
+#: The name :func:`_write_temp` gives a temporary file: ``.{name}.{8 random}.tmp``.
+_TEMP_NAME = re.compile(r"\..+\.[A-Za-z0-9_]{8}\.tmp")
+
+
+def remove_stale_temps(folder: str | os.PathLike[str]) -> int:
+    """Delete the temporary files of atomic writes that never finished under ``folder``
+    (a process killed between writing and renaming them, e.g. a worker the operating
+    system stopped); returns how many. Only names of :func:`_write_temp`'s form are
+    touched. Call it where one job owns the folder (a resumed data set), not where
+    another process may be writing."""
+    n = 0
+    for path in Path(folder).rglob(".*.tmp"):
+        if _TEMP_NAME.fullmatch(path.name) and path.is_file():
+            _remove(str(path))
+            n += 1
+    return n
 
 
 @contextlib.contextmanager
@@ -147,8 +222,10 @@ def _write_temp(path: Path, data: bytes) -> str:
             f.write(data)
             f.flush()
             os.fsync(f.fileno())
-    except BaseException:
+    except BaseException as exc:
         _remove(tmp)
+        if isinstance(exc, OSError) and exc.filename is None:  # a full disk names no file
+            raise OSError(exc.errno, exc.strerror, str(path)) from exc
         raise
     return tmp
 

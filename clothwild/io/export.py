@@ -194,10 +194,10 @@ def write_people(folder: str | os.PathLike[str], people: list[dict[str, bytes]]
                  ) -> list[Path]:
     """Write a photo's reconstructions into ``folder``: one person's files in it, several
     people's into ``person0/``, ``person1/``, ... in one write (all or none,
-    :func:`~clothwild.io.atomic.atomic_write_files`), then remove
-    what an earlier reconstruction of another number of people left: the top-level files
-    when there are several now, the ``personK/`` folders beyond them (or all, for one),
-    so that the folder describes this reconstruction alone.
+    :func:`~clothwild.io.atomic.atomic_write_files`), removing in the same write what an
+    earlier reconstruction of another number of people left: the top-level files when
+    there are several now, the ``personK/`` folders beyond them (or all, for one), so that
+    the folder describes this reconstruction alone.
 
     Returns:
         The written paths.
@@ -206,37 +206,32 @@ def write_people(folder: str | os.PathLike[str], people: list[dict[str, bytes]]
 
     folder = Path(folder)
     if len(people) == 1:
-        written = write_outputs(folder, people[0], replaces=RECONSTRUCTION_FILES)
-    else:  # every person's files in one write: all or none
-        written = atomic_write_files(folder, {f"person{k}/{name}": data
-                                              for k, files in enumerate(people)
-                                              for name, data in files.items()})
-        for k, files in enumerate(people):
-            write_outputs(folder / f"person{k}", {},
-                          replaces=[n for n in RECONSTRUCTION_FILES if n not in files])
-        write_outputs(folder, {}, replaces=RECONSTRUCTION_FILES)
-    keep = len(people) if len(people) > 1 else 0
-    for old in sorted(folder.glob("person*")):
-        m = re.fullmatch(r"person(\d+)", old.name)
-        if m and old.is_dir() and int(m.group(1)) >= keep:
-            write_outputs(old, {}, replaces=RECONSTRUCTION_FILES)
-            if not any(old.iterdir()):
-                old.rmdir()
-    return written
+        files = dict(people[0])
+        keep = 0
+    else:
+        files = {f"person{k}/{name}": data for k, person in enumerate(people)
+                 for name, data in person.items()}
+        keep = len(people)
+    # an earlier reconstruction's files that this one does not write go (those it
+    # writes are skipped): the top level's, each person's, the persons beyond them
+    earlier = list(RECONSTRUCTION_FILES)
+    earlier += [f"person{k}/{n}" for k in range(keep) for n in RECONSTRUCTION_FILES]
+    if folder.is_dir():
+        for old in sorted(folder.glob("person*")):
+            m = re.fullmatch(r"person(\d+)", old.name)
+            if m and old.is_dir() and int(m.group(1)) >= keep:
+                earlier += [f"{old.name}/{n}" for n in RECONSTRUCTION_FILES]
+    return atomic_write_files(folder, files, remove=earlier)
 
 
 def write_outputs(folder: str | os.PathLike[str], files: dict[str, bytes],
                   replaces: Iterable[str] = ()) -> list[Path]:
     """Write every ``name -> bytes`` into ``folder``, all or none
-    (:func:`~clothwild.io.atomic.atomic_write_files`), then remove the files named in
-    ``replaces`` that ``files`` does not hold (e.g. :data:`RECONSTRUCTION_FILES`).
+    (:func:`~clothwild.io.atomic.atomic_write_files`), removing in the same write the
+    files named in ``replaces`` that ``files`` does not hold (e.g.
+    :data:`RECONSTRUCTION_FILES`).
 
     Returns:
         The written paths.
     """
-    paths = atomic_write_files(folder, files)
-    for name in replaces:
-        old = Path(folder) / name
-        if name not in files and old.is_file():
-            old.unlink()
-    return paths
+    return atomic_write_files(folder, files, remove=replaces)

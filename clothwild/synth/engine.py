@@ -19,10 +19,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import multiprocessing as mp
 import os
+import signal
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import asdict, dataclass, field
@@ -178,9 +180,31 @@ _WORKER: SampleGenerator | None = None
 def _init_worker(root: str, seed: int, split: str, config: SynthConfig) -> None:
     import torch
 
+    # Ctrl-C and a SIGTERM to the process group are the parent's to handle: it stops the
+    # workers itself (one killed by the signal mid-task could leave the pool's queues
+    # locked and a temporary file behind)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
     torch.set_num_threads(1)
     global _WORKER
     _WORKER = SampleGenerator(root, seed, split, config)
+
+
+@contextlib.contextmanager
+def _signals_blocked() -> Iterator[None]:
+    """Block SIGINT and SIGTERM in this thread while the block runs: processes started in
+    it inherit the mask across fork and exec, so workers are born deaf to Ctrl-C and to a
+    SIGTERM sent to the process group (one killed while still starting printed its
+    traceback), and the parent takes the signals again right after. Where the platform
+    has no ``pthread_sigmask``, the workers' initializer ignores them instead."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def _run_group(indices: Sequence[int]) -> list[tuple[int, dict[str, float]]]:
@@ -287,6 +311,9 @@ def generate(
     root.mkdir(parents=True, exist_ok=True)
     codes = CodeProvider(config.writer.codes).enabled  # fails early if codes are required
     _check_manifest(root, split, seed, config, codes)
+    from clothwild.io.atomic import remove_stale_temps
+
+    remove_stale_temps(root)  # an earlier run's, killed mid-write (its samples are redone)
     t0 = time.perf_counter()
     todo = [i for i in range(n) if read_fragment(root, split, i) is None]
     skipped = n - len(todo)
@@ -321,13 +348,27 @@ def _produce(root: Path, seed: int, split: str, workers: int, config: SynthConfi
             for group in groups:
                 yield from gen.run_many(group)
         return
-    ctx = mp.get_context("spawn")
-    pool = ctx.Pool(min(workers, len(groups)), initializer=_init_worker,
-                    initargs=(str(root), seed, split, config))
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    from clothwild.io.atomic import remove_stale_temps
+
+    # concurrent.futures rather than multiprocessing.Pool: Pool.terminate() waits on its
+    # task queue's lock, which a worker that died inside a read never releases (a hang)
+    pool = ProcessPoolExecutor(min(workers, len(groups)), mp_context=mp.get_context("spawn"),
+                               initializer=_init_worker,
+                               initargs=(str(root), seed, split, config))
+    finished = False
     try:
-        for results in pool.imap_unordered(_run_group, groups, chunksize=1):
-            yield from results
-        pool.close()
+        with _signals_blocked():  # the workers start (in submit) with the signals blocked
+            futures = [pool.submit(_run_group, g) for g in groups]
+        for future in as_completed(futures):
+            yield from future.result()
+        finished = True
     finally:
-        pool.terminate()
-        pool.join()
+        if not finished:  # interrupted or failed: the workers ignore the signals; stop them
+            procs = getattr(pool, "_processes", None) or {}
+            for proc in list(procs.values()):
+                proc.kill()
+        pool.shutdown(wait=True, cancel_futures=True)
+        if not finished:  # what the killed workers were writing
+            remove_stale_temps(root)
