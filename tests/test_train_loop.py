@@ -157,26 +157,30 @@ def test_resume_reproduces_the_uninterrupted_run(tiny_synth, tmp_path):
     assert json.loads((tmp_path / "cut" / "config.json").read_text())["max_steps"] == 4
 
 
-def test_a_ctrl_c_inside_the_update_checkpoints_a_whole_step(tiny_synth, tmp_path):
-    """Ctrl-C that arrives after the optimiser has updated the weights of step 3 but before
-    the step is counted waits for the count: the checkpoint holds 3 whole steps (it held
-    the weights of 3 under the count of 2, and a resume ran step 3 twice), and the resumed
-    run ends with the uninterrupted run's weights bit for bit."""
+@pytest.mark.parametrize("where", ["update", "forward"])
+def test_a_ctrl_c_inside_a_step_checkpoints_a_whole_step(tiny_synth, tmp_path, where):
+    """Ctrl-C that arrives inside step 3 waits for the step to end: the checkpoint holds 3
+    whole steps, and the resumed run ends with the uninterrupted run's weights bit for
+    bit. After the update but before the count, the checkpoint held the weights of 3
+    under the count of 2 (a resume ran step 3 twice); inside the forward pass, the
+    batch-norm statistics and random numbers of a step that was then run again."""
     import signal
 
     train_clothnet(_config(tiny_synth), tmp_path / "full", progress=False)
     ref = _state(load_clothnet_weights(tmp_path / "full" / "clothnet.pt"))
     trainer = Trainer(_config(tiny_synth), tmp_path / "cut", info=DistInfo())
-    update, calls = trainer.optimizer.step, []
+    owner = trainer.optimizer if where == "update" else trainer.model
+    name = "step" if where == "update" else "forward"
+    real, calls = getattr(owner, name), []
 
-    def update_then_interrupt(*args, **kwargs):
-        out = update(*args, **kwargs)
+    def run_then_interrupt(*args, **kwargs):
+        out = real(*args, **kwargs)
         calls.append(1)
         if len(calls) == 3:
             signal.raise_signal(signal.SIGINT)  # its handler runs before this returns
         return out
 
-    trainer.optimizer.step = update_then_interrupt
+    setattr(owner, name, run_then_interrupt)
     before = signal.signal(signal.SIGINT, signal.default_int_handler)  # Python's own
     try:
         with pytest.raises(KeyboardInterrupt):
@@ -619,3 +623,20 @@ def test_bench_train_step_refuses_its_settings_before_any_work(kw, message):
 
     with pytest.raises(ValueError, match=message):
         bench_train_step(**kw)
+
+
+def test_loader_workers_leave_the_interrupts_to_the_main_process():
+    """A worker killed by the process group's SIGTERM made torch raise "DataLoader worker
+    ... is killed by signal" inside the main process's interrupt handling (exit 1, the
+    checkpoint unsaved): the workers' start ignores both signals."""
+    import signal
+
+    from clothwild.train.loop import loader_worker_init
+
+    before = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        loader_worker_init(0)
+        assert all(signal.getsignal(s) is signal.SIG_IGN for s in before)
+    finally:
+        for s, handler in before.items():
+            signal.signal(s, handler)

@@ -111,8 +111,11 @@ def backbone_features(net: ClothNet, dataset: Sequence[Sample], batch_size: int 
     """
     net.eval()
     n = len(dataset) if limit is None else min(int(limit), len(dataset))
+    from clothwild.train.loop import loader_worker_init
+
     loader = torch.utils.data.DataLoader(_Images(dataset, n), batch_size=batch_size,
-                                         num_workers=workers)
+                                         num_workers=workers,
+                                         worker_init_fn=loader_worker_init if workers else None)
     bar = None
     if progress:
         from tqdm import tqdm

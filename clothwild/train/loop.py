@@ -95,6 +95,7 @@ __all__ = [
     "clothnet_weights_bytes",
     "load_clothnet_weights",
     "load_train_config",
+    "loader_worker_init",
     "save_clothnet_weights",
     "train_clothnet",
 ]
@@ -497,6 +498,18 @@ def _open_data(config: ClothNetTrainConfig) -> list[Any]:
 # ----------------------------------------------------------------------------- bodies
 
 
+def loader_worker_init(worker_id: int) -> None:
+    """A ``DataLoader`` worker's start: it ignores Ctrl-C and SIGTERM, which are the main
+    process's to handle. A worker killed by a SIGTERM sent to the process group made
+    torch raise "DataLoader worker ... is killed by signal" inside the main process's
+    interrupt handling (exit 1, a traceback, the checkpoint unsaved); the main process
+    ends its workers itself when it stops iterating."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+
 def sample_body_shape(meta: Mapping[str, Any], gender: int, model: BodyModel) -> BodyShape:
     """The canonical body identity of a training sample (see the module docstring).
 
@@ -752,7 +765,16 @@ class Trainer:
         return {"existence": float(total[0]), "gender": float(total[1])}
 
     def train_step(self, batch: dict[str, Any]) -> dict[str, float]:
-        """One optimiser step on a batch; returns the loss terms (this process's)."""
+        """One optimiser step on a batch; returns the loss terms (this process's).
+
+        A Ctrl-C or SIGTERM waits for the step to end (forward, backward, update and the
+        step count), so that the checkpoint the interrupt saves is the state after a whole
+        step: the forward pass moves the batch-norm statistics and draws random numbers,
+        and an interrupt inside it resumed from a state no uninterrupted run passes."""
+        with signals_held():
+            return self._train_step(batch)
+
+    def _train_step(self, batch: dict[str, Any]) -> dict[str, float]:
         for group in self.optimizer.param_groups:
             group["lr"] = self.lr_at(self.step)
         tensors = {k: v.to(self.device) if isinstance(v, Tensor) else v for k, v in batch.items()}
@@ -778,12 +800,9 @@ class Trainer:
             raise FloatingPointError(f"step {self.step}: the loss is {float(terms.total)}")
         self.optimizer.zero_grad(set_to_none=True)
         self.scaler.scale(terms.total).backward()
-        # the update and the step count go together: a Ctrl-C or SIGTERM waits for both,
-        # so that the checkpoint the interrupt saves is a whole step (an exact resume)
-        with signals_held():
-            self.scaler.step(self.optimizer)
-            self.scaler.update()
-            self.step += 1
+        self.scaler.step(self.optimizer)
+        self.scaler.update()
+        self.step += 1
         return terms.as_floats()
 
     # ------------------------------------------------------------------ loop
@@ -797,7 +816,8 @@ class Trainer:
                                 self.loss_config if self.config.silhouette else None,
                                 self.config.dp_points),
             generator=torch.Generator().manual_seed(_mix(self.config.seed, epoch, 0x77)),
-            persistent_workers=False)
+            persistent_workers=False,
+            worker_init_fn=loader_worker_init if self.config.num_workers else None)
 
     def run(self, progress: bool = True) -> TrainResult:
         """Train until ``total_steps`` (resuming from the checkpoint if there is one).
