@@ -22,7 +22,8 @@ several boxes are given). Per image:
   :func:`clothwild.io.export.write_people`).
 
 At the end (also when interrupted) ``OUT/summary.json`` (atomically) lists every image
-with its status (``done``, ``skipped``, ``failed``), reason and seconds, plus the counts;
+with its status (``done``, ``skipped``, ``failed``; after an interrupt, ``interrupted``
+for the image it stopped in and those after it), reason and seconds, plus the counts;
 the command exits non-zero only if something failed.
 """
 
@@ -153,9 +154,10 @@ class BatchSummary:
 
     @property
     def counts(self) -> dict[str, int]:
+        """Images per status (``interrupted`` only where a run was)."""
         out = {"done": 0, "skipped": 0, "failed": 0}
         for it in self.items:
-            out[it["status"]] += 1
+            out[it["status"]] = out.get(it["status"], 0) + 1
         return out
 
     def to_json(self) -> dict[str, Any]:
@@ -198,12 +200,16 @@ def reconstruct_batch(
     say = report or (lambda line: logger.warning("%s", line))
     settings = json.dumps({"pipeline": repr(getattr(pipeline, "config", None)),
                            "boxes": [[float(v) for v in b] for b in boxes]})
+    folders = result_dirs(out, base, images)
     try:
-        _run(pipeline, images, result_dirs(out, base, images), boxes, settings, summary,
-             say, bar)
-    finally:  # also when interrupted: what was done so far
+        _run(pipeline, images, folders, boxes, settings, summary, say, bar)
+    finally:  # also when interrupted: what was done so far, and what was not
         if bar is not None:
             bar.close()
+        seen = {it["image"] for it in summary.items}
+        summary.items += [{"image": str(image), "out": str(folder), "status": "interrupted"}
+                          for image, folder in zip(images, folders, strict=True)
+                          if str(image) not in seen]
         atomic_write_text(out / "summary.json",
                           json.dumps(summary.to_json(), indent=2) + "\n")
     return summary

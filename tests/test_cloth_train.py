@@ -123,12 +123,23 @@ def test_interrupted_training_resumes_to_the_same_weights(tiny_set, tmp_path):
                       steps=30, garments_per_step=2, points_per_garment=128)
     straight = train_decoder(tiny_set, cfg)
     ckpt = tmp_path / "c.pt"
+    import time
+
+    def slow_then_stop(step: int, _loss: float) -> None:
+        time.sleep(0.15 if step <= 10 else 0.0)  # the first ten steps take >= 1.5 s
+        _stop_at(step, 15)
+
     with pytest.raises(KeyboardInterrupt, match="stopped at step 15"):
         train_decoder(tiny_set, cfg, checkpoint=ckpt, checkpoint_every=10,
-                      on_step=lambda s, _loss: _stop_at(s, 15))
-    assert torch.load(ckpt, weights_only=True)["step"] == 10
+                      on_step=slow_then_stop)
+    saved = torch.load(ckpt, weights_only=True)
+    assert saved["step"] == 10 and saved["elapsed_s"] >= 1.5
     resumed = train_decoder(tiny_set, cfg, checkpoint=ckpt, checkpoint_every=10)
     assert torch.equal(resumed.codes, straight.codes)
+    # the optimisation seconds go on from the first run's (they restarted at 0, so the
+    # card's train time of a resumed model counted its last run only)
+    assert resumed.history[-1]["elapsed_s"] >= saved["elapsed_s"] >= 1.5
+    assert [h["step"] for h in resumed.history] == [h["step"] for h in straight.history]
     for a, b in zip(straight.decoder.state_dict().values(),
                     resumed.decoder.state_dict().values(), strict=True):
         assert torch.equal(a, b)

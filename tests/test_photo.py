@@ -514,6 +514,34 @@ class _Fake:
         return _Result()
 
 
+def test_an_interrupted_batch_lists_the_images_it_did_not_reach(tmp_path):
+    """The summary listed only the finished images (the module says "every image")."""
+    from pathlib import Path
+
+    from clothwild.batch import reconstruct_batch
+
+    src = tmp_path / "in"
+    src.mkdir()
+    for name in ("a.png", "b.png", "c.png"):
+        (src / name).write_bytes(b"x")
+
+    class Stopped(_Fake):
+        def reconstruct(self, image, bbox=None):
+            if Path(image).name == "b.png":
+                raise KeyboardInterrupt
+            return _Result()
+
+    with pytest.raises(KeyboardInterrupt):
+        reconstruct_batch(Stopped(), src, tmp_path / "out", progress=False)
+    doc = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert [(Path(it["image"]).name, it["status"]) for it in doc["items"]] == [
+        ("a.png", "done"), ("b.png", "interrupted"), ("c.png", "interrupted")]
+    assert doc["counts"] == {"done": 1, "skipped": 0, "failed": 0, "interrupted": 2}
+    assert doc["items"][2]["out"] == str(tmp_path / "out" / "c")
+    again = reconstruct_batch(_Fake(), src, tmp_path / "out", progress=False)
+    assert again.counts == {"done": 2, "skipped": 1, "failed": 0}  # a resumes as skipped
+
+
 def test_a_batch_outlives_a_file_it_cannot_write_and_its_own_outputs(tmp_path):
     """A file where one image's result folder goes ended the whole batch without a
     summary; an output folder inside the source folder had its previews read back as

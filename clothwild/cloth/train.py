@@ -584,6 +584,7 @@ def train_decoder(
     state = _new_state(config, len(data)) if init is None else _extended_state(init, data)
     n_frozen = 0 if init is None else len(init.codes)
     opt_state = None
+    earlier_s = 0.0  # the optimisation seconds of the runs this one resumes
     if checkpoint is not None and checkpoint.exists():
         from clothwild.io.safe_torch import load_tensor_file
 
@@ -598,6 +599,9 @@ def train_decoder(
         state.codes = doc["codes"]
         state.encoder.load_state_dict(doc["encoder"])
         state.step, state.history = int(doc["step"]), list(doc["history"])
+        # checkpoints before it was saved: the last history entry's (to 50 steps)
+        earlier_s = float(doc.get("elapsed_s", state.history[-1]["elapsed_s"]
+                                  if state.history else 0.0))
         opt_state = doc["optimizer"]
         logger.info("resuming %s from step %d", checkpoint, state.step)
     codes = torch.nn.Parameter(state.codes.clone())
@@ -622,11 +626,15 @@ def train_decoder(
         buf = io.BytesIO()
         torch.save({"config": config.to_dict(), "decoder": dec.state_dict(),
                     "codes": codes.detach().clone(), "encoder": state.encoder.state_dict(),
-                    "step": state.step,
+                    "step": state.step, "elapsed_s": elapsed(),
                     "history": state.history, "optimizer": opt.state_dict()}, buf)
         atomic_write_bytes(checkpoint, buf.getvalue())
 
     t0 = time.perf_counter()
+
+    def elapsed() -> float:  # over every run of this training, resumed ones included
+        return round(earlier_s + time.perf_counter() - t0, 2)
+
     while state.step < config.steps:
         step = state.step
         # Batches depend only on (seed, step): a resumed run sees the same ones.
@@ -654,7 +662,7 @@ def train_decoder(
         if step % 50 == 0 or state.step == config.steps:
             state.history.append({"step": state.step, "l1_mm": 1000 * l1.item(),
                                   "z_rms": float(codes.detach().pow(2).mean().sqrt()),
-                                  "elapsed_s": round(time.perf_counter() - t0, 2)})
+                                  "elapsed_s": elapsed()})
             logger.info("%s step %d/%d L1 %.3f mm", data.garment, state.step, config.steps,
                         1000 * l1.item())
         if on_step is not None:
