@@ -102,7 +102,7 @@ def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes],
         if path.is_dir():
             raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), str(path))
     gone = [out / name for name in dict.fromkeys(remove) if name not in files]
-    made = _make_folders([out, *(p.parent for p in paths)])
+    made = _make_folders([p.parent for p in paths])
     temps: list[str] = []
     renamed = False
     try:
@@ -224,7 +224,8 @@ def _write_temp(path: Path, data: bytes) -> str:
             os.fsync(f.fileno())
     except BaseException as exc:
         _remove(tmp)
-        if isinstance(exc, OSError) and exc.filename is None:  # a full disk names no file
+        if isinstance(exc, OSError) and exc.filename is None and exc.errno is not None:
+            # a full disk names no file
             raise OSError(exc.errno, exc.strerror, str(path)) from exc
         raise
     return tmp
