@@ -129,6 +129,8 @@ def _make_folders(folders: Iterable[Path]) -> list[Path]:
     first."""
     made: list[Path] = []
     for folder in dict.fromkeys(folders):
+        if folder.exists() and not folder.is_dir():  # as mkdir(exist_ok=True) says it
+            raise FileExistsError(errno.EEXIST, os.strerror(errno.EEXIST), str(folder))
         missing = []
         p = folder
         while not p.exists() and p != p.parent:
