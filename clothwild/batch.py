@@ -190,6 +190,7 @@ def reconstruct_batch(
 
     out = check_writable_folder(out)  # before the images' reconstructions, not after
     base, images = list_images(source, exclude=out)
+    folders = result_dirs(out, base, images)
     summary = BatchSummary()
     boxes = _batch_boxes(boxes)
     bar = None
@@ -200,7 +201,6 @@ def reconstruct_batch(
     say = report or (lambda line: logger.warning("%s", line))
     settings = json.dumps({"pipeline": repr(getattr(pipeline, "config", None)),
                            "boxes": [[float(v) for v in b] for b in boxes]})
-    folders = result_dirs(out, base, images)
     try:
         _run(pipeline, images, folders, boxes, settings, summary, say, bar)
     finally:  # also when interrupted: what was done so far, and what was not

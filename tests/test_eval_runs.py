@@ -50,6 +50,9 @@ def test_an_unknown_data_set_name_is_not_read_as_a_folder(tmp_path):
     assert parse_data_source(f"{tmp_path / 'nope'}:{tmp_path}") == (
         "synthetic", str(tmp_path / "nope"), str(tmp_path))
     assert parse_data_source("nope:val") == ("synthetic", "nope", "val")
+    # a name given: its folder is not second-guessed (the hint named the folder a name)
+    assert parse_data_source(f"pw3d:/missing/3dpw:{tmp_path}") == (
+        "pw3d", "/missing/3dpw", str(tmp_path))
 
 
 def test_eval_settings_and_limits_are_checked_where_they_are_given(tiny_synth):

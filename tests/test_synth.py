@@ -386,3 +386,22 @@ def test_cli_bad_arguments(tmp_path, capsys):
             render_preview(tmp_path / "p.png", **{"seed": 0, "split": "val", **kw})
     assert not (tmp_path / "p.png").exists()
     assert not out.exists()
+
+
+def test_a_killed_runs_temporary_files_are_swept_for_its_split_only(tmp_path):
+    """The sweep after an interrupt (and on resume) took the whole data folder: another
+    split being written beside lost its temporary files mid-write."""
+    from clothwild.synth.engine import _sweep_split
+
+    mine = [tmp_path / "images" / "train" / ".00000001.jpg.abcdefgh.tmp",
+            tmp_path / "gt" / "train" / ".00000001.json.a1b2c3d4.tmp",
+            tmp_path / "annotations" / ".person_keypoints_train.json.zzzzzzzz.tmp",
+            tmp_path / ".synth_train.json.q1w2e3r4.tmp"]
+    theirs = [tmp_path / "images" / "val" / ".00000001.jpg.abcdefgh.tmp",
+              tmp_path / "annotations" / ".person_keypoints_val.json.zzzzzzzz.tmp",
+              tmp_path / "images" / "train" / "00000002.jpg"]
+    for p in mine + theirs:
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_bytes(b"x")
+    _sweep_split(tmp_path, "train")
+    assert not any(p.exists() for p in mine) and all(p.exists() for p in theirs)

@@ -254,11 +254,9 @@ def write_model_card(folder: str | Path | None = None, bench: dict | None = None
     files = {}
     if bench is not None:
         bench = merge_bench(old, bench)
-        from clothwild.bench import finite
-
-        # strict JSON: one garment's standard error is NaN, which strict readers refuse
-        files["bench.json"] = (json.dumps(finite(bench), indent=1, allow_nan=False)
-                               + "\n").encode()
+        # Python's JSON, Infinity and NaN included: a garment that decodes to nothing has
+        # an infinite median, which the card reads back as such
+        files["bench.json"] = (json.dumps(bench, indent=1) + "\n").encode()
     else:
         bench = old
     files["MODEL_CARD.md"] = model_card(folder, bench, widths_measurement).encode()

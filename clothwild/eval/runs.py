@@ -54,10 +54,12 @@ def parse_data_source(text: str, default_split: str = "test", option: str = "--d
     from clothwild.data.files import split_spec
 
     parts = split_spec(text)  # a Windows drive stays with its folder
-    name = parts.pop(0) if len(parts) > 1 and parts[0] in DATASETS else "synthetic"
+    named = len(parts) > 1 and parts[0] in DATASETS
+    name = parts.pop(0) if named else "synthetic"
     if not parts or len(parts) > 2 or not all(parts):
         raise ValueError(f"{option} {text!r}: expected [NAME:]DIR[:SPLIT]")
-    if len(parts) == 2 and not os.path.exists(parts[0]) and os.path.isdir(parts[1]):
+    if (not named and len(parts) == 2 and not os.path.exists(parts[0])
+            and os.path.isdir(parts[1])):
         # "nope:DIR" reads as folder "nope", split "DIR": name what was likely meant
         raise ValueError(f"{option} {text!r}: {parts[0]!r} is no data-set name (expected "
                          f"one of {', '.join(DATASETS)}) and no folder")

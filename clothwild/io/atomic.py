@@ -68,8 +68,9 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     removed and nothing is left at ``path``'s name that was not there before.
     """
     path = Path(path)
-    made = _make_folders([path.parent])
+    made: list[Path] = []
     try:
+        _make_folders([path.parent], made)
         tmp = _write_temp(path, data)
         try:
             os.replace(tmp, path)
@@ -102,10 +103,11 @@ def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes],
         if path.is_dir():
             raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), str(path))
     gone = [out / name for name in dict.fromkeys(remove) if name not in files]
-    made = _make_folders([p.parent for p in paths])
+    made: list[Path] = []
     temps: list[str] = []
     renamed = False
     try:
+        _make_folders([p.parent for p in paths], made)
         for path, data in zip(paths, files.values(), strict=True):
             temps.append(_write_temp(path, data))
         # Ctrl-C or SIGTERM during the renames would leave some new files beside old
@@ -124,10 +126,10 @@ def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes],
     return paths
 
 
-def _make_folders(folders: Iterable[Path]) -> list[Path]:
-    """Make each missing folder (and its missing parents); the ones made, outermost
-    first."""
-    made: list[Path] = []
+def _make_folders(folders: Iterable[Path], made: list[Path]) -> None:
+    """Make each missing folder (and its missing parents), appending each made to
+    ``made`` as it is made (outermost first), so that a failure or an interrupt part way
+    leaves the caller the list of those to remove."""
     for folder in dict.fromkeys(folders):
         if folder.exists() and not folder.is_dir():  # as mkdir(exist_ok=True) says it
             raise FileExistsError(errno.EEXIST, os.strerror(errno.EEXIST), str(folder))
@@ -142,7 +144,6 @@ def _make_folders(folders: Iterable[Path]) -> list[Path]:
             except FileExistsError:
                 continue
             made.append(m)
-    return made
 
 
 def _remove_folders(made: list[Path]) -> None:
@@ -170,14 +171,18 @@ def _remove_replaced(folder: Path, gone: list[Path]) -> None:
 _TEMP_NAME = re.compile(r"\..+\.[A-Za-z0-9_]{8}\.tmp")
 
 
-def remove_stale_temps(folder: str | os.PathLike[str]) -> int:
+def remove_stale_temps(folder: str | os.PathLike[str], name: str = "*",
+                       recursive: bool = True) -> int:
     """Delete the temporary files of atomic writes that never finished under ``folder``
     (a process killed between writing and renaming them, e.g. a worker the operating
     system stopped); returns how many. Only names of :func:`_write_temp`'s form are
-    touched. Call it where one job owns the folder (a resumed data set), not where
-    another process may be writing."""
+    touched, of files matching ``name`` (a glob), in the folder alone or all below it
+    (``recursive``). Call it where one job owns the files (a resumed data set's split),
+    not where another process may be writing them."""
     n = 0
-    for path in Path(folder).rglob(".*.tmp"):
+    where = Path(folder)
+    pattern = f".{name}.*.tmp"
+    for path in where.rglob(pattern) if recursive else where.glob(pattern):
         if _TEMP_NAME.fullmatch(path.name) and path.is_file():
             _remove(str(path))
             n += 1

@@ -31,6 +31,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
+from clothwild.errors import ClothwildError
 from clothwild.io.atomic import atomic_write_text
 from clothwild.synth.render import RenderConfig, StageTimer, SynthRenderer
 from clothwild.synth.scene import SceneConfig, check_split, sample_scene
@@ -185,6 +186,9 @@ def _init_worker(root: str, seed: int, split: str, config: SynthConfig) -> None:
     # locked and a temporary file behind)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    import threading
+
+    threading.Thread(target=_exit_with_parent, name="parent-watchdog", daemon=True).start()
     torch.set_num_threads(1)
     global _WORKER
     _WORKER = SampleGenerator(root, seed, split, config)
@@ -205,6 +209,30 @@ def _signals_blocked() -> Iterator[None]:
         yield
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def _sweep_split(root: Path, split: str) -> None:
+    """Remove the temporary files a killed run of ``split`` left (its folders, its
+    annotation and manifest files), not another split's, which may be writing beside."""
+    from clothwild.io.atomic import remove_stale_temps
+
+    for folder in root.glob(f"*/{split}"):
+        if folder.is_dir():
+            remove_stale_temps(folder)
+    for folder in (root, root / "annotations", root / "gender"):
+        if folder.is_dir():
+            remove_stale_temps(folder, f"*{split}*", recursive=False)
+
+
+def _exit_with_parent() -> None:
+    """A worker's watchdog: end the worker when its parent is gone. The workers ignore
+    SIGINT and SIGTERM (the parent stops them), so a parent killed outright would leave
+    them waiting on the task queue for ever."""
+    parent = os.getppid()
+    while True:
+        time.sleep(1.0)
+        if os.getppid() != parent:
+            os._exit(1)
 
 
 def _run_group(indices: Sequence[int]) -> list[tuple[int, dict[str, float]]]:
@@ -311,9 +339,7 @@ def generate(
     root.mkdir(parents=True, exist_ok=True)
     codes = CodeProvider(config.writer.codes).enabled  # fails early if codes are required
     _check_manifest(root, split, seed, config, codes)
-    from clothwild.io.atomic import remove_stale_temps
-
-    remove_stale_temps(root)  # an earlier run's, killed mid-write (its samples are redone)
+    _sweep_split(root, split)  # an earlier run's, killed mid-write (its samples are redone)
     t0 = time.perf_counter()
     todo = [i for i in range(n) if read_fragment(root, split, i) is None]
     skipped = n - len(todo)
@@ -349,8 +375,7 @@ def _produce(root: Path, seed: int, split: str, workers: int, config: SynthConfi
                 yield from gen.run_many(group)
         return
     from concurrent.futures import ProcessPoolExecutor, as_completed
-
-    from clothwild.io.atomic import remove_stale_temps
+    from concurrent.futures.process import BrokenProcessPool
 
     # concurrent.futures rather than multiprocessing.Pool: Pool.terminate() waits on its
     # task queue's lock, which a worker that died inside a read never releases (a hang)
@@ -362,7 +387,13 @@ def _produce(root: Path, seed: int, split: str, workers: int, config: SynthConfi
         with _signals_blocked():  # the workers start (in submit) with the signals blocked
             futures = [pool.submit(_run_group, g) for g in groups]
         for future in as_completed(futures):
-            yield from future.result()
+            try:
+                result = future.result()
+            except BrokenProcessPool as err:  # its own error is in the log's line above
+                raise ClothwildError("a synth worker process ended abruptly (its start failed "
+                                     "or the system stopped it); `--workers 1` shows the "
+                                     "error in this process") from err
+            yield from result
         finished = True
     finally:
         if not finished:  # interrupted or failed: the workers ignore the signals; stop them
@@ -371,4 +402,4 @@ def _produce(root: Path, seed: int, split: str, workers: int, config: SynthConfi
                 proc.kill()
         pool.shutdown(wait=True, cancel_futures=True)
         if not finished:  # what the killed workers were writing
-            remove_stale_temps(root)
+            _sweep_split(root, split)

@@ -503,7 +503,8 @@ def loader_worker_init(worker_id: int) -> None:
     process's to handle. A worker killed by a SIGTERM sent to the process group made
     torch raise "DataLoader worker ... is killed by signal" inside the main process's
     interrupt handling (exit 1, a traceback, the checkpoint unsaved); the main process
-    ends its workers itself when it stops iterating."""
+    ends its workers itself when it stops iterating. The price: a worker stuck inside C
+    code can no longer be ended by torch's last-resort SIGTERM (SIGKILL still ends it)."""
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -770,7 +771,8 @@ class Trainer:
         A Ctrl-C or SIGTERM waits for the step to end (forward, backward, update and the
         step count), so that the checkpoint the interrupt saves is the state after a whole
         step: the forward pass moves the batch-norm statistics and draws random numbers,
-        and an interrupt inside it resumed from a state no uninterrupted run passes."""
+        and an interrupt inside it resumed from a state no uninterrupted run passes. (So
+        a Ctrl-C takes up to one step; a second one inside the same step adds nothing.)"""
         with signals_held():
             return self._train_step(batch)
 
