@@ -538,3 +538,26 @@ def test_densepose_points_of_another_body_model_are_refused(anny_body) -> None:
         _check_topology([coco], anny_body)
     _check_topology([SimpleNamespace(meta={"body_model": "anny"}), SimpleNamespace(meta={})],
                     anny_body)
+
+
+def test_a_grid_coarser_than_the_default_is_said_to_change_bcc(caplog):
+    """``--resolution 32`` scored BCC 0.34 against 0.78 at the default grid, silently."""
+    import logging
+
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.eval.clothnet import _warn_coarse_grid
+
+    assets = TrainedClothAssets()
+    with caplog.at_level(logging.WARNING, logger="clothwild.eval.clothnet"):
+        _warn_coarse_grid(assets, None)
+        _warn_coarse_grid(assets, 128)
+        assert not caplog.records
+        _warn_coarse_grid(assets, 64)
+    assert len(caplog.records) == 1
+    msg = caplog.records[0].getMessage()
+    assert msg.startswith("decoding at 64^3, coarser than the default grid of uppercloth, "
+                          "coat, pants, skirts: the BCC figures do not compare")
+    caplog.clear()
+    with caplog.at_level(logging.WARNING, logger="clothwild.eval.clothnet"):
+        _warn_coarse_grid(None, 100)  # the reconstruction evaluations: the release's grids
+    assert [r.getMessage()[:20] for r in caplog.records] == ["decoding at 100^3, c"]

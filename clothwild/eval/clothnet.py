@@ -261,6 +261,23 @@ def _check_topology(samples: Sequence[Sample], body: BodyModel) -> None:
                              f"{body.name} (--body-model {theirs})")
 
 
+def _warn_coarse_grid(assets: ClothAssets | None, resolution: int | None) -> None:
+    """Say so where ``resolution`` is coarser than a garment's own grid (``assets``'s, or
+    the release's without them): BCC measures
+    3 cm coverage, and a coarse grid's meshes cover less (0.34 at 32^3 against 0.78 at
+    the default, measured), so such figures do not compare with the default's."""
+    if resolution is None:
+        return
+    own = getattr(assets, "grid_resolution", None)
+    coarse = [g for g in _BCC_GARMENTS
+              if resolution < ((own(g) if own is not None else None)
+                               or garment_config(g).resolution)]
+    if coarse:
+        logger.warning("decoding at %d^3, coarser than the default grid of %s: the BCC "
+                       "figures do not compare with those at the default resolution",
+                       resolution, ", ".join(coarse))
+
+
 def evaluate_clothnet(
     net: ClothNet, dataset: Sequence[Sample], body: BodyModel, assets: ClothAssets,
     *, batch_size: int = 8, resolution: int | None = None, limit: int | None = None,
@@ -305,6 +322,7 @@ def evaluate_clothnet(
     order = _chosen(dataset, limit, one_per_person)
     n = len(order)
     recon = ReconConfig(resolution=resolution, smooth=True)
+    _warn_coarse_grid(assets, resolution)
     exist_right = np.zeros(len(GARMENTS))
     exist_total = np.zeros(len(GARMENTS))
     counts = BCCCounts()

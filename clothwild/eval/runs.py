@@ -141,6 +141,10 @@ class EvalSettings:
         models = (dict(body_model=self.body_model, cloth_model=self.cloth_model,
                        smpl_dir=self.smpl_dir, smplicit_dir=self.smplicit_dir)
                   if pw3d else {})
+        if not pw3d:  # the synthetic evaluations score BCC on these meshes
+            from clothwild.eval.clothnet import _warn_coarse_grid
+
+            _warn_coarse_grid(None, self.resolution)
         return Pipeline(clothnet=self.weights, recon=ReconConfig(resolution=self.resolution),
                         gender_tta=self.views(),
                         existence_threshold=self.existence_threshold, **models)
