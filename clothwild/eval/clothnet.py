@@ -263,9 +263,9 @@ def _check_topology(samples: Sequence[Sample], body: BodyModel) -> None:
 
 def _warn_coarse_grid(assets: ClothAssets | None, resolution: int | None) -> None:
     """Say so where ``resolution`` is coarser than a garment's own grid (``assets``'s, or
-    the release's without them): BCC measures
-    3 cm coverage, and a coarse grid's meshes cover less (0.34 at 32^3 against 0.78 at
-    the default, measured), so such figures do not compare with the default's."""
+    the release's without them): BCC measures 3 cm coverage, and a coarse grid's meshes
+    cover less (0.34 at 32^3 against 0.78 at the default, measured), so such figures do
+    not compare with the default's."""
     if resolution is None:
         return
     own = getattr(assets, "grid_resolution", None)
