@@ -797,7 +797,8 @@ class SMPLBody(BodyModel):
         """``J_regressor`` applied to the posed mesh, as the release's ``SMPL.forward``
         returns the joints its garment boxes read (``get_bbox``). Equal to the forward
         kinematics' joints in the zero pose; around the A* pose (pants, skirts) they
-        differ by the skinning's non-rigidity and the pose correctives (under a mm)."""
+        differ by the skinning's non-rigidity and the pose correctives (by how much is
+        not measured here: that needs the licensed SMPL files)."""
         return self.j_regressor.to(out.verts.dtype) @ out.verts[0]
 
     def rotations_from_pose(self, pose: Tensor) -> Tensor:
