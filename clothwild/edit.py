@@ -456,6 +456,9 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
         # the frame folders they leave empty), in the same write
         folder = Path(out)
         write_outputs(folder, files, replaces=_motion_files(folder))
+        frames = folder / "frames"  # also one an earlier run had left empty
+        if frames.is_dir() and not any(frames.iterdir()):
+            frames.rmdir()
     return files
 
 

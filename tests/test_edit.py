@@ -150,6 +150,15 @@ def test_animate_moves_body_and_garments_together(tmp_path, anny_body):
     n = int.from_bytes(glb[12:16], "little")
     gltf = json.loads(glb[20:20 + n])
     assert len(gltf["animations"][0]["channels"]) == 2 * anny_body.num_joints
+    # a motion without the frames' OBJs into the same folder: the earlier frames go with
+    # their folders, in the same write; an empty frames/ an earlier run left goes too
+    (tmp_path / "mine.txt").write_text("kept")
+    animate(p, Motion(10.0, frames[:1]), tmp_path, config=FAST)
+    assert sorted(q.name for q in tmp_path.iterdir()) == ["mine.txt", "motion.glb",
+                                                          "motion.json"]
+    (tmp_path / "frames").mkdir()
+    animate(p, Motion(10.0, frames[:1]), tmp_path, config=FAST)
+    assert not (tmp_path / "frames").exists()
 
 
 def test_motion_file_errors(tmp_path, anny_body):

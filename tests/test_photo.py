@@ -633,6 +633,12 @@ def test_one_or_several_people_replace_each_other_whole(tmp_path):
     write_people(tmp_path, [one])
     assert sorted(p.name for p in tmp_path.iterdir()) == ["body.obj", "pants.obj", "person1"]
     assert sorted(p.name for p in (tmp_path / "person1").iterdir()) == ["notes.txt"]
+    # an empty personK/ an earlier run left goes too; a folder of the user's stays
+    (tmp_path / "person1" / "notes.txt").unlink()
+    (tmp_path / "person7").mkdir()
+    (tmp_path / "mine").mkdir()
+    write_people(tmp_path, [one])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["body.obj", "mine", "pants.obj"]
 
 
 def test_batch_mode_reports_failures_and_resumes(pipeline, tmp_path, capsys):
