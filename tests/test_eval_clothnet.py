@@ -561,3 +561,43 @@ def test_a_grid_coarser_than_the_default_is_said_to_change_bcc(caplog):
     with caplog.at_level(logging.WARNING, logger="clothwild.eval.clothnet"):
         _warn_coarse_grid(None, 100)  # the reconstruction evaluations: the release's grids
     assert [r.getMessage()[:20] for r in caplog.records] == ["decoding at 100^3, c"]
+
+
+def test_real_data_bcc_decodes_around_the_predicted_gender(tiny_synth, anny_body,
+                                                           monkeypatch):
+    """The release's BCC decodes with the gender ClothNet predicts; samples without a
+    true body (real data) were decoded around the labelled gender's mean body."""
+    from dataclasses import replace
+
+    import clothwild.eval.clothnet as E
+    from clothwild.cloth.trained import TrainedClothAssets
+    from clothwild.data import load_dataset
+    from clothwild.net.clothnet import ClothNet, ClothNetConfig
+
+    ds = load_dataset("synthetic", tiny_synth, "val", augment=False)
+    real = [replace(ds[i], meta={k: v for k, v in ds[i].meta.items() if k != "body"})
+            for i in range(4)]
+    said = 0 if any(s.gender == 1 for s in real) else 1  # a gender some are not labelled
+    assert any(s.gender != said for s in real)
+    torch.manual_seed(0)
+    net = ClothNet(ClothNetConfig(backbone="efficientnet_lite0"))
+    with torch.no_grad():  # the network says `said`, whoever is shown
+        net.cloth_net.gender_cls_layer[0].weight.zero_()
+        net.cloth_net.gender_cls_layer[0].bias.copy_(
+            torch.tensor([5.0, -5]) if said == 0 else torch.tensor([-5.0, 5]))
+    seen: list[tuple[int, str]] = []
+    real_shape = E.sample_body_shape
+
+    def recording(meta, gender, body):
+        shape = real_shape(meta, gender, body)
+        seen.append((gender, shape.gender))
+        return shape
+
+    monkeypatch.setattr(E, "sample_body_shape", recording)
+    E.evaluate_clothnet(net, real, anny_body, TrainedClothAssets(), resolution=32,
+                        gender_tta=None)
+    assert seen == [(said, ("male", "female")[said])] * 4
+    seen.clear()  # synthetic samples keep their true body, whatever the prediction
+    E.evaluate_clothnet(net, [ds[i] for i in range(4)], anny_body, TrainedClothAssets(),
+                        resolution=32, gender_tta=None)
+    assert [g for _, g in seen] == [ds[i].meta["body"]["gender"] for i in range(4)]
