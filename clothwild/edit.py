@@ -453,12 +453,9 @@ def animate(params: ReconParams | str | os.PathLike[str], motion: Motion | str |
     files["motion.json"] = (json.dumps({"fps": m.fps, "frames": len(m.frames)}) + "\n"
                             ).encode()
     if out is not None:  # an earlier motion's files that these do not replace go (and
-        # the frame folders they leave empty), in the same write
+        # the frame folders they leave empty, frames/ too), in the same write
         folder = Path(out)
-        write_outputs(folder, files, replaces=_motion_files(folder))
-        frames = folder / "frames"  # also one an earlier run had left empty
-        if frames.is_dir() and not any(frames.iterdir()):
-            frames.rmdir()
+        write_outputs(folder, files, replaces=[*_motion_files(folder), "frames"])
     return files
 
 

@@ -187,10 +187,9 @@ def fit_crop_camera(fit: Any, image_scale: float, image_to_crop: np.ndarray, wid
 
 def check_pw3d_methods(methods: Sequence[str]) -> tuple[str, ...]:
     """``methods`` if 3DPW can score them all, else a ValueError that says why not."""
-    if isinstance(methods, str):  # "clothwild" read as 'c', 'l', 'o', ...
-        raise ValueError(f"--methods: expected a sequence of method names, got the string "
-                         f"{methods!r}")
-    methods = tuple(methods)
+    from clothwild.eval.reconstruct import method_names
+
+    methods = method_names(methods, "--methods")
     bad = [m for m in methods if m not in PW3D_METHODS]
     if bad:
         raise ValueError(f"--methods {','.join(bad)}: not on 3DPW, which has no cloth parsing "

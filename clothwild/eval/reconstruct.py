@@ -87,10 +87,9 @@ from clothwild.render.raster import merge_meshes
 
 __all__ = ["CODE_FREE_METHODS", "DIAGNOSTICS", "MESH_STAGES", "METHODS", "POOR_BODY_FIT_MM",
            "RECORDS_FORMAT", "PhotoMethods", "bcc_breakdown", "cd_breakdown", "check_methods",
-           "check_records_file",
-           "decode_around_fit", "evaluate_reconstruction", "first_photos",
-           "mean_garment_codes", "summarise_records", "synthetic_ground_truth",
-           "true_garment_codes", "worn_garments"]
+           "check_records_file", "decode_around_fit", "evaluate_reconstruction",
+           "first_photos", "mean_garment_codes", "method_names", "summarise_records",
+           "synthetic_ground_truth", "true_garment_codes", "worn_garments"]
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 #: Methods that may be asked for by name but are not run by default (module docstring).
@@ -101,13 +100,19 @@ DIAGNOSTICS = ("clothwild_true_garments", "true_codes")
 POOR_BODY_FIT_MM = 100.0
 
 
+def method_names(methods: Sequence[str], what: str = "methods") -> tuple[str, ...]:
+    """``methods`` as a tuple, refusing a single string (``"clothwild"`` read as 'c',
+    'l', 'o', ...) with a ``ValueError`` naming ``what``."""
+    if isinstance(methods, str):
+        raise ValueError(f"{what}: expected a sequence of method names, got the string "
+                         f"{methods!r}")
+    return tuple(methods)
+
+
 def check_methods(methods: Sequence[str], what: str = "methods") -> tuple[str, ...]:
     """``methods`` as a tuple, or ``ValueError`` naming ``what`` if one is unknown (or
     none is given); :data:`METHODS` and :data:`DIAGNOSTICS` are known."""
-    if isinstance(methods, str):  # "clothwild" read as 'c', 'l', 'o', ...
-        raise ValueError(f"{what}: expected a sequence of method names, got the string "
-                         f"{methods!r}")
-    methods = tuple(methods)
+    methods = method_names(methods, what)
     unknown = sorted(set(methods) - set(METHODS) - set(DIAGNOSTICS))
     if unknown or not methods:
         raise ValueError(f"{what}: unknown {unknown}; expected some of "

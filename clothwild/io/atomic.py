@@ -18,8 +18,8 @@ from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 __all__ = ["atomic_write_bytes", "atomic_write_files", "atomic_write_text",
-           "check_writable_file", "check_writable_folder", "remove_stale_temps",
-           "signals_held"]
+           "check_writable_file", "check_writable_folder", "leave_interrupts_to_parent",
+           "remove_stale_temps", "signals_blocked", "signals_held"]
 
 _UMASK_LOCK = threading.Lock()
 
@@ -94,8 +94,9 @@ def atomic_write_files(folder: str | os.PathLike[str], files: dict[str, bytes],
 
     ``remove`` names files of an earlier write (relative to ``folder``) that this one
     replaces: those that ``files`` does not hold are deleted right after the renames, and
-    the folders that leaves empty with them, all with the renames under
-    :func:`signals_held`, so that an interrupt cannot leave old files beside new ones.
+    the folders that leaves empty with them (a folder named in ``remove`` goes where it is
+    left empty), all with the renames under :func:`signals_held`, so that an interrupt
+    cannot leave old files beside new ones.
     """
     out = Path(folder)
     paths = [out / name for name in files]
@@ -156,12 +157,15 @@ def _remove_folders(made: list[Path]) -> None:
 
 
 def _remove_replaced(folder: Path, gone: list[Path]) -> None:
-    """Delete ``gone``'s files, then the folders under ``folder`` they leave empty."""
+    """Delete ``gone``'s files, then the folders under ``folder`` they leave empty (and
+    those ``gone`` names, where empty)."""
     parents: set[Path] = set()
     for path in gone:
         if path.is_file() or path.is_symlink():
             path.unlink()
             parents.update(p for p in path.parents if folder in p.parents)
+        elif path.is_dir():
+            parents.add(path)
     for p in sorted(parents, key=lambda q: len(q.parts), reverse=True):
         if p.is_dir() and not any(p.iterdir()):
             p.rmdir()
@@ -213,6 +217,33 @@ def signals_held() -> Iterator[None]:
             signal.signal(s, handler)
         for s in dict.fromkeys(caught):
             signal.raise_signal(s)
+
+
+def leave_interrupts_to_parent() -> None:
+    """In a worker process: ignore SIGINT and SIGTERM, which its parent handles (and then
+    stops the worker itself). A worker killed by a signal sent to the whole process group
+    can leave its pool's queues locked, a temporary file behind, or (torch's data loader)
+    an error raised inside the parent's own interrupt handling."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+
+@contextlib.contextmanager
+def signals_blocked() -> Iterator[None]:
+    """Block SIGINT and SIGTERM in this thread while the block runs: processes started in
+    it inherit the mask across fork and exec, so workers are born deaf to Ctrl-C and to a
+    SIGTERM sent to the process group (one killed while still starting printed its
+    traceback), and this thread takes the signals again right after. Where the platform
+    has no ``pthread_sigmask``, this does nothing (the workers' start must then call
+    :func:`leave_interrupts_to_parent`)."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def _write_temp(path: Path, data: bytes) -> str:

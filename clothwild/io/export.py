@@ -216,18 +216,12 @@ def write_people(folder: str | os.PathLike[str], people: list[dict[str, bytes]]
     # writes are skipped): the top level's, each person's, the persons beyond them
     earlier = list(RECONSTRUCTION_FILES)
     earlier += [f"person{k}/{n}" for k in range(keep) for n in RECONSTRUCTION_FILES]
-    beyond = []  # the personK/ folders of an earlier reconstruction of more people
-    if folder.is_dir():
-        for old in sorted(folder.glob("person*")):
+    if folder.is_dir():  # the personK/ folders of an earlier reconstruction of more
+        for old in sorted(folder.glob("person*")):  # people (also ones left empty)
             m = re.fullmatch(r"person(\d+)", old.name)
             if m and old.is_dir() and int(m.group(1)) >= keep:
-                earlier += [f"{old.name}/{n}" for n in RECONSTRUCTION_FILES]
-                beyond.append(old)
-    written = atomic_write_files(folder, files, remove=earlier)
-    for old in beyond:  # also those an earlier run had left empty
-        if old.is_dir() and not any(old.iterdir()):
-            old.rmdir()
-    return written
+                earlier += [*(f"{old.name}/{n}" for n in RECONSTRUCTION_FILES), old.name]
+    return atomic_write_files(folder, files, remove=earlier)
 
 
 def write_outputs(folder: str | os.PathLike[str], files: dict[str, bytes],

@@ -19,12 +19,10 @@
 
 from __future__ import annotations
 
-import contextlib
 import json
 import logging
 import multiprocessing as mp
 import os
-import signal
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import asdict, dataclass, field
@@ -32,7 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from clothwild.errors import ClothwildError
-from clothwild.io.atomic import atomic_write_text
+from clothwild.io.atomic import atomic_write_text, signals_blocked
 from clothwild.synth.render import RenderConfig, StageTimer, SynthRenderer
 from clothwild.synth.scene import SceneConfig, check_split, sample_scene
 from clothwild.synth.writer import (
@@ -179,36 +177,17 @@ _WORKER: SampleGenerator | None = None
 
 
 def _init_worker(root: str, seed: int, split: str, config: SynthConfig) -> None:
-    import torch
-
-    # Ctrl-C and a SIGTERM to the process group are the parent's to handle: it stops the
-    # workers itself (one killed by the signal mid-task could leave the pool's queues
-    # locked and a temporary file behind)
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_IGN)
     import threading
 
+    import torch
+
+    from clothwild.io.atomic import leave_interrupts_to_parent
+
+    leave_interrupts_to_parent()  # the parent stops the workers itself
     threading.Thread(target=_exit_with_parent, name="parent-watchdog", daemon=True).start()
     torch.set_num_threads(1)
     global _WORKER
     _WORKER = SampleGenerator(root, seed, split, config)
-
-
-@contextlib.contextmanager
-def _signals_blocked() -> Iterator[None]:
-    """Block SIGINT and SIGTERM in this thread while the block runs: processes started in
-    it inherit the mask across fork and exec, so workers are born deaf to Ctrl-C and to a
-    SIGTERM sent to the process group (one killed while still starting printed its
-    traceback), and the parent takes the signals again right after. Where the platform
-    has no ``pthread_sigmask``, the workers' initializer ignores them instead."""
-    if not hasattr(signal, "pthread_sigmask"):
-        yield
-        return
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def _sweep_split(root: Path, split: str) -> None:
@@ -384,7 +363,7 @@ def _produce(root: Path, seed: int, split: str, workers: int, config: SynthConfi
                                initargs=(str(root), seed, split, config))
     finished = False
     try:
-        with _signals_blocked():  # the workers start (in submit) with the signals blocked
+        with signals_blocked():  # the workers start (in submit) with the signals blocked
             futures = [pool.submit(_run_group, g) for g in groups]
         for future in as_completed(futures):
             try:

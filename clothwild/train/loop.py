@@ -500,15 +500,15 @@ def _open_data(config: ClothNetTrainConfig) -> list[Any]:
 
 def loader_worker_init(worker_id: int) -> None:
     """A ``DataLoader`` worker's start: it ignores Ctrl-C and SIGTERM, which are the main
-    process's to handle. A worker killed by a SIGTERM sent to the process group made
-    torch raise "DataLoader worker ... is killed by signal" inside the main process's
-    interrupt handling (exit 1, a traceback, the checkpoint unsaved); the main process
-    ends its workers itself when it stops iterating. The price: a worker stuck inside C
-    code can no longer be ended by torch's last-resort SIGTERM (SIGKILL still ends it)."""
-    import signal
+    process's to handle (:func:`~clothwild.io.atomic.leave_interrupts_to_parent`). A
+    worker killed by a SIGTERM sent to the process group made torch raise "DataLoader
+    worker ... is killed by signal" inside the main process's interrupt handling (exit 1,
+    a traceback, the checkpoint unsaved); the main process ends its workers itself when it
+    stops iterating. The price: a worker stuck inside C code can no longer be ended by
+    torch's last-resort SIGTERM (SIGKILL still ends it)."""
+    from clothwild.io.atomic import leave_interrupts_to_parent
 
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    leave_interrupts_to_parent()
 
 
 def sample_body_shape(meta: Mapping[str, Any], gender: int, model: BodyModel) -> BodyShape:
