@@ -40,6 +40,17 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
     assert r["workers"] == min(r["threads"], len(BENCH_GARMENTS))
     assert r["one_worker"]["same_meshes"] is True and r["one_worker"]["s"] > 0
     assert set(r["one_worker"]["stages"]) == set(r["stages"])
+    # the decoder's kernel named; against BLAS the meshes keep their faces, the vertices
+    # within float32 rounding of a grid spacing (1/32 of a box under 2 m: 6 cm)
+    from clothwild.cloth.decoder import onednn_linear_supported
+
+    assert r["kernel"] == ("onednn" if onednn_linear_supported() else "blas")
+    if r["kernel"] == "onednn":
+        assert r["blas_kernel"]["s"] > 0 and r["blas_kernel"]["same_faces"] is True
+        assert r["blas_kernel"]["max_vertex_diff_m"] < 1e-5
+        assert any("through BLAS" in line for line in lines)
+    else:
+        assert r["blas_kernel"] is None
     for g in BENCH_GARMENTS:
         m = r["narrow_band_equals_dense"][g]
         # the shoes' region loses none of the surface the whole box holds

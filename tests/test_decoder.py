@@ -18,6 +18,7 @@ from clothwild.cloth.decoder import (
     flush_denormals,
     fold_decoder,
     infer_decoder_sizes,
+    onednn_linear_supported,
     release_network,
 )
 from clothwild.cloth.smplicit import (
@@ -454,32 +455,76 @@ def test_load_smplicit_anchors_refuses_code(tmp_path: Path) -> None:
     assert not marker.exists()
 
 
-def test_folded_values_do_not_depend_on_batching():
+KERNELS = ["blas", "onednn"] if onednn_linear_supported() else ["blas"]
+
+
+@pytest.mark.parametrize("kernel", KERNELS)
+def test_folded_values_do_not_depend_on_batching(kernel):
     """A point's value is bit-identical whatever batch it is evaluated in (the narrow band
-    relies on it to reproduce the dense grid exactly)."""
+    relies on it to reproduce the dense grid exactly), with either matrix kernel."""
     torch.manual_seed(3)
     dec = ClothDecoder(6, 12, 500)
-    folded = fold_decoder(dec, torch.randn(6), torch.randn(12), torch.randn(500, 3) * 0.3)
+    folded = fold_decoder(dec, torch.randn(6), torch.randn(12), torch.randn(500, 3) * 0.3,
+                          kernel=kernel)
+    assert folded.kernel == kernel
     pts = torch.randn(6000, 3) * 0.3
     full = folded(pts)
     for start, size in [(0, 1), (5, 7), (11, 67), (100, 101), (0, 4097), (1234, 4321)]:
         assert torch.equal(folded(pts[start : start + size]), full[start : start + size])
+    perm = torch.randperm(6000)
+    assert torch.equal(folded(pts[perm]), full[perm])
 
 
 @pytest.mark.parametrize("precision", ["fp32", "bf16"])
-def test_compiled_decoder_loop_equals_the_python_loop(monkeypatch, precision):
+@pytest.mark.parametrize("kernel", KERNELS)
+def test_compiled_decoder_loop_equals_the_python_loop(monkeypatch, precision, kernel):
     """The folded decoder's layers run as a TorchScript function (it does not hold Python's
     lock between layers: see ``_compiled_layer_loop``); the Python loop it falls back to
     gives the same values bit for bit."""
     import clothwild.cloth.decoder as D
 
-    compiled = D._compiled_layer_loop()
+    compiled = D._compiled_layer_loop(kernel)
     assert isinstance(compiled, torch.jit.ScriptFunction)  # torch 2.13 compiles it
     torch.manual_seed(4)
     dec = ClothDecoder(6, 12, 500)
     folded = fold_decoder(dec, torch.randn(6), torch.randn(12), torch.randn(500, 3) * 0.3,
-                          chunk_size=1024, precision=precision)
+                          chunk_size=1024, precision=precision, kernel=kernel)
     pts = torch.randn(5000, 3) * 0.3  # five chunks, the last one short
     got = folded(pts)
-    monkeypatch.setattr(D, "_compiled_layer_loop", lambda: D._layer_loop)
+    python = {"blas": D._layer_loop, "onednn": D._onednn_layer_loop}
+    monkeypatch.setattr(D, "_compiled_layer_loop", lambda k="blas": python[k])
     assert torch.equal(got, folded(pts))
+
+
+@pytest.mark.skipif(not onednn_linear_supported(), reason="this torch has no oneDNN linear")
+def test_onednn_and_blas_kernels_agree_with_the_plain_network():
+    """Both kernels compute the folded network; they may part in a value's last bits only."""
+    sd = official_state_dict(6, 12, 500, seed=9)
+    dec = ClothDecoder(6, 12, 500)
+    dec.load_state_dict_checked(sd)
+    gen = torch.Generator().manual_seed(10)
+    anchors = body_like_cloud(seed=11)[:500]
+    z_cut, z_style = torch.randn(6, generator=gen), torch.randn(12, generator=gen)
+    pts = anchors[torch.randint(500, (3000,), generator=gen)]
+    pts = pts + 0.05 * torch.randn(pts.shape, generator=gen)
+    with torch.no_grad():
+        plain = dec(z_cut[None], z_style[None], encode_offsets(pts[None], anchors[None]))[0]
+    blas = fold_decoder(dec, z_cut, z_style, anchors, kernel="blas")(pts)
+    onednn = fold_decoder(dec, z_cut, z_style, anchors, kernel="onednn")(pts)
+    assert plain.abs().max() > 1e-3
+    assert (onednn - plain).abs().max() <= 1e-5
+    torch.testing.assert_close(onednn, blas, atol=1e-6, rtol=1e-6)
+    assert fold_decoder(dec, z_cut, z_style, anchors).kernel == "onednn"  # auto
+
+
+def test_kernel_choice_is_checked(monkeypatch):
+    import clothwild.cloth.decoder as D
+
+    dec = ClothDecoder(0, 4, 100)
+    args = (torch.zeros(0), torch.zeros(4), torch.randn(100, 3))
+    with pytest.raises(ValueError, match="kernel must be one of auto, onednn, blas"):
+        fold_decoder(dec, *args, kernel="mkl")
+    monkeypatch.setattr(D, "onednn_linear_supported", lambda: False)
+    assert fold_decoder(dec, *args).kernel == "blas"  # auto without oneDNN
+    with pytest.raises(ValueError, match="no oneDNN linear"):
+        fold_decoder(dec, *args, kernel="onednn")

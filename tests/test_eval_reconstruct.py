@@ -740,15 +740,17 @@ def test_seconds_come_from_a_run_of_the_same_settings_but_its_methods(tmp_path):
 
 
 def test_records_without_the_settings_that_change_no_result_resume():
-    """Records of a clothwild before ``ReconConfig.workers`` still resume a run; any other
-    difference (here the existence threshold) refuses them."""
+    """Records of a clothwild before ``ReconConfig.workers`` and ``ReconConfig.kernel``
+    still resume a run; any other difference (here the existence threshold) refuses
+    them."""
     import tempfile
     from pathlib import Path
 
     from clothwild.eval.reconstruct import _read_records, _write_records
 
     ours = {"data": "d", "pipeline": "PipelineConfig(existence_threshold=0.25, recon="
-                                     "ReconConfig(lipschitz_retries=2, workers=None))"}
+                                     "ReconConfig(lipschitz_retries=2, workers=None, "
+                                     "kernel='auto'))"}
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "r.json"
         rec = {"index": 0, "person": "p0", "result": False, "methods": {}}  # a failed photo

@@ -20,7 +20,9 @@ cached), the stand-in used before the trained model existed. In the same run it 
   rebuilt too (its stages' seconds are summed over the workers, so with two they add up
   to more than the wall-clock ``ours_s``); the same one garment at a time
   (``"one_worker"``: every stage on both threads, as before workers existed), whose
-  meshes must be identical; and ours in the bf16 fast mode, where the CPU has bfloat16
+  meshes must be identical; the same with the decoder's products through BLAS
+  (``ReconConfig.kernel="blas"``, ``"blas_kernel"``: what oneDNN's kernels gain, ``"kernel"``
+  naming the one ours used); and ours in the bf16 fast mode, where the CPU has bfloat16
   matrix kernels (``"bf16_supported"`` in the JSON says);
 
 checks that the narrow band gives the dense mesh (same faces, vertices within 1e-5 of
@@ -188,9 +190,15 @@ def _run_decode_bench(config: DecodeBenchConfig, report: Callable[[str], None]
     workers, _ = garment_workers(ours_cfg, len(BENCH_GARMENTS))
     # the same pipeline one garment after the other (every stage on the caller's threads):
     # the same meshes, and what running the garments side by side gains
-    timed = best_of(ours_cfg, replace(ours_cfg, workers=1)) if workers > 1 \
-        else best_of(ours_cfg) * 2
-    (ours_s, recon, runs), (one_s, one, one_runs) = timed
+    # and ours with the decoder's products through BLAS (torch.addmm) instead of oneDNN
+    from clothwild.cloth.decoder import resolve_kernel
+
+    kernel = resolve_kernel(ours_cfg.kernel)
+    blas_cfg = replace(ours_cfg, kernel="blas") if kernel != "blas" else None
+    one_cfg = replace(ours_cfg, workers=1) if workers > 1 else None
+    timed = best_of(*(c for c in (ours_cfg, one_cfg, blas_cfg) if c is not None))
+    (ours_s, recon, runs) = timed[0]
+    (one_s, one, one_runs) = timed[1] if one_cfg is not None else timed[0]
     stages = {k: round(v, 4) for k, v in recon.timings.items() if k != "total"}
     evaluated = {g: r.evaluated for g, r in recon.garments.items()}
     grid_pts = {g: r.grid_points for g, r in recon.garments.items()}
@@ -210,6 +218,25 @@ def _run_decode_bench(config: DecodeBenchConfig, report: Callable[[str], None]
                + ", ".join(f"{t:.3f}" for t, _ in one_runs) + "): "
                + ", ".join(f"{k} {v * 1000:.1f}" for k, v in one_stages.items())
                + f" ms; meshes {'identical' if same_as_one else 'DIFFER'}")
+    blas: dict[str, object] | None = None
+    if blas_cfg is not None:
+        blas_s, blas_recon, blas_runs = timed[-1]
+        # the kernels may part in a distance's last bit: the meshes' largest vertex offset
+        same_faces, blas_dev = True, 0.0
+        for g in BENCH_GARMENTS:
+            (va, fa), (vb, fb) = recon.garments[g].posed, blas_recon.garments[g].posed
+            same_faces &= np.array_equal(fa, fb)
+            if va.shape != vb.shape:
+                blas_dev = float("inf")
+            elif len(va):
+                blas_dev = max(blas_dev, float(np.abs(va - vb).max()))
+        blas = {"s": round(blas_s, 4), "same_faces": same_faces,
+                "max_vertex_diff_m": blas_dev}
+        report(f"ours, the decoder's products through BLAS (torch.addmm) instead of "
+               f"{kernel}: {blas_s:.3f} s (best of {len(blas_runs)}: "
+               + ", ".join(f"{t:.3f}" for t, _ in blas_runs) + "); meshes "
+               + (f"{'with the same faces' if same_faces else 'with OTHER faces'}, vertices "
+                  f"within {blas_dev:.1e} m"))
     for g in BENCH_GARMENTS:
         report(f"  {g:11s} evaluated {evaluated[g]:8d} of {grid_pts[g]} grid points "
                f"({100 * evaluated[g] / grid_pts[g]:.2f}%), "
@@ -241,7 +268,7 @@ def _run_decode_bench(config: DecodeBenchConfig, report: Callable[[str], None]
     result: dict[str, object] = {
         "bench": "decode", "resolution": config.resolution, "garments": list(BENCH_GARMENTS),
         "decoders": decoders, "ours_s": round(ours_s, 4),
-        "stages": stages, "workers": workers,
+        "stages": stages, "workers": workers, "kernel": kernel, "blas_kernel": blas,
         "one_worker": {"s": round(one_s, 4), "stages": one_stages,
                        "same_meshes": same_as_one},
         "evaluated_fraction": {

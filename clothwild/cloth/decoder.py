@@ -43,7 +43,9 @@ __all__ = [
     "flush_denormals",
     "fold_decoder",
     "infer_decoder_sizes",
+    "onednn_linear_supported",
     "release_network",
+    "resolve_kernel",
 ]
 
 logger = logging.getLogger(__name__)
@@ -568,11 +570,36 @@ def _layer_loop(pts: Tensor, weights: list[Tensor], biases: list[Tensor], w_out:
     return out
 
 
+def _onednn_layer_loop(pts: Tensor, weights: list[Tensor], biases: list[Tensor],
+                       w_out: Tensor, b_out: Tensor, chunk: int, out: Tensor) -> Tensor:
+    """:func:`_layer_loop`'s work through oneDNN's fused linear + ReLU primitive.
+
+    ``weights[i]`` are ``(out, in)`` here (oneDNN's layout); ``weights[0]`` and ``biases[0]``
+    run in float32, the others in their dtype; ``w_out`` ``(in,)`` and ``b_out`` ``(1,)``
+    write ``out`` ``(N,)``. Each hidden layer is one ``mkldnn::_linear_pointwise`` call with
+    the ReLU fused (the op PyTorch's compiler emits for ``relu(linear(x))`` on the CPU).
+    Why: on the 2-core AMD EPYC of this project (Zen 5) oneDNN's kernels run these
+    4096-row products about twice as fast as MKL's ``sgemm`` behind ``torch.addmm``, to the
+    same float32 values bit for bit in the measurement (:data:`FoldedDecoder.kernel`).
+    Written for TorchScript, like :func:`_layer_loop`.
+    """
+    n = pts.shape[0]
+    for start in range(0, n, chunk):
+        x = torch.ops.mkldnn._linear_pointwise(pts[start:start + chunk], weights[0], biases[0],
+                                               "relu", [], "")
+        x = x.to(weights[1].dtype)
+        for i in range(1, len(weights)):
+            x = torch.ops.mkldnn._linear_pointwise(x, weights[i], biases[i], "relu", [], "")
+        torch.addmv(b_out, x, w_out, out=out[start:start + x.shape[0]])
+    return out
+
+
 _COMPILE_LOCK = threading.Lock()  # the garment workers' first calls come at the same time
 
 
-def _compiled_layer_loop():  # noqa: ANN202 (a TorchScript function, or the Python one)
-    """:func:`_layer_loop` compiled by TorchScript, once per process (under a lock).
+def _compiled_layer_loop(kernel: str = "blas"):  # noqa: ANN202 (TorchScript or Python)
+    """:func:`_layer_loop` (``kernel="blas"``) or :func:`_onednn_layer_loop` (``"onednn"``)
+    compiled by TorchScript, once per process (under a lock).
 
     Why: a TorchScript call runs without Python's global interpreter lock, the eager loop
     takes it back between every two layers. The pipeline decodes one garment per core in
@@ -587,21 +614,68 @@ def _compiled_layer_loop():  # noqa: ANN202 (a TorchScript function, or the Pyth
     of profiling on the first calls.
     """
     with _COMPILE_LOCK:
-        return _compile_layer_loop()
+        return _compile_layer_loop(kernel)
 
 
 @functools.cache
-def _compile_layer_loop():  # noqa: ANN202
+def _compile_layer_loop(kernel: str):  # noqa: ANN202
     import warnings
 
+    loop = {"blas": _layer_loop, "onednn": _onednn_layer_loop}[kernel]
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", DeprecationWarning)
-            return torch.jit.script(_layer_loop)
+            return torch.jit.script(loop)
     except Exception as err:  # noqa: BLE001 (any compiler failure: run the Python loop)
         logger.warning("TorchScript could not compile the decoder loop (%s); decoding with "
                        "the Python loop", err)
-        return _layer_loop
+        return loop
+
+
+#: :class:`FoldedDecoder`'s matrix kernels: ``auto`` (oneDNN where
+#: :func:`onednn_linear_supported`, else BLAS), ``onednn`` or ``blas``.
+KERNELS: tuple[str, ...] = ("auto", "onednn", "blas")
+
+
+def resolve_kernel(kernel: str) -> str:
+    """``onednn`` or ``blas`` for a :data:`KERNELS` name (``auto``: oneDNN where
+    :func:`onednn_linear_supported`).
+
+    Raises:
+        ValueError: An unknown name, or ``onednn`` where this torch has no oneDNN linear.
+    """
+    if kernel not in KERNELS:
+        raise ValueError(f"kernel must be one of {', '.join(KERNELS)}, got {kernel!r}")
+    if kernel == "auto":
+        return "onednn" if onednn_linear_supported() else "blas"
+    if kernel == "onednn" and not onednn_linear_supported():
+        raise ValueError("kernel 'onednn': this torch build has no oneDNN linear primitive; "
+                         "use 'blas' or 'auto'")
+    return kernel
+
+
+@functools.cache
+def onednn_linear_supported() -> bool:
+    """Whether this torch runs oneDNN's fused linear + ReLU on the CPU, and right.
+
+    A build without oneDNN (or one whose private ``mkldnn::_linear_pointwise`` op has
+    changed) answers False, and the folded decoder multiplies through ``torch.addmm``
+    (BLAS). Checked once per process on a small product against ``addmm``.
+    """
+    try:
+        if not torch.backends.mkldnn.is_available():
+            return False
+        gen = torch.Generator().manual_seed(0)
+        x = torch.randn(64, 8, generator=gen)
+        w = torch.randn(16, 8, generator=gen)
+        b = torch.randn(16, generator=gen)
+        with torch.inference_mode():
+            got = torch.ops.mkldnn._linear_pointwise(x, w, b, "relu", [], "")
+        want = torch.relu(torch.addmm(b, x, w.t()))
+        return bool(got.shape == want.shape and torch.allclose(got, want, rtol=1e-5,
+                                                               atol=1e-5))
+    except (AttributeError, RuntimeError):
+        return False
 
 
 class FoldedDecoder(nn.Module):
@@ -620,15 +694,28 @@ class FoldedDecoder(nn.Module):
     Buffers ``w{i}`` ``(in, out)`` and ``b{i}`` ``(out,)`` for the 7 layers, ``i = 0..6``:
     collapsed ``fc0_query``, ``fc1_query``, reduced ``fc0``, ``fc1``, ``fc2``, ``fc3``,
     ``fc4``.
+
+    ``kernel`` names the matrix products' code on the CPU: ``onednn`` (oneDNN's linear
+    primitive with the ReLU fused, :func:`_onednn_layer_loop`) or ``blas`` (``torch.addmm``,
+    MKL's ``sgemm`` in the pinned torch). Both compute every value as float32 dot products
+    over the layer's inputs, and a point's value never depends on the batch it came in
+    (for either kernel; tested), so the narrow band reproduces the dense grid whichever is
+    used; the two may differ from each other in a value's last bit. Measured on the
+    project's 2-core AMD EPYC (Zen 5), 200,000 points through clothwild's decoder widths:
+    oneDNN 87-141 ms against MKL's 202-218 ms on two threads, 158 against 342 ms on one,
+    equal bit for bit there. On other devices (CUDA) the products are ``addmm``'s.
     """
 
-    def __init__(self, weights: list[Tensor], biases: list[Tensor], chunk_size: int) -> None:
+    def __init__(self, weights: list[Tensor], biases: list[Tensor], chunk_size: int,
+                 kernel: str = "auto") -> None:
         """Store the folded layers.
 
         Args:
             weights: 7 matrices, each ``(out, in)``, float32.
             biases: 7 vectors ``(out,)``, float32.
             chunk_size: Rows evaluated at once (bounds memory).
+            kernel: ``auto`` (``onednn`` where :func:`onednn_linear_supported`, else
+                ``blas``), ``onednn`` or ``blas`` (:data:`KERNELS`).
 
         Raises:
             ValueError: If the layer list is not 7 chained affine maps from 3 to 1.
@@ -646,6 +733,8 @@ class FoldedDecoder(nn.Module):
         self.chunk_size = int(chunk_size)
         if self.chunk_size <= 0:
             raise ValueError(f"chunk_size must be positive, got {chunk_size}")
+        #: ``onednn`` or ``blas``, resolved from the constructor's ``kernel``.
+        self.kernel = resolve_kernel(kernel)
 
     def _layers(self) -> list[tuple[Tensor, Tensor]]:
         """Return the 7 ``(W^T (in, out), b (out,))`` pairs in order."""
@@ -685,18 +774,25 @@ class FoldedDecoder(nn.Module):
         dtype = w_last.dtype
         with torch.inference_mode():
             out = torch.empty(n, dtype=dtype, device=w_last.device)
-            # Two ping-pong activation buffers, allocated once per call: allocating per chunk
-            # page-faults ~25% of the time away on the CPU (freed blocks go back to the OS).
-            flat = torch.empty(2, rows * width, dtype=dtype, device=w_last.device)
-            first = torch.empty(rows, w_first.shape[1], dtype=torch.float32,
-                                device=w_last.device)
             # the graph run as compiled: the profiling executor would re-optimise it on the
             # first calls (45 ms in a fresh process) for no gain on these plain products;
             # the setting is the calling thread's own
             with torch.jit.optimized_execution(False):
-                _compiled_layer_loop()(pts, [w for w, _ in layers[:-1]],
-                                       [b for _, b in layers[:-1]], w_last[:, 0], b_last,
-                                       self.chunk_size, out, first, flat)
+                if self.kernel == "onednn" and w_last.device.type == "cpu":
+                    _compiled_layer_loop("onednn")(
+                        pts, [w.t().contiguous() for w, _ in layers[:-1]],
+                        [b for _, b in layers[:-1]], w_last[:, 0], b_last, self.chunk_size,
+                        out)
+                else:
+                    first = torch.empty(rows, w_first.shape[1], dtype=torch.float32,
+                                        device=w_last.device)
+                    # Two ping-pong activation buffers, allocated once per call: allocating
+                    # per chunk page-faults ~25% of the time away on the CPU (freed blocks
+                    # go back to the OS).
+                    flat = torch.empty(2, rows * width, dtype=dtype, device=w_last.device)
+                    _compiled_layer_loop("blas")(
+                        pts, [w for w, _ in layers[:-1]], [b for _, b in layers[:-1]],
+                        w_last[:, 0], b_last, self.chunk_size, out, first, flat)
         return out if dtype == torch.float32 else out.float()
 
 
@@ -741,6 +837,7 @@ def fold_decoder(
     *,
     chunk_size: int = _DEFAULT_CHUNK,
     precision: str = "fp32",
+    kernel: str = "auto",
 ) -> FoldedDecoder:
     """Fold a decoder, one garment's latents and the anchor vertices into a 3->1 MLP.
 
@@ -760,6 +857,8 @@ def fold_decoder(
             no longer the release's). Outputs are float32 either way. This function does
             what it is asked; whether bf16 is worth it on this CPU is
             :func:`bf16_matmul_supported`'s question.
+        kernel: the matrix products' code, :class:`FoldedDecoder`'s ``kernel``
+            (:data:`KERNELS`; ``auto``: oneDNN where this torch has it).
 
     Returns:
         A :class:`FoldedDecoder` with ``folded(points (N, 3)) == decoder(z_cut[None],
@@ -809,7 +908,7 @@ def fold_decoder(
         raise ValueError(f"precision must be 'fp32' or 'bf16', got {precision!r}")
     dtype = decoder.fc0.bias.dtype
     folded = FoldedDecoder([w.to(dtype) for w in weights], [b.to(dtype) for b in biases],
-                           chunk_size)
+                           chunk_size, kernel)
     if precision == "bf16":  # opt-in fast mode: every layer but the first in bfloat16
         for i in range(1, 7):
             setattr(folded, f"w{i}", getattr(folded, f"w{i}").to(torch.bfloat16))

@@ -736,8 +736,9 @@ EXISTENCE_FREE_METHODS = ("body_only", "smplicit_fits", "true_codes")
 
 _THRESHOLD = re.compile(r"existence_threshold=[^,)]*")
 #: Pipeline settings that change no result (``ReconConfig.workers``: the same meshes on any
-#: number of workers, tested), absent from the settings of older records.
-_RESULT_FREE = re.compile(r", workers=[^,)]*")
+#: number of workers, tested; ``ReconConfig.kernel``: the decoder's matrix code, values
+#: equal to the last bit or so), absent from the settings of older records.
+_RESULT_FREE = re.compile(r", (?:workers|kernel)=[^,)]*")
 
 
 def _comparable(config: dict[str, Any], threshold: bool = True) -> dict[str, Any]:

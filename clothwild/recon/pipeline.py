@@ -26,7 +26,7 @@ import torch
 from clothwild.body.model import BodyModel, BodyOutput, BodyShape, CanonicalBody
 from clothwild.cloth.assets import ClothAssets
 from clothwild.cloth.config import anchor_points, garment_box, garment_config
-from clothwild.cloth.decoder import ROW_BLOCK, bf16_matmul_supported, fold_decoder
+from clothwild.cloth.decoder import KERNELS, ROW_BLOCK, bf16_matmul_supported, fold_decoder
 from clothwild.names import GARMENTS, MAX_RESOLUTION, MIN_RESOLUTION, Garment
 from clothwild.recon.grid import (
     FieldFn,
@@ -81,6 +81,12 @@ class ReconConfig:
             (``bench decode``: 16% less time). The meshes are the same either way
             (tested). ``1``: one garment after the other, each on all of the caller's
             threads.
+        kernel: the folded decoder's matrix products on the CPU
+            (:class:`~clothwild.cloth.decoder.FoldedDecoder`): ``auto`` (default: oneDNN's
+            fused linear + ReLU where this torch has it, about twice as fast as BLAS on the
+            project's 2-core CPU), ``onednn`` or ``blas`` (``torch.addmm``). Either gives
+            the narrow band's exact dense-grid mesh; the two may part in a distance's last
+            bit.
     """
 
     field: Literal["narrow_band", "dense"] = "narrow_band"
@@ -91,6 +97,7 @@ class ReconConfig:
     precision: Literal["fp32", "bf16"] = "fp32"
     lipschitz_retries: int = 2
     workers: int | None = None
+    kernel: Literal["auto", "onednn", "blas"] = "auto"
 
     def __post_init__(self) -> None:
         def bad(name: str, expected: str) -> ValueError:
@@ -104,6 +111,8 @@ class ReconConfig:
             raise bad("field", "'narrow_band' or 'dense'")
         if self.precision not in ("fp32", "bf16"):
             raise bad("precision", "'fp32' or 'bf16'")
+        if self.kernel not in KERNELS:
+            raise bad("kernel", "'auto', 'onednn' or 'blas'")
         if self.resolution is not None and not (
                 integer(self.resolution)
                 and MIN_RESOLUTION <= self.resolution <= MAX_RESOLUTION):
@@ -486,7 +495,8 @@ def decode_garment(
         decoder = assets.decoder(garment)
         folded = fold_decoder(decoder, z_cut.float(), z_style.float(), anchors,
                               precision=decode_precision(config.precision,
-                                                         decoder.fc0.bias.device))
+                                                         decoder.fc0.bias.device),
+                              kernel=config.kernel)
         grid, region, mask = garment_grid(assets, garment, body, res)
         field = folded if spread is None else spread(folded)
         logger.info("decoding %s on its %d^3 grid (%s)", garment, res,
