@@ -42,9 +42,9 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
     assert set(r["one_worker"]["stages"]) == set(r["stages"])
     # the decoder's kernel named; against BLAS the meshes keep their faces, the vertices
     # within float32 rounding of a grid spacing (1/32 of a box under 2 m: 6 cm)
-    from clothwild.cloth.decoder import onednn_linear_supported
+    from clothwild.cloth.decoder import resolve_kernel
 
-    assert r["kernel"] == ("onednn" if onednn_linear_supported() else "blas")
+    assert r["kernel"] == resolve_kernel("auto")
     if r["kernel"] == "onednn":
         assert r["blas_kernel"]["s"] > 0 and r["blas_kernel"]["same_faces"] is True
         assert r["blas_kernel"]["max_vertex_diff_m"] < 1e-5

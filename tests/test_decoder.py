@@ -514,7 +514,10 @@ def test_onednn_and_blas_kernels_agree_with_the_plain_network():
     assert plain.abs().max() > 1e-3
     assert (onednn - plain).abs().max() <= 1e-5
     torch.testing.assert_close(onednn, blas, atol=1e-6, rtol=1e-6)
-    assert fold_decoder(dec, z_cut, z_style, anchors).kernel == "onednn"  # auto
+    import platform
+
+    auto = fold_decoder(dec, z_cut, z_style, anchors).kernel
+    assert auto == ("onednn" if platform.machine().lower() in ("x86_64", "amd64") else "blas")
 
 
 def test_kernel_choice_is_checked(monkeypatch):

@@ -632,14 +632,17 @@ def _compile_layer_loop(kernel: str):  # noqa: ANN202
         return loop
 
 
+_X86 = ("x86_64", "amd64", "i386", "i686", "x86")
+
 #: :class:`FoldedDecoder`'s matrix kernels: ``auto`` (oneDNN where
 #: :func:`onednn_linear_supported`, else BLAS), ``onednn`` or ``blas``.
 KERNELS: tuple[str, ...] = ("auto", "onednn", "blas")
 
 
 def resolve_kernel(kernel: str) -> str:
-    """``onednn`` or ``blas`` for a :data:`KERNELS` name (``auto``: oneDNN where
-    :func:`onednn_linear_supported`).
+    """``onednn`` or ``blas`` for a :data:`KERNELS` name (``auto``: oneDNN on x86-64 CPUs
+    where :func:`onednn_linear_supported`, where it was measured faster; BLAS elsewhere,
+    e.g. on ARM, where it was not measured).
 
     Raises:
         ValueError: An unknown name, or ``onednn`` where this torch has no oneDNN linear.
@@ -647,7 +650,8 @@ def resolve_kernel(kernel: str) -> str:
     if kernel not in KERNELS:
         raise ValueError(f"kernel must be one of {', '.join(KERNELS)}, got {kernel!r}")
     if kernel == "auto":
-        return "onednn" if onednn_linear_supported() else "blas"
+        x86 = platform.machine().lower() in _X86
+        return "onednn" if x86 and onednn_linear_supported() else "blas"
     if kernel == "onednn" and not onednn_linear_supported():
         raise ValueError("kernel 'onednn': this torch build has no oneDNN linear primitive; "
                          "use 'blas' or 'auto'")
@@ -714,8 +718,8 @@ class FoldedDecoder(nn.Module):
             weights: 7 matrices, each ``(out, in)``, float32.
             biases: 7 vectors ``(out,)``, float32.
             chunk_size: Rows evaluated at once (bounds memory).
-            kernel: ``auto`` (``onednn`` where :func:`onednn_linear_supported`, else
-                ``blas``), ``onednn`` or ``blas`` (:data:`KERNELS`).
+            kernel: ``auto`` (:func:`resolve_kernel`: ``onednn`` on x86-64 where this torch
+                has it, else ``blas``), ``onednn`` or ``blas`` (:data:`KERNELS`).
 
         Raises:
             ValueError: If the layer list is not 7 chained affine maps from 3 to 1.
@@ -817,7 +821,7 @@ def bf16_matmul_supported() -> bool:
     cpu = getattr(torch, "cpu", None)
     native = [getattr(cpu, n, None) for n in ("_is_avx512_bf16_supported",
                                               "_is_amx_tile_supported")]
-    if platform.machine().lower() in ("x86_64", "amd64", "i386", "i686", "x86"):
+    if platform.machine().lower() in _X86:
         if not any(f is not None for f in native):  # a torch without the CPU queries
             return False
         if not any(bool(f()) for f in native if f is not None):
