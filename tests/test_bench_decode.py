@@ -69,6 +69,7 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
     assert any("bf16 fast mode" in line for line in lines)
     # the machine's float32 throughput, to compare runs on different machines by
     assert r["matmul_gflops"] > 0 and any("GFLOP/s" in line for line in lines)
+    assert r["onednn_matmul_gflops"] is None or r["onednn_matmul_gflops"] > 0
 
 
 def test_matmul_gflops_measures_and_restores_the_threads():
@@ -79,6 +80,11 @@ def test_matmul_gflops_measures_and_restores_the_threads():
 
     before = torch.get_num_threads()
     assert matmul_gflops(threads=1, rows=4096, repeats=2) > 0
+    from clothwild.bench.machine import onednn_matmul_gflops
+    from clothwild.cloth.decoder import onednn_linear_supported
+
+    dnn = onednn_matmul_gflops(threads=1, rows=4096, repeats=2)
+    assert (dnn is None) is (not onednn_linear_supported()) and (dnn is None or dnn > 0)
     assert torch.get_num_threads() == before
     with pytest.raises(ValueError, match="positive"):
         matmul_gflops(rows=0)

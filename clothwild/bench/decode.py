@@ -126,7 +126,7 @@ def run_decode_bench(config: DecodeBenchConfig = DecodeBenchConfig(),
 def _run_decode_bench(config: DecodeBenchConfig, report: Callable[[str], None]
                       ) -> dict[str, object]:
     from clothwild.api import load_body_model
-    from clothwild.bench.machine import matmul_gflops
+    from clothwild.bench.machine import matmul_gflops, onednn_matmul_gflops
     from clothwild.cloth.sheets import FitConfig
     from clothwild.recon.grid import closure_band, mc_inside, narrow_band_field
     from clothwild.recon.mesh import extract_mesh
@@ -140,8 +140,10 @@ def _run_decode_bench(config: DecodeBenchConfig, report: Callable[[str], None]
     from clothwild.recon.reference import REFERENCE_CODE, ReleaseRig, reference_garment
 
     gflops = matmul_gflops(config.threads)
+    dnn_gflops = onednn_matmul_gflops(config.threads)
     report(f"machine: {platform.processor() or platform.machine()}, {config.threads} threads, "
-           f"{gflops:.0f} GFLOP/s float32 (128-wide matmul; compare runs on this figure)")
+           f"{gflops:.0f} GFLOP/s float32 (128-wide matmul; compare runs on this figure)"
+           + ("" if dnn_gflops is None else f", {dnn_gflops:.0f} GFLOP/s through oneDNN"))
     model = load_body_model("anny")
     shape = BodyShape("female")
     fit = FitConfig() if config.fit_steps is None else FitConfig(steps=config.fit_steps)
@@ -275,6 +277,7 @@ def _run_decode_bench(config: DecodeBenchConfig, report: Callable[[str], None]
             g: round(evaluated[g] / grid_pts[g], 5) for g in BENCH_GARMENTS},
         "threads": config.threads, "machine": platform.processor() or platform.machine(),
         "matmul_gflops": round(gflops, 1),
+        "onednn_matmul_gflops": None if dnn_gflops is None else round(dnn_gflops, 1),
         "bf16_supported": bf16, "ours_bf16_s": None if fast_s is None else round(fast_s, 4),
         "bf16_vs_fp32_mm": dev_mm,
     }

@@ -6,16 +6,19 @@ from one session to the next. Every decode benchmark therefore also prints the f
 throughput of the product that dominates the decoders (rows of 128 features times a
 128x128 weight, as the folded trunk's layers), measured just before, on the benchmark's
 threads: a ratio of two runs' seconds is only meaningful next to the ratio of their
-throughputs.
+throughputs. The figure is BLAS's (``torch.mm``, what the probe has always measured);
+:func:`onednn_matmul_gflops` measures the same product through oneDNN's linear primitive,
+the folded decoder's kernel on x86-64 (:func:`clothwild.cloth.decoder.resolve_kernel`).
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 import torch
 
-__all__ = ["matmul_gflops"]
+__all__ = ["matmul_gflops", "onednn_matmul_gflops"]
 
 
 def matmul_gflops(threads: int | None = None, rows: int = 65_536, width: int = 128,
@@ -30,6 +33,28 @@ def matmul_gflops(threads: int | None = None, rows: int = 65_536, width: int = 1
     Raises:
         ValueError: if a size is not positive.
     """
+    out = torch.empty(rows, width)
+    return _probe(lambda a, w: torch.mm(a, w, out=out), threads, rows, width, repeats)
+
+
+def onednn_matmul_gflops(threads: int | None = None, rows: int = 65_536, width: int = 128,
+                         repeats: int = 5) -> float | None:
+    """:func:`matmul_gflops`' product through oneDNN's linear primitive
+    (``mkldnn::_linear_pointwise``, no fused operation); ``None`` where this torch has
+    none (:func:`clothwild.cloth.decoder.onednn_linear_supported`)."""
+    from clothwild.cloth.decoder import onednn_linear_supported
+
+    if not onednn_linear_supported():
+        return None
+
+    def product(a: torch.Tensor, w: torch.Tensor) -> torch.Tensor:
+        return torch.ops.mkldnn._linear_pointwise(a, w, None, "none", [], "")
+
+    return _probe(product, threads, rows, width, repeats)
+
+
+def _probe(product: Callable[[torch.Tensor, torch.Tensor], object], threads: int | None,
+           rows: int, width: int, repeats: int) -> float:
     if min(rows, width, repeats) < 1:
         raise ValueError(f"rows, width and repeats must be positive, got {rows}, {width}, "
                          f"{repeats}")
@@ -40,13 +65,13 @@ def matmul_gflops(threads: int | None = None, rows: int = 65_536, width: int = 1
         g = torch.Generator().manual_seed(0)
         a = torch.randn(rows, width, generator=g)
         w = torch.randn(width, width, generator=g)
-        out = torch.empty(rows, width)
-        torch.mm(a, w, out=out)
-        best = float("inf")
-        for _ in range(repeats):
-            s = time.perf_counter()
-            torch.mm(a, w, out=out)
-            best = min(best, time.perf_counter() - s)
+        with torch.inference_mode():
+            product(a, w)
+            best = float("inf")
+            for _ in range(repeats):
+                s = time.perf_counter()
+                product(a, w)
+                best = min(best, time.perf_counter() - s)
     finally:
         torch.set_num_threads(before)
     return 2.0 * rows * width * width / best / 1e9

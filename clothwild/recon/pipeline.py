@@ -84,9 +84,9 @@ class ReconConfig:
         kernel: the folded decoder's matrix products on the CPU
             (:class:`~clothwild.cloth.decoder.FoldedDecoder`): ``auto`` (default: oneDNN's
             fused linear + ReLU on x86-64 where this torch has it, about twice as fast as
-            BLAS on the project's 2-core CPU), ``onednn`` or ``blas`` (``torch.addmm``). Either gives
-            the narrow band's exact dense-grid mesh; the two may part in a distance's last
-            bit.
+            BLAS on the project's 2-core CPU), ``onednn`` or ``blas`` (``torch.addmm``).
+            Either gives the narrow band's exact dense-grid mesh; the two may part in a
+            distance's last bit.
     """
 
     field: Literal["narrow_band", "dense"] = "narrow_band"
