@@ -473,6 +473,12 @@ def test_folded_values_do_not_depend_on_batching(kernel):
         assert torch.equal(folded(pts[start : start + size]), full[start : start + size])
     perm = torch.randperm(6000)
     assert torch.equal(folded(pts[perm]), full[perm])
+    # nor on the calling thread's torch threads (oneDNN's rows a call follow them)
+    from clothwild.threads import torch_threads
+
+    for n in (1, 2, 3):
+        with torch_threads(n):
+            assert torch.equal(folded(pts), full)
 
 
 @pytest.mark.parametrize("precision", ["fp32", "bf16"])

@@ -143,7 +143,8 @@ def _run_decode_bench(config: DecodeBenchConfig, report: Callable[[str], None]
     dnn_gflops = onednn_matmul_gflops(config.threads)
     report(f"machine: {platform.processor() or platform.machine()}, {config.threads} threads, "
            f"{gflops:.0f} GFLOP/s float32 (128-wide matmul; compare runs on this figure)"
-           + ("" if dnn_gflops is None else f", {dnn_gflops:.0f} GFLOP/s through oneDNN"))
+           + ("" if dnn_gflops is None else f"; {dnn_gflops:.0f} GFLOP/s through oneDNN on "
+              "the decoder's 4096-row products"))
     model = load_body_model("anny")
     shape = BodyShape("female")
     fit = FitConfig() if config.fit_steps is None else FitConfig(steps=config.fit_steps)

@@ -6,9 +6,13 @@ from one session to the next. Every decode benchmark therefore also prints the f
 throughput of the product that dominates the decoders (rows of 128 features times a
 128x128 weight, as the folded trunk's layers), measured just before, on the benchmark's
 threads: a ratio of two runs' seconds is only meaningful next to the ratio of their
-throughputs. The figure is BLAS's (``torch.mm``, what the probe has always measured);
-:func:`onednn_matmul_gflops` measures the same product through oneDNN's linear primitive,
-the folded decoder's kernel on x86-64 (:func:`clothwild.cloth.decoder.resolve_kernel`).
+throughputs. The figure is BLAS's (``torch.mm``, what the probe has always measured) on
+65,536 rows, whose 32 MiB operands do not fit the caches: it reads memory bandwidth as much
+as arithmetic (on the project's Zen 5 CPU BLAS and oneDNN both read about 90 GFLOP/s there).
+:func:`onednn_matmul_gflops` measures the decoder's own product: 4096 rows (the folded
+decoder's chunk on two threads, in cache) through oneDNN's linear primitive, its kernel on
+x86-64 (:func:`clothwild.cloth.decoder.resolve_kernel`): 256-341 GFLOP/s there, where BLAS
+reads 87-141 on the same rows.
 """
 
 from __future__ import annotations
@@ -37,11 +41,12 @@ def matmul_gflops(threads: int | None = None, rows: int = 65_536, width: int = 1
     return _probe(lambda a, w: torch.mm(a, w, out=out), threads, rows, width, repeats)
 
 
-def onednn_matmul_gflops(threads: int | None = None, rows: int = 65_536, width: int = 128,
-                         repeats: int = 5) -> float | None:
-    """:func:`matmul_gflops`' product through oneDNN's linear primitive
-    (``mkldnn::_linear_pointwise``, no fused operation); ``None`` where this torch has
-    none (:func:`clothwild.cloth.decoder.onednn_linear_supported`)."""
+def onednn_matmul_gflops(threads: int | None = None, rows: int = 4096, width: int = 128,
+                         repeats: int = 20) -> float | None:
+    """A ``(rows, width) @ (width, width)`` product through oneDNN's linear primitive
+    (``mkldnn::_linear_pointwise``, no fused operation), best of ``repeats``, GFLOP/s;
+    ``None`` where this torch has none
+    (:func:`clothwild.cloth.decoder.onednn_linear_supported`)."""
     from clothwild.cloth.decoder import onednn_linear_supported
 
     if not onednn_linear_supported():

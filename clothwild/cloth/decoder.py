@@ -67,6 +67,11 @@ LAYER_NAMES: tuple[str, ...] = (
 #: (4 MiB L2 per core); 16384 rows and more run ~20% slower (the 312-wide activations no
 #: longer fit in L2).
 _DEFAULT_CHUNK = 4096
+#: Rows per matmul through oneDNN, per torch thread (the threads split the rows): a
+#: 2048-row, 128-wide activation is 1 MiB, one core's L2 on the project's Zen 5 CPU.
+#: Measured in the pipeline against a fixed 4096 (one thread per garment worker): the
+#: four bench garments 0.73-0.83 s against 0.88-0.92 s, in one process, taking turns.
+_ONEDNN_ROWS_PER_THREAD = 2048
 
 
 @dataclass(frozen=True)
@@ -710,14 +715,15 @@ class FoldedDecoder(nn.Module):
     equal bit for bit there. On other devices (CUDA) the products are ``addmm``'s.
     """
 
-    def __init__(self, weights: list[Tensor], biases: list[Tensor], chunk_size: int,
-                 kernel: str = "auto") -> None:
+    def __init__(self, weights: list[Tensor], biases: list[Tensor],
+                 chunk_size: int | None = None, kernel: str = "auto") -> None:
         """Store the folded layers.
 
         Args:
             weights: 7 matrices, each ``(out, in)``, float32.
             biases: 7 vectors ``(out,)``, float32.
-            chunk_size: Rows evaluated at once (bounds memory).
+            chunk_size: Rows evaluated at once (bounds memory); ``None``: the kernel's
+                own (BLAS 4096; oneDNN 2048 a torch thread of the calling thread).
             kernel: ``auto`` (:func:`resolve_kernel`: ``onednn`` on x86-64 where this torch
                 has it, else ``blas``), ``onednn`` or ``blas`` (:data:`KERNELS`).
 
@@ -734,8 +740,8 @@ class FoldedDecoder(nn.Module):
                 raise ValueError(f"FoldedDecoder layer {i} shapes do not chain")
             self.register_buffer(f"w{i}", _flush_tensor(w.t().contiguous()))
             self.register_buffer(f"b{i}", _flush_tensor(b.contiguous()))
-        self.chunk_size = int(chunk_size)
-        if self.chunk_size <= 0:
+        self.chunk_size = None if chunk_size is None else int(chunk_size)
+        if self.chunk_size is not None and self.chunk_size <= 0:
             raise ValueError(f"chunk_size must be positive, got {chunk_size}")
         #: ``onednn`` or ``blas``, resolved from the constructor's ``kernel``.
         self.kernel = resolve_kernel(kernel)
@@ -773,7 +779,10 @@ class FoldedDecoder(nn.Module):
             pad = pts.new_zeros(n + _ROW_BLOCK - n % _ROW_BLOCK, 3)
             pad[:n] = pts
             return self.forward(pad)[:n].clone()
-        rows = max(1, min(n, self.chunk_size))
+        onednn = self.kernel == "onednn" and w_last.device.type == "cpu"
+        chunk = self.chunk_size or (_ONEDNN_ROWS_PER_THREAD * torch.get_num_threads()
+                                    if onednn else _DEFAULT_CHUNK)
+        rows = max(1, min(n, chunk))
         width = max(w.shape[1] for w, _ in layers[1:-1])
         dtype = w_last.dtype
         with torch.inference_mode():
@@ -782,11 +791,10 @@ class FoldedDecoder(nn.Module):
             # first calls (45 ms in a fresh process) for no gain on these plain products;
             # the setting is the calling thread's own
             with torch.jit.optimized_execution(False):
-                if self.kernel == "onednn" and w_last.device.type == "cpu":
+                if onednn:
                     _compiled_layer_loop("onednn")(
                         pts, [w.t().contiguous() for w, _ in layers[:-1]],
-                        [b for _, b in layers[:-1]], w_last[:, 0], b_last, self.chunk_size,
-                        out)
+                        [b for _, b in layers[:-1]], w_last[:, 0], b_last, chunk, out)
                 else:
                     first = torch.empty(rows, w_first.shape[1], dtype=torch.float32,
                                         device=w_last.device)
@@ -796,7 +804,7 @@ class FoldedDecoder(nn.Module):
                     flat = torch.empty(2, rows * width, dtype=dtype, device=w_last.device)
                     _compiled_layer_loop("blas")(
                         pts, [w for w, _ in layers[:-1]], [b for _, b in layers[:-1]],
-                        w_last[:, 0], b_last, self.chunk_size, out, first, flat)
+                        w_last[:, 0], b_last, chunk, out, first, flat)
         return out if dtype == torch.float32 else out.float()
 
 
@@ -839,7 +847,7 @@ def fold_decoder(
     z_style: Tensor,
     anchors: Tensor,
     *,
-    chunk_size: int = _DEFAULT_CHUNK,
+    chunk_size: int | None = None,
     precision: str = "fp32",
     kernel: str = "auto",
 ) -> FoldedDecoder:
@@ -854,7 +862,8 @@ def fold_decoder(
         z_style: ``(n_z_style,)`` style latent.
         anchors: ``(K, 3)`` anchor vertex positions on the canonical body, in the order
             of the decoder's query input.
-        chunk_size: Rows per matmul in :meth:`FoldedDecoder.forward`.
+        chunk_size: Rows per matmul in :meth:`FoldedDecoder.forward` (``None``: the
+            kernel's own, :class:`FoldedDecoder`).
         precision: ``fp32`` (exact, the default) or ``bf16``: an opt-in fast mode that runs
             every layer after the first in bfloat16 (about 2.4x faster on CPUs with bf16
             matmul units; values move by up to a few tenths of a millimetre, so meshes are
