@@ -526,6 +526,27 @@ def test_onednn_and_blas_kernels_agree_with_the_plain_network():
     assert auto == ("onednn" if platform.machine().lower() in ("x86_64", "amd64") else "blas")
 
 
+@pytest.mark.skipif(not onednn_linear_supported(), reason="this torch has no oneDNN linear")
+def test_onednn_weights_follow_changed_buffers():
+    """The (out, in) copies oneDNN reads are remade when a buffer changes."""
+    torch.manual_seed(5)
+    dec = ClothDecoder(0, 4, 100)
+    folded = fold_decoder(dec, torch.zeros(0), torch.randn(4), torch.randn(100, 3) * 0.3,
+                          kernel="onednn")
+    pts = torch.randn(300, 3) * 0.3
+    before = folded(pts)
+    with torch.no_grad():
+        folded.w6.mul_(2.0)  # the output layer (not oneDNN's): every value doubles
+        folded.w5.zero_()  # the last hidden layer (oneDNN's): the output is its bias
+    want = fold_decoder(dec, torch.zeros(0), torch.randn(4), torch.randn(100, 3),
+                        kernel="blas")
+    for i in range(7):
+        getattr(want, f"w{i}").copy_(getattr(folded, f"w{i}"))
+        getattr(want, f"b{i}").copy_(getattr(folded, f"b{i}"))
+    assert not torch.allclose(folded(pts), before)
+    torch.testing.assert_close(folded(pts), want(pts), atol=1e-6, rtol=1e-6)
+
+
 def test_kernel_choice_is_checked(monkeypatch):
     import clothwild.cloth.decoder as D
 

@@ -750,6 +750,17 @@ class FoldedDecoder(nn.Module):
         """Return the 7 ``(W^T (in, out), b (out,))`` pairs in order."""
         return [(getattr(self, f"w{i}"), getattr(self, f"b{i}")) for i in range(7)]
 
+    def _onednn_weights(self, weights: list[Tensor]) -> list[Tensor]:
+        """``weights`` (``(in, out)``) as oneDNN takes them, ``(out, in)`` contiguous; kept
+        while the buffers are the same tensors, unmodified (a ``.to()`` or an in-place
+        change makes them again)."""
+        key = [(id(w), w._version) for w in weights]
+        cached = self.__dict__.get("_onednn_cache")
+        if cached is None or cached[0] != key:
+            cached = (key, [w.t().contiguous() for w in weights])
+            self.__dict__["_onednn_cache"] = cached
+        return cached[1]
+
     def forward(self, points: Tensor) -> Tensor:
         """Evaluate distances at canonical points.
 
@@ -793,7 +804,7 @@ class FoldedDecoder(nn.Module):
             with torch.jit.optimized_execution(False):
                 if onednn:
                     _compiled_layer_loop("onednn")(
-                        pts, [w.t().contiguous() for w, _ in layers[:-1]],
+                        pts, self._onednn_weights([w for w, _ in layers[:-1]]),
                         [b for _, b in layers[:-1]], w_last[:, 0], b_last, chunk, out)
                 else:
                     first = torch.empty(rows, w_first.shape[1], dtype=torch.float32,
