@@ -88,6 +88,10 @@ def test_matmul_gflops_measures_and_restores_the_threads():
     assert torch.get_num_threads() == before
     with pytest.raises(ValueError, match="positive"):
         matmul_gflops(rows=0)
+    with pytest.raises(ValueError, match="positive"):
+        matmul_gflops(rows=-5)
+    with pytest.raises(ValueError, match="positive"):
+        onednn_matmul_gflops(width=0)
 
 
 def test_fit_steps_apply_to_the_sheet_decoders_only():

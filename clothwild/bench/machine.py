@@ -37,6 +37,7 @@ def matmul_gflops(threads: int | None = None, rows: int = 65_536, width: int = 1
     Raises:
         ValueError: if a size is not positive.
     """
+    _check_sizes(rows, width, repeats)
     out = torch.empty(rows, width)
     return _probe(lambda a, w: torch.mm(a, w, out=out), threads, rows, width, repeats)
 
@@ -49,6 +50,7 @@ def onednn_matmul_gflops(threads: int | None = None, rows: int = 4096, width: in
     (:func:`clothwild.cloth.decoder.onednn_linear_supported`)."""
     from clothwild.cloth.decoder import onednn_linear_supported
 
+    _check_sizes(rows, width, repeats)
     if not onednn_linear_supported():
         return None
 
@@ -58,11 +60,14 @@ def onednn_matmul_gflops(threads: int | None = None, rows: int = 4096, width: in
     return _probe(product, threads, rows, width, repeats)
 
 
-def _probe(product: Callable[[torch.Tensor, torch.Tensor], object], threads: int | None,
-           rows: int, width: int, repeats: int) -> float:
+def _check_sizes(rows: int, width: int, repeats: int) -> None:
     if min(rows, width, repeats) < 1:
         raise ValueError(f"rows, width and repeats must be positive, got {rows}, {width}, "
                          f"{repeats}")
+
+
+def _probe(product: Callable[[torch.Tensor, torch.Tensor], object], threads: int | None,
+           rows: int, width: int, repeats: int) -> float:
     before = torch.get_num_threads()
     if threads is not None:
         torch.set_num_threads(int(threads))

@@ -584,8 +584,9 @@ def _onednn_layer_loop(pts: Tensor, weights: list[Tensor], biases: list[Tensor],
     write ``out`` ``(N,)``. Each hidden layer is one ``mkldnn::_linear_pointwise`` call with
     the ReLU fused (the op PyTorch's compiler emits for ``relu(linear(x))`` on the CPU).
     Why: on the 2-core AMD EPYC of this project (Zen 5) oneDNN's kernels run these
-    4096-row products about twice as fast as MKL's ``sgemm`` behind ``torch.addmm``, to the
-    same float32 values bit for bit in the measurement (:data:`FoldedDecoder.kernel`).
+    products (a few thousand rows, 64-128 wide) two to three times as fast as MKL's
+    ``sgemm`` behind ``torch.addmm``, to the same float32 values bit for bit in the
+    measurement (:class:`FoldedDecoder`'s ``kernel``).
     Written for TorchScript, like :func:`_layer_loop`.
     """
     n = pts.shape[0]
@@ -639,8 +640,8 @@ def _compile_layer_loop(kernel: str):  # noqa: ANN202
 
 _X86 = ("x86_64", "amd64", "i386", "i686", "x86")
 
-#: :class:`FoldedDecoder`'s matrix kernels: ``auto`` (oneDNN where
-#: :func:`onednn_linear_supported`, else BLAS), ``onednn`` or ``blas``.
+#: :class:`FoldedDecoder`'s matrix kernels: ``auto`` (:func:`resolve_kernel`: oneDNN on
+#: x86-64 where :func:`onednn_linear_supported`, else BLAS), ``onednn`` or ``blas``.
 KERNELS: tuple[str, ...] = ("auto", "onednn", "blas")
 
 
@@ -882,7 +883,7 @@ def fold_decoder(
             what it is asked; whether bf16 is worth it on this CPU is
             :func:`bf16_matmul_supported`'s question.
         kernel: the matrix products' code, :class:`FoldedDecoder`'s ``kernel``
-            (:data:`KERNELS`; ``auto``: oneDNN where this torch has it).
+            (:data:`KERNELS`; ``auto``: oneDNN on x86-64 where this torch has it).
 
     Returns:
         A :class:`FoldedDecoder` with ``folded(points (N, 3)) == decoder(z_cut[None],
