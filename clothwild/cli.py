@@ -759,10 +759,19 @@ def _run_eval_reconstruct(args: argparse.Namespace) -> int:
                         for m, d in e["difference"].items())
         n = e["people"]
         print(f"  BCC {e['group']} ({n} {'person' if n == 1 else 'people'}): {scores}{diffs}")
-    print(json.dumps(result))
+    print(_strict_json(result))
     # people counts the photos (3DPW: person-frames) that failed too
     return _no_result_status(result["people"] - result["failures"], result["failures"],
                              args.data)
+
+
+def _strict_json(doc: object) -> str:
+    """An evaluation's final line as strict JSON: a figure that came out NaN or infinite (a
+    standard error of one photo, say) as ``null``, as the benchmarks write theirs
+    (:func:`clothwild.bench.json_line`); Python's ``NaN`` is refused by strict readers."""
+    from clothwild.bench import json_line
+
+    return json_line(doc)
 
 
 def _no_result_status(scored: int, failed: int, data: str) -> int:
@@ -808,7 +817,7 @@ def _run_eval_bodynet(args: argparse.Namespace) -> int:
         print(line("all", r))
         print(line("cut by the frame", r["truncated"]))
         print(line("the others", r["not_truncated"]))
-    print(json.dumps(r))
+    print(_strict_json(r))
     return _no_result_status(r["people"], r["failures"], args.data)  # people: the fits
 
 
@@ -841,7 +850,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
         pw3d_list=args.pw3d_list, pw3d_pose2pose=args.pw3d_pose2pose)
     run = make_report(config, _eval_settings(args))
     print(f"report in {run.path}")
-    print(json.dumps(run.doc))
+    print(_strict_json(run.doc))
     return 0
 
 
@@ -877,7 +886,7 @@ def _run_eval_what(args: argparse.Namespace) -> int:
                        label_fit_steps=args.label_fit, one_per_person=args.one_per_person,
                        garment_fidelity=args.garment_fidelity, baseline=args.baseline)
     print(run.summary())
-    print(json.dumps(run.doc))
+    print(_strict_json(run.doc))
     return 0
 
 

@@ -766,3 +766,30 @@ def test_regulariser_reading_says_why_the_claim_fails_from_the_code_rms(tmp_path
     moved["without_regulariser"]["bcc"] = 0.70
     report = write_report(tmp_path / "b", scores, recon, [], ablations=moved).read_text()
     assert "**holds**" in report and "Why the regulariser's claim" not in report
+
+
+def test_report_results_json_is_strict_json(tmp_path):
+    """A figure without a value (NaN: a mean over no photo) is null in results.json, which
+    strict readers (browsers' JSON.parse, jq) take; Python's NaN they refuse."""
+    import json
+
+    from clothwild.eval.report import write_report
+
+    scores = {"existence_acc": 0.91, "gender_acc": 0.96, "bcc": 0.87, "people": 10}
+    recon = {"people": 4, "failures": 0, "methods": {
+        "clothwild": {"cd_mm": 30.0, "surface_cd_mm": float("nan"), "s_per_image": 4.0,
+                      "people": 4, "bcc": float("inf")}}}
+    write_report(tmp_path, scores, recon, [])
+    text = (tmp_path / "results.json").read_text()
+    assert "NaN" not in text and "Infinity" not in text
+    saved = json.loads(text, parse_constant=lambda c: pytest.fail(f"{c} in results.json"))
+    assert saved["clothwild"]["cd_mm"] == 30.0 and saved["clothwild"]["surface_cd_mm"] is None
+
+
+def test_eval_lines_are_strict_json():
+    import json
+
+    from clothwild import cli
+
+    line = cli._strict_json({"se": float("nan"), "n": [1.0, float("inf")]})
+    assert json.loads(line) == {"se": None, "n": [1.0, None]}

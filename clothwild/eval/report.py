@@ -28,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+from clothwild.bench import finite
 from clothwild.eval.bcc import BCC_CATEGORIES
 from clothwild.io.atomic import atomic_write_files
 from clothwild.io.markdown import bcc_rows, gender_rows
@@ -806,7 +807,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                for m, r in pw3d["methods"].items()},
             "bodynet": pw3d.get("bodynet"), "person_frames": pw3d.get("people"),
             "failures": pw3d.get("failures")}
-    files = {"results.json": (json.dumps(results, indent=2) + "\n").encode(),
+    # strict JSON: a figure without a value (NaN, infinite) is null, not Python's NaN
+    files = {"results.json": (json.dumps(finite(results), indent=2, allow_nan=False)
+                              + "\n").encode(),
              "cd.png": png_bytes(bar_chart({m: r.get("cd_mm") for m, r in methods.items()},
                                            "mean aligned CD on the synthetic test split "
                                            "(lower is better)", "mm"))}
