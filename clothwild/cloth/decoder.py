@@ -877,8 +877,9 @@ def fold_decoder(
         chunk_size: Rows per matmul in :meth:`FoldedDecoder.forward` (``None``: the
             kernel's own, :class:`FoldedDecoder`).
         precision: ``fp32`` (exact, the default) or ``bf16``: an opt-in fast mode that runs
-            every layer after the first in bfloat16 (about 2.4x faster on CPUs with bf16
-            matmul units; values move by up to a few tenths of a millimetre, so meshes are
+            every layer after the first in bfloat16 (on the project's Zen 5 CPU, 200k
+            points: 45 ms against fp32's 77 ms through oneDNN and 168 ms through BLAS, two
+            threads; values move by up to a few tenths of a millimetre, so meshes are
             no longer the release's). Outputs are float32 either way. This function does
             what it is asked; whether bf16 is worth it on this CPU is
             :func:`bf16_matmul_supported`'s question.

@@ -64,10 +64,12 @@ class ReconConfig:
             smooths without it, a deviation from the release for coarse grids, where the
             constraint inflates thin garments (see ``smooth``).
         precision: ``fp32`` (exact, default) or ``bf16``, an opt-in fast mode for the
-            decoder's hidden layers (~2.4x faster decoding on CPUs with bfloat16 matrix
-            kernels; vertices move by up to a few millimetres at the default 128^3 grid,
-            so the meshes are no longer the release's; on coarse grids much further: 53 mm
-            at most at 64^3, tens of centimetres at 32^3). On a CPU without them
+            decoder's hidden layers (its network about 1.7x faster than fp32's oneDNN
+            products, 2.8x BLAS's, on CPUs with bfloat16 matrix kernels; the benchmark's
+            four garments 0.41 s against 0.47 s end to end; vertices move by up to a few
+            millimetres at the default 128^3 grid, so the meshes are no longer the
+            release's; on coarse grids much further: 53 mm at most at 64^3, tens of
+            centimetres at 32^3). On a CPU without them
             (:func:`~clothwild.cloth.decoder.bf16_matmul_supported` is False) bf16 would be
             several times slower, so the pipeline warns once and decodes in fp32.
         lipschitz_retries: when the narrow band finds the bound too small for a field, it
