@@ -142,7 +142,8 @@ def _run_decode_bench(config: DecodeBenchConfig, report: Callable[[str], None]
     gflops = matmul_gflops(config.threads)
     dnn_gflops = onednn_matmul_gflops(config.threads)
     report(f"machine: {platform.processor() or platform.machine()}, {config.threads} threads, "
-           f"{gflops:.0f} GFLOP/s float32 (128-wide matmul; compare runs on this figure)"
+           f"{gflops:.0f} GFLOP/s float32 (128-wide matmul, 65,536 rows; compare runs on "
+           "this figure)"
            + ("" if dnn_gflops is None else f"; {dnn_gflops:.0f} GFLOP/s through oneDNN on "
               "the decoder's 4096-row products"))
     model = load_body_model("anny")
