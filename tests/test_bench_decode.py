@@ -40,8 +40,8 @@ def test_decode_bench_compares_ours_with_the_reference_on_the_same_grids():
     assert r["workers"] == min(r["threads"], len(BENCH_GARMENTS))
     assert r["one_worker"]["same_meshes"] is True and r["one_worker"]["s"] > 0
     assert set(r["one_worker"]["stages"]) == set(r["stages"])
-    # the decoder's kernel named; against BLAS the meshes keep their faces, the vertices
-    # within float32 rounding of a grid spacing (1/32 of a box under 2 m: 6 cm)
+    # the decoder's kernel named; against BLAS the meshes keep their faces and the vertices
+    # stay within 1e-5 m (the kernels part at most in a distance's last bits)
     from clothwild.cloth.decoder import resolve_kernel
 
     assert r["kernel"] == resolve_kernel("auto")
