@@ -68,10 +68,13 @@ LAYER_NAMES: tuple[str, ...] = (
 #: longer fit in L2).
 _DEFAULT_CHUNK = 4096
 #: Rows per matmul through oneDNN, per torch thread (the threads split the rows): a
-#: 2048-row, 128-wide activation is 1 MiB, one core's L2 on the project's Zen 5 CPU.
-#: Measured in the pipeline against a fixed 4096 (one thread per garment worker): the
-#: four bench garments 0.73-0.83 s against 0.88-0.92 s, in one process, taking turns.
-_ONEDNN_ROWS_PER_THREAD = 2048
+#: layer's input and output activations of 1024 rows, 128 wide, are 1 MiB together, one
+#: core's L2 on the project's Zen 5 CPU. Measured in one process, the settings taking
+#: turns: the four bench garments (two workers) 0.58 s best, 0.655 median at 1024 rows,
+#: 0.62 / 0.71 at 2048, and a fixed 4096 slower again (0.88-0.92 against 0.73-0.83 s at
+#: 2048 in an earlier state); the official SMPLicit widths (312 wide) through the bare loop
+#: 123 ms at 1024 against 190 ms at 2048 on two threads.
+_ONEDNN_ROWS_PER_THREAD = 1024
 
 
 @dataclass(frozen=True)
@@ -724,7 +727,7 @@ class FoldedDecoder(nn.Module):
             weights: 7 matrices, each ``(out, in)``, float32.
             biases: 7 vectors ``(out,)``, float32.
             chunk_size: Rows evaluated at once (bounds memory); ``None``: the kernel's
-                own (BLAS 4096; oneDNN 2048 a torch thread of the calling thread).
+                own (BLAS 4096; oneDNN 1024 a torch thread of the calling thread).
             kernel: ``auto`` (:func:`resolve_kernel`: ``onednn`` on x86-64 where this torch
                 has it, else ``blas``), ``onednn`` or ``blas`` (:data:`KERNELS`).
 
