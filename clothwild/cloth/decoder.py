@@ -72,8 +72,9 @@ _DEFAULT_CHUNK = 4096
 #: core's L2 on the project's Zen 5 CPU. Measured in one process, the settings taking
 #: turns: the four bench garments (two workers) 0.58 s best, 0.655 median at 1024 rows,
 #: 0.62 / 0.71 at 2048, and a fixed 4096 slower again (0.88-0.92 against 0.73-0.83 s at
-#: 2048 in an earlier state); the official SMPLicit widths (312 wide) through the bare loop
-#: 123 ms at 1024 against 190 ms at 2048 on two threads.
+#: 2048 in an earlier state); the official SMPLicit widths (312 wide): the four garments
+#: 2.06 s best, 2.21 median against 2.35 / 2.42 at 2048 (the bare layer loop 123 against
+#: 190 ms on two threads).
 _ONEDNN_ROWS_PER_THREAD = 1024
 
 
