@@ -740,24 +740,30 @@ def test_seconds_come_from_a_run_of_the_same_settings_but_its_methods(tmp_path):
 
 
 def test_records_without_the_settings_that_change_no_result_resume():
-    """Records of a clothwild before ``ReconConfig.workers`` and ``ReconConfig.kernel``
-    still resume a run; any other difference (here the existence threshold) refuses
-    them."""
+    """Records of a clothwild before ``ReconConfig.workers``, ``ReconConfig.kernel`` and
+    ``ReconConfig.smooth_volume`` (at True, the only smoothing before it) still resume a
+    run; any other difference (here the existence threshold, or smooth_volume=False)
+    refuses them."""
     import tempfile
     from pathlib import Path
 
     from clothwild.eval.reconstruct import _read_records, _write_records
 
     ours = {"data": "d", "pipeline": "PipelineConfig(existence_threshold=0.25, recon="
-                                     "ReconConfig(lipschitz_retries=2, workers=None, "
-                                     "kernel='auto'))"}
+                                     "ReconConfig(smooth=True, smooth_volume=True, "
+                                     "lipschitz_retries=2, workers=None, kernel='auto'))"}
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "r.json"
         rec = {"index": 0, "person": "p0", "result": False, "methods": {}}  # a failed photo
         _write_records(path, {**ours, "pipeline": "PipelineConfig(existence_threshold=0.25, "
-                                                  "recon=ReconConfig(lipschitz_retries=2))"},
+                                                  "recon=ReconConfig(smooth=True, "
+                                                  "lipschitz_retries=2))"},
                        {0: rec})
         assert _read_records(path, ours) == {0: rec}
+        without = {**ours, "pipeline": ours["pipeline"].replace("smooth_volume=True",
+                                                                "smooth_volume=False")}
+        with pytest.raises(ValueError, match="other settings"):
+            _read_records(path, without)
         _write_records(path, {**ours, "pipeline": "PipelineConfig(existence_threshold=0.5, "
                                                   "recon=ReconConfig(lipschitz_retries=2))"},
                        {0: rec})

@@ -739,14 +739,19 @@ _THRESHOLD = re.compile(r"existence_threshold=[^,)]*")
 #: number of workers, tested; ``ReconConfig.kernel``: the decoder's matrix code, values
 #: equal to the last bit or so), absent from the settings of older records.
 _RESULT_FREE = re.compile(r", (?:workers|kernel)=[^,)]*")
+#: Pipeline settings added since older records were written, at the value that is what
+#: those records' code did (``ReconConfig.smooth_volume=True``: the release's smoothing,
+#: the only one before the setting existed); any other value of them is compared.
+_AS_BEFORE = re.compile(r", smooth_volume=True(?=[,)])")
 
 
 def _comparable(config: dict[str, Any], threshold: bool = True) -> dict[str, Any]:
     """``config`` without the pipeline settings that change no result
-    (:data:`_RESULT_FREE`), and without its existence threshold unless ``threshold``."""
+    (:data:`_RESULT_FREE`) or that hold what older records did (:data:`_AS_BEFORE`), and
+    without its existence threshold unless ``threshold``."""
     pipe = config.get("pipeline")
     if isinstance(pipe, str):
-        pipe = _RESULT_FREE.sub("", pipe)
+        pipe = _AS_BEFORE.sub("", _RESULT_FREE.sub("", pipe))
         if not threshold:
             pipe = _THRESHOLD.sub("existence_threshold=*", pipe)
     return {**config, "pipeline": pipe}
