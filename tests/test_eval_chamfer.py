@@ -601,6 +601,8 @@ def test_clothnet_results_read_back_from_an_evaluation_or_a_report(tmp_path):
     scores = {"existence_acc": 0.91, "gender_acc": 0.96, "gender_stderr": 0.005, "bcc": 0.87,
               "bcc_stderr": 0.003, "people": 10, "distinct_people": 5,
               "bcc_per_category": {"upper": 0.9, "lower": 0.8, "non_cloth": 0.9},
+              "bcc_per_sample": 0.88, "bcc_per_sample_stderr": 0.004,
+              "bcc_per_sample_per_category": {"upper": 0.91, "lower": 0.83, "non_cloth": 0.9},
               "existence_per_garment": {"coat": 0.8}, "bcc_ground_truth_garments": 0.79,
               "bcc_ground_truth_per_category": {"upper": 0.7, "lower": 0.8,
                                                 "non_cloth": 0.9},
@@ -609,6 +611,7 @@ def test_clothnet_results_read_back_from_an_evaluation_or_a_report(tmp_path):
     first = write_report(tmp_path / "a", scores, recon, []).read_text()
     back = read_clothnet_results(tmp_path / "a" / "results.json", "ab" * 32)
     assert back == {k: v for k, v in scores.items() if k in CLOTHNET_KEYS}
+    assert "| BCC upper / lower / non-cloth, per photo | 0.910 / 0.830 / 0.900 |" in first
     # a report from the read-back scores has the same ClothNet section, and says whence
     second = write_report(tmp_path / "b", back, recon, [],
                           clothnet_source="a/results.json").read_text()

@@ -45,18 +45,20 @@ def test_the_card_sets_the_per_photo_bcc_beside_the_papers():
     """The paper's BCC averages each photo's accuracies; the card set the pooled one there."""
     from clothwild.io.markdown import bcc_rows
 
-    rows = bcc_rows({"bcc": 0.7, "bcc_stderr": 0.01, "bcc_per_sample": 0.75,
-                     "bcc_per_sample_stderr": 0.02,
-                     "bcc_per_category": {"upper": 0.7, "lower": 0.6, "non_cloth": 0.8},
-                     "bcc_per_sample_per_category": {"upper": 0.71, "lower": 0.61,
-                                                     "non_cloth": 0.81}},
-                    0.846, (0.830, 0.820, 0.887))
+    scores = {"bcc": 0.7, "bcc_stderr": 0.01, "bcc_per_sample": 0.75,
+              "bcc_per_sample_stderr": 0.02,
+              "bcc_per_category": {"upper": 0.7, "lower": 0.6, "non_cloth": 0.8},
+              "bcc_per_sample_per_category": {"upper": 0.71, "lower": 0.61, "non_cloth": 0.81}}
+    rows = bcc_rows(scores, 0.846, (0.830, 0.820, 0.887))
     assert rows == [
         "| BCC, each photo's accuracies averaged (as the paper) | 0.750 +- 0.020 | 0.846 |",
         "| BCC upper / lower / non-cloth, per photo | 0.710 / 0.610 / 0.810 | "
         "0.830 / 0.820 / 0.887 |",
         "| BCC pooled over all points | 0.700 +- 0.010 | |",
         "| BCC upper / lower / non-cloth, pooled | 0.700 / 0.600 / 0.800 | |"]
+    # scores without the per-photo categories show no row of n/a for them
+    del scores["bcc_per_sample_per_category"]
+    assert bcc_rows(scores, 0.846, (0.830, 0.820, 0.887)) == [rows[0], *rows[2:]]
 
 
 def test_tampered_weights_are_refused(shipped, tmp_path):

@@ -114,7 +114,8 @@ def read_ablation_results(path: str | Path) -> dict[str, dict[str, Any]]:
 #: The ClothNet evaluation's fields ``results.json`` keeps (``clothnet_eval``): all the
 #: report shows, so that a later report can reuse them (:func:`read_clothnet_results`).
 CLOTHNET_KEYS = ("bcc", "bcc_stderr", "bcc_per_sample", "bcc_per_sample_stderr",
-                 "existence_threshold", "existence_acc", "gender_acc", "gender_stderr",
+                 "bcc_per_sample_per_category", "existence_threshold", "existence_acc",
+                 "gender_acc", "gender_stderr",
                  "people", "distinct_people", "gender_tta_views", "gender_acc_plain",
                  "gender_tta_gain_stderr", "bcc_per_category", "existence_per_garment",
                  "code_rms", "bcc_ground_truth_garments", "bcc_ground_truth_per_category",
@@ -212,8 +213,8 @@ def _clothnet_doc(path: Path, weights_sha256: str | None
 #: The kinds of :data:`CLOTHNET_KEYS`' values (each may also be null): counts, per-key
 #: figures, the weights' hash; the others are figures.
 _CLOTHNET_COUNTS = frozenset({"people", "distinct_people", "gender_tta_views"})
-_CLOTHNET_TABLES = frozenset({"bcc_per_category", "existence_per_garment",
-                              "bcc_ground_truth_per_category"})
+_CLOTHNET_TABLES = frozenset({"bcc_per_category", "bcc_per_sample_per_category",
+                              "existence_per_garment", "bcc_ground_truth_per_category"})
 
 
 def _check_clothnet_fields(doc: dict[str, Any], path: Path) -> None:

@@ -39,18 +39,19 @@ def bcc_rows(scores: dict[str, Any], paper: Any, paper_categories: tuple[Any, An
     accuracies, as the release's evaluation does, so they sit beside ours averaged the
     same way (``bcc_per_sample``); the accuracy pooled over all points (``bcc``) follows
     without them. Scores made before the per-photo average was recorded show the pooled
-    figures alone, saying so."""
+    figures alone, saying so; those without its categories, the average alone."""
     def cats(c: dict[str, Any]) -> str:
         return " / ".join(number(c.get(k)) for k in ("upper", "lower", "non_cloth"))
 
     rows = []
     if scores.get("bcc_per_sample") is not None:
-        rows += [f"| BCC, each photo's accuracies averaged (as the paper) | "
-                 f"{number(scores['bcc_per_sample'])}"
-                 f"{plus_minus(scores.get('bcc_per_sample_stderr'))} | {paper} |",
-                 f"| BCC upper / lower / non-cloth, per photo | "
-                 f"{cats(scores.get('bcc_per_sample_per_category') or {})} | "
-                 f"{' / '.join(number(v) for v in paper_categories)} |"]
+        rows.append(f"| BCC, each photo's accuracies averaged (as the paper) | "
+                    f"{number(scores['bcc_per_sample'])}"
+                    f"{plus_minus(scores.get('bcc_per_sample_stderr'))} | {paper} |")
+        if scores.get("bcc_per_sample_per_category"):  # not in every earlier result
+            rows.append(f"| BCC upper / lower / non-cloth, per photo | "
+                        f"{cats(scores['bcc_per_sample_per_category'])} | "
+                        f"{' / '.join(number(v) for v in paper_categories)} |")
     note = "" if rows else f" (the paper's {paper} averages each photo's; not recorded here)"
     return rows + [
         f"| BCC pooled over all points{note} | {number(scores.get('bcc'))}"
