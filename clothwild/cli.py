@@ -525,7 +525,8 @@ def _build_parser() -> argparse.ArgumentParser:
     eopt("clothnet", "--baseline", default=None, metavar="WEIGHTS",
          help="also score these weights (a clothnet.pt or release "
               "snapshot) on the same people and report the differences with "
-              "their paired bootstrap errors (doubles the time)")
+              "their paired bootstrap errors (doubles the time; with "
+              "--garment-fidelity, their garments' distances to the true ones too)")
     eopt(nets, "--no-gender-tta", action="store_true",
          help="score the gender of the plain crop only, as the "
               "paper (default: averaged over the photo pipeline's 6 views, with "

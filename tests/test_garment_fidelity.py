@@ -73,6 +73,57 @@ def test_the_true_codes_lie_on_the_truth_and_zeros_on_the_mean_garment(coded_syn
             assert r["code_spread"] == 0.0 and r["code_correlation"] == 0.0
 
 
+def test_a_baseline_is_compared_person_by_person_without_moving_the_figures(coded_synth,
+                                                                           anny_body):
+    """The true codes against the mean garment's as a baseline: every person's garment
+    is the closer, by the mean garment's whole distance; the figures of the network
+    itself are those of a run without a baseline, and swapping the two flips the sign."""
+    from clothwild.eval.garment_fidelity import garment_fidelity
+    from clothwild.eval.runs import ClothNetRun
+
+    dataset, assets, people = _setup(coded_synth, anny_body)
+    true = [{g["type"]: np.asarray(g["code"]) for g in p["garments"]} for p in people]
+    zeros = [{}] * len(people)
+    alone = garment_fidelity(_FixedCodes(true), dataset, anny_body, assets, resolution=32,
+                             samples=2000)
+    both = garment_fidelity(_FixedCodes(true), dataset, anny_body, assets, resolution=32,
+                            samples=2000, baseline=_FixedCodes(zeros))
+    swapped = garment_fidelity(_FixedCodes(zeros), dataset, anny_body, assets,
+                               resolution=32, samples=2000, baseline=_FixedCodes(true))
+    assert alone["garments"]
+    for g, r in both["garments"].items():
+        b = r["baseline"]
+        assert {k: v for k, v in r.items() if k != "baseline"} == alone["garments"][g], g
+        assert b["people"] == r["people"] and b["clothnet_mm"] == r["clothnet_mm"], g
+        assert b["baseline_mm"] == r["mean_garment_mm"], g  # the zeros decode the mean
+        assert b["difference_mm"] == pytest.approx(r["difference_mm"]) and b["difference_mm"] < 0
+        assert b["closer_share"] == 1.0, g
+        if b["people"] >= 2:
+            assert b["baseline_code_spread"] == 0.0 and b["stderr"] > 0
+        s = swapped["garments"][g]["baseline"]
+        assert s["difference_mm"] == pytest.approx(-b["difference_mm"]), g
+        assert s["closer_share"] == 0.0, g
+        if s["people"] >= 2:
+            assert s["baseline_code_spread"] == pytest.approx(1.0)
+    # the command's summary gives the comparison a line under each garment
+    run = ClothNetRun("synthetic", "d", "val", _Scores(), {"garment_fidelity": both})
+    lines = run.summary().splitlines()
+    g = next(iter(both["garments"]))
+    at = next(i for i, line in enumerate(lines) if line.strip().startswith(f"{g} "))
+    assert "against the baseline" in lines[at + 1] and "closer for 100%" in lines[at + 1]
+
+
+class _Scores:
+    """The fields of :class:`clothwild.eval.clothnet.ClothNetScores` the summary reads."""
+
+    people = distinct_people = 2
+    seconds = 1.0
+    existence_acc = gender_acc = gender_stderr = bcc = bcc_stderr = None
+    existence_per_garment: dict = {}
+    bcc_per_category: dict = {}
+    gender_tta_views = gender_acc_plain = bcc_per_sample = label_fit_steps = None
+
+
 def test_data_without_codes_is_refused(tiny_synth, anny_body):
     from clothwild.api import load_cloth_assets
     from clothwild.data import load_dataset

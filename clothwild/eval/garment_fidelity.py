@@ -23,6 +23,12 @@ the same value) and their correlation, each averaged over the dimensions.
 The true code's garment is the cloth model's rendering of the parameters (about 6 mm
 from the procedural garment itself, README *Cloth model*), so distances of a few
 millimetres are the representation's, not the network's.
+
+With a ``baseline`` network (another ClothNet, e.g. an ablation variant) its codes are
+decoded on the same people beside them, the true and mean garments decoded once for both,
+and each garment's distance is compared person by person: the paired difference and its
+bootstrap error over the people, what tells two networks' 3D garments apart where their
+BCC cannot (the regulariser's ablation, ``docs/EVALUATION.md``).
 """
 
 from __future__ import annotations
@@ -87,7 +93,8 @@ def code_agreement(predicted: np.ndarray, true: np.ndarray) -> dict[str, float |
 def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
                      assets: ClothAssets, *, limit: int | None = None,
                      one_per_person: bool = True, resolution: int = 64,
-                     samples: int = 10_000, progress: bool = False) -> dict[str, Any]:
+                     samples: int = 10_000, progress: bool = False,
+                     baseline: ClothNet | None = None) -> dict[str, Any]:
     """ClothNet's garment codes against the true ones (module docstring).
 
     Args:
@@ -100,6 +107,8 @@ def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
         resolution: Decoding grid resolution.
         samples: Surface samples per mesh for the Chamfer distance.
         progress: Show a progress bar.
+        baseline: Another ClothNet (eval mode) whose codes are decoded on the same people
+            and compared (module docstring); its figures do not change the others'.
 
     Returns:
         ``{"people", "resolution", "garments": {garment: {"people", "clothnet_mm",
@@ -107,7 +116,12 @@ def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
         "stderr" (its paired bootstrap error over the people), "closer_share" (the share
         of people whose ClothNet garment is the closer), "code_spread", "code_correlation"
         (:func:`code_agreement`)}}}``; distances are means over the people wearing the
-        garment, for whom every decode gave a surface.
+        garment, for whom every decode gave a surface. With ``baseline`` each garment
+        also holds ``"baseline": {"people", "clothnet_mm", "baseline_mm",
+        "difference_mm" (ClothNet's minus the baseline's), "stderr" (paired, over the
+        people), "closer_share" (of people whose ClothNet garment is the closer),
+        "baseline_code_spread", "baseline_code_correlation"}``, over the people for whom
+        the baseline's decode gave a surface too.
 
     Raises:
         ValueError: A sample's ground truth names no such person, or holds no code.
@@ -117,6 +131,10 @@ def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
     chosen = _chosen(dataset, limit, one_per_person)
     rows: dict[str, list[tuple[float, float, str]]] = {g: [] for g in FIDELITY_GARMENTS}
     codes: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {g: [] for g in FIDELITY_GARMENTS}
+    # the baseline's: (ClothNet mm, baseline mm, person) and (baseline code, true code)
+    base_rows: dict[str, list[tuple[float, float, str]]] = {g: [] for g in FIDELITY_GARMENTS}
+    base_codes: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {
+        g: [] for g in FIDELITY_GARMENTS}
     bar = None
     if progress:
         from tqdm import tqdm
@@ -128,7 +146,9 @@ def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
         worn = [g for g in person["garments"] if g["type"] in FIDELITY_GARMENTS]
         if worn:
             with torch.no_grad():
-                out = net(collate([s], num_points=max(1, s.num_points))["image"])
+                image = collate([s], num_points=max(1, s.num_points))["image"]
+                out = net(image)
+                base_out = None if baseline is None else baseline(image)
             betas = tuple(float(person["betas"][k]) for k in body.shape_names)
             shape = BodyShape(person["gender"], betas)
         for g in worn:
@@ -148,9 +168,16 @@ def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
                                        (torch.zeros(n_cut), torch.zeros(len(code) - n_cut))))
             if min(len(truth[1]), len(ours[1]), len(mean[1])) == 0:
                 continue
-            rows[name].append((surface_chamfer_mm(ours, truth, samples),
-                               surface_chamfer_mm(mean, truth, samples),
-                               str(s.meta.get("person", i))))
+            who = str(s.meta.get("person", i))
+            ours_mm = surface_chamfer_mm(ours, truth, samples)
+            rows[name].append((ours_mm, surface_chamfer_mm(mean, truth, samples), who))
+            if base_out is not None:
+                z_cut, z_style = base_out.z_cut[name][0], base_out.z_style[name][0]
+                base_codes[name].append((torch.cat([z_cut, z_style]).numpy(), code.numpy()))
+                theirs = decode_garment(assets, name, can, z_cut, z_style, recon)[0]
+                if len(theirs[1]):
+                    base_rows[name].append((ours_mm, surface_chamfer_mm(theirs, truth, samples),
+                                            who))
         if bar is not None:
             bar.update(1)
     if bar is not None:
@@ -169,4 +196,28 @@ def garment_fidelity(net: ClothNet, dataset: Sequence[Sample], body: BodyModel,
                        "closer_share": float((ours_mm < mean_mm).mean()),
                        **code_agreement(np.array([c[0] for c in codes[g]]),
                                         np.array([c[1] for c in codes[g]]))}
+        if baseline is not None:
+            garments[g]["baseline"] = _against_baseline(base_rows[g], base_codes[g])
     return {"people": len(chosen), "resolution": resolution, "garments": garments}
+
+
+def _against_baseline(rows: list[tuple[float, float, str]],
+                      codes: list[tuple[np.ndarray, np.ndarray]]) -> dict[str, Any]:
+    """One garment's comparison with the baseline network (:func:`garment_fidelity`'s
+    ``"baseline"`` entry) from its ``(ClothNet mm, baseline mm, person)`` rows and the
+    baseline's ``(code, true code)`` pairs."""
+    agreement = code_agreement(np.array([c[0] for c in codes]),
+                               np.array([c[1] for c in codes])) if codes else {
+        "code_spread": None, "code_correlation": None}
+    out: dict[str, Any] = {"people": len(rows), "clothnet_mm": None, "baseline_mm": None,
+                           "difference_mm": None, "stderr": None, "closer_share": None,
+                           "baseline_code_spread": agreement["code_spread"],
+                           "baseline_code_correlation": agreement["code_correlation"]}
+    if rows:
+        ours = np.array([r[0] for r in rows])
+        theirs = np.array([r[1] for r in rows])
+        out.update(clothnet_mm=float(ours.mean()), baseline_mm=float(theirs.mean()),
+                   difference_mm=float((ours - theirs).mean()),
+                   stderr=mean_difference_stderr(ours, theirs, keys=[r[2] for r in rows]),
+                   closer_share=float((ours < theirs).mean()))
+    return out

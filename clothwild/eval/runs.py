@@ -267,6 +267,14 @@ class ClothNetRun:
                          f"{r['mean_garment_mm']:.1f} ({r['difference_mm']:+.1f}"
                          f"{plus_minus(r['stderr'], 1)}); code spread "
                          f"{fmt(r['code_spread'])}, correlation {fmt(r['code_correlation'])}")
+            b = r.get("baseline")
+            if b is not None and b["difference_mm"] is not None:
+                lines.append(f"  {'':<10} against the baseline ({b['people']} people): "
+                             f"{b['clothnet_mm']:.1f} mm against {b['baseline_mm']:.1f} "
+                             f"({b['difference_mm']:+.1f}{plus_minus(b['stderr'], 1)}, "
+                             f"closer for {100 * b['closer_share']:.0f}%); the baseline's "
+                             f"code spread {fmt(b['baseline_code_spread'])}, correlation "
+                             f"{fmt(b['baseline_code_correlation'])}")
         if "paired" in doc:
             b, paired = doc["baseline"], doc["paired"]
             lines.append(f"  baseline {self.baseline}: existence {fmt(b['existence_acc'])}, "
@@ -294,9 +302,11 @@ def clothnet_run(data: str, settings: EvalSettings, limit: int | None = None, *,
         label_fit_steps: Also the BCC of codes fitted to the labels in that many steps.
         one_per_person: Each person's first sample only.
         garment_fidelity: Also how far ClothNet's garments lie from the true ones and from
-            the mean garment (synthetic data: it needs the true codes).
+            the mean garment (synthetic data: it needs the true codes); with ``baseline``,
+            also the baseline's garments, paired person by person.
         baseline: Other ClothNet weights scored on the same people, and the paired
-            differences (``doc["baseline"]``, ``doc["paired"]``).
+            differences (``doc["baseline"]``, ``doc["paired"]``; with
+            ``garment_fidelity`` each garment's ``"baseline"`` entry too).
         progress: Progress bars.
 
     Raises:
@@ -316,7 +326,7 @@ def clothnet_run(data: str, settings: EvalSettings, limit: int | None = None, *,
     body = load_body_model(settings.body_model, smpl_dir=settings.smpl_dir)
     assets = load_cloth_assets(settings.cloth_model, body, smplicit_dir=settings.smplicit_dir)
     net = settings.clothnet()
-    base_net = None if baseline is None else load_clothnet_weights(baseline)
+    base_net = None if baseline is None else load_clothnet_weights(baseline).eval()
     dataset = load_dataset(name, root, split, augment=False)
     scores, doc = clothnet_scores(net, dataset, name, body, assets, settings, limit,
                                   label_fit_steps=label_fit_steps,
@@ -325,7 +335,7 @@ def clothnet_run(data: str, settings: EvalSettings, limit: int | None = None, *,
         from clothwild.eval.garment_fidelity import garment_fidelity as fidelity
 
         doc["garment_fidelity"] = fidelity(net, dataset, body, assets, limit=limit,
-                                           progress=progress)
+                                           progress=progress, baseline=base_net)
     if base_net is not None:
         from clothwild.eval.clothnet import compare_clothnet
 
