@@ -221,8 +221,20 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
         "distinct_people": 2, "weights_sha256": clothnet_sha256(),
         "garment_fidelity": fidelity}))
     ablations = tmp_path / "results.json"
-    ablations.write_text(json.dumps({"ablation_densepose": {"bcc": 0.8, "people": 2,
-                                                            "distinct_people": 2}}))
+    ablations.write_text(json.dumps({
+        "ablation_densepose": {"bcc": 0.8, "people": 2, "distinct_people": 2,
+                               "weights": "runs/dp/clothnet.pt"},
+        "ablation_without_regulariser": {"bcc": 0.81, "people": 2, "distinct_people": 2,
+                                         "weights": "runs/wr/clothnet.pt"}}))
+    in_3d = tmp_path / "wr_vs_dp.txt"  # eval clothnet --weights wr --baseline dp --garment-...
+    in_3d.write_text(json.dumps({
+        "bcc": 0.81, "existence_acc": 0.9, "existence_threshold": 0.5,
+        "weights": "runs/wr/clothnet.pt", "baseline": {"weights": "runs/dp/clothnet.pt"},
+        "garment_fidelity": {"people": 2, "resolution": 64, "garments": {"pants": {
+            **fidelity["garments"]["pants"], "baseline": {
+                "people": 2, "clothnet_mm": 8.0, "baseline_mm": 7.0, "difference_mm": 1.0,
+                "stderr": 0.2, "closer_share": 0.0, "baseline_code_spread": 0.5,
+                "baseline_code_correlation": 0.7}}}}}))
     record = {"index": 0, "person": "p0", "result": True, "bcc_key": None, "kp_px": 3.0,
               "kp_mm": 50.0, "methods": {"clothwild": {
                   "cd_mm": 40.0, "surface_cd_mm": 39.0, "seconds": 1.0, "code_seconds": 0.1,
@@ -245,6 +257,7 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
     timing = tmp_path / "timing.json"
     assert cli.main(["eval", "report", "--data", f"{tiny_synth}:val", "--recon-limit", "1",
                      "--clothnet-results", str(earlier), "--ablation-results", str(ablations),
+                     "--ablation-fidelity", str(in_3d),
                      "--records", str(records), "--baselines-from", str(fits),
                      "--seconds-from", str(timing), "--methods", "clothwild",
                      "-o", str(out)]) == 0
@@ -261,8 +274,25 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
             f"--methods clothwild,smplicit_fits --records {timing}") in text
     assert "| pants | 2 | 8.0 | 15.0 | -7.0 +- 0.5 | 100% | 0.60 | 0.60 |" in text
     assert f"These numbers are read from `{earlier}`" in text
+    # the variants' garments in 3D, and the command that compared them
+    assert "| pants | 2 | 8.0 | 7.0 | +1.0 +- 0.2 | 0% | 0.60 / 0.60 | 0.50 / 0.70 |" in text
+    assert (f"# the variants in 3D: read from {in_3d} (--ablation-fidelity); measured there "
+            f"by\nclothwild eval clothnet --data {tiny_synth}:val --limit 2 --one-per-person "
+            "--weights runs/wr/clothnet.pt --baseline runs/dp/clothnet.pt --garment-fidelity "
+            "--existence-threshold 0.5\n") in text
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert doc["garment_fidelity"] == fidelity and doc["clothnet"]["bcc"] == 0.8
+
+
+def test_eval_report_refuses_a_3d_comparison_without_the_variants(tiny_synth, tmp_path,
+                                                                   capsys):
+    """``--ablation-fidelity`` compares two ablation variants: without their scores
+    (``--ablation`` or ``--ablation-results``) it is refused before anything runs."""
+    out = tmp_path / "report"
+    assert main(["eval", "report", "--data", f"{tiny_synth}:val", "--ablation-fidelity",
+                 str(tmp_path / "f.txt"), "-o", str(out)]) == 2
+    assert "needs --ablation or --ablation-results" in capsys.readouterr().err
+    assert not out.exists()
 
 
 def test_held_out_people_default_to_the_val_split():

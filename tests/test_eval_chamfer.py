@@ -796,3 +796,98 @@ def test_eval_lines_are_strict_json():
 
     line = cli._strict_json({"se": float("nan"), "n": [1.0, float("inf")]})
     assert json.loads(line) == {"se": None, "n": [1.0, None]}
+
+
+def _variants_in_3d_output(path, weights="runs/wr/clothnet.pt", baseline="runs/dp/clothnet.pt"):
+    """An ``eval clothnet --weights W --baseline B --garment-fidelity`` output: progress,
+    then the JSON line (the variant farther from the true pants, level on the coat)."""
+    import json
+
+    def garment(mine, base, diff, se):
+        return {"people": 9, "clothnet_mm": mine, "mean_garment_mm": 20.0,
+                "difference_mm": mine - 20.0, "stderr": 0.4, "closer_share": 0.5,
+                "code_spread": 1.4, "code_correlation": 0.3,
+                "baseline": {"people": 9, "clothnet_mm": mine, "baseline_mm": base,
+                             "difference_mm": diff, "stderr": se, "closer_share": 0.2,
+                             "baseline_code_spread": 0.5, "baseline_code_correlation": 0.6}}
+
+    doc = {"bcc": 0.8, "existence_acc": 0.9, "existence_threshold": 0.5, "weights": weights,
+           "baseline": {"bcc": 0.79, "weights": baseline},
+           "garment_fidelity": {"people": 12, "resolution": 64, "garments": {
+               "pants": garment(14.0, 8.0, 6.0, 0.8), "coat": garment(26.0, 25.5, 0.5, 0.9)}}}
+    path.write_text("eval clothnet: 12 people\n" + json.dumps(doc) + "\n")
+    return path
+
+
+def test_two_variants_compared_in_3d_under_the_ablation_claims(tmp_path):
+    """``eval report --ablation-fidelity``: an eval clothnet comparison of two variants'
+    garments (matched to the variants by their weights) becomes a table under the
+    claims, and the regulariser's reading says what it found instead of that BCC cannot
+    see it; results.json keeps it where a later report's ablation reading ignores it."""
+    import json
+    import re
+
+    import pytest
+
+    from clothwild.eval.report import (
+        read_ablation_fidelity,
+        read_ablation_results,
+        write_report,
+    )
+
+    scores = {"existence_acc": 0.91, "gender_acc": 0.96, "bcc": 0.87, "people": 10}
+    recon = {"people": 1, "failures": 0, "methods": {}}
+    ablations = {"densepose": {"bcc": 0.80, "bcc_stderr": 0.005, "code_rms": 0.4,
+                               "weights": "runs/dp/clothnet.pt"},
+                 "without_regulariser": {"bcc": 0.81, "bcc_stderr": 0.005, "code_rms": 4.5,
+                                         "weights": "runs/./wr/clothnet.pt",
+                                         "bcc_paired_stderr": {"densepose": 0.004}}}
+    out = _variants_in_3d_output(tmp_path / "wr_vs_dp.txt")
+    fid = read_ablation_fidelity(out, ablations)
+    assert (fid["variant"], fid["baseline_variant"]) == ("without_regulariser", "densepose")
+    assert fid["garments"]["pants"]["difference_mm"] == 6.0
+    assert fid["garments"]["pants"]["code_spread"] == 1.4
+    text = write_report(tmp_path / "r", scores, recon, [], ablations=ablations,
+                        ablation_fidelity=fid,
+                        ablation_fidelity_source="wr_vs_dp.txt").read_text()
+    assert ("| pants | 9 | 14.0 | 8.0 | +6.0 +- 0.8 | 20% | 1.40 / 0.30 | 0.50 / 0.60 |"
+            in text)
+    assert ("its garments are farther from the true garments than densepose's beyond twice "
+            "the error: pants +6.0 +- 0.8 mm; level within the noise: coat +0.5 +- 0.9 mm."
+            in text)
+    assert "not of this variant" not in text and "Read from `wr_vs_dp.txt`" in text
+    doc = json.loads((tmp_path / "r" / "results.json").read_text())
+    assert doc["variants_in_3d"]["variant"] == "without_regulariser"
+    assert set(read_ablation_results(tmp_path / "r" / "results.json")) == set(ablations)
+    # the same comparison made the other way round reads the same
+    back = read_ablation_fidelity(_variants_in_3d_output(
+        tmp_path / "dp_vs_wr.txt", "runs/dp/clothnet.pt", "runs/wr/clothnet.pt"), ablations)
+    for g in back["garments"].values():
+        g["difference_mm"] = -g["difference_mm"]
+    again = write_report(tmp_path / "r2", scores, recon, [], ablations=ablations,
+                         ablation_fidelity=back).read_text()
+    assert ("its garments are farther from the true garments than densepose's beyond twice "
+            "the error: pants +6.0 +- 0.8 mm; level within the noise: coat +0.5 +- 0.9 mm."
+            in again)
+    # and where densepose's garments are the farther, those without the regulariser closer
+    back["garments"]["pants"]["difference_mm"] = 6.0
+    closer = write_report(tmp_path / "r4", scores, recon, [], ablations=ablations,
+                          ablation_fidelity=back).read_text()
+    assert ("its garments are closer to them than densepose's beyond twice the error: pants "
+            "-6.0 +- 0.8 mm" in closer)
+    # without it, the reading says nothing here measured the 3D question
+    plain = write_report(tmp_path / "r3", scores, recon, [], ablations=ablations).read_text()
+    assert "not of this variant" in plain
+    for bad, needle in (
+            (_variants_in_3d_output(tmp_path / "x.txt", "runs/other.pt"),
+             "its --weights weights runs/other.pt are none of the ablation variants'"),
+            (_variants_in_3d_output(tmp_path / "y.txt", "runs/dp/clothnet.pt"),
+             "compares densepose with itself")):
+        with pytest.raises(ValueError, match=re.escape(needle)) as e:
+            read_ablation_fidelity(bad, ablations)
+        assert bad.name in str(e.value)
+    plain_eval = tmp_path / "plain.txt"
+    plain_eval.write_text(json.dumps({"bcc": 0.8, "existence_acc": 0.9,
+                                      "weights": "runs/dp/clothnet.pt"}))
+    with pytest.raises(ValueError, match="--baseline B --garment-fidelity"):
+        read_ablation_fidelity(plain_eval, ablations)

@@ -23,6 +23,7 @@ evaluation recorded it.
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 from typing import Any
 
@@ -38,7 +39,8 @@ from clothwild.io.markdown import plus_minus as _pm
 __all__ = ["ABLATIONS", "ABLATION_KEYS", "CLOTHNET_KEYS", "CONTROLS", "PAIRED_KEYS", "PAPER",
            "ablation_commands", "ablation_notes", "ablation_order", "bar_chart",
            "bcc_breakdown_lines", "breakdown_lines", "fidelity_lines", "pw3d_lines",
-           "read_ablation_results", "read_clothnet_results", "read_garment_fidelity",
+           "read_ablation_fidelity", "read_ablation_results", "read_clothnet_results",
+           "read_garment_fidelity",
            "regulariser_reading", "write_report"]
 
 #: The paper's figures (REFERENCE.md §5): CD on 3DPW (mm), BCC on MSCOCO, s per image.
@@ -172,6 +174,87 @@ def read_garment_fidelity(path: str | Path, weights_sha256: str | None = None
         raise ValueError(f"{path}: expected garment_fidelity with people, resolution and "
                          "garments")
     return fidelity
+
+
+def read_ablation_fidelity(path: str | Path, ablations: dict[str, dict[str, Any]]
+                           ) -> dict[str, Any]:
+    """Two ablation variants' garments in 3D, from ``clothwild eval clothnet --weights A
+    --baseline B --garment-fidelity`` (its output or last JSON line), A and B the
+    ``weights`` of two of ``ablations``' entries (:func:`read_ablation_results` or
+    :func:`clothwild.eval.ablation.evaluate_ablations` with the weights named).
+
+    Returns:
+        ``{"variant", "baseline_variant", "people", "resolution", "garments": {garment:
+        the ``"baseline"`` entry of
+        :func:`clothwild.eval.garment_fidelity.garment_fidelity`, with the variant's own
+        ``code_spread`` and ``code_correlation``}}``.
+
+    Raises:
+        ValueError: Naming the file: not such an output (no fidelity with a baseline, no
+            weights recorded), or its weights are not two of the variants'.
+    """
+    scores, outer = _clothnet_doc(Path(path), None)
+    fidelity = scores.get("garment_fidelity", outer.get("garment_fidelity"))
+    base = scores.get("baseline")
+    garments = (fidelity or {}).get("garments") if isinstance(fidelity, dict) else None
+    if not isinstance(garments, dict) or not isinstance(base, dict) or not all(
+            isinstance(r, dict) and isinstance(r.get("baseline"), dict)
+            for r in garments.values()):
+        raise ValueError(f"{path}: expected the output of clothwild eval clothnet --weights "
+                         "A --baseline B --garment-fidelity (its garments compared with the "
+                         "baseline's)")
+
+    def variant(weights: Any, option: str) -> str:
+        if not isinstance(weights, str):
+            raise ValueError(f"{path}: records no {option} weights (an eval clothnet output "
+                             "written before it recorded them)")
+        for name, entry in ablations.items():
+            if entry.get("weights") and os.path.normpath(str(entry["weights"])) == \
+                    os.path.normpath(weights):
+                return name
+        known = ", ".join(f"{n}={e['weights']}" for n, e in ablations.items()
+                          if e.get("weights")) or "none with weights"
+        raise ValueError(f"{path}: its {option} weights {weights} are none of the ablation "
+                         f"variants' ({known})")
+
+    a, b = variant(scores.get("weights"), "--weights"), variant(base.get("weights"),
+                                                                "--baseline")
+    if a == b:
+        raise ValueError(f"{path}: compares {a} with itself")
+    return {"variant": a, "baseline_variant": b, "people": fidelity.get("people"),
+            "resolution": fidelity.get("resolution"),
+            "existence_threshold": scores.get("existence_threshold"),
+            "garments": {g: {**r["baseline"], "code_spread": r.get("code_spread"),
+                             "code_correlation": r.get("code_correlation")}
+                         for g, r in garments.items()}}
+
+
+def ablation_fidelity_lines(fid: dict[str, Any], source: str | None = None) -> list[str]:
+    """Markdown of :func:`read_ablation_fidelity`'s comparison: each garment's distance to
+    the true garment for the two variants, person by person (``source``: the run it was
+    read from)."""
+    a, b = fid["variant"], fid["baseline_variant"]
+    lines = ["", f"In 3D (synthetic ground truth only; `eval clothnet --garment-fidelity "
+             f"--baseline`): {a}'s and {b}'s codes for every garment each of the first "
+             f"{fid['people']} test people truly wears, decoded around the true canonical "
+             f"body ({fid['resolution']}^3), their distance to the true code's garment "
+             "(symmetric surface Chamfer distance, mm), paired over the people:", "",
+             f"| garment | people | {a} (mm) | {b} (mm) | {a} - {b} | {a} closer | "
+             f"{a}'s code spread / correlation | {b}'s |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for g, r in fid["garments"].items():
+        if r.get("difference_mm") is None:
+            continue
+        lines.append(
+            f"| {g} | {r['people']} | {_f(r['clothnet_mm'], 1)} | {_f(r['baseline_mm'], 1)} "
+            f"| {r['difference_mm']:+.1f}{_pm(r.get('stderr'), 1)} | "
+            f"{100 * r['closer_share']:.0f}% | {_f(r.get('code_spread'), 2)} / "
+            f"{_f(r.get('code_correlation'), 2)} | "
+            f"{_f(r.get('baseline_code_spread'), 2)} / "
+            f"{_f(r.get('baseline_code_correlation'), 2)} |")
+    if source:
+        lines += ["", f"Read from `{source}` (`--ablation-fidelity`)."]
+    return lines
 
 
 def _clothnet_doc(path: Path, weights_sha256: str | None
@@ -379,13 +462,16 @@ def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
     return out
 
 
-def regulariser_reading(ablations: dict[str, dict[str, Any]], holds: bool) -> list[str]:
+def regulariser_reading(ablations: dict[str, dict[str, Any]], holds: bool,
+                        fidelity: dict[str, Any] | None = None) -> list[str]:
     """Why "without the regulariser clearly worst" fails, read off the variants' own
     figures (the issue asks the report to say so plainly, and why): where the codes
     trained without the regulariser moved far from the prior (code RMS over twice the
     DensePose variant's) and BCC did not fall, the regulariser's harm is not one BCC sees
     on this cloth model; where they did not move, the variant did not test it. Nothing
-    when the claim holds or the figures are missing."""
+    when the claim holds or the figures are missing. ``fidelity``
+    (:func:`read_ablation_fidelity`): where it compares the variant without the
+    regulariser in 3D, what that comparison found is said instead of that BCC cannot."""
     free = ablations.get("without_regulariser") or {}
     ref = next((k for k in ("densepose", "densepose+silhouette", "silhouette")
                 if (ablations.get(k) or {}).get("code_rms") is not None), None)
@@ -400,11 +486,43 @@ def regulariser_reading(ablations: dict[str, dict[str, Any]], holds: bool) -> li
                 "decoder still makes garments (its BCC 0.381 without it); clothwild's cloth "
                 "model, trained on whitened codes, decodes garments at these codes that "
                 "cover the body as well by BCC's measure. What BCC does not measure is "
-                "whether they are plausible in 3D (the garment fidelity above is of the "
-                "shipped ClothNet, not of this variant)."]
+                "whether they are plausible in 3D"
+                + _in_3d(fidelity)]
     return ["", f"Why the regulariser's claim does not hold here: without it the codes stay "
             f"near the others' (RMS {r_free:.2f} against {ref}'s {r_ref:.2f}), so in these "
             "steps the variant did not reach what the regulariser prevents."]
+
+
+def _in_3d(fidelity: dict[str, Any] | None) -> str:
+    """The end of :func:`regulariser_reading`'s sentence on the 3D question: what
+    ``fidelity`` found when it compares the variant without the regulariser, else that
+    nothing here measured it."""
+    pair = None if fidelity is None else (fidelity["variant"], fidelity["baseline_variant"])
+    if pair is None or "without_regulariser" not in pair:
+        return (" (the garment fidelity above is of the shipped ClothNet, not of this "
+                "variant).")
+    sign = 1 if pair[0] == "without_regulariser" else -1
+    other = pair[1] if sign == 1 else pair[0]
+    worse, better, level = [], [], []
+    for g, r in fidelity["garments"].items():
+        d, se = r.get("difference_mm"), r.get("stderr")
+        if d is None:
+            continue
+        d = sign * d
+        text = f"{g} {d:+.1f}{_pm(se, 1)} mm"
+        (level if _within_noise(d, se) or se is None else worse if d > 0 else better
+         ).append(text)
+    found = []
+    if worse:
+        found.append(f"farther from the true garments than {other}'s beyond twice the "
+                     f"error: {', '.join(worse)}")
+    if better:
+        found.append(f"closer to them than {other}'s beyond twice the error: "
+                     f"{', '.join(better)}")
+    if level:
+        found.append(f"level within the noise: {', '.join(level)}")
+    return ("; measured on the synthetic ground truth (the table below), its garments are "
+            + "; ".join(found) + ".") if found else "."
 
 
 def ablation_order(bcc: dict[str, float], margin: float = 0.02,
@@ -738,7 +856,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                  ablation_notes: str = "", clothnet_source: str | None = None,
                  fidelity: dict[str, Any] | None = None,
                  fidelity_source: str | None = None,
-                 pw3d: dict[str, Any] | None = None) -> Path:
+                 pw3d: dict[str, Any] | None = None,
+                 ablation_fidelity: dict[str, Any] | None = None,
+                 ablation_fidelity_source: str | None = None) -> Path:
     """Write ``RESULTS.md``, ``results.json`` and ``cd.png`` into ``out``.
 
     Args:
@@ -763,6 +883,10 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         pw3d: :func:`clothwild.eval.pw3d.evaluate_pw3d`'s result, when the user has 3DPW:
             a section of its own beside the paper's 3DPW column (kept in
             ``results.json`` as ``pw3d``).
+        ablation_fidelity: :func:`read_ablation_fidelity`'s comparison of two variants'
+            garments in 3D, a table under the ablation claims (kept in ``results.json``
+            as ``variants_in_3d``); ``ablation_fidelity_source``: the file it was
+            read from.
 
     Returns:
         The ``RESULTS.md`` path.
@@ -799,6 +923,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         results["bcc_breakdown"] = recon["bcc_breakdown"]
     if fidelity:
         results["garment_fidelity"] = fidelity
+    if ablation_fidelity:  # not "ablation_...": those keys are the variants' own
+        results["variants_in_3d"] = ablation_fidelity
     for name, v in (ablations or {}).items():
         results[f"ablation_{name}"] = {k: v.get(k) for k in ABLATION_KEYS}
     if pw3d is not None:
@@ -966,7 +1092,10 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                   for c, ok, d in claims]
         lines += _control_reading(ablations)
         lines += regulariser_reading(ablations, all(
-            ok for c, ok, _ in claims if c.startswith("without the regulariser")))
+            ok for c, ok, _ in claims if c.startswith("without the regulariser")),
+            ablation_fidelity)
+        if ablation_fidelity:
+            lines += ablation_fidelity_lines(ablation_fidelity, ablation_fidelity_source)
         if ablation_notes:
             lines += ["", ablation_notes]
     else:

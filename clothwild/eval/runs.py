@@ -331,6 +331,8 @@ def clothnet_run(data: str, settings: EvalSettings, limit: int | None = None, *,
     scores, doc = clothnet_scores(net, dataset, name, body, assets, settings, limit,
                                   label_fit_steps=label_fit_steps,
                                   one_per_person=one_per_person, progress=progress)
+    if settings.weights:  # which file these are (a report matches ablation variants by it)
+        doc["weights"] = str(settings.weights)
     if garment_fidelity:
         from clothwild.eval.garment_fidelity import garment_fidelity as fidelity
 
@@ -554,6 +556,10 @@ class ReportConfig:
             scores from instead (their trainings take hours).
         clothnet_results: An earlier ``eval clothnet`` output or report of the same
             weights to read the ClothNet part (and its garment fidelity) from.
+        ablation_fidelity: An ``eval clothnet --weights A --baseline B
+            --garment-fidelity`` output, A and B two of the variants' weights: their
+            garments compared in 3D (:func:`~clothwild.eval.report.read_ablation_fidelity`),
+            a table under the ablation claims.
         notes: Markdown appended under Notes.
         pw3d: 3DPW's ``DIR[:SPLIT]``: also the paper's CD there, a section of its own (of
             the ``methods`` 3DPW runs; all of its own where none are).
@@ -574,6 +580,7 @@ class ReportConfig:
     ablations: Mapping[str, PathLike] = field(default_factory=dict)
     ablation_results: str | None = None
     clothnet_results: str | None = None
+    ablation_fidelity: str | None = None
     notes: str = ""
     pw3d: str | None = None
     pw3d_records: str | None = None
@@ -596,9 +603,10 @@ class ReportRun:
 
     Attributes:
         path: ``RESULTS.md``.
-        doc: ``{"clothnet", "reconstruct", "ablations", "garment_fidelity", "pw3d"}``: the
-            ClothNet scores, the reconstruction result, the variants' scores, the garment
-            fidelity table and the 3DPW result (``None`` where not run).
+        doc: ``{"clothnet", "reconstruct", "ablations", "garment_fidelity", "pw3d",
+            "variants_in_3d"}``: the ClothNet scores, the reconstruction result, the
+            variants' scores, the garment fidelity table, the 3DPW result and two variants'
+            garments compared in 3D (``None`` where not run).
     """
 
     path: Path
@@ -621,8 +629,8 @@ def _check_ablations(ablations: Mapping[str, PathLike]) -> dict[str, Path]:
 
 def _commands(config: ReportConfig, settings: EvalSettings, clothnet_doc: dict[str, Any],
               recon: dict[str, Any], methods: tuple[str, ...], fidelity_read: bool,
-              pw3d_src: tuple[str, str] | None, ablations: dict[str, dict[str, Any]]
-              ) -> list[str]:
+              pw3d_src: tuple[str, str] | None, ablations: dict[str, dict[str, Any]],
+              in_3d: dict[str, Any] | None = None) -> list[str]:
     """The commands that reproduce each number of the report, in the order it was made."""
     from clothwild.eval.report import ablation_commands, threshold_option
 
@@ -678,9 +686,17 @@ def _commands(config: ReportConfig, settings: EvalSettings, clothnet_doc: dict[s
         commands.append(f"clothwild eval reconstruct --data pw3d:{pw3d_src[0]}:{pw3d_src[1]}"
                         + (f" --limit {rlim}" if rlim else "") + weights
                         + "".join(f" {flag} {value}" for flag, value in options if value))
-    return commands + ablation_commands(config.data, ablations, config.ablation_results,
-                                        options=weights.replace(
-                                            f" --weights {settings.weights}", "") + batch)
+    commands += ablation_commands(config.data, ablations, config.ablation_results,
+                                  options=weights.replace(
+                                      f" --weights {settings.weights}", "") + batch)
+    if in_3d is not None:  # the variants' garments in 3D, an eval of its own
+        a, b = (ablations[in_3d[k]]["weights"] for k in ("variant", "baseline_variant"))
+        commands += [f"# the variants in 3D: read from {config.ablation_fidelity} "
+                     "(--ablation-fidelity); measured there by",
+                     f"clothwild eval clothnet --data {config.data} --limit "
+                     f"{in_3d['people']} --one-per-person --weights {a} --baseline {b} "
+                     "--garment-fidelity" + threshold_option(in_3d)]
+    return commands
 
 
 def _pw3d_methods(config: ReportConfig, methods: tuple[str, ...]) -> tuple[str, ...]:
@@ -749,6 +765,7 @@ def make_report(config: ReportConfig, settings: EvalSettings | None = None, *,
     from clothwild.eval.reconstruct import METHODS, check_methods
     from clothwild.eval.report import (
         ablation_notes,
+        read_ablation_fidelity,
         read_ablation_results,
         read_clothnet_results,
         read_garment_fidelity,
@@ -782,6 +799,15 @@ def make_report(config: ReportConfig, settings: EvalSettings | None = None, *,
         raise ValueError("--ablation and --ablation-results: give one of them")
     reused = (read_ablation_results(config.ablation_results) if config.ablation_results
               else None)
+    if config.ablation_fidelity is not None and not (variants or reused):
+        raise ValueError("--ablation-fidelity compares ablation variants: it needs "
+                         "--ablation or --ablation-results")
+    in_3d = None
+    if config.ablation_fidelity is not None and reused is not None:
+        in_3d = read_ablation_fidelity(config.ablation_fidelity, reused)  # before hours
+    elif config.ablation_fidelity is not None:  # checked against the weights given
+        in_3d = read_ablation_fidelity(config.ablation_fidelity,
+                                       {v: {"weights": str(p)} for v, p in variants.items()})
     doc = fidelity = None
     if config.clothnet_results is not None:  # and its garment fidelity, where it has one
         sha = settings.weights_sha256()
@@ -826,12 +852,14 @@ def make_report(config: ReportConfig, settings: EvalSettings | None = None, *,
                            pw3d_list=config.pw3d_list, pw3d_pose2pose=config.pw3d_pose2pose,
                            progress=progress)
     commands = _commands(config, settings, doc, recon, methods, fidelity_read, pw3d_src,
-                         ablations)
+                         ablations, in_3d)
     path = write_report(config.out, doc, recon, commands, ablations=ablations or None,
                         notes=config.notes,
                         ablation_notes=ablation_notes(ablations, config.ablation_results),
                         clothnet_source=config.clothnet_results, fidelity=fidelity,
                         fidelity_source=config.clothnet_results if fidelity_read else None,
-                        pw3d=pw3d)
+                        pw3d=pw3d, ablation_fidelity=in_3d,
+                        ablation_fidelity_source=config.ablation_fidelity)
     return ReportRun(path, {"clothnet": doc, "reconstruct": recon, "ablations": ablations,
-                            "garment_fidelity": fidelity, "pw3d": pw3d})
+                            "garment_fidelity": fidelity, "pw3d": pw3d,
+                            "variants_in_3d": in_3d})
