@@ -855,6 +855,7 @@ def test_two_variants_compared_in_3d_under_the_ablation_claims(tmp_path):
     assert ("its garments are farther from the true garments than densepose's beyond twice "
             "the error: pants +6.0 +- 0.8 mm; level within the noise: coat +0.5 +- 0.9 mm."
             in text)
+    assert "So the regulariser matters here too" not in text  # the coat is level
     assert "not of this variant" not in text and "Read from `wr_vs_dp.txt`" in text
     doc = json.loads((tmp_path / "r" / "results.json").read_text())
     assert doc["variants_in_3d"]["variant"] == "without_regulariser"
@@ -875,6 +876,13 @@ def test_two_variants_compared_in_3d_under_the_ablation_claims(tmp_path):
                           ablation_fidelity=back).read_text()
     assert ("its garments are closer to them than densepose's beyond twice the error: pants "
             "-6.0 +- 0.8 mm" in closer)
+    # every garment farther beyond its error: the reading says what follows
+    back["garments"]["pants"]["difference_mm"] = -6.0
+    back["garments"]["coat"]["difference_mm"] = -2.5
+    worse = write_report(tmp_path / "r5", scores, recon, [], ablations=ablations,
+                         ablation_fidelity=back).read_text()
+    assert ("pants +6.0 +- 0.8 mm, coat +2.5 +- 0.9 mm. So the regulariser matters here too, "
+            "for the garments' shape in 3D, which BCC does not score." in worse)
     # without it, the reading says nothing here measured the 3D question
     plain = write_report(tmp_path / "r3", scores, recon, [], ablations=ablations).read_text()
     assert "not of this variant" in plain

@@ -521,8 +521,12 @@ def _in_3d(fidelity: dict[str, Any] | None) -> str:
                      f"{', '.join(better)}")
     if level:
         found.append(f"level within the noise: {', '.join(level)}")
+    if not found:
+        return "."
+    verdict = (" So the regulariser matters here too, for the garments' shape in 3D, which "
+               "BCC does not score." if worse and not (better or level) else "")
     return ("; measured on the synthetic ground truth (the table below), its garments are "
-            + "; ".join(found) + ".") if found else "."
+            + "; ".join(found) + "." + verdict)
 
 
 def ablation_order(bcc: dict[str, float], margin: float = 0.02,
