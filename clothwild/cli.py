@@ -481,11 +481,11 @@ def _build_parser() -> argparse.ArgumentParser:
          help="take the ablation variants' scores from an earlier report's "
               "results.json instead of evaluating --ablation weights (their "
               "trainings take hours); the report says where they come from")
-    eopt("report", "--ablation-fidelity", default=None, metavar="FILE",
+    eopt("report", "--ablation-fidelity", action="append", default=[], metavar="FILE",
          help="the output of `eval clothnet --weights A --baseline B "
               "--garment-fidelity`, A and B two ablation variants' weights: their "
               "garments compared in 3D on the synthetic ground truth, a table under "
-              "the ablation claims")
+              "the ablation claims (repeatable: one comparison each)")
     eopt("report", "--clothnet-results", default=None, metavar="FILE",
          help="take the ClothNet part's scores from an earlier `eval "
               "clothnet` (its output) or report (its output or results.json) of "
@@ -852,7 +852,7 @@ def _run_eval_report(args: argparse.Namespace) -> int:
         records=args.records, baselines_from=args.baselines_from,
         seconds_from=args.seconds_from, ablations=_ablation_weights(args.ablation),
         ablation_results=args.ablation_results, clothnet_results=args.clothnet_results,
-        ablation_fidelity=args.ablation_fidelity,
+        ablation_fidelity=tuple(args.ablation_fidelity),
         notes=_read_notes(args.notes), pw3d=args.pw3d, pw3d_records=args.pw3d_records,
         pw3d_list=args.pw3d_list, pw3d_pose2pose=args.pw3d_pose2pose)
     run = make_report(config, _eval_settings(args))

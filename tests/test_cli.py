@@ -276,8 +276,9 @@ def test_eval_report_from_earlier_runs_names_their_commands(tiny_synth, tmp_path
     assert f"These numbers are read from `{earlier}`" in text
     # the variants' garments in 3D, and the command that compared them
     assert "| pants | 2 | 8.0 | 7.0 | +1.0 +- 0.2 | 0% | 0.60 / 0.60 | 0.50 / 0.70 |" in text
-    assert (f"# the variants in 3D: read from {in_3d} (--ablation-fidelity); measured there "
-            f"by\nclothwild eval clothnet --data {tiny_synth}:val --limit 2 --one-per-person "
+    assert (f"# without_regulariser against densepose in 3D: read from {in_3d} "
+            f"(--ablation-fidelity); measured there by\nclothwild eval clothnet --data "
+            f"{tiny_synth}:val --limit 2 --one-per-person "
             "--weights runs/wr/clothnet.pt --baseline runs/dp/clothnet.pt --garment-fidelity "
             "--existence-threshold 0.5\n") in text
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])

@@ -848,17 +848,17 @@ def test_two_variants_compared_in_3d_under_the_ablation_claims(tmp_path):
     assert fid["garments"]["pants"]["difference_mm"] == 6.0
     assert fid["garments"]["pants"]["code_spread"] == 1.4
     text = write_report(tmp_path / "r", scores, recon, [], ablations=ablations,
-                        ablation_fidelity=fid,
-                        ablation_fidelity_source="wr_vs_dp.txt").read_text()
+                        ablation_fidelity=[fid]).read_text()
     assert ("| pants | 9 | 14.0 | 8.0 | +6.0 +- 0.8 | 20% | 1.40 / 0.30 | 0.50 / 0.60 |"
             in text)
     assert ("its garments are farther from the true garments than densepose's beyond twice "
-            "the error: pants +6.0 +- 0.8 mm; level within the noise: coat +0.5 +- 0.9 mm."
-            in text)
+            "the error: pants +6.0 +- 0.8 mm; level with densepose's within the noise: coat +0.5 "
+            "+- 0.9 mm." in text)
     assert "So the regulariser matters here too" not in text  # the coat is level
-    assert "not of this variant" not in text and "Read from `wr_vs_dp.txt`" in text
+    assert "not of this variant" not in text
+    assert f"Read from `{out}` (`--ablation-fidelity`)." in text
     doc = json.loads((tmp_path / "r" / "results.json").read_text())
-    assert doc["variants_in_3d"]["variant"] == "without_regulariser"
+    assert [f["variant"] for f in doc["variants_in_3d"]] == ["without_regulariser"]
     assert set(read_ablation_results(tmp_path / "r" / "results.json")) == set(ablations)
     # the same comparison made the other way round reads the same
     back = read_ablation_fidelity(_variants_in_3d_output(
@@ -866,23 +866,36 @@ def test_two_variants_compared_in_3d_under_the_ablation_claims(tmp_path):
     for g in back["garments"].values():
         g["difference_mm"] = -g["difference_mm"]
     again = write_report(tmp_path / "r2", scores, recon, [], ablations=ablations,
-                         ablation_fidelity=back).read_text()
+                         ablation_fidelity=[back]).read_text()
     assert ("its garments are farther from the true garments than densepose's beyond twice "
-            "the error: pants +6.0 +- 0.8 mm; level within the noise: coat +0.5 +- 0.9 mm."
-            in again)
+            "the error: pants +6.0 +- 0.8 mm; level with densepose's within the noise: coat "
+            "+0.5 +- 0.9 mm." in again)
+    # and under the table, the same seen from the variant the file was run on
+    assert ("In 3D, densepose's garments are closer to them than without_regulariser's "
+            "beyond twice the error: pants -6.0 +- 0.8 mm; level with "
+            "without_regulariser's within the noise: coat -0.5 +- 0.9 mm." in again)
     # and where densepose's garments are the farther, those without the regulariser closer
     back["garments"]["pants"]["difference_mm"] = 6.0
     closer = write_report(tmp_path / "r4", scores, recon, [], ablations=ablations,
-                          ablation_fidelity=back).read_text()
+                          ablation_fidelity=[back]).read_text()
     assert ("its garments are closer to them than densepose's beyond twice the error: pants "
             "-6.0 +- 0.8 mm" in closer)
     # every garment farther beyond its error: the reading says what follows
     back["garments"]["pants"]["difference_mm"] = -6.0
     back["garments"]["coat"]["difference_mm"] = -2.5
     worse = write_report(tmp_path / "r5", scores, recon, [], ablations=ablations,
-                         ablation_fidelity=back).read_text()
+                         ablation_fidelity=[back]).read_text()
     assert ("pants +6.0 +- 0.8 mm, coat +2.5 +- 0.9 mm. So the regulariser matters here too, "
             "for the garments' shape in 3D, which BCC does not score." in worse)
+    # several comparisons: a table each, the regulariser read off the first that has it
+    both = write_report(tmp_path / "r6", scores, recon, [], ablations=ablations,
+                        ablation_fidelity=[fid, back]).read_text()
+    assert both.count("(`--ablation-fidelity`).") == 2
+    assert both.count("| pants | 9 | 14.0 | 8.0 |") == 2
+    from clothwild.eval.runs import ReportConfig
+
+    with pytest.raises(ValueError, match="tuple of files"):
+        ReportConfig(data="d", ablation_fidelity="wr_vs_dp.txt")
     # without it, the reading says nothing here measured the 3D question
     plain = write_report(tmp_path / "r3", scores, recon, [], ablations=ablations).read_text()
     assert "not of this variant" in plain

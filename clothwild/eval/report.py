@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -184,7 +185,8 @@ def read_ablation_fidelity(path: str | Path, ablations: dict[str, dict[str, Any]
     :func:`clothwild.eval.ablation.evaluate_ablations` with the weights named).
 
     Returns:
-        ``{"variant", "baseline_variant", "people", "resolution", "garments": {garment:
+        ``{"variant", "baseline_variant", "source" (``path``), "people", "resolution",
+        "existence_threshold", "garments": {garment:
         the ``"baseline"`` entry of
         :func:`clothwild.eval.garment_fidelity.garment_fidelity`, with the variant's own
         ``code_spread`` and ``code_correlation``}}``.
@@ -221,7 +223,8 @@ def read_ablation_fidelity(path: str | Path, ablations: dict[str, dict[str, Any]
                                                                 "--baseline")
     if a == b:
         raise ValueError(f"{path}: compares {a} with itself")
-    return {"variant": a, "baseline_variant": b, "people": fidelity.get("people"),
+    return {"variant": a, "baseline_variant": b, "source": str(path),
+            "people": fidelity.get("people"),
             "resolution": fidelity.get("resolution"),
             "existence_threshold": scores.get("existence_threshold"),
             "garments": {g: {**r["baseline"], "code_spread": r.get("code_spread"),
@@ -229,10 +232,10 @@ def read_ablation_fidelity(path: str | Path, ablations: dict[str, dict[str, Any]
                          for g, r in garments.items()}}
 
 
-def ablation_fidelity_lines(fid: dict[str, Any], source: str | None = None) -> list[str]:
+def ablation_fidelity_lines(fid: dict[str, Any]) -> list[str]:
     """Markdown of :func:`read_ablation_fidelity`'s comparison: each garment's distance to
-    the true garment for the two variants, person by person (``source``: the run it was
-    read from)."""
+    the true garment for the two variants, person by person, what it found in a sentence,
+    and the file it was read from."""
     a, b = fid["variant"], fid["baseline_variant"]
     lines = ["", f"In 3D (synthetic ground truth only; `eval clothnet --garment-fidelity "
              f"--baseline`): {a}'s and {b}'s codes for every garment each of the first "
@@ -252,8 +255,11 @@ def ablation_fidelity_lines(fid: dict[str, Any], source: str | None = None) -> l
             f"{_f(r.get('code_correlation'), 2)} | "
             f"{_f(r.get('baseline_code_spread'), 2)} / "
             f"{_f(r.get('baseline_code_correlation'), 2)} |")
-    if source:
-        lines += ["", f"Read from `{source}` (`--ablation-fidelity`)."]
+    found = _in_3d(fid, a)
+    if found:
+        lines += ["", f"In 3D, {a}'s garments are {found}."]
+    if fid.get("source"):
+        lines += ["", f"Read from `{fid['source']}` (`--ablation-fidelity`)."]
     return lines
 
 
@@ -463,15 +469,15 @@ def _control_reading(ablations: dict[str, dict[str, Any]]) -> list[str]:
 
 
 def regulariser_reading(ablations: dict[str, dict[str, Any]], holds: bool,
-                        fidelity: dict[str, Any] | None = None) -> list[str]:
+                        fidelity: Sequence[dict[str, Any]] = ()) -> list[str]:
     """Why "without the regulariser clearly worst" fails, read off the variants' own
     figures (the issue asks the report to say so plainly, and why): where the codes
     trained without the regulariser moved far from the prior (code RMS over twice the
     DensePose variant's) and BCC did not fall, the regulariser's harm is not one BCC sees
     on this cloth model; where they did not move, the variant did not test it. Nothing
     when the claim holds or the figures are missing. ``fidelity``
-    (:func:`read_ablation_fidelity`): where it compares the variant without the
-    regulariser in 3D, what that comparison found is said instead of that BCC cannot."""
+    (:func:`read_ablation_fidelity`'s comparisons): where one compares the variant without
+    the regulariser in 3D, what it found is said instead of that BCC cannot."""
     free = ablations.get("without_regulariser") or {}
     ref = next((k for k in ("densepose", "densepose+silhouette", "silhouette")
                 if (ablations.get(k) or {}).get("code_rms") is not None), None)
@@ -486,32 +492,54 @@ def regulariser_reading(ablations: dict[str, dict[str, Any]], holds: bool,
                 "decoder still makes garments (its BCC 0.381 without it); clothwild's cloth "
                 "model, trained on whitened codes, decodes garments at these codes that "
                 "cover the body as well by BCC's measure. What BCC does not measure is "
-                "whether they are plausible in 3D"
-                + _in_3d(fidelity)]
+                "whether they are plausible in 3D" + _regulariser_in_3d(fidelity)]
     return ["", f"Why the regulariser's claim does not hold here: without it the codes stay "
             f"near the others' (RMS {r_free:.2f} against {ref}'s {r_ref:.2f}), so in these "
             "steps the variant did not reach what the regulariser prevents."]
 
 
-def _in_3d(fidelity: dict[str, Any] | None) -> str:
-    """The end of :func:`regulariser_reading`'s sentence on the 3D question: what
-    ``fidelity`` found when it compares the variant without the regulariser, else that
-    nothing here measured it."""
-    pair = None if fidelity is None else (fidelity["variant"], fidelity["baseline_variant"])
-    if pair is None or "without_regulariser" not in pair:
+def _regulariser_in_3d(fidelity: Sequence[dict[str, Any]]) -> str:
+    """The end of :func:`regulariser_reading`'s sentence on the 3D question: what the first
+    comparison of the variant without the regulariser found, else that nothing here
+    measured it."""
+    fid = next((f for f in fidelity
+                if "without_regulariser" in (f["variant"], f["baseline_variant"])), None)
+    found = None if fid is None else _in_3d(fid, "without_regulariser")
+    if not found:
         return (" (the garment fidelity above is of the shipped ClothNet, not of this "
                 "variant).")
-    sign = 1 if pair[0] == "without_regulariser" else -1
-    other = pair[1] if sign == 1 else pair[0]
-    worse, better, level = [], [], []
-    for g, r in fidelity["garments"].items():
+    worse, better, level = _in_3d_groups(fid, "without_regulariser")
+    return ("; measured on the synthetic ground truth (the table below), its garments are "
+            f"{found}." + (" So the regulariser matters here too, for the garments' shape "
+                           "in 3D, which BCC does not score."
+                           if worse and not (better or level) else ""))
+
+
+def _in_3d_groups(fid: dict[str, Any], subject: str
+                  ) -> tuple[list[str], list[str], list[str]]:
+    """A :func:`read_ablation_fidelity` comparison's garments, seen from ``subject`` (one
+    of its two variants): those farther from the true garments than the other's, closer,
+    and level within twice the paired error, each as ``"garment +d +- se mm"``."""
+    sign = 1 if fid["variant"] == subject else -1
+    worse: list[str] = []
+    better: list[str] = []
+    level: list[str] = []
+    for g, r in fid["garments"].items():
         d, se = r.get("difference_mm"), r.get("stderr")
         if d is None:
             continue
         d = sign * d
         text = f"{g} {d:+.1f}{_pm(se, 1)} mm"
-        (level if _within_noise(d, se) or se is None else worse if d > 0 else better
+        (level if se is None or _within_noise(d, se) else worse if d > 0 else better
          ).append(text)
+    return worse, better, level
+
+
+def _in_3d(fid: dict[str, Any], subject: str) -> str:
+    """What a :func:`read_ablation_fidelity` comparison says of ``subject`` against the
+    other variant, garment by garment (:func:`_in_3d_groups`; ``""`` without a figure)."""
+    other = fid["baseline_variant"] if fid["variant"] == subject else fid["variant"]
+    worse, better, level = _in_3d_groups(fid, subject)
     found = []
     if worse:
         found.append(f"farther from the true garments than {other}'s beyond twice the "
@@ -520,13 +548,8 @@ def _in_3d(fidelity: dict[str, Any] | None) -> str:
         found.append(f"closer to them than {other}'s beyond twice the error: "
                      f"{', '.join(better)}")
     if level:
-        found.append(f"level within the noise: {', '.join(level)}")
-    if not found:
-        return "."
-    verdict = (" So the regulariser matters here too, for the garments' shape in 3D, which "
-               "BCC does not score." if worse and not (better or level) else "")
-    return ("; measured on the synthetic ground truth (the table below), its garments are "
-            + "; ".join(found) + "." + verdict)
+        found.append(f"level with {other}'s within the noise: {', '.join(level)}")
+    return "; ".join(found)
 
 
 def ablation_order(bcc: dict[str, float], margin: float = 0.02,
@@ -861,8 +884,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
                  fidelity: dict[str, Any] | None = None,
                  fidelity_source: str | None = None,
                  pw3d: dict[str, Any] | None = None,
-                 ablation_fidelity: dict[str, Any] | None = None,
-                 ablation_fidelity_source: str | None = None) -> Path:
+                 ablation_fidelity: Sequence[dict[str, Any]] = ()) -> Path:
     """Write ``RESULTS.md``, ``results.json`` and ``cd.png`` into ``out``.
 
     Args:
@@ -887,10 +909,9 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         pw3d: :func:`clothwild.eval.pw3d.evaluate_pw3d`'s result, when the user has 3DPW:
             a section of its own beside the paper's 3DPW column (kept in
             ``results.json`` as ``pw3d``).
-        ablation_fidelity: :func:`read_ablation_fidelity`'s comparison of two variants'
-            garments in 3D, a table under the ablation claims (kept in ``results.json``
-            as ``variants_in_3d``); ``ablation_fidelity_source``: the file it was
-            read from.
+        ablation_fidelity: :func:`read_ablation_fidelity`'s comparisons of two variants'
+            garments in 3D, each a table under the ablation claims (kept in
+            ``results.json`` as ``variants_in_3d``, a list).
 
     Returns:
         The ``RESULTS.md`` path.
@@ -928,7 +949,7 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     if fidelity:
         results["garment_fidelity"] = fidelity
     if ablation_fidelity:  # not "ablation_...": those keys are the variants' own
-        results["variants_in_3d"] = ablation_fidelity
+        results["variants_in_3d"] = list(ablation_fidelity)
     for name, v in (ablations or {}).items():
         results[f"ablation_{name}"] = {k: v.get(k) for k in ABLATION_KEYS}
     if pw3d is not None:
@@ -1098,8 +1119,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         lines += regulariser_reading(ablations, all(
             ok for c, ok, _ in claims if c.startswith("without the regulariser")),
             ablation_fidelity)
-        if ablation_fidelity:
-            lines += ablation_fidelity_lines(ablation_fidelity, ablation_fidelity_source)
+        for fid in ablation_fidelity:
+            lines += ablation_fidelity_lines(fid)
         if ablation_notes:
             lines += ["", ablation_notes]
     else:

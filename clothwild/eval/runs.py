@@ -556,10 +556,10 @@ class ReportConfig:
             scores from instead (their trainings take hours).
         clothnet_results: An earlier ``eval clothnet`` output or report of the same
             weights to read the ClothNet part (and its garment fidelity) from.
-        ablation_fidelity: An ``eval clothnet --weights A --baseline B
-            --garment-fidelity`` output, A and B two of the variants' weights: their
-            garments compared in 3D (:func:`~clothwild.eval.report.read_ablation_fidelity`),
-            a table under the ablation claims.
+        ablation_fidelity: ``eval clothnet --weights A --baseline B --garment-fidelity``
+            outputs, A and B two of the variants' weights in each: their garments
+            compared in 3D (:func:`~clothwild.eval.report.read_ablation_fidelity`), a
+            table each under the ablation claims.
         notes: Markdown appended under Notes.
         pw3d: 3DPW's ``DIR[:SPLIT]``: also the paper's CD there, a section of its own (of
             the ``methods`` 3DPW runs; all of its own where none are).
@@ -580,7 +580,7 @@ class ReportConfig:
     ablations: Mapping[str, PathLike] = field(default_factory=dict)
     ablation_results: str | None = None
     clothnet_results: str | None = None
-    ablation_fidelity: str | None = None
+    ablation_fidelity: tuple[str, ...] = ()
     notes: str = ""
     pw3d: str | None = None
     pw3d_records: str | None = None
@@ -595,6 +595,9 @@ class ReportConfig:
         if isinstance(self.methods, str):
             raise ValueError(f"ReportConfig.methods: expected a tuple of names, got the "
                              f"string {self.methods!r}")
+        if isinstance(self.ablation_fidelity, str):
+            raise ValueError(f"ReportConfig.ablation_fidelity: expected a tuple of files, "
+                             f"got the string {self.ablation_fidelity!r}")
 
 
 @dataclass(frozen=True)
@@ -605,8 +608,8 @@ class ReportRun:
         path: ``RESULTS.md``.
         doc: ``{"clothnet", "reconstruct", "ablations", "garment_fidelity", "pw3d",
             "variants_in_3d"}``: the ClothNet scores, the reconstruction result, the
-            variants' scores, the garment fidelity table, the 3DPW result and two variants'
-            garments compared in 3D (``None`` where not run).
+            variants' scores, the garment fidelity table, the 3DPW result and the
+            variants' comparisons in 3D, a list (``None`` where not run).
     """
 
     path: Path
@@ -630,7 +633,7 @@ def _check_ablations(ablations: Mapping[str, PathLike]) -> dict[str, Path]:
 def _commands(config: ReportConfig, settings: EvalSettings, clothnet_doc: dict[str, Any],
               recon: dict[str, Any], methods: tuple[str, ...], fidelity_read: bool,
               pw3d_src: tuple[str, str] | None, ablations: dict[str, dict[str, Any]],
-              in_3d: dict[str, Any] | None = None) -> list[str]:
+              in_3d: Sequence[dict[str, Any]] = ()) -> list[str]:
     """The commands that reproduce each number of the report, in the order it was made."""
     from clothwild.eval.report import ablation_commands, threshold_option
 
@@ -689,13 +692,13 @@ def _commands(config: ReportConfig, settings: EvalSettings, clothnet_doc: dict[s
     commands += ablation_commands(config.data, ablations, config.ablation_results,
                                   options=weights.replace(
                                       f" --weights {settings.weights}", "") + batch)
-    if in_3d is not None:  # the variants' garments in 3D, an eval of its own
-        a, b = (ablations[in_3d[k]]["weights"] for k in ("variant", "baseline_variant"))
-        commands += [f"# the variants in 3D: read from {config.ablation_fidelity} "
-                     "(--ablation-fidelity); measured there by",
+    for fid in in_3d:  # two variants' garments in 3D, an eval of its own each
+        a, b = (ablations[fid[k]]["weights"] for k in ("variant", "baseline_variant"))
+        commands += [f"# {fid['variant']} against {fid['baseline_variant']} in 3D: read from "
+                     f"{fid['source']} (--ablation-fidelity); measured there by",
                      f"clothwild eval clothnet --data {config.data} --limit "
-                     f"{in_3d['people']} --one-per-person --weights {a} --baseline {b} "
-                     "--garment-fidelity" + threshold_option(in_3d)]
+                     f"{fid['people']} --one-per-person --weights {a} --baseline {b} "
+                     "--garment-fidelity" + threshold_option(fid)]
     return commands
 
 
@@ -799,15 +802,13 @@ def make_report(config: ReportConfig, settings: EvalSettings | None = None, *,
         raise ValueError("--ablation and --ablation-results: give one of them")
     reused = (read_ablation_results(config.ablation_results) if config.ablation_results
               else None)
-    if config.ablation_fidelity is not None and not (variants or reused):
+    if config.ablation_fidelity and not (variants or reused):
         raise ValueError("--ablation-fidelity compares ablation variants: it needs "
                          "--ablation or --ablation-results")
-    in_3d = None
-    if config.ablation_fidelity is not None and reused is not None:
-        in_3d = read_ablation_fidelity(config.ablation_fidelity, reused)  # before hours
-    elif config.ablation_fidelity is not None:  # checked against the weights given
-        in_3d = read_ablation_fidelity(config.ablation_fidelity,
-                                       {v: {"weights": str(p)} for v, p in variants.items()})
+    named = reused if reused is not None else {v: {"weights": str(p)}
+                                               for v, p in variants.items()}
+    # read and matched to the variants before hours of evaluation
+    in_3d = [read_ablation_fidelity(f, named) for f in config.ablation_fidelity]
     doc = fidelity = None
     if config.clothnet_results is not None:  # and its garment fidelity, where it has one
         sha = settings.weights_sha256()
@@ -858,8 +859,7 @@ def make_report(config: ReportConfig, settings: EvalSettings | None = None, *,
                         ablation_notes=ablation_notes(ablations, config.ablation_results),
                         clothnet_source=config.clothnet_results, fidelity=fidelity,
                         fidelity_source=config.clothnet_results if fidelity_read else None,
-                        pw3d=pw3d, ablation_fidelity=in_3d,
-                        ablation_fidelity_source=config.ablation_fidelity)
+                        pw3d=pw3d, ablation_fidelity=in_3d)
     return ReportRun(path, {"clothnet": doc, "reconstruct": recon, "ablations": ablations,
                             "garment_fidelity": fidelity, "pw3d": pw3d,
-                            "variants_in_3d": in_3d})
+                            "variants_in_3d": in_3d or None})
