@@ -504,11 +504,12 @@ def _regulariser_in_3d(fidelity: Sequence[dict[str, Any]]) -> str:
     measured it."""
     fid = next((f for f in fidelity
                 if "without_regulariser" in (f["variant"], f["baseline_variant"])), None)
-    found = None if fid is None else _in_3d(fid, "without_regulariser")
+    groups = None if fid is None else _in_3d_groups(fid, "without_regulariser")
+    found = None if groups is None else _in_3d_words(fid, "without_regulariser", *groups)
     if not found:
         return (" (the garment fidelity above is of the shipped ClothNet, not of this "
                 "variant).")
-    worse, better, level = _in_3d_groups(fid, "without_regulariser")
+    worse, better, level = groups
     return ("; measured on the synthetic ground truth (the table below), its garments are "
             f"{found}." + (" So the regulariser matters here too, for the garments' shape "
                            "in 3D, which BCC does not score."
@@ -538,8 +539,13 @@ def _in_3d_groups(fid: dict[str, Any], subject: str
 def _in_3d(fid: dict[str, Any], subject: str) -> str:
     """What a :func:`read_ablation_fidelity` comparison says of ``subject`` against the
     other variant, garment by garment (:func:`_in_3d_groups`; ``""`` without a figure)."""
+    return _in_3d_words(fid, subject, *_in_3d_groups(fid, subject))
+
+
+def _in_3d_words(fid: dict[str, Any], subject: str, worse: list[str], better: list[str],
+                 level: list[str]) -> str:
+    """:func:`_in_3d`'s sentence from the groups :func:`_in_3d_groups` made."""
     other = fid["baseline_variant"] if fid["variant"] == subject else fid["variant"]
-    worse, better, level = _in_3d_groups(fid, subject)
     found = []
     if worse:
         found.append(f"farther from the true garments than {other}'s beyond twice the "
