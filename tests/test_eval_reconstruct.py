@@ -842,3 +842,43 @@ def test_eval_reconstruct_where_every_photo_failed_exits_1(tmp_path, capsys, mon
     result = summarise_records([*failed, ok], methods, worn={3: ()})
     assert cli.main(argv) == 0
     assert "none of" not in capsys.readouterr().err
+
+
+def test_the_release_fits_diagnostic_is_scored_like_the_other_methods(photo_synth, tmp_path):
+    """``smplicit_release_fits`` (SMPLicit's own framework) fits codes per photo; its
+    settings are part of the records' config, and only of runs that score it."""
+    from clothwild.eval.reconstruct import evaluate_reconstruction
+    from clothwild.eval.release_fits import ReleaseFitsConfig
+    from clothwild.photo import Pipeline
+    from clothwild.recon.pipeline import ReconConfig
+
+    methods = ("clothwild", "smplicit_release_fits")
+    records = tmp_path / "records.json"
+    pipe = Pipeline(recon=ReconConfig(resolution=32))
+    try:
+        result = evaluate_reconstruction(photo_synth, "test", limit=2, pipeline=pipe,
+                                         methods=methods, records=records,
+                                         release_fits=ReleaseFitsConfig(iterations=3))
+        with pytest.raises(ValueError, match="release_fits"):
+            evaluate_reconstruction(photo_synth, "test", limit=2, pipeline=pipe,
+                                    methods=methods, records=records,
+                                    release_fits=ReleaseFitsConfig(iterations=4))
+    finally:
+        pipe.close()
+    r = result["methods"]["smplicit_release_fits"]
+    assert r["people"] >= 1 and 0 < r["cd_mm"] < 500 and 0 <= r["bcc"] <= 1
+    assert 0 < r["code_s_per_image"] < r["s_per_image"]
+    assert r["code_s_per_image"] < r["model_s_per_image"]
+    assert "smplicit_release_fits" in result["methods"]["clothwild"]["cd_paired_stderr"]
+    assert json.loads(records.read_text())["config"]["release_fits"]["iterations"] == 3
+
+
+def test_a_methods_own_settings_are_compared_only_where_both_runs_have_them():
+    from clothwild.eval.reconstruct import _differences
+
+    plain = {"fits": {"iterations": 200}, "methods": ["clothwild", "smplicit_fits"]}
+    release = {**plain, "release_fits": {"iterations": 200}}
+    assert _differences(plain, release) == [] and _differences(release, plain) == []
+    assert _differences(release, {**plain, "release_fits": {"iterations": 3}}) == \
+        ["release_fits"]
+    assert _differences(plain, {**plain, "fits": {"iterations": 3}}) == ["fits"]

@@ -13,6 +13,11 @@ with both cameras, for methods that share the same body fit:
 * ``smplicit_fits``: codes fitted at test time to the ground-truth parsing with the
   silhouette loss, 200 iterations (:mod:`clothwild.eval.fits`), for the garments the
   parsing shows (the paper's "SMPLicit fits");
+* ``smplicit_release_fits`` (a diagnostic, not among the default :data:`METHODS`): the
+  codes fitted by SMPLicit's own fitting framework (:mod:`clothwild.eval.release_fits`:
+  the release's near-body points, 100 random pixels a step, L1 regulariser, decaying
+  learning rate, and the garments it fits: those with 200 pixels to fit), to the same
+  ground-truth parsing;
 * ``clothwild_true_garments`` (a diagnostic, not among the default :data:`METHODS`):
   ClothNet's codes for the garments the ground-truth parsing shows, the fits' garments,
   instead of those its existence head picks. Against ``clothwild`` it measures what the
@@ -94,7 +99,7 @@ __all__ = ["CODE_FREE_METHODS", "DIAGNOSTICS", "MESH_STAGES", "METHODS", "POOR_B
 
 METHODS = ("clothwild", "mean_garments", "body_only", "smplicit_fits")
 #: Methods that may be asked for by name but are not run by default (module docstring).
-DIAGNOSTICS = ("clothwild_true_garments", "true_codes")
+DIAGNOSTICS = ("clothwild_true_garments", "true_codes", "smplicit_release_fits")
 
 
 #: BodyNet's PA-MPJPE (mm) from which :func:`cd_breakdown` calls a body fit poor.
@@ -188,7 +193,7 @@ MESH_STAGES = ("decoding", "marching_cubes", "smoothing", "posing")
 
 def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, charts: Any,
                  methods: tuple[str, ...], fits: Any, people_dp: Any,
-                 dp_index: dict) -> dict[str, Any]:
+                 dp_index: dict, release_fits: Any = None) -> dict[str, Any]:
     """Everything one photo contributes, as a JSON-serialisable record.
 
     Returns:
@@ -268,6 +273,20 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
         cost["smplicit_fits"] = base + t_fit + t_mesh
         code_cost["smplicit_fits"] = t_fit
         model_cost["smplicit_fits"] = t_fit + t_mesh
+    if "smplicit_release_fits" in methods:
+        from clothwild.data.parsing import read_parsing
+        from clothwild.eval.release_fits import ReleaseFitsConfig, fit_release_codes
+
+        model = pipe.body_model.for_shape(r.fit.shape)
+        posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
+        lip = read_parsing(root / "parsing" / split / f"{index + 1}_{person['ann_id']}.png")
+        codes, t_fit = fit_release_codes(model, pipe.cloth_assets, r.fit, posed, lip,
+                                         release_fits or ReleaseFitsConfig())
+        (preds["smplicit_release_fits"], t_mesh,
+         canonical["smplicit_release_fits"]) = decode_around_fit(pipe, r, codes, body)
+        cost["smplicit_release_fits"] = base + t_fit + t_mesh
+        code_cost["smplicit_release_fits"] = t_fit
+        model_cost["smplicit_release_fits"] = t_fit + t_mesh
     bcc: dict[str, Any] = {}
     dp_i = dp_index.get((index + 1, person["ann_id"]))
     if dp_i is not None:
@@ -686,7 +705,8 @@ def summarise_records(records: list[dict[str, Any]], methods: tuple[str, ...] = 
 
 
 def _records_config(root: Path, split: str, methods: tuple[str, ...], fits: Any,
-                    one_per_person: bool, pipe: Any) -> dict[str, Any]:
+                    one_per_person: bool, pipe: Any, release_fits: Any = None
+                    ) -> dict[str, Any]:
     """What a records file must agree on to be reused.
 
     The data are named by what made them, not by where they lie: the SHA-256 of the
@@ -715,11 +735,16 @@ def _records_config(root: Path, split: str, methods: tuple[str, ...], fits: Any,
     if is_dataclass(config) and weights is not None:
         # the weights are named by their hashes below, not by where their file lies
         config = replace(config, clothnet=None)
-    return {"data": sha256_file(manifest) if manifest.is_file() else str(root.resolve()),
-            "split": split, "methods": list(methods), "fits": asdict(fits or FitsConfig()),
-            "one_per_person": bool(one_per_person), "pipeline": repr(config),
-            "clothnet_sha256": clothnet_sha256(weights),
-            _EXCEPT_CODES: clothnet_sha256_except_codes(weights)}
+    out = {"data": sha256_file(manifest) if manifest.is_file() else str(root.resolve()),
+           "split": split, "methods": list(methods), "fits": asdict(fits or FitsConfig()),
+           "one_per_person": bool(one_per_person), "pipeline": repr(config),
+           "clothnet_sha256": clothnet_sha256(weights),
+           _EXCEPT_CODES: clothnet_sha256_except_codes(weights)}
+    if "smplicit_release_fits" in methods:  # records without the method keep their form
+        from clothwild.eval.release_fits import ReleaseFitsConfig
+
+        out["release_fits"] = asdict(release_fits or ReleaseFitsConfig())
+    return out
 
 
 #: The records config's key for the hash of ClothNet's tensors other than its code heads
@@ -728,11 +753,12 @@ _EXCEPT_CODES = "clothnet_sha256_except_codes"
 #: The methods that read nothing of ClothNet's codes (the body fit, its gender, the
 #: existence decisions, the true parsing and the ground truth's codes only): an earlier
 #: run's scores of them serve a run whose ClothNet differs only in its code heads.
-CODE_FREE_METHODS = ("mean_garments", "body_only", "smplicit_fits", "true_codes")
+CODE_FREE_METHODS = ("mean_garments", "body_only", "smplicit_fits", "true_codes",
+                     "smplicit_release_fits")
 #: Of those, the methods that do not read ClothNet's existence scores either (the fits and
 #: the true codes take the true parsing's garments; body only has none): an earlier run at
 #: another existence threshold still scores them the same.
-EXISTENCE_FREE_METHODS = ("body_only", "smplicit_fits", "true_codes")
+EXISTENCE_FREE_METHODS = ("body_only", "smplicit_fits", "true_codes", "smplicit_release_fits")
 
 _THRESHOLD = re.compile(r"existence_threshold=[^,)]*")
 #: Pipeline settings that change no result (``ReconConfig.workers``: the same meshes on any
@@ -852,10 +878,18 @@ def _said(differ: list[str], config: dict[str, Any], theirs: dict[str, Any]) -> 
     return "; ".join(out)
 
 
+#: Records-config keys that only runs scoring one method have (``release_fits``: the
+#: settings of ``smplicit_release_fits``), so that older records keep their form.
+_METHOD_SETTINGS = ("release_fits",)
+
+
 def _differences(config: dict[str, Any], theirs: dict[str, Any],
                  ignore: set[str] | frozenset[str] = frozenset()) -> list[str]:
-    """The settings (keys) in which two records configs differ, ``ignore`` aside."""
+    """The settings (keys) in which two records configs differ, ``ignore`` aside; the
+    settings of a method only one of the two runs scores (:data:`_METHOD_SETTINGS`) are
+    compared only where both runs have them."""
     keys = (set(config) | set(theirs)) - set(ignore)
+    keys -= {k for k in _METHOD_SETTINGS if k not in config or k not in theirs}
     return sorted(k for k in keys if config.get(k) != theirs.get(k))
 
 
@@ -1025,10 +1059,14 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                             one_per_person: bool = True,
                             records: str | Path | None = None,
                             baselines: str | Path | None = None,
-                            seconds: str | Path | None = None) -> dict[str, Any]:
+                            seconds: str | Path | None = None,
+                            release_fits: Any = None) -> dict[str, Any]:
     """Aligned CD of the methods on a synthetic split (see the module docstring).
 
     Args:
+        fits: The ``smplicit_fits``' settings (:class:`clothwild.eval.fits.FitsConfig`,
+            ``None``: its defaults); ``release_fits`` those of ``smplicit_release_fits``
+            (:class:`clothwild.eval.release_fits.ReleaseFitsConfig`).
         records: A JSON file that keeps every evaluated photo's record (rewritten
             atomically after each photo). Photos it already holds are not evaluated again,
             so an interrupted run resumes and a larger ``limit`` only evaluates the photos
@@ -1084,7 +1122,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     if pipeline is None:  # one made here is closed here
         with Pipeline() as own:
             return evaluate_reconstruction(root, split, limit, own, progress, methods, fits,
-                                           one_per_person, records, baselines, seconds)
+                                           one_per_person, records, baselines, seconds,
+                                           release_fits)
     root = Path(root)
     methods = check_methods(methods)
     photos, skipped = first_photos(root, split, limit, one_per_person)
@@ -1093,7 +1132,8 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
     check_records_file(records_path)
     # hashing the data and the weights is only needed to match records
     config = (None if records is None and baselines is None and seconds is None
-              else _records_config(root, split, methods, fits, one_per_person, pipe))
+              else _records_config(root, split, methods, fits, one_per_person, pipe,
+                                   release_fits))
     timing = None if seconds is None else _read_seconds(Path(seconds), config, methods)
     done = {} if records_path is None else _read_records(records_path, config)
     base: dict[int, dict[str, Any]] = {}
@@ -1122,10 +1162,11 @@ def evaluate_reconstruction(root: str | Path, split: str = "test", limit: int | 
                 rec = _merge_baselines(
                     _score_photo(root, split, path, doc, pipe, charts,
                                  tuple(m for m in methods if m not in taken), fits,
-                                 people_dp, dp_index), base[index], taken, Path(baselines))
+                                 people_dp, dp_index, release_fits),
+                    base[index], taken, Path(baselines))
             else:
                 rec = _score_photo(root, split, path, doc, pipe, charts, methods, fits,
-                                   people_dp, dp_index)
+                                   people_dp, dp_index, release_fits)
             done[index] = rec
             if records_path is not None:
                 _write_records(records_path, config, done)
