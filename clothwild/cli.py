@@ -443,7 +443,9 @@ def _build_parser() -> argparse.ArgumentParser:
               "no parsing for the fits, the first three); also the diagnostics "
               "clothwild_true_garments: ClothNet's codes for the garments the "
               "true parsing shows; true_codes: the true garments with their true "
-              "codes, the ceiling given the body fit (synthetic data)")
+              "codes, the ceiling given the body fit (synthetic data); "
+              "smplicit_release_fits: the codes fitted by SMPLicit's own fitting "
+              "framework (the release's settings) to the true parsing")
     eopt(nets, "--existence-threshold", type=_number_in(0.0, 1.0), default=EXISTENCE_THRESHOLD,
          help="existence score above which ClothNet's garments count as present "
               "(reconstructed, scored; default 0.25, the release's; the reports "

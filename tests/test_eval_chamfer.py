@@ -297,7 +297,20 @@ def test_report_files(tmp_path):
         "seconds_source"] == {"records": "timing.json", "photos": 3, "people": 2,
                               "methods": ["clothwild", "smplicit_fits"]}
     doc = json.loads((tmp_path / "results.json").read_text())
-    assert "seconds_source" not in doc
+    assert "seconds_source" not in doc and "claims_release_fits" not in doc
+    assert "SMPLicit's own fitting framework" not in text
+    # SMPLicit's own framework, when scored: a row of the table, claims of its own
+    release = json.loads(json.dumps(recon))
+    release["methods"]["smplicit_release_fits"] = {"cd_mm": 33.0, "s_per_image": 6.0,
+                                                   "people": 4, "bcc": 0.70}
+    text5 = write_report(tmp_path / "release", scores, release, []).read_text()
+    assert "| smplicit_release_fits | 33.0 | n/a | n/a |" in text5
+    own = text5.split("SMPLicit's own fitting framework (smplicit_release_fits")[1]
+    assert "- lower CD than the fits: **unresolved (no error)** (mean 30.0 vs 33.0 mm" in own
+    assert "**does not hold** (1.5x" in own
+    doc5 = json.loads((tmp_path / "release" / "results.json").read_text())
+    assert doc5["claims_release_fits"][0] in own and doc5["claims"] == saved["claims"]
+    assert doc5["smplicit_release_fits"]["cd_mm"] == 33.0
     # each method's BCC on the reconstruction's photos; the ClothNet evaluation apart
     assert doc["clothwild"]["cd_mm"] == 30.0 and doc["clothwild"]["bcc"] == 0.81
     assert doc["clothwild"]["cd_median_mm"] == 29.0 and doc["smplicit_fits"]["cd_median_mm"] is None
@@ -386,6 +399,25 @@ def test_fits_claims_read_the_noise():
     assert median == ("  - on the medians, which the few photos with a failed body fit sway "
                       "less: **within the noise** (median 41.5 vs 41.8 mm, difference -0.3 "
                       "+- 0.6 mm (paired SE of the medians, same people))")
+
+
+def test_fits_claims_read_the_fits_they_are_asked_for():
+    """The same claims against SMPLicit's own framework: its figures and its paired
+    errors, not the other fits'."""
+    from clothwild.eval.report import fits_claims
+
+    a = {"cd_mm": 50.0, "s_per_image": 1.0,
+         "cd_paired_stderr": {"smplicit_fits": 9.0, "smplicit_release_fits": 0.5},
+         "cd_paired_difference_mm": {"smplicit_fits": -1.0, "smplicit_release_fits": -4.0}}
+    methods = {"clothwild": a, "smplicit_fits": {"cd_mm": 51.0, "s_per_image": 40.0},
+               "smplicit_release_fits": {"cd_mm": 54.0, "s_per_image": 3.0}}
+    cd, speed = fits_claims(methods, "smplicit_release_fits")
+    assert cd.startswith("- lower CD than the fits: **holds** (mean 50.0 vs 54.0 mm, "
+                         "difference -4.0 +- 0.5 mm")
+    assert "**does not hold** (3.0x" in speed
+    assert fits_claims(methods)[0].startswith("- lower CD than the fits: **within the "
+                                              "noise** (mean 50.0 vs 51.0 mm")
+    assert fits_claims({"clothwild": a}, "smplicit_release_fits") == []
 
 
 def test_the_cd_claim_is_read_on_the_photos_both_methods_have():

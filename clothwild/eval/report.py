@@ -66,6 +66,10 @@ ABLATIONS = {
 }
 
 
+#: The method of SMPLicit's own fitting framework (a diagnostic of eval reconstruct).
+RELEASE_FITS = "smplicit_release_fits"
+
+
 #: Control rows of the ablation table (no claim is made on them): name -> label.
 CONTROLS = {"mean_garments": "the densepose variant with its codes zeroed (mean garments)"}
 
@@ -619,7 +623,8 @@ def ablation_order(bcc: dict[str, float], margin: float = 0.02,
     return out
 
 
-def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
+def fits_claims(methods: dict[str, dict[str, Any]], versus: str = "smplicit_fits"
+                ) -> list[str]:
     """The paper's claims against the SMPLicit fits (Tables 1-3; the evaluation issue's
     targets), each read off the reconstruction figures: lower CD (the mean over the photos,
     as the release prints it; the medians' reading beside it) and higher BCC, each read on
@@ -627,8 +632,9 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
     standard error of the difference (BCC without it: the combined error; no error at
     all: "unresolved"), else "within the noise",
     >= 50x faster (with what finding the codes alone takes, and the bound the shared
-    stages put on the ratio)."""
-    a, b = methods.get("clothwild"), methods.get("smplicit_fits")
+    stages put on the ratio). ``versus``: which fits (``smplicit_release_fits``: SMPLicit's
+    own fitting framework, :mod:`clothwild.eval.release_fits`)."""
+    a, b = methods.get("clothwild"), methods.get(versus)
     if not a or not b:
         return []
     out = []
@@ -638,9 +644,9 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
             return None
         # read on the photos both have a CD for (each method's own mean may cover others:
         # a method that fails on the hard photos must not look better for it)
-        d = (a.get(diff_key) or {}).get("smplicit_fits")
-        se = (a.get(se_key) or {}).get("smplicit_fits")
-        n = (a.get("cd_paired_photos") or {}).get("smplicit_fits")
+        d = (a.get(diff_key) or {}).get(versus)
+        se = (a.get(se_key) or {}).get(versus)
+        n = (a.get("cd_paired_photos") or {}).get(versus)
         if d is None:  # records of before the paired differences: the same photos
             d = a[key] - b[key]
         verdict = _verdict(d, se, better=d < 0)
@@ -663,7 +669,7 @@ def fits_claims(methods: dict[str, dict[str, Any]]) -> list[str]:
         if a.get(key) is None or b.get(key) is None:
             return None
         d = a[key] - b[key]
-        paired = (a.get(f"{key}_paired_stderr") or {}).get("smplicit_fits")
+        paired = (a.get(f"{key}_paired_stderr") or {}).get(versus)
         se = paired if paired is not None else _combined_se(a.get(f"{key}_stderr"),
                                                             b.get(f"{key}_stderr"))
         verdict = _verdict(d, se, better=d > 0)
@@ -944,6 +950,8 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
         if key in methods.get("clothwild", {}):
             results["clothwild"][key] = methods["clothwild"][key]
     results["claims"] = fits_claims(methods)
+    if RELEASE_FITS in methods:
+        results["claims_release_fits"] = fits_claims(methods, RELEASE_FITS)
     results["clothnet_eval"] = {k: clothnet_scores.get(k) for k in CLOTHNET_KEYS}
     if recon.get("seconds_source"):  # the seconds per image of a timing run of their own
         results["seconds_source"] = {k: recon["seconds_source"].get(k)
@@ -1018,6 +1026,12 @@ def write_report(out: str | Path, clothnet_scores: dict[str, Any],
     claims = fits_claims(methods)
     if claims:
         lines += ["", "ClothWild against the SMPLicit fits (the paper's claim):", "", *claims]
+    claims = fits_claims(methods, RELEASE_FITS)
+    if claims:
+        lines += ["", f"The same against SMPLicit's own fitting framework ({RELEASE_FITS}: "
+                  "the release's near-body points, 100 random pixels a step, L1 "
+                  "regulariser and decaying learning rate, the garments it fits; "
+                  "`clothwild.eval.release_fits`):", "", *claims]
     body = recon.get("bodynet") or {}
     if body.get("people"):
         lines += [
