@@ -41,7 +41,7 @@ Deviations, each because the release's form has no counterpart here:
   Shoes have no ``z_cut`` here, so their regulariser is the style term alone (the
   release's unused shoe shape parameters change nothing).
 * The 100 pixels of a step are decoded in one batch (the release runs one forward pass per
-  pixel); the values are the same.
+  pixel); the values are the same up to float rounding.
 """
 
 from __future__ import annotations
