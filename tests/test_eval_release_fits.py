@@ -34,6 +34,8 @@ def test_every_garment_has_the_releases_settings():
         ReleaseFitsConfig(iterations=0)
     with pytest.raises(ValueError, match="lr"):
         ReleaseFitsConfig(lr=-1.0)
+    with pytest.raises(ValueError, match="seed"):
+        ReleaseFitsConfig(seed=-1)
 
 
 def test_cleaning_turns_small_labels_into_something_else():

@@ -239,13 +239,13 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     body, base, t_net = p.body, p.base, p.t_net
     preds, cost, code_cost, model_cost, canonical = (p.preds, p.cost, p.code_cost,
                                                      p.model_cost, p.canonical)
-    shown = None  # the garments the true parsing shows, read once for those that use it
-    if "smplicit_fits" in methods or "clothwild_true_garments" in methods:
+    shown = lip = None  # the true parsing and its garments, read once for those that use it
+    if {"smplicit_fits", "clothwild_true_garments", "smplicit_release_fits"} & set(methods):
         from clothwild.data.parsing import read_parsing
         from clothwild.eval.fits import garments_in_parsing
 
-        shown = garments_in_parsing(read_parsing(root / "parsing" / split /
-                                                 f"{index + 1}_{person['ann_id']}.png"))
+        lip = read_parsing(root / "parsing" / split / f"{index + 1}_{person['ann_id']}.png")
+        shown = garments_in_parsing(lip)
     if "clothwild_true_garments" in methods:
         if not r.codes:
             raise ValueError("clothwild_true_garments needs ClothNet's codes for every "
@@ -274,12 +274,10 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
         code_cost["smplicit_fits"] = t_fit
         model_cost["smplicit_fits"] = t_fit + t_mesh
     if "smplicit_release_fits" in methods:
-        from clothwild.data.parsing import read_parsing
         from clothwild.eval.release_fits import ReleaseFitsConfig, fit_release_codes
 
         model = pipe.body_model.for_shape(r.fit.shape)
         posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
-        lip = read_parsing(root / "parsing" / split / f"{index + 1}_{person['ann_id']}.png")
         codes, t_fit = fit_release_codes(model, pipe.cloth_assets, r.fit, posed, lip,
                                          release_fits or ReleaseFitsConfig())
         (preds["smplicit_release_fits"], t_mesh,

@@ -93,6 +93,9 @@ class ReleaseFitsConfig:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"ReleaseFitsConfig.{name}: expected an int >= 1, got {v!r}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise ValueError(f"ReleaseFitsConfig.seed: expected an int >= 0, got "
+                             f"{self.seed!r}")
         for name in ("lr", "lr_decayed", "near_body", "weight_reg", "weight_negatives"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int | float) or not v >= 0:
