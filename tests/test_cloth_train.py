@@ -483,3 +483,21 @@ def test_cloth_train_config_is_the_commands_settings():
     assert with_ext.extension is not None and with_ext.steps == 10
     with pytest.raises(ValueError, match="widths: expected 'narrow' or 'official'"):
         cloth_train_config("coat", widths="wide")
+
+
+def test_frozen_weights_restores_every_flag_also_on_an_error():
+    import pytest
+    import torch
+
+    from clothwild.cloth.train import frozen_weights
+
+    a, b = torch.nn.Linear(2, 2), torch.nn.Linear(2, 1)
+    b.bias.requires_grad_(False)  # already frozen: stays so
+    with frozen_weights(a, b):
+        assert not any(p.requires_grad for m in (a, b) for p in m.parameters())
+    assert a.weight.requires_grad and a.bias.requires_grad and b.weight.requires_grad
+    assert not b.bias.requires_grad
+    with pytest.raises(RuntimeError, match="inside"), frozen_weights(a):
+        assert not a.weight.requires_grad
+        raise RuntimeError("inside")
+    assert a.weight.requires_grad and a.bias.requires_grad

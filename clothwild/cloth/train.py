@@ -38,7 +38,8 @@ import json
 import logging
 import math
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -270,6 +271,20 @@ def data_settings(n_garments: int, samples_per_garment: int, seed: int,
 
 
 # ----------------------------------------------------------------------------- network
+
+
+@contextmanager
+def frozen_weights(*modules: torch.nn.Module) -> Iterator[None]:
+    """Within the block no parameter of ``modules`` asks for gradients (a code fit moves
+    only the codes); afterwards each asks for them as it did before, also on an error."""
+    flags = [(p, p.requires_grad) for m in modules for p in m.parameters()]
+    try:
+        for p, _ in flags:
+            p.requires_grad_(False)
+        yield
+    finally:
+        for p, flag in flags:
+            p.requires_grad_(flag)
 
 
 def query_features(decoder: ClothDecoder, points: Tensor, anchors: Tensor) -> Tensor:

@@ -34,7 +34,7 @@ import numpy as np
 import torch
 
 from clothwild.cloth.config import garment_config
-from clothwild.cloth.train import code_forward, query_features
+from clothwild.cloth.train import code_forward, frozen_weights, query_features
 from clothwild.data.labels import cloth_labels_from_lip
 from clothwild.names import GARMENTS
 from clothwild.recon.pose import pose_garment
@@ -118,9 +118,7 @@ def fit_garment_codes(body_model: Any, assets: Any, fit: Any, target: Any,
         opt = torch.optim.Adam([z_cut, z_style], lr=config.lr)
         # Only the codes move: the decoder's weights need no gradients, and its query
         # branch (points and anchors only) is the same every step, so it runs once.
-        trainable = [p for p in decoder.parameters() if p.requires_grad]
-        try:
-            decoder.requires_grad_(False)
+        with frozen_weights(decoder):
             with torch.no_grad():
                 features = query_features(decoder, q.decode.float(), cb.anchors.float())
             for _ in range(config.iterations):
@@ -132,9 +130,6 @@ def fit_garment_codes(body_model: Any, assets: Any, fit: Any, target: Any,
                                                    + z_style.square().mean())
                 loss.backward()
                 opt.step()
-        finally:
-            for p in trainable:
-                p.requires_grad_(True)
         out[g] = (z_cut.detach()[0], z_style.detach()[0])
     return out, time.perf_counter() - t0
 

@@ -29,6 +29,7 @@ import torch
 from torch import Tensor
 
 from clothwild.cloth.decoder import ClothDecoder
+from clothwild.cloth.train import frozen_weights
 from clothwild.names import GARMENTS, Garment
 from clothwild.train.losses import CanonicalBatch, LossConfig, densepose_loss
 
@@ -103,10 +104,7 @@ def fit_codes_to_labels(
     params = [cut[g] for g in fitted if cut[g].shape[1]] + [style[g] for g in fitted]
     optimizer = torch.optim.Adam(params, lr=config.lr)
     decs = {g: decoders[g] for g in fitted}
-    frozen = [(p, p.requires_grad) for d in decs.values() for p in d.parameters()]
-    try:
-        for p, _ in frozen:
-            p.requires_grad_(False)
+    with frozen_weights(*decs.values()):
         for _ in range(config.steps):
             per = densepose_loss(cut, style, decs, bodies, labels, loss)
             total = sum(v.sum() for v in per.values())
@@ -116,9 +114,6 @@ def fit_codes_to_labels(
             optimizer.zero_grad(set_to_none=True)
             total.backward()
             optimizer.step()
-    finally:
-        for p, flag in frozen:
-            p.requires_grad_(flag)
     for g in fitted:
         keep = mask[g].bool()[:, None]
         out_cut[g] = torch.where(keep, cut[g].detach(), out_cut[g].float()).to(out_cut[g].dtype)

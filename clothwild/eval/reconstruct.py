@@ -246,6 +246,9 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
 
         lip = read_parsing(root / "parsing" / split / f"{index + 1}_{person['ann_id']}.png")
         shown = garments_in_parsing(lip)
+    if {"smplicit_fits", "smplicit_release_fits"} & set(methods):  # the fits' posed body
+        model = pipe.body_model.for_shape(r.fit.shape)
+        posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
     if "clothwild_true_garments" in methods:
         if not r.codes:
             raise ValueError("clothwild_true_garments needs ClothNet's codes for every "
@@ -264,8 +267,6 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     if "smplicit_fits" in methods:
         from clothwild.eval.fits import FitsConfig, fit_garment_codes
 
-        model = pipe.body_model.for_shape(r.fit.shape)
-        posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
         codes, t_fit = fit_garment_codes(model, pipe.cloth_assets, r.fit, posed,
                                          shown, fits or FitsConfig())
         preds["smplicit_fits"], t_mesh, canonical["smplicit_fits"] = decode_around_fit(
@@ -276,8 +277,6 @@ def _score_photo(root: Path, split: str, path: Path, doc: dict, pipe: Any, chart
     if "smplicit_release_fits" in methods:
         from clothwild.eval.release_fits import ReleaseFitsConfig, fit_release_codes
 
-        model = pipe.body_model.for_shape(r.fit.shape)
-        posed = model.forward(model.rest(r.fit.shape), r.fit.rotations, r.fit.translation)
         codes, t_fit = fit_release_codes(model, pipe.cloth_assets, r.fit, posed, lip,
                                          release_fits or ReleaseFitsConfig())
         (preds["smplicit_release_fits"], t_mesh,

@@ -54,7 +54,7 @@ import numpy as np
 import torch
 
 from clothwild.cloth.config import anchor_points, garment_config
-from clothwild.cloth.train import code_forward, query_features
+from clothwild.cloth.train import code_forward, frozen_weights, query_features
 
 __all__ = ["RELEASE_GARMENTS", "ReleaseFitsConfig", "ReleaseGarment", "clean_parsing",
            "fit_release_codes", "pixel_samples", "release_fit_loss", "released_garments"]
@@ -292,9 +292,7 @@ def fit_release_codes(body_model: Any, assets: Any, fit: Any, target: Any,
         decay = (config.lr - config.lr_decayed) / config.iterations
         sizes = np.diff(starts)
         goal_t = torch.as_tensor(goal, dtype=torch.float32)
-        trainable = [p for p in decoder.parameters() if p.requires_grad]
-        try:
-            decoder.requires_grad_(False)
+        with frozen_weights(decoder):
             with torch.no_grad():
                 anchors = anchor_points(canon, assets.anchor_index(g)).float()[None]
                 features = query_features(decoder, torch.as_tensor(pts)[None], anchors)
@@ -316,9 +314,6 @@ def fit_release_codes(body_model: Any, assets: Any, fit: Any, target: Any,
                 opt.step()
                 for group in opt.param_groups:  # the release's linear decay
                     group["lr"] = config.lr - decay * i
-        finally:
-            for p in trainable:
-                p.requires_grad_(True)
         out[g] = (z_cut.detach()[0], z_style.detach()[0])
     return out, time.perf_counter() - t0
 
